@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.16)
+project(lieshape VERSION 0.1.0 LANGUAGES CXX)
+
+# lieshape: elastic shape analysis of curves in Lie groups (SO(3)^n, SE(3)^n).
+# One C++17 core (cpp/) built natively (default) or with Emscripten (emcmake cmake).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LIESHAPE_BUILD_TESTS "Build GoogleTest suites" ON)
+option(LIESHAPE_BUILD_BENCH "Build Google Benchmark programs" ON)
+option(LIESHAPE_BUILD_CLI "Build the lieshape command-line tool" ON)
+option(LIESHAPE_BUILD_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(LIESHAPE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(EMSCRIPTEN)
+  set(LIESHAPE_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(LIESHAPE_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+  set(LIESHAPE_BUILD_CLI OFF CACHE BOOL "" FORCE)
+  # Exceptions must be enabled for errors to reach JavaScript (see ../shared/TOOLCHAIN.md).
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
+  set(EIGEN3_INCLUDE_DIR /usr/include/eigen3 CACHE PATH "Eigen headers")
+else()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+
+if(LIESHAPE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(cpp)
+
+if(LIESHAPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+if(LIESHAPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(EMSCRIPTEN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/wasm/CMakeLists.txt)
+  add_subdirectory(wasm)
+endif()
+if(LIESHAPE_BUILD_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()

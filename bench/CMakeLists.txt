@@ -1,0 +1,10 @@
+# One Google Benchmark program per bench_*.cpp; run them with scripts/bench.sh.
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lieshape benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE LIESHAPE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

@@ -1,0 +1,44 @@
+#pragma once
+/// \file dp_alignment.hpp
+/// Elastic alignment of two discrete curves by SRVT + dynamic programming (thesis Algorithm 1).
+///
+/// Steps: move both curves to start at the identity (2.15); SRVT (3.8); DP (elastic_dp.hpp);
+/// phi = the piecewise-linear warp through the optimal path, sampled on c1's grid; c2 o phi by
+/// geodesic interpolation (3.1, 3.7); distance = ||q1 - R(c2 o phi)||_L2 on c1's grid, which is how
+/// the thesis's code reports d_S* (2.18).
+#include <array>
+#include <vector>
+
+#include "align/elastic_dp.hpp"
+#include "curve/discrete_curve.hpp"
+#include "srvt/srvt.hpp"
+
+namespace lieshape::align {
+
+struct AlignmentOptions {
+  srvt::SrvtOptions srvt;
+  DpOptions dp;
+};
+
+struct Alignment {
+  /// d_S* as the thesis's code computes it: ||q1 - R(c2 o phi)||_L2.
+  double distance = 0.0;
+  /// d_P*(c1, c2) before alignment.
+  double unaligned_distance = 0.0;
+  /// The DP objective at the optimum. For SquaredL2 with lambda = 0 its square root is the exact
+  /// L2 distance between q1 and sqrt(phi') (q2 o phi) for the piecewise-linear phi.
+  double energy = 0.0;
+  /// c1's grid s_i and phi(s_i) there.
+  VectorXd grid, phi;
+  /// The DP path as (i, j) nodes, into `solution_grid1` / `solution_grid2`.
+  std::vector<std::array<int, 2>> path;
+  VectorXd solution_grid1, solution_grid2;
+  /// c2 o phi on c1's grid, moved to start at the identity.
+  curve::DiscreteCurve aligned;
+};
+
+/// Aligns c2 to c1. Curves must be in the same group; sample counts may differ.
+Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c2,
+                   const AlignmentOptions& options = {});
+
+}  // namespace lieshape::align

@@ -1,0 +1,49 @@
+#include "align/dp_neighbourhood.hpp"
+
+#include <numeric>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace lieshape::align {
+
+namespace {
+// Crossing of the segment (0,0) -> (di,dj) in index space through unit cells. The segment meets
+// the vertical lines a = 1..di-1 and the horizontal lines b = 1..dj-1 (mapped to a = b*di/dj);
+// gcd(di, dj) = 1 means it never passes through an interior lattice point.
+std::vector<CellCrossing> crossings(int di, int dj) {
+  std::vector<CellCrossing> cells;
+  int a = 0, b = 0;
+  double pos = 0.0;
+  while (a < di && b < dj) {
+    const double next_a = a + 1.0;
+    const double next_b = static_cast<double>(b + 1) * di / dj;
+    const double next = std::min(next_a, next_b);
+    cells.push_back({a, b, next - pos});
+    pos = next;
+    if (next_a <= next) ++a;
+    if (next_b <= next) ++b;
+  }
+  return cells;
+}
+}  // namespace
+
+std::vector<DpStep> dp_steps(int depth) {
+  if (depth < 1) throw InvalidArgument("DP depth must be >= 1, got " + std::to_string(depth));
+  if (depth > 1000) throw InvalidArgument("DP depth " + std::to_string(depth) + " is absurd (max 1000)");
+  std::vector<DpStep> steps;
+  for (int di = depth; di >= 1; --di)
+    for (int dj = depth; dj >= 1; --dj)
+      if (std::gcd(di, dj) == 1) steps.push_back({di, dj, crossings(di, dj)});
+  return steps;
+}
+
+int dp_step_count(int depth) {
+  if (depth < 1) throw InvalidArgument("DP depth must be >= 1, got " + std::to_string(depth));
+  int count = 0;
+  for (int di = 1; di <= depth; ++di)
+    for (int dj = 1; dj <= depth; ++dj) count += std::gcd(di, dj) == 1;
+  return count;
+}
+
+}  // namespace lieshape::align

@@ -1,0 +1,36 @@
+#pragma once
+/// \file dp_neighbourhood.hpp
+/// The DP's predecessor set (thesis 3.30) and the cell-crossing pattern of each step.
+///
+/// Convention: a step (di, dj) leads from node (k, l) = (i - di, j - dj) to node (i, j), with
+/// 1 <= di <= m, 1 <= dj <= m and gcd(di, dj) = 1. (3.30 as printed has j - m < l, which would
+/// leave depth 1 without any step; the thesis's code uses j - m <= l, as we do.) Steps are listed
+/// in the order the thesis's code visits predecessors -- k ascending, then l ascending, i.e. di
+/// descending, then dj descending -- and ties keep the first, so results match it exactly.
+#include <cstdint>
+#include <vector>
+
+namespace lieshape::align {
+
+/// One cell (k + da, l + db) that the straight segment of a step crosses, and the length of the
+/// crossing measured along the first curve's index axis (the lengths of a step sum to di).
+struct CellCrossing {
+  int da;
+  int db;
+  double length;
+};
+
+struct DpStep {
+  int di;
+  int dj;
+  /// Crossed cells, in order along the segment (di + dj - 1 of them).
+  std::vector<CellCrossing> cells;
+};
+
+/// All steps of depth `depth` (>= 1; throws InvalidArgument otherwise).
+std::vector<DpStep> dp_steps(int depth);
+
+/// Number of steps of a depth (|N| in 3.30): the count of coprime pairs in [1, m]^2.
+int dp_step_count(int depth);
+
+}  // namespace lieshape::align

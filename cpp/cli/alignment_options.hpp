@@ -1,0 +1,24 @@
+#pragma once
+/// \file alignment_options.hpp
+/// The CLI flags shared by every subcommand that runs the DP (align, demo, distances ...).
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "align/dp_alignment.hpp"
+
+namespace lieshape::cli {
+
+struct AlignmentFlags {
+  int depth = 10;
+  std::string energy = "squared";
+  std::string normalization = "product";
+  double rotation_weight = 1.0;
+  double lambda = 0.0;
+  bool thesis_quirks = false;
+
+  void add_to(CLI::App& cmd);
+  /// Throws lieshape::InvalidArgument for unknown names.
+  align::AlignmentOptions options() const;
+};
+
+}  // namespace lieshape::cli

@@ -1,0 +1,28 @@
+#pragma once
+/// \file command_registry.hpp
+/// Subcommands of the `lieshape` CLI register themselves from their own cmd_*.cpp file:
+///   static const lieshape::cli::RegisterCommand reg([](CLI::App& app) { ... });
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lieshape::cli {
+
+using CommandSetup = std::function<void(CLI::App&)>;
+
+inline std::vector<CommandSetup>& command_setups() {
+  static std::vector<CommandSetup> setups;
+  return setups;
+}
+
+struct RegisterCommand {
+  explicit RegisterCommand(CommandSetup setup) { command_setups().push_back(std::move(setup)); }
+};
+
+/// Reads a whole file; throws lieshape::Error naming the path if it cannot be read.
+std::string read_file(const std::string& path);
+/// Writes a whole file (or stdout for "-"); throws lieshape::Error naming the path on failure.
+void write_file(const std::string& path, const std::string& contents);
+
+}  // namespace lieshape::cli

@@ -1,0 +1,139 @@
+#include "curve/discrete_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace lieshape::curve {
+
+namespace {
+constexpr double kGridEndTolerance = 1e-12;
+
+// Index k of the segment [s_k, s_{k+1}) holding t (the last segment also holds t = 1).
+int segment_of(const VectorXd& grid, double t) {
+  const double* begin = grid.data();
+  const double* end = begin + grid.size();
+  const auto it = std::upper_bound(begin, end, t);
+  const int k = static_cast<int>(it - begin) - 1;
+  return std::clamp(k, 0, static_cast<int>(grid.size()) - 2);
+}
+}  // namespace
+
+void validate_grid(const VectorXd& grid, const std::string& what) {
+  if (grid.size() < 2)
+    throw InvalidArgument(what + " needs at least 2 samples, got " + std::to_string(grid.size()));
+  for (Eigen::Index k = 0; k < grid.size(); ++k) {
+    if (!std::isfinite(grid[k]))
+      throw InvalidArgument(what + ": grid value " + std::to_string(k) + " is not finite");
+    if (k > 0 && !(grid[k] > grid[k - 1]))
+      throw InvalidArgument(what + ": grid is not strictly increasing at index " +
+                            std::to_string(k) + " (" + std::to_string(grid[k - 1]) + " then " +
+                            std::to_string(grid[k]) + ")");
+  }
+  if (std::abs(grid[0]) > kGridEndTolerance || std::abs(grid[grid.size() - 1] - 1.0) > kGridEndTolerance)
+    throw InvalidArgument(what + ": grid must run from 0 to 1, got [" + std::to_string(grid[0]) +
+                          ", " + std::to_string(grid[grid.size() - 1]) + "]");
+}
+
+DiscreteCurve::DiscreteCurve(ProductGroup group, VectorXd grid, std::vector<ProductElement> points,
+                             double orthogonality_tolerance)
+    : group_(group), grid_(std::move(grid)), points_(std::move(points)) {
+  if (group_.factors < 1) throw InvalidArgument("a curve needs at least 1 factor");
+  if (points_.size() < 2)
+    throw InvalidArgument("a curve needs at least 2 samples, got " + std::to_string(points_.size()));
+  if (static_cast<size_t>(grid_.size()) != points_.size())
+    throw DimensionMismatch("curve has " + std::to_string(points_.size()) + " samples but " +
+                            std::to_string(grid_.size()) + " grid values");
+  validate_grid(grid_, "curve");
+  for (size_t k = 0; k < points_.size(); ++k) {
+    if (points_[k].group() != group_)
+      throw DimensionMismatch("curve sample " + std::to_string(k) + " is in " +
+                              points_[k].group().name() + ", expected " + group_.name());
+    points_[k].validate("curve sample " + std::to_string(k), orthogonality_tolerance);
+  }
+}
+
+DiscreteCurve DiscreteCurve::uniform(ProductGroup group, std::vector<ProductElement> points,
+                                     double orthogonality_tolerance) {
+  const int n = static_cast<int>(points.size());
+  if (n < 2) throw InvalidArgument("a curve needs at least 2 samples, got " + std::to_string(n));
+  return DiscreteCurve(group, uniform_grid(n), std::move(points), orthogonality_tolerance);
+}
+
+VectorXd uniform_grid(int samples) {
+  if (samples < 2) throw InvalidArgument("a grid needs at least 2 samples, got " + std::to_string(samples));
+  VectorXd grid(samples);
+  for (int k = 0; k < samples; ++k) grid[k] = static_cast<double>(k) / (samples - 1);
+  return grid;
+}
+
+DiscreteCurve right_translate_to_identity(const DiscreteCurve& c) {
+  const ProductElement start_inverse = c.point(0).inverse();
+  std::vector<ProductElement> points;
+  points.reserve(static_cast<size_t>(c.size()));
+  for (const auto& p : c.points()) points.push_back(p * start_inverse);
+  return DiscreteCurve(c.group(), c.grid(), std::move(points));
+}
+
+ProductElement evaluate(const DiscreteCurve& c, double t) {
+  if (!(t >= 0.0 && t <= 1.0))
+    throw InvalidArgument("curve evaluated at t = " + std::to_string(t) + ", outside [0, 1]");
+  const VectorXd& s = c.grid();
+  const int k = segment_of(s, t);
+  const double u = (t - s[k]) / (s[k + 1] - s[k]);
+  if (u == 0.0) return c.point(k);
+  if (u == 1.0) return c.point(k + 1);
+  return lie::geodesic(c.point(k), c.point(k + 1), u);  // (3.3)
+}
+
+DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid) {
+  validate_grid(new_grid, "resampling grid");
+  std::vector<ProductElement> points;
+  points.reserve(static_cast<size_t>(new_grid.size()));
+  for (Eigen::Index i = 0; i < new_grid.size(); ++i) points.push_back(evaluate(c, new_grid[i]));
+  return DiscreteCurve(c.group(), new_grid, std::move(points));
+}
+
+DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi) {
+  if (phi.size() != c.size())
+    throw DimensionMismatch("reparameterization has " + std::to_string(phi.size()) +
+                            " values, the curve " + std::to_string(c.size()) + " samples");
+  for (Eigen::Index i = 0; i < phi.size(); ++i) {
+    if (!std::isfinite(phi[i]))
+      throw InvalidArgument("reparameterization value " + std::to_string(i) + " is not finite");
+    if (i > 0 && phi[i] < phi[i - 1])
+      throw InvalidArgument("reparameterization decreases at index " + std::to_string(i));
+  }
+  if (std::abs(phi[0]) > kGridEndTolerance || std::abs(phi[phi.size() - 1] - 1.0) > kGridEndTolerance)
+    throw InvalidArgument("reparameterization must satisfy phi(0) = 0 and phi(1) = 1");
+  std::vector<ProductElement> points;
+  points.reserve(static_cast<size_t>(c.size()));
+  for (Eigen::Index i = 0; i < phi.size(); ++i)
+    points.push_back(evaluate(c, std::clamp(phi[i], 0.0, 1.0)));
+  return DiscreteCurve(c.group(), c.grid(), std::move(points));
+}
+
+RowMatrix right_log_derivative(const DiscreteCurve& c) {
+  const ProductGroup& g = c.group();
+  const int d = g.factor_dim();
+  RowMatrix eta(c.segments(), g.dim());
+  for (int k = 0; k < c.segments(); ++k) {
+    const double inv_ds = 1.0 / (c.grid()[k + 1] - c.grid()[k]);
+    const ProductElement& a = c.point(k);
+    const ProductElement& b = c.point(k + 1);
+    for (int i = 0; i < g.factors; ++i) {
+      // log(c_{k+1} c_k^{-1}) factor by factor, without forming the product element.
+      const lie::Matrix3 dR = b.rotation(i) * a.rotation(i).transpose();
+      if (g.kind == lie::GroupKind::SO3) {
+        eta.row(k).segment<3>(d * i) = inv_ds * lie::so3_log(dR).transpose();
+      } else {
+        const lie::Vector3 dt = b.translation(i) - dR * a.translation(i);
+        eta.row(k).segment<6>(d * i) = inv_ds * lie::se3_log({dR, dt}).transpose();
+      }
+    }
+  }
+  return eta;
+}
+
+}  // namespace lieshape::curve

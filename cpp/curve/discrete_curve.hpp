@@ -1,0 +1,72 @@
+#pragma once
+/// \file discrete_curve.hpp
+/// Discrete curves in G^n (thesis 3.1): samples c_0..c_N on a grid 0 = s_0 < ... < s_N = 1,
+/// continued between samples by geodesic interpolation (3.1)-(3.3).
+///
+/// Conventions (tested in tests/cpp/test_discrete_curve.cpp):
+///  - Frame/sample indices are zero-based; sample k sits at grid value s_k.
+///  - Segment k is [s_k, s_{k+1}); the last sample belongs to segment N-1 (t = 1 is allowed).
+///  - The right logarithmic derivative of segment k is eta_k = log(c_{k+1} c_k^{-1}) / (s_{k+1}-s_k)
+///    (3.4), constant on the segment (3.5); rows of the returned matrix are eta_0..eta_{N-1}.
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "lie/product_group.hpp"
+
+namespace lieshape::curve {
+
+using lie::ProductElement;
+using lie::ProductGroup;
+
+class DiscreteCurve {
+ public:
+  /// Validates: >= 2 samples; grid finite, strictly increasing, s_0 = 0 and s_N = 1 (within
+  /// 1e-12); one element per grid value, all of `group`, finite and orthogonal within
+  /// `orthogonality_tolerance`. Throws InvalidArgument / DimensionMismatch naming the index.
+  DiscreteCurve(ProductGroup group, VectorXd grid, std::vector<ProductElement> points,
+                double orthogonality_tolerance = 1e-6);
+
+  /// Samples on the uniform grid s_k = k / N.
+  static DiscreteCurve uniform(ProductGroup group, std::vector<ProductElement> points,
+                               double orthogonality_tolerance = 1e-6);
+
+  const ProductGroup& group() const { return group_; }
+  /// Number of samples N + 1.
+  int size() const { return static_cast<int>(points_.size()); }
+  /// Number of segments N.
+  int segments() const { return size() - 1; }
+  const VectorXd& grid() const { return grid_; }
+  const ProductElement& point(int k) const { return points_[static_cast<size_t>(k)]; }
+  const std::vector<ProductElement>& points() const { return points_; }
+
+ private:
+  ProductGroup group_;
+  VectorXd grid_;
+  std::vector<ProductElement> points_;
+};
+
+/// The uniform grid 0, 1/N, ..., 1 with `samples` = N + 1 points (>= 2).
+VectorXd uniform_grid(int samples);
+
+/// Throws InvalidArgument unless `grid` has >= 2 finite, strictly increasing values from 0 to 1.
+/// `what` names the grid in the message.
+void validate_grid(const VectorXd& grid, const std::string& what);
+
+/// c(t) c(0)^{-1}: the curve moved to start at the identity, (2.15).
+DiscreteCurve right_translate_to_identity(const DiscreteCurve& c);
+
+/// The piecewise-geodesic curve (3.1) at t in [0, 1]. Throws InvalidArgument outside [0, 1].
+ProductElement evaluate(const DiscreteCurve& c, double t);
+
+/// The curve sampled at `new_grid` (a valid grid) by (3.1).
+DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid);
+
+/// c o phi on c's grid (3.6)-(3.7): sample i is c~(phi_i), phi_i = phi(s_i). `phi` must have one
+/// value per sample, be non-decreasing, finite, with phi_0 = 0 and phi_N = 1.
+DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi);
+
+/// Right logarithmic derivatives eta_k (3.4), one row per segment, vee coordinates.
+RowMatrix right_log_derivative(const DiscreteCurve& c);
+
+}  // namespace lieshape::curve

@@ -1,0 +1,78 @@
+#include "io/curve_csv.hpp"
+
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "io/csv_reader.hpp"
+
+namespace lieshape::io {
+
+curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& file,
+                                    lie::GroupKind kind) {
+  const NumericTable table = read_numeric_csv(text, file);
+  const RowMatrix& v = table.values;
+  const int per_factor = kind == lie::GroupKind::SO3 ? 9 : 12;
+  if (v.rows() < 2)
+    throw ParseError(file, 0, "", "a curve needs at least 2 sample rows, found " + std::to_string(v.rows()));
+  if (v.cols() < 1 + per_factor || (v.cols() - 1) % per_factor != 0)
+    throw ParseError(file, table.source_lines.front(), "row",
+                     std::to_string(v.cols()) + " columns do not make s plus a whole number of " +
+                         lie::to_string(kind) + " factors (" + std::to_string(per_factor) + " each)");
+  const lie::ProductGroup group{kind, static_cast<int>((v.cols() - 1) / per_factor)};
+  VectorXd grid = v.col(0);
+  const double s0 = grid[0], s1 = grid[grid.size() - 1];
+  for (Eigen::Index k = 1; k < grid.size(); ++k)
+    if (!(grid[k] > grid[k - 1]))
+      throw ParseError(file, table.source_lines[static_cast<size_t>(k)], "column 1",
+                       "s is not strictly increasing");
+  grid = (grid.array() - s0) / (s1 - s0);
+  grid[0] = 0.0;
+  grid[grid.size() - 1] = 1.0;
+
+  std::vector<lie::ProductElement> points;
+  points.reserve(static_cast<size_t>(v.rows()));
+  for (Eigen::Index k = 0; k < v.rows(); ++k) {
+    lie::ProductElement p(group);
+    for (int f = 0; f < group.factors; ++f) {
+      const Eigen::Index c0 = 1 + static_cast<Eigen::Index>(f) * per_factor;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) p.rotation(f)(r, c) = v(k, c0 + 3 * r + c);
+      if (kind == lie::GroupKind::SE3) p.translation(f) = v.row(k).segment<3>(c0 + 9).transpose();
+    }
+    try {
+      p.validate("sample " + std::to_string(k));
+    } catch (const InvalidArgument& e) {
+      throw ParseError(file, table.source_lines[static_cast<size_t>(k)], "", e.what());
+    }
+    points.push_back(std::move(p));
+  }
+  return curve::DiscreteCurve(group, std::move(grid), std::move(points));
+}
+
+std::string write_curve_csv(const curve::DiscreteCurve& c) {
+  std::string out = "# lieshape curve: " + c.group().name() +
+                    ", columns: s, then per factor R row-major" +
+                    (c.group().kind == lie::GroupKind::SE3 ? " and t" : "") + "\n";
+  char buf[40];
+  for (int k = 0; k < c.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%.17g", c.grid()[k]);
+    out += buf;
+    const lie::ProductElement& p = c.point(k);
+    for (int f = 0; f < c.group().factors; ++f) {
+      for (int r = 0; r < 3; ++r)
+        for (int col = 0; col < 3; ++col) {
+          std::snprintf(buf, sizeof buf, ",%.17g", p.rotation(f)(r, col));
+          out += buf;
+        }
+      if (c.group().kind == lie::GroupKind::SE3)
+        for (int r = 0; r < 3; ++r) {
+          std::snprintf(buf, sizeof buf, ",%.17g", p.translation(f)[r]);
+          out += buf;
+        }
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace lieshape::io

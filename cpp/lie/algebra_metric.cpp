@@ -1,0 +1,34 @@
+#include "lie/algebra_metric.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace lieshape::lie {
+
+void AlgebraMetric::validate() const {
+  if (!(std::isfinite(rotation_weight) && rotation_weight > 0.0))
+    throw InvalidArgument("rotation_weight must be finite and > 0, got " +
+                          std::to_string(rotation_weight));
+}
+
+void AlgebraMetric::apply(const ProductGroup& group, RowMatrix& rows,
+                          bool inverse) const {
+  if (rotation_weight == 1.0) return;
+  const double s = inverse ? 1.0 / std::sqrt(rotation_weight) : std::sqrt(rotation_weight);
+  const int d = group.factor_dim();
+  for (int i = 0; i < group.factors; ++i) rows.middleCols(d * i, 3) *= s;
+}
+
+double algebra_norm(const ProductGroup& group, const Eigen::Ref<const Eigen::VectorXd>& xi,
+                    const AlgebraMetric& metric) {
+  const int d = group.factor_dim();
+  double sum = 0.0;
+  for (int i = 0; i < group.factors; ++i) {
+    sum += metric.rotation_weight * xi.segment<3>(d * i).squaredNorm();
+    if (d == 6) sum += xi.segment<3>(d * i + 3).squaredNorm();
+  }
+  return std::sqrt(sum);
+}
+
+}  // namespace lieshape::lie
