@@ -1,0 +1,86 @@
+// The lieshape CLI end to end: `align` on curve files, `demo`, and error reporting.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "align/dp_alignment.hpp"
+#include "io/curve_csv.hpp"
+#include "test_support.hpp"
+
+using namespace lieshape;
+
+namespace {
+struct CliRun {
+  int status;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(LIESHAPE_CLI_PATH) + " " + args + " 2>&1";
+  CliRun r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  r.status = pclose(p);
+  return r;
+}
+
+std::string temp_file(const std::string& name, const std::string& contents) {
+  const auto dir = std::filesystem::temp_directory_path() / "lieshape_test_cli";
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / name).string();
+  std::ofstream(path) << contents;
+  return path;
+}
+}  // namespace
+
+TEST(Cli, AlignPrintsTheLibraryResult) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  std::mt19937_64 rng(71);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 2};
+  const curve::DiscreteCurve c1 = testutil::random_curve(rng, g, 30), c2 = testutil::random_curve(rng, g, 25);
+  const std::string a = temp_file("a.csv", io::write_curve_csv(c1)), b = temp_file("b.csv", io::write_curve_csv(c2));
+  const CliRun r = run("align " + a + " " + b + " --depth 5 --energy sum-of-norms");
+  ASSERT_EQ(r.status, 0) << r.out;
+  align::AlignmentOptions opt;
+  opt.dp.depth = 5;
+  opt.dp.energy = align::DpEnergy::SumOfNorms;
+  const align::Alignment expected = align::align_dp(io::read_curve_csv(io::write_curve_csv(c1), "a", g.kind),
+                                                    io::read_curve_csv(io::write_curve_csv(c2), "b", g.kind), opt);
+  double distance = -1;
+  ASSERT_EQ(std::sscanf(r.out.c_str(), "distance %lf", &distance), 1) << r.out;
+  EXPECT_DOUBLE_EQ(distance, expected.distance);
+  EXPECT_NE(r.out.find("phi\n"), std::string::npos);
+  const CliRun j = run("align " + a + " " + b + " --depth 5 --format json");
+  ASSERT_EQ(j.status, 0) << j.out;
+  EXPECT_NE(j.out.find("\"phi\""), std::string::npos);
+}
+
+TEST(Cli, ErrorsAreClearAndNonZero) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  const std::string good = temp_file("good.csv", "0,1,0,0,0,1,0,0,0,1\n1,1,0,0,0,1,0,0,0,1\n");
+  const std::string bad = temp_file("bad.csv", "0,1,0,0,0,1,0,0,0,1\n1,1,0,0,0,1,zz,0,0,1\n");
+  CliRun r = run("align " + good + " " + bad);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("bad.csv:2: column 7: 'zz' is not a number"), std::string::npos) << r.out;
+  r = run("align " + good + " /nonexistent/x.csv");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("cannot open '/nonexistent/x.csv'"), std::string::npos) << r.out;
+  r = run("align " + good + " " + good + " --depth 0");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("DP depth must be >= 1"), std::string::npos) << r.out;
+  r = run("align " + good + " " + good + " --energy fast");
+  EXPECT_NE(r.out.find("unknown --energy 'fast'"), std::string::npos) << r.out;
+}
+
+TEST(Cli, DemoRunsWithoutInput) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  const CliRun r = run("demo");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("d_S*"), std::string::npos) << r.out;
+}

@@ -1,0 +1,77 @@
+// The curve CSV format (io/curve_csv.hpp) and the strict numeric CSV reader behind it.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.hpp"
+#include "io/csv_reader.hpp"
+#include "io/curve_csv.hpp"
+#include "test_support.hpp"
+
+using namespace lieshape;
+
+namespace {
+std::string parse_error(const std::string& text, lie::GroupKind kind = lie::GroupKind::SO3) {
+  try {
+    io::read_curve_csv(text, "c.csv", kind);
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "";
+}
+const std::string kIdentityRow = ",1,0,0,0,1,0,0,0,1";
+}  // namespace
+
+TEST(CurveCsv, RoundTripsExactly) {
+  std::mt19937_64 rng(61);
+  for (lie::GroupKind kind : {lie::GroupKind::SO3, lie::GroupKind::SE3}) {
+    const lie::ProductGroup g{kind, 3};
+    const Eigen::VectorXd grid = testutil::random_grid(rng, 12);
+    const curve::DiscreteCurve c = testutil::random_curve(rng, g, 12, &grid);
+    const curve::DiscreteCurve back = io::read_curve_csv(io::write_curve_csv(c), "x", kind);
+    ASSERT_EQ(back.group(), g);
+    ASSERT_EQ(back.size(), c.size());
+    EXPECT_EQ(back.grid(), c.grid());
+    for (int k = 0; k < c.size(); ++k)
+      for (int f = 0; f < 3; ++f) {
+        EXPECT_EQ(back.point(k).rotation(f), c.point(k).rotation(f));
+        EXPECT_EQ(back.point(k).translation(f), c.point(k).translation(f));
+      }
+  }
+}
+
+TEST(CurveCsv, AcceptsHeaderCommentsCrlfAndMapsGridToUnitInterval) {
+  const std::string text = "# a comment\r\ns,r00,r01,r02,r10,r11,r12,r20,r21,r22\r\n\r\n10" + kIdentityRow +
+                           "\r\n12" + kIdentityRow + "\r\n20" + kIdentityRow + "\r\n";
+  const curve::DiscreteCurve c = io::read_curve_csv(text, "c.csv", lie::GroupKind::SO3);
+  EXPECT_EQ(c.size(), 3);
+  EXPECT_DOUBLE_EQ(c.grid()[1], 0.2);
+  EXPECT_EQ(c.grid()[2], 1.0);
+}
+
+TEST(CurveCsv, ErrorsNameLineAndColumn) {
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,0,0,1,0,0,0\n").find("c.csv:2: row: has 9 fields, expected 10"),
+            std::string::npos);
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,x,0,1,0,0,0,1\n").find("c.csv:2: column 4: 'x' is not a number"),
+            std::string::npos);
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,nan,0,1,0,0,0,1\n").find("c.csv:2: column 4: value is not finite"),
+            std::string::npos);
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n0" + kIdentityRow + "\n").find("c.csv:2: column 1: s is not strictly"),
+            std::string::npos);
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n").find("at least 2 sample rows"), std::string::npos);
+  EXPECT_NE(parse_error("").find("at least 2 sample rows"), std::string::npos);
+  EXPECT_NE(parse_error("0,1,2\n1,2,3\n").find("whole number of SO(3) factors"), std::string::npos);
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,2,0,0,0,1,0,0,0,1\n").find("c.csv:2: sample 1, factor 0: rotation is not orthogonal"),
+            std::string::npos);
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1" + kIdentityRow + "\n", lie::GroupKind::SE3).find("SE(3)"),
+            std::string::npos);
+}
+
+TEST(NumericCsv, SeparatorsAndLimits) {
+  const io::NumericTable t = io::read_numeric_csv("1 2  3\n4\t5\t6\n", "t");
+  ASSERT_EQ(t.values.rows(), 2);
+  EXPECT_EQ(t.values(1, 2), 6.0);
+  EXPECT_EQ(t.source_lines[1], 2);
+  EXPECT_THROW(io::read_numeric_csv("1,2\n3,4\n5,6\n", "t", 4), ParseError);
+  EXPECT_THROW(io::read_numeric_csv("1,2\n3,1e999\n", "t"), ParseError);
+}

@@ -1,0 +1,197 @@
+// The fast DP (align/elastic_dp.cpp) against slow oracles (dp_oracles.hpp), for both energies,
+// both SRVT normalisations, uniform and non-uniform grids, different sample counts, and the
+// thesis's quirks; plus alignment of a curve with a known reparameterisation of itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "align/dp_alignment.hpp"
+#include "align/dp_neighbourhood.hpp"
+#include "align/elastic_dp.hpp"
+#include "core/error.hpp"
+#include "dp_oracles.hpp"
+#include "srvt/l2_distance.hpp"
+#include "test_support.hpp"
+
+using namespace lieshape;
+using namespace lieshape::align;
+using curve::DiscreteCurve;
+using lie::GroupKind;
+using lie::ProductGroup;
+using lie::ProductElement;
+using srvt::SrvtNormalization;
+
+namespace {
+
+void expect_same(const DpSolution& fast, const testutil::OracleSolution& slow, const std::string& what) {
+  EXPECT_NEAR(fast.energy, slow.energy, 1e-11 * std::max(1.0, std::abs(slow.energy))) << what;
+  ASSERT_EQ(fast.path.size(), slow.path.size()) << what;
+  for (size_t p = 0; p < fast.path.size(); ++p) EXPECT_EQ(fast.path[p], slow.path[p]) << what << " node " << p;
+}
+
+struct Case {
+  int n1, n2;
+  bool uniform1, uniform2;
+};
+
+}  // namespace
+
+TEST(DpNeighbourhood, CoprimeStepsInThesisOrder) {
+  EXPECT_EQ(dp_step_count(1), 1);
+  EXPECT_EQ(dp_step_count(2), 3);
+  EXPECT_EQ(dp_step_count(10), 63);  // fdasrsf's 63-neighbour set
+  const auto steps = dp_steps(3);
+  ASSERT_EQ(steps.size(), 7u);
+  EXPECT_EQ(steps.front().di, 3);
+  EXPECT_EQ(steps.front().dj, 2);
+  EXPECT_EQ(steps.back().di, 1);
+  EXPECT_EQ(steps.back().dj, 1);
+  for (const auto& st : dp_steps(10)) {
+    EXPECT_EQ(st.cells.size(), static_cast<size_t>(st.di + st.dj - 1));
+    double total = 0.0;
+    for (const auto& c : st.cells) total += c.length;
+    EXPECT_NEAR(total, st.di, 1e-12);
+  }
+  EXPECT_THROW(dp_steps(0), InvalidArgument);
+}
+
+TEST(ElasticDp, MatchesBruteForce) {
+  std::mt19937_64 rng(51);
+  const std::vector<Case> cases = {{10, 10, true, true}, {9, 13, true, true}, {12, 8, false, true},
+                                   {11, 11, false, false}};
+  for (GroupKind kind : {GroupKind::SO3, GroupKind::SE3}) {
+    const ProductGroup g{kind, 2};
+    for (const Case& cs : cases) {
+      const Eigen::VectorXd g1 = cs.uniform1 ? curve::uniform_grid(cs.n1 + 1) : testutil::random_grid(rng, cs.n1 + 1);
+      const Eigen::VectorXd g2 = cs.uniform2 ? curve::uniform_grid(cs.n2 + 1) : testutil::random_grid(rng, cs.n2 + 1);
+      const DiscreteCurve c1 = testutil::random_curve(rng, g, cs.n1 + 1, &g1);
+      const DiscreteCurve c2 = testutil::random_curve(rng, g, cs.n2 + 1, &g2);
+      for (auto norm : {SrvtNormalization::Product, SrvtNormalization::PerFactor})
+        for (auto energy : {DpEnergy::SquaredL2, DpEnergy::SumOfNorms})
+          for (int depth : {1, 3, 5})
+            for (double lambda : {0.0, 0.05}) {
+              if (depth == 1 && cs.n1 != cs.n2) continue;
+              const srvt::SrvtOptions so{norm, lie::AlgebraMetric{kind == GroupKind::SE3 ? 2.0 : 1.0}, 0.0};
+              const srvt::Srvt q1 = srvt::srvt(c1, so), q2 = srvt::srvt(c2, so);
+              const DpOptions opt{depth, energy, lambda, false};
+              const std::string what = g.name() + " n=" + std::to_string(cs.n1) + "," + std::to_string(cs.n2) +
+                                       " depth " + std::to_string(depth) + " lambda " + std::to_string(lambda) +
+                                       (energy == DpEnergy::SumOfNorms ? " sum-of-norms" : " squared") +
+                                       (norm == SrvtNormalization::PerFactor ? " per-factor" : " product");
+              expect_same(solve_dp(q1, q2, opt), testutil::brute_force_dp(q1, q2, opt), what);
+            }
+    }
+  }
+}
+
+TEST(ElasticDp, ThesisQuirksMatchLiteralPortOfThesisCode) {
+  std::mt19937_64 rng(52);
+  const ProductGroup g{GroupKind::SO3, 3};
+  const srvt::SrvtOptions so{SrvtNormalization::PerFactor, lie::AlgebraMetric::frobenius(), 1e-6};
+  for (int n : {8, 14}) {
+    const DiscreteCurve c1 = testutil::random_curve(rng, g, n + 1), c2 = testutil::random_curve(rng, g, n + 1);
+    const srvt::Srvt q1 = srvt::srvt(c1, so), q2 = srvt::srvt(c2, so);
+    for (int depth : {1, 2, 4, 6})
+      for (double lambda : {1e-9, 1e-3}) {
+        const DpOptions opt{depth, DpEnergy::SumOfNorms, lambda, true};
+        expect_same(solve_dp(q1, q2, opt), testutil::thesis_literal_dp(q1.q, q2.q, q1.grid, depth, lambda),
+                    "n " + std::to_string(n) + " depth " + std::to_string(depth));
+      }
+  }
+}
+
+TEST(ElasticDp, RejectsBadInput) {
+  std::mt19937_64 rng(53);
+  const ProductGroup g{GroupKind::SO3, 2};
+  const srvt::Srvt q1 = srvt::srvt(testutil::random_curve(rng, g, 10));
+  const srvt::Srvt q2 = srvt::srvt(testutil::random_curve(rng, g, 40));
+  EXPECT_THROW(solve_dp(q1, q1, DpOptions{0}), InvalidArgument);
+  EXPECT_THROW(solve_dp(q1, q1, DpOptions{-3}), InvalidArgument);
+  EXPECT_THROW(solve_dp(q1, q1, DpOptions{100000}), InvalidArgument);
+  EXPECT_THROW(solve_dp(q1, q1, DpOptions{4, DpEnergy::SquaredL2, std::nan("")}), InvalidArgument);
+  EXPECT_THROW(solve_dp(q1, q2, DpOptions{2}), InvalidArgument);  // 39 > 2 * 9 segments
+  const srvt::Srvt q3 = srvt::srvt(testutil::random_curve(rng, ProductGroup{GroupKind::SO3, 3}, 10));
+  EXPECT_THROW(solve_dp(q1, q3, DpOptions{4}), DimensionMismatch);
+  srvt::Srvt bad = q1;
+  bad.q(2, 1) = std::nan("");
+  EXPECT_THROW(solve_dp(q1, bad, DpOptions{4}), InvalidArgument);
+}
+
+// A closed-form curve in G^n and the same curve traced with a known warp.
+namespace {
+ProductElement closed_form(const ProductGroup& g, double t) {
+  ProductElement p(g);
+  for (int i = 0; i < g.factors; ++i) {
+    lie::Vector6 a, b;
+    a << 1.0 + i, -0.5 * i, 2.0, 0.5, -1.0, 0.3 * i;
+    b << 0.3, 0.8 - 0.2 * i, -0.4 * i, 1.0, 0.2, -0.7;
+    const lie::SE3 x = lie::se3_exp(t * a) * lie::se3_exp(std::sin(2 * M_PI * t) * b);
+    p.rotation(i) = x.R;
+    if (g.kind == GroupKind::SE3) p.translation(i) = x.t;
+  }
+  return p;
+}
+double known_warp(double t) { return t + 0.9 * std::sin(2 * M_PI * t) / (2 * M_PI); }
+}  // namespace
+
+TEST(DpAlignment, RecoversKnownReparameterization) {
+  for (GroupKind kind : {GroupKind::SO3, GroupKind::SE3}) {
+    const ProductGroup g{kind, 3};
+    const Eigen::VectorXd grid = curve::uniform_grid(101);
+    std::vector<ProductElement> plain, warped;
+    for (Eigen::Index k = 0; k < grid.size(); ++k) {
+      plain.push_back(closed_form(g, grid[k]));
+      warped.push_back(closed_form(g, known_warp(grid[k])));
+    }
+    const DiscreteCurve c(g, grid, plain), cw(g, grid, warped);  // cw = c o warp
+    for (auto energy : {DpEnergy::SquaredL2, DpEnergy::SumOfNorms}) {
+      AlignmentOptions opt;
+      opt.dp = {10, energy, 0.0, false};
+      const Alignment a = align_dp(cw, c, opt);  // phi_hat(s) ~ warp(s): c o phi_hat ~ cw
+      double max_err = 0.0, mean_err = 0.0;
+      for (Eigen::Index k = 0; k < grid.size(); ++k) {
+        const double e = std::abs(a.phi[k] - known_warp(grid[k]));
+        max_err = std::max(max_err, e);
+        mean_err += e / grid.size();
+      }
+      // Measured (100 segments, depth 10): mean ~0.0015, max ~0.005 for both groups and energies.
+      EXPECT_LT(mean_err, 0.004) << g.name();
+      EXPECT_LT(max_err, 0.012) << g.name();
+      EXPECT_LT(a.distance, 0.1 * a.unaligned_distance) << g.name();  // d_S* << d_P*
+      EXPECT_GT(a.unaligned_distance, 1.0);
+      EXPECT_NEAR(a.unaligned_distance, srvt::d_P_star(cw, c, opt.srvt), 1e-12);
+      // phi is a valid warp.
+      EXPECT_EQ(a.phi[0], 0.0);
+      EXPECT_EQ(a.phi[grid.size() - 1], 1.0);
+      for (Eigen::Index k = 1; k < grid.size(); ++k) EXPECT_GE(a.phi[k], a.phi[k - 1]);
+    }
+  }
+}
+
+TEST(DpAlignment, IdentityAndDifferentSampleCounts) {
+  std::mt19937_64 rng(54);
+  const ProductGroup g{GroupKind::SO3, 4};
+  const DiscreteCurve c = testutil::random_curve(rng, g, 40);
+  const Alignment self = align_dp(c, c);
+  EXPECT_NEAR(self.distance, 0.0, 1e-12);
+  for (Eigen::Index k = 0; k < c.size(); ++k) EXPECT_NEAR(self.phi[k], c.grid()[k], 1e-15);
+  // The same curve with twice the samples (exact geodesic refinement) aligns to ~0.
+  const DiscreteCurve fine = curve::resample(c, curve::uniform_grid(79));
+  const Alignment a = align_dp(c, fine);
+  EXPECT_LT(a.distance, 1e-10);
+  EXPECT_EQ(a.aligned.size(), c.size());
+  const Alignment b = align_dp(fine, c);
+  EXPECT_LT(b.distance, 1e-10);
+}
+
+TEST(DpAlignment, DepthOneIsTheIdentityWarp) {
+  std::mt19937_64 rng(55);
+  const ProductGroup g{GroupKind::SE3, 2};
+  const DiscreteCurve c1 = testutil::random_curve(rng, g, 30), c2 = testutil::random_curve(rng, g, 30);
+  AlignmentOptions opt;
+  opt.dp.depth = 1;
+  const Alignment a = align_dp(c1, c2, opt);
+  EXPECT_NEAR(a.distance, srvt::d_P_star(c1, c2), 1e-12);
+  EXPECT_NEAR(std::sqrt(a.energy), a.distance, 1e-12);  // squared energy, identity warp
+}
