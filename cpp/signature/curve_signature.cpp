@@ -1,0 +1,81 @@
+#include "signature/curve_signature.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "signature/log_signature.hpp"
+#include "signature/path_signature.hpp"
+
+namespace lieshape::signature {
+
+RowMatrix curve_path_increments(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
+  options.metric.validate();
+  if (options.level < 1)
+    throw InvalidArgument("signature truncation level must be >= 1, got " + std::to_string(options.level));
+  RowMatrix eta = curve::right_log_derivative(curve::right_translate_to_identity(c));  // (3.4), c*
+  options.metric.apply(c.group(), eta);
+  if (options.input == LogSignatureInput::ThesisVelocityPoints) {
+    if (eta.rows() < 2) return RowMatrix(0, eta.cols());
+    return eta.bottomRows(eta.rows() - 1) - eta.topRows(eta.rows() - 1);
+  }
+  const VectorXd& s = c.grid();
+  for (Eigen::Index k = 0; k < eta.rows(); ++k) eta.row(k) *= s[k + 1] - s[k];  // (4.12)-(4.13)
+  return eta;
+}
+
+TruncatedTensor curve_signature(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
+  // Check the size of the algebra before computing anything.
+  const TensorShape shape(c.group().dim(), options.level);
+  return increments_signature(curve_path_increments(c, options), shape.dim(), options.level);
+}
+
+VectorXd curve_log_signature(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
+  return log_signature_of_signature(curve_signature(c, options));
+}
+
+double normalized_signature_distance(const VectorXd& a, const VectorXd& b) {
+  if (a.size() != b.size())
+    throw DimensionMismatch("d_sig* (4.28): log-signatures of lengths " + std::to_string(a.size()) +
+                            " and " + std::to_string(b.size()));
+  const double na = a.norm(), nb = b.norm();
+  if (!std::isfinite(na) || !std::isfinite(nb))
+    throw InvalidArgument("d_sig* (4.28): log-signature is not finite");
+  if (na == 0.0 || nb == 0.0)
+    throw InvalidArgument(std::string("d_sig* (4.28): the ") + (na == 0.0 ? "first" : "second") +
+                          " log-signature is zero (constant curve?); the normalised distance is undefined");
+  return (a / na - b / nb).norm();
+}
+
+double signature_distance(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c2,
+                          const CurveSignatureOptions& options) {
+  if (c1.group() != c2.group())
+    throw DimensionMismatch("d_sig* (4.28): curves in " + c1.group().name() + " and " + c2.group().name());
+  return normalized_signature_distance(curve_log_signature(c1, options), curve_log_signature(c2, options));
+}
+
+RowMatrix signature_distance_matrix(const std::vector<curve::DiscreteCurve>& curves,
+                                    const CurveSignatureOptions& options) {
+  const auto n = static_cast<Eigen::Index>(curves.size());
+  std::vector<VectorXd> normalized;
+  normalized.reserve(curves.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& c = curves[static_cast<size_t>(i)];
+    if (c.group() != curves.front().group())
+      throw DimensionMismatch("d_sig* matrix: curve " + std::to_string(i) + " is in " + c.group().name() +
+                              ", curve 0 in " + curves.front().group().name());
+    VectorXd a = curve_log_signature(c, options);
+    const double na = a.norm();
+    if (!(std::isfinite(na) && na > 0.0))
+      throw InvalidArgument("d_sig* matrix: log-signature of curve " + std::to_string(i) +
+                            " is zero or not finite; the normalised distance (4.28) is undefined");
+    normalized.push_back(a / na);
+  }
+  RowMatrix D = RowMatrix::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j)
+      D(i, j) = D(j, i) = (normalized[static_cast<size_t>(i)] - normalized[static_cast<size_t>(j)]).norm();
+  return D;
+}
+
+}  // namespace lieshape::signature
