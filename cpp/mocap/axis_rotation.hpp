@@ -1,0 +1,40 @@
+#pragma once
+/// \file axis_rotation.hpp
+/// Rotations about the coordinate axes and their composition in the Acclaim convention.
+///
+/// Conventions (stated once here; tested in tests/cpp/test_forward_kinematics.cpp):
+///  - Rotations act on column vectors; angles in radians, right-handed (counter-clockwise when
+///    looking down the axis towards the origin): rotation_about(Z, a) maps (1,0,0) to
+///    (cos a, sin a, 0).
+///  - An order string / dof list names rotations in the order they are APPLIED to a vector:
+///    "XYZ" with angles (ax, ay, az) is R = Rz(az) * Ry(ay) * Rx(ax) — each later axis is
+///    multiplied on the left. This is the Acclaim meaning of an ASF `axis ... XYZ` and of a dof
+///    list "rx ry rz", and what CMU's mocapPlayer computes for both (its rotationZ*rotationY*
+///    rotationX for the axis, glRotate z, y, x for the AMC angles).
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+
+namespace lieshape::mocap {
+
+using Matrix3 = Eigen::Matrix3d;
+using Vector3 = Eigen::Vector3d;
+
+enum class Axis { X = 0, Y = 1, Z = 2 };
+
+/// The elementary rotation about `axis` by `angle` radians.
+Matrix3 rotation_about(Axis axis, double angle);
+
+/// A permutation of the three axes, in application order (see file comment).
+struct AxisOrder {
+  Axis first = Axis::X, second = Axis::Y, third = Axis::Z;
+  /// Parses "XYZ", "zyx", ... (a permutation of X, Y, Z, any case); returns false otherwise.
+  static bool parse(std::string_view text, AxisOrder& out);
+  std::string to_string() const;
+};
+
+/// R = R_third(angles[third]) * R_second(angles[second]) * R_first(angles[first]), where
+/// `angles` holds the angle about X, Y, Z (in that fixed slot order, radians).
+Matrix3 compose_axis_rotations(const AxisOrder& order, const Vector3& angles);
+
+}  // namespace lieshape::mocap

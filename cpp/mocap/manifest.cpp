@@ -1,0 +1,103 @@
+#include "mocap/manifest.hpp"
+
+#include <climits>
+#include <map>
+
+#include "core/error.hpp"
+#include "mocap/text_tokens.hpp"
+
+namespace lieshape::mocap {
+
+std::string ManifestEntry::name() const {
+  const size_t slash = amc.find_last_of("/\\");
+  return slash == std::string::npos ? amc : amc.substr(slash + 1);
+}
+
+namespace {
+
+std::vector<std::string_view> split_tabs(std::string_view line) {
+  std::vector<std::string_view> fields;
+  size_t i = 0;
+  while (true) {
+    const size_t j = line.find('\t', i);
+    std::string_view f = line.substr(i, j == std::string_view::npos ? std::string_view::npos : j - i);
+    while (!f.empty() && (f.front() == ' ' || f.front() == '\r')) f.remove_prefix(1);
+    while (!f.empty() && (f.back() == ' ' || f.back() == '\r')) f.remove_suffix(1);
+    fields.push_back(f);
+    if (j == std::string_view::npos) break;
+    i = j + 1;
+  }
+  return fields;
+}
+
+}  // namespace
+
+std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::string& file,
+                                          size_t max_rows) {
+  static const char* const kColumns[5] = {"label", "amc", "asf", "start", "end"};
+  std::vector<ManifestEntry> rows;
+  std::map<std::string, int> names;  // AMC file name -> line
+  bool header = false;
+  int line_no = 0;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t eol = text.find('\n', pos);
+    if (eol == std::string_view::npos) eol = text.size();
+    std::string_view line = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    size_t first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos || line[first] == '#') continue;
+    const std::vector<std::string_view> f = split_tabs(line);
+    if (!header) {
+      bool ok = f.size() == 5;
+      for (size_t c = 0; ok && c < 5; ++c) ok = text::lower(f[c]) == kColumns[c];
+      if (!ok)
+        throw ParseError(file, line_no, "header",
+                         "expected the tab-separated header 'label amc asf start end', got " +
+                             text::quote(line));
+      header = true;
+      continue;
+    }
+    if (f.size() < 5)
+      throw ParseError(file, line_no, kColumns[f.size()],
+                       "missing column (row has " + std::to_string(f.size()) +
+                           " tab-separated fields, expected 5)");
+    if (f.size() > 5)
+      throw ParseError(file, line_no, "row",
+                       "has " + std::to_string(f.size()) + " tab-separated fields, expected 5");
+    for (size_t c = 0; c < 5; ++c)
+      if (f[c].empty()) throw ParseError(file, line_no, kColumns[c], "is empty");
+    if (rows.size() >= max_rows)
+      throw ParseError(file, line_no, "row", "more than " + std::to_string(max_rows) + " rows");
+    ManifestEntry e;
+    e.label = std::string(f[0]);
+    e.amc = std::string(f[1]);
+    e.asf = std::string(f[2]);
+    e.line = line_no;
+    long long v[2];
+    for (int c = 0; c < 2; ++c) {
+      if (!text::parse_integer(f[3 + c], v[c]) || v[c] > INT_MAX)
+        throw ParseError(file, line_no, kColumns[3 + c],
+                         text::quote(f[3 + c]) + " is not an integer frame index");
+    }
+    if (v[0] < 0) throw ParseError(file, line_no, "start", "must be >= 0, got " + text::quote(f[3]));
+    if (v[0] >= v[1])
+      throw ParseError(file, line_no, "end",
+                       "must be greater than start (" + std::to_string(v[0]) + "), got " +
+                           text::quote(f[4]));
+    e.range = {static_cast<int>(v[0]), static_cast<int>(v[1])};
+    const auto [it, inserted] = names.emplace(e.name(), line_no);
+    if (!inserted)
+      throw ParseError(file, line_no, "amc",
+                       "motion name '" + e.name() + "' already used on line " +
+                           std::to_string(it->second));
+    rows.push_back(std::move(e));
+  }
+  if (!header) throw ParseError(file, line_no, "header", "the manifest is empty (no header)");
+  if (rows.empty()) throw ParseError(file, line_no, "row", "the manifest lists no motions");
+  return rows;
+}
+
+}  // namespace lieshape::mocap

@@ -1,0 +1,35 @@
+#pragma once
+/// \file manifest.hpp
+/// Motion manifests: tab-separated text with the header `label amc asf start end`, one motion
+/// per line (e.g. ../shared/data/cmu/thesis_motions.tsv). Paths are relative to the manifest's
+/// folder (resolving them and reading files is the caller's job); start/end are a zero-based,
+/// end-exclusive frame range (motion_curve.hpp). Lines that are blank or start with '#' are
+/// skipped; CRLF accepted; fields are separated by TABS only (labels may contain spaces) and
+/// trimmed of surrounding spaces.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mocap/motion_curve.hpp"
+
+namespace lieshape::mocap {
+
+struct ManifestEntry {
+  std::string label;
+  std::string amc;     ///< path as written
+  std::string asf;     ///< path as written
+  FrameRange range;
+  int line = 0;        ///< 1-based source line, for later messages (e.g. range beyond the clip)
+  /// The AMC file name without folders ("subjects/16/16_05.amc" -> "16_05.amc"): the motion's
+  /// name in distance-matrix CSVs.
+  std::string name() const;
+};
+
+/// Parses manifest `text` (`file` names it in messages). Throws ParseError(file, line, field)
+/// for: a missing or wrong header, a row without exactly 5 fields, an empty field, a start/end
+/// that is not an integer, start < 0, start >= end, two rows with the same AMC file name, no rows,
+/// or more than `max_rows` rows.
+std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::string& file,
+                                          size_t max_rows = 100000);
+
+}  // namespace lieshape::mocap
