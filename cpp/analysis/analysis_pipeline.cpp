@@ -1,0 +1,78 @@
+#include "analysis/analysis_pipeline.hpp"
+
+#include <set>
+#include <unordered_map>
+
+#include "analysis/adjusted_rand_index.hpp"
+#include "analysis/distance_matrix.hpp"
+#include "analysis/pca_cosine.hpp"
+#include "analysis/silhouette.hpp"
+#include "core/error.hpp"
+
+namespace lieshape::analysis {
+
+namespace {
+
+std::optional<double> silhouette_if_defined(const RowMatrix& D, const std::vector<int>& labels) {
+  const std::set<int> distinct(labels.begin(), labels.end());
+  const auto clusters = static_cast<Eigen::Index>(distinct.size());
+  if (clusters < 2 || clusters > D.rows() - 1) return std::nullopt;
+  return silhouette_score(D, labels);
+}
+
+ClusteringSummary summarise(const RowMatrix& D, KMedoidsResult clustering, const std::vector<int>& truth) {
+  ClusteringSummary s;
+  s.silhouette = silhouette_if_defined(D, clustering.labels);
+  s.adjusted_rand_index = adjusted_rand_index(truth, clustering.labels);
+  s.clustering = std::move(clustering);
+  return s;
+}
+
+double subset_count(int n, int k) {
+  double c = 1.0;
+  for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+  return c;
+}
+
+}  // namespace
+
+std::vector<int> encode_labels(const std::vector<std::string>& names) {
+  std::unordered_map<std::string, int> code;
+  std::vector<int> out;
+  out.reserve(names.size());
+  for (const auto& name : names) out.push_back(code.emplace(name, static_cast<int>(code.size())).first->second);
+  return out;
+}
+
+MatrixAnalysis analyze_matrix(const RowMatrix& D, const std::vector<int>& true_labels,
+                              const AnalysisOptions& options) {
+  validate_distance_matrix(D, "analyze");
+  const int n = static_cast<int>(D.rows());
+  if (static_cast<int>(true_labels.size()) != n)
+    throw InvalidArgument("analyze: " + std::to_string(true_labels.size()) + " labels for " +
+                          std::to_string(n) + " motions");
+  MatrixAnalysis m;
+  m.distances = D;
+  m.silhouette_true_labels = silhouette_if_defined(D, true_labels);
+  KMedoidsOptions km;
+  km.k = options.k;
+  km.init = options.init;
+  km.seed = options.seed;
+  m.fasterpam = summarise(D, fasterpam(D, km), true_labels);
+  if (options.exhaustive_pam_limit > 0 &&
+      subset_count(n, options.k) <= static_cast<double>(options.exhaustive_pam_limit))
+    m.exhaustive_pam = summarise(D, exhaustive_pam(D, options.k, options.exhaustive_pam_limit), true_labels);
+  m.mds = classical_mds(D, options.mds_dimensions);
+  return m;
+}
+
+AnalysisReport analyze_distance_matrix(const RowMatrix& D, const std::vector<int>& true_labels,
+                                       const AnalysisOptions& options) {
+  AnalysisReport r;
+  r.options = options;
+  r.raw = analyze_matrix(D, true_labels, options);
+  r.pca_cosine = analyze_matrix(pca_cosine_distances(D, options.pca_components), true_labels, options);
+  return r;
+}
+
+}  // namespace lieshape::analysis

@@ -1,0 +1,61 @@
+#pragma once
+/// \file distance_matrix.hpp
+/// Symmetric pairwise distance matrices over n objects with a pluggable pair method.
+///
+/// Only the pairs i < j are evaluated; D(j, i) = D(i, j) and D(i, i) = 0. Each pair's value is
+/// written to its own slot, so the result does not depend on the number of threads or on the
+/// order in which pairs finish (tested in tests/cpp/test_distance_matrix.cpp).
+///
+/// Threads: `threads` = 1 runs everything on the calling thread without creating a std::thread
+/// (the path used under Emscripten without -pthread, where std::thread is not compiled in and a
+/// larger count falls back to 1); `threads` = 0 uses std::thread::hardware_concurrency().
+/// The calling thread works as one of the `threads` workers.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/types.hpp"
+
+namespace lieshape::analysis {
+
+/// The distance between objects i and j (called with i < j only). May throw; the first
+/// exception thrown by any worker stops the others and is rethrown to the caller.
+using PairDistance = std::function<double(int i, int j)>;
+
+/// Called after each finished pair with (pairs done, total pairs). Calls are serialised (never
+/// concurrent) and `pairs_done` increases by one per call; it may run on any worker thread.
+using ProgressCallback = std::function<void(std::size_t pairs_done, std::size_t total_pairs)>;
+
+/// Thrown by distance_matrix() when the cancellation flag was set.
+class Cancelled : public Error {
+ public:
+  explicit Cancelled(const std::string& what) : Error(what) {}
+};
+
+struct DistanceMatrixOptions {
+  /// Worker count (>= 0; 0 = hardware concurrency). Results are identical for every value.
+  int threads = 1;
+  /// Optional progress report.
+  ProgressCallback progress;
+  /// Optional cancellation flag, checked before each pair; when it becomes true, no further pair
+  /// is started and distance_matrix() throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// True if this build can run more than one worker thread (false under Emscripten without
+/// pthreads).
+bool distance_matrix_threads_available();
+
+/// The n x n matrix of `pair(i, j)` for i < j, mirrored, zero diagonal. Throws InvalidArgument
+/// for n < 0, threads < 0, an empty `pair`, or a pair value that is NaN, infinite or negative
+/// (naming the pair); rethrows a worker's exception; throws Cancelled when cancelled.
+RowMatrix distance_matrix(int n, const PairDistance& pair, const DistanceMatrixOptions& options = {});
+
+/// Throws InvalidArgument naming `what` unless D is square, finite, has a zero diagonal, no
+/// negative entries and is symmetric: |D(i,j) - D(j,i)| <= tolerance * max(1, |D(i,j)|).
+void validate_distance_matrix(const RowMatrix& D, const std::string& what,
+                              double symmetry_tolerance = 1e-9);
+
+}  // namespace lieshape::analysis

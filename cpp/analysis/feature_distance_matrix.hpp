@@ -1,0 +1,20 @@
+#pragma once
+/// \file feature_distance_matrix.hpp
+/// Distance matrices from one feature vector per object (e.g. a curve's log-signature), with the
+/// normalised Euclidean distance of thesis (4.28): d(a, b) = || a/||a|| - b/||b|| ||.
+#include <vector>
+
+#include "analysis/distance_matrix.hpp"
+
+namespace lieshape::analysis {
+
+/// (4.28) for one pair. Throws DimensionMismatch for different lengths, InvalidArgument for a
+/// zero-norm or non-finite vector.
+double normalized_euclidean_distance(const VectorXd& a, const VectorXd& b);
+
+/// D(i, j) = (4.28) between features[i] and features[j]. Every vector is validated and
+/// normalised once (errors name the index), then pairs run through distance_matrix().
+RowMatrix normalized_feature_distance_matrix(const std::vector<VectorXd>& features,
+                                             const DistanceMatrixOptions& matrix = {});
+
+}  // namespace lieshape::analysis
