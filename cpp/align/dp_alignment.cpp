@@ -27,7 +27,7 @@ Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c
   warped.reserve(static_cast<size_t>(c1.size()));
   for (Eigen::Index m = 0; m < phi.size(); ++m) warped.push_back(curve::evaluate(e2, phi[m]));
   curve::DiscreteCurve aligned = curve::right_translate_to_identity(
-      curve::DiscreteCurve(c1.group(), c1.grid(), std::move(warped)));
+      curve::DiscreteCurve::from_trusted(c1.group(), c1.grid(), std::move(warped)));
   const srvt::Srvt q2_aligned = srvt::srvt(aligned, options.srvt);
 
   return Alignment{srvt::l2_distance(q1, q2_aligned),

@@ -121,23 +121,31 @@ struct Recursion {
             for (int j = st.dj; j <= n2; ++j) cross[j] += len * g[j];
           }
         }
+        // Local energies of every edge into row i for this step, then the relaxation (3.29).
         const double cross_coef = 2.0 * c * h1;
+        const double* p2 = T.prefix2.data();
+        if (diagonal_quirk) {
+          for (int j = st.dj; j <= n2; ++j) cross[j] = quirk_diagonal_energy2(T, k, j - st.dj, c);
+        } else {
+          for (int j = st.dj; j <= n2; ++j) cross[j] = s1 + (p2[j] - p2[j - st.dj]) - cross_coef * cross[j];
+        }
+        if (opt.energy == DpEnergy::SumOfNorms) {
+          for (int j = st.dj; j <= n2; ++j) cross[j] = std::sqrt(std::max(cross[j], 0.0));
+        } else {
+          for (int j = st.dj; j <= n2; ++j) cross[j] = std::max(cross[j], 0.0);
+        }
+        if (opt.lambda > 0.0) {
+          const double a0 = opt.thesis_quirks ? -k * ratio + k * h1 * (ratio - 1.0) : -k * h1;
+          const double a1 = opt.thesis_quirks ? 1.0 : h2;
+          for (int j = st.dj; j <= n2; ++j)
+            cross[j] += opt.lambda * sum_of_squares(st.di, a0 + a1 * (j - st.dj), beta);
+        }
+        const int step_index = static_cast<int>(si);
         for (int j = st.dj; j <= n2; ++j) {
-          const int l = j - st.dj;
-          const double e2 = diagonal_quirk
-                                ? quirk_diagonal_energy2(T, k, l, c)
-                                : s1 + (T.prefix2[j] - T.prefix2[l]) - cross_coef * cross[j];
-          double e = local(e2);
-          if (opt.lambda > 0.0) {
-            const double alpha = opt.thesis_quirks ? l - k * ratio + k * h1 * (ratio - 1.0)
-                                                   : l * h2 - k * h1;
-            e += opt.lambda * sum_of_squares(st.di, alpha, beta);
-          }
-          const double cand = Ak[l] + e;
-          if (cand < Ai[j]) {
-            Ai[j] = cand;
-            Pi[j] = static_cast<int>(si);
-          }
+          const double cand = Ak[j - st.dj] + cross[j];
+          const bool better = cand < Ai[j];
+          Ai[j] = better ? cand : Ai[j];
+          Pi[j] = better ? step_index : Pi[j];
         }
       }
     }

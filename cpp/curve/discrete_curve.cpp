@@ -39,6 +39,23 @@ void validate_grid(const VectorXd& grid, const std::string& what) {
 DiscreteCurve::DiscreteCurve(ProductGroup group, VectorXd grid, std::vector<ProductElement> points,
                              double orthogonality_tolerance)
     : group_(group), grid_(std::move(grid)), points_(std::move(points)) {
+  check_shape();
+  for (size_t k = 0; k < points_.size(); ++k) {
+    const std::string problem = points_[k].problem(orthogonality_tolerance);
+    if (!problem.empty()) throw InvalidArgument("curve sample " + std::to_string(k) + ", " + problem);
+  }
+}
+
+DiscreteCurve::DiscreteCurve(Trusted, ProductGroup group, VectorXd grid, std::vector<ProductElement> points)
+    : group_(group), grid_(std::move(grid)), points_(std::move(points)) {
+  check_shape();
+}
+
+DiscreteCurve DiscreteCurve::from_trusted(ProductGroup group, VectorXd grid, std::vector<ProductElement> points) {
+  return DiscreteCurve(Trusted{}, group, std::move(grid), std::move(points));
+}
+
+void DiscreteCurve::check_shape() const {
   if (group_.factors < 1) throw InvalidArgument("a curve needs at least 1 factor");
   if (points_.size() < 2)
     throw InvalidArgument("a curve needs at least 2 samples, got " + std::to_string(points_.size()));
@@ -46,12 +63,10 @@ DiscreteCurve::DiscreteCurve(ProductGroup group, VectorXd grid, std::vector<Prod
     throw DimensionMismatch("curve has " + std::to_string(points_.size()) + " samples but " +
                             std::to_string(grid_.size()) + " grid values");
   validate_grid(grid_, "curve");
-  for (size_t k = 0; k < points_.size(); ++k) {
+  for (size_t k = 0; k < points_.size(); ++k)
     if (points_[k].group() != group_)
       throw DimensionMismatch("curve sample " + std::to_string(k) + " is in " +
                               points_[k].group().name() + ", expected " + group_.name());
-    points_[k].validate("curve sample " + std::to_string(k), orthogonality_tolerance);
-  }
 }
 
 DiscreteCurve DiscreteCurve::uniform(ProductGroup group, std::vector<ProductElement> points,
@@ -73,7 +88,7 @@ DiscreteCurve right_translate_to_identity(const DiscreteCurve& c) {
   std::vector<ProductElement> points;
   points.reserve(static_cast<size_t>(c.size()));
   for (const auto& p : c.points()) points.push_back(p * start_inverse);
-  return DiscreteCurve(c.group(), c.grid(), std::move(points));
+  return DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
 }
 
 ProductElement evaluate(const DiscreteCurve& c, double t) {
@@ -92,7 +107,7 @@ DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid) {
   std::vector<ProductElement> points;
   points.reserve(static_cast<size_t>(new_grid.size()));
   for (Eigen::Index i = 0; i < new_grid.size(); ++i) points.push_back(evaluate(c, new_grid[i]));
-  return DiscreteCurve(c.group(), new_grid, std::move(points));
+  return DiscreteCurve::from_trusted(c.group(), new_grid, std::move(points));
 }
 
 DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi) {
@@ -111,7 +126,7 @@ DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi) {
   points.reserve(static_cast<size_t>(c.size()));
   for (Eigen::Index i = 0; i < phi.size(); ++i)
     points.push_back(evaluate(c, std::clamp(phi[i], 0.0, 1.0)));
-  return DiscreteCurve(c.group(), c.grid(), std::move(points));
+  return DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
 }
 
 RowMatrix right_log_derivative(const DiscreteCurve& c) {

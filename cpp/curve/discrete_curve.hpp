@@ -31,6 +31,10 @@ class DiscreteCurve {
   static DiscreteCurve uniform(ProductGroup group, std::vector<ProductElement> points,
                                double orthogonality_tolerance = 1e-6);
 
+  /// Skips the per-sample finiteness/orthogonality checks (sizes and grid are still checked):
+  /// for samples produced by exp/products/interpolation of already validated elements.
+  static DiscreteCurve from_trusted(ProductGroup group, VectorXd grid, std::vector<ProductElement> points);
+
   const ProductGroup& group() const { return group_; }
   /// Number of samples N + 1.
   int size() const { return static_cast<int>(points_.size()); }
@@ -41,6 +45,9 @@ class DiscreteCurve {
   const std::vector<ProductElement>& points() const { return points_; }
 
  private:
+  struct Trusted {};
+  DiscreteCurve(Trusted, ProductGroup group, VectorXd grid, std::vector<ProductElement> points);
+  void check_shape() const;
   ProductGroup group_;
   VectorXd grid_;
   std::vector<ProductElement> points_;

@@ -78,18 +78,22 @@ Eigen::VectorXd ProductElement::log() const {
   return xi;
 }
 
-void ProductElement::validate(const std::string& what, double tolerance) const {
+std::string ProductElement::problem(double tolerance) const {
   for (int i = 0; i < group_.factors; ++i) {
-    const std::string where = what + ", factor " + std::to_string(i);
-    if (!R_[i].allFinite()) throw InvalidArgument(where + ": rotation has a non-finite entry");
-    if (!t_[i].allFinite()) throw InvalidArgument(where + ": translation has a non-finite entry");
+    const auto where = [i] { return "factor " + std::to_string(i); };
+    if (!R_[i].allFinite()) return where() + ": rotation has a non-finite entry";
+    if (!t_[i].allFinite()) return where() + ": translation has a non-finite entry";
     const double err = orthogonality_error(R_[i]);
     if (!(err <= tolerance))
-      throw InvalidArgument(where + ": rotation is not orthogonal (||R^T R - I|| = " +
-                            std::to_string(err) + ")");
-    if (R_[i].determinant() <= 0.0)
-      throw InvalidArgument(where + ": rotation has determinant <= 0 (a reflection)");
+      return where() + ": rotation is not orthogonal (||R^T R - I|| = " + std::to_string(err) + ")";
+    if (R_[i].determinant() <= 0.0) return where() + ": rotation has determinant <= 0 (a reflection)";
   }
+  return {};
+}
+
+void ProductElement::validate(const std::string& what, double tolerance) const {
+  const std::string p = problem(tolerance);
+  if (!p.empty()) throw InvalidArgument(what + ", " + p);
 }
 
 ProductElement geodesic(const ProductElement& a, const ProductElement& b, double t) {

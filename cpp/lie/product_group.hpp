@@ -62,6 +62,8 @@ class ProductElement {
   /// Throws InvalidArgument naming `what` and the factor if an entry is not finite or a rotation
   /// is farther than `tolerance` from SO(3) (||R^T R - I||_F) or has det < 0.
   void validate(const std::string& what, double tolerance = 1e-6) const;
+  /// The first problem validate() would report ("factor i: ..."), or "" if there is none.
+  std::string problem(double tolerance = 1e-6) const;
 
  private:
   ProductGroup group_;

@@ -79,7 +79,7 @@ DiscreteCurve inverse_srvt(const Srvt& q, const lie::ProductElement& start) {
     const VectorXd step = ds * eta.row(k).transpose();
     points.push_back(lie::ProductElement::exp(q.group, step) * points.back());  // (3.11)
   }
-  return DiscreteCurve(q.group, q.grid, std::move(points));
+  return DiscreteCurve::from_trusted(q.group, q.grid, std::move(points));
 }
 
 DiscreteCurve inverse_srvt(const Srvt& q) { return inverse_srvt(q, lie::ProductElement(q.group)); }
