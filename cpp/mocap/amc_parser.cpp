@@ -64,11 +64,11 @@ Motion parse_amc(std::string_view text, const std::string& file, const Skeleton&
       if (frame_number >= 0)
         fail(ln.number, "header", text::quote(first) + " after the first frame");
       const std::string kw = text::lower(first);
-      if (ln.tokens.size() != 1) fail(ln.number, kw, "unexpected text after the keyword");
       if (kw == ":fully-specified") m.fully_specified = true;
       else if (kw == ":degrees") degrees_flag = true;
       else if (kw == ":radians") radians_flag = true;
       else fail(ln.number, "header", "unknown keyword " + text::quote(first));
+      if (ln.tokens.size() != 1) fail(ln.number, kw, "unexpected text after the keyword");
       if (degrees_flag && radians_flag) fail(ln.number, "header", "both :DEGREES and :RADIANS");
       continue;
     }
