@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -22,21 +23,17 @@ void require_same_shape(const TensorShape& a, const TensorShape& b, const char* 
                             std::to_string(b.dim()) + " level " + std::to_string(b.level()));
 }
 
-/// out_m += sum_{i+j=m, i>=a_min} a_i (x) b_j for all m <= max_level (out's other levels untouched).
-void accumulate_product(const TruncatedTensor& a, const TruncatedTensor& b, TruncatedTensor& out,
-                        int a_min, int max_level) {
-  const TensorShape& s = a.shape();
-  const double* pa = a.coefficients().data();
-  const double* pb = b.coefficients().data();
-  double* pc = out.coefficients().data();
+/// out_m += alpha sum_{i+j=m} a_i (x) b_j for a_min <= m <= max_level, i >= a_min, j <= b_max.
+/// a, b, out are flat level vectors in `s`'s layout; b and out need only hold the levels used.
+void accumulate_product(const TensorShape& s, const double* a, double alpha, const double* b, double* out,
+                        int a_min, int b_max, int max_level) {
   for (int m = a_min; m <= max_level; ++m) {
-    for (int i = a_min; i <= m; ++i) {
+    for (int i = std::max(a_min, m - b_max); i <= m; ++i) {
       const int j = m - i;
       const auto rows = static_cast<Eigen::Index>(s.level_size(i));
       const auto cols = static_cast<Eigen::Index>(s.level_size(j));
-      RowMap(pc + s.level_offset(m), rows, cols).noalias() +=
-          ConstVecMap(pa + s.level_offset(i), rows) *
-          ConstVecMap(pb + s.level_offset(j), cols).transpose();
+      RowMap(out + s.level_offset(m), rows, cols).noalias() +=
+          alpha * (ConstVecMap(a + s.level_offset(i), rows) * ConstVecMap(b + s.level_offset(j), cols).transpose());
     }
   }
 }
@@ -64,11 +61,12 @@ TensorShape::TensorShape(int dim, int level, std::size_t max_coefficients)
       const double estimate =
           dim == 1 ? level + 1.0
                    : (std::pow(double(dim), double(level) + 1.0) - 1.0) / (double(dim) - 1.0);
+      char amount[96];
+      std::snprintf(amount, sizeof amount, "%.3g coefficients (%.3g MiB per tensor)", estimate,
+                    estimate * 8.0 / double(1 << 20));
       throw ResourceLimit("tensor algebra of dimension " + std::to_string(dim) + " truncated at level " +
-                          std::to_string(level) + " needs about " + std::to_string(estimate) +
-                          " coefficients (" + std::to_string(estimate * 8.0 / double(1 << 20)) +
-                          " MiB per tensor); the limit is " + std::to_string(max_coefficients) +
-                          " coefficients");
+                          std::to_string(level) + " needs about " + amount + "; the limit is " +
+                          std::to_string(max_coefficients) + " coefficients");
     }
     total += power;
     offsets_.push_back(total);
@@ -141,8 +139,10 @@ TruncatedTensor operator*(double s, TruncatedTensor a) { return a *= s; }
 
 TruncatedTensor tensor_product(const TruncatedTensor& a, const TruncatedTensor& b) {
   require_same_shape(a.shape(), b.shape(), "tensor product");
-  TruncatedTensor out(a.shape());
-  accumulate_product(a, b, out, 0, a.shape().level());
+  const TensorShape& s = a.shape();
+  TruncatedTensor out(s);
+  accumulate_product(s, a.coefficients().data(), 1.0, b.coefficients().data(), out.coefficients().data(), 0,
+                     s.level(), s.level());
   return out;
 }
 
@@ -150,24 +150,35 @@ TruncatedTensor operator*(const TruncatedTensor& a, const TruncatedTensor& b) {
   return tensor_product(a, b);
 }
 
+namespace {
+/// Levels 0..m of a flat tensor: sum_{k<=m} d^k coefficients.
+VectorXd truncated_zero(const TensorShape& s, int m) {
+  return VectorXd::Zero(static_cast<Eigen::Index>(s.level_offset(m + 1)));
+}
+}  // namespace
+
 TruncatedTensor tensor_exp(const TruncatedTensor& x) {
   const TensorShape& s = x.shape();
   const int L = s.level();
   const double x0 = x.scalar();
   if (!std::isfinite(x0)) throw InvalidArgument("tensor exp: scalar part is not finite");
-  TruncatedTensor y = x;  // nilpotent part
-  y.scalar() = 0.0;
-  // exp(y) = 1 + y(1 + y/2 (1 + y/3 (...))): r_n = 1 + y r_{n+1} / n, of which only levels
-  // <= L - n + 1 are needed (r_n is multiplied by y n - 1 more times).
-  TruncatedTensor r = TruncatedTensor::unit(s);
-  for (int n = L; n >= 1; --n) {
-    TruncatedTensor next = TruncatedTensor::unit(s);
-    TruncatedTensor scaled = (1.0 / n) * r;
-    accumulate_product(y, scaled, next, 1, L - n + 1);
+  // exp(y), y = x - x_0 nilpotent: exp(y) = 1 + y (1 + y/2 (1 + y/3 (...))), i.e.
+  // r_n = 1 + y r_{n+1} / n; only levels <= L - n + 1 of r_n are needed (r_n is multiplied by y
+  // n - 1 more times), so the partial sums are short and only the result is full size.
+  const double* y = x.coefficients().data();  // read from level 1 on: y_0 = 0
+  VectorXd r = truncated_zero(s, 0);
+  r[0] = 1.0;
+  for (int n = L; n >= 2; --n) {
+    VectorXd next = truncated_zero(s, L - n + 1);
+    next[0] = 1.0;
+    accumulate_product(s, y, 1.0 / n, r.data(), next.data(), 1, L - n, L - n + 1);
     r = std::move(next);
   }
-  if (x0 != 0.0) r *= std::exp(x0);
-  return r;
+  TruncatedTensor out(s);
+  out.scalar() = 1.0;
+  accumulate_product(s, y, 1.0, r.data(), out.coefficients().data(), 1, L - 1, L);
+  if (x0 != 0.0) out *= std::exp(x0);
+  return out;
 }
 
 TruncatedTensor tensor_log(const TruncatedTensor& x) {
@@ -177,20 +188,21 @@ TruncatedTensor tensor_log(const TruncatedTensor& x) {
   if (!(std::isfinite(x0) && x0 > 0.0))
     throw InvalidArgument("tensor log (4.19): scalar part must be finite and > 0, got " +
                           std::to_string(x0));
-  TruncatedTensor y = (1.0 / x0) * x;
-  y.scalar() = 0.0;
+  // y = x / x_0 - 1 (levels >= 1 of x, scaled by 1/x_0 inside the products).
   // log(1 + y) = y (c_1 + y (c_2 + ... + y c_L)), c_n = (-1)^{n+1}/n; r_n needs levels <= L - n.
   auto coeff = [](int n) { return (n % 2 == 1 ? 1.0 : -1.0) / n; };
-  TruncatedTensor r(s);
-  r.scalar() = coeff(L);
+  const double* y = x.coefficients().data();
+  const double alpha = 1.0 / x0;
+  VectorXd r = truncated_zero(s, 0);
+  r[0] = coeff(L);
   for (int n = L - 1; n >= 1; --n) {
-    TruncatedTensor next(s);
-    next.scalar() = coeff(n);
-    accumulate_product(y, r, next, 1, L - n);
+    VectorXd next = truncated_zero(s, L - n);
+    next[0] = coeff(n);
+    accumulate_product(s, y, alpha, r.data(), next.data(), 1, L - n - 1, L - n);
     r = std::move(next);
   }
   TruncatedTensor out(s);
-  accumulate_product(y, r, out, 1, L);
+  accumulate_product(s, y, alpha, r.data(), out.coefficients().data(), 1, L - 1, L);
   out.scalar() = std::log(x0);
   return out;
 }
