@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick-start command 2: runs every test suite (installs what is missing first).
-#   native GoogleTest (Release), the same under ASan+UBSan, the core compiled with em++.
+#   native GoogleTest (Release), the same under ASan+UBSan, the core + wasm module compiled with
+#   em++, then the npm package built and its Vitest suite run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -16,7 +17,11 @@ cmake --build build-asan -j"$(nproc)"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
 
-echo "== core compiled with Emscripten"
+echo "== core + wasm module compiled with Emscripten (-> dist/wasm)"
 emcmake cmake -S . -B build-wasm -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build-wasm -j"$(nproc)"
+
+echo "== TypeScript package + Vitest (tests/js; compares wasm with build/bin/lieshape)"
+npm run --silent build:ts
+npx vitest run
 echo "all test suites passed"

@@ -1,0 +1,102 @@
+/**
+ * Discrete curves in SO(3)^n and SE(3)^n (thesis 3.1): samples c_0..c_N on a grid
+ * 0 = s_0 < ... < s_N = 1, continued between samples by geodesic interpolation.
+ * @module
+ */
+import { invalid } from './errors.js';
+
+/** The factor group: rotations SO(3) or rigid motions SE(3). */
+export type GroupKind = 'SO3' | 'SE3';
+
+/**
+ * A curve in G^n as plain data. Build one with {@link Lieshape.so3Curve} / {@link Lieshape.se3Curve}
+ * (which validate it in the C++ core) or get one from a parser; it is a plain object and can be
+ * structured-cloned, stored or sent to a worker.
+ */
+export interface Curve {
+  group: GroupKind;
+  /** n, the number of factors (joints, bodies). */
+  factors: number;
+  /** N + 1, the number of samples. */
+  samples: number;
+  /** The grid s_0 = 0 < ... < s_N = 1, one value per sample. */
+  grid: Float64Array;
+  /** samples * factors row-major 3x3 rotation matrices: sample-major, then factor. */
+  rotations: Float64Array;
+  /** samples * factors translations (x, y, z) for SE3; null for SO3. */
+  translations: Float64Array | null;
+}
+
+/** The shape of a curve the wasm module reads and writes. @internal */
+export type RawCurve = Curve;
+
+/** Where a curve's samples sit and how many factors it has. */
+export interface CurveLayout {
+  /** Number of factors n. */
+  factors: number;
+  /**
+   * The grid (strictly increasing, from 0 to 1). Default: uniform, s_k = k / N. Any strictly
+   * increasing values (frame numbers, seconds) are accepted and mapped affinely onto [0, 1]
+   * like the CLI's CSV reader does.
+   */
+  grid?: ArrayLike<number>;
+}
+
+/** The uniform grid 0, 1/N, ..., 1 with `samples` = N + 1 points. */
+export function uniformGrid(samples: number): Float64Array {
+  if (!Number.isInteger(samples) || samples < 2) invalid(`uniformGrid: samples must be an integer >= 2, got ${samples}`);
+  const g = new Float64Array(samples);
+  const n = samples - 1;
+  for (let k = 0; k <= n; ++k) g[k] = k / n;
+  return g;
+}
+
+/** Maps strictly increasing values affinely onto [0, 1] (as the CLI's CSV reader does). */
+export function normalizeGrid(values: ArrayLike<number>): Float64Array {
+  const n = values.length;
+  if (n < 2) invalid(`grid must have at least 2 values, got ${n}`);
+  const s0 = values[0]!;
+  const s1 = values[n - 1]!;
+  const g = new Float64Array(n);
+  for (let k = 0; k < n; ++k) {
+    const v = values[k]!;
+    if (!Number.isFinite(v)) invalid(`grid[${k}] is not a finite number`);
+    if (k > 0 && !(v > values[k - 1]!)) invalid(`grid is not strictly increasing at index ${k}`);
+    g[k] = (v - s0) / (s1 - s0);
+  }
+  g[0] = 0;
+  g[n - 1] = 1;
+  return g;
+}
+
+function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
+  if (a instanceof Float64Array) return a;
+  if (a === null || typeof a !== 'object' || typeof a.length !== 'number') invalid(`${what} must be a Float64Array or an array of numbers`);
+  return Float64Array.from(a);
+}
+
+/** Builds the plain curve object and checks array lengths (the core checks the rest). @internal */
+export function makeCurve(
+  group: GroupKind,
+  rotations: ArrayLike<number>,
+  translations: ArrayLike<number> | null,
+  layout: CurveLayout,
+): Curve {
+  const { factors } = layout;
+  if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${String(factors)}`);
+  const R = toFloat64(rotations, 'rotations');
+  const perSample = factors * 9;
+  if (R.length === 0 || R.length % perSample !== 0)
+    invalid(`rotations has ${R.length} numbers, not a whole number of samples of ${factors} factors x 9`);
+  const samples = R.length / perSample;
+  let t: Float64Array | null = null;
+  if (group === 'SE3') {
+    if (translations == null) invalid('an SE3 curve needs translations');
+    t = toFloat64(translations, 'translations');
+    if (t.length !== samples * factors * 3)
+      invalid(`translations has ${t.length} numbers, expected ${samples * factors * 3} (${samples} samples x ${factors} factors x 3)`);
+  }
+  const grid = layout.grid === undefined ? uniformGrid(Math.max(samples, 2)) : normalizeGrid(layout.grid);
+  if (grid.length !== samples) invalid(`grid has ${grid.length} values but rotations hold ${samples} samples`);
+  return { group, factors, samples, grid, rotations: R, translations: t };
+}

@@ -1,0 +1,63 @@
+/**
+ * Errors thrown by lieshape.
+ * @module
+ */
+import type { RawError, RawModule } from './raw.js';
+
+/** The C++ exception class an error came from, or a JS-side check ("InvalidArgument"). */
+export type LieshapeErrorKind =
+  | 'InvalidArgument'
+  | 'DimensionMismatch'
+  | 'ResourceLimit'
+  | 'ParseError'
+  | 'Error'
+  | 'OutOfMemory'
+  | 'std::exception'
+  | 'unknown'
+  | 'WorkerError';
+
+/**
+ * An error reported by the C++ core (its message is the C++ `what()`, naming the offending index,
+ * file, line or field) or by the argument checks of this package. The wasm module stays usable
+ * after it.
+ */
+export class LieshapeError extends Error {
+  override name = 'LieshapeError';
+  /** Which kind of problem (the C++ exception class). */
+  readonly kind: LieshapeErrorKind;
+  /** For `ParseError`: the file name given to the parser. */
+  readonly file?: string;
+  /** For `ParseError`: the 1-based line (0 when not tied to a line). */
+  readonly line?: number;
+  /** For `ParseError`: the field or column, e.g. "column 3". */
+  readonly field?: string;
+
+  constructor(kind: LieshapeErrorKind, message: string, details: { file?: string; line?: number; field?: string } = {}) {
+    super(message);
+    this.kind = kind;
+    if (details.file !== undefined) this.file = details.file;
+    if (details.line !== undefined) this.line = details.line;
+    if (details.field !== undefined) this.field = details.field;
+  }
+
+  /** @internal */
+  static fromRaw(e: RawError): LieshapeError {
+    return new LieshapeError(e.kind as LieshapeErrorKind, e.message, e);
+  }
+}
+
+/** Throws an InvalidArgument LieshapeError. @internal */
+export function invalid(message: string): never {
+  throw new LieshapeError('InvalidArgument', message);
+}
+
+/**
+ * Checks the result of a raw call: `undefined` means the C++ side recorded an error.
+ * @internal
+ */
+export function checked<T>(raw: RawModule, result: T | undefined): T {
+  if (result !== undefined) return result;
+  const e = raw.takeError();
+  if (e) throw LieshapeError.fromRaw(e);
+  throw new LieshapeError('unknown', 'internal error: a wasm call returned no result and reported no error');
+}

@@ -1,0 +1,29 @@
+/**
+ * lieshape: elastic shape analysis of curves in Lie groups (SO(3)^n, SE(3)^n), from a C++ core
+ * compiled to WebAssembly. Start with {@link createLieshape} (or {@link init} for a shared
+ * instance); use {@link createDistancePool} for parallel distance matrices.
+ *
+ * @example
+ * ```ts
+ * import { createLieshape } from 'lieshape';
+ * const ls = await createLieshape();
+ * const a = ls.so3Curve(rotationsA, { factors: 23 });
+ * const b = ls.so3Curve(rotationsB, { factors: 23 });
+ * const { distance, phi } = ls.align(a, b, { depth: 10 });
+ * ```
+ * @module
+ */
+export { createLieshape, init, Lieshape, CurveSet } from './lieshape.js';
+export type { Alignment, Srvt, GroupElement, HeapStats, CreateOptions } from './lieshape.js';
+export type { Curve, CurveLayout, GroupKind } from './curve.js';
+export { uniformGrid, normalizeGrid } from './curve.js';
+export type { AlignOptions, SrvtOptions, Energy, Normalization } from './options.js';
+export { DEFAULT_ALIGN_OPTIONS, DEFAULT_SRVT_OPTIONS } from './options.js';
+export { LieshapeError } from './errors.js';
+export type { LieshapeErrorKind } from './errors.js';
+export type { Matrix } from './raw.js';
+export { compileWasm, defaultWasmUrl } from './loader.js';
+export type { WasmSource } from './loader.js';
+export { upperTrianglePairs, symmetricMatrix } from './pairs.js';
+export { createDistancePool, distanceMatrixParallel, DistancePool } from './pool/pool.js';
+export type { PoolOptions, RunOptions, Progress } from './pool/pool.js';

@@ -1,0 +1,68 @@
+/**
+ * Options objects and their defaults.
+ * @module
+ */
+import { invalid } from './errors.js';
+
+/** How the SRVT is normalised (thesis 2.12, 3.8). */
+export type Normalization = 'product' | 'per-factor';
+/** DP energy: the squared L2 discretisation of 2.18, or the thesis code's sum of norms (3.29). */
+export type Energy = 'squared' | 'sum-of-norms';
+
+/** Options of the square-root velocity transform. */
+export interface SrvtOptions {
+  /** 'product' (default, 2.12): q = eta / sqrt(|eta|) over all of G^n; 'per-factor': each factor's block on its own. */
+  normalization?: Normalization;
+  /** Weight w of |omega|^2 in the algebra norm: 1 Euclidean (default), 2 Frobenius (the thesis's code). */
+  rotationWeight?: number;
+  /** A block whose sqrt(norm) is <= this is left unscaled (the thesis's code uses 1e-6). Default 0. */
+  zeroTolerance?: number;
+}
+
+/** Options of the elastic DP alignment (thesis Algorithm 1); includes the SRVT options. */
+export interface AlignOptions extends SrvtOptions {
+  /** DP search depth m (3.30), default 10. */
+  depth?: number;
+  /** Default 'squared'. */
+  energy?: Energy;
+  /** Regulariser weight lambda (3.28), default 0. */
+  lambda?: number;
+  /** Emulate the two DP quirks of the thesis's code (see align/elastic_dp.hpp). Default false. */
+  thesisQuirks?: boolean;
+  /** Also return c2 o phi (the aligned second curve). Default false. */
+  aligned?: boolean;
+}
+
+/** The defaults every alignment uses for options left out. */
+export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<AlignOptions>> = Object.freeze({
+  depth: 10,
+  energy: 'squared',
+  lambda: 0,
+  thesisQuirks: false,
+  aligned: false,
+  normalization: 'product',
+  rotationWeight: 1,
+  zeroTolerance: 0,
+});
+
+/** The defaults of SRVT options. */
+export const DEFAULT_SRVT_OPTIONS: Readonly<Required<SrvtOptions>> = Object.freeze({
+  normalization: 'product',
+  rotationWeight: 1,
+  zeroTolerance: 0,
+});
+
+/**
+ * Merges `options` over `defaults`, rejecting names that are not options (typos would otherwise be
+ * ignored silently). @internal
+ */
+export function withDefaults<T extends object>(options: Partial<T> | undefined, defaults: Readonly<T>, what: string): T {
+  if (options === undefined || options === null) return { ...defaults };
+  if (typeof options !== 'object') invalid(`${what} must be an object`);
+  for (const key of Object.keys(options)) {
+    if (!(key in defaults)) invalid(`unknown ${what} '${key}' (known: ${Object.keys(defaults).join(', ')})`);
+  }
+  const out: Record<string, unknown> = { ...defaults };
+  for (const [k, v] of Object.entries(options)) if (v !== undefined) out[k] = v;
+  return out as T;
+}

@@ -1,0 +1,62 @@
+/**
+ * One worker API over Web Workers (browsers) and worker_threads (Node). @internal
+ * @module
+ */
+import { isNode } from '../loader.js';
+import type { FromWorker, ToWorker } from './protocol.js';
+
+export interface WorkerPort {
+  post(message: ToWorker, transfer?: Transferable[]): void;
+  /** Called for each message; `fail` when the worker dies or cannot load. */
+  listen(onMessage: (m: FromWorker) => void, fail: (e: Error) => void): void;
+  terminate(): Promise<void>;
+}
+
+// Hidden from bundlers: these imports only ever run under Node.
+const nodeWorkerThreads = 'node:worker_threads';
+const nodeOs = 'node:os';
+
+/** Starts one pool worker (dist/pool/worker.js). */
+export async function spawnWorker(): Promise<WorkerPort> {
+  if (isNode) {
+    const { Worker } = (await import(/* @vite-ignore */ nodeWorkerThreads)) as typeof import('node:worker_threads');
+    const w = new Worker(new URL('./worker.js', import.meta.url));
+    return {
+      post: (m, transfer) => w.postMessage(m, transfer as import('node:worker_threads').TransferListItem[] | undefined),
+      listen(onMessage, fail) {
+        w.on('message', onMessage);
+        w.on('error', (e: Error) => fail(e));
+        w.on('exit', (code: number) => fail(new Error(`lieshape pool worker exited (code ${code})`)));
+      },
+      terminate: async () => {
+        w.removeAllListeners('exit');
+        await w.terminate();
+      },
+    };
+  }
+  // The literal `new Worker(new URL(..., import.meta.url), { type: 'module' })` lets bundlers
+  // (Vite, webpack 5) find and ship the worker.
+  const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  return {
+    post: (m, transfer) => w.postMessage(m, transfer ?? []),
+    listen(onMessage, fail) {
+      w.onmessage = (ev: MessageEvent<FromWorker>) => onMessage(ev.data);
+      w.onerror = (ev: ErrorEvent) => {
+        ev.preventDefault();
+        fail(new Error(`lieshape pool worker failed: ${ev.message || 'could not load dist/pool/worker.js'}`));
+      };
+      w.onmessageerror = () => fail(new Error('lieshape pool worker: a message could not be deserialised'));
+    },
+    terminate: async () => w.terminate(),
+  };
+}
+
+/** The number of logical CPUs: os.availableParallelism() in Node, navigator.hardwareConcurrency in browsers. */
+export async function defaultPoolSize(): Promise<number> {
+  if (isNode) {
+    const os = (await import(/* @vite-ignore */ nodeOs)) as typeof import('node:os');
+    return Math.max(1, typeof os.availableParallelism === 'function' ? os.availableParallelism() : os.cpus().length);
+  }
+  const n = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency : undefined;
+  return Math.max(1, n ?? 4);
+}

@@ -1,0 +1,301 @@
+/**
+ * Parallel distance matrices: a pool of workers (Web Workers in browsers, worker_threads in
+ * Node), one wasm instance each, computing blocks of curve pairs.
+ * @module
+ */
+import type { Curve } from '../curve.js';
+import { invalid, LieshapeError } from '../errors.js';
+import { compileWasm, type WasmSource } from '../loader.js';
+import { type AlignOptions, DEFAULT_ALIGN_OPTIONS, withDefaults } from '../options.js';
+import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
+import { defaultPoolSize, spawnWorker, type WorkerPort } from './platform.js';
+import type { FromWorker } from './protocol.js';
+
+/** Progress of a distance-matrix computation. */
+export interface Progress {
+  /** Pairs whose distance is known. */
+  done: number;
+  /** Pairs in the matrix, n(n-1)/2. */
+  total: number;
+  /** Milliseconds since the computation started. */
+  elapsedMs: number;
+  /** Estimated milliseconds to go (from the mean rate so far); null before the first block. */
+  etaMs: number | null;
+}
+
+/** Options of {@link createDistancePool}. */
+export interface PoolOptions extends WasmSource {
+  /** Number of workers; default os.availableParallelism() (Node) / navigator.hardwareConcurrency. */
+  size?: number;
+}
+
+/** Per-run options of {@link DistancePool.distanceMatrix}. */
+export interface RunOptions {
+  /** Aborting rejects the promise with `signal.reason`; the pool stays usable. */
+  signal?: AbortSignal;
+  /** Called after each finished block. */
+  onProgress?: (progress: Progress) => void;
+  /** Pairs per block; default chosen so each worker gets about 16 blocks (1..32 pairs). */
+  blockSize?: number;
+}
+
+interface Slot {
+  port: WorkerPort;
+  /** Blocks sent and not yet answered (of any job). */
+  inflight: number;
+}
+
+interface Job {
+  id: number;
+  pairs: Int32Array;
+  blockSize: number;
+  blocks: number;
+  nextBlock: number;
+  doneBlocks: number;
+  donePairs: number;
+  distances: Float64Array;
+  started: number;
+  run: RunOptions;
+  resolve: (m: Float64Array) => void;
+  reject: (e: unknown) => void;
+  n: number;
+  finished: boolean;
+}
+
+const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+/**
+ * A pool of workers for distance matrices. The result is bit-identical to
+ * {@link Lieshape.distanceMatrix} (every pair is computed by the same wasm code, independently),
+ * whatever the pool size, block size or scheduling. One matrix is computed at a time; further
+ * calls wait their turn.
+ */
+export class DistancePool {
+  readonly #slots: Slot[];
+  #job: Job | null = null;
+  #nextJobId = 1;
+  #queue: Promise<unknown> = Promise.resolve();
+  #broken: Error | null = null;
+  #disposed = false;
+
+  /** @internal */
+  constructor(slots: Slot[]) {
+    this.#slots = slots;
+  }
+
+  /** Number of workers. */
+  get size(): number {
+    return this.#slots.length;
+  }
+
+  /** @internal */
+  onWorkerMessage(slot: Slot, m: FromWorker): void {
+    if (m.type !== 'result' && m.type !== 'error') return;
+    slot.inflight--;
+    const job = this.#job;
+    if (job && !job.finished && m.job === job.id) {
+      if (m.type === 'error') {
+        this.#finish(job, LieshapeError.fromRaw(m.error));
+        return;
+      }
+      const start = m.block * job.blockSize;
+      job.distances.set(m.distances, start);
+      job.doneBlocks++;
+      job.donePairs += m.distances.length;
+      if (job.run.onProgress) {
+        const elapsedMs = now() - job.started;
+        const total = job.pairs.length / 2;
+        try {
+          job.run.onProgress({
+            done: job.donePairs,
+            total,
+            elapsedMs,
+            etaMs: (elapsedMs / job.donePairs) * (total - job.donePairs),
+          });
+        } catch (e) {
+          this.#finish(job, e);
+          return;
+        }
+      }
+      if (job.doneBlocks === job.blocks) {
+        this.#finish(job, null);
+        return;
+      }
+    }
+    this.#dispatch();
+  }
+
+  /** @internal */
+  onWorkerFailure(e: Error): void {
+    if (this.#broken) return;
+    this.#broken = e;
+    if (this.#job && !this.#job.finished) this.#finish(this.#job, e);
+  }
+
+  #dispatch(): void {
+    const job = this.#job;
+    if (!job || job.finished) return;
+    for (const slot of this.#slots) {
+      if (job.nextBlock >= job.blocks) return;
+      if (slot.inflight > 0) continue;
+      const block = job.nextBlock++;
+      const pairs = job.pairs.slice(2 * block * job.blockSize, 2 * Math.min((block + 1) * job.blockSize, job.pairs.length / 2));
+      slot.inflight++;
+      slot.port.post({ type: 'block', job: job.id, block, pairs }, [pairs.buffer]);
+    }
+  }
+
+  #finish(job: Job, error: unknown): void {
+    job.finished = true;
+    for (const slot of this.#slots) slot.port.post({ type: 'end', job: job.id });
+    if (this.#job === job) this.#job = null;
+    if (error === null) job.resolve(symmetricMatrix(job.n, job.pairs, job.distances));
+    else job.reject(error);
+  }
+
+  /**
+   * The symmetric n x n distance matrix (row-major, zero diagonal) of d_S*, entry (i, j), i < j,
+   * from aligning curve j to curve i, computed in parallel. Curves are copied to each worker as
+   * transferable typed arrays (the caller's arrays stay intact).
+   */
+  distanceMatrix(curves: readonly Curve[], options?: AlignOptions, run: RunOptions = {}): Promise<Float64Array> {
+    const result = this.#queue.then(() => this.#run(curves, options, run));
+    this.#queue = result.catch(() => undefined);
+    return result;
+  }
+
+  #run(curves: readonly Curve[], options: AlignOptions | undefined, run: RunOptions): Promise<Float64Array> {
+    if (this.#disposed) return Promise.reject(new LieshapeError('InvalidArgument', 'this DistancePool has been disposed'));
+    if (this.#broken) return Promise.reject(this.#broken);
+    const { signal } = run;
+    if (signal?.aborted) return Promise.reject(signal.reason);
+    if (!Array.isArray(curves)) invalid('curves must be an array of curves');
+    const opts = withDefaults<AlignOptions>(options, DEFAULT_ALIGN_OPTIONS, 'alignment option');
+    opts.aligned = false;
+    const n = curves.length;
+    const pairs = upperTrianglePairs(n);
+    const total = pairs.length / 2;
+    if (total === 0) return Promise.resolve(new Float64Array(n * n));
+    const blockSize =
+      run.blockSize ?? Math.min(32, Math.max(1, Math.ceil(total / (this.#slots.length * 16))));
+    if (!Number.isInteger(blockSize) || blockSize < 1) invalid(`blockSize must be an integer >= 1, got ${String(blockSize)}`);
+
+    return new Promise<Float64Array>((resolve, reject) => {
+      const id = this.#nextJobId++;
+      const onAbort = () => {
+        if (this.#job === job && !job.finished) this.#finish(job, signal!.reason);
+      };
+      const job: Job = {
+        id,
+        pairs,
+        blockSize,
+        blocks: Math.ceil(total / blockSize),
+        nextBlock: 0,
+        doneBlocks: 0,
+        donePairs: 0,
+        distances: new Float64Array(total),
+        started: now(),
+        run,
+        n,
+        finished: false,
+        resolve: (m) => {
+          signal?.removeEventListener('abort', onAbort);
+          resolve(m);
+        },
+        reject: (e) => {
+          signal?.removeEventListener('abort', onAbort);
+          reject(e);
+        },
+      };
+      signal?.addEventListener('abort', onAbort, { once: true });
+      this.#job = job;
+      for (const slot of this.#slots) {
+        const copies = curves.map(copyCurve);
+        const transfer: Transferable[] = [];
+        for (const c of copies) {
+          transfer.push(c.grid.buffer, c.rotations.buffer);
+          if (c.translations) transfer.push(c.translations.buffer);
+        }
+        slot.port.post({ type: 'job', job: id, curves: copies, options: opts }, transfer);
+      }
+      this.#dispatch();
+    });
+  }
+
+  /** Terminates the workers; a running computation is rejected. Idempotent. */
+  async dispose(): Promise<void> {
+    if (this.#disposed) return;
+    this.#disposed = true;
+    const e = new LieshapeError('InvalidArgument', 'the DistancePool was disposed');
+    if (this.#job && !this.#job.finished) this.#finish(this.#job, e);
+    await Promise.all(this.#slots.map((s) => s.port.terminate()));
+  }
+
+  async [Symbol.asyncDispose](): Promise<void> {
+    await this.dispose();
+  }
+}
+
+function copyCurve(c: Curve): Curve {
+  if (c === null || typeof c !== 'object' || !(c.grid instanceof Float64Array) || !(c.rotations instanceof Float64Array))
+    invalid('every curve must be a curve object with Float64Array grid and rotations');
+  return {
+    group: c.group,
+    factors: c.factors,
+    samples: c.samples,
+    grid: c.grid.slice(),
+    rotations: c.rotations.slice(),
+    translations: c.translations instanceof Float64Array ? c.translations.slice() : null,
+  };
+}
+
+/** Starts a pool of workers, each with its own wasm instance (the .wasm is compiled once, here). */
+export async function createDistancePool(options: PoolOptions = {}): Promise<DistancePool> {
+  const size = options.size ?? (await defaultPoolSize());
+  if (!Number.isInteger(size) || size < 1) invalid(`pool size must be an integer >= 1, got ${String(size)}`);
+  const wasmModule = await compileWasm(options);
+  const slots: Slot[] = [];
+  let pool: DistancePool | null = null;
+  try {
+    await Promise.all(
+      Array.from({ length: size }, async () => {
+        const port = await spawnWorker();
+        const slot: Slot = { port, inflight: 0 };
+        slots.push(slot);
+        await new Promise<void>((resolve, reject) => {
+          port.listen(
+            (m) => {
+              if (m.type === 'ready') resolve();
+              else if (m.type === 'initError') reject(LieshapeError.fromRaw(m.error));
+              else pool?.onWorkerMessage(slot, m);
+            },
+            (e) => {
+              reject(e);
+              pool?.onWorkerFailure(e);
+            },
+          );
+          port.post({ type: 'init', wasmModule });
+        });
+      }),
+    );
+  } catch (e) {
+    await Promise.all(slots.map((s) => s.port.terminate()));
+    throw e;
+  }
+  pool = new DistancePool(slots);
+  return pool;
+}
+
+/** Computes one matrix with a temporary pool (started and disposed here). */
+export async function distanceMatrixParallel(
+  curves: readonly Curve[],
+  options?: AlignOptions,
+  run: RunOptions & PoolOptions = {},
+): Promise<Float64Array> {
+  const pool = await createDistancePool(run);
+  try {
+    return await pool.distanceMatrix(curves, options, run);
+  } finally {
+    await pool.dispose();
+  }
+}

@@ -1,0 +1,19 @@
+/**
+ * Messages between the pool (main thread) and its workers. @internal
+ * @module
+ */
+import type { Curve } from '../curve.js';
+import type { AlignOptions } from '../options.js';
+import type { RawError } from '../raw.js';
+
+export type ToWorker =
+  | { type: 'init'; wasmModule: WebAssembly.Module }
+  | { type: 'job'; job: number; curves: Curve[]; options: AlignOptions }
+  | { type: 'block'; job: number; block: number; pairs: Int32Array }
+  | { type: 'end'; job: number };
+
+export type FromWorker =
+  | { type: 'ready' }
+  | { type: 'initError'; error: RawError }
+  | { type: 'result'; job: number; block: number; distances: Float64Array }
+  | { type: 'error'; job: number; block: number; error: RawError };

@@ -1,0 +1,91 @@
+/**
+ * The pool worker: one wasm instance, the curves of the current job in a CurveSet, and blocks of
+ * pairs computed on request. Runs as a Web Worker (module) or a Node worker_threads worker. @internal
+ * @module
+ */
+import { LieshapeError } from '../errors.js';
+import { type CurveSet, type Lieshape, createLieshape } from '../lieshape.js';
+import { isNode } from '../loader.js';
+import type { AlignOptions } from '../options.js';
+import type { RawError } from '../raw.js';
+import type { FromWorker, ToWorker } from './protocol.js';
+
+// Hidden from bundlers: this import only ever runs under Node.
+const nodeWorkerThreads = 'node:worker_threads';
+
+type Post = (m: FromWorker, transfer?: Transferable[]) => void;
+
+function toRawError(e: unknown): RawError {
+  if (e instanceof LieshapeError) {
+    const out: RawError = { kind: e.kind, message: e.message };
+    if (e.file !== undefined) out.file = e.file;
+    if (e.line !== undefined) out.line = e.line;
+    if (e.field !== undefined) out.field = e.field;
+    return out;
+  }
+  return { kind: 'WorkerError', message: e instanceof Error ? e.message : String(e) };
+}
+
+function serve(post: Post): (m: ToWorker) => void {
+  let lieshape: Promise<Lieshape> | undefined;
+  const jobs = new Map<number, { set: CurveSet | null; error: RawError | null; options: AlignOptions }>();
+  // Messages are handled strictly in order (an init's instantiation is awaited by later messages).
+  let queue: Promise<void> = Promise.resolve();
+  const handle = async (m: ToWorker): Promise<void> => {
+    switch (m.type) {
+      case 'init':
+        lieshape = createLieshape({ wasmModule: m.wasmModule });
+        try {
+          await lieshape;
+          post({ type: 'ready' });
+        } catch (e) {
+          post({ type: 'initError', error: toRawError(e) });
+        }
+        return;
+      case 'job': {
+        const ls = await lieshape!;
+        try {
+          jobs.set(m.job, { set: ls.curveSet(m.curves), error: null, options: m.options });
+        } catch (e) {
+          jobs.set(m.job, { set: null, error: toRawError(e), options: m.options });
+        }
+        return;
+      }
+      case 'block': {
+        const job = jobs.get(m.job);
+        if (!job) return; // ended (cancelled) meanwhile
+        if (job.error) {
+          post({ type: 'error', job: m.job, block: m.block, error: job.error });
+          return;
+        }
+        try {
+          const distances = job.set!.alignPairs(m.pairs, job.options);
+          post({ type: 'result', job: m.job, block: m.block, distances }, [distances.buffer]);
+        } catch (e) {
+          post({ type: 'error', job: m.job, block: m.block, error: toRawError(e) });
+        }
+        return;
+      }
+      case 'end':
+        jobs.get(m.job)?.set?.dispose();
+        jobs.delete(m.job);
+        return;
+    }
+  };
+  return (m) => {
+    queue = queue.then(() => handle(m));
+  };
+}
+
+if (isNode) {
+  const { parentPort } = (await import(/* @vite-ignore */ nodeWorkerThreads)) as typeof import('node:worker_threads');
+  const onMessage = serve((m, transfer) => parentPort!.postMessage(m, transfer as import('node:worker_threads').TransferListItem[] | undefined));
+  parentPort!.on('message', onMessage);
+} else {
+  const scope = globalThis as unknown as {
+    postMessage(m: unknown, transfer: Transferable[]): void;
+    onmessage: ((ev: MessageEvent<ToWorker>) => void) | null;
+  };
+  const onMessage = serve((m, transfer) => scope.postMessage(m, transfer ?? []));
+  scope.onmessage = (ev) => onMessage(ev.data);
+}

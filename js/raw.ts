@@ -1,0 +1,79 @@
+/**
+ * The raw embind module (wasm/bind_*.cpp). Internal: the public API is {@link Lieshape}.
+ * Every function returns `undefined` on a C++ exception and leaves the error for `takeError()`
+ * (see wasm/binding_support.hpp); {@link RawCaller.call} turns that into a thrown LieshapeError.
+ * @internal
+ * @module
+ */
+import type { RawCurve } from './curve.js';
+
+/** A dense row-major matrix. */
+export interface Matrix {
+  rows: number;
+  cols: number;
+  /** rows * cols numbers, row-major. */
+  data: Float64Array;
+}
+
+/** @internal */
+export interface RawError {
+  kind: string;
+  message: string;
+  file?: string;
+  line?: number;
+  field?: string;
+}
+
+/** @internal */
+export interface RawCurveSet {
+  add(curve: RawCurve): number | undefined;
+  size(): number | undefined;
+  alignPairs(pairs: Int32Array, options: object): Float64Array | undefined;
+  delete(): void;
+  isDeleted(): boolean;
+}
+
+/** @internal */
+export interface RawModule {
+  takeError(): RawError | null;
+  heapStats(): { heapSize: number; allocated: number } | undefined;
+  throwForTest(kind: string): undefined;
+  version(): string | undefined;
+
+  so3Exp(omega: Float64Array): Float64Array | undefined;
+  so3Log(R: Float64Array): Float64Array | undefined;
+  se3Exp(xi: Float64Array): Float64Array | undefined;
+  se3Log(g: Float64Array): Float64Array | undefined;
+  projectToSO3(M: Float64Array): Float64Array | undefined;
+
+  validateCurve(curve: RawCurve): number | undefined;
+  parseCurveCsv(text: string, file: string, group: string): RawCurve | undefined;
+  writeCurveCsv(curve: RawCurve): string | undefined;
+  resampleCurve(curve: RawCurve, grid: Float64Array): RawCurve | undefined;
+  reparameterizeCurve(curve: RawCurve, phi: Float64Array): RawCurve | undefined;
+  rightTranslateToIdentity(curve: RawCurve): RawCurve | undefined;
+  evaluateCurve(curve: RawCurve, t: number): { rotations: Float64Array; translations: Float64Array | null } | undefined;
+  rightLogDerivative(curve: RawCurve): Matrix | undefined;
+  srvt(curve: RawCurve, options: object): { grid: Float64Array; q: Matrix } | undefined;
+  dP(a: RawCurve, b: RawCurve, options: object): number | undefined;
+
+  alignDp(a: RawCurve, b: RawCurve, options: object): RawAlignment | undefined;
+
+  CurveSet: new () => RawCurveSet;
+
+  /** Feature bindings that land later are looked up by name (see Lieshape.features). */
+  [name: string]: unknown;
+}
+
+/** @internal */
+export interface RawAlignment {
+  distance: number;
+  unalignedDistance: number;
+  energy: number;
+  grid: Float64Array;
+  phi: Float64Array;
+  path: Int32Array;
+  solutionGrid1: Float64Array;
+  solutionGrid2: Float64Array;
+  aligned?: RawCurve;
+}

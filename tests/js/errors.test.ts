@@ -1,0 +1,138 @@
+// Bad input gives a LieshapeError (an Error) carrying the C++ message, and the module keeps
+// working afterwards, without leaking memory.
+import { beforeAll, describe, expect, it } from 'vitest';
+
+import { createLieshape, type Curve, type Lieshape, LieshapeError } from '../../dist/index.js';
+import { smoothSe3Curve, smoothSo3Curve } from './helpers.js';
+
+let ls: Lieshape;
+let a: Curve;
+let b: Curve;
+let reference: number;
+
+beforeAll(async () => {
+  ls = await createLieshape();
+  a = smoothSo3Curve(ls, 40, 3, 1);
+  b = smoothSo3Curve(ls, 40, 3, 2);
+  reference = ls.align(a, b).distance;
+});
+
+/** Runs f, expects a LieshapeError of `kind` whose message matches, then checks the module still works. */
+function expectError(f: () => unknown, kind: string, message: RegExp): LieshapeError {
+  let caught: unknown;
+  try {
+    f();
+  } catch (e) {
+    caught = e;
+  }
+  expect(caught).toBeInstanceOf(Error);
+  expect(caught).toBeInstanceOf(LieshapeError);
+  const e = caught as LieshapeError;
+  expect(e.name).toBe('LieshapeError');
+  expect(e.kind).toBe(kind);
+  expect(e.message).toMatch(message);
+  expect(ls.align(a, b).distance).toBe(reference);
+  return e;
+}
+
+function withRotation(c: Curve, sample: number, factor: number, values: number[]): Curve {
+  const rotations = c.rotations.slice();
+  rotations.set(values, (sample * c.factors + factor) * 9);
+  return { ...c, rotations };
+}
+
+describe('errors from the C++ core', () => {
+  it('a non-orthogonal rotation names the sample and the factor', () => {
+    const bad = withRotation(a, 7, 2, [1, 0, 0, 0, 2, 0, 0, 0, 1]);
+    const e = expectError(() => ls.align(bad, b), 'InvalidArgument', /curve a.*sample 7/);
+    expect(e.message).toMatch(/factor 2/);
+    expectError(() => ls.validateCurve(bad), 'InvalidArgument', /sample 7/);
+  });
+
+  it('NaN in a rotation is rejected', () => {
+    expectError(() => ls.align(a, withRotation(b, 3, 0, [NaN, 0, 0, 0, 1, 0, 0, 0, 1])), 'InvalidArgument', /curve b.*sample 3/);
+  });
+
+  it('a grid that does not increase is rejected', () => {
+    const grid = a.grid.slice();
+    grid[5] = grid[4]!;
+    expectError(() => ls.align({ ...a, grid }, b), 'InvalidArgument', /grid/);
+  });
+
+  it('curves in different groups or factor counts do not align', () => {
+    const se3 = smoothSe3Curve(ls, 40, 3, 3);
+    expectError(() => ls.align(a, se3), 'DimensionMismatch', /SO\(3\)\^3|SE\(3\)\^3/);
+    const other = smoothSo3Curve(ls, 40, 2, 3);
+    expectError(() => ls.align(a, other), 'DimensionMismatch', /./);
+  });
+
+  it('array lengths that do not fit the layout are named', () => {
+    expectError(() => ls.align(a, { ...b, factors: 2 }), 'DimensionMismatch', /curve b\.rotations has 1080 numbers, expected 720/);
+    expectError(() => ls.so3Curve(new Float64Array(20), { factors: 1 }), 'InvalidArgument', /not a whole number of samples/);
+  });
+
+  it('bad options are named', () => {
+    expectError(() => ls.align(a, b, { depth: 0 }), 'InvalidArgument', /depth/);
+    expectError(() => ls.align(a, b, { depth: 2.5 }), 'InvalidArgument', /'depth' must be an integer/);
+    expectError(() => ls.align(a, b, { energy: 'cubic' as never }), 'InvalidArgument', /unknown energy 'cubic'/);
+    expectError(() => ls.align(a, b, { rotationWeight: -1 }), 'InvalidArgument', /rotation_weight|rotationWeight/);
+    expectError(() => ls.align(a, b, { Depth: 3 } as never), 'InvalidArgument', /unknown alignment option 'Depth'/);
+    expectError(() => ls.align(a, b, { depth: '3' as never }), 'InvalidArgument', /'depth' must be a number/);
+  });
+
+  it('curves too different in length for the depth are rejected by the DP', () => {
+    const long = smoothSo3Curve(ls, 200, 3, 5);
+    expectError(() => ls.align(a, long, { depth: 2 }), 'InvalidArgument', /depth/);
+  });
+
+  it('CSV parse errors carry file, line and field', () => {
+    const text = '# header comment\n0,1,0,0,0,1,0,0,0,1\n1,1,0,0,0,1,0,0,x,1\n';
+    const e = expectError(() => ls.parseCurveCsv(text, { file: 'walk.csv' }), 'ParseError', /^walk\.csv:3: column 9: 'x' is not a number$/);
+    expect(e.file).toBe('walk.csv');
+    expect(e.line).toBe(3);
+    expect(e.field).toBe('column 9');
+  });
+
+  it('typed-array arguments are checked', () => {
+    expectError(() => ls.so3Exp([1, 2]), 'DimensionMismatch', /omega must have 3 numbers, got 2/);
+    expectError(() => ls.align({ ...a, grid: [0, 1] as never }, b), 'InvalidArgument', /curve a\.grid must be a Float64Array/);
+    expectError(() => ls.align(null as never, b), 'InvalidArgument', /curve a must be a curve object/);
+  });
+
+  it('every exception class reaches JS with its kind', () => {
+    for (const [kind, expected, message] of [
+      ['InvalidArgument', 'InvalidArgument', /test: invalid argument/],
+      ['ParseError', 'ParseError', /^test\.csv:3: column 2: test: not a number$/],
+      ['bad_alloc', 'OutOfMemory', /out of memory/],
+      ['std', 'std::exception', /test: std::runtime_error/],
+      ['int', 'unknown', /unknown C\+\+ exception/],
+    ] as const) {
+      expect(ls.raw.throwForTest(kind)).toBeUndefined();
+      const err = ls.raw.takeError();
+      expect(err?.kind).toBe(expected);
+      expect(err?.message).toMatch(message);
+      expect(ls.raw.takeError()).toBeNull();
+    }
+    expect(ls.align(a, b).distance).toBe(reference);
+  });
+
+  it('1000 errors leave the heap flat', () => {
+    const bad = withRotation(a, 7, 2, [1, 0, 0, 0, 2, 0, 0, 0, 1]);
+    const tryAll = () => {
+      for (const f of [() => ls.align(bad, b), () => ls.align(a, b, { energy: 'x' as never }), () => ls.parseCurveCsv('0,1\nx\n')]) {
+        try {
+          f();
+        } catch {
+          // expected
+        }
+      }
+    };
+    tryAll();
+    const before = ls.heapStats();
+    for (let i = 0; i < 1000; ++i) tryAll();
+    const after = ls.heapStats();
+    expect(after.allocated).toBe(before.allocated);
+    expect(after.heapSize).toBe(before.heapSize);
+    expect(ls.align(a, b).distance).toBe(reference);
+  });
+});

@@ -1,0 +1,140 @@
+// The worker pool: identical to the single-threaded matrix, progress, cancel, errors, reuse.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import {
+  createDistancePool,
+  createLieshape,
+  type Curve,
+  type DistancePool,
+  distanceMatrixParallel,
+  type Lieshape,
+  LieshapeError,
+  type Progress,
+} from '../../dist/index.js';
+import { smoothSe3Curve, smoothSo3Curve } from './helpers.js';
+
+let ls: Lieshape;
+let curves: Curve[];
+let reference: Float64Array;
+let pool: DistancePool;
+const OPTIONS = { depth: 6 } as const;
+
+beforeAll(async () => {
+  ls = await createLieshape();
+  const warp = (t: number) => t + 0.5 * Math.sin(2 * Math.PI * t) / (2 * Math.PI);
+  curves = Array.from({ length: 9 }, (_, i) => smoothSo3Curve(ls, 30 + 3 * i, 3, 1 + (i % 4), i % 2 ? warp : undefined));
+  reference = ls.distanceMatrix(curves, OPTIONS);
+  pool = await createDistancePool({ size: 2 });
+});
+afterAll(async () => {
+  await pool.dispose();
+});
+
+function expectIdentical(m: Float64Array, ref: Float64Array) {
+  expect(m).toBeInstanceOf(Float64Array);
+  expect(m.length).toBe(ref.length);
+  for (let i = 0; i < ref.length; ++i) expect(Object.is(m[i], ref[i])).toBe(true);
+}
+
+describe('DistancePool', () => {
+  it('returns the single-threaded matrix bit for bit, for any pool and block size', async () => {
+    expect(pool.size).toBe(2);
+    expectIdentical(await pool.distanceMatrix(curves, OPTIONS), reference);
+    expectIdentical(await pool.distanceMatrix(curves, OPTIONS, { blockSize: 1 }), reference);
+    expectIdentical(await pool.distanceMatrix(curves, OPTIONS, { blockSize: 7 }), reference);
+    expectIdentical(await distanceMatrixParallel(curves, OPTIONS, { size: 3, blockSize: 2 }), reference);
+    expectIdentical(await distanceMatrixParallel(curves, OPTIONS, { size: 1 }), reference);
+    // distances are real: off-diagonal entries positive
+    expect(reference[1]).toBeGreaterThan(0);
+  });
+
+  it('leaves the caller\'s curves intact (it sends copies as transferables)', async () => {
+    const before = curves.map((c) => c.rotations.slice());
+    await pool.distanceMatrix(curves, OPTIONS);
+    curves.forEach((c, i) => {
+      expect(c.rotations.byteLength).toBeGreaterThan(0);
+      expect(c.rotations).toEqual(before[i]);
+    });
+  });
+
+  it('works for SE(3) curves and trivial sizes', async () => {
+    const se3 = [1, 2, 3].map((s) => smoothSe3Curve(ls, 20, 2, s));
+    expectIdentical(await pool.distanceMatrix(se3, { depth: 4 }), ls.distanceMatrix(se3, { depth: 4 }));
+    expectIdentical(await pool.distanceMatrix([curves[0]!]), new Float64Array(1));
+    expectIdentical(await pool.distanceMatrix([]), new Float64Array(0));
+  });
+
+  it('reports progress: monotone counts up to the total, elapsed time and an ETA', async () => {
+    const seen: Progress[] = [];
+    await pool.distanceMatrix(curves, OPTIONS, { blockSize: 3, onProgress: (p) => seen.push(p) });
+    const total = (9 * 8) / 2;
+    expect(seen.length).toBe(Math.ceil(total / 3));
+    for (let k = 0; k < seen.length; ++k) {
+      expect(seen[k]!.total).toBe(total);
+      if (k > 0) {
+        expect(seen[k]!.done).toBeGreaterThan(seen[k - 1]!.done);
+        expect(seen[k]!.elapsedMs).toBeGreaterThanOrEqual(seen[k - 1]!.elapsedMs);
+      }
+      expect(seen[k]!.etaMs).toBeGreaterThanOrEqual(0);
+    }
+    expect(seen.at(-1)!.done).toBe(total);
+    expect(seen.at(-1)!.etaMs).toBe(0);
+  });
+
+  it('cancels via AbortSignal, and stays usable afterwards', async () => {
+    const controller = new AbortController();
+    let calls = 0;
+    const run = pool.distanceMatrix(curves, OPTIONS, {
+      blockSize: 1,
+      signal: controller.signal,
+      onProgress: () => {
+        if (++calls === 2) controller.abort();
+      },
+    });
+    await expect(run).rejects.toMatchObject({ name: 'AbortError' });
+    expect(calls).toBe(2);
+    // already aborted: rejects at once with the signal's reason
+    const reason = new Error('stop');
+    await expect(pool.distanceMatrix(curves, OPTIONS, { signal: AbortSignal.abort(reason) })).rejects.toBe(reason);
+    expectIdentical(await pool.distanceMatrix(curves, OPTIONS), reference);
+  });
+
+  it('rejects with the C++ message for bad input, and stays usable', async () => {
+    const bad = { ...curves[4]!, rotations: curves[4]!.rotations.slice() };
+    bad.rotations[9 * 3 * 5] = 2; // sample 5, factor 0 is no rotation
+    const err = await pool.distanceMatrix([...curves.slice(0, 4), bad], OPTIONS).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(LieshapeError);
+    expect((err as LieshapeError).kind).toBe('InvalidArgument');
+    expect((err as LieshapeError).message).toMatch(/^curve 4: .*sample 5, factor 0: rotation is not orthogonal/);
+    const mixed = await pool.distanceMatrix([curves[0]!, smoothSe3Curve(ls, 30, 3, 1)]).catch((e: unknown) => e);
+    expect((mixed as LieshapeError).kind).toBe('DimensionMismatch');
+    expect((mixed as LieshapeError).message).toMatch(/curves 0 and 1/);
+    await expect(pool.distanceMatrix(curves, { depth: 0 })).rejects.toThrow(/depth/);
+    await expect(pool.distanceMatrix(curves, { bogus: 1 } as never)).rejects.toThrow(/unknown alignment option 'bogus'/);
+    expectIdentical(await pool.distanceMatrix(curves, OPTIONS), reference);
+  });
+
+  it('runs concurrent requests one after another, each correct', async () => {
+    const [m1, m2] = await Promise.all([pool.distanceMatrix(curves, OPTIONS), pool.distanceMatrix(curves.slice(0, 4), OPTIONS)]);
+    expectIdentical(m1, reference);
+    expectIdentical(m2, ls.distanceMatrix(curves.slice(0, 4), OPTIONS));
+  });
+
+  it('dispose rejects a running computation and later calls', async () => {
+    const p = await createDistancePool({ size: 1 });
+    const run = p.distanceMatrix(curves, OPTIONS, { blockSize: 1 });
+    await p.dispose();
+    await expect(run).rejects.toThrow(/disposed/);
+    await expect(p.distanceMatrix(curves)).rejects.toThrow(/disposed/);
+  });
+
+  it('takes its default size from the machine', async () => {
+    const os = await import('node:os');
+    const p = await createDistancePool();
+    try {
+      expect(p.size).toBe(os.availableParallelism());
+    } finally {
+      await p.dispose();
+    }
+  });
+});

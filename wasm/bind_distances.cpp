@@ -1,0 +1,59 @@
+// Pairwise elastic distances over a set of curves: the unit of work of distance matrices, both
+// single-threaded and in the worker pool (js/pool/), so both give bit-identical numbers.
+// The set is a handle (embind class) because converting and validating each curve once per set,
+// rather than once per pair, matters for n^2 pairs; js/ deletes it in a finally block.
+#include <emscripten/bind.h>
+
+#include "align/dp_alignment.hpp"
+#include "binding_options.hpp"
+#include "binding_support.hpp"
+
+namespace lieshape::wasm {
+namespace {
+
+class CurveSet {
+ public:
+  std::vector<curve::DiscreteCurve> curves;
+};
+
+val curve_set_add(CurveSet& set, val c) {
+  set.curves.push_back(curve_from_js(c, "curve " + std::to_string(set.curves.size())));
+  return val(static_cast<int>(set.curves.size()) - 1);
+}
+
+val curve_set_size(CurveSet& set) { return val(static_cast<int>(set.curves.size())); }
+
+/// pairs = Int32Array (i0, j0, i1, j1, ...) -> Float64Array of align_dp(c_i, c_j).distance.
+val curve_set_align_pairs(CurveSet& set, val pairs, val options) {
+  const std::vector<int> p = to_int_vector(pairs, "pairs");
+  if (p.size() % 2 != 0) throw InvalidArgument("pairs must hold an even number of indices (i, j pairs)");
+  const align::AlignmentOptions opts = alignment_options_from_js(options);
+  const int n = static_cast<int>(set.curves.size());
+  std::vector<double> out(p.size() / 2);
+  for (size_t k = 0; k < out.size(); ++k) {
+    const int i = p[2 * k], j = p[2 * k + 1];
+    if (i < 0 || i >= n || j < 0 || j >= n)
+      throw InvalidArgument("pair " + std::to_string(k) + " = (" + std::to_string(i) + ", " + std::to_string(j) +
+                            ") is out of range for " + std::to_string(n) + " curves");
+    try {
+      out[k] = align::align_dp(set.curves[static_cast<size_t>(i)], set.curves[static_cast<size_t>(j)], opts).distance;
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("curves " + std::to_string(i) + " and " + std::to_string(j) + ": " + e.what());
+    } catch (const DimensionMismatch& e) {
+      throw DimensionMismatch("curves " + std::to_string(i) + " and " + std::to_string(j) + ": " + e.what());
+    }
+  }
+  return to_float64_array(out);
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(lieshape_distances) {
+  emscripten::class_<CurveSet>("CurveSet")
+      .constructor<>()
+      .function("add", guarded<&curve_set_add>)
+      .function("size", guarded<&curve_set_size>)
+      .function("alignPairs", guarded<&curve_set_align_pairs>);
+}
+
+}  // namespace lieshape::wasm

@@ -1,0 +1,160 @@
+// Motion capture (cpp/mocap/): ASF/AMC parsing, forward kinematics for skeleton playback, motion
+// -> curve (default SO(3)^n, the thesis preset SO(3)^23, SE(3)^n joint poses), manifests.
+// A parsed clip (skeleton + motion) is a handle (embind class MocapClip) so one AMC is parsed once
+// and then asked for joint positions and curves of any frame range; js/mocap.ts deletes it.
+#include <emscripten/bind.h>
+
+#include <cmath>
+
+#include "binding_support.hpp"
+#include "mocap/amc_parser.hpp"
+#include "mocap/asf_parser.hpp"
+#include "mocap/forward_kinematics.hpp"
+#include "mocap/manifest.hpp"
+#include "mocap/motion_curve.hpp"
+
+namespace lieshape::wasm {
+namespace {
+
+class MocapClip {
+ public:
+  mocap::Skeleton skeleton;
+  mocap::Motion motion;
+  bool loaded = false;
+};
+
+val string_array(const std::vector<std::string>& v) {
+  val out = val::array();
+  for (size_t i = 0; i < v.size(); ++i) out.set(static_cast<unsigned>(i), v[i]);
+  return out;
+}
+
+/// {name, units: {mass, length, angle}, bones: [names], parents: Int32Array, dofs: [[dof names]],
+///  metersPerUnit}
+val skeleton_to_js(const mocap::Skeleton& s) {
+  val out = val::object();
+  out.set("name", s.name);
+  val units = val::object();
+  units.set("mass", s.units.mass);
+  units.set("length", s.units.length);
+  units.set("angle", std::string(s.units.angle == mocap::AngleUnit::Degrees ? "deg" : "rad"));
+  out.set("units", units);
+  std::vector<std::string> names;
+  std::vector<int> parents;
+  val dofs = val::array();
+  for (size_t b = 0; b < s.bones.size(); ++b) {
+    names.push_back(s.bones[b].name);
+    parents.push_back(s.bones[b].parent);
+    std::vector<std::string> d;
+    for (const auto dof : s.bones[b].dofs) d.push_back(mocap::to_string(dof));
+    dofs.set(static_cast<unsigned>(b), string_array(d));
+  }
+  out.set("bones", string_array(names));
+  out.set("parents", to_int32_array(parents.data(), parents.size()));
+  out.set("dofs", dofs);
+  out.set("metersPerUnit", mocap::cmu_meters_per_unit(s.units));
+  return out;
+}
+
+/// Parses an ASF alone (to report its errors at once); -> skeleton_to_js.
+val parse_asf(std::string text, std::string file) { return skeleton_to_js(mocap::parse_asf(text, file)); }
+
+/// Parses a manifest TSV -> [{label, amc, asf, start, end, line, name}].
+val parse_manifest(std::string text, std::string file) {
+  const auto entries = mocap::parse_manifest(text, file);
+  val out = val::array();
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const auto& e = entries[i];
+    val row = val::object();
+    row.set("label", e.label);
+    row.set("amc", e.amc);
+    row.set("asf", e.asf);
+    row.set("start", e.range.start);
+    row.set("end", e.range.end);
+    row.set("line", e.line);
+    row.set("name", e.name());
+    out.set(static_cast<unsigned>(i), row);
+  }
+  return out;
+}
+
+const MocapClip& loaded(const MocapClip& clip) {
+  if (!clip.loaded) throw InvalidArgument("MocapClip: load() has not succeeded");
+  return clip;
+}
+
+/// Parses ASF + AMC into the clip; -> {skeleton: skeleton_to_js, frames, firstFrameNumber, fullySpecified}.
+val clip_load(MocapClip& clip, std::string asf_text, std::string asf_file, std::string amc_text, std::string amc_file) {
+  clip.loaded = false;
+  mocap::Skeleton s = mocap::parse_asf(asf_text, asf_file);
+  mocap::Motion m = mocap::parse_amc(amc_text, amc_file, s);
+  clip.skeleton = std::move(s);
+  clip.motion = std::move(m);
+  clip.loaded = true;
+  val out = val::object();
+  out.set("skeleton", skeleton_to_js(clip.skeleton));
+  out.set("frames", clip.motion.frames());
+  out.set("firstFrameNumber", clip.motion.first_frame_number);
+  out.set("fullySpecified", clip.motion.fully_specified);
+  return out;
+}
+
+mocap::FrameRange range_option(const MocapClip& clip, const val& options) {
+  mocap::FrameRange r{int_option(options, "start", 0), int_option(options, "end", clip.motion.frames())};
+  return r;
+}
+
+/// Bone start/end points for frames [start, end) (every `stride`-th), in metres under the CMU
+/// units reading (option lengthScale overrides): Float32Array frames x bones x 6
+/// (S_k xyz, E_k xyz; forward_kinematics.hpp).
+val clip_joint_positions(MocapClip& c, val options) {
+  const MocapClip& clip = loaded(c);
+  const mocap::FrameRange r = range_option(clip, options);
+  mocap::check_frame_range(r, clip.motion.frames(), "jointPositions");
+  const int stride = int_option(options, "stride", 1);
+  if (stride < 1) throw InvalidArgument("option 'stride' must be >= 1");
+  mocap::FkOptions fk;
+  fk.length_scale = number_option(options, "lengthScale", mocap::cmu_meters_per_unit(clip.skeleton.units));
+  if (!(fk.length_scale > 0.0) || !std::isfinite(fk.length_scale)) throw InvalidArgument("option 'lengthScale' must be finite and > 0");
+  const size_t bones = static_cast<size_t>(clip.skeleton.size());
+  std::vector<float> out;
+  out.reserve(static_cast<size_t>((r.size() + stride - 1) / stride) * bones * 6);
+  for (int f = r.start; f < r.end; f += stride) {
+    const auto poses = mocap::forward_kinematics(clip.skeleton, clip.motion, f, fk);
+    for (const auto& p : poses) {
+      for (int i = 0; i < 3; ++i) out.push_back(static_cast<float>(p.start[i]));
+      for (int i = 0; i < 3; ++i) out.push_back(static_cast<float>(p.end[i]));
+    }
+  }
+  return val::global("Float32Array").new_(emscripten::typed_memory_view(out.size(), out.data()));
+}
+
+/// The clip's curve on frames [start, end): options.preset 'default' (SO(3)^n local joint
+/// rotations), 'thesis' (the thesis's SO(3)^23) or 'se3' (SE(3)^n joint poses, metres).
+val clip_curve(MocapClip& c, val options) {
+  const MocapClip& clip = loaded(c);
+  const mocap::FrameRange r = range_option(clip, options);
+  const std::string preset = string_option(options, "preset", "default");
+  if (preset == "default") return curve_to_js(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r));
+  if (preset == "thesis") return curve_to_js(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r));
+  if (preset == "se3") {
+    mocap::PoseCurveOptions po;
+    po.length_scale = number_option(options, "lengthScale", mocap::cmu_meters_per_unit(clip.skeleton.units));
+    return curve_to_js(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po));
+  }
+  throw InvalidArgument("unknown curve preset '" + preset + "' (default, thesis or se3)");
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(lieshape_mocap) {
+  emscripten::function("parseAsf", guarded<&parse_asf>);
+  emscripten::function("parseManifest", guarded<&parse_manifest>);
+  emscripten::class_<MocapClip>("MocapClip")
+      .constructor<>()
+      .function("load", guarded<&clip_load>)
+      .function("jointPositions", guarded<&clip_joint_positions>)
+      .function("curve", guarded<&clip_curve>);
+}
+
+}  // namespace lieshape::wasm

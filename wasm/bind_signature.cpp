@@ -1,0 +1,68 @@
+// Log-signatures of curves (cpp/signature/, thesis 4.2-4.3, 4.28) and the Lyndon words / Witt
+// dimensions behind them (Tables 4.1-4.2, 4.29).
+#include <emscripten/bind.h>
+
+#include "binding_support.hpp"
+#include "signature/curve_signature.hpp"
+#include "signature/lyndon_words.hpp"
+
+namespace lieshape::wasm {
+namespace {
+
+signature::CurveSignatureOptions signature_options_from_js(const val& o) {
+  signature::CurveSignatureOptions s;
+  s.level = int_option(o, "level", s.level);
+  const std::string input = string_option(o, "input", "increments");
+  if (input == "increments") s.input = signature::LogSignatureInput::Increments;
+  else if (input == "thesis") s.input = signature::LogSignatureInput::ThesisVelocityPoints;
+  else throw InvalidArgument("unknown log-signature input '" + input + "' (increments or thesis)");
+  s.metric.rotation_weight = number_option(o, "rotationWeight", s.metric.rotation_weight);
+  s.metric.validate();
+  return s;
+}
+
+/// Lyndon-basis log-signature of a curve (curve_signature.hpp) -> Float64Array.
+val log_signature(val c, val options) {
+  return to_float64_array(signature::curve_log_signature(curve_from_js(c, "curve"), signature_options_from_js(options)));
+}
+
+/// The Lyndon words over `dim` letters up to `level` -> {words: [[letters 1-based]], labels:
+/// [bracketings], levels: Int32Array}.
+val lyndon_words(int dim, int level) {
+  const auto words = signature::lyndon_words(dim, level, 100000);
+  val ws = val::array(), labels = val::array();
+  std::vector<int> levels;
+  for (size_t i = 0; i < words.size(); ++i) {
+    std::vector<int> w1(words[i]);
+    for (int& x : w1) ++x;
+    ws.set(static_cast<unsigned>(i), to_int32_array(w1.data(), w1.size()));
+    labels.set(static_cast<unsigned>(i), signature::bracket_label(words[i], signature::LetterStyle::Numbers));
+    levels.push_back(static_cast<int>(words[i].size()));
+  }
+  val out = val::object();
+  out.set("words", ws);
+  out.set("labels", labels);
+  out.set("levels", to_int32_array(levels.data(), levels.size()));
+  return out;
+}
+
+/// Witt's formula (4.29) for d letters, truncated at `level`; also the per-level counts.
+val witt_dimension(int dim, int level) {
+  if (level < 1) throw InvalidArgument("level must be >= 1");
+  val out = val::object();
+  out.set("total", static_cast<double>(signature::witt_dimension(dim, level)));
+  val per = val::array();
+  for (int m = 1; m <= level; ++m) per.set(static_cast<unsigned>(m - 1), static_cast<double>(signature::lyndon_word_count(dim, m)));
+  out.set("perLevel", per);
+  return out;
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(lieshape_signature) {
+  emscripten::function("logSignature", guarded<&log_signature>);
+  emscripten::function("lyndonWords", guarded<&lyndon_words>);
+  emscripten::function("wittDimension", guarded<&witt_dimension>);
+}
+
+}  // namespace lieshape::wasm

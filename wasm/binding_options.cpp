@@ -1,0 +1,31 @@
+#include "binding_options.hpp"
+
+namespace lieshape::wasm {
+
+srvt::SrvtOptions srvt_options_from_js(const val& o) {
+  srvt::SrvtOptions s;
+  const std::string normalization = string_option(o, "normalization", "product");
+  if (normalization == "product") s.normalization = srvt::SrvtNormalization::Product;
+  else if (normalization == "per-factor") s.normalization = srvt::SrvtNormalization::PerFactor;
+  else throw InvalidArgument("unknown normalization '" + normalization + "' (product or per-factor)");
+  s.metric.rotation_weight = number_option(o, "rotationWeight", s.metric.rotation_weight);
+  s.metric.validate();
+  s.zero_tolerance = number_option(o, "zeroTolerance", s.zero_tolerance);
+  if (!(s.zero_tolerance >= 0.0)) throw InvalidArgument("option 'zeroTolerance' must be >= 0");
+  return s;
+}
+
+align::AlignmentOptions alignment_options_from_js(const val& o) {
+  align::AlignmentOptions a;
+  a.srvt = srvt_options_from_js(o);
+  a.dp.depth = int_option(o, "depth", a.dp.depth);
+  const std::string energy = string_option(o, "energy", "squared");
+  if (energy == "squared") a.dp.energy = align::DpEnergy::SquaredL2;
+  else if (energy == "sum-of-norms") a.dp.energy = align::DpEnergy::SumOfNorms;
+  else throw InvalidArgument("unknown energy '" + energy + "' (squared or sum-of-norms)");
+  a.dp.lambda = number_option(o, "lambda", a.dp.lambda);
+  a.dp.thesis_quirks = bool_option(o, "thesisQuirks", a.dp.thesis_quirks);
+  return a;
+}
+
+}  // namespace lieshape::wasm

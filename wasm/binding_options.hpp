@@ -1,0 +1,18 @@
+#pragma once
+/// \file binding_options.hpp
+/// JS options objects -> the core's option structs. Names follow the CLI flags in camelCase;
+/// a missing field takes the core's default, a field of the wrong type throws InvalidArgument
+/// naming it (js/ rejects unknown names before calling).
+///   SRVT:      {normalization: "product"|"per-factor", rotationWeight: number, zeroTolerance: number}
+///   Alignment: the SRVT fields plus {depth: int, energy: "squared"|"sum-of-norms", lambda: number,
+///              thesisQuirks: boolean}
+#include "align/dp_alignment.hpp"
+#include "binding_support.hpp"
+#include "srvt/srvt.hpp"
+
+namespace lieshape::wasm {
+
+srvt::SrvtOptions srvt_options_from_js(const val& options);
+align::AlignmentOptions alignment_options_from_js(const val& options);
+
+}  // namespace lieshape::wasm
