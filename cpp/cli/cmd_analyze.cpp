@@ -1,0 +1,141 @@
+// `lieshape analyze D.csv --manifest FILE.tsv [--pca 4] [--k 5] [--seed S] --out report.json`:
+// chapter 5.3's post-processing of a named distance matrix (analysis/analysis_pipeline.hpp) with
+// the manifest's labels as ground truth. Rows of D.csv are matched to manifest rows by AMC file
+// name (mocap::ManifestEntry::name(), e.g. "16_05.amc"); D.csv may hold more motions than the
+// manifest (they are ignored), but every manifest motion must be in it.
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "analysis/analysis_pipeline.hpp"
+#include "analysis/distance_csv.hpp"
+#include "cli/command_registry.hpp"
+#include "core/error.hpp"
+#include "mocap/manifest.hpp"
+
+namespace {
+
+using namespace lieshape;
+using nlohmann::json;
+
+struct AnalyzeArgs {
+  std::string distances, manifest, out = "-", init = "build";
+  int pca = 4, k = 5, mds_dimensions = 2;
+  std::uint64_t seed = 0;
+  std::uint64_t exhaustive_limit = 2'000'000;
+};
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json clustering_json(const analysis::ClusteringSummary& s, const std::vector<std::string>& names,
+                     const std::string& method) {
+  json j;
+  j["method"] = method;
+  std::vector<std::string> medoid_names;
+  for (int m : s.clustering.medoids) medoid_names.push_back(names[static_cast<size_t>(m)]);
+  j["medoids"] = medoid_names;
+  j["medoid_indices"] = s.clustering.medoids;
+  j["labels"] = s.clustering.labels;
+  j["loss"] = s.clustering.loss;
+  j["silhouette"] = optional_number(s.silhouette);
+  j["adjusted_rand_index"] = s.adjusted_rand_index;
+  if (method == "fasterpam") {
+    j["swaps"] = s.clustering.swaps;
+    j["iterations"] = s.clustering.iterations;
+  }
+  return j;
+}
+
+json matrix_json(const analysis::MatrixAnalysis& m, const std::vector<std::string>& names,
+                 const std::string& init) {
+  json j;
+  j["silhouette_true_labels"] = optional_number(m.silhouette_true_labels);
+  j["kmedoids"] = clustering_json(m.fasterpam, names, "fasterpam");
+  j["kmedoids"]["init"] = init;
+  j["kmedoids_exhaustive"] = m.exhaustive_pam ? clustering_json(*m.exhaustive_pam, names, "exhaustive_pam") : json(nullptr);
+  json mds;
+  std::vector<std::vector<double>> coords;
+  for (Eigen::Index i = 0; i < m.mds.coordinates.rows(); ++i) {
+    coords.emplace_back();
+    for (Eigen::Index c = 0; c < m.mds.coordinates.cols(); ++c) coords.back().push_back(m.mds.coordinates(i, c));
+  }
+  mds["coordinates"] = coords;
+  mds["eigenvalues"] = std::vector<double>(m.mds.eigenvalues.data(), m.mds.eigenvalues.data() + m.mds.eigenvalues.size());
+  mds["most_negative_eigenvalue"] = m.mds.most_negative_eigenvalue;
+  mds["negative_mass"] = m.mds.negative_mass;
+  j["cmds"] = mds;
+  return j;
+}
+
+const cli::RegisterCommand reg([](CLI::App& app) {
+  auto args = std::make_shared<AnalyzeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "analyze", "post-process a distance matrix (5.3): silhouettes, PCA-cosine, k-medoids, cMDS");
+  cmd->add_option("D", args->distances, "distance matrix CSV (header motion,<names>; one row per motion)")
+      ->required();
+  cmd->add_option("--manifest", args->manifest, "motion manifest TSV (label amc asf start end)")->required();
+  cmd->add_option("--pca", args->pca, "PCA components before the cosine distances (5.3.1)")->capture_default_str();
+  cmd->add_option("--k", args->k, "number of k-medoids clusters")->capture_default_str();
+  CLI::Option* init = cmd->add_option("--init", args->init, "k-medoids initialisation: build or random")
+                          ->capture_default_str();
+  CLI::Option* seed = cmd->add_option("--seed", args->seed, "seed of the random k-medoids initialisation "
+                                                              "(implies --init random unless --init is given)");
+  cmd->add_option("--mds-dims", args->mds_dimensions, "cMDS output dimensions")->capture_default_str();
+  cmd->add_option("--exhaustive-limit", args->exhaustive_limit,
+                  "also run exhaustive PAM when C(n, k) is at most this (0: never)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "report JSON ('-' = stdout)")->capture_default_str();
+  cmd->callback([args, init, seed] {
+    const std::string init_name = (seed->count() > 0 && init->count() == 0) ? "random" : args->init;
+    analysis::AnalysisOptions o;
+    if (init_name == "build") o.init = analysis::KMedoidsInit::Build;
+    else if (init_name == "random") o.init = analysis::KMedoidsInit::Random;
+    else throw InvalidArgument("unknown --init '" + init_name + "' (build or random)");
+    o.pca_components = args->pca;
+    o.k = args->k;
+    o.seed = args->seed;
+    o.mds_dimensions = args->mds_dimensions;
+    o.exhaustive_pam_limit = args->exhaustive_limit;
+
+    const auto entries = mocap::parse_manifest(cli::read_file(args->manifest), args->manifest);
+    std::vector<std::string> names, label_names;
+    for (const auto& e : entries) {
+      names.push_back(e.name());
+      label_names.push_back(e.label);
+    }
+    const analysis::NamedDistanceMatrix all =
+        analysis::parse_distance_csv(cli::read_file(args->distances), args->distances);
+    analysis::NamedDistanceMatrix D;
+    try {
+      D = analysis::restrict_distance_matrix(all, names);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument(args->distances + ": " + e.what() + " (a motion of " + args->manifest + ")");
+    }
+    const int n = static_cast<int>(names.size());
+    if (o.k < 1 || o.k > n)
+      throw InvalidArgument("--k " + std::to_string(o.k) + " must be in [1, " + std::to_string(n) + "] for " +
+                            std::to_string(n) + " motions");
+    if (o.pca_components < 1 || o.pca_components > n)
+      throw InvalidArgument("--pca " + std::to_string(o.pca_components) + " must be in [1, " + std::to_string(n) +
+                            "] for " + std::to_string(n) + " motions");
+    if (o.mds_dimensions < 1 || o.mds_dimensions > n)
+      throw InvalidArgument("--mds-dims " + std::to_string(o.mds_dimensions) + " must be in [1, " +
+                            std::to_string(n) + "]");
+    const std::vector<int> truth = analysis::encode_labels(label_names);
+    const analysis::AnalysisReport r = analysis::analyze_distance_matrix(D.values, truth, o);
+
+    json j;
+    j["distances"] = args->distances;
+    j["manifest"] = args->manifest;
+    j["motions"] = names;
+    j["labels"] = label_names;
+    j["true_labels"] = truth;
+    j["options"] = {{"pca", o.pca_components}, {"k", o.k}, {"init", init_name}, {"seed", o.seed},
+                    {"mds_dimensions", o.mds_dimensions}};
+    j["raw"] = matrix_json(r.raw, names, init_name);
+    j["pca_cosine"] = matrix_json(r.pca_cosine, names, init_name);
+    cli::write_file(args->out, j.dump(1) + "\n");
+  });
+});
+
+}  // namespace

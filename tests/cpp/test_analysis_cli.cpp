@@ -1,0 +1,152 @@
+// `lieshape analyze` end to end: the report on the thesis's DP depth-10 matrix against the sklearn
+// oracle numbers (see test_analysis_reference.cpp for their provenance), the report on the small
+// oracle matrix against the library, and clear errors for bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "analysis/analysis_pipeline.hpp"
+#include "analysis/distance_csv.hpp"
+#include "test_analysis_fixture.hpp"
+#include "test_support.hpp"
+
+using namespace lieshape;
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(LIESHAPE_CLI_PATH) + " " + args + " 2>&1";
+  CliRun r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  r.status = pclose(p);
+  return r;
+}
+
+std::string temp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "lieshape_test_analysis_cli";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string temp_file(const std::string& name, const std::string& contents) {
+  const std::string path = temp_path(name);
+  std::ofstream(path) << contents;
+  return path;
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The 14 oracle points as a named CSV and a manifest whose labels are kTrue; motion i is "m<i>.amc".
+struct SmallStudy {
+  std::string csv, manifest;
+};
+
+SmallStudy small_study() {
+  analysis::NamedDistanceMatrix m;
+  m.values = testana::euclidean_oracle_matrix();
+  std::string manifest = "label\tamc\tasf\tstart\tend\n";
+  for (int i = 0; i < 14; ++i) {
+    m.names.push_back("m" + std::to_string(i) + ".amc");
+    manifest += "group " + std::to_string(oracle::kTrue[i]) + "\tsub/m" + std::to_string(i) + ".amc\tsub/s.asf\t0\t10\n";
+  }
+  return {temp_file("small.csv", analysis::write_distance_csv(m)), temp_file("small.tsv", manifest)};
+}
+
+#define REQUIRE_CLI() \
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH
+
+}  // namespace
+
+TEST(AnalyzeCli, ThesisDpDepth10ReportMatchesSklearnOracle) {
+  REQUIRE_CLI();
+  LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
+  LIESHAPE_SHARED_FILE(csv, "reference/thesis/dp_depth10.csv");
+  const std::string out = temp_path("dp10.json");
+  const CliRun r = run("analyze " + csv + " --manifest " + manifest + " --pca 4 --k 5 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = read_json(out);
+  ASSERT_EQ(j["motions"].size(), 35u);
+  EXPECT_EQ(j["motions"][0], "16_05.amc");
+  EXPECT_EQ(j["labels"][34], "Climb Stairs");
+  EXPECT_NEAR(j["raw"]["silhouette_true_labels"].get<double>(), 0.14716307771691126, 1e-12);
+  EXPECT_NEAR(j["pca_cosine"]["silhouette_true_labels"].get<double>(), 0.79560015163757014, 1e-9);
+  EXPECT_NEAR(j["raw"]["kmedoids_exhaustive"]["adjusted_rand_index"].get<double>(), 0.78607382550335569, 1e-12);
+  EXPECT_NEAR(j["pca_cosine"]["kmedoids_exhaustive"]["adjusted_rand_index"].get<double>(), 0.94994700270875043, 1e-12);
+  EXPECT_EQ(j["raw"]["kmedoids"]["labels"].size(), 35u);
+  EXPECT_EQ(j["raw"]["kmedoids"]["medoids"].size(), 5u);
+  ASSERT_EQ(j["raw"]["cmds"]["coordinates"].size(), 35u);
+  EXPECT_EQ(j["raw"]["cmds"]["coordinates"][0].size(), 2u);
+  EXPECT_LT(j["raw"]["cmds"]["most_negative_eigenvalue"].get<double>(), 0.0);  // DP distance: not Euclidean
+}
+
+TEST(AnalyzeCli, ReportEqualsTheLibraryPipeline) {
+  REQUIRE_CLI();
+  const SmallStudy s = small_study();
+  const std::string out = temp_path("small.json");
+  const CliRun r = run("analyze " + s.csv + " --manifest " + s.manifest + " --pca 3 --k 4 --seed 9 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = read_json(out);
+  analysis::AnalysisOptions o;
+  o.pca_components = 3;
+  o.k = 4;
+  o.init = analysis::KMedoidsInit::Random;  // --seed without --init
+  o.seed = 9;
+  const analysis::AnalysisReport expected =
+      analysis::analyze_distance_matrix(testana::euclidean_oracle_matrix(), testana::labels(oracle::kTrue), o);
+  EXPECT_EQ(j["options"]["init"], "random");
+  EXPECT_NEAR(j["raw"]["silhouette_true_labels"].get<double>(), oracle::kSilTrue[0], 1e-12);
+  EXPECT_EQ(j["raw"]["kmedoids"]["labels"].get<std::vector<int>>(), expected.raw.fasterpam.clustering.labels);
+  EXPECT_EQ(j["pca_cosine"]["kmedoids"]["medoid_indices"].get<std::vector<int>>(),
+            expected.pca_cosine.fasterpam.clustering.medoids);
+  EXPECT_EQ(j["raw"]["kmedoids_exhaustive"]["medoids"],
+            (std::vector<std::string>{"m2.amc", "m5.amc", "m9.amc", "m13.amc"}));  // kPamDk4Medoids
+  EXPECT_NEAR(j["raw"]["cmds"]["coordinates"][3][1].get<double>(), expected.raw.mds.coordinates(3, 1), 1e-12);
+}
+
+TEST(AnalyzeCli, BadInputGetsClearErrors) {
+  REQUIRE_CLI();
+  const SmallStudy s = small_study();
+  auto expect_error = [](const std::string& args, const std::string& needle) {
+    const CliRun r = run(args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_NE(r.out.find(needle), std::string::npos) << args << "\n" << r.out;
+  };
+  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --k 0 --out -", "--k 0 must be in [1, 14]");
+  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --k 15 --out -", "--k 15 must be in [1, 14]");
+  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --pca 20 --out -", "--pca 20 must be in [1, 14]");
+  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --init kmeans++ --out -", "unknown --init");
+  const std::string extra = temp_file("extra.tsv", "label\tamc\tasf\tstart\tend\nA\tm1.amc\ts.asf\t0\t5\n"
+                                                   "B\tx/unknown.amc\ts.asf\t0\t5\nA\tm2.amc\ts.asf\t0\t5\n");
+  expect_error("analyze " + s.csv + " --manifest " + extra + " --out -", "no motion named 'unknown.amc'");
+  const std::string bad_csv = temp_file("bad.csv", "motion,a.amc,b.amc\na.amc,0,1\nb.amc,1,zero\n");
+  expect_error("analyze " + bad_csv + " --manifest " + s.manifest + " --out -",
+               "bad.csv:3: column 3 (b.amc): 'zero' is not a number");
+  const std::string asym = temp_file("asym.csv", "motion,a.amc,b.amc\na.amc,0,1\nb.amc,2,0\n");
+  expect_error("analyze " + asym + " --manifest " + s.manifest + " --out -", "not symmetric");
+  const std::string bad_manifest = temp_file("bad.tsv", "label\tamc\n");
+  expect_error("analyze " + s.csv + " --manifest " + bad_manifest + " --out -", "bad.tsv:1");
+  expect_error("analyze " + temp_path("missing.csv") + " --manifest " + s.manifest + " --out -", "cannot open");
+  // A single label: the silhouette is undefined and reported as null, not a made-up number.
+  std::string one = "label\tamc\tasf\tstart\tend\n";
+  for (int i = 0; i < 14; ++i) one += "all\tm" + std::to_string(i) + ".amc\ts.asf\t0\t5\n";
+  const std::string out = temp_path("one.json");
+  const CliRun r = run("analyze " + s.csv + " --manifest " + temp_file("one.tsv", one) + " --k 3 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(read_json(out)["raw"]["silhouette_true_labels"].is_null());
+}
