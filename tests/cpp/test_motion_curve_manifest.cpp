@@ -1,0 +1,85 @@
+// Manifest TSV parsing: fields, paths, ranges, AMC names, and errors naming line and field.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "mocap/manifest.hpp"
+#include "test_asf_amc_data.hpp"
+
+using namespace lieshape;
+using namespace lieshape::mocap;
+
+namespace {
+const char* const kManifest =
+    "label\tamc\tasf\tstart\tend\r\n"                                  // 1
+    "# a comment\r\n"                                                  // 2
+    "Forward Jump\tsubjects/16/16_05.amc\tsubjects/16/16.asf\t90\t220\r\n"  // 3
+    "\r\n"                                                             // 4
+    "Walk\t 16_15.amc \t16.asf\t0\t130\r\n";                           // 5
+
+std::string with_line(const std::string& extra) {
+  return std::string("label\tamc\tasf\tstart\tend\n") + "Walk\ta/1.amc\ta/1.asf\t0\t10\n" + extra + "\n";
+}
+}  // namespace
+
+TEST(Manifest, ParsesRowsWithLabelsContainingSpacesAndCrlf) {
+  const auto rows = parse_manifest(kManifest, "m.tsv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].label, "Forward Jump");
+  EXPECT_EQ(rows[0].amc, "subjects/16/16_05.amc");
+  EXPECT_EQ(rows[0].asf, "subjects/16/16.asf");
+  EXPECT_EQ(rows[0].range.start, 90);
+  EXPECT_EQ(rows[0].range.end, 220);
+  EXPECT_EQ(rows[0].range.size(), 130);
+  EXPECT_EQ(rows[0].line, 3);
+  EXPECT_EQ(rows[0].name(), "16_05.amc");
+  EXPECT_EQ(rows[1].amc, "16_15.amc");  // trimmed
+  EXPECT_EQ(rows[1].name(), "16_15.amc");
+  EXPECT_EQ(rows[1].line, 5);
+}
+
+TEST(Manifest, MalformedManifestsNameLineAndField) {
+  struct Case {
+    const char* what;
+    std::string text;
+    int line;
+    const char* field;
+  };
+  const std::vector<Case> cases = {
+      {"no header", "Walk\ta.amc\ta.asf\t0\t10\n", 1, "header"},
+      {"space-separated header", "label amc asf start end\n", 1, "header"},
+      {"empty", "", 0, "header"},
+      {"header only", "label\tamc\tasf\tstart\tend\n", 1, "row"},
+      {"missing columns", with_line("Walk\tb.amc\tb.asf\t0"), 3, "end"},
+      {"missing asf", with_line("Walk\tb.amc"), 3, "asf"},
+      {"extra column", with_line("Walk\tb.amc\tb.asf\t0\t10\t5"), 3, "row"},
+      {"empty label", with_line("\tb.amc\tb.asf\t0\t10"), 3, "label"},
+      {"non-integer start", with_line("Walk\tb.amc\tb.asf\tzero\t10"), 3, "start"},
+      {"fractional end", with_line("Walk\tb.amc\tb.asf\t0\t10.5"), 3, "end"},
+      {"negative start", with_line("Walk\tb.amc\tb.asf\t-5\t10"), 3, "start"},
+      {"start equals end", with_line("Walk\tb.amc\tb.asf\t10\t10"), 3, "end"},
+      {"start after end", with_line("Walk\tb.amc\tb.asf\t20\t10"), 3, "end"},
+      {"duplicate AMC name", with_line("Run\tother/1.amc\tother/1.asf\t0\t10"), 3, "amc"},
+  };
+  for (const Case& c : cases) {
+    try {
+      parse_manifest(c.text, "bad.tsv");
+      ADD_FAILURE() << c.what << ": no error";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.file(), "bad.tsv") << c.what;
+      EXPECT_EQ(e.line(), c.line) << c.what << ": " << e.what();
+      EXPECT_NE(e.field().find(c.field), std::string::npos) << c.what << ": " << e.what();
+    }
+  }
+  EXPECT_THROW(parse_manifest(with_line("Run\tb.amc\tb.asf\t0\t10"), "m.tsv", 1), ParseError);
+}
+
+TEST(Manifest, ReadsTheThesisManifest) {
+  MOCAP_SHARED_TEXT("data/cmu/thesis_motions.tsv", text);
+  const auto rows = parse_manifest(text, "thesis_motions.tsv");
+  EXPECT_GT(rows.size(), 0u);
+  for (const auto& r : rows) {
+    EXPECT_GE(r.range.start, 0);
+    EXPECT_GT(r.range.end, r.range.start);
+    EXPECT_EQ(r.name().find('/'), std::string::npos);
+  }
+}
