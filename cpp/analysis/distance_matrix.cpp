@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
@@ -26,7 +27,8 @@ struct Job {
   int n = 0;
   const PairDistance* pair = nullptr;
   const DistanceMatrixOptions* options = nullptr;
-  std::vector<int> row_of, col_of;  // pair number -> (i, j)
+  std::vector<std::size_t> row_start;  // number of the first pair (i, i+1) of row i; O(n) memory
+  std::size_t total = 0;
   RowMatrix* out = nullptr;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
@@ -35,8 +37,14 @@ struct Job {
   std::exception_ptr error;
   bool cancelled = false;
 
+  // Pair number p -> (i, j) by binary search in row_start.
+  std::pair<int, int> pair_at(std::size_t p) const {
+    const auto it = std::upper_bound(row_start.begin(), row_start.end(), p);
+    const int i = static_cast<int>(it - row_start.begin()) - 1;
+    return {i, i + 1 + static_cast<int>(p - row_start[static_cast<std::size_t>(i)])};
+  }
+
   void work() {
-    const std::size_t total = row_of.size();
     while (!stop.load(std::memory_order_relaxed)) {
       if (options->cancel && options->cancel->load()) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -46,7 +54,7 @@ struct Job {
       }
       const std::size_t p = next.fetch_add(1);
       if (p >= total) return;
-      const int i = row_of[p], j = col_of[p];
+      const auto [i, j] = pair_at(p);
       try {
         const double d = (*pair)(i, j);
         if (!std::isfinite(d) || d < 0.0)
@@ -89,14 +97,13 @@ RowMatrix distance_matrix(int n, const PairDistance& pair, const DistanceMatrixO
   job.pair = &pair;
   job.options = &options;
   job.out = &D;
-  const std::size_t total = static_cast<std::size_t>(n) * static_cast<std::size_t>(n > 0 ? n - 1 : 0) / 2;
-  job.row_of.reserve(total);
-  job.col_of.reserve(total);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      job.row_of.push_back(i);
-      job.col_of.push_back(j);
-    }
+  job.row_start.resize(static_cast<std::size_t>(n > 1 ? n - 1 : 0));
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < job.row_start.size(); ++i) {
+    job.row_start[i] = total;
+    total += static_cast<std::size_t>(n) - 1 - i;
+  }
+  job.total = total;
 
   int threads = options.threads;
 #ifdef LIESHAPE_NO_THREADS
