@@ -24,4 +24,5 @@ cmake --build build-wasm -j"$(nproc)"
 echo "== TypeScript package + Vitest (tests/js; compares wasm with build/bin/lieshape)"
 npm run --silent build:ts
 npx vitest run
+scripts/fuzz.sh  # libFuzzer: ASF/AMC parsers, FUZZ_SECONDS each (default 30)
 echo "all test suites passed"

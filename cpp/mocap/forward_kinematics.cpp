@@ -71,6 +71,9 @@ std::vector<BonePose> forward_kinematics(const Skeleton& skeleton,
     }
     pose.end = bone.parent < 0 ? pose.start
                                : Vector3(pose.start + s * (bone.length + l) * (pose.rotation * bone.direction));
+    if (!pose.start.allFinite() || !pose.end.allFinite())
+      throw InvalidArgument("forward_kinematics: position of bone '" + bone.name +
+                            "' overflows (translation or length values too large)");
   }
   return poses;
 }
