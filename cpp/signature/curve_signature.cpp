@@ -1,5 +1,6 @@
 #include "signature/curve_signature.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -9,19 +10,32 @@
 
 namespace lieshape::signature {
 
-RowMatrix curve_path_increments(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
+namespace {
+
+/// The increments of the signature path and the largest norm of its points (for rounding bounds).
+RowMatrix path_increments(const curve::DiscreteCurve& c, const CurveSignatureOptions& options,
+                          double& point_scale) {
   options.metric.validate();
   if (options.level < 1)
     throw InvalidArgument("signature truncation level must be >= 1, got " + std::to_string(options.level));
   RowMatrix eta = curve::right_log_derivative(curve::right_translate_to_identity(c));  // (3.4), c*
   options.metric.apply(c.group(), eta);
   if (options.input == LogSignatureInput::ThesisVelocityPoints) {
+    point_scale = eta.rowwise().norm().maxCoeff();
     if (eta.rows() < 2) return RowMatrix(0, eta.cols());
     return eta.bottomRows(eta.rows() - 1) - eta.topRows(eta.rows() - 1);
   }
   const VectorXd& s = c.grid();
   for (Eigen::Index k = 0; k < eta.rows(); ++k) eta.row(k) *= s[k + 1] - s[k];  // (4.12)-(4.13)
+  point_scale = 0.0;  // the path starts at 0; its points are bounded by its length
   return eta;
+}
+
+}  // namespace
+
+RowMatrix curve_path_increments(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
+  double point_scale = 0.0;
+  return path_increments(c, options, point_scale);
 }
 
 TruncatedTensor curve_signature(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
@@ -33,6 +47,29 @@ TruncatedTensor curve_signature(const curve::DiscreteCurve& c, const CurveSignat
 VectorXd curve_log_signature(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
   return log_signature_of_signature(curve_signature(c, options));
 }
+
+namespace {
+
+/// LS(c*)/|LS(c*)| for (4.28). A log-signature that is zero up to rounding (|LS| below 1e-12 of
+/// max(l, l^L), l = length of the path + largest norm of its points, which bounds level m by l^m
+/// and the rounding of the increments by eps l) cannot be normalised: InvalidArgument naming
+/// `what` instead of a direction made of rounding noise.
+VectorXd normalized_log_signature(const curve::DiscreteCurve& c, const CurveSignatureOptions& options,
+                                  const std::string& what) {
+  double point_scale = 0.0;
+  const RowMatrix inc = path_increments(c, options, point_scale);
+  const VectorXd ls = log_signature_of_signature(increments_signature(inc, c.group().dim(), options.level));
+  const double length = inc.rowwise().norm().sum() + point_scale;
+  const double norm = ls.norm();
+  const double noise = 1e-12 * std::max(length, std::pow(length, options.level));
+  if (!std::isfinite(norm) || norm <= noise)
+    throw InvalidArgument("d_sig* (4.28): the log-signature of " + what + " is zero up to rounding (norm " +
+                          std::to_string(norm) + ", path scale " + std::to_string(length) +
+                          "); the normalised distance is undefined");
+  return ls / norm;
+}
+
+}  // namespace
 
 double normalized_signature_distance(const VectorXd& a, const VectorXd& b) {
   if (a.size() != b.size())
@@ -51,7 +88,9 @@ double signature_distance(const curve::DiscreteCurve& c1, const curve::DiscreteC
                           const CurveSignatureOptions& options) {
   if (c1.group() != c2.group())
     throw DimensionMismatch("d_sig* (4.28): curves in " + c1.group().name() + " and " + c2.group().name());
-  return normalized_signature_distance(curve_log_signature(c1, options), curve_log_signature(c2, options));
+  return (normalized_log_signature(c1, options, "the first curve") -
+          normalized_log_signature(c2, options, "the second curve"))
+      .norm();
 }
 
 RowMatrix signature_distance_matrix(const std::vector<curve::DiscreteCurve>& curves,
@@ -64,12 +103,7 @@ RowMatrix signature_distance_matrix(const std::vector<curve::DiscreteCurve>& cur
     if (c.group() != curves.front().group())
       throw DimensionMismatch("d_sig* matrix: curve " + std::to_string(i) + " is in " + c.group().name() +
                               ", curve 0 in " + curves.front().group().name());
-    VectorXd a = curve_log_signature(c, options);
-    const double na = a.norm();
-    if (!(std::isfinite(na) && na > 0.0))
-      throw InvalidArgument("d_sig* matrix: log-signature of curve " + std::to_string(i) +
-                            " is zero or not finite; the normalised distance (4.28) is undefined");
-    normalized.push_back(a / na);
+    normalized.push_back(normalized_log_signature(c, options, "curve " + std::to_string(i)));
   }
   RowMatrix D = RowMatrix::Zero(n, n);
   for (Eigen::Index i = 0; i < n; ++i)

@@ -14,7 +14,9 @@
 ///    `metric.rotation_weight` = w the rotational coordinates are multiplied by sqrt(w) first
 ///    (algebra_metric.hpp; w = 2 is the Frobenius weighting of SE(3), 2.45). Default w = 1.
 ///  - d_sig*(c1, c2) = || a/|a| - b/|b| ||_2 with a, b the Lyndon log-signatures (4.28); it is
-///    undefined (InvalidArgument) when a log-signature is zero (e.g. a constant curve).
+///    undefined (InvalidArgument) when a log-signature is zero up to rounding (a constant curve,
+///    or in the thesis mode a curve with constant velocity): |LS| <= 1e-12 max(l, l^L), l the
+///    length of the path plus the largest norm of its points.
 #include <vector>
 
 #include "core/types.hpp"
