@@ -31,7 +31,10 @@ else()
 endif()
 
 if(LIESHAPE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 keeps sanitized test runs fast enough for CI; heavy tests shrink their workload when
+  # LIESHAPE_UNDER_SANITIZER is defined.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_definitions(LIESHAPE_UNDER_SANITIZER=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

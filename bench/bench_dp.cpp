@@ -38,7 +38,7 @@ void BM_AlignDp(benchmark::State& state) {
   align::AlignmentOptions opt;
   opt.dp.depth = depth;
   if (thesis) {
-    opt.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::frobenius(), 1e-6};
+    opt.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 1e-6, lie::AlgebraMetric::frobenius()};
     opt.dp = {depth, align::DpEnergy::SumOfNorms, 1e-9, true};
   }
   for (auto _ : state) benchmark::DoNotOptimize(align::align_dp(a, b, opt).distance);

@@ -7,23 +7,33 @@
 namespace lieshape::srvt {
 
 namespace {
-// Scales `block` to block / sqrt(||block||) in place (3.8).
-template <typename Block>
-void normalise(Block&& block, double zero_tolerance) {
-  const double root = std::sqrt(block.norm());
-  if (root > zero_tolerance) block /= root;
+// Norm of one block (a factor's coordinates, or a whole row) of an unweighted tangent vector.
+double block_norm(const ProductGroup& group, const AlgebraMetric& m, const double* v, int factors) {
+  const int d = group.factor_dim();
+  double sum = 0.0;
+  for (int i = 0; i < factors; ++i, v += d) {
+    sum += m.rotation_weight * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (d == 6) sum += v[3] * v[3] + v[4] * v[4] + v[5] * v[5];
+  }
+  return std::sqrt(sum);
 }
-// Scales `block` to block * ||block|| in place (inverse of normalise for untouched blocks).
-template <typename Block>
-void denormalise(Block&& block, double zero_tolerance) {
-  const double norm = block.norm();
-  if (norm > zero_tolerance) block *= norm;
+
+// Calls f(offset, factors) for each normalisation block of a row.
+template <typename F>
+void for_each_block(const ProductGroup& group, SrvtNormalization normalization, F&& f) {
+  if (normalization == SrvtNormalization::Product) {
+    f(0, group.factors);
+  } else {
+    for (int i = 0; i < group.factors; ++i) f(i * group.factor_dim(), 1);
+  }
 }
 }  // namespace
 
 Srvt srvt_from_velocities(const ProductGroup& group, const VectorXd& grid, const RowMatrix& eta,
                           const SrvtOptions& options) {
   options.metric.validate();
+  const AlgebraMetric& norm_metric = options.normalization_metric.value_or(options.metric);
+  norm_metric.validate();
   if (!(options.zero_tolerance >= 0.0 && options.zero_tolerance < 1.0))
     throw InvalidArgument("SRVT zero_tolerance must be in [0, 1), got " +
                           std::to_string(options.zero_tolerance));
@@ -33,16 +43,14 @@ Srvt srvt_from_velocities(const ProductGroup& group, const VectorXd& grid, const
                             std::to_string(grid.size() - 1) + "x" + std::to_string(group.dim()));
   if (!eta.allFinite()) throw InvalidArgument("SRVT input has a non-finite velocity");
   Srvt out{group, grid, eta, options};
-  options.metric.apply(group, out.q);
   const int d = group.factor_dim();
   for (Eigen::Index k = 0; k < out.q.rows(); ++k) {
-    if (options.normalization == SrvtNormalization::Product) {
-      normalise(out.q.row(k), options.zero_tolerance);
-    } else {
-      for (int i = 0; i < group.factors; ++i)
-        normalise(out.q.row(k).segment(d * i, d), options.zero_tolerance);
-    }
+    for_each_block(group, options.normalization, [&](int offset, int factors) {
+      const double root = std::sqrt(block_norm(group, norm_metric, &eta(k, offset), factors));
+      if (root > options.zero_tolerance) out.q.row(k).segment(offset, factors * d) /= root;  // (3.8)
+    });
   }
+  options.metric.apply(group, out.q);
   return out;
 }
 
@@ -52,17 +60,16 @@ Srvt srvt(const DiscreteCurve& c, const SrvtOptions& options) {
 
 RowMatrix velocities_from_srvt(const Srvt& q) {
   RowMatrix eta = q.q;
+  q.options.metric.apply(q.group, eta, /*inverse=*/true);  // u = W^{-1} q
+  const AlgebraMetric& norm_metric = q.options.normalization_metric.value_or(q.options.metric);
   const int d = q.group.factor_dim();
-  // A scaled block has ||q|| = sqrt||eta|| > tol; an unscaled one ||q|| = ||eta|| <= tol^2 < tol.
-  const double tol = q.options.zero_tolerance;
+  // A scaled block has N(u) = sqrt N(eta) > tol; an unscaled one N(u) = N(eta) <= tol^2 < tol.
   for (Eigen::Index k = 0; k < eta.rows(); ++k) {
-    if (q.options.normalization == SrvtNormalization::Product) {
-      denormalise(eta.row(k), tol);
-    } else {
-      for (int i = 0; i < q.group.factors; ++i) denormalise(eta.row(k).segment(d * i, d), tol);
-    }
+    for_each_block(q.group, q.options.normalization, [&](int offset, int factors) {
+      const double n = block_norm(q.group, norm_metric, &eta(k, offset), factors);
+      if (n > q.options.zero_tolerance) eta.row(k).segment(offset, factors * d) *= n;
+    });
   }
-  q.options.metric.apply(q.group, eta, /*inverse=*/true);
   return eta;
 }
 

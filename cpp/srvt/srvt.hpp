@@ -9,9 +9,13 @@
 ///  - Normalisation Product (2.12, 3.8): q_k = eta_k / sqrt(||eta_k||) over all of G^n.
 ///    Normalisation PerFactor: each factor's block on its own, q_{k,i} = eta_{k,i}/sqrt(||eta_{k,i}||)
 ///    (what the thesis's code does for motion capture, with the Frobenius metric).
+///  - With a separate normalization_metric N, q = W eta / sqrt(N(eta)) (W: weighted coordinates
+///    of `metric`); the inverse is eta = u N(u) with u = W^{-1} q.
 ///  - Zero velocity: a block whose sqrt(norm) is <= zero_tolerance is left unscaled (the thesis's
 ///    code uses 1e-6); with the default 0 only exact zeros are, so q = 0 where eta = 0 and no
 ///    division by zero happens.
+#include <optional>
+
 #include "core/types.hpp"
 #include "curve/discrete_curve.hpp"
 #include "lie/algebra_metric.hpp"
@@ -26,8 +30,13 @@ enum class SrvtNormalization { Product, PerFactor };
 
 struct SrvtOptions {
   SrvtNormalization normalization = SrvtNormalization::Product;
+  /// The metric of the L2 distances: q is stored in its weighted coordinates.
   AlgebraMetric metric = AlgebraMetric::euclidean();
   double zero_tolerance = 0.0;
+  /// The norm used in the division q = eta / sqrt(||eta||) when it differs from `metric`.
+  /// The thesis's code divides by the Frobenius norm but compares vee coordinates Euclidean-ly:
+  /// metric = euclidean(), normalization_metric = frobenius(). Unset: `metric`.
+  std::optional<AlgebraMetric> normalization_metric;
 };
 
 /// A piecewise-constant SRVT: q.row(k) holds on [grid[k], grid[k+1]).

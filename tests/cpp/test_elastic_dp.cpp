@@ -88,7 +88,7 @@ TEST(ElasticDp, MatchesBruteForce) {
 TEST(ElasticDp, ThesisQuirksMatchLiteralPortOfThesisCode) {
   std::mt19937_64 rng(52);
   const ProductGroup g{GroupKind::SO3, 3};
-  const srvt::SrvtOptions so{SrvtNormalization::PerFactor, lie::AlgebraMetric::frobenius(), 1e-6};
+  const srvt::SrvtOptions so{SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 1e-6, lie::AlgebraMetric::frobenius()};
   for (int n : {8, 14}) {
     const DiscreteCurve c1 = testutil::random_curve(rng, g, n + 1), c2 = testutil::random_curve(rng, g, n + 1);
     const srvt::Srvt q1 = srvt::srvt(c1, so), q2 = srvt::srvt(c2, so);

@@ -26,7 +26,10 @@ double curve_distance(const DiscreteCurve& a, const DiscreteCurve& b) {
 std::vector<SrvtOptions> all_options() {
   std::vector<SrvtOptions> out;
   for (auto norm : {SrvtNormalization::Product, SrvtNormalization::PerFactor})
-    for (double w : {1.0, 2.0, 4.0}) out.push_back({norm, lie::AlgebraMetric{w}, 0.0});
+    for (double w : {1.0, 2.0, 4.0}) out.push_back({norm, lie::AlgebraMetric{w}, 0.0, std::nullopt});
+  // The thesis's code: divide by the Frobenius norm, compare Euclidean vee coordinates.
+  out.push_back({SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, lie::AlgebraMetric::frobenius()});
+  out.push_back({SrvtNormalization::Product, lie::AlgebraMetric{4.0}, 0.0, lie::AlgebraMetric{1.0}});
   return out;
 }
 }  // namespace
@@ -51,6 +54,22 @@ TEST(Srvt, DefinitionProductAndPerFactor) {
       EXPECT_LT((qf.q.row(k).segment<6>(6 * i).transpose() - block / std::sqrt(block.norm())).norm(), 1e-12);
     }
   }
+}
+
+TEST(Srvt, SeparateNormalizationMetric) {
+  // q = eta / sqrt(||eta||_F) in vee coordinates, as the thesis's SRVT_single_rotation + vee.
+  std::mt19937_64 rng(46);
+  const ProductGroup g{GroupKind::SO3, 2};
+  const DiscreteCurve c = testutil::random_curve(rng, g, 8);
+  const RowMatrix eta = curve::right_log_derivative(c);
+  const Srvt q = srvt::srvt(c, {SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 1e-6,
+                                lie::AlgebraMetric::frobenius()});
+  for (int k = 0; k < 7; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector3d e = eta.row(k).segment<3>(3 * i).transpose();
+      const double frob = lie::hat(e).norm();  // Frobenius norm of the skew matrix
+      EXPECT_LT((q.q.row(k).segment<3>(3 * i).transpose() - e / std::sqrt(frob)).norm(), 1e-13);
+    }
 }
 
 TEST(Srvt, InverseReconstructsCurve) {
@@ -92,14 +111,14 @@ TEST(Srvt, ZeroVelocitySegmentsStayFinite) {
     EXPECT_TRUE(qz.q.allFinite());
   }
   // The thesis's code leaves blocks with sqrt||eta|| < 1e-6 unscaled.
-  SrvtOptions thesis{SrvtNormalization::PerFactor, lie::AlgebraMetric::frobenius(), 1e-6};
+  SrvtOptions thesis{SrvtNormalization::PerFactor, lie::AlgebraMetric::frobenius(), 1e-6, std::nullopt};
   RowMatrix eta = RowMatrix::Zero(1, 6);
   eta(0, 0) = 1e-14;  // sqrt(sqrt(2) 1e-14) ~ 1.2e-7 < 1e-6
   eta(0, 3) = 1.0;
   const Srvt q = srvt_from_velocities(g, curve::uniform_grid(2), eta, thesis);
   EXPECT_NEAR(q.q(0, 0), std::sqrt(2.0) * 1e-14, 1e-28);
   EXPECT_NEAR(q.q(0, 3), std::sqrt(2.0) / std::pow(2.0, 0.25), 1e-15);
-  EXPECT_THROW(srvt_from_velocities(g, curve::uniform_grid(2), eta, {SrvtNormalization::Product, {}, 2.0}),
+  EXPECT_THROW(srvt_from_velocities(g, curve::uniform_grid(2), eta, {SrvtNormalization::Product, {}, 2.0, std::nullopt}),
                InvalidArgument);
 }
 

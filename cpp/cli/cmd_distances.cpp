@@ -1,0 +1,117 @@
+// `lieshape distances --manifest FILE.tsv --method dp|logsig [--preset thesis|default] ... --out D.csv`:
+// the distance matrix of a set of motion-capture clips (study/motion_study.hpp), written in the
+// named CSV format of ../shared/reference/thesis/*.csv (analysis/distance_csv.hpp).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <map>
+#include <mutex>
+
+#include "analysis/distance_csv.hpp"
+#include "cli/alignment_options.hpp"
+#include "cli/command_registry.hpp"
+#include "core/error.hpp"
+#include "mocap/manifest.hpp"
+#include "study/motion_study.hpp"
+
+namespace {
+
+using namespace lieshape;
+
+struct DistancesArgs {
+  std::string manifest, method = "dp", preset = "default", curves, out = "-";
+  int level = 3, threads = 0;
+  double pose_scale = 1.0;
+  bool quiet = false;
+  cli::AlignmentFlags flags;
+};
+
+// Applies the flags the user actually gave on top of the preset.
+void apply_overrides(CLI::App& cmd, const DistancesArgs& a, study::StudyOptions& o) {
+  const align::AlignmentOptions given = a.flags.options();
+  auto set = [&](const char* name) { return cmd.get_option(name)->count() > 0; };
+  if (set("--depth")) o.dp.dp.depth = given.dp.depth;
+  if (set("--energy")) o.dp.dp.energy = given.dp.energy;
+  if (set("--lambda")) o.dp.dp.lambda = given.dp.lambda;
+  if (set("--thesis-quirks")) o.dp.dp.thesis_quirks = given.dp.thesis_quirks;
+  if (set("--normalization")) o.dp.srvt.normalization = given.srvt.normalization;
+  if (set("--rotation-weight")) {
+    o.dp.srvt.metric = given.srvt.metric;
+    o.logsig.metric = given.srvt.metric;
+  }
+  if (set("--level")) o.logsig.level = a.level;
+  if (set("--curves")) o.curves = study::parse_curve_kind(a.curves);
+  o.pose_length_scale = a.pose_scale;
+}
+
+// A progress line on stderr about every 5% (and at the end), with an ETA.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet) : quiet_(quiet), start_(std::chrono::steady_clock::now()) {}
+  void operator()(std::size_t done, std::size_t total) {
+    if (quiet_ || total == 0) return;
+    const std::size_t step = std::max<std::size_t>(1, total / 20);
+    if (done % step != 0 && done != total) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+    std::fprintf(stderr, "lieshape distances: %zu/%zu pairs (%.0f%%), %.1f s elapsed, ETA %.1f s\n", done, total,
+                 100.0 * static_cast<double>(done) / static_cast<double>(total), elapsed, eta);
+  }
+
+ private:
+  bool quiet_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+const cli::RegisterCommand reg([](CLI::App& app) {
+  auto args = std::make_shared<DistancesArgs>();
+  CLI::App* cmd = app.add_subcommand("distances", "distance matrix of the motions of a manifest (chapter 5)");
+  cmd->add_option("--manifest", args->manifest, "TSV with header 'label amc asf start end' (paths relative to it)")
+      ->required();
+  cmd->add_option("--method", args->method, "dp or logsig")->capture_default_str();
+  cmd->add_option("--preset", args->preset, "thesis (reproduces the thesis's code) or default")->capture_default_str();
+  cmd->add_option("--curves", args->curves, "override the preset's curves: rotations, thesis or poses");
+  cmd->add_option("--level", args->level, "log-signature truncation level")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--pose-scale", args->pose_scale, "scale of positions in SE(3) pose curves")->capture_default_str();
+  cmd->add_option("--out", args->out, "output CSV ('-' = stdout)")->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
+  args->flags.add_to(*cmd);
+  cmd->callback([args, cmd] {
+    study::StudyOptions options = study::preset(args->preset, study::parse_method(args->method));
+    apply_overrides(*cmd, *args, options);
+
+    const std::string manifest_text = cli::read_file(args->manifest);
+    const std::vector<mocap::ManifestEntry> entries = mocap::parse_manifest(manifest_text, args->manifest);
+    const std::filesystem::path folder = std::filesystem::path(args->manifest).parent_path();
+    std::vector<study::MotionSource> sources;
+    std::map<std::string, std::string> asf_texts;
+    for (const mocap::ManifestEntry& e : entries) {
+      const std::string amc = (folder / e.amc).string(), asf = (folder / e.asf).string();
+      if (!std::filesystem::exists(amc))
+        throw ParseError(args->manifest, e.line, "amc", "file not found: " + amc);
+      if (!std::filesystem::exists(asf))
+        throw ParseError(args->manifest, e.line, "asf", "file not found: " + asf);
+      auto it = asf_texts.find(asf);
+      if (it == asf_texts.end()) it = asf_texts.emplace(asf, cli::read_file(asf)).first;
+      sources.push_back({e.name(), e.label, asf, it->second, amc, cli::read_file(amc), e.range});
+    }
+    const std::vector<curve::DiscreteCurve> curves = study::build_curves(sources, options);
+
+    ProgressPrinter printer(args->quiet);
+    analysis::DistanceMatrixOptions matrix;
+    matrix.threads = args->threads;
+    std::mutex mutex;
+    matrix.progress = [&](std::size_t done, std::size_t total) {
+      std::lock_guard<std::mutex> lock(mutex);
+      printer(done, total);
+    };
+    analysis::NamedDistanceMatrix out;
+    for (const auto& s : sources) out.names.push_back(s.name);
+    out.values = study::distance_matrix(curves, options, matrix, out.names);
+    cli::write_file(args->out, analysis::write_distance_csv(out));
+  });
+});
+
+}  // namespace

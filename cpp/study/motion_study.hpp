@@ -1,0 +1,74 @@
+#pragma once
+/// \file motion_study.hpp
+/// Comparing a set of motion-capture clips (thesis chapter 5): which curve each clip becomes,
+/// which distance is used, and the named presets.
+///
+/// Presets (`preset(name, method)`):
+///  - "thesis": reproduces the thesis's code (../shared/reference/README.md): the 23-slot
+///    SO(3)^23 curves of mocap::thesis_rotation_curve; DP with per-joint SRVT divided by the
+///    Frobenius norm, in vee coordinates (zero tolerance 1e-6), sum-of-norms energy, lambda = 1e-9 and the code's two quirks;
+///    log-signature of the velocities eta_k taken as path points (ThesisVelocityPoints); each DP
+///    pair aligned with the clip whose name sorts first as the first curve.
+///  - "default": our best method (chosen by the measurements in the motion-capture issue):
+///    joint-local rotations C M C^{-1} of every rotating joint (mocap::joint_rotation_curve),
+///    per-joint SRVT in the Euclidean vee norm, squared-L2 DP energy without regulariser, and the
+///    log-signature of the increments (4.13).
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "align/dp_alignment.hpp"
+#include "analysis/distance_matrix.hpp"
+#include "curve/discrete_curve.hpp"
+#include "mocap/motion_curve.hpp"
+#include "signature/curve_signature.hpp"
+
+namespace lieshape::study {
+
+enum class Method { Dp, LogSignature };
+enum class CurveKind {
+  JointRotations,  ///< SO(3)^n, local joint rotations (mocap::joint_rotation_curve)
+  ThesisSlots,     ///< SO(3)^23 as the thesis's code built it
+  JointPoses,      ///< SE(3)^n, world poses from forward kinematics
+};
+
+Method parse_method(const std::string& name);          ///< "dp" | "logsig"
+CurveKind parse_curve_kind(const std::string& name);   ///< "rotations" | "thesis" | "poses"
+
+struct StudyOptions {
+  Method method = Method::Dp;
+  CurveKind curves = CurveKind::JointRotations;
+  align::AlignmentOptions dp;
+  signature::CurveSignatureOptions logsig;
+  /// Position scale for JointPoses (ASF length units -> the unit of the SE(3) translations).
+  double pose_length_scale = 1.0;
+  /// The DP is not symmetric: for i < j it aligns curve j to curve i, unless this is set, when
+  /// the clip whose name sorts first (std::string <) is the first curve -- what the thesis's code
+  /// did (`if key_1 <= key_2` over AMC file names in multiprocess_reparameterization.py).
+  bool first_curve_by_name = false;
+};
+
+/// The named preset ("thesis" or "default") for a method; throws InvalidArgument otherwise.
+StudyOptions preset(const std::string& name, Method method);
+
+/// One clip: its texts (file names for messages) and frame range.
+struct MotionSource {
+  std::string name;      ///< e.g. "16_05.amc"
+  std::string label;
+  std::string asf_file, asf_text;
+  std::string amc_file, amc_text;
+  mocap::FrameRange range;
+};
+
+/// Parses every clip (each distinct ASF text once) and builds its curve. Errors name the file.
+std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
+                                               const StudyOptions& options);
+
+/// The distance matrix of the curves under `options` (DP: each curve prepared once, then
+/// analysis::dp_pair_distance per pair; log-signature: one log-signature per curve, then (4.28)).
+/// `names` (one per curve) is needed only with first_curve_by_name.
+RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
+                          const analysis::DistanceMatrixOptions& matrix = {},
+                          const std::vector<std::string>& names = {});
+
+}  // namespace lieshape::study
