@@ -50,8 +50,8 @@ Motion parse_amc(std::string_view text, const std::string& file, const Skeleton&
     for (size_t b = 0; b < nb; ++b)
       if (!skeleton.bones[b].dofs.empty() && seen_line[b] == 0)
         fail(frame_line, "frame " + std::to_string(frame_number),
-             "frame (line " + std::to_string(frame_line) + ") has no line for bone '" +
-                 skeleton.bones[b].name + "' before " + where + " (line " +
+             "no line for bone '" + skeleton.bones[b].name + "' between the frame number (line " +
+                 std::to_string(frame_line) + ") and " + where + " (line " +
                  std::to_string(next_line) + ")");
     std::fill(seen_line.begin(), seen_line.end(), 0);
   };

@@ -297,6 +297,8 @@ void AsfParser::parse_bone(const Line& begin) {
       const std::string_view name = ln.tokens[1];
       if (name.size() > 256) fail(ln.number, field, "name longer than 256 characters");
       if (text::lower(name) == "root") fail(ln.number, field, "a bone may not be called 'root'");
+      if (name.front() == ':')
+        fail(ln.number, field, "a bone name may not start with ':' (it would read as a keyword)");
       if (sk_.find_bone(name) >= 0)
         fail(ln.number, field, "bone name " + text::quote(name) + " is used twice");
       bone.name = std::string(name);

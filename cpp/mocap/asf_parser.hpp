@@ -6,7 +6,7 @@
 /// lines allowed anywhere):
 ///   :version V        :name N
 ///   :units            then lines `mass M`, `length L`, `angle deg|rad` (default 1, 1, deg)
-///   :documentation    free text up to the next ':' line (kept verbatim)
+///   :documentation    free text up to the next ':' line (kept verbatim, first 64 KiB)
 ///   :root             lines `order <dofs>` (tx ty tz rx ry rz, any subset/order), `axis XYZ`,
 ///                     `position x y z`, `orientation ax ay az`
 ///   :bonedata         blocks `begin ... end`, each with `id`, `name`, `direction x y z`,

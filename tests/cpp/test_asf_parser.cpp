@@ -226,6 +226,7 @@ TEST(AsfParser, MalformedInputNamesLineAndField) {
       {"keyword twice", [&] { return replace_line(base, 22, "length 3"); }, 22, "length of hip"},
       {"duplicated bone name", [&] { return replace_line(base, 30, "name hip"); }, 30, "name"},
       {"bone called root", [&] { return replace_line(base, 30, "name root"); }, 30, "name"},
+      {"bone name like a keyword", [&] { return replace_line(base, 30, "name :knee"); }, 30, "name"},
       {"duplicated id", [&] { return replace_line(base, 29, "id 1"); }, 28, "id of knee"},
       {"bone without name", [&] { return replace_line(base, 39, ""); }, 37, "bonedata"},
       {"bone without direction", [&] { return replace_line(base, 40, ""); }, 37, "bonedata"},
