@@ -199,3 +199,13 @@ TEST(LogSignature, OfOneSegmentIsTheIncrement) {
   EXPECT_LT((ls.head(4) - (p.row(1) - p.row(0)).transpose()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT(ls.tail(ls.size() - 4).cwiseAbs().maxCoeff(), 1e-14);
 }
+
+TEST(LogSignature, LowerTruncationIsAPrefix) {
+  // Lyndon coordinates of level m do not depend on the truncation L >= m (used by 4.31).
+  const RowMatrix p = random_path(9, 3, 17);
+  const VectorXd l5 = log_signature(p, 5);
+  for (int L = 1; L < 5; ++L) {
+    const VectorXd lL = log_signature(p, L);
+    EXPECT_LT((l5.head(lL.size()) - lL).cwiseAbs().maxCoeff(), 1e-13) << L;
+  }
+}
