@@ -1,0 +1,176 @@
+/**
+ * Motion capture (cpp/mocap/): Acclaim ASF/AMC parsing, forward kinematics for skeleton playback,
+ * and the curves of a motion (default SO(3)^n, the thesis preset SO(3)^23, SE(3)^n poses).
+ * Bindings: wasm/bind_mocap.cpp.
+ *
+ * @example
+ * ```ts
+ * const ls = await createLieshape();
+ * using clip = loadMocapClip(ls, asfText, '16.asf', amcText, '16_05.amc');
+ * const curve = clip.curve({ preset: 'thesis', start: 90, end: 220 });
+ * ```
+ * @module
+ */
+import { checked, invalid, LieshapeError } from './errors.js';
+import type { Curve } from './curve.js';
+import type { Lieshape } from './lieshape.js';
+import type { RawModule } from './raw.js';
+
+/** A parsed skeleton (ASF), as plain data. */
+export interface SkeletonInfo {
+  name: string;
+  units: { mass: number; length: number; angle: 'deg' | 'rad' };
+  /** Bone names; bones[0] is the root. */
+  bones: string[];
+  /** Parent index of each bone (-1 for the root). */
+  parents: Int32Array;
+  /** Each bone's dofs in AMC value order ("rx", "ty", "l", ...). */
+  dofs: string[][];
+  /** Metres per file length unit under the CMU reading of `:units length` (0.0254 / length). */
+  metersPerUnit: number;
+}
+
+/** What {@link MocapClip.load} reports. */
+export interface ClipInfo {
+  skeleton: SkeletonInfo;
+  /** Number of frames (frame indices are zero-based). */
+  frames: number;
+  /** The file's number of its first frame (CMU: 1). */
+  firstFrameNumber: number;
+  fullySpecified: boolean;
+}
+
+/** One manifest row (`label amc asf start end`, zero-based end-exclusive frame range). */
+export interface ManifestEntry {
+  label: string;
+  amc: string;
+  asf: string;
+  start: number;
+  end: number;
+  /** 1-based line in the manifest. */
+  line: number;
+  /** The AMC file name without folders. */
+  name: string;
+}
+
+/** Zero-based, end-exclusive frame range; default: the whole clip. */
+export interface FrameRangeOptions {
+  start?: number;
+  end?: number;
+}
+
+/** Which curve a motion becomes (see cpp/mocap/motion_curve.hpp). */
+export type CurvePreset = 'default' | 'thesis' | 'se3';
+
+export interface MotionCurveOptions extends FrameRangeOptions {
+  /** 'default': local joint rotations in SO(3)^n; 'thesis': the thesis's SO(3)^23; 'se3': joint poses. */
+  preset?: CurvePreset;
+  /** For 'se3': metres per file unit (default: the CMU reading). */
+  lengthScale?: number;
+}
+
+export interface JointPositionOptions extends FrameRangeOptions {
+  /** Every stride-th frame (default 1). */
+  stride?: number;
+  /** Multiplies positions (default: metres under the CMU reading). */
+  lengthScale?: number;
+}
+
+interface RawMocapClip {
+  load(asf: string, asfFile: string, amc: string, amcFile: string): ClipInfo | undefined;
+  jointPositions(options: object): Float32Array | undefined;
+  curve(options: object): Curve | undefined;
+  delete(): void;
+}
+
+function mocapRaw(ls: Lieshape): RawModule & {
+  MocapClip: new () => RawMocapClip;
+  parseAsf(text: string, file: string): SkeletonInfo | undefined;
+  parseManifest(text: string, file: string): ManifestEntry[] | undefined;
+} {
+  const raw = ls.raw;
+  if (typeof raw['parseAsf'] !== 'function')
+    throw new LieshapeError('InvalidArgument', 'this lieshape build has no motion-capture bindings (wasm/bind_mocap.cpp)');
+  return raw as never;
+}
+
+function text(v: unknown, what: string): string {
+  if (typeof v !== 'string') invalid(`${what} must be a string`);
+  return v;
+}
+
+/** A skeleton and one motion parsed in wasm. Holds wasm memory until {@link MocapClip.dispose}. */
+export class MocapClip {
+  #raw: RawModule;
+  #clip: RawMocapClip | null;
+  /** Skeleton, frame count, ... */
+  readonly info: ClipInfo;
+
+  /** @internal */
+  constructor(raw: RawModule, clip: RawMocapClip, info: ClipInfo) {
+    this.#raw = raw;
+    this.#clip = clip;
+    this.info = info;
+  }
+
+  #live(): RawMocapClip {
+    if (this.#clip === null) throw new LieshapeError('InvalidArgument', 'this MocapClip has been disposed');
+    return this.#clip;
+  }
+
+  /** Number of frames. */
+  get frames(): number {
+    return this.info.frames;
+  }
+
+  /**
+   * Bone start and end points (forward kinematics) for frames [start, end): a Float32Array of
+   * frames x bones x 6 (start xyz, end xyz), metres by default, CMU global frame (Y up).
+   */
+  jointPositions(options: JointPositionOptions = {}): Float32Array {
+    return checked(this.#raw, this.#live().jointPositions(options));
+  }
+
+  /** The motion's curve on a frame range (one sample per frame, uniform grid). */
+  curve(options: MotionCurveOptions = {}): Curve {
+    return checked(this.#raw, this.#live().curve(options));
+  }
+
+  /** Frees the wasm memory. Idempotent. */
+  dispose(): void {
+    this.#clip?.delete();
+    this.#clip = null;
+  }
+
+  [Symbol.dispose](): void {
+    this.dispose();
+  }
+}
+
+/**
+ * Parses an ASF skeleton and an AMC motion (file names appear in error messages, which name the
+ * line and field: a LieshapeError of kind 'ParseError' with `file`, `line`, `field`).
+ */
+export function loadMocapClip(ls: Lieshape, asfText: string, asfFile: string, amcText: string, amcFile: string): MocapClip {
+  const raw = mocapRaw(ls);
+  const clip = new raw.MocapClip();
+  try {
+    const info = checked(raw, clip.load(text(asfText, 'asfText'), text(asfFile, 'asfFile'), text(amcText, 'amcText'), text(amcFile, 'amcFile')));
+    return new MocapClip(raw, clip, info);
+  } catch (e) {
+    clip.delete();
+    throw e;
+  }
+}
+
+/** Parses an ASF skeleton alone (to validate it early). */
+export function parseAsf(ls: Lieshape, asfText: string, asfFile: string): SkeletonInfo {
+  const raw = mocapRaw(ls);
+  return checked(raw, raw.parseAsf(text(asfText, 'asfText'), text(asfFile, 'asfFile')));
+}
+
+/** Parses a motion manifest TSV (`label amc asf start end`; e.g. thesis_motions.tsv). */
+export function parseManifest(ls: Lieshape, manifestText: string, file: string): ManifestEntry[] {
+  const raw = mocapRaw(ls);
+  return checked(raw, raw.parseManifest(text(manifestText, 'manifestText'), text(file, 'file')));
+}
