@@ -14,11 +14,27 @@
  * @module
  */
 export { createLieshape, init, Lieshape, CurveSet } from './lieshape.js';
-export type { Alignment, Srvt, GroupElement, HeapStats, CreateOptions } from './lieshape.js';
+export type { Alignment, GeodesicAlignment, Srvt, GroupElement, HeapStats, CreateOptions } from './lieshape.js';
 export type { Curve, CurveLayout, GroupKind } from './curve.js';
 export { uniformGrid, normalizeGrid } from './curve.js';
-export type { AlignOptions, SrvtOptions, Energy, Normalization } from './options.js';
-export { DEFAULT_ALIGN_OPTIONS, DEFAULT_SRVT_OPTIONS } from './options.js';
+export type { AlignOptions, GeodesicAlignOptions, SrvtOptions, Energy, Normalization } from './options.js';
+export { DEFAULT_ALIGN_OPTIONS, DEFAULT_GEODESIC_OPTIONS, DEFAULT_SRVT_OPTIONS } from './options.js';
+export { syntheticCurve, syntheticCurveAt, syntheticCurveSet, sineDiffeomorphism, perturbedTimes } from './synthetic.js';
+export type { SyntheticCurveOptions, WarpOptions, Warp, LabeledCurve, SyntheticCurveSet } from './synthetic.js';
+export { MocapClip, loadMocapClip, parseAsf, parseManifest } from './mocap.js';
+export type {
+  SkeletonInfo,
+  ClipInfo,
+  ManifestEntry,
+  FrameRangeOptions,
+  CurvePreset,
+  MotionCurveOptions,
+  JointPositionOptions,
+} from './mocap.js';
+export { logSignature, lyndonWords, wittDimension } from './signature.js';
+export type { LogSignatureOptions, LyndonWords } from './signature.js';
+export { analyzeDistanceMatrix, encodeLabels, featureDistanceMatrix } from './analysis.js';
+export type { Clustering, MatrixAnalysis, AnalysisReport, AnalysisOptions } from './analysis.js';
 export { LieshapeError } from './errors.js';
 export type { LieshapeErrorKind } from './errors.js';
 export type { Matrix } from './raw.js';

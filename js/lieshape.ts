@@ -4,7 +4,15 @@
  */
 import { checked, invalid, LieshapeError } from './errors.js';
 import { type Curve, type CurveLayout, type GroupKind, makeCurve } from './curve.js';
-import { type AlignOptions, DEFAULT_ALIGN_OPTIONS, DEFAULT_SRVT_OPTIONS, type SrvtOptions, withDefaults } from './options.js';
+import {
+  type AlignOptions,
+  DEFAULT_ALIGN_OPTIONS,
+  DEFAULT_GEODESIC_OPTIONS,
+  DEFAULT_SRVT_OPTIONS,
+  type GeodesicAlignOptions,
+  type SrvtOptions,
+  withDefaults,
+} from './options.js';
 import { symmetricMatrix, upperTrianglePairs } from './pairs.js';
 import type { Matrix, RawCurveSet, RawModule } from './raw.js';
 import { instantiateRaw, type WasmSource } from './loader.js';
@@ -27,6 +35,26 @@ export interface Alignment {
   solutionGrid2: Float64Array;
   /** b o phi on a's grid, moved to start at the identity (only with `aligned: true`). */
   aligned?: Curve;
+}
+
+/** The result of {@link Lieshape.alignGeodesic}: h(s_k) ~ g(phi(s_k)). */
+export interface GeodesicAlignment {
+  /** C(phi) (3.44) at the returned phi. */
+  cost: number;
+  /** C(id), before alignment. */
+  identityCost: number;
+  /** h's grid s_k ... */
+  grid: Float64Array;
+  /** ... and phi(s_k). */
+  phi: Float64Array;
+  /** The warp's nodes x_m = m / K and phi(x_m). */
+  nodes: Float64Array;
+  nodeValues: Float64Array;
+  /** Which start gave the best cost, and every start's cost. */
+  bestStart: number;
+  startCosts: Float64Array;
+  /** Residual evaluations over all starts. */
+  evaluations: number;
 }
 
 /** The SRVT of a curve: q_k (row k of `q`, weighted coordinates) on [grid[k], grid[k+1]). */
@@ -232,6 +260,23 @@ export class Lieshape {
   align(a: Curve, b: Curve, options?: AlignOptions): Alignment {
     const o = withDefaults<AlignOptions>(options, DEFAULT_ALIGN_OPTIONS, 'alignment option');
     return checked(this.raw, this.raw.alignDp(a, b, o));
+  }
+
+  /**
+   * Aligns g to h by geodesic interpolation (thesis 3.4): minimises (3.44)
+   * C(phi) = sum_k ||log(g(phi(s_k))^-1 h(s_k))||^2 over monotone piecewise-linear phi with
+   * Levenberg-Marquardt and seeded restarts. With g = c^eq and h = c^eq o phi_j, phi estimates phi_j.
+   */
+  alignGeodesic(g: Curve, h: Curve, options?: GeodesicAlignOptions): GeodesicAlignment {
+    const o = withDefaults<GeodesicAlignOptions>(options, DEFAULT_GEODESIC_OPTIONS, 'geodesic alignment option');
+    if (typeof this.raw['alignGeodesic'] !== 'function')
+      throw new LieshapeError('InvalidArgument', 'this lieshape build has no geodesic alignment binding');
+    return checked(this.raw, this.raw.alignGeodesic(g, h, o));
+  }
+
+  /** C(phi) of (3.44) for phi given on h's grid. */
+  geodesicCost(g: Curve, h: Curve, phi: ArrayLike<number>, rotationWeight = DEFAULT_GEODESIC_OPTIONS.rotationWeight): number {
+    return checked(this.raw, this.raw.geodesicCost(g, h, f64(phi), rotationWeight));
   }
 
   /** d_S*(a, b): the distance of {@link align}. */

@@ -66,3 +66,35 @@ export function withDefaults<T extends object>(options: Partial<T> | undefined, 
   for (const [k, v] of Object.entries(options)) if (v !== undefined) out[k] = v;
   return out as T;
 }
+
+/** Options of the geodesic-interpolation alignment (thesis 3.4, align/geodesic_lm_alignment.hpp). */
+export interface GeodesicAlignOptions {
+  /** K linear pieces of phi (default 20). */
+  pieces?: number;
+  /** Number of starts: phi = id, then random ones (default 4). */
+  restarts?: number;
+  /** Seed of the random starts (default 0). */
+  seed?: number;
+  /** Standard deviation of the random start parameters (default 0.5). */
+  initialSpread?: number;
+  /** Weight of |omega|^2; default 2 (the Frobenius norm of 3.44). */
+  rotationWeight?: number;
+  /** Residual evaluations per start (default 400). */
+  maxEvaluations?: number;
+  /** LM tolerance (default 1e-10). */
+  tolerance?: number;
+  /** 'chain-rule' (default) or 'numerical'. */
+  jacobian?: 'chain-rule' | 'numerical';
+}
+
+/** The defaults of geodesic alignment. */
+export const DEFAULT_GEODESIC_OPTIONS: Readonly<Required<GeodesicAlignOptions>> = Object.freeze({
+  pieces: 20,
+  restarts: 4,
+  seed: 0,
+  initialSpread: 0.5,
+  rotationWeight: 2,
+  maxEvaluations: 400,
+  tolerance: 1e-10,
+  jacobian: 'chain-rule',
+});

@@ -58,6 +58,8 @@ export interface RawModule {
   dP(a: RawCurve, b: RawCurve, options: object): number | undefined;
 
   alignDp(a: RawCurve, b: RawCurve, options: object): RawAlignment | undefined;
+  alignGeodesic(g: RawCurve, h: RawCurve, options: object): import('./lieshape.js').GeodesicAlignment | undefined;
+  geodesicCost(g: RawCurve, h: RawCurve, phi: Float64Array, rotationWeight: number): number | undefined;
 
   CurveSet: new () => RawCurveSet;
 

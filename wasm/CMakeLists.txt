@@ -8,7 +8,7 @@ option(LIESHAPE_WASM_SIMD "Compile the wasm module (and the core) with -msimd128
 # until a throw; Chrome 95+, Firefox 100+, Safari 15.2+, Node 17+) or "js" (-fexceptions,
 # Emscripten's JS-based model: every call that may throw goes through a JS invoke_* wrapper).
 # -fwasm-exceptions overrides the root's -fexceptions for emcc (it wins when both are given).
-set(LIESHAPE_WASM_EXCEPTIONS "js" CACHE STRING "Exception model of the wasm build: wasm or js")
+set(LIESHAPE_WASM_EXCEPTIONS "wasm" CACHE STRING "Exception model of the wasm build: wasm or js")
 set_property(CACHE LIESHAPE_WASM_EXCEPTIONS PROPERTY STRINGS wasm js)
 set(LIESHAPE_WASM_DIST_DIR "${CMAKE_SOURCE_DIR}/dist/wasm" CACHE PATH
     "Where the built lieshape.mjs/.wasm are copied for the npm package")

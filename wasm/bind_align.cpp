@@ -1,7 +1,11 @@
-// Elastic alignment by SRVT + dynamic programming (thesis Algorithm 1, align/dp_alignment.hpp).
+// Alignment of two curves: SRVT + dynamic programming (thesis Algorithm 1, align/dp_alignment.hpp)
+// and geodesic interpolation with Levenberg-Marquardt (3.4, align/geodesic_lm_alignment.hpp).
 #include <emscripten/bind.h>
 
+#include <cmath>
+
 #include "align/dp_alignment.hpp"
+#include "align/geodesic_lm_alignment.hpp"
 #include "binding_options.hpp"
 #include "binding_support.hpp"
 
@@ -33,8 +37,60 @@ val align_dp(val a, val b, val options) {
   return out;
 }
 
+/// {pieces, restarts, seed, initialSpread, rotationWeight (default 2, Frobenius), maxEvaluations,
+///  tolerance, jacobian: "chain-rule"|"numerical"}
+align::GeodesicLmOptions geodesic_options_from_js(const val& o) {
+  align::GeodesicLmOptions g;
+  g.pieces = int_option(o, "pieces", g.pieces);
+  g.restarts = int_option(o, "restarts", g.restarts);
+  const double seed = number_option(o, "seed", 0.0);
+  if (!(seed >= 0) || seed != std::floor(seed) || seed > 9007199254740991.0)
+    throw InvalidArgument("option 'seed' must be an integer in [0, 2^53)");
+  g.seed = static_cast<std::uint64_t>(seed);
+  g.initial_spread = number_option(o, "initialSpread", g.initial_spread);
+  g.metric.rotation_weight = number_option(o, "rotationWeight", g.metric.rotation_weight);
+  g.metric.validate();
+  g.max_evaluations = int_option(o, "maxEvaluations", g.max_evaluations);
+  g.tolerance = number_option(o, "tolerance", g.tolerance);
+  const std::string jacobian = string_option(o, "jacobian", "chain-rule");
+  if (jacobian == "chain-rule") g.jacobian = align::LmJacobian::ChainRule;
+  else if (jacobian == "numerical") g.jacobian = align::LmJacobian::NumericalDiff;
+  else throw InvalidArgument("unknown jacobian '" + jacobian + "' (chain-rule or numerical)");
+  return g;
+}
+
+/// Aligns g to h (h(s_k) ~ g(phi(s_k))) -> {cost, identityCost, grid, phi, nodes, nodeValues,
+/// bestStart, startCosts, evaluations}
+val align_geodesic(val g, val h, val options) {
+  const align::GeodesicLmAlignment r =
+      align::align_geodesic_lm(curve_from_js(g, "curve g"), curve_from_js(h, "curve h"), geodesic_options_from_js(options));
+  val out = val::object();
+  out.set("cost", r.cost);
+  out.set("identityCost", r.identity_cost);
+  out.set("grid", to_float64_array(r.grid));
+  out.set("phi", to_float64_array(r.phi));
+  out.set("nodes", to_float64_array(r.nodes));
+  out.set("nodeValues", to_float64_array(r.node_values));
+  out.set("bestStart", r.best_start);
+  out.set("startCosts", to_float64_array(r.start_costs));
+  out.set("evaluations", static_cast<double>(r.evaluations));
+  return out;
+}
+
+/// C(phi) (3.44) for phi on h's grid.
+val geodesic_cost(val g, val h, val phi, double rotation_weight) {
+  lie::AlgebraMetric metric{rotation_weight};
+  metric.validate();
+  return val(align::geodesic_interpolation_cost(curve_from_js(g, "curve g"), curve_from_js(h, "curve h"),
+                                                to_eigen(phi, "phi"), metric));
+}
+
 }  // namespace
 
-EMSCRIPTEN_BINDINGS(lieshape_align) { emscripten::function("alignDp", guarded<&align_dp>); }
+EMSCRIPTEN_BINDINGS(lieshape_align) {
+  emscripten::function("alignDp", guarded<&align_dp>);
+  emscripten::function("alignGeodesic", guarded<&align_geodesic>);
+  emscripten::function("geodesicCost", guarded<&geodesic_cost>);
+}
 
 }  // namespace lieshape::wasm

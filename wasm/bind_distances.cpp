@@ -1,10 +1,16 @@
 // Pairwise elastic distances over a set of curves: the unit of work of distance matrices, both
 // single-threaded and in the worker pool (js/pool/), so both give bit-identical numbers.
-// The set is a handle (embind class) because converting and validating each curve once per set,
-// rather than once per pair, matters for n^2 pairs; js/ deletes it in a finally block.
+// The set is a handle (embind class) because converting, validating, right-translating and
+// SRVT-transforming each curve once per set (analysis::prepare_for_dp), rather than once per pair,
+// matters for n^2 pairs; js/ deletes it in a finally block. analysis::dp_pair_distance returns
+// align::align_dp(c_i, c_j).distance bit for bit (tested in tests/cpp and tests/js).
 #include <emscripten/bind.h>
 
+#include <optional>
+#include <tuple>
+
 #include "align/dp_alignment.hpp"
+#include "analysis/dp_distance_matrix.hpp"
 #include "binding_options.hpp"
 #include "binding_support.hpp"
 
@@ -14,6 +20,24 @@ namespace {
 class CurveSet {
  public:
   std::vector<curve::DiscreteCurve> curves;
+
+  /// The curves prepared for `o` (recomputed only when the SRVT options change).
+  const std::vector<analysis::DpPreparedCurve>& prepared(const srvt::SrvtOptions& o) {
+    const auto key = std::make_tuple(static_cast<int>(o.normalization), o.metric.rotation_weight, o.zero_tolerance);
+    if (!prepared_ || key != key_ || prepared_->size() != curves.size()) {
+      prepared_.reset();
+      std::vector<analysis::DpPreparedCurve> p;
+      p.reserve(curves.size());
+      for (const auto& c : curves) p.push_back(analysis::prepare_for_dp(c, o));
+      prepared_ = std::move(p);
+      key_ = key;
+    }
+    return *prepared_;
+  }
+
+ private:
+  std::optional<std::vector<analysis::DpPreparedCurve>> prepared_;
+  std::tuple<int, double, double> key_;
 };
 
 val curve_set_add(CurveSet& set, val c) {
@@ -29,6 +53,7 @@ val curve_set_align_pairs(CurveSet& set, val pairs, val options) {
   if (p.size() % 2 != 0) throw InvalidArgument("pairs must hold an even number of indices (i, j pairs)");
   const align::AlignmentOptions opts = alignment_options_from_js(options);
   const int n = static_cast<int>(set.curves.size());
+  const std::vector<analysis::DpPreparedCurve>& prepared = set.prepared(opts.srvt);
   std::vector<double> out(p.size() / 2);
   for (size_t k = 0; k < out.size(); ++k) {
     const int i = p[2 * k], j = p[2 * k + 1];
@@ -36,7 +61,7 @@ val curve_set_align_pairs(CurveSet& set, val pairs, val options) {
       throw InvalidArgument("pair " + std::to_string(k) + " = (" + std::to_string(i) + ", " + std::to_string(j) +
                             ") is out of range for " + std::to_string(n) + " curves");
     try {
-      out[k] = align::align_dp(set.curves[static_cast<size_t>(i)], set.curves[static_cast<size_t>(j)], opts).distance;
+      out[k] = analysis::dp_pair_distance(prepared[static_cast<size_t>(i)], prepared[static_cast<size_t>(j)], opts);
     } catch (const InvalidArgument& e) {
       throw InvalidArgument("curves " + std::to_string(i) + " and " + std::to_string(j) + ": " + e.what());
     } catch (const DimensionMismatch& e) {
