@@ -1,0 +1,164 @@
+// End-to-end tests of the web demo in headless Chromium (playwright-core + /usr/bin/chromium).
+// Run: npm run web:build && npm run test:e2e   (scripts/test.sh does both).
+import assert from 'node:assert/strict';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { computeAndWait, longTaskLimitMs, longTasksBetween, openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
+
+let app;
+before(async () => {
+  if (longTaskLimitMs !== 100) console.log(`# long-task limit raised to ${longTaskLimitMs} ms (LIESHAPE_E2E_LONGTASK_MS)`);
+  app = await startApp();
+});
+after(async () => {
+  await app?.close();
+});
+
+const SAMPLES = 12; // web/public/synthetic/synthetic_motions.tsv
+
+async function heatmapInfo(page) {
+  return page.evaluate(() => {
+    const wrap = document.querySelector('#heatmap-figure .heatmap-wrap');
+    const items = [...wrap.querySelectorAll('.heatmap-labels li')];
+    const canvas = wrap.querySelector('canvas');
+    return {
+      n: Number(wrap.dataset.n),
+      labels: items.map((li) => li.dataset.label),
+      names: items.map((li) => li.textContent),
+      width: canvas.width,
+      height: canvas.height,
+      min: Number(canvas.dataset.min),
+      max: Number(canvas.dataset.max),
+    };
+  });
+}
+
+test('built-in synthetic samples compute a distance matrix without blocking the main thread', async () => {
+  const { page, context, errors } = await openPage(app);
+  await waitForMotions(page, SAMPLES);
+  assert.match(await page.textContent('#data-note'), /synthetic/i);
+  assert.match(await page.textContent('#data-note'), /mocap\.cs\.cmu\.edu/);
+  const { t0, t1, text } = await computeAndWait(page);
+  assert.match(text, /^Done: 12 motions/, text);
+  const hm = await heatmapInfo(page);
+  assert.equal(hm.n, SAMPLES);
+  assert.deepEqual(new Set(hm.labels), new Set(['Walk (synthetic)', 'Run (synthetic)', 'Forward jump (synthetic)', 'Wave (synthetic)']));
+  assert.ok(hm.max > hm.min && hm.min >= 0, `heatmap range ${hm.min}..${hm.max}`);
+  // Four matrices analysed; silhouettes are numbers in [-1, 1].
+  const rows = await page.$$eval('#scores tbody tr', (trs) => trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => td.textContent)));
+  assert.equal(rows.length, 4);
+  for (const r of rows) for (const v of r) assert.ok(Math.abs(Number(v)) <= 1, `score ${v}`);
+  // The synthetic classes are well separated: positive silhouette of the DP matrix.
+  assert.ok(Number(rows[0][0]) > 0, `DP silhouette ${rows[0][0]}`);
+  const long = await longTasksBetween(page, t0, t1);
+  const worst = Math.max(0, ...long.map((t) => t.duration));
+  console.log(`# samples: ${text}; longest main-thread task during the computation: ${worst.toFixed(0)} ms`);
+  assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms): ${JSON.stringify(long)}`);
+  await screenshot(page, 'samples-analysis');
+
+  // Click-through: a heatmap cell opens the pair, time-aligned, in the viewer.
+  const box = await page.locator('#heatmap-figure canvas').boundingBox();
+  const geom = await page.evaluate(() => {
+    const c = document.querySelector('#heatmap-figure canvas');
+    return { w: c.width };
+  });
+  assert.ok(box && geom.w > 0);
+  // Hover shows both names and the distance.
+  await page.locator('#heatmap-figure canvas').focus();
+  await page.keyboard.press('ArrowRight');
+  const tip = await page.textContent('#tooltip');
+  assert.match(tip, /synthetic_walk_01 \(Walk \(synthetic\)\)\nsynthetic_walk_\d\d .*\ndistance \d/);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => /d_S\* =/.test(document.querySelector('#viewer-status').textContent), null, { timeout: 60_000 });
+  assert.equal(await page.inputValue('#viewer-a'), await page.$eval('#viewer-a option:nth-child(2)', (o) => o.value));
+  assert.equal(await page.isChecked('input[name=viewer-mode][value=aligned]'), true);
+  await page.fill('#timeline', '500');
+  await page.dispatchEvent('#timeline', 'input');
+  assert.match(await page.textContent('#viewer-status'), /A synthetic_walk_01\.amc frame \d+ · B synthetic_walk_\d\d\.amc frame \d+/);
+  await page.waitForTimeout(200);
+  await screenshot(page, 'viewer-aligned');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a malformed AMC shows its error naming file and line, and the app keeps working', async () => {
+  const { page, context, errors } = await openPage(app);
+  await waitForMotions(page, SAMPLES);
+  const dir = mkdtempSync(join(tmpdir(), 'lieshape-e2e-'));
+  const good = readFileSync(join(repo, 'web/public/synthetic/synthetic_walk_01.amc'), 'utf8').split('\n');
+  // Line 12 holds a bone line of frame 1; break one of its numbers.
+  const lineNo = 12;
+  good[lineNo - 1] = good[lineNo - 1].replace(/-?\d+\.\d+$/, '12.3abc');
+  writeFileSync(join(dir, 'broken_01.amc'), good.join('\n'));
+  writeFileSync(join(dir, 'broken.asf'), readFileSync(join(repo, 'web/public/synthetic/synthetic.asf')));
+  writeFileSync(join(dir, 'notes.pdf'), 'not a motion');
+  await page.setInputFiles('#file-input', [join(dir, 'broken.asf'), join(dir, 'broken_01.amc'), join(dir, 'notes.pdf')]);
+  await page.waitForSelector('#motion-table tr[data-motion="broken_01.amc"] td.status-error');
+  const problems = await page.textContent('#problems');
+  assert.match(problems, new RegExp(`broken_01\\.amc:${lineNo}:`), problems);
+  assert.match(problems, /notes\.pdf: not an \.asf, \.amc or manifest/);
+  // File names are rendered as text, never as HTML.
+  const html = '<img src=x onerror=window.__xss=1>_01.amc';
+  writeFileSync(join(dir, 'x.amc'), 'garbage');
+  await page.setInputFiles('#file-input', [{ name: html, mimeType: 'text/plain', buffer: Buffer.from('1\nroot 1 2 3\n') }]);
+  await page.waitForFunction((n) => [...document.querySelectorAll('#motion-table tr')].some((tr) => tr.dataset.motion === n && tr.querySelector('td.status-error')), html);
+  assert.equal(await page.evaluate(() => window.__xss), undefined);
+  assert.equal(await page.$$eval('#motion-table img, #problems img', (x) => x.length), 0);
+  // The rest still computes.
+  const { text } = await computeAndWait(page);
+  assert.match(text, /^Done: 12 motions/, text);
+  await screenshot(page, 'malformed-amc');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a running computation can be cancelled, and the next one completes', async () => {
+  const { page, context, errors } = await openPage(app);
+  await waitForMotions(page, SAMPLES);
+  await page.fill('#depth', '20');
+  await page.click('#compute');
+  await page.waitForFunction(() => Number(document.querySelector('#progress').value) > 0.05, null, { timeout: 120_000 });
+  assert.equal(await page.isEnabled('#cancel'), true);
+  await page.click('#cancel');
+  await page.waitForFunction(() => document.querySelector('#progress-text').textContent === 'Cancelled.', null, { timeout: 30_000 });
+  assert.equal(await page.isEnabled('#compute'), true);
+  assert.equal(await page.isEnabled('#cancel'), false);
+  await screenshot(page, 'cancelled');
+  await page.fill('#depth', '4');
+  const { text } = await computeAndWait(page);
+  assert.match(text, /^Done: 12 motions/, text);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('real CMU files uploaded with the thesis manifest give a heatmap of the right size and labels', async (t) => {
+  const cmu = join(sharedDir, 'data/cmu');
+  const manifestPath = join(cmu, 'thesis_motions.tsv');
+  if (!existsSync(manifestPath)) {
+    assert.ok(!requireData, `LIESHAPE_REQUIRE_DATA=1 but ${manifestPath} is missing`);
+    t.skip(`CMU data not found at ${cmu}`);
+    return;
+  }
+  const rows = readFileSync(manifestPath, 'utf8').trim().split(/\r?\n/).slice(1).map((l) => l.split('\t'));
+  const files = [...new Set(rows.flatMap((r) => [join(cmu, r[1]), join(cmu, r[2])]))];
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', [manifestPath, ...files]);
+  await waitForMotions(page, rows.length, 180_000);
+  assert.equal(await page.textContent('#problems'), '');
+  const { t0, t1, text } = await computeAndWait(page, 600_000);
+  assert.match(text, new RegExp(`^Done: ${rows.length} motions`), text);
+  const hm = await heatmapInfo(page);
+  assert.equal(hm.n, rows.length);
+  assert.deepEqual(hm.labels, rows.map((r) => r[0]));
+  assert.deepEqual(hm.names, rows.map((r) => `${r[1].split('/').pop().replace(/\.amc$/, '')} (${r[0]})`));
+  const long = await longTasksBetween(page, t0, t1);
+  const worst = Math.max(0, ...long.map((x) => x.duration));
+  console.log(`# CMU ${rows.length} motions: ${text}; longest main-thread task: ${worst.toFixed(0)} ms`);
+  assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms)`);
+  await screenshot(page, 'cmu-thesis-heatmap');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -1,0 +1,190 @@
+// The "Distances and analysis" section: method controls, Compute / Cancel with progress and
+// ETA, heatmaps (DP, PCA-cosine, log-signature), cMDS scatter, silhouette table, exports.
+import type { DistancePool } from 'lieshape';
+import type { MatrixAnalysis } from 'lieshape/analysis.js';
+import { byId, clear, el, formatMs } from '../common/dom';
+import { type ComputeClient, describeError } from '../compute/client';
+import type { MotionStore } from '../load/motions';
+import { downloadCanvas, downloadText, matrixCsv, plain } from './export';
+import { Heatmap } from './heatmap';
+import { describeMethod, type Method, type Preset } from './method';
+import { type RunResult, runAnalysis } from './run';
+import { Scatter } from './scatter';
+
+type MatrixKey = 'dp' | 'dpPca' | 'sig' | 'sigPca';
+
+const titles: Record<MatrixKey, string> = {
+  dp: 'Elastic distance d_S* (SRVT + DP, Algorithm 1)',
+  dpPca: 'DP distances → StandardScaler → PCA(4) → cosine (5.1)',
+  sig: 'Log-signature distance d_sig* (4.28)',
+  sigPca: 'Log-signature distances → PCA(4) → cosine (5.1)',
+};
+
+export interface AnalysisPanel {
+  readonly result: RunResult | null;
+  readonly method: () => Method;
+  /** Called with motion ids when a heatmap cell is picked. */
+  onPick: (a: number, b: number) => void;
+  compute: () => Promise<void>;
+}
+
+export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, poolReady: Promise<DistancePool>): AnalysisPanel {
+  const preset = byId<HTMLSelectElement>('preset');
+  const depth = byId<HTMLInputElement>('depth');
+  const energy = byId<HTMLSelectElement>('energy');
+  const sigLevel = byId<HTMLSelectElement>('sig-level');
+  const kInput = byId<HTMLInputElement>('k');
+  const computeBtn = byId<HTMLButtonElement>('compute');
+  const cancelBtn = byId<HTMLButtonElement>('cancel');
+  const progress = byId<HTMLProgressElement>('progress');
+  const progressText = byId('progress-text');
+  const results = byId('results');
+  const heatmap = new Heatmap(byId('heatmap-figure').querySelector('.heatmap-wrap')!);
+  const scatter = new Scatter(byId('scatter-figure').querySelector('.scatter-wrap')!);
+  const caption = byId('heatmap-caption');
+  const scores = byId('scores').querySelector('tbody')!;
+  const tabs = [...document.querySelectorAll<HTMLButtonElement>('.tabs [role=tab]')];
+
+  let result: RunResult | null = null;
+  let current: MatrixKey = 'dp';
+  let controller: AbortController | null = null;
+
+  preset.addEventListener('change', () => {
+    energy.value = preset.value === 'thesis' ? 'sum-of-norms' : 'squared';
+  });
+
+  const method = (): Method => ({
+    preset: preset.value as Preset,
+    depth: Math.max(1, Math.min(20, Math.round(Number(depth.value)) || 10)),
+    energy: energy.value as Method['energy'],
+    sigLevel: Number(sigLevel.value),
+    k: Math.max(2, Math.round(Number(kInput.value)) || 5),
+  });
+
+  const analysisOf = (key: MatrixKey): { matrix: Float64Array; analysis: MatrixAnalysis } | null => {
+    if (!result) return null;
+    if (key === 'dp') return { matrix: result.dp, analysis: result.dpAnalysis.raw };
+    if (key === 'dpPca') return { matrix: result.dpAnalysis.pcaCosine.distances, analysis: result.dpAnalysis.pcaCosine };
+    if (!result.sig || !result.sigAnalysis) return null;
+    if (key === 'sig') return { matrix: result.sig, analysis: result.sigAnalysis.raw };
+    return { matrix: result.sigAnalysis.pcaCosine.distances, analysis: result.sigAnalysis.pcaCosine };
+  };
+
+  const show = (key: MatrixKey) => {
+    const a = analysisOf(key);
+    if (!result || !a) return;
+    current = key;
+    for (const t of tabs) t.setAttribute('aria-selected', String(t.dataset['matrix'] === key));
+    const names = result.motions.map((m) => m.name.replace(/\.amc$/i, ''));
+    const labels = result.motions.map((m) => m.label);
+    caption.textContent = `${titles[key]} — ${result.motions.length} motions, ${describeMethod(result.method)}`;
+    heatmap.set({ names, labels, labelCodes: result.labels, matrix: a.matrix, title: titles[key] });
+    // The scatter in its own task, so no single task draws everything.
+    const r = result;
+    setTimeout(() => {
+      if (result === r && current === key) scatter.set({ names, labels, labelCodes: result.labels, coordinates: a.analysis.mds.coordinates, clusters: a.analysis.kMedoids.labels, medoids: a.analysis.kMedoids.medoids });
+    }, 0);
+  };
+  for (const t of tabs) t.addEventListener('click', () => show(t.dataset['matrix'] as MatrixKey));
+
+  const fmt = (v: number | null) => (v === null ? 'undefined' : v.toFixed(3));
+  const renderScores = () => {
+    clear(scores);
+    for (const key of ['dp', 'dpPca', 'sig', 'sigPca'] as MatrixKey[]) {
+      const a = analysisOf(key);
+      for (const t of tabs) if (t.dataset['matrix'] === key) t.disabled = !a;
+      if (!a) continue;
+      scores.append(
+        el('tr', { 'data-matrix': key }, el('th', { scope: 'row', text: titles[key] }), el('td', { text: fmt(a.analysis.silhouetteTrueLabels) }), el('td', { text: fmt(a.analysis.kMedoids.silhouette) }), el('td', { text: a.analysis.kMedoids.adjustedRandIndex.toFixed(3) })),
+      );
+    }
+  };
+
+  const setRunning = (running: boolean) => {
+    computeBtn.disabled = running;
+    cancelBtn.disabled = !running;
+    for (const c of [preset, depth, energy, sigLevel, kInput]) c.disabled = running;
+  };
+
+  const compute = async () => {
+    const motions = store.ready;
+    if (motions.length < 2) {
+      progressText.textContent = 'Load at least two motions (the synthetic samples, or your own files) first.';
+      return;
+    }
+    const m = method();
+    const startedAt = performance.now();
+    controller = new AbortController();
+    const { signal } = controller;
+    setRunning(true);
+    progress.value = 0;
+    progressText.textContent = 'Starting…';
+    document.body.dataset['computing'] = 'true';
+    delete document.body.dataset['renderedMs'];
+    let live = true;
+    try {
+      const pool = await poolReady;
+      const r = await runAnalysis(client, pool, motions, m, signal, (p) => {
+        if (!live) return;
+        progress.value = p.fraction;
+        progressText.textContent = `${p.text} · ${Math.round(100 * p.fraction)} % · elapsed ${formatMs(p.elapsedMs)}${p.etaMs !== null ? ` · ETA ${formatMs(p.etaMs)}` : ''}`;
+      });
+      live = false;
+      result = r;
+      results.hidden = false;
+      renderScores();
+      await new Promise((res) => setTimeout(res, 0));
+      show(analysisOf(current) ? current : 'dp');
+      await new Promise((res) => setTimeout(res, 0));
+      // For benchmarks (bench/browser_w3.mjs): "Compute" to rendered heatmaps and plots.
+      document.body.dataset['renderedMs'] = String(performance.now() - startedAt);
+      progress.value = 1;
+      progressText.textContent = `Done: ${r.motions.length} motions in ${formatMs(r.timings['total']!)} (curves ${formatMs(r.timings['curves']!)}, DP ${formatMs(r.timings['dp']!)}${r.timings['logsig'] !== undefined ? `, log-signatures ${formatMs(r.timings['logsig'])}` : ''}, analysis ${formatMs(r.timings['analysis']!)}).`;
+      document.body.dataset['lastRunMs'] = String(r.timings['total']);
+    } catch (e) {
+      live = false;
+      if (signal.aborted) {
+        progressText.textContent = 'Cancelled.';
+        progress.value = 0;
+      } else progressText.textContent = `Failed: ${describeError(e)}`;
+    } finally {
+      setRunning(false);
+      controller = null;
+      delete document.body.dataset['computing'];
+    }
+  };
+  computeBtn.addEventListener('click', () => void compute());
+  cancelBtn.addEventListener('click', () => controller?.abort(new DOMException('cancelled by the user', 'AbortError')));
+
+  const panel: AnalysisPanel = {
+    get result() {
+      return result;
+    },
+    method,
+    onPick: () => {},
+    compute,
+  };
+  heatmap.onPick = (i, j) => {
+    if (result) panel.onPick(result.motions[i]!.id, result.motions[j]!.id);
+  };
+
+  const base = () => `lieshape-${current}-${result?.motions.length ?? 0}`;
+  byId('export-csv').addEventListener('click', () => {
+    const a = analysisOf(current);
+    if (result && a) downloadText(`${base()}.csv`, matrixCsv(result.motions.map((m) => m.name), a.matrix), 'text/csv');
+  });
+  byId('export-json').addEventListener('click', () => {
+    if (!result) return;
+    const json = {
+      method: result.method,
+      motions: result.motions,
+      dp: { matrix: result.dp, analysis: result.dpAnalysis },
+      logSignature: result.sig ? { matrix: result.sig, analysis: result.sigAnalysis } : null,
+      timingsMs: result.timings,
+    };
+    downloadText(`lieshape-analysis-${result.motions.length}.json`, JSON.stringify(plain(json), null, 1), 'application/json');
+  });
+  byId('export-heatmap').addEventListener('click', () => downloadCanvas(`${base()}-heatmap.png`, heatmap.canvas));
+  byId('export-scatter').addEventListener('click', () => downloadCanvas(`${base()}-cmds.png`, scatter.canvas));
+  return panel;
+}

@@ -1,0 +1,152 @@
+// One analysis run: curves (compute worker) -> DP distance matrix (the package's DistancePool)
+// and, at the same time, log-signatures spread over the compute workers -> d_sig* (4.28) ->
+// chapter-5 analysis of each matrix. Reports progress with an ETA and stops on abort.
+import type { Curve, DistancePool } from 'lieshape';
+import type { AnalysisReport } from 'lieshape/analysis.js';
+import { clipCurves, type ComputeClient } from '../compute/client';
+import type { Motion } from '../load/motions';
+import { alignOptions, curvePreset, type Method, signatureOptions } from './method';
+
+export interface RunProgress {
+  fraction: number;
+  etaMs: number | null;
+  elapsedMs: number;
+  text: string;
+}
+
+export interface MotionRef {
+  id: number;
+  name: string;
+  label: string;
+  start: number;
+  end: number;
+}
+
+export interface RunResult {
+  method: Method;
+  motions: MotionRef[];
+  labels: Int32Array;
+  dp: Float64Array;
+  dpAnalysis: AnalysisReport;
+  sig: Float64Array | null;
+  sigAnalysis: AnalysisReport | null;
+  /** Milliseconds per stage. */
+  timings: Record<string, number>;
+}
+
+function curveBuffers(c: Curve): ArrayBuffer[] {
+  const out = [c.grid.buffer, c.rotations.buffer] as ArrayBuffer[];
+  if (c.translations) out.push(c.translations.buffer as ArrayBuffer);
+  return out;
+}
+
+export function encodeLabels(names: readonly string[]): Int32Array {
+  const code = new Map<string, number>();
+  return Int32Array.from(names, (s) => {
+    let c = code.get(s);
+    if (c === undefined) code.set(s, (c = code.size));
+    return c;
+  });
+}
+
+export async function runAnalysis(
+  client: ComputeClient,
+  pool: DistancePool,
+  motions: readonly Motion[],
+  method: Method,
+  signal: AbortSignal,
+  onProgress: (p: RunProgress) => void,
+): Promise<RunResult> {
+  const t0 = performance.now();
+  const timings: Record<string, number> = {};
+  const refs: MotionRef[] = motions.map((m) => ({ id: m.id, name: m.name, label: m.label, start: m.start, end: m.end }));
+  const n = refs.length;
+  if (n < 2) throw new Error('Load at least two motions to compute a distance matrix.');
+  const labels = encodeLabels(refs.map((r) => r.label));
+  const distinct = new Set(labels).size;
+  const k = Math.min(method.k, n);
+
+  onProgress({ fraction: 0, etaMs: null, elapsedMs: 0, text: 'Building curves…' });
+  const curves = await clipCurves<Curve>(client, motions, curvePreset(method));
+  if (signal.aborted) throw signal.reason;
+  timings['curves'] = performance.now() - t0;
+
+  // Progress weights: a DP pair and a log-signature cost roughly this many "units".
+  const pairs = (n * (n - 1)) / 2;
+  const withSig = method.sigLevel > 0;
+  const dpUnit = 1;
+  const sigUnit = withSig ? (method.sigLevel >= 3 ? 12 : 1) : 0;
+  const totalUnits = pairs * dpUnit + n * sigUnit;
+  let dpDone = 0;
+  let sigDone = 0;
+  let scheduled = false;
+  const report = () => {
+    if (scheduled) return;
+    scheduled = true;
+    requestAnimationFrame(() => {
+      scheduled = false;
+      emit();
+    });
+  };
+  const emit = () => {
+    const done = dpDone * dpUnit + sigDone * sigUnit;
+    const f = done / totalUnits;
+    const elapsed = performance.now() - t0;
+    const eta = f > 0.02 ? (elapsed * (1 - f)) / f : null;
+    onProgress({
+      fraction: f,
+      etaMs: eta,
+      elapsedMs: elapsed,
+      text: `DP ${dpDone}/${pairs} pairs${withSig ? ` · log-signatures ${sigDone}/${n}` : ''}`,
+    });
+  };
+  emit();
+
+  // DP in the pool first, then the log-signatures over the compute workers: at most `cores`
+  // CPU-bound threads at a time, so the page's own thread always finds a core.
+  const tDp = performance.now();
+  const dp = await pool.distanceMatrix(curves, alignOptions(method), {
+    signal,
+    onProgress: (p) => {
+      dpDone = p.done;
+      report();
+    },
+  });
+  timings['dp'] = performance.now() - tDp;
+  if (signal.aborted) throw signal.reason;
+  let sig: Float64Array | null = null;
+  if (withSig) {
+    const tSig = performance.now();
+    const options = signatureOptions(method);
+    const features = await client.map(
+      n,
+      // The curves are not needed afterwards: transfer them instead of copying.
+      (i, w) => client.call<Float64Array>('logSignature', [curves[i], options], { worker: w, transfer: curveBuffers(curves[i]!) }),
+      {
+        signal,
+        onDone: (d) => {
+          sigDone = d;
+          report();
+        },
+      },
+    );
+    sig = await client.call<Float64Array>('featureMatrix', [features], { transfer: features.map((f) => f.buffer) });
+    timings['logsig'] = performance.now() - tSig;
+    if (signal.aborted) throw signal.reason;
+  }
+
+  onProgress({ fraction: 0.99, etaMs: null, elapsedMs: performance.now() - t0, text: 'Analysing (PCA-cosine, k-medoids, cMDS, silhouettes)…' });
+  const tA = performance.now();
+  const analysisOptions = { k, pcaComponents: Math.min(4, n), mdsDimensions: 2 };
+  if (distinct < 2) {
+    // Silhouettes with the true labels are undefined; the pipeline still runs.
+  }
+  const [dpAnalysis, sigAnalysis] = await Promise.all([
+    client.call<AnalysisReport>('analyze', [dp, labels, analysisOptions]),
+    sig ? client.call<AnalysisReport>('analyze', [sig, labels, analysisOptions], { worker: client.size > 1 ? 1 : 0 }) : Promise.resolve(null),
+  ]);
+  if (signal.aborted) throw signal.reason;
+  timings['analysis'] = performance.now() - tA;
+  timings['total'] = performance.now() - t0;
+  return { method, motions: refs, labels, dp, dpAnalysis, sig, sigAnalysis, timings };
+}

@@ -1,0 +1,107 @@
+// The app's compute worker: one lieshape wasm instance, the parsed clips (MocapClip handles,
+// keyed by the page's motion id) and stateless operations on curves. Methods are called by
+// name through web/src/compute/client.ts.
+import { createLieshape, type AlignOptions, type Curve, type Lieshape, LieshapeError } from 'lieshape';
+import { loadMocapClip, parseAsf, parseManifest, type MocapClip, type MotionCurveOptions } from 'lieshape/mocap.js';
+import { logSignature, lyndonWords, wittDimension, type LogSignatureOptions } from 'lieshape/signature.js';
+import { analyzeDistanceMatrix, featureDistanceMatrix, type AnalysisOptions } from 'lieshape/analysis.js';
+import { sineDiffeomorphism, syntheticCurve } from 'lieshape/synthetic.js';
+import type { Request, Response, WireError } from './protocol';
+
+const scope = self as unknown as {
+  postMessage(m: Response, transfer?: Transferable[]): void;
+  onmessage: ((ev: MessageEvent<Request>) => void) | null;
+};
+
+const ready: Promise<Lieshape> = createLieshape();
+const clips = new Map<number, MocapClip>();
+
+/** Return values carrying typed arrays are transferred, not copied. */
+function transferables(v: unknown, out: Transferable[] = [], depth = 0): Transferable[] {
+  if (depth > 4 || v === null || typeof v !== 'object') return out;
+  if (ArrayBuffer.isView(v)) {
+    if (!out.includes(v.buffer as ArrayBuffer)) out.push(v.buffer as ArrayBuffer);
+    return out;
+  }
+  for (const x of Array.isArray(v) ? v : Object.values(v)) transferables(x, out, depth + 1);
+  return out;
+}
+
+function clip(id: number): MocapClip {
+  const c = clips.get(id);
+  if (!c) throw new LieshapeError('InvalidArgument', `motion ${id} is not loaded`);
+  return c;
+}
+
+const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
+  load(ls, id: number, asfName: string, asfText: string, amcName: string, amcText: string) {
+    clips.get(id)?.dispose();
+    clips.delete(id);
+    const c = loadMocapClip(ls, asfText, asfName, amcText, amcName);
+    clips.set(id, c);
+    return c.info;
+  },
+  unload(_ls, id: number) {
+    clips.get(id)?.dispose();
+    clips.delete(id);
+    return true;
+  },
+  parseAsf: (ls, name: string, text: string) => parseAsf(ls, text, name),
+  parseManifest: (ls, name: string, text: string) => parseManifest(ls, text, name),
+  positions: (_ls, id: number, start: number, end: number) => clip(id).jointPositions({ start, end }),
+  curves(_ls, items: { id: number; start: number; end: number }[], preset: MotionCurveOptions['preset']) {
+    return items.map((it) => {
+      try {
+        return clip(it.id).curve({ preset, start: it.start, end: it.end });
+      } catch (e) {
+        if (e instanceof LieshapeError) throw new LieshapeError(e.kind, `motion ${it.id}: ${e.message}`, e);
+        throw e;
+      }
+    });
+  },
+  logSignature: (ls, curve: Curve, options: LogSignatureOptions) => logSignature(ls, curve, options),
+  featureMatrix: (ls, features: Float64Array[]) => featureDistanceMatrix(ls, features),
+  analyze: (ls, D: Float64Array, labels: Int32Array, options: AnalysisOptions) => analyzeDistanceMatrix(ls, D, labels, options),
+  align(ls, a: Curve, b: Curve, options: AlignOptions) {
+    const r = ls.align(a, b, options);
+    return { distance: r.distance, unalignedDistance: r.unalignedDistance, grid: r.grid, phi: r.phi, path: r.path, solutionGrid1: r.solutionGrid1, solutionGrid2: r.solutionGrid2 };
+  },
+  srvt(ls, c: Curve, options: AlignOptions) {
+    const { q } = ls.srvt(c, { normalization: options.normalization, rotationWeight: options.rotationWeight, zeroTolerance: options.zeroTolerance });
+    return q;
+  },
+  lyndonWords: (ls, dim: number, level: number) => lyndonWords(ls, dim, level),
+  syntheticCurve: (ls, group: 'SO3' | 'SE3', factors: number, first: number, samples: number, warpSeed: number | null) =>
+    syntheticCurve(ls, group, factors, first, { samples, warpSeed }),
+  sineDiffeomorphism: (ls, seed: number, x: Float64Array) => sineDiffeomorphism(ls, seed, x),
+  evaluate(ls, c: Curve, ts: Float64Array) {
+    // Rotations (and translations) of the piecewise-geodesic curve at the given times.
+    return Array.from(ts, (t) => ls.evaluate(c, t));
+  },
+  wittDimension: (ls, dim: number, level: number) => wittDimension(ls, dim, level),
+  features: (ls) => ls.features,
+};
+
+function wire(e: unknown): WireError {
+  if (e instanceof LieshapeError) {
+    const w: WireError = { kind: e.kind, message: e.message };
+    if (e.file !== undefined) w.file = e.file;
+    if (e.line !== undefined) w.line = e.line;
+    if (e.field !== undefined) w.field = e.field;
+    return w;
+  }
+  return { kind: 'Error', message: e instanceof Error ? e.message : String(e) };
+}
+
+scope.onmessage = async (ev) => {
+  const { id, method, args } = ev.data;
+  try {
+    const ls = await ready;
+    const f = methods[method];
+    if (!f) throw new Error(`unknown worker method '${method}'`);
+    const value = (f as (ls: Lieshape, ...a: unknown[]) => unknown)(ls, ...args);
+    scope.postMessage({ id, ok: true, value }, transferables(value));
+  } catch (e) {
+    scope.postMessage({ id, ok: false, error: wire(e) });
+  }
+};

@@ -1,0 +1,351 @@
+// The set of loaded motions: uploaded texts (ASF skeletons, AMC motions, manifests), pairing of
+// each AMC with its ASF (by subject prefix, "16_05.amc" -> "16.asf", overridable), per-motion
+// label and frame range, and parsing in the compute worker. Emits 'change' on every update.
+import { type ComputeClient, describeError } from '../compute/client';
+
+export interface SourceFile {
+  name: string;
+  text: string;
+}
+
+export interface Motion {
+  id: number;
+  /** The AMC file name, e.g. "16_05.amc". */
+  name: string;
+  label: string;
+  /** Name of the ASF it is parsed with ('' when none is available). */
+  asf: string;
+  /** Zero-based, end-exclusive frame range used for analysis and playback. */
+  start: number;
+  end: number;
+  /** Frames in the clip (0 until parsed). */
+  frames: number;
+  status: 'pending' | 'ok' | 'error';
+  error: string;
+  /** Built-in synthetic sample (not recorded data). */
+  synthetic: boolean;
+  included: boolean;
+  /** The compute worker holding the parsed clip. */
+  worker: number;
+  /** The user picked the ASF (no automatic pairing). */
+  asfChosen: boolean;
+  bones: string[];
+  parents: Int32Array | null;
+  /** Range requested by a manifest before the clip was parsed. */
+  wantRange: { start: number; end: number; source: string } | null;
+}
+
+export interface ManifestRow {
+  label: string;
+  amc: string;
+  asf: string;
+  start: number;
+  end: number;
+  line: number;
+  name: string;
+}
+
+export interface Problem {
+  /** What it concerns (file name). */
+  file: string;
+  message: string;
+}
+
+const baseName = (p: string) => p.replace(/\\/g, '/').split('/').pop() ?? p;
+const lower = (s: string) => s.toLowerCase();
+
+/** "16_05.amc" -> "16"; "synthetic_walk_01.amc" -> "synthetic". */
+export function subjectPrefix(amcName: string): string {
+  const stem = baseName(amcName).replace(/\.amc$/i, '');
+  const i = stem.indexOf('_');
+  return i > 0 ? stem.slice(0, i) : stem;
+}
+
+/** The ASF for an AMC by subject prefix among `asfNames`; the only ASF when there is one; else ''. */
+export function pairAsf(amcName: string, asfNames: readonly string[]): string {
+  const want = lower(`${subjectPrefix(amcName)}.asf`);
+  const hit = asfNames.find((a) => lower(a) === want);
+  if (hit) return hit;
+  return asfNames.length === 1 ? asfNames[0]! : '';
+}
+
+export class MotionStore extends EventTarget {
+  readonly motions: Motion[] = [];
+  readonly asfTexts = new Map<string, string>();
+  readonly asfErrors = new Map<string, string>();
+  readonly problems: Problem[] = [];
+  readonly #amcTexts = new Map<number, string>();
+  #nextId = 1;
+  #manifest: { file: string; rows: ManifestRow[] } | null = null;
+  readonly #client: ComputeClient;
+
+  constructor(client: ComputeClient) {
+    super();
+    this.#client = client;
+  }
+
+  #changed(): void {
+    this.dispatchEvent(new Event('change'));
+  }
+
+  get asfNames(): string[] {
+    return [...this.asfTexts.keys()].sort();
+  }
+
+  /** Motions that are parsed and included, in table order. */
+  get ready(): Motion[] {
+    return this.motions.filter((m) => m.included && m.status === 'ok');
+  }
+
+  byId(id: number): Motion | undefined {
+    return this.motions.find((m) => m.id === id);
+  }
+
+  clearProblems(): void {
+    this.problems.length = 0;
+    this.#changed();
+  }
+
+  /** Removes everything. */
+  async clear(): Promise<void> {
+    for (const m of this.motions) void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
+    this.motions.length = 0;
+    this.asfTexts.clear();
+    this.asfErrors.clear();
+    this.#amcTexts.clear();
+    this.problems.length = 0;
+    this.#manifest = null;
+    this.#changed();
+  }
+
+  /**
+   * Adds files (ASF, AMC, manifest TSV; others are reported and ignored), pairs, applies a
+   * manifest, and parses every new or affected motion in the worker.
+   */
+  async addFiles(files: SourceFile[], options: { synthetic?: boolean } = {}): Promise<void> {
+    const asfs = files.filter((f) => /\.asf$/i.test(f.name));
+    const amcs = files.filter((f) => /\.amc$/i.test(f.name));
+    const manifests = files.filter((f) => /\.(tsv|txt)$/i.test(f.name));
+    for (const f of files)
+      if (!asfs.includes(f) && !amcs.includes(f) && !manifests.includes(f))
+        this.problems.push({ file: f.name, message: `${f.name}: not an .asf, .amc or manifest (.tsv) file; ignored` });
+
+    for (const f of asfs) {
+      this.asfTexts.set(f.name, f.text);
+      this.asfErrors.delete(f.name);
+      try {
+        await this.#client.call('parseAsf', [f.name, f.text]);
+      } catch (e) {
+        this.asfErrors.set(f.name, describeError(e));
+        this.problems.push({ file: f.name, message: describeError(e) });
+      }
+    }
+    const touched = new Set<Motion>();
+    for (const f of amcs) {
+      let m = this.motions.find((x) => x.name === f.name);
+      if (!m) {
+        m = {
+          id: this.#nextId++,
+          name: f.name,
+          label: subjectPrefix(f.name),
+          asf: '',
+          start: 0,
+          end: 0,
+          frames: 0,
+          status: 'pending',
+          error: '',
+          synthetic: options.synthetic ?? false,
+          included: true,
+          worker: 0,
+          asfChosen: false,
+          bones: [],
+          parents: null,
+          wantRange: null,
+        };
+        this.motions.push(m);
+      }
+      this.#amcTexts.set(m.id, f.text);
+      touched.add(m);
+    }
+    // Pair by subject prefix (unless the user chose the ASF); reparse when the ASF changed or was re-uploaded.
+    for (const m of this.motions) {
+      if (!m.asfChosen) {
+        const asf = pairAsf(m.name, this.asfNames);
+        if (asf !== m.asf) {
+          m.asf = asf;
+          touched.add(m);
+        }
+      }
+      if (asfs.some((a) => a.name === m.asf)) touched.add(m);
+    }
+    for (const f of manifests) {
+      try {
+        const rows = await this.#client.call<ManifestRow[]>('parseManifest', [f.name, f.text]);
+        this.#manifest = { file: f.name, rows };
+      } catch (e) {
+        this.problems.push({ file: f.name, message: describeError(e) });
+      }
+    }
+    if (this.#manifest) this.#applyManifest(touched);
+    this.#changed();
+    await this.#parse([...touched]);
+  }
+
+  /** Labels, ASFs, ranges and order from the manifest (rows naming unknown files are reported). */
+  #applyManifest(touched: Set<Motion>): void {
+    const { file, rows } = this.#manifest!;
+    const order: Motion[] = [];
+    for (const r of rows) {
+      const m = this.motions.find((x) => lower(x.name) === lower(r.name));
+      if (!m) {
+        this.problems.push({ file, message: `${file}:${r.line}: ${r.name} is not among the loaded AMC files` });
+        continue;
+      }
+      m.label = r.label;
+      m.wantRange = { start: r.start, end: r.end, source: `${file}:${r.line}` };
+      const asf = baseName(r.asf);
+      const hit = this.asfNames.find((a) => lower(a) === lower(asf));
+      if (hit) m.asf = hit;
+      else this.problems.push({ file, message: `${file}:${r.line}: skeleton ${asf} is not among the loaded ASF files` });
+      touched.add(m);
+      order.push(m);
+    }
+    // Manifest rows first, in manifest order; others after.
+    const rest = this.motions.filter((m) => !order.includes(m));
+    this.motions.splice(0, this.motions.length, ...order, ...rest);
+  }
+
+  /** Parses motions, spread over the compute workers (each clip stays in its worker). */
+  async #parse(list: Motion[]): Promise<void> {
+    const queue = [...list];
+    await Promise.all(
+      Array.from({ length: this.#client.size }, async (_, w) => {
+        for (let m = queue.shift(); m; m = queue.shift()) await this.#parseOne(m, w);
+      }),
+    );
+  }
+
+  async #parseOne(m: Motion, worker: number): Promise<void> {
+    {
+      const amc = this.#amcTexts.get(m.id);
+      if (amc === undefined) return;
+      if (!m.asf) {
+        m.status = 'error';
+        m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.name)}.asf or choose one`;
+        this.#changed();
+        return;
+      }
+      if (this.asfErrors.has(m.asf)) {
+        m.status = 'error';
+        m.error = `skeleton ${m.asf} could not be read: ${this.asfErrors.get(m.asf)}`;
+        this.#changed();
+        return;
+      }
+      m.status = 'pending';
+      this.#changed();
+      try {
+        if (m.worker !== worker) void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
+        m.worker = worker;
+        const info = await this.#client.call<{ frames: number; skeleton: { bones: string[]; parents: Int32Array } }>(
+          'load',
+          [m.id, m.asf, this.asfTexts.get(m.asf)!, m.name, amc],
+          { worker },
+        );
+        m.frames = info.frames;
+        m.bones = info.skeleton.bones;
+        m.parents = info.skeleton.parents;
+        m.status = 'ok';
+        m.error = '';
+        const want = m.wantRange;
+        if (want && (want.start < 0 || want.end > m.frames || want.end - want.start < 2)) {
+          this.problems.push({ file: want.source, message: `${want.source}: frames [${want.start}, ${want.end}) lie outside ${m.name} (${m.frames} frames); using all frames` });
+          m.start = 0;
+          m.end = m.frames;
+        } else if (want) {
+          m.start = want.start;
+          m.end = want.end;
+        } else if (!(m.end > m.start && m.end <= m.frames)) {
+          m.start = 0;
+          m.end = m.frames;
+        }
+        m.wantRange = null;
+      } catch (e) {
+        m.status = 'error';
+        m.error = describeError(e);
+        m.frames = 0;
+        this.problems.push({ file: m.name, message: m.error });
+      }
+      this.#changed();
+    }
+  }
+
+  /** Changes the ASF a motion is parsed with, and reparses it. */
+  async setAsf(id: number, asf: string): Promise<void> {
+    const m = this.byId(id);
+    if (!m || m.asf === asf) return;
+    m.asf = asf;
+    m.asfChosen = true;
+    await this.#parse([m]);
+  }
+
+  setLabel(id: number, label: string): void {
+    const m = this.byId(id);
+    if (!m) return;
+    m.label = label.trim() || subjectPrefix(m.name);
+    this.#changed();
+  }
+
+  setIncluded(id: number, included: boolean): void {
+    const m = this.byId(id);
+    if (!m) return;
+    m.included = included;
+    this.#changed();
+  }
+
+  /** Sets the frame range; returns an error message (and leaves it unchanged) if invalid. */
+  setRange(id: number, start: number, end: number): string | null {
+    const m = this.byId(id);
+    if (!m) return 'no such motion';
+    if (!Number.isInteger(start) || !Number.isInteger(end) || start < 0 || end > m.frames || end - start < 2)
+      return `${m.name}: frame range must satisfy 0 <= start, start + 2 <= end <= ${m.frames}`;
+    m.start = start;
+    m.end = end;
+    this.#changed();
+    return null;
+  }
+
+  remove(id: number): void {
+    const i = this.motions.findIndex((m) => m.id === id);
+    if (i < 0) return;
+    const [m] = this.motions.splice(i, 1);
+    this.#amcTexts.delete(id);
+    void this.#client.call('unload', [id], { worker: m!.worker }).catch(() => undefined);
+    this.#changed();
+  }
+}
+
+/** Reads browser File objects as text. */
+export async function readFiles(files: Iterable<File>): Promise<SourceFile[]> {
+  return Promise.all([...files].map(async (f) => ({ name: f.name, text: await f.text() })));
+}
+
+/** The built-in synthetic samples (web/public/synthetic/, generated by scripts/generate-samples.mjs). */
+export async function fetchSyntheticSamples(): Promise<SourceFile[]> {
+  const base = new URL('synthetic/', document.baseURI);
+  const manifest = await (await fetch(new URL('synthetic_motions.tsv', base))).text();
+  const names = new Set<string>(['synthetic_motions.tsv']);
+  for (const line of manifest.split(/\r?\n/).slice(1)) {
+    const cols = line.split('\t');
+    if (cols.length >= 3) {
+      names.add(cols[1]!);
+      names.add(cols[2]!);
+    }
+  }
+  return Promise.all(
+    [...names].map(async (name) => {
+      const r = await fetch(new URL(name, base));
+      if (!r.ok) throw new Error(`built-in sample ${name}: HTTP ${r.status}`);
+      return { name, text: name === 'synthetic_motions.tsv' ? manifest : await r.text() };
+    }),
+  );
+}

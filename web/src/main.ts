@@ -1,0 +1,26 @@
+// The lieshape demo page: load motions -> distances and chapter-5 analysis -> skeleton viewer.
+// Heavy work runs off the main thread: parsing/FK/curves/log-signatures/analysis in the app's
+// compute workers, distance matrices in the package's DistancePool.
+import { createDistancePool } from 'lieshape';
+import { mountAnalysisPanel } from './analysis/panel';
+import { ComputeClient } from './compute/client';
+import { mountLoadPanel } from './load/panel';
+import { MotionStore } from './load/motions';
+import { mountViewer } from './viewer/panel';
+
+const cores = Math.max(1, navigator.hardwareConcurrency || 2);
+const client = new ComputeClient(Math.min(2, cores));
+const pool = createDistancePool({ size: Math.min(cores, 8) });
+const store = new MotionStore(client);
+const load = mountLoadPanel(store);
+const analysis = mountAnalysisPanel(store, client, pool);
+const viewer = mountViewer(store, client, analysis.method);
+analysis.onPick = (a, b) => void viewer.showPair(a, b, 'aligned');
+
+// Built-in synthetic samples, so the demo works with no upload (skip with ?empty).
+const params = new URLSearchParams(location.search);
+const ready = params.has('empty') ? Promise.resolve() : load.loadSamples();
+void ready.then(() => {
+  document.body.dataset['ready'] = 'true';
+  if (params.has('autorun')) void analysis.compute();
+});

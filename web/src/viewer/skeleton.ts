@@ -1,0 +1,148 @@
+// Three.js view of up to two skeletons (bone segments + joints) on a ground grid, with orbit
+// controls. Poses come from the compute worker's forward kinematics (frames x bones x 6 floats:
+// bone start xyz, end xyz; metres, Y up). Renders on demand (pose or camera change).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+
+export interface Clip {
+  positions: Float32Array;
+  bones: number;
+  frames: number;
+}
+
+const COLORS = [0x2a5bd7, 0xe07b00];
+
+class SkeletonMesh {
+  readonly group = new THREE.Group();
+  readonly #lines: THREE.LineSegments;
+  readonly #joints: THREE.Points;
+  #clip: Clip | null = null;
+  #origin = new THREE.Vector3();
+
+  constructor(color: number) {
+    const g = new THREE.BufferGeometry();
+    this.#lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color }));
+    const pg = new THREE.BufferGeometry();
+    this.#joints = new THREE.Points(pg, new THREE.PointsMaterial({ color, size: 0.045 }));
+    this.group.add(this.#lines, this.#joints);
+  }
+
+  setClip(clip: Clip | null, offsetX: number): void {
+    this.#clip = clip;
+    this.group.visible = clip !== null;
+    if (!clip) return;
+    const b = clip.bones;
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(b * 6), 3));
+    this.#lines.geometry.dispose();
+    this.#lines.geometry = geo;
+    const pg = new THREE.BufferGeometry();
+    pg.setAttribute('position', new THREE.BufferAttribute(new Float32Array(b * 3), 3));
+    this.#joints.geometry.dispose();
+    this.#joints.geometry = pg;
+    // Start each clip at the origin of its lane (root of frame 0 on the floor point (offsetX, 0)).
+    const p = clip.positions;
+    this.#origin.set(p[0]! - offsetX, 0, p[2]!);
+  }
+
+  /** Pose at fractional frame f (linear interpolation between neighbouring frames). */
+  pose(f: number): void {
+    const c = this.#clip;
+    if (!c) return;
+    const fc = Math.min(c.frames - 1, Math.max(0, f));
+    const f0 = Math.floor(fc);
+    const f1 = Math.min(c.frames - 1, f0 + 1);
+    const w = fc - f0;
+    const stride = c.bones * 6;
+    const src = c.positions;
+    const line = this.#lines.geometry.getAttribute('position') as THREE.BufferAttribute;
+    const pts = this.#joints.geometry.getAttribute('position') as THREE.BufferAttribute;
+    const L = line.array as Float32Array;
+    const P = pts.array as Float32Array;
+    const o = [this.#origin.x, this.#origin.y, this.#origin.z];
+    for (let k = 0; k < c.bones * 6; ++k) {
+      const v = (1 - w) * src[f0 * stride + k]! + w * src[f1 * stride + k]!;
+      L[k] = v - o[k % 3]!;
+    }
+    for (let b = 0; b < c.bones; ++b) for (let i = 0; i < 3; ++i) P[3 * b + i] = L[6 * b + 3 + i]!;
+    line.needsUpdate = true;
+    pts.needsUpdate = true;
+    this.#lines.geometry.computeBoundingSphere();
+  }
+}
+
+export class SkeletonView {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly #scene = new THREE.Scene();
+  readonly #camera: THREE.PerspectiveCamera;
+  readonly #controls: OrbitControls;
+  readonly #skeletons = [new SkeletonMesh(COLORS[0]!), new SkeletonMesh(COLORS[1]!)];
+  #pending = false;
+  #visible = false;
+  #dirty = true;
+
+  constructor(container: HTMLElement) {
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio));
+    const w = container.clientWidth || 800, h = container.clientHeight || 420;
+    this.renderer.setSize(w, h);
+    container.append(this.renderer.domElement);
+    this.renderer.domElement.setAttribute('aria-label', 'skeletons A (blue) and B (orange)');
+    this.#scene.background = new THREE.Color(0xf2f3f7);
+    this.#camera = new THREE.PerspectiveCamera(45, w / h, 0.05, 100);
+    this.#camera.position.set(0, 1.6, 4.2);
+    this.#controls = new OrbitControls(this.#camera, this.renderer.domElement);
+    this.#controls.target.set(0, 0.9, 0);
+    this.#controls.update();
+    this.#controls.addEventListener('change', () => this.render());
+    const grid = new THREE.GridHelper(10, 20, 0x9a9aa8, 0xd0d0d8);
+    this.#scene.add(grid);
+    for (const s of this.#skeletons) this.#scene.add(s.group);
+    // Compile every shader now (page start), not in the middle of a computation later.
+    const dummy: Clip = { positions: new Float32Array(6), bones: 1, frames: 1 };
+    for (const s of this.#skeletons) s.setClip(dummy, 0);
+    this.renderer.compile(this.#scene, this.#camera);
+    this.renderer.render(this.#scene, this.#camera);
+    for (const s of this.#skeletons) s.setClip(null, 0);
+    // Render only while on screen.
+    new IntersectionObserver((entries) => {
+      this.#visible = entries.some((e) => e.isIntersecting);
+      if (this.#visible && this.#dirty) this.render();
+    }).observe(container);
+    new ResizeObserver(() => {
+      const cw = container.clientWidth, ch = container.clientHeight;
+      if (!cw || !ch) return;
+      this.renderer.setSize(cw, ch);
+      this.#camera.aspect = cw / ch;
+      this.#camera.updateProjectionMatrix();
+      this.render();
+    }).observe(container);
+    this.render();
+  }
+
+  setClips(a: Clip | null, b: Clip | null): void {
+    this.#skeletons[0]!.setClip(a, b ? -0.7 : 0);
+    this.#skeletons[1]!.setClip(b, 0.7);
+  }
+
+  /** Poses both skeletons at fractional frames (in their clip) and renders. */
+  pose(fa: number, fb: number): void {
+    this.#skeletons[0]!.pose(fa);
+    this.#skeletons[1]!.pose(fb);
+    this.render();
+  }
+
+  render(): void {
+    if (!this.#visible) {
+      this.#dirty = true;
+      return;
+    }
+    this.#dirty = false;
+    if (this.#pending) return;
+    this.#pending = true;
+    requestAnimationFrame(() => {
+      this.#pending = false;
+      this.renderer.render(this.#scene, this.#camera);
+    });
+  }
+}
