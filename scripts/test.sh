@@ -24,5 +24,9 @@ cmake --build build-wasm -j"$(nproc)"
 echo "== TypeScript package + Vitest (tests/js; compares wasm with build/bin/lieshape)"
 npm run --silent build:ts
 npx vitest run
+
+echo "== web demo (Vite build) + end-to-end tests in Chromium (tests/e2e; screenshots in artifacts/e2e)"
+LIESHAPE_SKIP_PKG_BUILD=1 scripts/build-web.sh
+npm run --silent test:e2e
 scripts/fuzz.sh  # libFuzzer: ASF/AMC parsers, FUZZ_SECONDS each (default 30)
 echo "all test suites passed"
