@@ -7,6 +7,7 @@
 #include <memory>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 #include "analysis/distance_csv.hpp"
 #include "cli/alignment_options.hpp"
@@ -20,10 +21,10 @@ namespace {
 using namespace lieshape;
 
 struct DistancesArgs {
-  std::string manifest, method = "dp", preset = "default", curves, out = "-";
+  std::string manifest, method = "dp", preset = "default", curves, joints, out = "-";
   int level = 3, threads = 0;
   double pose_scale = 1.0;
-  bool quiet = false;
+  bool quiet = false, unit_length = false;
   cli::AlignmentFlags flags;
 };
 
@@ -43,6 +44,17 @@ void apply_overrides(CLI::App& cmd, const DistancesArgs& a, study::StudyOptions&
   if (set("--level")) o.logsig.level = a.level;
   if (set("--curves")) o.curves = study::parse_curve_kind(a.curves);
   o.pose_length_scale = a.pose_scale;
+  if (set("--unit-length")) o.unit_length = a.unit_length;
+  if (set("--joints")) {
+    o.joints.clear();
+    if (a.joints == "thesis") {
+      o.joints = mocap::thesis_joint_names();
+    } else {
+      std::stringstream ss(a.joints);
+      for (std::string j; std::getline(ss, j, ',');)
+        if (!j.empty()) o.joints.push_back(j);
+    }
+  }
 }
 
 // A progress line on stderr about every 5% (and at the end), with an ETA.
@@ -72,11 +84,14 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--method", args->method, "dp or logsig")->capture_default_str();
   cmd->add_option("--preset", args->preset, "thesis (reproduces the thesis's code) or default")->capture_default_str();
   cmd->add_option("--curves", args->curves, "override the preset's curves: rotations, thesis or poses");
+  cmd->add_option("--joints", args->joints,
+                 "joints of rotation/pose curves: comma-separated ASF bone names, or 'thesis' (its 21)");
   cmd->add_option("--level", args->level, "log-signature truncation level")->capture_default_str();
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--pose-scale", args->pose_scale, "scale of positions in SE(3) pose curves")->capture_default_str();
   cmd->add_option("--out", args->out, "output CSV ('-' = stdout)")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
+  cmd->add_flag("--unit-length", args->unit_length, "rescale each curve to unit SRVT length first");
   args->flags.add_to(*cmd);
   cmd->callback([args, cmd] {
     study::StudyOptions options = study::preset(args->preset, study::parse_method(args->method));

@@ -38,13 +38,32 @@ StudyOptions preset(const std::string& name, Method method) {
   }
   if (name == "default") {
     o.curves = CurveKind::JointRotations;
+    o.joints = mocap::thesis_joint_names();
+    o.unit_length = true;
     o.dp.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt};
-    o.dp.dp = {10, align::DpEnergy::SquaredL2, 0.0, false};
+    o.dp.dp = {10, align::DpEnergy::SumOfNorms, 0.0, false};
     o.logsig = {3, signature::LogSignatureInput::Increments, lie::AlgebraMetric::euclidean()};
     return o;
   }
   throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
 }
+
+namespace {
+// The curve with velocities scaled so that its SRVT has unit L2 norm (see unit_length).
+curve::DiscreteCurve unit_length_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& o) {
+  const srvt::Srvt q = srvt::srvt(c, o);
+  double length = 0.0;  // ||q||_L2^2
+  for (Eigen::Index k = 0; k < q.q.rows(); ++k) length += (q.grid[k + 1] - q.grid[k]) * q.q.row(k).squaredNorm();
+  if (!(length > 0.0)) throw InvalidArgument("unit_length: the curve does not move");
+  const RowMatrix eta = curve::right_log_derivative(c);
+  std::vector<lie::ProductElement> points{c.point(0)};
+  for (Eigen::Index k = 0; k < eta.rows(); ++k) {
+    const VectorXd step = ((c.grid()[k + 1] - c.grid()[k]) / length) * eta.row(k).transpose();
+    points.push_back(lie::ProductElement::exp(c.group(), step) * points.back());
+  }
+  return curve::DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
+}
+}  // namespace
 
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
                                                const StudyOptions& options) {
@@ -62,15 +81,17 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
         curves.push_back(mocap::thesis_rotation_curve(skeleton, motion, m.range));
         break;
       case CurveKind::JointRotations:
-        curves.push_back(mocap::joint_rotation_curve(skeleton, motion, m.range));
+        curves.push_back(mocap::joint_rotation_curve(skeleton, motion, m.range, {options.joints}));
         break;
       case CurveKind::JointPoses: {
         mocap::PoseCurveOptions po;
         po.length_scale = options.pose_length_scale;
+        po.joints = options.joints;
         curves.push_back(mocap::joint_pose_curve(skeleton, motion, m.range, po));
         break;
       }
     }
+    if (options.unit_length) curves.back() = unit_length_curve(curves.back(), options.dp.srvt);
   }
   return curves;
 }

@@ -9,10 +9,15 @@
 ///    Frobenius norm, in vee coordinates (zero tolerance 1e-6), sum-of-norms energy, lambda = 1e-9 and the code's two quirks;
 ///    log-signature of the velocities eta_k taken as path points (ThesisVelocityPoints); each DP
 ///    pair aligned with the clip whose name sorts first as the first curve.
-///  - "default": our best method (chosen by the measurements in the motion-capture issue):
-///    joint-local rotations C M C^{-1} of every rotating joint (mocap::joint_rotation_curve),
-///    per-joint SRVT in the Euclidean vee norm, squared-L2 DP energy without regulariser, and the
-///    log-signature of the increments (4.13).
+///  - "default": our best method, chosen by measurement on the 35 CMU clips of the thesis's table
+///    B.1 that are available (issue 5): joint-local rotations C M C^{-1}
+///    (mocap::joint_rotation_curve) of the thesis's 21 joints (hands, fingers, thumbs and toes
+///    left out), each curve rescaled to unit SRVT length (`unit_length`), per-joint SRVT in the
+///    Euclidean vee norm, sum-of-norms DP energy at depth 10 without quirks or regulariser, and
+///    the log-signature of the increments (4.13) of the same curves. Measured (PCA(4)-cosine
+///    silhouette with true labels / k-medoids k=5 ARI): DP 0.896 / 1.000 against the thesis's
+///    0.796 / 0.950; the squared-L2 energy gives 0.890 / 0.939, all joints without unit length
+///    0.717, SE(3) world poses 0.493.
 #include <atomic>
 #include <string>
 #include <vector>
@@ -40,6 +45,12 @@ struct StudyOptions {
   CurveKind curves = CurveKind::JointRotations;
   align::AlignmentOptions dp;
   signature::CurveSignatureOptions logsig;
+  /// Rescale every curve's velocities so that its SRVT has unit L2 norm (||q||^2 = int ||eta|| ds
+  /// = 1, per-factor norms summed for PerFactor): compares shapes independently of how much
+  /// (how vigorously) a clip moves. c_{k+1} = exp(alpha (s_{k+1} - s_k) eta_k) c_k.
+  bool unit_length = false;
+  /// Joints of JointRotations / JointPoses curves (empty: every bone with a rotational dof).
+  std::vector<std::string> joints;
   /// Position scale for JointPoses (ASF length units -> the unit of the SE(3) translations).
   double pose_length_scale = 1.0;
   /// The DP is not symmetric: for i < j it aligns curve j to curve i, unless this is set, when

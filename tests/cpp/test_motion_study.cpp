@@ -1,0 +1,75 @@
+// The `default` preset on the 35 available CMU clips of the thesis's table B.1 (issue 5, item 8):
+// it must beat the thesis's own method on the thesis's own post-processing. Measured: DP depth 10
+// PCA(4)-cosine silhouette 0.896 (thesis 0.796), k-medoids (k = 5) ARI raw 0.852 (0.786),
+// PCA-cosine 1.000 (0.950); targets from the issue: silhouette >= 0.85 and ARIs above the thesis's.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/analysis_pipeline.hpp"
+#include "core/error.hpp"
+#include "mocap/manifest.hpp"
+#include "study/motion_study.hpp"
+#include "test_support.hpp"
+
+using namespace lieshape;
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+TEST(MotionStudy, DefaultPresetBeatsTheThesis) {
+  LIESHAPE_SHARED_FILE(manifest_path, "data/cmu/thesis_motions.tsv");
+  const std::string folder = std::filesystem::path(manifest_path).parent_path().string();
+  auto entries = mocap::parse_manifest(slurp(manifest_path), manifest_path);
+#ifdef LIESHAPE_UNDER_SANITIZER
+  entries.resize(6);
+#endif
+  std::vector<study::MotionSource> sources;
+  std::vector<std::string> labels;
+  for (const auto& e : entries) {
+    sources.push_back({e.name(), e.label, folder + "/" + e.asf, slurp(folder + "/" + e.asf), folder + "/" + e.amc,
+                       slurp(folder + "/" + e.amc), e.range});
+    labels.push_back(e.label);
+  }
+  const study::StudyOptions o = study::preset("default", study::Method::Dp);
+  analysis::DistanceMatrixOptions threads;
+  threads.threads = 2;
+  const RowMatrix D = study::distance_matrix(study::build_curves(sources, o), o, threads);
+  analysis::validate_distance_matrix(D, "default DP matrix");
+#ifdef LIESHAPE_UNDER_SANITIZER
+  GTEST_SKIP() << "scores need all 35 clips; the sanitized build only checks the pipeline runs";
+#endif
+  const analysis::AnalysisReport r = analysis::analyze_distance_matrix(D, analysis::encode_labels(labels));
+  std::printf("default DP depth 10: silhouette raw %.3f, PCA-cosine %.3f; k-medoids ARI raw %.3f, PCA-cosine %.3f\n",
+              *r.raw.silhouette_true_labels, *r.pca_cosine.silhouette_true_labels,
+              r.raw.fasterpam.adjusted_rand_index, r.pca_cosine.fasterpam.adjusted_rand_index);
+  EXPECT_GE(*r.pca_cosine.silhouette_true_labels, 0.85);
+  EXPECT_GT(*r.raw.silhouette_true_labels, 0.147);
+  EXPECT_GT(r.raw.fasterpam.adjusted_rand_index, 0.786);
+  EXPECT_GT(r.pca_cosine.fasterpam.adjusted_rand_index, 0.950);
+}
+
+TEST(MotionStudy, PresetsAndErrors) {
+  EXPECT_THROW(study::preset("fast", study::Method::Dp), InvalidArgument);
+  EXPECT_THROW(study::parse_method("dtw"), InvalidArgument);
+  EXPECT_THROW(study::parse_curve_kind("quaternions"), InvalidArgument);
+  const study::StudyOptions t = study::preset("thesis", study::Method::Dp);
+  EXPECT_TRUE(t.dp.dp.thesis_quirks);
+  EXPECT_TRUE(t.first_curve_by_name);
+  // A bad clip names its file.
+  study::MotionSource bad{"x.amc", "l", "x.asf", ":root\n order TX TY TZ RX RY RZ\n", "x.amc", "1\nroot 1 2 3\n", {0, 2}};
+  try {
+    study::build_curves({bad}, t);
+    FAIL() << "no throw";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.amc"), std::string::npos) << e.what();
+  }
+}
