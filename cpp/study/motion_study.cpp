@@ -39,7 +39,8 @@ StudyOptions preset(const std::string& name, Method method) {
   if (name == "default") {
     o.curves = CurveKind::JointRotations;
     o.joints = mocap::thesis_joint_names();
-    o.unit_length = true;
+    // Unit length helps the DP (0.896 vs 0.793) but hurts the log-signature (0.153 vs 0.670).
+    o.unit_length = method == Method::Dp;
     o.dp.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt};
     o.dp.dp = {10, align::DpEnergy::SumOfNorms, 0.0, false};
     o.logsig = {3, signature::LogSignatureInput::Increments, lie::AlgebraMetric::euclidean()};

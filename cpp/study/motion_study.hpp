@@ -14,7 +14,8 @@
 ///    (mocap::joint_rotation_curve) of the thesis's 21 joints (hands, fingers, thumbs and toes
 ///    left out), each curve rescaled to unit SRVT length (`unit_length`), per-joint SRVT in the
 ///    Euclidean vee norm, sum-of-norms DP energy at depth 10 without quirks or regulariser, and
-///    the log-signature of the increments (4.13) of the same curves. Measured (PCA(4)-cosine
+///    the log-signature of the increments (4.13) of the same curves without the rescaling
+///    (silhouette raw 0.202, PCA-cosine 0.670 against the thesis's 0.091 / 0.510). Measured (PCA(4)-cosine
 ///    silhouette with true labels / k-medoids k=5 ARI): DP 0.896 / 1.000 against the thesis's
 ///    0.796 / 0.950; the squared-L2 energy gives 0.890 / 0.939, all joints without unit length
 ///    0.717, SE(3) world poses 0.493.
