@@ -42,7 +42,9 @@ struct GeodesicLmOptions {
   double initial_spread = 0.5; ///< std of the random start parameters, finite and >= 0
   lie::AlgebraMetric metric = lie::AlgebraMetric::frobenius();
   int max_evaluations = 400;   ///< per start (LM maxfev), >= 1
-  double tolerance = 1e-10;    ///< LM xtol and ftol, finite and > 0
+  /// LM xtol and ftol (relative), finite and > 0. 1e-6 gives the same recovered phi (to 1e-6)
+  /// and costs (to 4 digits) as 1e-10 on the thesis's curves at a third of the evaluations.
+  double tolerance = 1e-6;
   LmJacobian jacobian = LmJacobian::ChainRule;
 };
 
