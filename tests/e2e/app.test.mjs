@@ -162,3 +162,36 @@ test('real CMU files uploaded with the thesis manifest give a heatmap of the rig
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: synthetic curves, DP grid with neighbourhood, phi-hat, Lyndon words and Witt dimensions', async () => {
+  const { page, context, errors } = await openPage(app, 'teaching.html');
+  await page.waitForFunction(() => document.querySelector('#synthetic-section')?.parentElement?.dataset.ready === 'true', null, { timeout: 120_000 });
+  await page.waitForSelector('#lyndon-table tbody tr');
+  // Table 4.1 / 4.2: 14 Lyndon words over 3 letters up to level 3; W(3, n) = 3, 6, 14, 32, 80, 196, 508.
+  assert.equal(await page.$$eval('#lyndon-table tbody tr', (r) => r.length), 14);
+  const brackets = await page.$$eval('#lyndon-table tbody tr td:nth-child(3)', (t) => t.map((x) => x.textContent));
+  assert.ok(brackets.includes('[[1,2],2]') && brackets.includes('[1,[1,2]]'), brackets.join(' '));
+  const witt3 = await page.$$eval('#witt-table tbody tr', (rows) => rows.map((r) => [...r.children].map((c) => c.textContent)).find((r) => r[0] === '3'));
+  assert.deepEqual(witt3.slice(1), ['3', '6', '14', '32', '80', '196', '508']);
+  // DP grid: the corner node (N, N) at depth 4 has the coprime predecessors of (3.30).
+  const nb = Number(await page.getAttribute('#dp-grid', 'data-neighbours'));
+  let expected = 0;
+  const g = (a, b) => (b ? g(b, a % b) : a);
+  for (let di = 1; di <= 4; ++di) for (let dj = 1; dj <= 4; ++dj) if (g(di, dj) === 1) ++expected;
+  assert.equal(nb, expected);
+  assert.ok(Number(await page.getAttribute('#dp-grid', 'data-path-nodes')) > 10);
+  // phi-hat recovers phi (c1 = c2 o phi).
+  const err = Number(await page.getAttribute('#phi-hat', 'data-max-error'));
+  assert.ok(err >= 0 && err < 0.1, `max |phi-hat - phi| = ${err}`);
+  // Keyboard: moving the selected node changes the neighbourhood.
+  await page.locator('#dp-grid').focus();
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowLeft');
+  assert.match(await page.textContent('#dp-note'), /^Node \(\d+, \d+\): \|N\(i, j\)\| = \d+ predecessors at depth m = 4/);
+  // SE(3) and another warp still work.
+  await page.selectOption('#syn-group', 'SE3');
+  await page.waitForFunction(() => /in SE\(3\)/.test(document.querySelector('#syn-status').textContent), null, { timeout: 60_000 });
+  await screenshot(page, 'teaching');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -1,1 +1,29 @@
-// placeholder
+// Teaching page: the thesis's method step by step, computed live in a Web Worker with the same
+// wasm core as the demo. Sections: synthetic curves and warps (3.31-3.40), the DP cost grid with
+// the optimal path and the depth-m neighbourhood (3.24-3.30, Fig. 3.1-3.2), phi-hat against phi,
+// Lyndon words and Witt dimensions (Tables 4.1-4.2, 4.29-4.30).
+import { ComputeClient, describeError } from '../compute/client';
+import { byId, el } from '../common/dom';
+import { mountLyndon } from './lyndon';
+import { mountSynthetic } from './synthetic';
+
+const client = new ComputeClient(1);
+const root = byId('teaching');
+
+const intro = el(
+  'article',
+  { class: 'teach' },
+  el('h2', { text: 'How lieshape compares motions' }),
+  el('p', {
+    text:
+      'A motion is a curve c: [0, 1] → G in a Lie group G = SO(3)ⁿ (joint rotations) or SE(3)ⁿ (joint poses). Its shape is what remains after removing the start point (right translation, 2.15) and the parameterisation (the speed at which it is traversed). The square-root velocity transform R(c) = η/√|η| of the right logarithmic derivative η (3.4, 3.8) turns reparameterisation c ∘ φ into the action (q ∘ φ)√φ′ on L², so the shape distance d_S(c₁, c₂) = inf_φ ‖R(c₁) − R(c₂ ∘ φ)‖ (2.18) is found by optimising over warps φ — here by dynamic programming on a grid (Algorithm 1). The alternative, the log-signature, summarises a curve by iterated integrals that do not depend on the parameterisation at all (chapter 4).',
+  }),
+);
+root.append(intro);
+
+const fail = (where: HTMLElement) => (e: unknown) => where.append(el('p', { class: 'problems', role: 'alert', text: describeError(e) }));
+const syn = el('div');
+const lyn = el('div');
+root.append(syn, lyn);
+mountSynthetic(syn, client).catch(fail(syn));
+mountLyndon(lyn, client).catch(fail(lyn));

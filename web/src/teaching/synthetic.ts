@@ -1,0 +1,272 @@
+// Sections 1-3 of the teaching page: a synthetic curve c_i^eq and its reparameterisation
+// c_i^eq o phi (3.31-3.42); the DP cost grid with the optimal path and the depth-m neighbourhood
+// of a node (3.24-3.30, Fig. 3.1-3.2); the recovered warp phi-hat against phi.
+import type { Curve } from 'lieshape';
+import { el } from '../common/dom';
+import { viridisTable } from '../common/colors';
+import type { ComputeClient } from '../compute/client';
+
+interface Alignment {
+  distance: number;
+  unalignedDistance: number;
+  grid: Float64Array;
+  phi: Float64Array;
+  path: Int32Array;
+  solutionGrid1: Float64Array;
+  solutionGrid2: Float64Array;
+}
+
+const gcd = (a: number, b: number): number => (b === 0 ? a : gcd(b, a % b));
+
+export async function mountSynthetic(root: HTMLElement, client: ComputeClient): Promise<void> {
+  const group = el('select', { id: 'syn-group' }, el('option', { value: 'SO3', text: 'SO(3): u = ω_i' }), el('option', { value: 'SE3', text: 'SE(3): u = ξ_i = (ω_i, v_i)' }));
+  const shape = el('select', { id: 'syn-shape' }, ...Array.from({ length: 9 }, (_, k) => el('option', { value: k + 1, text: `i = ${k + 1}` })));
+  const seed = el('input', { type: 'number', min: 0, step: 1, value: 2, id: 'syn-seed' });
+  const again = el('button', { type: 'button', id: 'syn-random', text: 'Random φ' });
+  const samples = el('input', { type: 'number', min: 8, max: 60, step: 1, value: 30, id: 'syn-samples' });
+  const depth = el('input', { type: 'number', min: 1, max: 12, step: 1, value: 4, id: 'syn-depth' });
+  const curveCanvas = el('canvas', { width: 420, height: 360, id: 'syn-curve', role: 'img', 'aria-label': 'the synthetic curve and its reparameterisation' });
+  const gridCanvas = el('canvas', { width: 440, height: 440, id: 'dp-grid', tabindex: 0, role: 'img', 'aria-label': 'DP grid: arrow keys move the selected node' });
+  const phiCanvas = el('canvas', { width: 420, height: 360, id: 'phi-hat', role: 'img', 'aria-label': 'phi-hat against phi' });
+  const status = el('p', { class: 'summary', 'aria-live': 'polite', id: 'syn-status' });
+  const gridNote = el('p', { class: 'summary', 'aria-live': 'polite', id: 'dp-note' });
+
+  root.append(
+    el(
+      'article',
+      { class: 'teach', id: 'synthetic-section' },
+      el('h2', { text: '1. Synthetic curves and a random reparameterisation (3.3.3)' }),
+      el('p', {
+        text:
+          'The thesis builds test curves by solving g′(t) = g(t) û(t), g(0) = e (3.31) with the body velocities ω_i of (3.32) (SO(3)) or ξ_i = (ω_i, v_i) of (3.32)–(3.33) (SE(3)). A random warp φ(x) = x + F(x), F(x) = Σ w_n sin(nπx)/(nπ) (3.34)–(3.36), with weights scaled by (1 − ε)/‖w‖₁ so that φ′ > 0 (3.38)–(3.40), gives the same shape traversed at a different speed: c_i^φ = c_i^eq ∘ φ (3.42). Below, the rotated vector R(t)·e₃ (SO(3), as in Fig. 3.3) or the position (SE(3), Fig. 3.4) is drawn for both; the dots are the samples — same path, different spacing.',
+      }),
+      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'velocity ω_i / v_i', shape), el('label', {}, 'seed of φ', seed), again, el('label', {}, 'samples N', samples)),
+      status,
+      el('figure', {}, el('figcaption', { text: 'c^eq (blue) and c^eq ∘ φ (orange), orthographic view' }), curveCanvas),
+    ),
+    el(
+      'article',
+      { class: 'teach', id: 'dp-section' },
+      el('h2', { text: '2. The DP grid, the optimal path and the search neighbourhood (Fig. 3.1–3.2)' }),
+      el('p', {
+        text:
+          'Algorithm 1 aligns c₂ = c^eq to c₁ = c^φ. On the grid of sample indices (i for c₁ horizontally, j for c₂ vertically) a path from (0, 0) to (N, N) is a piecewise-linear warp; each step (k, l) → (i, j) maps [k, i] linearly onto [l, j] (3.24) with slope (j − l)/(i − k) and cost ‖q₁ − (q₂ ∘ φ)√φ′‖ on that piece (3.25)–(3.26) (plus the regulariser (3.28)). The value A(i, j) = min over predecessors of A(k, l) + cost (3.29) is filled row by row and the best path read back. Only predecessors in the depth-m neighbourhood N(i, j) = {(k, l): i − m ≤ k < i, j − m ≤ l < j, gcd(i − k, j − l) = 1} (3.30) are tried, which makes the cost O(N² m²) instead of O(N⁴). The background shows the local mismatch ‖q₁(s_i) − q₂(s_j)‖² of the two SRVTs (3.8); the optimal path (white) follows its valley. Click a node (or focus the grid and use the arrow keys) to see its neighbourhood (orange).',
+      }),
+      el('div', { class: 'controls' }, el('label', {}, 'search depth m', depth)),
+      gridNote,
+      el('figure', {}, el('figcaption', { text: 'DP grid: mismatch (viridis), optimal path (white), N(i, j) of the selected node (orange)' }), gridCanvas),
+    ),
+    el(
+      'article',
+      { class: 'teach', id: 'phi-section' },
+      el('h2', { text: '3. The recovered warp φ̂ against the true φ' }),
+      el('p', {
+        text:
+          'Because c₁ = c₂ ∘ φ, the optimal warp should be φ itself: φ̂ ≈ φ, limited by the grid (the path moves by steps of the neighbourhood) and by the depth m. The distance d_S* = ‖R(c₁) − R(c₂ ∘ φ̂)‖ (computed after re-sampling c₂ ∘ φ̂ by geodesic interpolation, 3.1, 3.7) drops far below the unaligned d_P (2.13); raising m lets φ̂ follow steeper or flatter stretches of φ.',
+      }),
+      el('figure', {}, el('figcaption', { text: 'φ (orange), φ̂ from the DP (blue), identity (dashed)' }), phiCanvas),
+    ),
+  );
+
+  let state: { N: number; cost: Float64Array; align: Alignment; sel: [number, number]; phiTrue: Float64Array; grid: Float64Array } | null = null;
+
+  const drawCurves = (a: Curve, b: Curve) => {
+    const ctx = curveCanvas.getContext('2d')!;
+    const W = curveCanvas.width, H = curveCanvas.height;
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, W, H);
+    const pts = (c: Curve): [number, number, number][] =>
+      Array.from({ length: c.samples }, (_, k) =>
+        c.group === 'SO3' ? [c.rotations[9 * k + 2]!, c.rotations[9 * k + 5]!, c.rotations[9 * k + 8]!] : [c.translations![3 * k]!, c.translations![3 * k + 1]!, c.translations![3 * k + 2]!],
+      );
+    const pa = pts(a), pb = pts(b);
+    // A fixed oblique view: rotate about y by 35 degrees, then about x by 20.
+    const cy = Math.cos(0.6), sy = Math.sin(0.6), cx = Math.cos(0.35), sx = Math.sin(0.35);
+    const proj = ([x, y, z]: [number, number, number]): [number, number] => {
+      const x1 = cy * x + sy * z, z1 = -sy * x + cy * z;
+      return [x1, cx * y - sx * z1];
+    };
+    const all = [...pa, ...pb].map(proj);
+    const lo = [Math.min(...all.map((p) => p[0])), Math.min(...all.map((p) => p[1]))];
+    const hi = [Math.max(...all.map((p) => p[0])), Math.max(...all.map((p) => p[1]))];
+    const s = Math.min((W - 40) / (hi[0]! - lo[0]! || 1), (H - 40) / (hi[1]! - lo[1]! || 1));
+    const X = (p: [number, number]) => [20 + (p[0] - lo[0]!) * s, H - 20 - (p[1] - lo[1]!) * s] as const;
+    if (a.group === 'SO3') {
+      ctx.strokeStyle = '#e3e3ea';
+      const c = X([0, 0]);
+      ctx.beginPath();
+      ctx.arc(c[0], c[1], s, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    for (const [p, color] of [[pa, '#2a5bd7'], [pb, '#e07b00']] as const) {
+      ctx.strokeStyle = color;
+      ctx.fillStyle = color;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      p.map(proj).forEach((q, k) => {
+        const [x, y] = X(q);
+        if (k) ctx.lineTo(x, y);
+        else ctx.moveTo(x, y);
+      });
+      ctx.stroke();
+      for (const q of p.map(proj)) {
+        const [x, y] = X(q);
+        ctx.beginPath();
+        ctx.arc(x, y, color === '#2a5bd7' ? 3 : 2, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    }
+  };
+
+  const drawGrid = () => {
+    if (!state) return;
+    const { N, cost, align, sel } = state;
+    const m = Math.round(Number(depth.value)) || 4;
+    const ctx = gridCanvas.getContext('2d')!;
+    const W = gridCanvas.width, pad = 30;
+    const cell = (W - 2 * pad) / N;
+    const X = (i: number) => pad + i * cell;
+    const Y = (j: number) => W - pad - j * cell;
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, W, W);
+    // Mismatch per segment pair (i, j) in [i, i+1] x [j, j+1].
+    const lut = viridisTable();
+    let lo = Infinity, hi = -Infinity;
+    for (const v of cost) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+    for (let i = 0; i < N; ++i)
+      for (let j = 0; j < N; ++j) {
+        const c = 3 * Math.round((255 * (cost[i * N + j]! - lo)) / (hi - lo || 1));
+        ctx.fillStyle = `rgb(${lut[c]},${lut[c + 1]},${lut[c + 2]})`;
+        ctx.fillRect(X(i), Y(j + 1), cell + 0.5, cell + 0.5);
+      }
+    // Neighbourhood (3.30) of the selected node.
+    const [si, sj] = sel;
+    ctx.fillStyle = '#f0a500';
+    let count = 0;
+    for (let k = Math.max(0, si - m); k < si; ++k)
+      for (let l = Math.max(0, sj - m); l < sj; ++l) {
+        if (gcd(si - k, sj - l) !== 1) continue;
+        ++count;
+        ctx.beginPath();
+        ctx.arc(X(k), Y(l), 3.5, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    ctx.strokeStyle = '#f0a500';
+    ctx.lineWidth = 2;
+    ctx.strokeRect(X(si) - 5, Y(sj) - 5, 10, 10);
+    // Optimal path: node indices into the solution grids.
+    const g1 = align.solutionGrid1, g2 = align.solutionGrid2;
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 2.5;
+    ctx.beginPath();
+    for (let k = 0; k < align.path.length / 2; ++k) {
+      const x = pad + g1[align.path[2 * k]!]! * N * cell, y = W - pad - g2[align.path[2 * k + 1]!]! * N * cell;
+      if (k) ctx.lineTo(x, y);
+      else ctx.moveTo(x, y);
+    }
+    ctx.stroke();
+    ctx.fillStyle = '#1d1d1f';
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillText('i (c₁ = c^φ)', W / 2 - 20, W - 8);
+    ctx.save(); ctx.translate(12, W / 2 + 20); ctx.rotate(-Math.PI / 2); ctx.fillText('j (c₂ = c^eq)', 0, 0); ctx.restore();
+    gridNote.textContent = `Node (${si}, ${sj}): |N(i, j)| = ${count} predecessors at depth m = ${m} (3.30); the path has ${align.path.length / 2 - 1} steps. d_P = ${align.unalignedDistance.toPrecision(4)} → d_S* = ${align.distance.toPrecision(4)}.`;
+    gridCanvas.dataset['neighbours'] = String(count);
+    gridCanvas.dataset['pathNodes'] = String(align.path.length / 2);
+  };
+
+  const drawPhiHat = () => {
+    if (!state) return;
+    const ctx = phiCanvas.getContext('2d')!;
+    const W = phiCanvas.width, H = phiCanvas.height, p = 34;
+    const X = (x: number) => p + x * (W - 1.5 * p), Y = (y: number) => H - p - y * (H - 1.5 * p);
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, W, H);
+    ctx.strokeStyle = '#9a9aa8';
+    ctx.strokeRect(X(0), Y(1), X(1) - X(0), Y(0) - Y(1));
+    ctx.setLineDash([4, 4]);
+    ctx.beginPath(); ctx.moveTo(X(0), Y(0)); ctx.lineTo(X(1), Y(1)); ctx.stroke();
+    ctx.setLineDash([]);
+    const line = (xs: Float64Array, ys: Float64Array, color: string, w: number) => {
+      ctx.strokeStyle = color;
+      ctx.lineWidth = w;
+      ctx.beginPath();
+      xs.forEach((x, k) => (k ? ctx.lineTo(X(x), Y(ys[k]!)) : ctx.moveTo(X(x), Y(ys[k]!))));
+      ctx.stroke();
+    };
+    line(state.grid, state.phiTrue, '#e07b00', 3);
+    line(state.align.grid, state.align.phi, '#2a5bd7', 1.5);
+    let err = 0;
+    state.align.phi.forEach((v, k) => (err = Math.max(err, Math.abs(v - state!.phiTrue[k]!))));
+    ctx.fillStyle = '#1d1d1f';
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillText(`max |φ̂ − φ| = ${err.toFixed(4)}`, X(0) + 6, Y(1) + 14);
+    ctx.fillText('s', W / 2, H - 8);
+    phiCanvas.dataset['maxError'] = String(err);
+  };
+
+  let token = 0;
+  const update = async () => {
+    const my = ++token;
+    const N = Math.max(8, Math.min(60, Math.round(Number(samples.value)) || 30));
+    const m = Math.max(1, Math.min(12, Math.round(Number(depth.value)) || 4));
+    status.textContent = 'Solving (3.31) and aligning…';
+    const g = group.value as 'SO3' | 'SE3';
+    const i = Number(shape.value);
+    const s = Math.max(0, Math.round(Number(seed.value)) || 0);
+    const [eq, warped] = await Promise.all([
+      client.call<Curve>('syntheticCurve', [g, 1, i, N + 1, null]),
+      client.call<Curve>('syntheticCurve', [g, 1, i, N + 1, s]),
+    ]);
+    const opts = { depth: m, energy: 'squared' as const };
+    const [align, q1, q2, truth] = await Promise.all([
+      client.call<Alignment>('align', [warped, eq, opts]),
+      client.call<{ rows: number; cols: number; data: Float64Array }>('srvt', [warped, opts]),
+      client.call<{ rows: number; cols: number; data: Float64Array }>('srvt', [eq, opts]),
+      client.call<{ values: Float64Array }>('sineDiffeomorphism', [s, warped.grid]),
+    ]);
+    if (my !== token) return;
+    const cost = new Float64Array(N * N);
+    for (let a = 0; a < N; ++a)
+      for (let b = 0; b < N; ++b) {
+        let d = 0;
+        for (let c = 0; c < q1.cols; ++c) d += (q1.data[a * q1.cols + c]! - q2.data[b * q2.cols + c]!) ** 2;
+        cost[a * N + b] = d;
+      }
+    state = { N, cost, align, sel: state?.N === N ? state.sel : [N, N], phiTrue: truth.values, grid: warped.grid };
+    drawCurves(eq, warped);
+    drawGrid();
+    drawPhiHat();
+    status.textContent = `c_${i}^eq and c_${i}^eq ∘ φ in ${g === 'SO3' ? 'SO(3)' : 'SE(3)'}, ${N + 1} samples, φ from seed ${s}.`;
+    root.dataset['ready'] = 'true';
+  };
+
+  const pick = (e: MouseEvent) => {
+    if (!state) return;
+    const r = gridCanvas.getBoundingClientRect();
+    const pad = 30, cell = (gridCanvas.width - 2 * pad) / state.N;
+    const i = Math.round(((e.clientX - r.left) * (gridCanvas.width / r.width) - pad) / cell);
+    const j = Math.round((gridCanvas.height - pad - (e.clientY - r.top) * (gridCanvas.height / r.height)) / cell);
+    state.sel = [Math.max(1, Math.min(state.N, i)), Math.max(1, Math.min(state.N, j))];
+    drawGrid();
+  };
+  gridCanvas.addEventListener('click', pick);
+  gridCanvas.addEventListener('keydown', (e) => {
+    if (!state) return;
+    const [i, j] = state.sel;
+    const d: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const step = d[e.key];
+    if (!step) return;
+    e.preventDefault();
+    state.sel = [Math.max(1, Math.min(state.N, i + step[0])), Math.max(1, Math.min(state.N, j + step[1]))];
+    drawGrid();
+  });
+  const run = () => void update().catch((e: unknown) => {
+    status.textContent = `Error: ${e instanceof Error ? e.message : String(e)}`;
+  });
+  for (const c of [group, shape, seed, samples, depth]) c.addEventListener('change', run);
+  again.addEventListener('click', () => {
+    seed.value = String(Math.floor(Math.random() * 100000));
+    run();
+  });
+  await update();
+}
