@@ -17,6 +17,11 @@
 ///    thesis_joint_names() holding M only (no ASF axis; dof order, each later dof multiplied on
 ///    the left: rx ry rz -> Rz Ry Rx; the root from its rotational values), and every slot
 ///    right-translated to start at the identity.
+///    Distances: the thesis's DP distance at depth 1 equals
+///    srvt::d_P_star(a, b, {PerFactor, AlgebraMetric::frobenius(), zero_tolerance 1e-6}) / sqrt(2)
+///    (its SRVT divides by sqrt(||eta||_F) but its L2 norm is Euclidean on the vee coordinates,
+///    while lieshape keeps q in Frobenius-weighted coordinates); checked against
+///    ../shared/reference/thesis/dp_depth1.csv in tests/cpp/test_motion_curve_thesis.cpp.
 ///  - joint_pose_curve (SE(3)^n): factor i is joint i's world pose (R_k, S_k) from forward
 ///    kinematics (rotation and the position of the joint it rotates about), positions scaled by
 ///    `length_scale`.
