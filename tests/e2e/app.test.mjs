@@ -5,7 +5,7 @@ import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { computeAndWait, longTaskLimitMs, longTasksBetween, openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
+import { computeAndWait, describeTasks, longTaskLimitMs, longTasksBetween, openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
 
 let app;
 before(async () => {
@@ -40,7 +40,7 @@ test('built-in synthetic samples compute a distance matrix without blocking the 
   await waitForMotions(page, SAMPLES);
   assert.match(await page.textContent('#data-note'), /synthetic/i);
   assert.match(await page.textContent('#data-note'), /mocap\.cs\.cmu\.edu/);
-  const { t0, t1, text } = await computeAndWait(page);
+  const { t0, t1, text, tasks } = await computeAndWait(page);
   assert.match(text, /^Done: 12 motions/, text);
   const hm = await heatmapInfo(page);
   assert.equal(hm.n, SAMPLES);
@@ -54,8 +54,8 @@ test('built-in synthetic samples compute a distance matrix without blocking the 
   assert.ok(Number(rows[0][0]) > 0, `DP silhouette ${rows[0][0]}`);
   const long = await longTasksBetween(page, t0, t1);
   const worst = Math.max(0, ...long.map((t) => t.duration));
-  console.log(`# samples: ${text}; longest main-thread task during the computation: ${worst.toFixed(0)} ms`);
-  assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms): ${JSON.stringify(long)}`);
+  console.log(`# samples: ${text}; longest main-thread task during the computation: ${worst.toFixed(0)} ms; tasks > 50 ms: ${describeTasks(tasks)}`);
+  assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms); tasks > 50 ms: ${describeTasks(tasks)}`);
   await screenshot(page, 'samples-analysis');
 
   // Click-through: a heatmap cell opens the pair, time-aligned, in the viewer.
@@ -148,7 +148,7 @@ test('real CMU files uploaded with the thesis manifest give a heatmap of the rig
   await page.setInputFiles('#file-input', [manifestPath, ...files]);
   await waitForMotions(page, rows.length, 180_000);
   assert.equal(await page.textContent('#problems'), '');
-  const { t0, t1, text } = await computeAndWait(page, 600_000);
+  const { t0, t1, text, tasks } = await computeAndWait(page, 600_000);
   assert.match(text, new RegExp(`^Done: ${rows.length} motions`), text);
   const hm = await heatmapInfo(page);
   assert.equal(hm.n, rows.length);
@@ -156,8 +156,8 @@ test('real CMU files uploaded with the thesis manifest give a heatmap of the rig
   assert.deepEqual(hm.names, rows.map((r) => `${r[1].split('/').pop().replace(/\.amc$/, '')} (${r[0]})`));
   const long = await longTasksBetween(page, t0, t1);
   const worst = Math.max(0, ...long.map((x) => x.duration));
-  console.log(`# CMU ${rows.length} motions: ${text}; longest main-thread task: ${worst.toFixed(0)} ms`);
-  assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms)`);
+  console.log(`# CMU ${rows.length} motions: ${text}; longest main-thread task: ${worst.toFixed(0)} ms; tasks > 50 ms: ${describeTasks(tasks)}`);
+  assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms); tasks > 50 ms: ${describeTasks(tasks)}`);
   await screenshot(page, 'cmu-thesis-heatmap');
   assert.deepEqual(errors, []);
   await context.close();

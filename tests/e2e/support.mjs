@@ -88,12 +88,33 @@ export async function waitForMotions(page, n, timeout = 120_000) {
   );
 }
 
-/** Clicks Compute and waits until it finished; returns page-time bounds and the status text. */
+/**
+ * Clicks Compute and waits until it finished; returns page-time bounds, the status text and, from
+ * a Chromium trace, the main-thread tasks over 50 ms with their wall and thread-CPU times (to
+ * tell a busy page from a CPU-starved one in failure messages).
+ */
 export async function computeAndWait(page, timeout = 300_000) {
+  const cdp = await page.context().newCDPSession(page);
+  const events = [];
+  cdp.on('Tracing.dataCollected', (d) => events.push(...d.value));
+  await cdp.send('Tracing.start', { traceConfig: { includedCategories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] }, transferMode: 'ReportEvents' });
   const t0 = await page.evaluate(() => performance.now());
   await page.click('#compute');
   await page.waitForFunction(() => document.body.dataset.computing !== 'true' && /Done|Failed|Cancelled/.test(document.querySelector('#progress-text').textContent), null, { timeout });
   const t1 = await page.evaluate(() => performance.now());
   const text = await page.textContent('#progress-text');
-  return { t0, t1, text };
+  const complete = new Promise((res) => cdp.once('Tracing.tracingComplete', res));
+  await cdp.send('Tracing.end');
+  await complete;
+  await cdp.detach();
+  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+  const tasks = events
+    .filter((e) => main && e.ph === 'X' && e.name === 'RunTask' && e.pid === main.pid && e.tid === main.tid && e.dur > 50_000)
+    .map((e) => ({ wallMs: Math.round(e.dur / 1000), cpuMs: Math.round((e.tdur ?? e.dur) / 1000) }));
+  return { t0, t1, text, tasks };
+}
+
+/** "wall 112 ms / CPU 1 ms, ..." for messages. */
+export function describeTasks(tasks) {
+  return tasks.map((t) => `wall ${t.wallMs} ms / main-thread CPU ${t.cpuMs} ms`).join(', ') || 'none';
 }
