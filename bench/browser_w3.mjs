@@ -5,7 +5,7 @@
 // cMDS plot are rendered (the page's own performance.now() from the click handler to the end of
 // rendering). Target: <= 10 s. Prints the figure; not a test threshold.
 //   npm run web:build && node bench/browser_w3.mjs [--runs 3]
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { longTasksBetween, openPage, sharedDir, startApp, waitForMotions } from '../tests/e2e/support.mjs';
@@ -19,6 +19,29 @@ if (!existsSync(manifest)) {
 }
 const rows = readFileSync(manifest, 'utf8').trim().split(/\r?\n/).slice(1).map((l) => l.split('\t'));
 const files = [...new Set(rows.flatMap((r) => [join(cmu, r[1]), join(cmu, r[2])]))];
+
+/** CPU seconds (user + system) used so far by the descendant processes of `root` (Linux /proc). */
+function treeCpuSeconds(root) {
+  const procs = new Map();
+  for (const d of readdirSync('/proc')) {
+    if (!/^\d+$/.test(d)) continue;
+    try {
+      const st = readFileSync(`/proc/${d}/stat`, 'utf8');
+      const f = st.slice(st.lastIndexOf(')') + 2).split(' ');
+      procs.set(Number(d), { ppid: Number(f[1]), cpu: (Number(f[11]) + Number(f[12])) / 100 });
+    } catch {}
+  }
+  let total = 0;
+  for (const [pid, p] of procs) {
+    if (pid === root) continue;
+    for (let q = pid, hops = 0; q > 1 && hops < 20; q = procs.get(q)?.ppid ?? 0, ++hops)
+      if (q === root) {
+        total += p.cpu;
+        break;
+      }
+  }
+  return total;
+}
 
 const app = await startApp();
 try {
@@ -34,18 +57,27 @@ try {
   await page.selectOption('#sig-level', '3');
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
   const figures = [];
+  const cpuFigures = [];
+  // Chromium runs as child processes of this Node process (playwright-core launches it).
+  const browserPid = process.pid;
   for (let r = 0; r < runs; ++r) {
     const t0 = await page.evaluate(() => performance.now());
+    const cpu0 = browserPid ? treeCpuSeconds(browserPid) : NaN;
     await page.click('#compute');
     await page.waitForFunction(() => document.body.dataset.renderedMs !== undefined || /Failed/.test(document.querySelector('#progress-text').textContent), null, { timeout: 900_000 });
     const t1 = await page.evaluate(() => performance.now());
+    const cpu = browserPid ? treeCpuSeconds(browserPid) - cpu0 : NaN;
     const ms = Number(await page.evaluate(() => document.body.dataset.renderedMs));
     const text = await page.textContent('#progress-text');
     if (!Number.isFinite(ms)) throw new Error(`run failed: ${text}`);
     const long = await longTasksBetween(page, t0, t1);
     const worst = Math.max(0, ...long.map((x) => x.duration));
     figures.push(ms);
-    console.log(`run ${r + 1}: ${(ms / 1000).toFixed(2)} s from Compute to rendered heatmaps; ${text}; longest main-thread task ${worst.toFixed(0)} ms`);
+    cpuFigures.push(cpu);
+    console.log(
+      `run ${r + 1}: ${(ms / 1000).toFixed(2)} s from Compute to rendered heatmaps; ${text}; longest main-thread task ${worst.toFixed(0)} ms; ` +
+        `Chromium used ${cpu.toFixed(1)} CPU-s (>= ${(cpu / cores).toFixed(1)} s wall on ${cores} idle cores); load average ${loadavg()[0].toFixed(1)}`,
+    );
   }
   const n = await page.evaluate(() => Number(document.querySelector('#heatmap-figure .heatmap-wrap').dataset.n));
   figures.sort((a, b) => a - b);
@@ -53,7 +85,8 @@ try {
     `W3-browser: ${n} clips (thesis preset: DP depth 10, log-signature level 3, PCA-cosine, k-medoids, cMDS, silhouettes), ` +
       `headless Chromium, ${cores} cores (navigator.hardwareConcurrency; host ${cpus().length} CPUs, load ${loadavg()[0].toFixed(1)}): ` +
       `median ${(figures[Math.floor(figures.length / 2)] / 1000).toFixed(2)} s, best ${(figures[0] / 1000).toFixed(2)} s over ${runs} run(s) (target <= 10 s); ` +
-      `parsing the ${rows.length} uploads took ${(loadMs / 1000).toFixed(1)} s`,
+      `parsing the ${rows.length} uploads took ${(loadMs / 1000).toFixed(1)} s; ` +
+      `CPU time per run ${Math.min(...cpuFigures).toFixed(1)} CPU-s, i.e. >= ${(Math.min(...cpuFigures) / cores).toFixed(1)} s on ${cores} otherwise idle cores`,
   );
   if (errors.length) console.log(`console errors: ${errors.join('; ')}`);
 } finally {
