@@ -58,6 +58,20 @@ test('built-in synthetic samples compute a distance matrix without blocking the 
   assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms); tasks > 50 ms: ${describeTasks(tasks)}`);
   await screenshot(page, 'samples-analysis');
 
+  // Exports: the matrix as CSV (header motion,<names>; symmetric, zero diagonal) and the heatmap as PNG.
+  const [csvDownload] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const csv = readFileSync(await csvDownload.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
+  assert.equal(csv.length, SAMPLES + 1);
+  assert.equal(csv[0][0], 'motion');
+  assert.equal(csv[0][1], 'synthetic_walk_01.amc');
+  for (let i = 1; i <= SAMPLES; ++i) {
+    assert.equal(Number(csv[i][i]), 0);
+    for (let j = 1; j <= SAMPLES; ++j) assert.equal(Number(csv[i][j]), Number(csv[j][i]));
+  }
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('#export-heatmap')]);
+  const bytes = readFileSync(await png.path());
+  assert.equal(bytes.subarray(1, 4).toString(), 'PNG');
+
   // Click-through: a heatmap cell opens the pair, time-aligned, in the viewer.
   const box = await page.locator('#heatmap-figure canvas').boundingBox();
   const geom = await page.evaluate(() => {
