@@ -17,6 +17,11 @@ export interface SrvtOptions {
   rotationWeight?: number;
   /** A block whose sqrt(norm) is <= this is left unscaled (the thesis's code uses 1e-6). Default 0. */
   zeroTolerance?: number;
+  /**
+   * Rotation weight of the norm in the division q = eta / sqrt(|eta|) when it differs from
+   * `rotationWeight` (the thesis's code: 2 here, with rotationWeight 1). Default null (= rotationWeight).
+   */
+  normalizationRotationWeight?: number | null;
 }
 
 /** Options of the elastic DP alignment (thesis Algorithm 1); includes the SRVT options. */
@@ -43,6 +48,7 @@ export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<AlignOptions>> = Object.fr
   normalization: 'product',
   rotationWeight: 1,
   zeroTolerance: 0,
+  normalizationRotationWeight: null,
 });
 
 /** The defaults of SRVT options. */
@@ -50,6 +56,7 @@ export const DEFAULT_SRVT_OPTIONS: Readonly<Required<SrvtOptions>> = Object.free
   normalization: 'product',
   rotationWeight: 1,
   zeroTolerance: 0,
+  normalizationRotationWeight: null,
 });
 
 /**

@@ -23,7 +23,8 @@ class CurveSet {
 
   /// The curves prepared for `o` (recomputed only when the SRVT options change).
   const std::vector<analysis::DpPreparedCurve>& prepared(const srvt::SrvtOptions& o) {
-    const auto key = std::make_tuple(static_cast<int>(o.normalization), o.metric.rotation_weight, o.zero_tolerance);
+    const auto key = std::make_tuple(static_cast<int>(o.normalization), o.metric.rotation_weight, o.zero_tolerance,
+                                     o.normalization_metric ? o.normalization_metric->rotation_weight : -1.0);
     if (!prepared_ || key != key_ || prepared_->size() != curves.size()) {
       prepared_.reset();
       std::vector<analysis::DpPreparedCurve> p;
@@ -37,7 +38,7 @@ class CurveSet {
 
  private:
   std::optional<std::vector<analysis::DpPreparedCurve>> prepared_;
-  std::tuple<int, double, double> key_;
+  std::tuple<int, double, double, double> key_;
 };
 
 val curve_set_add(CurveSet& set, val c) {

@@ -10,6 +10,12 @@ srvt::SrvtOptions srvt_options_from_js(const val& o) {
   else throw InvalidArgument("unknown normalization '" + normalization + "' (product or per-factor)");
   s.metric.rotation_weight = number_option(o, "rotationWeight", s.metric.rotation_weight);
   s.metric.validate();
+  const val nw = o.isUndefined() || o.isNull() ? val::undefined() : o["normalizationRotationWeight"];
+  if (!nw.isUndefined() && !nw.isNull()) {
+    lie::AlgebraMetric m{number_option(o, "normalizationRotationWeight", 1.0)};
+    m.validate();
+    s.normalization_metric = m;
+  }
   s.zero_tolerance = number_option(o, "zeroTolerance", s.zero_tolerance);
   if (!(s.zero_tolerance >= 0.0)) throw InvalidArgument("option 'zeroTolerance' must be >= 0");
   return s;

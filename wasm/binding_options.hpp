@@ -3,7 +3,8 @@
 /// JS options objects -> the core's option structs. Names follow the CLI flags in camelCase;
 /// a missing field takes the core's default, a field of the wrong type throws InvalidArgument
 /// naming it (js/ rejects unknown names before calling).
-///   SRVT:      {normalization: "product"|"per-factor", rotationWeight: number, zeroTolerance: number}
+///   SRVT:      {normalization: "product"|"per-factor", rotationWeight: number, zeroTolerance: number,
+///               normalizationRotationWeight: number|null (null/undefined: = rotationWeight)}
 ///   Alignment: the SRVT fields plus {depth: int, energy: "squared"|"sum-of-norms", lambda: number,
 ///              thesisQuirks: boolean}
 #include "align/dp_alignment.hpp"

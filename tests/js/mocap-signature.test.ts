@@ -1,0 +1,98 @@
+// Motion capture and log-signatures through the package, on real CMU files from ../shared
+// (skipped with a message when absent; LIESHAPE_REQUIRE_DATA=1 turns the skip into a failure),
+// compared with the native CLI on the same curves.
+import { execFileSync } from 'node:child_process';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import { createLieshape, type Lieshape, LieshapeError, loadMocapClip, logSignature, type MocapClip, parseManifest } from '../../dist/index.js';
+import { maxRelDiff, repoRoot, requireCli, runCliAlign, smoothSo3Curve, tempDir } from './helpers.js';
+
+const cmu = join(repoRoot, '../shared/data/cmu');
+const haveData = existsSync(join(cmu, 'thesis_motions.tsv'));
+if (!haveData && process.env.LIESHAPE_REQUIRE_DATA === '1') throw new Error(`LIESHAPE_REQUIRE_DATA=1 but ${cmu} is missing`);
+if (!haveData) console.warn(`mocap tests skipped: ${cmu} not found`);
+
+let ls: Lieshape;
+let tmp: ReturnType<typeof tempDir>;
+beforeAll(async () => {
+  ls = await createLieshape();
+  tmp = tempDir();
+});
+afterAll(() => tmp?.cleanup());
+
+function load(entry: { amc: string; asf: string }): MocapClip {
+  return loadMocapClip(ls, readFileSync(join(cmu, entry.asf), 'utf8'), entry.asf, readFileSync(join(cmu, entry.amc), 'utf8'), entry.amc);
+}
+
+describe.skipIf(!haveData)('motion capture (CMU data)', () => {
+  it('thesis-preset curves align in wasm exactly as the native CLI aligns them', () => {
+    const manifest = parseManifest(ls, readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8'), 'thesis_motions.tsv');
+    expect(manifest.length).toBeGreaterThan(10);
+    const [e1, e2] = [manifest[0]!, manifest[5]!];
+    const c1 = load(e1);
+    const c2 = load(e2);
+    try {
+      const a = c1.curve({ preset: 'thesis', start: e1.start, end: e1.end });
+      const b = c2.curve({ preset: 'thesis', start: e2.start, end: e2.end });
+      expect([a.factors, a.samples]).toEqual([23, e1.end - e1.start]);
+      const positions = c1.jointPositions({ start: 0, end: 10 });
+      expect(positions.length).toBe(10 * c1.info.skeleton.bones.length * 6);
+      const thesis = { depth: 4, energy: 'sum-of-norms', normalization: 'per-factor', rotationWeight: 2, lambda: 1e-9, thesisQuirks: true } as const;
+      const wasm = ls.align(a, b, thesis);
+      const native = runCliAlign(ls, tmp.dir, a, b, ['--depth', '4', '--energy', 'sum-of-norms', '--normalization', 'per-factor', '--rotation-weight', '2', '--lambda', '1e-9', '--thesis-quirks']);
+      expect(Math.abs(wasm.distance - native.distance)).toBeLessThan(1e-12 * Math.max(1, native.distance));
+      expect(maxRelDiff(wasm.phi, native.phi)).toBeLessThan(1e-12);
+    } finally {
+      c1.dispose();
+      c2.dispose();
+    }
+  });
+
+  it('AMC errors name file, line and field; loading and disposing leaves the heap flat', () => {
+    const entry = { asf: 'subjects/16/16.asf', amc: 'subjects/16/16_05.amc' };
+    const asf = readFileSync(join(cmu, entry.asf), 'utf8');
+    const amc = readFileSync(join(cmu, entry.amc), 'utf8');
+    const lines = amc.split('\n');
+    const bad = lines.findIndex((l) => l.startsWith('lfemur'));
+    lines[bad] = 'lfemur 1.0 nonsense 2.0';
+    let caught: unknown;
+    try {
+      loadMocapClip(ls, asf, entry.asf, lines.join('\n'), 'broken.amc');
+    } catch (e) {
+      caught = e;
+    }
+    expect(caught).toBeInstanceOf(LieshapeError);
+    expect((caught as LieshapeError).kind).toBe('ParseError');
+    expect((caught as LieshapeError).file).toBe('broken.amc');
+    expect((caught as LieshapeError).line).toBe(bad + 1);
+    load(entry).dispose();
+    const before = ls.heapStats();
+    for (let i = 0; i < 5; ++i) {
+      const clip = loadMocapClip(ls, asf, entry.asf, amc, entry.amc);
+      clip.curve({ preset: 'default' });
+      clip.dispose();
+    }
+    expect(ls.heapStats().allocated).toBe(before.allocated);
+  });
+});
+
+describe('log-signatures', () => {
+  it('equal the native CLI logsig of the same path (thesis input: the eta_k as points, d = 69, level 3)', () => {
+    const c = smoothSo3Curve(ls, 40, 23, 5);
+    const wasm = logSignature(ls, c, { level: 3, input: 'thesis' });
+    const eta = ls.rightLogDerivative(c);
+    let csv = '';
+    for (let r = 0; r < eta.rows; ++r) csv += Array.from(eta.data.subarray(r * eta.cols, (r + 1) * eta.cols), (v) => v.toPrecision(17)).join(',') + '\n';
+    const path = join(tmp.dir, 'eta.csv');
+    writeFileSync(path, csv);
+    const native = execFileSync(requireCli(), ['logsig', '--level', '3', '--in', path], { encoding: 'utf8', maxBuffer: 64 << 20 })
+      .trim()
+      .split('\n')
+      .map(Number);
+    expect(wasm.length).toBe(native.length);
+    expect(wasm.length).toBe(69 + (69 * 68) / 2 + (69 * 69 * 69 - 69) / 3);
+    expect(maxRelDiff(wasm, native)).toBeLessThan(1e-12);
+  });
+});
