@@ -90,7 +90,7 @@ export class SkeletonView {
     this.renderer.domElement.setAttribute('aria-label', 'skeletons A (blue) and B (orange)');
     this.#scene.background = new THREE.Color(0xf2f3f7);
     this.#camera = new THREE.PerspectiveCamera(45, w / h, 0.05, 100);
-    this.#camera.position.set(0, 1.6, 4.2);
+    this.#camera.position.set(0.8, 1.3, 3.4);
     this.#controls = new OrbitControls(this.#camera, this.renderer.domElement);
     this.#controls.target.set(0, 0.9, 0);
     this.#controls.update();
@@ -121,8 +121,8 @@ export class SkeletonView {
   }
 
   setClips(a: Clip | null, b: Clip | null): void {
-    this.#skeletons[0]!.setClip(a, b ? -0.7 : 0);
-    this.#skeletons[1]!.setClip(b, 0.7);
+    this.#skeletons[0]!.setClip(a, b ? -1.0 : 0);
+    this.#skeletons[1]!.setClip(b, 1.0);
   }
 
   /** Poses both skeletons at fractional frames (in their clip) and renders. */
