@@ -12,10 +12,16 @@ export interface Method {
   k: number;
 }
 
-/** DP options of a method: the thesis preset reproduces the thesis code (../shared/reference/README.md). */
+/**
+ * DP options of a method. The thesis preset is what the thesis's code computed
+ * (../shared/reference/README.md): per-joint SRVT dividing by sqrt of the Frobenius norm
+ * (normalizationRotationWeight 2) but distances in plain vee coordinates (rotationWeight 1),
+ * zero tolerance 1e-6, lambda 1e-9 and its two DP quirks; with depth 10 and the sum-of-norms
+ * energy it reproduces its dp_depth10 matrix.
+ */
 export function alignOptions(m: Method): AlignOptions {
   if (m.preset === 'thesis')
-    return { depth: m.depth, energy: m.energy, normalization: 'per-factor', rotationWeight: 2, zeroTolerance: 1e-6, lambda: 1e-9, thesisQuirks: true };
+    return { depth: m.depth, energy: m.energy, normalization: 'per-factor', rotationWeight: 1, normalizationRotationWeight: 2, zeroTolerance: 1e-6, lambda: 1e-9, thesisQuirks: true };
   return { depth: m.depth, energy: m.energy, normalization: 'product', rotationWeight: 1 };
 }
 
