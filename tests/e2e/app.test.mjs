@@ -173,6 +173,20 @@ test('real CMU files uploaded with the thesis manifest give a heatmap of the rig
   console.log(`# CMU ${rows.length} motions: ${text}; longest main-thread task: ${worst.toFixed(0)} ms; tasks > 50 ms: ${describeTasks(tasks)}`);
   assert.ok(worst <= longTaskLimitMs, `main thread blocked for ${worst} ms (limit ${longTaskLimitMs} ms); tasks > 50 ms: ${describeTasks(tasks)}`);
   await screenshot(page, 'cmu-thesis-heatmap');
+  // The browser pipeline (upload -> parse -> thesis curves -> worker-pool DP) gives the thesis's own
+  // numbers: two pairs checked against its dp_depth10 matrix (../shared/reference/thesis).
+  const refPath = join(sharedDir, 'reference/thesis/dp_depth10.csv');
+  if (existsSync(refPath)) {
+    const ref = readFileSync(refPath, 'utf8').trim().split(/\r?\n/).map((l) => l.split(','));
+    const [csvDownload] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+    const csv = readFileSync(await csvDownload.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
+    const at = (m, a, b) => Number(m[m[0].indexOf(a) === -1 ? 0 : m.findIndex((r) => r[0] === a)][m[0].indexOf(b)]);
+    for (const [a, b] of [['16_05.amc', '16_06.amc'], ['16_05.amc', '35_22.amc']]) {
+      const got = at(csv, a, b);
+      const want = at(ref, a, b);
+      assert.ok(Math.abs(got - want) <= 1e-6 * want, `${a}-${b}: browser ${got}, thesis ${want}`);
+    }
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });
