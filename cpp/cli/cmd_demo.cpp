@@ -1,30 +1,23 @@
-// `lieshape demo`: aligns a built-in synthetic curve in SO(3)^3 with a known reparameterisation of
-// itself and reports how well the DP recovers the warp. Needs no input files.
+// `lieshape demo`: the thesis's synthetic SO(3)^3 curve c^eq_(1,2,3) (3.31, 3.32, 3.41) against
+// itself reparameterised by a seeded random diffeomorphism phi (3.34-3.40), c^phi = c^eq o phi
+// (3.42); aligns c^eq to c^phi with the DP and reports how well phi is recovered. Needs no input files.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <iostream>
 #include <memory>
 
 #include "cli/alignment_options.hpp"
 #include "cli/command_registry.hpp"
-#include "curve/discrete_curve.hpp"
+#include "core/error.hpp"
+#include "synthetic/synthetic_curves.hpp"
 
 namespace {
 
 using namespace lieshape;
 
-// c(t) = exp(t a_i) exp(sin(2 pi t) b_i) per factor: a smooth closed-form curve.
-lie::ProductElement sample(const lie::ProductGroup& g, double t) {
-  lie::ProductElement p(g);
-  for (int i = 0; i < g.factors; ++i) {
-    const lie::Vector3 a(1.0 + i, -0.5 * i, 2.0), b(0.3, 0.8 - 0.2 * i, -0.4 * i);
-    p.rotation(i) = lie::so3_exp(t * a) * lie::so3_exp(std::sin(2.0 * M_PI * t) * b);
-  }
-  return p;
-}
-
 struct DemoArgs {
   int samples = 100;
+  std::int64_t seed = 1;
   cli::AlignmentFlags flags;
 };
 
@@ -32,28 +25,28 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
   CLI::App* cmd = app.add_subcommand("demo", "align built-in synthetic curves (no input needed)");
   cmd->add_option("--samples", args->samples, "samples per curve")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the random diffeomorphism phi (>= 0)")->capture_default_str();
   args->flags.add_to(*cmd);
   cmd->callback([args] {
+    if (args->samples < 2) throw InvalidArgument("--samples must be >= 2, got " + std::to_string(args->samples));
+    if (args->seed < 0) throw InvalidArgument("--seed must be >= 0, got " + std::to_string(args->seed));
     const lie::ProductGroup g{lie::GroupKind::SO3, 3};
-    const VectorXd grid = curve::uniform_grid(args->samples);
-    auto warp = [](double t) { return t + 0.9 * std::sin(2.0 * M_PI * t) / (2.0 * M_PI); };
-    std::vector<lie::ProductElement> plain, warped;
-    for (Eigen::Index k = 0; k < grid.size(); ++k) {
-      plain.push_back(sample(g, grid[k]));
-      warped.push_back(sample(g, warp(grid[k])));
-    }
-    const curve::DiscreteCurve c(g, grid, plain), cw(g, grid, warped);
-    // Aligning c to c o warp recovers phi = warp.
+    synthetic::SyntheticCurveOptions curve;
+    curve.samples = args->samples;
+    const auto phi = synthetic::SineDiffeomorphism::random(static_cast<std::uint64_t>(args->seed));
+    const curve::DiscreteCurve c = synthetic::synthetic_curve(g, 1, curve);
+    const curve::DiscreteCurve cw = synthetic::synthetic_curve(g, 1, phi, curve);
+    // Aligning c to c o phi recovers phi (align_dp reparameterises its second curve).
     const align::Alignment a = align::align_dp(cw, c, args->flags.options());
     double max_err = 0.0, mean_err = 0.0;
-    for (Eigen::Index k = 0; k < grid.size(); ++k) {
-      const double e = std::abs(a.phi[k] - warp(grid[k]));
+    for (Eigen::Index k = 0; k < a.grid.size(); ++k) {
+      const double e = std::abs(a.phi[k] - phi(a.grid[k]));
       max_err = std::max(max_err, e);
-      mean_err += e / grid.size();
+      mean_err += e / static_cast<double>(a.grid.size());
     }
-    std::printf("lieshape demo: a curve in %s (%d samples) against itself reparameterised by\n"
-                "phi(t) = t + 0.9 sin(2 pi t) / (2 pi), DP depth %d\n",
-                g.name().c_str(), args->samples, args->flags.depth);
+    std::printf("lieshape demo: the synthetic curve c_(1,2,3) in %s (thesis 3.3.3, %d samples) against\n"
+                "itself reparameterised by a random diffeomorphism phi (3.34-3.40, seed %lld), DP depth %d\n",
+                g.name().c_str(), args->samples, static_cast<long long>(args->seed), args->flags.depth);
     std::printf("  d_P*  before alignment : %.6f\n", a.unaligned_distance);
     std::printf("  d_S*  after alignment  : %.6f\n", a.distance);
     std::printf("  |phi_hat - phi|  mean %.4f  max %.4f\n", mean_err, max_err);

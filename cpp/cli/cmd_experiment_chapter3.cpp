@@ -1,6 +1,7 @@
 // `lieshape experiment chapter3 --out DIR`: the synthetic experiments of thesis chapter 3
 // (synthetic/chapter3_experiments.hpp) written as CSV tables plus summary.json, with a short
 // summary on stdout. Timings are wall-clock seconds of this process.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -266,6 +267,11 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
     else throw InvalidArgument("unknown --lm-matrices '" + args->lm_matrices + "' (none, single or all)");
     if (!args->quiet) o.progress = [](const std::string& m) { std::cerr << "  .. " << m << std::endl; };
     if (o.max_depth < 1) throw InvalidArgument("--max-depth must be >= 1, got " + std::to_string(o.max_depth));
+    if (o.curves.curve.samples < 2) throw InvalidArgument("--samples must be >= 2, got " + std::to_string(o.curves.curve.samples));
+    if (o.lm.pieces < 1) throw InvalidArgument("--lm-pieces must be >= 1, got " + std::to_string(o.lm.pieces));
+    if (o.lm.restarts < 1) throw InvalidArgument("--lm-restarts must be >= 1, got " + std::to_string(o.lm.restarts));
+    if (o.dp.dp.depth < 1) throw InvalidArgument("--depth must be >= 1, got " + std::to_string(o.dp.dp.depth));
+    o.dp.srvt.metric.validate();
 
     std::printf("lieshape experiment chapter3: %zu groups, %d samples, DP depth %d (rotation weight %s), LM %d pieces x %d starts\n",
                 o.groups.size(), o.curves.curve.samples, o.dp.dp.depth, num(o.dp.srvt.metric.rotation_weight).c_str(), o.lm.pieces,

@@ -212,6 +212,18 @@ std::vector<PerturbationFit> perturbation_fits(const std::vector<PerturbationRow
 }
 
 Chapter3Results run_chapter3(const Chapter3Options& options) {
+  // Cheap checks first, so a bad option fails before minutes of work.
+  if (options.curves.curve.samples < 2)
+    throw InvalidArgument("chapter3: samples must be >= 2, got " + std::to_string(options.curves.curve.samples));
+  if (options.max_depth < 1)
+    throw InvalidArgument("chapter3: max_depth must be >= 1, got " + std::to_string(options.max_depth));
+  if (options.dp.dp.depth < 1) throw InvalidArgument("chapter3: DP depth must be >= 1, got " + std::to_string(options.dp.dp.depth));
+  if (options.groups.empty()) throw InvalidArgument("chapter3: no groups given");
+  options.dp.srvt.metric.validate();
+  for (double w : options.extra_se3_rotation_weights) lie::AlgebraMetric{w}.validate();
+  for (const auto& g : options.groups) chapter3_shapes(g);
+  for (double e : options.epsilons)
+    if (!std::isfinite(e) || !(e > 0.0)) throw InvalidArgument("chapter3: perturbation epsilons must be finite and > 0");
   Chapter3Results out;
   for (std::uint64_t seed : options.curves.warp_seeds)
     out.warps.push_back(SineDiffeomorphism::random(seed, options.curves.warp));
