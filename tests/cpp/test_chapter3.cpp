@@ -35,7 +35,7 @@ CurveSetOptions set_options() {
 
 TEST(Chapter3, DpDepth10RecoversTheWarps) {
   // Measured (100 samples): mean |phi_hat - phi| 0.0014-0.0016 per group, max 0.0046.
-  // 50 samples (Debug): mean 0.0032, max 0.0093.
+  // 50 samples (Debug runs): mean 0.0026, max 0.0091.
   const double mean_bound = kFullRuns ? 0.004 : 0.008, max_bound = kFullRuns ? 0.01 : 0.02;
   for (const auto& g : groups()) {
     const CurveSet set = chapter3_curve_set(g, set_options());
@@ -50,7 +50,8 @@ TEST(Chapter3, DpDepth10RecoversTheWarps) {
 
 TEST(Chapter3, DpDistanceMatricesAreBlockDiagonal) {
   // Every same-shape d_S* below every different-shape one. Measured ratios
-  // max(intra)/min(inter): SO(3) 0.099, SE(3) 0.066, SO(3)^3 0.065, SE(3)^3 0.067 (100 samples).
+  // max(intra)/min(inter): SO(3) 0.099, SE(3) 0.066, SO(3)^3 0.065, SE(3)^3 0.067 (100 samples);
+  // 0.10-0.15 with 50 samples.
   for (const auto& g : groups()) {
     const DistanceMatrixResult m = dp_distance_matrix(chapter3_curve_set(g, set_options()), {});
     ASSERT_EQ(m.distances.rows(), 12);
@@ -61,9 +62,9 @@ TEST(Chapter3, DpDistanceMatricesAreBlockDiagonal) {
 
 TEST(Chapter3, DepthSweepLevelsOffAfterDepthFour) {
   // Fig. 3.14-3.15: fast decrease, then little change. Measured (SO(3)): mean d_S* 0.770 (depth 1),
-  // 0.106 (4), 0.067 (10); the gain after depth 4 is < 1/10 of the gain up to it in every group.
+  // 0.106 (4), 0.067 (10); the gain after depth 4 is 0.059-0.089 (100 samples), 0.029-0.044 (50)
+  // of the gain up to depth 4, so below 1/10 in every group.
   for (const auto& g : groups()) {
-    if (!kFullRuns && g.factors == 3) {}  // the reduced run keeps its one group
     const auto rows = depth_sweep(chapter3_curve_set(g, set_options()), {}, 10);
     ASSERT_EQ(rows.size(), 90u);
     std::vector<double> mean(11, 0.0);
@@ -74,7 +75,7 @@ TEST(Chapter3, DepthSweepLevelsOffAfterDepthFour) {
 }
 
 TEST(Chapter3, PerturbationDistancesConvergeWithOrderOne) {
-  // Fig. 3.17: d_P*(c^eq, c^eps) ~ eps. Measured orders 1.001-1.002; d_S* equals d_P* here (the
+  // Fig. 3.17: d_P*(c^eq, c^eps) ~ eps. Measured orders 1.0014-1.0018 per shape; d_S* equals d_P* (the
   // perturbations stay below a grid cell, where the DP cannot improve on the identity path).
   for (const auto& g : groups()) {
     const CurveSet set = chapter3_curve_set(g, set_options());
