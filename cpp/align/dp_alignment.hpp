@@ -37,6 +37,18 @@ struct Alignment {
   curve::DiscreteCurve aligned;
 };
 
+/// A curve prepared for repeated alignments: c c(0)^{-1} (2.15) and its SRVT (3.8).
+struct PreparedCurve {
+  curve::DiscreteCurve translated;
+  srvt::Srvt q;
+};
+
+/// Steps 1-2 of the alignment, done once per curve when it is compared many times.
+PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& options);
+
+/// Aligns c2 to c1 from prepared curves (prepared with options.srvt).
+Alignment align_prepared(const PreparedCurve& c1, const PreparedCurve& c2, const AlignmentOptions& options);
+
 /// Aligns c2 to c1. Curves must be in the same group; sample counts may differ.
 Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c2,
                    const AlignmentOptions& options = {});

@@ -14,15 +14,14 @@
 
 namespace lieshape::analysis {
 
-/// A curve ready for repeated DP comparisons: c c(0)^{-1} and its SRVT.
-struct DpPreparedCurve {
-  curve::DiscreteCurve translated;
-  srvt::Srvt q;
-};
+/// A curve ready for repeated DP comparisons: c c(0)^{-1} and its SRVT (align::PreparedCurve).
+using DpPreparedCurve = align::PreparedCurve;
 
+/// align::prepare_curve.
 DpPreparedCurve prepare_for_dp(const curve::DiscreteCurve& c, const srvt::SrvtOptions& options);
 
-/// align::align_dp(c1, c2, options).distance from prepared curves (prepared with options.srvt).
+/// align::align_dp(c1, c2, options).distance from prepared curves (prepared with options.srvt),
+/// i.e. align::align_prepared(c1, c2, options).distance.
 /// Throws DimensionMismatch for curves in different groups, and what solve_dp throws.
 double dp_pair_distance(const DpPreparedCurve& c1, const DpPreparedCurve& c2,
                         const align::AlignmentOptions& options);

@@ -107,12 +107,12 @@ RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const
   }
   if (options.first_curve_by_name && names.size() != curves.size())
     throw DimensionMismatch("first_curve_by_name needs one name per curve");
-  std::vector<analysis::DpPreparedCurve> prepared;
+  std::vector<align::PreparedCurve> prepared;
   prepared.reserve(curves.size());
-  for (const auto& c : curves) prepared.push_back(analysis::prepare_for_dp(c, options.dp.srvt));
+  for (const auto& c : curves) prepared.push_back(align::prepare_curve(c, options.dp.srvt));
   const auto pair = [&](int i, int j) {
     if (options.first_curve_by_name && names[static_cast<size_t>(j)] < names[static_cast<size_t>(i)]) std::swap(i, j);
-    return analysis::dp_pair_distance(prepared[static_cast<size_t>(i)], prepared[static_cast<size_t>(j)], options.dp);
+    return align::align_prepared(prepared[static_cast<size_t>(i)], prepared[static_cast<size_t>(j)], options.dp).distance;
   };
   return analysis::distance_matrix(static_cast<int>(curves.size()), pair, matrix);
 }

@@ -77,7 +77,7 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
                                                const StudyOptions& options);
 
 /// The distance matrix of the curves under `options` (DP: each curve prepared once, then
-/// analysis::dp_pair_distance per pair; log-signature: one log-signature per curve, then (4.28)).
+/// align::align_prepared per pair; log-signature: one log-signature per curve, then (4.28)).
 /// `names` (one per curve) is needed only with first_curve_by_name.
 RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
                           const analysis::DistanceMatrixOptions& matrix = {},
