@@ -35,15 +35,22 @@ const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
 };
+// Wall time and this process's CPU time per run (the computation is single-threaded, so CPU time
+// is the wall time the run would take on an idle core; it is what the ratios use when the machine
+// is shared).
 const time = (f, runs = RUNS, warmup = 3) => {
   for (let i = 0; i < warmup; ++i) f();
   const ts = [];
+  const cpu = [];
   for (let i = 0; i < runs; ++i) {
+    const c0 = process.cpuUsage();
     const t0 = performance.now();
     f();
     ts.push(performance.now() - t0);
+    const c = process.cpuUsage(c0);
+    cpu.push((c.user + c.system) / 1000);
   }
-  return { median: median(ts), min: Math.min(...ts) };
+  return { median: median(ts), min: Math.min(...ts), cpu: median(cpu) };
 };
 const fmt = (x) => (x === undefined || Number.isNaN(x) ? 'n/a' : x.toFixed(2));
 
@@ -95,7 +102,7 @@ function gbench(program, filter) {
   const rows = JSON.parse(out).benchmarks.filter((b) => b.aggregate_name === 'median');
   if (rows.length === 0) return undefined;
   const scale = { ns: 1e-6, us: 1e-3, ms: 1, s: 1e3 }[rows[0].time_unit];
-  return { ms: rows[0].real_time * scale, name: rows[0].run_name };
+  return { ms: rows[0].real_time * scale, cpu: rows[0].cpu_time * scale, name: rows[0].run_name };
 }
 
 async function altModule(dir) {
@@ -165,8 +172,12 @@ try {
   console.log(`\nwasm vs native (median of ${RUNS} runs unless noted; ms)`);
   for (const [name, wasm, gb, wasmE2e, cli, start] of rows) {
     console.log(`\n${name}`);
-    console.log(`  wasm (package API, in process)      ${fmt(wasm.median)}  (min ${fmt(wasm.min)})`);
-    if (gb) console.log(`  native Google Benchmark             ${fmt(gb.ms)}   [${gb.name}]   wasm/native = ${(wasm.median / gb.ms).toFixed(2)}`);
+    console.log(`  wasm (package API, in process)      wall ${fmt(wasm.median)} (min ${fmt(wasm.min)}), CPU ${fmt(wasm.cpu)}`);
+    if (gb)
+      console.log(
+        `  native Google Benchmark             wall ${fmt(gb.ms)}, CPU ${fmt(gb.cpu)}   [${gb.name}]\n` +
+          `  ratio wasm/native                   wall ${(wasm.median / gb.ms).toFixed(2)}, CPU ${(wasm.cpu / gb.cpu).toFixed(2)}`,
+      );
     else console.log('  native Google Benchmark             n/a (build/bench not built)');
     if (cli) {
       const net = cli.median - (start?.median ?? 0);
@@ -177,10 +188,14 @@ try {
 
   for (const dir of args['alt-wasm']) {
     const M = await altModule(dir);
-    const full = { depth: 10, energy: 'squared', normalization: 'product', rotationWeight: 1, lambda: 0, thesisQuirks: false, zeroTolerance: 0, aligned: false };
+    const full = { depth: 10, energy: 'squared', normalization: 'product', rotationWeight: 1, lambda: 0, thesisQuirks: false, zeroTolerance: 0, normalizationRotationWeight: null, aligned: false };
+    const base = time(() => ls.align(a, b, opts));
     const alt = time(() => M.alignDp(a, b, full));
     const same = M.alignDp(a, b, full).distance === ls.align(a, b, opts).distance;
-    console.log(`\nalternative build ${dir}: W1 ${fmt(alt.median)} ms (min ${fmt(alt.min)}) vs ${fmt(w1.median)} ms; same distance bits: ${same}`);
+    console.log(
+      `\nalternative build ${dir}: W1 wall ${fmt(alt.median)} ms, CPU ${fmt(alt.cpu)} ms vs this build's wall ${fmt(base.median)} ms, CPU ${fmt(base.cpu)} ms` +
+        ` (alt/this CPU ${(alt.cpu / base.cpu).toFixed(2)}); same distance bits: ${same}`,
+    );
   }
 
   // ---- package size ---------------------------------------------------------------------------
