@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
+#include "srvt/unit_length.hpp"
 
 namespace lieshape::study {
 
@@ -49,23 +50,6 @@ StudyOptions preset(const std::string& name, Method method) {
   throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
 }
 
-namespace {
-// The curve with velocities scaled so that its SRVT has unit L2 norm (see unit_length).
-curve::DiscreteCurve unit_length_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& o) {
-  const srvt::Srvt q = srvt::srvt(c, o);
-  double length = 0.0;  // ||q||_L2^2
-  for (Eigen::Index k = 0; k < q.q.rows(); ++k) length += (q.grid[k + 1] - q.grid[k]) * q.q.row(k).squaredNorm();
-  if (!(length > 0.0)) throw InvalidArgument("unit_length: the curve does not move");
-  const RowMatrix eta = curve::right_log_derivative(c);
-  std::vector<lie::ProductElement> points{c.point(0)};
-  for (Eigen::Index k = 0; k < eta.rows(); ++k) {
-    const VectorXd step = ((c.grid()[k + 1] - c.grid()[k]) / length) * eta.row(k).transpose();
-    points.push_back(lie::ProductElement::exp(c.group(), step) * points.back());
-  }
-  return curve::DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
-}
-}  // namespace
-
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
                                                const StudyOptions& options) {
   std::map<std::string, mocap::Skeleton> skeletons;  // by ASF file name
@@ -92,7 +76,7 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
         break;
       }
     }
-    if (options.unit_length) curves.back() = unit_length_curve(curves.back(), options.dp.srvt);
+    if (options.unit_length) curves.back() = srvt::unit_length_curve(curves.back(), options.dp.srvt);
   }
   return curves;
 }

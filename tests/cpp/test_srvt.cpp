@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "srvt/l2_distance.hpp"
 #include "srvt/srvt.hpp"
+#include "srvt/unit_length.hpp"
 #include "test_support.hpp"
 
 using namespace lieshape;
@@ -174,4 +175,24 @@ TEST(L2Distance, PseudometricProperties) {
   // Mismatches are errors.
   const DiscreteCurve other = testutil::random_curve(rng, ProductGroup{GroupKind::SE3, 3}, 20);
   EXPECT_THROW(d_P(c0, other), DimensionMismatch);
+}
+
+TEST(UnitLength, RescalesSrvtToUnitNormAndKeepsDirections) {
+  std::mt19937_64 rng(47);
+  const ProductGroup g{GroupKind::SO3, 3};
+  const DiscreteCurve c = testutil::random_curve(rng, g, 30);
+  for (const SrvtOptions& o : all_options()) {
+    const DiscreteCurve u = srvt::unit_length_curve(c, o);
+    const Srvt qc = srvt::srvt(c, o), qu = srvt::srvt(u, o);
+    double norm2 = 0.0;
+    for (Eigen::Index k = 0; k < qu.q.rows(); ++k) norm2 += (qu.grid[k + 1] - qu.grid[k]) * qu.q.row(k).squaredNorm();
+    EXPECT_NEAR(norm2, 1.0, 1e-10);
+    // Same start, velocities parallel: eta_u = eta_c / L, so q_u = q_c / sqrt(L) for every segment.
+    EXPECT_LT((u.point(0) * c.point(0).inverse()).log().norm(), 1e-15);
+    double qc2 = 0.0;
+    for (Eigen::Index k = 0; k < qc.q.rows(); ++k) qc2 += (qc.grid[k + 1] - qc.grid[k]) * qc.q.row(k).squaredNorm();
+    EXPECT_LT((qu.q - qc.q / std::sqrt(qc2)).norm(), 1e-9);
+  }
+  const ProductElement e(g);
+  EXPECT_THROW(srvt::unit_length_curve(DiscreteCurve::uniform(g, {e, e, e}), {}), InvalidArgument);
 }
