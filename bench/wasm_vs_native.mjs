@@ -11,7 +11,7 @@
 //   node bench/wasm_vs_native.mjs [--runs N] [--cli build/bin/lieshape] [--bench-dir build/bench]
 //                                 [--alt-wasm DIR ...]   (other builds of lieshape.mjs/.wasm, e.g. -msimd128)
 // Needs `npm run build` (dist/) and the native build (scripts/build-native.sh).
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -82,14 +82,24 @@ function so3Curve(ls, samples, factors, seed) {
   return ls.so3Curve(R, { factors });
 }
 
+// Wall time and, where /usr/bin/time exists, the child's CPU time (user + sys) per CLI run.
+const gnuTime = existsSync('/usr/bin/time') ? '/usr/bin/time' : null;
 function cliTime(argv, runs) {
   const ts = [];
+  const cpu = [];
   for (let i = 0; i < runs; ++i) {
     const t0 = performance.now();
-    execFileSync(args.cli, argv, { stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 256 << 20 });
+    if (gnuTime) {
+      const r = spawnSync(gnuTime, ['-f', '%U %S', args.cli, ...argv], { encoding: 'utf8', maxBuffer: 256 << 20 });
+      if (r.status !== 0) throw new Error(`${args.cli} ${argv.join(' ')} failed: ${r.stderr}`);
+      const [u, sys] = r.stderr.trim().split('\n').at(-1).split(' ').map(Number);
+      cpu.push((u + sys) * 1000);
+    } else {
+      execFileSync(args.cli, argv, { stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 256 << 20 });
+    }
     ts.push(performance.now() - t0);
   }
-  return { median: median(ts), min: Math.min(...ts) };
+  return { median: median(ts), min: Math.min(...ts), cpu: cpu.length ? median(cpu) : NaN };
 }
 
 function gbench(program, filter) {
@@ -180,9 +190,11 @@ try {
       );
     else console.log('  native Google Benchmark             n/a (build/bench not built)');
     if (cli) {
+      // Same input end to end: CSV parse + compute + output (CLI: minus a bare process start).
       const net = cli.median - (start?.median ?? 0);
-      console.log(`  native CLI, same input, end to end  ${fmt(cli.median)}  (process start ${fmt(start?.median)}, net ${fmt(net)})`);
-      console.log(`  wasm, same input, end to end        ${fmt(wasmE2e.median)}   wasm/native(net) = ${(wasmE2e.median / net).toFixed(2)}`);
+      const netCpu = cli.cpu - (start?.cpu ?? 0);
+      console.log(`  native CLI, same input, end to end  wall ${fmt(cli.median)} (process start ${fmt(start?.median)}, net ${fmt(net)}), CPU net ${fmt(netCpu)}`);
+      console.log(`  wasm, same input, end to end        wall ${fmt(wasmE2e.median)}, CPU ${fmt(wasmE2e.cpu)}   ratio CPU ${(wasmE2e.cpu / netCpu).toFixed(2)}`);
     }
   }
 
@@ -196,6 +208,14 @@ try {
       `\nalternative build ${dir}: W1 wall ${fmt(alt.median)} ms, CPU ${fmt(alt.cpu)} ms vs this build's wall ${fmt(base.median)} ms, CPU ${fmt(base.cpu)} ms` +
         ` (alt/this CPU ${(alt.cpu / base.cpu).toFixed(2)}); same distance bits: ${same}`,
     );
+    if (typeof M.logSignature === 'function' && typeof ls.raw.logSignature === 'function') {
+      const c = so3Curve(ls, 132, 23, 3);
+      const o = { level: 3, input: 'thesis', rotationWeight: 1 };
+      const runs = Math.max(5, Math.round(RUNS / 3));
+      const b2 = time(() => ls.raw.logSignature(c, o), runs, 1);
+      const a2 = time(() => M.logSignature(c, o), runs, 1);
+      console.log(`  W2 wall ${fmt(a2.median)} ms, CPU ${fmt(a2.cpu)} ms vs wall ${fmt(b2.median)} ms, CPU ${fmt(b2.cpu)} ms (alt/this CPU ${(a2.cpu / b2.cpu).toFixed(2)})`);
+    }
   }
 
   // ---- package size ---------------------------------------------------------------------------

@@ -3,7 +3,9 @@
 # Built only under emcmake (root CMakeLists.txt). Loading is done by the TypeScript package (js/),
 # which hands the module a compiled WebAssembly.Module, so the .mjs never fetches or reads files
 # itself; that avoids the Node-ESM quirks of Emscripten 3.1.6 (../shared/TOOLCHAIN.md).
-option(LIESHAPE_WASM_SIMD "Compile the wasm module (and the core) with -msimd128" OFF)
+# -msimd128 (WebAssembly SIMD: Chrome 91+, Firefox 89+, Safari 16.4+, Node 16.4+) measured on this
+# machine: W1 (DP) 8% and W2 (log-signature) 33% less CPU time, same results (bench/wasm_vs_native.mjs).
+option(LIESHAPE_WASM_SIMD "Compile the wasm module (and the core) with -msimd128" ON)
 # Exception model. "wasm" (-fwasm-exceptions, native WebAssembly exception handling: zero cost
 # until a throw; Chrome 95+, Firefox 100+, Safari 15.2+, Node 17+) or "js" (-fexceptions,
 # Emscripten's JS-based model: every call that may throw goes through a JS invoke_* wrapper).
