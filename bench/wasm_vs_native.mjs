@@ -135,7 +135,8 @@ try {
   const a = so3Curve(ls, 131, 23, 1);
   const b = so3Curve(ls, 131, 23, 2);
   const opts = { depth: 10 };
-  const w1 = time(() => ls.align(a, b, opts));
+  // Enough warm-up runs for V8 to tier the hot wasm functions up (Liftoff -> TurboFan).
+  const w1 = time(() => ls.align(a, b, opts), RUNS, 10);
   const textA = ls.curveToCsv(a);
   const textB = ls.curveToCsv(b);
   writeFileSync(join(tmp, 'a.csv'), textA);
