@@ -67,6 +67,10 @@ export interface MotionCurveOptions extends FrameRangeOptions {
   preset?: CurvePreset;
   /** For 'se3': metres per file unit (default: the CMU reading). */
   lengthScale?: number;
+  /** For 'default' and 'se3': the joints, 'thesis' (its 21) or ASF bone names (default: every rotating bone). */
+  joints?: 'thesis' | string[];
+  /** Rescale the curve to unit SRVT length (srvt/unit_length.hpp), as the CLI's default DP preset does. */
+  unitLength?: boolean;
 }
 
 export interface JointPositionOptions extends FrameRangeOptions {

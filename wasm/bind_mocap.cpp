@@ -12,6 +12,7 @@
 #include "mocap/forward_kinematics.hpp"
 #include "mocap/manifest.hpp"
 #include "mocap/motion_curve.hpp"
+#include "srvt/unit_length.hpp"
 
 namespace lieshape::wasm {
 namespace {
@@ -129,18 +130,43 @@ val clip_joint_positions(MocapClip& c, val options) {
   return val::global("Float32Array").new_(emscripten::typed_memory_view(out.size(), out.data()));
 }
 
+/// Joint list of options.joints: absent -> `fallback`; "thesis" -> the thesis's 21 joints;
+/// an array of ASF bone names.
+std::vector<std::string> joints_option(const val& options, std::vector<std::string> fallback) {
+  if (options.isUndefined() || options.isNull()) return fallback;
+  const val j = options["joints"];
+  if (j.isUndefined() || j.isNull()) return fallback;
+  if (j.isString()) {
+    if (j.as<std::string>() == "thesis") return mocap::thesis_joint_names();
+    throw InvalidArgument("options.joints must be 'thesis' or an array of bone names");
+  }
+  return emscripten::vecFromJSArray<std::string>(j);
+}
+
 /// The clip's curve on frames [start, end): options.preset 'default' (SO(3)^n local joint
-/// rotations), 'thesis' (the thesis's SO(3)^23) or 'se3' (SE(3)^n joint poses, metres).
+/// rotations of options.joints, default all rotating bones), 'thesis' (the thesis's SO(3)^23)
+/// or 'se3' (SE(3)^n joint poses, metres). options.unitLength rescales it to unit SRVT length
+/// (per-joint, Euclidean; srvt/unit_length.hpp), as the CLI's default DP preset does.
 val clip_curve(MocapClip& c, val options) {
   const MocapClip& clip = loaded(c);
   const mocap::FrameRange r = range_option(clip, options);
   const std::string preset = string_option(options, "preset", "default");
-  if (preset == "default") return curve_to_js(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r));
-  if (preset == "thesis") return curve_to_js(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r));
+  auto finish = [&](curve::DiscreteCurve curve) {
+    if (bool_option(options, "unitLength", false))
+      curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});
+    return curve_to_js(curve);
+  };
+  if (preset == "default") {
+    mocap::RotationCurveOptions ro;
+    ro.joints = joints_option(options, {});
+    return finish(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r, ro));
+  }
+  if (preset == "thesis") return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r));
   if (preset == "se3") {
     mocap::PoseCurveOptions po;
     po.length_scale = number_option(options, "lengthScale", mocap::cmu_meters_per_unit(clip.skeleton.units));
-    return curve_to_js(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po));
+    po.joints = joints_option(options, {});
+    return finish(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po));
   }
   throw InvalidArgument("unknown curve preset '" + preset + "' (default, thesis or se3)");
 }

@@ -22,12 +22,35 @@ export interface Method {
 export function alignOptions(m: Method): AlignOptions {
   if (m.preset === 'thesis')
     return { depth: m.depth, energy: m.energy, normalization: 'per-factor', rotationWeight: 1, normalizationRotationWeight: 2, zeroTolerance: 1e-6, lambda: 1e-9, thesisQuirks: true };
-  return { depth: m.depth, energy: m.energy, normalization: 'product', rotationWeight: 1 };
+  // The CLI's `default` preset (cpp/study/motion_study.hpp): per-joint SRVT, Euclidean vee norm.
+  return { depth: m.depth, energy: m.energy, normalization: 'per-factor', rotationWeight: 1 };
 }
 
-/** Curve preset of the mocap binding. */
-export function curvePreset(m: Method): 'thesis' | 'default' | 'se3' {
-  return m.preset;
+/** Options of the mocap binding's curve for a method: the DP's or the log-signature's curves. */
+export interface CurveOptions {
+  preset: 'thesis' | 'default' | 'se3';
+  joints?: 'thesis';
+  unitLength?: boolean;
+}
+
+/**
+ * Curves of a method. 'default' is the CLI's default preset: local rotations of the thesis's
+ * 21 joints, rescaled to unit SRVT length for the DP (not for log-signatures, where that was
+ * measured to hurt); 'se3' the same joints' world poses.
+ */
+export function curveOptions(m: Method, purpose: 'dp' | 'logsig' = 'dp'): CurveOptions {
+  if (m.preset === 'thesis') return { preset: 'thesis' };
+  return { preset: m.preset, joints: 'thesis', unitLength: purpose === 'dp' && m.preset === 'default' };
+}
+
+/**
+ * The thesis's code aligned each pair with the clip whose AMC name sorts first as the first
+ * curve; the pool aligns j to i for i < j, so under the thesis preset the curves go to the pool in
+ * name order. Returns that order (indices into `names`), or null when the order does not matter.
+ */
+export function pairOrder(m: Method, names: readonly string[]): number[] | null {
+  if (m.preset !== 'thesis') return null;
+  return names.map((_, i) => i).sort((a, b) => (names[a]! < names[b]! ? -1 : names[a]! > names[b]! ? 1 : a - b));
 }
 
 /** Log-signature options: the thesis's code used the path through the points eta_k. */

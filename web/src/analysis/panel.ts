@@ -50,7 +50,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   let controller: AbortController | null = null;
 
   preset.addEventListener('change', () => {
-    energy.value = preset.value === 'thesis' ? 'sum-of-norms' : 'squared';
+    energy.value = 'sum-of-norms';  // both presets' measured best (cpp/study/motion_study.hpp)
   });
 
   const method = (): Method => ({

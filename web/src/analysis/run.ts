@@ -5,7 +5,7 @@ import type { Curve, DistancePool } from 'lieshape';
 import type { AnalysisReport } from 'lieshape/analysis.js';
 import { clipCurves, type ComputeClient } from '../compute/client';
 import type { Motion } from '../load/motions';
-import { alignOptions, curvePreset, type Method, signatureOptions } from './method';
+import { alignOptions, curveOptions, type Method, pairOrder, signatureOptions } from './method';
 
 export interface RunProgress {
   fraction: number;
@@ -67,7 +67,12 @@ export async function runAnalysis(
   const k = Math.min(method.k, n);
 
   onProgress({ fraction: 0, etaMs: null, elapsedMs: 0, text: 'Building curves…' });
-  const curves = await clipCurves<Curve>(client, motions, curvePreset(method));
+  const curves = await clipCurves<Curve>(client, motions, curveOptions(method, 'dp'));
+  const sigCurveOptions = curveOptions(method, 'logsig');
+  const sigCurves =
+    method.sigLevel > 0 && JSON.stringify(sigCurveOptions) !== JSON.stringify(curveOptions(method, 'dp'))
+      ? await clipCurves<Curve>(client, motions, sigCurveOptions)
+      : curves;
   if (signal.aborted) throw signal.reason;
   timings['curves'] = performance.now() - t0;
 
@@ -105,13 +110,20 @@ export async function runAnalysis(
   // DP in the pool first, then the log-signatures over the compute workers: at most `cores`
   // CPU-bound threads at a time, so the page's own thread always finds a core.
   const tDp = performance.now();
-  const dp = await pool.distanceMatrix(curves, alignOptions(method), {
+  const order = pairOrder(method, refs.map((r) => r.name));
+  const ordered = await pool.distanceMatrix(order ? order.map((i) => curves[i]!) : curves, alignOptions(method), {
     signal,
     onProgress: (p) => {
       dpDone = p.done;
       report();
     },
   });
+  let dp = ordered;
+  if (order) {
+    // Back from name order to the page's order.
+    dp = new Float64Array(n * n);
+    for (let a = 0; a < n; ++a) for (let b = 0; b < n; ++b) dp[order[a]! * n + order[b]!] = ordered[a * n + b]!;
+  }
   timings['dp'] = performance.now() - tDp;
   if (signal.aborted) throw signal.reason;
   let sig: Float64Array | null = null;
@@ -121,7 +133,7 @@ export async function runAnalysis(
     const features = await client.map(
       n,
       // The curves are not needed afterwards: transfer them instead of copying.
-      (i, w) => client.call<Float64Array>('logSignature', [curves[i], options], { worker: w, transfer: curveBuffers(curves[i]!) }),
+      (i, w) => client.call<Float64Array>('logSignature', [sigCurves[i], options], { worker: w, transfer: curveBuffers(sigCurves[i]!) }),
       {
         signal,
         onDone: (d) => {

@@ -49,10 +49,10 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   parseAsf: (ls, name: string, text: string) => parseAsf(ls, text, name),
   parseManifest: (ls, name: string, text: string) => parseManifest(ls, text, name),
   positions: (_ls, id: number, start: number, end: number) => clip(id).jointPositions({ start, end }),
-  curves(_ls, items: { id: number; start: number; end: number }[], preset: MotionCurveOptions['preset']) {
+  curves(_ls, items: { id: number; start: number; end: number }[], options: MotionCurveOptions) {
     return items.map((it) => {
       try {
-        return clip(it.id).curve({ preset, start: it.start, end: it.end });
+        return clip(it.id).curve({ ...options, start: it.start, end: it.end });
       } catch (e) {
         if (e instanceof LieshapeError) throw new LieshapeError(e.kind, `motion ${it.id}: ${e.message}`, e);
         throw e;

@@ -111,14 +111,14 @@ export class ComputeClient {
 export async function clipCurves<C>(
   client: ComputeClient,
   items: readonly { id: number; start: number; end: number; worker: number }[],
-  preset: string,
+  curveOptions: object,
 ): Promise<C[]> {
   const out = new Array<C>(items.length);
   const byWorker = new Map<number, number[]>();
   items.forEach((it, k) => byWorker.set(it.worker, [...(byWorker.get(it.worker) ?? []), k]));
   await Promise.all(
     [...byWorker].map(async ([w, ks]) => {
-      const cs = await client.call<C[]>('curves', [ks.map((k) => ({ id: items[k]!.id, start: items[k]!.start, end: items[k]!.end })), preset], { worker: w });
+      const cs = await client.call<C[]>('curves', [ks.map((k) => ({ id: items[k]!.id, start: items[k]!.start, end: items[k]!.end })), curveOptions], { worker: w });
       ks.forEach((k, i) => (out[k] = cs[i]!));
     }),
   );

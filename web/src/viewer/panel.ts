@@ -5,7 +5,7 @@ import type { Curve } from 'lieshape';
 import { byId, clear, el } from '../common/dom';
 import { clipCurves, type ComputeClient, describeError } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
-import { alignOptions, curvePreset, type Method } from '../analysis/method';
+import { alignOptions, curveOptions, type Method } from '../analysis/method';
 import { drawPhi, evalPhi } from './phiPlot';
 import { type Clip, SkeletonView } from './skeleton';
 
@@ -94,7 +94,7 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
     const key = `${motionA.id}:${motionA.start}:${motionA.end}|${motionB.id}:${motionB.start}:${motionB.end}|${JSON.stringify(alignOptions(m))}|${m.preset}`;
     if (phi?.key === key) return;
     status.textContent = 'Aligning B to A (DP)…';
-    const curves = await clipCurves<Curve>(client, [motionA, motionB], curvePreset(m));
+    const curves = await clipCurves<Curve>(client, [motionA, motionB], curveOptions(m));
     const r = await client.call<{ grid: Float64Array; phi: Float64Array; distance: number }>('align', [curves[0], curves[1], alignOptions(m)]);
     if (my !== token) return;
     phi = { grid: r.grid, phi: r.phi, key, distance: r.distance };
