@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in fuzz/ (clang++, -fsanitize=fuzzer,address,undefined) and runs
-# each for a bounded time: FUZZ_SECONDS per target (default 30). Seeds: fuzz/corpus_synthetic/
+# each for a bounded time: FUZZ_SECONDS per target (default 30). Seeds: fuzz/synthetic_corpus/
 # (hand-written, never CMU files); new inputs go to build-fuzz/corpus_*; a crash leaves its input
 # in build-fuzz/ and fails the script.
 set -euo pipefail
@@ -18,5 +18,5 @@ for target in asf amc; do
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=16384 -timeout=10 \
     -rss_limit_mb=2048 -dict="fuzz/$target.dict" -artifact_prefix="$build/" -print_final_stats=1 \
-    "$corpus" "fuzz/corpus_synthetic/$target"
+    "$corpus" "fuzz/synthetic_corpus/$target"
 done
