@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_runner.hpp"
 #include "analysis/analysis_pipeline.hpp"
 #include "analysis/distance_csv.hpp"
 #include "test_analysis_fixture.hpp"
@@ -19,21 +20,8 @@ using namespace lieshape;
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(LIESHAPE_CLI_PATH) + " " + args + " 2>&1";
-  CliRun r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  r.status = pclose(p);
-  return r;
-}
+using testutil::CliRun;
+CliRun run(const std::string& args) { return testutil::run_cli(args); }
 
 std::string temp_path(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "lieshape_test_analysis_cli";

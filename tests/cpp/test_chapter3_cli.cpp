@@ -10,23 +10,12 @@
 #include <string>
 #include <unistd.h>
 
+#include "cli_runner.hpp"
+
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(LIESHAPE_CLI_PATH) + " " + args + " 2>&1";
-  CliRun r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  r.status = pclose(p);
-  return r;
-}
+using lieshape::testutil::CliRun;
+CliRun run(const std::string& args) { return lieshape::testutil::run_cli(args); }
 
 #define REQUIRE_CLI() \
   if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 
+#include "cli_runner.hpp"
 #include "align/dp_alignment.hpp"
 #include "io/curve_csv.hpp"
 #include "test_support.hpp"
@@ -14,21 +15,8 @@
 using namespace lieshape;
 
 namespace {
-struct CliRun {
-  int status;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(LIESHAPE_CLI_PATH) + " " + args + " 2>&1";
-  CliRun r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  r.status = pclose(p);
-  return r;
-}
+using testutil::CliRun;
+CliRun run(const std::string& args) { return testutil::run_cli(args); }
 
 std::string temp_file(const std::string& name, const std::string& contents) {
   const auto dir = std::filesystem::temp_directory_path() / "lieshape_test_cli";
