@@ -207,6 +207,7 @@ test('teaching page: synthetic curves, DP grid with neighbourhood, phi-hat, Lynd
   const { page, context, errors } = await openPage(app, 'teaching.html');
   await page.waitForFunction(() => document.querySelector('#synthetic-section')?.parentElement?.dataset.ready === 'true', null, { timeout: 120_000 });
   await page.waitForSelector('#lyndon-table tbody tr');
+  await page.waitForSelector('#witt-table tbody tr');  // filled after the Lyndon table, cell by cell
   // Table 4.1 / 4.2: 14 Lyndon words over 3 letters up to level 3; W(3, n) = 3, 6, 14, 32, 80, 196, 508.
   assert.equal(await page.$$eval('#lyndon-table tbody tr', (r) => r.length), 14);
   const brackets = await page.$$eval('#lyndon-table tbody tr td:nth-child(3)', (t) => t.map((x) => x.textContent));
