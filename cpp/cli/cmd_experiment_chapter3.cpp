@@ -14,10 +14,16 @@
 
 #include "cli/alignment_options.hpp"
 #include "cli/cmd_experiment.hpp"
+#include "cli/experiment_tables.hpp"
 #include "core/error.hpp"
 #include "synthetic/chapter3_experiments.hpp"
 
 namespace {
+
+using lieshape::cli::group_slug;
+using lieshape::cli::labelled_matrix_csv;
+using lieshape::cli::table_number;
+using lieshape::cli::weight_suffix;
 
 using namespace lieshape;
 using synthetic::Chapter3Results;
@@ -45,24 +51,10 @@ lie::ProductGroup parse_group(const std::string& name) {
   return {lie::parse_group_kind(name.substr(0, x)), 3};
 }
 
-std::string slug(const lie::ProductGroup& g) {
-  return std::string(g.kind == lie::GroupKind::SO3 ? "so3" : "se3") + (g.factors == 1 ? "" : "x" + std::to_string(g.factors));
-}
-
 std::uint64_t non_negative_seed(std::int64_t v, const char* what) {
   if (v < 0) throw InvalidArgument(std::string(what) + " must be >= 0, got " + std::to_string(v));
   return static_cast<std::uint64_t>(v);
 }
-
-std::string num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
-std::string weight_suffix(double w) { return w == 1.0 ? "" : "_w" + num(w); }
 
 void write_tables(const std::string& dir, const Chapter3Results& r, const synthetic::Chapter3Options& o) {
   std::filesystem::create_directories(dir);
@@ -70,7 +62,7 @@ void write_tables(const std::string& dir, const Chapter3Results& r, const synthe
   {
     std::ostringstream s;
     s << "group,method,max_step,drift,max_error_vs_reference\n";
-    for (const auto& d : r.drift) s << d.group << ',' << d.method << ',' << num(d.max_step) << ',' << num(d.drift) << ',' << num(d.max_error) << '\n';
+    for (const auto& d : r.drift) s << d.group << ',' << d.method << ',' << table_number(d.max_step) << ',' << table_number(d.drift) << ',' << table_number(d.max_error) << '\n';
     cli::write_file(path("drift.csv"), s.str());
   }
   {
@@ -78,8 +70,8 @@ void write_tables(const std::string& dir, const Chapter3Results& r, const synthe
     s << "s,phi_1,phi_2,phi_3\n";
     const VectorXd grid = curve::uniform_grid(o.curves.curve.samples);
     for (Eigen::Index k = 0; k < grid.size(); ++k) {
-      s << num(grid[k]);
-      for (const auto& w : r.warps) s << ',' << num(w(grid[k]));
+      s << table_number(grid[k]);
+      for (const auto& w : r.warps) s << ',' << table_number(w(grid[k]));
       s << '\n';
     }
     cli::write_file(path("warps.csv"), s.str());
@@ -88,28 +80,17 @@ void write_tables(const std::string& dir, const Chapter3Results& r, const synthe
     std::ostringstream s;
     s << "group,method,rotation_weight,shape,warp,mean_abs_phi_error,max_abs_phi_error,distance,seconds\n";
     for (const auto& x : r.recovery)
-      s << x.group << ',' << x.method << ',' << num(x.rotation_weight) << ',' << x.shape << ',' << x.warp << ',' << num(x.mean_error) << ','
-        << num(x.max_error) << ',' << num(x.distance) << ',' << num(x.seconds) << '\n';
+      s << x.group << ',' << x.method << ',' << table_number(x.rotation_weight) << ',' << x.shape << ',' << x.warp << ',' << table_number(x.mean_error) << ','
+        << table_number(x.max_error) << ',' << table_number(x.distance) << ',' << table_number(x.seconds) << '\n';
     cli::write_file(path("recovery.csv"), s.str());
   }
   {
     std::ostringstream summary;
     summary << "group,method,rotation_weight,max_intra,min_inter,ratio,separated\n";
     for (const auto& m : r.matrices) {
-      summary << m.group << ',' << m.method << ',' << num(m.rotation_weight) << ',' << num(m.max_intra) << ',' << num(m.min_inter) << ','
-              << num(m.ratio) << ',' << (m.ratio < 1 ? "yes" : "no") << '\n';
-      std::ostringstream s;
-      s << "curve";
-      for (const auto& l : m.labels) s << ',' << l;
-      s << '\n';
-      for (Eigen::Index a = 0; a < m.distances.rows(); ++a) {
-        s << m.labels[static_cast<size_t>(a)];
-        for (Eigen::Index b = 0; b < m.distances.cols(); ++b) s << ',' << num(m.distances(a, b));
-        s << '\n';
-      }
-      lie::ProductGroup g = m.group.find('^') == std::string::npos ? lie::ProductGroup{lie::parse_group_kind(m.group), 1}
-                                                                    : lie::ProductGroup{lie::parse_group_kind(m.group.substr(0, m.group.find('^'))), 3};
-      cli::write_file(path("distances_" + slug(g) + "_" + m.method + (m.method == "dp" ? weight_suffix(m.rotation_weight) : std::string()) + ".csv"), s.str());
+      summary << m.group << ',' << m.method << ',' << table_number(m.rotation_weight) << ',' << table_number(m.max_intra) << ',' << table_number(m.min_inter) << ','
+              << table_number(m.ratio) << ',' << (m.ratio < 1 ? "yes" : "no") << '\n';
+      cli::write_file(path("distances_" + group_slug(m.group) + "_" + m.method + (m.method == "dp" ? weight_suffix(m.rotation_weight) : std::string()) + ".csv"), labelled_matrix_csv(m.labels, m.distances));
     }
     cli::write_file(path("distance_summary.csv"), summary.str());
   }
@@ -117,18 +98,18 @@ void write_tables(const std::string& dir, const Chapter3Results& r, const synthe
     std::ostringstream s;
     s << "group,depth,shape,warp,d_S,seconds,mean_abs_phi_error\n";
     for (const auto& d : r.depth)
-      s << d.group << ',' << d.depth << ',' << d.shape << ',' << d.warp << ',' << num(d.distance) << ',' << num(d.seconds) << ','
-        << num(d.mean_error) << '\n';
+      s << d.group << ',' << d.depth << ',' << d.shape << ',' << d.warp << ',' << table_number(d.distance) << ',' << table_number(d.seconds) << ','
+        << table_number(d.mean_error) << '\n';
     cli::write_file(path("depth_sweep.csv"), s.str());
   }
   {
     std::ostringstream s, f;
     s << "group,shape,epsilon,d_P,d_S\n";
     for (const auto& p : r.perturbation)
-      s << p.group << ',' << p.shape << ',' << num(p.epsilon) << ',' << num(p.d_p) << ',' << num(p.d_s) << '\n';
+      s << p.group << ',' << p.shape << ',' << table_number(p.epsilon) << ',' << table_number(p.d_p) << ',' << table_number(p.d_s) << '\n';
     cli::write_file(path("perturbation.csv"), s.str());
     f << "group,shape,metric,order\n";
-    for (const auto& x : r.fits) f << x.group << ',' << (x.shape ? std::to_string(x.shape) : std::string("all")) << ',' << x.metric << ',' << num(x.order) << '\n';
+    for (const auto& x : r.fits) f << x.group << ',' << (x.shape ? std::to_string(x.shape) : std::string("all")) << ',' << x.metric << ',' << table_number(x.order) << '\n';
     cli::write_file(path("perturbation_fit.csv"), f.str());
   }
 }
@@ -164,7 +145,7 @@ nlohmann::json summarise(const Chapter3Results& r, const synthetic::Chapter3Opti
   std::map<std::string, Aggregate> rec;
   std::vector<std::string> keys;
   for (const auto& x : r.recovery) {
-    const std::string key = x.group + " " + x.method + (x.method == "dp" && x.rotation_weight != 1.0 ? " w=" + num(x.rotation_weight) : "");
+    const std::string key = x.group + " " + x.method + (x.method == "dp" && x.rotation_weight != 1.0 ? " w=" + table_number(x.rotation_weight) : "");
     if (!rec.count(key)) keys.push_back(key);
     auto& a = rec[key];
     a.mean += x.mean_error;
@@ -181,7 +162,7 @@ nlohmann::json summarise(const Chapter3Results& r, const synthetic::Chapter3Opti
   // (b)
   out << "(b) 12x12 distance matrices, max(intra-class) / min(inter-class) (< 1: blocks separated):\n";
   for (const auto& m : r.matrices) {
-    const std::string k = m.group + " " + m.method + (m.method == "dp" && m.rotation_weight != 1.0 ? " w=" + num(m.rotation_weight) : "");
+    const std::string k = m.group + " " + m.method + (m.method == "dp" && m.rotation_weight != 1.0 ? " w=" + table_number(m.rotation_weight) : "");
     std::snprintf(buf, sizeof buf, "  %-22s %.4g / %.4g = %.4f\n", k.c_str(), m.max_intra, m.min_inter, m.ratio);
     out << buf;
     j["distance_ratio"].push_back({{"case", k}, {"max_intra", m.max_intra}, {"min_inter", m.min_inter}, {"ratio", m.ratio}});
@@ -219,7 +200,7 @@ nlohmann::json summarise(const Chapter3Results& r, const synthetic::Chapter3Opti
     out << '\n';
   }
   // (d)
-  out << "(d) perturbation eps = " << num(o.epsilons.front()) << " .. " << num(o.epsilons.back())
+  out << "(d) perturbation eps = " << table_number(o.epsilons.front()) << " .. " << table_number(o.epsilons.back())
       << ": fitted order of d against eps (all 3 shapes pooled):\n";
   for (const auto& f : r.fits) {
     j["perturbation_order"].push_back({{"group", f.group}, {"shape", f.shape}, {"metric", f.metric}, {"order", f.order}});
@@ -274,7 +255,7 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
     o.dp.srvt.metric.validate();
 
     std::printf("lieshape experiment chapter3: %zu groups, %d samples, DP depth %d (rotation weight %s), LM %d pieces x %d starts\n",
-                o.groups.size(), o.curves.curve.samples, o.dp.dp.depth, num(o.dp.srvt.metric.rotation_weight).c_str(), o.lm.pieces,
+                o.groups.size(), o.curves.curve.samples, o.dp.dp.depth, table_number(o.dp.srvt.metric.rotation_weight).c_str(), o.lm.pieces,
                 o.lm.restarts);
     std::fflush(stdout);
     const Chapter3Results r = synthetic::run_chapter3(o);

@@ -11,10 +11,16 @@
 #include <sstream>
 
 #include "cli/cmd_experiment.hpp"
+#include "cli/experiment_tables.hpp"
 #include "core/error.hpp"
 #include "signature/chapter4_experiments.hpp"
 
 namespace {
+
+using lieshape::cli::group_slug;
+using lieshape::cli::labelled_matrix_csv;
+using lieshape::cli::table_number;
+using lieshape::cli::weight_suffix;
 
 using namespace lieshape;
 
@@ -45,61 +51,33 @@ signature::LogSignatureInput parse_input(const std::string& s) {
   throw InvalidArgument("--inputs: '" + s + "' is neither 'increments' nor 'thesis'");
 }
 
-std::string slug(const std::string& group_name) {  // "SE(3)^3" -> "se3x3"
-  std::string out;
-  for (char c : group_name) {
-    if (c == '(' || c == ')') continue;
-    out += c == '^' ? 'x' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return out;
-}
-
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
-std::string weight_suffix(double w) { return w == 1.0 ? "" : "_w" + num(w); }
-
 void write_tables(const std::string& dir, const signature::Chapter4Results& r) {
   std::filesystem::create_directories(dir);
   auto path = [&](const std::string& f) { return (std::filesystem::path(dir) / f).string(); };
   std::ostringstream summary;
   summary << "group,input,rotation_weight,level,max_intra,min_inter,ratio,separated,note\n";
   for (const auto& m : r.matrices) {
-    summary << m.group << ',' << m.input << ',' << num(m.rotation_weight) << ',' << m.level << ',' << num(m.max_intra) << ','
-            << num(m.min_inter) << ',' << num(m.ratio) << ',' << (m.ratio < 1 ? "yes" : "no") << ",\"" << m.note << "\"\n";
-    std::ostringstream s;
-    s << "curve";
-    for (const auto& l : m.labels) s << ',' << l;
-    s << '\n';
-    for (Eigen::Index a = 0; a < m.distances.rows(); ++a) {
-      s << m.labels[static_cast<size_t>(a)];
-      for (Eigen::Index b = 0; b < m.distances.cols(); ++b) s << ',' << num(m.distances(a, b));
-      s << '\n';
-    }
-    cli::write_file(path("logsig_distances_" + slug(m.group) + "_" + m.input + "_L" + std::to_string(m.level) +
+    summary << m.group << ',' << m.input << ',' << table_number(m.rotation_weight) << ',' << m.level << ',' << table_number(m.max_intra) << ','
+            << table_number(m.min_inter) << ',' << table_number(m.ratio) << ',' << (m.ratio < 1 ? "yes" : "no") << ",\"" << m.note << "\"\n";
+    cli::write_file(path("logsig_distances_" + group_slug(m.group) + "_" + m.input + "_L" + std::to_string(m.level) +
                          weight_suffix(m.rotation_weight) + ".csv"),
-                    s.str());
+                    labelled_matrix_csv(m.labels, m.distances));
   }
   cli::write_file(path("logsig_distance_summary.csv"), summary.str());
   std::ostringstream t;
   t << "group,input,rotation_weight,level,logsig_length,mean_raw_intra,mean_raw_inter,max_intra,min_inter,ratio,raw_non_decreasing\n";
   for (const auto& x : r.truncation)
-    t << x.group << ',' << x.input << ',' << num(x.rotation_weight) << ',' << x.level << ',' << x.logsig_length << ','
-      << num(x.mean_raw_intra) << ',' << num(x.mean_raw_inter) << ',' << num(x.max_intra) << ',' << num(x.min_inter) << ','
-      << num(x.ratio) << ',' << (x.raw_non_decreasing ? "yes" : "no") << '\n';
+    t << x.group << ',' << x.input << ',' << table_number(x.rotation_weight) << ',' << x.level << ',' << x.logsig_length << ','
+      << table_number(x.mean_raw_intra) << ',' << table_number(x.mean_raw_inter) << ',' << table_number(x.max_intra) << ',' << table_number(x.min_inter) << ','
+      << table_number(x.ratio) << ',' << (x.raw_non_decreasing ? "yes" : "no") << '\n';
   cli::write_file(path("truncation.csv"), t.str());
   std::ostringstream p, f;
   p << "group,input,shape,epsilon,d_sig\n";
   for (const auto& x : r.perturbation)
-    p << x.group << ',' << x.input << ',' << x.shape << ',' << num(x.epsilon) << ',' << num(x.distance) << '\n';
+    p << x.group << ',' << x.input << ',' << x.shape << ',' << table_number(x.epsilon) << ',' << table_number(x.distance) << '\n';
   cli::write_file(path("logsig_perturbation.csv"), p.str());
   f << "group,input,order\n";
-  for (const auto& x : r.fits) f << x.group << ',' << x.input << ',' << num(x.order) << '\n';
+  for (const auto& x : r.fits) f << x.group << ',' << x.input << ',' << table_number(x.order) << '\n';
   cli::write_file(path("logsig_perturbation_fit.csv"), f.str());
 }
 
@@ -161,7 +139,7 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
     o.inputs.clear();
     for (const auto& s : args->inputs) o.inputs.push_back(parse_input(s));
     for (double w : args->se3_weights)
-      if (!(std::isfinite(w) && w > 0)) throw InvalidArgument("--se3-weights: weight must be finite and > 0, got " + num(w));
+      if (!(std::isfinite(w) && w > 0)) throw InvalidArgument("--se3-weights: weight must be finite and > 0, got " + table_number(w));
     o.extra_se3_rotation_weights = args->se3_weights;
     o.perturbation_level = args->perturbation_level;
     if (args->perturbation_seed < 0) throw InvalidArgument("--perturbation-seed must be >= 0");
