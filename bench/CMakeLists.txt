@@ -8,3 +8,10 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE LIESHAPE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+
+# Experiment drivers (plain programs printing figures; not Google Benchmark, not run in CI).
+foreach(name multires_accuracy)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE lieshape)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

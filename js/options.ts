@@ -36,6 +36,19 @@ export interface AlignOptions extends SrvtOptions {
   thesisQuirks?: boolean;
   /** Also return c2 o phi (the aligned second curve). Default false. */
   aligned?: boolean;
+  /**
+   * The exact DP over all N x N nodes instead of the multi-resolution banded DP (default false;
+   * the multi-resolution DP is O(N w), exact for pairs up to 257 samples, and within 1e-2
+   * relative of the exact distance on whole CMU clips, see docs/ARCHITECTURE.md).
+   */
+  exact?: boolean;
+  /**
+   * Resolution policy: samples per second of a curve whose duration (`seconds`) is known
+   * (default 120, CMU's frame rate). Both curves are compared at the finer of their counts.
+   */
+  samplesPerSecond?: number;
+  /** Resolution policy: cap of a pair's common sample count (default 20000). */
+  maxSamples?: number;
 }
 
 /** The defaults every alignment uses for options left out. */
@@ -45,6 +58,9 @@ export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<AlignOptions>> = Object.fr
   lambda: 0,
   thesisQuirks: false,
   aligned: false,
+  exact: false,
+  samplesPerSecond: 120,
+  maxSamples: 20000,
   normalization: 'product',
   rotationWeight: 1,
   zeroTolerance: 0,

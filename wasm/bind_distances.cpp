@@ -6,6 +6,7 @@
 // align::align_dp(c_i, c_j).distance bit for bit (tested in tests/cpp and tests/js).
 #include <emscripten/bind.h>
 
+#include <cmath>
 #include <limits>
 #include <new>
 #include <optional>
@@ -22,6 +23,7 @@ namespace {
 class CurveSet {
  public:
   std::vector<curve::DiscreteCurve> curves;
+  std::vector<double> seconds;  ///< durations for the resolution policy (0 = unknown)
 
   /// The curves prepared for `o` (recomputed only when the SRVT options change).
   const std::vector<analysis::DpPreparedCurve>& prepared(const srvt::SrvtOptions& o) {
@@ -31,7 +33,7 @@ class CurveSet {
       prepared_.reset();
       std::vector<analysis::DpPreparedCurve> p;
       p.reserve(curves.size());
-      for (const auto& c : curves) p.push_back(analysis::prepare_for_dp(c, o));
+      for (size_t k = 0; k < curves.size(); ++k) p.push_back(align::prepare_curve(curves[k], o, seconds[k]));
       prepared_ = std::move(p);
       key_ = key;
     }
@@ -43,8 +45,18 @@ class CurveSet {
   std::tuple<int, double, double, double> key_;
 };
 
+/// c: a curve object; its optional `seconds` (duration, e.g. frames / frame rate) is used by the
+/// resolution policy (align/resolution_policy.hpp).
 val curve_set_add(CurveSet& set, val c) {
-  set.curves.push_back(curve_from_js(c, "curve " + std::to_string(set.curves.size())));
+  const std::string what = "curve " + std::to_string(set.curves.size());
+  double seconds = 0.0;
+  if (!c.isUndefined() && !c.isNull() && c.hasOwnProperty("seconds") && !c["seconds"].isUndefined()) {
+    if (!c["seconds"].isNumber()) throw InvalidArgument(what + ": 'seconds' must be a number");
+    seconds = c["seconds"].as<double>();
+    if (!(std::isfinite(seconds) && seconds >= 0.0)) throw InvalidArgument(what + ": 'seconds' must be finite and >= 0");
+  }
+  set.curves.push_back(curve_from_js(c, what));
+  set.seconds.push_back(seconds);
   return val(static_cast<int>(set.curves.size()) - 1);
 }
 

@@ -31,6 +31,10 @@ align::AlignmentOptions alignment_options_from_js(const val& o) {
   else throw InvalidArgument("unknown energy '" + energy + "' (squared or sum-of-norms)");
   a.dp.lambda = number_option(o, "lambda", a.dp.lambda);
   a.dp.thesis_quirks = bool_option(o, "thesisQuirks", a.dp.thesis_quirks);
+  a.exact = bool_option(o, "exact", a.exact);
+  a.resolution.samples_per_second = number_option(o, "samplesPerSecond", a.resolution.samples_per_second);
+  a.resolution.max_samples = int_option(o, "maxSamples", a.resolution.max_samples);
+  a.resolution.validate();
   return a;
 }
 

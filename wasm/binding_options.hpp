@@ -6,7 +6,8 @@
 ///   SRVT:      {normalization: "product"|"per-factor", rotationWeight: number, zeroTolerance: number,
 ///               normalizationRotationWeight: number|null (null/undefined: = rotationWeight)}
 ///   Alignment: the SRVT fields plus {depth: int, energy: "squared"|"sum-of-norms", lambda: number,
-///              thesisQuirks: boolean}
+///              thesisQuirks: boolean, exact: boolean (full DP instead of the multi-resolution
+///              one), samplesPerSecond: number, maxSamples: int (align/resolution_policy.hpp)}
 #include "align/dp_alignment.hpp"
 #include "binding_support.hpp"
 #include "srvt/srvt.hpp"

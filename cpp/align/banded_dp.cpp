@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -186,14 +187,14 @@ struct BandedRecursion {
   BandedSolution finish(const std::string& what) {
     BandedSolution sol;
     const double end = a_row(n1)[n2 - band.lo[static_cast<size_t>(n1)]];
-    if (!std::isfinite(end))
-      throw InvalidArgument("DP " + what + ": no admissible path (non-finite energy)");
     sol.energy = end;
+    if (!std::isfinite(end)) return sol;  // no path inside the band: empty path
+    (void)what;
     int i = n1, j = n2;
     sol.path.push_back({i, j});
     while (i > 0 || j > 0) {
       const Parent si = parent[offset[static_cast<size_t>(i)] + static_cast<size_t>(j - band.lo[static_cast<size_t>(i)])];
-      if (si == kNone) throw InvalidArgument("DP " + what + ": broken path (internal error)");
+      if (si == kNone) throw std::logic_error("DP " + what + ": broken path");
       i -= steps[si].di;
       j -= steps[si].dj;
       sol.path.push_back({i, j});

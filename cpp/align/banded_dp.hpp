@@ -49,8 +49,9 @@ struct BandedSolution {
 
 /// The optimal path within `band` between piecewise-constant SRVT rows q1 (n1 x d) and q2
 /// (n2 x d) on uniform grids, for the steps of dp_steps(options.depth). Throws ResourceLimit
-/// (before allocating) when dp_table_bytes exceeds options.max_table_bytes, InvalidArgument when
-/// no path inside the band reaches (n1, n2). `what` names the inputs in messages.
+/// (before allocating) when dp_table_bytes exceeds options.max_table_bytes. When no path inside
+/// the band reaches (n1, n2) the solution has energy +inf and an empty path. `what` names the
+/// inputs in messages.
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
                             const std::vector<DpStep>& steps, const DpBand& band, const std::string& what);
 

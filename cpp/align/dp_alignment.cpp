@@ -1,25 +1,49 @@
 #include "align/dp_alignment.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "core/error.hpp"
 #include "srvt/l2_distance.hpp"
 
 namespace lieshape::align {
 
-PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& options) {
+PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& options, double seconds) {
+  effective_samples({c.size(), seconds, "a curve"}, ResolutionPolicy{});  // refuses oversized curves first
   curve::DiscreteCurve translated = curve::right_translate_to_identity(c);
   srvt::Srvt q = srvt::srvt(translated, options);
-  return {std::move(translated), std::move(q)};
+  return {std::move(translated), std::move(q), seconds};
 }
 
-Alignment align_prepared(const PreparedCurve& c1, const PreparedCurve& c2, const AlignmentOptions& options) {
+namespace {
+
+// The curve at the pair's common sample count (resolution_policy.hpp rule 3).
+const PreparedCurve& at_samples(const PreparedCurve& c, int samples, const srvt::SrvtOptions& options,
+                                std::optional<PreparedCurve>& storage) {
+  if (c.translated.size() == samples) return c;
+  // Right translation maps geodesics to geodesics, so resampling the translated curve is the
+  // translated resampled curve; its first sample stays the identity.
+  curve::DiscreteCurve r = curve::resample(c.translated, curve::uniform_grid(samples));
+  srvt::Srvt q = srvt::srvt(r, options);
+  storage.emplace(PreparedCurve{std::move(r), std::move(q), c.seconds});
+  return *storage;
+}
+
+}  // namespace
+
+Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const AlignmentOptions& options) {
+  if (p1.translated.group() != p2.translated.group())
+    throw DimensionMismatch("cannot align a curve in " + p1.translated.group().name() + " with one in " +
+                            p2.translated.group().name());
+  const int samples = common_samples({p1.translated.size(), p1.seconds, "the first curve"},
+                                     {p2.translated.size(), p2.seconds, "the second curve"}, options.resolution);
+  std::optional<PreparedCurve> r1, r2;
+  const PreparedCurve& c1 = at_samples(p1, samples, options.srvt, r1);
+  const PreparedCurve& c2 = at_samples(p2, samples, options.srvt, r2);
   const curve::DiscreteCurve& e1 = c1.translated;
   const curve::DiscreteCurve& e2 = c2.translated;
-  if (e1.group() != e2.group())
-    throw DimensionMismatch("cannot align a curve in " + e1.group().name() + " with one in " +
-                            e2.group().name());
-  DpSolution sol = solve_dp(c1.q, c2.q, options.dp);
+  DpSolution sol = options.exact ? solve_dp(c1.q, c2.q, options.dp)
+                                 : solve_dp_multires(c1.q, c2.q, options.dp, options.multires);
 
   VectorXd phi = warp_from_path(sol, e1.grid());
   phi[0] = 0.0;
@@ -49,6 +73,7 @@ Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c
   if (c1.group() != c2.group())
     throw DimensionMismatch("cannot align a curve in " + c1.group().name() + " with one in " +
                             c2.group().name());
+  options.resolution.validate();
   return align_prepared(prepare_curve(c1, options.srvt), prepare_curve(c2, options.srvt), options);
 }
 

@@ -2,14 +2,18 @@
 /// \file dp_alignment.hpp
 /// Elastic alignment of two discrete curves by SRVT + dynamic programming (thesis Algorithm 1).
 ///
-/// Steps: move both curves to start at the identity (2.15); SRVT (3.8); DP (elastic_dp.hpp);
-/// phi = the piecewise-linear warp through the optimal path, sampled on c1's grid; c2 o phi by
-/// geodesic interpolation (3.1, 3.7); distance = ||q1 - R(c2 o phi)||_L2 on c1's grid, which is how
-/// the thesis's code reports d_S* (2.18).
+/// Steps: move both curves to start at the identity (2.15); bring both to the pair's common
+/// sample count (resolution_policy.hpp); SRVT (3.8); DP -- the multi-resolution DP
+/// (multires_dp.hpp) by default, the exact one (elastic_dp.hpp) with `exact`; phi = the
+/// piecewise-linear warp through the optimal path, sampled on c1's (common) grid; c2 o phi by
+/// geodesic interpolation (3.1, 3.7); distance = ||q1 - R(c2 o phi)||_L2 on that grid, which is
+/// how the thesis's code reports d_S* (2.18).
 #include <array>
 #include <vector>
 
 #include "align/elastic_dp.hpp"
+#include "align/multires_dp.hpp"
+#include "align/resolution_policy.hpp"
 #include "curve/discrete_curve.hpp"
 #include "srvt/srvt.hpp"
 
@@ -18,6 +22,10 @@ namespace lieshape::align {
 struct AlignmentOptions {
   srvt::SrvtOptions srvt;
   DpOptions dp;
+  ResolutionPolicy resolution;
+  /// The exact DP over all nodes instead of the multi-resolution DP.
+  bool exact = false;
+  MultiresOptions multires;
 };
 
 struct Alignment {
@@ -28,28 +36,31 @@ struct Alignment {
   /// The DP objective at the optimum. For SquaredL2 with lambda = 0 its square root is the exact
   /// L2 distance between q1 and sqrt(phi') (q2 o phi) for the piecewise-linear phi.
   double energy = 0.0;
-  /// c1's grid s_i and phi(s_i) there.
+  /// The common grid of the pair (c1's own grid when it already had the policy's sample count)
+  /// and phi(s_i) there.
   VectorXd grid, phi;
   /// The DP path as (i, j) nodes, into `solution_grid1` / `solution_grid2`.
   std::vector<std::array<int, 2>> path;
   VectorXd solution_grid1, solution_grid2;
-  /// c2 o phi on c1's grid, moved to start at the identity.
+  /// c2 o phi on that grid, moved to start at the identity.
   curve::DiscreteCurve aligned;
 };
 
-/// A curve prepared for repeated alignments: c c(0)^{-1} (2.15) and its SRVT (3.8).
+/// A curve prepared for repeated alignments: c c(0)^{-1} (2.15), its SRVT (3.8) at its own
+/// samples, and its duration for the resolution policy (0 = unknown).
 struct PreparedCurve {
   curve::DiscreteCurve translated;
   srvt::Srvt q;
+  double seconds = 0.0;
 };
 
 /// Steps 1-2 of the alignment, done once per curve when it is compared many times.
-PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& options);
+PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& options, double seconds = 0.0);
 
 /// Aligns c2 to c1 from prepared curves (prepared with options.srvt).
 Alignment align_prepared(const PreparedCurve& c1, const PreparedCurve& c2, const AlignmentOptions& options);
 
-/// Aligns c2 to c1. Curves must be in the same group; sample counts may differ.
+/// Aligns c2 to c1. Curves must be in the same group; sample counts may differ in any ratio.
 Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c2,
                    const AlignmentOptions& options = {});
 

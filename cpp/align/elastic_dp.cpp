@@ -170,6 +170,7 @@ DpSolution solve_dp(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions&
   const bool merge = options.thesis_quirks && (q1.grid.size() != q2.grid.size() || q1.grid != q2.grid);
   if (!merge && is_uniform_grid(q1.grid) && is_uniform_grid(q2.grid)) {
     BandedSolution b = solve_banded(q1.q, q2.q, options, steps, DpBand::full(static_cast<int>(n1), static_cast<int>(n2)), what);
+    if (b.path.empty()) throw InvalidArgument("DP " + what + " found no admissible path (non-finite energy)");
     DpSolution sol;
     sol.path = std::move(b.path);
     sol.energy = b.energy;

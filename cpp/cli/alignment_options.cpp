@@ -15,6 +15,12 @@ void AlignmentFlags::add_to(CLI::App& cmd) {
       ->capture_default_str();
   cmd.add_option("--lambda", lambda, "regulariser weight (3.28)")->capture_default_str();
   cmd.add_flag("--thesis-quirks", thesis_quirks, "emulate the two DP quirks of the thesis's code");
+  cmd.add_flag("--exact", exact, "exact DP over all nodes instead of the multi-resolution DP (O(N^2) time and memory)");
+  cmd.add_option("--samples-per-second", samples_per_second,
+                 "resolution policy: samples per second of curves with a known duration (motion clips)")
+      ->capture_default_str();
+  cmd.add_option("--max-samples", max_samples, "resolution policy: cap of the common sample count of a pair")
+      ->capture_default_str();
 }
 
 align::AlignmentOptions AlignmentFlags::options() const {
@@ -22,6 +28,10 @@ align::AlignmentOptions AlignmentFlags::options() const {
   o.dp.depth = depth;
   o.dp.lambda = lambda;
   o.dp.thesis_quirks = thesis_quirks;
+  o.exact = exact;
+  o.resolution.samples_per_second = samples_per_second;
+  o.resolution.max_samples = max_samples;
+  o.resolution.validate();
   if (energy == "squared") o.dp.energy = align::DpEnergy::SquaredL2;
   else if (energy == "sum-of-norms") o.dp.energy = align::DpEnergy::SumOfNorms;
   else throw InvalidArgument("unknown --energy '" + energy + "' (squared or sum-of-norms)");
@@ -39,6 +49,9 @@ void AlignmentFlags::override_given(const CLI::App& cmd, align::AlignmentOptions
   if (set("--energy")) o.dp.energy = given.dp.energy;
   if (set("--lambda")) o.dp.lambda = given.dp.lambda;
   if (set("--thesis-quirks")) o.dp.thesis_quirks = given.dp.thesis_quirks;
+  if (set("--exact")) o.exact = given.exact;
+  if (set("--samples-per-second")) o.resolution.samples_per_second = given.resolution.samples_per_second;
+  if (set("--max-samples")) o.resolution.max_samples = given.resolution.max_samples;
   if (set("--normalization")) o.srvt.normalization = given.srvt.normalization;
   if (set("--rotation-weight")) o.srvt.metric = given.srvt.metric;
 }

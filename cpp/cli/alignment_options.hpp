@@ -15,6 +15,9 @@ struct AlignmentFlags {
   double rotation_weight = 1.0;
   double lambda = 0.0;
   bool thesis_quirks = false;
+  bool exact = false;
+  double samples_per_second = 120.0;
+  int max_samples = 20000;
 
   void add_to(CLI::App& cmd);
   /// Throws lieshape::InvalidArgument for unknown names.

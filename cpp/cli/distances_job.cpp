@@ -135,11 +135,12 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
     job.names.push_back(source.name);
   }
   // All clips at once: the joints a study uses can depend on every clip's skeleton.
-  std::vector<curve::DiscreteCurve> curves = study::build_curves(sources, job.options);
+  std::vector<double> seconds;
+  std::vector<curve::DiscreteCurve> curves = study::build_curves(sources, job.options, &seconds);
   sources.clear();
   sources.shrink_to_fit();
   for (const auto& c : curves) job.samples.push_back(c.size());
-  job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names);
+  job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds);
   curves.clear();
   curves.shrink_to_fit();
   job.header.inputs_sha256 = inputs.hex();

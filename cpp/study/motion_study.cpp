@@ -69,7 +69,7 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
 }
 
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
-                                               const StudyOptions& options) {
+                                               const StudyOptions& options, std::vector<double>* seconds) {
   std::map<std::string, mocap::Skeleton> asf_skeletons;  // by ASF file name
   std::vector<mocap::SkeletonMotion> clips;
   clips.reserve(motions.size());
@@ -131,12 +131,20 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
         curves.push_back(mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale));
     }
     if (options.unit_length) curves.back() = srvt::unit_length_curve(curves.back(), options.dp.srvt);
+    if (seconds) {
+      const double fps = m.frames_per_second > 0.0 ? m.frames_per_second
+                         : motion.frame_rate > 0.0 ? motion.frame_rate
+                                                   : kAcclaimFramesPerSecond;
+      if (!std::isfinite(fps))
+        throw InvalidArgument(m.amc_file + ": the frame rate must be a finite number of frames per second");
+      seconds->push_back(static_cast<double>(curves.back().size() - 1) / fps);
+    }
   }
   return curves;
 }
 
 StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
-                       const std::vector<std::string>& names)
+                       const std::vector<std::string>& names, const std::vector<double>& seconds)
     : n_(static_cast<int>(curves.size())), options_(options), names_(names) {
   if (options.method == Method::LogSignature) {
     std::vector<VectorXd> features;
@@ -147,8 +155,13 @@ StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const St
   }
   if (options.first_curve_by_name && names.size() != curves.size())
     throw DimensionMismatch("first_curve_by_name needs one name per curve");
+  if (!seconds.empty() && seconds.size() != curves.size())
+    throw DimensionMismatch(std::to_string(seconds.size()) + " durations for " + std::to_string(curves.size()) +
+                            " curves");
+  options.dp.resolution.validate();
   prepared_.reserve(curves.size());
-  for (const auto& c : curves) prepared_.push_back(align::prepare_curve(c, options.dp.srvt));
+  for (size_t k = 0; k < curves.size(); ++k)
+    prepared_.push_back(align::prepare_curve(curves[k], options.dp.srvt, seconds.empty() ? 0.0 : seconds[k]));
 }
 
 double StudyPairs::operator()(int i, int j) const {
@@ -159,8 +172,9 @@ double StudyPairs::operator()(int i, int j) const {
 }
 
 RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
-                          const analysis::DistanceMatrixOptions& matrix, const std::vector<std::string>& names) {
-  const StudyPairs pairs(curves, options, names);
+                          const analysis::DistanceMatrixOptions& matrix, const std::vector<std::string>& names,
+                          const std::vector<double>& seconds) {
+  const StudyPairs pairs(curves, options, names, seconds);
   return analysis::distance_matrix(pairs.size(), [&pairs](int i, int j) { return pairs(i, j); }, matrix);
 }
 

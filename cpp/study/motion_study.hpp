@@ -79,11 +79,20 @@ struct MotionSource {
   std::string asf_file, asf_text;
   std::string amc_file, amc_text;
   mocap::FrameRange range;  ///< {0, 0} (the default): the whole file
+  /// Frames per second of the recording; 0 (the default) = the file's own (BVH `Frame Time`),
+  /// or kAcclaimFramesPerSecond for AMC files, which do not state it.
+  double frames_per_second = 0.0;
 };
 
+/// The frame rate assumed for AMC files (CMU's capture rate).
+inline constexpr double kAcclaimFramesPerSecond = 120.0;
+
 /// Parses every clip (each distinct ASF text once) and builds its curve. Errors name the file.
+/// With `seconds`, also gives each curve's duration ((samples - 1) / frame rate), which the
+/// resolution policy (align/resolution_policy.hpp) uses to treat clips of different frame
+/// rates alike.
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
-                                               const StudyOptions& options);
+                                               const StudyOptions& options, std::vector<double>* seconds = nullptr);
 
 /// The joints build_curves uses with `options` for these skeletons (one per clip, `files` name
 /// them): `options.joints`, narrowed to those every skeleton maps with joints_available.
@@ -93,12 +102,13 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
 /// The pair distance of a study, with each curve's per-curve work done once at construction
 /// (DP: align::prepare_curve; log-signature: the normalised log-signature). `pair(i, j)` for
 /// i < j is the value distance_matrix() puts at (i, j), bit for bit; it is safe to call from
-/// several threads. `names` (one per curve) is needed only with first_curve_by_name. It keeps
+/// several threads. `names` (one per curve) is needed only with first_curve_by_name; `seconds`
+/// (one per curve, from build_curves; empty = unknown) goes to the resolution policy. It keeps
 /// its own copies of what it needs (the curves may go after construction).
 class StudyPairs {
  public:
   StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
-             const std::vector<std::string>& names = {});
+             const std::vector<std::string>& names = {}, const std::vector<double>& seconds = {});
   int size() const { return n_; }
   double operator()(int i, int j) const;
 
@@ -111,10 +121,10 @@ class StudyPairs {
 };
 
 /// The distance matrix of the curves under `options` (DP: each curve prepared once, then
-/// align::align_prepared per pair; log-signature: one log-signature per curve, then (4.28)).
-/// `names` (one per curve) is needed only with first_curve_by_name.
+/// align::align_prepared per pair at the resolution policy's common sample count; log-signature:
+/// one log-signature per curve, then (4.28)). `names` and `seconds` as for StudyPairs.
 RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
                           const analysis::DistanceMatrixOptions& matrix = {},
-                          const std::vector<std::string>& names = {});
+                          const std::vector<std::string>& names = {}, const std::vector<double>& seconds = {});
 
 }  // namespace lieshape::study

@@ -131,12 +131,15 @@ TEST(DpDistanceMatrix, RejectsMixedGroupsAndPropagatesDpErrors) {
   const auto a = make_curve(rng, {lie::GroupKind::SO3, 2}, curve::uniform_grid(10));
   const auto b = make_curve(rng, {lie::GroupKind::SO3, 3}, curve::uniform_grid(10));
   EXPECT_THROW(dp_distance_matrix({a, b}, {}), DimensionMismatch);
-  // Sample counts too different for depth 1 (solve_dp's own check) surface from the worker.
+  // Sample counts too different for depth 1 are no longer refused (the resolution policy gives
+  // both 31 samples); an error of the DP itself (a bad lambda) surfaces from the worker.
   const auto c = make_curve(rng, {lie::GroupKind::SO3, 2}, curve::uniform_grid(31));
   align::AlignmentOptions o;
   o.dp.depth = 1;
   DistanceMatrixOptions m;
   m.threads = 2;
+  EXPECT_NO_THROW(dp_distance_matrix({a, c, a}, o, m));
+  o.dp.lambda = -1.0;
   EXPECT_THROW(dp_distance_matrix({a, c, a}, o, m), InvalidArgument);
   EXPECT_EQ(dp_distance_matrix({}, o).size(), 0);
 }

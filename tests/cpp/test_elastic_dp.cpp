@@ -180,7 +180,8 @@ TEST(DpAlignment, IdentityAndDifferentSampleCounts) {
   const DiscreteCurve fine = curve::resample(c, curve::uniform_grid(79));
   const Alignment a = align_dp(c, fine);
   EXPECT_LT(a.distance, 1e-10);
-  EXPECT_EQ(a.aligned.size(), c.size());
+  EXPECT_EQ(a.aligned.size(), fine.size());  // the resolution policy's common count: the finer
+  EXPECT_EQ(a.grid.size(), fine.size());
   const Alignment b = align_dp(fine, c);
   EXPECT_LT(b.distance, 1e-10);
 }

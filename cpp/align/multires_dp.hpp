@@ -1,0 +1,66 @@
+#pragma once
+/// \file multires_dp.hpp
+/// Multi-resolution banded DP: the optimal warp of elastic_dp.hpp in O(N w) time and memory
+/// instead of O(N1 N2), after FastDTW (Salvador & Chan 2007: coarsen, solve, project the path,
+/// refine inside a band of radius r) with a band that widens where the path hugs its edge.
+///
+/// Method (uniform grids; other grids fall back to the exact solve_dp):
+///  1. Pyramid: level 0 is (q1, q2); level L+1 halves the segment counts (ceil(n / 2)) by the L2
+///     projection of the piecewise-constant SRVTs onto the coarser uniform grid (cell averages).
+///     Coarsening stops once both counts are <= `coarsest`.
+///  2. The coarsest level is solved exactly (full band).
+///  3. Each finer level: the coarser path, scaled to the finer index space, is widened by `radius`
+///     columns on either side of every row (the band), made monotone, and the recursion (3.29)
+///     runs inside it (banded_dp.hpp).
+///  4. Band widening: if a node of the banded optimum lies within `margin` columns of a band
+///     edge that is not the grid's own boundary (the band constrained the path there), the
+///     radius of the rows around it is doubled and the level is solved again, up to
+///     `max_widenings` times.
+///  Pairs with both counts <= `exact_below` are solved by the exact DP (the 130-frame windows
+///  of the thesis's study are, so their results are unchanged).
+///
+/// Error behaviour (stated, and tested against the exact DP in tests/cpp/test_multires_dp.cpp):
+///  - The result is a path of the same DP (same steps, energy, regulariser), so its energy is an
+///    upper bound of the exact optimum A*(N1, N2): E_multires >= E_exact, with equality whenever
+///    the exact optimal path lies inside the final band. No a-priori bound holds in general (as
+///    for FastDTW): a better path far outside the projected coarse path is not seen. The band
+///    widening removes the common failure, a fine path pressed against the band edge.
+///  - Measured (bench/multires_accuracy.cpp, docs/ARCHITECTURE.md "Resolution and the DP"): on
+///    whole CMU clips the relative difference of the aligned distance to the exact DP's.
+///  - Cost: levels sum to < 2x the finest; the finest costs about N (2 radius + slope) |steps|
+///    depth operations; memory is dp_table_bytes of the band (uint16 per node + rolling rows).
+#include "align/elastic_dp.hpp"
+
+namespace lieshape::align {
+
+struct MultiresOptions {
+  /// Band half-width in columns around the projected path (>= 1).
+  int radius = 16;
+  /// Coarsening stops when both segment counts are at most this (>= 2).
+  int coarsest = 64;
+  /// Pairs whose segment counts are both at most this are solved exactly.
+  int exact_below = 256;
+  /// A path node closer than this to a band edge (not the grid boundary) triggers widening.
+  int margin = 4;
+  /// Widening rounds per level (each doubles the radius around the touching nodes).
+  int max_widenings = 4;
+
+  /// Throws InvalidArgument naming the field when out of range.
+  void validate() const;
+};
+
+/// The multi-resolution DP described above. Same inputs, checks, limits and result layout as
+/// solve_dp (the grids of the result are the input grids).
+DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options,
+                             const MultiresOptions& multires = {});
+
+/// Statistics of the last solve_dp_multires call on this thread (for benchmarks and tests).
+struct MultiresStats {
+  int levels = 0;          ///< pyramid levels used (1 = solved exactly)
+  int widenings = 0;       ///< band-widening re-solves over all levels
+  double finest_nodes = 0; ///< band nodes at level 0
+  double peak_table_bytes = 0;
+};
+const MultiresStats& last_multires_stats();
+
+}  // namespace lieshape::align

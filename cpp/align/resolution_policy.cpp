@@ -1,0 +1,38 @@
+#include "align/resolution_policy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace lieshape::align {
+
+void ResolutionPolicy::validate() const {
+  if (!(std::isfinite(samples_per_second) && samples_per_second > 0.0))
+    throw InvalidArgument("resolution samples_per_second must be finite and > 0, got " +
+                          std::to_string(samples_per_second));
+  if (max_samples < 2 || max_samples > kMaxCurveSamples)
+    throw InvalidArgument("resolution max_samples must be in [2, " + std::to_string(kMaxCurveSamples) + "], got " +
+                          std::to_string(max_samples));
+}
+
+int effective_samples(const CurveExtent& c, const ResolutionPolicy& policy) {
+  const std::string who = c.name.empty() ? std::string("a curve") : c.name;
+  if (c.samples > kMaxCurveSamples)
+    throw ResourceLimit(who + " has " + std::to_string(c.samples) + " samples; at most " +
+                        std::to_string(kMaxCurveSamples) + " are supported (resample it first)");
+  if (c.samples < 2) throw InvalidArgument(who + " has " + std::to_string(c.samples) + " samples; at least 2 are needed");
+  if (!(std::isfinite(c.seconds) && c.seconds >= 0.0))
+    throw InvalidArgument(who + ": duration must be finite and >= 0 seconds, got " + std::to_string(c.seconds));
+  if (c.seconds == 0.0) return c.samples;
+  const double n = std::round(c.seconds * policy.samples_per_second) + 1.0;
+  return static_cast<int>(std::clamp(n, 2.0, static_cast<double>(kMaxCurveSamples)));
+}
+
+int common_samples(const CurveExtent& a, const CurveExtent& b, const ResolutionPolicy& policy) {
+  policy.validate();
+  const int m = std::max(effective_samples(a, policy), effective_samples(b, policy));
+  return std::clamp(m, 2, policy.max_samples);
+}
+
+}  // namespace lieshape::align

@@ -1,0 +1,54 @@
+#pragma once
+/// \file resolution_policy.hpp
+/// THE resolution policy: at how many samples, on which grid, two curves are compared. Every
+/// elastic comparison goes through it -- align::align_prepared / align_dp, hence the CLI
+/// (`align`, `distances`, `demo`), the study module, the wasm CurveSet and the npm package.
+///
+/// The rule (docs/ARCHITECTURE.md, "Resolution and the DP"):
+///  1. Each curve has an effective sample count: round(seconds * samples_per_second) + 1 when its
+///     duration is known (seconds > 0, e.g. a motion clip: frames / frame rate), else its own
+///     sample count. A motion recorded at 30 Hz and at 120 Hz thus gets the same count.
+///  2. The pair's common count is M = clamp(max(effective_1, effective_2), 2, max_samples):
+///     the finer of the two, capped.
+///  3. A curve that already has M samples is used as it is (its own grid); any other curve is
+///     resampled by geodesic interpolation (3.1) to the uniform grid of M samples. The elastic
+///     shape distance is parameterisation-invariant, so this changes the curve only where it
+///     drops samples (M below its count) and by the corner-cutting of geodesic interpolation.
+///  4. Both SRVTs then have M - 1 segments; the DP's length-ratio constraint (slopes in
+///     [1/depth, depth]) can no longer refuse the pair.
+/// Curves with more than kMaxCurveSamples samples are refused (ResourceLimit naming them).
+/// The thesis's 130-frame windows (all 131 samples at 120 Hz) are compared exactly as before.
+#include <string>
+
+namespace lieshape::align {
+
+/// Curves longer than this are refused before any allocation for the pair.
+inline constexpr int kMaxCurveSamples = 100000;
+
+struct ResolutionPolicy {
+  /// Samples per second of a curve whose duration is known (120: CMU's frame rate, so its clips
+  /// keep every frame).
+  double samples_per_second = 120.0;
+  /// Cap of the common sample count M (>= 2, <= kMaxCurveSamples).
+  int max_samples = 20000;
+
+  /// Throws InvalidArgument naming the field when out of range.
+  void validate() const;
+};
+
+/// A curve as the policy sees it.
+struct CurveExtent {
+  int samples = 0;
+  /// Duration in seconds; 0 = unknown (the curve's own samples count).
+  double seconds = 0.0;
+  std::string name;  ///< for messages ("curve a", "16_05.amc")
+};
+
+/// The effective sample count of rule 1 (before the cap). Throws ResourceLimit / InvalidArgument
+/// naming the curve for more than kMaxCurveSamples samples or a bad duration.
+int effective_samples(const CurveExtent& c, const ResolutionPolicy& policy);
+
+/// The pair's common sample count M (rule 2).
+int common_samples(const CurveExtent& a, const CurveExtent& b, const ResolutionPolicy& policy);
+
+}  // namespace lieshape::align

@@ -1,0 +1,237 @@
+// The multi-resolution DP (align/multires_dp.hpp) against the exact DP, the banded recursion's
+// exactness inside a band that holds the optimum, the resolution policy
+// (align/resolution_policy.hpp), and the size limits checked before allocating.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "align/banded_dp.hpp"
+#include "align/dp_alignment.hpp"
+#include "align/multires_dp.hpp"
+#include "align/resolution_policy.hpp"
+#include "core/error.hpp"
+#include "mocap/amc_parser.hpp"
+#include "mocap/asf_parser.hpp"
+#include "mocap/motion_curve.hpp"
+#include "study/motion_study.hpp"
+#include "test_support.hpp"
+
+using namespace lieshape;
+using namespace lieshape::align;
+
+namespace {
+
+#ifdef LIESHAPE_UNDER_SANITIZER
+constexpr int kSamples = 300;
+#else
+constexpr int kSamples = 700;
+#endif
+
+// A warped, perturbed copy of a smooth curve: c2(s) = c(gamma(s)) exp(noise).
+curve::DiscreteCurve warped_copy(std::mt19937_64& rng, const curve::DiscreteCurve& c, int samples, double bend) {
+  const VectorXd grid = curve::uniform_grid(samples);
+  std::vector<lie::ProductElement> pts;
+  std::normal_distribution<double> n(0.0, 0.002);
+  for (Eigen::Index k = 0; k < grid.size(); ++k) {
+    const double s = grid[k];
+    const double g = std::clamp(s + bend * std::sin(M_PI * s) * std::sin(3.0 * M_PI * s) / (3.0 * M_PI), 0.0, 1.0);
+    Eigen::VectorXd xi(c.group().dim());
+    for (Eigen::Index i = 0; i < xi.size(); ++i) xi[i] = n(rng);
+    pts.push_back(lie::ProductElement::exp(c.group(), xi) * curve::evaluate(c, g));
+  }
+  return curve::DiscreteCurve(c.group(), grid, std::move(pts));
+}
+
+curve::DiscreteCurve smooth_curve(std::mt19937_64& rng, const lie::ProductGroup& g, int samples) {
+  return curve::resample(testutil::random_curve(rng, g, 40), curve::uniform_grid(samples));
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(MultiresDp, MatchesTheExactDpOnWarpedCurves) {
+  std::mt19937_64 rng(10);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 4};
+  int exact_matches = 0;
+  for (auto energy : {DpEnergy::SquaredL2, DpEnergy::SumOfNorms}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const curve::DiscreteCurve c = smooth_curve(rng, g, kSamples);
+      const curve::DiscreteCurve w = warped_copy(rng, c, kSamples - 37 * trial, 0.6 + 0.5 * trial);
+      AlignmentOptions exact, multi;
+      exact.dp.energy = multi.dp.energy = energy;
+      exact.exact = true;
+      const Alignment e = align_dp(c, w, exact), m = align_dp(c, w, multi);
+      EXPECT_GT(last_multires_stats().levels, 1);
+      // An upper bound of the exact optimum (the same DP, a restricted set of paths) ...
+      EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
+      // ... equal to it when the exact optimum lies in the band (measured: 5 of these 6 pairs;
+      // the sixth 1.8e-4 in energy, 1.9e-3 in distance).
+      exact_matches += relative(m.energy, e.energy) < 1e-12;
+      EXPECT_LT(relative(m.distance, e.distance), 1e-2) << "trial " << trial;
+    }
+  }
+  EXPECT_GE(exact_matches, 4);
+}
+
+TEST(MultiresDp, RoughRandomCurvesStayClose) {
+  // Independent rough random curves: the worst case for a coarse-to-fine search.
+  std::mt19937_64 rng(11);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 3};
+  for (int trial = 0; trial < 3; ++trial) {
+    const curve::DiscreteCurve a = testutil::random_curve(rng, g, kSamples);
+    const curve::DiscreteCurve b = testutil::random_curve(rng, g, kSamples);
+    AlignmentOptions exact, multi;
+    exact.exact = true;
+    const Alignment e = align_dp(a, b, exact), m = align_dp(a, b, multi);
+    EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
+    EXPECT_LT(relative(m.distance, e.distance), 1e-2) << "trial " << trial;
+  }
+}
+
+TEST(MultiresDp, SmallPairsAreSolvedExactly) {
+  std::mt19937_64 rng(12);
+  const lie::ProductGroup g{lie::GroupKind::SE3, 2};
+  const curve::DiscreteCurve a = testutil::random_curve(rng, g, 131), b = testutil::random_curve(rng, g, 131);
+  AlignmentOptions exact;
+  exact.exact = true;
+  const Alignment e = align_dp(a, b, exact), m = align_dp(a, b);
+  EXPECT_EQ(last_multires_stats().levels, 1);
+  EXPECT_EQ(m.distance, e.distance);
+  EXPECT_EQ(m.path, e.path);
+}
+
+TEST(BandedDp, ExactInsideABandHoldingTheOptimum) {
+  std::mt19937_64 rng(13);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 2};
+  const srvt::Srvt q1 = srvt::srvt(testutil::random_curve(rng, g, 200));
+  const srvt::Srvt q2 = srvt::srvt(testutil::random_curve(rng, g, 170));
+  for (bool quirks : {false, true}) {
+    DpOptions o{6, DpEnergy::SumOfNorms, quirks ? 1e-3 : 0.0, false};
+    const DpSolution full = solve_dp(q1, q2, o);
+    // A band of +-3 columns around the exact path.
+    DpBand band;
+    band.lo.assign(200, 170);
+    band.hi.assign(200, 0);
+    for (const auto& node : full.path) {
+      const size_t r = static_cast<size_t>(node[0]);
+      band.lo[r] = std::min(band.lo[r], std::max(0, node[1] - 3));
+      band.hi[r] = std::max(band.hi[r], std::min(169, node[1] + 3));
+    }
+    for (size_t r = 1; r < 200; ++r) band.hi[r] = std::max(band.hi[r], band.hi[r - 1]);
+    for (size_t r = 199; r-- > 0;) band.lo[r] = std::min(band.lo[r], band.lo[r + 1]);
+    const BandedSolution b = solve_banded(q1.q, q2.q, o, dp_steps(6), band, "test");
+    EXPECT_EQ(b.energy, full.energy);
+    EXPECT_EQ(b.path, full.path);
+    EXPECT_LT(band.nodes(), 0.2 * 200 * 170);
+  }
+}
+
+TEST(ResolutionPolicy, CommonSampleCount) {
+  const ResolutionPolicy p;
+  EXPECT_EQ(common_samples({131}, {131}, p), 131);
+  EXPECT_EQ(common_samples({5}, {4000}, p), 4000);
+  EXPECT_EQ(common_samples({50000}, {60000}, p), p.max_samples);
+  // Durations make the count rate-independent: 1.0 s at 30 Hz (31 samples) ~ at 120 Hz (121).
+  EXPECT_EQ(common_samples({31, 1.0}, {31, 1.0}, p), 121);
+  EXPECT_EQ(common_samples({31, 1.0}, {121, 1.0}, p), 121);
+  EXPECT_THROW(common_samples({100001}, {10}, p), ResourceLimit);
+  EXPECT_THROW(common_samples({1}, {10}, p), InvalidArgument);
+  EXPECT_THROW(common_samples({10, -1.0}, {10}, p), InvalidArgument);
+  EXPECT_THROW(common_samples({10}, {10}, ResolutionPolicy{0.0, 100}), InvalidArgument);
+  EXPECT_THROW(common_samples({10}, {10}, ResolutionPolicy{120.0, 1}), InvalidArgument);
+}
+
+TEST(ResolutionPolicy, AnyLengthRatioAligns) {
+  std::mt19937_64 rng(14);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 2};
+  const curve::DiscreteCurve c = smooth_curve(rng, g, 3);
+  const curve::DiscreteCurve fine = curve::resample(c, curve::uniform_grid(1201));  // ratio 600
+  const Alignment a = align_dp(c, fine), b = align_dp(fine, c);
+  EXPECT_LT(a.distance, 1e-9);  // the same curve, exactly refined
+  EXPECT_LT(b.distance, 1e-9);
+  EXPECT_EQ(a.grid.size(), 1201);
+  // Two samples against many also aligns.
+  const curve::DiscreteCurve two = curve::resample(c, curve::uniform_grid(2));
+  EXPECT_NO_THROW(align_dp(two, fine));
+}
+
+TEST(ResolutionPolicy, FrameRateBarelyChangesDistances) {
+  // One motion recorded at 120 Hz and at 30 Hz (every 4th frame), compared with another.
+  std::mt19937_64 rng(15);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 3};
+  const curve::DiscreteCurve c120 = smooth_curve(rng, g, 481);  // 4 s
+  std::vector<lie::ProductElement> sub;
+  for (int k = 0; k < 481; k += 4) sub.push_back(c120.point(k));
+  const curve::DiscreteCurve c30 = curve::DiscreteCurve::uniform(g, sub);
+  const curve::DiscreteCurve other = warped_copy(rng, c120, 361, 0.8);  // 3 s at 120 Hz
+  AlignmentOptions o;
+  const auto p120 = prepare_curve(c120, o.srvt, 4.0), p30 = prepare_curve(c30, o.srvt, 4.0);
+  const auto po = prepare_curve(other, o.srvt, 3.0);
+  const double d120 = align_prepared(p120, po, o).distance, d30 = align_prepared(p30, po, o).distance;
+  EXPECT_LT(relative(d30, d120), 0.05) << d30 << " vs " << d120;
+  // Without durations the 30 Hz clip would count as 121 samples: same M = 361 here, but a
+  // duration-free comparison of two 30 Hz clips keeps their own counts.
+  EXPECT_EQ(common_samples({121, 4.0}, {361, 3.0}, o.resolution), 481);
+}
+
+TEST(DpLimits, CheckedBeforeAllocating) {
+  std::mt19937_64 rng(16);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 1};
+  const srvt::Srvt q1 = srvt::srvt(testutil::random_curve(rng, g, 3001));
+  const srvt::Srvt q2 = srvt::srvt(testutil::random_curve(rng, g, 2001));
+  DpOptions o;
+  o.max_table_bytes = 1e6;
+  try {
+    solve_dp(q1, q2, o);
+    FAIL() << "expected ResourceLimit";
+  } catch (const ResourceLimit& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("3001 and 2001 samples"), std::string::npos) << m;
+    EXPECT_NE(m.find("limit of 976.6 KiB"), std::string::npos) << m;
+  }
+  // The banded DP needs far less: the same pair fits.
+  EXPECT_NO_THROW(solve_dp_multires(q1, q2, o));
+  // An oversized curve is refused by name before its SRVT is computed.
+  std::vector<lie::ProductElement> pts(100001, lie::ProductElement(g));
+  const curve::DiscreteCurve huge = curve::DiscreteCurve::uniform(g, pts);
+  try {
+    align_dp(huge, testutil::random_curve(rng, g, 10));
+    FAIL() << "expected ResourceLimit";
+  } catch (const ResourceLimit& e) {
+    EXPECT_NE(std::string(e.what()).find("100001 samples; at most 100000"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
+  // Two whole jumps of subject 16 with the default preset's curves, multires vs exact.
+  LIESHAPE_SHARED_FILE(asf_path, "data/cmu/subjects/16/16.asf");
+  const auto skeleton = mocap::parse_asf(slurp(asf_path), asf_path);
+  const study::StudyOptions o = study::preset("default", study::Method::Dp);
+  std::vector<curve::DiscreteCurve> curves;
+  for (const char* name : {"16_05.amc", "16_06.amc"}) {
+    const std::string path = std::string(LIESHAPE_SHARED_DIR) + "/data/cmu/subjects/16/" + name;
+    const auto motion = mocap::parse_amc(slurp(path), path, skeleton);
+    mocap::FrameRange range = mocap::all_frames(motion);
+#ifdef LIESHAPE_UNDER_SANITIZER
+    range.end = std::min(range.end, 300);
+#endif
+    curves.push_back(mocap::joint_rotation_curve(skeleton, motion, range, {o.joints}));
+  }
+  AlignmentOptions exact = o.dp;
+  exact.exact = true;
+  const Alignment e = align_dp(curves[0], curves[1], exact), m = align_dp(curves[0], curves[1], o.dp);
+  EXPECT_LT(relative(m.distance, e.distance), 1e-3) << m.distance << " vs " << e.distance;
+  EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
+}
