@@ -16,10 +16,60 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// sum_{r=1..n} (alpha + beta r)^2 in closed form.
-double sum_of_squares(int n, double alpha, double beta) {
-  const double r1 = 0.5 * n * (n + 1.0), r2 = n * (n + 1.0) * (2.0 * n + 1.0) / 6.0;
-  return n * alpha * alpha + 2.0 * alpha * beta * r1 + beta * beta * r2;
+// The hot loop of the recursion (one step's local energies into row i), compiled twice on x86-64
+// GCC -- AVX2 and baseline -- and picked at load time. No FMA: the sums round as on any target
+// (wasm, other CPUs), so results stay bit-identical across machines.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__EMSCRIPTEN__)
+#define LIESHAPE_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#else
+#define LIESHAPE_MULTIVERSION
+#endif
+
+struct StepEnergyArgs {
+  int len;                      // nodes j = jlo .. jlo + len - 1
+  int cells;                    // crossed cells
+  const double* const* gram;    // per cell: Gram row pointer at column jlo - dj + db
+  const double* lengths;        // per cell: crossing length
+  double s1, cross_coef;        // (3.26): s1 + (p2[j] - p2[j - dj]) - cross_coef * cross
+  const double* p2_hi;          // prefix2 + jlo
+  const double* p2_lo;          // prefix2 + jlo - dj
+  bool sum_of_norms;
+  double lambda, alpha0, alpha1, beta;  // Psi (3.28): sum_{r=1..di} (alpha0 + alpha1 l + beta r)^2
+  int di, l0;                   // l = l0 + t
+};
+
+LIESHAPE_MULTIVERSION
+void step_energies(double* __restrict e, const StepEnergyArgs& a) {
+  const int len = a.len;
+  if (a.cells > 0) {
+    {
+      const double* __restrict g = a.gram[0];
+      const double w = a.lengths[0];
+      for (int t = 0; t < len; ++t) e[t] = 0.0 + w * g[t];
+    }
+    for (int c = 1; c < a.cells; ++c) {
+      const double* __restrict g = a.gram[c];
+      const double w = a.lengths[c];
+      for (int t = 0; t < len; ++t) e[t] += w * g[t];
+    }
+    const double s1 = a.s1, coef = a.cross_coef;
+    const double* __restrict hi = a.p2_hi;
+    const double* __restrict lo = a.p2_lo;
+    for (int t = 0; t < len; ++t) e[t] = s1 + (hi[t] - lo[t]) - coef * e[t];
+  }
+  if (a.sum_of_norms) {
+    for (int t = 0; t < len; ++t) e[t] = std::sqrt(std::max(e[t], 0.0));
+  } else {
+    for (int t = 0; t < len; ++t) e[t] = std::max(e[t], 0.0);
+  }
+  if (a.lambda > 0.0) {
+    const int n = a.di;
+    const double r1 = 0.5 * n * (n + 1.0), r2 = n * (n + 1.0) * (2.0 * n + 1.0) / 6.0;
+    for (int t = 0; t < len; ++t) {
+      const double alpha = a.alpha0 + a.alpha1 * (a.l0 + t);
+      e[t] += a.lambda * (n * alpha * alpha + 2.0 * alpha * a.beta * r1 + a.beta * a.beta * r2);
+    }
+  }
 }
 
 bool uses_wide_parents(size_t steps) { return steps >= std::numeric_limits<std::uint16_t>::max(); }
@@ -64,6 +114,8 @@ struct BandedRecursion {
   std::vector<Parent> parent;   // step index per band node; kNone at unreachable nodes
   std::vector<double> a_ring, g_ring, energy;
   std::vector<int> g_lo;        // gram column origin per ring slot
+  std::vector<const double*> cell_rows;
+  std::vector<double> cell_lengths;
   VectorXd norm1, norm2, prefix1, prefix2;
   static constexpr Parent kNone = std::numeric_limits<Parent>::max();
 
@@ -81,6 +133,10 @@ struct BandedRecursion {
     g_ring.assign(static_cast<size_t>(ring) * static_cast<size_t>(std::max(1, widths.gram)), 0.0);
     g_lo.assign(static_cast<size_t>(ring), 0);
     energy.assign(static_cast<size_t>(widths.a), 0.0);
+    size_t max_cells = 0;
+    for (const DpStep& st : steps) max_cells = std::max(max_cells, st.cells.size());
+    cell_rows.assign(max_cells, nullptr);
+    cell_lengths.assign(max_cells, 0.0);
     norm1 = q1.rowwise().squaredNorm();
     norm2 = q2.rowwise().squaredNorm();
     prefix1 = VectorXd::Zero(n1 + 1);
@@ -145,31 +201,34 @@ struct BandedRecursion {
         const double ratio = static_cast<double>(st.dj) / st.di;
         const double beta = opt.thesis_quirks ? h1 * (ratio - 1.0) : st.dj * h2 / st.di - h1;
         const bool diagonal_quirk = opt.thesis_quirks && st.di == 1 && st.dj == 1;
+        StepEnergyArgs args;
+        args.len = len;
+        args.cells = 0;
         if (diagonal_quirk) {
           for (int j = jlo; j <= jhi; ++j) e[j] = quirk_diagonal_energy2(k, j - st.dj, c);
         } else {
           // Cross term of (3.26): sum over the crossed cells of length * <q1_a, q2_b>.
-          std::fill(e + jlo, e + jhi + 1, 0.0);
-          for (const CellCrossing& cell : st.cells) {
-            const double* g = g_row(k + cell.da) + cell.db - st.dj;
-            const double w = cell.length;
-            for (int j = jlo; j <= jhi; ++j) e[j] += w * g[j];
+          args.cells = static_cast<int>(st.cells.size());
+          for (size_t ci = 0; ci < st.cells.size(); ++ci) {
+            const CellCrossing& cell = st.cells[ci];
+            cell_rows[ci] = g_row(k + cell.da) + cell.db - st.dj + jlo;
+            cell_lengths[ci] = cell.length;
           }
-          const double cross_coef = 2.0 * c * h1;
-          const double* p2 = prefix2.data();
-          for (int j = jlo; j <= jhi; ++j) e[j] = s1 + (p2[j] - p2[j - st.dj]) - cross_coef * e[j];
         }
-        if (opt.energy == DpEnergy::SumOfNorms) {
-          for (int j = jlo; j <= jhi; ++j) e[j] = std::sqrt(std::max(e[j], 0.0));
-        } else {
-          for (int j = jlo; j <= jhi; ++j) e[j] = std::max(e[j], 0.0);
-        }
-        if (opt.lambda > 0.0) {
-          const double alpha0 = opt.thesis_quirks ? -k * ratio + k * h1 * (ratio - 1.0) : -k * h1;
-          const double alpha1 = opt.thesis_quirks ? 1.0 : h2;
-          for (int j = jlo; j <= jhi; ++j)
-            e[j] += opt.lambda * sum_of_squares(st.di, alpha0 + alpha1 * (j - st.dj), beta);
-        }
+        args.gram = cell_rows.data();
+        args.lengths = cell_lengths.data();
+        args.s1 = s1;
+        args.cross_coef = 2.0 * c * h1;
+        args.p2_hi = prefix2.data() + jlo;
+        args.p2_lo = prefix2.data() + jlo - st.dj;
+        args.sum_of_norms = opt.energy == DpEnergy::SumOfNorms;
+        args.lambda = opt.lambda;
+        args.alpha0 = opt.thesis_quirks ? -k * ratio + k * h1 * (ratio - 1.0) : -k * h1;
+        args.alpha1 = opt.thesis_quirks ? 1.0 : h2;
+        args.beta = beta;
+        args.di = st.di;
+        args.l0 = jlo - st.dj;
+        step_energies(e + jlo, args);
         // The relaxation (3.29); ties keep the earlier step.
         const Parent step_index = static_cast<Parent>(si);
         const double* Akl = Ak - st.dj;
@@ -179,7 +238,6 @@ struct BandedRecursion {
           Ai[j] = better ? cand : Ai[j];
           Pi[j] = better ? step_index : Pi[j];
         }
-        (void)len;
       }
     }
   }
