@@ -49,6 +49,11 @@ export interface AlignOptions extends SrvtOptions {
   samplesPerSecond?: number;
   /** Resolution policy: cap of a pair's common sample count (default 20000). */
   maxSamples?: number;
+  /**
+   * Memory limit of one pair's DP tables in MiB (default 512); a pair that needs more fails
+   * with a ResourceLimit error before anything is allocated.
+   */
+  maxTableMiB?: number;
 }
 
 /** The defaults every alignment uses for options left out. */
@@ -61,6 +66,7 @@ export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<AlignOptions>> = Object.fr
   exact: false,
   samplesPerSecond: 120,
   maxSamples: 20000,
+  maxTableMiB: 512,
   normalization: 'product',
   rotationWeight: 1,
   zeroTolerance: 0,

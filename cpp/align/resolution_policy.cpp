@@ -35,4 +35,11 @@ int common_samples(const CurveExtent& a, const CurveExtent& b, const ResolutionP
   return std::clamp(m, 2, policy.max_samples);
 }
 
+int common_samples(const std::vector<CurveExtent>& curves, const ResolutionPolicy& policy) {
+  policy.validate();
+  int m = 2;
+  for (const CurveExtent& c : curves) m = std::max(m, effective_samples(c, policy));
+  return std::clamp(m, 2, policy.max_samples);
+}
+
 }  // namespace lieshape::align

@@ -19,6 +19,7 @@
 /// Curves with more than kMaxCurveSamples samples are refused (ResourceLimit naming them).
 /// The thesis's 130-frame windows (all 131 samples at 120 Hz) are compared exactly as before.
 #include <string>
+#include <vector>
 
 namespace lieshape::align {
 
@@ -50,5 +51,9 @@ int effective_samples(const CurveExtent& c, const ResolutionPolicy& policy);
 
 /// The pair's common sample count M (rule 2).
 int common_samples(const CurveExtent& a, const CurveExtent& b, const ResolutionPolicy& policy);
+
+/// Rule 2 over a set (the finest of all, capped): the count at which a set of curves compared
+/// with one another (an elastic mean) is held, so that the policy never resamples inside it.
+int common_samples(const std::vector<CurveExtent>& curves, const ResolutionPolicy& policy);
 
 }  // namespace lieshape::align

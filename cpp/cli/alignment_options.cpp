@@ -1,5 +1,7 @@
 #include "cli/alignment_options.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 
 namespace lieshape::cli {
@@ -21,6 +23,10 @@ void AlignmentFlags::add_to(CLI::App& cmd) {
       ->capture_default_str();
   cmd.add_option("--max-samples", max_samples, "resolution policy: cap of the common sample count of a pair")
       ->capture_default_str();
+  cmd.add_option("--max-table-mib", max_table_mib,
+                 "memory limit of one pair's DP tables in MiB; a pair that needs more is an error, checked before "
+                 "allocating")
+      ->capture_default_str();
 }
 
 align::AlignmentOptions AlignmentFlags::options() const {
@@ -31,6 +37,9 @@ align::AlignmentOptions AlignmentFlags::options() const {
   o.exact = exact;
   o.resolution.samples_per_second = samples_per_second;
   o.resolution.max_samples = max_samples;
+  if (!(std::isfinite(max_table_mib) && max_table_mib > 0.0))
+    throw InvalidArgument("--max-table-mib must be a positive number of MiB, got " + std::to_string(max_table_mib));
+  o.dp.max_table_bytes = max_table_mib * 1024.0 * 1024.0;
   o.resolution.validate();
   if (energy == "squared") o.dp.energy = align::DpEnergy::SquaredL2;
   else if (energy == "sum-of-norms") o.dp.energy = align::DpEnergy::SumOfNorms;
@@ -52,6 +61,7 @@ void AlignmentFlags::override_given(const CLI::App& cmd, align::AlignmentOptions
   if (set("--exact")) o.exact = given.exact;
   if (set("--samples-per-second")) o.resolution.samples_per_second = given.resolution.samples_per_second;
   if (set("--max-samples")) o.resolution.max_samples = given.resolution.max_samples;
+  if (set("--max-table-mib")) o.dp.max_table_bytes = given.dp.max_table_bytes;
   if (set("--normalization")) o.srvt.normalization = given.srvt.normalization;
   if (set("--rotation-weight")) o.srvt.metric = given.srvt.metric;
 }

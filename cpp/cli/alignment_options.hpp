@@ -18,6 +18,7 @@ struct AlignmentFlags {
   bool exact = false;
   double samples_per_second = 120.0;
   int max_samples = 20000;
+  double max_table_mib = 512.0;
 
   void add_to(CLI::App& cmd);
   /// Throws lieshape::InvalidArgument for unknown names.

@@ -113,8 +113,14 @@ ElasticMean elastic_mean(const std::vector<curve::DiscreteCurve>& curves, const 
   prepared.reserve(n);
   std::vector<lie::ProductElement> starts;
   starts.reserve(n);
+  // Every curve at the set's common sample count (align/resolution_policy.hpp), so that each
+  // aligned curve lies on the mean's grid.
+  std::vector<align::CurveExtent> extents;
+  for (std::size_t i = 0; i < n; ++i) extents.push_back({curves[i].size(), 0.0, "curve " + std::to_string(i)});
+  const int samples = align::common_samples(extents, options.alignment.resolution);
   for (const auto& c : curves) {
-    prepared.push_back(align::prepare_curve(c, options.alignment.srvt));
+    prepared.push_back(align::prepare_curve(
+        c.size() == samples ? c : curve::resample(c, curve::uniform_grid(samples)), options.alignment.srvt));
     starts.push_back(c.point(0));
   }
   const lie::ProductElement start = exponential_barycentre(starts);

@@ -250,10 +250,12 @@ TEST(MpiCli, AFailingPairNamesTheRankAndThePairAndWritesNothing) {
   REQUIRE_MPI();
   LIESHAPE_SHARED_FILE(thesis, "data/cmu/thesis_motions.tsv");
   const std::string dir = temp_dir("mpi_fail");
-  // The last clip has 3 frames: at depth 10 it cannot be aligned with a 130-frame window.
-  const std::string m = manifest_of(thesis, 5, dir, 3);
+  // The last clip has 200 frames: its pairs need 201 x 201 DP nodes, above a 100 KiB table limit
+  // that the 131 x 131 pairs of the others stay under.
+  const std::string m = manifest_of(thesis, 5, dir, 200);
   const std::string out = dir + "/P.csv";
-  const std::string cmd = mpirun_prefix(2) + "distances --manifest " + m + " --quiet --out " + out + " 2>&1";
+  const std::string cmd =
+      mpirun_prefix(2) + "distances --manifest " + m + " --max-table-mib 0.1 --quiet --out " + out + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string log;
@@ -261,7 +263,7 @@ TEST(MpiCli, AFailingPairNamesTheRankAndThePairAndWritesNothing) {
   while (fgets(buf, sizeof buf, p)) log += buf;
   EXPECT_NE(pclose(p), 0) << log;
   EXPECT_TRUE(std::regex_search(log, std::regex("lieshape-mpi: error: rank [01] failed on pair \\d+ \\(16_0\\d\\.amc, "
-                                                "16_10\\.amc\\): curves with 130 and 3 samples")))
+                                                "16_10\\.amc\\): DP .* needs .* of tables")))
       << log;
   EXPECT_NE(log.find("no output was written"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));

@@ -85,6 +85,16 @@ std::vector<DiscreteCurve> noisy_set(const ProductGroup& g) {
   return out;
 }
 
+// The set at its common sample count (align/resolution_policy.hpp), where elastic_mean holds it:
+// pairwise, the policy would compare two inputs at their own pair's count instead.
+std::vector<DiscreteCurve> at_common_samples(const std::vector<DiscreteCurve>& set) {
+  int m = 0;
+  for (const auto& c : set) m = std::max(m, c.size());
+  std::vector<DiscreteCurve> out;
+  for (const auto& c : set) out.push_back(c.size() == m ? c : curve::resample(c, curve::uniform_grid(m)));
+  return out;
+}
+
 align::AlignmentOptions sum_of_norms() {
   align::AlignmentOptions o;
   o.dp = {10, align::DpEnergy::SumOfNorms, 0.0, false};
@@ -138,8 +148,9 @@ TEST(ElasticMean, FrechetFunctionAtTheMeanIsAtMostAtEveryInput) {
       o.statistic = stat;
       const shape::ElasticMean m = shape::elastic_mean(set, o);
       double best_input = INFINITY;
+      const std::vector<DiscreteCurve> held = at_common_samples(set);
       for (std::size_t j = 0; j < set.size(); ++j) {
-        const double fj = frechet(set[j], set, o.alignment, stat);
+        const double fj = frechet(held[j], held, o.alignment, stat);
         EXPECT_NEAR(m.input_frechet[j], fj, 1e-12 * std::max(1.0, fj)) << j;
         best_input = std::min(best_input, fj);
       }
@@ -277,8 +288,11 @@ TEST(ElasticMean, SingleCurveAndErrors) {
   o.initial.reset();
   o.relative_tolerance = NAN;
   EXPECT_THROW(shape::elastic_mean({c, c}, o), InvalidArgument);
-  // Sample counts too different for the depth: the DP's error reaches the caller.
+  // Any sample counts are held at the set's common count (no length-ratio refusal) ...
   shape::ElasticMeanOptions shallow;
   shallow.alignment.dp.depth = 2;
+  EXPECT_EQ(shape::elastic_mean({c, sampled(g, curve::uniform_grid(200), 0.0)}, shallow).curve.size(), 200);
+  // ... and the DP's own errors reach the caller.
+  shallow.alignment.dp.lambda = -1.0;
   EXPECT_THROW(shape::elastic_mean({c, sampled(g, curve::uniform_grid(200), 0.0)}, shallow), InvalidArgument);
 }

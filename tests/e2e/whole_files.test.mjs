@@ -65,9 +65,9 @@ test('22 whole CMU clips without a manifest, default settings: Compute gives the
     return { n: Number(wrap.dataset.n), failed: Number(canvas.dataset.failed), problems };
   });
   assert.equal(info.n, CLIPS.length);
-  // A pair that cannot be computed marks its own cell and is listed with its reason.
-  assert.equal(info.problems.length, info.failed, `failed cells ${info.failed}, listed ${info.problems.join('; ')}`);
-  for (const p of info.problems) assert.match(p, /^\d\d_\d\d\.amc × \d\d_\d\d\.amc: \S/);
+  // Every pair is computed: the resolution policy compares any two lengths (ratio 20 here).
+  assert.equal(info.failed, 0, `failed cells: ${info.problems.join('; ')}`);
+  assert.deepEqual(info.problems, []);
   const distinct = new Set(samples.filter((v) => v > 0 && v < 1).map((v) => v.toFixed(3)));
   assert.ok(samples.length < 3 || distinct.size >= 2, `progress did not move: ${samples.join(' ')}`);
   // KNOWN GAP (issue 10 item 6): on 22 whole clips one main-thread task still takes 90-145 ms of

@@ -80,9 +80,16 @@ describe('errors from the C++ core', () => {
     expectError(() => ls.align(a, b, { depth: '3' as never }), 'InvalidArgument', /'depth' must be a number/);
   });
 
-  it('curves too different in length for the depth are rejected by the DP', () => {
+  it('any length ratio aligns (resolution policy); bad policy options and table limits are clear errors', () => {
     const long = smoothSo3Curve(ls, 200, 3, 5);
-    expectError(() => ls.align(a, long, { depth: 2 }), 'InvalidArgument', /depth/);
+    const r = ls.align(a, long, { depth: 2 });
+    expect(Number.isFinite(r.distance)).toBe(true);
+    expect(r.phi.length).toBe(200); // both at the finer count
+    expectError(() => ls.align(a, long, { maxSamples: 1 }), 'InvalidArgument', /max_samples must be in \[2, 100000\], got 1/);
+    expectError(() => ls.align(a, long, { samplesPerSecond: 0 }), 'InvalidArgument', /samples_per_second/);
+    expectError(() => ls.align(a, long, { exact: true, maxTableMiB: 0.01 }), 'ResourceLimit', /needs .* of tables .* above the limit of 10\.2 KiB/);
+    expectError(() => ls.align(a, long, { maxTableMiB: -1 }), 'InvalidArgument', /maxTableMiB/);
+    expect(ls.align(a, long, { depth: 2 }).distance).toBe(r.distance); // still usable
   });
 
   it('CSV parse errors carry file, line and field', () => {
