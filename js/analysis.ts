@@ -5,6 +5,7 @@
  * @module
  */
 import { checked, invalid, LieshapeError } from './errors.js';
+import { checkOptions } from './options.js';
 import type { Lieshape } from './lieshape.js';
 import type { RawModule } from './raw.js';
 
@@ -87,6 +88,7 @@ export function analyzeDistanceMatrix(
   if (!(distances instanceof Float64Array)) invalid('distances must be a Float64Array');
   if (!(labels instanceof Int32Array)) invalid('labels must be an Int32Array');
   const raw = anaRaw(ls);
+  checkOptions(options, ['pcaComponents', 'k', 'seed', 'mdsDimensions', 'exhaustivePamLimit'] satisfies (keyof AnalysisOptions)[], 'analysis option');
   return checked(raw, raw.analyzeDistanceMatrix(distances, labels.length, labels, options));
 }
 

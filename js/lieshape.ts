@@ -6,6 +6,7 @@ import { checked, invalid, LieshapeError, type LieshapeErrorKind } from './error
 import { type Curve, type CurveLayout, type GroupKind, makeCurve } from './curve.js';
 import {
   type AlignOptions,
+  checkOptions,
   DEFAULT_ALIGN_OPTIONS,
   DEFAULT_GEODESIC_OPTIONS,
   DEFAULT_SRVT_OPTIONS,
@@ -233,6 +234,7 @@ export class Lieshape {
   /** Parses the CLI's curve CSV (s, then per factor R row-major [, t]); `file` names it in errors. */
   parseCurveCsv(text: string, options: { group?: GroupKind; file?: string } = {}): Curve {
     if (typeof text !== 'string') invalid('parseCurveCsv: text must be a string');
+    checkOptions(options, ['group', 'file'], 'CSV option');
     return checked(this.raw, this.raw.parseCurveCsv(text, options.file ?? '<input>', options.group ?? 'SO3'));
   }
 
@@ -349,6 +351,7 @@ export type CreateOptions = WasmSource;
  * own instance and heap). Works in browsers, Web Workers and Node >= 20.
  */
 export async function createLieshape(options: CreateOptions = {}): Promise<Lieshape> {
+  checkOptions(options, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof CreateOptions)[], 'create option');
   return new Lieshape(await instantiateRaw(options));
 }
 

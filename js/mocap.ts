@@ -12,6 +12,7 @@
  * @module
  */
 import { checked, invalid, LieshapeError } from './errors.js';
+import { checkOptions } from './options.js';
 import type { Curve } from './curve.js';
 import type { Lieshape } from './lieshape.js';
 import type { RawModule } from './raw.js';
@@ -80,6 +81,9 @@ export interface JointPositionOptions extends FrameRangeOptions {
   lengthScale?: number;
 }
 
+const MOTION_CURVE_OPTION_NAMES: readonly (keyof MotionCurveOptions)[] = ['start', 'end', 'preset', 'lengthScale', 'joints', 'unitLength'];
+const JOINT_POSITION_OPTION_NAMES: readonly (keyof JointPositionOptions)[] = ['start', 'end', 'stride', 'lengthScale'];
+
 interface RawMocapClip {
   load(asf: string, asfFile: string, amc: string, amcFile: string): ClipInfo | undefined;
   jointPositions(options: object): Float32Array | undefined;
@@ -132,11 +136,13 @@ export class MocapClip {
    * frames x bones x 6 (start xyz, end xyz), metres by default, CMU global frame (Y up).
    */
   jointPositions(options: JointPositionOptions = {}): Float32Array {
+    checkOptions(options, JOINT_POSITION_OPTION_NAMES, 'joint position option');
     return checked(this.#raw, this.#live().jointPositions(options));
   }
 
   /** The motion's curve on a frame range (one sample per frame, uniform grid). */
   curve(options: MotionCurveOptions = {}): Curve {
+    checkOptions(options, MOTION_CURVE_OPTION_NAMES, 'curve option');
     return checked(this.#raw, this.#live().curve(options));
   }
 

@@ -96,6 +96,23 @@ export function withDefaults<T extends object>(options: Partial<T> | undefined, 
   return out as T;
 }
 
+/**
+ * Rejects option names outside `known` (a typo such as `{strat: 10}` would otherwise be ignored
+ * silently) and a non-object. Returns the options (`{}` for undefined/null). Used by every function
+ * of the package that takes an options object. @internal
+ */
+export function checkOptions<T extends object>(options: T | undefined | null, known: readonly string[], what: string): T {
+  if (options === undefined || options === null) return {} as T;
+  if (typeof options !== 'object' || Array.isArray(options)) invalid(`${what}s must be an object, got ${Array.isArray(options) ? 'an array' : typeof options}`);
+  for (const key of Object.keys(options)) {
+    if (!known.includes(key)) {
+      const near = known.find((k) => k.toLowerCase() === key.toLowerCase() || k.startsWith(key) || key.startsWith(k));
+      invalid(`unknown ${what} '${key}'${near ? ` (did you mean '${near}'?)` : ''} (known: ${known.join(', ')})`);
+    }
+  }
+  return options;
+}
+
 /** Options of the geodesic-interpolation alignment (thesis 3.4, align/geodesic_lm_alignment.hpp). */
 export interface GeodesicAlignOptions {
   /** K linear pieces of phi (default 20). */

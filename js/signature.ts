@@ -5,6 +5,7 @@
  * @module
  */
 import { checked, LieshapeError } from './errors.js';
+import { checkOptions } from './options.js';
 import type { Curve } from './curve.js';
 import type { Lieshape } from './lieshape.js';
 import type { RawModule } from './raw.js';
@@ -45,6 +46,7 @@ function sigRaw(ls: Lieshape): SignatureRaw {
 /** The Lyndon-basis log-signature of a curve (moved to start at the identity first, 4.28). */
 export function logSignature(ls: Lieshape, curve: Curve, options: LogSignatureOptions = {}): Float64Array {
   const raw = sigRaw(ls);
+  checkOptions(options, ['level', 'input', 'rotationWeight'] satisfies (keyof LogSignatureOptions)[], 'log-signature option');
   return checked(raw, raw.logSignature(curve, options));
 }
 

@@ -1,5 +1,7 @@
 #include "binding_support.hpp"
 
+#include "curve/input_curve.hpp"
+
 #include <emscripten/bind.h>
 
 #include <cmath>
@@ -183,7 +185,7 @@ curve::DiscreteCurve curve_from_js(const val& c, const std::string& what) {
     points.push_back(std::move(p));
   }
   try {
-    return curve::DiscreteCurve(group, grid, std::move(points));
+    return curve::curve_from_input(group, grid, std::move(points));
   } catch (const InvalidArgument& e) {
     throw InvalidArgument(what + ": " + e.what());
   } catch (const DimensionMismatch& e) {

@@ -146,7 +146,7 @@ bool is_uniform_grid(const VectorXd& grid) {
 std::vector<DpStep> checked_dp_steps(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options) {
   std::vector<DpStep> steps = dp_steps(options.depth);
   if (!(std::isfinite(options.lambda) && options.lambda >= 0.0))
-    throw InvalidArgument("DP lambda must be finite and >= 0, got " + std::to_string(options.lambda));
+    throw InvalidArgument("DP lambda must be finite and >= 0, got " + format_number(options.lambda));
   if (!(options.max_table_bytes > 0.0))
     throw InvalidArgument("DP max_table_bytes must be > 0");
   if (q1.group != q2.group)

@@ -54,11 +54,11 @@ void validate_options(const GeodesicLmOptions& o) {
   if (o.restarts > 10000)
     throw ResourceLimit("LM alignment with " + std::to_string(o.restarts) + " restarts is too many (limit 10000)");
   if (!std::isfinite(o.initial_spread) || o.initial_spread < 0.0)
-    throw InvalidArgument("LM initial_spread must be finite and >= 0, got " + std::to_string(o.initial_spread));
+    throw InvalidArgument("LM initial_spread must be finite and >= 0, got " + format_number(o.initial_spread));
   if (o.max_evaluations < 1)
     throw InvalidArgument("LM max_evaluations must be >= 1, got " + std::to_string(o.max_evaluations));
   if (!std::isfinite(o.tolerance) || !(o.tolerance > 0.0))
-    throw InvalidArgument("LM tolerance must be finite and > 0, got " + std::to_string(o.tolerance));
+    throw InvalidArgument("LM tolerance must be finite and > 0, got " + format_number(o.tolerance));
   o.metric.validate();
 }
 

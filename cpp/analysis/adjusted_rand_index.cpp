@@ -11,9 +11,9 @@ namespace lieshape::analysis {
 
 double adjusted_rand_index(const std::vector<int>& a, const std::vector<int>& b) {
   if (a.size() != b.size())
-    throw InvalidArgument("adjusted_rand_index: labelings of " + std::to_string(a.size()) + " and " +
+    throw InvalidArgument("adjusted Rand index: labelings of " + std::to_string(a.size()) + " and " +
                           std::to_string(b.size()) + " points");
-  if (a.empty()) throw InvalidArgument("adjusted_rand_index: empty labelings");
+  if (a.empty()) throw InvalidArgument("adjusted Rand index: empty labelings");
   // Contingency table and marginals; pair counts in exact integers.
   std::map<std::pair<int, int>, std::int64_t> joint;
   std::map<int, std::int64_t> count_a, count_b;

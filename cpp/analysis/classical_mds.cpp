@@ -13,7 +13,7 @@ ClassicalMds classical_mds(const RowMatrix& D, int dimensions) {
   validate_distance_matrix(D, "classical_mds");
   const Eigen::Index n = D.rows();
   if (dimensions < 1 || dimensions > n)
-    throw InvalidArgument("classical_mds: dimension " + std::to_string(dimensions) + " must be in [1, n = " +
+    throw InvalidArgument("MDS: dimension " + std::to_string(dimensions) + " must be in [1, n = " +
                           std::to_string(n) + "]");
   // G = -1/2 H D^2 H (5.4): double centring of the squared distances.
   Eigen::MatrixXd sq = D.cwiseAbs2();
@@ -26,7 +26,7 @@ ClassicalMds classical_mds(const RowMatrix& D, int dimensions) {
   G = 0.5 * (G + G.transpose());  // exact symmetry for the solver
 
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(G);  // ascending eigenvalues (5.5)
-  if (eig.info() != Eigen::Success) throw InvalidArgument("classical_mds: eigendecomposition failed");
+  if (eig.info() != Eigen::Success) throw InvalidArgument("MDS: eigendecomposition failed");
   ClassicalMds r;
   r.eigenvalues = eig.eigenvalues().reverse();
   r.coordinates.resize(n, dimensions);

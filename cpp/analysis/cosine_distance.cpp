@@ -8,13 +8,13 @@
 namespace lieshape::analysis {
 
 RowMatrix cosine_distance_matrix(const RowMatrix& rows) {
-  if (!rows.allFinite()) throw InvalidArgument("cosine_distance_matrix: non-finite entries");
+  if (!rows.allFinite()) throw InvalidArgument("cosine distances: non-finite entries");
   const Eigen::Index n = rows.rows();
   RowMatrix unit = rows;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double norm = rows.row(i).norm();
     if (!(norm > 0.0))
-      throw InvalidArgument("cosine_distance_matrix: row " + std::to_string(i) +
+      throw InvalidArgument("cosine distances: row " + std::to_string(i) +
                             " is zero, its cosine distance (5.1) is undefined");
     unit.row(i) /= norm;
   }

@@ -115,12 +115,12 @@ NamedDistanceMatrix parse_distance_csv(std::string_view text, const std::string&
 std::string write_distance_csv(const NamedDistanceMatrix& m) {
   const auto n = static_cast<Eigen::Index>(m.names.size());
   if (m.values.rows() != n || m.values.cols() != n)
-    throw DimensionMismatch("write_distance_csv: " + std::to_string(n) + " names for a " +
+    throw DimensionMismatch("distance CSV: " + std::to_string(n) + " names for a " +
                             std::to_string(m.values.rows()) + " x " + std::to_string(m.values.cols()) + " matrix");
   std::string out = "motion";
   for (const auto& name : m.names) {
     if (name.empty() || name.find_first_of(",\"\r\n") != std::string::npos)
-      throw InvalidArgument("write_distance_csv: motion name '" + name + "' is empty or has a comma, quote or line break");
+      throw InvalidArgument("distance CSV: motion name '" + name + "' is empty or has a comma, quote or line break");
     out += "," + name;
   }
   out += "\n";

@@ -77,10 +77,10 @@ bool distance_matrix_threads_available() {
 
 std::vector<double> pair_distances(int n, const PairDistance& pair, std::size_t first, std::size_t end,
                                    const DistanceMatrixOptions& options) {
-  if (n < 0) throw InvalidArgument("distance_matrix: object count " + std::to_string(n) + " < 0");
+  if (n < 0) throw InvalidArgument("distance matrix: object count " + std::to_string(n) + " < 0");
   if (options.threads < 0)
-    throw InvalidArgument("distance_matrix: thread count " + std::to_string(options.threads) + " < 0");
-  if (!pair) throw InvalidArgument("distance_matrix: no pair distance given");
+    throw InvalidArgument("distance matrix: thread count " + std::to_string(options.threads) + " < 0");
+  if (!pair) throw InvalidArgument("distance matrix: no pair distance given");
   const PairIndex index(n);
   if (first > end || end > index.pairs())
     throw InvalidArgument("pair range [" + std::to_string(first) + ", " + std::to_string(end) + ") is not within the " +

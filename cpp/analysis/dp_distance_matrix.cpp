@@ -20,7 +20,7 @@ RowMatrix dp_distance_matrix(const std::vector<curve::DiscreteCurve>& curves,
   prepared.reserve(curves.size());
   for (size_t i = 0; i < curves.size(); ++i) {
     if (curves[i].group() != curves.front().group())
-      throw DimensionMismatch("dp_distance_matrix: curve " + std::to_string(i) + " is in " +
+      throw DimensionMismatch("distance matrix: curve " + std::to_string(i) + " is in " +
                               curves[i].group().name() + ", curve 0 in " + curves.front().group().name());
     prepared.push_back(prepare_for_dp(curves[i], alignment.srvt));
   }

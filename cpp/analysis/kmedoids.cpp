@@ -94,21 +94,21 @@ KMedoidsResult to_result(const std::vector<int>& medoids, const Assignment& a) {
 }  // namespace
 
 KMedoidsResult assign_to_medoids(const RowMatrix& D, const std::vector<int>& medoids) {
-  validate_distance_matrix(D, "assign_to_medoids");
-  if (medoids.empty()) throw InvalidArgument("assign_to_medoids: no medoids");
+  validate_distance_matrix(D, "k-medoids");
+  if (medoids.empty()) throw InvalidArgument("k-medoids: no medoids");
   std::vector<bool> seen(static_cast<size_t>(D.rows()), false);
   for (int m : medoids) {
     if (m < 0 || m >= D.rows())
-      throw InvalidArgument("assign_to_medoids: medoid index " + std::to_string(m) + " out of range");
+      throw InvalidArgument("k-medoids: medoid index " + std::to_string(m) + " out of range");
     if (seen[static_cast<size_t>(m)])
-      throw InvalidArgument("assign_to_medoids: medoid " + std::to_string(m) + " listed twice");
+      throw InvalidArgument("k-medoids: medoid " + std::to_string(m) + " listed twice");
     seen[static_cast<size_t>(m)] = true;
   }
   return to_result(medoids, assign(D, medoids));
 }
 
 std::vector<int> pam_build(const RowMatrix& D, int k) {
-  check_k(D, k, "pam_build");
+  check_k(D, k, "k-medoids (BUILD)");
   const Eigen::Index n = D.rows();
   std::vector<int> medoids;
   std::vector<bool> is_medoid(static_cast<size_t>(n), false);
@@ -137,9 +137,9 @@ std::vector<int> pam_build(const RowMatrix& D, int k) {
 }
 
 KMedoidsResult fasterpam(const RowMatrix& D, const KMedoidsOptions& options) {
-  check_k(D, options.k, "fasterpam");
+  check_k(D, options.k, "k-medoids (FasterPAM)");
   if (options.max_iterations < 0)
-    throw InvalidArgument("fasterpam: max_iterations " + std::to_string(options.max_iterations) + " < 0");
+    throw InvalidArgument("k-medoids (FasterPAM): max_iterations " + std::to_string(options.max_iterations) + " < 0");
   const int n = static_cast<int>(D.rows()), k = options.k;
   std::vector<int> medoids =
       options.init == KMedoidsInit::Build ? pam_build(D, k) : random_medoids(n, k, options.seed);
@@ -202,13 +202,13 @@ KMedoidsResult fasterpam(const RowMatrix& D, const KMedoidsOptions& options) {
 }
 
 KMedoidsResult exhaustive_pam(const RowMatrix& D, int k, std::uint64_t max_subsets) {
-  check_k(D, k, "exhaustive_pam");
+  check_k(D, k, "k-medoids (exhaustive search)");
   const int n = static_cast<int>(D.rows());
   // C(n, k) with an overflow-safe early exit.
   double subsets = 1.0;
   for (int i = 1; i <= k; ++i) subsets = subsets * (n - k + i) / i;
   if (subsets > static_cast<double>(max_subsets))
-    throw ResourceLimit("exhaustive_pam: C(" + std::to_string(n) + ", " + std::to_string(k) + ") = " +
+    throw ResourceLimit("k-medoids (exhaustive search): C(" + std::to_string(n) + ", " + std::to_string(k) + ") = " +
                         std::to_string(subsets) + " subsets exceed the limit " + std::to_string(max_subsets));
   std::vector<int> subset(static_cast<size_t>(k));
   std::iota(subset.begin(), subset.end(), 0);

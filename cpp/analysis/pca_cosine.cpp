@@ -10,7 +10,7 @@ namespace lieshape::analysis {
 RowMatrix pca_cosine_distances(const RowMatrix& D, int k) {
   validate_distance_matrix(D, "pca_cosine_distances");
   if (k < 1 || k > D.rows())
-    throw InvalidArgument("pca_cosine_distances: PCA component count " + std::to_string(k) +
+    throw InvalidArgument("PCA-cosine distances: PCA component count " + std::to_string(k) +
                           " must be in [1, " + std::to_string(D.rows()) + "]");
   return cosine_distance_matrix(pca(standard_scale(D).scaled, k).scores);
 }

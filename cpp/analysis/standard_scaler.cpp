@@ -10,8 +10,8 @@
 namespace lieshape::analysis {
 
 StandardScaling standard_scale(const RowMatrix& X) {
-  if (X.rows() == 0 || X.cols() == 0) throw InvalidArgument("standard_scale: empty matrix");
-  if (!X.allFinite()) throw InvalidArgument("standard_scale: matrix has non-finite entries");
+  if (X.rows() == 0 || X.cols() == 0) throw InvalidArgument("standardising features: empty matrix");
+  if (!X.allFinite()) throw InvalidArgument("standardising features: matrix has non-finite entries");
   StandardScaling s;
   s.mean = X.colwise().mean().transpose();
   s.scaled = X.rowwise() - s.mean.transpose();

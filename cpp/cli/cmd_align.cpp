@@ -6,6 +6,7 @@
 #include "cli/alignment_options.hpp"
 #include "cli/alignment_report.hpp"
 #include "cli/command_registry.hpp"
+#include "core/error_context.hpp"
 #include "io/curve_csv.hpp"
 #include "study/motion_study.hpp"
 
@@ -35,7 +36,12 @@ const lieshape::cli::RegisterCommand reg([](CLI::App& app) {
     const lie::GroupKind kind = lie::parse_group_kind(args->group);
     const auto c1 = io::read_curve_csv(cli::read_file(args->a), args->a, kind);
     const auto c2 = io::read_curve_csv(cli::read_file(args->b), args->b, kind);
-    const align::Alignment result = align::align_dp(c1, c2, options);
+    const auto describe = [](const std::string& file, const curve::DiscreteCurve& c) {
+      return escape(file, 200) + " (" + c.group().name() + ", " + std::to_string(c.size()) + " samples)";
+    };
+    const align::Alignment result =
+        with_context("aligning " + describe(args->b, c2) + " to " + describe(args->a, c1),
+                     [&] { return align::align_dp(c1, c2, options); });
     cli::write_file(args->out, cli::render_alignment(result, args->format));
   });
 });

@@ -1,3 +1,6 @@
+// The only place the CLI opens a file for reading: parsers take the text (io/text_lines.hpp
+// checks it); here a path that is a folder, missing, unreadable or larger than the limit is
+// refused with a message naming it.
 #include "cli/file_io.hpp"
 
 #include <cstdio>
@@ -9,15 +12,30 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::cli {
 
 std::string read_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t(1) << 30;  // 1 GiB: no input is that large
+  const std::string name = escape(path, 200);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw Error(name + ": cannot open the file (it does not exist)");
+  if (fs::is_directory(status))
+    throw Error(name + ": is a folder (expected a file)");
+  if (fs::is_regular_file(status)) {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxBytes)
+      throw ResourceLimit(name + ": the file has " + std::to_string(size) +
+                          " bytes (the limit is 1 GiB; is this the right file?)");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "' for reading");
+  if (!in) throw Error(name + ": cannot open the file for reading (check its permissions)");
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) throw Error("error while reading '" + path + "'");
+  if (in.bad()) throw Error(name + ": error while reading the file");
   return ss.str();
 }
 

@@ -1,9 +1,19 @@
 #pragma once
 /// \file error.hpp
-/// Typed exceptions of lieshape. Every error message names the problem and, where there is one,
-/// the offending index, file, line or field. The wasm bindings turn these into JS `Error`s.
+/// Typed exceptions of lieshape and the one message format of the project:
+///
+///     FILE:LINE: FIELD: problem (what was expected)
+///
+/// FILE and LINE are left out when there is none (LINE 0 = not tied to a line); FIELD names the
+/// column, keyword, option or clip. Everything taken from the input (file names, tokens) is
+/// escaped (core/user_text.hpp) so control bytes, NUL and non-UTF-8 bytes never reach a terminal
+/// or a page raw, and numbers are printed with format_number. Messages use the user's words
+/// (file, line, column, option, clip), never internal function names. The wasm bindings turn these
+/// into JS `LieshapeError`s with the same text.
 #include <stdexcept>
 #include <string>
+
+#include "core/user_text.hpp"
 
 namespace lieshape {
 
@@ -32,26 +42,34 @@ class ResourceLimit : public Error {
 };
 
 /// Malformed text input. Carries file, 1-based line and field; what() reads
-/// "file:line: field: message".
+/// "file:line: field: problem" or, with `expected`, "file:line: field: problem (expected)".
 class ParseError : public Error {
  public:
-  ParseError(std::string file, int line, std::string field, const std::string& message)
-      : Error(format(file, line, field, message)),
+  ParseError(std::string file, int line, std::string field, const std::string& problem)
+      : Error(format(file, line, field, problem)),
         file_(std::move(file)),
         line_(line),
         field_(std::move(field)) {}
+  ParseError(std::string file, int line, std::string field, const std::string& problem,
+             const std::string& expected)
+      : ParseError(std::move(file), line, std::move(field), problem + " (" + expected + ")") {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& field() const { return field_; }
 
+  /// "FILE:LINE: " (escaped; "<input>" for an unnamed text), the prefix of every located message.
+  static std::string location(const std::string& file, int line) {
+    std::string out = file.empty() ? std::string("<input>") : escape(file, 200);
+    if (line > 0) out += ":" + std::to_string(line);
+    return out + ": ";
+  }
+
  private:
   static std::string format(const std::string& file, int line, const std::string& field,
-                            const std::string& message) {
-    std::string out = file.empty() ? std::string("<input>") : file;
-    if (line > 0) out += ":" + std::to_string(line);
-    out += ": ";
-    if (!field.empty()) out += field + ": ";
-    return out + message;
+                            const std::string& problem) {
+    std::string out = location(file, line);
+    if (!field.empty()) out += escape(field, 80) + ": ";
+    return out + problem;
   }
   std::string file_;
   int line_;

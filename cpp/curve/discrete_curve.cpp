@@ -28,12 +28,12 @@ void validate_grid(const VectorXd& grid, const std::string& what) {
       throw InvalidArgument(what + ": grid value " + std::to_string(k) + " is not finite");
     if (k > 0 && !(grid[k] > grid[k - 1]))
       throw InvalidArgument(what + ": grid is not strictly increasing at index " +
-                            std::to_string(k) + " (" + std::to_string(grid[k - 1]) + " then " +
-                            std::to_string(grid[k]) + ")");
+                            std::to_string(k) + " (" + format_number(grid[k - 1]) + " then " +
+                            format_number(grid[k]) + ")");
   }
   if (std::abs(grid[0]) > kGridEndTolerance || std::abs(grid[grid.size() - 1] - 1.0) > kGridEndTolerance)
-    throw InvalidArgument(what + ": grid must run from 0 to 1, got [" + std::to_string(grid[0]) +
-                          ", " + std::to_string(grid[grid.size() - 1]) + "]");
+    throw InvalidArgument(what + ": grid must run from 0 to 1, got [" + format_number(grid[0]) +
+                          ", " + format_number(grid[grid.size() - 1]) + "]");
 }
 
 DiscreteCurve::DiscreteCurve(ProductGroup group, VectorXd grid, std::vector<ProductElement> points,
@@ -93,7 +93,7 @@ DiscreteCurve right_translate_to_identity(const DiscreteCurve& c) {
 
 ProductElement evaluate(const DiscreteCurve& c, double t) {
   if (!(t >= 0.0 && t <= 1.0))
-    throw InvalidArgument("curve evaluated at t = " + std::to_string(t) + ", outside [0, 1]");
+    throw InvalidArgument("curve evaluated at t = " + format_number(t) + ", outside [0, 1]");
   const VectorXd& s = c.grid();
   const int k = segment_of(s, t);
   const double u = (t - s[k]) / (s[k + 1] - s[k]);

@@ -1,10 +1,11 @@
 #include "io/csv_reader.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 
 #include "core/error.hpp"
+#include "core/user_text.hpp"
+#include "io/decimal.hpp"
+#include "io/text_lines.hpp"
 
 namespace lieshape::io {
 
@@ -32,15 +33,12 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   return fields;
 }
 
-bool parse_double(std::string_view field, double& out) {
-  if (field.empty() || field.size() > 64) return false;
-  char buf[72];
-  field.copy(buf, field.size());
-  buf[field.size()] = '\0';
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(buf, &end);
-  return end == buf + field.size() && errno != ERANGE;
+/// A header field is a name: it starts with a letter, '_' or a quote and is not "nan"/"inf".
+bool is_name(std::string_view field) {
+  if (field.empty() || is_non_finite_word(field)) return false;
+  const char c = field.front();
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == '"' || c == '\'' ||
+         static_cast<unsigned char>(c) >= 0x80;
 }
 }  // namespace
 
@@ -48,41 +46,42 @@ NumericTable read_numeric_csv(std::string_view text, const std::string& file, si
   std::vector<double> values;
   std::vector<int> lines;
   size_t columns = 0;
-  int line_no = 0;
   bool seen_content = false;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t eol = text.find('\n', pos);
-    if (eol == std::string_view::npos) eol = text.size();
-    std::string_view line = text.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  TextLines reader(text, file);
+  TextLine tl;
+  while (reader.next(tl)) {
+    const int line_no = tl.number;
+    const std::string_view line = tl.text;
     size_t first = 0;
-    while (first < line.size() && (is_separator(line[first]) || line[first] == '\t')) ++first;
+    while (first < line.size() && is_separator(line[first])) ++first;
     if (first == line.size() || line[first] == '#') continue;
     const std::vector<std::string_view> fields = split_fields(line);
-    double probe;
-    if (!seen_content && !parse_double(fields.front(), probe)) {
-      seen_content = true;  // header line
-      continue;
+    if (!seen_content) {
+      seen_content = true;
+      // A header is a first line of names only. A first line that mixes names and numbers is a
+      // data row with a mistake (e.g. "0..0,1,2"), reported below rather than dropped.
+      bool names_only = true;
+      for (std::string_view f : fields) names_only = names_only && is_name(f);
+      if (names_only) continue;
     }
-    seen_content = true;
     if (columns == 0) columns = fields.size();
     if (fields.size() != columns)
-      throw ParseError(file, line_no, "row", "has " + std::to_string(fields.size()) +
-                                                 " fields, expected " + std::to_string(columns));
+      throw ParseError(file, line_no, "row", "has " + std::to_string(fields.size()) + " fields",
+                       "expected " + std::to_string(columns) + " like the first data row");
+    if (values.size() + fields.size() > max_values)
+      throw ParseError(file, line_no, "row", "more than " + std::to_string(max_values) + " values",
+                       "the limit of one table");
     for (size_t c = 0; c < fields.size(); ++c) {
-      double v;
-      if (!parse_double(fields[c], v))
+      double v = 0;
+      const DecimalStatus status = parse_decimal(fields[c], v);
+      if (status == DecimalStatus::NotANumber && !is_non_finite_word(fields[c]))
         throw ParseError(file, line_no, "column " + std::to_string(c + 1),
-                         "'" + std::string(fields[c].substr(0, 40)) + "' is not a number");
-      if (!std::isfinite(v))
-        throw ParseError(file, line_no, "column " + std::to_string(c + 1), "value is not finite");
+                         quote(fields[c]) + " is not a number", "expected a decimal number such as -1.25e-3");
+      if (status != DecimalStatus::Ok)
+        throw ParseError(file, line_no, "column " + std::to_string(c + 1),
+                         quote(fields[c]) + " is not finite", "expected a finite number");
       values.push_back(v);
     }
-    if (values.size() > max_values)
-      throw ParseError(file, line_no, "", "more than " + std::to_string(max_values) + " values");
     lines.push_back(line_no);
   }
   NumericTable table;

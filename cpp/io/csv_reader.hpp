@@ -1,10 +1,13 @@
 #pragma once
 /// \file csv_reader.hpp
 /// A small, strict reader for numeric CSV text (comma, tab, semicolon or space separated).
-/// Lines that are blank or start with '#' are skipped, CRLF is accepted. An optional first
-/// header line whose first field is not a number is skipped. Every row must have the same number
-/// of fields, every field must be a finite number; violations throw ParseError naming the file,
-/// the 1-based line and the 1-based column.
+/// Lines come from io::TextLines (BOM, line endings, NUL, non-UTF-8, trailing whitespace). Lines
+/// that are blank or start with '#' are skipped. The first other line is a header, and skipped,
+/// only when every field is a name (starts with a letter, '_' or a quote; "nan"/"inf" are not
+/// names); a first line that mixes names and numbers is a data row and its bad field an error, so
+/// no row is ever dropped silently. Every row must have the same number of fields, every field
+/// must be a finite number (io/decimal.hpp); violations throw ParseError naming the file, the
+/// 1-based line and the 1-based column.
 #include <string>
 #include <string_view>
 #include <vector>

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "curve/input_curve.hpp"
 #include "io/csv_reader.hpp"
 
 namespace lieshape::io {
@@ -13,21 +14,34 @@ curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& fi
   const RowMatrix& v = table.values;
   const int per_factor = kind == lie::GroupKind::SO3 ? 9 : 12;
   if (v.rows() < 2)
-    throw ParseError(file, 0, "", "a curve needs at least 2 sample rows, found " + std::to_string(v.rows()));
+    throw ParseError(file, 0, "", "has " + std::to_string(v.rows()) + " sample rows",
+                     "expected at least 2 for a curve");
   if (v.cols() < 1 + per_factor || (v.cols() - 1) % per_factor != 0)
     throw ParseError(file, table.source_lines.front(), "row",
-                     std::to_string(v.cols()) + " columns do not make s plus a whole number of " +
-                         lie::to_string(kind) + " factors (" + std::to_string(per_factor) + " each)");
+                     "has " + std::to_string(v.cols()) + " columns",
+                     "expected s and then " + std::to_string(per_factor) + " per " + lie::to_string(kind) +
+                         " factor: " + std::to_string(1 + per_factor) + ", " + std::to_string(1 + 2 * per_factor) +
+                         ", ... columns; is --group right?");
   const lie::ProductGroup group{kind, static_cast<int>((v.cols() - 1) / per_factor)};
   VectorXd grid = v.col(0);
-  const double s0 = grid[0], s1 = grid[grid.size() - 1];
+  const auto line_of = [&](Eigen::Index k) { return table.source_lines[static_cast<size_t>(k)]; };
   for (Eigen::Index k = 1; k < grid.size(); ++k)
     if (!(grid[k] > grid[k - 1]))
-      throw ParseError(file, table.source_lines[static_cast<size_t>(k)], "column 1",
-                       "s is not strictly increasing");
-  grid = (grid.array() - s0) / (s1 - s0);
+      throw ParseError(file, line_of(k), "column 1",
+                       "s = " + format_number(grid[k]) + " after s = " + format_number(grid[k - 1]) +
+                           " on line " + std::to_string(line_of(k - 1)),
+                       "expected s strictly increasing");
+  // Rescale s to [0, 1]. Halving first keeps s1 - s0 finite for any finite s (e.g. -1e308..1e308).
+  const double s0 = grid[0] / 2, span = grid[grid.size() - 1] / 2 - s0;
+  grid = (grid.array() / 2 - s0) / span;
   grid[0] = 0.0;
   grid[grid.size() - 1] = 1.0;
+  for (Eigen::Index k = 1; k < grid.size(); ++k)
+    if (!(grid[k] > grid[k - 1]))
+      throw ParseError(file, line_of(k), "column 1",
+                       "s = " + format_number(v(k, 0)) + " is too close to s = " + format_number(v(k - 1, 0)) +
+                           " for the range of s to tell them apart after rescaling to [0, 1]",
+                       "expected steps of s larger than 1e-15 times its range");
 
   std::vector<lie::ProductElement> points;
   points.reserve(static_cast<size_t>(v.rows()));
@@ -39,11 +53,11 @@ curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& fi
         for (int c = 0; c < 3; ++c) p.rotation(f)(r, c) = v(k, c0 + 3 * r + c);
       if (kind == lie::GroupKind::SE3) p.translation(f) = v.row(k).segment<3>(c0 + 9).transpose();
     }
-    try {
-      p.validate("sample " + std::to_string(k));
-    } catch (const InvalidArgument& e) {
-      throw ParseError(file, table.source_lines[static_cast<size_t>(k)], "", e.what());
-    }
+    const std::string problem = curve::input_sample_problem(p);
+    if (!problem.empty())
+      throw ParseError(file, line_of(k), "sample " + std::to_string(k), problem,
+                       "expected rotation matrices to within 1e-4, i.e. at least 5 significant digits");
+    curve::project_rotations(p);
     points.push_back(std::move(p));
   }
   return curve::DiscreteCurve(group, std::move(grid), std::move(points));

@@ -5,7 +5,9 @@
 ///   s, then for each factor R row-major followed by t (12 numbers)     -- SE(3)^n.
 /// The number of factors follows from the column count. The s column may use any strictly
 /// increasing values (frame numbers, seconds); it is mapped affinely onto [0, 1].
-/// Blank lines and lines starting with '#' are ignored; an optional header line is skipped.
+/// The s column is rescaled without overflow for any finite s. Rotations are accepted within
+/// curve::kInputRotationTolerance (1e-4: >= 5 significant digits) and re-projected onto SO(3)
+/// (curve/input_curve.hpp). Text handling (BOM, CRLF, header line, ...) is io::read_numeric_csv's.
 #include <string>
 #include <string_view>
 
@@ -13,8 +15,7 @@
 
 namespace lieshape::io {
 
-/// Throws ParseError (file, line, column) for malformed text and InvalidArgument for curves that
-/// are not valid (e.g. a non-orthogonal rotation, whose message names the line).
+/// Throws ParseError (file, line, column or sample) for malformed text and invalid samples.
 curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& file,
                                     lie::GroupKind kind);
 

@@ -9,7 +9,7 @@ namespace lieshape::lie {
 void AlgebraMetric::validate() const {
   if (!(std::isfinite(rotation_weight) && rotation_weight > 0.0))
     throw InvalidArgument("rotation_weight must be finite and > 0, got " +
-                          std::to_string(rotation_weight));
+                          format_number(rotation_weight));
 }
 
 void AlgebraMetric::apply(const ProductGroup& group, RowMatrix& rows,

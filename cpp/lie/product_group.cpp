@@ -85,7 +85,7 @@ std::string ProductElement::problem(double tolerance) const {
     if (!t_[i].allFinite()) return where() + ": translation has a non-finite entry";
     const double err = orthogonality_error(R_[i]);
     if (!(err <= tolerance))
-      return where() + ": rotation is not orthogonal (||R^T R - I|| = " + std::to_string(err) + ")";
+      return where() + ": rotation is not orthogonal (||R^T R - I|| = " + format_number(err) + ")";
     if (R_[i].determinant() <= 0.0) return where() + ": rotation has determinant <= 0 (a reflection)";
   }
   return {};

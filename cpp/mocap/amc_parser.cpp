@@ -56,7 +56,7 @@ Motion parse_amc(std::string_view text, const std::string& file, const Skeleton&
     std::fill(seen_line.begin(), seen_line.end(), 0);
   };
 
-  text::LineScanner scanner(text);
+  text::LineScanner scanner(text, file);
   text::Line ln;
   while (scanner.next_nonblank(ln)) {
     const std::string_view first = ln.tokens[0];

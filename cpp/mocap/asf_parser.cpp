@@ -21,7 +21,7 @@ bool is_section(const Line& ln) { return !ln.tokens.empty() && ln.tokens[0].fron
 class AsfParser {
  public:
   AsfParser(std::string_view text, const std::string& file, const AsfLimits& limits)
-      : scanner_(text), file_(file), limits_(limits) {}
+      : scanner_(text, file), file_(file), limits_(limits) {}
 
   Skeleton parse();
 
@@ -367,9 +367,12 @@ void AsfParser::parse_bone(const Line& begin) {
          "id " + std::to_string(bone.id) + " already used by the bone at line " +
              std::to_string(id_it->second));
   ids_[bone.id] = begin_line;
-  const double norm = bone.direction.norm();
-  if (norm > 0) {
-    bone.direction /= norm;
+  // Scale by the largest entry before normalising: the norm of (1e200, 0, 0) overflows and that
+  // of (1e-200, 0, 0) underflows, yet both are the direction (1, 0, 0).
+  const double largest = bone.direction.cwiseAbs().maxCoeff();
+  if (largest > 0) {
+    bone.direction /= largest;
+    bone.direction.normalize();
   } else if (bone.length > 0) {
     fail(begin_line, "direction of " + bone.name, "is the zero vector for a bone of length > 0");
   }

@@ -8,7 +8,7 @@ namespace lieshape::mocap {
 
 double cmu_meters_per_unit(const Units& units) {
   if (!(units.length > 0) || !std::isfinite(units.length))
-    throw InvalidArgument("cmu_meters_per_unit: units length must be finite and > 0");
+    throw InvalidArgument("the skeleton's units length must be finite and > 0");
   return 0.0254 / units.length;
 }
 
@@ -38,17 +38,17 @@ std::vector<BonePose> forward_kinematics(const Skeleton& skeleton,
                                          const FkOptions& options) {
   const double s = options.length_scale;
   if (!(s > 0) || !std::isfinite(s))
-    throw InvalidArgument("forward_kinematics: length_scale must be finite and > 0");
+    throw InvalidArgument("forward kinematics: length_scale must be finite and > 0");
   const std::vector<int> offsets = dof_offsets(skeleton);
   if (frame_values.size() != offsets.back())
-    throw DimensionMismatch("forward_kinematics: " + std::to_string(frame_values.size()) +
+    throw DimensionMismatch("forward kinematics: " + std::to_string(frame_values.size()) +
                             " frame values for a skeleton with " + std::to_string(offsets.back()) +
                             " dofs");
   if (skeleton.bones.empty() || skeleton.topological_order.size() != skeleton.bones.size())
-    throw InvalidArgument("forward_kinematics: skeleton has no root or no topological order");
+    throw InvalidArgument("forward kinematics: skeleton has no root or no topological order");
   for (Eigen::Index i = 0; i < frame_values.size(); ++i)
     if (!std::isfinite(frame_values[i]))
-      throw InvalidArgument("forward_kinematics: frame value " + std::to_string(i) +
+      throw InvalidArgument("forward kinematics: frame value " + std::to_string(i) +
                             " is not finite");
   std::vector<BonePose> poses(skeleton.bones.size());
   for (int k : skeleton.topological_order) {
@@ -70,7 +70,7 @@ std::vector<BonePose> forward_kinematics(const Skeleton& skeleton,
     pose.end = bone.parent < 0 ? pose.start
                                : Vector3(pose.start + s * (bone.length + l) * (pose.rotation * bone.direction));
     if (!pose.start.allFinite() || !pose.end.allFinite())
-      throw InvalidArgument("forward_kinematics: position of bone '" + bone.name +
+      throw InvalidArgument("forward kinematics: position of bone '" + bone.name +
                             "' overflows (translation or length values too large)");
   }
   return poses;
@@ -78,7 +78,7 @@ std::vector<BonePose> forward_kinematics(const Skeleton& skeleton,
 
 std::vector<BonePose> forward_kinematics(const Skeleton& skeleton, const Motion& motion, int frame,
                                          const FkOptions& options) {
-  check_motion_matches(skeleton, motion, "forward_kinematics");
+  check_motion_matches(skeleton, motion, "forward kinematics");
   return forward_kinematics(skeleton, motion.frame(frame), options);
 }
 

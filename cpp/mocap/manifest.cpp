@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "io/text_lines.hpp"
 #include "mocap/clip_source.hpp"
 #include "mocap/text_tokens.hpp"
 
@@ -22,8 +23,8 @@ std::vector<std::string_view> split_tabs(std::string_view line) {
   while (true) {
     const size_t j = line.find('\t', i);
     std::string_view f = line.substr(i, j == std::string_view::npos ? std::string_view::npos : j - i);
-    while (!f.empty() && (f.front() == ' ' || f.front() == '\r')) f.remove_prefix(1);
-    while (!f.empty() && (f.back() == ' ' || f.back() == '\r')) f.remove_suffix(1);
+    while (!f.empty() && f.front() == ' ') f.remove_prefix(1);
+    while (!f.empty() && f.back() == ' ') f.remove_suffix(1);
     fields.push_back(f);
     if (j == std::string_view::npos) break;
     i = j + 1;
@@ -39,15 +40,12 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
   std::vector<ManifestEntry> rows;
   std::map<std::string, int> names;  // AMC file name -> line
   bool header = false;
+  io::TextLines lines(text, file);
+  io::TextLine tl;
   int line_no = 0;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t eol = text.find('\n', pos);
-    if (eol == std::string_view::npos) eol = text.size();
-    std::string_view line = text.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  while (lines.next(tl)) {
+    line_no = tl.number;
+    const std::string_view line = tl.text;
     size_t first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos || line[first] == '#') continue;
     const std::vector<std::string_view> f = split_tabs(line);
@@ -55,19 +53,19 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
       bool ok = f.size() == 5;
       for (size_t c = 0; ok && c < 5; ++c) ok = text::lower(f[c]) == kColumns[c];
       if (!ok)
-        throw ParseError(file, line_no, "header",
-                         "expected the tab-separated header 'label amc asf start end', got " +
-                             text::quote(line));
+        throw ParseError(file, line_no, "header", "got " + text::quote(line),
+                         "expected the tab-separated header 'label amc asf start end'");
       header = true;
       continue;
     }
     if (f.size() < 5)
       throw ParseError(file, line_no, kColumns[f.size()],
-                       "missing column (row has " + std::to_string(f.size()) +
-                           " tab-separated fields, expected 5)");
+                       "missing (the row has " + std::to_string(f.size()) + " tab-separated fields)",
+                       "expected 5: label, amc, asf, start, end");
     if (f.size() > 5)
       throw ParseError(file, line_no, "row",
-                       "has " + std::to_string(f.size()) + " tab-separated fields, expected 5");
+                       "has " + std::to_string(f.size()) + " tab-separated fields",
+                       "expected 5: label, amc, asf, start, end");
     for (size_t c = 0; c < 5; ++c)
       if (f[c].empty()) throw ParseError(file, line_no, kColumns[c], "is empty");
     if (rows.size() >= max_rows)

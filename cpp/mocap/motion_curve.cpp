@@ -38,6 +38,12 @@ const std::vector<std::string>& thesis_joint_names() {
 
 namespace {
 
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : " ") + n;
+  return escape(out, 400);
+}
+
 std::vector<int> resolve_joints(const Skeleton& skeleton, const std::vector<std::string>& wanted,
                                 const char* what) {
   const std::vector<std::string> names = wanted.empty() ? default_curve_joints(skeleton) : wanted;
@@ -46,9 +52,16 @@ std::vector<int> resolve_joints(const Skeleton& skeleton, const std::vector<std:
   std::set<int> seen;
   for (const std::string& n : names) {
     const int i = skeleton.find_bone(n);
-    if (i < 0) throw InvalidArgument(std::string(what) + ": skeleton has no joint '" + n + "'");
+    if (i < 0) {
+      std::string have;
+      for (const Bone& b : skeleton.bones) have += (have.empty() ? "" : " ") + b.name;
+      throw InvalidArgument(std::string(what) + ": the skeleton has no joint " + quote(n) +
+                            " (the joint list asks for: " + join_names(names) +
+                            "; the skeleton has: " + escape(have, 400) +
+                            "; choose joints with --joints in the CLI or the 'joints' option in the package)");
+    }
     if (!seen.insert(i).second)
-      throw InvalidArgument(std::string(what) + ": joint '" + n + "' selected twice");
+      throw InvalidArgument(std::string(what) + ": joint " + quote(n) + " selected twice");
     idx.push_back(i);
   }
   return idx;
@@ -64,8 +77,8 @@ void check_inputs(const Skeleton& skeleton, const Motion& motion, const FrameRan
 
 DiscreteCurve joint_rotation_curve(const Skeleton& skeleton, const Motion& motion,
                                    const FrameRange& range, const RotationCurveOptions& options) {
-  check_inputs(skeleton, motion, range, "joint_rotation_curve");
-  const std::vector<int> joints = resolve_joints(skeleton, options.joints, "joint_rotation_curve");
+  check_inputs(skeleton, motion, range, "joint rotations");
+  const std::vector<int> joints = resolve_joints(skeleton, options.joints, "joint rotations");
   const ProductGroup group{GroupKind::SO3, static_cast<int>(joints.size())};
   std::vector<ProductElement> points;
   points.reserve(static_cast<size_t>(range.size()));
@@ -85,8 +98,8 @@ DiscreteCurve joint_rotation_curve(const Skeleton& skeleton, const Motion& motio
 
 DiscreteCurve thesis_rotation_curve(const Skeleton& skeleton, const Motion& motion,
                                     const FrameRange& range) {
-  check_inputs(skeleton, motion, range, "thesis_rotation_curve");
-  const std::vector<int> joints = resolve_joints(skeleton, thesis_joint_names(), "thesis_rotation_curve");
+  check_inputs(skeleton, motion, range, "thesis joint rotations");
+  const std::vector<int> joints = resolve_joints(skeleton, thesis_joint_names(), "thesis joint rotations");
   const ProductGroup group{GroupKind::SO3, kThesisSlots};
   std::vector<ProductElement> points;
   points.reserve(static_cast<size_t>(range.size()));
@@ -105,8 +118,8 @@ DiscreteCurve thesis_rotation_curve(const Skeleton& skeleton, const Motion& moti
 
 DiscreteCurve joint_pose_curve(const Skeleton& skeleton, const Motion& motion,
                                const FrameRange& range, const PoseCurveOptions& options) {
-  check_inputs(skeleton, motion, range, "joint_pose_curve");
-  const std::vector<int> joints = resolve_joints(skeleton, options.joints, "joint_pose_curve");
+  check_inputs(skeleton, motion, range, "joint poses");
+  const std::vector<int> joints = resolve_joints(skeleton, options.joints, "joint poses");
   const ProductGroup group{GroupKind::SE3, static_cast<int>(joints.size())};
   FkOptions fk;
   fk.length_scale = options.length_scale;

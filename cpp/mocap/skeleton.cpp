@@ -41,7 +41,7 @@ Axis dof_axis(Dof d) {
     case Dof::TZ: return Axis::Z;
     case Dof::L: break;
   }
-  throw InvalidArgument("dof_axis: the length dof 'l' has no axis");
+  throw InvalidArgument("the length dof 'l' has no axis");
 }
 
 int Skeleton::find_bone(std::string_view name) const {

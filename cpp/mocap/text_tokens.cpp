@@ -5,10 +5,13 @@
 #include <cstdlib>
 #include <limits>
 
+#include "core/user_text.hpp"
+#include "io/decimal.hpp"
+
 namespace lieshape::mocap::text {
 
 namespace {
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_space(char c) { return io::is_blank(c) || c == '\r'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 }  // namespace
 
@@ -33,16 +36,12 @@ bool LineScanner::next(Line& line) {
     line_no_ = line.number;
     return true;
   }
-  if (pos_ >= text_.size()) return false;
-  size_t eol = text_.find('\n', pos_);
-  if (eol == std::string_view::npos) eol = text_.size();
-  std::string_view raw = text_.substr(pos_, eol - pos_);
-  pos_ = eol + 1;
-  if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-  ++line_no_;
-  line.number = line_no_;
-  line.raw = raw;
-  line.tokens = tokenize(raw);
+  io::TextLine raw;
+  if (!lines_.next(raw)) return false;
+  line_no_ = raw.number;
+  line.number = raw.number;
+  line.raw = raw.text;
+  line.tokens = tokenize(raw.text);
   return true;
 }
 
@@ -69,37 +68,11 @@ NumberStatus parse_number(std::string_view token, double& out, bool allow_infini
       return NumberStatus::Ok;
     }
   }
-  // Validate the shape first so strtod never sees hex, nan, inf or locale-specific forms.
-  size_t i = 0;
-  const size_t n = token.size();
-  if (n == 0 || n > 64) return NumberStatus::NotANumber;
-  if (token[i] == '+' || token[i] == '-') ++i;
-  size_t digits = 0;
-  while (i < n && is_digit(token[i])) ++i, ++digits;
-  if (i < n && token[i] == '.') {
-    ++i;
-    while (i < n && is_digit(token[i])) ++i, ++digits;
+  switch (io::parse_decimal(token, out)) {
+    case io::DecimalStatus::Ok: return NumberStatus::Ok;
+    case io::DecimalStatus::NonFinite: return NumberStatus::NonFinite;
+    default: return NumberStatus::NotANumber;
   }
-  if (digits == 0) return NumberStatus::NotANumber;
-  if (i < n && (token[i] == 'e' || token[i] == 'E')) {
-    ++i;
-    if (i < n && (token[i] == '+' || token[i] == '-')) ++i;
-    size_t exp_digits = 0;
-    while (i < n && is_digit(token[i])) ++i, ++exp_digits;
-    if (exp_digits == 0) return NumberStatus::NotANumber;
-  }
-  if (i != n) return NumberStatus::NotANumber;
-  char buf[72];
-  token.copy(buf, n);
-  buf[n] = '\0';
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(buf, &end);
-  if (end != buf + n) return NumberStatus::NotANumber;
-  if (!std::isfinite(v)) return NumberStatus::NonFinite;
-  // ERANGE with a finite result is underflow (a denormal or 0): accept the value.
-  out = v;
-  return NumberStatus::Ok;
 }
 
 bool parse_integer(std::string_view token, long long& out) {
@@ -119,16 +92,7 @@ bool parse_integer(std::string_view token, long long& out) {
   return true;
 }
 
-std::string quote(std::string_view token) {
-  std::string out = "'";
-  const size_t n = token.size() < 40 ? token.size() : 40;
-  for (size_t i = 0; i < n; ++i) {
-    const unsigned char c = static_cast<unsigned char>(token[i]);
-    out += (c >= 32 && c < 127) ? static_cast<char>(c) : '?';
-  }
-  if (token.size() > 40) out += "...";
-  return out + "'";
-}
+std::string quote(std::string_view token) { return lieshape::quote(token); }
 
 std::string lower(std::string_view s) {
   std::string out(s);

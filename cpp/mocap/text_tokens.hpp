@@ -2,14 +2,16 @@
 /// \file text_tokens.hpp
 /// Line and token scanning shared by the ASF, AMC and manifest parsers (internal to mocap/).
 ///
-/// Conventions: lines end at '\n'; a trailing '\r' (CRLF) is dropped. Tokens are separated by
-/// spaces, tabs, '\v', '\f' and '\r'. A token starting with '#' begins a comment that runs to the
+/// Lines come from io::TextLines (BOM, line endings, NUL, non-UTF-8 and trailing whitespace are
+/// handled there, the same for every format). Tokens are separated by spaces, tabs, '\v', '\f'. A token starting with '#' begins a comment that runs to the
 /// end of the line. Line numbers are 1-based. Numbers are parsed strictly in the "C" notation
 /// ([+-]digits[.digits][e[+-]digits]); anything else (hex, "nan", "inf", trailing garbage) is not a
 /// number, and a value that overflows a double is reported as non-finite.
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "io/text_lines.hpp"
 
 namespace lieshape::mocap::text {
 
@@ -22,7 +24,8 @@ struct Line {
 /// Iterates over the lines of a text, tokenising each; lines without tokens are still returned.
 class LineScanner {
  public:
-  explicit LineScanner(std::string_view text) : text_(text) {}
+  /// Checks the text (io::TextLines); `file` names it in messages. Throws ParseError.
+  LineScanner(std::string_view text, const std::string& file) : lines_(text, file) {}
   /// Reads the next line into `line`; false at the end of the text.
   bool next(Line& line);
   /// Reads the next line that has at least one token; false at the end of the text.
@@ -33,8 +36,7 @@ class LineScanner {
   int line_number() const { return line_no_; }
 
  private:
-  std::string_view text_;
-  size_t pos_ = 0;
+  io::TextLines lines_;
   int line_no_ = 0;
   bool has_pushed_ = false;
   Line pushed_;
@@ -53,8 +55,7 @@ NumberStatus parse_number(std::string_view token, double& out, bool allow_infini
 /// Strict integer parse: optional sign and 1..18 digits. False on anything else.
 bool parse_integer(std::string_view token, long long& out);
 
-/// A short, printable quotation of `token` for error messages (at most 40 characters,
-/// non-printable bytes shown as '?').
+/// A short, escaped quotation of `token` for error messages (lieshape::quote, core/user_text.hpp).
 std::string quote(std::string_view token);
 
 /// ASCII lower-case copy.

@@ -36,7 +36,7 @@ Srvt srvt_from_velocities(const ProductGroup& group, const VectorXd& grid, const
   norm_metric.validate();
   if (!(options.zero_tolerance >= 0.0 && options.zero_tolerance < 1.0))
     throw InvalidArgument("SRVT zero_tolerance must be in [0, 1), got " +
-                          std::to_string(options.zero_tolerance));
+                          format_number(options.zero_tolerance));
   if (eta.rows() != grid.size() - 1 || eta.cols() != group.dim())
     throw DimensionMismatch("SRVT input is " + std::to_string(eta.rows()) + "x" +
                             std::to_string(eta.cols()) + ", expected " +

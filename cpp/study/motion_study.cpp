@@ -5,6 +5,7 @@
 #include "analysis/dp_distance_matrix.hpp"
 #include "analysis/feature_distance_matrix.hpp"
 #include "core/error.hpp"
+#include "core/error_context.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/clip_source.hpp"
@@ -68,6 +69,13 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
   return keep;
 }
 
+std::string clip_context(const MotionSource& m) {
+  const std::string frames = m.range.start == 0 && m.range.end == 0
+                                 ? std::string("all frames")
+                                 : "frames " + std::to_string(m.range.start) + " to " + std::to_string(m.range.end);
+  return "clip " + escape(m.name.empty() ? m.amc_file : m.name) + " (" + escape(m.amc_file, 200) + ", " + frames + ")";
+}
+
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
                                                const StudyOptions& options, std::vector<double>* seconds) {
   std::map<std::string, mocap::Skeleton> asf_skeletons;  // by ASF file name
@@ -99,49 +107,56 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
     const MotionSource& m = motions[i];
     const mocap::Skeleton& skeleton = clips[i].skeleton;
     const mocap::Motion& motion = clips[i].motion;
-    const mocap::FrameRange range = m.range.start == 0 && m.range.end == 0 ? mocap::all_frames(motion) : m.range;
-    mocap::check_frame_range(range, motion.frames(), m.amc_file);
-    if (options.curves == CurveKind::ThesisSlots) {
-      if (mocap::is_bvh_path(m.amc_file))
-        throw InvalidArgument(m.amc_file + ": the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
-                                           "(its curves hold the raw AMC angles); use --preset default for BVH files");
-      curves.push_back(mocap::thesis_rotation_curve(skeleton, motion, range));
-    } else if (joints.empty()) {
-      const std::vector<std::string> own = mocap::default_curve_joints(skeleton);
-      if (i == 0) all_joints = own;
-      else if (own != all_joints)
-        throw InvalidArgument(m.amc_file + ": every joint of the skeleton (--joints all) needs one shared skeleton, but its "
-                              "joints differ from those of " + motions[0].amc_file +
-                              " (" + std::to_string(own.size()) + " vs " + std::to_string(all_joints.size()) +
-                              " rotating joints); compare canonical joints instead (e.g. --joints thesis)");
-      if (options.curves == CurveKind::JointRotations) {
-        curves.push_back(mocap::joint_rotation_curve(skeleton, motion, range, {own}));
+    with_context(clip_context(m), [&] {
+      const mocap::FrameRange range = m.range.start == 0 && m.range.end == 0 ? mocap::all_frames(motion) : m.range;
+      mocap::check_frame_range(range, motion.frames(), "frames");
+      if (options.curves == CurveKind::ThesisSlots) {
+        if (mocap::is_bvh_path(m.amc_file))
+          throw InvalidArgument(std::string("the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
+                                             "(its curves hold the raw AMC angles); use --preset default for BVH files"));
+        curves.push_back(mocap::thesis_rotation_curve(skeleton, motion, range));
+      } else if (joints.empty()) {
+        const std::vector<std::string> own = mocap::default_curve_joints(skeleton);
+        if (i == 0) all_joints = own;
+        else if (own != all_joints)
+          throw InvalidArgument("every joint of the skeleton (--joints all) needs one shared skeleton, but its "
+                                "joints differ from those of " + motions[0].amc_file +
+                                " (" + std::to_string(own.size()) + " vs " + std::to_string(all_joints.size()) +
+                                " rotating joints); compare canonical joints instead (e.g. --joints thesis)");
+        if (options.curves == CurveKind::JointRotations) {
+          curves.push_back(mocap::joint_rotation_curve(skeleton, motion, range, {own}));
+        } else {
+          mocap::PoseCurveOptions po;
+          po.length_scale = options.pose_length_scale;
+          po.joints = own;
+          curves.push_back(mocap::joint_pose_curve(skeleton, motion, range, po));
+        }
       } else {
-        mocap::PoseCurveOptions po;
-        po.length_scale = options.pose_length_scale;
-        po.joints = own;
-        curves.push_back(mocap::joint_pose_curve(skeleton, motion, range, po));
+        const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, m.amc_file);
+        const mocap::MappedJoints mapped = mocap::resolve_mapped_joints(skeleton, mapping, joints, m.amc_file);
+        if (options.curves == CurveKind::JointRotations)
+          curves.push_back(mocap::mapped_rotation_curve(skeleton, motion, range, mapped));
+        else
+          curves.push_back(mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale));
       }
-    } else {
-      const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, m.amc_file);
-      const mocap::MappedJoints mapped = mocap::resolve_mapped_joints(skeleton, mapping, joints, m.amc_file);
-      if (options.curves == CurveKind::JointRotations)
-        curves.push_back(mocap::mapped_rotation_curve(skeleton, motion, range, mapped));
-      else
-        curves.push_back(mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale));
-    }
-    if (options.unit_length) curves.back() = srvt::unit_length_curve(curves.back(), options.dp.srvt);
-    if (seconds) {
-      const double fps = m.frames_per_second > 0.0 ? m.frames_per_second
-                         : motion.frame_rate > 0.0 ? motion.frame_rate
-                                                   : kAcclaimFramesPerSecond;
-      if (!std::isfinite(fps))
-        throw InvalidArgument(m.amc_file + ": the frame rate must be a finite number of frames per second");
-      seconds->push_back(static_cast<double>(curves.back().size() - 1) / fps);
-    }
+      if (options.unit_length) curves.back() = srvt::unit_length_curve(curves.back(), options.dp.srvt);
+      if (seconds) {
+        const double fps = m.frames_per_second > 0.0 ? m.frames_per_second
+                           : motion.frame_rate > 0.0 ? motion.frame_rate
+                                                     : kAcclaimFramesPerSecond;
+        if (!std::isfinite(fps)) throw InvalidArgument("the frame rate must be a finite number of frames per second");
+        seconds->push_back(static_cast<double>(curves.back().size() - 1) / fps);
+      }
+    });
   }
   return curves;
 }
+
+namespace {
+std::string curve_name(const std::vector<std::string>& names, size_t i) {
+  return i < names.size() ? "clip " + escape(names[i]) : "curve " + std::to_string(i + 1);
+}
+}  // namespace
 
 StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
                        const std::vector<std::string>& names, const std::vector<double>& seconds)
@@ -149,7 +164,10 @@ StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const St
   if (options.method == Method::LogSignature) {
     std::vector<VectorXd> features;
     features.reserve(curves.size());
-    for (const auto& c : curves) features.push_back(signature::curve_log_signature(c, options.logsig));
+    for (size_t i = 0; i < curves.size(); ++i)
+      features.push_back(with_context(curve_name(names, i), [&] {
+        return signature::curve_log_signature(curves[i], options.logsig);
+      }));
     unit_features_ = analysis::normalized_features(features);
     return;
   }
@@ -161,7 +179,9 @@ StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const St
   options.dp.resolution.validate();
   prepared_.reserve(curves.size());
   for (size_t k = 0; k < curves.size(); ++k)
-    prepared_.push_back(align::prepare_curve(curves[k], options.dp.srvt, seconds.empty() ? 0.0 : seconds[k]));
+    prepared_.push_back(with_context(curve_name(names, k), [&] {
+      return align::prepare_curve(curves[k], options.dp.srvt, seconds.empty() ? 0.0 : seconds[k]);
+    }));
 }
 
 double StudyPairs::operator()(int i, int j) const {

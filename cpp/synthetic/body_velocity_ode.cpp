@@ -16,10 +16,10 @@ Eigen::VectorXd eval_velocity(const lie::ProductGroup& group, const VelocityFiel
   Eigen::VectorXd x = u(t);
   if (x.size() != group.dim())
     throw DimensionMismatch("velocity field returned " + std::to_string(x.size()) + " numbers at t = " +
-                            std::to_string(t) + ", " + group.name() + " needs " +
+                            format_number(t) + ", " + group.name() + " needs " +
                             std::to_string(group.dim()));
   if (!x.allFinite())
-    throw InvalidArgument("velocity field is not finite at t = " + std::to_string(t));
+    throw InvalidArgument("velocity field is not finite at t = " + format_number(t));
   return x;
 }
 
@@ -109,14 +109,14 @@ OdeSolution solve_body_velocity_ode(const lie::ProductGroup& group, const Veloci
     throw InvalidArgument("group needs at least one factor, got " + std::to_string(group.factors));
   if (!u) throw InvalidArgument("velocity field is empty");
   if (std::isnan(options.max_step) || !(options.max_step > 0.0))
-    throw InvalidArgument("ODE max_step must be > 0, got " + std::to_string(options.max_step));
+    throw InvalidArgument("ODE max_step must be > 0, got " + format_number(options.max_step));
   double steps_needed = 0.0, previous = 0.0;
   for (Eigen::Index k = 0; k < times.size(); ++k) {
     if (!std::isfinite(times[k]))
       throw InvalidArgument("ODE target time " + std::to_string(k) + " is not finite");
     if (times[k] < previous)
       throw InvalidArgument("ODE target times must be >= 0 and non-decreasing; time " + std::to_string(k) +
-                            " = " + std::to_string(times[k]) + " follows " + std::to_string(previous));
+                            " = " + format_number(times[k]) + " follows " + format_number(previous));
     if (times[k] > previous) steps_needed += std::max(1.0, std::ceil((times[k] - previous) / options.max_step));
     previous = times[k];
   }

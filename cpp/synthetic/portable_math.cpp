@@ -37,7 +37,7 @@ constexpr TaylorCoefficients kTaylor = make_coefficients();
 
 double portable_log(double x) {
   if (!(x > 0.0) || !std::isfinite(x))
-    throw InvalidArgument("portable_log needs a finite positive argument, got " + std::to_string(x));
+    throw InvalidArgument("portable_log needs a finite positive argument, got " + format_number(x));
   int e = 0;
   double m = std::frexp(x, &e);  // exact: x = m 2^e, m in [0.5, 1)
   if (m < kSqrtHalf) {
@@ -57,7 +57,7 @@ double portable_log(double x) {
 SinCos sin_cos_turns(double u) {
   if (!std::isfinite(u) || std::abs(u) >= 4503599627370496.0)
     throw InvalidArgument("sin_cos_turns needs a finite argument below 2^52 in magnitude, got " +
-                          std::to_string(u));
+                          format_number(u));
   double t = u - std::floor(u);  // exact, in [0, 1] (1 only by rounding of tiny negatives)
   if (t >= 1.0) t = 0.0;
   const double t4 = 4.0 * t;  // exact

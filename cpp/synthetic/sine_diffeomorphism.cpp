@@ -15,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 void check_x(double x, const char* what) {
   if (!(x >= 0.0 && x <= 1.0))
-    throw InvalidArgument(std::string(what) + " evaluated at x = " + std::to_string(x) +
+    throw InvalidArgument(std::string(what) + " evaluated at x = " + format_number(x) +
                           ", outside [0, 1]");
 }
 }  // namespace
@@ -46,7 +46,7 @@ SineDiffeomorphism SineDiffeomorphism::random(std::uint64_t seed, const SineDiff
                         " is unreasonably large (limit 10000)");
   if (!(std::isfinite(options.weight_stddev) && options.weight_stddev > 0.0))
     throw InvalidArgument("diffeomorphism weight stddev must be finite and > 0, got " +
-                          std::to_string(options.weight_stddev));
+                          format_number(options.weight_stddev));
   NormalSampler normal(seed);
   std::vector<double> w(static_cast<size_t>(options.basis_size));
   for (auto& wn : w) wn = options.weight_stddev * normal.standard();

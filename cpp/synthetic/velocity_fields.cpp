@@ -50,7 +50,7 @@ Eigen::Vector3d v(int i, double t, V1Reading reading) {
     case 3: return {cos(t) * cos(3 * t), sin(4 * t), cos(2 * t)};
     case 4: return {t * t, sin(t * t), exp(-t)};
     case 5:
-      if (!(t > -1.0)) throw InvalidArgument("v_5 contains log(t + 1) and needs t > -1, got " + std::to_string(t));
+      if (!(t > -1.0)) throw InvalidArgument("v_5 contains log(t + 1) and needs t > -1, got " + format_number(t));
       return {cos(2 * t), std::log(t + 1), t};
     case 6: return {sin(t) * cos(t), t * t * t, sin(t * t * t)};
     case 7: return {cos(5 * t), exp(t / 2), t * sin(t)};

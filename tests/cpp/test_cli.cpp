@@ -60,7 +60,7 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   EXPECT_NE(r.out.find("bad.csv:2: column 7: 'zz' is not a number"), std::string::npos) << r.out;
   r = run("align " + good + " /nonexistent/x.csv");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("cannot open '/nonexistent/x.csv'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/x.csv: cannot open the file (it does not exist)"), std::string::npos) << r.out;
   r = run("align " + good + " " + good + " --depth 0");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("DP depth must be >= 1"), std::string::npos) << r.out;

@@ -1,11 +1,13 @@
 // The curve CSV format (io/curve_csv.hpp) and the strict numeric CSV reader behind it.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
 #include "io/curve_csv.hpp"
+#include "lie/so3.hpp"
 #include "test_support.hpp"
 
 using namespace lieshape;
@@ -50,18 +52,18 @@ TEST(CurveCsv, AcceptsHeaderCommentsCrlfAndMapsGridToUnitInterval) {
 }
 
 TEST(CurveCsv, ErrorsNameLineAndColumn) {
-  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,0,0,1,0,0,0\n").find("c.csv:2: row: has 9 fields, expected 10"),
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,0,0,1,0,0,0\n").find("c.csv:2: row: has 9 fields (expected 10 like the first data row)"),
             std::string::npos);
   EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,x,0,1,0,0,0,1\n").find("c.csv:2: column 4: 'x' is not a number"),
             std::string::npos);
-  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,nan,0,1,0,0,0,1\n").find("c.csv:2: column 4: value is not finite"),
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,1,0,nan,0,1,0,0,0,1\n").find("c.csv:2: column 4: 'nan' is not finite (expected a finite number)"),
             std::string::npos);
-  EXPECT_NE(parse_error("0" + kIdentityRow + "\n0" + kIdentityRow + "\n").find("c.csv:2: column 1: s is not strictly"),
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n0" + kIdentityRow + "\n").find("c.csv:2: column 1: s = 0 after s = 0 on line 1 (expected s strictly increasing)"),
             std::string::npos);
-  EXPECT_NE(parse_error("0" + kIdentityRow + "\n").find("at least 2 sample rows"), std::string::npos);
-  EXPECT_NE(parse_error("").find("at least 2 sample rows"), std::string::npos);
-  EXPECT_NE(parse_error("0,1,2\n1,2,3\n").find("whole number of SO(3) factors"), std::string::npos);
-  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,2,0,0,0,1,0,0,0,1\n").find("c.csv:2: sample 1, factor 0: rotation is not orthogonal"),
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n").find("(expected at least 2 for a curve)"), std::string::npos);
+  EXPECT_NE(parse_error("").find("(expected at least 2 for a curve)"), std::string::npos);
+  EXPECT_NE(parse_error("0,1,2\n1,2,3\n").find("row: has 3 columns (expected s and then 9 per SO(3) factor: 10, 19, ... columns; is --group right?)"), std::string::npos);
+  EXPECT_NE(parse_error("0" + kIdentityRow + "\n1,2,0,0,0,1,0,0,0,1\n").find("c.csv:2: sample 1: factor 0: rotation is not orthogonal"),
             std::string::npos);
   EXPECT_NE(parse_error("0" + kIdentityRow + "\n1" + kIdentityRow + "\n", lie::GroupKind::SE3).find("SE(3)"),
             std::string::npos);
@@ -74,4 +76,46 @@ TEST(NumericCsv, SeparatorsAndLimits) {
   EXPECT_EQ(t.source_lines[1], 2);
   EXPECT_THROW(io::read_numeric_csv("1,2\n3,4\n5,6\n", "t", 4), ParseError);
   EXPECT_THROW(io::read_numeric_csv("1,2\n3,1e999\n", "t"), ParseError);
+}
+
+TEST(CurveCsv, SixSignificantDigitsAreAcceptedAndProjectedOntoSO3) {
+  std::mt19937_64 rng(7);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 2};
+  const curve::DiscreteCurve c = testutil::random_curve(rng, g, 20);
+  std::string text;
+  char buf[32];
+  for (int k = 0; k < c.size(); ++k) {
+    text += std::to_string(k);
+    for (int f = 0; f < 2; ++f)
+      for (int r = 0; r < 3; ++r)
+        for (int col = 0; col < 3; ++col) {
+          std::snprintf(buf, sizeof buf, ",%.6g", c.point(k).rotation(f)(r, col));
+          text += buf;
+        }
+    text += "\n";
+  }
+  const curve::DiscreteCurve back = io::read_curve_csv(text, "six.csv", lie::GroupKind::SO3);
+  for (int k = 0; k < c.size(); ++k)
+    for (int f = 0; f < 2; ++f) {
+      const Eigen::Matrix3d& R = back.point(k).rotation(f);
+      EXPECT_LT(lie::orthogonality_error(R), 1e-14);           // re-projected onto SO(3)
+      EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
+      EXPECT_LT((R - c.point(k).rotation(f)).norm(), 5e-6);   // and close to the unrounded one
+    }
+  // Four significant digits are too coarse: rejected with the tolerance in the message.
+  std::string coarse = "0" + kIdentityRow + "\n1,0.9801,-0.1987,0,0.1987,0.9801,0,0,0,1.003\n";
+  EXPECT_NE(parse_error(coarse).find("c.csv:2: sample 1: factor 0: rotation is not orthogonal"), std::string::npos)
+      << parse_error(coarse);
+  EXPECT_NE(parse_error(coarse).find("at least 5 significant digits"), std::string::npos);
+}
+
+TEST(CurveCsv, GridWhoseRangeOverflowsIsRescaledCorrectly) {
+  const curve::DiscreteCurve c = io::read_curve_csv(
+      "-1e308" + kIdentityRow + "\n0" + kIdentityRow + "\n1e308" + kIdentityRow + "\n", "c.csv", lie::GroupKind::SO3);
+  EXPECT_EQ(c.grid()[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.grid()[1], 0.5);
+  EXPECT_EQ(c.grid()[2], 1.0);
+  // Steps too small for the range to survive rescaling: an error that says so, never "0 then 0".
+  const std::string e = parse_error("0" + kIdentityRow + "\n1e-300" + kIdentityRow + "\n1e300" + kIdentityRow + "\n");
+  EXPECT_NE(e.find("c.csv:2: column 1: s = 1e-300 is too close to s = 0"), std::string::npos) << e;
 }
