@@ -94,7 +94,7 @@ describe('errors from the C++ core', () => {
 
   it('CSV parse errors carry file, line and field', () => {
     const text = '# header comment\n0,1,0,0,0,1,0,0,0,1\n1,1,0,0,0,1,0,0,x,1\n';
-    const e = expectError(() => ls.parseCurveCsv(text, { file: 'walk.csv' }), 'ParseError', /^walk\.csv:3: column 9: 'x' is not a number$/);
+    const e = expectError(() => ls.parseCurveCsv(text, { file: 'walk.csv' }), 'ParseError', /^walk\.csv:3: column 9: 'x' is not a number \(expected a decimal number such as -1\.25e-3\)$/);
     expect(e.file).toBe('walk.csv');
     expect(e.line).toBe(3);
     expect(e.field).toBe('column 9');
