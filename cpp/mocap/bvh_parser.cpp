@@ -38,7 +38,7 @@ std::string_view trim(std::string_view s) {
 class BvhParser {
  public:
   BvhParser(std::string_view text, const std::string& file, const BvhLimits& limits)
-      : text_(text), scanner_(text), file_(file), limits_(limits) {}
+      : text_(text), scanner_(text, file), file_(file), limits_(limits) {}
 
   BvhClip parse();
 

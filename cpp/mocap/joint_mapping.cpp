@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/text_lines.hpp"
 #include "mocap/text_tokens.hpp"
 
 namespace lieshape::mocap {
@@ -92,21 +93,13 @@ bool JointMapping::identity(const Skeleton& skeleton) const {
 JointMapOverrides parse_joint_map(std::string_view text, const std::string& file) {
   JointMapOverrides out;
   std::map<std::string, int> lines;
-  int no = 0;
-  size_t pos = 0;
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;
-  while (pos <= text.size()) {
-    size_t eol = text.find('\n', pos);
-    if (eol == std::string_view::npos) eol = text.size();
-    std::string_view line = text.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  io::TextLines reader(text, file);
+  io::TextLine tl;
+  while (reader.next(tl)) {
+    const int no = tl.number;
+    const std::string_view line = tl.text;
     const size_t first = line.find_first_not_of(" \t");
-    if (first == std::string_view::npos || line[first] == '#') {
-      if (eol == text.size()) break;
-      continue;
-    }
+    if (first == std::string_view::npos || line[first] == '#') continue;
     const size_t tab = line.find('\t', first);
     if (tab == std::string_view::npos)
       throw ParseError(file, no, "mapping", "expected 'canonical<TAB>joint name', got " + text::quote(line));
@@ -114,10 +107,7 @@ JointMapOverrides parse_joint_map(std::string_view text, const std::string& file
     while (!canon.empty() && canon.back() == ' ') canon.pop_back();
     std::string_view joint = line.substr(tab + 1);
     joint = joint.substr(0, joint.find('\t'));  // further columns (describe_mapping's "how") are ignored
-    if (canon == "canonical") {  // describe_mapping's header
-      if (eol == text.size()) break;
-      continue;
-    }
+    if (canon == "canonical") continue;  // describe_mapping's header
     while (!joint.empty() && (joint.front() == ' ' || joint.front() == '\t')) joint.remove_prefix(1);
     while (!joint.empty() && (joint.back() == ' ' || joint.back() == '\t')) joint.remove_suffix(1);
     if (!is_canonical(canon))
@@ -128,7 +118,6 @@ JointMapOverrides parse_joint_map(std::string_view text, const std::string& file
     if (!inserted)
       throw ParseError(file, no, "canonical", "'" + canon + "' already mapped on line " + std::to_string(it->second));
     out[canon] = joint == "-" ? std::nullopt : std::optional<std::string>(std::string(joint));
-    if (eol == text.size()) break;
   }
   return out;
 }

@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"value not a number", replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 x 8 9"), 20, "Spine Zrotation", "'x' is not a number"},
         Case{"value overflows", replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 1e999 5 6 7 8 9"), 20, "Hips Zrotation", "not a finite number"},
         Case{"nan value", replaced(kGood, "1 2 3 4 5 6 7 8 9", "nan 2 3 4 5 6 7 8 9"), 20, "Hips Xposition", "not a number"},
-        Case{"NUL byte", replaced(kGood, "1 2 3 4 5 6 7 8 9", std::string("1 2 3 4 5 6 7 8 9\0", 18)), 20, "Spine Yrotation", "is not a number"},
+        Case{"NUL byte", replaced(kGood, "1 2 3 4 5 6 7 8 9", std::string("1 2 3 4 5 6 7 8 9\0", 18)), 20, "column 18", "contains a NUL byte (expected a text file"},
         Case{"fewer frames than stated", replaced(kGood, "Frames: 2", "Frames: 3"), 20, "Frames", "'Frames: 3' (line 17) but the file has 2 frame lines"},
         Case{"more frames than stated", replaced(kGood, "Frames: 2", "Frames: 1"), 20, "frame 1", "more frame lines than 'Frames: 1'"},
         Case{"no channels at all",
