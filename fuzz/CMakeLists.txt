@@ -1,18 +1,23 @@
-# libFuzzer targets for the ASF and AMC parsers (clang only; run them with scripts/fuzz.sh).
-# The parsers and what they feed (mocap/, lie/, curve/, core/) are compiled here with coverage
-# instrumentation and ASan+UBSan, so the fuzz build does not depend on the rest of the library.
+# libFuzzer targets (clang only; run them with scripts/fuzz.sh): every parser (ASF, AMC, manifest,
+# curve CSV; BVH when it exists) and the SRVT/DP/log-signature entry points fed parsed curves.
+# The library sources are compiled here with coverage instrumentation and ASan+UBSan. Without
+# libFuzzer the same targets are replayed over fuzz/regression/ by CTest (replay.cmake).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LIESHAPE_BUILD_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
 endif()
 set(LIESHAPE_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-file(GLOB fuzz_lib_sources CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/cpp/mocap/*.cpp ${PROJECT_SOURCE_DIR}/cpp/lie/*.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/curve/*.cpp)
+set(fuzz_lib_sources)
+foreach(module core lie curve srvt align io signature mocap)
+  file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/${module}/*.cpp)
+  list(APPEND fuzz_lib_sources ${module_sources})
+endforeach()
 add_library(lieshape_fuzz_core STATIC ${fuzz_lib_sources})
 target_include_directories(lieshape_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
 target_link_libraries(lieshape_fuzz_core PUBLIC Eigen3::Eigen)
 target_compile_options(lieshape_fuzz_core PRIVATE -fsanitize=fuzzer-no-link ${LIESHAPE_FUZZ_FLAGS})
-foreach(name fuzz_asf fuzz_amc)
+file(GLOB fuzz_target_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${fuzz_target_sources})
+  get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE lieshape_fuzz_core)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${LIESHAPE_FUZZ_FLAGS})

@@ -1,22 +1,50 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in fuzz/ (clang++, -fsanitize=fuzzer,address,undefined) and runs
-# each for a bounded time: FUZZ_SECONDS per target (default 30). Seeds: fuzz/synthetic_corpus/
-# (hand-written, never CMU files); new inputs go to build-fuzz/corpus_*; a crash leaves its input
-# in build-fuzz/ and fails the script.
+# each one: every parser (ASF, AMC, manifest, curve CSV, BVH when present) and the SRVT/DP/
+# log-signature entry points fed parsed curves (fuzz_align).
+#   scripts/fuzz.sh          short runs for CI: FUZZ_SECONDS per target (default 20)
+#   scripts/fuzz.sh --long   at least FUZZ_RUNS executions per target (default 1000000), no time
+#                            limit; run it niced on a quiet machine, it prints the counts
+# Seeds: fuzz/synthetic_corpus/<target>/ (hand-written, never CMU files) and fuzz/regression/
+# <target>/ (every input that ever failed; CTest replays these in every build, fuzz/replay.cmake).
+# New inputs go to build-fuzz/corpus_*; a crash leaves its input in build-fuzz/ and fails the
+# script -- copy it to fuzz/regression/<target>/ when you fix the bug.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${FUZZ_SECONDS:-30}"
+mode=short
+[[ "${1:-}" == "--long" ]] && mode=long
+seconds="${FUZZ_SECONDS:-20}"
+runs="${FUZZ_RUNS:-1000000}"
 build=build-fuzz
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DLIESHAPE_BUILD_FUZZ=ON -DLIESHAPE_BUILD_TESTS=OFF -DLIESHAPE_BUILD_BENCH=OFF \
   -DLIESHAPE_BUILD_CLI=OFF >/dev/null
-cmake --build "$build" -j"$(nproc)" --target fuzz_asf fuzz_amc
-for target in asf amc; do
+targets=()
+for src in fuzz/fuzz_*.cpp; do
+  name="$(basename "$src" .cpp)"
+  targets+=("${name#fuzz_}")
+done
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+for target in "${targets[@]}"; do
   corpus="$build/corpus_$target"
   mkdir -p "$corpus"
-  echo "== fuzz_$target for ${seconds}s"
+  seeds=()
+  for d in "fuzz/synthetic_corpus/$target" "fuzz/regression/$target"; do [[ -d "$d" ]] && seeds+=("$d"); done
+  dict=()
+  [[ -f "fuzz/$target.dict" ]] && dict=(-dict="fuzz/$target.dict")
+  if [[ "$mode" == long ]]; then
+    limit=(-runs="$runs")
+    echo "== fuzz_$target for $runs executions"
+  else
+    limit=(-max_total_time="$seconds")
+    echo "== fuzz_$target for ${seconds}s"
+  fi
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=16384 -timeout=10 \
-    -rss_limit_mb=2048 -dict="fuzz/$target.dict" -artifact_prefix="$build/" -print_final_stats=1 \
-    "$corpus" "fuzz/synthetic_corpus/$target"
+    "$build/fuzz/fuzz_$target" "${limit[@]}" -max_len=16384 -timeout=10 \
+    -rss_limit_mb=2048 "${dict[@]}" -artifact_prefix="$build/" -print_final_stats=1 \
+    "$corpus" "${seeds[@]}" 2>&1 | tee "$build/fuzz_$target.log" | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY)" || true
+  if grep -qE "==[0-9]+==ERROR|SUMMARY: |deadly signal|Test unit written" "$build/fuzz_$target.log"; then
+    echo "fuzz_$target found a problem; see $build/fuzz_$target.log" >&2
+    exit 1
+  fi
 done

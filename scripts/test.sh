@@ -28,5 +28,5 @@ npx vitest run
 echo "== web demo (Vite build) + end-to-end tests in Chromium (tests/e2e; screenshots in artifacts/e2e)"
 LIESHAPE_SKIP_PKG_BUILD=1 scripts/build-web.sh
 npm run --silent test:e2e
-scripts/fuzz.sh  # libFuzzer: ASF/AMC parsers, FUZZ_SECONDS each (default 30)
+scripts/fuzz.sh  # libFuzzer: every parser + DP/SRVT on parsed curves, FUZZ_SECONDS each (default 20)
 echo "all test suites passed"

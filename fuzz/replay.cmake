@@ -1,0 +1,21 @@
+# Replays every fuzz target over fuzz/regression/<name>/ (each input that ever failed) and
+# fuzz/synthetic_corpus/<name>/ with the normal compiler, so CI checks them in the Release and
+# the sanitizer build without libFuzzer. Included from tests/cpp/CMakeLists.txt.
+file(GLOB fuzz_target_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+foreach(src ${fuzz_target_sources})
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "fuzz_" "" short ${name})
+  add_executable(replay_${short} ${src} ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  target_link_libraries(replay_${short} PRIVATE lieshape)
+  target_include_directories(replay_${short} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+  set(dirs)
+  foreach(d regression/${short} synthetic_corpus/${short})
+    if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/${d})
+      list(APPEND dirs ${PROJECT_SOURCE_DIR}/fuzz/${d})
+    endif()
+  endforeach()
+  if(dirs)
+    add_test(NAME fuzz_replay.${short} COMMAND replay_${short} ${dirs})
+    set_tests_properties(fuzz_replay.${short} PROPERTIES TIMEOUT 300)
+  endif()
+endforeach()
