@@ -157,13 +157,13 @@ std::string apply(std::string text, const json& e) {
   return join_lines(lines);
 }
 
-struct Run {
+struct CaseRun {
   lieshape::testutil::CliRun cli;
   fs::path dir;
 };
 
 /// Writes the clean files (with `file` replaced by `edited`) to a fresh folder and runs the CLI.
-Run run_case(const std::string& id, const std::string& format, const std::string& file, const std::string* edited,
+CaseRun run_case(const std::string& id, const std::string& format, const std::string& file, const std::string* edited,
              const std::string& group) {
   const fs::path dir = fs::temp_directory_path() / ("lieshape_malformed_" + std::to_string(::getpid())) / id;
   fs::remove_all(dir);
@@ -225,8 +225,8 @@ TEST(MalformedTable, HasAtLeast100CasesAcrossAllFormats) {
 
 TEST(MalformedTable, EveryCaseThroughTheCli) {
   const json table = json::parse(slurp(kTable / "table.json"));
-  const Run clean_mocap = run_case("clean_mocap", "asf", "", nullptr, "so3");
-  const Run clean_curve = run_case("clean_curve", "curve", "", nullptr, "so3");
+  const CaseRun clean_mocap = run_case("clean_mocap", "asf", "", nullptr, "so3");
+  const CaseRun clean_curve = run_case("clean_curve", "curve", "", nullptr, "so3");
   ASSERT_EQ(clean_mocap.cli.status, 0) << clean_mocap.cli.out;
   ASSERT_EQ(clean_curve.cli.status, 0) << clean_curve.cli.out;
   int checked = 0;
@@ -240,7 +240,7 @@ TEST(MalformedTable, EveryCaseThroughTheCli) {
       text = apply(text, e);
       if (e.at("op") == "group") group = e.at("group");
     }
-    const Run r = run_case(id, format, file, &text, group);
+    const CaseRun r = run_case(id, format, file, &text, group);
     if (expect == "fail") {
       EXPECT_NE(r.cli.status, 0) << r.cli.out;
       EXPECT_NE(r.cli.out.find(c.at("message").get<std::string>()), std::string::npos)

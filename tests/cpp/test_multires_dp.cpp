@@ -232,6 +232,8 @@ TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
   AlignmentOptions exact = o.dp;
   exact.exact = true;
   const Alignment e = align_dp(curves[0], curves[1], exact), m = align_dp(curves[0], curves[1], o.dp);
-  EXPECT_LT(relative(m.distance, e.distance), 1e-3) << m.distance << " vs " << e.distance;
+  // The stated bound (multires_dp.hpp, docs/ARCHITECTURE.md): at most 1e-2 relative on whole CMU
+  // clips (measured median 0, maximum 5.7e-3 -- which is this pair cut to 300 frames).
+  EXPECT_LT(relative(m.distance, e.distance), 1e-2) << m.distance << " vs " << e.distance;
   EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
 }

@@ -17,6 +17,8 @@ const table = JSON.parse(readFileSync(join(dir, 'table.json'), 'utf8')) as { fil
 const clean: Record<string, string> = {};
 for (const f of readdirSync(join(dir, 'clean'))) clean[f] = readFileSync(join(dir, 'clean', f), 'latin1');
 
+const utf8 = new TextDecoder('utf-8', { ignoreBOM: true });
+
 /** "\xHH" stands for the character HH (as in the C++ runner). */
 const decode = (s: unknown): string => String(s).replace(/\\x([0-9A-Fa-f]{2})/g, (_, h: string) => String.fromCharCode(parseInt(h, 16)));
 const g = (v: number, digits = 17): string => {
@@ -137,7 +139,9 @@ describe('malformed-input table through the npm package', () => {
         text = apply(text, e);
         if (e.op === 'group') group = String(e.group);
       }
-      const files = { ...clean, [file]: text };
+      // A user's file reaches the package as text decoded from UTF-8 (fs.readFileSync(f, 'utf8'),
+      // File.text()); the BOM is kept (ignoreBOM), as readFileSync does.
+      const files = { ...clean, [file]: utf8.decode(Buffer.from(text, 'latin1')) };
       let result: ReturnType<typeof compute> | undefined;
       let error: unknown;
       try {
