@@ -21,7 +21,7 @@ export type { AlignOptions, GeodesicAlignOptions, SrvtOptions, Energy, Normaliza
 export { DEFAULT_ALIGN_OPTIONS, DEFAULT_GEODESIC_OPTIONS, DEFAULT_SRVT_OPTIONS } from './options.js';
 export { syntheticCurve, syntheticCurveAt, syntheticCurveSet, sineDiffeomorphism, perturbedTimes } from './synthetic.js';
 export type { SyntheticCurveOptions, WarpOptions, Warp, LabeledCurve, SyntheticCurveSet } from './synthetic.js';
-export { MocapClip, loadMocapClip, parseAsf, parseManifest } from './mocap.js';
+export { MocapClip, loadMocapClip, loadBvhClip, parseAsf, parseManifest } from './mocap.js';
 export type {
   SkeletonInfo,
   ClipInfo,
@@ -30,6 +30,8 @@ export type {
   CurvePreset,
   MotionCurveOptions,
   JointPositionOptions,
+  JointMapping,
+  JointMappingEntry,
 } from './mocap.js';
 export { logSignature, lyndonWords, wittDimension } from './signature.js';
 export type { LogSignatureOptions, LyndonWords } from './signature.js';

@@ -8,6 +8,8 @@
  * const ls = await createLieshape();
  * using clip = loadMocapClip(ls, asfText, '16.asf', amcText, '16_05.amc');
  * const curve = clip.curve({ preset: 'thesis', start: 90, end: 220 });
+ * using bvh = loadBvhClip(ls, bvhText, 'walk.bvh');       // any skeleton (Mixamo, LAFAN1, CMU BVH, ...)
+ * const same = bvh.curve({ joints: 'thesis', start: 0, end: 130 });  // joints found by the mapping
  * ```
  * @module
  */
@@ -39,6 +41,23 @@ export interface ClipInfo {
   /** The file's number of its first frame (CMU: 1). */
   firstFrameNumber: number;
   fullySpecified: boolean;
+  /** Frames per second when the file states it (BVH `Frame Time`); 0 for AMC (CMU records at 120). */
+  frameRate: number;
+}
+
+/** One mapped joint: which joint of the skeleton plays which canonical (CMU ASF) joint. */
+export interface JointMappingEntry {
+  canonical: string;
+  joint: string;
+  /** 'CMU ASF', 'CMU BVH', 'Mixamo', 'LAFAN1', 'matched by name', 'structure' or 'file'. */
+  how: string;
+}
+
+/** The joint mapping of a clip's skeleton (cpp/mocap/joint_mapping.hpp). */
+export interface JointMapping {
+  /** Printable table `canonical joint how`, plus the unmapped joints; editable as a mapping file. */
+  table: string;
+  joints: JointMappingEntry[];
 }
 
 /** One manifest row (`label amc asf start end`, zero-based end-exclusive frame range). */
@@ -68,8 +87,13 @@ export interface MotionCurveOptions extends FrameRangeOptions {
   preset?: CurvePreset;
   /** For 'se3': metres per file unit (default: the CMU reading). */
   lengthScale?: number;
-  /** For 'default' and 'se3': the joints, 'thesis' (its 21) or ASF bone names (default: every rotating bone). */
+  /**
+   * For 'default' and 'se3': the joints, 'thesis' (its 21) or canonical (CMU ASF) names, found in
+   * any skeleton through its joint mapping (default: every rotating joint of this skeleton).
+   */
   joints?: 'thesis' | string[];
+  /** Text of a mapping file (lines `canonical<TAB>joint name`) overriding the automatic mapping. */
+  jointMap?: string;
   /** Rescale the curve to unit SRVT length (srvt/unit_length.hpp), as the CLI's default DP preset does. */
   unitLength?: boolean;
 }
@@ -93,6 +117,8 @@ interface RawMocapClip {
 
 function mocapRaw(ls: Lieshape): RawModule & {
   MocapClip: new () => RawMocapClip;
+  mocapClipLoadBvh(clip: RawMocapClip, text: string, file: string): ClipInfo | undefined;
+  mocapClipJointMapping(clip: RawMocapClip, mapText: string): JointMapping | undefined;
   parseAsf(text: string, file: string): SkeletonInfo | undefined;
   parseManifest(text: string, file: string): ManifestEntry[] | undefined;
 } {
@@ -146,6 +172,17 @@ export class MocapClip {
     return checked(this.#raw, this.#live().curve(options));
   }
 
+  /**
+   * Which joint of this clip's skeleton plays which canonical (CMU ASF) joint, as the curves with
+   * `joints` use it; `jointMap` is the text of a mapping file that overrides it.
+   */
+  jointMapping(jointMap = ''): JointMapping {
+    const raw = this.#raw as ReturnType<typeof mocapRaw>;
+    if (typeof raw.mocapClipJointMapping !== 'function')
+      throw new LieshapeError('InvalidArgument', 'this lieshape build has no BVH bindings (wasm/bind_bvh.cpp)');
+    return checked(this.#raw, raw.mocapClipJointMapping(this.#live(), text(jointMap, 'jointMap')));
+  }
+
   /** Frees the wasm memory. Idempotent. */
   dispose(): void {
     this.#clip?.delete();
@@ -166,6 +203,26 @@ export function loadMocapClip(ls: Lieshape, asfText: string, asfFile: string, am
   const clip = new raw.MocapClip();
   try {
     const info = checked(raw, clip.load(text(asfText, 'asfText'), text(asfFile, 'asfFile'), text(amcText, 'amcText'), text(amcFile, 'amcFile')));
+    return new MocapClip(raw, clip, info);
+  } catch (e) {
+    clip.delete();
+    throw e;
+  }
+}
+
+/**
+ * Parses a BVH file (Biovision Hierarchy: any skeleton, channel order, frame rate; see
+ * cpp/mocap/bvh_parser.hpp). The clip plays and gives curves like an ASF/AMC clip; canonical
+ * joints (`joints: 'thesis'`) are found through the joint mapping, so BVH and AMC clips of one
+ * motion give the same curves. Errors are LieshapeErrors of kind 'ParseError' naming file, line and field.
+ */
+export function loadBvhClip(ls: Lieshape, bvhText: string, bvhFile: string): MocapClip {
+  const raw = mocapRaw(ls);
+  if (typeof raw.mocapClipLoadBvh !== 'function')
+    throw new LieshapeError('InvalidArgument', 'this lieshape build has no BVH bindings (wasm/bind_bvh.cpp)');
+  const clip = new raw.MocapClip();
+  try {
+    const info = checked(raw, raw.mocapClipLoadBvh(clip, text(bvhText, 'bvhText'), text(bvhFile, 'bvhFile')));
     return new MocapClip(raw, clip, info);
   } catch (e) {
     clip.delete();

@@ -7,6 +7,9 @@
 #include <cmath>
 
 #include "binding_support.hpp"
+#include "mocap_clip.hpp"
+#include "mocap/clip_source.hpp"
+#include "mocap/mapped_curve.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/forward_kinematics.hpp"
@@ -15,45 +18,15 @@
 #include "srvt/unit_length.hpp"
 
 namespace lieshape::wasm {
-namespace {
 
-class MocapClip {
- public:
-  mocap::Skeleton skeleton;
-  mocap::Motion motion;
-  bool loaded = false;
-};
+/// {name, units, bones, parents, dofs, metersPerUnit} (also used by bind_bvh.cpp).
+val skeleton_to_js(const mocap::Skeleton& s);
+
+namespace {
 
 val string_array(const std::vector<std::string>& v) {
   val out = val::array();
   for (size_t i = 0; i < v.size(); ++i) out.set(static_cast<unsigned>(i), v[i]);
-  return out;
-}
-
-/// {name, units: {mass, length, angle}, bones: [names], parents: Int32Array, dofs: [[dof names]],
-///  metersPerUnit}
-val skeleton_to_js(const mocap::Skeleton& s) {
-  val out = val::object();
-  out.set("name", s.name);
-  val units = val::object();
-  units.set("mass", s.units.mass);
-  units.set("length", s.units.length);
-  units.set("angle", std::string(s.units.angle == mocap::AngleUnit::Degrees ? "deg" : "rad"));
-  out.set("units", units);
-  std::vector<std::string> names;
-  std::vector<int> parents;
-  val dofs = val::array();
-  for (size_t b = 0; b < s.bones.size(); ++b) {
-    names.push_back(s.bones[b].name);
-    parents.push_back(s.bones[b].parent);
-    std::vector<std::string> d;
-    for (const auto dof : s.bones[b].dofs) d.push_back(mocap::to_string(dof));
-    dofs.set(static_cast<unsigned>(b), string_array(d));
-  }
-  out.set("bones", string_array(names));
-  out.set("parents", to_int32_array(parents.data(), parents.size()));
-  out.set("dofs", dofs);
-  out.set("metersPerUnit", mocap::cmu_meters_per_unit(s.units));
   return out;
 }
 
@@ -91,12 +64,14 @@ val clip_load(MocapClip& clip, std::string asf_text, std::string asf_file, std::
   mocap::Motion m = mocap::parse_amc(amc_text, amc_file, s);
   clip.skeleton = std::move(s);
   clip.motion = std::move(m);
+  clip.motion_file = amc_file;
   clip.loaded = true;
   val out = val::object();
   out.set("skeleton", skeleton_to_js(clip.skeleton));
   out.set("frames", clip.motion.frames());
   out.set("firstFrameNumber", clip.motion.first_frame_number);
   out.set("fullySpecified", clip.motion.fully_specified);
+  out.set("frameRate", clip.motion.frame_rate);
   return out;
 }
 
@@ -145,7 +120,9 @@ std::vector<std::string> joints_option(const val& options, std::vector<std::stri
 
 /// The clip's curve on frames [start, end): options.preset 'default' (SO(3)^n local joint
 /// rotations of options.joints, default all rotating bones), 'thesis' (the thesis's SO(3)^23)
-/// or 'se3' (SE(3)^n joint poses, metres). options.unitLength rescales it to unit SRVT length
+/// or 'se3' (SE(3)^n joint poses, metres). options.joints are canonical (CMU ASF) names, found
+/// through the skeleton's joint mapping (mocap/joint_mapping.hpp; options.jointMap = the text
+/// of a mapping file overrides it), as the CLI's study does. options.unitLength rescales it to unit SRVT length
 /// (per-joint, Euclidean; srvt/unit_length.hpp), as the CLI's default DP preset does.
 val clip_curve(MocapClip& c, val options) {
   const MocapClip& clip = loaded(c);
@@ -156,22 +133,60 @@ val clip_curve(MocapClip& c, val options) {
       curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});
     return curve_to_js(curve);
   };
-  if (preset == "default") {
-    mocap::RotationCurveOptions ro;
-    ro.joints = joints_option(options, {});
-    return finish(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r, ro));
+  const std::vector<std::string> joints = joints_option(options, {});
+  std::optional<mocap::MappedJoints> mapped;
+  if (!joints.empty() && preset != "thesis") {
+    const std::string map_text = string_option(options, "jointMap", "");
+    const mocap::JointMapOverrides overrides = map_text.empty() ? mocap::JointMapOverrides{}
+                                                                : mocap::parse_joint_map(map_text, "jointMap");
+    mapped = mocap::resolve_mapped_joints(clip.skeleton, mocap::match_joints(clip.skeleton, overrides, clip.motion_file),
+                                          joints, clip.motion_file);
   }
+  if (preset == "default") {
+    if (mapped) return finish(mocap::mapped_rotation_curve(clip.skeleton, clip.motion, r, *mapped));
+    return finish(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r, {}));
+  }
+  if (preset == "thesis" && mocap::is_bvh_path(clip.motion_file))
+    throw InvalidArgument(clip.motion_file + ": the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
+                                            "(its curves hold the raw AMC angles); use the default preset for BVH files");
   if (preset == "thesis") return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r));
   if (preset == "se3") {
     mocap::PoseCurveOptions po;
     po.length_scale = number_option(options, "lengthScale", mocap::cmu_meters_per_unit(clip.skeleton.units));
-    po.joints = joints_option(options, {});
+    if (mapped) return finish(mocap::mapped_pose_curve(clip.skeleton, clip.motion, r, *mapped, po.length_scale));
     return finish(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po));
   }
   throw InvalidArgument("unknown curve preset '" + preset + "' (default, thesis or se3)");
 }
 
 }  // namespace
+
+/// {name, units: {mass, length, angle}, bones: [names], parents: Int32Array, dofs: [[dof names]],
+///  metersPerUnit}
+val skeleton_to_js(const mocap::Skeleton& s) {
+  val out = val::object();
+  out.set("name", s.name);
+  val units = val::object();
+  units.set("mass", s.units.mass);
+  units.set("length", s.units.length);
+  units.set("angle", std::string(s.units.angle == mocap::AngleUnit::Degrees ? "deg" : "rad"));
+  out.set("units", units);
+  std::vector<std::string> names;
+  std::vector<int> parents;
+  val dofs = val::array();
+  for (size_t b = 0; b < s.bones.size(); ++b) {
+    names.push_back(s.bones[b].name);
+    parents.push_back(s.bones[b].parent);
+    std::vector<std::string> d;
+    for (const auto dof : s.bones[b].dofs) d.push_back(mocap::to_string(dof));
+    dofs.set(static_cast<unsigned>(b), string_array(d));
+  }
+  out.set("bones", string_array(names));
+  out.set("parents", to_int32_array(parents.data(), parents.size()));
+  out.set("dofs", dofs);
+  out.set("metersPerUnit", mocap::cmu_meters_per_unit(s.units));
+  return out;
+}
 
 EMSCRIPTEN_BINDINGS(lieshape_mocap) {
   emscripten::function("parseAsf", guarded<&parse_asf>);

@@ -46,7 +46,9 @@ class Writer {
     FrameRange r = o_.range;
     if (r.end < 0) r.end = m_.frames();
     if (r.start < 0 || r.end > m_.frames() || r.end <= r.start)
-      throw InvalidArgument("write_bvh: frame range is empty or outside the motion");
+      throw InvalidArgument("BVH export: frames " + std::to_string(r.start) + " to " + std::to_string(r.end) +
+                            " (zero-based, end exclusive) are not a non-empty range of the motion's " +
+                            std::to_string(m_.frames()) + " frames");
     double rate = o_.frame_rate > 0 ? o_.frame_rate : (m_.frame_rate > 0 ? m_.frame_rate : 120.0);
     position_.resize(sk_.bones.size());
     for (size_t k = 0; k < sk_.bones.size(); ++k)

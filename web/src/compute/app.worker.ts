@@ -2,7 +2,7 @@
 // keyed by the page's motion id) and stateless operations on curves. Methods are called by
 // name through web/src/compute/client.ts.
 import { createLieshape, type AlignOptions, type Curve, type Lieshape, LieshapeError } from 'lieshape';
-import { loadMocapClip, parseAsf, parseManifest, type MocapClip, type MotionCurveOptions } from 'lieshape/mocap.js';
+import { loadBvhClip, loadMocapClip, parseAsf, parseManifest, type MocapClip, type MotionCurveOptions } from 'lieshape/mocap.js';
 import { logSignature, lyndonWords, wittDimension, type LogSignatureOptions } from 'lieshape/signature.js';
 import { analyzeDistanceMatrix, featureDistanceMatrix, type AnalysisOptions } from 'lieshape/analysis.js';
 import { sineDiffeomorphism, syntheticCurve } from 'lieshape/synthetic.js';
@@ -42,6 +42,13 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     clips.set(id, c);
     return c.info;
   },
+  loadBvh(ls, id: number, name: string, text: string) {
+    clips.get(id)?.dispose();
+    clips.delete(id);
+    const c = loadBvhClip(ls, text, name);
+    clips.set(id, c);
+    return c.info;
+  },
   unload(_ls, id: number) {
     clips.get(id)?.dispose();
     clips.delete(id);
@@ -53,9 +60,12 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   curves(_ls, items: { id: number; start: number; end: number }[], options: MotionCurveOptions) {
     return items.map((it) => {
       try {
-        // Its duration for the resolution policy: CMU's AMC files are recorded at 120 Hz.
-        const c = clip(it.id).curve({ ...options, start: it.start, end: it.end });
-        return { ...c, seconds: (it.end - it.start - 1) / 120 };
+        // Its duration for the resolution policy: a BVH file states its frame rate; CMU's AMC
+        // files are recorded at 120 Hz.
+        const m = clip(it.id);
+        const c = m.curve({ ...options, start: it.start, end: it.end });
+        const rate = m.info.frameRate || 120;
+        return { ...c, seconds: (it.end - it.start - 1) / rate };
       } catch (e) {
         if (e instanceof LieshapeError) throw new LieshapeError(e.kind, `motion ${it.id}: ${e.message}`, e);
         throw e;

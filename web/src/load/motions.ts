@@ -1,5 +1,6 @@
-// The set of loaded motions: uploaded texts (ASF skeletons, AMC motions, manifests), pairing of
-// each AMC with its ASF (by subject prefix, "16_05.amc" -> "16.asf", overridable), per-motion
+// The set of loaded motions: uploaded texts (ASF skeletons, AMC motions, BVH files, manifests),
+// pairing of each AMC with its ASF (by subject prefix, "16_05.amc" -> "16.asf", overridable; a BVH
+// holds its own skeleton and its joints are mapped onto the CMU ones by the package), per-motion
 // label and frame range, and parsing in the compute worker. Emits 'change' on every update.
 import { type ComputeClient, describeError } from '../compute/client';
 
@@ -10,8 +11,10 @@ export interface SourceFile {
 
 export interface Motion {
   id: number;
-  /** The AMC file name, e.g. "16_05.amc". */
+  /** The AMC or BVH file name, e.g. "16_05.amc", "walk.bvh". */
   name: string;
+  /** A BVH file (its own skeleton; `asf` stays ''). */
+  bvh: boolean;
   label: string;
   /** Name of the ASF it is parsed with ('' when none is available). */
   asf: string;
@@ -56,7 +59,7 @@ const lower = (s: string) => s.toLowerCase();
 
 /** "16_05.amc" -> "16"; "synthetic_walk_01.amc" -> "synthetic". */
 export function subjectPrefix(amcName: string): string {
-  const stem = baseName(amcName).replace(/\.amc$/i, '');
+  const stem = baseName(amcName).replace(/\.(amc|bvh)$/i, '');
   const i = stem.indexOf('_');
   return i > 0 ? stem.slice(0, i) : stem;
 }
@@ -124,11 +127,11 @@ export class MotionStore extends EventTarget {
    */
   async addFiles(files: SourceFile[], options: { synthetic?: boolean } = {}): Promise<void> {
     const asfs = files.filter((f) => /\.asf$/i.test(f.name));
-    const amcs = files.filter((f) => /\.amc$/i.test(f.name));
+    const amcs = files.filter((f) => /\.(amc|bvh)$/i.test(f.name));
     const manifests = files.filter((f) => /\.(tsv|txt)$/i.test(f.name));
     for (const f of files)
       if (!asfs.includes(f) && !amcs.includes(f) && !manifests.includes(f))
-        this.problems.push({ file: f.name, message: `${f.name}: not an .asf, .amc or manifest (.tsv) file; ignored` });
+        this.problems.push({ file: f.name, message: `${f.name}: not an .asf, .amc, .bvh or manifest (.tsv) file; ignored` });
 
     for (const f of asfs) {
       this.asfTexts.set(f.name, f.text);
@@ -147,6 +150,7 @@ export class MotionStore extends EventTarget {
         m = {
           id: this.#nextId++,
           name: f.name,
+          bvh: /\.bvh$/i.test(f.name),
           label: subjectPrefix(f.name),
           asf: '',
           start: 0,
@@ -169,6 +173,7 @@ export class MotionStore extends EventTarget {
     }
     // Pair by subject prefix (unless the user chose the ASF); reparse when the ASF changed or was re-uploaded.
     for (const m of this.motions) {
+      if (m.bvh) continue;
       if (!m.asfChosen) {
         const asf = pairAsf(m.name, this.asfNames);
         if (asf !== m.asf) {
@@ -203,12 +208,13 @@ export class MotionStore extends EventTarget {
       }
       m.label = r.label;
       m.wantRange = { start: r.start, end: r.end, source: `${file}:${r.line}` };
+      touched.add(m);
+      order.push(m);
+      if (m.bvh) continue;  // asf '-': the BVH holds its skeleton
       const asf = baseName(r.asf);
       const hit = this.asfNames.find((a) => lower(a) === lower(asf));
       if (hit) m.asf = hit;
       else this.problems.push({ file, message: `${file}:${r.line}: skeleton ${asf} is not among the loaded ASF files` });
-      touched.add(m);
-      order.push(m);
     }
     // Manifest rows first, in manifest order; others after.
     const rest = this.motions.filter((m) => !order.includes(m));
@@ -229,13 +235,13 @@ export class MotionStore extends EventTarget {
     {
       const amc = this.#amcTexts.get(m.id);
       if (amc === undefined) return;
-      if (!m.asf) {
+      if (!m.bvh && !m.asf) {
         m.status = 'error';
         m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.name)}.asf or choose one`;
         this.#changed();
         return;
       }
-      if (this.asfErrors.has(m.asf)) {
+      if (!m.bvh && this.asfErrors.has(m.asf)) {
         m.status = 'error';
         m.error = `skeleton ${m.asf} could not be read: ${this.asfErrors.get(m.asf)}`;
         this.#changed();
@@ -247,8 +253,8 @@ export class MotionStore extends EventTarget {
         if (m.worker !== worker) void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
         m.worker = worker;
         const info = await this.#client.call<{ frames: number; skeleton: { bones: string[]; parents: Int32Array } }>(
-          'load',
-          [m.id, m.asf, this.asfTexts.get(m.asf)!, m.name, amc],
+          m.bvh ? 'loadBvh' : 'load',
+          m.bvh ? [m.id, m.name, amc] : [m.id, m.asf, this.asfTexts.get(m.asf)!, m.name, amc],
           { worker },
         );
         m.frames = info.frames;
@@ -282,7 +288,7 @@ export class MotionStore extends EventTarget {
   /** Changes the ASF a motion is parsed with, and reparses it. */
   async setAsf(id: number, asf: string): Promise<void> {
     const m = this.byId(id);
-    if (!m || m.asf === asf) return;
+    if (!m || m.bvh || m.asf === asf) return;
     m.asf = asf;
     m.asfChosen = true;
     await this.#parse([m]);

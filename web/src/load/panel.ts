@@ -72,9 +72,11 @@ export function mountLoadPanel(store: MotionStore): { loadSamples: () => Promise
       const label = el('input', { type: 'text', value: m.label, 'aria-label': `label of ${m.name}`, 'data-key': `label-${m.id}` });
       label.addEventListener('change', () => store.setLabel(m.id, label.value));
       const asf = el('select', { 'aria-label': `skeleton for ${m.name}`, 'data-key': `asf-${m.id}` });
-      if (!m.asf) asf.append(el('option', { value: '', text: '(none)' }));
-      for (const a of store.asfNames) asf.append(el('option', { value: a, text: a }));
+      if (m.bvh) asf.append(el('option', { value: '', text: '(in the BVH)' }));
+      else if (!m.asf) asf.append(el('option', { value: '', text: '(none)' }));
+      if (!m.bvh) for (const a of store.asfNames) asf.append(el('option', { value: a, text: a }));
       asf.value = m.asf;
+      asf.disabled = m.bvh;
       asf.addEventListener('change', () => void store.setAsf(m.id, asf.value));
       const start = el('input', { type: 'number', min: 0, step: 1, value: m.start, 'aria-label': `first frame of ${m.name}`, 'data-key': `start-${m.id}` });
       const end = el('input', { type: 'number', min: 2, step: 1, value: m.end, 'aria-label': `end frame (exclusive) of ${m.name}`, 'data-key': `end-${m.id}` });

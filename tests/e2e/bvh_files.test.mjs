@@ -1,0 +1,85 @@
+// Issue 12 item 4: BVH files dropped into the demo (no manifest, default settings) are loaded,
+// their joints mapped onto the CMU ones and compared. The files are made here from whole CMU
+// clips by `lieshape convert` in three conventions (CMU-BVH names, Mixamo names at 30 Hz, LAFAN1
+// names), so the demo sees skeletons it was not written for. The demo's matrix must equal the
+// native CLI's on the same files.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { computeAndWait, openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
+
+const CLIPS = ['16/16_05', '16/16_06', '16/16_35', '16/16_36', '35/35_22', '35/35_26'];
+const STYLES = [
+  ['cmu-bvh', []],
+  ['mixamo', ['--frame-step', '4']],
+  ['lafan1', []],
+];
+
+let app;
+let dir;
+before(async () => {
+  app = await startApp();
+  dir = mkdtempSync(join(tmpdir(), 'lieshape-bvh-e2e-'));
+});
+after(async () => {
+  await app?.close();
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
+
+test('whole CMU clips as BVH files of three skeleton conventions: dropped and compared as the CLI compares them', async (t) => {
+  const cmu = join(sharedDir, 'data/cmu/subjects');
+  const cli = join(repo, 'build/bin/lieshape');
+  const amcs = CLIPS.map((c) => join(cmu, `${c}.amc`));
+  if (!amcs.every(existsSync) || !existsSync(cli)) {
+    assert.ok(!requireData, `LIESHAPE_REQUIRE_DATA=1 but CMU clips or ${cli} are missing`);
+    t.skip('CMU data or the CLI not found');
+    return;
+  }
+  const files = CLIPS.map((c, k) => {
+    const [subject] = c.split('/');
+    const [names, flags] = STYLES[k % STYLES.length];
+    const out = join(dir, `${c.replace('/', '_').replace(/^\d\d_/, '')}_${names}.bvh`);
+    execFileSync(cli, ['convert', join(cmu, `${subject}/${subject}.asf`), join(cmu, `${c}.amc`), '--names', names, ...flags, '--out', out]);
+    return out;
+  });
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', files);
+  await waitForMotions(page, files.length, 120_000);
+  assert.equal(await page.textContent('#problems'), '');
+  assert.equal(await page.inputValue('#preset'), 'default');
+  const run = await computeAndWait(page, 600_000);
+  console.log(`# ${files.length} BVH files: ${run.text}`);
+  assert.match(run.text, new RegExp(`^Done: ${files.length} motions`), run.text);
+  const info = await page.evaluate(() => {
+    const wrap = document.querySelector('#heatmap-figure .heatmap-wrap');
+    const canvas = wrap.querySelector('canvas');
+    return { n: Number(wrap.dataset.n), failed: Number(canvas.dataset.failed) };
+  });
+  assert.deepEqual(info, { n: files.length, failed: 0 });
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const csv = readFileSync(await download.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
+  // The same files through the native CLI (a manifest of BVH rows, whole files).
+  const rows = files.map((f) => {
+    const frames = Number(/^Frames:\s*(\d+)/m.exec(readFileSync(f, 'utf8'))[1]);
+    return `clip\t${f}\t-\t0\t${frames}`;
+  });
+  writeFileSync(join(dir, 'bvh.tsv'), ['label\tamc\tasf\tstart\tend', ...rows].join('\n') + '\n');
+  const native = execFileSync(cli, ['distances', '--manifest', join(dir, 'bvh.tsv'), '--quiet'], { encoding: 'utf8' })
+    .trim().split('\n').map((l) => l.split(','));
+  assert.deepEqual(csv[0], native[0]);
+  let worst = 0;
+  for (let i = 1; i < csv.length; ++i)
+    for (let j = 1; j < csv.length; ++j) {
+      const a = Number(csv[i][j]), b = Number(native[i][j]);
+      worst = Math.max(worst, Math.abs(a - b) / Math.max(1, Math.abs(b)));
+    }
+  console.log(`# demo vs CLI on ${files.length} BVH files: max relative difference ${worst.toExponential(2)}`);
+  assert.ok(worst <= 1e-9, `demo and CLI differ by ${worst}`);
+  await screenshot(page, 'bvh-files-heatmap');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

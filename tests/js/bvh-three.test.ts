@@ -1,0 +1,141 @@
+// BVH through the package (loadBvhClip) against an independent, well-kept parser: three.js's
+// BVHLoader. Both read the same files -- the hand-written and exported seeds of
+// fuzz/synthetic_corpus/bvh and, when ../shared is there, CMU clips exported by the native CLI in
+// several variants -- and must give the same world joint positions and rotations to 1e-9 relative.
+// three.js keeps keyframes in Float32Array by default; the test switches its KeyframeTrack value
+// buffers to Float64Array so that the comparison is not limited by float32.
+import { execFileSync } from 'node:child_process';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { KeyframeTrack, Matrix3, Vector3 } from 'three';
+import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import { createLieshape, type Lieshape, LieshapeError, loadBvhClip, loadMocapClip } from '../../dist/index.js';
+import { repoRoot, requireCli, tempDir } from './helpers.js';
+
+const shared = process.env.LIESHAPE_SHARED_DIR ?? join(repoRoot, '../shared');
+const cmu = join(shared, 'data/cmu');
+const haveData = existsSync(join(cmu, 'subjects/16/16.asf'));
+if (!haveData && process.env.LIESHAPE_REQUIRE_DATA === '1') throw new Error(`LIESHAPE_REQUIRE_DATA=1 but ${cmu} is missing`);
+
+let ls: Lieshape;
+let tmp: ReturnType<typeof tempDir>;
+beforeAll(async () => {
+  ls = await createLieshape();
+  tmp = tempDir();
+});
+afterAll(() => tmp?.cleanup());
+
+interface Poses {
+  frames: number;
+  joints: number;
+  positions: Float64Array; // frames x joints x 3
+  rotations: Float64Array; // frames x joints x 9 (row-major)
+}
+
+function threePoses(text: string): Poses {
+  const proto = KeyframeTrack.prototype as unknown as { ValueBufferType: unknown };
+  const saved = proto.ValueBufferType;
+  proto.ValueBufferType = Float64Array;
+  try {
+    const { skeleton, clip } = new BVHLoader().parse(text);
+    const joints = skeleton.bones.filter((b) => b.name !== 'ENDSITE');
+    expect(clip.tracks.length).toBe(2 * joints.length);
+    const frames = clip.tracks[0]!.times.length;
+    const positions = new Float64Array(frames * joints.length * 3);
+    const rotations = new Float64Array(frames * joints.length * 9);
+    const p = new Vector3();
+    const m = new Matrix3();
+    for (let f = 0; f < frames; ++f) {
+      joints.forEach((b, k) => {
+        b.position.fromArray(clip.tracks[2 * k]!.values, 3 * f);
+        b.quaternion.fromArray(clip.tracks[2 * k + 1]!.values, 4 * f);
+      });
+      skeleton.bones[0]!.updateMatrixWorld(true);
+      joints.forEach((b, k) => {
+        p.setFromMatrixPosition(b.matrixWorld);
+        p.toArray(positions, (f * joints.length + k) * 3);
+        m.setFromMatrix4(b.matrixWorld).transpose(); // three's elements are column-major
+        rotations.set(m.elements, (f * joints.length + k) * 9);
+      });
+    }
+    return { frames, joints: joints.length, positions, rotations };
+  } finally {
+    proto.ValueBufferType = saved;
+  }
+}
+
+function lieshapePoses(text: string, file: string): Poses {
+  using clip = loadBvhClip(ls, text, file);
+  const names = clip.info.skeleton.bones;
+  const c = clip.curve({ preset: 'se3', joints: names, lengthScale: 1 });
+  return { frames: clip.frames, joints: names.length, positions: c.translations!, rotations: c.rotations };
+}
+
+function expectSamePoses(text: string, file: string): void {
+  const a = threePoses(text);
+  const b = lieshapePoses(text, file);
+  expect(b.frames).toBe(a.frames);
+  expect(b.joints).toBe(a.joints);
+  let scale = 0;
+  for (const v of a.positions) scale = Math.max(scale, Math.abs(v));
+  let pos = 0;
+  let rot = 0;
+  for (let i = 0; i < a.positions.length; ++i) pos = Math.max(pos, Math.abs(a.positions[i]! - b.positions[i]!));
+  for (let i = 0; i < a.rotations.length; ++i) rot = Math.max(rot, Math.abs(a.rotations[i]! - b.rotations[i]!));
+  expect(pos / Math.max(scale, 1e-300), `${file}: positions`).toBeLessThan(1e-9);
+  expect(rot, `${file}: rotations`).toBeLessThan(1e-9);
+}
+
+const seeds = join(repoRoot, 'fuzz/synthetic_corpus/bvh');
+
+describe('BVH: lieshape vs three.js BVHLoader', () => {
+  it.each(readdirSync(seeds).filter((f) => f.endsWith('.bvh')))('seed %s gives the same poses', (f) => {
+    expectSamePoses(readFileSync(join(seeds, f), 'utf8'), f);
+  });
+
+  it('a malformed BVH is a ParseError naming file, line and field, and the module stays usable', () => {
+    const good = readFileSync(join(seeds, 'two_joints.bvh'), 'utf8');
+    const bad = good.replace('CHANNELS 3 Xrotation', 'CHANNELS 2 Xrotation');
+    try {
+      loadBvhClip(ls, bad, 'bad.bvh');
+      expect.unreachable();
+    } catch (e) {
+      expect(e).toBeInstanceOf(LieshapeError);
+      expect((e as Error).message).toMatch(/^bad\.bvh:9: mixamorig:Left Leg CHANNELS: says 2 channels but lists 3/);
+    }
+    using clip = loadBvhClip(ls, good, 'two_joints.bvh');
+    expect(clip.info.frameRate).toBeCloseTo(25, 12);
+    expect(clip.jointPositions().length).toBe(2 * 2 * 6);
+  });
+});
+
+describe.skipIf(!haveData)('BVH: CMU clips exported by lieshape convert (../shared)', () => {
+  const asf = join(cmu, 'subjects/16/16.asf');
+  const amc = join(cmu, 'subjects/16/16_15.amc');
+  const variants: [string, string[]][] = [
+    ['asf names ZYX', []],
+    ['mixamo ZXY', ['--names', 'mixamo', '--order', 'ZXY']],
+    ['cmu-bvh YXZ, 6 channels, extra root, CRLF', ['--names', 'cmu-bvh', '--order', 'YXZ', '--six-channels', '--extra-root', 'Reference', '--crlf']],
+    ['30 Hz', ['--frame-step', '4']],
+  ];
+  it.each(variants)('%s: same poses as three.js, and the same curves as the AMC', (name, flags) => {
+    const out = join(tmp.dir, `${name.replace(/\W+/g, '_')}.bvh`);
+    execFileSync(requireCli(), ['convert', asf, amc, '--end', '400', ...flags, '--out', out]);
+    const text = readFileSync(out, 'utf8');
+    expectSamePoses(text, out);
+    // The default preset's curve of the thesis's 21 joints equals the AMC's (mapping by name).
+    using bvh = loadBvhClip(ls, text, out);
+    using ref = loadMocapClip(ls, readFileSync(asf, 'utf8'), asf, readFileSync(amc, 'utf8'), amc);
+    const step = flags.includes('--frame-step') ? 4 : 1;
+    const a = ref.curve({ joints: 'thesis', start: 0, end: 400 });
+    const b = bvh.curve({ joints: 'thesis' });
+    expect(b.factors).toBe(21);
+    let d = 0;
+    for (let s = 0; s < bvh.frames; ++s)
+      for (let i = 0; i < 21 * 9; ++i) d = Math.max(d, Math.abs(a.rotations[s * step * 21 * 9 + i]! - b.rotations[s * 21 * 9 + i]!));
+    expect(d).toBeLessThan(1e-9);
+    expect(bvh.jointMapping().joints.find((j) => j.canonical === 'ltibia')?.joint).toMatch(/ltibia|LeftLeg/);
+  });
+});
