@@ -30,6 +30,8 @@ void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOp
   if (set("--curves")) o.curves = study::parse_curve_kind(a.curves);
   o.pose_length_scale = a.pose_scale;
   if (set("--unit-length")) o.unit_length = a.unit_length;
+  if (set("--heading")) o.heading = mocap::parse_heading(a.heading);
+  if (set("--mirror")) o.mirror = a.mirror;
   if (!a.joint_map.empty()) o.joint_map = mocap::parse_joint_map(read_file(a.joint_map), a.joint_map);
   if (set("--joints")) {
     o.joints.clear();
@@ -100,6 +102,9 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   cmd.add_option("--out", a.out, "output CSV ('-' = stdout); with --shard, the part file")->capture_default_str();
   cmd.add_flag("--quiet", a.quiet, "no progress lines on stderr");
   cmd.add_flag("--unit-length", a.unit_length, "rescale each curve to unit SRVT length first");
+  cmd.add_option("--heading", a.heading, "global heading of the root: keep, initial (remove the first frame's) or per-frame");
+  cmd.add_flag("--mirror", a.mirror,
+               "mirror invariance: a pair's distance is the smaller of d(a, b) and d(a, mirrored b) (left <-> right)");
   cmd.add_option("--shard", a.shard,
                  "compute only shard I of N (I/N, cost-balanced) and write a part file for `lieshape merge`");
   cmd.add_option("--checkpoint", a.checkpoint,
@@ -137,10 +142,12 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
   // All clips at once: the joints a study uses can depend on every clip's skeleton.
   std::vector<double> seconds;
   std::vector<curve::DiscreteCurve> curves = study::build_curves(sources, job.options, &seconds);
+  const std::vector<curve::DiscreteCurve> mirrored =
+      job.options.mirror ? study::build_mirrored_curves(sources, job.options) : std::vector<curve::DiscreteCurve>{};
   sources.clear();
   sources.shrink_to_fit();
   for (const auto& c : curves) job.samples.push_back(c.size());
-  job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds);
+  job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds, mirrored);
   curves.clear();
   curves.shrink_to_fit();
   job.header.inputs_sha256 = inputs.hex();

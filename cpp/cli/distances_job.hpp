@@ -21,6 +21,8 @@ struct DistancesArgs {
   int level = 3, threads = 0;
   double pose_scale = 1.0;
   bool quiet = false, unit_length = false;
+  std::string heading;  ///< --heading (mocap::parse_heading)
+  bool mirror = false;  ///< --mirror
   AlignmentFlags flags;
   std::string shard;       ///< "I/N" or empty
   std::string checkpoint;  ///< folder or empty

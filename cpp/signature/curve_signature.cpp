@@ -12,6 +12,24 @@ namespace lieshape::signature {
 
 namespace {
 
+/// Time and lead-lag augmentation of the increments x (file comment of the header); dt = the
+/// time increment of each row.
+RowMatrix augment(const RowMatrix& x, const VectorXd& dt, const CurveSignatureOptions& options) {
+  RowMatrix out = x;
+  if (options.time_augmented) {
+    out.conservativeResize(x.rows(), x.cols() + 1);
+    out.col(x.cols()) = dt;
+  }
+  if (!options.lead_lag) return out;
+  const Eigen::Index d = out.cols();
+  RowMatrix ll = RowMatrix::Zero(2 * out.rows(), 2 * d);
+  for (Eigen::Index k = 0; k < out.rows(); ++k) {
+    ll.block(2 * k, 0, 1, d) = out.row(k);
+    ll.block(2 * k + 1, d, 1, d) = out.row(k);
+  }
+  return ll;
+}
+
 /// The increments of the signature path and the largest norm of its points (for rounding bounds).
 RowMatrix path_increments(const curve::DiscreteCurve& c, const CurveSignatureOptions& options,
                           double& point_scale) {
@@ -22,13 +40,15 @@ RowMatrix path_increments(const curve::DiscreteCurve& c, const CurveSignatureOpt
   options.metric.apply(c.group(), eta);
   if (options.input == LogSignatureInput::ThesisVelocityPoints) {
     point_scale = eta.rowwise().norm().maxCoeff();
-    if (eta.rows() < 2) return RowMatrix(0, eta.cols());
-    return eta.bottomRows(eta.rows() - 1) - eta.topRows(eta.rows() - 1);
+    if (eta.rows() < 2) return augment(RowMatrix(0, eta.cols()), VectorXd(0), options);
+    const Eigen::Index rows = eta.rows() - 1;
+    return augment(eta.bottomRows(rows) - eta.topRows(rows), VectorXd::Constant(rows, 1.0 / double(rows)),
+                   options);
   }
   const VectorXd& s = c.grid();
   for (Eigen::Index k = 0; k < eta.rows(); ++k) eta.row(k) *= s[k + 1] - s[k];  // (4.12)-(4.13)
   point_scale = 0.0;  // the path starts at 0; its points are bounded by its length
-  return eta;
+  return augment(eta, s.tail(s.size() - 1) - s.head(s.size() - 1), options);
 }
 
 }  // namespace
@@ -40,7 +60,7 @@ RowMatrix curve_path_increments(const curve::DiscreteCurve& c, const CurveSignat
 
 TruncatedTensor curve_signature(const curve::DiscreteCurve& c, const CurveSignatureOptions& options) {
   // Check the size of the algebra before computing anything.
-  const TensorShape shape(c.group().dim(), options.level);
+  const TensorShape shape(options.path_dim(c.group()), options.level);
   return increments_signature(curve_path_increments(c, options), shape.dim(), options.level);
 }
 
@@ -58,7 +78,7 @@ VectorXd checked_log_signature(const curve::DiscreteCurve& c, const CurveSignatu
                                   const std::string& what) {
   double point_scale = 0.0;
   const RowMatrix inc = path_increments(c, options, point_scale);
-  const VectorXd ls = log_signature_of_signature(increments_signature(inc, c.group().dim(), options.level));
+  const VectorXd ls = log_signature_of_signature(increments_signature(inc, options.path_dim(c.group()), options.level));
   const double length = inc.rowwise().norm().sum() + point_scale;
   const double norm = ls.norm();
   const double noise = 1e-12 * std::max(length, std::pow(length, options.level));

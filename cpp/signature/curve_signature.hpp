@@ -13,6 +13,12 @@
 ///  - The algebra coordinates are vee coordinates, factor-major (product_group.hpp); with
 ///    `metric.rotation_weight` = w the rotational coordinates are multiplied by sqrt(w) first
 ///    (algebra_metric.hpp; w = 2 is the Frobenius weighting of SE(3), 2.45). Default w = 1.
+///  - Augmentations, applied to those increments x_k (rows) in this order: `time_augmented`
+///    appends the coordinate t with increment s_{k+1} - s_k (Increments) or 1/(rows) (thesis
+///    mode), so the path never retraces itself and its length in time enters the signature;
+///    `lead_lag` replaces each step x_k by the two steps (x_k, 0) and (0, x_k) in R^{2 dim}
+///    (lead and lag copies; its level-2 terms carry the quadratic variation). The path dimension
+///    is dim, +1 with time, times 2 with lead-lag (the time coordinate is then doubled too).
 ///  - d_sig*(c1, c2) = || a/|a| - b/|b| ||_2 with a, b the Lyndon log-signatures (4.28); it is
 ///    undefined (InvalidArgument) when a log-signature is zero up to rounding (a constant curve,
 ///    or in the thesis mode a curve with constant velocity): |LS| <= 1e-12 max(l, l^L), l the
@@ -33,6 +39,12 @@ struct CurveSignatureOptions {
   int level = 3;
   LogSignatureInput input = LogSignatureInput::Increments;
   lie::AlgebraMetric metric = lie::AlgebraMetric::euclidean();
+  bool time_augmented = false;
+  bool lead_lag = false;
+  /// Dimension of the signature path for a curve in `group` (see the file comment).
+  int path_dim(const lie::ProductGroup& group) const {
+    return (group.dim() + (time_augmented ? 1 : 0)) * (lead_lag ? 2 : 1);
+  }
 };
 
 /// The increments of the R^{dim} path whose signature represents the curve (see file comment).

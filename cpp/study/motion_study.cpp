@@ -6,6 +6,8 @@
 #include "analysis/feature_distance_matrix.hpp"
 #include "core/error.hpp"
 #include "core/error_context.hpp"
+#include "curve/factor_weights.hpp"
+#include "mocap/mirror.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/clip_source.hpp"
@@ -76,8 +78,33 @@ std::string clip_context(const MotionSource& m) {
   return "clip " + escape(m.name.empty() ? m.amc_file : m.name) + " (" + escape(m.amc_file, 200) + ", " + frames + ")";
 }
 
-std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
-                                               const StudyOptions& options, std::vector<double>* seconds) {
+namespace {
+
+// Heading, per-joint weights, mirror and unit length on a built curve whose factors are `joints`.
+curve::DiscreteCurve finish_curve(curve::DiscreteCurve c, const std::vector<std::string>& joints,
+                                  const StudyOptions& options, bool mirrored) {
+  if (options.heading != mocap::Heading::Keep) {
+    if (options.curves == CurveKind::ThesisSlots)
+      throw InvalidArgument("heading removal applies to rotation and pose curves, not to the thesis's slots");
+    const auto root = std::find(joints.begin(), joints.end(), "root");
+    if (root != joints.end()) c = mocap::remove_heading(c, static_cast<int>(root - joints.begin()), options.heading);
+  }
+  if (!options.joint_weights.empty()) {
+    VectorXd w = VectorXd::Ones(static_cast<Eigen::Index>(joints.size()));
+    for (const auto& [name, weight] : options.joint_weights) {
+      const auto it = std::find(joints.begin(), joints.end(), name);
+      if (it == joints.end()) throw InvalidArgument("joint weight for '" + name + "', which is not a joint of the curve");
+      w[it - joints.begin()] = weight;
+    }
+    c = curve::weight_factors(c, w);
+  }
+  if (mirrored) c = mocap::mirror_curve(c, mocap::mirror_partners(joints));
+  if (options.unit_length) c = srvt::unit_length_curve(c, options.dp.srvt);
+  return c;
+}
+
+std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions, const StudyOptions& options,
+                                        bool mirrored, std::vector<double>* seconds) {
   std::map<std::string, mocap::Skeleton> asf_skeletons;  // by ASF file name
   std::vector<mocap::SkeletonMotion> clips;
   clips.reserve(motions.size());
@@ -110,13 +137,18 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
     with_context(clip_context(m), [&] {
       const mocap::FrameRange range = m.range.start == 0 && m.range.end == 0 ? mocap::all_frames(motion) : m.range;
       mocap::check_frame_range(range, motion.frames(), "frames");
+      std::vector<std::string> factors;  // the joint of each factor of the curve
       if (options.curves == CurveKind::ThesisSlots) {
         if (mocap::is_bvh_path(m.amc_file))
           throw InvalidArgument(std::string("the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
                                              "(its curves hold the raw AMC angles); use --preset default for BVH files"));
         curves.push_back(mocap::thesis_rotation_curve(skeleton, motion, range));
+        factors = {""};
+        for (const std::string& j : mocap::thesis_joint_names()) factors.push_back(j);
+        factors.push_back("");
       } else if (joints.empty()) {
         const std::vector<std::string> own = mocap::default_curve_joints(skeleton);
+        factors = own;
         if (i == 0) all_joints = own;
         else if (own != all_joints)
           throw InvalidArgument("every joint of the skeleton (--joints all) needs one shared skeleton, but its "
@@ -132,6 +164,7 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
           curves.push_back(mocap::joint_pose_curve(skeleton, motion, range, po));
         }
       } else {
+        factors = joints;
         const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, m.amc_file);
         const mocap::MappedJoints mapped = mocap::resolve_mapped_joints(skeleton, mapping, joints, m.amc_file);
         if (options.curves == CurveKind::JointRotations)
@@ -139,7 +172,7 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
         else
           curves.push_back(mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale));
       }
-      if (options.unit_length) curves.back() = srvt::unit_length_curve(curves.back(), options.dp.srvt);
+      curves.back() = finish_curve(std::move(curves.back()), factors, options, mirrored);
       if (seconds) {
         const double fps = m.frames_per_second > 0.0 ? m.frames_per_second
                            : motion.frame_rate > 0.0 ? motion.frame_rate
@@ -152,6 +185,18 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
   return curves;
 }
 
+}  // namespace
+
+std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
+                                               const StudyOptions& options, std::vector<double>* seconds) {
+  return build(motions, options, false, seconds);
+}
+
+std::vector<curve::DiscreteCurve> build_mirrored_curves(const std::vector<MotionSource>& motions,
+                                                        const StudyOptions& options) {
+  return build(motions, options, true, nullptr);
+}
+
 namespace {
 std::string curve_name(const std::vector<std::string>& names, size_t i) {
   return i < names.size() ? "clip " + escape(names[i]) : "curve " + std::to_string(i + 1);
@@ -159,15 +204,23 @@ std::string curve_name(const std::vector<std::string>& names, size_t i) {
 }  // namespace
 
 StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
-                       const std::vector<std::string>& names, const std::vector<double>& seconds)
+                       const std::vector<std::string>& names, const std::vector<double>& seconds,
+                       const std::vector<curve::DiscreteCurve>& mirrored)
     : n_(static_cast<int>(curves.size())), options_(options), names_(names) {
+  if (options.mirror && mirrored.size() != curves.size())
+    throw DimensionMismatch("mirror invariance needs the mirrored curve of every clip (" +
+                            std::to_string(mirrored.size()) + " for " + std::to_string(curves.size()) + " clips)");
+  // Curves 0..n-1, then (mirror) their mirrors n..2n-1.
+  const auto each = [&](auto&& f) {
+    for (size_t k = 0; k < curves.size(); ++k) f(curves[k], k);
+    if (options.mirror)
+      for (size_t k = 0; k < mirrored.size(); ++k) f(mirrored[k], k);
+  };
   if (options.method == Method::LogSignature) {
     std::vector<VectorXd> features;
-    features.reserve(curves.size());
-    for (size_t i = 0; i < curves.size(); ++i)
-      features.push_back(with_context(curve_name(names, i), [&] {
-        return signature::curve_log_signature(curves[i], options.logsig);
-      }));
+    each([&](const curve::DiscreteCurve& c, size_t k) {
+      features.push_back(with_context(curve_name(names, k), [&] { return signature::curve_log_signature(c, options.logsig); }));
+    });
     unit_features_ = analysis::normalized_features(features);
     return;
   }
@@ -177,25 +230,43 @@ StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const St
     throw DimensionMismatch(std::to_string(seconds.size()) + " durations for " + std::to_string(curves.size()) +
                             " curves");
   options.dp.resolution.validate();
-  prepared_.reserve(curves.size());
-  for (size_t k = 0; k < curves.size(); ++k)
+  each([&](const curve::DiscreteCurve& c, size_t k) {
     prepared_.push_back(with_context(curve_name(names, k), [&] {
-      return align::prepare_curve(curves[k], options.dp.srvt, seconds.empty() ? 0.0 : seconds[k]);
+      return align::prepare_curve(c, options.dp.srvt, seconds.empty() ? 0.0 : seconds[k]);
     }));
+  });
+}
+
+double StudyPairs::between(int a, int b) const {
+  if (options_.method == Method::LogSignature)
+    return analysis::unit_feature_distance(unit_features_[static_cast<size_t>(a)], unit_features_[static_cast<size_t>(b)]);
+  if (options_.first_curve_by_name && names_[static_cast<size_t>(b % n_)] < names_[static_cast<size_t>(a % n_)])
+    std::swap(a, b);
+  return align::align_prepared(prepared_[static_cast<size_t>(a)], prepared_[static_cast<size_t>(b)], options_.dp).distance;
 }
 
 double StudyPairs::operator()(int i, int j) const {
-  if (options_.method == Method::LogSignature)
-    return analysis::unit_feature_distance(unit_features_[static_cast<size_t>(i)], unit_features_[static_cast<size_t>(j)]);
-  if (options_.first_curve_by_name && names_[static_cast<size_t>(j)] < names_[static_cast<size_t>(i)]) std::swap(i, j);
-  return align::align_prepared(prepared_[static_cast<size_t>(i)], prepared_[static_cast<size_t>(j)], options_.dp).distance;
+  // Mirror invariance: min(d(a, b), d(a, mirror b)); d(a, mirror b) = d(mirror a, b) since the
+  // mirror is an isometry of the SRVT norms and of the log-signature coordinates.
+  return options_.mirror ? std::min(between(i, j), between(i, n_ + j)) : between(i, j);
 }
 
 RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
                           const analysis::DistanceMatrixOptions& matrix, const std::vector<std::string>& names,
-                          const std::vector<double>& seconds) {
-  const StudyPairs pairs(curves, options, names, seconds);
+                          const std::vector<double>& seconds, const std::vector<curve::DiscreteCurve>& mirrored) {
+  const StudyPairs pairs(curves, options, names, seconds, mirrored);
   return analysis::distance_matrix(pairs.size(), [&pairs](int i, int j) { return pairs(i, j); }, matrix);
+}
+
+RowMatrix motion_distance_matrix(const std::vector<MotionSource>& motions, const StudyOptions& options,
+                                 const analysis::DistanceMatrixOptions& matrix) {
+  std::vector<std::string> names;
+  for (const auto& m : motions) names.push_back(m.name);
+  std::vector<double> seconds;
+  const std::vector<curve::DiscreteCurve> curves = build_curves(motions, options, &seconds);
+  const std::vector<curve::DiscreteCurve> mirrored =
+      options.mirror ? build_mirrored_curves(motions, options) : std::vector<curve::DiscreteCurve>{};
+  return distance_matrix(curves, options, matrix, names, seconds, mirrored);
 }
 
 }  // namespace lieshape::study

@@ -20,6 +20,7 @@
 ///    0.796 / 0.950; the squared-L2 energy gives 0.890 / 0.939, all joints without unit length
 ///    0.717, SE(3) world poses 0.493.
 #include <atomic>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "analysis/distance_matrix.hpp"
 #include "curve/discrete_curve.hpp"
 #include "mocap/joint_mapping.hpp"
+#include "mocap/heading.hpp"
 #include "mocap/motion_curve.hpp"
 #include "signature/curve_signature.hpp"
 
@@ -66,6 +68,15 @@ struct StudyOptions {
   /// the clip whose name sorts first (std::string <) is the first curve -- what the thesis's code
   /// did (`if key_1 <= key_2` over AMC file names in multiprocess_reparameterization.py).
   bool first_curve_by_name = false;
+  /// Global heading (mocap/heading.hpp) of JointRotations / JointPoses curves with the root among
+  /// their joints; Keep for ThesisSlots (anything else is rejected there).
+  mocap::Heading heading = mocap::Heading::Keep;
+  /// Mirror invariance (mocap/mirror.hpp): the distance of a pair is the smaller of d(a, b) and
+  /// d(a, mirror(b)). The joints must come in left/right pairs.
+  bool mirror = false;
+  /// Per-joint weights by joint name (curve/factor_weights.hpp), applied before unit_length;
+  /// joints not listed keep weight 1. A name that is not a factor of the curve is an error.
+  std::map<std::string, double> joint_weights;
 };
 
 /// The named preset ("thesis" or "default") for a method; throws InvalidArgument otherwise.
@@ -103,12 +114,14 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
 /// (DP: align::prepare_curve; log-signature: the normalised log-signature). `pair(i, j)` for
 /// i < j is the value distance_matrix() puts at (i, j), bit for bit; it is safe to call from
 /// several threads. `names` (one per curve) is needed only with first_curve_by_name; `seconds`
-/// (one per curve, from build_curves; empty = unknown) goes to the resolution policy. It keeps
-/// its own copies of what it needs (the curves may go after construction).
+/// (one per curve, from build_curves; empty = unknown) goes to the resolution policy; `mirrored`
+/// (build_mirrored_curves of the same clips) is needed only with options.mirror. It keeps its
+/// own copies of what it needs (the curves may go after construction).
 class StudyPairs {
  public:
   StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
-             const std::vector<std::string>& names = {}, const std::vector<double>& seconds = {});
+             const std::vector<std::string>& names = {}, const std::vector<double>& seconds = {},
+             const std::vector<curve::DiscreteCurve>& mirrored = {});
   int size() const { return n_; }
   double operator()(int i, int j) const;
 
@@ -116,15 +129,26 @@ class StudyPairs {
   int n_ = 0;
   StudyOptions options_;
   std::vector<std::string> names_;
-  std::vector<align::PreparedCurve> prepared_;  // DP
-  std::vector<VectorXd> unit_features_;         // log-signature
+  std::vector<align::PreparedCurve> prepared_;  // DP; with mirror, the mirrors follow at n..2n-1
+  std::vector<VectorXd> unit_features_;         // log-signature; likewise
+  double between(int a, int b) const;           // indices into prepared_ / unit_features_
 };
+
+/// The curves of the mirrored clips (mocap/mirror.hpp), built like build_curves.
+std::vector<curve::DiscreteCurve> build_mirrored_curves(const std::vector<MotionSource>& motions,
+                                                        const StudyOptions& options);
 
 /// The distance matrix of the curves under `options` (DP: each curve prepared once, then
 /// align::align_prepared per pair at the resolution policy's common sample count; log-signature:
-/// one log-signature per curve, then (4.28)). `names` and `seconds` as for StudyPairs.
+/// one log-signature per curve, then (4.28)). `names`, `seconds` and `mirrored` as for StudyPairs.
 RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
                           const analysis::DistanceMatrixOptions& matrix = {},
-                          const std::vector<std::string>& names = {}, const std::vector<double>& seconds = {});
+                          const std::vector<std::string>& names = {}, const std::vector<double>& seconds = {},
+                          const std::vector<curve::DiscreteCurve>& mirrored = {});
+
+/// build_curves (and build_mirrored_curves when options.mirror) then distance_matrix, with the
+/// motions' names and durations.
+RowMatrix motion_distance_matrix(const std::vector<MotionSource>& motions, const StudyOptions& options,
+                                 const analysis::DistanceMatrixOptions& matrix = {});
 
 }  // namespace lieshape::study

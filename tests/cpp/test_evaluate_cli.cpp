@@ -1,0 +1,63 @@
+// `lieshape evaluate` end to end on a tiny manifest (8 short windows of 4 CMU subjects, 3
+// candidates; a few seconds): the report has every candidate's row, the choices and the nested
+// table; bad input gets a clear error.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_runner.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+using lieshape::testutil::run_cli;
+
+namespace {
+
+fs::path write_manifest(const std::string& name, const std::string& rows) {
+  const fs::path dir = fs::temp_directory_path() / ("lieshape_evaluate_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path cmu = fs::relative(fs::path(LIESHAPE_SHARED_DIR) / "data/cmu", dir);
+  std::ofstream out(dir / name);
+  out << "label\tamc\tasf\tstart\tend\n";
+  std::string r = rows;
+  for (size_t p; (p = r.find("CMU/")) != std::string::npos;) r.replace(p, 4, cmu.string() + "/");
+  out << r;
+  return dir / name;
+}
+
+}  // namespace
+
+TEST(EvaluateCli, TinyManifestReport) {
+  LIESHAPE_SHARED_FILE(asf, "data/cmu/subjects/16/16.asf");
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  const fs::path m = write_manifest("tiny.tsv",
+                                    "Walk\tCMU/subjects/16/16_16.amc\tCMU/subjects/16/16.asf\t0\t40\n"
+                                    "Run\tCMU/subjects/16/16_45.amc\tCMU/subjects/16/16.asf\t0\t40\n"
+                                    "Jump\tCMU/subjects/16/16_05.amc\tCMU/subjects/16/16.asf\t120\t160\n"
+                                    "Walk\tCMU/subjects/35/35_12.amc\tCMU/subjects/35/35.asf\t0\t40\n"
+                                    "Run\tCMU/subjects/35/35_26.amc\tCMU/subjects/35/35.asf\t0\t40\n"
+                                    "Jump\tCMU/subjects/13/13_11.amc\tCMU/subjects/13/13.asf\t220\t260\n"
+                                    "Jump\tCMU/subjects/13/13_13.amc\tCMU/subjects/13/13.asf\t190\t230\n"
+                                    "Run\tCMU/subjects/02/02_03.amc\tCMU/subjects/02/02.asf\t0\t40\n");
+  const auto r = run_cli("evaluate --manifest " + m.string() +
+                         " --candidates dp:default,dp:default+heading,logsig:default --pca 2 --threads 1 --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("8 clips of 4 subjects (16, 35, 13, 02)"), std::string::npos) << r.out;
+  for (const char* row : {"| dp:default |", "| dp:default+heading |", "| logsig:default |", "Nested selection",
+                          "Chosen by the protocol", "| 02 | 1 |"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
+}
+
+TEST(EvaluateCli, BadInputGetsClearErrors) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(asf, "data/cmu/subjects/16/16.asf");
+  const fs::path m = write_manifest("one.tsv", "Walk\tCMU/subjects/16/16_16.amc\tCMU/subjects/16/16.asf\t0\t40\n"
+                                               "Run\tCMU/subjects/16/16_45.amc\tCMU/subjects/16/16.asf\t0\t40\n");
+  auto r = run_cli("evaluate --manifest " + m.string() + " --candidates dp:nonsense");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("unknown candidate or group 'dp:nonsense'"), std::string::npos) << r.out;
+  r = run_cli("evaluate --manifest " + m.string() + " --candidates logsig:default --quiet");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("at least two subjects"), std::string::npos) << r.out;
+}

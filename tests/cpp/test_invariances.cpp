@@ -1,0 +1,197 @@
+// Invariances a user expects of the motion-study distances (issue 11, item 2), each checked on a
+// transformed copy of a real CMU clip built from its text (tests/cpp/amc_transforms.hpp): the
+// clip is compared with its copy and with another clip of the same class (the scale of a real
+// difference). Each invariance is an option (or a property of the curves) and each test also
+// checks that the copy is NOT close without it, so the test can fail.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "amc_transforms.hpp"
+#include "mocap/asf_parser.hpp"
+#include "study/motion_study.hpp"
+#include "test_support.hpp"
+
+using namespace lieshape;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The frames [start, end) of an AMC, renumbered from 1.
+testutil::AmcText window(const std::string& text, int start, int end) {
+  testutil::AmcText amc = testutil::read_amc_text(text);
+  amc.frames = {amc.frames.begin() + start, amc.frames.begin() + end};
+  return amc;
+}
+
+struct Clips {
+  std::string asf;
+  testutil::AmcText clip, other;  // 16_05 [90, 220) and 16_06 [200, 330), both Forward Jump
+  mocap::Skeleton skeleton;
+};
+
+bool load(Clips& c) {
+  const std::string dir = std::string(LIESHAPE_SHARED_DIR) + "/data/cmu/subjects/16/";
+  if (!std::filesystem::exists(dir + "16_05.amc")) return false;
+  c.asf = slurp(dir + "16.asf");
+  c.clip = window(slurp(dir + "16_05.amc"), 90, 220);
+  c.other = window(slurp(dir + "16_06.amc"), 200, 330);
+  c.skeleton = mocap::parse_asf(c.asf, "16.asf");
+  return true;
+}
+
+study::MotionSource source(const std::string& name, const std::string& asf, const testutil::AmcText& amc) {
+  return {name, "Forward Jump", "16.asf", asf, name, testutil::write_amc_text(amc),
+          {0, static_cast<int>(amc.frames.size())}};
+}
+
+// D(clip, copy) / D(clip, other clip).
+double relative_distance(const Clips& c, const study::MotionSource& copy, const study::StudyOptions& o) {
+  const std::vector<study::MotionSource> s = {source("16_05.amc", c.asf, c.clip), copy,
+                                              source("16_06.amc", c.asf, c.other)};
+  const RowMatrix D = study::motion_distance_matrix(s, o);
+  EXPECT_GT(D(0, 2), 0.0);
+  return D(0, 1) / D(0, 2);
+}
+
+#define LOAD_CLIPS(c)                                                                        \
+  Clips c;                                                                                   \
+  if (!load(c)) {                                                                            \
+    if (testutil::data_required()) FAIL() << "CMU subject 16 missing (LIESHAPE_REQUIRE_DATA=1)"; \
+    GTEST_SKIP() << "CMU subject 16 not found under " LIESHAPE_SHARED_DIR;                   \
+  }
+
+}  // namespace
+
+TEST(Invariances, HeadingAnyYawWithTheOption) {
+  LOAD_CLIPS(c);
+  for (const char* method : {"dp", "logsig"}) {
+    study::StudyOptions o = study::preset("default", study::parse_method(method));
+    for (double yaw : {0.3, 1.7, -2.9, M_PI}) {
+      const study::MotionSource turned = source("turned.amc", c.asf, testutil::turn_root(c.clip, yaw));
+      o.heading = mocap::Heading::Keep;
+      const double without = relative_distance(c, turned, o);
+      o.heading = mocap::Heading::RemoveInitial;
+      const double with = relative_distance(c, turned, o);
+      o.heading = mocap::Heading::RemovePerFrame;
+      const double per_frame = relative_distance(c, turned, o);
+      std::printf("%s yaw %.2f: relative distance to the turned copy %.3g without, %.3g initial, %.3g per-frame\n",
+                  method, yaw, without, with, per_frame);
+      EXPECT_LE(with, 1e-9) << method << " yaw " << yaw;
+      EXPECT_LE(per_frame, 1e-9) << method << " yaw " << yaw;
+      EXPECT_GT(without, 1e-2) << method << " yaw " << yaw << ": the root's heading should matter without the option";
+    }
+  }
+}
+
+TEST(Invariances, HeadingOfSe3PosesWithTheOption) {
+  LOAD_CLIPS(c);
+  study::StudyOptions o = study::preset("default", study::Method::Dp);
+  o.curves = study::CurveKind::JointPoses;
+  o.pose_length_scale = 0.0254 / 0.45;
+  const study::MotionSource turned = source("turned.amc", c.asf, testutil::turn_root(c.clip, 2.2));
+  const double without = relative_distance(c, turned, o);
+  o.heading = mocap::Heading::RemoveInitial;
+  const double with = relative_distance(c, turned, o);
+  std::printf("SE(3) poses: relative distance to the turned copy %.3g without, %.3g with heading removal\n",
+              without, with);
+  EXPECT_LE(with, 1e-9);
+  EXPECT_GT(without, 1e-2);
+}
+
+TEST(Invariances, MirrorWithTheOption) {
+  LOAD_CLIPS(c);
+  const testutil::AmcText mirrored = testutil::mirror_amc(c.clip, c.skeleton);
+  // The reflection formula of mirror.hpp against the mirrored file itself.
+  {
+    study::StudyOptions o = study::preset("default", study::Method::Dp);
+    const auto a = study::build_mirrored_curves({source("16_05.amc", c.asf, c.clip)}, o);
+    const auto b = study::build_curves({source("mirror.amc", c.asf, mirrored)}, o);
+    double worst = 0.0;
+    for (int k = 0; k < a[0].size(); ++k)
+      for (int i = 0; i < a[0].group().factors; ++i)
+        worst = std::max(worst, (a[0].point(k).rotation(i) - b[0].point(k).rotation(i)).cwiseAbs().maxCoeff());
+    EXPECT_LE(worst, 1e-9) << "mirror_curve of the clip differs from the curve of the mirrored AMC";
+  }
+  for (const char* method : {"dp", "logsig"}) {
+    study::StudyOptions o = study::preset("default", study::parse_method(method));
+    o.heading = mocap::Heading::RemoveInitial;
+    const study::MotionSource copy = source("mirror.amc", c.asf, mirrored);
+    const double without = relative_distance(c, copy, o);
+    o.mirror = true;
+    const double with = relative_distance(c, copy, o);
+    std::printf("%s: relative distance to the mirrored copy %.3g without, %.3g with the mirror option\n", method,
+                without, with);
+    EXPECT_LE(with, 1e-9) << method;
+    EXPECT_GT(without, 1e-2) << method;
+  }
+  // A joint list with one side only cannot be mirrored.
+  study::StudyOptions o = study::preset("default", study::Method::Dp);
+  o.mirror = true;
+  o.joints = {"root", "lfemur"};
+  try {
+    study::motion_distance_matrix({source("16_05.amc", c.asf, c.clip), source("16_06.amc", c.asf, c.other)}, o);
+    ADD_FAILURE() << "expected an error for lfemur without rfemur";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("rfemur"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Invariances, SubjectSizeOfRotationCurves) {
+  LOAD_CLIPS(c);
+  const std::string big = testutil::scale_asf_lengths(c.asf, 1.37);
+  ASSERT_NE(big, c.asf);
+  const study::MotionSource copy{"big.amc", "Forward Jump", "big.asf", big, "big.amc", testutil::write_amc_text(c.clip),
+                                 {0, static_cast<int>(c.clip.frames.size())}};
+  for (const char* method : {"dp", "logsig"}) {
+    const study::StudyOptions o = study::preset("default", study::parse_method(method));
+    const double d = relative_distance(c, copy, o);
+    std::printf("%s: relative distance to the copy with bone lengths x1.37: %.3g\n", method, d);
+    EXPECT_LE(d, 1e-12) << method;
+  }
+  // World poses do depend on the size (so the test above could fail).
+  study::StudyOptions poses = study::preset("default", study::Method::Dp);
+  poses.curves = study::CurveKind::JointPoses;
+  poses.pose_length_scale = 0.0254 / 0.45;
+  poses.unit_length = false;
+  EXPECT_GT(relative_distance(c, copy, poses), 1e-2);
+}
+
+TEST(Invariances, SpeedByTheDpAlignment) {
+  LOAD_CLIPS(c);
+  const int n = static_cast<int>(c.clip.frames.size());  // 130
+  const study::StudyOptions o = study::preset("default", study::Method::Dp);
+  // 2x the frame rate: the same motion, every frame kept and one interpolated between each pair.
+  const double d2 = relative_distance(c, source("resampled.amc", c.asf, testutil::resample_amc(c.clip, 2 * n - 1)), o);
+  // 0.5x: every other frame. Measured 0.45 of the distance to the other jump: the frame-to-frame
+  // jitter of the 120 Hz recording is part of its SRVT and is lost at half the rate (the DP
+  // aligns speed, not sampling noise) -- so the copy is only nearer to the clip than another clip
+  // of its class is.
+  const double d05 = relative_distance(c, source("resampled.amc", c.asf, testutil::resample_amc(c.clip, (n + 1) / 2)), o);
+  std::printf("DP: relative distance to the clip at 2x the frame rate %.3g, at 0.5x %.3g\n", d2, d05);
+  EXPECT_LE(d2, 1e-3);
+  EXPECT_LT(d05, 0.6);
+  // A non-uniform change of speed: the first half at half speed (2x the frames), the second at
+  // double speed (every other frame). The unaligned d_P* sees it; the DP removes most of it.
+  testutil::AmcText first = c.clip, second = c.clip;
+  first.frames = {c.clip.frames.begin(), c.clip.frames.begin() + n / 2 + 1};
+  second.frames = {c.clip.frames.begin() + n / 2, c.clip.frames.end()};
+  testutil::AmcText warped = testutil::resample_amc(first, n + 1);
+  const testutil::AmcText fast = testutil::resample_amc(second, n / 4 + 1);
+  warped.frames.insert(warped.frames.end(), fast.frames.begin() + 1, fast.frames.end());
+  const study::MotionSource copy = source("warped.amc", c.asf, warped);
+  const auto curves = study::build_curves({source("16_05.amc", c.asf, c.clip), copy}, o);
+  const align::Alignment a = align::align_dp(curves[0], curves[1], o.dp);
+  std::printf("DP on a non-uniform speed change: d = %.4f aligned, %.4f unaligned (d_P*)\n", a.distance,
+              a.unaligned_distance);
+  EXPECT_LE(a.distance, 0.2 * a.unaligned_distance);
+  EXPECT_LT(relative_distance(c, copy, o), 0.5);
+}
