@@ -34,7 +34,7 @@ curve::DiscreteCurve mirror_curve(const curve::DiscreteCurve& c, const std::vect
   if (static_cast<int>(partners.size()) != g.factors)
     throw DimensionMismatch("mirror: " + std::to_string(partners.size()) + " partners for a curve with " +
                             std::to_string(g.factors) + " factors");
-  const Matrix3 P = Eigen::Vector3d(-1.0, 1.0, 1.0).asDiagonal();
+  const Eigen::Matrix3d P = Eigen::Vector3d(-1.0, 1.0, 1.0).asDiagonal();
   std::vector<lie::ProductElement> points;
   points.reserve(static_cast<size_t>(c.size()));
   for (const lie::ProductElement& x : c.points()) {
