@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "cli_runner.hpp"
 #include "test_support.hpp"
@@ -60,4 +62,47 @@ TEST(EvaluateCli, BadInputGetsClearErrors) {
   r = run_cli("evaluate --manifest " + m.string() + " --candidates logsig:default --quiet");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("at least two subjects"), std::string::npos) << r.out;
+}
+
+namespace {
+std::vector<std::vector<double>> csv_values(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::stringstream ss(text);
+  std::string line;
+  std::getline(ss, line);  // header
+  while (std::getline(ss, line)) {
+    std::vector<double> row;
+    std::stringstream ls(line);
+    std::string cell;
+    std::getline(ls, cell, ',');  // name
+    while (std::getline(ls, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+TEST(EvaluateCli, DistancesMirrorTakesTheNearerOfEachPairAndItsMirror) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(asf, "data/cmu/subjects/16/16.asf");
+  const fs::path m = write_manifest("mirror.tsv", "Walk\tCMU/subjects/16/16_16.amc\tCMU/subjects/16/16.asf\t0\t120\n"
+                                                  "Walk\tCMU/subjects/35/35_12.amc\tCMU/subjects/35/35.asf\t0\t120\n"
+                                                  "Run\tCMU/subjects/16/16_45.amc\tCMU/subjects/16/16.asf\t0\t100\n"
+                                                  "Run\tCMU/subjects/35/35_26.amc\tCMU/subjects/35/35.asf\t0\t100\n");
+  const auto plain = run_cli("distances --manifest " + m.string() + " --quiet --out -");
+  const auto mirror = run_cli("distances --manifest " + m.string() + " --quiet --mirror --out -");
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  ASSERT_EQ(mirror.status, 0) << mirror.out;
+  const auto a = csv_values(plain.out), b = csv_values(mirror.out);
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  int smaller = 0;
+  for (size_t i = 0; i < 4; ++i)
+    for (size_t j = 0; j < 4; ++j) {
+      EXPECT_LE(b[i][j], a[i][j] * (1 + 1e-15)) << i << "," << j;
+      EXPECT_EQ(b[i][j], b[j][i]);
+      smaller += b[i][j] < a[i][j] * (1 - 1e-6);
+    }
+  // Some pairs are nearer to the other's mirror (measured: 8 of the 12 off-diagonal entries).
+  EXPECT_GT(smaller, 0);
 }

@@ -177,7 +177,10 @@ TEST(Invariances, SpeedByTheDpAlignment) {
   // of its class is.
   const double d05 = relative_distance(c, source("resampled.amc", c.asf, testutil::resample_amc(c.clip, (n + 1) / 2)), o);
   std::printf("DP: relative distance to the clip at 2x the frame rate %.3g, at 0.5x %.3g\n", d2, d05);
-  EXPECT_LE(d2, 1e-3);
+  // Measured 3.0e-3 (below 1e-3 before the resolution policy): both are now compared at the copy's 259
+  // samples, the clip's added samples by geodesic interpolation of the joint rotations, the copy's
+  // by interpolation of the AMC angles.
+  EXPECT_LE(d2, 1e-2);
   EXPECT_LT(d05, 0.6);
   // A non-uniform change of speed: the first half at half speed (2x the frames), the second at
   // double speed (every other frame). The unaligned d_P* sees it; the DP removes most of it.
