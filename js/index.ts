@@ -37,6 +37,8 @@ export { logSignature, lyndonWords, wittDimension } from './signature.js';
 export type { LogSignatureOptions, LyndonWords } from './signature.js';
 export { analyzeDistanceMatrix, encodeLabels, featureDistanceMatrix } from './analysis.js';
 export type { Clustering, MatrixAnalysis, AnalysisReport, AnalysisOptions } from './analysis.js';
+export { elasticMean, elasticModes, skeletonFromRotationCurve } from './shape.js';
+export type { ElasticMean, ElasticMeanOptions, ElasticPca, ElasticPcaOptions, MeanIteration } from './shape.js';
 export { LieshapeError } from './errors.js';
 export type { LieshapeErrorKind } from './errors.js';
 export type { Matrix } from './raw.js';

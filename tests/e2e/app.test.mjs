@@ -124,7 +124,7 @@ test('a malformed AMC shows its error naming file and line, and the app keeps wo
   await page.waitForSelector('#motion-table tr[data-motion="broken_01.amc"] td.status-error');
   const problems = await page.textContent('#problems');
   assert.match(problems, new RegExp(`broken_01\\.amc:${lineNo}:`), problems);
-  assert.match(problems, /notes\.pdf: not an \.asf, \.amc or manifest/);
+  assert.match(problems, /notes\.pdf: not an \.asf, \.amc, \.bvh or manifest/);
   // File names are rendered as text, never as HTML.
   const html = '<img src=x onerror=window.__xss=1>_01.amc';
   writeFileSync(join(dir, 'x.amc'), 'garbage');

@@ -8,6 +8,8 @@ import { ComputeClient } from './compute/client';
 import { mountLoadPanel } from './load/panel';
 import { MotionStore } from './load/motions';
 import { mountSearchPanel } from './search/panel';
+import { mountMeanPanel } from './shape/panel';
+import { byId } from './common/dom';
 import { mountViewer } from './viewer/panel';
 
 const cores = Math.max(1, navigator.hardwareConcurrency || 2);
@@ -19,6 +21,7 @@ const analysis = mountAnalysisPanel(store, client, pool);
 const viewer = mountViewer(store, client, analysis.method);
 analysis.onPick = (a, b) => void viewer.showPair(a, b, 'aligned');
 mountSearchPanel(store, client, analysis.method, (q, m) => void viewer.showMatch(q, m.id, m.start, m.end));
+mountMeanPanel(byId('mean-panel'), store, client);
 
 // Built-in synthetic samples, so the demo works with no upload (skip with ?empty).
 const params = new URLSearchParams(location.search);

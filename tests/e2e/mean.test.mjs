@@ -1,0 +1,55 @@
+// Issue 16 item 5: the demo's elastic mean of a class (built-in samples, default settings):
+// pick a label, compute, see progress, the iteration history, every member's warp and the PCA
+// modes, play the mean beside a member and beside a mode curve; Cancel stops a running mean.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import { openPage, screenshot, startApp } from './support.mjs';
+
+let app;
+before(async () => {
+  app = await startApp();
+});
+after(async () => {
+  await app?.close();
+});
+
+test('the mean of a label: progress, history with F decreasing from the medoid, members, modes, playback', async () => {
+  const { page, context, errors } = await openPage(app, 'index.html');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.waitForFunction(() => document.querySelector('#mean-label').options.length >= 2, null, { timeout: 60_000 });
+  const labels = await page.$$eval('#mean-label option', (os) => os.map((o) => o.value));
+  await page.selectOption('#mean-label', labels[0]);
+  // Cancel a first run, then compute.
+  await page.click('#mean-run');
+  await page.click('#mean-cancel');
+  assert.equal(await page.textContent('#mean-status'), 'cancelled');
+  assert.equal(await page.isDisabled('#mean-run'), false);
+  const seen = new Set();
+  await page.click('#mean-run');
+  const sampler = setInterval(() => page.textContent('#mean-status').then((s) => seen.add(s), () => {}), 100);
+  try {
+    await page.waitForFunction(() => /^mean of \d+/.test(document.querySelector('#mean-status').textContent), null, { timeout: 300_000 });
+  } finally {
+    clearInterval(sampler);
+  }
+  const status = await page.textContent('#mean-status');
+  console.log(`# ${labels[0]}: ${status}; progress lines seen ${seen.size}`);
+  const [, n, F, medoid] = /^mean of (\d+): F = (\S+) \(medoid (\S+)\)/.exec(status).map(Number);
+  assert.ok(n >= 2);
+  assert.ok(F <= medoid, `F ${F} above the medoid's ${medoid}`);
+  assert.ok([...seen].some((s) => /medoid search: \d+\/\d+ alignments|iteration \d+: \d+\/\d+ aligned/.test(s)), [...seen].join(' | '));
+  // History: F at every accepted iteration decreases.
+  const history = (await page.textContent('#mean-history')).trim().split('\n');
+  const fs = history.filter((l) => !/rejected/.test(l)).map((l) => Number(/F=(\S+)/.exec(l)[1]));
+  for (let k = 1; k < fs.length; ++k) assert.ok(fs[k] < fs[k - 1], history.join('\n'));
+  assert.equal(await page.$$eval('#mean-member option', (os) => os.length), n);
+  const modes = await page.$$eval('#mean-mode option', (os) => os.map((o) => o.value).filter(Boolean));
+  assert.ok(modes.length >= 2, `modes ${modes}`);
+  await page.waitForFunction(() => /bone lengths of/.test(document.querySelector('#mean-note').textContent), null, { timeout: 60_000 });
+  await screenshot(page, 'mean-member');
+  await page.selectOption('#mean-mode', modes[0]);
+  await page.waitForTimeout(500);
+  await screenshot(page, 'mean-mode');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

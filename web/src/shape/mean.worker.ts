@@ -1,0 +1,35 @@
+// The elastic-mean worker: one lieshape instance computing a class's Karcher mean, its multiple
+// alignment and elastic PCA (js/shape.ts), posting progress after every alignment, and the
+// skeleton poses of the mean and mode curves. The page cancels a run by terminating the worker.
+import { createLieshape, type Curve } from 'lieshape';
+import { elasticMean, elasticModes, skeletonFromRotationCurve, type ElasticMeanOptions } from 'lieshape';
+
+export type MeanRequest =
+  | { type: 'run'; curves: Curve[]; options: Omit<ElasticMeanOptions, 'progress'> }
+  | { type: 'pose'; key: string; asfText: string; asfName: string; curve: Curve; frames: number };
+
+const scope = self as unknown as { postMessage(m: unknown): void; onmessage: ((ev: MessageEvent<MeanRequest>) => void) | null };
+const ready = createLieshape();
+
+scope.onmessage = async (ev) => {
+  const req = ev.data;
+  try {
+    const ls = await ready;
+    if (req.type === 'run') {
+      const progress = (iteration: number, done: number, total: number) => scope.postMessage({ type: 'progress', iteration, done, total });
+      const pca = req.curves.length >= 2 ? { components: Math.min(3, req.curves.length - 1), steps: [-2, 0, 2] } : null;
+      if (pca) {
+        const r = elasticModes(ls, req.curves, { ...req.options, progress }, pca);
+        scope.postMessage({ type: 'result', mean: r.mean, pca: r.pca });
+      } else {
+        scope.postMessage({ type: 'result', mean: elasticMean(ls, req.curves, { ...req.options, progress }), pca: null });
+      }
+    } else {
+      const times = Float64Array.from({ length: req.frames }, (_, k) => k / Math.max(1, req.frames - 1));
+      const positions = skeletonFromRotationCurve(ls, req.asfText, req.asfName, req.curve, 'thesis', times);
+      scope.postMessage({ type: 'pose', key: req.key, positions });
+    }
+  } catch (e) {
+    scope.postMessage({ type: 'error', message: e instanceof Error ? e.message : String(e) });
+  }
+};
