@@ -27,9 +27,9 @@ std::vector<std::string> asf_names(const Skeleton& sk) {
     std::string n = sk.bones[k].name;
     for (char& c : n)
       if (std::isspace(static_cast<unsigned char>(c)) || c == '#') c = '_';
-    if (n.empty()) throw InvalidArgument("write_asf: bone " + std::to_string(k) + " has no name");
+    if (n.empty()) throw InvalidArgument("ASF export: bone " + std::to_string(k) + " has no name");
     if (!seen.insert(n).second)
-      throw InvalidArgument("write_asf: bone name '" + n + "' is not unique (or is 'root') in ASF form");
+      throw InvalidArgument("ASF export: bone name '" + n + "' is not unique (or is 'root') in ASF form");
     names.push_back(n);
   }
   return names;
@@ -49,7 +49,7 @@ std::string dof_line(const Bone& b, bool upper) {
 }  // namespace
 
 std::string write_asf(const Skeleton& sk, const std::string& name) {
-  if (sk.bones.empty()) throw InvalidArgument("write_asf: the skeleton has no bones");
+  if (sk.bones.empty()) throw InvalidArgument("ASF export: the skeleton has no bones");
   const std::vector<std::string> names = asf_names(sk);
   const Bone& root = sk.bones[0];
   std::string o = "# written by lieshape\n:version 1.10\n:name " + name + "\n:units\n  mass " + num(sk.units.mass) +
@@ -79,7 +79,7 @@ std::string write_asf(const Skeleton& sk, const std::string& name) {
 }
 
 std::string write_amc(const Skeleton& sk, const Motion& m) {
-  check_motion_matches(sk, m, "write_amc");
+  check_motion_matches(sk, m, "AMC export");
   const std::vector<std::string> names = asf_names(sk);
   std::string o = "# written by lieshape\n:FULLY-SPECIFIED\n:DEGREES\n";
   for (int f = 0; f < m.frames(); ++f) {

@@ -61,7 +61,7 @@ SkeletonMotion acclaim_from_bvh(const BvhClip& clip, const BvhImportOptions& opt
     throw DimensionMismatch("acclaim_from_bvh: value count does not equal frames x channels");
   double mpu = options.meters_per_unit;
   if (mpu == 0.0) mpu = guess_meters_per_unit(bvh_rest_height(clip));
-  if (!(mpu > 0) || !std::isfinite(mpu)) throw InvalidArgument("acclaim_from_bvh: meters_per_unit must be finite and > 0");
+  if (!(mpu > 0) || !std::isfinite(mpu)) throw InvalidArgument("BVH file: the metres-per-unit scale must be finite and > 0");
 
   SkeletonMotion out;
   Skeleton& sk = out.skeleton;

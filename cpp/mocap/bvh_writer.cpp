@@ -35,14 +35,14 @@ class Writer {
 
   std::string write() {
     if (!AxisOrder::parse(o_.rotation_order, listed_))
-      throw InvalidArgument("write_bvh: rotation order '" + o_.rotation_order + "' is not a permutation of XYZ");
+      throw InvalidArgument("BVH export: rotation order '" + o_.rotation_order + "' is not a permutation of XYZ");
     apply_ = {listed_.third, listed_.second, listed_.first};
-    if (o_.frame_step < 1) throw InvalidArgument("write_bvh: frame_step must be >= 1");
+    if (o_.frame_step < 1) throw InvalidArgument("BVH export: frame_step must be >= 1");
     if (!(o_.length_scale > 0) || !std::isfinite(o_.length_scale))
-      throw InvalidArgument("write_bvh: length_scale must be finite and > 0");
-    if (o_.newline != "\n" && o_.newline != "\r\n") throw InvalidArgument("write_bvh: newline must be \\n or \\r\\n");
-    check_motion_matches(sk_, m_, "write_bvh");
-    if (sk_.bones.empty()) throw InvalidArgument("write_bvh: the skeleton has no bones");
+      throw InvalidArgument("BVH export: length_scale must be finite and > 0");
+    if (o_.newline != "\n" && o_.newline != "\r\n") throw InvalidArgument("BVH export: newline must be \\n or \\r\\n");
+    check_motion_matches(sk_, m_, "BVH export");
+    if (sk_.bones.empty()) throw InvalidArgument("BVH export: the skeleton has no bones");
     FrameRange r = o_.range;
     if (r.end < 0) r.end = m_.frames();
     if (r.start < 0 || r.end > m_.frames() || r.end <= r.start)

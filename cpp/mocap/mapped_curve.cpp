@@ -53,8 +53,8 @@ MappedJoints resolve_mapped_joints(const Skeleton& skeleton, const JointMapping&
 
 DiscreteCurve mapped_rotation_curve(const Skeleton& skeleton, const Motion& motion, const FrameRange& range,
                                     const MappedJoints& joints, JointRotation rotation) {
-  check_motion_matches(skeleton, motion, "mapped_rotation_curve");
-  check_frame_range(range, motion.frames(), "mapped_rotation_curve");
+  check_motion_matches(skeleton, motion, "joint rotations");
+  check_frame_range(range, motion.frames(), "joint rotations");
   const ProductGroup group{GroupKind::SO3, static_cast<int>(joints.paths.size())};
   std::vector<ProductElement> points;
   points.reserve(static_cast<size_t>(range.size()));
@@ -80,8 +80,8 @@ DiscreteCurve mapped_rotation_curve(const Skeleton& skeleton, const Motion& moti
 
 DiscreteCurve mapped_pose_curve(const Skeleton& skeleton, const Motion& motion, const FrameRange& range,
                                 const MappedJoints& joints, double length_scale) {
-  check_motion_matches(skeleton, motion, "mapped_pose_curve");
-  check_frame_range(range, motion.frames(), "mapped_pose_curve");
+  check_motion_matches(skeleton, motion, "joint poses");
+  check_frame_range(range, motion.frames(), "joint poses");
   const ProductGroup group{GroupKind::SE3, static_cast<int>(joints.bones.size())};
   FkOptions fk;
   fk.length_scale = length_scale;

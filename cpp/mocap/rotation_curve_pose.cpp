@@ -9,9 +9,9 @@ namespace lieshape::mocap {
 std::vector<BonePose> pose_from_rotation_curve(const Skeleton& skeleton, const std::vector<std::string>& joints,
                                                const curve::DiscreteCurve& c, double t, const FkOptions& options) {
   const double s = options.length_scale;
-  if (!(s > 0) || !std::isfinite(s)) throw InvalidArgument("pose_from_rotation_curve: length_scale must be finite and > 0");
+  if (!(s > 0) || !std::isfinite(s)) throw InvalidArgument("skeleton of a rotation curve: the length scale must be finite and > 0");
   if (c.group().kind != lie::GroupKind::SO3 || c.group().factors != static_cast<int>(joints.size()))
-    throw DimensionMismatch("pose_from_rotation_curve: the curve is in " + c.group().name() + ", the joints need SO(3)^" +
+    throw DimensionMismatch("skeleton of a rotation curve: the curve is in " + c.group().name() + ", the joints need SO(3)^" +
                             std::to_string(joints.size()));
   std::vector<int> factor_of(skeleton.bones.size(), -1);
   for (std::size_t i = 0; i < joints.size(); ++i) factor_of[static_cast<std::size_t>(skeleton.bone_index(joints[i]))] = static_cast<int>(i);
