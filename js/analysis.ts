@@ -1,12 +1,15 @@
 /**
  * Post-processing of a distance matrix (thesis chapter 5): PCA-cosine (5.1), k-medoids by
  * FasterPAM (5.2), classical MDS (5.3-5.6), silhouettes (5.7), adjusted Rand index; and the
- * normalised feature distance (4.28). Bindings: wasm/bind_analysis.cpp.
+ * normalised feature distance (4.28). Reached through the methods of {@link Lieshape}.
+ *
+ * Which numbers to report: the thesis (Table 5.2) reports the silhouette with the true labels and
+ * the k-medoids agreement (ARI) of the PCA-cosine matrix (`pcaCosine`); `raw` is the same
+ * analysis of the distance matrix itself, useful to see what PCA-cosine adds.
  * @module
  */
 import { checked, invalid, LieshapeError } from './errors.js';
 import { checkOptions } from './options.js';
-import type { Lieshape } from './lieshape.js';
 import type { RawModule } from './raw.js';
 
 export interface Clustering {
@@ -41,14 +44,20 @@ export interface MatrixAnalysis {
 }
 
 export interface AnalysisReport {
+  /** The analysis of the distance matrix itself. */
   raw: MatrixAnalysis;
+  /** The analysis of its PCA-cosine matrix (5.1): what the thesis reports. */
   pcaCosine: MatrixAnalysis;
+  /** The class names, in the order of their integer codes (first appearance). */
+  classes: string[];
+  /** The number of clusters used. */
+  k: number;
 }
 
 export interface AnalysisOptions {
   /** PCA components of the PCA-cosine matrix (default 4). */
   pcaComponents?: number;
-  /** Clusters (default 5). */
+  /** Clusters of k-medoids (default: the number of distinct labels). */
   k?: number;
   seed?: number;
   /** cMDS dimensions (default 2). */
@@ -57,15 +66,45 @@ export interface AnalysisOptions {
   exhaustivePamLimit?: number;
 }
 
+/** Options of {@link Lieshape.kMedoids}. */
+export interface KMedoidsOptions {
+  /** Clusters (required). */
+  k: number;
+  /** Seed (default 0). */
+  seed?: number;
+  /** FasterPAM iterations (default 100). */
+  maxIterations?: number;
+}
+
+/** Classical MDS (5.3-5.6). */
+export interface MdsResult {
+  dimensions: number;
+  /** n x dimensions, row-major. */
+  coordinates: Float64Array;
+  /** All n eigenvalues of the double-centred Gram matrix, descending. */
+  eigenvalues: Float64Array;
+  mostNegativeEigenvalue: number;
+  negativeMass: number;
+}
+
+/** Silhouettes (5.7). */
+export interface Silhouette {
+  mean: number;
+  samples: Float64Array;
+}
+
 type AnalysisRaw = RawModule & {
-  analyzeDistanceMatrix(D: Float64Array, n: number, labels: Int32Array, o: object): AnalysisReport | undefined;
+  analyzeDistanceMatrix(D: Float64Array, n: number, labels: Int32Array, o: object): Omit<AnalysisReport, 'classes' | 'k'> | undefined;
+  kMedoids(D: Float64Array, n: number, o: object): { medoids: Int32Array; labels: Int32Array; loss: number } | undefined;
+  pcaCosine(D: Float64Array, n: number, components: number): Float64Array | undefined;
+  classicalMds(D: Float64Array, n: number, dimensions: number): MdsResult | undefined;
+  silhouette(D: Float64Array, n: number, labels: Int32Array): Silhouette | undefined;
   featureDistanceMatrix(features: Float64Array[]): Float64Array | undefined;
 };
 
-function anaRaw(ls: Lieshape): AnalysisRaw {
-  if (typeof ls.raw['analyzeDistanceMatrix'] !== 'function')
-    throw new LieshapeError('InvalidArgument', 'this lieshape build has no analysis bindings (wasm/bind_analysis.cpp)');
-  return ls.raw as AnalysisRaw;
+function anaRaw(raw: RawModule): AnalysisRaw {
+  if (typeof raw['analyzeDistanceMatrix'] !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no analysis bindings');
+  return raw as AnalysisRaw;
 }
 
 /** Maps label names to 0, 1, ... in order of first appearance. */
@@ -78,22 +117,85 @@ export function encodeLabels(names: readonly string[]): Int32Array {
   });
 }
 
-/** Chapter 5.3's pipeline on the raw matrix and on its PCA-cosine matrix. */
-export function analyzeDistanceMatrix(
-  ls: Lieshape,
-  distances: Float64Array,
-  labels: Int32Array,
-  options: AnalysisOptions = {},
-): AnalysisReport {
-  if (!(distances instanceof Float64Array)) invalid('distances must be a Float64Array');
-  if (!(labels instanceof Int32Array)) invalid('labels must be an Int32Array');
-  const raw = anaRaw(ls);
-  checkOptions(options, ['pcaComponents', 'k', 'seed', 'mdsDimensions', 'exhaustivePamLimit'] satisfies (keyof AnalysisOptions)[], 'analysis option');
-  return checked(raw, raw.analyzeDistanceMatrix(distances, labels.length, labels, options));
+/** A square matrix as a Float64Array and its order n. */
+function square(D: ArrayLike<number>): { data: Float64Array; n: number } {
+  if (D === null || typeof D !== 'object' || typeof D.length !== 'number') invalid('the distance matrix must be a Float64Array or an array of n*n numbers');
+  const data = D instanceof Float64Array ? D : Float64Array.from(D);
+  const n = Math.round(Math.sqrt(data.length));
+  if (n < 1 || n * n !== data.length) invalid(`the distance matrix has ${data.length} numbers, which is not n*n for any n >= 1`);
+  return { data, n };
 }
 
-/** d(a, b) = || a/|a| - b/|b| || (4.28) between all feature vectors (e.g. log-signatures); row-major n x n. */
-export function featureDistanceMatrix(ls: Lieshape, features: readonly Float64Array[]): Float64Array {
-  const raw = anaRaw(ls);
-  return checked(raw, raw.featureDistanceMatrix([...features]));
+/** Labels as integer codes, and the class names (for string labels) in code order. */
+function codes(labels: readonly string[] | ArrayLike<number>): { codes: Int32Array; classes: string[] } {
+  if (labels === null || typeof labels !== 'object' || typeof labels.length !== 'number') invalid('labels must be an array of strings or integers');
+  if (labels.length > 0 && typeof labels[0] === 'string') {
+    const names = Array.from(labels as ArrayLike<unknown>, (s, i) => {
+      if (typeof s !== 'string') invalid(`labels[${i}] is not a string (labels must be all strings or all integers)`);
+      return s;
+    });
+    return { codes: encodeLabels(names), classes: [...new Set(names)] };
+  }
+  const c = labels instanceof Int32Array ? labels : Int32Array.from(labels as ArrayLike<number>);
+  Array.from(labels as ArrayLike<unknown>).forEach((v, i) => {
+    if (typeof v !== 'number' || !Number.isInteger(v)) invalid(`labels[${i}] = ${String(v)} is not an integer`);
+  });
+  return { codes: c, classes: [...new Set(Array.from(c, String))] };
+}
+
+function matching(n: number, labels: { length: number }): void {
+  if (labels.length !== n) invalid(`there are ${labels.length} labels for a ${n} x ${n} distance matrix`);
+}
+
+/** @internal */
+export function analyze(raw: RawModule, D: ArrayLike<number>, labels: readonly string[] | ArrayLike<number>, options?: AnalysisOptions): AnalysisReport {
+  const r = anaRaw(raw);
+  const { data, n } = square(D);
+  const l = codes(labels);
+  matching(n, l.codes);
+  const o = checkOptions(options, ['pcaComponents', 'k', 'seed', 'mdsDimensions', 'exhaustivePamLimit'], 'analysis option');
+  o['k'] ??= l.classes.length;
+  const report = checked(r, r.analyzeDistanceMatrix(data, n, l.codes, o));
+  return { ...report, classes: l.classes, k: o['k'] as number };
+}
+
+/** @internal */
+export function kMedoids(raw: RawModule, D: ArrayLike<number>, options: KMedoidsOptions): { medoids: Int32Array; labels: Int32Array; loss: number } {
+  const r = anaRaw(raw);
+  const { data, n } = square(D);
+  const o = checkOptions(options, ['k', 'seed', 'maxIterations'], 'k-medoids option');
+  if (o['k'] === undefined) invalid('kMedoids needs options.k, the number of clusters');
+  return checked(r, r.kMedoids(data, n, o));
+}
+
+/** @internal */
+export function pcaCosine(raw: RawModule, D: ArrayLike<number>, options: { components?: number } = {}): Float64Array {
+  const r = anaRaw(raw);
+  const { data, n } = square(D);
+  const o = checkOptions(options, ['components'], 'PCA-cosine option');
+  return checked(r, r.pcaCosine(data, n, (o['components'] as number | undefined) ?? 4));
+}
+
+/** @internal */
+export function classicalMds(raw: RawModule, D: ArrayLike<number>, options: { dimensions?: number } = {}): MdsResult {
+  const r = anaRaw(raw);
+  const { data, n } = square(D);
+  const o = checkOptions(options, ['dimensions'], 'MDS option');
+  return checked(r, r.classicalMds(data, n, (o['dimensions'] as number | undefined) ?? 2));
+}
+
+/** @internal */
+export function silhouette(raw: RawModule, D: ArrayLike<number>, labels: readonly string[] | ArrayLike<number>): Silhouette {
+  const r = anaRaw(raw);
+  const { data, n } = square(D);
+  const l = codes(labels);
+  matching(n, l.codes);
+  return checked(r, r.silhouette(data, n, l.codes));
+}
+
+/** @internal */
+export function featureDistanceMatrix(raw: RawModule, features: readonly ArrayLike<number>[]): Float64Array {
+  const r = anaRaw(raw);
+  if (!Array.isArray(features)) invalid('features must be an array of feature vectors');
+  return checked(r, r.featureDistanceMatrix(features.map((f) => (f instanceof Float64Array ? f : Float64Array.from(f)))));
 }

@@ -1,7 +1,12 @@
 /**
  * lieshape: elastic shape analysis of curves in Lie groups (SO(3)^n, SE(3)^n), from a C++ core
- * compiled to WebAssembly. Start with {@link createLieshape} (or {@link init} for a shared
- * instance); use {@link createDistancePool} for parallel distance matrices.
+ * compiled to WebAssembly.
+ *
+ * One API style: the factories are free functions ({@link createLieshape} / {@link init},
+ * {@link createDistancePool}, {@link loadStudy}); everything else is a method of the object they
+ * return. Every options argument is an object whose unknown names are rejected. Handles
+ * ({@link Lieshape}, {@link CurveSet}, {@link MocapClip}, {@link DistancePool}) have `dispose()`
+ * and `Symbol.dispose` / `Symbol.asyncDispose`.
  *
  * @example
  * ```ts
@@ -9,43 +14,45 @@
  * const ls = await createLieshape();
  * const a = ls.so3Curve(rotationsA, { factors: 23 });
  * const b = ls.so3Curve(rotationsB, { factors: 23 });
- * const { distance, phi } = ls.align(a, b, { depth: 10 });
+ * const { distance, phi } = ls.align(a, b, { preset: 'default' });
  * ```
  * @module
  */
 export { createLieshape, init, Lieshape, CurveSet } from './lieshape.js';
-export type { Alignment, GeodesicAlignment, Srvt, GroupElement, HeapStats, CreateOptions, PairError } from './lieshape.js';
+export type { CreateOptions } from './lieshape.js';
+export type { Alignment, GeodesicAlignment, Srvt, GroupElement, HeapStats, Matrix, PairError } from './results.js';
 export type { Curve, CurveLayout, GroupKind } from './curve.js';
 export { uniformGrid, normalizeGrid } from './curve.js';
-export type { AlignOptions, GeodesicAlignOptions, SrvtOptions, Energy, Normalization } from './options.js';
+export type { AlignOptions, GeodesicAlignOptions, SrvtOptions, Energy, Normalization, PresetName } from './options.js';
 export { DEFAULT_ALIGN_OPTIONS, DEFAULT_GEODESIC_OPTIONS, DEFAULT_SRVT_OPTIONS } from './options.js';
-export { syntheticCurve, syntheticCurveAt, syntheticCurveSet, sineDiffeomorphism, perturbedTimes } from './synthetic.js';
+export type { PresetInfo, PresetMethodInfo } from './preset.js';
 export type { SyntheticCurveOptions, WarpOptions, Warp, LabeledCurve, SyntheticCurveSet } from './synthetic.js';
-export { MocapClip, loadMocapClip, loadBvhClip, parseAsf, parseManifest } from './mocap.js';
+export { MocapClip } from './mocap.js';
 export type {
   SkeletonInfo,
   ClipInfo,
   ManifestEntry,
   FrameRangeOptions,
-  CurvePreset,
+  CurveKind,
+  StudyMethod,
   MotionCurveOptions,
+  MocapTexts,
+  BvhText,
   JointPositionOptions,
   JointMapping,
   JointMappingEntry,
 } from './mocap.js';
-export { logSignature, lyndonWords, wittDimension } from './signature.js';
-export type { LogSignatureOptions, LyndonWords } from './signature.js';
-export { analyzeDistanceMatrix, encodeLabels, featureDistanceMatrix } from './analysis.js';
-export type { Clustering, MatrixAnalysis, AnalysisReport, AnalysisOptions } from './analysis.js';
-export { elasticMean, elasticModes, skeletonFromRotationCurve } from './shape.js';
-export type { ElasticMean, ElasticMeanOptions, ElasticPca, ElasticPcaOptions, MeanIteration } from './shape.js';
+export type { LogSignatureOptions, PathLogSignatureOptions, LyndonWords, WittDimension } from './signature.js';
+export { encodeLabels } from './analysis.js';
+export type { Clustering, MatrixAnalysis, AnalysisReport, AnalysisOptions, KMedoidsOptions, MdsResult, Silhouette } from './analysis.js';
+export { loadStudy } from './study.js';
+export type { LoadStudyOptions, NamedText, Study, StudyClip, StudyMethodResult, StudyProgress, LabelledMatrix } from './study.js';
+export type { ElasticMean, ElasticMeanOptions, ElasticPca, ElasticPcaOptions, MeanIteration, PoseSkeleton, PoseOptions } from './shape.js';
 export { LieshapeError } from './errors.js';
 export type { LieshapeErrorKind } from './errors.js';
-export type { Matrix } from './raw.js';
 export { compileWasm, defaultWasmUrl } from './loader.js';
-export type { WasmSource } from './loader.js';
+export type { WasmSource, CompiledWasm } from './loader.js';
 export { upperTrianglePairs, symmetricMatrix } from './pairs.js';
 export { createDistancePool, distanceMatrixParallel, DistancePool } from './pool/pool.js';
 export type { PoolOptions, RunOptions, Progress } from './pool/pool.js';
-export { searchSubsequence } from './search.js';
 export type { SearchOptions, SubsequenceMatch } from './search.js';

@@ -5,87 +5,35 @@
 import { checked, invalid, LieshapeError, type LieshapeErrorKind } from './errors.js';
 import { type Curve, type CurveLayout, type GroupKind, makeCurve } from './curve.js';
 import {
+  ALIGN_OPTION_NAMES,
   type AlignOptions,
   checkOptions,
-  DEFAULT_ALIGN_OPTIONS,
   DEFAULT_GEODESIC_OPTIONS,
-  DEFAULT_SRVT_OPTIONS,
   type GeodesicAlignOptions,
+  type PresetName,
+  SRVT_OPTION_NAMES,
   type SrvtOptions,
   withDefaults,
 } from './options.js';
 import { symmetricMatrix, upperTrianglePairs } from './pairs.js';
-import type { Matrix, RawCurveSet, RawModule } from './raw.js';
+import type { RawCurveSet, RawModule } from './raw.js';
+import type { Alignment, GeodesicAlignment, GroupElement, HeapStats, Matrix, PairError, Srvt } from './results.js';
 import { instantiateRaw, type WasmSource } from './loader.js';
+import * as mocap from './mocap.js';
+import * as signature from './signature.js';
+import * as analysis from './analysis.js';
+import * as synthetic from './synthetic.js';
+import * as search from './search.js';
+import * as shape from './shape.js';
+import { presetInfo, presetNames, type PresetInfo } from './preset.js';
 
-/** The result of aligning curve b to curve a (thesis Algorithm 1). */
-export interface Alignment {
-  /** d_S*(a, b) as the thesis's code computes it: ||q_a - R(b o phi)||_L2. */
-  distance: number;
-  /** d_P*(a, b) before alignment. */
-  unalignedDistance: number;
-  /** The DP objective at the optimum. */
-  energy: number;
-  /** a's grid s_i ... */
-  grid: Float64Array;
-  /** ... and phi(s_i) there. */
-  phi: Float64Array;
-  /** The DP path as interleaved node indices (i0, j0, i1, j1, ...) into solutionGrid1 / solutionGrid2. */
-  path: Int32Array;
-  solutionGrid1: Float64Array;
-  solutionGrid2: Float64Array;
-  /** b o phi on a's grid, moved to start at the identity (only with `aligned: true`). */
-  aligned?: Curve;
-}
-
-/** The result of {@link Lieshape.alignGeodesic}: h(s_k) ~ g(phi(s_k)). */
-export interface GeodesicAlignment {
-  /** C(phi) (3.44) at the returned phi. */
-  cost: number;
-  /** C(id), before alignment. */
-  identityCost: number;
-  /** h's grid s_k ... */
-  grid: Float64Array;
-  /** ... and phi(s_k). */
-  phi: Float64Array;
-  /** The warp's nodes x_m = m / K and phi(x_m). */
-  nodes: Float64Array;
-  nodeValues: Float64Array;
-  /** Which start gave the best cost, and every start's cost. */
-  bestStart: number;
-  startCosts: Float64Array;
-  /** Residual evaluations over all starts. */
-  evaluations: number;
-}
-
-/** The SRVT of a curve: q_k (row k of `q`, weighted coordinates) on [grid[k], grid[k+1]). */
-export interface Srvt {
-  grid: Float64Array;
-  q: Matrix;
-}
-
-/** A group element of G^n as plain data: per-factor rotations (and translations for SE3). */
-export interface GroupElement {
-  rotations: Float64Array;
-  translations: Float64Array | null;
-}
-
-/** Memory of the wasm instance, for leak checks. */
-export interface HeapStats {
-  /** Bytes of linear memory (grows, never shrinks). */
-  heapSize: number;
-  /** Bytes in live malloc blocks. */
-  allocated: number;
-}
-
-/** A pair of curves whose distance could not be computed, and why. */
-export interface PairError {
-  /** Indices of the two curves (i < j in a distance matrix). */
-  i: number;
-  j: number;
-  kind: LieshapeErrorKind;
-  /** The reason, naming the curves and the limit or problem. */
-  message: string;
+declare global {
+  // Symbol.dispose / Symbol.asyncDispose (TC39 explicit resource management; Node >= 20 and
+  // current browsers have them) for projects whose lib has no ESNext.Disposable, as @types/node does.
+  interface SymbolConstructor {
+    readonly dispose: unique symbol;
+    readonly asyncDispose: unique symbol;
+  }
 }
 
 /**
@@ -121,7 +69,7 @@ export class CurveSet {
   /** Distances d_S*(c_i, c_j) for pairs (i0, j0, i1, j1, ...): align c_j to c_i. */
   alignPairs(pairs: Int32Array, options?: AlignOptions): Float64Array {
     if (!(pairs instanceof Int32Array)) invalid('pairs must be an Int32Array');
-    const o = withDefaults<AlignOptions>(options, DEFAULT_ALIGN_OPTIONS, 'alignment option');
+    const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
     return checked(this.#raw, this.#live().alignPairs(pairs, o));
   }
 
@@ -132,7 +80,7 @@ export class CurveSet {
    */
   alignPairsReport(pairs: Int32Array, options?: AlignOptions): { distances: Float64Array; errors: PairError[] } {
     if (!(pairs instanceof Int32Array)) invalid('pairs must be an Int32Array');
-    const o = withDefaults<AlignOptions>(options, DEFAULT_ALIGN_OPTIONS, 'alignment option');
+    const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
     const r = checked(this.#raw, this.#live().alignPairsReport(pairs, o));
     return {
       distances: r.distances,
@@ -157,14 +105,35 @@ export class CurveSet {
   }
 }
 
-/** One instance of the lieshape wasm module. Create it with {@link createLieshape}. */
+/**
+ * One instance of the lieshape wasm module (its own heap). Create it with {@link createLieshape}.
+ * Every operation is a method of the instance; the handles it returns ({@link CurveSet},
+ * {@link MocapClip}) and the instance itself have `dispose()` and `Symbol.dispose`.
+ */
 export class Lieshape {
-  /** @internal */
-  readonly raw: RawModule;
+  #raw: RawModule | null;
 
   /** @internal */
   constructor(raw: RawModule) {
-    this.raw = raw;
+    this.#raw = raw;
+  }
+
+  /** The raw embind module. @internal */
+  get raw(): RawModule {
+    if (this.#raw === null) throw new LieshapeError('InvalidArgument', 'this Lieshape instance has been disposed');
+    return this.#raw;
+  }
+
+  /**
+   * Drops this instance's wasm module so that its memory can be reclaimed; later calls throw.
+   * Handles created from it must be disposed first. Idempotent.
+   */
+  dispose(): void {
+    this.#raw = null;
+  }
+
+  [Symbol.dispose](): void {
+    this.dispose();
   }
 
   /** Version of the C++ core. */
@@ -172,8 +141,8 @@ export class Lieshape {
     return checked(this.raw, this.raw.version());
   }
 
-  /** Which optional core features this build binds (they land one by one). */
-  get features(): { mocap: boolean; signature: boolean; synthetic: boolean; geodesicAlignment: boolean; analysis: boolean } {
+  /** Which optional core features this build binds. */
+  get features(): { mocap: boolean; signature: boolean; synthetic: boolean; geodesicAlignment: boolean; analysis: boolean; study: boolean } {
     const has = (name: string) => typeof this.raw[name] === 'function';
     return {
       mocap: has('parseAsf'),
@@ -181,7 +150,20 @@ export class Lieshape {
       synthetic: has('syntheticCurve'),
       geodesicAlignment: has('alignGeodesic'),
       analysis: has('kMedoids'),
+      study: has('studyPreset'),
     };
+  }
+
+  // ---- presets ----------------------------------------------------------------------------
+
+  /** The names of the study presets. */
+  presets(): PresetName[] {
+    return presetNames(this.raw);
+  }
+
+  /** What a study preset sets, for each method (as the core defines it; display only). */
+  preset(name: PresetName): PresetInfo {
+    return presetInfo(this.raw, name);
   }
 
   // ---- Lie groups -------------------------------------------------------------------------
@@ -271,13 +253,13 @@ export class Lieshape {
 
   /** The SRVT (3.8). */
   srvt(curve: Curve, options?: SrvtOptions): Srvt {
-    const o = withDefaults<SrvtOptions>(options, DEFAULT_SRVT_OPTIONS, 'SRVT option');
+    const o = checkOptions(options, SRVT_OPTION_NAMES, 'SRVT option');
     return checked(this.raw, this.raw.srvt(curve, o));
   }
 
   /** d_P(a, b) = ||R(a) - R(b)||_L2 (2.13), no alignment. */
   dP(a: Curve, b: Curve, options?: SrvtOptions): number {
-    const o = withDefaults<SrvtOptions>(options, DEFAULT_SRVT_OPTIONS, 'SRVT option');
+    const o = checkOptions(options, SRVT_OPTION_NAMES, 'SRVT option');
     return checked(this.raw, this.raw.dP(a, b, o));
   }
 
@@ -285,7 +267,7 @@ export class Lieshape {
 
   /** Aligns curve b to curve a by SRVT + dynamic programming (thesis Algorithm 1). */
   align(a: Curve, b: Curve, options?: AlignOptions): Alignment {
-    const o = withDefaults<AlignOptions>(options, DEFAULT_ALIGN_OPTIONS, 'alignment option');
+    const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
     return checked(this.raw, this.raw.alignDp(a, b, o));
   }
 
@@ -304,6 +286,17 @@ export class Lieshape {
   /** C(phi) of (3.44) for phi given on h's grid. */
   geodesicCost(g: Curve, h: Curve, phi: ArrayLike<number>, rotationWeight = DEFAULT_GEODESIC_OPTIONS.rotationWeight): number {
     return checked(this.raw, this.raw.geodesicCost(g, h, f64(phi), rotationWeight));
+  }
+
+  /**
+   * The best `top` non-overlapping windows [start, end) of `recording` matching the whole of
+   * `query` (open-begin / open-end DP), best (smallest distance)
+   * first; fewer when fewer fit. Both curves must be sampled uniformly and lie in the same group.
+   * Throws LieshapeError for bad options, different groups, or a recording too short for the
+   * query at the DP depth (a window may be at most depth times shorter than the query).
+   */
+  searchSubsequence(query: Curve, recording: Curve, options?: search.SearchOptions): search.SubsequenceMatch[] {
+    return search.searchSubsequence(this.raw, query, recording, options);
   }
 
   /** d_S*(a, b): the distance of {@link align}. */
@@ -328,6 +321,155 @@ export class Lieshape {
     } finally {
       set.dispose();
     }
+  }
+
+  // ---- motion capture ----------------------------------------------------------------------
+
+  /**
+   * Parses an ASF skeleton and an AMC motion into a {@link MocapClip} (holds wasm memory until
+   * its dispose()). Errors are a LieshapeError of kind 'ParseError' with `file`, `line`, `field`.
+   */
+  loadMocapClip(texts: mocap.MocapTexts): mocap.MocapClip {
+    return mocap.loadMocapClip(this.raw, texts);
+  }
+
+  /**
+   * Parses a BVH file (Biovision Hierarchy: any skeleton, channel order, frame rate) into a
+   * {@link MocapClip} that plays and gives curves like an ASF/AMC clip; canonical joints
+   * (`joints: 'thesis'`) are found through the joint mapping, so BVH and AMC clips of one motion
+   * give the same curves. Errors are a LieshapeError of kind 'ParseError' naming file, line, field.
+   */
+  loadBvhClip(texts: mocap.BvhText): mocap.MocapClip {
+    return mocap.loadBvhClip(this.raw, texts);
+  }
+
+  /** Parses an ASF skeleton alone (to validate it early). */
+  parseAsf(asfText: string, options: { file?: string } = {}): mocap.SkeletonInfo {
+    const o = checkOptions(options, ['file'], 'parseAsf option');
+    return mocap.parseAsf(this.raw, asfText, (o['file'] as string | undefined) ?? 'skeleton.asf');
+  }
+
+  /**
+   * Parses a motion manifest TSV (header `label amc asf start end`; paths relative to the
+   * manifest's folder; zero-based end-exclusive frame ranges). See also {@link loadStudy}.
+   */
+  parseManifest(manifestText: string, options: { file?: string } = {}): mocap.ManifestEntry[] {
+    const o = checkOptions(options, ['file'], 'parseManifest option');
+    return mocap.parseManifest(this.raw, manifestText, (o['file'] as string | undefined) ?? 'manifest.tsv');
+  }
+
+  // ---- signatures -------------------------------------------------------------------------
+
+  /** The Lyndon-basis log-signature of a curve (moved to start at the identity first, 4.28). */
+  logSignature(curve: Curve, options?: signature.LogSignatureOptions): Float64Array {
+    return signature.logSignature(this.raw, curve, options);
+  }
+
+  /**
+   * The Lyndon-basis log-signature of the piecewise-linear path through points in R^dim
+   * (`points`: points x dim numbers, row-major), as iisignature's `logsig`.
+   */
+  pathLogSignature(points: ArrayLike<number>, options: signature.PathLogSignatureOptions): Float64Array {
+    return signature.pathLogSignature(this.raw, f64(points), options);
+  }
+
+  /** The Lyndon words over `dim` letters of length 1..level, by length then lexicographically (Table 4.1). */
+  lyndonWords(dim: number, level: number): signature.LyndonWords {
+    return signature.lyndonWords(this.raw, dim, level);
+  }
+
+  /** Witt's formula (4.29): the log-signature length, and the Lyndon words per level (Table 4.2). */
+  wittDimension(dim: number, level: number): signature.WittDimension {
+    return signature.wittDimension(this.raw, dim, level);
+  }
+
+  // ---- analysis (chapter 5) -----------------------------------------------------------------
+
+  /**
+   * Chapter 5.3's pipeline on a distance matrix (row-major n x n) and on its PCA-cosine matrix:
+   * silhouettes with the true labels, k-medoids (k = number of distinct labels by default) with
+   * its ARI, classical MDS. Labels are names or integers, one per row.
+   */
+  analyze(distances: ArrayLike<number>, labels: readonly string[] | ArrayLike<number>, options?: analysis.AnalysisOptions): analysis.AnalysisReport {
+    return analysis.analyze(this.raw, distances, labels, options);
+  }
+
+  /** k-medoids by FasterPAM (5.2) from the PAM BUILD start. */
+  kMedoids(distances: ArrayLike<number>, options: analysis.KMedoidsOptions): { medoids: Int32Array; labels: Int32Array; loss: number } {
+    return analysis.kMedoids(this.raw, distances, options);
+  }
+
+  /** The PCA-cosine distance matrix (5.1) with `components` principal components (default 4). */
+  pcaCosine(distances: ArrayLike<number>, options?: { components?: number }): Float64Array {
+    return analysis.pcaCosine(this.raw, distances, options);
+  }
+
+  /** Classical multidimensional scaling (5.3-5.6) into `dimensions` (default 2). */
+  classicalMds(distances: ArrayLike<number>, options?: { dimensions?: number }): analysis.MdsResult {
+    return analysis.classicalMds(this.raw, distances, options);
+  }
+
+  /** Silhouettes (5.7) of a labelling (sklearn's silhouette_samples on a precomputed matrix). */
+  silhouette(distances: ArrayLike<number>, labels: readonly string[] | ArrayLike<number>): analysis.Silhouette {
+    return analysis.silhouette(this.raw, distances, labels);
+  }
+
+  /** d(a, b) = || a/|a| - b/|b| || (4.28) between all feature vectors (e.g. log-signatures); row-major n x n. */
+  featureDistanceMatrix(features: readonly ArrayLike<number>[]): Float64Array {
+    return analysis.featureDistanceMatrix(this.raw, features);
+  }
+
+  // ---- synthetic curves (chapter 3.3) -------------------------------------------------------
+
+  /** c_first^eq in G^factors, or c_first^eq o phi_{warpSeed} (3.42). */
+  syntheticCurve(group: GroupKind, factors: number, first: number, options?: synthetic.SyntheticCurveOptions): Curve {
+    return synthetic.syntheticCurve(this.raw, group, factors, first, options);
+  }
+
+  /** The synthetic curve whose sample k is the ODE solution at times[k] (e.g. a perturbed grid). */
+  syntheticCurveAt(group: GroupKind, factors: number, first: number, times: ArrayLike<number>, options?: synthetic.SyntheticCurveOptions): Curve {
+    return synthetic.syntheticCurveAt(this.raw, group, factors, first, times, options);
+  }
+
+  /** The thesis's 12 curves for SO(3), SE(3), SO(3)^3 or SE(3)^3 (shape-major). */
+  syntheticCurveSet(group: GroupKind, factors: number, options?: synthetic.SyntheticCurveOptions): synthetic.SyntheticCurveSet {
+    return synthetic.syntheticCurveSet(this.raw, group, factors, options);
+  }
+
+  /** phi_seed and phi'_seed at the points x (3.34-3.40). */
+  sineDiffeomorphism(seed: number, x: ArrayLike<number>, options?: synthetic.WarpOptions): synthetic.Warp {
+    return synthetic.sineDiffeomorphism(this.raw, seed, x, options);
+  }
+
+  /** t_k = s_k + epsilon z_k on the interior points (3.3.4), z_k ~ N(0, 1) from `seed`. */
+  perturbedTimes(grid: ArrayLike<number>, epsilon: number, seed: number): Float64Array {
+    return synthetic.perturbedTimes(this.raw, grid, epsilon, seed);
+  }
+
+  // ---- shape statistics ----------------------------------------------------------------------
+
+  /**
+   * The elastic mean (or median) of >= 1 curves of one group, with every curve's alignment to it.
+   * The iteration starts at the medoid and stops when the Frechet function F = (1/n) sum d_i^2
+   * (median: (1/n) sum d_i) decreases by less than `tolerance` of its value, or increases.
+   */
+  elasticMean(curves: readonly Curve[], options?: shape.ElasticMeanOptions): shape.ElasticMean {
+    return shape.elasticMean(this.raw, curves, options);
+  }
+
+  /** The elastic mean of >= 2 curves and the elastic PCA of their aligned SRVTs at it. */
+  elasticModes(curves: readonly Curve[], options?: shape.ElasticMeanOptions, pca?: shape.ElasticPcaOptions): { mean: shape.ElasticMean; pca: shape.ElasticPca } {
+    return shape.elasticModes(this.raw, curves, options, pca);
+  }
+
+  /**
+   * Joint positions of an ASF skeleton posed by a curve of joint-local rotations (e.g. a mean or
+   * mode curve) at curve parameters `options.times`: Float32Array(times x bones x 6), per bone
+   * start xyz then end xyz like {@link MocapClip.jointPositions}. Bone lengths come from the
+   * skeleton; bones not among `joints` keep their rest rotation and the root stays in place.
+   */
+  skeletonFromRotationCurve(skeleton: shape.PoseSkeleton, curve: Curve, options: shape.PoseOptions): Float32Array {
+    return shape.skeletonFromRotationCurve(this.raw, skeleton, curve, options);
   }
 
   /** Memory statistics of this instance. */

@@ -6,10 +6,16 @@
 import createLieshapeModule from './wasm/lieshape.mjs';
 import type { RawModule } from './raw.js';
 
+/**
+ * A compiled `WebAssembly.Module`. Spelled structurally so that these types check in a Node
+ * project without lib DOM (where `WebAssembly` is not declared; then it is `object`).
+ */
+export type CompiledWasm = typeof globalThis extends { WebAssembly: { Module: abstract new (...args: never[]) => infer M } } ? M : object;
+
 /** Where the compiled wasm comes from. */
 export interface WasmSource {
   /** A compiled module (e.g. received from another thread). Takes precedence. */
-  wasmModule?: WebAssembly.Module;
+  wasmModule?: CompiledWasm;
   /** The .wasm bytes. */
   wasmBinary?: ArrayBuffer | Uint8Array;
   /** URL of lieshape.wasm; default: next to this file (dist/wasm/lieshape.wasm). */
@@ -41,7 +47,7 @@ async function readBytes(url: URL): Promise<ArrayBuffer | Uint8Array> {
 let defaultModule: Promise<WebAssembly.Module> | undefined;
 
 /** Compiles the wasm (cached for the default URL). */
-export async function compileWasm(source: WasmSource = {}): Promise<WebAssembly.Module> {
+export async function compileWasm(source: WasmSource = {}): Promise<CompiledWasm> {
   if (source.wasmModule) return source.wasmModule;
   if (source.wasmBinary) return WebAssembly.compile(source.wasmBinary as BufferSource);
   if (source.wasmUrl !== undefined) return compileFromUrl(new URL(String(source.wasmUrl), defaultWasmUrl()));
@@ -65,7 +71,7 @@ async function compileFromUrl(url: URL): Promise<WebAssembly.Module> {
 
 /** Instantiates the raw embind module. @internal */
 export async function instantiateRaw(source: WasmSource = {}): Promise<RawModule> {
-  const wasmModule = await compileWasm(source);
+  const wasmModule = (await compileWasm(source)) as WebAssembly.Module;
   let fail!: (e: unknown) => void;
   const failed = new Promise<never>((_, reject) => (fail = reject));
   const raw = createLieshapeModule({

@@ -1,22 +1,21 @@
 /**
- * Motion capture (cpp/mocap/): Acclaim ASF/AMC parsing, forward kinematics for skeleton playback,
- * and the curves of a motion (default SO(3)^n, the thesis preset SO(3)^23, SE(3)^n poses).
- * Bindings: wasm/bind_mocap.cpp.
+ * Motion capture: Acclaim ASF/AMC parsing, forward kinematics for skeleton playback, and the
+ * curves of a motion (a study preset's curve, or SO(3)^n joint rotations, the thesis's SO(3)^23,
+ * SE(3)^n joint poses). Start from {@link Lieshape.loadMocapClip}.
  *
  * @example
  * ```ts
  * const ls = await createLieshape();
- * using clip = loadMocapClip(ls, asfText, '16.asf', amcText, '16_05.amc');
- * const curve = clip.curve({ preset: 'thesis', start: 90, end: 220 });
- * using bvh = loadBvhClip(ls, bvhText, 'walk.bvh');       // any skeleton (Mixamo, LAFAN1, CMU BVH, ...)
- * const same = bvh.curve({ joints: 'thesis', start: 0, end: 130 });  // joints found by the mapping
+ * using clip = ls.loadMocapClip({ asf: asfText, asfFile: '16.asf', amc: amcText, amcFile: '16_05.amc' });
+ * const curve = clip.curve({ preset: 'default', start: 90, end: 220 });
+ * using bvh = ls.loadBvhClip({ bvh: bvhText, bvhFile: 'walk.bvh' }); // any skeleton (Mixamo, LAFAN1, CMU BVH, ...)
+ * const same = bvh.curve({ joints: 'thesis', start: 0, end: 130 });      // joints found by the mapping
  * ```
  * @module
  */
 import { checked, invalid, LieshapeError } from './errors.js';
-import { checkOptions } from './options.js';
 import type { Curve } from './curve.js';
-import type { Lieshape } from './lieshape.js';
+import { checkOptions, type PresetName } from './options.js';
 import type { RawModule } from './raw.js';
 
 /** A parsed skeleton (ASF), as plain data. */
@@ -33,7 +32,7 @@ export interface SkeletonInfo {
   metersPerUnit: number;
 }
 
-/** What {@link MocapClip.load} reports. */
+/** What {@link Lieshape.loadMocapClip} reports about a clip ({@link MocapClip.info}). */
 export interface ClipInfo {
   skeleton: SkeletonInfo;
   /** Number of frames (frame indices are zero-based). */
@@ -63,7 +62,9 @@ export interface JointMapping {
 /** One manifest row (`label amc asf start end`, zero-based end-exclusive frame range). */
 export interface ManifestEntry {
   label: string;
+  /** The AMC path as written, relative to the manifest's folder. */
   amc: string;
+  /** The ASF path as written, relative to the manifest's folder. */
   asf: string;
   start: number;
   end: number;
@@ -79,23 +80,52 @@ export interface FrameRangeOptions {
   end?: number;
 }
 
-/** Which curve a motion becomes (see cpp/mocap/motion_curve.hpp). */
-export type CurvePreset = 'default' | 'thesis' | 'se3';
+/**
+ * A hand-built curve kind (the CLI's `--curves`): 'rotations' = local joint rotations C M C^-1 in
+ * SO(3)^n; 'thesis' = the thesis code's SO(3)^23; 'poses' = SE(3)^n joint poses from forward
+ * kinematics.
+ */
+export type CurveKind = 'rotations' | 'thesis' | 'poses';
 
+/** The method a study preset's curve is for (presets may build different curves for each). */
+export type StudyMethod = 'dp' | 'logsig';
+
+/**
+ * Which curve of a motion: either a study preset's (`preset` + `method`, exactly the curve
+ * `lieshape distances --preset P --method M` compares), or a hand-built one (`kind`, `joints`,
+ * `unitLength`, `lengthScale`). Default: `{ kind: 'rotations' }` over every rotating bone.
+ */
 export interface MotionCurveOptions extends FrameRangeOptions {
-  /** 'default': local joint rotations in SO(3)^n; 'thesis': the thesis's SO(3)^23; 'se3': joint poses. */
-  preset?: CurvePreset;
-  /** For 'se3': metres per file unit (default: the CMU reading). */
+  /** A study preset; fixes the curve, so `kind`, `joints`, `unitLength` and `lengthScale` cannot be given with it. */
+  preset?: PresetName;
+  /** With `preset`: the DP's curve (default) or the log-signature's. */
+  method?: StudyMethod;
+  /** Default 'rotations'. */
+  kind?: CurveKind;
+  /** For 'poses': metres per file unit (default: the CMU reading, 0.0254 / `:units length`). */
   lengthScale?: number;
   /**
-   * For 'default' and 'se3': the joints, 'thesis' (its 21) or canonical (CMU ASF) names, found in
-   * any skeleton through its joint mapping (default: every rotating joint of this skeleton).
+   * For 'rotations' and 'poses': 'thesis' (the thesis's 21 joints) or canonical (CMU ASF) names,
+   * found in any skeleton through its joint mapping (default: every rotating joint of this skeleton).
    */
   joints?: 'thesis' | string[];
-  /** Text of a mapping file (lines `canonical<TAB>joint name`) overriding the automatic mapping. */
+  /**
+   * Text of a mapping file (lines `canonical<TAB>joint name`) overriding the automatic joint
+   * mapping (also with `preset`).
+   */
   jointMap?: string;
-  /** Rescale the curve to unit SRVT length (srvt/unit_length.hpp), as the CLI's default DP preset does. */
+  /** Rescale the curve to unit SRVT length (per joint, Euclidean), as the default DP preset does. */
   unitLength?: boolean;
+}
+
+/** The texts of a skeleton (ASF) and a motion (AMC) with the file names used in error messages. */
+export interface MocapTexts {
+  asf: string;
+  amc: string;
+  /** Default 'skeleton.asf'. */
+  asfFile?: string;
+  /** Default 'motion.amc'. */
+  amcFile?: string;
 }
 
 export interface JointPositionOptions extends FrameRangeOptions {
@@ -105,8 +135,8 @@ export interface JointPositionOptions extends FrameRangeOptions {
   lengthScale?: number;
 }
 
-const MOTION_CURVE_OPTION_NAMES: readonly (keyof MotionCurveOptions)[] = ['start', 'end', 'preset', 'lengthScale', 'joints', 'unitLength'];
-const JOINT_POSITION_OPTION_NAMES: readonly (keyof JointPositionOptions)[] = ['start', 'end', 'stride', 'lengthScale'];
+const CURVE_OPTIONS = ['start', 'end', 'preset', 'method', 'kind', 'lengthScale', 'joints', 'jointMap', 'unitLength'] as const;
+const JOINT_OPTIONS = ['start', 'end', 'stride', 'lengthScale'] as const;
 
 interface RawMocapClip {
   load(asf: string, asfFile: string, amc: string, amcFile: string): ClipInfo | undefined;
@@ -115,21 +145,21 @@ interface RawMocapClip {
   delete(): void;
 }
 
-function mocapRaw(ls: Lieshape): RawModule & {
+type MocapRaw = RawModule & {
   MocapClip: new () => RawMocapClip;
   mocapClipLoadBvh(clip: RawMocapClip, text: string, file: string): ClipInfo | undefined;
   mocapClipJointMapping(clip: RawMocapClip, mapText: string): JointMapping | undefined;
   parseAsf(text: string, file: string): SkeletonInfo | undefined;
   parseManifest(text: string, file: string): ManifestEntry[] | undefined;
-} {
-  const raw = ls.raw;
-  if (typeof raw['parseAsf'] !== 'function')
-    throw new LieshapeError('InvalidArgument', 'this lieshape build has no motion-capture bindings (wasm/bind_mocap.cpp)');
-  return raw as never;
+};
+
+function mocapRaw(raw: RawModule): MocapRaw {
+  if (typeof raw['parseAsf'] !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no motion-capture bindings');
+  return raw as MocapRaw;
 }
 
 function text(v: unknown, what: string): string {
-  if (typeof v !== 'string') invalid(`${what} must be a string`);
+  if (typeof v !== 'string') invalid(`${what} must be a string, got ${v === null ? 'null' : typeof v}`);
   return v;
 }
 
@@ -162,14 +192,12 @@ export class MocapClip {
    * frames x bones x 6 (start xyz, end xyz), metres by default, CMU global frame (Y up).
    */
   jointPositions(options: JointPositionOptions = {}): Float32Array {
-    checkOptions(options, JOINT_POSITION_OPTION_NAMES, 'joint position option');
-    return checked(this.#raw, this.#live().jointPositions(options));
+    return checked(this.#raw, this.#live().jointPositions(checkOptions(options, JOINT_OPTIONS, 'joint position option')));
   }
 
   /** The motion's curve on a frame range (one sample per frame, uniform grid). */
   curve(options: MotionCurveOptions = {}): Curve {
-    checkOptions(options, MOTION_CURVE_OPTION_NAMES, 'curve option');
-    return checked(this.#raw, this.#live().curve(options));
+    return checked(this.#raw, this.#live().curve(checkOptions(options, CURVE_OPTIONS, 'motion curve option')));
   }
 
   /**
@@ -179,7 +207,7 @@ export class MocapClip {
   jointMapping(jointMap = ''): JointMapping {
     const raw = this.#raw as ReturnType<typeof mocapRaw>;
     if (typeof raw.mocapClipJointMapping !== 'function')
-      throw new LieshapeError('InvalidArgument', 'this lieshape build has no BVH bindings (wasm/bind_bvh.cpp)');
+      throw new LieshapeError('InvalidArgument', 'this lieshape build has no joint mapping support');
     return checked(this.#raw, raw.mocapClipJointMapping(this.#live(), text(jointMap, 'jointMap')));
   }
 
@@ -194,50 +222,53 @@ export class MocapClip {
   }
 }
 
-/**
- * Parses an ASF skeleton and an AMC motion (file names appear in error messages, which name the
- * line and field: a LieshapeError of kind 'ParseError' with `file`, `line`, `field`).
- */
-export function loadMocapClip(ls: Lieshape, asfText: string, asfFile: string, amcText: string, amcFile: string): MocapClip {
-  const raw = mocapRaw(ls);
-  const clip = new raw.MocapClip();
+/** Parses an ASF skeleton and an AMC motion. @internal */
+export function loadMocapClip(raw: RawModule, texts: MocapTexts): MocapClip {
+  const m = mocapRaw(raw);
+  const t = checkOptions(texts, ['asf', 'amc', 'asfFile', 'amcFile'], 'clip field') as Partial<Record<keyof MocapTexts, unknown>>;
+  const clip = new m.MocapClip();
   try {
-    const info = checked(raw, clip.load(text(asfText, 'asfText'), text(asfFile, 'asfFile'), text(amcText, 'amcText'), text(amcFile, 'amcFile')));
-    return new MocapClip(raw, clip, info);
+    const asfFile = t.asfFile === undefined ? 'skeleton.asf' : text(t.asfFile, 'asfFile');
+    const amcFile = t.amcFile === undefined ? 'motion.amc' : text(t.amcFile, 'amcFile');
+    const info = checked(m, clip.load(text(t.asf, 'asf (the ASF text)'), asfFile, text(t.amc, 'amc (the AMC text)'), amcFile));
+    return new MocapClip(m, clip, info);
   } catch (e) {
     clip.delete();
     throw e;
   }
 }
 
-/**
- * Parses a BVH file (Biovision Hierarchy: any skeleton, channel order, frame rate; see
- * cpp/mocap/bvh_parser.hpp). The clip plays and gives curves like an ASF/AMC clip; canonical
- * joints (`joints: 'thesis'`) are found through the joint mapping, so BVH and AMC clips of one
- * motion give the same curves. Errors are LieshapeErrors of kind 'ParseError' naming file, line and field.
- */
-export function loadBvhClip(ls: Lieshape, bvhText: string, bvhFile: string): MocapClip {
-  const raw = mocapRaw(ls);
-  if (typeof raw.mocapClipLoadBvh !== 'function')
-    throw new LieshapeError('InvalidArgument', 'this lieshape build has no BVH bindings (wasm/bind_bvh.cpp)');
-  const clip = new raw.MocapClip();
+/** The text of a BVH file with its file name used in error messages. */
+export interface BvhText {
+  bvh: string;
+  /** Default 'motion.bvh'. */
+  bvhFile?: string;
+}
+
+/** Parses a BVH file. @internal */
+export function loadBvhClip(raw: RawModule, texts: BvhText): MocapClip {
+  const m = mocapRaw(raw);
+  if (typeof m.mocapClipLoadBvh !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no BVH support');
+  const t = checkOptions(texts, ['bvh', 'bvhFile'], 'BVH clip field') as Partial<Record<keyof BvhText, unknown>>;
+  const clip = new m.MocapClip();
   try {
-    const info = checked(raw, raw.mocapClipLoadBvh(clip, text(bvhText, 'bvhText'), text(bvhFile, 'bvhFile')));
-    return new MocapClip(raw, clip, info);
+    const bvhFile = t.bvhFile === undefined ? 'motion.bvh' : text(t.bvhFile, 'bvhFile');
+    const info = checked(m, m.mocapClipLoadBvh(clip, text(t.bvh, 'bvh (the BVH text)'), bvhFile));
+    return new MocapClip(m, clip, info);
   } catch (e) {
     clip.delete();
     throw e;
   }
 }
 
-/** Parses an ASF skeleton alone (to validate it early). */
-export function parseAsf(ls: Lieshape, asfText: string, asfFile: string): SkeletonInfo {
-  const raw = mocapRaw(ls);
-  return checked(raw, raw.parseAsf(text(asfText, 'asfText'), text(asfFile, 'asfFile')));
+/** Parses an ASF skeleton alone. @internal */
+export function parseAsf(raw: RawModule, asfText: string, file: string): SkeletonInfo {
+  const m = mocapRaw(raw);
+  return checked(m, m.parseAsf(text(asfText, 'the ASF text'), text(file, 'file')));
 }
 
-/** Parses a motion manifest TSV (`label amc asf start end`; e.g. thesis_motions.tsv). */
-export function parseManifest(ls: Lieshape, manifestText: string, file: string): ManifestEntry[] {
-  const raw = mocapRaw(ls);
-  return checked(raw, raw.parseManifest(text(manifestText, 'manifestText'), text(file, 'file')));
+/** Parses a motion manifest TSV. @internal */
+export function parseManifest(raw: RawModule, manifestText: string, file: string): ManifestEntry[] {
+  const m = mocapRaw(raw);
+  return checked(m, m.parseManifest(text(manifestText, 'the manifest text'), text(file, 'file')));
 }

@@ -9,8 +9,20 @@ export type Normalization = 'product' | 'per-factor';
 /** DP energy: the squared L2 discretisation of 2.18, or the thesis code's sum of norms (3.29). */
 export type Energy = 'squared' | 'sum-of-norms';
 
+/**
+ * A study preset: a named, versioned pipeline configuration defined once in the C++ core
+ * (the same as the CLI's `--preset`). 'default' is the measured best method, 'thesis' reproduces
+ * the thesis's code. See {@link Lieshape.preset} for what each one sets.
+ */
+export type PresetName = 'default' | 'thesis';
+
 /** Options of the square-root velocity transform. */
 export interface SrvtOptions {
+  /**
+   * Start from a study preset's DP options (as `lieshape distances --preset NAME` does); the other
+   * fields given override it. Without a preset the defaults below apply.
+   */
+  preset?: PresetName;
   /** 'product' (default, 2.12): q = eta / sqrt(|eta|) over all of G^n; 'per-factor': each factor's block on its own. */
   normalization?: Normalization;
   /** Weight w of |omega|^2 in the algebra norm: 1 Euclidean (default), 2 Frobenius (the thesis's code). */
@@ -32,7 +44,7 @@ export interface AlignOptions extends SrvtOptions {
   energy?: Energy;
   /** Regulariser weight lambda (3.28), default 0. */
   lambda?: number;
-  /** Emulate the two DP quirks of the thesis's code (see align/elastic_dp.hpp). Default false. */
+  /** Emulate the two DP quirks of the thesis's code. Default false. */
   thesisQuirks?: boolean;
   /** Also return c2 o phi (the aligned second curve). Default false. */
   aligned?: boolean;
@@ -56,8 +68,11 @@ export interface AlignOptions extends SrvtOptions {
   maxTableMiB?: number;
 }
 
-/** The defaults every alignment uses for options left out. */
-export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<AlignOptions>> = Object.freeze({
+/**
+ * The defaults of the C++ core for options left out when no preset is named (the core applies
+ * them; these values are documentation, checked against the core by the tests).
+ */
+export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<Omit<AlignOptions, 'preset'>>> = Object.freeze({
   depth: 10,
   energy: 'squared',
   lambda: 0,
@@ -73,13 +88,37 @@ export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<AlignOptions>> = Object.fr
   normalizationRotationWeight: null,
 });
 
-/** The defaults of SRVT options. */
-export const DEFAULT_SRVT_OPTIONS: Readonly<Required<SrvtOptions>> = Object.freeze({
+/** The defaults of SRVT options (see {@link DEFAULT_ALIGN_OPTIONS}). */
+export const DEFAULT_SRVT_OPTIONS: Readonly<Required<Omit<SrvtOptions, 'preset'>>> = Object.freeze({
   normalization: 'product',
   rotationWeight: 1,
   zeroTolerance: 0,
   normalizationRotationWeight: null,
 });
+
+/**
+ * The options the caller gave (fields set to undefined dropped), after rejecting names that are
+ * not options: the core fills in the defaults, or a preset's values. @internal
+ */
+export function checkOptions(options: object | undefined | null, known: readonly string[], what: string): Record<string, unknown> {
+  if (options === undefined || options === null) return {};
+  if (typeof options !== 'object' || Array.isArray(options))
+    invalid(`${what}s must be an object, got ${Array.isArray(options) ? 'an array' : typeof options}`);
+  const out: Record<string, unknown> = {};
+  for (const [k, v] of Object.entries(options)) {
+    if (!known.includes(k)) {
+      const near = known.find((n) => n.toLowerCase() === k.toLowerCase() || n.startsWith(k) || k.startsWith(n));
+      invalid(`unknown ${what} '${k}'${near ? ` (did you mean '${near}'?)` : ''} (known: ${known.join(', ')})`);
+    }
+    if (v !== undefined) out[k] = v;
+  }
+  return out;
+}
+
+/** Names of the alignment options. @internal */
+export const ALIGN_OPTION_NAMES: readonly string[] = Object.freeze([...Object.keys(DEFAULT_ALIGN_OPTIONS), 'preset']);
+/** Names of the SRVT options. @internal */
+export const SRVT_OPTION_NAMES: readonly string[] = Object.freeze([...Object.keys(DEFAULT_SRVT_OPTIONS), 'preset']);
 
 /**
  * Merges `options` over `defaults`, rejecting names that are not options (typos would otherwise be
@@ -96,24 +135,7 @@ export function withDefaults<T extends object>(options: Partial<T> | undefined, 
   return out as T;
 }
 
-/**
- * Rejects option names outside `known` (a typo such as `{strat: 10}` would otherwise be ignored
- * silently) and a non-object. Returns the options (`{}` for undefined/null). Used by every function
- * of the package that takes an options object. @internal
- */
-export function checkOptions<T extends object>(options: T | undefined | null, known: readonly string[], what: string): T {
-  if (options === undefined || options === null) return {} as T;
-  if (typeof options !== 'object' || Array.isArray(options)) invalid(`${what}s must be an object, got ${Array.isArray(options) ? 'an array' : typeof options}`);
-  for (const key of Object.keys(options)) {
-    if (!known.includes(key)) {
-      const near = known.find((k) => k.toLowerCase() === key.toLowerCase() || k.startsWith(key) || key.startsWith(k));
-      invalid(`unknown ${what} '${key}'${near ? ` (did you mean '${near}'?)` : ''} (known: ${known.join(', ')})`);
-    }
-  }
-  return options;
-}
-
-/** Options of the geodesic-interpolation alignment (thesis 3.4, align/geodesic_lm_alignment.hpp). */
+/** Options of the geodesic-interpolation alignment (thesis 3.4). */
 export interface GeodesicAlignOptions {
   /** K linear pieces of phi (default 20). */
   pieces?: number;

@@ -1,19 +1,12 @@
 /**
- * The raw embind module (wasm/bind_*.cpp). Internal: the public API is {@link Lieshape}.
+ * The raw embind module. Internal: the public API is {@link Lieshape}.
  * Every function returns `undefined` on a C++ exception and leaves the error for `takeError()`
- * (see wasm/binding_support.hpp); {@link RawCaller.call} turns that into a thrown LieshapeError.
+ * (recorded by the binding layer); `checked()` (errors.ts) turns that into a thrown LieshapeError.
  * @internal
  * @module
  */
 import type { RawCurve } from './curve.js';
-
-/** A dense row-major matrix. */
-export interface Matrix {
-  rows: number;
-  cols: number;
-  /** rows * cols numbers, row-major. */
-  data: Float64Array;
-}
+import type { Alignment, GeodesicAlignment, Matrix } from './results.js';
 
 /** @internal */
 export interface RawError {
@@ -59,7 +52,7 @@ export interface RawModule {
   dP(a: RawCurve, b: RawCurve, options: object): number | undefined;
 
   alignDp(a: RawCurve, b: RawCurve, options: object): RawAlignment | undefined;
-  alignGeodesic(g: RawCurve, h: RawCurve, options: object): import('./lieshape.js').GeodesicAlignment | undefined;
+  alignGeodesic(g: RawCurve, h: RawCurve, options: object): GeodesicAlignment | undefined;
   geodesicCost(g: RawCurve, h: RawCurve, phi: Float64Array, rotationWeight: number): number | undefined;
 
   CurveSet: new () => RawCurveSet;
@@ -68,15 +61,5 @@ export interface RawModule {
   [name: string]: unknown;
 }
 
-/** @internal */
-export interface RawAlignment {
-  distance: number;
-  unalignedDistance: number;
-  energy: number;
-  grid: Float64Array;
-  phi: Float64Array;
-  path: Int32Array;
-  solutionGrid1: Float64Array;
-  solutionGrid2: Float64Array;
-  aligned?: RawCurve;
-}
+/** The raw alignment is the public one. @internal */
+export type RawAlignment = Alignment;

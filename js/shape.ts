@@ -1,21 +1,22 @@
 /**
  * Elastic statistics of a set of curves (cpp/shape/): the Karcher mean or the Weiszfeld median in
  * SRVT space, every curve's alignment to it (its warp phi_i and distance), and elastic (tangent)
- * PCA with the curves at mean + t sigma along each component. Bindings: wasm/bind_shape.cpp.
+ * PCA with the curves at mean + t sigma along each component. Reached through
+ * {@link Lieshape.elasticMean}, {@link Lieshape.elasticModes} and {@link Lieshape.skeletonFromRotationCurve}.
  *
  * The iteration starts at the medoid, and stops when the Frechet function F = (1/n) sum d_i^2
  * (median: (1/n) sum d_i) decreases by less than `tolerance` of its value, or increases (that
  * candidate is discarded); `history` reports every iteration.
  * @module
  */
-import { checked, LieshapeError } from './errors.js';
+import { checked, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
-import type { Lieshape } from './lieshape.js';
-import { DEFAULT_ALIGN_OPTIONS, withDefaults, type AlignOptions } from './options.js';
-import type { Matrix, RawModule } from './raw.js';
+import { ALIGN_OPTION_NAMES, checkOptions, type AlignOptions } from './options.js';
+import type { RawModule } from './raw.js';
+import type { Matrix } from './results.js';
 
 export interface ElasticMeanOptions {
-  /** DP alignment options (default: those of `ls.align`). */
+  /** DP alignment options, a `preset` included (default: those of `ls.align`). */
   alignment?: AlignOptions;
   /** 'mean' (default, Karcher) or 'median' (Weiszfeld). */
   statistic?: 'mean' | 'median';
@@ -90,41 +91,34 @@ type ShapeRaw = RawModule & {
   ): (ElasticMean & { pca?: ElasticPca }) | undefined;
 };
 
-function shapeRaw(ls: Lieshape): ShapeRaw {
-  if (typeof ls.raw['elasticMean'] !== 'function')
-    throw new LieshapeError('InvalidArgument', 'this lieshape build has no shape bindings (wasm/bind_shape.cpp)');
-  return ls.raw as ShapeRaw;
+function shapeRaw(raw: RawModule): ShapeRaw {
+  if (typeof raw['elasticMean'] !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no shape statistics');
+  return raw as ShapeRaw;
 }
 
-function rawOptions(o: ElasticMeanOptions): object {
-  const known = ['alignment', 'statistic', 'maxIterations', 'tolerance', 'centre', 'initial', 'progress'];
-  for (const key of Object.keys(o))
-    if (!known.includes(key))
-      throw new LieshapeError('InvalidArgument', `unknown elastic mean option '${key}' (known: ${known.join(', ')})`);
+function rawOptions(options: ElasticMeanOptions | undefined): object {
+  const o = checkOptions(options, ['alignment', 'statistic', 'maxIterations', 'tolerance', 'centre', 'initial', 'progress'], 'elastic mean option');
   const { progress: _progress, ...rest } = o;
-  return { ...rest, alignment: withDefaults<AlignOptions>(o.alignment, DEFAULT_ALIGN_OPTIONS, 'alignment option') };
+  return { ...rest, alignment: checkOptions(o['alignment'] as AlignOptions | undefined, ALIGN_OPTION_NAMES, 'alignment option') };
 }
 
-/** The elastic mean (or median) of >= 1 curves of one group, with every curve's alignment to it. */
-export function elasticMean(ls: Lieshape, curves: readonly Curve[], options: ElasticMeanOptions = {}): ElasticMean {
-  const raw = shapeRaw(ls);
+/** {@link Lieshape.elasticMean}. @internal */
+export function elasticMean(r: RawModule, curves: readonly Curve[], options: ElasticMeanOptions = {}): ElasticMean {
+  const raw = shapeRaw(r);
   const out = checked(raw, raw.elasticMean(curves, rawOptions(options), null, options.progress));
   delete out.pca;
   return out;
 }
 
-/** The elastic mean of >= 2 curves and the elastic PCA of their aligned SRVTs at it. */
+/** {@link Lieshape.elasticModes}. @internal */
 export function elasticModes(
-  ls: Lieshape,
+  r: RawModule,
   curves: readonly Curve[],
   options: ElasticMeanOptions = {},
-  pca: ElasticPcaOptions = {},
+  pcaOptions: ElasticPcaOptions = {},
 ): { mean: ElasticMean; pca: ElasticPca } {
-  const known = ['components', 'steps', 'modeComponents'];
-  for (const key of Object.keys(pca))
-    if (!known.includes(key))
-      throw new LieshapeError('InvalidArgument', `unknown elastic PCA option '${key}' (known: ${known.join(', ')})`);
-  const raw = shapeRaw(ls);
+  const pca = checkOptions(pcaOptions, ['components', 'steps', 'modeComponents'], 'elastic PCA option') as ElasticPcaOptions;
+  const raw = shapeRaw(r);
   const rawPca = { ...pca, ...(pca.steps ? { steps: Float64Array.from(pca.steps) } : {}) };
   const out = checked(raw, raw.elasticMean(curves, rawOptions(options), rawPca, options.progress));
   const { pca: modes, ...mean } = out;
@@ -132,24 +126,34 @@ export function elasticModes(
   return { mean, pca: modes };
 }
 
-/**
- * Joint positions of the skeleton of an ASF file posed by a curve of joint-local rotations (a
- * mean or mode curve of `joint_rotation_curve`-style curves) at curve parameters `times`:
- * Float32Array(times x bones x 6), per bone start xyz then end xyz like MocapClip.jointPositions.
- * Bone lengths come from this skeleton; bones not among `joints` keep their rest rotation and
- * the root stays in place (the curve holds no root translation).
- */
-export function skeletonFromRotationCurve(
-  ls: Lieshape,
-  asfText: string,
-  asfName: string,
-  curve: Curve,
-  joints: 'thesis' | readonly string[],
-  times: ArrayLike<number>,
-  options: { lengthScale?: number } = {},
-): Float32Array {
-  const raw = shapeRaw(ls) as ShapeRaw & {
+/** The skeleton a curve is played on: an ASF text and its file name (for messages). */
+export interface PoseSkeleton {
+  asf: string;
+  /** Default 'skeleton.asf'. */
+  asfFile?: string;
+}
+
+export interface PoseOptions {
+  /** The curve's joints: 'thesis' (its 21) or ASF bone names, one per factor. */
+  joints: 'thesis' | readonly string[];
+  /** Curve parameters in [0, 1] at which to pose the skeleton. */
+  times: ArrayLike<number>;
+  /** Multiplies positions (default: metres under the CMU reading). */
+  lengthScale?: number;
+}
+
+/** {@link Lieshape.skeletonFromRotationCurve}. @internal */
+export function skeletonFromRotationCurve(r: RawModule, skeleton: PoseSkeleton, curve: Curve, options: PoseOptions): Float32Array {
+  const raw = shapeRaw(r) as ShapeRaw & {
     skeletonFromRotationCurve(a: string, n: string, c: Curve, j: unknown, t: Float64Array, o: object): Float32Array | undefined;
   };
-  return checked(raw, raw.skeletonFromRotationCurve(asfText, asfName, curve, joints, Float64Array.from(times), options));
+  const s = checkOptions(skeleton, ['asf', 'asfFile'], 'skeleton field');
+  const o = checkOptions(options, ['joints', 'times', 'lengthScale'], 'pose option');
+  if (typeof s['asf'] !== 'string') invalid('skeleton.asf (the ASF text) must be a string');
+  const asfFile = s['asfFile'] === undefined ? 'skeleton.asf' : s['asfFile'];
+  if (typeof asfFile !== 'string') invalid('skeleton.asfFile must be a string');
+  const times = o['times'] as ArrayLike<number> | undefined;
+  if (times === undefined || times === null || typeof times.length !== 'number') invalid('options.times must be an array of curve parameters');
+  const extra = o['lengthScale'] === undefined ? {} : { lengthScale: o['lengthScale'] };
+  return checked(raw, raw.skeletonFromRotationCurve(s['asf'], asfFile, curve, o['joints'], Float64Array.from(times), extra));
 }

@@ -1,25 +1,37 @@
 /**
- * Log-signatures of curves in G^n (thesis 4.2-4.3) in the Lyndon basis, the distance d_sig* (4.28)
- * via {@link featureDistanceMatrix}, and Lyndon words / Witt dimensions (Tables 4.1-4.2, 4.29).
- * Bindings: wasm/bind_signature.cpp.
+ * Log-signatures (thesis 4.2-4.3) in the Lyndon basis: of curves in G^n and of paths in R^d, the
+ * distance d_sig* (4.28) via {@link Lieshape.featureDistanceMatrix}, and Lyndon words / Witt
+ * dimensions (Tables 4.1-4.2, 4.29). Reached through the methods of {@link Lieshape}.
  * @module
  */
-import { checked, LieshapeError } from './errors.js';
-import { checkOptions } from './options.js';
+import { checked, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
-import type { Lieshape } from './lieshape.js';
+import { checkOptions, type PresetName } from './options.js';
 import type { RawModule } from './raw.js';
 
 export interface LogSignatureOptions {
+  /**
+   * Start from a study preset's log-signature options (the other fields override them), as
+   * `lieshape distances --method logsig --preset NAME` does.
+   */
+  preset?: PresetName;
   /** Truncation level L (default 3). */
   level?: number;
   /**
    * 'increments' (default; the text, 4.10-4.13): the path with increments (s_{k+1} - s_k) eta_k;
-   * 'thesis': the thesis code's path through the points eta_k.
+   * 'thesis': the thesis code's path through the points eta_k (depends on the parameterisation).
    */
   input?: 'increments' | 'thesis';
   /** Weight w of |omega|^2 (rotational coordinates scaled by sqrt(w)); default 1. */
   rotationWeight?: number;
+}
+
+/** Options of {@link Lieshape.pathLogSignature}. */
+export interface PathLogSignatureOptions {
+  /** d, the path's dimension: `points` holds points x d numbers, row-major. */
+  dim: number;
+  /** Truncation level L (default 3). */
+  level?: number;
 }
 
 export interface LyndonWords {
@@ -31,33 +43,52 @@ export interface LyndonWords {
   levels: Int32Array;
 }
 
+/** Witt's formula (4.29). */
+export interface WittDimension {
+  /** The log-signature length. */
+  total: number;
+  /** Lyndon words of each level 1..L. */
+  perLevel: number[];
+}
+
 type SignatureRaw = RawModule & {
   logSignature(c: Curve, o: object): Float64Array | undefined;
+  pathLogSignature(points: Float64Array, dim: number, level: number): Float64Array | undefined;
   lyndonWords(dim: number, level: number): LyndonWords | undefined;
-  wittDimension(dim: number, level: number): { total: number; perLevel: number[] } | undefined;
+  wittDimension(dim: number, level: number): WittDimension | undefined;
 };
 
-function sigRaw(ls: Lieshape): SignatureRaw {
-  if (typeof ls.raw['logSignature'] !== 'function')
-    throw new LieshapeError('InvalidArgument', 'this lieshape build has no signature bindings (wasm/bind_signature.cpp)');
-  return ls.raw as SignatureRaw;
+function sigRaw(raw: RawModule): SignatureRaw {
+  if (typeof raw['logSignature'] !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no signature bindings');
+  return raw as SignatureRaw;
 }
 
-/** The Lyndon-basis log-signature of a curve (moved to start at the identity first, 4.28). */
-export function logSignature(ls: Lieshape, curve: Curve, options: LogSignatureOptions = {}): Float64Array {
-  const raw = sigRaw(ls);
-  checkOptions(options, ['level', 'input', 'rotationWeight'] satisfies (keyof LogSignatureOptions)[], 'log-signature option');
-  return checked(raw, raw.logSignature(curve, options));
+function integer(v: unknown, what: string): number {
+  if (typeof v !== 'number' || !Number.isInteger(v)) invalid(`${what} must be an integer, got ${String(v)}`);
+  return v;
 }
 
-/** The Lyndon words over `dim` letters of length 1..level, by length then lexicographically (Table 4.1). */
-export function lyndonWords(ls: Lieshape, dim: number, level: number): LyndonWords {
-  const raw = sigRaw(ls);
-  return checked(raw, raw.lyndonWords(dim, level));
+/** @internal */
+export function logSignature(raw: RawModule, curve: Curve, options?: LogSignatureOptions): Float64Array {
+  const r = sigRaw(raw);
+  return checked(r, r.logSignature(curve, checkOptions(options, ['preset', 'level', 'input', 'rotationWeight'], 'log-signature option')));
 }
 
-/** Witt's formula (4.29): the log-signature length, and the number of Lyndon words per level (Table 4.2). */
-export function wittDimension(ls: Lieshape, dim: number, level: number): { total: number; perLevel: number[] } {
-  const raw = sigRaw(ls);
-  return checked(raw, raw.wittDimension(dim, level));
+/** @internal */
+export function pathLogSignature(raw: RawModule, points: Float64Array, options: PathLogSignatureOptions): Float64Array {
+  const r = sigRaw(raw);
+  const o = checkOptions(options, ['dim', 'level'], 'path log-signature option');
+  return checked(r, r.pathLogSignature(points, integer(o['dim'], 'dim'), integer(o['level'] ?? 3, 'level')));
+}
+
+/** @internal */
+export function lyndonWords(raw: RawModule, dim: number, level: number): LyndonWords {
+  const r = sigRaw(raw);
+  return checked(r, r.lyndonWords(integer(dim, 'dim'), integer(level, 'level')));
+}
+
+/** @internal */
+export function wittDimension(raw: RawModule, dim: number, level: number): WittDimension {
+  const r = sigRaw(raw);
+  return checked(r, r.wittDimension(integer(dim, 'dim'), integer(level, 'level')));
 }

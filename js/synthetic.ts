@@ -2,12 +2,11 @@
  * The thesis's synthetic curves (chapter 3.3.3): solutions of g' = g u^ (3.31) driven by
  * omega_i / v_i (3.32, 3.33, 3.41), reparameterised by seeded random diffeomorphisms
  * phi(x) = x + F(x) (3.34-3.40, 3.42); the 12-curve sets; perturbed grids (3.3.4).
- * Bindings: wasm/bind_synthetic.cpp.
+ * Reached through the methods of {@link Lieshape}.
  * @module
  */
 import { checked, invalid, LieshapeError } from './errors.js';
 import type { Curve, GroupKind } from './curve.js';
-import type { Lieshape } from './lieshape.js';
 import { withDefaults } from './options.js';
 import type { RawModule } from './raw.js';
 
@@ -87,10 +86,9 @@ type SyntheticRaw = RawModule & {
   perturbedTimes(grid: Float64Array, epsilon: number, seed: number): Float64Array | undefined;
 };
 
-function synRaw(ls: Lieshape): SyntheticRaw {
-  if (typeof ls.raw['syntheticCurve'] !== 'function')
-    throw new LieshapeError('InvalidArgument', 'this lieshape build has no synthetic-curve bindings (wasm/bind_synthetic.cpp)');
-  return ls.raw as SyntheticRaw;
+function synRaw(raw: RawModule): SyntheticRaw {
+  if (typeof raw['syntheticCurve'] !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no synthetic-curve bindings');
+  return raw as SyntheticRaw;
 }
 
 function curveOptions(o: SyntheticCurveOptions | undefined): Record<string, unknown> {
@@ -105,15 +103,15 @@ function f64(a: ArrayLike<number>, what: string): Float64Array {
   return Float64Array.from(a);
 }
 
-/** c_first^eq in G^factors, or c_first^eq o phi_{warpSeed} (3.42). */
-export function syntheticCurve(ls: Lieshape, group: GroupKind, factors: number, first: number, options?: SyntheticCurveOptions): Curve {
+/** c_first^eq in G^factors, or c_first^eq o phi_{warpSeed} (3.42). @internal */
+export function syntheticCurve(ls: RawModule, group: GroupKind, factors: number, first: number, options?: SyntheticCurveOptions): Curve {
   const raw = synRaw(ls);
   return checked(raw, raw.syntheticCurve(group, factors, first, curveOptions(options)));
 }
 
-/** The curve whose sample k is the ODE solution at times[k] (e.g. a perturbed grid). */
+/** The curve whose sample k is the ODE solution at times[k] (e.g. a perturbed grid). @internal */
 export function syntheticCurveAt(
-  ls: Lieshape,
+  ls: RawModule,
   group: GroupKind,
   factors: number,
   first: number,
@@ -124,21 +122,21 @@ export function syntheticCurveAt(
   return checked(raw, raw.syntheticCurveAt(group, factors, first, f64(times, 'times'), curveOptions(options)));
 }
 
-/** The thesis's 12 curves for SO(3), SE(3), SO(3)^3 or SE(3)^3 (shape-major). */
-export function syntheticCurveSet(ls: Lieshape, group: GroupKind, factors: number, options?: SyntheticCurveOptions): SyntheticCurveSet {
+/** The thesis's 12 curves for SO(3), SE(3), SO(3)^3 or SE(3)^3 (shape-major). @internal */
+export function syntheticCurveSet(ls: RawModule, group: GroupKind, factors: number, options?: SyntheticCurveOptions): SyntheticCurveSet {
   const raw = synRaw(ls);
   return checked(raw, raw.syntheticCurveSet(group, factors, curveOptions(options)));
 }
 
-/** phi_seed and phi'_seed at the points x (3.34-3.40). */
-export function sineDiffeomorphism(ls: Lieshape, seed: number, x: ArrayLike<number>, options?: WarpOptions): Warp {
+/** phi_seed and phi'_seed at the points x (3.34-3.40). @internal */
+export function sineDiffeomorphism(ls: RawModule, seed: number, x: ArrayLike<number>, options?: WarpOptions): Warp {
   const raw = synRaw(ls);
   const o = withDefaults<WarpOptions>(options, DEFAULT_WARP_OPTIONS, 'warp option');
   return checked(raw, raw.sineDiffeomorphism(seed, f64(x, 'x'), o));
 }
 
-/** t_k = s_k + epsilon z_k on the interior points (3.3.4), z_k ~ N(0, 1) from `seed`. */
-export function perturbedTimes(ls: Lieshape, grid: ArrayLike<number>, epsilon: number, seed: number): Float64Array {
+/** t_k = s_k + epsilon z_k on the interior points (3.3.4), z_k ~ N(0, 1) from `seed`. @internal */
+export function perturbedTimes(ls: RawModule, grid: ArrayLike<number>, epsilon: number, seed: number): Float64Array {
   const raw = synRaw(ls);
   return checked(raw, raw.perturbedTimes(f64(grid, 'grid'), epsilon, seed));
 }

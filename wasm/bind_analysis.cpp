@@ -5,6 +5,8 @@
 #include <set>
 
 #include "analysis/analysis_pipeline.hpp"
+#include "analysis/classical_mds.hpp"
+#include "analysis/pca_cosine.hpp"
 #include "analysis/feature_distance_matrix.hpp"
 #include "analysis/kmedoids.hpp"
 #include "analysis/silhouette.hpp"
@@ -74,16 +76,47 @@ val analyze(val data, int n, val labels_js, val options) {
   return out;
 }
 
-/// FasterPAM alone -> {medoids, labels, loss}.
-val k_medoids(val data, int n, int k) {
+/// FasterPAM alone (PAM BUILD start; options k, seed, maxIterations) -> {medoids, labels, loss}.
+val k_medoids(val data, int n, val options) {
   const RowMatrix D = square_from_js(data, n, "distance matrix");
   analysis::KMedoidsOptions o;
-  o.k = k;
+  o.k = int_option(options, "k", o.k);
+  o.seed = static_cast<std::uint64_t>(int_option(options, "seed", 0));
+  o.max_iterations = int_option(options, "maxIterations", o.max_iterations);
   const analysis::KMedoidsResult r = analysis::fasterpam(D, o);
   val out = val::object();
   out.set("medoids", to_int32_array(r.medoids.data(), r.medoids.size()));
   out.set("labels", to_int32_array(r.labels.data(), r.labels.size()));
   out.set("loss", r.loss);
+  return out;
+}
+
+/// The PCA(components)-cosine distance matrix (5.1) -> row-major Float64Array.
+val pca_cosine(val data, int n, int components) {
+  const RowMatrix P = analysis::pca_cosine_distances(square_from_js(data, n, "distance matrix"), components);
+  return to_float64_array(P.data(), static_cast<size_t>(P.size()));
+}
+
+/// Classical MDS (5.3-5.6) -> {dimensions, coordinates (n x d row-major), eigenvalues,
+/// mostNegativeEigenvalue, negativeMass}.
+val classical_mds(val data, int n, int dimensions) {
+  const analysis::ClassicalMds m = analysis::classical_mds(square_from_js(data, n, "distance matrix"), dimensions);
+  val out = val::object();
+  out.set("dimensions", static_cast<int>(m.coordinates.cols()));
+  out.set("coordinates", to_float64_array(m.coordinates.data(), static_cast<size_t>(m.coordinates.size())));
+  out.set("eigenvalues", to_float64_array(m.eigenvalues));
+  out.set("mostNegativeEigenvalue", m.most_negative_eigenvalue);
+  out.set("negativeMass", m.negative_mass);
+  return out;
+}
+
+/// Silhouettes (5.7) of integer labels -> {mean, samples: Float64Array}.
+val silhouette(val data, int n, val labels_js) {
+  const RowMatrix D = square_from_js(data, n, "distance matrix");
+  const VectorXd s = analysis::silhouette_samples(D, to_int_vector(labels_js, "labels"));
+  val out = val::object();
+  out.set("mean", s.size() ? s.mean() : 0.0);
+  out.set("samples", to_float64_array(s));
   return out;
 }
 
@@ -102,6 +135,9 @@ val feature_distance_matrix(val features) {
 EMSCRIPTEN_BINDINGS(lieshape_analysis) {
   emscripten::function("analyzeDistanceMatrix", guarded<&analyze>);
   emscripten::function("kMedoids", guarded<&k_medoids>);
+  emscripten::function("pcaCosine", guarded<&pca_cosine>);
+  emscripten::function("classicalMds", guarded<&classical_mds>);
+  emscripten::function("silhouette", guarded<&silhouette>);
   emscripten::function("featureDistanceMatrix", guarded<&feature_distance_matrix>);
 }
 

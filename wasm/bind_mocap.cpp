@@ -1,5 +1,5 @@
 // Motion capture (cpp/mocap/): ASF/AMC parsing, forward kinematics for skeleton playback, motion
-// -> curve (default SO(3)^n, the thesis preset SO(3)^23, SE(3)^n joint poses), manifests.
+// -> curve (a study preset's, or SO(3)^n rotations, the thesis's SO(3)^23, SE(3)^n joint poses), manifests.
 // A parsed clip (skeleton + motion) is a handle (embind class MocapClip) so one AMC is parsed once
 // and then asked for joint positions and curves of any frame range; js/mocap.ts deletes it.
 #include <emscripten/bind.h>
@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "binding_support.hpp"
+#include "core/error_context.hpp"
+#include "core/user_text.hpp"
 #include "mocap_clip.hpp"
 #include "mocap/clip_source.hpp"
 #include "mocap/mapped_curve.hpp"
@@ -16,6 +18,7 @@
 #include "mocap/manifest.hpp"
 #include "mocap/motion_curve.hpp"
 #include "srvt/unit_length.hpp"
+#include "study/motion_study.hpp"
 
 namespace lieshape::wasm {
 
@@ -23,12 +26,6 @@ namespace lieshape::wasm {
 val skeleton_to_js(const mocap::Skeleton& s);
 
 namespace {
-
-val string_array(const std::vector<std::string>& v) {
-  val out = val::array();
-  for (size_t i = 0; i < v.size(); ++i) out.set(static_cast<unsigned>(i), v[i]);
-  return out;
-}
 
 /// Parses an ASF alone (to report its errors at once); -> skeleton_to_js.
 val parse_asf(std::string text, std::string file) { return skeleton_to_js(mocap::parse_asf(text, file)); }
@@ -118,16 +115,33 @@ std::vector<std::string> joints_option(const val& options, std::vector<std::stri
   return emscripten::vecFromJSArray<std::string>(j);
 }
 
-/// The clip's curve on frames [start, end): options.preset 'default' (SO(3)^n local joint
-/// rotations of options.joints, default all rotating bones), 'thesis' (the thesis's SO(3)^23)
-/// or 'se3' (SE(3)^n joint poses, metres). options.joints are canonical (CMU ASF) names, found
-/// through the skeleton's joint mapping (mocap/joint_mapping.hpp; options.jointMap = the text
-/// of a mapping file overrides it), as the CLI's study does. options.unitLength rescales it to unit SRVT length
-/// (per-joint, Euclidean; srvt/unit_length.hpp), as the CLI's default DP preset does.
+/// The clip's curve on frames [start, end). Either a study preset, options.preset 'default' |
+/// 'thesis' with options.method 'dp' (default) | 'logsig': exactly the curve `lieshape distances
+/// --preset NAME --method M` builds (study::study_curve); or a hand-built curve, options.kind
+/// 'rotations' (SO(3)^n local joint rotations of options.joints, default all rotating bones),
+/// 'thesis' (the thesis's SO(3)^23) or 'poses' (SE(3)^n joint poses, metres by default), with
+/// options.unitLength (per-joint, Euclidean; srvt/unit_length.hpp). Joints are canonical (CMU
+/// ASF) names, found through the skeleton's joint mapping (mocap/joint_mapping.hpp;
+/// options.jointMap = the text of a mapping file overrides it), as the CLI's study does.
 val clip_curve(MocapClip& c, val options) {
   const MocapClip& clip = loaded(c);
   const mocap::FrameRange r = range_option(clip, options);
-  const std::string preset = string_option(options, "preset", "default");
+  const std::string preset = string_option(options, "preset", "");
+  const std::string kind = string_option(options, "kind", "");
+  const std::string map_text = string_option(options, "jointMap", "");
+  const mocap::JointMapOverrides overrides = map_text.empty() ? mocap::JointMapOverrides{}
+                                                              : mocap::parse_joint_map(map_text, "jointMap");
+  if (!preset.empty()) {
+    if (!kind.empty() || !options["joints"].isUndefined() || !options["unitLength"].isUndefined() ||
+        !options["lengthScale"].isUndefined())
+      throw InvalidArgument("options.preset fixes the curve: kind, joints, unitLength and lengthScale cannot be given with it");
+    study::StudyOptions o = study::preset(preset, study::parse_method(string_option(options, "method", "dp")));
+    o.joint_map = overrides;
+    return with_context(escape(clip.motion_file, 200), [&] {
+      return curve_to_js(study::study_curve(clip.skeleton, clip.motion, r, o, clip.motion_file));
+    });
+  }
+  if (!options["method"].isUndefined()) throw InvalidArgument("options.method needs options.preset");
   auto finish = [&](curve::DiscreteCurve curve) {
     if (bool_option(options, "unitLength", false))
       curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});
@@ -135,28 +149,24 @@ val clip_curve(MocapClip& c, val options) {
   };
   const std::vector<std::string> joints = joints_option(options, {});
   std::optional<mocap::MappedJoints> mapped;
-  if (!joints.empty() && preset != "thesis") {
-    const std::string map_text = string_option(options, "jointMap", "");
-    const mocap::JointMapOverrides overrides = map_text.empty() ? mocap::JointMapOverrides{}
-                                                                : mocap::parse_joint_map(map_text, "jointMap");
+  if (!joints.empty() && kind != "thesis")
     mapped = mocap::resolve_mapped_joints(clip.skeleton, mocap::match_joints(clip.skeleton, overrides, clip.motion_file),
                                           joints, clip.motion_file);
-  }
-  if (preset == "default") {
+  if (kind == "rotations" || kind.empty()) {
     if (mapped) return finish(mocap::mapped_rotation_curve(clip.skeleton, clip.motion, r, *mapped));
     return finish(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r, {}));
   }
-  if (preset == "thesis" && mocap::is_bvh_path(clip.motion_file))
-    throw InvalidArgument(clip.motion_file + ": the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
-                                            "(its curves hold the raw AMC angles); use the default preset for BVH files");
-  if (preset == "thesis") return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r));
-  if (preset == "se3") {
+  if (kind == "thesis" && mocap::is_bvh_path(clip.motion_file))
+    throw InvalidArgument(clip.motion_file + ": the thesis curve reproduces the thesis's code on CMU ASF/AMC files only "
+                                            "(its curves hold the raw AMC angles); use kind 'rotations' for BVH files");
+  if (kind == "thesis") return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r));
+  if (kind == "poses") {
     mocap::PoseCurveOptions po;
     po.length_scale = number_option(options, "lengthScale", mocap::cmu_meters_per_unit(clip.skeleton.units));
     if (mapped) return finish(mocap::mapped_pose_curve(clip.skeleton, clip.motion, r, *mapped, po.length_scale));
     return finish(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po));
   }
-  throw InvalidArgument("unknown curve preset '" + preset + "' (default, thesis or se3)");
+  throw InvalidArgument("unknown curve kind '" + kind + "' (rotations, thesis or poses)");
 }
 
 }  // namespace
@@ -179,9 +189,9 @@ val skeleton_to_js(const mocap::Skeleton& s) {
     parents.push_back(s.bones[b].parent);
     std::vector<std::string> d;
     for (const auto dof : s.bones[b].dofs) d.push_back(mocap::to_string(dof));
-    dofs.set(static_cast<unsigned>(b), string_array(d));
+    dofs.set(static_cast<unsigned>(b), to_string_array(d));
   }
-  out.set("bones", string_array(names));
+  out.set("bones", to_string_array(names));
   out.set("parents", to_int32_array(parents.data(), parents.size()));
   out.set("dofs", dofs);
   out.set("metersPerUnit", mocap::cmu_meters_per_unit(s.units));

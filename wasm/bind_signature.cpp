@@ -2,28 +2,31 @@
 // dimensions behind them (Tables 4.1-4.2, 4.29).
 #include <emscripten/bind.h>
 
+#include "binding_options.hpp"
 #include "binding_support.hpp"
+#include "signature/log_signature.hpp"
 #include "signature/curve_signature.hpp"
 #include "signature/lyndon_words.hpp"
 
 namespace lieshape::wasm {
 namespace {
 
-signature::CurveSignatureOptions signature_options_from_js(const val& o) {
-  signature::CurveSignatureOptions s;
-  s.level = int_option(o, "level", s.level);
-  const std::string input = string_option(o, "input", "increments");
-  if (input == "increments") s.input = signature::LogSignatureInput::Increments;
-  else if (input == "thesis") s.input = signature::LogSignatureInput::ThesisVelocityPoints;
-  else throw InvalidArgument("unknown log-signature input '" + input + "' (increments or thesis)");
-  s.metric.rotation_weight = number_option(o, "rotationWeight", s.metric.rotation_weight);
-  s.metric.validate();
-  return s;
-}
-
 /// Lyndon-basis log-signature of a curve (curve_signature.hpp) -> Float64Array.
 val log_signature(val c, val options) {
   return to_float64_array(signature::curve_log_signature(curve_from_js(c, "curve"), signature_options_from_js(options)));
+}
+
+/// The Lyndon-basis log-signature (iisignature's logsig) of a path in R^dim given by its points
+/// (Float64Array, points x dim, row-major) -> Float64Array of Witt-dimension length.
+val path_log_signature(val points, int dim, int level) {
+  const std::vector<double> v = to_vector(points, "points");
+  if (dim < 1) throw InvalidArgument("dim must be >= 1, got " + std::to_string(dim));
+  if (v.size() % static_cast<size_t>(dim) != 0 || v.size() < static_cast<size_t>(dim))
+    throw DimensionMismatch("points has " + std::to_string(v.size()) + " numbers, not a positive multiple of dim = " +
+                            std::to_string(dim));
+  const Eigen::Index rows = static_cast<Eigen::Index>(v.size() / static_cast<size_t>(dim));
+  RowMatrix P = Eigen::Map<const RowMatrix>(v.data(), rows, dim);
+  return to_float64_array(signature::log_signature(P, level));
 }
 
 /// The Lyndon words over `dim` letters up to `level` -> {words: [[letters 1-based]], labels:
@@ -61,6 +64,7 @@ val witt_dimension(int dim, int level) {
 
 EMSCRIPTEN_BINDINGS(lieshape_signature) {
   emscripten::function("logSignature", guarded<&log_signature>);
+  emscripten::function("pathLogSignature", guarded<&path_log_signature>);
   emscripten::function("lyndonWords", guarded<&lyndon_words>);
   emscripten::function("wittDimension", guarded<&witt_dimension>);
 }

@@ -2,11 +2,27 @@
 
 #include <cmath>
 
+#include "study/motion_study.hpp"
+
 namespace lieshape::wasm {
 
-srvt::SrvtOptions srvt_options_from_js(const val& o) {
-  srvt::SrvtOptions s;
-  const std::string normalization = string_option(o, "normalization", "product");
+namespace {
+
+/// options.preset (a study preset name) or "" when absent.
+std::string preset_option(const val& o) { return string_option(o, "preset", ""); }
+
+align::AlignmentOptions base_alignment(const val& o) {
+  const std::string name = preset_option(o);
+  return name.empty() ? align::AlignmentOptions{} : study::preset(name, study::Method::Dp).dp;
+}
+
+}  // namespace
+
+srvt::SrvtOptions srvt_options_from_js(const val& o) { return srvt_options_from_js(o, base_alignment(o).srvt); }
+
+srvt::SrvtOptions srvt_options_from_js(const val& o, srvt::SrvtOptions s) {
+  const std::string normalization =
+      string_option(o, "normalization", s.normalization == srvt::SrvtNormalization::Product ? "product" : "per-factor");
   if (normalization == "product") s.normalization = srvt::SrvtNormalization::Product;
   else if (normalization == "per-factor") s.normalization = srvt::SrvtNormalization::PerFactor;
   else throw InvalidArgument("unknown normalization '" + normalization + "' (product or per-factor)");
@@ -24,10 +40,10 @@ srvt::SrvtOptions srvt_options_from_js(const val& o) {
 }
 
 align::AlignmentOptions alignment_options_from_js(const val& o) {
-  align::AlignmentOptions a;
-  a.srvt = srvt_options_from_js(o);
+  align::AlignmentOptions a = base_alignment(o);
+  a.srvt = srvt_options_from_js(o, a.srvt);
   a.dp.depth = int_option(o, "depth", a.dp.depth);
-  const std::string energy = string_option(o, "energy", "squared");
+  const std::string energy = string_option(o, "energy", a.dp.energy == align::DpEnergy::SquaredL2 ? "squared" : "sum-of-norms");
   if (energy == "squared") a.dp.energy = align::DpEnergy::SquaredL2;
   else if (energy == "sum-of-norms") a.dp.energy = align::DpEnergy::SumOfNorms;
   else throw InvalidArgument("unknown energy '" + energy + "' (squared or sum-of-norms)");
@@ -42,6 +58,21 @@ align::AlignmentOptions alignment_options_from_js(const val& o) {
     throw InvalidArgument("option 'maxTableMiB' must be a positive number of MiB");
   a.dp.max_table_bytes = table_mib * 1024.0 * 1024.0;
   return a;
+}
+
+signature::CurveSignatureOptions signature_options_from_js(const val& o) {
+  const std::string name = preset_option(o);
+  signature::CurveSignatureOptions s =
+      name.empty() ? signature::CurveSignatureOptions{} : study::preset(name, study::Method::LogSignature).logsig;
+  s.level = int_option(o, "level", s.level);
+  const std::string input =
+      string_option(o, "input", s.input == signature::LogSignatureInput::Increments ? "increments" : "thesis");
+  if (input == "increments") s.input = signature::LogSignatureInput::Increments;
+  else if (input == "thesis") s.input = signature::LogSignatureInput::ThesisVelocityPoints;
+  else throw InvalidArgument("unknown log-signature input '" + input + "' (increments or thesis)");
+  s.metric.rotation_weight = number_option(o, "rotationWeight", s.metric.rotation_weight);
+  s.metric.validate();
+  return s;
 }
 
 }  // namespace lieshape::wasm

@@ -8,13 +8,21 @@
 ///   Alignment: the SRVT fields plus {depth: int, energy: "squared"|"sum-of-norms", lambda: number,
 ///              thesisQuirks: boolean, exact: boolean (full DP instead of the multi-resolution
 ///              one), samplesPerSecond: number, maxSamples: int (align/resolution_policy.hpp)}
+///   Log-signature: {level: int, input: "increments"|"thesis", rotationWeight: number}
+///   Each may name a study preset, {preset: "default"|"thesis"} (study/motion_study.hpp): the
+///   preset's DP (or log-signature) options are then the defaults the other fields override, as
+///   `lieshape distances --preset NAME --depth 4` does.
 #include "align/dp_alignment.hpp"
 #include "binding_support.hpp"
+#include "signature/curve_signature.hpp"
 #include "srvt/srvt.hpp"
 
 namespace lieshape::wasm {
 
 srvt::SrvtOptions srvt_options_from_js(const val& options);
+/// The fields of `options` over `base`.
+srvt::SrvtOptions srvt_options_from_js(const val& options, srvt::SrvtOptions base);
 align::AlignmentOptions alignment_options_from_js(const val& options);
+signature::CurveSignatureOptions signature_options_from_js(const val& options);
 
 }  // namespace lieshape::wasm

@@ -103,6 +103,12 @@ val to_int32_array(const int* data, size_t n) {
   return val::global("Int32Array").new_(emscripten::typed_memory_view(n, data));
 }
 
+val to_string_array(const std::vector<std::string>& v) {
+  val out = val::array();
+  for (size_t i = 0; i < v.size(); ++i) out.set(static_cast<unsigned>(i), v[i]);
+  return out;
+}
+
 val to_js_matrix(const RowMatrix& m) {
   val out = val::object();
   out.set("rows", static_cast<int>(m.rows()));

@@ -81,6 +81,8 @@ inline val to_float64_array(const VectorXd& v) { return to_float64_array(v.data(
 inline val to_float64_array(const std::vector<double>& v) { return to_float64_array(v.data(), v.size()); }
 /// A new Int32Array holding a copy of `n` ints.
 val to_int32_array(const int* data, size_t n);
+/// A JS array of strings.
+val to_string_array(const std::vector<std::string>& v);
 /// {rows, cols, data: Float64Array(rows*cols) row-major}.
 val to_js_matrix(const RowMatrix& m);
 

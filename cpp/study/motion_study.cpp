@@ -9,6 +9,7 @@
 #include "curve/factor_weights.hpp"
 #include "mocap/mirror.hpp"
 #include "mocap/amc_parser.hpp"
+#include "mocap/amc_window.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/clip_source.hpp"
 #include "mocap/mapped_curve.hpp"
@@ -103,11 +104,55 @@ curve::DiscreteCurve finish_curve(curve::DiscreteCurve c, const std::vector<std:
   return c;
 }
 
+// One clip's curve (study_curve), optionally of the mirrored clip.
+curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Motion& motion,
+                                const mocap::FrameRange& range, const StudyOptions& options, const std::string& file,
+                                bool mirrored) {
+  mocap::check_frame_range(range, motion.frames(), "frames");
+  std::vector<std::string> factors;  // the joint of each factor of the curve
+  curve::DiscreteCurve c = [&]() -> curve::DiscreteCurve {
+    if (options.curves == CurveKind::ThesisSlots) {
+      if (mocap::is_bvh_path(file))
+        throw InvalidArgument(std::string("the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
+                                          "(its curves hold the raw AMC angles); use --preset default for BVH files"));
+      factors = {""};
+      for (const std::string& j : mocap::thesis_joint_names()) factors.push_back(j);
+      factors.push_back("");
+      return mocap::thesis_rotation_curve(skeleton, motion, range);
+    }
+    if (options.joints.empty()) {
+      const std::vector<std::string> own = mocap::default_curve_joints(skeleton);
+      factors = own;
+      if (options.curves == CurveKind::JointRotations) return mocap::joint_rotation_curve(skeleton, motion, range, {own});
+      mocap::PoseCurveOptions po;
+      po.length_scale = options.pose_length_scale;
+      po.joints = own;
+      return mocap::joint_pose_curve(skeleton, motion, range, po);
+    }
+    factors = options.joints;
+    const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, file);
+    const mocap::MappedJoints mapped = mocap::resolve_mapped_joints(skeleton, mapping, options.joints, file);
+    if (options.curves == CurveKind::JointRotations) return mocap::mapped_rotation_curve(skeleton, motion, range, mapped);
+    return mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale);
+  }();
+  return finish_curve(std::move(c), factors, options, mirrored);
+}
+
+}  // namespace
+
+curve::DiscreteCurve study_curve(const mocap::Skeleton& skeleton, const mocap::Motion& motion,
+                                 const mocap::FrameRange& range, const StudyOptions& options, const std::string& file) {
+  return make_curve(skeleton, motion, range, options, file, false);
+}
+
+namespace {
+
 std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions, const StudyOptions& options,
                                         bool mirrored, std::vector<double>* seconds) {
   std::map<std::string, mocap::Skeleton> asf_skeletons;  // by ASF file name
   std::vector<mocap::SkeletonMotion> clips;
   clips.reserve(motions.size());
+  std::vector<bool> windowed(motions.size(), false);  // parsed as the range's frames only
   for (const MotionSource& m : motions) {
     if (mocap::is_bvh_path(m.amc_file)) {
       clips.push_back(mocap::parse_clip("", "", m.amc_text, m.amc_file));
@@ -116,7 +161,13 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
       if (it == asf_skeletons.end()) it = asf_skeletons.emplace(m.asf_file, mocap::parse_asf(m.asf_text, m.asf_file)).first;
       mocap::SkeletonMotion sm;
       sm.skeleton = it->second;
-      sm.motion = mocap::parse_amc(m.amc_text, m.amc_file, it->second);
+      // Only the range's frames are parsed (mocap/amc_window.hpp); {0, 0} = the whole file.
+      const bool whole = m.range.start == 0 && m.range.end == 0;
+      sm.motion = whole ? mocap::parse_amc(m.amc_text, m.amc_file, it->second)
+                        : with_context(clip_context(m), [&] {
+                            return mocap::parse_amc_frames(m.amc_text, m.amc_file, it->second, m.range);
+                          });
+      windowed[clips.size()] = !whole;
       clips.push_back(std::move(sm));
     }
   }
@@ -130,49 +181,27 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
   std::vector<std::string> all_joints;  // "all joints" mode: the first clip's
   std::vector<curve::DiscreteCurve> curves;
   curves.reserve(motions.size());
+  StudyOptions resolved = options;
+  resolved.joints = joints;
   for (size_t i = 0; i < clips.size(); ++i) {
     const MotionSource& m = motions[i];
     const mocap::Skeleton& skeleton = clips[i].skeleton;
     const mocap::Motion& motion = clips[i].motion;
     with_context(clip_context(m), [&] {
-      const mocap::FrameRange range = m.range.start == 0 && m.range.end == 0 ? mocap::all_frames(motion) : m.range;
+      const mocap::FrameRange range = m.range.start == 0 && m.range.end == 0 ? mocap::all_frames(motion)
+                                      : windowed[i]                         ? mocap::all_frames(motion)
+                                                                             : m.range;
       mocap::check_frame_range(range, motion.frames(), "frames");
-      std::vector<std::string> factors;  // the joint of each factor of the curve
-      if (options.curves == CurveKind::ThesisSlots) {
-        if (mocap::is_bvh_path(m.amc_file))
-          throw InvalidArgument(std::string("the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
-                                             "(its curves hold the raw AMC angles); use --preset default for BVH files"));
-        curves.push_back(mocap::thesis_rotation_curve(skeleton, motion, range));
-        factors = {""};
-        for (const std::string& j : mocap::thesis_joint_names()) factors.push_back(j);
-        factors.push_back("");
-      } else if (joints.empty()) {
+      if (options.curves != CurveKind::ThesisSlots && joints.empty()) {
         const std::vector<std::string> own = mocap::default_curve_joints(skeleton);
-        factors = own;
         if (i == 0) all_joints = own;
         else if (own != all_joints)
           throw InvalidArgument("every joint of the skeleton (--joints all) needs one shared skeleton, but its "
                                 "joints differ from those of " + motions[0].amc_file +
                                 " (" + std::to_string(own.size()) + " vs " + std::to_string(all_joints.size()) +
                                 " rotating joints); compare canonical joints instead (e.g. --joints thesis)");
-        if (options.curves == CurveKind::JointRotations) {
-          curves.push_back(mocap::joint_rotation_curve(skeleton, motion, range, {own}));
-        } else {
-          mocap::PoseCurveOptions po;
-          po.length_scale = options.pose_length_scale;
-          po.joints = own;
-          curves.push_back(mocap::joint_pose_curve(skeleton, motion, range, po));
-        }
-      } else {
-        factors = joints;
-        const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, m.amc_file);
-        const mocap::MappedJoints mapped = mocap::resolve_mapped_joints(skeleton, mapping, joints, m.amc_file);
-        if (options.curves == CurveKind::JointRotations)
-          curves.push_back(mocap::mapped_rotation_curve(skeleton, motion, range, mapped));
-        else
-          curves.push_back(mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale));
       }
-      curves.back() = finish_curve(std::move(curves.back()), factors, options, mirrored);
+      curves.push_back(make_curve(skeleton, motion, range, resolved, m.amc_file, mirrored));
       if (seconds) {
         const double fps = m.frames_per_second > 0.0 ? m.frames_per_second
                            : motion.frame_rate > 0.0 ? motion.frame_rate

@@ -19,6 +19,11 @@
 ///    silhouette with true labels / k-medoids k=5 ARI): DP 0.896 / 1.000 against the thesis's
 ///    0.796 / 0.950; the squared-L2 energy gives 0.890 / 0.939, all joints without unit length
 ///    0.717, SE(3) world poses 0.493.
+///
+/// A preset is a named, versioned pipeline configuration and is defined only here: the CLI
+/// (`--preset`), the wasm module (the `preset` option of js/, bind_study.cpp) and so the npm
+/// package and the demo all read `preset()`. Changing a preset's values means bumping its version
+/// (`preset_version`), which the CLI and js/ report.
 #include <atomic>
 #include <map>
 #include <string>
@@ -45,6 +50,8 @@ Method parse_method(const std::string& name);          ///< "dp" | "logsig"
 CurveKind parse_curve_kind(const std::string& name);   ///< "rotations" | "thesis" | "poses"
 
 struct StudyOptions {
+  std::string preset_name;  ///< the preset these options came from ("" when built by hand)
+  int preset_version = 0;
   Method method = Method::Dp;
   CurveKind curves = CurveKind::JointRotations;
   align::AlignmentOptions dp;
@@ -81,6 +88,17 @@ struct StudyOptions {
 
 /// The named preset ("thesis" or "default") for a method; throws InvalidArgument otherwise.
 StudyOptions preset(const std::string& name, Method method);
+/// The preset names, in the order of `lieshape distances --help`.
+std::vector<std::string> preset_names();
+/// The version of a preset's values (bumped whenever they change); throws like preset().
+int preset_version(const std::string& name);
+
+/// One clip's curve under `options` (curve kind, joints mapped through options.joint_map, heading, joint weights, unit
+/// length) on `range` of `motion`; `file` names the clip in messages (and marks BVH clips by its
+/// name). build_curves builds every clip with it, after resolving the joints across the clips.
+curve::DiscreteCurve study_curve(const mocap::Skeleton& skeleton, const mocap::Motion& motion,
+                                 const mocap::FrameRange& range, const StudyOptions& options,
+                                 const std::string& file = "");
 
 /// One clip: its texts (file names for messages) and frame range. A BVH clip has its file in
 /// amc_file/amc_text (mocap/clip_source.hpp: the format follows the name) and asf_file "-".
@@ -98,10 +116,10 @@ struct MotionSource {
 /// The frame rate assumed for AMC files (CMU's capture rate).
 inline constexpr double kAcclaimFramesPerSecond = 120.0;
 
-/// Parses every clip (each distinct ASF text once) and builds its curve. Errors name the file.
-/// With `seconds`, also gives each curve's duration ((samples - 1) / frame rate), which the
-/// resolution policy (align/resolution_policy.hpp) uses to treat clips of different frame
-/// rates alike.
+/// Parses every clip (each distinct ASF text once, only the frames of its range:
+/// mocap::parse_amc_frames) and builds its curve. Errors name the clip and file. With `seconds`,
+/// also gives each curve's duration ((samples - 1) / frame rate), which the resolution policy
+/// (align/resolution_policy.hpp) uses to treat clips of different frame rates alike.
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
                                                const StudyOptions& options, std::vector<double>* seconds = nullptr);
 

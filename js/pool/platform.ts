@@ -5,11 +5,16 @@
 import { isNode } from '../loader.js';
 import type { FromWorker, ToWorker } from './protocol.js';
 
+/** What postMessage can transfer here (typed-array buffers; a compiled wasm module is cloned). */
+export type Transfer = ArrayBuffer;
+
 export interface WorkerPort {
-  post(message: ToWorker, transfer?: Transferable[]): void;
+  post(message: ToWorker, transfer?: Transfer[]): void;
   /** Called for each message; `fail` when the worker dies or cannot load. */
   listen(onMessage: (m: FromWorker) => void, fail: (e: Error) => void): void;
   terminate(): Promise<void>;
+  /** Node: whether the worker keeps the process alive (worker.ref/unref); browsers: no effect. */
+  keepAlive(on: boolean): void;
 }
 
 // Hidden from bundlers: these imports only ever run under Node.
@@ -32,13 +37,14 @@ export async function spawnWorker(): Promise<WorkerPort> {
         w.removeAllListeners('exit');
         await w.terminate();
       },
+      keepAlive: (on) => (on ? w.ref() : w.unref()),
     };
   }
   // The literal `new Worker(new URL(..., import.meta.url), { type: 'module' })` lets bundlers
   // (Vite, webpack 5) find and ship the worker.
   const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   return {
-    post: (m, transfer) => w.postMessage(m, transfer ?? []),
+    post: (m, transfer) => w.postMessage(m, (transfer ?? []) as Transferable[]),
     listen(onMessage, fail) {
       w.onmessage = (ev: MessageEvent<FromWorker>) => onMessage(ev.data);
       w.onerror = (ev: ErrorEvent) => {
@@ -48,6 +54,7 @@ export async function spawnWorker(): Promise<WorkerPort> {
       w.onmessageerror = () => fail(new Error('lieshape pool worker: a message could not be deserialised'));
     },
     terminate: async () => w.terminate(),
+    keepAlive: () => {},
   };
 }
 

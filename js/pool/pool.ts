@@ -4,12 +4,12 @@
  * @module
  */
 import type { Curve } from '../curve.js';
-import type { PairError } from '../lieshape.js';
+import type { PairError } from '../results.js';
 import { invalid, LieshapeError } from '../errors.js';
 import { compileWasm, type WasmSource } from '../loader.js';
-import { type AlignOptions, DEFAULT_ALIGN_OPTIONS, withDefaults } from '../options.js';
+import { ALIGN_OPTION_NAMES, type AlignOptions, checkOptions } from '../options.js';
 import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
-import { defaultPoolSize, spawnWorker, type WorkerPort } from './platform.js';
+import { defaultPoolSize, spawnWorker, type Transfer, type WorkerPort } from './platform.js';
 import type { FromWorker } from './protocol.js';
 
 /** Progress of a distance-matrix computation. */
@@ -95,6 +95,10 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * {@link Lieshape.distanceMatrix} (every pair is computed by the same wasm code, independently),
  * whatever the pool size, block size or scheduling. One matrix is computed at a time; further
  * calls wait their turn.
+ *
+ * In Node the workers keep the process alive only while a matrix is being computed: a script
+ * that forgets `dispose()` still exits when its work is done. Dispose the pool (or use
+ * `await using`) to free the workers earlier.
  */
 export class DistancePool {
   readonly #slots: Slot[];
@@ -178,12 +182,13 @@ export class DistancePool {
       const block = job.nextBlock++;
       const pairs = job.pairs.slice(2 * job.blockStart[block]!, 2 * job.blockStart[block + 1]!);
       slot.inflight++;
-      slot.port.post({ type: 'block', job: job.id, block, pairs }, [pairs.buffer]);
+      slot.port.post({ type: 'block', job: job.id, block, pairs }, [pairs.buffer as ArrayBuffer]);
     }
   }
 
   #finish(job: Job, error: unknown): void {
     job.finished = true;
+    for (const slot of this.#slots) slot.port.keepAlive(false);
     for (const slot of this.#slots) slot.port.post({ type: 'end', job: job.id });
     if (this.#job === job) this.#job = null;
     if (error === null) job.resolve(symmetricMatrix(job.n, job.pairs, job.distances));
@@ -207,8 +212,7 @@ export class DistancePool {
     const { signal } = run;
     if (signal?.aborted) return Promise.reject(signal.reason);
     if (!Array.isArray(curves)) invalid('curves must be an array of curves');
-    const opts = withDefaults<AlignOptions>(options, DEFAULT_ALIGN_OPTIONS, 'alignment option');
-    opts.aligned = false;
+    const opts: AlignOptions = { ...checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option'), aligned: false };
     const n = curves.length;
     const pairs = upperTrianglePairs(n);
     const total = pairs.length / 2;
@@ -253,15 +257,16 @@ export class DistancePool {
       // One worker per task (copying long curves for every worker at once took > 100 ms of the
       // page's thread); each starts on blocks as soon as it has the curves.
       const slots = this.#slots.slice();
+      for (const slot of slots) slot.port.keepAlive(true);
       const post = (k: number) => {
         if (job.finished || k >= slots.length) return;
         const slot = slots[k]!;
         const own = run.transferCurves === true && k === slots.length - 1;
         const copies = own ? curves.map(checkedCurve) : curves.map(copyCurve);
-        const transfer: Transferable[] = [];
+        const transfer: Transfer[] = [];
         for (const c of copies) {
-          transfer.push(c.grid.buffer, c.rotations.buffer);
-          if (c.translations) transfer.push(c.translations.buffer);
+          transfer.push(c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer);
+          if (c.translations) transfer.push(c.translations.buffer as ArrayBuffer);
         }
         slot.port.post({ type: 'job', job: id, curves: copies, options: opts, collect: run.onPairError !== undefined }, transfer);
         slot.job = id;
@@ -376,6 +381,7 @@ export async function createDistancePool(options: PoolOptions = {}): Promise<Dis
     await Promise.all(slots.map((s) => s.port.terminate()));
     throw e;
   }
+  for (const slot of slots) slot.port.keepAlive(false);
   pool = new DistancePool(slots);
   return pool;
 }

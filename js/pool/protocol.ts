@@ -4,11 +4,12 @@
  */
 import type { Curve } from '../curve.js';
 import type { AlignOptions } from '../options.js';
+import type { CompiledWasm } from '../loader.js';
 import type { RawError } from '../raw.js';
-import type { PairError } from '../lieshape.js';
+import type { PairError } from '../results.js';
 
 export type ToWorker =
-  | { type: 'init'; wasmModule: WebAssembly.Module }
+  | { type: 'init'; wasmModule: CompiledWasm }
   | { type: 'job'; job: number; curves: Curve[]; options: AlignOptions; collect: boolean }
   | { type: 'block'; job: number; block: number; pairs: Int32Array }
   | { type: 'end'; job: number };

@@ -5,6 +5,9 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { createLieshape, type Curve, type Lieshape, LieshapeError } from '../../dist/index.js';
 import { smoothSe3Curve, smoothSo3Curve } from './helpers.js';
 
+/** The raw embind module (internal; not in the public types). */
+const rawOf = (ls: Lieshape) => (ls as unknown as { raw: { throwForTest(kind: string): undefined; takeError(): { kind: string; message: string } | null } }).raw;
+
 let ls: Lieshape;
 let a: Curve;
 let b: Curve;
@@ -114,11 +117,11 @@ describe('errors from the C++ core', () => {
       ['std', 'std::exception', /test: std::runtime_error/],
       ['int', 'unknown', /unknown C\+\+ exception/],
     ] as const) {
-      expect(ls.raw.throwForTest(kind)).toBeUndefined();
-      const err = ls.raw.takeError();
+      expect(rawOf(ls).throwForTest(kind)).toBeUndefined();
+      const err = rawOf(ls).takeError();
       expect(err?.kind).toBe(expected);
       expect(err?.message).toMatch(message);
-      expect(ls.raw.takeError()).toBeNull();
+      expect(rawOf(ls).takeError()).toBeNull();
     }
     expect(ls.align(a, b).distance).toBe(reference);
   });

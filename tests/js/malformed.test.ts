@@ -7,7 +7,6 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import { createLieshape, type Curve, type Lieshape, LieshapeError } from '../../dist/index.js';
-import { loadMocapClip, parseManifest } from '../../dist/mocap.js';
 import { repoRoot } from './helpers.js';
 
 interface Edit { op: string; [k: string]: unknown }
@@ -100,9 +99,9 @@ function compute(files: Record<string, string>, format: string, group: string): 
     const b = ls.parseCurveCsv(files['b.csv']!, { file: 'b.csv', group: group.toUpperCase() as 'SO3' });
     return { curves: [a], distance: ls.align(a, b).distance };
   }
-  const entries = parseManifest(ls, files['motions.tsv']!, 'motions.tsv');
+  const entries = ls.parseManifest(files['motions.tsv']!, { file: 'motions.tsv' });
   const curves = entries.map((e) => {
-    const clip = loadMocapClip(ls, files[e.asf]!, e.asf, files[e.amc]!, e.amc);
+    const clip = ls.loadMocapClip({ asf: files[e.asf]!, asfFile: e.asf, amc: files[e.amc]!, amcFile: e.amc });
     try {
       return clip.curve({ preset: 'default', start: e.start, end: e.end });
     } finally {

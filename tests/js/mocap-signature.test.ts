@@ -6,7 +6,7 @@ import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
-import { createLieshape, type Lieshape, LieshapeError, loadMocapClip, logSignature, type MocapClip, parseManifest } from '../../dist/index.js';
+import { createLieshape, type Lieshape, LieshapeError, type MocapClip } from '../../dist/index.js';
 import { maxRelDiff, repoRoot, requireCli, runCliAlign, smoothSo3Curve, tempDir } from './helpers.js';
 
 const cmu = join(repoRoot, '../shared/data/cmu');
@@ -23,12 +23,12 @@ beforeAll(async () => {
 afterAll(() => tmp?.cleanup());
 
 function load(entry: { amc: string; asf: string }): MocapClip {
-  return loadMocapClip(ls, readFileSync(join(cmu, entry.asf), 'utf8'), entry.asf, readFileSync(join(cmu, entry.amc), 'utf8'), entry.amc);
+  return ls.loadMocapClip({ asf: readFileSync(join(cmu, entry.asf), 'utf8'), asfFile: entry.asf, amc: readFileSync(join(cmu, entry.amc), 'utf8'), amcFile: entry.amc });
 }
 
 describe.skipIf(!haveData)('motion capture (CMU data)', () => {
   it('thesis-preset curves align in wasm exactly as the native CLI aligns them', () => {
-    const manifest = parseManifest(ls, readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8'), 'thesis_motions.tsv');
+    const manifest = ls.parseManifest(readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8'), { file: 'thesis_motions.tsv' });
     expect(manifest.length).toBeGreaterThan(10);
     const [e1, e2] = [manifest[0]!, manifest[5]!];
     const c1 = load(e1);
@@ -59,7 +59,7 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
     lines[bad] = 'lfemur 1.0 nonsense 2.0';
     let caught: unknown;
     try {
-      loadMocapClip(ls, asf, entry.asf, lines.join('\n'), 'broken.amc');
+      ls.loadMocapClip({ asf, asfFile: entry.asf, amc: lines.join('\n'), amcFile: 'broken.amc' });
     } catch (e) {
       caught = e;
     }
@@ -70,7 +70,7 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
     load(entry).dispose();
     const before = ls.heapStats();
     for (let i = 0; i < 5; ++i) {
-      const clip = loadMocapClip(ls, asf, entry.asf, amc, entry.amc);
+      const clip = ls.loadMocapClip({ asf, asfFile: entry.asf, amc, amcFile: entry.amc });
       clip.curve({ preset: 'default' });
       clip.dispose();
     }
@@ -81,7 +81,7 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
 describe('log-signatures', () => {
   it('equal the native CLI logsig of the same path (thesis input: the eta_k as points, d = 69, level 3)', () => {
     const c = smoothSo3Curve(ls, 40, 23, 5);
-    const wasm = logSignature(ls, c, { level: 3, input: 'thesis' });
+    const wasm = ls.logSignature(c, { level: 3, input: 'thesis' });
     const eta = ls.rightLogDerivative(c);
     let csv = '';
     for (let r = 0; r < eta.rows; ++r) csv += Array.from(eta.data.subarray(r * eta.cols, (r + 1) * eta.cols), (v) => v.toPrecision(17)).join(',') + '\n';

@@ -12,7 +12,6 @@ import {
   LieshapeError,
   type PairError,
   type Progress,
-  searchSubsequence,
 } from '../../dist/index.js';
 import { smoothSo3Curve } from './helpers.js';
 
@@ -93,7 +92,7 @@ describe('searchSubsequence', () => {
     const a = smoothSo3Curve(ls, 40, 2, 8), b = smoothSo3Curve(ls, 40, 2, 9);
     const rec = ls.so3Curve(Float64Array.from([...a.rotations, ...query.rotations, ...b.rotations]), { factors: 2 });
     for (const unitLength of [false, true]) {
-      const found = searchSubsequence(ls, query, rec, { depth: 5, energy: 'sum-of-norms', normalization: 'per-factor', unitLength, top: 2 });
+      const found = ls.searchSubsequence(query, rec, { depth: 5, energy: 'sum-of-norms', normalization: 'per-factor', unitLength, top: 2 });
       expect(found).toHaveLength(2);
       const best = found[0]!;
       expect(Math.abs(best.start - 40)).toBeLessThanOrEqual(1);
@@ -113,9 +112,9 @@ describe('searchSubsequence', () => {
   it('rejects bad options with clear errors', () => {
     const q = smoothSo3Curve(ls, 20, 2, 1);
     const r = smoothSo3Curve(ls, 60, 2, 2);
-    expect(() => searchSubsequence(ls, q, r, { top: 0 })).toThrow(/top/);
-    expect(() => searchSubsequence(ls, q, r, { tpo: 1 } as never)).toThrow(/unknown search option 'tpo'/);
-    expect(() => searchSubsequence(ls, q, smoothSo3Curve(ls, 60, 3, 2))).toThrow(LieshapeError);
-    expect(() => searchSubsequence(ls, smoothSo3Curve(ls, 200, 2, 1), smoothSo3Curve(ls, 12, 2, 2))).toThrow(/too short/);
+    expect(() => ls.searchSubsequence(q, r, { top: 0 })).toThrow(/top/);
+    expect(() => ls.searchSubsequence(q, r, { tpo: 1 } as never)).toThrow(/unknown search option 'tpo'/);
+    expect(() => ls.searchSubsequence(q, smoothSo3Curve(ls, 60, 3, 2))).toThrow(LieshapeError);
+    expect(() => ls.searchSubsequence(smoothSo3Curve(ls, 200, 2, 1), smoothSo3Curve(ls, 12, 2, 2))).toThrow(/too short/);
   });
 });

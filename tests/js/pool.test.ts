@@ -11,7 +11,11 @@ import {
   LieshapeError,
   type Progress,
 } from '../../dist/index.js';
-import { smoothSe3Curve, smoothSo3Curve } from './helpers.js';
+import { spawnSync } from 'node:child_process';
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+import { repoRoot, smoothSe3Curve, smoothSo3Curve, tempDir } from './helpers.js';
 
 let ls: Lieshape;
 let curves: Curve[];
@@ -135,6 +139,32 @@ describe('DistancePool', () => {
       expect(p.size).toBe(os.availableParallelism());
     } finally {
       await p.dispose();
+    }
+  });
+
+  it('a Node script that never disposes its pool still exits, after its matrix is done', () => {
+    const tmp = tempDir('lieshape-exit-');
+    try {
+      const script = join(tmp.dir, 'forget.mjs');
+      writeFileSync(
+        script,
+        `import { createLieshape, createDistancePool } from ${JSON.stringify(join(repoRoot, 'dist/index.js'))};
+const ls = await createLieshape();
+const rot = (k, s) => ls.so3Exp([Math.sin(s + k / 5), 0.3, Math.cos(k / 7)]);
+const curve = (s) => { const R = new Float64Array(20 * 9); for (let k = 0; k < 20; ++k) R.set(rot(k, s), 9 * k); return ls.so3Curve(R, { factors: 1 }); };
+const pool = await createDistancePool({ size: 2 });
+// The workers must keep the process alive while a matrix is computed ...
+pool.distanceMatrix([curve(1), curve(2), curve(3), curve(4)], { depth: 4 }).then((m) => console.log('matrix', m.length, m[1] > 0));
+// ... and not afterwards (no dispose()).
+`,
+      );
+      // The timeout only catches a hang (the old behaviour: the process never exited).
+      const r = spawnSync(process.execPath, [script], { encoding: 'utf8', timeout: 120_000 });
+      expect(r.error).toBeUndefined();
+      expect(r.status).toBe(0);
+      expect(r.stdout.trim()).toBe('matrix 16 true');
+    } finally {
+      tmp.cleanup();
     }
   });
 });

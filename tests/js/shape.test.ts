@@ -1,10 +1,10 @@
-// The npm API of cpp/shape/ (js/shape.ts): elastic mean / median, multiple alignment, elastic PCA
+// The npm API of cpp/shape/ (Lieshape.elasticMean / elasticModes / skeletonFromRotationCurve): elastic mean / median, multiple alignment, elastic PCA
 // and the skeleton of a rotation curve, against ls.align and the CLI's conventions.
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { createLieshape, elasticMean, elasticModes, type Lieshape, LieshapeError, loadMocapClip, skeletonFromRotationCurve } from '../../dist/index.js';
+import { createLieshape, type Lieshape, LieshapeError } from '../../dist/index.js';
 import { repoRoot, smoothSo3Curve } from './helpers.js';
 
 let ls: Lieshape;
@@ -19,7 +19,7 @@ describe('elasticMean', () => {
     const curves = [0.5, -0.4, 0.3, 0, -0.2].map((c, i) => smoothSo3Curve(ls, 40 + 3 * i, 3, 7 + i, warp(c)));
     const alignment = { depth: 10, energy: 'sum-of-norms', normalization: 'per-factor' } as const;
     const calls: number[][] = [];
-    const m = elasticMean(ls, curves, { alignment, progress: (it, done, total) => void calls.push([it, done, total]) });
+    const m = ls.elasticMean(curves, { alignment, progress: (it, done, total) => void calls.push([it, done, total]) });
     expect(m.members).toHaveLength(5);
     let F = 0;
     m.members.forEach((member, i) => {
@@ -40,19 +40,19 @@ describe('elasticMean', () => {
 
   it('cancels when progress returns false, and rejects bad options', () => {
     const curves = [1, 2, 3].map((s) => smoothSo3Curve(ls, 30, 2, s));
-    expect(() => elasticMean(ls, curves, { progress: () => false })).toThrow(/cancelled/);
-    expect(() => elasticMean(ls, curves, { statistic: 'mode' as never })).toThrow(LieshapeError);
-    expect(() => elasticMean(ls, curves, { iterations: 3 } as never)).toThrow(/unknown elastic mean option 'iterations'/);
-    expect(() => elasticMean(ls, [])).toThrow(/no curves/);
+    expect(() => ls.elasticMean(curves, { progress: () => false })).toThrow(/cancelled/);
+    expect(() => ls.elasticMean(curves, { statistic: 'mode' as never })).toThrow(LieshapeError);
+    expect(() => ls.elasticMean(curves, { iterations: 3 } as never)).toThrow(/unknown elastic mean option 'iterations'/);
+    expect(() => ls.elasticMean([])).toThrow(/no curves/);
     // The module stays usable.
-    expect(elasticMean(ls, curves, { statistic: 'median' }).statistic).toBe('median');
+    expect(ls.elasticMean(curves, { statistic: 'median' }).statistic).toBe('median');
   });
 });
 
 describe('elasticModes', () => {
   it('gives variance explained, centred scores and mode curves', () => {
     const curves = [0.4, -0.3, 0.2, 0, -0.1, 0.3].map((c, i) => smoothSo3Curve(ls, 40, 2, 20 + i, warp(c)));
-    const { mean, pca } = elasticModes(ls, curves, {}, { components: 2, steps: [-2, 2] });
+    const { mean, pca } = ls.elasticModes(curves, {}, { components: 2, steps: [-2, 2] });
     expect(pca.variance).toHaveLength(2);
     expect(pca.variance[0]).toBeGreaterThanOrEqual(pca.variance[1]!);
     expect(pca.explained[0]! + pca.explained[1]!).toBeLessThanOrEqual(1 + 1e-12);
@@ -63,7 +63,7 @@ describe('elasticModes', () => {
     expect(Math.abs(sum)).toBeLessThan(1e-9);
     expect(pca.modes.map((m) => [m.component, m.step])).toEqual([[0, -2], [0, 2], [1, -2], [1, 2]]);
     expect(pca.modes[0]!.curve.samples).toBe(mean.curve.samples);
-    expect(() => elasticModes(ls, curves.slice(0, 1))).toThrow(/at least 2 curves/);
+    expect(() => ls.elasticModes(curves.slice(0, 1))).toThrow(/at least 2 curves/);
   });
 });
 
@@ -71,13 +71,13 @@ const cmu = join(repoRoot, '../shared/data/cmu/subjects/16');
 describe.skipIf(!existsSync(cmu) && process.env.LIESHAPE_REQUIRE_DATA !== '1')('skeletonFromRotationCurve', () => {
   it('poses the skeleton like the clip itself (positions relative to the root)', () => {
     const asf = readFileSync(join(cmu, '16.asf'), 'utf8');
-    const clip = loadMocapClip(ls, asf, '16.asf', readFileSync(join(cmu, '16_15.amc'), 'utf8'), '16_15.amc');
+    const clip = ls.loadMocapClip({ asf, asfFile: '16.asf', amc: readFileSync(join(cmu, '16_15.amc'), 'utf8'), amcFile: '16_15.amc' });
     try {
-      const curve = clip.curve({ preset: 'default', joints: 'thesis', start: 40, end: 60 });
+      const curve = clip.curve({ kind: 'rotations', joints: 'thesis', start: 40, end: 60 });
       const fk = clip.jointPositions({ start: 40, end: 60 });
       const bones = clip.info.skeleton.bones.length;
       const times = [0, curve.grid[7]!, 1];
-      const got = skeletonFromRotationCurve(ls, asf, '16.asf', curve, 'thesis', times);
+      const got = ls.skeletonFromRotationCurve({ asf, asfFile: '16.asf' }, curve, { joints: 'thesis', times });
       expect(got.length).toBe(3 * bones * 6);
       // Frames 0, 7, 19; the thesis's 21 joints (fingers, toes keep their rest rotation, ~cm).
       [0, 7, 19].forEach((f, k) => {

@@ -6,10 +6,6 @@ import {
   createLieshape,
   type Lieshape,
   LieshapeError,
-  perturbedTimes,
-  sineDiffeomorphism,
-  syntheticCurve,
-  syntheticCurveSet,
 } from '../../dist/index.js';
 
 
@@ -20,7 +16,7 @@ beforeAll(async () => {
 
 describe('synthetic curves', () => {
   it('the 12-curve set of SO(3) is shape-major, labelled, and its DP distances separate the shapes', () => {
-    const set = syntheticCurveSet(ls, 'SO3', 1, { samples: 60 });
+    const set = ls.syntheticCurveSet('SO3', 1, { samples: 60 });
     expect(Array.from(set.shapes)).toEqual([1, 2, 3]);
     expect(set.curves.map((c) => c.label).slice(0, 4)).toEqual(['c_1^1', 'c_1^2', 'c_1^3', 'c_1^eq']);
     expect(set.curves.map((c) => c.warp)).toEqual([0, 1, 2, -1, 0, 1, 2, -1, 0, 1, 2, -1]);
@@ -40,18 +36,18 @@ describe('synthetic curves', () => {
   });
 
   it('a single curve equals the corresponding member of the set, bit for bit', () => {
-    const set = syntheticCurveSet(ls, 'SE3', 3, { samples: 40, warpSeeds: [5, 6, 7] });
-    const c = syntheticCurve(ls, 'SE3', 3, 4, { samples: 40, warpSeed: 6 });
+    const set = ls.syntheticCurveSet('SE3', 3, { samples: 40, warpSeeds: [5, 6, 7] });
+    const c = ls.syntheticCurve('SE3', 3, 4, { samples: 40, warpSeed: 6 });
     const member = set.curves.find((x) => x.shape === 4 && x.warp === 1)!;
     expect(c.rotations).toEqual(member.curve.rotations);
     expect(c.translations).toEqual(member.curve.translations);
-    const eq = syntheticCurve(ls, 'SE3', 3, 4, { samples: 40 });
+    const eq = ls.syntheticCurve('SE3', 3, 4, { samples: 40 });
     expect(eq.rotations).toEqual(set.curves.find((x) => x.shape === 4 && x.warp === -1)!.curve.rotations);
   });
 
   it('sine diffeomorphisms are increasing bijections of [0, 1] with phi\' >= epsilon', () => {
     const at = Float64Array.from({ length: 201 }, (_, k) => k / 200);
-    const phi = sineDiffeomorphism(ls, 3, at, { epsilon: 0.05 });
+    const phi = ls.sineDiffeomorphism(3, at, { epsilon: 0.05 });
     expect(phi.values[0]).toBe(0);
     expect(phi.values[200]).toBe(1);
     for (let k = 1; k <= 200; ++k) expect(phi.values[k]!).toBeGreaterThan(phi.values[k - 1]!);
@@ -61,31 +57,31 @@ describe('synthetic curves', () => {
 
   it('perturbed grids keep their ends and grow linearly with epsilon', () => {
     const grid = Float64Array.from({ length: 21 }, (_, k) => k / 20);
-    const t1 = perturbedTimes(ls, grid, 0.001, 9);
-    const t2 = perturbedTimes(ls, grid, 0.002, 9);
+    const t1 = ls.perturbedTimes(grid, 0.001, 9);
+    const t2 = ls.perturbedTimes(grid, 0.002, 9);
     expect([t1[0], t1[20]]).toEqual([0, 1]);
     for (let k = 1; k < 20; ++k) expect(t2[k]! - grid[k]!).toBeCloseTo(2 * (t1[k]! - grid[k]!), 14);
-    expect(() => perturbedTimes(ls, grid, 1, 9)).toThrow(LieshapeError);
+    expect(() => ls.perturbedTimes(grid, 1, 9)).toThrow(LieshapeError);
   });
 
   it('bad shapes and options are clear errors', () => {
-    expect(() => syntheticCurve(ls, 'SO3', 1, 10)).toThrow(LieshapeError);
-    expect(() => syntheticCurve(ls, 'SO3', 1, 1, { samples: 1 })).toThrow(/samples|2/);
-    expect(() => syntheticCurve(ls, 'SO3', 1, 1, { odeMethod: 'euler' as never })).toThrow(/unknown odeMethod 'euler'/);
-    expect(() => syntheticCurve(ls, 'SO3', 1, 1, { sample: 10 } as never)).toThrow(/unknown synthetic curve option 'sample'/);
+    expect(() => ls.syntheticCurve('SO3', 1, 10)).toThrow(LieshapeError);
+    expect(() => ls.syntheticCurve('SO3', 1, 1, { samples: 1 })).toThrow(/samples|2/);
+    expect(() => ls.syntheticCurve('SO3', 1, 1, { odeMethod: 'euler' as never })).toThrow(/unknown odeMethod 'euler'/);
+    expect(() => ls.syntheticCurve('SO3', 1, 1, { sample: 10 } as never)).toThrow(/unknown synthetic curve option 'sample'/);
   });
 });
 
 describe('geodesic-interpolation alignment', () => {
   it('recovers the warp of c^eq o phi and lowers the cost', () => {
     const samples = 50;
-    const eq = syntheticCurve(ls, 'SO3', 1, 1, { samples });
-    const warped = syntheticCurve(ls, 'SO3', 1, 1, { samples, warpSeed: 2 });
+    const eq = ls.syntheticCurve('SO3', 1, 1, { samples });
+    const warped = ls.syntheticCurve('SO3', 1, 1, { samples, warpSeed: 2 });
     const r = ls.alignGeodesic(eq, warped, { pieces: 10, restarts: 2 });
     expect(r.phi.length).toBe(samples);
     expect(r.cost).toBeLessThan(0.05 * r.identityCost);
     expect(r.startCosts.length).toBe(2);
-    const truth = sineDiffeomorphism(ls, 2, r.grid);
+    const truth = ls.sineDiffeomorphism(2, r.grid);
     let err = 0;
     for (let k = 0; k < samples; ++k) err = Math.max(err, Math.abs(r.phi[k]! - truth.values[k]!));
     expect(err).toBeLessThan(0.02);

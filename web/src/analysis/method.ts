@@ -1,5 +1,5 @@
 // The analysis method the user chose, and what it means for curves, DP and log-signatures.
-import { type AlignOptions, DEFAULT_ALIGN_OPTIONS } from 'lieshape';
+import type { AlignOptions, LogSignatureOptions, MotionCurveOptions } from 'lieshape';
 
 export type Preset = 'thesis' | 'default' | 'se3';
 
@@ -15,37 +15,27 @@ export interface Method {
 }
 
 /**
- * DP options of a method. The thesis preset is what the thesis's code computed
- * (../shared/reference/README.md): per-joint SRVT dividing by sqrt of the Frobenius norm
- * (normalizationRotationWeight 2) but distances in plain vee coordinates (rotationWeight 1),
- * zero tolerance 1e-6, lambda 1e-9 and its two DP quirks; with depth 10 and the sum-of-norms
- * energy it reproduces its dp_depth10 matrix.
+ * DP options of a method: the study preset's (defined once in the C++ core,
+ * cpp/study/motion_study.cpp, the same as `lieshape distances --preset`), with the page's depth
+ * and energy over it. 'se3' compares SE(3) poses with the default preset's DP options.
  */
 export function alignOptions(m: Method): AlignOptions {
-  // The resolution policy's samples per second (align/resolution_policy.hpp), with the curves'
-  // durations (compute worker: frames / 120 Hz); passed where the package has the option.
-  const resolution = 'samplesPerSecond' in DEFAULT_ALIGN_OPTIONS ? ({ samplesPerSecond: m.resolution } as AlignOptions) : {};
-  if (m.preset === 'thesis')
-    return { depth: m.depth, energy: m.energy, normalization: 'per-factor', rotationWeight: 1, normalizationRotationWeight: 2, zeroTolerance: 1e-6, lambda: 1e-9, thesisQuirks: true, ...resolution };
-  // The CLI's `default` preset (cpp/study/motion_study.hpp): per-joint SRVT, Euclidean vee norm.
-  return { depth: m.depth, energy: m.energy, normalization: 'per-factor', rotationWeight: 1, ...resolution };
+  // m.resolution: the resolution policy's samples per second, with the curves' durations
+  // (compute worker: frames / 120 Hz).
+  return { preset: m.preset === 'thesis' ? 'thesis' : 'default', depth: m.depth, energy: m.energy, samplesPerSecond: m.resolution };
 }
 
 /** Options of the mocap binding's curve for a method: the DP's or the log-signature's curves. */
-export interface CurveOptions {
-  preset: 'thesis' | 'default' | 'se3';
-  joints?: 'thesis';
-  unitLength?: boolean;
-}
+export type CurveOptions = MotionCurveOptions;
 
 /**
- * Curves of a method. 'default' is the CLI's default preset: local rotations of the thesis's
- * 21 joints, rescaled to unit SRVT length for the DP (not for log-signatures, where that was
- * measured to hurt); 'se3' the same joints' world poses.
+ * Curves of a method: the study preset's curve for the DP or for log-signatures (the default
+ * preset rescales the DP's curves to unit SRVT length, not the log-signature's); 'se3' the thesis
+ * joints' world poses.
  */
 export function curveOptions(m: Method, purpose: 'dp' | 'logsig' = 'dp'): CurveOptions {
-  if (m.preset === 'thesis') return { preset: 'thesis' };
-  return { preset: m.preset, joints: 'thesis', unitLength: purpose === 'dp' && m.preset === 'default' };
+  if (m.preset === 'se3') return { kind: 'poses', joints: 'thesis' };
+  return { preset: m.preset, method: purpose };
 }
 
 /**
@@ -58,9 +48,9 @@ export function pairOrder(m: Method, names: readonly string[]): number[] | null 
   return names.map((_, i) => i).sort((a, b) => (names[a]! < names[b]! ? -1 : names[a]! > names[b]! ? 1 : a - b));
 }
 
-/** Log-signature options: the thesis's code used the path through the points eta_k. */
-export function signatureOptions(m: Method): { level: number; input: 'increments' | 'thesis' } {
-  return { level: m.sigLevel, input: m.preset === 'thesis' ? 'thesis' : 'increments' };
+/** Log-signature options: the preset's (the thesis's code used the path through the points eta_k), at the page's level. */
+export function signatureOptions(m: Method): LogSignatureOptions {
+  return { preset: m.preset === 'thesis' ? 'thesis' : 'default', level: m.sigLevel };
 }
 
 export function describeMethod(m: Method): string {

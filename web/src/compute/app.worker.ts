@@ -1,12 +1,18 @@
 // The app's compute worker: one lieshape wasm instance, the parsed clips (MocapClip handles,
 // keyed by the page's motion id) and stateless operations on curves. Methods are called by
 // name through web/src/compute/client.ts.
-import { createLieshape, type AlignOptions, type Curve, type Lieshape, LieshapeError } from 'lieshape';
-import { loadBvhClip, loadMocapClip, parseAsf, parseManifest, type MocapClip, type MotionCurveOptions } from 'lieshape/mocap.js';
-import { logSignature, lyndonWords, wittDimension, type LogSignatureOptions } from 'lieshape/signature.js';
-import { analyzeDistanceMatrix, featureDistanceMatrix, type AnalysisOptions } from 'lieshape/analysis.js';
-import { sineDiffeomorphism, syntheticCurve } from 'lieshape/synthetic.js';
-import { searchSubsequence, type SearchOptions } from 'lieshape/search.js';
+import {
+  createLieshape,
+  type AlignOptions,
+  type AnalysisOptions,
+  type Curve,
+  type Lieshape,
+  LieshapeError,
+  type LogSignatureOptions,
+  type MocapClip,
+  type MotionCurveOptions,
+  type SearchOptions,
+} from 'lieshape';
 import type { Request, Response, WireError } from './protocol';
 
 const scope = self as unknown as {
@@ -38,14 +44,14 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   load(ls, id: number, asfName: string, asfText: string, amcName: string, amcText: string) {
     clips.get(id)?.dispose();
     clips.delete(id);
-    const c = loadMocapClip(ls, asfText, asfName, amcText, amcName);
+    const c = ls.loadMocapClip({ asf: asfText, asfFile: asfName, amc: amcText, amcFile: amcName });
     clips.set(id, c);
     return c.info;
   },
   loadBvh(ls, id: number, name: string, text: string) {
     clips.get(id)?.dispose();
     clips.delete(id);
-    const c = loadBvhClip(ls, text, name);
+    const c = ls.loadBvhClip({ bvh: text, bvhFile: name });
     clips.set(id, c);
     return c.info;
   },
@@ -54,8 +60,8 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     clips.delete(id);
     return true;
   },
-  parseAsf: (ls, name: string, text: string) => parseAsf(ls, text, name),
-  parseManifest: (ls, name: string, text: string) => parseManifest(ls, text, name),
+  parseAsf: (ls, name: string, text: string) => ls.parseAsf(text, { file: name }),
+  parseManifest: (ls, name: string, text: string) => ls.parseManifest(text, { file: name }),
   positions: (_ls, id: number, start: number, end: number) => clip(id).jointPositions({ start, end }),
   curves(_ls, items: { id: number; start: number; end: number }[], options: MotionCurveOptions) {
     return items.map((it) => {
@@ -76,28 +82,28 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   search(ls, query: Curve, id: number, options: MotionCurveOptions, search: SearchOptions) {
     const c = clip(id);
     const recording = c.curve({ ...options, start: 0, end: c.info.frames });
-    return searchSubsequence(ls, query, recording, search).map((m) => ({ start: m.start, end: m.end, distance: m.distance }));
+    return ls.searchSubsequence(query, recording, search).map((m) => ({ start: m.start, end: m.end, distance: m.distance }));
   },
-  logSignature: (ls, curve: Curve, options: LogSignatureOptions) => logSignature(ls, curve, options),
-  featureMatrix: (ls, features: Float64Array[]) => featureDistanceMatrix(ls, features),
-  analyze: (ls, D: Float64Array, labels: Int32Array, options: AnalysisOptions) => analyzeDistanceMatrix(ls, D, labels, options),
+  logSignature: (ls, curve: Curve, options: LogSignatureOptions) => ls.logSignature(curve, options),
+  featureMatrix: (ls, features: Float64Array[]) => ls.featureDistanceMatrix(features),
+  analyze: (ls, D: Float64Array, labels: Int32Array, options: AnalysisOptions) => ls.analyze(D, labels, options),
   align(ls, a: Curve, b: Curve, options: AlignOptions) {
     const r = ls.align(a, b, options);
     return { distance: r.distance, unalignedDistance: r.unalignedDistance, grid: r.grid, phi: r.phi, path: r.path, solutionGrid1: r.solutionGrid1, solutionGrid2: r.solutionGrid2 };
   },
   srvt(ls, c: Curve, options: AlignOptions) {
-    const { q } = ls.srvt(c, { normalization: options.normalization, rotationWeight: options.rotationWeight, zeroTolerance: options.zeroTolerance });
+    const { q } = ls.srvt(c, { preset: options.preset, normalization: options.normalization, rotationWeight: options.rotationWeight, zeroTolerance: options.zeroTolerance, normalizationRotationWeight: options.normalizationRotationWeight });
     return q;
   },
-  lyndonWords: (ls, dim: number, level: number) => lyndonWords(ls, dim, level),
+  lyndonWords: (ls, dim: number, level: number) => ls.lyndonWords(dim, level),
   syntheticCurve: (ls, group: 'SO3' | 'SE3', factors: number, first: number, samples: number, warpSeed: number | null) =>
-    syntheticCurve(ls, group, factors, first, { samples, warpSeed }),
-  sineDiffeomorphism: (ls, seed: number, x: Float64Array) => sineDiffeomorphism(ls, seed, x),
+    ls.syntheticCurve(group, factors, first, { samples, warpSeed }),
+  sineDiffeomorphism: (ls, seed: number, x: Float64Array) => ls.sineDiffeomorphism(seed, x),
   evaluate(ls, c: Curve, ts: Float64Array) {
     // Rotations (and translations) of the piecewise-geodesic curve at the given times.
     return Array.from(ts, (t) => ls.evaluate(c, t));
   },
-  wittDimension: (ls, dim: number, level: number) => wittDimension(ls, dim, level),
+  wittDimension: (ls, dim: number, level: number) => ls.wittDimension(dim, level),
   features: (ls) => ls.features,
 };
 

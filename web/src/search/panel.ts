@@ -1,5 +1,5 @@
 // The "Search" section: choose a motion as the query (its frame range), find where it occurs in
-// the WHOLE file of every other loaded motion (subsequence search, lieshape/search.js, in the
+// the WHOLE file of every other loaded motion (subsequence search, Lieshape.searchSubsequence, in the
 // compute workers that hold the clips), show each match as a highlighted window on that clip's
 // timeline next to the clip's own range, and play query and match side by side in the viewer.
 import type { Curve } from 'lieshape';

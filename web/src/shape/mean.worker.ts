@@ -1,8 +1,7 @@
 // The elastic-mean worker: one lieshape instance computing a class's Karcher mean, its multiple
-// alignment and elastic PCA (js/shape.ts), posting progress after every alignment, and the
+// alignment and elastic PCA (Lieshape.elasticMean / elasticModes), posting progress after every alignment, and the
 // skeleton poses of the mean and mode curves. The page cancels a run by terminating the worker.
-import { createLieshape, type Curve } from 'lieshape';
-import { elasticMean, elasticModes, skeletonFromRotationCurve, type ElasticMeanOptions } from 'lieshape';
+import { createLieshape, type Curve, type ElasticMeanOptions } from 'lieshape';
 
 export type MeanRequest =
   | { type: 'run'; curves: Curve[]; options: Omit<ElasticMeanOptions, 'progress'> }
@@ -19,14 +18,14 @@ scope.onmessage = async (ev) => {
       const progress = (iteration: number, done: number, total: number) => scope.postMessage({ type: 'progress', iteration, done, total });
       const pca = req.curves.length >= 2 ? { components: Math.min(3, req.curves.length - 1), steps: [-2, 0, 2] } : null;
       if (pca) {
-        const r = elasticModes(ls, req.curves, { ...req.options, progress }, pca);
+        const r = ls.elasticModes(req.curves, { ...req.options, progress }, pca);
         scope.postMessage({ type: 'result', mean: r.mean, pca: r.pca });
       } else {
-        scope.postMessage({ type: 'result', mean: elasticMean(ls, req.curves, { ...req.options, progress }), pca: null });
+        scope.postMessage({ type: 'result', mean: ls.elasticMean(req.curves, { ...req.options, progress }), pca: null });
       }
     } else {
       const times = Float64Array.from({ length: req.frames }, (_, k) => k / Math.max(1, req.frames - 1));
-      const positions = skeletonFromRotationCurve(ls, req.asfText, req.asfName, req.curve, 'thesis', times);
+      const positions = ls.skeletonFromRotationCurve({ asf: req.asfText, asfFile: req.asfName }, req.curve, { joints: 'thesis', times });
       scope.postMessage({ type: 'pose', key: req.key, positions });
     }
   } catch (e) {

@@ -149,7 +149,7 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
     cancel.disabled = false;
     status.textContent = `building ${members.length} curves...`;
     try {
-      const curves = await clipCurves<Curve>(client, members, { preset: 'default', joints: 'thesis' });
+      const curves = await clipCurves<Curve>(client, members, { kind: 'rotations', joints: 'thesis' });
       worker = new Worker(new URL('./mean.worker.ts', import.meta.url), { type: 'module' });
       worker.onmessage = (ev: MessageEvent<Reply>) => {
         const r = ev.data;

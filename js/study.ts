@@ -1,0 +1,306 @@
+/**
+ * Motion studies (thesis chapter 5) in one call: a manifest plus its ASF/AMC files in, labelled
+ * distance matrices and their analysis out, under a study preset. Equals `lieshape distances
+ * --manifest M --preset P --method dp|logsig` for the same preset (tested against the CLI).
+ *
+ * @example
+ * ```ts
+ * import { loadStudy } from 'lieshape';
+ * const study = await loadStudy({ manifest: 'data/thesis_motions.tsv' });   // Node: a path
+ * console.log(study.dp.analysis.pcaCosine.silhouetteTrueLabels);
+ * ```
+ * @module
+ */
+import type { Curve } from './curve.js';
+import { checked, invalid, LieshapeError } from './errors.js';
+import { init, type Lieshape } from './lieshape.js';
+import { isNode } from './loader.js';
+import type { ManifestEntry, StudyMethod } from './mocap.js';
+import { checkOptions, type PresetName } from './options.js';
+import { createDistancePool, type DistancePool, type Progress } from './pool/pool.js';
+import { type PresetInfo, presetRaw } from './preset.js';
+import type { AnalysisOptions, AnalysisReport } from './analysis.js';
+import type { RawModule } from './raw.js';
+
+/** A text with the name used for it in messages. */
+export interface NamedText {
+  text: string;
+  name?: string;
+}
+
+/** Options of {@link loadStudy}. */
+export interface LoadStudyOptions {
+  /**
+   * The manifest TSV (`label amc asf start end`): in Node a path (string or file: URL); anywhere
+   * a Blob/File or `{ text, name }`.
+   */
+  manifest: string | URL | Blob | NamedText;
+  /**
+   * Where the ASF/AMC files named by the manifest are. Node: a folder path (default: the
+   * manifest's folder when `manifest` is a path). Browser: the File objects (e.g. an
+   * `<input type=file multiple>`'s `files`), matched to the manifest's paths by their
+   * `webkitRelativePath` or, failing that, by file name; or a record from path to Blob or text.
+   */
+  files?: string | URL | Iterable<Blob> | ArrayLike<Blob> | Record<string, Blob | string>;
+  /** The study preset (default 'default'). */
+  preset?: PresetName;
+  /** Which distances (default both, `['dp', 'logsig']`). */
+  methods?: StudyMethod[];
+  /** Options of the analysis; k defaults to the number of distinct labels. */
+  analysis?: AnalysisOptions;
+  /** The instance used to parse files and compute log-signatures (default: {@link init}'s). */
+  lieshape?: Lieshape;
+  /** The pool for the DP matrix (default: a temporary pool of the default size, disposed at the end). */
+  pool?: DistancePool;
+  /** Aborting rejects with `signal.reason`. */
+  signal?: AbortSignal;
+  /** Called as clips load and as DP blocks finish. */
+  onProgress?: (progress: StudyProgress) => void;
+}
+
+/** Progress of {@link loadStudy}. */
+export interface StudyProgress {
+  phase: 'load' | 'dp' | 'logsig';
+  done: number;
+  total: number;
+  /** The pool's progress during 'dp'. */
+  pool?: Progress;
+}
+
+/** An n x n matrix with a name and a label per row (manifest order). */
+export interface LabelledMatrix {
+  /** AMC file names (without folders). */
+  names: string[];
+  labels: string[];
+  n: number;
+  /** Row-major n x n. */
+  data: Float64Array;
+}
+
+/** One method's result. */
+export interface StudyMethodResult {
+  distances: LabelledMatrix;
+  /** PCA-cosine, k-medoids, cMDS, silhouettes on the matrix (see {@link Lieshape.analyze}). */
+  analysis: AnalysisReport;
+}
+
+/** One clip of the manifest. */
+export interface StudyClip {
+  name: string;
+  label: string;
+  /** Manifest line. */
+  line: number;
+  /** The frame range used. */
+  start: number;
+  end: number;
+}
+
+/** What {@link loadStudy} returns. */
+export interface Study {
+  preset: PresetInfo;
+  clips: StudyClip[];
+  dp?: StudyMethodResult;
+  logsig?: StudyMethodResult;
+}
+
+const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
+
+interface RawSkeleton {
+  load(text: string, file: string): { name: string; bones: number } | undefined;
+  curve(amc: string, amcFile: string, options: object): { curve: Curve; frames: number } | undefined;
+  delete(): void;
+}
+
+type StudyRaw = RawModule & { StudySkeleton: new () => RawSkeleton };
+
+// Hidden from bundlers: these imports only ever run under Node.
+const nodeFs = 'node:fs/promises';
+const nodePath = 'node:path';
+const nodeUrl = 'node:url';
+
+type Reader = (path: string, entry: ManifestEntry, field: 'amc' | 'asf') => Promise<string>;
+
+function fileError(manifest: string, entry: ManifestEntry, field: 'amc' | 'asf', problem: string): LieshapeError {
+  return new LieshapeError('ParseError', `${manifest}:${entry.line}: ${field}: ${problem}`, { file: manifest, line: entry.line, field });
+}
+
+async function readManifest(m: LoadStudyOptions['manifest']): Promise<{ text: string; name: string; folder: string | null }> {
+  if (typeof m === 'string' || m instanceof URL) {
+    if (!isNode) invalid('manifest: a path works only under Node; pass a File/Blob or { text, name } in browsers');
+    const fs = (await import(/* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
+    const path = (await import(/* @vite-ignore */ nodePath)) as typeof import('node:path');
+    const url = (await import(/* @vite-ignore */ nodeUrl)) as typeof import('node:url');
+    const file = m instanceof URL ? url.fileURLToPath(m) : m;
+    let text: string;
+    try {
+      text = await fs.readFile(file, 'utf8');
+    } catch (e) {
+      throw new LieshapeError('ParseError', `${file}: cannot read the manifest (${(e as Error).message})`, { file });
+    }
+    return { text, name: file, folder: path.dirname(file) };
+  }
+  if (typeof Blob !== 'undefined' && m instanceof Blob) return { text: await m.text(), name: (m as Blob & { name?: string }).name ?? 'manifest.tsv', folder: null };
+  if (m !== null && typeof m === 'object' && typeof (m as NamedText).text === 'string')
+    return { text: (m as NamedText).text, name: (m as NamedText).name ?? 'manifest.tsv', folder: null };
+  return invalid('manifest must be a path (Node), a File/Blob or { text, name }');
+}
+
+async function folderReader(folder: string, manifest: string): Promise<Reader> {
+  const fs = (await import(/* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
+  const path = (await import(/* @vite-ignore */ nodePath)) as typeof import('node:path');
+  return async (rel, entry, field) => {
+    const file = path.resolve(folder, rel); // as the CLI's folder / rel
+    try {
+      return await fs.readFile(file, 'utf8');
+    } catch (e) {
+      const code = (e as { code?: string }).code;
+      throw fileError(manifest, entry, field, code === 'ENOENT' ? `file not found: ${file}` : `cannot read ${file} (${(e as Error).message})`);
+    }
+  };
+}
+
+function blobReader(files: Exclude<LoadStudyOptions['files'], string | URL | undefined>, manifest: string): Reader {
+  const byPath = new Map<string, Blob | string>();
+  const byName = new Map<string, (Blob | string)[]>();
+  const add = (p: string, f: Blob | string) => {
+    byPath.set(p.replace(/\\/g, '/'), f);
+    const base = p.split(/[\\/]/).pop()!;
+    byName.set(base, [...(byName.get(base) ?? []), f]);
+  };
+  const list: unknown[] | null =
+    typeof (files as Iterable<Blob>)[Symbol.iterator] === 'function' ? Array.from(files as Iterable<Blob>) : typeof (files as ArrayLike<Blob>).length === 'number' ? Array.from(files as ArrayLike<Blob>) : null;
+  if (list) {
+    list.forEach((f, i) => {
+      if (typeof Blob === 'undefined' || !(f instanceof Blob)) invalid(`files[${i}] is not a File/Blob`);
+      const named = f as Blob & { name?: string; webkitRelativePath?: string };
+      add(named.webkitRelativePath || named.name || `file ${i}`, f);
+    });
+  } else {
+    for (const [p, f] of Object.entries(files as Record<string, Blob | string>)) {
+      if (typeof f !== 'string' && !(typeof Blob !== 'undefined' && f instanceof Blob)) invalid(`files['${p}'] is neither a Blob nor a string`);
+      add(p, f);
+    }
+  }
+  return async (rel, entry, field) => {
+    const norm = rel.replace(/\\/g, '/');
+    let f: Blob | string | undefined;
+    for (const [p, v] of byPath) if (p === norm || p.endsWith(`/${norm}`)) f = v;
+    if (f === undefined) {
+      const base = norm.split('/').pop()!;
+      const same = byName.get(base) ?? [];
+      if (same.length > 1) throw fileError(manifest, entry, field, `${same.length} files are named ${base}; give their folders (webkitRelativePath or record keys)`);
+      f = same[0];
+    }
+    if (f === undefined) throw fileError(manifest, entry, field, `file not found among the files given: ${rel}`);
+    return typeof f === 'string' ? f : f.text();
+  };
+}
+
+const tick = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
+function permuted(D: Float64Array, n: number, order: number[]): Float64Array {
+  // D is in `order`'s sequence; return it in manifest order.
+  const pos = new Int32Array(n);
+  order.forEach((orig, k) => (pos[orig] = k));
+  const out = new Float64Array(n * n);
+  for (let i = 0; i < n; ++i) for (let j = 0; j < n; ++j) out[i * n + j] = D[pos[i]! * n + pos[j]!]!;
+  return out;
+}
+
+/**
+ * Loads a motion study: reads the manifest and the files it names, parses each ASF once and
+ * only the frames each row uses, builds the preset's curves, computes the DP matrix on a worker
+ * pool and the log-signature matrix (4.28), and analyses both (k = number of labels).
+ */
+export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
+  const o = checkOptions(options, OPTIONS, 'loadStudy option') as unknown as LoadStudyOptions;
+  if (o.manifest === undefined) invalid('loadStudy needs options.manifest');
+  const methods = o.methods ?? ['dp', 'logsig'];
+  if (!Array.isArray(methods) || methods.length === 0 || methods.some((m) => m !== 'dp' && m !== 'logsig'))
+    invalid(`methods must be a non-empty array of 'dp' and 'logsig', got ${JSON.stringify(methods)}`);
+  const presetName: PresetName = o.preset ?? 'default';
+  const signal = o.signal;
+  const check = () => {
+    if (signal?.aborted) throw signal.reason;
+  };
+  check();
+  const ls = o.lieshape ?? (await init());
+  const preset = ls.preset(presetName);
+  const manifest = await readManifest(o.manifest);
+  const entries = ls.parseManifest(manifest.text, { file: manifest.name });
+  if (entries.length < 2) invalid(`${manifest.name}: a study needs at least 2 clips, the manifest has ${entries.length}`);
+
+  let read: Reader;
+  if (o.files === undefined) {
+    if (manifest.folder === null) invalid('options.files is needed when the manifest is not a path');
+    read = await folderReader(manifest.folder, manifest.name);
+  } else if (typeof o.files === 'string' || o.files instanceof URL) {
+    if (!isNode) invalid('files: a folder path works only under Node; pass File objects in browsers');
+    const url = (await import(/* @vite-ignore */ nodeUrl)) as typeof import('node:url');
+    read = await folderReader(o.files instanceof URL ? url.fileURLToPath(o.files) : o.files, manifest.name);
+  } else {
+    read = blobReader(o.files, manifest.name);
+  }
+
+  const raw = presetRaw(ls.raw) as unknown as StudyRaw;
+  const skeletons = new Map<string, RawSkeleton>();
+  const curves: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
+  const report = (p: StudyProgress) => o.onProgress?.(p);
+  try {
+    for (const [i, e] of entries.entries()) {
+      check();
+      let sk = skeletons.get(e.asf);
+      if (sk === undefined) {
+        const text = await read(e.asf, e, 'asf');
+        sk = new raw.StudySkeleton();
+        skeletons.set(e.asf, sk);
+        checked(raw, sk.load(text, e.asf));
+      }
+      const amc = await read(e.amc, e, 'amc');
+      for (const m of methods) curves[m].push(checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end })).curve);
+      report({ phase: 'load', done: i + 1, total: entries.length });
+      await tick();
+    }
+  } finally {
+    for (const sk of skeletons.values()) sk.delete();
+  }
+
+  const names = entries.map((e) => e.name);
+  const labels = entries.map((e) => e.label);
+  const n = entries.length;
+  const labelled = (data: Float64Array): LabelledMatrix => ({ names, labels, n, data });
+  const study: Study = {
+    preset,
+    clips: entries.map((e) => ({ name: e.name, label: e.label, line: e.line, start: e.start, end: e.end })),
+  };
+  const analyse = (D: Float64Array) => ls.analyze(D, labels, o.analysis);
+
+  if (methods.includes('logsig')) {
+    const features: Float64Array[] = [];
+    for (const [i, c] of curves.logsig.entries()) {
+      check();
+      features.push(ls.logSignature(c, { preset: presetName }));
+      report({ phase: 'logsig', done: i + 1, total: n });
+      if (i % 8 === 7) await tick();
+    }
+    const D = ls.featureDistanceMatrix(features);
+    study.logsig = { distances: labelled(D), analysis: analyse(D) };
+  }
+
+  if (methods.includes('dp')) {
+    // The thesis's code aligned each pair with the clip whose name sorts first as the first curve;
+    // the pool aligns j to i for i < j, so such curves go to it in name order.
+    const order = names.map((_, i) => i);
+    if (preset.dp.firstCurveByName) order.sort((a, b) => (names[a]! < names[b]! ? -1 : names[a]! > names[b]! ? 1 : a - b));
+    const pool = o.pool ?? (await createDistancePool());
+    try {
+      const run = { onProgress: (p: Progress) => report({ phase: 'dp', done: p.done, total: p.total, pool: p }), ...(signal ? { signal } : {}) };
+      const D0 = await pool.distanceMatrix(order.map((i) => curves.dp[i]!), { preset: presetName }, run);
+      const D = permuted(D0, n, order);
+      study.dp = { distances: labelled(D), analysis: analyse(D) };
+    } finally {
+      if (o.pool === undefined) await pool.dispose();
+    }
+  }
+  return study;
+}

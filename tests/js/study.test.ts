@@ -1,0 +1,157 @@
+// loadStudy (js/study.ts) against `build/bin/lieshape distances` on the same manifest and preset:
+// the DP and log-signature matrices, for both presets, run during the test on real CMU clips from
+// ../shared (two clips per label of thesis_motions.tsv; skipped with a message when absent,
+// LIESHAPE_REQUIRE_DATA=1 turns the skip into a failure). Also: the browser input path (Blobs)
+// gives the same numbers, k = number of labels, errors name the manifest line.
+import { execFileSync } from 'node:child_process';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import { createDistancePool, createLieshape, type DistancePool, type Lieshape, LieshapeError, loadStudy } from '../../dist/index.js';
+import { cliPath, repoRoot, requireCli, tempDir } from './helpers.js';
+
+const cmu = resolve(repoRoot, '../shared/data/cmu');
+const haveData = existsSync(join(cmu, 'thesis_motions.tsv'));
+if (!haveData && process.env.LIESHAPE_REQUIRE_DATA === '1') throw new Error(`LIESHAPE_REQUIRE_DATA=1 but ${cmu} is missing`);
+if (!haveData) console.warn(`study tests skipped: ${cmu} not found`);
+
+let ls: Lieshape;
+let pool: DistancePool;
+let tmp: ReturnType<typeof tempDir>;
+let manifest: string;
+let rows: string[][];
+
+beforeAll(async () => {
+  requireCli();
+  ls = await createLieshape();
+  pool = await createDistancePool({ size: 2 });
+  tmp = tempDir('lieshape-study-');
+  if (!haveData) return;
+  // Two clips per label, absolute paths (the CLI and loadStudy both resolve them as given).
+  const lines = readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8').trim().split('\n');
+  const seen = new Map<string, number>();
+  rows = [];
+  for (const l of lines.slice(1)) {
+    const [label, amc, asf, start, end] = l.split('\t') as [string, string, string, string, string];
+    if ((seen.get(label) ?? 0) >= 2) continue;
+    seen.set(label, (seen.get(label) ?? 0) + 1);
+    rows.push([label, join(cmu, amc), join(cmu, asf), start, end]);
+  }
+  manifest = join(tmp.dir, 'subset.tsv');
+  writeFileSync(manifest, ['label\tamc\tasf\tstart\tend', ...rows.map((r) => r.join('\t'))].join('\n') + '\n');
+});
+afterAll(async () => {
+  await pool?.dispose();
+  tmp?.cleanup();
+});
+
+/** The CLI's matrix (CSV `motion,<names>` then one row per motion). */
+function cliMatrix(preset: string, method: string): { names: string[]; data: Float64Array } {
+  const out = join(tmp.dir, `${preset}-${method}.csv`);
+  execFileSync(cliPath, ['distances', '--manifest', manifest, '--method', method, '--preset', preset, '--quiet', '--threads', '2', '--out', out]);
+  const lines = readFileSync(out, 'utf8').trim().split('\n');
+  const names = lines[0]!.split(',').slice(1);
+  const data = Float64Array.from(lines.slice(1).flatMap((l) => l.split(',').slice(1).map(Number)));
+  return { names, data };
+}
+
+function maxRel(a: Float64Array, b: Float64Array): number {
+  let m = 0;
+  for (let i = 0; i < a.length; ++i) m = Math.max(m, Math.abs(a[i]! - b[i]!) / Math.max(1e-300, Math.abs(b[i]!)));
+  return m;
+}
+
+describe.skipIf(!haveData)('loadStudy', () => {
+  it.each(['default', 'thesis'] as const)('equals `lieshape distances --preset %s` (DP and log-signature)', async (preset) => {
+    const study = await loadStudy({ manifest, preset, lieshape: ls, pool });
+    expect(study.preset.name).toBe(preset);
+    expect(study.preset.version).toBeGreaterThanOrEqual(1);
+    for (const method of ['dp', 'logsig'] as const) {
+      const native = cliMatrix(preset, method);
+      const r = study[method]!;
+      expect(r.distances.names).toEqual(native.names);
+      expect(r.distances.labels).toEqual(rows.map((x) => x[0]));
+      expect(r.distances.n).toBe(rows.length);
+      // The CSV has 17 significant digits, so equal doubles print equal. wasm (musl's libm) and
+      // native (glibc) exp/log/trig differ in the last bits; measured on these 10 clips, max
+      // relative difference: thesis DP 3e-16 (48 of 90 entries identical), default DP 1.3e-11
+      // (the unit-length rescaling and SO(3) exp amplify it), log-signatures 1.2e-14.
+      const rel = maxRel(r.distances.data, native.data);
+      expect(rel).toBeLessThan(preset === 'default' && method === 'dp' ? 1e-10 : 1e-13);
+      // Not trivial: the matrix separates something.
+      expect(Math.max(...r.distances.data)).toBeGreaterThan(0.1);
+      // k = number of labels (5 here).
+      expect(r.analysis.k).toBe(5);
+      expect(r.analysis.classes).toEqual([...new Set(rows.map((x) => x[0]))]);
+      expect(r.analysis.pcaCosine.kMedoids.medoids.length).toBe(5);
+      expect(r.analysis.pcaCosine.silhouetteTrueLabels).not.toBeNull();
+    }
+  });
+
+  it('takes File/Blob objects (the browser path) and gives the same matrices', async () => {
+    const byFolder = await loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'] });
+    const files: Record<string, Blob> = {};
+    for (const r of rows) {
+      files[r[1]!] = new Blob([readFileSync(r[1]!)]);
+      files[r[2]!] = new Blob([readFileSync(r[2]!)]);
+    }
+    const progress: string[] = [];
+    const byBlob = await loadStudy({
+      manifest: new Blob([readFileSync(manifest)]),
+      files,
+      lieshape: ls,
+      pool,
+      methods: ['dp'],
+      onProgress: (p) => progress.push(p.phase),
+    });
+    expect(Array.from(byBlob.dp!.distances.data)).toEqual(Array.from(byFolder.dp!.distances.data));
+    expect(byBlob.logsig).toBeUndefined();
+    expect(progress).toContain('load');
+    expect(progress).toContain('dp');
+  });
+
+  it('names the manifest line of a missing file, rejects unknown options and bad methods', async () => {
+    const bad = join(tmp.dir, 'bad.tsv');
+    writeFileSync(bad, `label\tamc\tasf\tstart\tend\nA\t${rows[0]![1]}\t${rows[0]![2]}\t0\t50\nB\tnowhere/x.amc\t${rows[0]![2]}\t0\t50\n`);
+    const e = await loadStudy({ manifest: bad, lieshape: ls, pool }).catch((x: unknown) => x);
+    expect(e).toBeInstanceOf(LieshapeError);
+    expect((e as LieshapeError).kind).toBe('ParseError');
+    expect((e as LieshapeError).line).toBe(3);
+    expect((e as LieshapeError).field).toBe('amc');
+    expect((e as Error).message).toMatch(/bad\.tsv:3: amc: file not found: .*nowhere\/x\.amc/);
+    await expect(loadStudy({ manifest, lieshape: ls, pool, presets: 'thesis' } as never)).rejects.toThrow(/unknown loadStudy option 'presets'/);
+    await expect(loadStudy({ manifest, lieshape: ls, pool, methods: ['dtw'] } as never)).rejects.toThrow(/methods must be/);
+    await expect(loadStudy({ manifest, lieshape: ls, pool, preset: 'best' as never })).rejects.toThrow(/unknown preset 'best'/);
+    // A frame range beyond the clip names the AMC file.
+    writeFileSync(bad, `label\tamc\tasf\tstart\tend\nA\t${rows[0]![1]}\t${rows[0]![2]}\t0\t50\nB\t${rows[1]![1]}\t${rows[1]![2]}\t0\t999999\n`);
+    await expect(loadStudy({ manifest: bad, lieshape: ls, pool })).rejects.toThrow(/\.amc: frame range \[0, 999999\)/);
+  });
+});
+
+describe('presets through the options', () => {
+  it('the preset is the CLI one: align({preset}) = align with its listed values; overrides apply', () => {
+    const info = ls.preset('thesis');
+    expect(ls.presets()).toEqual(['default', 'thesis']);
+    expect(info.dp.align).toMatchObject({ depth: 10, energy: 'sum-of-norms', thesisQuirks: true, normalization: 'per-factor' });
+    expect(info.dp.firstCurveByName).toBe(true);
+    const rot = (k: number, s: number) => ls.so3Exp([Math.sin(s + k / 9), 0.3 * Math.cos(k / 7), 0.2 * s]);
+    const curve = (s: number) => {
+      const R = new Float64Array(30 * 2 * 9);
+      for (let k = 0; k < 30; ++k) {
+        R.set(rot(k, s), 18 * k);
+        R.set(rot(k + 3, s), 18 * k + 9);
+      }
+      return ls.so3Curve(R, { factors: 2 });
+    };
+    const a = curve(0.1);
+    const b = curve(0.7);
+    for (const name of ['default', 'thesis'] as const) {
+      const p = ls.preset(name).dp.align;
+      expect(ls.align(a, b, { preset: name })).toEqual(ls.align(a, b, { ...p }));
+      expect(ls.align(a, b, { preset: name, depth: 3 }).distance).toBe(ls.align(a, b, { ...p, depth: 3 }).distance);
+    }
+    expect(ls.align(a, b, { preset: 'default' }).distance).not.toBe(ls.align(a, b).distance);
+    expect(() => ls.align(a, b, { preset: 'best' as never })).toThrow(/unknown preset 'best'/);
+  });
+});
