@@ -31,8 +31,15 @@ export async function mountLyndon(root: HTMLElement, client: ComputeClient): Pro
   );
 
   const render = async () => {
-    const d = Math.max(1, Math.min(6, Math.round(Number(dim.value)) || 3));
-    const n = Math.max(1, Math.min(6, Math.round(Number(level.value)) || 3));
+    const d = Number(dim.value), n = Number(level.value);
+    const bad = [[dim, d, 'letters d'], [level, n, 'truncation level n']].find(([, v]) => !(Number.isInteger(v) && (v as number) >= 1 && (v as number) <= 6));
+    for (const input of [dim, level]) input.setAttribute('aria-invalid', input === bad?.[0] ? 'true' : 'false');
+    if (bad) {
+      note.textContent = `${bad[2] as string} must be a whole number from 1 to 6; got “${(bad[0] as HTMLInputElement).value}”. Nothing was recomputed.`;
+      note.setAttribute('role', 'alert');
+      return;
+    }
+    note.removeAttribute('role');
     const w = await client.call<{ total: number; perLevel: number[] }>('wittDimension', [d, n]);
     clear(table);
     if (w.total > 400) {

@@ -5,6 +5,22 @@ import type { Curve } from 'lieshape';
 import { el } from '../common/dom';
 import { viridisTable } from '../common/colors';
 import type { ComputeClient } from '../compute/client';
+import { hiDpiContext, LABEL_FONT } from './canvas';
+import { readState, writeState } from './url-state';
+
+/** The page's DP options: stated in the text, tested against the library (tests/e2e/teaching.test.mjs). */
+export const TEACHING_DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product' } as const;
+
+/** An integer input's value, or an Error naming the input and its range (never clamped silently). */
+function readInt(input: HTMLInputElement, name: string, min: number, max: number): number {
+  const v = Number(input.value);
+  const ok = input.value.trim() !== '' && Number.isInteger(v) && v >= min && v <= max;
+  input.setAttribute('aria-invalid', ok ? 'false' : 'true');
+  if (!ok) throw new RangeError(`${name} must be a whole number from ${min} to ${max}; got “${input.value}”. Nothing was recomputed.`);
+  return v;
+}
+
+const note = (text: string) => el('p', { class: 'deviation', role: 'note' }, el('strong', { text: 'Deviation from the thesis: ' }), text);
 
 interface Alignment {
   distance: number;
@@ -23,13 +39,20 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
   const shape = el('select', { id: 'syn-shape' }, ...Array.from({ length: 9 }, (_, k) => el('option', { value: k + 1, text: `i = ${k + 1}` })));
   const seed = el('input', { type: 'number', min: 0, step: 1, value: 2, id: 'syn-seed' });
   const again = el('button', { type: 'button', id: 'syn-random', text: 'Random φ' });
-  const samples = el('input', { type: 'number', min: 8, max: 60, step: 1, value: 30, id: 'syn-samples' });
+  const samples = el('input', { type: 'number', min: 8, max: 200, step: 1, value: 100, id: 'syn-samples' });
   const depth = el('input', { type: 'number', min: 1, max: 12, step: 1, value: 4, id: 'syn-depth' });
-  const curveCanvas = el('canvas', { width: 420, height: 360, id: 'syn-curve', role: 'img', 'aria-label': 'the synthetic curve and its reparameterisation' });
-  const gridCanvas = el('canvas', { width: 440, height: 440, id: 'dp-grid', tabindex: 0, role: 'img', 'aria-label': 'DP grid: arrow keys move the selected node' });
-  const phiCanvas = el('canvas', { width: 420, height: 360, id: 'phi-hat', role: 'img', 'aria-label': 'phi-hat against phi' });
+  const curveCanvas = el('canvas', { id: 'syn-curve', role: 'img', 'aria-label': 'the synthetic curve and its reparameterisation' });
+  const gridCanvas = el('canvas', { id: 'dp-grid', tabindex: 0, role: 'img', 'aria-label': 'DP grid: arrow keys move the selected node' });
+  const phiCanvas = el('canvas', { id: 'phi-hat', role: 'img', 'aria-label': 'phi-hat against phi' });
   const status = el('p', { class: 'summary', 'aria-live': 'polite', id: 'syn-status' });
   const gridNote = el('p', { class: 'summary', 'aria-live': 'polite', id: 'dp-note' });
+  const claims = el('p', { class: 'summary', 'aria-live': 'polite', id: 'syn-claims' });
+  const initial = readState();
+  if (initial['group'] === 'SO3' || initial['group'] === 'SE3') group.value = initial['group'];
+  if (initial['shape']) shape.value = initial['shape'];
+  if (initial['seed']) seed.value = initial['seed'];
+  if (initial['samples']) samples.value = initial['samples'];
+  if (initial['depth']) depth.value = initial['depth'];
 
   root.append(
     el(
@@ -38,10 +61,11 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
       el('h2', { text: '1. Synthetic curves and a random reparameterisation (3.3.3)' }),
       el('p', {
         text:
-          'The thesis builds test curves by solving g′(t) = g(t) û(t), g(0) = e (3.31) with the body velocities ω_i of (3.32) (SO(3)) or ξ_i = (ω_i, v_i) of (3.32)–(3.33) (SE(3)). A random warp φ(x) = x + F(x), F(x) = Σ w_n sin(nπx)/(nπ) (3.34)–(3.36), with weights scaled by (1 − ε)/‖w‖₁ so that φ′ > 0 (3.38)–(3.40), gives the same shape traversed at a different speed: c_i^φ = c_i^eq ∘ φ (3.42). Below, the rotated vector R(t)·e₃ (SO(3), as in Fig. 3.3) or the position (SE(3), Fig. 3.4) is drawn for both; the dots are the samples — same path, different spacing.',
+          'The thesis builds test curves by solving g′(t) = g(t) û(t), g(0) = e (3.31) with the body velocities ω_i of (3.32) (SO(3)) or ξ_i = (ω_i, v_i) of (3.32)–(3.33) (SE(3)). A random warp φ(x) = x + F(x), F(x) = Σ w_n sin(nπx)/(nπ) (3.34)–(3.36), with weights scaled by (1 − ε)/‖w‖₁ so that φ′ > 0 (3.38)–(3.40), gives the same shape traversed at a different speed: c_i^φ = c_i^eq ∘ φ (3.42). Below, the rotated vector R(t)·e₃ (SO(3), as in Fig. 3.3) or the position (SE(3), Fig. 3.4) is drawn for both; the dots are the samples — same path, different spacing. (R·e₃ shows two of the three degrees of freedom of a rotation: a spin about e₃ is invisible in this view.)',
       }),
-      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'velocity ω_i / v_i', shape), el('label', {}, 'seed of φ', seed), again, el('label', {}, 'samples N', samples)),
+      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'velocity ω_i / v_i', shape), el('label', {}, 'seed of φ', seed), again, el('label', {}, 'segments N (8–200; the thesis uses 100)', samples)),
       status,
+      claims,
       el('figure', {}, el('figcaption', { text: 'c^eq (blue) and c^eq ∘ φ (orange), orthographic view' }), curveCanvas),
     ),
     el(
@@ -50,9 +74,11 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
       el('h2', { text: '2. The DP grid, the optimal path and the search neighbourhood (Fig. 3.1–3.2)' }),
       el('p', {
         text:
-          'Algorithm 1 aligns c₂ = c^eq to c₁ = c^φ. On the grid of sample indices (i for c₁ horizontally, j for c₂ vertically) a path from (0, 0) to (N, N) is a piecewise-linear warp; each step (k, l) → (i, j) maps [k, i] linearly onto [l, j] (3.24) with slope (j − l)/(i − k) and cost ‖q₁ − (q₂ ∘ φ)√φ′‖ on that piece (3.25)–(3.26) (plus the regulariser (3.28)). The value A(i, j) = min over predecessors of A(k, l) + cost (3.29) is filled row by row and the best path read back. Only predecessors in the depth-m neighbourhood N(i, j) = {(k, l): i − m ≤ k < i, j − m ≤ l < j, gcd(i − k, j − l) = 1} (3.30) are tried, which makes the cost O(N² m²) instead of O(N⁴). The background shows the local mismatch ‖q₁(s_i) − q₂(s_j)‖² of the two SRVTs (3.8); the optimal path (white) follows its valley. Click a node (or focus the grid and use the arrow keys) to see its neighbourhood (orange).',
+          'Algorithm 1 aligns c₂ = c^eq to c₁ = c^φ. On the grid of sample indices (i for c₁ horizontally, j for c₂ vertically) a path from (0, 0) to (N, N) is a piecewise-linear warp; each step (k, l) → (i, j) maps [s_k, s_i] linearly onto [t_l, t_j] (3.24) with slope φ′ = (t_j − t_l)/(s_i − s_k) (3.25). This page computes, for each step, the squared L² edge cost E² = ∫ ‖q₁(s) − √φ′ q₂(φ(s))‖² ds over [s_k, s_i] (3.26 squared), exactly for the piecewise-constant SRVTs, and fills A(i, j) = min over predecessors of A(k, l) + E² (energy “squared”, the direct discretisation of 2.18), with λ = 0: no regulariser (3.28). Only predecessors in the depth-m neighbourhood N(i, j) = {(k, l): i − m ≤ k < i, j − m ≤ l < j, gcd(i − k, j − l) = 1} are tried (3.30), which makes the cost O(N² m²) instead of O(N⁴); the best path is read back from (N, N). Norm: the SRVT q = η/√‖η‖ and all distances use the Euclidean inner product of vee coordinates, ⟨ξ, ξ′⟩ = ω·ω′ + v·v′ for ξ = (ω, v) ∈ se(3) (ω·ω′ for so(3)). The background shows ‖q₁(s_i) − q₂(t_j)‖², the integrand of (3.26) for a step of slope φ′ = 1; a step of another slope weights q₂ by √φ′, so the optimal path (white) follows the valley only roughly. Click a node (or focus the grid and use the arrow keys) to see its neighbourhood (orange).',
       }),
-      el('div', { class: 'controls' }, el('label', {}, 'search depth m', depth)),
+      note('(3.30) as printed has j − m < l (strict), which would leave depth m = 1 without any step; the thesis’s code and this page use j − m ≤ l, i − m ≤ k.'),
+      note('the thesis’s code sums the norms E (energy “sum-of-norms”, 3.29), adds λ = 10⁻⁹ times (3.28), and divides by the Frobenius norm ⟨A, B⟩ = tr(AᵀB) = 2 ω·ω′ on so(3); this page uses the squared energy, λ = 0 and the Euclidean norm (for SE(3) the relative weight of ω and v changes the distance, not only its scale).'),
+      el('div', { class: 'controls' }, el('label', {}, 'search depth m (1–12)', depth)),
       gridNote,
       el('figure', {}, el('figcaption', { text: 'DP grid: mismatch (viridis), optimal path (white), N(i, j) of the selected node (orange)' }), gridCanvas),
     ),
@@ -62,17 +88,17 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
       el('h2', { text: '3. The recovered warp φ̂ against the true φ' }),
       el('p', {
         text:
-          'Because c₁ = c₂ ∘ φ, the optimal warp should be φ itself: φ̂ ≈ φ, limited by the grid (the path moves by steps of the neighbourhood) and by the depth m. The distance d_S* = ‖R(c₁) − R(c₂ ∘ φ̂)‖ (computed after re-sampling c₂ ∘ φ̂ by geodesic interpolation, 3.1, 3.7) drops far below the unaligned d_P (2.13); raising m lets φ̂ follow steeper or flatter stretches of φ.',
+          'Because c₁ = c₂ ∘ φ, the optimal warp should be φ itself: φ̂ ≈ φ, limited by the grid and by the depth m. The distance d_S* = ‖R(c₁) − R(c₂ ∘ φ̂)‖ (computed after re-sampling c₂ ∘ φ̂ by geodesic interpolation, 3.1, 3.7) is far below the unaligned d_P (2.13) but not 0 although the shapes are equal: a path can only use slopes p/q with p, q ≤ m between grid nodes, so φ̂ is a polygon through nodes that only approximates φ, and near a point where φ′ is close to 0 (or very large) no allowed slope fits. Raising m or N lets φ̂ follow steeper or flatter stretches of φ and lowers d_S*.',
       }),
       el('figure', {}, el('figcaption', { text: 'φ (orange), φ̂ from the DP (blue), identity (dashed)' }), phiCanvas),
     ),
   );
 
-  let state: { N: number; cost: Float64Array; align: Alignment; sel: [number, number]; phiTrue: Float64Array; grid: Float64Array } | null = null;
+  let state: { N: number; m: number; cost: Float64Array; align: Alignment; sel: [number, number]; phiTrue: Float64Array; grid: Float64Array } | null = null;
 
   const drawCurves = (a: Curve, b: Curve) => {
-    const ctx = curveCanvas.getContext('2d')!;
-    const W = curveCanvas.width, H = curveCanvas.height;
+    const W = 460, H = 380;
+    const ctx = hiDpiContext(curveCanvas, W, H);
     ctx.fillStyle = '#fff';
     ctx.fillRect(0, 0, W, H);
     const pts = (c: Curve): [number, number, number][] =>
@@ -120,10 +146,9 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
 
   const drawGrid = () => {
     if (!state) return;
-    const { N, cost, align, sel } = state;
-    const m = Math.round(Number(depth.value)) || 4;
-    const ctx = gridCanvas.getContext('2d')!;
-    const W = gridCanvas.width, pad = 30;
+    const { N, cost, align, sel, m } = state;
+    const W = 520, pad = 44;
+    const ctx = hiDpiContext(gridCanvas, W, W);
     const cell = (W - 2 * pad) / N;
     const X = (i: number) => pad + i * cell;
     const Y = (j: number) => W - pad - j * cell;
@@ -166,18 +191,35 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     }
     ctx.stroke();
     ctx.fillStyle = '#1d1d1f';
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.fillText('i (c₁ = c^φ)', W / 2 - 20, W - 8);
-    ctx.save(); ctx.translate(12, W / 2 + 20); ctx.rotate(-Math.PI / 2); ctx.fillText('j (c₂ = c^eq)', 0, 0); ctx.restore();
-    gridNote.textContent = `Node (${si}, ${sj}): |N(i, j)| = ${count} predecessors at depth m = ${m} (3.30); the path has ${align.path.length / 2 - 1} steps. d_P = ${align.unalignedDistance.toPrecision(4)} → d_S* = ${align.distance.toPrecision(4)}.`;
+    ctx.font = LABEL_FONT;
+    ctx.textAlign = 'center';
+    ctx.fillText('i (c₁ = c^φ) →', W / 2, W - 10);
+    ctx.fillText('0', X(0), W - pad + 18);
+    ctx.fillText(String(N), X(N), W - pad + 18);
+    ctx.save(); ctx.translate(16, W / 2); ctx.rotate(-Math.PI / 2); ctx.fillText('j (c₂ = c^eq) →', 0, 0); ctx.restore();
+    ctx.textAlign = 'right';
+    ctx.fillText('0', pad - 4, Y(0) + 5);
+    ctx.fillText(String(N), pad - 4, Y(N) + 5);
+    ctx.textAlign = 'left';
+    // Colour bar: the background's values.
+    const bx = W - 16, top = Y(N), bottom = Y(0);
+    for (let y = top; y < bottom; ++y) {
+      const c = 3 * Math.round((255 * (bottom - y)) / (bottom - top));
+      ctx.fillStyle = `rgb(${lut[c]},${lut[c + 1]},${lut[c + 2]})`;
+      ctx.fillRect(bx, y, 10, 1.5);
+    }
+    gridCanvas.dataset['colourbar'] = `${lo.toPrecision(3)}..${hi.toPrecision(3)}`;
+    gridNote.textContent = `Node (${si}, ${sj}): |N(i, j)| = ${count} predecessors at depth m = ${m} (3.30); the path has ${align.path.length / 2 - 1} steps. d_P = ${align.unalignedDistance.toPrecision(4)} → d_S* = ${align.distance.toPrecision(4)}. Colour bar (right): ‖q₁(s_i) − q₂(t_j)‖² from ${lo.toPrecision(3)} (dark) to ${hi.toPrecision(3)} (yellow).`;
+    gridCanvas.setAttribute('aria-label', `DP grid, ${N} by ${N} segments; ${gridNote.textContent} Arrow keys move the selected node.`);
     gridCanvas.dataset['neighbours'] = String(count);
+    gridCanvas.dataset['depth'] = String(m);
     gridCanvas.dataset['pathNodes'] = String(align.path.length / 2);
   };
 
   const drawPhiHat = () => {
     if (!state) return;
-    const ctx = phiCanvas.getContext('2d')!;
-    const W = phiCanvas.width, H = phiCanvas.height, p = 34;
+    const W = 460, H = 380, p = 48;
+    const ctx = hiDpiContext(phiCanvas, W, H);
     const X = (x: number) => p + x * (W - 1.5 * p), Y = (y: number) => H - p - y * (H - 1.5 * p);
     ctx.fillStyle = '#fff';
     ctx.fillRect(0, 0, W, H);
@@ -198,33 +240,71 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     let err = 0;
     state.align.phi.forEach((v, k) => (err = Math.max(err, Math.abs(v - state!.phiTrue[k]!))));
     ctx.fillStyle = '#1d1d1f';
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.fillText(`max |φ̂ − φ| = ${err.toFixed(4)}`, X(0) + 6, Y(1) + 14);
-    ctx.fillText('s', W / 2, H - 8);
+    ctx.font = LABEL_FONT;
+    ctx.fillText(`max |φ̂ − φ| = ${err.toFixed(4)}`, X(0) + 6, Y(1) + 20);
+    ctx.textAlign = 'center';
+    for (const t of [0, 0.5, 1]) {
+      ctx.fillText(String(t), X(t), Y(0) + 20);
+      ctx.textAlign = 'right';
+      ctx.fillText(String(t), X(0) - 6, Y(t) + 5);
+      ctx.textAlign = 'center';
+    }
+    ctx.fillText('s', X(0.5), H - 6);
+    ctx.save(); ctx.translate(14, Y(0.5)); ctx.rotate(-Math.PI / 2); ctx.fillText('φ(s)', 0, 0); ctx.restore();
+    ctx.textAlign = 'left';
     phiCanvas.dataset['maxError'] = String(err);
+    phiCanvas.setAttribute('aria-label', `φ̂ from the DP against the true φ on [0, 1]: maximum difference ${err.toFixed(4)}.`);
   };
 
   let token = 0;
   const update = async () => {
     const my = ++token;
-    const N = Math.max(8, Math.min(60, Math.round(Number(samples.value)) || 30));
-    const m = Math.max(1, Math.min(12, Math.round(Number(depth.value)) || 4));
+    let N: number, m: number, s: number;
+    try {
+      N = readInt(samples, 'segments N', 8, 200);
+      m = readInt(depth, 'search depth m', 1, 12);
+      s = readInt(seed, 'seed of φ', 0, 1e9);
+    } catch (e) {
+      status.textContent = (e as Error).message;
+      status.setAttribute('role', 'alert');
+      root.dataset['inputError'] = 'true';
+      return;
+    }
+    status.removeAttribute('role');
+    delete root.dataset['inputError'];
     status.textContent = 'Solving (3.31) and aligning…';
     const g = group.value as 'SO3' | 'SE3';
     const i = Number(shape.value);
-    const s = Math.max(0, Math.round(Number(seed.value)) || 0);
+    writeState({ group: g, shape: i, seed: s, samples: N, depth: m });
     const [eq, warped] = await Promise.all([
       client.call<Curve>('syntheticCurve', [g, 1, i, N + 1, null]),
       client.call<Curve>('syntheticCurve', [g, 1, i, N + 1, s]),
     ]);
-    const opts = { depth: m, energy: 'squared' as const };
-    const [align, q1, q2, truth] = await Promise.all([
+    const opts = { depth: m, ...TEACHING_DP };
+    const [align, q1, q2, truth, sigInc1, sigInc2, sigPts1, sigPts2] = await Promise.all([
       client.call<Alignment>('align', [warped, eq, opts]),
       client.call<{ rows: number; cols: number; data: Float64Array }>('srvt', [warped, opts]),
       client.call<{ rows: number; cols: number; data: Float64Array }>('srvt', [eq, opts]),
       client.call<{ values: Float64Array }>('sineDiffeomorphism', [s, warped.grid]),
+      client.call<Float64Array>('logSignature', [eq, { level: 3, input: 'increments' }]),
+      client.call<Float64Array>('logSignature', [warped, { level: 3, input: 'increments' }]),
+      client.call<Float64Array>('logSignature', [eq, { level: 3, input: 'thesis' }]),
+      client.call<Float64Array>('logSignature', [warped, { level: 3, input: 'thesis' }]),
+    ]);
+    const [dInc, dPts] = await Promise.all([
+      client.call<Float64Array>('featureMatrix', [[sigInc1, sigInc2]]),
+      client.call<Float64Array>('featureMatrix', [[sigPts1, sigPts2]]),
     ]);
     if (my !== token) return;
+    const sigInc = dInc[1]!, sigPts = dPts[1]!;
+    claims.textContent =
+      `At these settings d_S* = ${align.distance.toPrecision(3)} is ${(align.unalignedDistance / align.distance).toPrecision(3)} times smaller than d_P = ${align.unalignedDistance.toPrecision(3)}. ` +
+      `Log-signatures (level 3, 4.28) of c^eq and c^eq ∘ φ: d_sig* = ${sigInc.toExponential(2)} for the path of increments (s_{k+1} − s_k) η_k (4.13), which is independent of the parameterisation up to the sampling; ` +
+      `d_sig* = ${sigPts.toPrecision(3)} for the thesis code’s path through the points η_k, which is not (it changes with the speed).`;
+    root.dataset['dS'] = String(align.distance);
+    root.dataset['dP'] = String(align.unalignedDistance);
+    root.dataset['sigIncrements'] = String(sigInc);
+    root.dataset['sigPoints'] = String(sigPts);
     const cost = new Float64Array(N * N);
     for (let a = 0; a < N; ++a)
       for (let b = 0; b < N; ++b) {
@@ -232,7 +312,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
         for (let c = 0; c < q1.cols; ++c) d += (q1.data[a * q1.cols + c]! - q2.data[b * q2.cols + c]!) ** 2;
         cost[a * N + b] = d;
       }
-    state = { N, cost, align, sel: state?.N === N ? state.sel : [N, N], phiTrue: truth.values, grid: warped.grid };
+    state = { N, m, cost, align, sel: state?.N === N ? state.sel : [N, N], phiTrue: truth.values, grid: warped.grid };
     drawCurves(eq, warped);
     drawGrid();
     drawPhiHat();
@@ -243,9 +323,9 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
   const pick = (e: MouseEvent) => {
     if (!state) return;
     const r = gridCanvas.getBoundingClientRect();
-    const pad = 30, cell = (gridCanvas.width - 2 * pad) / state.N;
-    const i = Math.round(((e.clientX - r.left) * (gridCanvas.width / r.width) - pad) / cell);
-    const j = Math.round((gridCanvas.height - pad - (e.clientY - r.top) * (gridCanvas.height / r.height)) / cell);
+    const W = 520, pad = 44, cell = (W - 2 * pad) / state.N;
+    const i = Math.round(((e.clientX - r.left) * (W / r.width) - pad) / cell);
+    const j = Math.round((W - pad - (e.clientY - r.top) * (W / r.height)) / cell);
     state.sel = [Math.max(1, Math.min(state.N, i)), Math.max(1, Math.min(state.N, j))];
     drawGrid();
   };

@@ -1,0 +1,113 @@
+// The teaching page says only what it computes: its numbers (d_S*, d_P, the two log-signature
+// distances) equal the library's for the settings in its URL, recomputed here in Node with the
+// options the page's text states (squared energy, lambda = 0, Euclidean product SRVT); the depth
+// drawn is the depth used (out-of-range input is refused, not clamped); the URL carries the state;
+// canvases are drawn at the device pixel ratio; deviations from the thesis are marked; print
+// layout hides the controls; the grid and the Lyndon inputs work from the keyboard.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+
+import { createLieshape } from '../../dist/index.js';
+import { screenshot, startApp } from './support.mjs';
+
+let app;
+let ls;
+before(async () => {
+  app = await startApp();
+  ls = await createLieshape();
+});
+after(async () => app?.close());
+
+const DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product' };
+const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b)), `${what}: page ${a}, library ${b}`);
+const coprimeSteps = (m) => {
+  const g = (a, b) => (b ? g(b, a % b) : a);
+  let n = 0;
+  for (let i = 1; i <= m; ++i) for (let j = 1; j <= m; ++j) if (g(i, j) === 1) ++n;
+  return n;
+};
+
+test('teaching page: its numbers are the library’s, state in the URL, no silent clamping, projector and print ready', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 }, deviceScaleFactor: 2 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(new URL('teaching.html#group=SE3&shape=3&seed=7&samples=60&depth=5', app.url).href);
+  const ready = () => page.waitForFunction(() => document.querySelector('#synthetic-section')?.parentElement?.dataset.ready === 'true', null, { timeout: 120_000 });
+  await ready();
+  await page.waitForFunction(() => document.querySelector('#dp-grid')?.dataset.depth === '5', null, { timeout: 60_000 });
+
+  // The URL's settings are the page's.
+  assert.equal(await page.inputValue('#syn-group'), 'SE3');
+  assert.equal(await page.inputValue('#syn-samples'), '60');
+  assert.equal(await page.inputValue('#syn-depth'), '5');
+
+  // The page's numbers = the library's for the options its text states.
+  const text = await page.textContent('#dp-section');
+  assert.match(text, /energy “squared”/);
+  assert.match(text, /λ = 0/);
+  assert.match(text, /Euclidean inner product/);
+  const data = await page.evaluate(() => ({ ...document.querySelector('#synthetic-section').parentElement.dataset }));
+  const eq = ls.syntheticCurve('SE3', 1, 3, { samples: 61 });
+  const warped = ls.syntheticCurve('SE3', 1, 3, { samples: 61, warpSeed: 7 });
+  const r = ls.align(warped, eq, { depth: 5, ...DP });
+  close(Number(data.dS), r.distance, 'd_S*');
+  close(Number(data.dP), r.unalignedDistance, 'd_P');
+  const sig = (input) => ls.featureDistanceMatrix([ls.logSignature(eq, { level: 3, input }), ls.logSignature(warped, { level: 3, input })])[1];
+  close(Number(data.sigIncrements), sig('increments'), 'd_sig* (increments)');
+  close(Number(data.sigPoints), sig('thesis'), 'd_sig* (points)');
+  // The claims in the text hold for these numbers: d_S* << d_P; the increments' log-signature is
+  // (nearly) parameterisation-independent, the points' is not.
+  assert.ok(r.distance * 3 < r.unalignedDistance, `${r.distance} vs ${r.unalignedDistance}`);
+  assert.ok(sig('increments') * 10 < sig('thesis'), `${sig('increments')} vs ${sig('thesis')}`);
+  const claims = await page.textContent('#syn-claims');
+  assert.ok(claims.includes(`d_S* = ${r.distance.toPrecision(3)}`), claims);
+  assert.ok(claims.includes(`${(r.unalignedDistance / r.distance).toPrecision(3)} times smaller`), claims);
+
+  // The corner node's neighbourhood at the depth used (3.30 with <=).
+  assert.equal(Number(await page.getAttribute('#dp-grid', 'data-neighbours')), coprimeSteps(5));
+  // Out-of-range depth: refused with a message, nothing recomputed, nothing clamped.
+  await page.fill('#syn-depth', '13');
+  await page.dispatchEvent('#syn-depth', 'change');
+  await page.waitForFunction(() => /search depth m must be a whole number from 1 to 12/.test(document.querySelector('#syn-status').textContent));
+  assert.equal(await page.getAttribute('#syn-depth', 'aria-invalid'), 'true');
+  assert.equal(await page.getAttribute('#dp-grid', 'data-depth'), '5');
+  // A valid depth recomputes, and the URL follows.
+  await page.fill('#syn-depth', '3');
+  await page.dispatchEvent('#syn-depth', 'change');
+  await page.waitForFunction(() => document.querySelector('#dp-grid').dataset.depth === '3', null, { timeout: 60_000 });
+  assert.match(page.url(), /depth=3/);
+  assert.equal(Number(await page.getAttribute('#dp-grid', 'data-neighbours')), coprimeSteps(3));
+  close(Number(await page.evaluate(() => document.querySelector('#synthetic-section').parentElement.dataset.dS)), ls.align(warped, eq, { depth: 3, ...DP }).distance, 'd_S* at depth 3');
+
+  // Keyboard on the grid.
+  await page.locator('#dp-grid').focus();
+  await page.keyboard.press('ArrowLeft');
+  assert.match(await page.textContent('#dp-note'), /^Node \(59, 60\): \|N\(i, j\)\| = \d+ predecessors at depth m = 3/);
+  assert.match(await page.getAttribute('#dp-grid', 'aria-label'), /Node \(59, 60\)/);
+
+  // Projector: backing store at the device pixel ratio.
+  for (const id of ['#dp-grid', '#phi-hat', '#syn-curve']) {
+    const { w, css, dpr } = await page.$eval(id, (c) => ({ w: c.width, css: c.clientWidth, dpr: c.dataset.dpr }));
+    assert.equal(dpr, '2', id);
+    assert.ok(Math.abs(w - 2 * css) <= 2, `${id}: ${w} px backing for ${css} CSS px`);
+  }
+  // Deviations from the thesis are marked.
+  const notes = await page.$$eval('.deviation', (n) => n.map((x) => x.textContent));
+  assert.ok(notes.some((t) => /\(3\.30\)/.test(t) && /≤/.test(t)), notes.join(' | '));
+  assert.ok(notes.some((t) => /sum-of-norms/.test(t) && /Frobenius/.test(t)), notes.join(' | '));
+
+  // Lyndon inputs: out of range is refused with a message.
+  await page.fill('#lyndon-d', '9');
+  await page.dispatchEvent('#lyndon-d', 'change');
+  await page.waitForFunction(() => /letters d must be a whole number from 1 to 6/.test(document.querySelector('#lyndon-section').textContent));
+
+  // Print: no controls.
+  await page.emulateMedia({ media: 'print' });
+  assert.equal(await page.$eval('#dp-section .controls', (c) => getComputedStyle(c).display), 'none');
+  await page.emulateMedia({ media: 'screen' });
+  await screenshot(page, 'teaching-truth');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
