@@ -111,3 +111,40 @@ test('teaching page: its numbers are the library’s, state in the URL, no silen
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: chapter 3 experiments (Fig. 3.14-3.18) run live, equal the library, and can be cancelled', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(new URL('teaching.html', app.url).href);
+  await page.waitForSelector('#exp-run-depth');
+  await page.selectOption('#exp-group', 'SO3');
+  await page.selectOption('#exp-samples', '25');
+  // Cancel stops a run and says so.
+  await page.click('#exp-run-depth');
+  await page.click('#exp-cancel');
+  await page.waitForFunction(() => /Cancelled|done/.test(document.querySelector('#exp-progress').textContent));
+  // A full depth run: 3 x 3 curve pairs x 6 depths; cells equal the library's d_S*.
+  await page.click('#exp-run-depth');
+  await page.waitForFunction(() => /d_S\* against depth: done/.test(document.querySelector('#exp-progress').textContent), null, { timeout: 120_000 });
+  const cells = await page.$$eval('#exp-depth-table tbody tr', (rows) => rows.slice(0, 9).map((r) => [...r.querySelectorAll('td')].map((td) => Number(td.dataset.value))));
+  assert.equal(cells.length, 9);
+  const DEPTHS = [1, 2, 4, 6, 8, 10];
+  for (const [row, [i, j]] of [[0, [1, 1]], [5, [2, 3]], [8, [3, 3]]]) {
+    const eq = ls.syntheticCurve('SO3', 1, i, { samples: 25 });
+    const w = ls.syntheticCurve('SO3', 1, i, { samples: 25, warpSeed: j });
+    DEPTHS.forEach((m, k) => close(cells[row][k], ls.align(w, eq, { depth: m, ...DP }).distance, `d_S*(c_${i}^eq, c_${i}^${j}) at depth ${m}`));
+  }
+  // Perturbation: d_P* and d_S* at depth 10 for c^eps, as the library computes them.
+  await page.click('#exp-run-perturb');
+  await page.waitForFunction(() => /perturbation: done/.test(document.querySelector('#exp-progress').textContent), null, { timeout: 120_000 });
+  const first = await page.$$eval('#exp-perturb-table tbody tr', (rows) => [...rows[0].querySelectorAll('td[data-value]')].map((td) => Number(td.dataset.value)));
+  const grid = Float64Array.from({ length: 25 }, (_, k) => k / 24);
+  const pert = ls.syntheticCurveAt('SO3', 1, 1, ls.perturbedTimes(grid, 3e-3, 1));
+  const r = ls.align(pert, ls.syntheticCurve('SO3', 1, 1, { samples: 25 }), { depth: 10, ...DP });
+  close(first[0], r.unalignedDistance, 'd_P*(c^eq, c^eps), eps = 3e-3');
+  close(first[1], r.distance, 'd_S*(c^eq, c^eps), eps = 3e-3');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -99,6 +99,11 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   syntheticCurve: (ls, group: 'SO3' | 'SE3', factors: number, first: number, samples: number, warpSeed: number | null) =>
     ls.syntheticCurve(group, factors, first, { samples, warpSeed }),
   sineDiffeomorphism: (ls, seed: number, x: Float64Array) => ls.sineDiffeomorphism(seed, x),
+  // Chapter 3's perturbation experiment (3.3.4): the synthetic curve at perturbed times.
+  perturbedCurve(ls, group: 'SO3' | 'SE3', factors: number, first: number, samples: number, epsilon: number, seed: number) {
+    const grid = Float64Array.from({ length: samples }, (_, k) => k / (samples - 1));
+    return ls.syntheticCurveAt(group, factors, first, ls.perturbedTimes(grid, epsilon, seed));
+  },
   evaluate(ls, c: Curve, ts: Float64Array) {
     // Rotations (and translations) of the piecewise-geodesic curve at the given times.
     return Array.from(ts, (t) => ls.evaluate(c, t));

@@ -4,6 +4,7 @@
 // Lyndon words and Witt dimensions (Tables 4.1-4.2, 4.29-4.30).
 import { ComputeClient, describeError } from '../compute/client';
 import { byId, el } from '../common/dom';
+import { mountExperiments } from './experiments';
 import { mountLyndon } from './lyndon';
 import { mountSynthetic } from './synthetic';
 
@@ -24,6 +25,8 @@ root.append(intro);
 const fail = (where: HTMLElement) => (e: unknown) => where.append(el('p', { class: 'problems', role: 'alert', text: describeError(e) }));
 const syn = el('div');
 const lyn = el('div');
-root.append(syn, lyn);
+const exp = el('div');
+root.append(syn, lyn, exp);
 mountSynthetic(syn, client).catch(fail(syn));
+mountExperiments(exp, client).catch(fail(exp));
 mountLyndon(lyn, client).catch(fail(lyn));

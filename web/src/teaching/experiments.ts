@@ -1,0 +1,165 @@
+// Section 5 of the teaching page: chapter 3's key experiments, reproduced live with the page's DP
+// options (TEACHING_DP): d_S* between c_i^eq and its reparameterisations c_i^j against the search
+// depth (thesis Fig. 3.14 for SO(3)/SE(3), 3.15 for the products, time per alignment Fig. 3.16),
+// and d_P* / d_S* between c^eq and c^eps at perturbed times against eps (Fig. 3.17-3.18).
+// Runs call by call in the compute worker: progress is shown, Cancel stops after the current call.
+import type { Curve } from 'lieshape';
+import { el } from '../common/dom';
+import type { ComputeClient } from '../compute/client';
+import { TEACHING_DP } from './synthetic';
+
+export const DEPTHS = [1, 2, 4, 6, 8, 10];
+export const EPSILONS = [3e-3, 1e-3, 3e-4, 1e-4, 3e-5];
+
+interface Setting {
+  group: 'SO3' | 'SE3';
+  factors: number;
+}
+
+const SETTINGS: Record<string, Setting> = {
+  SO3: { group: 'SO3', factors: 1 },
+  SE3: { group: 'SE3', factors: 1 },
+  SO3x3: { group: 'SO3', factors: 3 },
+  SE3x3: { group: 'SE3', factors: 3 },
+};
+
+export async function mountExperiments(root: HTMLElement, client: ComputeClient): Promise<void> {
+  const group = el(
+    'select',
+    { id: 'exp-group' },
+    el('option', { value: 'SO3', text: 'SO(3) (Fig. 3.14a)' }),
+    el('option', { value: 'SE3', text: 'SE(3) (Fig. 3.14b)' }),
+    el('option', { value: 'SO3x3', text: 'SO(3)³ (Fig. 3.15a)' }),
+    el('option', { value: 'SE3x3', text: 'SE(3)³ (Fig. 3.15b)' }),
+  );
+  const samples = el('select', { id: 'exp-samples' }, ...[25, 50, 100].map((n) => el('option', { value: n, text: `${n} time points`, selected: n === 100 })));
+  const runDepth = el('button', { type: 'button', id: 'exp-run-depth', text: 'Run d_S* against depth' });
+  const runPerturb = el('button', { type: 'button', id: 'exp-run-perturb', text: 'Run perturbation' });
+  const cancel = el('button', { type: 'button', id: 'exp-cancel', text: 'Cancel', disabled: true });
+  const progress = el('p', { class: 'summary', 'aria-live': 'polite', id: 'exp-progress' });
+  const depthTable = el('table', { class: 'teach-table', id: 'exp-depth-table' });
+  const perturbTable = el('table', { class: 'teach-table', id: 'exp-perturb-table' });
+  root.append(
+    el(
+      'article',
+      { class: 'teach', id: 'experiments-section' },
+      el('h2', { text: '5. Chapter 3’s experiments, live (Fig. 3.14–3.18)' }),
+      el('p', {
+        text:
+          'Depth (thesis Fig. 3.14, 3.15, 3.16): d_S* between c_i^eq and its reparameterisations c_i^j = c_i^eq ∘ φ_j (warp seeds j = 1, 2, 3), for i = 1, 2, 3 (products: the factors i, i+1, i+2 for i = 1, 4, 7), against the search depth m, and the mean wall time of one alignment in this browser. Perturbation (Fig. 3.17, 3.18): c^ε is the curve solved at the perturbed times s_k + ε z_k (z_k ~ N(0, 1), seed 1, 3.3.4; ε from 3·10⁻³ down to 3·10⁻⁵, small enough against the grid spacing for the times to stay increasing); the table gives d_P* (unaligned) and d_S* at depth 10 and the observed order log(d(ε₁)/d(ε₂))/log(ε₁/ε₂) between neighbouring ε (the thesis finds order about 1 for d_P*). Same DP options as above: squared energy, λ = 0, Euclidean product SRVT.',
+      }),
+      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'samples', samples), runDepth, runPerturb, cancel),
+      progress,
+      el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'd_S*(c_i^eq, c_i^j) against depth m; last row: mean ms per alignment' }), depthTable), el('figure', {}, el('figcaption', { text: 'perturbation: d_P*, d_S* (depth 10) and observed orders' }), perturbTable)),
+    ),
+  );
+
+  let cancelled = false;
+  const busy = (on: boolean) => {
+    for (const b of [runDepth, runPerturb, group, samples]) b.disabled = on;
+    cancel.disabled = !on;
+    root.dataset['running'] = String(on);
+  };
+  cancel.addEventListener('click', () => (cancelled = true));
+  const setting = () => SETTINGS[group.value]!;
+  const firsts = () => (setting().factors === 3 ? [1, 4, 7] : [1, 2, 3]);
+
+  const depthRun = async () => {
+    const { group: g, factors } = setting();
+    const N = Number(samples.value);
+    const is = firsts();
+    const rows: { label: string; values: number[] }[] = [];
+    const times = DEPTHS.map(() => 0);
+    const total = is.length * 3 * DEPTHS.length;
+    let done = 0;
+    for (const i of is) {
+      const eq = await client.call<Curve>('syntheticCurve', [g, factors, i, N, null]);
+      for (const j of [1, 2, 3]) {
+        const warped = await client.call<Curve>('syntheticCurve', [g, factors, i, N, j]);
+        const values: number[] = [];
+        for (const [d, m] of DEPTHS.entries()) {
+          if (cancelled) return false;
+          const t0 = performance.now();
+          const r = await client.call<{ distance: number }>('align', [warped, eq, { depth: m, ...TEACHING_DP }]);
+          times[d] = times[d]! + performance.now() - t0;
+          values.push(r.distance);
+          progress.textContent = `d_S* against depth: ${++done} of ${total} alignments…`;
+        }
+        rows.push({ label: `i = ${i}, j = ${j}`, values });
+      }
+    }
+    depthTable.replaceChildren(
+      el('thead', {}, el('tr', {}, el('th', { text: 'curves \\ m' }), ...DEPTHS.map((m) => el('th', { text: String(m) })))),
+      el(
+        'tbody',
+        {},
+        ...rows.map((r) => el('tr', {}, el('th', { scope: 'row', text: r.label }), ...r.values.map((v) => el('td', { text: v.toExponential(3), 'data-value': v })))),
+        el('tr', {}, el('th', { scope: 'row', text: 'ms / alignment' }), ...times.map((t) => el('td', { text: (t / rows.length).toFixed(1) }))),
+      ),
+    );
+    depthTable.dataset['group'] = group.value;
+    depthTable.dataset['samples'] = String(N);
+    progress.textContent = `d_S* against depth: done (${total} alignments, ${g === 'SO3' ? 'SO' : 'SE'}(3)${factors === 3 ? '³' : ''}, ${N} time points).`;
+    return true;
+  };
+
+  const perturbRun = async () => {
+    const { group: g, factors } = setting();
+    const N = Number(samples.value);
+    const is = firsts();
+    const out: { i: number; dP: number[]; dS: number[] }[] = [];
+    let done = 0;
+    for (const i of is) {
+      const eq = await client.call<Curve>('syntheticCurve', [g, factors, i, N, null]);
+      const dP: number[] = [], dS: number[] = [];
+      for (const eps of EPSILONS) {
+        if (cancelled) return false;
+        const pert = await client.call<Curve>('perturbedCurve', [g, factors, i, N, eps, 1]);
+        const r = await client.call<{ distance: number; unalignedDistance: number }>('align', [pert, eq, { depth: 10, ...TEACHING_DP }]);
+        dP.push(r.unalignedDistance);
+        dS.push(r.distance);
+        progress.textContent = `perturbation: ${++done} of ${is.length * EPSILONS.length} alignments…`;
+      }
+      out.push({ i, dP, dS });
+    }
+    const order = (v: number[], k: number) => Math.log(v[k]! / v[k + 1]!) / Math.log(EPSILONS[k]! / EPSILONS[k + 1]!);
+    perturbTable.replaceChildren(
+      el('thead', {}, el('tr', {}, el('th', { text: 'i' }), el('th', { text: 'ε' }), el('th', { text: 'd_P*' }), el('th', { text: 'd_S*' }), el('th', { text: 'order of d_P*' }))),
+      el(
+        'tbody',
+        {},
+        ...out.flatMap((r) =>
+          EPSILONS.map((eps, k) =>
+            el(
+              'tr',
+              {},
+              el('th', { scope: 'row', text: k === 0 ? String(r.i) : '' }),
+              el('td', { text: eps.toExponential(0) }),
+              el('td', { text: r.dP[k]!.toExponential(3), 'data-value': r.dP[k]! }),
+              el('td', { text: r.dS[k]!.toExponential(3), 'data-value': r.dS[k]! }),
+              el('td', { text: k + 1 < EPSILONS.length ? order(r.dP, k).toFixed(2) : '' }),
+            ),
+          ),
+        ),
+      ),
+    );
+    perturbTable.dataset['group'] = group.value;
+    perturbTable.dataset['samples'] = String(N);
+    progress.textContent = `perturbation: done (${is.length * EPSILONS.length} alignments).`;
+    return true;
+  };
+
+  const start = (job: () => Promise<boolean>) => async () => {
+    cancelled = false;
+    busy(true);
+    try {
+      if (!(await job())) progress.textContent = 'Cancelled.';
+    } catch (e) {
+      progress.textContent = `Error: ${e instanceof Error ? e.message : String(e)}`;
+    } finally {
+      busy(false);
+    }
+  };
+  runDepth.addEventListener('click', start(depthRun));
+  runPerturb.addEventListener('click', start(perturbRun));
+}
