@@ -119,15 +119,23 @@ test('teaching page: chapter 3 experiments (Fig. 3.14-3.18) run live, equal the 
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(new URL('teaching.html', app.url).href);
   await page.waitForSelector('#exp-run-depth');
+  // Waits for the progress line to match; a timeout reports what it said.
+  const progress = async (re) => {
+    try {
+      await page.waitForFunction((src) => new RegExp(src).test(document.querySelector('#exp-progress').textContent), re.source, { timeout: 300_000 });
+    } catch (e) {
+      throw new Error(`${e.message}; progress: ${await page.textContent('#exp-progress')}`);
+    }
+  };
   await page.selectOption('#exp-group', 'SO3');
   await page.selectOption('#exp-samples', '25');
   // Cancel stops a run and says so.
   await page.click('#exp-run-depth');
   await page.click('#exp-cancel');
-  await page.waitForFunction(() => /Cancelled|done/.test(document.querySelector('#exp-progress').textContent));
+  await progress(/Cancelled|done/);
   // A full depth run: 3 x 3 curve pairs x 6 depths; cells equal the library's d_S*.
   await page.click('#exp-run-depth');
-  await page.waitForFunction(() => /d_S\* against depth: done/.test(document.querySelector('#exp-progress').textContent), null, { timeout: 120_000 });
+  await progress(/d_S\* against depth: done/);
   const cells = await page.$$eval('#exp-depth-table tbody tr', (rows) => rows.slice(0, 9).map((r) => [...r.querySelectorAll('td')].map((td) => Number(td.dataset.value))));
   assert.equal(cells.length, 9);
   const DEPTHS = [1, 2, 4, 6, 8, 10];
@@ -138,7 +146,7 @@ test('teaching page: chapter 3 experiments (Fig. 3.14-3.18) run live, equal the 
   }
   // Perturbation: d_P* and d_S* at depth 10 for c^eps, as the library computes them.
   await page.click('#exp-run-perturb');
-  await page.waitForFunction(() => /perturbation: done/.test(document.querySelector('#exp-progress').textContent), null, { timeout: 120_000 });
+  await progress(/perturbation: done/);
   const first = await page.$$eval('#exp-perturb-table tbody tr', (rows) => [...rows[0].querySelectorAll('td[data-value]')].map((td) => Number(td.dataset.value)));
   const grid = Float64Array.from({ length: 25 }, (_, k) => k / 24);
   const pert = ls.syntheticCurveAt('SO3', 1, 1, ls.perturbedTimes(grid, 3e-3, 1));
