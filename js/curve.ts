@@ -25,6 +25,11 @@ export interface Curve {
   rotations: Float64Array;
   /** samples * factors translations (x, y, z) for SE3; null for SO3. */
   translations: Float64Array | null;
+  /**
+   * Optional duration in seconds (e.g. (frames - 1) / frame rate). With it the resolution policy
+   * compares the curve at `seconds * samplesPerSecond + 1` samples (see {@link AlignOptions}).
+   */
+  seconds?: number;
 }
 
 /** The shape of a curve the wasm module reads and writes. @internal */

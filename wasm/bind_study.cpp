@@ -81,7 +81,7 @@ val skeleton_load(StudySkeleton& s, std::string text, std::string file) {
 
 /// The preset's curve of frames [start, end) of an AMC text (end default: the file's frame
 /// count). options: {preset: name, method: "dp"|"logsig", start, end} -> {curve, frames} where
-/// frames is the number of frames used.
+/// frames is the number of frames used; the curve carries its duration `seconds`.
 val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file, val options) {
   if (!s.loaded) throw InvalidArgument("StudySkeleton: load() has not succeeded");
   const study::StudyOptions o =
@@ -92,7 +92,10 @@ val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file,
   return with_context(escape(amc_file, 200), [&] {
     const mocap::Motion motion = mocap::parse_amc_frames(amc_text, amc_file, s.skeleton, {start, end});
     val out = val::object();
-    out.set("curve", curve_to_js(study::study_curve(s.skeleton, motion, {0, motion.frames()}, o, amc_file)));
+    val curve = curve_to_js(study::study_curve(s.skeleton, motion, {0, motion.frames()}, o, amc_file));
+    // Its duration, as build_curves gives the CLI's resolution policy (AMC: 120 Hz).
+    curve.set("seconds", static_cast<double>(motion.frames() - 1) / study::kAcclaimFramesPerSecond);
+    out.set("curve", curve);
     out.set("frames", motion.frames());
     return out;
   });

@@ -336,7 +336,7 @@ function checkedCurve(c: Curve): Curve {
 /** A copy with its own arrays (and the duration `seconds` the resolution policy uses, if any). */
 function copyCurve(c: Curve): Curve {
   checkedCurve(c);
-  const seconds = (c as { seconds?: unknown }).seconds;
+  const seconds = c.seconds; // passed on as given: the worker's core checks it
   return {
     ...(seconds !== undefined ? { seconds } : {}),
     group: c.group,
