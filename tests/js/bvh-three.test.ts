@@ -1,4 +1,4 @@
-// BVH through the package (loadBvhClip) against an independent, well-kept parser: three.js's
+// BVH through the package (ls.loadBvhClip) against an independent, well-kept parser: three.js's
 // BVHLoader. Both read the same files -- the hand-written and exported seeds of
 // fuzz/synthetic_corpus/bvh and, when ../shared is there, CMU clips exported by the native CLI in
 // several variants -- and must give the same world joint positions and rotations to 1e-9 relative.
@@ -11,7 +11,7 @@ import { KeyframeTrack, Matrix3, Vector3 } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
-import { createLieshape, type Lieshape, LieshapeError, loadBvhClip, loadMocapClip } from '../../dist/index.js';
+import { createLieshape, type Lieshape, LieshapeError } from '../../dist/index.js';
 import { repoRoot, requireCli, tempDir } from './helpers.js';
 
 const shared = process.env.LIESHAPE_SHARED_DIR ?? join(repoRoot, '../shared');
@@ -67,9 +67,9 @@ function threePoses(text: string): Poses {
 }
 
 function lieshapePoses(text: string, file: string): Poses {
-  using clip = loadBvhClip(ls, text, file);
+  using clip = ls.loadBvhClip({ bvh: text, bvhFile: file });
   const names = clip.info.skeleton.bones;
-  const c = clip.curve({ preset: 'se3', joints: names, lengthScale: 1 });
+  const c = clip.curve({ kind: 'poses', joints: names, lengthScale: 1 });
   return { frames: clip.frames, joints: names.length, positions: c.translations!, rotations: c.rotations };
 }
 
@@ -99,13 +99,13 @@ describe('BVH: lieshape vs three.js BVHLoader', () => {
     const good = readFileSync(join(seeds, 'two_joints.bvh'), 'utf8');
     const bad = good.replace('CHANNELS 3 Xrotation', 'CHANNELS 2 Xrotation');
     try {
-      loadBvhClip(ls, bad, 'bad.bvh');
+      ls.loadBvhClip({ bvh: bad, bvhFile: 'bad.bvh' });
       expect.unreachable();
     } catch (e) {
       expect(e).toBeInstanceOf(LieshapeError);
       expect((e as Error).message).toMatch(/^bad\.bvh:9: mixamorig:Left Leg CHANNELS: says 2 channels but lists 3/);
     }
-    using clip = loadBvhClip(ls, good, 'two_joints.bvh');
+    using clip = ls.loadBvhClip({ bvh: good, bvhFile: 'two_joints.bvh' });
     expect(clip.info.frameRate).toBeCloseTo(25, 12);
     expect(clip.jointPositions().length).toBe(2 * 2 * 6);
   });
@@ -125,9 +125,9 @@ describe.skipIf(!haveData)('BVH: CMU clips exported by lieshape convert (../shar
     execFileSync(requireCli(), ['convert', asf, amc, '--end', '400', ...flags, '--out', out]);
     const text = readFileSync(out, 'utf8');
     expectSamePoses(text, out);
-    // The default preset's curve of the thesis's 21 joints equals the AMC's (mapping by name).
-    using bvh = loadBvhClip(ls, text, out);
-    using ref = loadMocapClip(ls, readFileSync(asf, 'utf8'), asf, readFileSync(amc, 'utf8'), amc);
+    // The rotation curve of the thesis's 21 joints equals the AMC's (mapping by name).
+    using bvh = ls.loadBvhClip({ bvh: text, bvhFile: out });
+    using ref = ls.loadMocapClip({ asf: readFileSync(asf, 'utf8'), asfFile: asf, amc: readFileSync(amc, 'utf8'), amcFile: amc });
     const step = flags.includes('--frame-step') ? 4 : 1;
     const a = ref.curve({ joints: 'thesis', start: 0, end: 400 });
     const b = bvh.curve({ joints: 'thesis' });
@@ -136,6 +136,16 @@ describe.skipIf(!haveData)('BVH: CMU clips exported by lieshape convert (../shar
     for (let s = 0; s < bvh.frames; ++s)
       for (let i = 0; i < 21 * 9; ++i) d = Math.max(d, Math.abs(a.rotations[s * step * 21 * 9 + i]! - b.rotations[s * 21 * 9 + i]!));
     expect(d).toBeLessThan(1e-9);
+    if (step === 1) {
+      // The default preset's study curve (joints through the mapping, unit length) too.
+      const pa = ref.curve({ preset: 'default', start: 0, end: 400 });
+      const pb = bvh.curve({ preset: 'default' });
+      expect(pb.factors).toBe(pa.factors);
+      let e = 0;
+      for (let i = 0; i < pa.rotations.length; ++i) e = Math.max(e, Math.abs(pa.rotations[i]! - pb.rotations[i]!));
+      for (let i = 0; i < pa.grid.length; ++i) e = Math.max(e, Math.abs(pa.grid[i]! - pb.grid[i]!));
+      expect(e).toBeLessThan(1e-9);
+    }
     expect(bvh.jointMapping().joints.find((j) => j.canonical === 'ltibia')?.joint).toMatch(/ltibia|LeftLeg/);
   });
 });
