@@ -18,7 +18,7 @@ before(async () => {
 });
 after(async () => app?.close());
 
-const DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product' };
+const DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product', exact: true };
 const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b)), `${what}: page ${a}, library ${b}`);
 const coprimeSteps = (m) => {
   const g = (a, b) => (b ? g(b, a % b) : a);

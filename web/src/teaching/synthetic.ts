@@ -8,8 +8,12 @@ import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
 import { readState, writeState } from './url-state';
 
-/** The page's DP options: stated in the text, tested against the library (tests/e2e/teaching.test.mjs). */
-export const TEACHING_DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product' } as const;
+/**
+ * The page's DP options: stated in the text, tested against the library (tests/e2e/teaching.test.mjs).
+ * `exact`: the full DP the text describes (the package's default multi-resolution DP is the same
+ * for up to 257 samples, more than the page allows).
+ */
+export const TEACHING_DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product', exact: true } as const;
 
 /** An integer input's value, or an Error naming the input and its range (never clamped silently). */
 function readInt(input: HTMLInputElement, name: string, min: number, max: number): number {
