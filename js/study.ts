@@ -209,7 +209,7 @@ function permuted(D: Float64Array, n: number, order: number[]): Float64Array {
 
 /**
  * Loads a motion study: reads the manifest and the files it names, parses each ASF once and
- * only the frames each row uses, builds the preset's curves, computes the DP matrix on a worker
+ * only the frames each row uses (a BVH row, asf `-`, is parsed whole: its skeleton is in it), builds the preset's curves, computes the DP matrix on a worker
  * pool and the log-signature matrix (4.28), and analyses both (k = number of labels).
  */
 export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
@@ -249,6 +249,21 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   try {
     for (const [i, e] of entries.entries()) {
       check();
+      if (/\.bvh$/i.test(e.amc)) {
+        // A BVH row (asf '-'): the file holds its skeleton; joints are mapped onto CMU's, and its
+        // Frame Time gives the duration, as the CLI's study does.
+        const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc });
+        try {
+          const rate = clip.info.frameRate > 0 ? clip.info.frameRate : 120;
+          for (const m of methods)
+            curves[m].push({ ...clip.curve({ preset: presetName, method: m, start: e.start, end: e.end }), seconds: (e.end - e.start - 1) / rate });
+        } finally {
+          clip.dispose();
+        }
+        report({ phase: 'load', done: i + 1, total: entries.length });
+        await tick();
+        continue;
+      }
       let sk = skeletons.get(e.asf);
       if (sk === undefined) {
         const text = await read(e.asf, e, 'asf');

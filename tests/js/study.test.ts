@@ -89,6 +89,28 @@ describe.skipIf(!haveData)('loadStudy', () => {
     }
   });
 
+  it('reads BVH rows (asf -) like the CLI: mapped joints, durations from Frame Time', async () => {
+    // Three clips' windows exported as BVH (Mixamo names, 30 Hz), one AMC row kept.
+    const bvhRows: string[][] = [];
+    for (const [k, r] of rows.slice(0, 3).entries()) {
+      const out = join(tmp.dir, `clip${k}.bvh`);
+      execFileSync(cliPath, ['convert', r[2]!, r[1]!, '--start', r[3]!, '--end', r[4]!, '--names', 'mixamo', '--frame-step', '4', '--out', out]);
+      const frames = Math.floor((Number(r[4]) - Number(r[3]) - 1) / 4) + 1;
+      bvhRows.push([r[0]!, out, '-', '0', String(frames)]);
+    }
+    bvhRows.push(rows[3]!);
+    const bvhManifest = join(tmp.dir, 'bvh.tsv');
+    writeFileSync(bvhManifest, ['label\tamc\tasf\tstart\tend', ...bvhRows.map((r) => r.join('\t'))].join('\n') + '\n');
+    const study = await loadStudy({ manifest: bvhManifest, lieshape: ls, pool, methods: ['dp'] });
+    const out = join(tmp.dir, 'bvh.csv');
+    execFileSync(cliPath, ['distances', '--manifest', bvhManifest, '--method', 'dp', '--preset', 'default', '--quiet', '--threads', '2', '--out', out]);
+    const lines = readFileSync(out, 'utf8').trim().split('\n');
+    const native = Float64Array.from(lines.slice(1).flatMap((l) => l.split(',').slice(1).map(Number)));
+    expect(study.dp!.distances.names).toEqual(lines[0]!.split(',').slice(1));
+    expect(maxRel(study.dp!.distances.data, native)).toBeLessThan(1e-10);
+    expect(Math.max(...study.dp!.distances.data)).toBeGreaterThan(0.1);
+  });
+
   it('takes File/Blob objects (the browser path) and gives the same matrices', async () => {
     const byFolder = await loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'] });
     const files: Record<string, Blob> = {};
