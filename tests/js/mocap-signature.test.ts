@@ -67,7 +67,10 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
     expect((caught as LieshapeError).kind).toBe('ParseError');
     expect((caught as LieshapeError).file).toBe('broken.amc');
     expect((caught as LieshapeError).line).toBe(bad + 1);
-    load(entry).dispose();
+    // Warm-up: the first preset curve builds the joint mapping's static name tables once.
+    const warm = load(entry);
+    warm.curve({ preset: 'default' });
+    warm.dispose();
     const before = ls.heapStats();
     for (let i = 0; i < 5; ++i) {
       const clip = ls.loadMocapClip({ asf, asfFile: entry.asf, amc, amcFile: entry.amc });

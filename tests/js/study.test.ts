@@ -147,7 +147,7 @@ describe.skipIf(!haveData)('loadStudy', () => {
     await expect(loadStudy({ manifest, lieshape: ls, pool, preset: 'best' as never })).rejects.toThrow(/unknown preset 'best'/);
     // A frame range beyond the clip names the AMC file.
     writeFileSync(bad, `label\tamc\tasf\tstart\tend\nA\t${rows[0]![1]}\t${rows[0]![2]}\t0\t50\nB\t${rows[1]![1]}\t${rows[1]![2]}\t0\t999999\n`);
-    await expect(loadStudy({ manifest: bad, lieshape: ls, pool })).rejects.toThrow(/\.amc: frame range \[0, 999999\)/);
+    await expect(loadStudy({ manifest: bad, lieshape: ls, pool })).rejects.toThrow(/\.amc: frames: frame range \[0, 999999\) is not a range of >= 2 frames within \[0, \d+\)/);
   });
 });
 
