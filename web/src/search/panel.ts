@@ -6,7 +6,7 @@ import type { Curve } from 'lieshape';
 import { byId, clear, el, formatMs } from '../common/dom';
 import { clipCurves, type ComputeClient, describeError } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
-import { alignOptions, curveOptions, type Method } from '../analysis/method';
+import { alignOptions, type CurveOptions, curveOptions, type Method } from '../analysis/method';
 
 export interface SearchMatch {
   id: number;
@@ -81,9 +81,6 @@ export function mountSearchPanel(
     if (!q || q.status !== 'ok') return;
     const others = store.motions.filter((m) => m.status === 'ok' && m.id !== q.id);
     const m = method();
-    const dpCurves = curveOptions(m, 'dp');
-    const raw = { ...dpCurves, unitLength: false };
-    const options = { ...alignOptions(m), unitLength: dpCurves.unitLength === true, top: 1 };
     controller = new AbortController();
     const { signal } = controller;
     run.disabled = true;
@@ -96,6 +93,8 @@ export function mountSearchPanel(
     for (const r of rows.values()) list.append(r.li);
     status.textContent = `Searching ${q.name} [${q.start}, ${q.end}) in ${others.length} whole files…`;
     try {
+      const { curve: raw, unitLength } = await client.call<{ curve: CurveOptions; unitLength: boolean }>('searchCurves', [curveOptions(m, 'dp')]);
+      const options = { ...alignOptions(m), unitLength, top: 1 };
       const [query] = await clipCurves<Curve>(client, [q], raw);
       const byWorker = new Map<number, Motion[]>();
       for (const o of others) byWorker.set(o.worker, [...(byWorker.get(o.worker) ?? []), o]);
