@@ -30,9 +30,19 @@ CurveKind parse_curve_kind(const std::string& name) {
   throw InvalidArgument("unknown curve kind '" + name + "' (rotations, thesis or poses)");
 }
 
+std::vector<std::string> preset_names() { return {"default", "thesis"}; }
+
+int preset_version(const std::string& name) {
+  if (name == "default") return 1;
+  if (name == "thesis") return 1;
+  throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
+}
+
 StudyOptions preset(const std::string& name, Method method) {
   StudyOptions o;
   o.method = method;
+  o.preset_version = preset_version(name);
+  o.preset_name = name;
   if (name == "thesis") {
     o.curves = CurveKind::ThesisSlots;
     // Divide by the Frobenius norm of the skew matrix, compare vee coordinates (the code's SRVT).
