@@ -22,12 +22,10 @@ const { values: args } = parseArgs({
 });
 const dist = (f) => pathToFileURL(join(root, 'dist', f)).href;
 const { createLieshape } = await import(dist('index.js'));
-const { loadMocapClip, parseManifest } = await import(dist('mocap.js'));
-const { elasticMean } = await import(dist('shape.js'));
 const ls = await createLieshape();
 
 const cmu = join(args.shared, 'data/cmu');
-const manifest = parseManifest(ls, readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8'), 'thesis_motions.tsv');
+const manifest = ls.parseManifest(readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8'), { file: 'thesis_motions.tsv' });
 const alignment = { depth: 10, energy: 'sum-of-norms', normalization: 'per-factor' };
 const cpu = () => {
   const u = process.cpuUsage();
@@ -37,16 +35,16 @@ const cpu = () => {
 for (const [label, whole] of args.labels.split(',').map((l) => [l, l !== 'Walk'])) {
   const rows = manifest.filter((e) => e.label === label);
   const curves = rows.map((e) => {
-    const clip = loadMocapClip(ls, readFileSync(join(cmu, e.asf), 'utf8'), e.asf, readFileSync(join(cmu, e.amc), 'utf8'), e.amc);
+    const clip = ls.loadMocapClip({ asf: readFileSync(join(cmu, e.asf), 'utf8'), asfFile: e.asf, amc: readFileSync(join(cmu, e.amc), 'utf8'), amcFile: e.amc });
     try {
       const range = whole ? { start: 0, end: clip.info.frames } : { start: e.start, end: e.end };
-      return clip.curve({ preset: 'default', joints: 'thesis', unitLength: true, ...range });
+      return clip.curve({ preset: 'default', ...range });
     } finally {
       clip.dispose();
     }
   });
   let t = cpu();
-  const m = elasticMean(ls, curves, { alignment });
+  const m = ls.elasticMean(curves, { alignment });
   const meanS = cpu() - t;
   t = cpu();
   for (let i = 0; i < curves.length; ++i) for (let j = i + 1; j < curves.length; ++j) ls.align(curves[i], curves[j], alignment);
