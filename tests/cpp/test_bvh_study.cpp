@@ -4,6 +4,8 @@
 // items 2, 3 and 6; the full 35-clip check is scripts/bvh-real-data-check.sh).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "bvh_variants.hpp"
 #include "core/error.hpp"
 #include "mocap/amc_parser.hpp"
@@ -132,6 +134,44 @@ TEST(BvhStudy, MissingJointsNameTheFileAndAvailableModeNarrowsTheSet) {
   d.joints_available = true;
   const auto curves = study::build_curves(mixed, d);
   EXPECT_EQ(curves[0].group().factors, 19);
+}
+
+TEST(BvhStudy, AClipDecimatedTo30HzGivesNearlyTheSameDistances) {
+  // Issue 12 item 5: one clip of the study replaced by its BVH at 30 Hz (every 4th frame; the
+  // file's Frame Time says 30 Hz). The resolution policy reads the durations, so the 30 Hz clip is
+  // compared at the same sample count as its 120 Hz original (geodesic upsampling at the default
+  // 120 samples per second; at 30 samples per second the 120 Hz clips are resampled instead).
+  LOAD_CLIPS(c);
+  for (double rate : {120.0, 30.0}) {
+    study::StudyOptions o = study::preset("default", study::Method::Dp);
+    o.dp.resolution.samples_per_second = rate;
+    std::vector<double> seconds;
+    const auto ref_curves = study::build_curves(c.amc, o, &seconds);
+    const RowMatrix ref = study::distance_matrix(ref_curves, o, {}, {}, seconds);
+    std::vector<study::MotionSource> mixed = c.amc;
+    mocap::BvhWriteOptions w;
+    w.frame_step = 4;
+    mixed[1] = as_bvh(c, 1, w);
+    mixed[1].range = {0, (c.amc[1].range.size() - 1) / 4 + 1};
+    std::vector<double> mixed_seconds;
+    const auto curves = study::build_curves(mixed, o, &mixed_seconds);
+    EXPECT_EQ(curves[1].size(), mixed[1].range.size());
+    EXPECT_NEAR(mixed_seconds[1], seconds[1], 4.0 / 120.0);  // the decimated clip ends up to 3 frames early
+    const RowMatrix got = study::distance_matrix(curves, o, {}, {}, mixed_seconds);
+    const double d = relative_difference(ref, got);
+    std::printf("30 Hz copy among 120 Hz clips, %g samples per second: max relative difference %.3g\n", rate, d);
+    // Measured 4.7e-3 at 120 and 1.9e-2 at 30 samples per second (unit SRVT length is taken on
+    // each clip's own samples, and decimation drops the 120 Hz jitter from the copy's SRVT).
+    EXPECT_LT(d, 0.05);
+    // The copy stays nearer to its 120 Hz original than to any other clip.
+    std::vector<study::MotionSource> pair = c.amc;
+    pair.push_back(mixed[1]);
+    std::vector<double> pair_seconds;
+    const auto pc = study::build_curves(pair, o, &pair_seconds);
+    const RowMatrix D = study::distance_matrix(pc, o, {}, {}, pair_seconds);
+    for (int j = 0; j < 4; ++j)
+      if (j != 1) EXPECT_LT(D(1, 4), D(j, 4)) << j;
+  }
 }
 
 }  // namespace
