@@ -6,8 +6,11 @@ namespace lieshape::batch {
 
 std::uint64_t estimated_pair_cost(const study::StudyOptions& options, int samples_i, int samples_j) {
   if (options.method == study::Method::LogSignature) return 1;
-  const auto segments = [](int samples) { return static_cast<std::uint64_t>(std::max(1, samples - 1)); };
-  return segments(samples_i) * segments(samples_j);
+  const align::AlignmentOptions& a = options.dp;
+  const int m = std::clamp(std::max(samples_i, samples_j), 2, a.resolution.max_samples);
+  const auto s = static_cast<std::uint64_t>(m - 1);
+  if (a.exact || s <= static_cast<std::uint64_t>(a.multires.exact_below)) return s * s;
+  return 2 * s * static_cast<std::uint64_t>(2 * a.multires.radius + 1);
 }
 
 }  // namespace lieshape::batch

@@ -4,12 +4,15 @@
 /// (pair_partition.hpp) balances shards and blocks by this estimate rather than by pair count,
 /// since whole clips differ up to 40x in length and the DP's work grows with both lengths.
 ///
-/// Model (units are arbitrary but must be additive):
-///  - DP (align::solve_dp over the full N1 x N2 grid): N1 * N2, with N the segments of each
-///    curve; the neighbourhood size (depth) is the same for every pair and drops out.
+/// Model (units are arbitrary but must be additive), with M the pair's common sample count of
+/// the resolution policy (align/resolution_policy.hpp: the finer of the two, capped; the curves'
+/// own counts stand for their durations here) and S = M - 1 segments:
+///  - exact DP (`exact`, or S <= multires.exact_below, which multires_dp.hpp solves exactly): the
+///    full S x S grid, S^2; the neighbourhood size (depth) is the same for every pair and drops out;
+///  - multi-resolution DP: the finest band, S (2 radius + 1), twice (the coarser levels sum to
+///    less than the finest);
 ///  - log-signature: 1 per pair (a difference of two precomputed vectors).
-/// When the DP changes (e.g. a banded DP whose work is about N * bandwidth) this is the function
-/// to follow it; nothing else depends on the formula.
+/// Nothing else depends on the formula.
 #include <cstdint>
 
 #include "study/motion_study.hpp"

@@ -274,8 +274,13 @@ TEST(PairStore, MergesPartsAndFindsGapsOverlapsAndForeignParts) {
 
 TEST(PairCost, ModelFollowsTheDpGridAndIsFlatForLogSignatures) {
   study::StudyOptions dp;
-  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 261), 130u * 260u);
-  EXPECT_EQ(batch::estimated_pair_cost(dp, 261, 131), batch::estimated_pair_cost(dp, 131, 261));
+  // The pair is compared at the finer count (resolution policy): exactly up to 257 samples ...
+  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 201), 200u * 200u);
+  EXPECT_EQ(batch::estimated_pair_cost(dp, 201, 131), batch::estimated_pair_cost(dp, 131, 201));
+  // ... by the multi-resolution DP's band above, unless the exact DP is asked for.
+  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 2u * 5000u * (2u * 16u + 1u));
+  dp.dp.exact = true;
+  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 5000u * 5000u);
   study::StudyOptions logsig;
   logsig.method = study::Method::LogSignature;
   EXPECT_EQ(batch::estimated_pair_cost(logsig, 131, 5000), 1u);
