@@ -50,8 +50,9 @@ export interface AlignOptions extends SrvtOptions {
   aligned?: boolean;
   /**
    * The exact DP over all N x N nodes instead of the multi-resolution banded DP (default false;
-   * the multi-resolution DP is O(N w), exact for pairs up to 257 samples, and within 1e-2
-   * relative of the exact distance on whole CMU clips, see docs/ARCHITECTURE.md).
+   * the multi-resolution DP is O(N w) and exact for pairs up to 257 samples; above, it is an
+   * approximation without a guaranteed bound: measured within 5.7e-3 relative of the exact
+   * distance on 24 whole-clip pairs, 2.8e-2 on one upsampled 30 Hz pair; docs/benchmarks.md).
    */
   exact?: boolean;
   /**

@@ -232,8 +232,8 @@ TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
   AlignmentOptions exact = o.dp;
   exact.exact = true;
   const Alignment e = align_dp(curves[0], curves[1], exact), m = align_dp(curves[0], curves[1], o.dp);
-  // The stated bound (multires_dp.hpp, docs/ARCHITECTURE.md): at most 1e-2 relative on whole CMU
-  // clips (measured median 0, maximum 5.7e-3 -- which is this pair cut to 300 frames).
+  // Measured on whole CMU clips: median 0, maximum 5.7e-3 over 24 pairs (this pair cut to 300
+  // frames); not a guaranteed bound (docs/benchmarks.md has a 2.8e-2 counterexample).
   EXPECT_LT(relative(m.distance, e.distance), 1e-2) << m.distance << " vs " << e.distance;
   EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
 }
