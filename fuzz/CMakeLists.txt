@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only; run them with scripts/fuzz.sh): every parser (ASF, AMC, manifest,
 # curve CSV; BVH when it exists) and the SRVT/DP/log-signature entry points fed parsed curves.
 # The library sources are compiled here with coverage instrumentation and ASan+UBSan. Without
-# libFuzzer the same targets are replayed over fuzz/regression/ by CTest (replay.cmake).
+# libFuzzer the same targets are replayed over fuzz/synthetic_regression/ by CTest (replay.cmake).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LIESHAPE_BUILD_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
 endif()

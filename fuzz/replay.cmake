@@ -1,4 +1,4 @@
-# Replays every fuzz target over fuzz/regression/<name>/ (each input that ever failed) and
+# Replays every fuzz target over fuzz/synthetic_regression/<name>/ (each input that ever failed) and
 # fuzz/synthetic_corpus/<name>/ with the normal compiler, so CI checks them in the Release and
 # the sanitizer build without libFuzzer. Included from tests/cpp/CMakeLists.txt.
 file(GLOB fuzz_target_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
@@ -9,7 +9,7 @@ foreach(src ${fuzz_target_sources})
   target_link_libraries(replay_${short} PRIVATE lieshape)
   target_include_directories(replay_${short} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   set(dirs)
-  foreach(d regression/${short} synthetic_corpus/${short})
+  foreach(d synthetic_regression/${short} synthetic_corpus/${short})
     if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/${d})
       list(APPEND dirs ${PROJECT_SOURCE_DIR}/fuzz/${d})
     endif()

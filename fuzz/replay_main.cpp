@@ -1,5 +1,5 @@
 // Replays inputs through a fuzz target without libFuzzer (any compiler): each argument is a file
-// or a folder (searched recursively). Used by CTest to replay fuzz/regression/ (every input that
+// or a folder (searched recursively). Used by CTest to replay fuzz/synthetic_regression/ (every input that
 // ever failed) and fuzz/synthetic_corpus/ in the normal and the sanitizer builds. A bug shows as
 // an abort, a sanitizer report or an uncaught exception, which fails the test.
 #include <cstddef>

@@ -5,10 +5,10 @@
 #   scripts/fuzz.sh          short runs for CI: FUZZ_SECONDS per target (default 20)
 #   scripts/fuzz.sh --long   at least FUZZ_RUNS executions per target (default 1000000), no time
 #                            limit; run it niced on a quiet machine, it prints the counts
-# Seeds: fuzz/synthetic_corpus/<target>/ (hand-written, never CMU files) and fuzz/regression/
+# Seeds: fuzz/synthetic_corpus/<target>/ (hand-written, never CMU files) and fuzz/synthetic_regression/
 # <target>/ (every input that ever failed; CTest replays these in every build, fuzz/replay.cmake).
 # New inputs go to build-fuzz/corpus_*; a crash leaves its input in build-fuzz/ and fails the
-# script -- copy it to fuzz/regression/<target>/ when you fix the bug.
+# script -- copy it to fuzz/synthetic_regression/<target>/ when you fix the bug.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=short
@@ -29,7 +29,7 @@ for target in "${targets[@]}"; do
   corpus="$build/corpus_$target"
   mkdir -p "$corpus"
   seeds=()
-  for d in "fuzz/synthetic_corpus/$target" "fuzz/regression/$target"; do [[ -d "$d" ]] && seeds+=("$d"); done
+  for d in "fuzz/synthetic_corpus/$target" "fuzz/synthetic_regression/$target"; do [[ -d "$d" ]] && seeds+=("$d"); done
   dict=()
   [[ -f "fuzz/$target.dict" ]] && dict=(-dict="fuzz/$target.dict")
   if [[ "$mode" == long ]]; then

@@ -1,5 +1,5 @@
 // The malformed-input table (tests/malformed/table.json, written by tests/malformed/cases.py) run
-// against the CLI: each case edits one clean file of tests/malformed/clean/, runs `lieshape
+// against the CLI: each case edits one clean file of tests/malformed/synthetic_clean/, runs `lieshape
 // distances` (ASF, AMC, manifest cases) or `lieshape align` (curve cases) in a fresh folder, and
 // checks either the error (non-zero exit and the message, which names file, line and field) or
 // that the result equals the clean input's (numbers to the case's tolerance). The same table runs
@@ -168,7 +168,7 @@ CaseRun run_case(const std::string& id, const std::string& format, const std::st
   const fs::path dir = fs::temp_directory_path() / ("lieshape_malformed_" + std::to_string(::getpid())) / id;
   fs::remove_all(dir);
   fs::create_directories(dir / "sub");
-  for (const auto& entry : fs::directory_iterator(kTable / "clean")) {
+  for (const auto& entry : fs::directory_iterator(kTable / "synthetic_clean")) {
     const std::string name = entry.path().filename().string();
     std::ofstream(dir / name, std::ios::binary) << (edited && name == file ? *edited : slurp(entry.path()));
   }
@@ -234,7 +234,7 @@ TEST(MalformedTable, EveryCaseThroughTheCli) {
     const std::string id = c.at("id"), format = c.at("format"), expect = c.at("expect");
     const std::string file = table.at("files").at(format);
     SCOPED_TRACE("case " + id);
-    std::string text = slurp(kTable / "clean" / file);
+    std::string text = slurp(kTable / "synthetic_clean" / file);
     std::string group = "so3";
     for (const auto& e : c.at("edits")) {
       text = apply(text, e);

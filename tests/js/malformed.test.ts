@@ -14,7 +14,7 @@ interface Case { id: string; format: string; edits: Edit[]; expect: string; mess
 const dir = join(repoRoot, 'tests/malformed');
 const table = JSON.parse(readFileSync(join(dir, 'table.json'), 'utf8')) as { files: Record<string, string>; cases: Case[] };
 const clean: Record<string, string> = {};
-for (const f of readdirSync(join(dir, 'clean'))) clean[f] = readFileSync(join(dir, 'clean', f), 'latin1');
+for (const f of readdirSync(join(dir, 'synthetic_clean'))) clean[f] = readFileSync(join(dir, 'synthetic_clean', f), 'latin1');
 
 const utf8 = new TextDecoder('utf-8', { ignoreBOM: true });
 
