@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "analysis/analysis_pipeline.hpp"
 #include "mocap/manifest.hpp"
 #include "study/motion_study.hpp"
@@ -14,12 +15,7 @@
 using namespace lieshape;
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 struct Clips {
   std::vector<study::MotionSource> sources;

@@ -8,17 +8,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "study/motion_search.hpp"
 
 using namespace lieshape;
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 study::MotionSource source(const std::string& subject, const std::string& clip, mocap::FrameRange range) {
   const std::string dir = std::string(LIESHAPE_SHARED_DIR) + "/data/cmu/subjects/" + subject + "/";

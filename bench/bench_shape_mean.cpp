@@ -15,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "mocap/manifest.hpp"
 #include "shape/elastic_mean.hpp"
 #include "study/motion_study.hpp"
@@ -22,12 +23,7 @@
 using namespace lieshape;
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 // The curves of one label; whole = the whole files instead of the manifest's windows.
 const std::vector<curve::DiscreteCurve>& curves(const std::string& label, bool whole) {

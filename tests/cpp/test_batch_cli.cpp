@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "file_text.hpp"
 #include "cli_runner.hpp"
 #include "test_support.hpp"
 
@@ -40,12 +41,7 @@ std::string temp_dir(const std::string& name) {
   return dir.string();
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 // The first `rows` clips of the thesis manifest, with absolute paths, in `dir`.
 std::string manifest_of(const std::string& thesis, int rows, const std::string& dir, int last_end = 0) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "amc_transforms.hpp"
 #include "mocap/asf_parser.hpp"
 #include "study/motion_study.hpp"
@@ -18,12 +19,7 @@ using namespace lieshape;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 // The frames [start, end) of an AMC, renumbered from 1.
 testutil::AmcText window(const std::string& text, int start, int end) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "analysis/analysis_pipeline.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
@@ -17,12 +18,7 @@
 using namespace lieshape;
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 }  // namespace
 
 TEST(MotionStudy, DefaultPresetBeatsTheThesis) {

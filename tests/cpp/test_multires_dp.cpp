@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "align/banded_dp.hpp"
 #include "align/dp_alignment.hpp"
 #include "align/multires_dp.hpp"
@@ -52,12 +53,7 @@ curve::DiscreteCurve smooth_curve(std::mt19937_64& rng, const lie::ProductGroup&
 
 double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 }  // namespace
 

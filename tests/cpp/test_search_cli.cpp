@@ -6,17 +6,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "cli_runner.hpp"
 #include "test_support.hpp"
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 std::vector<std::vector<std::string>> rows(const std::string& tsv) {
   std::vector<std::vector<std::string>> out;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "align/subsequence_search.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
@@ -19,12 +20,7 @@ using namespace lieshape;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 align::SubsequenceOptions squared_options(int depth, bool unit) {
   align::SubsequenceOptions o;

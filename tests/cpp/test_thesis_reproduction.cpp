@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "analysis/distance_csv.hpp"
 #include "mocap/manifest.hpp"
 #include "study/motion_study.hpp"
@@ -22,12 +23,7 @@ using namespace lieshape;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;
 
 struct Comparison {
   double pearson = 0.0, median_relative = 0.0, max_relative = 0.0;
