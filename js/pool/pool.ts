@@ -6,7 +6,7 @@
 import type { Curve } from '../curve.js';
 import type { PairError } from '../results.js';
 import { invalid, LieshapeError } from '../errors.js';
-import { compileWasm, type WasmSource } from '../loader.js';
+import { type CompiledWasm, compileWasm, type WasmSource } from '../loader.js';
 import { ALIGN_OPTION_NAMES, type AlignOptions, checkOptions } from '../options.js';
 import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
 import { defaultPoolSize, spawnWorker, type Transfer, type WorkerPort } from './platform.js';
@@ -60,7 +60,11 @@ export interface RunOptions {
 }
 
 interface Slot {
+  /** Position in the pool (0-based); a replacement takes the same index. */
+  index: number;
   port: WorkerPort;
+  /** False once the worker died or is being retired; nothing more is sent to it. */
+  alive: boolean;
   /** Blocks sent and not yet answered (of any job). */
   inflight: number;
   /** The job whose curves this worker has been sent. */
@@ -82,6 +86,9 @@ interface Job {
   distances: Float64Array;
   started: number;
   run: RunOptions;
+  /** What a replacement worker is sent to join the job. */
+  curves: readonly Curve[];
+  options: AlignOptions;
   resolve: (m: Float64Array) => void;
   reject: (e: unknown) => void;
   n: number;
@@ -101,16 +108,31 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * `await using`) to free the workers earlier.
  */
 export class DistancePool {
-  readonly #slots: Slot[];
+  readonly #wasmModule: CompiledWasm;
+  readonly #slots: Slot[] = [];
   #job: Job | null = null;
   #nextJobId = 1;
   #queue: Promise<unknown> = Promise.resolve();
+  /** Replacements being started; a new computation waits for them. */
+  readonly #starting = new Set<Promise<void>>();
+  #restarts = 0;
   #broken: Error | null = null;
   #disposed = false;
 
   /** @internal */
-  constructor(slots: Slot[]) {
-    this.#slots = slots;
+  constructor(wasmModule: CompiledWasm) {
+    this.#wasmModule = wasmModule;
+  }
+
+  /** Starts `size` workers. @internal */
+  async start(size: number): Promise<void> {
+    try {
+      await Promise.all(Array.from({ length: size }, (_, k) => this.#spawn(k)));
+    } catch (e) {
+      await Promise.all(this.#slots.map((s) => s.port.terminate()));
+      throw e;
+    }
+    for (const slot of this.#slots) slot.port.keepAlive(false);
   }
 
   /** Number of workers. */
@@ -118,10 +140,88 @@ export class DistancePool {
     return this.#slots.length;
   }
 
-  /** @internal */
-  onWorkerMessage(slot: Slot, m: FromWorker): void {
+  /**
+   * Workers replaced so far: a worker that dies (a trap, a crash) is replaced and the running
+   * computation rejected with a `WorkerError` naming it; a worker that ran out of wasm memory is
+   * replaced after its block (a wasm heap never shrinks, so this gives the memory back) and the
+   * computation goes on. Either way the pool stays usable.
+   */
+  get restarts(): number {
+    return this.#restarts;
+  }
+
+  /** Test hook: makes worker `index` throw an uncaught error (it dies and is replaced). @internal */
+  crashWorkerForTesting(index: number): void {
+    this.#slots[index]?.port.post({ type: 'crash' });
+  }
+
+  /** Starts a worker in slot `index` (first start or replacement). */
+  async #spawn(index: number): Promise<Slot> {
+    const port = await spawnWorker();
+    const slot: Slot = { index, port, alive: false, inflight: 0, job: 0 };
+    this.#slots[index] = slot;
+    await new Promise<void>((resolve, reject) => {
+      port.listen(
+        (m) => {
+          if (m.type === 'ready') {
+            slot.alive = true;
+            resolve();
+          } else if (m.type === 'initError') reject(LieshapeError.fromRaw(m.error));
+          else if (slot.alive) this.#onWorkerMessage(slot, m);
+        },
+        (e) => {
+          if (!slot.alive) reject(e);
+          else this.#onWorkerDeath(slot, e);
+        },
+      );
+      port.post({ type: 'init', wasmModule: this.#wasmModule });
+    });
+    return slot;
+  }
+
+  /** Retires `slot` and starts a replacement, which joins the running computation if any. */
+  #replace(slot: Slot): void {
+    slot.alive = false;
+    void slot.port.terminate().catch(() => undefined);
+    if (this.#disposed) return;
+    this.#restarts++;
+    const started: Promise<void> = this.#spawn(slot.index).then(
+      (fresh) => {
+        this.#starting.delete(started);
+        if (this.#disposed) {
+          void fresh.port.terminate();
+          return;
+        }
+        const job = this.#job;
+        fresh.port.keepAlive(job !== null && !job.finished);
+        if (job && !job.finished) this.#sendJob(fresh, job);
+        this.#dispatch();
+      },
+      (e: unknown) => {
+        this.#starting.delete(started);
+        const reason = e instanceof Error ? e.message : String(e);
+        this.#broken = new LieshapeError('WorkerError', `pool worker ${slot.index + 1} could not be restarted: ${reason}`);
+        if (this.#job && !this.#job.finished) this.#finish(this.#job, this.#broken);
+      },
+    );
+    this.#starting.add(started);
+  }
+
+  #onWorkerDeath(slot: Slot, e: Error): void {
+    if (!slot.alive || this.#disposed) return;
+    const job = this.#job;
+    const error = new LieshapeError(
+      'WorkerError',
+      `pool worker ${slot.index + 1} of ${this.#slots.length} stopped (${e.message}); it has been replaced and the pool is usable: run the computation again`,
+    );
+    this.#replace(slot);
+    if (job && !job.finished) this.#finish(job, error);
+  }
+
+  #onWorkerMessage(slot: Slot, m: FromWorker): void {
     if (m.type !== 'result' && m.type !== 'error') return;
     slot.inflight--;
+    if (m.recycle) this.#replace(slot);
     const job = this.#job;
     if (job && !job.finished && m.job === job.id) {
       if (m.type === 'error') {
@@ -166,19 +266,12 @@ export class DistancePool {
     this.#dispatch();
   }
 
-  /** @internal */
-  onWorkerFailure(e: Error): void {
-    if (this.#broken) return;
-    this.#broken = e;
-    if (this.#job && !this.#job.finished) this.#finish(this.#job, e);
-  }
-
   #dispatch(): void {
     const job = this.#job;
     if (!job || job.finished) return;
     for (const slot of this.#slots) {
       if (job.nextBlock >= job.blocks) return;
-      if (slot.inflight > 0 || slot.job !== job.id) continue;
+      if (!slot.alive || slot.inflight > 0 || slot.job !== job.id) continue;
       const block = job.nextBlock++;
       const pairs = job.pairs.slice(2 * job.blockStart[block]!, 2 * job.blockStart[block + 1]!);
       slot.inflight++;
@@ -188,8 +281,11 @@ export class DistancePool {
 
   #finish(job: Job, error: unknown): void {
     job.finished = true;
-    for (const slot of this.#slots) slot.port.keepAlive(false);
-    for (const slot of this.#slots) slot.port.post({ type: 'end', job: job.id });
+    for (const slot of this.#slots) {
+      if (!slot.alive) continue;
+      slot.port.keepAlive(false);
+      slot.port.post({ type: 'end', job: job.id });
+    }
     if (this.#job === job) this.#job = null;
     if (error === null) job.resolve(symmetricMatrix(job.n, job.pairs, job.distances));
     else job.reject(error);
@@ -206,7 +302,8 @@ export class DistancePool {
     return result;
   }
 
-  #run(curves: readonly Curve[], options: AlignOptions | undefined, run: RunOptions): Promise<Float64Array> {
+  async #run(curves: readonly Curve[], options: AlignOptions | undefined, run: RunOptions): Promise<Float64Array> {
+    while (this.#starting.size > 0) await Promise.all(this.#starting);
     if (this.#disposed) return Promise.reject(new LieshapeError('InvalidArgument', 'this DistancePool has been disposed'));
     if (this.#broken) return Promise.reject(this.#broken);
     const { signal } = run;
@@ -241,6 +338,8 @@ export class DistancePool {
         distances: new Float64Array(total),
         started: now(),
         run,
+        curves,
+        options: opts,
         n,
         finished: false,
         resolve: (m) => {
@@ -256,25 +355,34 @@ export class DistancePool {
       this.#job = job;
       // One worker per task (copying long curves for every worker at once took > 100 ms of the
       // page's thread); each starts on blocks as soon as it has the curves.
-      const slots = this.#slots.slice();
+      const slots = this.#slots.filter((s) => s.alive);
       for (const slot of slots) slot.port.keepAlive(true);
       const post = (k: number) => {
         if (job.finished || k >= slots.length) return;
         const slot = slots[k]!;
-        const own = run.transferCurves === true && k === slots.length - 1;
-        const copies = own ? curves.map(checkedCurve) : curves.map(copyCurve);
-        const transfer: Transfer[] = [];
-        for (const c of copies) {
-          transfer.push(c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer);
-          if (c.translations) transfer.push(c.translations.buffer as ArrayBuffer);
-        }
-        slot.port.post({ type: 'job', job: id, curves: copies, options: opts, collect: run.onPairError !== undefined }, transfer);
-        slot.job = id;
+        if (slot.alive && this.#slots[slot.index] === slot) this.#sendJob(slot, job, run.transferCurves === true && k === slots.length - 1);
         this.#dispatch();
         if (k + 1 < slots.length) setTimeout(() => post(k + 1), 0);
       };
       post(0);
     });
+  }
+
+  /** Sends the job's curves to `slot` (transferring the caller's arrays when `own`). */
+  #sendJob(slot: Slot, job: Job, own = false): void {
+    if (job.curves.some((c) => c.grid.byteLength === 0 && c.samples > 0)) {
+      // The caller's arrays were transferred (transferCurves) and cannot be sent again.
+      this.#finish(job, new LieshapeError('WorkerError', `pool worker ${slot.index + 1} was replaced during a computation with transferCurves: true; run it again`));
+      return;
+    }
+    const copies = own ? job.curves.map(checkedCurve) : job.curves.map(copyCurve);
+    const transfer: Transfer[] = [];
+    for (const c of copies) {
+      transfer.push(c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer);
+      if (c.translations) transfer.push(c.translations.buffer as ArrayBuffer);
+    }
+    slot.port.post({ type: 'job', job: job.id, curves: copies, options: job.options, collect: job.run.onPairError !== undefined }, transfer);
+    slot.job = job.id;
   }
 
   /** Terminates the workers; a running computation is rejected. Idempotent. */
@@ -283,6 +391,8 @@ export class DistancePool {
     this.#disposed = true;
     const e = new LieshapeError('InvalidArgument', 'the DistancePool was disposed');
     if (this.#job && !this.#job.finished) this.#finish(this.#job, e);
+    // A replacement still starting is terminated here or, if its worker is not spawned yet, when
+    // it is (#replace checks #disposed).
     await Promise.all(this.#slots.map((s) => s.port.terminate()));
   }
 
@@ -352,37 +462,8 @@ function copyCurve(c: Curve): Curve {
 export async function createDistancePool(options: PoolOptions = {}): Promise<DistancePool> {
   const size = options.size ?? (await defaultPoolSize());
   if (!Number.isInteger(size) || size < 1) invalid(`pool size must be an integer >= 1, got ${String(size)}`);
-  const wasmModule = await compileWasm(options);
-  const slots: Slot[] = [];
-  let pool: DistancePool | null = null;
-  try {
-    await Promise.all(
-      Array.from({ length: size }, async () => {
-        const port = await spawnWorker();
-        const slot: Slot = { port, inflight: 0, job: 0 };
-        slots.push(slot);
-        await new Promise<void>((resolve, reject) => {
-          port.listen(
-            (m) => {
-              if (m.type === 'ready') resolve();
-              else if (m.type === 'initError') reject(LieshapeError.fromRaw(m.error));
-              else pool?.onWorkerMessage(slot, m);
-            },
-            (e) => {
-              reject(e);
-              pool?.onWorkerFailure(e);
-            },
-          );
-          port.post({ type: 'init', wasmModule });
-        });
-      }),
-    );
-  } catch (e) {
-    await Promise.all(slots.map((s) => s.port.terminate()));
-    throw e;
-  }
-  for (const slot of slots) slot.port.keepAlive(false);
-  pool = new DistancePool(slots);
+  const pool = new DistancePool(await compileWasm(options));
+  await pool.start(size);
   return pool;
 }
 

@@ -12,10 +12,16 @@ export type ToWorker =
   | { type: 'init'; wasmModule: CompiledWasm }
   | { type: 'job'; job: number; curves: Curve[]; options: AlignOptions; collect: boolean }
   | { type: 'block'; job: number; block: number; pairs: Int32Array }
-  | { type: 'end'; job: number };
+  | { type: 'end'; job: number }
+  /** Test hook: the worker throws an uncaught error (Node: the worker dies; browsers: onerror). */
+  | { type: 'crash' };
 
 export type FromWorker =
   | { type: 'ready' }
   | { type: 'initError'; error: RawError }
-  | { type: 'result'; job: number; block: number; distances: Float64Array; errors?: PairError[] }
-  | { type: 'error'; job: number; block: number; error: RawError };
+  /**
+   * `recycle`: the block ran out of wasm memory (or the instance trapped); the heap of a wasm
+   * instance never shrinks, so the pool replaces this worker to give the memory back.
+   */
+  | { type: 'result'; job: number; block: number; distances: Float64Array; errors?: PairError[]; recycle?: true }
+  | { type: 'error'; job: number; block: number; error: RawError; recycle?: true };

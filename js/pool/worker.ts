@@ -26,6 +26,15 @@ function toRawError(e: unknown): RawError {
   return { kind: 'WorkerError', message: e instanceof Error ? e.message : String(e) };
 }
 
+/**
+ * Whether this instance should be replaced after `e`: out of memory (the heap stays at its peak)
+ * or anything that is not a LieshapeError (a trap such as WebAssembly.RuntimeError leaves the
+ * instance in an unknown state).
+ */
+function mustRecycle(e: unknown): boolean {
+  return !(e instanceof LieshapeError) || e.kind === 'OutOfMemory' || e.kind === 'unknown';
+}
+
 function serve(post: Post): (m: ToWorker) => void {
   let lieshape: Promise<Lieshape> | undefined;
   const jobs = new Map<number, { set: CurveSet | null; error: RawError | null; options: AlignOptions; collect: boolean }>();
@@ -61,16 +70,22 @@ function serve(post: Post): (m: ToWorker) => void {
         try {
           if (job.collect) {
             const { distances, errors } = job.set!.alignPairsReport(m.pairs, job.options);
-            post({ type: 'result', job: m.job, block: m.block, distances, errors }, [distances.buffer]);
+            const recycle = errors.some((e) => e.kind === 'OutOfMemory');
+            post({ type: 'result', job: m.job, block: m.block, distances, errors, ...(recycle ? { recycle } : {}) }, [distances.buffer]);
           } else {
             const distances = job.set!.alignPairs(m.pairs, job.options);
             post({ type: 'result', job: m.job, block: m.block, distances }, [distances.buffer]);
           }
         } catch (e) {
-          post({ type: 'error', job: m.job, block: m.block, error: toRawError(e) });
+          post({ type: 'error', job: m.job, block: m.block, error: toRawError(e), ...(mustRecycle(e) ? { recycle: true as const } : {}) });
         }
         return;
       }
+      case 'crash':
+        setTimeout(() => {
+          throw new Error('crash requested by the pool (test hook)');
+        }, 0);
+        return;
       case 'end':
         jobs.get(m.job)?.set?.dispose();
         jobs.delete(m.job);

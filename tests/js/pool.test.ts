@@ -142,6 +142,65 @@ describe('DistancePool', () => {
     }
   });
 
+  it('replaces a worker that dies mid-computation: the run rejects naming it, the pool computes again', async () => {
+    const p = await createDistancePool({ size: 2 });
+    try {
+      expect(p.restarts).toBe(0);
+      let crashed = false;
+      const run = p.distanceMatrix(curves, OPTIONS, {
+        blockSize: 1,
+        onProgress: () => {
+          if (!crashed) p.crashWorkerForTesting(1);
+          crashed = true;
+        },
+      });
+      const e = await run.then(
+        () => null,
+        (x: unknown) => x,
+      );
+      expect(e).toBeInstanceOf(LieshapeError);
+      expect((e as LieshapeError).kind).toBe('WorkerError');
+      expect((e as LieshapeError).message).toMatch(/^pool worker 2 of 2 stopped \(.*crash requested.*\); it has been replaced/);
+      expect(p.restarts).toBe(1);
+      expect(p.size).toBe(2);
+      // Both workers take part afterwards (blocks of one pair, two workers) and the matrix is exact.
+      expectIdentical(await p.distanceMatrix(curves, OPTIONS, { blockSize: 1 }), reference);
+      expectIdentical(await p.distanceMatrix(curves, OPTIONS), reference);
+    } finally {
+      await p.dispose();
+    }
+  });
+
+  it('replaces a worker whose wasm heap ran out of memory, and the computation goes on', async () => {
+    // Two curves of 40,000 samples under the exact DP: tables of 3.2 GB cannot fit a 32-bit wasm
+    // heap (a genuine std::bad_alloc in the worker, allowed through by maxTableMiB).
+    const big = [smoothSo3Curve(ls, 40000, 3, 1), smoothSo3Curve(ls, 40000, 3, 2)];
+    const small = curves.slice(0, 4);
+    const all = [...big, ...small];
+    const opts = { ...OPTIONS, exact: true, maxSamples: 40000, maxTableMiB: 1e6 };
+    const p = await createDistancePool({ size: 2 });
+    try {
+      const errors: { i: number; j: number; kind: string }[] = [];
+      const m = await p.distanceMatrix(all, opts, { blockSize: 1, onPairError: (e) => errors.push(e) });
+      const n = all.length;
+      const bigPairs = errors.filter((e) => e.i < 2).length;
+      expect(bigPairs).toBe(errors.length);
+      expect(errors.length).toBe(1 + 2 * small.length); // every pair with a 40,000-sample curve
+      for (const e of errors) expect(e.kind).toBe('OutOfMemory');
+      expect(p.restarts).toBeGreaterThanOrEqual(1);
+      // The small pairs are exact, computed on fresh and old workers alike.
+      const ref = ls.distanceMatrix(small, opts);
+      for (let i = 0; i < small.length; ++i)
+        for (let j = 0; j < small.length; ++j) expect(Object.is(m[(i + 2) * n + j + 2], ref[i * small.length + j])).toBe(true);
+      expect(Number.isNaN(m[1])).toBe(true);
+      // Without onPairError the first such pair rejects the run; the pool stays usable.
+      await expect(p.distanceMatrix(big, opts)).rejects.toMatchObject({ kind: 'OutOfMemory' });
+      expectIdentical(await p.distanceMatrix(curves, OPTIONS), reference);
+    } finally {
+      await p.dispose();
+    }
+  }, 120_000);
+
   it('a Node script that never disposes its pool still exits, after its matrix is done', () => {
     const tmp = tempDir('lieshape-exit-');
     try {

@@ -26,6 +26,13 @@ mountMeanPanel(byId('mean-panel'), store, client);
 // Built-in synthetic samples, so the demo works with no upload (skip with ?empty).
 const params = new URLSearchParams(location.search);
 const ready = params.has('empty') ? Promise.resolve() : load.loadSamples();
+// Test hooks for tests/e2e/robustness.test.mjs (a worker that dies must be replaced).
+if (params.has('test-hooks'))
+  (window as unknown as { lieshapeTest: object }).lieshapeTest = {
+    crashComputeWorker: (k: number) => client.call('crashForTesting', [], { worker: k }),
+    crashPoolWorker: async (k: number) => (await pool).crashWorkerForTesting(k),
+    restarts: async () => ({ compute: client.restarts, pool: (await pool).restarts }),
+  };
 void ready.then(() => {
   document.body.dataset['ready'] = 'true';
   if (params.has('autorun')) void analysis.compute();

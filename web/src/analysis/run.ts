@@ -119,8 +119,8 @@ export async function runAnalysis(
   const pairErrors: PairError[] = [];
   const ordered = await pool.distanceMatrix(order ? order.map((i) => curves[i]!) : curves, alignOptions(method), {
     signal,
-    // The DP's curves are not used again unless the log-signatures share them.
-    transferCurves: !sharedSigCurves || !withSig,
+    // Copies, not transfers: a pool worker replaced during the run (out of memory) is sent the
+    // curves again.
     onProgress: (p) => {
       dpDone = p.done;
       dpFraction = p.fraction;

@@ -120,6 +120,13 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   },
   wittDimension: (ls, dim: number, level: number) => ls.wittDimension(dim, level),
   features: (ls) => ls.features,
+  /** Test hook (tests/e2e/robustness): an uncaught error, as a trap in the worker would raise. */
+  crashForTesting() {
+    setTimeout(() => {
+      throw new Error('crash requested by the page (test hook)');
+    }, 0);
+    return true;
+  },
 };
 
 function wire(e: unknown): WireError {
@@ -142,6 +149,9 @@ scope.onmessage = async (ev) => {
     const value = (f as (ls: Lieshape, ...a: unknown[]) => unknown)(ls, ...args);
     scope.postMessage({ id, ok: true, value }, transferables(value));
   } catch (e) {
-    scope.postMessage({ id, ok: false, error: wire(e) });
+    // Anything but a LieshapeError (e.g. WebAssembly.RuntimeError, RangeError) or an out-of-memory
+    // error leaves the instance unusable or at its peak heap: the page replaces this worker.
+    const fatal = !(e instanceof LieshapeError) ? e instanceof WebAssembly.RuntimeError || e instanceof RangeError : e.kind === 'OutOfMemory' || e.kind === 'unknown';
+    scope.postMessage({ id, ok: false, error: wire(e), ...(fatal ? { fatal: true as const } : {}) });
   }
 };

@@ -23,37 +23,88 @@ interface Pending {
   reject: (e: unknown) => void;
 }
 
+/** Restarts of one worker after which the page stops trying (a worker that cannot even load). */
+const MAX_RESTARTS = 5;
+
 class Channel {
-  readonly worker: Worker;
+  worker!: Worker;
   readonly pending = new Map<number, Pending>();
   busy = 0;
-  constructor() {
-    this.worker = new Worker(new URL('./app.worker.ts', import.meta.url), { type: 'module', name: 'lieshape-app' });
-    this.worker.onmessage = (ev: MessageEvent<Response>) => {
+  restarts = 0;
+  /** Set when the worker could not be kept running; every call fails with it. */
+  failed: ComputeError | null = null;
+
+  constructor(
+    readonly index: number,
+    readonly onRestart: (index: number, reason: string) => void,
+  ) {
+    this.#start();
+  }
+
+  #start(): void {
+    const w = new Worker(new URL('./app.worker.ts', import.meta.url), { type: 'module', name: 'lieshape-app' });
+    this.worker = w;
+    w.onmessage = (ev: MessageEvent<Response>) => {
+      if (w !== this.worker) return;
       const m = ev.data;
       const p = this.pending.get(m.id);
-      if (!p) return;
-      this.pending.delete(m.id);
-      this.busy--;
-      if (m.ok) p.resolve(m.value);
-      else p.reject(new ComputeError(m.error));
+      if (p) {
+        this.pending.delete(m.id);
+        this.busy--;
+        if (m.ok) p.resolve(m.value);
+        else p.reject(new ComputeError(m.error));
+      }
+      if (!m.ok && m.fatal) this.restart(m.error.message);
     };
-    this.worker.onerror = (ev) => {
+    w.onerror = (ev) => {
       ev.preventDefault();
-      const e = new ComputeError({ kind: 'WorkerError', message: `compute worker failed: ${ev.message || 'could not load'}` });
-      for (const p of this.pending.values()) p.reject(e);
-      this.pending.clear();
+      if (w === this.worker) this.restart(ev.message || 'it could not be loaded');
     };
+  }
+
+  /**
+   * Replaces the worker (it died, trapped or ran out of memory): calls in flight fail with a
+   * message naming it, and `onRestart` lets the page reload the clips the worker held.
+   */
+  restart(reason: string): void {
+    const old = this.worker;
+    old.onmessage = null;
+    old.onerror = null;
+    old.terminate();
+    const error = new ComputeError({
+      kind: 'WorkerError',
+      message: `compute worker ${this.index + 1} stopped (${reason}); it was restarted and its motions reloaded: run it again`,
+    });
+    for (const p of this.pending.values()) p.reject(error);
+    this.pending.clear();
+    this.busy = 0;
+    if (++this.restarts > MAX_RESTARTS) {
+      this.failed = new ComputeError({ kind: 'WorkerError', message: `compute worker ${this.index + 1} keeps failing (${reason}); reload the page` });
+      return;
+    }
+    this.#start();
+    this.onRestart(this.index, reason);
   }
 }
 
 let nextId = 1;
 
-export class ComputeClient {
+/** Dispatched by {@link ComputeClient} when a worker was replaced (`detail`: its index and why). */
+export type RestartEvent = CustomEvent<{ worker: number; reason: string }>;
+
+export class ComputeClient extends EventTarget {
   readonly #channels: Channel[];
 
   constructor(workers = 2) {
-    this.#channels = Array.from({ length: Math.max(1, workers) }, () => new Channel());
+    super();
+    const onRestart = (worker: number, reason: string) =>
+      this.dispatchEvent(new CustomEvent('restart', { detail: { worker, reason } }));
+    this.#channels = Array.from({ length: Math.max(1, workers) }, (_, k) => new Channel(k, onRestart));
+  }
+
+  /** Workers replaced so far (all workers). */
+  get restarts(): number {
+    return this.#channels.reduce((n, c) => n + c.restarts, 0);
   }
 
   get size(): number {
@@ -64,6 +115,7 @@ export class ComputeClient {
   call<T>(method: string, args: unknown[] = [], options: { worker?: number; transfer?: Transferable[] } = {}): Promise<T> {
     const ch = this.#channels[options.worker ?? 0]!;
     const id = nextId++;
+    if (ch.failed) return Promise.reject(ch.failed);
     return new Promise<T>((resolve, reject) => {
       ch.pending.set(id, { resolve: resolve as (v: unknown) => void, reject });
       ch.busy++;

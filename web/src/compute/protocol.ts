@@ -12,4 +12,8 @@ export interface WireError {
 }
 
 export type Request = { id: number; method: string; args: unknown[] };
-export type Response = { id: number; ok: true; value: unknown } | { id: number; ok: false; error: WireError };
+/**
+ * `fatal`: the worker's wasm instance cannot be trusted any more (out of memory: a wasm heap never
+ * shrinks; a trap) and the page replaces the worker after this reply.
+ */
+export type Response = { id: number; ok: true; value: unknown } | { id: number; ok: false; error: WireError; fatal?: true };

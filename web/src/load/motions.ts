@@ -2,7 +2,7 @@
 // pairing of each AMC with its ASF (by subject prefix, "16_05.amc" -> "16.asf", overridable; a BVH
 // holds its own skeleton and its joints are mapped onto the CMU ones by the package), per-motion
 // label and frame range, and parsing in the compute worker. Emits 'change' on every update.
-import { type ComputeClient, describeError } from '../compute/client';
+import { type ComputeClient, describeError, type RestartEvent } from '../compute/client';
 
 export interface SourceFile {
   name: string;
@@ -54,6 +54,7 @@ export interface Problem {
   message: string;
 }
 
+const ignoredMessage = (name: string) => `${name}: not an .asf, .amc, .bvh or manifest (.tsv) file; ignored`;
 const baseName = (p: string) => p.replace(/\\/g, '/').split('/').pop() ?? p;
 const lower = (s: string) => s.toLowerCase();
 
@@ -85,6 +86,19 @@ export class MotionStore extends EventTarget {
   constructor(client: ComputeClient) {
     super();
     this.#client = client;
+    // A replaced worker lost the clips it held: parse them again, into the new worker.
+    client.addEventListener('restart', (ev) => {
+      const { worker, reason } = (ev as RestartEvent).detail;
+      const lost = this.motions.filter((m) => m.worker === worker && m.status !== 'error');
+      this.problems.push({
+        file: `compute worker ${worker + 1}`,
+        message: `compute worker ${worker + 1} stopped (${reason}) and was restarted; ${lost.length} motion(s) it held are reloaded`,
+      });
+      this.#changed();
+      void (async () => {
+        for (const m of lost) await this.#parseOne(m, worker);
+      })();
+    });
   }
 
   #changed(): void {
@@ -102,6 +116,13 @@ export class MotionStore extends EventTarget {
 
   byId(id: number): Motion | undefined {
     return this.motions.find((m) => m.id === id);
+  }
+
+  /** Adds problems found outside the store (e.g. files that were not read). */
+  report(problems: readonly Problem[]): void {
+    if (problems.length === 0) return;
+    this.problems.push(...problems);
+    this.#changed();
   }
 
   clearProblems(): void {
@@ -131,7 +152,7 @@ export class MotionStore extends EventTarget {
     const manifests = files.filter((f) => /\.(tsv|txt)$/i.test(f.name));
     for (const f of files)
       if (!asfs.includes(f) && !amcs.includes(f) && !manifests.includes(f))
-        this.problems.push({ file: f.name, message: `${f.name}: not an .asf, .amc, .bvh or manifest (.tsv) file; ignored` });
+        this.problems.push({ file: f.name, message: ignoredMessage(f.name) });
 
     for (const f of asfs) {
       this.asfTexts.set(f.name, f.text);
@@ -331,8 +352,47 @@ export class MotionStore extends EventTarget {
 }
 
 /** Reads browser File objects as text. */
-export async function readFiles(files: Iterable<File>): Promise<SourceFile[]> {
-  return Promise.all([...files].map(async (f) => ({ name: f.name, text: await f.text() })));
+/**
+ * Largest file the page reads, by kind. A CMU AMC takes about 1 KB per frame, so 128 MiB holds
+ * more than the core's limit of 100,000 frames (kMaxCurveSamples); a larger file is surely not a
+ * motion for this page (use the CLI for batch work) and reading it could take the tab down.
+ */
+export const FILE_LIMITS: readonly { pattern: RegExp; what: string; bytes: number }[] = [
+  { pattern: /\.(amc|bvh)$/i, what: 'motion file', bytes: 128 * 2 ** 20 },
+  { pattern: /\.asf$/i, what: 'skeleton (ASF) file', bytes: 8 * 2 ** 20 },
+  { pattern: /\.(tsv|txt)$/i, what: 'manifest', bytes: 16 * 2 ** 20 },
+];
+/** Largest total of one drop. */
+export const DROP_LIMIT_BYTES = 512 * 2 ** 20;
+
+const mib = (bytes: number) => `${(bytes / 2 ** 20).toFixed(bytes < 10 * 2 ** 20 ? 1 : 0)} MiB`;
+
+/**
+ * Reads dropped or picked files as text. Files of other kinds and files above their size limit
+ * (FILE_LIMITS, DROP_LIMIT_BYTES) are not read at all; each is reported as a problem.
+ */
+export async function readFiles(files: Iterable<File>): Promise<{ sources: SourceFile[]; problems: Problem[] }> {
+  const problems: Problem[] = [];
+  const accepted: File[] = [];
+  let total = 0;
+  for (const f of files) {
+    const limit = FILE_LIMITS.find((l) => l.pattern.test(f.name));
+    if (!limit) {
+      problems.push({ file: f.name, message: ignoredMessage(f.name) });
+    } else if (f.size > limit.bytes) {
+      problems.push({
+        file: f.name,
+        message: `${f.name}: ${mib(f.size)} is too large for a ${limit.what} (at most ${mib(limit.bytes)} here); not read. Use the lieshape CLI for larger files.`,
+      });
+    } else if (total + f.size > DROP_LIMIT_BYTES) {
+      problems.push({ file: f.name, message: `${f.name}: not read: the files dropped at once exceed ${mib(DROP_LIMIT_BYTES)}; add them in smaller groups` });
+    } else {
+      total += f.size;
+      accepted.push(f);
+    }
+  }
+  const sources = await Promise.all(accepted.map(async (f) => ({ name: f.name, text: await f.text() })));
+  return { sources, problems };
 }
 
 /** The built-in synthetic samples (web/public/synthetic/, generated by scripts/generate-samples.mjs). */

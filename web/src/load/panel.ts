@@ -14,7 +14,9 @@ export function mountLoadPanel(store: MotionStore): { loadSamples: () => Promise
     const list = [...files];
     if (list.length === 0) return;
     summary.textContent = `Reading ${list.length} file(s)…`;
-    await store.addFiles(await readFiles(list));
+    const { sources, problems } = await readFiles(list);
+    store.report(problems);
+    if (sources.length > 0) await store.addFiles(sources);
   };
 
   input.addEventListener('change', () => {
