@@ -1,6 +1,7 @@
 // Issue 16 item 5: the demo's elastic mean of a class (built-in samples, default settings):
 // pick a label, compute, see progress, the iteration history, every member's warp and the PCA
-// modes, play the mean beside a member and beside a mode curve; Cancel stops a running mean.
+// modes, play the mean beside all members in sync (the default), beside one member and beside a
+// mode curve; the mean of a free selection (every included motion); Cancel stops a running mean.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { openPage, screenshot, startApp } from './support.mjs';
@@ -42,14 +43,33 @@ test('the mean of a label: progress, history with F decreasing from the medoid, 
   const history = (await page.textContent('#mean-history')).trim().split('\n');
   const fs = history.filter((l) => !/rejected/.test(l)).map((l) => Number(/F=(\S+)/.exec(l)[1]));
   for (let k = 1; k < fs.length; ++k) assert.ok(fs[k] < fs[k - 1], history.join('\n'));
-  assert.equal(await page.$$eval('#mean-member option', (os) => os.length), n);
+  // "all members in sync" first (the default view), then each member.
+  assert.equal(await page.$$eval('#mean-member option', (os) => os.length), n + 1);
+  assert.equal(await page.inputValue('#mean-member'), 'all');
+  const skeletons = () => page.$eval('#mean-panel canvas[data-skeletons]', (c) => Number(c.dataset.skeletons));
+  await page.waitForFunction((want) => Number(document.querySelector('#mean-panel canvas[data-skeletons]')?.dataset.skeletons) === want, n + 1, { timeout: 60_000 });
+  await screenshot(page, 'mean-all-members');
+  const one = await page.$$eval('#mean-member option', (os) => os[1].value);
+  await page.selectOption('#mean-member', one);
+  await page.waitForFunction(() => Number(document.querySelector('#mean-panel canvas[data-skeletons]').dataset.skeletons) === 2, null, { timeout: 60_000 });
   const modes = await page.$$eval('#mean-mode option', (os) => os.map((o) => o.value).filter(Boolean));
   assert.ok(modes.length >= 2, `modes ${modes}`);
   await page.waitForFunction(() => /bone lengths of/.test(document.querySelector('#mean-note').textContent), null, { timeout: 60_000 });
   await screenshot(page, 'mean-member');
   await page.selectOption('#mean-mode', modes[0]);
   await page.waitForTimeout(500);
+  assert.equal(await skeletons(), 2);
   await screenshot(page, 'mean-mode');
+
+  // A free selection: every included motion, whatever its label.
+  const included = await page.locator('#motion-table tbody td.status-ok').count();
+  const selection = await page.$$eval('#mean-label option', (os) => os.map((o) => o.value).find((v) => v.includes('selection')));
+  await page.selectOption('#mean-label', selection);
+  await page.click('#mean-run');
+  await page.waitForFunction(() => /^mean of \d+/.test(document.querySelector('#mean-status').textContent), null, { timeout: 300_000 });
+  const all = await page.textContent('#mean-status');
+  assert.match(all, new RegExp(`^mean of ${included}: `), all);
+  await page.waitForFunction((want) => Number(document.querySelector('#mean-panel canvas[data-skeletons]').dataset.skeletons) === want, included + 1, { timeout: 60_000 });
   assert.deepEqual(errors, []);
   await context.close();
 });

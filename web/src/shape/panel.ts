@@ -1,6 +1,8 @@
-// The "Elastic mean" section (#mean-panel): pick a label, compute its Karcher mean in a dedicated worker (progress, cancel =
-// terminate), show the iteration history and all warps phi_i, play the mean skeleton beside a
-// member warped by its phi_i, or beside the mean + t sigma mode curves; scatter PC scores by label.
+// The "Elastic mean" section (#mean-panel): pick a label or the selection (every included
+// motion), compute its Karcher mean in a dedicated worker (progress, cancel = terminate), show the
+// iteration history and all warps phi_i, play the mean skeleton beside all members in sync (each
+// warped by its phi_i), beside one member, or beside the mean + t sigma mode curves; scatter PC
+// scores by label.
 // Skeletons of curves use the bone lengths of a representative member's ASF (stated on the page).
 import type { Curve, ElasticMean, ElasticPca } from 'lieshape';
 import { labelColor } from '../common/colors';
@@ -34,13 +36,20 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
   let worker: Worker | null = null;
   let members: Motion[] = [];
   let result: { mean: ElasticMean; pca: ElasticPca | null } | null = null;
-  let meanClip: Clip | null = null, other: Clip | null = null, otherPhi: Float64Array | null = null;
+  let meanClip: Clip | null = null;
+  // Skeletons played beside the mean, and the warp phi_i each follows (null: plain time).
+  let others: Clip[] = [];
+  let otherPhis: (Float64Array | null)[] = [];
   let t = 0;
 
+  const SELECTION = '\u0000selection';
   const refreshLabels = () => {
     const labels = [...new Set(store.ready.map((m) => m.label))].sort();
+    const keep = label.value;
     clear(label);
     for (const l of labels) label.append(el('option', { value: l, text: l }));
+    label.append(el('option', { value: SELECTION, text: `selection: every included motion (${store.ready.length})` }));
+    if ([...label.options].some((o) => o.value === keep)) label.value = keep;
   };
   store.addEventListener('change', refreshLabels);
   refreshLabels();
@@ -110,32 +119,37 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
     const frames = result.mean.curve.samples;
     meanClip = await pose(result.mean.curve, 'mean', frames, rep);
     const v = mode.value;
+    const positions = (m: Motion) =>
+      client.call<Float32Array>('positions', [m.id, m.start, m.end], { worker: m.worker }).then((p) => ({ positions: p, bones: m.bones.length, frames: m.end - m.start }));
     if (v && result.pca) {
       const [c, s] = v.split(':').map(Number);
       const mc = result.pca.modes.find((m) => m.component === c && m.step === s)!;
-      other = await pose(mc.curve, v, frames, rep);
-      otherPhi = null;
+      others = [await pose(mc.curve, v, frames, rep)];
+      otherPhis = [null];
+    } else if (member.value === 'all') {
+      others = await Promise.all(members.map(positions));
+      otherPhis = result.mean.members.map((mm) => mm.phi);
     } else {
       const i = Number(member.value);
-      const m = members[i]!;
-      other = await client.call<Float32Array>('positions', [m.id, m.start, m.end], { worker: m.worker }).then((positions) => ({ positions, bones: m.bones.length, frames: m.end - m.start }));
-      otherPhi = result.mean.members[i]!.phi;
+      others = [await positions(members[i]!)];
+      otherPhis = [result.mean.members[i]!.phi];
     }
-    view.setClips(meanClip, other);
+    view.setClips(meanClip, ...others);
   };
   member.addEventListener('change', () => { mode.value = ''; void show(); });
   mode.addEventListener('change', () => void show());
 
   const tick = () => {
-    if (meanClip && other && result) {
+    if (meanClip && others.length > 0 && result) {
       t = (t + 1 / 240) % 1;
       const grid = result.mean.grid;
       let k = 0;
       while (k + 1 < grid.length && grid[k + 1]! < t) ++k;
       const u = grid[k + 1]! > grid[k]! ? (t - grid[k]!) / (grid[k + 1]! - grid[k]!) : 0;
       const fa = k + u;
-      const s = otherPhi ? otherPhi[k]! + u * (otherPhi[Math.min(k + 1, otherPhi.length - 1)]! - otherPhi[k]!) : t;
-      view.pose(fa, s * (other.frames - 1));
+      // Member i at phi_i(t): its frames follow the mean's time through its warp (multiple alignment).
+      const at = (phi: Float64Array | null) => (phi ? phi[k]! + u * (phi[Math.min(k + 1, phi.length - 1)]! - phi[k]!) : t);
+      view.pose(fa, ...others.map((o, i) => at(otherPhis[i] ?? null) * (o.frames - 1)));
     }
     requestAnimationFrame(tick);
   };
@@ -143,8 +157,11 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
 
   run.addEventListener('click', async () => {
     stop();
-    members = store.ready.filter((m) => m.label === label.value && m.included);
-    if (members.length === 0) return;
+    members = label.value === SELECTION ? store.ready.slice() : store.ready.filter((m) => m.label === label.value);
+    if (members.length < 2) {
+      status.textContent = 'A mean needs at least two motions: pick a label with two or more, or include more motions in the selection.';
+      return;
+    }
     run.disabled = true;
     cancel.disabled = false;
     status.textContent = `building ${members.length} curves...`;
@@ -161,6 +178,7 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
           status.textContent = `mean of ${members.length}: F = ${r.mean.frechet.toPrecision(4)} (medoid ${r.mean.history[0]!.frechet.toPrecision(4)}), ${r.mean.history.length - 1} updates, ${r.mean.converged ? 'converged' : 'not converged'}`;
           history.textContent = r.mean.history.map((h, k) => `${k}\tF=${h.frechet.toPrecision(5)}\tstep=${h.step.toPrecision(3)}\t${h.accepted ? '' : 'rejected'}`).join('\n');
           clear(member);
+          member.append(el('option', { value: 'all', text: `all ${members.length} members in sync (each warped by its phi_i)` }));
           members.forEach((m, i) => member.append(el('option', { value: String(i), text: `${m.name} (d = ${r.mean.members[i]!.distance.toPrecision(3)})` })));
           clear(mode);
           mode.append(el('option', { value: '', text: 'beside a member (warped by its phi)' }));

@@ -1,5 +1,5 @@
-// Three.js view of up to two skeletons (bone segments + joints) on a ground grid, with orbit
-// controls. Poses come from the compute worker's forward kinematics (frames x bones x 6 floats:
+// Three.js view of skeletons (bone segments + joints) side by side on a ground grid, with orbit
+// controls: two for a pair, or a mean and all members of a class. Poses come from the compute worker's forward kinematics (frames x bones x 6 floats:
 // bone start xyz, end xyz; metres, Y up). Renders on demand (pose or camera change).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -77,6 +77,9 @@ export class SkeletonView {
   readonly #camera: THREE.PerspectiveCamera;
   readonly #controls: OrbitControls;
   readonly #skeletons = [new SkeletonMesh(COLORS[0]!), new SkeletonMesh(COLORS[1]!)];
+  /** Lanes between skeletons (metres along x). */
+  static readonly SPACING = 1.0;
+  #lanes = 2;
   #pending = false;
   #visible = false;
   #dirty = true;
@@ -120,15 +123,36 @@ export class SkeletonView {
     this.render();
   }
 
-  setClips(a: Clip | null, b: Clip | null): void {
-    this.#skeletons[0]!.setClip(a, b ? -1.0 : 0);
-    this.#skeletons[1]!.setClip(b, 1.0);
+  /**
+   * Shows clips side by side (null hides a lane): the first in blue, the others in orange; two
+   * clips stand 2 m apart, more stand SPACING apart, centred on the origin.
+   */
+  setClips(...clips: (Clip | null)[]): void {
+    while (this.#skeletons.length < clips.length) {
+      const mesh = new SkeletonMesh(COLORS[1]!);
+      this.#skeletons.push(mesh);
+      this.#scene.add(mesh.group);
+    }
+    const n = clips.filter((c) => c !== null).length;
+    this.renderer.domElement.dataset['skeletons'] = String(n);
+    const spacing = n <= 2 ? 2.0 : SkeletonView.SPACING;
+    let lane = 0;
+    this.#skeletons.forEach((mesh, k) => {
+      const clip = clips[k] ?? null;
+      mesh.setClip(clip, clip ? (n === 1 ? 0 : (lane++ - (n - 1) / 2) * spacing) : 0);
+    });
+    // Step back far enough to see every lane (only when their number changes: a user's orbit stays).
+    if (Math.max(n, 2) !== this.#lanes) {
+      this.#lanes = Math.max(n, 2);
+      const width = (this.#lanes - 1) * spacing;
+      this.#camera.position.set(0.8, 1.3 + 0.1 * width, Math.max(3.4, 1.1 * width + 1.2));
+      this.#controls.update();
+    }
   }
 
-  /** Poses both skeletons at fractional frames (in their clip) and renders. */
-  pose(fa: number, fb: number): void {
-    this.#skeletons[0]!.pose(fa);
-    this.#skeletons[1]!.pose(fb);
+  /** Poses the skeletons at fractional frames (in their own clips) and renders. */
+  pose(...frames: number[]): void {
+    frames.forEach((f, k) => this.#skeletons[k]?.pose(f));
     this.render();
   }
 
