@@ -102,7 +102,8 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   cmd.add_option("--out", a.out, "output CSV ('-' = stdout); with --shard, the part file")->capture_default_str();
   cmd.add_flag("--quiet", a.quiet, "no progress lines on stderr");
   cmd.add_flag("--unit-length", a.unit_length, "rescale each curve to unit SRVT length first");
-  cmd.add_option("--heading", a.heading, "global heading of the root: keep, initial (remove the first frame's) or per-frame");
+  cmd.add_option("--heading", a.heading, "global heading of the root: keep, initial (remove the first frame's) or per-frame "
+                 "(default: the preset's; the default preset removes the first frame's, the thesis preset keeps it)");
   cmd.add_flag("--mirror", a.mirror,
                "mirror invariance: a pair's distance is the smaller of d(a, b) and d(a, mirrored b) (left <-> right)");
   cmd.add_option("--shard", a.shard,

@@ -26,15 +26,24 @@ std::vector<std::string> without(std::vector<std::string> v, const std::string& 
 
 }  // namespace
 
+// The base every candidate edits: the `default` preset of version 1 (no heading removal,
+// sum-of-norms DP energy), so that candidate names keep their meaning when the preset changes.
+static StudyOptions base(Method method) {
+  StudyOptions o = study::preset("default", method);
+  o.heading = mocap::Heading::Keep;
+  o.dp.dp.energy = align::DpEnergy::SumOfNorms;
+  return o;
+}
+
 std::vector<Candidate> evaluate_candidates() {
   std::vector<Candidate> c;
   const auto dp = [&](const std::string& name, const std::string& what, auto edit) {
-    StudyOptions o = study::preset("default", Method::Dp);
+    StudyOptions o = base(Method::Dp);
     edit(o);
     c.push_back({"dp:" + name, "dp", what, o, "", "", 0.5});
   };
   const auto ls = [&](const std::string& name, const std::string& what, auto edit) {
-    StudyOptions o = study::preset("default", Method::LogSignature);
+    StudyOptions o = base(Method::LogSignature);
     edit(o);
     c.push_back({"logsig:" + name, "logsig", what, o, "", "", 0.5});
   };
@@ -45,7 +54,7 @@ std::vector<Candidate> evaluate_candidates() {
 
   c.push_back({"dp:thesis", "dp", "the thesis's code (23 slots, Frobenius SRVT, quirks)",
                study::preset("thesis", Method::Dp), "", "", 0.5});
-  dp("default", "21 joints' local rotations, unit SRVT length, sum-of-norms depth 10", keep);
+  dp("default", "preset default version 1: 21 joints' local rotations, unit SRVT length, sum-of-norms depth 10", keep);
   dp("default+heading", "default, root heading of the first frame removed", heading);
   dp("default+heading-per-frame", "default, root heading removed at every frame",
      [](StudyOptions& o) { o.heading = mocap::Heading::RemovePerFrame; });
@@ -120,7 +129,7 @@ std::vector<Candidate> evaluate_candidates() {
 
   c.push_back({"logsig:thesis", "logsig", "the thesis's code (velocities as points, L3)",
                study::preset("thesis", Method::LogSignature), "", "", 0.5});
-  ls("default", "21 joints' local rotations, increments, L3", keep);
+  ls("default", "preset default version 1: 21 joints' local rotations, increments, L3", keep);
   ls("default+heading", "default, root heading of the first frame removed", heading);
   ls("default-root", "default without the root", [](StudyOptions& o) { o.joints = without(o.joints, "root"); });
   ls("default+heading+mirror", "default+heading, min over the mirrored clip", [](StudyOptions& o) {

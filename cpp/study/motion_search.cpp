@@ -6,8 +6,13 @@ namespace lieshape::study {
 
 namespace {
 
-StudyOptions without_unit_length(StudyOptions o) {
+// The search rescales the query and each window itself (SubsequenceOptions::unit_length). The
+// root keeps its heading: removing the heading of a clip's first frame (the default preset)
+// would refer the query to its own first frame and the recording to the recording's, not to the
+// window's, and the wasm search (web/src/compute/app.worker.ts) builds the same curves.
+StudyOptions search_curve_options(StudyOptions o) {
   o.unit_length = false;
+  o.heading = mocap::Heading::Keep;
   return o;
 }
 
@@ -23,7 +28,7 @@ align::SubsequenceOptions search_options(const StudyOptions& options, int top) {
 }
 
 curve::DiscreteCurve search_query_curve(const MotionSource& query, const StudyOptions& options) {
-  return build_curves({query}, without_unit_length(options)).front();
+  return build_curves({query}, search_curve_options(options)).front();
 }
 
 RecordingMatches search_recording(const curve::DiscreteCurve& query, const MotionSource& recording,
@@ -33,7 +38,7 @@ RecordingMatches search_recording(const curve::DiscreteCurve& query, const Motio
   try {
     MotionSource whole = recording;
     whole.range = {};  // the whole file
-    const curve::DiscreteCurve c = build_curves({whole}, without_unit_length(options)).front();
+    const curve::DiscreteCurve c = build_curves({whole}, search_curve_options(options)).front();
     out.windows = align::search_subsequence(query, c, so);
   } catch (const Error& e) {
     out.error = recording.amc_file + ": " + e.what();

@@ -33,7 +33,7 @@ CurveKind parse_curve_kind(const std::string& name) {
 std::vector<std::string> preset_names() { return {"default", "thesis"}; }
 
 int preset_version(const std::string& name) {
-  if (name == "default") return 1;
+  if (name == "default") return 2;  // 2: heading removed, squared-L2 DP energy (docs/evaluation.md)
   if (name == "thesis") return 1;
   throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
 }
@@ -59,7 +59,12 @@ StudyOptions preset(const std::string& name, Method method) {
     // Unit length helps the DP (0.896 vs 0.793) but hurts the log-signature (0.153 vs 0.670).
     o.unit_length = method == Method::Dp;
     o.dp.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt};
-    o.dp.dp = {10, align::DpEnergy::SumOfNorms, 0.0, false};
+    // Version 2, chosen by leave-one-subject-out (docs/evaluation.md) among the candidates every
+    // front end computes: the DP's dp:default+heading+squared, the log-signature's
+    // logsig:default+heading. (The mirror candidates score higher but need the pair-level min over
+    // the mirrored clip, which only the CLI has: `--mirror`.)
+    o.heading = mocap::Heading::RemoveInitial;
+    o.dp.dp = {10, method == Method::Dp ? align::DpEnergy::SquaredL2 : align::DpEnergy::SumOfNorms, 0.0, false};
     o.logsig = {3, signature::LogSignatureInput::Increments, lie::AlgebraMetric::euclidean()};
     return o;
   }

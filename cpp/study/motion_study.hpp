@@ -9,16 +9,17 @@
 ///    Frobenius norm, in vee coordinates (zero tolerance 1e-6), sum-of-norms energy, lambda = 1e-9 and the code's two quirks;
 ///    log-signature of the velocities eta_k taken as path points (ThesisVelocityPoints); each DP
 ///    pair aligned with the clip whose name sorts first as the first curve.
-///  - "default": our best method, chosen by measurement on the 35 CMU clips of the thesis's table
-///    B.1 that are available (issue 5): joint-local rotations C M C^{-1}
-///    (mocap::joint_rotation_curve) of the thesis's 21 joints (hands, fingers, thumbs and toes
-///    left out), each curve rescaled to unit SRVT length (`unit_length`), per-joint SRVT in the
-///    Euclidean vee norm, sum-of-norms DP energy at depth 10 without quirks or regulariser, and
-///    the log-signature of the increments (4.13) of the same curves without the rescaling
-///    (silhouette raw 0.202, PCA-cosine 0.670 against the thesis's 0.091 / 0.510). Measured (PCA(4)-cosine
-///    silhouette with true labels / k-medoids k=5 ARI): DP 0.896 / 1.000 against the thesis's
-///    0.796 / 0.950; the squared-L2 energy gives 0.890 / 0.939, all joints without unit length
-///    0.717, SE(3) world poses 0.493.
+///  - "default" (version 2): our best method, chosen by the leave-one-subject-out protocol
+///    (docs/evaluation.md, `lieshape evaluate`) among the candidates that the CLI, the npm package
+///    and the demo all compute: joint-local rotations C M C^{-1} (mocap::joint_rotation_curve) of
+///    the thesis's 21 joints (hands, fingers, thumbs and toes left out), the root's heading at the
+///    clip's first frame removed (mocap/heading.hpp: a turned copy gives the same curve), per-joint
+///    SRVT in the Euclidean vee norm; DP: each curve rescaled to unit SRVT length (`unit_length`),
+///    squared-L2 energy (the direct discretisation of 2.18) at depth 10 without quirks or
+///    regulariser (LOSO mean PCA-cosine silhouette / ARI 0.839 / 0.879 against version 1's
+///    0.662 / 0.881 and the thesis's 0.709 / 0.863); log-signature: level 3 of the increments
+///    (4.13) of the same curves without the rescaling (0.772 / 0.754 against the thesis's 0.557 /
+///    0.658). Version 1 (until 2026-12) had no heading removal and the sum-of-norms DP energy.
 ///
 /// A preset is a named, versioned pipeline configuration and is defined only here: the CLI
 /// (`--preset`), the wasm module (the `preset` option of js/, bind_study.cpp) and so the npm

@@ -71,6 +71,9 @@ TEST(Invariances, HeadingAnyYawWithTheOption) {
   LOAD_CLIPS(c);
   for (const char* method : {"dp", "logsig"}) {
     study::StudyOptions o = study::preset("default", study::parse_method(method));
+    // The default preset (version 2) removes the heading of the first frame.
+    EXPECT_EQ(o.heading, mocap::Heading::RemoveInitial) << method;
+    EXPECT_LE(relative_distance(c, source("turned.amc", c.asf, testutil::turn_root(c.clip, 1.1)), o), 1e-9) << method;
     for (double yaw : {0.3, 1.7, -2.9, M_PI}) {
       const study::MotionSource turned = source("turned.amc", c.asf, testutil::turn_root(c.clip, yaw));
       o.heading = mocap::Heading::Keep;
@@ -93,6 +96,7 @@ TEST(Invariances, HeadingOfSe3PosesWithTheOption) {
   study::StudyOptions o = study::preset("default", study::Method::Dp);
   o.curves = study::CurveKind::JointPoses;
   o.pose_length_scale = 0.0254 / 0.45;
+  o.heading = mocap::Heading::Keep;
   const study::MotionSource turned = source("turned.amc", c.asf, testutil::turn_root(c.clip, 2.2));
   const double without = relative_distance(c, turned, o);
   o.heading = mocap::Heading::RemoveInitial;

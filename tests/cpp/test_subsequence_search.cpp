@@ -213,7 +213,10 @@ TEST(SubsequenceSearch, ThesisJumpsLandOnTheOtherJumps) {
           << "), jump at [" << want.start << ", " << want.end << ")";
       study::MotionSource cut = jumps[r];
       cut.range = {m.start, m.end};
-      const auto curves = study::build_curves({jumps[qi], cut}, options);
+      // The search keeps the root's heading (motion_search.cpp); so does this pairwise check.
+      study::StudyOptions pair_options = options;
+      pair_options.heading = mocap::Heading::Keep;
+      const auto curves = study::build_curves({jumps[qi], cut}, pair_options);
       const double pairwise = align::align_dp(curves[0], curves[1], options.dp).distance;
       EXPECT_NEAR(m.distance, pairwise, 1e-12 * pairwise) << jumps[r].name;
     }

@@ -84,7 +84,7 @@ test('whole CMU clips as BVH files of three skeleton conventions: dropped and co
       worst = Math.max(worst, Math.abs(a - b) / Math.max(1, Math.abs(b)));
     }
   console.log(`# demo vs CLI on ${files.length} BVH files and one AMC: max relative difference ${worst.toExponential(2)}`);
-  // Measured 3.8e-10 on the BVH pairs, but 2.8e-4 on the pair of the 30 Hz Mixamo clip and the
+  // Measured 3.8e-10 on the BVH pairs, but up to 4.0e-4 on the pairs of the 30 Hz Mixamo clip and the
   // AMC clip: the inputs differ by ulps between wasm and native (libm), and the multi-resolution
   // DP's band decisions are discrete, so it can take another path (its exact DP agrees to 1e-10).
   assert.ok(worst <= 1e-3, `demo and CLI differ by ${worst}`);

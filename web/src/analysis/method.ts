@@ -8,7 +8,8 @@ export interface Method {
   depth: number;
   /** Samples per second of motion at which pairs are compared (the resolution policy). */
   resolution: number;
-  energy: 'squared' | 'sum-of-norms';
+  /** null: the preset's own energy. */
+  energy: 'squared' | 'sum-of-norms' | null;
   /** 0 = no log-signatures. */
   sigLevel: number;
   k: number;
@@ -22,7 +23,12 @@ export interface Method {
 export function alignOptions(m: Method): AlignOptions {
   // m.resolution: the resolution policy's samples per second, with the curves' durations
   // (compute worker: frames / 120 Hz).
-  return { preset: m.preset === 'thesis' ? 'thesis' : 'default', depth: m.depth, energy: m.energy, samplesPerSecond: m.resolution };
+  return {
+    preset: m.preset === 'thesis' ? 'thesis' : 'default',
+    depth: m.depth,
+    ...(m.energy ? { energy: m.energy } : {}),
+    samplesPerSecond: m.resolution,
+  };
 }
 
 /** Options of the mocap binding's curve for a method: the DP's or the log-signature's curves. */
@@ -55,5 +61,5 @@ export function signatureOptions(m: Method): LogSignatureOptions {
 
 export function describeMethod(m: Method): string {
   const sig = m.sigLevel > 0 ? `, log-signature level ${m.sigLevel}` : '';
-  return `${m.preset} preset, ${m.resolution} samples/s, DP depth ${m.depth}, ${m.energy} energy${sig}`;
+  return `${m.preset} preset, ${m.resolution} samples/s, DP depth ${m.depth}, ${m.energy ?? "the preset's"} energy${sig}`;
 }

@@ -51,14 +51,14 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   let controller: AbortController | null = null;
 
   preset.addEventListener('change', () => {
-    energy.value = 'sum-of-norms';  // both presets' measured best (cpp/study/motion_study.hpp)
+    energy.value = '';  // each preset's own energy (cpp/study/motion_study.hpp)
   });
 
   const method = (): Method => ({
     preset: preset.value as Preset,
     depth: Math.max(1, Math.min(20, Math.round(Number(depth.value)) || 10)),
     resolution: Number(resolution.value) || 120,
-    energy: energy.value as Method['energy'],
+    energy: (energy.value || null) as Method['energy'],
     sigLevel: Number(sigLevel.value),
     k: Math.max(2, Math.round(Number(kInput.value)) || 5),
   });
