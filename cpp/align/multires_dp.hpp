@@ -25,8 +25,12 @@
 ///    the exact optimal path lies inside the final band. No a-priori bound holds in general (as
 ///    for FastDTW): a better path far outside the projected coarse path is not seen. The band
 ///    widening removes the common failure, a fine path pressed against the band edge.
-///  - Measured (bench/multires_accuracy.cpp, docs/ARCHITECTURE.md "Resolution and the DP"): on
-///    whole CMU clips the relative difference of the aligned distance to the exact DP's.
+///  - Measured (bench/multires_accuracy.cpp, docs/benchmarks.md): on the 595 pairs of the 35
+///    shared whole CMU clips, default preset (squared energy), the relative difference of the
+///    aligned distance to the exact DP's has median 5.6e-10, 90th percentile 3.3e-3, maximum
+///    1.4e-2 (3 pairs above 1e-2); the DP objective's excess has the same size. (With the
+///    sum-of-norms energy the distance can differ by up to 7e-2 while the objective is within
+///    3e-3: that energy's optimum is flat, and d_S* is not its objective.)
 ///  - Cost: levels sum to < 2x the finest; the finest costs about N (2 radius + slope) |steps|
 ///    depth operations; memory is dp_table_bytes of the band (uint16 per node + rolling rows).
 #include "align/elastic_dp.hpp"
@@ -36,8 +40,11 @@ namespace lieshape::align {
 struct MultiresOptions {
   /// Band half-width in columns around the projected path (>= 1).
   int radius = 16;
-  /// Coarsening stops when both segment counts are at most this (>= 2).
-  int coarsest = 64;
+  /// Coarsening stops when both segment counts are at most this (>= 2). 256 (one exact solve of
+  /// at most 256 x 256 segments, about 2 % of a 2,000-frame pair's time) was chosen over 64 and
+  /// 128 on the pairs of subject 16's clips only, then measured on the other 459 pairs
+  /// (bench/multires_accuracy.cpp, docs/benchmarks.md).
+  int coarsest = 256;
   /// Pairs whose segment counts are both at most this are solved exactly.
   int exact_below = 256;
   /// A path node closer than this to a band edge (not the grid boundary) triggers widening.

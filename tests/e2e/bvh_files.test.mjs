@@ -10,7 +10,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'no
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { computeAndWait, openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
+import { computeAndWait, heatmapCells, openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
 
 const CLIPS = ['16/16_05', '16/16_06', '16/16_35', '16/16_36', '35/35_22', '35/35_26'];
 const STYLES = [
@@ -58,12 +58,7 @@ test('whole CMU clips as BVH files of three skeleton conventions: dropped and co
   const run = await computeAndWait(page, 600_000);
   console.log(`# ${files.length} BVH files: ${run.text}`);
   assert.match(run.text, new RegExp(`^Done: ${total} motions`), run.text);
-  const info = await page.evaluate(() => {
-    const wrap = document.querySelector('#heatmap-figure .heatmap-wrap');
-    const canvas = wrap.querySelector('canvas');
-    return { n: Number(wrap.dataset.n), failed: Number(canvas.dataset.failed) };
-  });
-  assert.deepEqual(info, { n: total, failed: 0 });
+  assert.deepEqual(await heatmapCells(page), { n: total, failed: 0 });
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
   const csv = readFileSync(await download.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
   // The same files through the native CLI (a manifest of BVH rows, whole files).

@@ -11,7 +11,7 @@ import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { computeAndWait, openPage, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
+import { computeAndWait, heatmapCells, openPage, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
 
 let app;
 before(async () => {
@@ -49,7 +49,7 @@ test('a dead compute worker is reported and replaced, its clips reloaded; a 300 
 
   const run = await computeAndWait(page);
   assert.match(run.text, new RegExp(`^Done: ${n} motions`), run.text);
-  assert.ok(await page.locator('#heatmap-dp canvas, #heatmap-dp svg').count() > 0 || (await page.locator('canvas').count()) > 0);
+  assert.deepEqual(await heatmapCells(page), { n, failed: 0 });
   await screenshot(page, 'robustness-compute-worker');
   assert.deepEqual(unexpected(errors), []);
   await context.close();
@@ -81,11 +81,7 @@ test('a pool worker that dies during the DP fails the run with its name; it is r
 
   const run = await computeAndWait(page, 600_000);
   assert.match(run.text, new RegExp(`^Done: ${CLIPS.length} motions`), run.text);
-  const heat = await page.evaluate(() => {
-    const wrap = document.querySelector('#heatmap-figure .heatmap-wrap');
-    return { n: Number(wrap.dataset.n), failed: Number(wrap.querySelector('canvas').dataset.failed) };
-  });
-  assert.deepEqual(heat, { n: CLIPS.length, failed: 0 });
+  assert.deepEqual(await heatmapCells(page), { n: CLIPS.length, failed: 0 });
   await screenshot(page, 'robustness-pool-worker');
   assert.deepEqual(unexpected(errors), []);
   await context.close();

@@ -118,3 +118,11 @@ export async function computeAndWait(page, timeout = 300_000) {
 export function describeTasks(tasks) {
   return tasks.map((t) => `wall ${t.wallMs} ms / main-thread CPU ${t.cpuMs} ms`).join(', ') || 'none';
 }
+
+/** The heatmap's size and its count of failed cells (after a computation). */
+export async function heatmapCells(page) {
+  return page.evaluate(() => {
+    const wrap = document.querySelector('#heatmap-figure .heatmap-wrap');
+    return { n: Number(wrap.dataset.n), failed: Number(wrap.querySelector('canvas').dataset.failed) };
+  });
+}
