@@ -44,7 +44,7 @@ async function meanOf(app, name, files, n, choose) {
   const m = /^mean of (\d+): F = (\S+) \(medoid (\S+)\), (\d+) updates, (\S+ ?\S*)$/.exec(status);
   if (!m) throw new Error(`${name}: ${status}`);
   console.log(
-    `${name}: ${m[1]} clips (${frames} frames in the table; windows for the walks): mean in ${((t1 - t0) / 1000).toFixed(2)} s wall, ` +
+    `${name}: ${m[1]} clips (${frames} frames in the files): mean in ${((t1 - t0) / 1000).toFixed(2)} s wall, ` +
       `${m[4]} updates, ${m[5]}, F(mean)/F(medoid) ${(Number(m[2]) / Number(m[3])).toFixed(3)}; Chromium used ${cpu.toFixed(1)} CPU-s; load average ${loadavg()[0].toFixed(1)}`,
   );
   if (errors.length) console.log(`console errors: ${errors.join('; ')}`);

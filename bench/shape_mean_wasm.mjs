@@ -2,7 +2,7 @@
 // The elastic mean of a class in wasm (issue 16 item 6), the same workload as
 // build/bench/bench_shape_mean natively: the thesis manifest's 10 walks (130-frame windows) and
 // its 9 forward jumps on their WHOLE files, default preset's curves (21 joints' local rotations,
-// unit SRVT length; sum-of-norms DP, depth 10). Prints CPU seconds, updates to convergence and
+// unit SRVT length; its DP). Prints CPU seconds, updates to convergence and
 // F(mean) / F(medoid), with a peer in the same run: the distance matrix of the same curves
 // (n(n-1)/2 ls.align calls), so that the ratio mean / matrix can be compared with the native one.
 //
@@ -26,7 +26,7 @@ const ls = await createLieshape();
 
 const cmu = join(args.shared, 'data/cmu');
 const manifest = ls.parseManifest(readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8'), { file: 'thesis_motions.tsv' });
-const alignment = { depth: 10, energy: 'sum-of-norms', normalization: 'per-factor' };
+const alignment = { preset: 'default' }; // the default preset's DP, as bench_shape_mean natively
 const cpu = () => {
   const u = process.cpuUsage();
   return (u.user + u.system) / 1e6;

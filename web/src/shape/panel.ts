@@ -188,7 +188,7 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
           void show();
         }
       };
-      const req: MeanRequest = { type: 'run', curves, options: { alignment: { depth: 10, energy: 'sum-of-norms', normalization: 'per-factor' } } };
+      const req: MeanRequest = { type: 'run', curves, options: { alignment: { preset: 'default' } } };
       worker.postMessage(req);
     } catch (e) {
       status.textContent = describeError(e);
