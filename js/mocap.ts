@@ -202,13 +202,15 @@ export class MocapClip {
 
   /**
    * Which joint of this clip's skeleton plays which canonical (CMU ASF) joint, as the curves with
-   * `joints` use it; `jointMap` is the text of a mapping file that overrides it.
+   * `joints` use it. `options.jointMap` is the text of a mapping file (lines
+   * `canonical<TAB>joint name`) that overrides it, as in {@link MocapClip.curve}.
    */
-  jointMapping(jointMap = ''): JointMapping {
+  jointMapping(options: { jointMap?: string } = {}): JointMapping {
+    const o = checkOptions(options, ['jointMap'], 'joint mapping option');
     const raw = this.#raw as ReturnType<typeof mocapRaw>;
     if (typeof raw.mocapClipJointMapping !== 'function')
       throw new LieshapeError('InvalidArgument', 'this lieshape build has no joint mapping support');
-    return checked(this.#raw, raw.mocapClipJointMapping(this.#live(), text(jointMap, 'jointMap')));
+    return checked(this.#raw, raw.mocapClipJointMapping(this.#live(), text(o.jointMap ?? '', 'jointMap')));
   }
 
   /** Frees the wasm memory. Idempotent. */

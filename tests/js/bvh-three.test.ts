@@ -146,6 +146,14 @@ describe.skipIf(!haveData)('BVH: CMU clips exported by lieshape convert (../shar
       for (let i = 0; i < pa.grid.length; ++i) e = Math.max(e, Math.abs(pa.grid[i]! - pb.grid[i]!));
       expect(e).toBeLessThan(1e-9);
     }
-    expect(bvh.jointMapping().joints.find((j) => j.canonical === 'ltibia')?.joint).toMatch(/ltibia|LeftLeg/);
+    const auto = bvh.jointMapping().joints.find((j) => j.canonical === 'ltibia')?.joint;
+    expect(auto).toMatch(/ltibia|LeftLeg/);
+    // A mapping file overrides it (options object, as MocapClip.curve takes jointMap); a typo or a
+    // bare string is refused with a message naming the option.
+    // ("-": not in this skeleton.)
+    const without = bvh.jointMapping({ jointMap: 'ltibia\t-\n' }).joints.find((j) => j.canonical === 'ltibia');
+    expect(without?.joint ?? '').not.toBe(auto);
+    expect(() => bvh.jointMapping({ jointmap: '' } as never)).toThrow(/unknown joint mapping option 'jointmap' \(did you mean 'jointMap'\?\)/);
+    expect(() => bvh.jointMapping('ltibia\tx' as never)).toThrow(/joint mapping options must be an object, got string/);
   });
 });
