@@ -95,6 +95,9 @@ interface Job {
   finished: boolean;
 }
 
+/** Curves sent to a worker per task (see #sendJob). */
+const CHUNK_BYTES = 4 * 2 ** 20;
+
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /**
@@ -353,36 +356,64 @@ export class DistancePool {
       };
       signal?.addEventListener('abort', onAbort, { once: true });
       this.#job = job;
-      // One worker per task (copying long curves for every worker at once took > 100 ms of the
-      // page's thread); each starts on blocks as soon as it has the curves.
+      // One worker after the other, each sent its curves in chunks of one task each (copying the
+      // curves of 35 whole clips, 44 MB, in one task took 130-290 ms of the page's thread); each
+      // starts on blocks as soon as it has them all.
       const slots = this.#slots.filter((s) => s.alive);
       for (const slot of slots) slot.port.keepAlive(true);
       const post = (k: number) => {
         if (job.finished || k >= slots.length) return;
         const slot = slots[k]!;
-        if (slot.alive && this.#slots[slot.index] === slot) this.#sendJob(slot, job, run.transferCurves === true && k === slots.length - 1);
-        this.#dispatch();
-        if (k + 1 < slots.length) setTimeout(() => post(k + 1), 0);
+        const next = () => setTimeout(() => post(k + 1), 0);
+        if (slot.alive && this.#slots[slot.index] === slot) this.#sendJob(slot, job, run.transferCurves === true && k === slots.length - 1, next);
+        else next();
       };
       post(0);
     });
   }
 
-  /** Sends the job's curves to `slot` (transferring the caller's arrays when `own`). */
-  #sendJob(slot: Slot, job: Job, own = false): void {
+  /**
+   * Sends the job's curves to `slot` (transferring the caller's arrays when `own`), in chunks of
+   * about CHUNK_BYTES, one per task, then lets it take blocks and calls `done`.
+   */
+  #sendJob(slot: Slot, job: Job, own = false, done?: () => void): void {
     if (job.curves.some((c) => c.grid.byteLength === 0 && c.samples > 0)) {
       // The caller's arrays were transferred (transferCurves) and cannot be sent again.
       this.#finish(job, new LieshapeError('WorkerError', `pool worker ${slot.index + 1} was replaced during a computation with transferCurves: true; run it again`));
       return;
     }
-    const copies = own ? job.curves.map(checkedCurve) : job.curves.map(copyCurve);
-    const transfer: Transfer[] = [];
-    for (const c of copies) {
-      transfer.push(c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer);
-      if (c.translations) transfer.push(c.translations.buffer as ArrayBuffer);
+    const chunks: Curve[][] = [[]];
+    let bytes = 0;
+    for (const c of job.curves) {
+      const b = c.rotations.byteLength + c.grid.byteLength + (c.translations?.byteLength ?? 0);
+      if (bytes > 0 && bytes + b > CHUNK_BYTES) {
+        chunks.push([]);
+        bytes = 0;
+      }
+      chunks[chunks.length - 1]!.push(c);
+      bytes += b;
     }
-    slot.port.post({ type: 'job', job: job.id, curves: copies, options: job.options, collect: job.run.onPairError !== undefined }, transfer);
-    slot.job = job.id;
+    let k = 0;
+    const step = () => {
+      if (job.finished || !slot.alive || this.#slots[slot.index] !== slot) return;
+      const copies = own ? chunks[k]!.map(checkedCurve) : chunks[k]!.map(copyCurve);
+      const transfer: Transfer[] = [];
+      for (const c of copies) {
+        transfer.push(c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer);
+        if (c.translations) transfer.push(c.translations.buffer as ArrayBuffer);
+      }
+      const more = ++k < chunks.length;
+      if (k === 1) slot.port.post({ type: 'job', job: job.id, curves: copies, options: job.options, collect: job.run.onPairError !== undefined, more }, transfer);
+      else slot.port.post({ type: 'curves', job: job.id, curves: copies, more }, transfer);
+      if (more) {
+        setTimeout(step, 0);
+        return;
+      }
+      slot.job = job.id;
+      this.#dispatch();
+      done?.();
+    };
+    step();
   }
 
   /** Terminates the workers; a running computation is rejected. Idempotent. */

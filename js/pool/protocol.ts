@@ -10,7 +10,9 @@ import type { PairError } from '../results.js';
 
 export type ToWorker =
   | { type: 'init'; wasmModule: CompiledWasm }
-  | { type: 'job'; job: number; curves: Curve[]; options: AlignOptions; collect: boolean }
+  /** `more`: further curves follow in 'curves' messages; the last one has `more` false. */
+  | { type: 'job'; job: number; curves: Curve[]; options: AlignOptions; collect: boolean; more: boolean }
+  | { type: 'curves'; job: number; curves: Curve[]; more: boolean }
   | { type: 'block'; job: number; block: number; pairs: Int32Array }
   | { type: 'end'; job: number }
   /** Test hook: the worker throws an uncaught error (Node: the worker dies; browsers: onerror). */

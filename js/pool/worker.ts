@@ -6,6 +6,7 @@
 import { LieshapeError } from '../errors.js';
 import { type CurveSet, type Lieshape, createLieshape } from '../lieshape.js';
 import { isNode } from '../loader.js';
+import type { Curve } from '../curve.js';
 import type { AlignOptions } from '../options.js';
 import type { RawError } from '../raw.js';
 import type { FromWorker, ToWorker } from './protocol.js';
@@ -38,6 +39,7 @@ function mustRecycle(e: unknown): boolean {
 function serve(post: Post): (m: ToWorker) => void {
   let lieshape: Promise<Lieshape> | undefined;
   const jobs = new Map<number, { set: CurveSet | null; error: RawError | null; options: AlignOptions; collect: boolean }>();
+  const incoming = new Map<number, { curves: Curve[]; options: AlignOptions; collect: boolean }>();
   // Messages are handled strictly in order (an init's instantiation is awaited by later messages).
   let queue: Promise<void> = Promise.resolve();
   const handle = async (m: ToWorker): Promise<void> => {
@@ -51,12 +53,20 @@ function serve(post: Post): (m: ToWorker) => void {
           post({ type: 'initError', error: toRawError(e) });
         }
         return;
-      case 'job': {
+      case 'job':
+      case 'curves': {
+        // The curves arrive in chunks; the set is built from all of them.
+        if (m.type === 'job') incoming.set(m.job, { curves: [], options: m.options, collect: m.collect });
+        const pending = incoming.get(m.job);
+        if (!pending) return;
+        pending.curves.push(...m.curves);
+        if (m.more) return;
+        incoming.delete(m.job);
         const ls = await lieshape!;
         try {
-          jobs.set(m.job, { set: ls.curveSet(m.curves), error: null, options: m.options, collect: m.collect });
+          jobs.set(m.job, { set: ls.curveSet(pending.curves), error: null, options: pending.options, collect: pending.collect });
         } catch (e) {
-          jobs.set(m.job, { set: null, error: toRawError(e), options: m.options, collect: m.collect });
+          jobs.set(m.job, { set: null, error: toRawError(e), options: pending.options, collect: pending.collect });
         }
         return;
       }
@@ -87,6 +97,7 @@ function serve(post: Post): (m: ToWorker) => void {
         }, 0);
         return;
       case 'end':
+        incoming.delete(m.job);
         jobs.get(m.job)?.set?.dispose();
         jobs.delete(m.job);
         return;

@@ -142,6 +142,17 @@ describe('DistancePool', () => {
     }
   });
 
+  it('sends large curve sets in chunks (one task each) and still returns the exact matrix', async () => {
+    // 3 curves of 8,000 samples x 3 factors (1.7 MB each) plus small ones: more than one 4 MiB chunk.
+    const set = [...[1, 2, 3].map((s) => smoothSo3Curve(ls, 8000, 3, s)), ...curves.slice(0, 2)];
+    const p = await createDistancePool({ size: 2 });
+    try {
+      expectIdentical(await p.distanceMatrix(set, OPTIONS, { blockSize: 1 }), ls.distanceMatrix(set, OPTIONS));
+    } finally {
+      await p.dispose();
+    }
+  }, 120_000);
+
   it('replaces a worker that dies mid-computation: the run rejects naming it, the pool computes again', async () => {
     const p = await createDistancePool({ size: 2 });
     try {
