@@ -41,9 +41,9 @@ struct MultiresOptions {
   /// Band half-width in columns around the projected path (>= 1).
   int radius = 16;
   /// Coarsening stops when both segment counts are at most this (>= 2). 256 (one exact solve of
-  /// at most 256 x 256 segments, about 2 % of a 2,000-frame pair's time) was chosen over 64 and
-  /// 128 on the pairs of subject 16's clips only, then measured on the other 459 pairs
-  /// (bench/multires_accuracy.cpp, docs/benchmarks.md).
+  /// at most 256 x 256 segments; 5 % more CPU than 64 over the 595 whole-clip pairs) was chosen
+  /// over 64 and 128 on the pairs of subject 16's clips only, then measured on the other 459
+  /// pairs (bench/multires_accuracy.cpp, docs/benchmarks.md).
   int coarsest = 256;
   /// Pairs whose segment counts are both at most this are solved exactly.
   int exact_below = 256;
