@@ -197,8 +197,7 @@ export class DistancePool {
         }
         const job = this.#job;
         fresh.port.keepAlive(job !== null && !job.finished);
-        if (job && !job.finished) this.#sendJob(fresh, job);
-        this.#dispatch();
+        if (job && !job.finished) this.#sendJob(fresh, job); // it dispatches once the curves are sent
       },
       (e: unknown) => {
         this.#starting.delete(started);

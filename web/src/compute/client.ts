@@ -71,15 +71,18 @@ class Channel {
     old.onmessage = null;
     old.onerror = null;
     old.terminate();
+    const giveUp = ++this.restarts > MAX_RESTARTS;
     const error = new ComputeError({
       kind: 'WorkerError',
-      message: `compute worker ${this.index + 1} stopped (${reason}); it was restarted and its motions reloaded: run it again`,
+      message: giveUp
+        ? `compute worker ${this.index + 1} keeps failing (${reason}); reload the page`
+        : `compute worker ${this.index + 1} stopped (${reason}); it was restarted and its motions reloaded: run it again`,
     });
     for (const p of this.pending.values()) p.reject(error);
     this.pending.clear();
     this.busy = 0;
-    if (++this.restarts > MAX_RESTARTS) {
-      this.failed = new ComputeError({ kind: 'WorkerError', message: `compute worker ${this.index + 1} keeps failing (${reason}); reload the page` });
+    if (giveUp) {
+      this.failed = error;
       return;
     }
     this.#start();
