@@ -10,6 +10,10 @@
 
 #include "core/error.hpp"
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__EMSCRIPTEN__)
+#include <immintrin.h>
+#endif
+
 namespace lieshape::align {
 
 namespace {
@@ -47,7 +51,23 @@ void step_energies(double* __restrict e, const StepEnergyArgs& a) {
       const double w = a.lengths[0];
       for (int t = 0; t < len; ++t) e[t] = 0.0 + w * g[t];
     }
-    for (int c = 1; c < a.cells; ++c) {
+    // Up to four cells per pass, summed in cell order as one at a time would.
+    int c = 1;
+    for (; c + 3 < a.cells; c += 4) {
+      const double* __restrict g0 = a.gram[c];
+      const double* __restrict g1 = a.gram[c + 1];
+      const double* __restrict g2 = a.gram[c + 2];
+      const double* __restrict g3 = a.gram[c + 3];
+      const double w0 = a.lengths[c], w1 = a.lengths[c + 1], w2 = a.lengths[c + 2], w3 = a.lengths[c + 3];
+      for (int t = 0; t < len; ++t) e[t] = (((e[t] + w0 * g0[t]) + w1 * g1[t]) + w2 * g2[t]) + w3 * g3[t];
+    }
+    for (; c + 1 < a.cells; c += 2) {
+      const double* __restrict g0 = a.gram[c];
+      const double* __restrict g1 = a.gram[c + 1];
+      const double w0 = a.lengths[c], w1 = a.lengths[c + 1];
+      for (int t = 0; t < len; ++t) e[t] = (e[t] + w0 * g0[t]) + w1 * g1[t];
+    }
+    if (c < a.cells) {
       const double* __restrict g = a.gram[c];
       const double w = a.lengths[c];
       for (int t = 0; t < len; ++t) e[t] += w * g[t];
@@ -71,6 +91,46 @@ void step_energies(double* __restrict e, const StepEnergyArgs& a) {
     }
   }
 }
+
+// The relaxation (3.29) of one step into row i: a = min(a, a_prev + e), with the step index kept
+// as a double in `best` (exact) and narrowed once per row. Ties keep the earlier step.
+void relax_portable(double* __restrict a, double* __restrict best, const double* __restrict a_prev,
+                    const double* __restrict e, int len, double step) {
+  for (int t = 0; t < len; ++t) {
+    const double cand = a_prev[t] + e[t], old = a[t], old_best = best[t];
+    const bool better = cand < old;
+    a[t] = better ? cand : old;
+    best[t] = better ? step : old_best;
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__EMSCRIPTEN__)
+// The same with unconditional blends: GCC vectorises the portable loop with masked stores, which
+// are slow on AMD (a quarter of W1's time).
+__attribute__((target("avx2"))) void relax_avx2(double* __restrict a, double* __restrict best,
+                                                const double* __restrict a_prev, const double* __restrict e,
+                                                int len, double step) {
+  const __m256d s = _mm256_set1_pd(step);
+  int t = 0;
+  for (; t + 4 <= len; t += 4) {
+    const __m256d cand = _mm256_add_pd(_mm256_loadu_pd(a_prev + t), _mm256_loadu_pd(e + t));
+    const __m256d old = _mm256_loadu_pd(a + t);
+    const __m256d better = _mm256_cmp_pd(cand, old, _CMP_LT_OQ);
+    _mm256_storeu_pd(a + t, _mm256_blendv_pd(old, cand, better));
+    _mm256_storeu_pd(best + t, _mm256_blendv_pd(_mm256_loadu_pd(best + t), s, better));
+  }
+  relax_portable(a + t, best + t, a_prev + t, e + t, len - t, step);
+}
+
+void relax(double* a, double* best, const double* a_prev, const double* e, int len, double step) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  (avx2 ? relax_avx2 : relax_portable)(a, best, a_prev, e, len, step);
+}
+#else
+void relax(double* a, double* best, const double* a_prev, const double* e, int len, double step) {
+  relax_portable(a, best, a_prev, e, len, step);
+}
+#endif
 
 bool uses_wide_parents(size_t steps) { return steps >= std::numeric_limits<std::uint16_t>::max(); }
 
@@ -112,7 +172,7 @@ struct BandedRecursion {
   Widths widths;
   std::vector<size_t> offset;   // parent offset of row i
   std::vector<Parent> parent;   // step index per band node; kNone at unreachable nodes
-  std::vector<double> a_ring, g_ring, energy;
+  std::vector<double> a_ring, g_ring, energy, best;
   std::vector<int> g_lo;        // gram column origin per ring slot
   std::vector<const double*> cell_rows;
   std::vector<double> cell_lengths;
@@ -133,6 +193,7 @@ struct BandedRecursion {
     g_ring.assign(static_cast<size_t>(ring) * static_cast<size_t>(std::max(1, widths.gram)), 0.0);
     g_lo.assign(static_cast<size_t>(ring), 0);
     energy.assign(static_cast<size_t>(widths.a), 0.0);
+    best.assign(static_cast<size_t>(widths.a), 0.0);
     size_t max_cells = 0;
     for (const DpStep& st : steps) max_cells = std::max(max_cells, st.cells.size());
     cell_rows.assign(max_cells, nullptr);
@@ -184,7 +245,8 @@ struct BandedRecursion {
       const int lo_i = band.lo[static_cast<size_t>(i)], hi_i = band.hi[static_cast<size_t>(i)];
       double* Ai = a_row(i) - lo_i;
       std::fill(Ai + lo_i, Ai + hi_i + 1, kInf);
-      Parent* Pi = parent.data() + offset[static_cast<size_t>(i)] - lo_i;
+      double* Bi = best.data() - lo_i;
+      std::fill(Bi + lo_i, Bi + hi_i + 1, static_cast<double>(kNone));
       for (size_t si = 0; si < steps.size(); ++si) {
         const DpStep& st = steps[si];
         const int k = i - st.di;
@@ -229,16 +291,10 @@ struct BandedRecursion {
         args.di = st.di;
         args.l0 = jlo - st.dj;
         step_energies(e + jlo, args);
-        // The relaxation (3.29); ties keep the earlier step.
-        const Parent step_index = static_cast<Parent>(si);
-        const double* Akl = Ak - st.dj;
-        for (int j = jlo; j <= jhi; ++j) {
-          const double cand = Akl[j] + e[j];
-          const bool better = cand < Ai[j];
-          Ai[j] = better ? cand : Ai[j];
-          Pi[j] = better ? step_index : Pi[j];
-        }
+        relax(Ai + jlo, Bi + jlo, Ak - st.dj + jlo, e + jlo, len, static_cast<double>(si));
       }
+      Parent* Pi = parent.data() + offset[static_cast<size_t>(i)] - lo_i;
+      for (int j = lo_i; j <= hi_i; ++j) Pi[j] = static_cast<Parent>(Bi[j]);
     }
   }
 
