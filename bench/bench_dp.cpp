@@ -45,6 +45,22 @@ void BM_AlignDp(benchmark::State& state) {
   state.SetLabel(std::string(thesis ? "thesis preset" : "squared L2") + ", SO(3)^23");
 }
 
+// Issue 10 item 4: the thesis preset on unequal lengths against the same preset on equal lengths
+// (the resolution policy resamples the shorter curve to the longer one's count, so both run the
+// uniform recursion). Compare the two rows' times: the goal is a ratio <= 2.
+void BM_ThesisPresetLengths(benchmark::State& state) {
+  const int n1 = static_cast<int>(state.range(0)), n2 = static_cast<int>(state.range(1));
+  std::mt19937_64 rng(316);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 23};
+  const curve::DiscreteCurve a = smooth_random_curve(rng, g, n1), b = smooth_random_curve(rng, g, n2);
+  align::AlignmentOptions opt;
+  opt.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 1e-6, lie::AlgebraMetric::frobenius()};
+  opt.dp = {10, align::DpEnergy::SumOfNorms, 1e-9, true};
+  opt.exact = true;
+  for (auto _ : state) benchmark::DoNotOptimize(align::align_dp(a, b, opt).distance);
+  state.SetLabel(n1 == n2 ? "thesis preset, equal lengths" : "thesis preset, unequal lengths");
+}
+
 void BM_SolveDpOnly(benchmark::State& state) {
   const int samples = static_cast<int>(state.range(0));
   const int depth = static_cast<int>(state.range(1));
@@ -62,6 +78,7 @@ BENCHMARK(BM_AlignDp)
     ->Args({131, 1, 1})->Args({131, 4, 1})->Args({131, 10, 1})
     ->Args({500, 10, 0})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThesisPresetLengths)->ArgNames({"n1", "n2"})->Args({316, 484})->Args({484, 484})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolveDpOnly)->ArgNames({"samples", "depth"})->Args({131, 10})->Args({500, 10})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

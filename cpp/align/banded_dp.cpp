@@ -176,6 +176,8 @@ struct BandedRecursion {
   std::vector<int> g_lo;        // gram column origin per ring slot
   std::vector<const double*> cell_rows;
   std::vector<double> cell_lengths;
+  std::vector<double> step_c;             // per step: c = sqrt(phi') of (3.26)
+  std::vector<const double*> row_gram;    // per row i: Gram row i - d at index d = 1..depth
   VectorXd norm1, norm2, prefix1, prefix2;
   static constexpr Parent kNone = std::numeric_limits<Parent>::max();
 
@@ -198,6 +200,10 @@ struct BandedRecursion {
     for (const DpStep& st : steps) max_cells = std::max(max_cells, st.cells.size());
     cell_rows.assign(max_cells, nullptr);
     cell_lengths.assign(max_cells, 0.0);
+    row_gram.assign(static_cast<size_t>(depth) + 1, nullptr);
+    step_c.resize(steps.size());
+    for (size_t si = 0; si < steps.size(); ++si)
+      step_c[si] = std::sqrt((steps[si].dj * (1.0 / n2)) / (steps[si].di * (1.0 / n1)));
     norm1 = q1.rowwise().squaredNorm();
     norm2 = q2.rowwise().squaredNorm();
     prefix1 = VectorXd::Zero(n1 + 1);
@@ -247,6 +253,7 @@ struct BandedRecursion {
       std::fill(Ai + lo_i, Ai + hi_i + 1, kInf);
       double* Bi = best.data() - lo_i;
       std::fill(Bi + lo_i, Bi + hi_i + 1, static_cast<double>(kNone));
+      for (int d = 1; d <= std::min(depth, i); ++d) row_gram[static_cast<size_t>(d)] = g_row(i - d);
       for (size_t si = 0; si < steps.size(); ++si) {
         const DpStep& st = steps[si];
         const int k = i - st.di;
@@ -257,7 +264,7 @@ struct BandedRecursion {
         const int len = jhi - jlo + 1;
         const double* Ak = a_row(k) - lo_k;
         double* e = energy.data() - jlo;  // e[j], j in [jlo, jhi]
-        const double c = std::sqrt((st.dj * h2) / (st.di * h1));
+        const double c = step_c[si];
         const double s1 = prefix1[i] - prefix1[k];
         // Psi (3.28) as alpha(l) + beta r, r = m - k = 1..di.
         const double ratio = static_cast<double>(st.dj) / st.di;
@@ -273,7 +280,7 @@ struct BandedRecursion {
           args.cells = static_cast<int>(st.cells.size());
           for (size_t ci = 0; ci < st.cells.size(); ++ci) {
             const CellCrossing& cell = st.cells[ci];
-            cell_rows[ci] = g_row(k + cell.da) + cell.db - st.dj + jlo;
+            cell_rows[ci] = row_gram[static_cast<size_t>(st.di - cell.da)] + cell.db - st.dj + jlo;
             cell_lengths[ci] = cell.length;
           }
         }
