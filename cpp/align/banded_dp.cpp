@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -167,12 +168,13 @@ struct BandedRecursion {
   const RowMatrix& q2;
   const DpOptions& opt;
   const std::vector<DpStep>& steps;
-  const DpBand& band;
+  DpBand band;
+  bool all_rows;                // A of every band node (resumable), else a ring of depth + 1 rows
   int n1, n2, depth, ring;
   Widths widths;
-  std::vector<size_t> offset;   // parent offset of row i
+  std::vector<size_t> offset;   // node offset of row i (parents, and A when all_rows)
   std::vector<Parent> parent;   // step index per band node; kNone at unreachable nodes
-  std::vector<double> a_ring, g_ring, energy, best;
+  std::vector<double> a_store, g_ring, energy, best;
   std::vector<int> g_lo;        // gram column origin per ring slot
   std::vector<const double*> cell_rows;
   std::vector<double> cell_lengths;
@@ -182,22 +184,12 @@ struct BandedRecursion {
   static constexpr Parent kNone = std::numeric_limits<Parent>::max();
 
   BandedRecursion(const RowMatrix& a, const RowMatrix& b, const DpOptions& o, const std::vector<DpStep>& st,
-                  const DpBand& bd)
-      : q1(a), q2(b), opt(o), steps(st), band(bd), n1(static_cast<int>(a.rows())), n2(static_cast<int>(b.rows())),
-        depth(o.depth), ring(o.depth + 1), widths(band_widths(bd, n2, o.depth)) {
-    offset.resize(static_cast<size_t>(n1) + 2);
-    offset[0] = 0;
-    for (int i = 0; i <= n1; ++i)
-      offset[static_cast<size_t>(i) + 1] =
-          offset[static_cast<size_t>(i)] + static_cast<size_t>(band.hi[static_cast<size_t>(i)] - band.lo[static_cast<size_t>(i)] + 1);
-    parent.assign(offset.back(), kNone);
-    a_ring.assign(static_cast<size_t>(ring) * static_cast<size_t>(widths.a), kInf);
-    g_ring.assign(static_cast<size_t>(ring) * static_cast<size_t>(std::max(1, widths.gram)), 0.0);
-    g_lo.assign(static_cast<size_t>(ring), 0);
-    energy.assign(static_cast<size_t>(widths.a), 0.0);
-    best.assign(static_cast<size_t>(widths.a), 0.0);
+                  bool keep_all_rows)
+      : q1(a), q2(b), opt(o), steps(st), all_rows(keep_all_rows), n1(static_cast<int>(a.rows())),
+        n2(static_cast<int>(b.rows())), depth(o.depth), ring(o.depth + 1) {
+    offset.assign(static_cast<size_t>(n1) + 2, 0);
     size_t max_cells = 0;
-    for (const DpStep& st : steps) max_cells = std::max(max_cells, st.cells.size());
+    for (const DpStep& step : steps) max_cells = std::max(max_cells, step.cells.size());
     cell_rows.assign(max_cells, nullptr);
     cell_lengths.assign(max_cells, 0.0);
     row_gram.assign(static_cast<size_t>(depth) + 1, nullptr);
@@ -213,7 +205,28 @@ struct BandedRecursion {
     for (int r = 0; r < n2; ++r) prefix2[r + 1] = prefix2[r] + norm2[r] * h2;
   }
 
-  double* a_row(int i) { return &a_ring[static_cast<size_t>(i % ring) * static_cast<size_t>(widths.a)]; }
+  // Lays the tables out for `bd`. With all_rows, rows below `keep` (whose band rows are
+  // unchanged) keep their A and parents.
+  void layout(const DpBand& bd, int keep) {
+    band = bd;
+    widths = band_widths(band, n2, depth);
+    for (int i = keep; i <= n1; ++i)
+      offset[static_cast<size_t>(i) + 1] =
+          offset[static_cast<size_t>(i)] + static_cast<size_t>(band.hi[static_cast<size_t>(i)] - band.lo[static_cast<size_t>(i)] + 1);
+    parent.resize(offset.back());
+    if (all_rows) a_store.resize(offset.back());
+    else a_store.assign(static_cast<size_t>(ring) * static_cast<size_t>(widths.a), kInf);
+    g_ring.assign(static_cast<size_t>(ring) * static_cast<size_t>(std::max(1, widths.gram)), 0.0);
+    g_lo.assign(static_cast<size_t>(ring), 0);
+    energy.assign(static_cast<size_t>(widths.a), 0.0);
+    best.assign(static_cast<size_t>(widths.a), 0.0);
+  }
+
+  // Row i of A, index 0 at column band.lo[i].
+  double* a_row(int i) {
+    return all_rows ? &a_store[offset[static_cast<size_t>(i)]]
+                    : &a_store[static_cast<size_t>(i % ring) * static_cast<size_t>(widths.a)];
+  }
   // Gram row a, indexed by the absolute column b.
   const double* g_row(int a) const {
     const size_t slot = static_cast<size_t>(a % ring);
@@ -240,13 +253,20 @@ struct BandedRecursion {
     return ds * e2;
   }
 
-  void run() {
+  // Rows from..n1 of the recursion (rows below `from` must hold this band's values).
+  void run(int from) {
     const double h1 = 1.0 / n1, h2 = 1.0 / n2;
-    double* a0 = a_row(0);
-    std::fill(a0, a0 + widths.a, kInf);
-    a0[0] = 0.0;  // lo[0] = 0: node (0, 0)
-    compute_gram_row(0);
-    for (int i = 1; i <= n1; ++i) {
+    if (from == 0) {
+      double* a0 = a_row(0);
+      std::fill(a0, a0 + (band.hi[0] + 1), kInf);
+      a0[0] = 0.0;  // lo[0] = 0: node (0, 0)
+      std::fill(parent.begin(), parent.begin() + static_cast<std::ptrdiff_t>(offset[1]), kNone);
+      compute_gram_row(0);
+      from = 1;
+    } else {
+      for (int a = std::max(0, from - depth); a < std::min(from, n1); ++a) compute_gram_row(a);
+    }
+    for (int i = from; i <= n1; ++i) {
       if (i < n1) compute_gram_row(i);
       const int lo_i = band.lo[static_cast<size_t>(i)], hi_i = band.hi[static_cast<size_t>(i)];
       double* Ai = a_row(i) - lo_i;
@@ -352,13 +372,14 @@ void DpBand::validate(int n1, int n2) const {
   }
 }
 
-double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension) {
+double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension, bool all_rows) {
   const Widths w = band_widths(band, n2, depth);
   const double parent = uses_wide_parents(static_cast<size_t>(dp_step_count(depth))) ? 4.0 : 2.0;
   const double n1 = band.rows();
-  return band.nodes() * parent + (band.rows() + 2.0) * 8.0          // parents, offsets
-         + (depth + 1.0) * (w.a + std::max(1, w.gram)) * 8.0 + w.a * 8.0  // rings, energies
-         + 2.0 * (n1 + n2 + 2.0) * 8.0                              // norms, prefix sums
+  const double a = all_rows ? band.nodes() * 8.0 : (depth + 1.0) * w.a * 8.0;
+  return band.nodes() * parent + (band.rows() + 2.0) * 8.0           // parents, offsets
+         + a + (depth + 1.0) * std::max(1, w.gram) * 8.0 + 2.0 * w.a * 8.0  // A, Gram ring, energies
+         + 2.0 * (n1 + n2 + 2.0) * 8.0                               // norms, prefix sums
          + 0.0 * static_cast<double>(dimension);
 }
 
@@ -374,24 +395,89 @@ std::string format_bytes(double bytes) {
   return buf;
 }
 
-BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
-                            const std::vector<DpStep>& steps, const DpBand& band, const std::string& what) {
-  const int n1 = static_cast<int>(q1.rows()), n2 = static_cast<int>(q2.rows());
-  band.validate(n1, n2);
-  const double bytes = dp_table_bytes(band, n2, options.depth, q1.cols());
+namespace {
+void check_table_bytes(const DpBand& band, int n2, const DpOptions& options, long dimension, bool all_rows,
+                       const std::string& what) {
+  const double bytes = dp_table_bytes(band, n2, options.depth, dimension, all_rows);
   if (bytes > options.max_table_bytes)
     throw ResourceLimit("DP " + what + " needs " + format_bytes(bytes) + " of tables (" +
                         std::to_string(static_cast<long long>(band.nodes())) + " nodes), above the limit of " +
                         format_bytes(options.max_table_bytes) +
                         "; use the multi-resolution DP (not --exact) or fewer samples");
+}
+}  // namespace
+
+BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
+                            const std::vector<DpStep>& steps, const DpBand& band, const std::string& what) {
+  const int n1 = static_cast<int>(q1.rows()), n2 = static_cast<int>(q2.rows());
+  band.validate(n1, n2);
+  check_table_bytes(band, n2, options, q1.cols(), false, what);
   if (uses_wide_parents(steps.size())) {
-    BandedRecursion<std::int32_t> rec(q1, q2, options, steps, band);
-    rec.run();
+    BandedRecursion<std::int32_t> rec(q1, q2, options, steps, false);
+    rec.layout(band, 0);
+    rec.run(0);
     return rec.finish(what);
   }
-  BandedRecursion<std::uint16_t> rec(q1, q2, options, steps, band);
-  rec.run();
+  BandedRecursion<std::uint16_t> rec(q1, q2, options, steps, false);
+  rec.layout(band, 0);
+  rec.run(0);
   return rec.finish(what);
 }
+
+struct BandedResolver::Impl {
+  std::unique_ptr<BandedRecursion<std::uint16_t>> narrow;
+  std::unique_ptr<BandedRecursion<std::int32_t>> wide;
+  const RowMatrix& q1;
+  const RowMatrix& q2;
+  const DpOptions& options;
+  const std::vector<DpStep>& steps;
+  std::string what;
+  bool solved = false;
+  int from = 0;
+
+  template <class Rec>
+  BandedSolution solve(Rec& rec, const DpBand& band) {
+    // The first row whose band differs: rows below it keep their values.
+    int keep = 0;
+    if (solved) {
+      const int n1 = rec.n1;
+      while (keep <= n1 && rec.band.lo[static_cast<size_t>(keep)] == band.lo[static_cast<size_t>(keep)] &&
+             rec.band.hi[static_cast<size_t>(keep)] == band.hi[static_cast<size_t>(keep)])
+        ++keep;
+      keep = std::min(keep, n1);  // an unchanged band still re-reads row n1
+    }
+    rec.layout(band, keep);
+    rec.run(keep);
+    solved = true;
+    from = keep;
+    return rec.finish(what);
+  }
+};
+
+BandedResolver::BandedResolver(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
+                               const std::vector<DpStep>& steps, std::string what)
+    : impl_(new Impl{nullptr, nullptr, q1, q2, options, steps, std::move(what)}) {
+  if (uses_wide_parents(steps.size()))
+    impl_->wide = std::make_unique<BandedRecursion<std::int32_t>>(q1, q2, options, steps, true);
+  else
+    impl_->narrow = std::make_unique<BandedRecursion<std::uint16_t>>(q1, q2, options, steps, true);
+}
+
+BandedResolver::~BandedResolver() = default;
+
+BandedSolution BandedResolver::solve(const DpBand& band) {
+  const int n1 = static_cast<int>(impl_->q1.rows());
+  const int n2 = impl_->narrow ? impl_->narrow->n2 : impl_->wide->n2;
+  band.validate(n1, n2);
+  if (dp_table_bytes(band, n2, impl_->options.depth, impl_->q1.cols(), true) > impl_->options.max_table_bytes) {
+    // Too large to keep A at every node: a full solve with rolling rows (which checks its own limit).
+    impl_->solved = false;
+    impl_->from = 0;
+    return solve_banded(impl_->q1, impl_->q2, impl_->options, impl_->steps, band, impl_->what);
+  }
+  return impl_->narrow ? impl_->solve(*impl_->narrow, band) : impl_->solve(*impl_->wide, band);
+}
+
+int BandedResolver::resumed_from() const { return impl_->from; }
 
 }  // namespace lieshape::align

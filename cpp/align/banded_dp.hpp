@@ -15,6 +15,8 @@
 /// solve_banded checks it against DpOptions::max_table_bytes before allocating anything.
 #include <array>
 #include <cstddef>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "align/dp_neighbourhood.hpp"
@@ -36,8 +38,9 @@ struct DpBand {
   void validate(int n1, int n2) const;
 };
 
-/// Bytes solve_banded allocates for `band` at `depth` with d-dimensional SRVTs.
-double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension);
+/// Bytes solve_banded allocates for `band` at `depth` with d-dimensional SRVTs (with
+/// `all_rows`: what BandedResolver allocates, which keeps A at every node).
+double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension, bool all_rows = false);
 
 /// Human-readable size ("1.5 GiB").
 std::string format_bytes(double bytes);
@@ -54,5 +57,30 @@ struct BandedSolution {
 /// inputs in messages.
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
                             const std::vector<DpStep>& steps, const DpBand& band, const std::string& what);
+
+/// solve_banded for a sequence of bands on the same inputs (the multi-resolution DP's widening
+/// re-solves). It keeps A at every band node (8 more bytes per node), so a solve recomputes only
+/// the rows from the first row whose band differs from the previous solve's: A at row i depends
+/// only on rows < i and on the band up to row i. A band whose kept tables would exceed
+/// options.max_table_bytes is solved in full with rolling rows instead, as solve_banded (so the
+/// resolver never refuses what solve_banded accepts). Each result equals solve_banded's on the
+/// same band, bit for bit (tested). q1, q2, options and steps must outlive the resolver.
+class BandedResolver {
+ public:
+  BandedResolver(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
+                 const std::vector<DpStep>& steps, std::string what);
+  ~BandedResolver();
+  BandedResolver(const BandedResolver&) = delete;
+  BandedResolver& operator=(const BandedResolver&) = delete;
+
+  /// As solve_banded (same checks and limit).
+  BandedSolution solve(const DpBand& band);
+  /// The first row the last solve recomputed (0 for the first solve).
+  int resumed_from() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace lieshape::align

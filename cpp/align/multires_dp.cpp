@@ -162,11 +162,16 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
       const PathExtent extent = project_path(path, c1, c2, f1, f2);
       std::vector<int> radius(static_cast<size_t>(f1) + 1, mr.radius);
       BandedSolution best;
+      BandedResolver resolver(fa, fb, options, steps, what);
       for (int round = 0;; ++round) {
         const DpBand band = make_band(extent, radius, f1, f2);
-        g_stats.peak_table_bytes = std::max(g_stats.peak_table_bytes, dp_table_bytes(band, f2, options.depth, fa.cols()));
+        const double kept = dp_table_bytes(band, f2, options.depth, fa.cols(), true);
+        g_stats.peak_table_bytes = std::max(g_stats.peak_table_bytes, kept <= options.max_table_bytes
+                                                                          ? kept
+                                                                          : dp_table_bytes(band, f2, options.depth, fa.cols()));
         if (L == 0) g_stats.finest_nodes = band.nodes();
-        best = solve_banded(fa, fb, options, steps, band, what);
+        best = resolver.solve(band);
+        if (round > 0) g_stats.resolved_rows += f1 + 1 - resolver.resumed_from();
         std::vector<int> touch;
         if (best.path.empty()) {
           // No path inside the band (cannot happen for radius >= depth; be safe): widen everywhere.

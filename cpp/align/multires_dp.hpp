@@ -15,7 +15,8 @@
 ///  4. Band widening: if a node of the banded optimum lies within `margin` columns of a band
 ///     edge that is not the grid's own boundary (the band constrained the path there), the
 ///     radius of the rows around it is doubled and the level is solved again, up to
-///     `max_widenings` times.
+///     `max_widenings` times. A re-solve recomputes only the rows from the first row whose band
+///     changed (BandedResolver); the result is that of a full solve on the widened band.
 ///  Pairs with both counts <= `exact_below` are solved by the exact DP (the 130-frame windows
 ///  of the thesis's study are, so their results are unchanged).
 ///
@@ -32,7 +33,8 @@
 ///    sum-of-norms energy the distance can differ by up to 7e-2 while the objective is within
 ///    3e-3: that energy's optimum is flat, and d_S* is not its objective.)
 ///  - Cost: levels sum to < 2x the finest; the finest costs about N (2 radius + slope) |steps|
-///    depth operations; memory is dp_table_bytes of the band (uint16 per node + rolling rows).
+///    depth operations; memory is dp_table_bytes(..., all_rows) of the band (uint16 parent + double A per node;
+///    rolling rows of A where that exceeds the limit, BandedResolver).
 #include "align/elastic_dp.hpp"
 
 namespace lieshape::align {
@@ -65,6 +67,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
 struct MultiresStats {
   int levels = 0;          ///< pyramid levels used (1 = solved exactly)
   int widenings = 0;       ///< band-widening re-solves over all levels
+  double resolved_rows = 0;  ///< rows those re-solves recomputed (they resume at the first changed row)
   double finest_nodes = 0; ///< band nodes at level 0
   double peak_table_bytes = 0;
 };

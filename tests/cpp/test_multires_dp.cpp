@@ -134,6 +134,64 @@ TEST(BandedDp, ExactInsideABandHoldingTheOptimum) {
   }
 }
 
+// The widening re-solves: each BandedResolver solve equals a fresh solve_banded on the same band,
+// bit for bit, and recomputes only the rows from the first changed one.
+TEST(BandedDp, ResolverEqualsAFreshSolveAndResumesAtTheFirstChangedRow) {
+  std::mt19937_64 rng(17);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 2};
+  const int n1 = 160, n2 = 120;
+  const srvt::Srvt q1 = srvt::srvt(testutil::random_curve(rng, g, n1 + 1));
+  const srvt::Srvt q2 = srvt::srvt(testutil::random_curve(rng, g, n2 + 1));
+  // A band of +-r(i) columns around the diagonal j = i n2 / n1, made monotone.
+  const auto band_of = [&](const std::vector<int>& r) {
+    DpBand b;
+    for (int i = 0; i <= n1; ++i) {
+      const int c = i * n2 / n1;
+      b.lo.push_back(std::clamp(c - r[static_cast<size_t>(i)], 0, n2));
+      b.hi.push_back(std::clamp(c + r[static_cast<size_t>(i)], 0, n2));
+    }
+    b.lo[0] = 0;
+    b.hi[static_cast<size_t>(n1)] = n2;
+    for (int i = n1; i-- > 0;) b.lo[static_cast<size_t>(i)] = std::min(b.lo[static_cast<size_t>(i)], b.lo[static_cast<size_t>(i) + 1]);
+    for (int i = 1; i <= n1; ++i) b.hi[static_cast<size_t>(i)] = std::max(b.hi[static_cast<size_t>(i)], b.hi[static_cast<size_t>(i) - 1]);
+    return b;
+  };
+  const auto first_changed = [&](const DpBand& a, const DpBand& b) {
+    int i = 0;
+    while (i <= n1 && a.lo[static_cast<size_t>(i)] == b.lo[static_cast<size_t>(i)] && a.hi[static_cast<size_t>(i)] == b.hi[static_cast<size_t>(i)]) ++i;
+    return std::min(i, n1);
+  };
+  for (bool quirks : {false, true}) {
+    SCOPED_TRACE(quirks ? "thesis quirks, lambda" : "squared");
+    const DpOptions o = quirks ? DpOptions{5, DpEnergy::SumOfNorms, 1e-3, true} : DpOptions{5, DpEnergy::SquaredL2, 0.0, false};
+    const std::vector<DpStep> steps = dp_steps(o.depth);
+    BandedResolver resolver(q1.q, q2.q, o, steps, "test");
+    std::vector<int> r(static_cast<size_t>(n1) + 1, 1);
+    DpBand previous;
+    std::vector<std::pair<int, int>> widen = {{0, 0}, {120, 161}, {60, 90}, {5, 10}, {0, 161}};
+    for (size_t round = 0; round < widen.size(); ++round) {
+      for (int i = widen[round].first; i < widen[round].second; ++i) r[static_cast<size_t>(i)] *= 4;
+      const DpBand band = band_of(r);
+      const BandedSolution fresh = solve_banded(q1.q, q2.q, o, steps, band, "test");
+      const BandedSolution resumed = resolver.solve(band);
+      EXPECT_EQ(resumed.energy, fresh.energy) << "round " << round;
+      EXPECT_EQ(resumed.path, fresh.path) << "round " << round;
+      EXPECT_EQ(resolver.resumed_from(), round == 0 ? 0 : first_changed(previous, band)) << "round " << round;
+      if (round + 1 == widen.size()) EXPECT_TRUE(std::isfinite(fresh.energy));
+      previous = band;
+    }
+    // A limit that the kept rows exceed but rolling rows meet: full solves, same results.
+    DpOptions tight = o;
+    tight.max_table_bytes = dp_table_bytes(previous, n2, o.depth, q1.q.cols());
+    ASSERT_GT(dp_table_bytes(previous, n2, o.depth, q1.q.cols(), true), tight.max_table_bytes);
+    BandedResolver small(q1.q, q2.q, tight, steps, "test");
+    small.solve(band_of(std::vector<int>(static_cast<size_t>(n1) + 1, 4)));
+    const BandedSolution again = small.solve(previous);
+    EXPECT_EQ(small.resumed_from(), 0);
+    EXPECT_EQ(again.path, solve_banded(q1.q, q2.q, tight, steps, previous, "test").path);
+  }
+}
+
 TEST(ResolutionPolicy, CommonSampleCount) {
   const ResolutionPolicy p;
   EXPECT_EQ(common_samples({131}, {131}, p), 131);
