@@ -180,6 +180,7 @@ struct BandedRecursion {
   std::vector<double> cell_lengths;
   std::vector<double> step_c;             // per step: c = sqrt(phi') of (3.26)
   std::vector<const double*> row_gram;    // per row i: Gram row i - d at index d = 1..depth
+  const DpObserver* observer = nullptr;
   VectorXd norm1, norm2, prefix1, prefix2;
   static constexpr Parent kNone = std::numeric_limits<Parent>::max();
 
@@ -318,6 +319,7 @@ struct BandedRecursion {
         args.di = st.di;
         args.l0 = jlo - st.dj;
         step_energies(e + jlo, args);
+        if (observer) (*observer)(i, static_cast<int>(si), jlo, len, e + jlo, Ak - st.dj + jlo);
         relax(Ai + jlo, Bi + jlo, Ak - st.dj + jlo, e + jlo, len, static_cast<double>(si));
       }
       Parent* Pi = parent.data() + offset[static_cast<size_t>(i)] - lo_i;
@@ -408,17 +410,20 @@ void check_table_bytes(const DpBand& band, int n2, const DpOptions& options, lon
 }  // namespace
 
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
-                            const std::vector<DpStep>& steps, const DpBand& band, const std::string& what) {
+                            const std::vector<DpStep>& steps, const DpBand& band, const std::string& what,
+                            const DpObserver* observer) {
   const int n1 = static_cast<int>(q1.rows()), n2 = static_cast<int>(q2.rows());
   band.validate(n1, n2);
   check_table_bytes(band, n2, options, q1.cols(), false, what);
   if (uses_wide_parents(steps.size())) {
     BandedRecursion<std::int32_t> rec(q1, q2, options, steps, false);
+    rec.observer = observer;
     rec.layout(band, 0);
     rec.run(0);
     return rec.finish(what);
   }
   BandedRecursion<std::uint16_t> rec(q1, q2, options, steps, false);
+  rec.observer = observer;
   rec.layout(band, 0);
   rec.run(0);
   return rec.finish(what);

@@ -15,6 +15,7 @@
 /// solve_banded checks it against DpOptions::max_table_bytes before allocating anything.
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,8 +56,14 @@ struct BandedSolution {
 /// (before allocating) when dp_table_bytes exceeds options.max_table_bytes. When no path inside
 /// the band reaches (n1, n2) the solution has energy +inf and an empty path. `what` names the
 /// inputs in messages.
+/// Sees each relaxation (3.29) of solve_banded before it is applied: row i, the step's index into
+/// `steps`, nodes (i, jlo) .. (i, jlo + len - 1), their local energies (E or E^2 of 3.26, plus
+/// lambda Psi) and the predecessors' A(i - di, j - dj). For teaching (dp_trace.hpp).
+using DpObserver = std::function<void(int i, int step, int jlo, int len, const double* energy, const double* a_prev)>;
+
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
-                            const std::vector<DpStep>& steps, const DpBand& band, const std::string& what);
+                            const std::vector<DpStep>& steps, const DpBand& band, const std::string& what,
+                            const DpObserver* observer = nullptr);
 
 /// solve_banded for a sequence of bands on the same inputs (the multi-resolution DP's widening
 /// re-solves). It keeps A at every band node (8 more bytes per node), so a solve recomputes only

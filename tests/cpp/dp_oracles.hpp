@@ -52,9 +52,11 @@ OracleSolution run_naive_dp(int n1, int n2, int depth, Cost&& cost) {
   return sol;
 }
 
-inline OracleSolution brute_force_dp(const srvt::Srvt& q1, const srvt::Srvt& q2, const align::DpOptions& opt) {
+// The local energy of the step (k, l) -> (i, j) by integration over all breakpoints.
+inline double brute_force_edge(const srvt::Srvt& q1, const srvt::Srvt& q2, const align::DpOptions& opt, int k, int l,
+                               int i, int j) {
   const Eigen::VectorXd &s = q1.grid, &t = q2.grid;
-  auto cost = [&](int k, int l, int i, int j) {
+  {
     const double slope = (t[j] - t[l]) / (s[i] - s[k]);
     std::vector<double> cuts;
     for (int a = k; a <= i; ++a) cuts.push_back(s[a]);
@@ -74,7 +76,11 @@ inline OracleSolution brute_force_dp(const srvt::Srvt& q1, const srvt::Srvt& q2,
       psi += (phi - s[m]) * (phi - s[m]);
     }
     return e + opt.lambda * psi;
-  };
+  }
+}
+
+inline OracleSolution brute_force_dp(const srvt::Srvt& q1, const srvt::Srvt& q2, const align::DpOptions& opt) {
+  auto cost = [&](int k, int l, int i, int j) { return brute_force_edge(q1, q2, opt, k, l, i, j); };
   return run_naive_dp(static_cast<int>(q1.q.rows()), static_cast<int>(q2.q.rows()), opt.depth, cost);
 }
 

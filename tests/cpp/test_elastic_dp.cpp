@@ -3,11 +3,16 @@
 // thesis's quirks; plus alignment of a curve with a known reparameterisation of itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
+#include <set>
 #include <random>
 
 #include "align/dp_alignment.hpp"
 #include "align/dp_neighbourhood.hpp"
+#include "align/dp_trace.hpp"
 #include "align/elastic_dp.hpp"
 #include "core/error.hpp"
 #include "dp_oracles.hpp"
@@ -82,6 +87,70 @@ TEST(ElasticDp, MatchesBruteForce) {
               expect_same(solve_dp(q1, q2, opt), testutil::brute_force_dp(q1, q2, opt), what);
             }
     }
+  }
+}
+
+// The teaching trace: every node's candidates are N(i, j) of (3.30), their edges the local
+// energies (3.26) integrated independently, their totals A(k, l) + E, A(i, j) the minimum
+// (3.29), and A(N1, N2) and the path those of solve_dp, bit for bit.
+TEST(DpTrace, RecordsTheRecursionItself) {
+  std::mt19937_64 rng(53);
+  const ProductGroup g{GroupKind::SO3, 2};
+  const DiscreteCurve c1 = testutil::random_curve(rng, g, 10), c2 = testutil::random_curve(rng, g, 13);
+  const srvt::Srvt q1 = srvt::srvt(c1), q2 = srvt::srvt(c2);
+  for (auto energy : {DpEnergy::SquaredL2, DpEnergy::SumOfNorms})
+    for (int depth : {2, 3, 5})
+      for (double lambda : {0.0, 0.05}) {
+        const DpOptions opt{depth, energy, lambda, false};
+        SCOPED_TRACE("depth " + std::to_string(depth) + " lambda " + std::to_string(lambda));
+        const DpTrace t = trace_dp(q1, q2, opt);
+        const DpSolution sol = solve_dp(q1, q2, opt);
+        ASSERT_EQ(t.n1, 9);
+        ASSERT_EQ(t.n2, 12);
+        EXPECT_EQ(t.energy, sol.energy);
+        EXPECT_EQ(t.at(9, 12).value, sol.energy);
+        EXPECT_EQ(t.path, sol.path);
+        for (int i = 0; i <= 9; ++i)
+          for (int j = 0; j <= 12; ++j) {
+            const DpTraceNode& node = t.at(i, j);
+            std::set<std::array<int, 2>> expected, got;
+            for (int k = std::max(0, i - depth); k < i; ++k)
+              for (int l = std::max(0, j - depth); l < j; ++l)
+                if (std::gcd(i - k, j - l) == 1) expected.insert({k, l});
+            double best = std::numeric_limits<double>::infinity();
+            for (const DpCandidate& c : node.candidates) {
+              got.insert({c.k, c.l});
+              EXPECT_NEAR(c.edge, testutil::brute_force_edge(q1, q2, opt, c.k, c.l, i, j), 1e-12 * std::max(1.0, c.edge));
+              EXPECT_EQ(c.total, t.at(c.k, c.l).value + c.edge);
+              best = std::min(best, c.total);
+            }
+            EXPECT_EQ(got, expected) << "node " << i << "," << j;
+            EXPECT_EQ(node.candidates.size(), expected.size());
+            if (i > 0 && j > 0) {
+              EXPECT_EQ(node.value, best);
+              ASSERT_GE(node.chosen, 0);
+              EXPECT_EQ(node.candidates[static_cast<size_t>(node.chosen)].total, best);
+            }
+          }
+        EXPECT_EQ(t.at(0, 0).value, 0.0);
+        EXPECT_TRUE(std::isinf(t.at(0, 5).value));  // row 0 beyond (0, 0): every step has di >= 1
+        // Backtracking through `chosen` reads the path back.
+        std::vector<std::array<int, 2>> back{{9, 12}};
+        while (back.back() != std::array<int, 2>{0, 0}) {
+          const DpTraceNode& n = t.at(back.back()[0], back.back()[1]);
+          const DpCandidate& c = n.candidates[static_cast<size_t>(n.chosen)];
+          back.push_back({c.k, c.l});
+        }
+        std::reverse(back.begin(), back.end());
+        EXPECT_EQ(back, sol.path);
+      }
+  // Too large for a trace: named limit.
+  const srvt::Srvt big = srvt::srvt(testutil::random_curve(rng, g, 66));
+  try {
+    trace_dp(big, big, DpOptions{});
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 64 segments per curve, got 65 and 65"), std::string::npos) << e.what();
   }
 }
 
