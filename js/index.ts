@@ -20,7 +20,7 @@
  */
 export { createLieshape, init, Lieshape, CurveSet } from './lieshape.js';
 export type { CreateOptions } from './lieshape.js';
-export type { Alignment, GeodesicAlignment, Srvt, GroupElement, HeapStats, Matrix, PairError } from './results.js';
+export type { Alignment, DpTrace, GeodesicAlignment, Srvt, GroupElement, HeapStats, Matrix, PairError } from './results.js';
 export type { Curve, CurveLayout, GroupKind } from './curve.js';
 export { uniformGrid, normalizeGrid } from './curve.js';
 export type { AlignOptions, GeodesicAlignOptions, SrvtOptions, Energy, Normalization, PresetName } from './options.js';

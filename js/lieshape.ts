@@ -17,7 +17,7 @@ import {
 } from './options.js';
 import { symmetricMatrix, upperTrianglePairs } from './pairs.js';
 import type { RawCurveSet, RawModule } from './raw.js';
-import type { Alignment, GeodesicAlignment, GroupElement, HeapStats, Matrix, PairError, Srvt } from './results.js';
+import type { Alignment, DpTrace, GeodesicAlignment, GroupElement, HeapStats, Matrix, PairError, Srvt } from './results.js';
 import { instantiateRaw, type WasmSource } from './loader.js';
 import * as mocap from './mocap.js';
 import * as signature from './signature.js';
@@ -269,6 +269,17 @@ export class Lieshape {
   align(a: Curve, b: Curve, options?: AlignOptions): Alignment {
     const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
     return checked(this.raw, this.raw.alignDp(a, b, o));
+  }
+
+  /**
+   * The exact DP between a and b (each at its own samples, at most 65) recorded node by node:
+   * every node's candidates from (3.30) with their edge energies (3.26) and totals, the minimum
+   * (3.29) and the optimal path. For teaching; the numbers are the recursion's own. Takes the
+   * alignment options (`exact` and the resolution policy do not apply: no resampling is done).
+   */
+  traceDp(a: Curve, b: Curve, options?: AlignOptions): DpTrace {
+    const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
+    return checked(this.raw, this.raw.traceDp(a, b, o));
   }
 
   /**

@@ -6,7 +6,7 @@
  * @module
  */
 import type { RawCurve } from './curve.js';
-import type { Alignment, GeodesicAlignment, Matrix } from './results.js';
+import type { Alignment, DpTrace, GeodesicAlignment, Matrix } from './results.js';
 
 /** @internal */
 export interface RawError {
@@ -52,6 +52,7 @@ export interface RawModule {
   dP(a: RawCurve, b: RawCurve, options: object): number | undefined;
 
   alignDp(a: RawCurve, b: RawCurve, options: object): RawAlignment | undefined;
+  traceDp(a: RawCurve, b: RawCurve, options: object): DpTrace | undefined;
   alignGeodesic(g: RawCurve, h: RawCurve, options: object): GeodesicAlignment | undefined;
   geodesicCost(g: RawCurve, h: RawCurve, phi: Float64Array, rotationWeight: number): number | undefined;
 

@@ -33,6 +33,32 @@ export interface Alignment {
   aligned?: Curve;
 }
 
+/**
+ * The exact DP of a small pair recorded node by node ({@link Lieshape.traceDp}), for teaching.
+ * Nodes (i, j), 0 <= i <= n1, 0 <= j <= n2, are numbered n = i (n2 + 1) + j. Node n's candidates
+ * (k, l) from the neighbourhood N(i, j) of (3.30) are entries offsets[n] .. offsets[n + 1] - 1
+ * of `k`, `l`, `edge` and `total`, in the recursion's step order.
+ */
+export interface DpTrace {
+  n1: number;
+  n2: number;
+  /** A(n1, n2), equal to {@link Alignment.energy} of the exact DP at the same samples. */
+  energy: number;
+  /** The optimal path as interleaved (i0, j0, i1, j1, ...), from (0, 0) to (n1, n2). */
+  path: Int32Array;
+  /** A(i, j) per node (3.29); Infinity where no path reaches the node. */
+  value: Float64Array;
+  /** Per node, the index (from offsets[n]) of the minimising candidate (ties: the first); -1 without candidates. */
+  chosen: Int32Array;
+  offsets: Int32Array;
+  k: Int32Array;
+  l: Int32Array;
+  /** The step's local energy (3.26): E² for energy 'squared', E for 'sum-of-norms', plus λ Ψ (3.28). */
+  edge: Float64Array;
+  /** A(k, l) + edge; Infinity when (k, l) is unreachable. */
+  total: Float64Array;
+}
+
 /** The result of {@link Lieshape.alignGeodesic}: h(s_k) ~ g(phi(s_k)). */
 export interface GeodesicAlignment {
   /** C(phi) (3.44) at the returned phi. */

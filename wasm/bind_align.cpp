@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "align/dp_alignment.hpp"
+#include "align/dp_trace.hpp"
 #include "align/geodesic_lm_alignment.hpp"
 #include "binding_options.hpp"
 #include "binding_support.hpp"
@@ -34,6 +35,48 @@ val align_dp(val a, val b, val options) {
   out.set("solutionGrid1", to_float64_array(r.solution_grid1));
   out.set("solutionGrid2", to_float64_array(r.solution_grid2));
   if (bool_option(options, "aligned", false)) out.set("aligned", curve_to_js(r.aligned));
+  return out;
+}
+
+/// The exact DP of a small pair recorded node by node (align/dp_trace.hpp), for the teaching
+/// page's step-through: both curves are moved to start at the identity (2.15) and transformed at
+/// their own samples (3.8). Nodes are row-major over (n1 + 1) x (n2 + 1); node n's candidates are
+/// offsets[n] .. offsets[n + 1] - 1 of k, l, edge, total.
+/// -> {n1, n2, energy, path (i0, j0, ...), value, chosen, offsets, k, l, edge, total}
+val trace_dp(val a, val b, val options) {
+  const align::AlignmentOptions o = alignment_options_from_js(options);
+  const align::PreparedCurve p1 = align::prepare_curve(curve_from_js(a, "curve a"), o.srvt);
+  const align::PreparedCurve p2 = align::prepare_curve(curve_from_js(b, "curve b"), o.srvt);
+  const align::DpTrace t = align::trace_dp(p1.q, p2.q, o.dp);
+  std::vector<int> path, chosen, offsets{0}, ks, ls;
+  std::vector<double> value, edge, total;
+  for (const auto& node : t.path) {
+    path.push_back(node[0]);
+    path.push_back(node[1]);
+  }
+  for (const align::DpTraceNode& node : t.nodes) {
+    value.push_back(node.value);
+    chosen.push_back(node.chosen);
+    for (const align::DpCandidate& c : node.candidates) {
+      ks.push_back(c.k);
+      ls.push_back(c.l);
+      edge.push_back(c.edge);
+      total.push_back(c.total);
+    }
+    offsets.push_back(static_cast<int>(ks.size()));
+  }
+  val out = val::object();
+  out.set("n1", t.n1);
+  out.set("n2", t.n2);
+  out.set("energy", t.energy);
+  out.set("path", to_int32_array(path.data(), path.size()));
+  out.set("value", to_float64_array(value));
+  out.set("chosen", to_int32_array(chosen.data(), chosen.size()));
+  out.set("offsets", to_int32_array(offsets.data(), offsets.size()));
+  out.set("k", to_int32_array(ks.data(), ks.size()));
+  out.set("l", to_int32_array(ls.data(), ls.size()));
+  out.set("edge", to_float64_array(edge));
+  out.set("total", to_float64_array(total));
   return out;
 }
 
@@ -89,6 +132,7 @@ val geodesic_cost(val g, val h, val phi, double rotation_weight) {
 
 EMSCRIPTEN_BINDINGS(lieshape_align) {
   emscripten::function("alignDp", guarded<&align_dp>);
+  emscripten::function("traceDp", guarded<&trace_dp>);
   emscripten::function("alignGeodesic", guarded<&align_geodesic>);
   emscripten::function("geodesicCost", guarded<&geodesic_cost>);
 }

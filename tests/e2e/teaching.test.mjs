@@ -156,3 +156,76 @@ test('teaching page: chapter 3 experiments (Fig. 3.14-3.18) run live, equal the 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: the DP stepped through node by node shows the core’s own candidates, minimum and backtrack', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(new URL('teaching.html#steps-n=4&steps-m=2', app.url).href);
+  const steps = () => page.evaluate(() => ({ ...document.querySelector('#steps-section').parentElement.dataset }));
+  await page.waitForFunction(() => document.querySelector('#steps-section')?.parentElement?.dataset.stepsReady === 'true', null, { timeout: 120_000 });
+  assert.equal(await page.inputValue('#steps-n'), '4');
+  assert.equal(await page.inputValue('#steps-m'), '2');
+  // The library's trace of the same pair (c_1^eq o phi_2 against c_1^eq, 5 samples, depth 2).
+  const eq = ls.syntheticCurve('SO3', 1, 1, { samples: 5 });
+  const warped = ls.syntheticCurve('SO3', 1, 1, { samples: 5, warpSeed: 2 });
+  const t = ls.traceDp(warped, eq, { depth: 2, ...DP });
+  assert.equal(t.energy, ls.align(warped, eq, { depth: 2, ...DP }).energy);
+  const node = (i, j) => i * (t.n2 + 1) + j;
+  let s = await steps();
+  assert.equal(s.stepsNode, '1,1');
+  assert.equal(s.stepsShown, '0');
+  // Node (1, 1) has one candidate, (0, 0); node (1, 2) has (0, 1) (unreachable) and (0, 0).
+  await page.click('#steps-next');
+  s = await steps();
+  assert.equal(s.stepsShown, '1');
+  const edge = Number(await page.getAttribute('#steps-table tbody tr td:nth-child(4)', 'data-value'));
+  assert.equal(edge, t.edge[t.offsets[node(1, 1)]]);
+  assert.equal(Number(s.stepsRunningMin), t.value[node(1, 1)]);
+  await page.click('#steps-next');  // on to (1, 2), its first candidate
+  await page.click('#steps-next');
+  s = await steps();
+  assert.equal(s.stepsNode, '1,2');
+  const rows = await page.$$eval('#steps-table tbody tr', (r) => r.map((x) => [...x.querySelectorAll('td')].map((td) => td.textContent)));
+  assert.equal(rows.length, t.offsets[node(1, 2) + 1] - t.offsets[node(1, 2)]);
+  assert.ok(rows.some((r) => /unreachable/.test(r[2])), JSON.stringify(rows));
+  assert.equal(Number(s.stepsRunningMin), t.value[node(1, 2)]);
+  // Finish a node, step back, then fill the table: A(N, N) is the DP energy.
+  await page.click('#steps-node');
+  assert.equal((await steps()).stepsNode, '1,3');
+  await page.click('#steps-prev');
+  s = await steps();
+  assert.equal(s.stepsNode, '1,3');
+  assert.equal(Number(s.stepsShown), t.offsets[node(1, 3) + 1] - t.offsets[node(1, 3)] - 1);
+  await page.click('#steps-fill');
+  s = await steps();
+  assert.equal(s.stepsNode, 'done');
+  assert.equal(Number(s.stepsEnergy), t.energy);
+  assert.match(await page.textContent('#steps-status'), /Table full: A\(4, 4\) = /);
+  // Backtrack: one click per path step, then the button is disabled.
+  const pathSteps = t.path.length / 2 - 1;
+  for (let k = 0; k < pathSteps; ++k) await page.click('#steps-back');
+  assert.equal(Number((await steps()).stepsBack), pathSteps + 1);
+  assert.ok(await page.isDisabled('#steps-back'));
+  assert.match(await page.textContent('#steps-status'), new RegExp(`Backtrack done: the optimal path has ${pathSteps} steps`));
+  // Keyboard: the buttons work from the keyboard.
+  await page.focus('#steps-reset');
+  await page.keyboard.press('Enter');
+  s = await steps();
+  assert.equal(s.stepsFilled, '0');
+  assert.equal(s.stepsBack, '0');
+  // Another depth recomputes, the URL follows; out of range is refused, not clamped.
+  await page.fill('#steps-m', '3');
+  await page.dispatchEvent('#steps-m', 'change');
+  await page.waitForFunction((e) => document.querySelector('#steps-section').parentElement.dataset.stepsEnergy === e, String(ls.traceDp(warped, eq, { depth: 3, ...DP }).energy), { timeout: 60_000 });
+  assert.match(page.url(), /steps-m=3/);
+  await page.fill('#steps-n', '13');
+  await page.dispatchEvent('#steps-n', 'change');
+  await page.waitForFunction(() => /segments N must be a whole number from 2 to 12/.test(document.querySelector('#steps-status').textContent));
+  assert.equal(await page.getAttribute('#steps-n', 'aria-invalid'), 'true');
+  await screenshot(page, 'teaching-dp-steps');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

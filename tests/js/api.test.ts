@@ -149,6 +149,45 @@ describe('alignment', () => {
   });
 });
 
+describe('DP trace (teaching)', () => {
+  it('records the exact DP: A(n1, n2) and the path equal align(exact), candidates are N(i, j) of (3.30)', () => {
+    const a = smoothSo3Curve(ls, 13, 2, 21, warp);
+    const b = smoothSo3Curve(ls, 13, 2, 22);
+    for (const depth of [2, 4]) {
+      const t = ls.traceDp(a, b, { depth });
+      const r = ls.align(a, b, { depth, exact: true });
+      expect(t.energy).toBe(r.energy);
+      expect(Array.from(t.path)).toEqual(Array.from(r.path));
+      expect([t.n1, t.n2]).toEqual([12, 12]);
+      const gcd = (x: number, y: number): number => (y === 0 ? x : gcd(y, x % y));
+      for (let i = 0; i <= 12; ++i)
+        for (let j = 0; j <= 12; ++j) {
+          const n = i * 13 + j;
+          let expected = 0;
+          for (let k = Math.max(0, i - depth); k < i; ++k) for (let l = Math.max(0, j - depth); l < j; ++l) if (gcd(i - k, j - l) === 1) ++expected;
+          expect(t.offsets[n + 1]! - t.offsets[n]!).toBe(expected);
+          let best = Infinity;
+          for (let c = t.offsets[n]!; c < t.offsets[n + 1]!; ++c) {
+            expect(t.total[c]).toBe(t.value[t.k[c]! * 13 + t.l[c]!]! + t.edge[c]!);
+            best = Math.min(best, t.total[c]!);
+          }
+          if (i > 0 && j > 0) {
+            expect(t.value[n]).toBe(best);
+            expect(t.total[t.offsets[n]! + t.chosen[n]!]).toBe(best);
+          }
+        }
+    }
+  });
+
+  it('refuses pairs that are too large and unknown options, and the module stays usable', () => {
+    const big = smoothSo3Curve(ls, 80, 1, 23);
+    expect(() => ls.traceDp(big, big)).toThrow(/at most 64 segments per curve, got 79 and 79/);
+    expect(() => ls.traceDp(big, big, { dept: 3 } as never)).toThrow(/unknown alignment option 'dept'/);
+    const a = smoothSo3Curve(ls, 9, 1, 24);
+    expect(ls.traceDp(a, a, { depth: 3 }).energy).toBeCloseTo(0, 12);
+  });
+});
+
 describe('handles and memory', () => {
   it('1000 alignments leave the wasm heap flat', () => {
     const a = smoothSo3Curve(ls, 30, 4, 17);

@@ -101,6 +101,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     const r = ls.align(a, b, options);
     return { distance: r.distance, unalignedDistance: r.unalignedDistance, grid: r.grid, phi: r.phi, path: r.path, solutionGrid1: r.solutionGrid1, solutionGrid2: r.solutionGrid2 };
   },
+  traceDp: (ls, a: Curve, b: Curve, options: AlignOptions) => ls.traceDp(a, b, options),
   srvt(ls, c: Curve, options: AlignOptions) {
     const { q } = ls.srvt(c, { preset: options.preset, normalization: options.normalization, rotationWeight: options.rotationWeight, zeroTolerance: options.zeroTolerance, normalizationRotationWeight: options.normalizationRotationWeight });
     return q;

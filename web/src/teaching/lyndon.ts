@@ -19,7 +19,7 @@ export async function mountLyndon(root: HTMLElement, client: ComputeClient): Pro
     el(
       'article',
       { class: 'teach', id: 'lyndon-section' },
-      el('h2', { text: '4. Lyndon words and the size of the log-signature (Tables 4.1–4.2)' }),
+      el('h2', { text: '5. Lyndon words and the size of the log-signature (Tables 4.1–4.2)' }),
       el('p', {
         text:
           'The log-signature log⊗ S(x) (4.19) lies in the free Lie algebra over the d coordinates of the curve’s Lie algebra (d = 3n for SO(3)ⁿ). lieshape, like iisignature, writes it in the Lyndon basis: a Lyndon word is strictly smaller than each of its proper suffixes; each word w = uv (v its longest proper Lyndon suffix) gives the bracket σ(w) = [σ(u), σ(v)], e.g. 122 → [[1,2],2] (Table 4.1). Their number up to level n is Witt’s formula W(d, n) = Σ_{l≤n} (1/l) Σ_{x|l} μ(l/x) d^x (4.29) with the Möbius function μ (4.30) — the length of the truncated log-signature (Table 4.2). The distance d_sig*(c₁, c₂) = ‖a/‖a‖ − b/‖b‖‖ of the log-signatures a, b (4.28) is what the demo’s “log-signature” matrix shows.',

@@ -1,9 +1,11 @@
 // Teaching page: the thesis's method step by step, computed live in a Web Worker with the same
 // wasm core as the demo. Sections: synthetic curves and warps (3.31-3.40), the DP cost grid with
 // the optimal path and the depth-m neighbourhood (3.24-3.30, Fig. 3.1-3.2), phi-hat against phi,
+// the DP stepped through node by node,
 // Lyndon words and Witt dimensions (Tables 4.1-4.2, 4.29-4.30).
 import { ComputeClient, describeError } from '../compute/client';
 import { byId, el } from '../common/dom';
+import { mountDpSteps } from './dp-steps';
 import { mountExperiments } from './experiments';
 import { mountLyndon } from './lyndon';
 import { mountSynthetic } from './synthetic';
@@ -24,9 +26,11 @@ root.append(intro);
 
 const fail = (where: HTMLElement) => (e: unknown) => where.append(el('p', { class: 'problems', role: 'alert', text: describeError(e) }));
 const syn = el('div');
+const steps = el('div');
 const lyn = el('div');
 const exp = el('div');
-root.append(syn, lyn, exp);
+root.append(syn, steps, lyn, exp);
 mountSynthetic(syn, client).catch(fail(syn));
+mountDpSteps(steps, client).catch(fail(steps));
 mountExperiments(exp, client).catch(fail(exp));
 mountLyndon(lyn, client).catch(fail(lyn));

@@ -6,9 +6,9 @@ export function readState(): Record<string, string> {
   return out;
 }
 
-/** Replaces the fragment (no history entry per change). */
+/** Sets `values` in the fragment, keeping the other sections' keys (no history entry per change). */
 export function writeState(values: Record<string, string | number>): void {
-  const p = new URLSearchParams();
+  const p = new URLSearchParams(location.hash.replace(/^#/, ''));
   for (const [k, v] of Object.entries(values)) p.set(k, String(v));
   history.replaceState(null, '', `#${p.toString()}`);
 }
