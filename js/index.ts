@@ -42,7 +42,7 @@ export type {
   JointMapping,
   JointMappingEntry,
 } from './mocap.js';
-export type { LogSignatureOptions, PathLogSignatureOptions, LyndonWords, WittDimension } from './signature.js';
+export type { LogSignatureOptions, PathLogSignatureOptions, LyndonWords, SignatureSteps, WittDimension } from './signature.js';
 export { encodeLabels } from './analysis.js';
 export type { Clustering, MatrixAnalysis, AnalysisReport, AnalysisOptions, KMedoidsOptions, MdsResult, Silhouette } from './analysis.js';
 export { loadStudy } from './study.js';

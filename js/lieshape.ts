@@ -384,6 +384,15 @@ export class Lieshape {
     return signature.pathLogSignature(this.raw, f64(points), options);
   }
 
+  /**
+   * The log-signature of a short path (at most 64 points) step by step, for teaching: increments,
+   * each segment's exp (4.7), the running Chen product (4.8), log S (4.19) and its Lyndon
+   * coordinates (equal to {@link pathLogSignature}).
+   */
+  signatureSteps(points: ArrayLike<number>, options: signature.PathLogSignatureOptions): signature.SignatureSteps {
+    return signature.signatureSteps(this.raw, f64(points), options);
+  }
+
   /** The Lyndon words over `dim` letters of length 1..level, by length then lexicographically (Table 4.1). */
   lyndonWords(dim: number, level: number): signature.LyndonWords {
     return signature.lyndonWords(this.raw, dim, level);

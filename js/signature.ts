@@ -34,6 +34,26 @@ export interface PathLogSignatureOptions {
   level?: number;
 }
 
+/**
+ * {@link Lieshape.signatureSteps}: the log-signature of a short path step by step. A tensor is a
+ * Float64Array of all levels 0..level (1, d, d², ... coefficients), words in lexicographic order
+ * within a level (letters 1..d; e.g. for d = 2, level 2: 1, 2, 11, 12, 21, 22 after the scalar).
+ */
+export interface SignatureSteps {
+  dim: number;
+  level: number;
+  /** Δ_k = x_k − x_{k−1}, row-major (segments × dim). */
+  increments: Float64Array;
+  /** exp(Δ_k) per segment (4.7). */
+  segments: Float64Array[];
+  /** S_k = exp(Δ_1) ⊗ … ⊗ exp(Δ_k) (Chen's identity, 4.8); the last is the signature. */
+  partial: Float64Array[];
+  /** log S (4.19), a Lie element. */
+  log: Float64Array;
+  /** Its Lyndon coordinates, as {@link Lieshape.pathLogSignature}. */
+  lyndon: Float64Array;
+}
+
 export interface LyndonWords {
   /** Each word's letters, 1-based. */
   words: Int32Array[];
@@ -54,6 +74,7 @@ export interface WittDimension {
 type SignatureRaw = RawModule & {
   logSignature(c: Curve, o: object): Float64Array | undefined;
   pathLogSignature(points: Float64Array, dim: number, level: number): Float64Array | undefined;
+  signatureSteps(points: Float64Array, dim: number, level: number): SignatureSteps | undefined;
   lyndonWords(dim: number, level: number): LyndonWords | undefined;
   wittDimension(dim: number, level: number): WittDimension | undefined;
 };
@@ -79,6 +100,14 @@ export function pathLogSignature(raw: RawModule, points: Float64Array, options: 
   const r = sigRaw(raw);
   const o = checkOptions(options, ['dim', 'level'], 'path log-signature option');
   return checked(r, r.pathLogSignature(points, integer(o['dim'], 'dim'), integer(o['level'] ?? 3, 'level')));
+}
+
+/** @internal */
+export function signatureSteps(raw: RawModule, points: Float64Array, options: PathLogSignatureOptions): SignatureSteps {
+  const r = sigRaw(raw);
+  if (typeof r.signatureSteps !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no signatureSteps binding');
+  const o = checkOptions(options, ['dim', 'level'], 'path log-signature option');
+  return checked(r, r.signatureSteps(points, integer(o['dim'], 'dim'), integer(o['level'] ?? 3, 'level')));
 }
 
 /** @internal */

@@ -7,6 +7,7 @@
 #include "signature/log_signature.hpp"
 #include "signature/curve_signature.hpp"
 #include "signature/lyndon_words.hpp"
+#include "signature/signature_steps.hpp"
 
 namespace lieshape::wasm {
 namespace {
@@ -27,6 +28,33 @@ val path_log_signature(val points, int dim, int level) {
   const Eigen::Index rows = static_cast<Eigen::Index>(v.size() / static_cast<size_t>(dim));
   RowMatrix P = Eigen::Map<const RowMatrix>(v.data(), rows, dim);
   return to_float64_array(signature::log_signature(P, level));
+}
+
+/// The log-signature of a short path in R^dim step by step (signature_steps.hpp) -> {dim, level,
+/// increments (rows of dim), segments, partial: arrays of tensors, log: tensor, lyndon}; a tensor
+/// is a Float64Array of all levels 0..L, words in lexicographic order within each level.
+val signature_steps(val points, int dim, int level) {
+  const std::vector<double> v = to_vector(points, "points");
+  if (dim < 1) throw InvalidArgument("dim must be >= 1, got " + std::to_string(dim));
+  if (v.size() % static_cast<size_t>(dim) != 0 || v.size() < static_cast<size_t>(dim))
+    throw DimensionMismatch("points has " + std::to_string(v.size()) + " numbers, not a positive multiple of dim = " +
+                            std::to_string(dim));
+  const Eigen::Index rows = static_cast<Eigen::Index>(v.size() / static_cast<size_t>(dim));
+  const signature::SignatureSteps s = signature::signature_steps(Eigen::Map<const RowMatrix>(v.data(), rows, dim), level);
+  const auto tensors = [](const std::vector<signature::TruncatedTensor>& ts) {
+    val a = val::array();
+    for (size_t k = 0; k < ts.size(); ++k) a.set(static_cast<unsigned>(k), to_float64_array(ts[k].coefficients()));
+    return a;
+  };
+  val out = val::object();
+  out.set("dim", s.dim);
+  out.set("level", s.level);
+  out.set("increments", to_float64_array(s.increments.data(), static_cast<size_t>(s.increments.size())));
+  out.set("segments", tensors(s.segments));
+  out.set("partial", tensors(s.partial));
+  out.set("log", to_float64_array(s.log.coefficients()));
+  out.set("lyndon", to_float64_array(s.lyndon));
+  return out;
 }
 
 /// The Lyndon words over `dim` letters up to `level` -> {words: [[letters 1-based]], labels:
@@ -65,6 +93,7 @@ val witt_dimension(int dim, int level) {
 EMSCRIPTEN_BINDINGS(lieshape_signature) {
   emscripten::function("logSignature", guarded<&log_signature>);
   emscripten::function("pathLogSignature", guarded<&path_log_signature>);
+  emscripten::function("signatureSteps", guarded<&signature_steps>);
   emscripten::function("lyndonWords", guarded<&lyndon_words>);
   emscripten::function("wittDimension", guarded<&witt_dimension>);
 }

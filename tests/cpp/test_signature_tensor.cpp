@@ -8,7 +8,9 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "signature/log_signature.hpp"
 #include "signature/path_signature.hpp"
+#include "signature/signature_steps.hpp"
 #include "signature/tensor_algebra.hpp"
 
 using namespace lieshape;
@@ -275,4 +277,46 @@ TEST(PathSignature, BadInputIsRejectedWithItsPosition) {
   p(2, 1) = INFINITY;
   EXPECT_THROW(path_signature(p, 2), InvalidArgument);
   EXPECT_THROW(increments_signature(random_path(3, 2, 1), 3, 2), DimensionMismatch);
+}
+
+// The teaching walk-through: each step is what the formulas say, and the end equals
+// path_signature / log_signature exactly.
+TEST(SignatureSteps, EachStepFollowsItsEquationAndTheEndIsTheLibrarys) {
+  RowMatrix pts(4, 2);
+  pts << 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.5, 1.5;
+  const SignatureSteps s = signature_steps(pts, 3);
+  ASSERT_EQ(s.segments.size(), 3u);
+  ASSERT_EQ(s.partial.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const VectorXd d = (pts.row(k + 1) - pts.row(k)).transpose();
+    EXPECT_EQ(s.increments.row(k), pts.row(k + 1) - pts.row(k));
+    // exp(Δ) (4.6): level m is Δ^{⊗m} / m!
+    EXPECT_NEAR(s.segments[static_cast<size_t>(k)].level(2)[1], d[0] * d[1] / 2.0, 1e-15);
+    EXPECT_NEAR(s.segments[static_cast<size_t>(k)].level(3)[0], d[0] * d[0] * d[0] / 6.0, 1e-15);
+    // Chen (4.8): S_k = S_{k-1} ⊗ exp(Δ_k)
+    const TruncatedTensor expected = k == 0 ? s.segments[0] : s.partial[static_cast<size_t>(k) - 1] * s.segments[static_cast<size_t>(k)];
+    EXPECT_LT((s.partial[static_cast<size_t>(k)].coefficients() - expected.coefficients()).norm(), 1e-14);
+  }
+  EXPECT_EQ(s.partial.back().coefficients(), path_signature(pts, 3).coefficients());
+  EXPECT_EQ(s.lyndon, log_signature(pts, 3));
+  // log S is a Lie element: level 2 antisymmetric, its [1,2] coordinate the Lévy area
+  // (1/2) ∮ x dy - y dx of the path closed by its chord.
+  const auto L2 = s.log.level(2);
+  EXPECT_NEAR(L2[0], 0.0, 1e-15);
+  EXPECT_NEAR(L2[3], 0.0, 1e-15);
+  EXPECT_NEAR(L2[1], -L2[2], 1e-15);
+  double area = 0.0;  // shoelace of the polygon closed by the chord back to x_0
+  for (int k = 0; k < 4; ++k) {
+    const int n = (k + 1) % 4;
+    area += pts(k, 0) * pts(n, 1) - pts(n, 0) * pts(k, 1);
+  }
+  EXPECT_NEAR(s.lyndon[2], 0.5 * area, 1e-15);
+  EXPECT_NEAR(s.lyndon[2], L2[1], 1e-15);
+  // Refusals name the problem.
+  EXPECT_THROW(signature_steps(pts.topRows(1), 2), InvalidArgument);
+  RowMatrix bad = pts;
+  bad(2, 1) = std::nan("");
+  EXPECT_THROW(signature_steps(bad, 2), InvalidArgument);
+  EXPECT_THROW(signature_steps(RowMatrix::Zero(65, 2), 2), InvalidArgument);
+  EXPECT_THROW(signature_steps(RowMatrix::Zero(3, 4), 6), ResourceLimit);
 }

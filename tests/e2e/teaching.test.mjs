@@ -229,3 +229,51 @@ test('teaching page: the DP stepped through node by node shows the core’s own 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: a path’s signature to its Lyndon coordinates step by step, with the Lévy area', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(new URL('teaching.html#sig-level=3&sig-points=0+0%3B2+0%3B2+1%3B0+2', app.url).href);
+  const data = () => page.evaluate(() => ({ ...document.querySelector('#signature-section').parentElement.dataset }));
+  await page.waitForFunction(() => document.querySelector('#signature-section')?.parentElement?.dataset.sigReady === 'true', null, { timeout: 120_000 });
+  const pts = [0, 0, 2, 0, 2, 1, 0, 2];
+  const s = ls.signatureSteps(pts, { dim: 2, level: 3 });
+  assert.equal(await page.inputValue('#sig-points'), '0 0\n2 0\n2 1\n0 2');
+  // Steps appear one at a time; each table holds the library's numbers.
+  assert.equal(await page.isVisible('#sig-stage-1'), false);
+  await page.click('#sig-next');
+  assert.equal(await page.isVisible('#sig-stage-1'), true);
+  assert.equal(await page.isVisible('#sig-stage-2'), false);
+  const values = (sel) => page.$$eval(`${sel} tbody tr`, (rows) => rows.map((r) => [...r.querySelectorAll('td[data-value]')].map((td) => Number(td.dataset.value))));
+  assert.deepEqual((await values('#sig-increments')).flat(), Array.from(s.increments));
+  await page.click('#sig-next');
+  await page.click('#sig-next');
+  assert.deepEqual((await values('#sig-partial')).at(-1), Array.from(s.partial.at(-1)));
+  assert.deepEqual(await values('#sig-segments'), s.segments.map((t) => Array.from(t)));
+  await page.click('#sig-prev');
+  assert.equal(await page.isVisible('#sig-stage-3'), false);
+  await page.click('#sig-all');
+  assert.equal((await data()).sigShown, '5');
+  assert.deepEqual((await values('#sig-log'))[0], Array.from(s.log));
+  const lyndon = (await values('#sig-lyndon')).flat();
+  assert.deepEqual(lyndon, Array.from(ls.pathLogSignature(pts, { dim: 2, level: 3 })));
+  // The Lévy area: the [1,2] coordinate, half the shoelace area of the path closed by its chord.
+  let shoelace = 0;
+  for (let k = 0; k < 4; ++k) shoelace += pts[2 * k] * pts[2 * ((k + 1) % 4) + 1] - pts[2 * ((k + 1) % 4)] * pts[2 * k + 1];
+  assert.ok(Math.abs(Number((await data()).sigArea) - shoelace / 2) < 1e-14, `${(await data()).sigArea} vs ${shoelace / 2}`);
+  assert.match(await page.getAttribute('#sig-path', 'aria-label'), /Lévy area 3\.000/);
+  // Level 2 from the keyboard; a bad line is refused by number.
+  await page.focus('#sig-level');
+  await page.selectOption('#sig-level', '2');
+  await page.waitForFunction(() => document.querySelector('#signature-section').parentElement.dataset.sigShown === '0');
+  assert.match(page.url(), /sig-level=2/);
+  await page.fill('#sig-points', '0 0\n1 x\n2 2');
+  await page.click('#sig-apply');
+  await page.waitForFunction(() => /points, line 2: expected two numbers/.test(document.querySelector('#sig-status').textContent));
+  assert.equal(await page.getAttribute('#sig-points', 'aria-invalid'), 'true');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -99,3 +99,21 @@ describe('log-signatures', () => {
     expect(maxRelDiff(wasm, native)).toBeLessThan(1e-12);
   });
 });
+
+describe('signature step by step (teaching)', () => {
+  it('ends at pathLogSignature; Chen products and the Lévy area as the formulas say', () => {
+    const pts = [0, 0, 1, 0, 1, 1, 0.5, 1.5];
+    const s = ls.signatureSteps(pts, { dim: 2, level: 3 });
+    expect(s.partial.length).toBe(3);
+    expect(s.segments[0]!.length).toBe(1 + 2 + 4 + 8);
+    expect(Array.from(s.lyndon)).toEqual(Array.from(ls.pathLogSignature(pts, { dim: 2, level: 3 })));
+    // Level 2 of one segment's exp: Δ_a Δ_b / 2 (4.6); of the log: antisymmetric, [1,2] = Lévy area.
+    expect(s.segments[1]![3 + 3]).toBeCloseTo(0.5, 15);  // Δ = (0, 1): word 22
+    expect(s.log[3]).toBeCloseTo(0, 15);
+    expect(s.log[4]).toBeCloseTo(-s.log[5]!, 15);
+    expect(s.lyndon[2]).toBeCloseTo(s.log[4]!, 15);
+    expect(() => ls.signatureSteps([0, 0], { dim: 2, level: 2 })).toThrow(/at least 2 points/);
+    expect(() => ls.signatureSteps(pts, { dim: 2, level: 2, depth: 1 } as never)).toThrow(/unknown path log-signature option 'depth'/);
+    expect(ls.signatureSteps(pts, { dim: 2, level: 2 }).lyndon.length).toBe(3);
+  });
+});

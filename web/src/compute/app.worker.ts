@@ -107,6 +107,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     return q;
   },
   lyndonWords: (ls, dim: number, level: number) => ls.lyndonWords(dim, level),
+  signatureSteps: (ls, points: Float64Array, options: { dim: number; level: number }) => ls.signatureSteps(points, options),
   syntheticCurve: (ls, group: 'SO3' | 'SE3', factors: number, first: number, samples: number, warpSeed: number | null) =>
     ls.syntheticCurve(group, factors, first, { samples, warpSeed }),
   sineDiffeomorphism: (ls, seed: number, x: Float64Array) => ls.sineDiffeomorphism(seed, x),

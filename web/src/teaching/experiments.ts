@@ -43,7 +43,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
     el(
       'article',
       { class: 'teach', id: 'experiments-section' },
-      el('h2', { text: '6. Chapter 3’s experiments, live (Fig. 3.14–3.18)' }),
+      el('h2', { text: '7. Chapter 3’s experiments, live (Fig. 3.14–3.18)' }),
       el('p', {
         text:
           'Depth (thesis Fig. 3.14, 3.15, 3.16): d_S* between c_i^eq and its reparameterisations c_i^j = c_i^eq ∘ φ_j (warp seeds j = 1, 2, 3), for i = 1, 2, 3 (products: the factors i, i+1, i+2 for i = 1, 4, 7), against the search depth m, and the mean wall time of one alignment in this browser. Perturbation (Fig. 3.17, 3.18): c^ε is the curve solved at the perturbed times s_k + ε z_k (z_k ~ N(0, 1), seed 1, 3.3.4; ε from 3·10⁻³ down to 3·10⁻⁵, small enough against the grid spacing for the times to stay increasing); the table gives d_P* (unaligned) and d_S* at depth 10 and the observed order log(d(ε₁)/d(ε₂))/log(ε₁/ε₂) between neighbouring ε (the thesis finds order about 1 for d_P*). Same DP options as above: squared energy, λ = 0, Euclidean product SRVT.',

@@ -2,12 +2,14 @@
 // wasm core as the demo. Sections: synthetic curves and warps (3.31-3.40), the DP cost grid with
 // the optimal path and the depth-m neighbourhood (3.24-3.30, Fig. 3.1-3.2), phi-hat against phi,
 // the DP stepped through node by node,
-// Lyndon words and Witt dimensions (Tables 4.1-4.2, 4.29-4.30).
+// Lyndon words and Witt dimensions (Tables 4.1-4.2, 4.29-4.30), a path's signature to its Lyndon
+// coordinates step by step (4.6-4.9, 4.19, the Levy area).
 import { ComputeClient, describeError } from '../compute/client';
 import { byId, el } from '../common/dom';
 import { mountDpSteps } from './dp-steps';
 import { mountExperiments } from './experiments';
 import { mountLyndon } from './lyndon';
+import { mountSignatureSteps } from './signature-steps';
 import { mountSynthetic } from './synthetic';
 
 const client = new ComputeClient(1);
@@ -28,9 +30,11 @@ const fail = (where: HTMLElement) => (e: unknown) => where.append(el('p', { clas
 const syn = el('div');
 const steps = el('div');
 const lyn = el('div');
+const sig = el('div');
 const exp = el('div');
-root.append(syn, steps, lyn, exp);
+root.append(syn, steps, lyn, sig, exp);
 mountSynthetic(syn, client).catch(fail(syn));
 mountDpSteps(steps, client).catch(fail(steps));
 mountExperiments(exp, client).catch(fail(exp));
 mountLyndon(lyn, client).catch(fail(lyn));
+mountSignatureSteps(sig, client).catch(fail(sig));
