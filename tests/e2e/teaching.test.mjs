@@ -277,3 +277,59 @@ test('teaching page: a path’s signature to its Lyndon coordinates step by step
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: exercises are checked against answers the library computes, and the seed in the URL fixes them', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  const open = async (seed) => {
+    await page.goto(new URL(`teaching.html#ex-seed=${seed}`, app.url).href);
+    await page.waitForFunction(() => document.querySelector('#exercises-section')?.parentElement?.dataset.exReady === 'true', null, { timeout: 120_000 });
+    return page.$$eval('#ex-list > li', (li) => Object.fromEntries(li.map((x) => [x.id, x.dataset.prompt])));
+  };
+  const prompts = await open(7);
+  assert.equal(Object.keys(prompts).length, 6);
+  // Answers from the library (and the formulas), from the numbers in each prompt.
+  const ints = (t) => [...t.matchAll(/-?\d+/g)].map((m) => Number(m[0]));
+  const answers = {};
+  {
+    const m = Number(/depth m = (\d+)/.exec(prompts['ex-neighbours'])[1]);
+    answers['ex-neighbours'] = String(coprimeSteps(m));
+    const [, n, L] = [null, Number(/SO\(3\)\^(\d+)/.exec(prompts['ex-witt'])[1]), Number(/level-(\d+)/.exec(prompts['ex-witt'])[1])];
+    answers['ex-witt'] = String(ls.wittDimension(3 * n, L).total);
+    const [, , ax, ay, px, py] = ints(prompts['ex-levy']);
+    answers['ex-levy'] = String(0.5 * (ax * (py - ay) - (px - ax) * ay));
+    const [u, v] = ints(/Δ = \((-?\d+), (-?\d+)\)/.exec(prompts['ex-segment'])[0]);
+    answers['ex-segment'] = String((u * v) / 2);
+    const word = /w = (\d+)/.exec(prompts['ex-bracket'])[1];
+    const w = ls.lyndonWords(2, 4);
+    answers['ex-bracket'] = w.labels[w.words.findIndex((x) => Array.from(x).join('') === word)].replace(/,/g, ', ');
+    answers['ex-self'] = '0';
+  }
+  // A wrong answer first, then the right one.
+  await page.fill('#ex-witt-answer', String(Number(answers['ex-witt']) + 1));
+  await page.click('#ex-witt-check');
+  await page.waitForFunction(() => document.querySelector('#ex-witt-feedback').dataset.correct === 'false');
+  assert.match(await page.textContent('#ex-witt-feedback'), /Not quite/);
+  for (const [id, a] of Object.entries(answers)) {
+    await page.fill(`#${id}-answer`, a);
+    await page.press(`#${id}-answer`, 'Enter');
+    await page.waitForFunction((i) => document.querySelector(`#${i}-feedback`).dataset.correct !== undefined, id);
+    assert.equal(await page.getAttribute(`#${id}-feedback`, 'data-correct'), 'true', `${id}: ${prompts[id]} answered ${a}: ${await page.textContent(`#${id}-feedback`)}`);
+  }
+  assert.match(await page.textContent('#ex-score'), /6 of 6 answered correctly/);
+  // The same seed gives the same questions; the seed is in the address.
+  assert.match(page.url(), /ex-seed=7/);
+  assert.deepEqual(await open(7), prompts);
+  const other = await open(8);
+  assert.equal(Object.keys(other).length, 6);
+  // A bad seed is refused with a message, the exercises stay.
+  await page.fill('#ex-seed', '-3');
+  await page.dispatchEvent('#ex-seed', 'change');
+  await page.waitForFunction(() => /seed of the numbers must be a whole number/.test(document.querySelector('#ex-score').textContent));
+  assert.deepEqual(await page.$$eval('#ex-list > li', (li) => Object.fromEntries(li.map((x) => [x.id, x.dataset.prompt]))), other);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

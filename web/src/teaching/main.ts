@@ -3,10 +3,11 @@
 // the optimal path and the depth-m neighbourhood (3.24-3.30, Fig. 3.1-3.2), phi-hat against phi,
 // the DP stepped through node by node,
 // Lyndon words and Witt dimensions (Tables 4.1-4.2, 4.29-4.30), a path's signature to its Lyndon
-// coordinates step by step (4.6-4.9, 4.19, the Levy area).
+// coordinates step by step (4.6-4.9, 4.19, the Levy area), chapter 3's experiments, exercises.
 import { ComputeClient, describeError } from '../compute/client';
 import { byId, el } from '../common/dom';
 import { mountDpSteps } from './dp-steps';
+import { mountExercises } from './exercises';
 import { mountExperiments } from './experiments';
 import { mountLyndon } from './lyndon';
 import { mountSignatureSteps } from './signature-steps';
@@ -32,9 +33,11 @@ const steps = el('div');
 const lyn = el('div');
 const sig = el('div');
 const exp = el('div');
-root.append(syn, steps, lyn, sig, exp);
+const exercises = el('div');
+root.append(syn, steps, lyn, sig, exp, exercises);
 mountSynthetic(syn, client).catch(fail(syn));
 mountDpSteps(steps, client).catch(fail(steps));
 mountExperiments(exp, client).catch(fail(exp));
+mountExercises(exercises, client).catch(fail(exercises));
 mountLyndon(lyn, client).catch(fail(lyn));
 mountSignatureSteps(sig, client).catch(fail(sig));
