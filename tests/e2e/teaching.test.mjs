@@ -333,3 +333,33 @@ test('teaching page: exercises are checked against answers the library computes,
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('offline: the demo and the teaching page need nothing beyond their own origin (no CDN, fonts or trackers)', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const origin = new URL(app.url).origin;
+  const blocked = [];
+  await context.route('**/*', (route) => {
+    const url = route.request().url();
+    if (url.startsWith(origin) || url.startsWith('data:') || url.startsWith('blob:')) return route.continue();
+    blocked.push(url);
+    return route.abort('internetdisconnected');
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  // The demo on its built-in samples, computed to the end.
+  await page.goto(new URL('index.html', app.url).href);
+  await page.waitForFunction(() => document.querySelectorAll('#motion-table tbody td.status-ok').length >= 12, null, { timeout: 120_000 });
+  await page.click('#compute');
+  await page.waitForFunction(() => /^Done/.test(document.querySelector('#progress-text').textContent), null, { timeout: 300_000 });
+  // The teaching page: every section ready.
+  await page.goto(new URL('teaching.html', app.url).href);
+  await page.waitForFunction(() => {
+    const ds = (id) => document.querySelector(id)?.parentElement?.dataset ?? {};
+    return ds('#synthetic-section').ready === 'true' && ds('#steps-section').stepsReady === 'true' && ds('#signature-section').sigReady === 'true' && ds('#exercises-section').exReady === 'true';
+  }, null, { timeout: 120_000 });
+  assert.deepEqual(blocked, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
