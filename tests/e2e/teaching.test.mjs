@@ -363,3 +363,62 @@ test('offline: the demo and the teaching page need nothing beyond their own orig
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: curves in 3-D (moving frames, rigid bodies, SRVT arrows) follow the time slider with the library’s numbers', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(new URL('teaching.html#f3-group=SE3x3', app.url).href);
+  const ds = () => page.evaluate(() => ({ ...document.querySelector('#frames-section').parentElement.dataset }));
+  await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Group === 'SE3x3', null, { timeout: 120_000 });
+  const check = async (group, factors, k) => {
+    await page.$eval('#f3-time', (r, v) => { r.value = String(v); r.dispatchEvent(new Event('input')); }, k);
+    const d = await ds();
+    assert.equal(d.f3Sample, String(k));
+    const c = ls.syntheticCurve(group, factors, 1, { samples: 101 });
+    const q = ls.srvt(c, { normalization: 'product', rotationWeight: 1 }).q;
+    const per = group === 'SE3' ? 6 : 3;
+    const frames = JSON.parse(d.f3Frames), srvt = JSON.parse(d.f3Srvt);
+    assert.equal(frames.length, factors);
+    for (let f = 0; f < factors; ++f) {
+      assert.deepEqual(frames[f], Array.from(c.rotations.subarray((k * factors + f) * 9, (k * factors + f) * 9 + 9)));
+      const seg = Math.min(q.rows - 1, k);
+      assert.deepEqual(srvt[f], Array.from(q.data.subarray(seg * q.cols + f * per, seg * q.cols + (f + 1) * per)));
+    }
+    assert.match(await page.getAttribute('#f3-canvas', 'aria-label'), new RegExp(`sample ${k}`));
+  };
+  await check('SE3', 3, 37);
+  await check('SE3', 3, 100);
+  // The canvas shows something: count non-white pixels of the WebGL drawing.
+  const ink = await page.$eval('#f3-canvas', (c) => {
+    const t = document.createElement('canvas');
+    t.width = c.width; t.height = c.height;
+    const g = t.getContext('2d');
+    g.drawImage(c, 0, 0);
+    const px = g.getImageData(0, 0, t.width, t.height).data;
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] < 200 || px[i + 1] < 200 || px[i + 2] < 200) ++n;
+    return n;
+  });
+  assert.ok(ink > 2000, `only ${ink} drawn pixels`);
+  // Another group from the keyboard: SO(3) single frame.
+  await page.focus('#f3-group');
+  await page.selectOption('#f3-group', 'SO3');
+  await page.waitForFunction(() => document.querySelector('#frames-section').parentElement.dataset.f3Group === 'SO3', null, { timeout: 60_000 });
+  assert.match(page.url(), /f3-group=SO3/);
+  await check('SO3', 1, 12);
+  // Play advances the time; pause stops it.
+  await page.click('#f3-play');
+  await page.waitForFunction(() => document.querySelector('#frames-section').parentElement.dataset.f3Sample !== '12', null, { timeout: 10_000 });
+  await page.click('#f3-play');
+  const paused = (await ds()).f3Sample;
+  await page.waitForTimeout(300);
+  assert.equal((await ds()).f3Sample, paused);
+  // SRVT arrows can be hidden.
+  await page.click('#f3-srvt');
+  assert.equal(await page.isChecked('#f3-srvt'), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -1,7 +1,8 @@
 // Teaching page: the thesis's method step by step, computed live in a Web Worker with the same
 // wasm core as the demo. Sections: synthetic curves and warps (3.31-3.40), the DP cost grid with
 // the optimal path and the depth-m neighbourhood (3.24-3.30, Fig. 3.1-3.2), phi-hat against phi,
-// the DP stepped through node by node,
+// the curves in 3-D (Three.js: moving frames, rigid bodies, SRVT arrows), the DP stepped through
+// node by node,
 // Lyndon words and Witt dimensions (Tables 4.1-4.2, 4.29-4.30), a path's signature to its Lyndon
 // coordinates step by step (4.6-4.9, 4.19, the Levy area), chapter 3's experiments, exercises.
 import { ComputeClient, describeError } from '../compute/client';
@@ -9,6 +10,7 @@ import { byId, el } from '../common/dom';
 import { mountDpSteps } from './dp-steps';
 import { mountExercises } from './exercises';
 import { mountExperiments } from './experiments';
+import { mountFrames3d } from './frames3d';
 import { mountLyndon } from './lyndon';
 import { mountSignatureSteps } from './signature-steps';
 import { mountSynthetic } from './synthetic';
@@ -29,13 +31,15 @@ root.append(intro);
 
 const fail = (where: HTMLElement) => (e: unknown) => where.append(el('p', { class: 'problems', role: 'alert', text: describeError(e) }));
 const syn = el('div');
+const frames = el('div');
 const steps = el('div');
 const lyn = el('div');
 const sig = el('div');
 const exp = el('div');
 const exercises = el('div');
-root.append(syn, steps, lyn, sig, exp, exercises);
+root.append(syn, frames, steps, lyn, sig, exp, exercises);
 mountSynthetic(syn, client).catch(fail(syn));
+mountFrames3d(frames, client).catch(fail(frames));
 mountDpSteps(steps, client).catch(fail(steps));
 mountExperiments(exp, client).catch(fail(exp));
 mountExercises(exercises, client).catch(fail(exercises));
