@@ -26,7 +26,7 @@ export { uniformGrid, normalizeGrid } from './curve.js';
 export type { AlignOptions, GeodesicAlignOptions, SrvtOptions, Energy, Normalization, PresetName } from './options.js';
 export { DEFAULT_ALIGN_OPTIONS, DEFAULT_GEODESIC_OPTIONS, DEFAULT_SRVT_OPTIONS } from './options.js';
 export type { PresetInfo, PresetMethodInfo } from './preset.js';
-export type { SyntheticCurveOptions, WarpOptions, Warp, LabeledCurve, SyntheticCurveSet } from './synthetic.js';
+export type { SyntheticCurveOptions, WarpOptions, Warp, LabeledCurve, SyntheticCurveSet, TruncationStudyOptions, TruncationRow } from './synthetic.js';
 export { MocapClip } from './mocap.js';
 export type {
   SkeletonInfo,

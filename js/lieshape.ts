@@ -461,6 +461,14 @@ export class Lieshape {
     return synthetic.sineDiffeomorphism(this.raw, seed, x, options);
   }
 
+  /**
+   * Chapter 4's truncation study (4.31) on the thesis's 12 synthetic curves of a group: per level,
+   * the mean raw log-signature distances within and between shapes, and d_sig*'s separation.
+   */
+  truncationStudy(group: GroupKind, factors: number, options?: synthetic.TruncationStudyOptions): synthetic.TruncationRow[] {
+    return synthetic.truncationStudy(this.raw, group, factors, options);
+  }
+
   /** t_k = s_k + epsilon z_k on the interior points (3.3.4), z_k ~ N(0, 1) from `seed`. */
   perturbedTimes(grid: ArrayLike<number>, epsilon: number, seed: number): Float64Array {
     return synthetic.perturbedTimes(this.raw, grid, epsilon, seed);

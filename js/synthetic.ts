@@ -65,6 +65,32 @@ export interface SyntheticCurveSet {
   maxOrthogonalityError: number;
 }
 
+/** Options of {@link Lieshape.truncationStudy}. */
+export interface TruncationStudyOptions {
+  /** 'increments' (default, 4.13) or the thesis code's velocity points. */
+  input?: 'increments' | 'thesis';
+  /** Levels 1..maxLevel (default 5, at most 6). */
+  maxLevel?: number;
+  /** Samples per curve (default 100). */
+  samples?: number;
+}
+
+/** One level of the truncation study (4.31) on the 12 synthetic curves. */
+export interface TruncationRow {
+  level: number;
+  /** Log-signature length W(d, level) (4.29). */
+  length: number;
+  /** Mean raw |LS_L(x) - LS_L(y)| over same-shape and different-shape pairs. */
+  meanRawIntra: number;
+  meanRawInter: number;
+  /** d_sig* (4.28): largest same-shape, smallest different-shape distance, and their ratio (< 1: separated). */
+  maxIntra: number;
+  minInter: number;
+  ratio: number;
+  /** Every pair's raw distance is at least its value at the previous level. */
+  rawNonDecreasing: boolean;
+}
+
 const DEFAULT_CURVE_OPTIONS: Readonly<Required<SyntheticCurveOptions>> = Object.freeze({
   samples: 100,
   warpSeed: null,
@@ -84,6 +110,7 @@ type SyntheticRaw = RawModule & {
   syntheticCurveSet(group: string, factors: number, o: object): SyntheticCurveSet | undefined;
   sineDiffeomorphism(seed: number, x: Float64Array, o: object): Warp | undefined;
   perturbedTimes(grid: Float64Array, epsilon: number, seed: number): Float64Array | undefined;
+  truncationStudy?(group: string, factors: number, o: object): TruncationRow[] | undefined;
 };
 
 function synRaw(raw: RawModule): SyntheticRaw {
@@ -139,4 +166,12 @@ export function sineDiffeomorphism(ls: RawModule, seed: number, x: ArrayLike<num
 export function perturbedTimes(ls: RawModule, grid: ArrayLike<number>, epsilon: number, seed: number): Float64Array {
   const raw = synRaw(ls);
   return checked(raw, raw.perturbedTimes(f64(grid, 'grid'), epsilon, seed));
+}
+
+/** Chapter 4's truncation study (4.31) on the 12 synthetic curves of a group. @internal */
+export function truncationStudy(ls: RawModule, group: GroupKind, factors: number, options?: TruncationStudyOptions): TruncationRow[] {
+  const raw = synRaw(ls);
+  if (typeof raw.truncationStudy !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no truncationStudy binding');
+  const o = withDefaults<TruncationStudyOptions>(options, { input: 'increments', maxLevel: 5, samples: 100 }, 'truncation study option');
+  return checked(raw, raw.truncationStudy(group, factors, o));
 }

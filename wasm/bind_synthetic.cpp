@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "binding_support.hpp"
+#include "signature/chapter4_experiments.hpp"
 #include "synthetic/sine_diffeomorphism.hpp"
 #include "synthetic/synthetic_curves.hpp"
 
@@ -129,9 +130,48 @@ val perturbed_times(val grid, double epsilon, double seed) {
   return to_float64_array(synthetic::perturbed_times(to_eigen(grid, "grid"), epsilon, seed_value(seed, "seed")));
 }
 
+/// Chapter 4's truncation study (4.31, chapter4_experiments.hpp (b)) on the 12 synthetic curves
+/// of one group: per level 1..maxLevel -> [{level, length, meanRawIntra, meanRawInter, maxIntra,
+/// minInter, ratio, rawNonDecreasing}]. options: {input: 'increments'|'thesis', maxLevel, samples}.
+val truncation_study(std::string group, int factors, val options) {
+  signature::Chapter4Options o;
+  o.groups = {group_of(group, factors)};
+  o.curves.curve.samples = int_option(options, "samples", o.curves.curve.samples);
+  if (o.curves.curve.samples < 2) throw InvalidArgument("option 'samples' must be >= 2");
+  const int top = int_option(options, "maxLevel", 5);
+  if (top < 1 || top > 6) throw InvalidArgument("option 'maxLevel' must be from 1 to 6, got " + std::to_string(top));
+  o.level_sweep.clear();
+  for (int L = 1; L <= top; ++L) o.level_sweep.push_back(L);
+  o.matrix_levels.clear();
+  o.extra_se3_rotation_weights.clear();
+  o.epsilons.clear();
+  o.perturbation_level = 1;
+  const std::string input = string_option(options, "input", "increments");
+  if (input == "increments") o.inputs = {signature::LogSignatureInput::Increments};
+  else if (input == "thesis") o.inputs = {signature::LogSignatureInput::ThesisVelocityPoints};
+  else throw InvalidArgument("unknown input '" + input + "' (increments or thesis)");
+  const signature::Chapter4Results r = signature::run_chapter4(o);
+  val rows = val::array();
+  for (size_t i = 0; i < r.truncation.size(); ++i) {
+    const signature::TruncationRow& t = r.truncation[i];
+    val x = val::object();
+    x.set("level", t.level);
+    x.set("length", static_cast<double>(t.logsig_length));
+    x.set("meanRawIntra", t.mean_raw_intra);
+    x.set("meanRawInter", t.mean_raw_inter);
+    x.set("maxIntra", t.max_intra);
+    x.set("minInter", t.min_inter);
+    x.set("ratio", t.ratio);
+    x.set("rawNonDecreasing", t.raw_non_decreasing);
+    rows.set(static_cast<unsigned>(i), x);
+  }
+  return rows;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(lieshape_synthetic) {
+  emscripten::function("truncationStudy", guarded<&truncation_study>);
   emscripten::function("syntheticCurve", guarded<&synthetic_curve>);
   emscripten::function("syntheticCurveAt", guarded<&synthetic_curve_at>);
   emscripten::function("syntheticCurveSet", guarded<&synthetic_curve_set>);

@@ -422,3 +422,29 @@ test('teaching page: curves in 3-D (moving frames, rigid bodies, SRVT arrows) fo
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: the truncation study (4.31) runs live and shows the library’s rows', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(new URL('teaching.html', app.url).href);
+  await page.waitForSelector('#trunc-run');
+  await page.selectOption('#trunc-group', 'SE3');
+  await page.selectOption('#trunc-input', 'increments');
+  await page.selectOption('#trunc-levels', '4');
+  await page.click('#trunc-run');
+  await page.waitForFunction(() => document.querySelector('#truncation-section').parentElement.dataset.truncGroup === 'SE3', null, { timeout: 120_000 });
+  const rows = await page.$$eval('#trunc-table tbody tr', (tr) => tr.map((r) => [...r.querySelectorAll('td[data-value]')].map((td) => Number(td.dataset.value))));
+  const lib = ls.truncationStudy('SE3', 1, { input: 'increments', maxLevel: 4, samples: 100 });
+  assert.equal(rows.length, 4);
+  rows.forEach((r, k) => assert.deepEqual(r, [lib[k].length, lib[k].meanRawIntra, lib[k].meanRawInter, lib[k].maxIntra, lib[k].minInter, lib[k].ratio]));
+  assert.match(await page.textContent('#trunc-status'), /never decrease/);
+  assert.match(page.url(), /trunc-group=SE3/);
+  // Products offer at most level 4.
+  await page.selectOption('#trunc-group', 'SE3x3');
+  assert.deepEqual(await page.$$eval('#trunc-levels option', (o) => o.map((x) => x.value)), ['1', '2', '3', '4']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

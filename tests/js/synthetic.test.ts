@@ -89,3 +89,20 @@ describe('geodesic-interpolation alignment', () => {
     expect(() => ls.alignGeodesic(eq, warped, { pieces: 0 })).toThrow(/pieces/);
   });
 });
+
+describe('truncation study (4.31)', () => {
+  it('raw log-signature distances only grow with the level, lengths follow Witt, shapes separate', () => {
+    const rows = ls.truncationStudy('SO3', 1, { maxLevel: 4, samples: 60 });
+    expect(rows.map((r) => r.level)).toEqual([1, 2, 3, 4]);
+    rows.forEach((r) => expect(r.length).toBe(ls.wittDimension(3, r.level).total));
+    for (let k = 1; k < rows.length; ++k) {
+      expect(rows[k]!.rawNonDecreasing).toBe(true);
+      expect(rows[k]!.meanRawInter).toBeGreaterThanOrEqual(rows[k - 1]!.meanRawInter);
+    }
+    // Level-3 log-signatures of the increments separate the shapes (Fig. 4.1): ratio < 1.
+    expect(rows[2]!.ratio).toBeLessThan(1);
+    expect(rows[2]!.ratio).toBeCloseTo(rows[2]!.maxIntra / rows[2]!.minInter, 14);
+    expect(() => ls.truncationStudy('SO3', 1, { maxLevel: 9 })).toThrow(/maxLevel' must be from 1 to 6/);
+    expect(() => ls.truncationStudy('SO3', 1, { level: 3 } as never)).toThrow(/unknown truncation study option 'level'/);
+  });
+});

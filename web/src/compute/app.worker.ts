@@ -12,6 +12,7 @@ import {
   type MocapClip,
   type MotionCurveOptions,
   type SearchOptions,
+  type TruncationStudyOptions,
 } from 'lieshape';
 import type { Request, Response, WireError } from './protocol';
 
@@ -108,6 +109,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   },
   lyndonWords: (ls, dim: number, level: number) => ls.lyndonWords(dim, level),
   signatureSteps: (ls, points: Float64Array, options: { dim: number; level: number }) => ls.signatureSteps(points, options),
+  truncationStudy: (ls, group: 'SO3' | 'SE3', factors: number, options: TruncationStudyOptions) => ls.truncationStudy(group, factors, options),
   syntheticCurve: (ls, group: 'SO3' | 'SE3', factors: number, first: number, samples: number, warpSeed: number | null) =>
     ls.syntheticCurve(group, factors, first, { samples, warpSeed }),
   sineDiffeomorphism: (ls, seed: number, x: Float64Array) => ls.sineDiffeomorphism(seed, x),
