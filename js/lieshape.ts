@@ -463,7 +463,7 @@ export class Lieshape {
 
   /**
    * Chapter 4's truncation study (4.31) on the thesis's 12 synthetic curves of a group: per level,
-   * the mean raw log-signature distances within and between shapes, and d_sig*'s separation.
+   * the mean unnormalised log-signature distances within and between shapes, and d_sig*'s separation.
    */
   truncationStudy(group: GroupKind, factors: number, options?: synthetic.TruncationStudyOptions): synthetic.TruncationRow[] {
     return synthetic.truncationStudy(this.raw, group, factors, options);

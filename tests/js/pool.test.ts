@@ -22,10 +22,10 @@ let curves: Curve[];
 let reference: Float64Array;
 let pool: DistancePool;
 const OPTIONS = { depth: 6 } as const;
+const warp = (t: number) => t + 0.5 * Math.sin(2 * Math.PI * t) / (2 * Math.PI);
 
 beforeAll(async () => {
   ls = await createLieshape();
-  const warp = (t: number) => t + 0.5 * Math.sin(2 * Math.PI * t) / (2 * Math.PI);
   curves = Array.from({ length: 9 }, (_, i) => smoothSo3Curve(ls, 30 + 3 * i, 3, 1 + (i % 4), i % 2 ? warp : undefined));
   reference = ls.distanceMatrix(curves, OPTIONS);
   pool = await createDistancePool({ size: 2 });
@@ -154,11 +154,15 @@ describe('DistancePool', () => {
   }, 120_000);
 
   it('replaces a worker that dies mid-computation: the run rejects naming it, the pool computes again', async () => {
+    // Pairs slow enough (about 400 samples each) that worker 2 still has work when the crash,
+    // requested at the first progress report, reaches it.
+    const heavy = Array.from({ length: 9 }, (_, i) => smoothSo3Curve(ls, 380 + 10 * i, 3, 1 + (i % 4), i % 2 ? warp : undefined));
+    const heavyReference = ls.distanceMatrix(heavy, OPTIONS);
     const p = await createDistancePool({ size: 2 });
     try {
       expect(p.restarts).toBe(0);
       let crashed = false;
-      const run = p.distanceMatrix(curves, OPTIONS, {
+      const run = p.distanceMatrix(heavy, OPTIONS, {
         blockSize: 1,
         onProgress: () => {
           if (!crashed) p.crashWorkerForTesting(1);
@@ -175,12 +179,12 @@ describe('DistancePool', () => {
       expect(p.restarts).toBe(1);
       expect(p.size).toBe(2);
       // Both workers take part afterwards (blocks of one pair, two workers) and the matrix is exact.
-      expectIdentical(await p.distanceMatrix(curves, OPTIONS, { blockSize: 1 }), reference);
+      expectIdentical(await p.distanceMatrix(heavy, OPTIONS, { blockSize: 1 }), heavyReference);
       expectIdentical(await p.distanceMatrix(curves, OPTIONS), reference);
     } finally {
       await p.dispose();
     }
-  });
+  }, 60_000);
 
   it('replaces a worker whose wasm heap ran out of memory, and the computation goes on', async () => {
     // Two curves of 40,000 samples under the exact DP: tables of 3.2 GB cannot fit a 32-bit wasm
