@@ -17,30 +17,28 @@ val log_signature(val c, val options) {
   return to_float64_array(signature::curve_log_signature(curve_from_js(c, "curve"), signature_options_from_js(options)));
 }
 
-/// The Lyndon-basis log-signature (iisignature's logsig) of a path in R^dim given by its points
-/// (Float64Array, points x dim, row-major) -> Float64Array of Witt-dimension length.
-val path_log_signature(val points, int dim, int level) {
+/// A path's points from a Float64Array of points x dim numbers, row-major.
+RowMatrix points_from_js(const val& points, int dim) {
   const std::vector<double> v = to_vector(points, "points");
   if (dim < 1) throw InvalidArgument("dim must be >= 1, got " + std::to_string(dim));
   if (v.size() % static_cast<size_t>(dim) != 0 || v.size() < static_cast<size_t>(dim))
     throw DimensionMismatch("points has " + std::to_string(v.size()) + " numbers, not a positive multiple of dim = " +
                             std::to_string(dim));
   const Eigen::Index rows = static_cast<Eigen::Index>(v.size() / static_cast<size_t>(dim));
-  RowMatrix P = Eigen::Map<const RowMatrix>(v.data(), rows, dim);
-  return to_float64_array(signature::log_signature(P, level));
+  return Eigen::Map<const RowMatrix>(v.data(), rows, dim);
+}
+
+/// The Lyndon-basis log-signature (iisignature's logsig) of a path in R^dim given by its points
+/// (Float64Array, points x dim, row-major) -> Float64Array of Witt-dimension length.
+val path_log_signature(val points, int dim, int level) {
+  return to_float64_array(signature::log_signature(points_from_js(points, dim), level));
 }
 
 /// The log-signature of a short path in R^dim step by step (signature_steps.hpp) -> {dim, level,
 /// increments (rows of dim), segments, partial: arrays of tensors, log: tensor, lyndon}; a tensor
 /// is a Float64Array of all levels 0..L, words in lexicographic order within each level.
 val signature_steps(val points, int dim, int level) {
-  const std::vector<double> v = to_vector(points, "points");
-  if (dim < 1) throw InvalidArgument("dim must be >= 1, got " + std::to_string(dim));
-  if (v.size() % static_cast<size_t>(dim) != 0 || v.size() < static_cast<size_t>(dim))
-    throw DimensionMismatch("points has " + std::to_string(v.size()) + " numbers, not a positive multiple of dim = " +
-                            std::to_string(dim));
-  const Eigen::Index rows = static_cast<Eigen::Index>(v.size() / static_cast<size_t>(dim));
-  const signature::SignatureSteps s = signature::signature_steps(Eigen::Map<const RowMatrix>(v.data(), rows, dim), level);
+  const signature::SignatureSteps s = signature::signature_steps(points_from_js(points, dim), level);
   const auto tensors = [](const std::vector<signature::TruncatedTensor>& ts) {
     val a = val::array();
     for (size_t k = 0; k < ts.size(); ++k) a.set(static_cast<unsigned>(k), to_float64_array(ts[k].coefficients()));

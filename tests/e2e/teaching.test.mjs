@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import { createLieshape } from '../../dist/index.js';
-import { screenshot, startApp } from './support.mjs';
+import { openPage, screenshot, startApp } from './support.mjs';
 
 let app;
 let ls;
@@ -158,12 +158,7 @@ test('teaching page: chapter 3 experiments (Fig. 3.14-3.18) run live, equal the 
 });
 
 test('teaching page: the DP stepped through node by node shows the core’s own candidates, minimum and backtrack', async () => {
-  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(new URL('teaching.html#steps-n=4&steps-m=2', app.url).href);
+  const { page, context, errors } = await openPage(app, 'teaching.html#steps-n=4&steps-m=2');
   const steps = () => page.evaluate(() => ({ ...document.querySelector('#steps-section').parentElement.dataset }));
   await page.waitForFunction(() => document.querySelector('#steps-section')?.parentElement?.dataset.stepsReady === 'true', null, { timeout: 120_000 });
   assert.equal(await page.inputValue('#steps-n'), '4');
@@ -231,12 +226,7 @@ test('teaching page: the DP stepped through node by node shows the core’s own 
 });
 
 test('teaching page: a path’s signature to its Lyndon coordinates step by step, with the Lévy area', async () => {
-  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(new URL('teaching.html#sig-level=3&sig-points=0+0%3B2+0%3B2+1%3B0+2', app.url).href);
+  const { page, context, errors } = await openPage(app, 'teaching.html#sig-level=3&sig-points=0+0%3B2+0%3B2+1%3B0+2');
   const data = () => page.evaluate(() => ({ ...document.querySelector('#signature-section').parentElement.dataset }));
   await page.waitForFunction(() => document.querySelector('#signature-section')?.parentElement?.dataset.sigReady === 'true', null, { timeout: 120_000 });
   const pts = [0, 0, 2, 0, 2, 1, 0, 2];
@@ -279,12 +269,10 @@ test('teaching page: a path’s signature to its Lyndon coordinates step by step
 });
 
 test('teaching page: exercises are checked against answers the library computes, and the seed in the URL fixes them', async () => {
-  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  const { page, context, errors } = await openPage(app, 'about:blank');
   const open = async (seed) => {
+    // A fresh load each time (a goto that changes only the fragment would not reload).
+    await page.goto('about:blank');
     await page.goto(new URL(`teaching.html#ex-seed=${seed}`, app.url).href);
     await page.waitForFunction(() => document.querySelector('#exercises-section')?.parentElement?.dataset.exReady === 'true', null, { timeout: 120_000 });
     return page.$$eval('#ex-list > li', (li) => Object.fromEntries(li.map((x) => [x.id, x.dataset.prompt])));
@@ -325,6 +313,7 @@ test('teaching page: exercises are checked against answers the library computes,
   assert.deepEqual(await open(7), prompts);
   const other = await open(8);
   assert.equal(Object.keys(other).length, 6);
+  assert.notDeepEqual(other, prompts);
   // A bad seed is refused with a message, the exercises stay.
   await page.fill('#ex-seed', '-3');
   await page.dispatchEvent('#ex-seed', 'change');
@@ -365,12 +354,7 @@ test('offline: the demo and the teaching page need nothing beyond their own orig
 });
 
 test('teaching page: curves in 3-D (moving frames, rigid bodies, SRVT arrows) follow the time slider with the library’s numbers', async () => {
-  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(new URL('teaching.html#f3-group=SE3x3', app.url).href);
+  const { page, context, errors } = await openPage(app, 'teaching.html#f3-group=SE3x3');
   const ds = () => page.evaluate(() => ({ ...document.querySelector('#frames-section').parentElement.dataset }));
   await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Group === 'SE3x3', null, { timeout: 120_000 });
   const check = async (group, factors, k) => {
@@ -424,12 +408,7 @@ test('teaching page: curves in 3-D (moving frames, rigid bodies, SRVT arrows) fo
 });
 
 test('teaching page: the truncation study (4.31) runs live and shows the library’s rows', async () => {
-  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(new URL('teaching.html', app.url).href);
+  const { page, context, errors } = await openPage(app, 'teaching.html');
   await page.waitForSelector('#trunc-run');
   await page.selectOption('#trunc-group', 'SE3');
   await page.selectOption('#trunc-input', 'increments');

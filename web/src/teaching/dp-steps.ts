@@ -8,19 +8,11 @@ import { el } from '../common/dom';
 import { viridisTable } from '../common/colors';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
+import { readInt } from './inputs';
 import { TEACHING_DP } from './synthetic';
 import { readState, writeState } from './url-state';
 
 const fmt = (v: number) => (Number.isFinite(v) ? v.toPrecision(4) : '∞ (unreachable)');
-
-/** An integer input's value, or an Error naming the input and its range (never clamped). */
-function readInt(input: HTMLInputElement, name: string, min: number, max: number): number {
-  const v = Number(input.value);
-  const ok = input.value.trim() !== '' && Number.isInteger(v) && v >= min && v <= max;
-  input.setAttribute('aria-invalid', ok ? 'false' : 'true');
-  if (!ok) throw new RangeError(`${name} must be a whole number from ${min} to ${max}; got “${input.value}”. Nothing was recomputed.`);
-  return v;
-}
 
 /** Where the walk-through stands: nodes [0, node) of `order` are done, `shown` candidates of node `node`. */
 interface Walk {

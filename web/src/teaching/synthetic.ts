@@ -6,6 +6,7 @@ import { el } from '../common/dom';
 import { viridisTable } from '../common/colors';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
+import { readInt } from './inputs';
 import { readState, writeState } from './url-state';
 
 /**
@@ -14,15 +15,6 @@ import { readState, writeState } from './url-state';
  * for up to 257 samples, more than the page allows).
  */
 export const TEACHING_DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product', exact: true } as const;
-
-/** An integer input's value, or an Error naming the input and its range (never clamped silently). */
-function readInt(input: HTMLInputElement, name: string, min: number, max: number): number {
-  const v = Number(input.value);
-  const ok = input.value.trim() !== '' && Number.isInteger(v) && v >= min && v <= max;
-  input.setAttribute('aria-invalid', ok ? 'false' : 'true');
-  if (!ok) throw new RangeError(`${name} must be a whole number from ${min} to ${max}; got “${input.value}”. Nothing was recomputed.`);
-  return v;
-}
 
 const note = (text: string) => el('p', { class: 'deviation', role: 'note' }, el('strong', { text: 'Deviation from the thesis: ' }), text);
 
