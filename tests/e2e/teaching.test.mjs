@@ -153,6 +153,24 @@ test('teaching page: chapter 3 experiments (Fig. 3.14-3.18) run live, equal the 
   const r = ls.align(pert, ls.syntheticCurve('SO3', 1, 1, { samples: 25 }), { depth: 10, ...DP });
   close(first[0], r.unalignedDistance, 'd_P*(c^eq, c^eps), eps = 3e-3');
   close(first[1], r.distance, 'd_S*(c^eq, c^eps), eps = 3e-3');
+  // DP against geodesic interpolation (3.4): both estimates of phi_j as the library computes them.
+  await page.click('#exp-run-geodesic');
+  await progress(/DP vs geodesic interpolation: done/);
+  const geo = await page.$$eval('#exp-geodesic-table tbody tr', (rows) => rows.map((r) => [...r.querySelectorAll('td[data-value]')].map((td) => Number(td.dataset.value))));
+  assert.equal(geo.length, 9);
+  for (const [row, [i, j]] of [[0, [1, 1]], [7, [3, 2]]]) {
+    const eq = ls.syntheticCurve('SO3', 1, i, { samples: 25 });
+    const w = ls.syntheticCurve('SO3', 1, i, { samples: 25, warpSeed: j });
+    const truth = ls.sineDiffeomorphism(j, w.grid).values;
+    const err = (phi) => phi.reduce((m, v, k) => Math.max(m, Math.abs(v - truth[k])), 0);
+    const g = ls.alignGeodesic(eq, w);
+    close(geo[row][0], err(ls.align(w, eq, { depth: 10, ...DP }).phi), `DP max |phi - phi_${j}|, shape ${i}`);
+    close(geo[row][1], err(g.phi), `geodesic max |phi - phi_${j}|, shape ${i}`);
+    close(geo[row][2], g.cost, `C(phi) (3.44), shape ${i}, warp ${j}`);
+    // Both methods recover the warp (Fig. 3.19): within a few grid spacings.
+    assert.ok(geo[row][0] < 0.1 && geo[row][1] < 0.1, JSON.stringify(geo[row]));
+  }
+  assert.match(await page.getAttribute('#exp-geodesic-plot', 'aria-label'), /worst max/);
   assert.deepEqual(errors, []);
   await context.close();
 });

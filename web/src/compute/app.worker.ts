@@ -6,6 +6,7 @@ import {
   type AlignOptions,
   type AnalysisOptions,
   type Curve,
+  type GeodesicAlignOptions,
   type Lieshape,
   LieshapeError,
   type LogSignatureOptions,
@@ -103,6 +104,10 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     return { distance: r.distance, unalignedDistance: r.unalignedDistance, grid: r.grid, phi: r.phi, path: r.path, solutionGrid1: r.solutionGrid1, solutionGrid2: r.solutionGrid2 };
   },
   traceDp: (ls, a: Curve, b: Curve, options: AlignOptions) => ls.traceDp(a, b, options),
+  alignGeodesic(ls, g: Curve, h: Curve, options: GeodesicAlignOptions) {
+    const r = ls.alignGeodesic(g, h, options);
+    return { cost: r.cost, identityCost: r.identityCost, grid: r.grid, phi: r.phi, evaluations: r.evaluations };
+  },
   srvt(ls, c: Curve, options: AlignOptions) {
     const { q } = ls.srvt(c, { preset: options.preset, normalization: options.normalization, rotationWeight: options.rotationWeight, zeroTolerance: options.zeroTolerance, normalizationRotationWeight: options.normalizationRotationWeight });
     return q;

@@ -1,11 +1,13 @@
 // Section 5 of the teaching page: chapter 3's key experiments, reproduced live with the page's DP
 // options (TEACHING_DP): d_S* between c_i^eq and its reparameterisations c_i^j against the search
 // depth (thesis Fig. 3.14 for SO(3)/SE(3), 3.15 for the products, time per alignment Fig. 3.16),
-// and d_P* / d_S* between c^eq and c^eps at perturbed times against eps (Fig. 3.17-3.18).
+// d_P* / d_S* between c^eq and c^eps at perturbed times against eps (Fig. 3.17-3.18), and the DP
+// against geodesic-interpolation alignment (3.4, Fig. 3.19-3.22): phi-hat of both against phi_j.
 // Runs call by call in the compute worker: progress is shown, Cancel stops after the current call.
 import type { Curve } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
+import { hiDpiContext, LABEL_FONT } from './canvas';
 import { TEACHING_DP } from './synthetic';
 
 export const DEPTHS = [1, 2, 4, 6, 8, 10];
@@ -35,6 +37,9 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
   const samples = el('select', { id: 'exp-samples' }, ...[25, 50, 100].map((n) => el('option', { value: n, text: `${n} time points`, selected: n === 100 })));
   const runDepth = el('button', { type: 'button', id: 'exp-run-depth', text: 'Run d_S* against depth' });
   const runPerturb = el('button', { type: 'button', id: 'exp-run-perturb', text: 'Run perturbation' });
+  const runGeodesic = el('button', { type: 'button', id: 'exp-run-geodesic', text: 'Run DP vs geodesic interpolation (3.4)' });
+  const geodesicTable = el('table', { class: 'teach-table', id: 'exp-geodesic-table' });
+  const geodesicPlot = el('canvas', { id: 'exp-geodesic-plot', role: 'img', 'aria-label': 'phi_j and its estimates by the DP and by geodesic interpolation' });
   const cancel = el('button', { type: 'button', id: 'exp-cancel', text: 'Cancel', disabled: true });
   const progress = el('p', { class: 'summary', 'aria-live': 'polite', id: 'exp-progress' });
   const depthTable = el('table', { class: 'teach-table', id: 'exp-depth-table' });
@@ -43,20 +48,25 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
     el(
       'article',
       { class: 'teach', id: 'experiments-section' },
-      el('h2', { text: '7. Chapter 3’s experiments, live (Fig. 3.14–3.18)' }),
+      el('h2', { text: '7. Chapter 3’s experiments, live (Fig. 3.14–3.22)' }),
       el('p', {
         text:
           'Depth (thesis Fig. 3.14, 3.15, 3.16): d_S* between c_i^eq and its reparameterisations c_i^j = c_i^eq ∘ φ_j (warp seeds j = 1, 2, 3), for i = 1, 2, 3 (products: the factors i, i+1, i+2 for i = 1, 4, 7), against the search depth m, and the mean wall time of one alignment in this browser. Perturbation (Fig. 3.17, 3.18): c^ε is the curve solved at the perturbed times s_k + ε z_k (z_k ~ N(0, 1), seed 1, 3.3.4; ε from 3·10⁻³ down to 3·10⁻⁵, small enough against the grid spacing for the times to stay increasing); the table gives d_P* (unaligned) and d_S* at depth 10 and the observed order log(d(ε₁)/d(ε₂))/log(ε₁/ε₂) between neighbouring ε (the thesis finds order about 1 for d_P*). Same DP options as above: squared energy, λ = 0, Euclidean product SRVT.',
       }),
-      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'samples', samples), runDepth, runPerturb, cancel),
+      el('p', {
+        text:
+          'DP against geodesic interpolation (3.4, Fig. 3.19–3.22): the second method needs no SRVT; it minimises C(φ) = Σ_k ‖log(g(φ(s_k))⁻¹ h(s_k))‖²_F (3.44–3.45) over increasing piecewise-linear φ with 20 pieces. The thesis uses SLSQP from several random starts; this page uses Levenberg–Marquardt on an increasing parameterisation of φ with 4 seeded starts (a deviation in the optimiser, not in the objective). For g = c_i^eq and h = c_i^j both methods estimate φ_j; the table gives max |φ̂ − φ_j| on the grid and the wall time of each, and the plot shows φ_j (solid), the DP’s φ̂ (dashed) and geodesic interpolation’s (dotted) for the three warps of the first shape.',
+      }),
+      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'samples', samples), runDepth, runPerturb, runGeodesic, cancel),
       progress,
       el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'd_S*(c_i^eq, c_i^j) against depth m; last row: mean ms per alignment' }), depthTable), el('figure', {}, el('figcaption', { text: 'perturbation: d_P*, d_S* (depth 10) and observed orders' }), perturbTable)),
+      el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'φ̂ of the DP (depth 10) and of geodesic interpolation against φ_j' }), geodesicTable), el('figure', {}, el('figcaption', { text: 'φ_j (solid), DP (dashed), geodesic interpolation (dotted); colour: warp j' }), geodesicPlot)),
     ),
   );
 
   let cancelled = false;
   const busy = (on: boolean) => {
-    for (const b of [runDepth, runPerturb, group, samples]) b.disabled = on;
+    for (const b of [runDepth, runPerturb, runGeodesic, group, samples]) b.disabled = on;
     cancel.disabled = !on;
     root.dataset['running'] = String(on);
   };
@@ -149,6 +159,90 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
     return true;
   };
 
+  const geodesicRun = async () => {
+    const { group: g, factors } = setting();
+    const N = Number(samples.value);
+    const is = firsts();
+    const rows: { i: number; j: number; dp: number; geo: number; msDp: number; msGeo: number; cost: number }[] = [];
+    const curves: { j: number; grid: Float64Array; truth: Float64Array; dp: Float64Array; geo: Float64Array }[] = [];
+    let done = 0;
+    for (const i of is) {
+      const eq = await client.call<Curve>('syntheticCurve', [g, factors, i, N, null]);
+      for (const j of [1, 2, 3]) {
+        if (cancelled) return false;
+        const warped = await client.call<Curve>('syntheticCurve', [g, factors, i, N, j]);
+        const truth = (await client.call<{ values: Float64Array }>('sineDiffeomorphism', [j, warped.grid])).values;
+        let t0 = performance.now();
+        const dp = await client.call<{ grid: Float64Array; phi: Float64Array }>('align', [warped, eq, { depth: 10, ...TEACHING_DP }]);
+        const msDp = performance.now() - t0;
+        progress.textContent = `DP vs geodesic interpolation: ${++done} of ${2 * is.length * 3} alignments…`;
+        if (cancelled) return false;
+        t0 = performance.now();
+        const geo = await client.call<{ grid: Float64Array; phi: Float64Array; cost: number }>('alignGeodesic', [eq, warped, {}]);
+        const msGeo = performance.now() - t0;
+        progress.textContent = `DP vs geodesic interpolation: ${++done} of ${2 * is.length * 3} alignments…`;
+        const err = (phi: Float64Array) => phi.reduce((m, v, k) => Math.max(m, Math.abs(v - truth[k]!)), 0);
+        rows.push({ i, j, dp: err(dp.phi), geo: err(geo.phi), msDp, msGeo, cost: geo.cost });
+        if (i === is[0]) curves.push({ j, grid: warped.grid, truth, dp: dp.phi, geo: geo.phi });
+      }
+    }
+    geodesicTable.replaceChildren(
+      el('thead', {}, el('tr', {}, ...['i', 'j', 'max |φ̂ − φ_j|, DP', 'max |φ̂ − φ_j|, geodesic', 'C(φ̂) (3.44)', 'ms DP', 'ms geodesic'].map((t) => el('th', { text: t })))),
+      el(
+        'tbody',
+        {},
+        ...rows.map((r) =>
+          el(
+            'tr',
+            {},
+            el('th', { scope: 'row', text: String(r.i) }),
+            el('td', { text: String(r.j) }),
+            el('td', { text: r.dp.toExponential(2), 'data-value': r.dp }),
+            el('td', { text: r.geo.toExponential(2), 'data-value': r.geo }),
+            el('td', { text: r.cost.toExponential(2), 'data-value': r.cost }),
+            el('td', { text: r.msDp.toFixed(0) }),
+            el('td', { text: r.msGeo.toFixed(0) }),
+          ),
+        ),
+      ),
+    );
+    // Fig. 3.19-3.22 for the first shape.
+    const W = 420, H = 360, p = 44;
+    const ctx = hiDpiContext(geodesicPlot, W, H);
+    const X = (x: number) => p + x * (W - 1.5 * p), Y = (y: number) => H - p - y * (H - 1.5 * p);
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, W, H);
+    ctx.strokeStyle = '#9a9aa8';
+    ctx.strokeRect(X(0), Y(1), X(1) - X(0), Y(0) - Y(1));
+    const colours = ['#2a5bd7', '#e07b00', '#2ca02c'];
+    for (const c of curves) {
+      for (const [ys, dash, w] of [[c.truth, [], 3], [c.dp, [7, 4], 1.8], [c.geo, [2, 3], 1.8]] as const) {
+        ctx.strokeStyle = colours[c.j - 1]!;
+        ctx.lineWidth = w;
+        ctx.setLineDash([...dash]);
+        ctx.beginPath();
+        c.grid.forEach((x, k) => (k ? ctx.lineTo(X(x), Y(ys[k]!)) : ctx.moveTo(X(x), Y(ys[k]!))));
+        ctx.stroke();
+      }
+    }
+    ctx.setLineDash([]);
+    ctx.fillStyle = '#1d1d1f';
+    ctx.font = LABEL_FONT;
+    ctx.textAlign = 'center';
+    for (const t of [0, 0.5, 1]) ctx.fillText(String(t), X(t), Y(0) + 20);
+    ctx.fillText('s', X(0.5), H - 4);
+    ctx.textAlign = 'right';
+    for (const t of [0, 0.5, 1]) ctx.fillText(String(t), X(0) - 6, Y(t) + 5);
+    ctx.textAlign = 'left';
+    ctx.fillText(`shape i = ${is[0]}`, X(0) + 8, Y(1) + 20);
+    const worst = (k: 'dp' | 'geo') => Math.max(...rows.map((r) => r[k]));
+    geodesicPlot.setAttribute('aria-label', `φ_j and its estimates for shape ${is[0]}: worst max |φ̂ − φ_j| over the ${rows.length} pairs ${worst('dp').toExponential(2)} (DP) and ${worst('geo').toExponential(2)} (geodesic interpolation).`);
+    geodesicTable.dataset['group'] = group.value;
+    geodesicTable.dataset['samples'] = String(N);
+    progress.textContent = `DP vs geodesic interpolation: done (${rows.length} pairs; worst max |φ̂ − φ_j|: DP ${worst('dp').toExponential(2)}, geodesic interpolation ${worst('geo').toExponential(2)}).`;
+    return true;
+  };
+
   const start = (job: () => Promise<boolean>) => async () => {
     cancelled = false;
     busy(true);
@@ -162,4 +256,5 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
   };
   runDepth.addEventListener('click', start(depthRun));
   runPerturb.addEventListener('click', start(perturbRun));
+  runGeodesic.addEventListener('click', start(geodesicRun));
 }
