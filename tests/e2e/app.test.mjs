@@ -62,6 +62,8 @@ test('built-in synthetic samples compute a distance matrix without blocking the 
   const rows = await page.$$eval('#scores tbody tr', (trs) => trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => td.textContent)));
   assert.equal(rows.length, 4);
   for (const r of rows) for (const v of r) assert.ok(Math.abs(Number(v)) <= 1, `score ${v}`);
+  // The thesis's Table 5.2 stands beside (k-medoids silhouettes: DP 0.115, reduced 0.791; log-signature 0.072, reduced 0.751).
+  assert.deepEqual(rows.map((r) => r[2]), ['0.115', '0.791', '0.072', '0.751']);
   // The synthetic classes are well separated: positive silhouette of the DP matrix.
   assert.ok(Number(rows[0][0]) > 0, `DP silhouette ${rows[0][0]}`);
   const long = await longTasksBetween(page, t0, t1);

@@ -122,6 +122,8 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   for (const t of tabs) t.addEventListener('click', () => show(t.dataset['matrix'] as MatrixKey));
 
   const fmt = (v: number | null) => (v === null ? 'undefined' : v.toFixed(3));
+  // The thesis's Table 5.2: k-medoids silhouettes on its 35 CMU clips (raw and reduced matrices).
+  const THESIS_TABLE_5_2: Record<MatrixKey, number> = { dp: 0.115, dpPca: 0.791, sig: 0.072, sigPca: 0.751 };
   const renderScores = () => {
     clear(scores);
     for (const key of ['dp', 'dpPca', 'sig', 'sigPca'] as MatrixKey[]) {
@@ -129,7 +131,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
       for (const t of tabs) if (t.dataset['matrix'] === key) t.disabled = !a;
       if (!a) continue;
       scores.append(
-        el('tr', { 'data-matrix': key }, el('th', { scope: 'row', text: titles[key] }), el('td', { text: fmt(a.analysis.silhouetteTrueLabels) }), el('td', { text: fmt(a.analysis.kMedoids.silhouette) }), el('td', { text: a.analysis.kMedoids.adjustedRandIndex.toFixed(3) })),
+        el('tr', { 'data-matrix': key }, el('th', { scope: 'row', text: titles[key] }), el('td', { text: fmt(a.analysis.silhouetteTrueLabels) }), el('td', { text: fmt(a.analysis.kMedoids.silhouette) }), el('td', { class: 'thesis', text: THESIS_TABLE_5_2[key].toFixed(3) }), el('td', { text: a.analysis.kMedoids.adjustedRandIndex.toFixed(3) })),
       );
     }
   };

@@ -46,5 +46,19 @@ mountDpSteps(steps, client).catch(fail(steps));
 mountExperiments(exp, client).catch(fail(exp));
 mountTruncation(trunc, client).catch(fail(trunc));
 mountExercises(exercises, client).catch(fail(exercises));
+root.append(
+  el(
+    'article',
+    { class: 'teach', id: 'chapter5-section' },
+    el('h2', { text: '9. Chapter 5 on your own clips (Table 5.2)' }),
+    el(
+      'p',
+      {},
+      'Motion-capture clips (AMC with their ASF, or BVH) dropped into the ',
+      el('a', { href: './index.html', text: 'demo' }),
+      ' are compared by both methods of this page, whole files by default. Its Analysis table gives, for the DP and the log-signature matrices, raw and reduced by StandardScaler → PCA(4) → cosine (5.1), the silhouette of the true labels and of a k-medoids clustering (5.7) and the adjusted Rand index, with the thesis’s Table 5.2 (its 35 CMU clips: 0.115 / 0.791 for the DP, 0.072 / 0.751 for the log-signature) in the column beside. Without files it runs on 12 synthetic motions built into the page.',
+    ),
+  ),
+);
 mountLyndon(lyn, client).catch(fail(lyn));
 mountSignatureSteps(sig, client).catch(fail(sig));
