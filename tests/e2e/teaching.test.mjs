@@ -445,3 +445,56 @@ test('teaching page: the truncation study (4.31) runs live and shows the library
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: the remaining controls (shape, random warp, samples, grid click, Lyndon level, new exercises, 3-D drag) each do what they say', async () => {
+  const { page, context, errors } = await openPage(app, 'teaching.html#group=SO3&shape=1&seed=2&samples=30&depth=4');
+  const ds = () => page.evaluate(() => ({ ...document.querySelector('#synthetic-section').parentElement.dataset }));
+  await page.waitForFunction(() => document.querySelector('#synthetic-section')?.parentElement?.dataset.ready === 'true', null, { timeout: 120_000 });
+  const dSFor = (shape, seed, samples) =>
+    ls.align(ls.syntheticCurve('SO3', 1, shape, { samples: samples + 1, warpSeed: seed }), ls.syntheticCurve('SO3', 1, shape, { samples: samples + 1 }), { depth: 4, ...DP }).distance;
+  const waitDs = (v) => page.waitForFunction((x) => document.querySelector('#synthetic-section').parentElement.dataset.dS === x, String(v), { timeout: 60_000 });
+  // Shape.
+  await page.selectOption('#syn-shape', '4');
+  await waitDs(dSFor(4, 2, 30));
+  assert.match(page.url(), /shape=4/);
+  // Samples.
+  await page.fill('#syn-samples', '40');
+  await page.dispatchEvent('#syn-samples', 'change');
+  await waitDs(dSFor(4, 2, 40));
+  // Random warp: a new seed, and the numbers for it.
+  await page.click('#syn-random');
+  await page.waitForFunction(() => document.querySelector('#syn-seed').value !== '2');
+  const seed = Number(await page.inputValue('#syn-seed'));
+  await waitDs(dSFor(4, seed, 40));
+  assert.match(page.url(), new RegExp(`seed=${seed}`));
+  // A click on the DP grid selects the node under it.
+  const box = await page.locator('#dp-grid').boundingBox();
+  await page.locator('#dp-grid').click({ position: { x: box.width / 2, y: box.height / 2 } });
+  assert.match(await page.textContent('#dp-note'), /^Node \(20, 20\)/);
+  // Lyndon level.
+  await page.fill('#lyndon-d', '3');
+  await page.dispatchEvent('#lyndon-d', 'change');
+  await page.fill('#lyndon-level', '2');
+  await page.dispatchEvent('#lyndon-level', 'change');
+  await page.waitForFunction(() => /^6 Lyndon words over 3 letters up to length 2/.test(document.querySelector('#lyndon-section .summary').textContent));
+  assert.equal(await page.$$eval('#lyndon-table tbody tr', (r) => r.length), ls.wittDimension(3, 2).total);
+  // New exercise numbers: another seed in the address.
+  await page.waitForFunction(() => document.querySelector('#exercises-section')?.parentElement?.dataset.exReady === 'true');
+  const before = await page.inputValue('#ex-seed');
+  await page.click('#ex-new');
+  await page.waitForFunction((b) => document.querySelector('#ex-seed').value !== b, before);
+  assert.match(page.url(), new RegExp(`ex-seed=${await page.inputValue('#ex-seed')}`));
+  // Dragging the 3-D view turns the camera: the drawing changes.
+  await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Ready === 'true');
+  const picture = () => page.$eval('#f3-canvas', (c) => c.toDataURL());
+  await page.locator('#f3-canvas').scrollIntoViewIfNeeded();
+  const still = await picture();
+  const v = await page.locator('#f3-canvas').boundingBox();
+  await page.mouse.move(v.x + v.width / 2, v.y + v.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(v.x + v.width / 2 + 120, v.y + v.height / 2 + 30, { steps: 6 });
+  await page.mouse.up();
+  assert.notEqual(await picture(), still);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
