@@ -5,6 +5,7 @@
 // canvases are drawn at the device pixel ratio; deviations from the thesis are marked; print
 // layout hides the controls; the grid and the Lyndon inputs work from the keyboard.
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { after, before, test } from 'node:test';
 
 import { createLieshape } from '../../dist/index.js';
@@ -496,5 +497,34 @@ test('teaching page: the remaining controls (shape, random warp, samples, grid c
   await page.mouse.up();
   assert.notEqual(await picture(), still);
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('teaching page: figures export as PNG (at the device pixel ratio) and tables as CSV with the full values', async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 }, deviceScaleFactor: 2, acceptDownloads: true });
+  const page = await context.newPage();
+  await page.goto(new URL('teaching.html#steps-n=4&steps-m=2', app.url).href);
+  await page.waitForSelector('#dp-grid-png', { timeout: 120_000 });
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('#dp-grid-png')]);
+  assert.equal(png.suggestedFilename(), 'lieshape-dp-grid.png');
+  const bytes = readFileSync(await png.path());
+  assert.deepEqual([...bytes.subarray(1, 4)].map((c) => String.fromCharCode(c)).join(''), 'PNG');
+  assert.equal(bytes.readUInt32BE(16), 1040);  // 520 CSS px at DPR 2
+  // The 3-D view exports too.
+  const [png3] = await Promise.all([page.waitForEvent('download'), page.click('#f3-canvas-png')]);
+  assert.ok(readFileSync(await png3.path()).length > 5000);
+  // A table: the signature's increments, full values.
+  await page.click('#sig-all');
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#sig-increments-csv')]);
+  assert.equal(csv.suggestedFilename(), 'lieshape-sig-increments.csv');
+  const text = readFileSync(await csv.path(), 'utf8').split('\n');
+  const s = ls.signatureSteps([0, 0, 1, 0, 1, 1, 0.5, 1.5], { dim: 2, level: 3 });
+  assert.equal(text[0], 'k,Δ_k (letter 1),Δ_k (letter 2)');
+  assert.equal(text[3], `3,${s.increments[4]},${s.increments[5]}`);
+  // The Lyndon table (inside a figure) exports as CSV.
+  const [lyn] = await Promise.all([page.waitForEvent('download'), page.click('#lyndon-table-csv')]);
+  const rows = readFileSync(await lyn.path(), 'utf8').trim().split('\n');
+  assert.equal(rows[0], '#,word,bracketing σ(w),level');
+  assert.equal(rows.length, 1 + ls.wittDimension(3, 3).total);
   await context.close();
 });

@@ -9,6 +9,7 @@ import { ComputeClient, describeError } from '../compute/client';
 import { byId, el } from '../common/dom';
 import { mountDpSteps } from './dp-steps';
 import { mountExercises } from './exercises';
+import { addFigureExports } from './export';
 import { mountExperiments } from './experiments';
 import { mountFrames3d } from './frames3d';
 import { mountLyndon } from './lyndon';
@@ -40,12 +41,6 @@ const exp = el('div');
 const trunc = el('div');
 const exercises = el('div');
 root.append(syn, frames, steps, lyn, sig, exp, trunc, exercises);
-mountSynthetic(syn, client).catch(fail(syn));
-mountFrames3d(frames, client).catch(fail(frames));
-mountDpSteps(steps, client).catch(fail(steps));
-mountExperiments(exp, client).catch(fail(exp));
-mountTruncation(trunc, client).catch(fail(trunc));
-mountExercises(exercises, client).catch(fail(exercises));
 root.append(
   el(
     'article',
@@ -60,5 +55,15 @@ root.append(
     ),
   ),
 );
-mountLyndon(lyn, client).catch(fail(lyn));
-mountSignatureSteps(sig, client).catch(fail(sig));
+const mounted = [
+  mountSynthetic(syn, client).catch(fail(syn)),
+  mountFrames3d(frames, client).catch(fail(frames)),
+  mountDpSteps(steps, client).catch(fail(steps)),
+  mountLyndon(lyn, client).catch(fail(lyn)),
+  mountSignatureSteps(sig, client).catch(fail(sig)),
+  mountExperiments(exp, client).catch(fail(exp)),
+  mountTruncation(trunc, client).catch(fail(trunc)),
+  mountExercises(exercises, client).catch(fail(exercises)),
+];
+// Every figure can be exported once its section is built.
+void Promise.allSettled(mounted).then(() => addFigureExports(root));

@@ -60,7 +60,8 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
   const all = el('button', { type: 'button', id: 'sig-all', text: 'Show all steps' });
   const status = el('p', { class: 'summary', 'aria-live': 'polite', id: 'sig-status' });
   const canvas = el('canvas', { id: 'sig-path', role: 'img', 'aria-label': 'the path, its chord and its Lévy area' });
-  const stages = STAGES.map((title, k) => el('section', { class: 'sig-stage', id: `sig-stage-${k + 1}`, hidden: true }, el('h3', { text: title })));
+  const bodies = STAGES.map(() => el('div'));
+  const stages = STAGES.map((title, k) => el('section', { class: 'sig-stage exportable', id: `sig-stage-${k + 1}`, hidden: true }, el('h3', { text: title }), bodies[k]!));
   root.append(
     el(
       'article',
@@ -129,9 +130,8 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
     const { s, pts, lyndon } = data;
     const d = s.dim, L = s.level, n = pts.length / 2;
     const body = (k: number, ...content: HTMLElement[]) => {
-      const st = stages[k]!;
-      st.replaceChildren(st.firstChild!, ...content);
-      st.hidden = k >= shown;
+      bodies[k]!.replaceChildren(...content);
+      stages[k]!.hidden = k >= shown;
     };
     body(0, el('table', { class: 'teach-table', id: 'sig-increments' },
       el('thead', {}, el('tr', {}, ...['k', 'Δ_k (letter 1)', 'Δ_k (letter 2)'].map((t) => el('th', { text: t })))),
