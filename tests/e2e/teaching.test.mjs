@@ -391,6 +391,14 @@ test('teaching page: curves in 3-D (moving frames, rigid bodies, SRVT arrows) fo
       assert.deepEqual(srvt[f], Array.from(q.data.subarray(seg * q.cols + f * per, seg * q.cols + (f + 1) * per)));
     }
     assert.match(await page.getAttribute('#f3-canvas', 'aria-label'), new RegExp(`sample ${k}`));
+    // eta (3.4) of factor 1 at the slider's segment, as the library computes it.
+    const eta = ls.rightLogDerivative(c);
+    const seg = Math.min(eta.rows - 1, k);
+    assert.deepEqual(JSON.parse(d.f3Eta), Array.from(eta.data.subarray(seg * eta.cols, seg * eta.cols + per)));
+    // q = eta / sqrt(|eta|) (3.8, product normalisation over all factors).
+    let norm = 0;
+    for (let c2 = 0; c2 < eta.cols; ++c2) norm += eta.data[seg * eta.cols + c2] ** 2;
+    for (let c2 = 0; c2 < per; ++c2) assert.ok(Math.abs(srvt[0][c2] - eta.data[seg * eta.cols + c2] / Math.sqrt(Math.sqrt(norm))) < 1e-12, 'q = eta / sqrt|eta|');
   };
   await check('SE3', 3, 37);
   await check('SE3', 3, 100);

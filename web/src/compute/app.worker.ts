@@ -104,6 +104,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     return { distance: r.distance, unalignedDistance: r.unalignedDistance, grid: r.grid, phi: r.phi, path: r.path, solutionGrid1: r.solutionGrid1, solutionGrid2: r.solutionGrid2 };
   },
   traceDp: (ls, a: Curve, b: Curve, options: AlignOptions) => ls.traceDp(a, b, options),
+  rightLogDerivative: (ls, c: Curve) => ls.rightLogDerivative(c),
   alignGeodesic(ls, g: Curve, h: Curve, options: GeodesicAlignOptions) {
     const r = ls.alignGeodesic(g, h, options);
     return { cost: r.cost, identityCost: r.identityCost, grid: r.grid, phi: r.phi, evaluations: r.evaluations };

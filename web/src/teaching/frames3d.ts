@@ -9,6 +9,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Curve } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
+import { hiDpiContext, LABEL_FONT } from './canvas';
 import { TEACHING_DP } from './synthetic';
 import { readState, writeState } from './url-state';
 
@@ -17,6 +18,7 @@ const SPACING = 2.6;  // between factors along x
 
 interface Loaded {
   curve: Curve;
+  eta: { rows: number; cols: number; data: Float64Array };
   q: { rows: number; cols: number; data: Float64Array };
   factors: number;
   se3: boolean;
@@ -42,6 +44,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
   const play = el('button', { type: 'button', id: 'f3-play', text: '▶ Play' });
   const showQ = el('input', { type: 'checkbox', id: 'f3-srvt', checked: true });
   const holder = el('div', { class: 'frames3d', id: 'f3-view' });
+  const etaCanvas = el('canvas', { id: 'f3-eta', role: 'img', 'aria-label': 'the right logarithmic derivative against time' });
   const status = el('p', { class: 'summary', 'aria-live': 'polite', id: 'f3-status' });
   root.append(
     el(
@@ -50,11 +53,12 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
       el('h2', { text: '1b. The same curves in 3-D: moving frames, rigid bodies and the SRVT' }),
       el('p', {
         text:
-          'A curve in SO(3) is a rotation R(t) for every time t: drawn as the moving frame R(t)e₁, R(t)e₂, R(t)e₃ (red, green, blue), with the path of R(t)e₃ on the unit sphere. A curve in SE(3) is a pose (R(t), p(t)): drawn as a rigid box carried along its path p(t). A product SO(3)³ or SE(3)³ is three such factors side by side — as the joints of a skeleton. The purple arrow is the rotational part ω of the SRVT q(t) = η(t)/√‖η(t)‖ (3.8) on the segment holding t, η the right logarithmic derivative (3.4); in SE(3) the black arrow is its translational part v. Note the SRVT is expressed in the Lie algebra (body coordinates of the right derivative, 3.4): it is drawn at the frame’s origin in world axes, scaled by 0.3. Drag to rotate the view, scroll to zoom.',
+          'A curve in SO(3) is a rotation R(t) for every time t: drawn as the moving frame R(t)e₁, R(t)e₂, R(t)e₃ (red, green, blue), with the path of R(t)e₃ on the unit sphere. A curve in SE(3) is a pose (R(t), p(t)): drawn as a rigid box carried along its path p(t). A product SO(3)³ or SE(3)³ is three such factors side by side — as the joints of a skeleton. The right logarithmic derivative η_k = log(c_{k+1} c_k⁻¹)/(s_{k+1} − s_k) (3.4) is the velocity of segment k carried back to the identity from the right — for SO(3) its ω is the angular velocity in world axes — and is plotted below against t (factor 1). The purple arrow is the rotational part ω of the SRVT q(t) = η(t)/√‖η(t)‖ (3.8) on the segment holding t; in SE(3) the black arrow is its translational part v. Both arrows are drawn at the frame’s origin in world axes, scaled by 0.3. Drag to rotate the view, scroll to zoom.',
       }),
       el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'time', time), play, el('label', {}, showQ, ' SRVT arrows')),
       status,
       el('figure', {}, el('figcaption', { text: 'c₁^eq (and c₂^eq, c₃^eq for the products) in 3-D; the legend is in the text above' }), holder),
+      el('figure', {}, el('figcaption', { text: 'η_k (3.4) of factor 1 against t: ω₁, ω₂, ω₃ (solid), v₁, v₂, v₃ in SE(3) (dashed); the grey line is the slider’s time' }), etaCanvas),
     ),
   );
 
@@ -126,6 +130,57 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     controls.update();
   };
 
+  // eta_k of factor 1 against the segment midpoints, with axes, ticks and a marker at segment `seg`.
+  const drawEta = (seg: number) => {
+    if (!loaded) return;
+    const { eta, se3 } = loaded;
+    const per = se3 ? 6 : 3;
+    const W = 900, H = 260, pl = 56, pr = 16, pt = 14, pb = 40;
+    const ctx = hiDpiContext(etaCanvas, W, H);
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, W, H);
+    let lo = Infinity, hi = -Infinity;
+    for (let k = 0; k < eta.rows; ++k)
+      for (let c = 0; c < per; ++c) {
+        const v = eta.data[k * eta.cols + c]!;
+        lo = Math.min(lo, v);
+        hi = Math.max(hi, v);
+      }
+    if (!(hi > lo)) hi = lo + 1;
+    const X = (t: number) => pl + t * (W - pl - pr), Y = (v: number) => pt + ((hi - v) / (hi - lo)) * (H - pt - pb);
+    ctx.strokeStyle = '#9a9aa8';
+    ctx.strokeRect(X(0), Y(hi), X(1) - X(0), Y(lo) - Y(hi));
+    if (lo < 0 && hi > 0) {
+      ctx.beginPath(); ctx.moveTo(X(0), Y(0)); ctx.lineTo(X(1), Y(0)); ctx.stroke();
+    }
+    const colours = ['#d62728', '#2ca02c', '#1f77b4'];
+    for (let c = 0; c < per; ++c) {
+      ctx.strokeStyle = colours[c % 3]!;
+      ctx.lineWidth = 2;
+      ctx.setLineDash(c >= 3 ? [6, 4] : []);
+      ctx.beginPath();
+      for (let k = 0; k < eta.rows; ++k) {
+        const x = X((k + 0.5) / eta.rows), y = Y(eta.data[k * eta.cols + c]!);
+        if (k) ctx.lineTo(x, y);
+        else ctx.moveTo(x, y);
+      }
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    ctx.strokeStyle = '#5a5a66';
+    ctx.beginPath(); ctx.moveTo(X((seg + 0.5) / eta.rows), Y(hi)); ctx.lineTo(X((seg + 0.5) / eta.rows), Y(lo)); ctx.stroke();
+    ctx.fillStyle = '#1d1d1f';
+    ctx.font = LABEL_FONT;
+    ctx.textAlign = 'center';
+    for (const t of [0, 0.25, 0.5, 0.75, 1]) ctx.fillText(String(t), X(t), H - pb + 20);
+    ctx.fillText('t', X(0.5), H - 4);
+    ctx.textAlign = 'right';
+    for (const v of [lo, (lo + hi) / 2, hi]) ctx.fillText(v.toPrecision(2), pl - 6, Y(v) + 5);
+    ctx.textAlign = 'left';
+    const row = Array.from(eta.data.subarray(seg * eta.cols, seg * eta.cols + per), (v) => v.toFixed(2));
+    etaCanvas.setAttribute('aria-label', `η of factor 1 against t, from ${lo.toPrecision(3)} to ${hi.toPrecision(3)}; at segment ${seg}: (${row.join(', ')}).`);
+  };
+
   const show = () => {
     if (!loaded) return;
     const { curve, q, factors, se3 } = loaded;
@@ -163,6 +218,8 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     });
     status.textContent = `t = ${(k / (SAMPLES - 1)).toFixed(2)} (sample ${k}, SRVT segment ${seg}): ${lines.join('; ')}.${se3 ? ` Positions are drawn ×${loaded.scale.toPrecision(3)}.` : ''}`;
     renderer.domElement.setAttribute('aria-label', `3-D view of the curve at ${status.textContent}`);
+    drawEta(seg);
+    root.dataset['f3Eta'] = JSON.stringify(Array.from(loaded.eta.data.subarray(seg * loaded.eta.cols, seg * loaded.eta.cols + per)));
     root.dataset['f3Sample'] = String(k);
     root.dataset['f3Frames'] = JSON.stringify(frames);
     root.dataset['f3Srvt'] = JSON.stringify(srvt);
@@ -179,10 +236,11 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     status.textContent = 'Solving (3.31)…';
     const curve = await client.call<Curve>('syntheticCurve', [se3 ? 'SE3' : 'SO3', factors, 1, SAMPLES, null]);
     const q = await client.call<{ rows: number; cols: number; data: Float64Array }>('srvt', [curve, TEACHING_DP]);
+    const eta = await client.call<{ rows: number; cols: number; data: Float64Array }>('rightLogDerivative', [curve]);
     if (my !== token) return;
     let extent = 0;
     if (se3) for (const x of curve.translations!) extent = Math.max(extent, Math.abs(x));
-    loaded = { curve, q, factors, se3, scale: se3 && extent > 0 ? 1.2 / extent : 1 };
+    loaded = { curve, eta, q, factors, se3, scale: se3 && extent > 0 ? 1.2 / extent : 1 };
     build(loaded);
     show();
     root.dataset['f3Ready'] = 'true';
