@@ -476,6 +476,16 @@ test('teaching page: the remaining controls (shape, random warp, samples, grid c
   const seed = Number(await page.inputValue('#syn-seed'));
   await waitDs(dSFor(4, seed, 40));
   assert.match(page.url(), new RegExp(`seed=${seed}`));
+  // Two different shapes: the page's numbers are the library's for c_4^eq o phi against c_7^eq, and alignment removes only part of d_P.
+  await page.selectOption('#syn-other', '7');
+  const w4 = ls.syntheticCurve('SO3', 1, 4, { samples: 41, warpSeed: seed });
+  const r47 = ls.align(w4, ls.syntheticCurve('SO3', 1, 7, { samples: 41 }), { depth: 4, ...DP });
+  await waitDs(r47.distance);
+  assert.match(page.url(), /other=7/);
+  assert.ok(r47.distance > 0.3 * r47.unalignedDistance, `different shapes: d_S* ${r47.distance} vs d_P ${r47.unalignedDistance}`);
+  assert.match(await page.textContent('#syn-claims'), new RegExp(`^Different shapes, c_4\\^eq ∘ φ against c_7\\^eq: d_S\\* = ${r47.distance.toPrecision(3).replace('.', '\\.')}`));
+  await page.selectOption('#syn-other', 'same');
+  await waitDs(dSFor(4, seed, 40));
   // A click on the DP grid selects the node under it.
   const box = await page.locator('#dp-grid').boundingBox();
   await page.locator('#dp-grid').click({ position: { x: box.width / 2, y: box.height / 2 } });

@@ -46,6 +46,9 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
   const initial = readState();
   if (initial['group'] === 'SO3' || initial['group'] === 'SE3') group.value = initial['group'];
   if (initial['shape']) shape.value = initial['shape'];
+  // c2: the same shape (c1 is its reparameterisation) or another shape, to see what alignment cannot remove.
+  const other = el('select', { id: 'syn-other' }, el('option', { value: 'same', text: 'c_i^eq (the same shape)' }), ...Array.from({ length: 9 }, (_, k) => el('option', { value: k + 1, text: `c_${k + 1}^eq (another shape)` })));
+  if (initial['other'] && /^[1-9]$|^same$/.test(initial['other'])) other.value = initial['other'];
   if (initial['seed']) seed.value = initial['seed'];
   if (initial['samples']) samples.value = initial['samples'];
   if (initial['depth']) depth.value = initial['depth'];
@@ -59,7 +62,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
         text:
           'The thesis builds test curves by solving g′(t) = g(t) û(t), g(0) = e (3.31) with the body velocities ω_i of (3.32) (SO(3)) or ξ_i = (ω_i, v_i) of (3.32)–(3.33) (SE(3)). A random warp φ(x) = x + F(x), F(x) = Σ w_n sin(nπx)/(nπ) (3.34)–(3.36), with weights scaled by (1 − ε)/‖w‖₁ so that φ′ > 0 (3.38)–(3.40), gives the same shape traversed at a different speed: c_i^φ = c_i^eq ∘ φ (3.42). Below, the rotated vector R(t)·e₃ (SO(3), as in Fig. 3.3) or the position (SE(3), Fig. 3.4) is drawn for both; the dots are the samples — same path, different spacing. (R·e₃ shows two of the three degrees of freedom of a rotation: a spin about e₃ is invisible in this view.)',
       }),
-      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'velocity ω_i / v_i', shape), el('label', {}, 'seed of φ', seed), again, el('label', {}, 'segments N (8–200; the thesis uses 100)', samples)),
+      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'velocity ω_i / v_i', shape), el('label', {}, 'seed of φ', seed), again, el('label', {}, 'segments N (8–200; the thesis uses 100)', samples), el('label', {}, 'compare c^eq ∘ φ with', other)),
       status,
       claims,
       el('figure', {}, el('figcaption', { text: 'c^eq (blue) and c^eq ∘ φ (orange), orthographic view' }), curveCanvas),
@@ -271,9 +274,10 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     status.textContent = 'Solving (3.31) and aligning…';
     const g = group.value as 'SO3' | 'SE3';
     const i = Number(shape.value);
-    writeState({ group: g, shape: i, seed: s, samples: N, depth: m });
+    const k2 = other.value === 'same' ? i : Number(other.value);
+    writeState({ group: g, shape: i, seed: s, samples: N, depth: m, other: other.value });
     const [eq, warped] = await Promise.all([
-      client.call<Curve>('syntheticCurve', [g, 1, i, N + 1, null]),
+      client.call<Curve>('syntheticCurve', [g, 1, k2, N + 1, null]),
       client.call<Curve>('syntheticCurve', [g, 1, i, N + 1, s]),
     ]);
     const opts = { depth: m, ...TEACHING_DP };
@@ -294,9 +298,12 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     if (my !== token) return;
     const sigInc = dInc[1]!, sigPts = dPts[1]!;
     claims.textContent =
-      `At these settings d_S* = ${align.distance.toPrecision(3)} is ${(align.unalignedDistance / align.distance).toPrecision(3)} times smaller than d_P = ${align.unalignedDistance.toPrecision(3)}. ` +
-      `Log-signatures (level 3, 4.28) of c^eq and c^eq ∘ φ: d_sig* = ${sigInc.toExponential(2)} for the path of increments (s_{k+1} − s_k) η_k (4.13), which is independent of the parameterisation up to the sampling; ` +
-      `d_sig* = ${sigPts.toPrecision(3)} for the thesis code’s path through the points η_k, which is not (it changes with the speed).`;
+      k2 === i
+        ? `At these settings d_S* = ${align.distance.toPrecision(3)} is ${(align.unalignedDistance / align.distance).toPrecision(3)} times smaller than d_P = ${align.unalignedDistance.toPrecision(3)}. ` +
+          `Log-signatures (level 3, 4.28) of c^eq and c^eq ∘ φ: d_sig* = ${sigInc.toExponential(2)} for the path of increments (s_{k+1} − s_k) η_k (4.13), which is independent of the parameterisation up to the sampling; ` +
+          `d_sig* = ${sigPts.toPrecision(3)} for the thesis code’s path through the points η_k, which is not (it changes with the speed).`
+        : `Different shapes, c_${i}^eq ∘ φ against c_${k2}^eq: d_S* = ${align.distance.toPrecision(3)} against d_P = ${align.unalignedDistance.toPrecision(3)} — the best warp removes ${(100 * (1 - align.distance / align.unalignedDistance)).toFixed(0)} % of the distance, and what stays is the difference of shape. ` +
+          `Log-signature distances: d_sig* = ${sigInc.toPrecision(3)} (increments) and ${sigPts.toPrecision(3)} (velocity points). φ (orange, below) is the warp of c₁ only; φ̂ is the best warp between the two shapes.`;
     root.dataset['dS'] = String(align.distance);
     root.dataset['dP'] = String(align.unalignedDistance);
     root.dataset['sigIncrements'] = String(sigInc);
@@ -312,7 +319,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     drawCurves(eq, warped);
     drawGrid();
     drawPhiHat();
-    status.textContent = `c_${i}^eq and c_${i}^eq ∘ φ in ${g === 'SO3' ? 'SO(3)' : 'SE(3)'}, ${N + 1} samples, φ from seed ${s}.`;
+    status.textContent = `c_${k2}^eq and c_${i}^eq ∘ φ in ${g === 'SO3' ? 'SO(3)' : 'SE(3)'}, ${N + 1} samples, φ from seed ${s}.`;
     root.dataset['ready'] = 'true';
   };
 
@@ -339,7 +346,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
   const run = () => void update().catch((e: unknown) => {
     status.textContent = `Error: ${e instanceof Error ? e.message : String(e)}`;
   });
-  for (const c of [group, shape, seed, samples, depth]) c.addEventListener('change', run);
+  for (const c of [group, shape, seed, samples, depth, other]) c.addEventListener('change', run);
   again.addEventListener('click', () => {
     seed.value = String(Math.floor(Math.random() * 100000));
     run();
