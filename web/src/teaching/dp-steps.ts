@@ -65,7 +65,7 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
         backtrack,
       ),
       status,
-      el('figure', {}, el('figcaption', { text: 'A(i, j) so far (viridis; grey: not yet filled), the current node (orange square), its candidates (orange: the running minimum)' }), canvas),
+      el('figure', {}, el('figcaption', { text: 'A(i, j) so far (colour bar on the right: A from its smallest to its largest finite value; grey: not yet filled, white: unreachable), the current node (orange square), its candidates (orange: the running minimum)' }), canvas),
       table,
     ),
   );
@@ -90,12 +90,12 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
   const draw = () => {
     if (!walk) return;
     const t = walk.trace;
-    const W = 520, pad = 48;
-    const ctx = hiDpiContext(canvas, W, W);
+    const W = 520, pad = 48, barSpace = 70;  // the grid is W x W; the colour bar sits to its right
+    const ctx = hiDpiContext(canvas, W + barSpace, W);
     const cell = (W - 2 * pad) / Math.max(t.n1, t.n2);
     const X = (i: number) => pad + i * cell, Y = (j: number) => W - pad - j * cell;
     ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, W, W);
+    ctx.fillRect(0, 0, W + barSpace, W);
     let lo = Infinity, hi = -Infinity;
     for (let n = 0; n < t.value.length; ++n) if (Number.isFinite(t.value[n]!)) { lo = Math.min(lo, t.value[n]!); hi = Math.max(hi, t.value[n]!); }
     const w = t.n2 + 1;
@@ -164,7 +164,18 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
     ctx.textAlign = 'right';
     for (let j = 0; j <= t.n2; ++j) ctx.fillText(String(j), pad - 16, Y(j) + 5);
     ctx.save(); ctx.translate(14, W / 2); ctx.rotate(-Math.PI / 2); ctx.textAlign = 'center'; ctx.fillText('j (c₂) →', 0, 0); ctx.restore();
+    // Colour bar of A over the whole table (right edge), with its range.
+    const bx = W + 4, top = Y(t.n2), bottom = Y(0);
+    for (let y = top; y < bottom; ++y) {
+      const c = 3 * Math.round((255 * (bottom - y)) / (bottom - top));
+      ctx.fillStyle = `rgb(${lut[c]},${lut[c + 1]},${lut[c + 2]})`;
+      ctx.fillRect(bx, y, 10, 1.5);
+    }
+    ctx.fillStyle = '#1d1d1f';
     ctx.textAlign = 'left';
+    ctx.fillText(Number.isFinite(hi) ? hi.toPrecision(2) : '', bx + 14, top + 12);
+    ctx.fillText(Number.isFinite(lo) ? lo.toPrecision(2) : '', bx + 14, bottom);
+    canvas.dataset['colourbar'] = `${lo}..${hi}`;
   };
 
   const render = () => {
