@@ -149,6 +149,8 @@ export async function mountExercises(root: HTMLElement, client: ComputeClient): 
       const feedback = el('p', { class: 'feedback', id: `${ex.id}-feedback`, 'aria-live': 'polite' });
       const run = async () => {
         check.disabled = true;
+        delete feedback.dataset['correct'];  // no stale verdict while the core computes the answer
+        feedback.textContent = 'Checking…';
         try {
           const { value, explain } = await ex.solve();
           const ok = isCorrect(input.value, value);
