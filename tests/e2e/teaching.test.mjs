@@ -94,6 +94,11 @@ test('teaching page: its numbers are the library’s, state in the URL, no silen
     assert.equal(dpr, '2', id);
     assert.ok(Math.abs(w - 2 * css) <= 2, `${id}: ${w} px backing for ${css} CSS px`);
   }
+  // Projector: text, captions and table cells at >= 16 px.
+  const smallest = await page.$$eval('article.teach td, article.teach th, article.teach figcaption, article.teach .summary, article.teach p', (els) =>
+    Math.min(...els.filter((e) => e.textContent.trim() !== '').map((e) => parseFloat(getComputedStyle(e).fontSize))),
+  );
+  assert.ok(smallest >= 16, `smallest teaching text ${smallest} px`);
   // Deviations from the thesis are marked.
   const notes = await page.$$eval('.deviation', (n) => n.map((x) => x.textContent));
   assert.ok(notes.some((t) => /\(3\.30\)/.test(t) && /≤/.test(t)), notes.join(' | '));
