@@ -7,7 +7,7 @@
 import type { Curve } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
-import { hiDpiContext, LABEL_FONT } from './canvas';
+import { warpPlot } from './canvas';
 import { TEACHING_DP } from './synthetic';
 
 export const DEPTHS = [1, 2, 4, 6, 8, 10];
@@ -60,7 +60,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
       el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'samples', samples), runDepth, runPerturb, runGeodesic, cancel),
       progress,
       el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'd_S*(c_i^eq, c_i^j) against depth m; last row: mean ms per alignment' }), depthTable), el('figure', {}, el('figcaption', { text: 'perturbation: d_P*, d_S* (depth 10) and observed orders' }), perturbTable)),
-      el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'φ̂ of the DP (depth 10) and of geodesic interpolation against φ_j' }), geodesicTable), el('figure', {}, el('figcaption', { text: 'φ_j (solid), DP (dashed), geodesic interpolation (dotted); colour: warp j' }), geodesicPlot)),
+      el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'φ̂ of the DP (depth 10) and of geodesic interpolation against φ_j' }), geodesicTable), el('figure', {}, el('figcaption', { text: 'φ_j (solid), DP (dashed), geodesic interpolation (dotted); colour: warp j; identity: grey dashed' }), geodesicPlot)),
     ),
   );
 
@@ -207,33 +207,14 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
       ),
     );
     // Fig. 3.19-3.22 for the first shape.
-    const W = 420, H = 360, p = 44;
-    const ctx = hiDpiContext(geodesicPlot, W, H);
-    const X = (x: number) => p + x * (W - 1.5 * p), Y = (y: number) => H - p - y * (H - 1.5 * p);
-    ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, W, H);
-    ctx.strokeStyle = '#9a9aa8';
-    ctx.strokeRect(X(0), Y(1), X(1) - X(0), Y(0) - Y(1));
+    const { ctx, X, Y, line } = warpPlot(geodesicPlot, 420, 360, 44);
     const colours = ['#2a5bd7', '#e07b00', '#2ca02c'];
     for (const c of curves) {
-      for (const [ys, dash, w] of [[c.truth, [], 3], [c.dp, [7, 4], 1.8], [c.geo, [2, 3], 1.8]] as const) {
-        ctx.strokeStyle = colours[c.j - 1]!;
-        ctx.lineWidth = w;
-        ctx.setLineDash([...dash]);
-        ctx.beginPath();
-        c.grid.forEach((x, k) => (k ? ctx.lineTo(X(x), Y(ys[k]!)) : ctx.moveTo(X(x), Y(ys[k]!))));
-        ctx.stroke();
-      }
+      line(c.grid, c.truth, colours[c.j - 1]!, 3);
+      line(c.grid, c.dp, colours[c.j - 1]!, 1.8, [7, 4]);
+      line(c.grid, c.geo, colours[c.j - 1]!, 1.8, [2, 3]);
     }
-    ctx.setLineDash([]);
     ctx.fillStyle = '#1d1d1f';
-    ctx.font = LABEL_FONT;
-    ctx.textAlign = 'center';
-    for (const t of [0, 0.5, 1]) ctx.fillText(String(t), X(t), Y(0) + 20);
-    ctx.fillText('s', X(0.5), H - 4);
-    ctx.textAlign = 'right';
-    for (const t of [0, 0.5, 1]) ctx.fillText(String(t), X(0) - 6, Y(t) + 5);
-    ctx.textAlign = 'left';
     ctx.fillText(`shape i = ${is[0]}`, X(0) + 8, Y(1) + 20);
     const worst = (k: 'dp' | 'geo') => Math.max(...rows.map((r) => r[k]));
     geodesicPlot.setAttribute('aria-label', `φ_j and its estimates for shape ${is[0]}: worst max |φ̂ − φ_j| over the ${rows.length} pairs ${worst('dp').toExponential(2)} (DP) and ${worst('geo').toExponential(2)} (geodesic interpolation).`);

@@ -5,7 +5,7 @@ import type { Curve } from 'lieshape';
 import { el } from '../common/dom';
 import { viridisTable } from '../common/colors';
 import type { ComputeClient } from '../compute/client';
-import { hiDpiContext, LABEL_FONT } from './canvas';
+import { hiDpiContext, LABEL_FONT, warpPlot } from './canvas';
 import { readInt } from './inputs';
 import { readState, writeState } from './url-state';
 
@@ -217,40 +217,13 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
 
   const drawPhiHat = () => {
     if (!state) return;
-    const W = 460, H = 380, p = 48;
-    const ctx = hiDpiContext(phiCanvas, W, H);
-    const X = (x: number) => p + x * (W - 1.5 * p), Y = (y: number) => H - p - y * (H - 1.5 * p);
-    ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, W, H);
-    ctx.strokeStyle = '#9a9aa8';
-    ctx.strokeRect(X(0), Y(1), X(1) - X(0), Y(0) - Y(1));
-    ctx.setLineDash([4, 4]);
-    ctx.beginPath(); ctx.moveTo(X(0), Y(0)); ctx.lineTo(X(1), Y(1)); ctx.stroke();
-    ctx.setLineDash([]);
-    const line = (xs: Float64Array, ys: Float64Array, color: string, w: number) => {
-      ctx.strokeStyle = color;
-      ctx.lineWidth = w;
-      ctx.beginPath();
-      xs.forEach((x, k) => (k ? ctx.lineTo(X(x), Y(ys[k]!)) : ctx.moveTo(X(x), Y(ys[k]!))));
-      ctx.stroke();
-    };
+    const { ctx, X, Y, line } = warpPlot(phiCanvas, 460, 380, 48);
     line(state.grid, state.phiTrue, '#e07b00', 3);
     line(state.align.grid, state.align.phi, '#2a5bd7', 1.5);
     let err = 0;
     state.align.phi.forEach((v, k) => (err = Math.max(err, Math.abs(v - state!.phiTrue[k]!))));
     ctx.fillStyle = '#1d1d1f';
-    ctx.font = LABEL_FONT;
     ctx.fillText(`max |φ̂ − φ| = ${err.toFixed(4)}`, X(0) + 6, Y(1) + 20);
-    ctx.textAlign = 'center';
-    for (const t of [0, 0.5, 1]) {
-      ctx.fillText(String(t), X(t), Y(0) + 20);
-      ctx.textAlign = 'right';
-      ctx.fillText(String(t), X(0) - 6, Y(t) + 5);
-      ctx.textAlign = 'center';
-    }
-    ctx.fillText('s', X(0.5), H - 6);
-    ctx.save(); ctx.translate(14, Y(0.5)); ctx.rotate(-Math.PI / 2); ctx.fillText('φ(s)', 0, 0); ctx.restore();
-    ctx.textAlign = 'left';
     phiCanvas.dataset['maxError'] = String(err);
     phiCanvas.setAttribute('aria-label', `φ̂ from the DP against the true φ on [0, 1]: maximum difference ${err.toFixed(4)}.`);
   };
