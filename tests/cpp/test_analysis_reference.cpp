@@ -25,18 +25,14 @@
 #include "analysis/silhouette.hpp"
 #include "mocap/manifest.hpp"
 #include "test_support.hpp"
+#include "file_text.hpp"
 
 using namespace lieshape;
 using namespace lieshape::analysis;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;  // the file's text, "" when it cannot be read
 
 struct Study {
   RowMatrix D;

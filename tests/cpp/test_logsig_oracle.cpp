@@ -14,6 +14,7 @@
 #include "signature/lyndon_basis.hpp"
 #include "signature/lyndon_words.hpp"
 #include "signature/path_signature.hpp"
+#include "file_text.hpp"
 
 using namespace lieshape;
 using namespace lieshape::signature;
@@ -27,14 +28,7 @@ bool data_required() {
   return v != nullptr && std::string(v) == "1";
 }
 
-// Returns the file's text, or "" when it is absent (the caller skips or fails).
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;  // the file's text, "" when it cannot be read
 
 #define LOAD_OR_SKIP(var, path)                                                        \
   const std::string var = slurp(path);                                                 \

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "file_text.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -24,12 +25,7 @@ namespace {
 
 const fs::path kTable = fs::path(LIESHAPE_SOURCE_DIR) / "tests/malformed";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;  // the file's text, "" when it cannot be read
 
 /// "\xHH" in table strings stands for the byte HH (JSON strings cannot hold non-UTF-8 bytes).
 std::string decode(const std::string& s) {

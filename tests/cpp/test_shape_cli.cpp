@@ -10,17 +10,13 @@
 #include "cli_runner.hpp"
 #include "io/curve_csv.hpp"
 #include "test_support.hpp"
+#include "file_text.hpp"
 
 using lieshape::testutil::run_cli;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lieshape::testutil::slurp;  // the file's text, "" when it cannot be read
 
 std::vector<std::vector<std::string>> tsv(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
