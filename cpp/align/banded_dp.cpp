@@ -415,18 +415,14 @@ BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOp
   const int n1 = static_cast<int>(q1.rows()), n2 = static_cast<int>(q2.rows());
   band.validate(n1, n2);
   check_table_bytes(band, n2, options, q1.cols(), false, what);
-  if (uses_wide_parents(steps.size())) {
-    BandedRecursion<std::int32_t> rec(q1, q2, options, steps, false);
+  const auto solve = [&](auto parent_type) {
+    BandedRecursion<decltype(parent_type)> rec(q1, q2, options, steps, false);
     rec.observer = observer;
     rec.layout(band, 0);
     rec.run(0);
     return rec.finish(what);
-  }
-  BandedRecursion<std::uint16_t> rec(q1, q2, options, steps, false);
-  rec.observer = observer;
-  rec.layout(band, 0);
-  rec.run(0);
-  return rec.finish(what);
+  };
+  return uses_wide_parents(steps.size()) ? solve(std::int32_t{}) : solve(std::uint16_t{});
 }
 
 struct BandedResolver::Impl {
@@ -470,11 +466,22 @@ BandedResolver::BandedResolver(const RowMatrix& q1, const RowMatrix& q2, const D
 
 BandedResolver::~BandedResolver() = default;
 
+namespace {
+bool keeps_rows(const DpBand& band, int n2, const DpOptions& options, long dimension) {
+  return dp_table_bytes(band, n2, options.depth, dimension, true) <= options.max_table_bytes;
+}
+}  // namespace
+
+double BandedResolver::table_bytes(const DpBand& band) const {
+  const int n2 = static_cast<int>(impl_->q2.rows());
+  const long d = impl_->q1.cols();
+  return dp_table_bytes(band, n2, impl_->options.depth, d, keeps_rows(band, n2, impl_->options, d));
+}
+
 BandedSolution BandedResolver::solve(const DpBand& band) {
-  const int n1 = static_cast<int>(impl_->q1.rows());
-  const int n2 = impl_->narrow ? impl_->narrow->n2 : impl_->wide->n2;
+  const int n1 = static_cast<int>(impl_->q1.rows()), n2 = static_cast<int>(impl_->q2.rows());
   band.validate(n1, n2);
-  if (dp_table_bytes(band, n2, impl_->options.depth, impl_->q1.cols(), true) > impl_->options.max_table_bytes) {
+  if (!keeps_rows(band, n2, impl_->options, impl_->q1.cols())) {
     // Too large to keep A at every node: a full solve with rolling rows (which checks its own limit).
     impl_->solved = false;
     impl_->from = 0;

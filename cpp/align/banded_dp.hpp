@@ -51,16 +51,16 @@ struct BandedSolution {
   double energy = 0.0;
 };
 
-/// The optimal path within `band` between piecewise-constant SRVT rows q1 (n1 x d) and q2
-/// (n2 x d) on uniform grids, for the steps of dp_steps(options.depth). Throws ResourceLimit
-/// (before allocating) when dp_table_bytes exceeds options.max_table_bytes. When no path inside
-/// the band reaches (n1, n2) the solution has energy +inf and an empty path. `what` names the
-/// inputs in messages.
 /// Sees each relaxation (3.29) of solve_banded before it is applied: row i, the step's index into
 /// `steps`, nodes (i, jlo) .. (i, jlo + len - 1), their local energies (E or E^2 of 3.26, plus
 /// lambda Psi) and the predecessors' A(i - di, j - dj). For teaching (dp_trace.hpp).
 using DpObserver = std::function<void(int i, int step, int jlo, int len, const double* energy, const double* a_prev)>;
 
+/// The optimal path within `band` between piecewise-constant SRVT rows q1 (n1 x d) and q2
+/// (n2 x d) on uniform grids, for the steps of dp_steps(options.depth). Throws ResourceLimit
+/// (before allocating) when dp_table_bytes exceeds options.max_table_bytes. When no path inside
+/// the band reaches (n1, n2) the solution has energy +inf and an empty path. `what` names the
+/// inputs in messages; `observer`, if given, sees every relaxation.
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
                             const std::vector<DpStep>& steps, const DpBand& band, const std::string& what,
                             const DpObserver* observer = nullptr);
@@ -82,6 +82,8 @@ class BandedResolver {
 
   /// As solve_banded (same checks and limit).
   BandedSolution solve(const DpBand& band);
+  /// Bytes solve(band) allocates: the kept tables, or solve_banded's where those exceed the limit.
+  double table_bytes(const DpBand& band) const;
   /// The first row the last solve recomputed (0 for the first solve).
   int resumed_from() const;
 

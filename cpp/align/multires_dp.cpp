@@ -165,13 +165,9 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
       BandedResolver resolver(fa, fb, options, steps, what);
       for (int round = 0;; ++round) {
         const DpBand band = make_band(extent, radius, f1, f2);
-        const double kept = dp_table_bytes(band, f2, options.depth, fa.cols(), true);
-        g_stats.peak_table_bytes = std::max(g_stats.peak_table_bytes, kept <= options.max_table_bytes
-                                                                          ? kept
-                                                                          : dp_table_bytes(band, f2, options.depth, fa.cols()));
+        g_stats.peak_table_bytes = std::max(g_stats.peak_table_bytes, resolver.table_bytes(band));
         if (L == 0) g_stats.finest_nodes = band.nodes();
         best = resolver.solve(band);
-        if (round > 0) g_stats.resolved_rows += f1 + 1 - resolver.resumed_from();
         std::vector<int> touch;
         if (best.path.empty()) {
           // No path inside the band (cannot happen for radius >= depth; be safe): widen everywhere.

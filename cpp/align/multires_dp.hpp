@@ -67,7 +67,6 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
 struct MultiresStats {
   int levels = 0;          ///< pyramid levels used (1 = solved exactly)
   int widenings = 0;       ///< band-widening re-solves over all levels
-  double resolved_rows = 0;  ///< rows those re-solves recomputed (they resume at the first changed row)
   double finest_nodes = 0; ///< band nodes at level 0
   double peak_table_bytes = 0;
 };
