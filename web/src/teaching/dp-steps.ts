@@ -82,9 +82,10 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
   // A(i, j) as far as the walk has got: done nodes, and (0, 0).
   const known = (n: number): boolean => {
     if (!walk) return false;
-    if (n === 0) return true;
-    const at = walk.order.indexOf(n);
-    return at >= 0 ? at < walk.node : true;  // row 0 / column 0: known to be unreachable from the start
+    const w = walk.trace.n2 + 1, i = Math.floor(n / w), j = n % w;
+    // Row 0 and column 0 are known from the start ((0, 0) = 0, the rest unreachable); node (i, j)
+    // is number (i - 1) n2 + (j - 1) of the row-by-row order.
+    return i === 0 || j === 0 || (i - 1) * walk.trace.n2 + (j - 1) < walk.node;
   };
 
   const draw = () => {

@@ -84,7 +84,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
   controls.addEventListener('change', render);
 
   let loaded: Loaded | null = null;
-  let parts: { frame: THREE.Group; axes: THREE.ArrowHelper[]; omega: THREE.ArrowHelper; v: THREE.ArrowHelper | null }[] = [];
+  let parts: { frame: THREE.Group; omega: THREE.ArrowHelper; v: THREE.ArrowHelper | null }[] = [];
 
   const build = (L: Loaded) => {
     content.clear();
@@ -105,7 +105,9 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
         content.add(sphere);
       }
       const frame = new THREE.Group();
+      // e1, e2, e3 in the frame's own coordinates; the frame's rotation is R(t).
       const axes = [arrow(0xd62728), arrow(0x2ca02c), arrow(0x1f77b4)];
+      axes.forEach((a, c) => a.setDirection(new THREE.Vector3(c === 0 ? 1 : 0, c === 1 ? 1 : 0, c === 2 ? 1 : 0)));
       if (se3) {
         const box = new THREE.Mesh(new THREE.BoxGeometry(0.3, 0.18, 0.09), new THREE.MeshStandardMaterial({ color: 0xe07b00 }));
         frame.add(box);
@@ -117,7 +119,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
       content.add(omega);
       const v = se3 ? arrow(0x1d1d1f) : null;
       if (v) content.add(v);
-      parts.push({ frame, axes, omega, v });
+      parts.push({ frame, omega, v });
       frame.userData['origin'] = origin;
     }
     // Fit the view to the drawing's bounding box, seen from the front and a little above.
@@ -198,7 +200,6 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
       const m = new THREE.Matrix4().set(r[0]!, r[1]!, r[2]!, 0, r[3]!, r[4]!, r[5]!, 0, r[6]!, r[7]!, r[8]!, 0, 0, 0, 0, 1);
       p.frame.position.copy(pos);
       p.frame.quaternion.setFromRotationMatrix(m);
-      p.axes.forEach((a, c) => a.setDirection(new THREE.Vector3(c === 0 ? 1 : 0, c === 1 ? 1 : 0, c === 2 ? 1 : 0)));
       const row = q.data.subarray(seg * q.cols + f * per, seg * q.cols + f * per + per);
       const w = new THREE.Vector3(row[0]!, row[1]!, row[2]!);
       p.omega.position.copy(pos);
