@@ -18,9 +18,9 @@ std::string_view checked_text(std::string_view text, const std::string& file) {
       line_start = i;
       continue;
     }
-    const std::string column = "column " + std::to_string(i - line_start + 1);
+    const auto column = [&] { return "column " + std::to_string(i - line_start + 1); };
     if (c == '\0')
-      throw ParseError(file, line, column, "contains a NUL byte",
+      throw ParseError(file, line, column(), "contains a NUL byte",
                        "expected a text file; is this a binary file?");
     if (static_cast<unsigned char>(c) < 0x80) {
       ++i;
@@ -28,7 +28,7 @@ std::string_view checked_text(std::string_view text, const std::string& file) {
     }
     const std::size_t n = utf8_sequence_length(text, i);
     if (n == 0)
-      throw ParseError(file, line, column,
+      throw ParseError(file, line, column(),
                        "byte " + escape(text.substr(i, 1)) + " is not UTF-8 text",
                        "expected UTF-8 or ASCII; save the file as UTF-8");
     i += n;
