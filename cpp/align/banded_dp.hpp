@@ -11,7 +11,7 @@
 ///
 /// Memory: one parent entry (uint16, or int32 at depths with more than 65,535 steps) per band
 /// node, plus rolling buffers of depth + 1 rows of A and depth rows of the Gram matrix
-/// <q1_a, q2_b> -- never an n1 x n2 table of doubles. dp_table_bytes() gives the total, and
+/// <q1_a, q2_b> -- never an n1 x n2 table of doubles (or floats, DpPrecision::Single). dp_table_bytes() gives the total, and
 /// solve_banded checks it against DpOptions::max_table_bytes before allocating anything.
 #include <array>
 #include <cstddef>
@@ -32,6 +32,9 @@ struct DpBand {
 
   /// Every node: the exact DP.
   static DpBand full(int n1, int n2);
+  /// The nodes of `path` ((0, 0) ... (n1, n2)) and `radius` columns on either side of each; rows a
+  /// step skips hold the column of the step's end node (admissible for the step, and monotone).
+  static DpBand around(const std::vector<std::array<int, 2>>& path, int radius, int n1, int n2);
   int rows() const { return static_cast<int>(lo.size()) - 1; }
   /// Number of nodes in the band.
   double nodes() const;
@@ -39,9 +42,20 @@ struct DpBand {
   void validate(int n1, int n2) const;
 };
 
+/// The arithmetic of the recursion. Double is the DP's reference arithmetic (the exact DP, the
+/// thesis's numbers). Single rounds the inputs, the Gram rows, the local energies (3.26) and A to
+/// float and runs the same recursion on twice as many SIMD lanes. Each local E^2 is then off by
+/// about 1e-7 (s1 + s2) (the cancellation in (3.26); s1, s2 the step's two |q|^2 integrals) and
+/// each sum A + E by 6e-8 A, so the double energy of the path it picks exceeds the band's optimum
+/// by at most about 1.2e-7 (path steps) A(n1, n2) -- fit for finding a path, not for reporting its
+/// energy (the multi-resolution DP re-solves around its path in double, multires_dp.hpp). Depths
+/// whose steps need int32 parents (more than 65,535 steps) always run in double.
+enum class DpPrecision { Double, Single };
+
 /// Bytes solve_banded allocates for `band` at `depth` with d-dimensional SRVTs (with
 /// `all_rows`: what BandedResolver allocates, which keeps A at every node).
-double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension, bool all_rows = false);
+double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension, bool all_rows = false,
+                      DpPrecision precision = DpPrecision::Double);
 
 /// Human-readable size ("1.5 GiB").
 std::string format_bytes(double bytes);
@@ -60,13 +74,13 @@ using DpObserver = std::function<void(int i, int step, int jlo, int len, const d
 /// (n2 x d) on uniform grids, for the steps of dp_steps(options.depth). Throws ResourceLimit
 /// (before allocating) when dp_table_bytes exceeds options.max_table_bytes. When no path inside
 /// the band reaches (n1, n2) the solution has energy +inf and an empty path. `what` names the
-/// inputs in messages; `observer`, if given, sees every relaxation.
+/// inputs in messages; `observer`, if given, sees every relaxation (double precision only).
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
                             const std::vector<DpStep>& steps, const DpBand& band, const std::string& what,
-                            const DpObserver* observer = nullptr);
+                            const DpObserver* observer = nullptr, DpPrecision precision = DpPrecision::Double);
 
 /// solve_banded for a sequence of bands on the same inputs (the multi-resolution DP's widening
-/// re-solves). It keeps A at every band node (8 more bytes per node), so a solve recomputes only
+/// re-solves). It keeps A at every band node (8 more bytes per node, 4 in single precision), so a solve recomputes only
 /// the rows from the first row whose band differs from the previous solve's: A at row i depends
 /// only on rows < i and on the band up to row i. A band whose kept tables would exceed
 /// options.max_table_bytes is solved in full with rolling rows instead, as solve_banded (so the
@@ -75,7 +89,8 @@ BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOp
 class BandedResolver {
  public:
   BandedResolver(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
-                 const std::vector<DpStep>& steps, std::string what);
+                 const std::vector<DpStep>& steps, std::string what,
+                 DpPrecision precision = DpPrecision::Double);
   ~BandedResolver();
   BandedResolver(const BandedResolver&) = delete;
   BandedResolver& operator=(const BandedResolver&) = delete;

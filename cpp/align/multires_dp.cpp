@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "align/banded_dp.hpp"
@@ -99,6 +100,8 @@ void MultiresOptions::validate() const {
   if (margin < 0) throw InvalidArgument("multires margin must be >= 0, got " + std::to_string(margin));
   if (max_widenings < 0)
     throw InvalidArgument("multires max_widenings must be >= 0, got " + std::to_string(max_widenings));
+  if (polish_radius < 0)
+    throw InvalidArgument("multires polish_radius must be >= 0, got " + std::to_string(polish_radius));
 }
 
 const MultiresStats& last_multires_stats() { return g_stats; }
@@ -147,8 +150,8 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
     const RowMatrix& a = level_q(L, 1);
     const RowMatrix& b = level_q(L, 2);
     const DpBand full = DpBand::full(static_cast<int>(a.rows()), static_cast<int>(b.rows()));
-    g_stats.peak_table_bytes = dp_table_bytes(full, static_cast<int>(b.rows()), options.depth, a.cols());
-    BandedSolution s = solve_banded(a, b, options, steps, full, what + " (coarsest level)");
+    g_stats.peak_table_bytes = dp_table_bytes(full, static_cast<int>(b.rows()), options.depth, a.cols(), false, mr.precision);
+    BandedSolution s = solve_banded(a, b, options, steps, full, what + " (coarsest level)", nullptr, mr.precision);
     if (s.path.empty()) throw InvalidArgument("DP " + what + " found no admissible path at its coarsest level");
     std::vector<std::array<int, 2>> path = std::move(s.path);
     double energy = s.energy;
@@ -162,7 +165,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
       const PathExtent extent = project_path(path, c1, c2, f1, f2);
       std::vector<int> radius(static_cast<size_t>(f1) + 1, mr.radius);
       BandedSolution best;
-      BandedResolver resolver(fa, fb, options, steps, what);
+      BandedResolver resolver(fa, fb, options, steps, what, mr.precision);
       for (int round = 0;; ++round) {
         const DpBand band = make_band(extent, radius, f1, f2);
         g_stats.peak_table_bytes = std::max(g_stats.peak_table_bytes, resolver.table_bytes(band));
@@ -188,6 +191,17 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
       if (best.path.empty()) throw InvalidArgument("DP " + what + " found no admissible path in the band");
       path = std::move(best.path);
       energy = best.energy;
+    }
+
+    // 5. The energy in double, around the path found (which lies in this band, so its double
+    // energy bounds the result's from above).
+    if (mr.precision != DpPrecision::Double) {
+      const DpBand band = DpBand::around(path, mr.polish_radius, n1, n2);
+      g_stats.peak_table_bytes = std::max(g_stats.peak_table_bytes, dp_table_bytes(band, n2, options.depth, q1.q.cols()));
+      BandedSolution exact = solve_banded(q1.q, q2.q, options, steps, band, what + " (double precision)");
+      if (exact.path.empty()) throw std::logic_error("DP " + what + ": the found path left its own band");
+      path = std::move(exact.path);
+      energy = exact.energy;
     }
     DpSolution sol;
     sol.path = std::move(path);

@@ -17,24 +17,35 @@
 ///     radius of the rows around it is doubled and the level is solved again, up to
 ///     `max_widenings` times. A re-solve recomputes only the rows from the first row whose band
 ///     changed (BandedResolver); the result is that of a full solve on the widened band.
+///  5. The levels above search in `precision` (single by default: twice the SIMD lanes, half
+///     the memory). The energy reported is double: the recursion is solved once more in double
+///     inside a band of `polish_radius` columns around the nodes of the finest level's path, so
+///     the result is the double-precision optimum over a band that holds that path.
 ///  Pairs with both counts <= `exact_below` are solved by the exact DP (the 130-frame windows
 ///  of the thesis's study are, so their results are unchanged).
 ///
 /// Error behaviour (stated, and tested against the exact DP in tests/cpp/test_multires_dp.cpp):
 ///  - The result is a path of the same DP (same steps, energy, regulariser), so its energy is an
 ///    upper bound of the exact optimum A*(N1, N2): E_multires >= E_exact, with equality whenever
-///    the exact optimal path lies inside the final band. No a-priori bound holds in general (as
-///    for FastDTW): a better path far outside the projected coarse path is not seen. The band
-///    widening removes the common failure, a fine path pressed against the band edge.
+///    the exact optimal path lies inside the final band (up to the single-precision search: the
+///    path found is then optimal within about 1.2e-7 (path steps) of E, banded_dp.hpp, and step 5
+///    recovers the double optimum near it). No a-priori bound holds in general (as for FastDTW):
+///    a better path far outside the projected coarse path is not seen. The band widening removes
+///    the common failure, a fine path pressed against the band edge.
 ///  - Measured (bench/multires_accuracy.cpp, docs/benchmarks.md): on the 595 pairs of the 35
-///    shared whole CMU clips, default preset (squared energy), the relative difference of the
-///    aligned distance to the exact DP's has median 5.6e-10, 90th percentile 3.3e-3, maximum
-///    1.4e-2 (3 pairs above 1e-2); the DP objective's excess has the same size. (With the
-///    sum-of-norms energy the distance can differ by up to 7e-2 while the objective is within
-///    3e-3: that energy's optimum is flat, and d_S* is not its objective.)
+///    shared whole CMU clips, default preset (squared energy), with a double-precision search, the
+///    relative difference of the aligned distance to the exact DP's has median 5.6e-10, 90th
+///    percentile 3.3e-3, maximum 1.4e-2 (3 pairs above 1e-2); the DP objective's excess has the
+///    same size. The single-precision search changes 494 of the 595 distances by less than 1e-5
+///    (relative); on the other 101 the difference to the exact DP has median 1.6e-3 (double
+///    search 1.3e-3), the same maximum 1.4e-2, 38 pairs closer and 38 further. Those are near
+///    ties: paths whose energies agree to 1e-10 but whose distances d_S* differ by up to 4e-3
+///    (d_S* is not the DP's objective). (With the sum-of-norms energy the distance can differ by
+///    up to 7e-2 while the objective is within 3e-3: that energy's optimum is flatter still.)
 ///  - Cost: levels sum to < 2x the finest; the finest costs about N (2 radius + slope) |steps|
-///    depth operations; memory is dp_table_bytes(..., all_rows) of the band (uint16 parent + double A per node;
-///    rolling rows of A where that exceeds the limit, BandedResolver).
+///    depth operations; memory is dp_table_bytes(..., all_rows, precision) of the band (uint16
+///    parent + float A per node; rolling rows of A where that exceeds the limit, BandedResolver).
+#include "align/banded_dp.hpp"
 #include "align/elastic_dp.hpp"
 
 namespace lieshape::align {
@@ -53,6 +64,11 @@ struct MultiresOptions {
   int margin = 4;
   /// Widening rounds per level (each doubles the radius around the touching nodes).
   int max_widenings = 4;
+  /// Arithmetic of the levels' path search (DpPrecision); the reported energy is always double.
+  DpPrecision precision = DpPrecision::Single;
+  /// Columns on either side of the found path's nodes in the final double-precision solve (>= 0;
+  /// 0 = the path's own nodes, so the result is at most the path's double energy).
+  int polish_radius = 1;
 
   /// Throws InvalidArgument naming the field when out of range.
   void validate() const;

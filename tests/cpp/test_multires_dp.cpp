@@ -116,17 +116,7 @@ TEST(BandedDp, ExactInsideABandHoldingTheOptimum) {
   for (bool quirks : {false, true}) {
     DpOptions o{6, DpEnergy::SumOfNorms, quirks ? 1e-3 : 0.0, false};
     const DpSolution full = solve_dp(q1, q2, o);
-    // A band of +-3 columns around the exact path.
-    DpBand band;
-    band.lo.assign(200, 170);
-    band.hi.assign(200, 0);
-    for (const auto& node : full.path) {
-      const size_t r = static_cast<size_t>(node[0]);
-      band.lo[r] = std::min(band.lo[r], std::max(0, node[1] - 3));
-      band.hi[r] = std::max(band.hi[r], std::min(169, node[1] + 3));
-    }
-    for (size_t r = 1; r < 200; ++r) band.hi[r] = std::max(band.hi[r], band.hi[r - 1]);
-    for (size_t r = 199; r-- > 0;) band.lo[r] = std::min(band.lo[r], band.lo[r + 1]);
+    const DpBand band = DpBand::around(full.path, 3, 199, 169);  // +-3 columns around the exact path
     const BandedSolution b = solve_banded(q1.q, q2.q, o, dp_steps(6), band, "test");
     EXPECT_EQ(b.energy, full.energy);
     EXPECT_EQ(b.path, full.path);
@@ -161,18 +151,20 @@ TEST(BandedDp, ResolverEqualsAFreshSolveAndResumesAtTheFirstChangedRow) {
     while (i <= n1 && a.lo[static_cast<size_t>(i)] == b.lo[static_cast<size_t>(i)] && a.hi[static_cast<size_t>(i)] == b.hi[static_cast<size_t>(i)]) ++i;
     return std::min(i, n1);
   };
-  for (bool quirks : {false, true}) {
-    SCOPED_TRACE(quirks ? "thesis quirks, lambda" : "squared");
+  for (const auto& [quirks, precision] : {std::pair{false, DpPrecision::Double}, std::pair{true, DpPrecision::Double},
+                                          std::pair{false, DpPrecision::Single}, std::pair{true, DpPrecision::Single}}) {
+    SCOPED_TRACE(std::string(quirks ? "thesis quirks, lambda" : "squared") +
+                 (precision == DpPrecision::Single ? ", single" : ", double"));
     const DpOptions o = quirks ? DpOptions{5, DpEnergy::SumOfNorms, 1e-3, true} : DpOptions{5, DpEnergy::SquaredL2, 0.0, false};
     const std::vector<DpStep> steps = dp_steps(o.depth);
-    BandedResolver resolver(q1.q, q2.q, o, steps, "test");
+    BandedResolver resolver(q1.q, q2.q, o, steps, "test", precision);
     std::vector<int> r(static_cast<size_t>(n1) + 1, 1);
     DpBand previous;
     std::vector<std::pair<int, int>> widen = {{0, 0}, {120, 161}, {60, 90}, {5, 10}, {0, 161}};
     for (size_t round = 0; round < widen.size(); ++round) {
       for (int i = widen[round].first; i < widen[round].second; ++i) r[static_cast<size_t>(i)] *= 4;
       const DpBand band = band_of(r);
-      const BandedSolution fresh = solve_banded(q1.q, q2.q, o, steps, band, "test");
+      const BandedSolution fresh = solve_banded(q1.q, q2.q, o, steps, band, "test", nullptr, precision);
       const BandedSolution resumed = resolver.solve(band);
       EXPECT_EQ(resumed.energy, fresh.energy) << "round " << round;
       EXPECT_EQ(resumed.path, fresh.path) << "round " << round;
@@ -182,14 +174,67 @@ TEST(BandedDp, ResolverEqualsAFreshSolveAndResumesAtTheFirstChangedRow) {
     }
     // A limit that the kept rows exceed but rolling rows meet: full solves, same results.
     DpOptions tight = o;
-    tight.max_table_bytes = dp_table_bytes(previous, n2, o.depth, q1.q.cols());
-    ASSERT_GT(dp_table_bytes(previous, n2, o.depth, q1.q.cols(), true), tight.max_table_bytes);
-    BandedResolver small(q1.q, q2.q, tight, steps, "test");
+    tight.max_table_bytes = dp_table_bytes(previous, n2, o.depth, q1.q.cols(), false, precision);
+    ASSERT_GT(dp_table_bytes(previous, n2, o.depth, q1.q.cols(), true, precision), tight.max_table_bytes);
+    BandedResolver small(q1.q, q2.q, tight, steps, "test", precision);
     small.solve(band_of(std::vector<int>(static_cast<size_t>(n1) + 1, 4)));
     const BandedSolution again = small.solve(previous);
     EXPECT_EQ(small.resumed_from(), 0);
-    EXPECT_EQ(again.path, solve_banded(q1.q, q2.q, tight, steps, previous, "test").path);
+    EXPECT_EQ(again.path, solve_banded(q1.q, q2.q, tight, steps, previous, "test", nullptr, precision).path);
   }
+}
+
+// DpPrecision::Single against the double recursion on the full band: the energy within the bound
+// stated in banded_dp.hpp, and the double optimum around the single path within rounding of the
+// exact optimum. Half the table bytes per node.
+TEST(BandedDp, SinglePrecisionFindsANearOptimalPath) {
+  std::mt19937_64 rng(19);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 4};
+  const int n1 = 300, n2 = 260;
+  const srvt::Srvt q1 = srvt::srvt(testutil::random_curve(rng, g, n1 + 1));
+  const srvt::Srvt q2 = srvt::srvt(testutil::random_curve(rng, g, n2 + 1));
+  const DpBand full = DpBand::full(n1, n2);
+  for (bool quirks : {false, true}) {
+    SCOPED_TRACE(quirks ? "thesis quirks, lambda" : "squared");
+    const DpOptions o = quirks ? DpOptions{6, DpEnergy::SumOfNorms, 1e-3, true} : DpOptions{6, DpEnergy::SquaredL2, 0.0, false};
+    const std::vector<DpStep> steps = dp_steps(o.depth);
+    const BandedSolution d = solve_banded(q1.q, q2.q, o, steps, full, "test");
+    const BandedSolution f = solve_banded(q1.q, q2.q, o, steps, full, "test", nullptr, DpPrecision::Single);
+    ASSERT_FALSE(f.path.empty());
+    EXPECT_NE(f.energy, d.energy);  // float arithmetic did run
+    // |E_single - E_double| <= about 1.2e-7 (path steps) E (banded_dp.hpp).
+    EXPECT_LT(relative(f.energy, d.energy), 1.2e-7 * static_cast<double>(f.path.size()) + 1e-6);
+    // The double recursion in a band of +-1 column around the single path.
+    const DpBand around = DpBand::around(f.path, 1, n1, n2);
+    const BandedSolution polished = solve_banded(q1.q, q2.q, o, steps, around, "test");
+    EXPECT_GE(polished.energy, d.energy);
+    EXPECT_LT(relative(polished.energy, d.energy), 1e-6);
+    EXPECT_LT(dp_table_bytes(full, n2, o.depth, q1.q.cols(), true, DpPrecision::Single),
+              0.75 * dp_table_bytes(full, n2, o.depth, q1.q.cols(), true));
+  }
+  // The observer sees double energies only.
+  const DpObserver observer = [](int, int, int, int, const double*, const double*) {};
+  EXPECT_THROW(solve_banded(q1.q, q2.q, DpOptions{}, dp_steps(10), full, "test", &observer, DpPrecision::Single),
+               InvalidArgument);
+}
+
+// The multi-resolution DP searches in single precision and reports a double energy: the same
+// result as searching in double wherever both find the same band's path, never below the exact DP.
+TEST(MultiresDp, SinglePrecisionSearchReportsDoubleEnergies) {
+  std::mt19937_64 rng(20);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 4};
+  const curve::DiscreteCurve c = smooth_curve(rng, g, kSamples);
+  const srvt::Srvt q1 = srvt::srvt(c), q2 = srvt::srvt(warped_copy(rng, c, kSamples - 50, 0.8));
+  const DpOptions o;
+  MultiresOptions single, twice;
+  twice.precision = DpPrecision::Double;
+  const DpSolution exact = solve_dp(q1, q2, o);
+  const DpSolution s = solve_dp_multires(q1, q2, o, single), d = solve_dp_multires(q1, q2, o, twice);
+  EXPECT_GE(s.energy, exact.energy * (1.0 - 1e-12));
+  EXPECT_LT(relative(s.energy, d.energy), 1e-9);
+  MultiresOptions bad;
+  bad.polish_radius = -1;
+  EXPECT_THROW(solve_dp_multires(q1, q2, o, bad), InvalidArgument);
 }
 
 TEST(ResolutionPolicy, CommonSampleCount) {
