@@ -64,10 +64,8 @@ MultipleAlignment align_to_template(const align::PreparedCurve& reference,
     }
   };
 
+#ifndef LIESHAPE_NO_THREADS  // else this thread alone (wasm)
   int threads = parallel.threads;
-#ifdef LIESHAPE_NO_THREADS
-  threads = 1;
-#else
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (static_cast<std::size_t>(threads) > n) threads = static_cast<int>(std::max<std::size_t>(n, 1));
   std::vector<std::thread> helpers;
