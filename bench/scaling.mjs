@@ -16,6 +16,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { parseArgs } from 'node:util';
+import { smoothCurve } from './smooth_curve.mjs';
 
 const root = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const { values: args } = parseArgs({
@@ -31,23 +32,8 @@ const exactMax = Number(args['exact-max']);
 const { createLieshape } = await import(pathToFileURL(join(root, 'dist/index.js')).href);
 const ls = await createLieshape();
 
-// A smooth SO(3)^2 curve: exp of a sum of four sines per coordinate (seeded LCG coefficients).
-function curve(n, seed) {
-  const factors = 2;
-  const rotations = new Float64Array(n * factors * 9), grid = new Float64Array(n);
-  let s = seed;
-  const rnd = () => (s = (s * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5;
-  const c = Array.from({ length: factors * 3 * 4 }, rnd);
-  for (let k = 0; k < n; ++k) {
-    const t = k / (n - 1);
-    grid[k] = t;
-    for (let f = 0; f < factors; ++f) {
-      const w = [0, 1, 2].map((a) => c.slice((f * 3 + a) * 4, (f * 3 + a) * 4 + 4).reduce((v, x, h) => v + x * Math.sin((h + 1) * 3 * t + a), 0));
-      rotations.set(ls.so3Exp(w), (k * factors + f) * 9);
-    }
-  }
-  return { group: 'SO3', factors, grid, rotations };
-}
+// Two smooth SO(3)^2 curves (bench/smooth_curve.mjs).
+const curve = (n, seed) => smoothCurve(ls, n, seed, 2);
 const csv = (c) => {
   const rows = [];
   for (let k = 0; k < c.grid.length; ++k) rows.push([c.grid[k], ...c.rotations.subarray(k * 18, k * 18 + 18)].join(','));

@@ -8,6 +8,7 @@
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { parseArgs } from 'node:util';
+import { smoothCurve } from './smooth_curve.mjs';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
@@ -25,22 +26,8 @@ for (const dir of positionals) {
   builds.push({ dir, ls: await createLieshape() });
 }
 
-// A smooth SO(3)^23 curve: exp of a sum of four sines per coordinate (seeded LCG coefficients).
-function curve(ls, n, seed, factors = 23) {
-  const rotations = new Float64Array(n * factors * 9), grid = new Float64Array(n);
-  let s = seed;
-  const rnd = () => (s = (s * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5;
-  const c = Array.from({ length: factors * 3 * 4 }, rnd);
-  for (let k = 0; k < n; ++k) {
-    const t = k / (n - 1);
-    grid[k] = t;
-    for (let f = 0; f < factors; ++f) {
-      const w = [0, 1, 2].map((a) => c.slice((f * 3 + a) * 4, (f * 3 + a) * 4 + 4).reduce((v, x, h) => v + x * Math.sin((h + 1) * 3 * t + a), 0));
-      rotations.set(ls.so3Exp(w), (k * factors + f) * 9);
-    }
-  }
-  return { group: 'SO3', factors, grid, rotations };
-}
+// Smooth SO(3)^23 curves (bench/smooth_curve.mjs).
+const curve = (ls, n, seed) => smoothCurve(ls, n, seed, 23);
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const n of sizes) {
