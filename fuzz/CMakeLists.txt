@@ -5,7 +5,8 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LIESHAPE_BUILD_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
 endif()
-set(LIESHAPE_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+# Line tables (file:line in reports) instead of full debug info: a much faster build.
+set(LIESHAPE_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -gline-tables-only)
 set(fuzz_lib_sources)
 foreach(module core lie curve srvt align io signature mocap)
   file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/${module}/*.cpp)
