@@ -99,7 +99,7 @@ type AnalysisRaw = RawModule & {
   pcaCosine(D: Float64Array, n: number, components: number): Float64Array | undefined;
   classicalMds(D: Float64Array, n: number, dimensions: number): MdsResult | undefined;
   silhouette(D: Float64Array, n: number, labels: Int32Array): Silhouette | undefined;
-  featureDistanceMatrix(features: Float64Array[]): Float64Array | undefined;
+  featureDistanceMatrix(features: Float64Array[], mirrored: Float64Array[] | null): Float64Array | undefined;
 };
 
 function anaRaw(raw: RawModule): AnalysisRaw {
@@ -193,9 +193,18 @@ export function silhouette(raw: RawModule, D: ArrayLike<number>, labels: readonl
   return checked(r, r.silhouette(data, n, l.codes));
 }
 
+/** Options of {@link Lieshape.featureDistanceMatrix}. */
+export interface FeatureDistanceOptions {
+  /** Mirror invariance: the features of each object's mirror (one per feature vector, same order). */
+  mirrored?: readonly ArrayLike<number>[];
+}
+
 /** @internal */
-export function featureDistanceMatrix(raw: RawModule, features: readonly ArrayLike<number>[]): Float64Array {
+export function featureDistanceMatrix(raw: RawModule, features: readonly ArrayLike<number>[], options?: FeatureDistanceOptions): Float64Array {
   const r = anaRaw(raw);
   if (!Array.isArray(features)) invalid('features must be an array of feature vectors');
-  return checked(r, r.featureDistanceMatrix(features.map((f) => (f instanceof Float64Array ? f : Float64Array.from(f)))));
+  const { mirrored } = checkOptions(options, ['mirrored'], 'feature distance option') as FeatureDistanceOptions;
+  if (mirrored !== undefined && !Array.isArray(mirrored)) invalid('mirrored must be an array of feature vectors (one per vector)');
+  const f64 = (v: readonly ArrayLike<number>[]) => v.map((f) => (f instanceof Float64Array ? f : Float64Array.from(f)));
+  return checked(r, r.featureDistanceMatrix(f64(features), mirrored === undefined ? null : f64(mirrored)));
 }

@@ -19,7 +19,7 @@
  * @module
  */
 export { createLieshape, init, Lieshape, CurveSet } from './lieshape.js';
-export type { CreateOptions } from './lieshape.js';
+export type { CreateOptions, CurveSetOptions } from './lieshape.js';
 export type { Alignment, DpTrace, GeodesicAlignment, Srvt, GroupElement, HeapStats, Matrix, PairError } from './results.js';
 export type { Curve, CurveLayout, GroupKind } from './curve.js';
 export { uniformGrid, normalizeGrid } from './curve.js';
@@ -44,7 +44,7 @@ export type {
 } from './mocap.js';
 export type { LogSignatureOptions, PathLogSignatureOptions, LyndonWords, SignatureSteps, WittDimension } from './signature.js';
 export { encodeLabels } from './analysis.js';
-export type { Clustering, MatrixAnalysis, AnalysisReport, AnalysisOptions, KMedoidsOptions, MdsResult, Silhouette } from './analysis.js';
+export type { Clustering, MatrixAnalysis, AnalysisReport, AnalysisOptions, KMedoidsOptions, MdsResult, Silhouette, FeatureDistanceOptions } from './analysis.js';
 export { loadStudy } from './study.js';
 export type { LoadStudyOptions, NamedText, Study, StudyClip, StudyMethodResult, StudyProgress, LabelledMatrix } from './study.js';
 export type { ElasticMean, ElasticMeanOptions, ElasticPca, ElasticPcaOptions, MeanIteration, PoseSkeleton, PoseOptions } from './shape.js';

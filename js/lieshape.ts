@@ -36,6 +36,16 @@ declare global {
   }
 }
 
+/** Options of {@link Lieshape.curveSet} and {@link Lieshape.distanceMatrix}. */
+export interface CurveSetOptions {
+  /**
+   * Mirror invariance: the mirrored curve of every curve (same order; a clip's
+   * `curve({ ..., mirrored: true })`). A pair's distance is then the smaller of d_S*(c_i, c_j) and
+   * d_S*(c_i, mirror c_j), as `lieshape distances --mirror` computes it; each pair costs two DPs.
+   */
+  mirrored?: readonly Curve[];
+}
+
 /**
  * Curves converted and validated once inside wasm, for many alignments among them. Holds wasm
  * memory until {@link CurveSet.dispose} (also available as `using` / Symbol.dispose).
@@ -47,12 +57,19 @@ export class CurveSet {
   readonly size: number;
 
   /** @internal */
-  constructor(raw: RawModule, curves: readonly Curve[]) {
+  constructor(raw: RawModule, curves: readonly Curve[], options?: CurveSetOptions) {
     if (!Array.isArray(curves)) invalid('curves must be an array of curves');
+    const { mirrored } = checkOptions(options, ['mirrored'], 'curve set option') as CurveSetOptions;
+    if (mirrored !== undefined) {
+      if (!Array.isArray(mirrored)) invalid('mirrored must be an array of curves (one per curve)');
+      if (mirrored.length !== curves.length)
+        invalid(`mirrored has ${mirrored.length} curves for ${curves.length} curves (one per curve)`);
+    }
     this.#raw = raw;
     const set = new raw.CurveSet();
     try {
       for (const c of curves) checked(raw, set.add(c));
+      for (const c of mirrored ?? []) checked(raw, set.addMirrored(c));
     } catch (e) {
       set.delete();
       throw e;
@@ -316,8 +333,8 @@ export class Lieshape {
   }
 
   /** Curves held in wasm for many alignments; call dispose() when done. */
-  curveSet(curves: readonly Curve[]): CurveSet {
-    return new CurveSet(this.raw, curves);
+  curveSet(curves: readonly Curve[], options?: CurveSetOptions): CurveSet {
+    return new CurveSet(this.raw, curves, options);
   }
 
   /**
@@ -325,8 +342,8 @@ export class Lieshape {
    * i < j = d_S* of aligning curve j to curve i; single-threaded. For many curves use
    * {@link createDistancePool}, which returns the identical matrix.
    */
-  distanceMatrix(curves: readonly Curve[], options?: AlignOptions): Float64Array {
-    const set = this.curveSet(curves);
+  distanceMatrix(curves: readonly Curve[], options?: AlignOptions, set_?: CurveSetOptions): Float64Array {
+    const set = this.curveSet(curves, set_);
     try {
       return set.distanceMatrix(options);
     } finally {
@@ -434,9 +451,13 @@ export class Lieshape {
     return analysis.silhouette(this.raw, distances, labels);
   }
 
-  /** d(a, b) = || a/|a| - b/|b| || (4.28) between all feature vectors (e.g. log-signatures); row-major n x n. */
-  featureDistanceMatrix(features: readonly ArrayLike<number>[]): Float64Array {
-    return analysis.featureDistanceMatrix(this.raw, features);
+  /**
+   * d(a, b) = || a/|a| - b/|b| || (4.28) between all feature vectors (e.g. log-signatures); row-major
+   * n x n. With `mirrored` (the features of each object's mirror, e.g. the log-signature of its
+   * mirrored curve) entry (i, j) is the smaller of d(f_i, f_j) and d(f_i, mirrored_j).
+   */
+  featureDistanceMatrix(features: readonly ArrayLike<number>[], options?: analysis.FeatureDistanceOptions): Float64Array {
+    return analysis.featureDistanceMatrix(this.raw, features, options);
   }
 
   // ---- synthetic curves (chapter 3.3) -------------------------------------------------------

@@ -116,6 +116,13 @@ export interface MotionCurveOptions extends FrameRangeOptions {
   jointMap?: string;
   /** Rescale the curve to unit SRVT length (per joint, Euclidean), as the default DP preset does. */
   unitLength?: boolean;
+  /**
+   * The curve of the mirrored clip (left <-> right; the curves `lieshape distances --mirror`
+   * compares with). Give the curves of both to {@link Lieshape.curveSet}'s `mirrored` or a pool
+   * run's for mirror-invariant distances. Needs the joints by name: a preset, kind 'thesis' or
+   * `joints`.
+   */
+  mirrored?: boolean;
 }
 
 /** The texts of a skeleton (ASF) and a motion (AMC) with the file names used in error messages. */
@@ -135,7 +142,7 @@ export interface JointPositionOptions extends FrameRangeOptions {
   lengthScale?: number;
 }
 
-const CURVE_OPTIONS = ['start', 'end', 'preset', 'method', 'kind', 'lengthScale', 'joints', 'jointMap', 'unitLength'] as const;
+const CURVE_OPTIONS = ['start', 'end', 'preset', 'method', 'kind', 'lengthScale', 'joints', 'jointMap', 'unitLength', 'mirrored'] as const;
 const JOINT_OPTIONS = ['start', 'end', 'stride', 'lengthScale'] as const;
 
 interface RawMocapClip {

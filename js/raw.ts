@@ -20,6 +20,7 @@ export interface RawError {
 /** @internal */
 export interface RawCurveSet {
   add(curve: RawCurve): number | undefined;
+  addMirrored(curve: RawCurve): number | undefined;
   size(): number | undefined;
   alignPairs(pairs: Int32Array, options: object): Float64Array | undefined;
   alignPairsReport(pairs: Int32Array, options: object): { distances: Float64Array; errors: { pair: number; kind: string; message: string }[] } | undefined;

@@ -46,6 +46,11 @@ export interface LoadStudyOptions {
   preset?: PresetName;
   /** Which distances (default both, `['dp', 'logsig']`). */
   methods?: StudyMethod[];
+  /**
+   * Mirror invariance (left <-> right), as `lieshape distances --mirror`: each distance is the
+   * smaller of d(a, b) and d(a, mirrored b). Doubles the DP's work. Default false.
+   */
+  mirror?: boolean;
   /** Options of the analysis; k defaults to the number of distinct labels. */
   analysis?: AnalysisOptions;
   /** The instance used to parse files and compute log-signatures (default: {@link init}'s). */
@@ -103,7 +108,7 @@ export interface Study {
   logsig?: StudyMethodResult;
 }
 
-const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
+const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'mirror', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
 
 interface RawSkeleton {
   load(text: string, file: string): { name: string; bones: number } | undefined;
@@ -245,6 +250,11 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const raw = presetRaw(ls.raw) as unknown as StudyRaw;
   const skeletons = new Map<string, RawSkeleton>();
   const curves: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
+  // With mirror: the curves of the mirrored clips, in the same order.
+  const mirror = o.mirror === true;
+  if (o.mirror !== undefined && typeof o.mirror !== 'boolean') invalid(`mirror must be true or false, got ${JSON.stringify(o.mirror)}`);
+  const mirrored: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
+  const variants = mirror ? [false, true] : [false];
   const report = (p: StudyProgress) => o.onProgress?.(p);
   try {
     for (const [i, e] of entries.entries()) {
@@ -256,7 +266,8 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
         try {
           const rate = clip.info.frameRate > 0 ? clip.info.frameRate : 120;
           for (const m of methods)
-            curves[m].push({ ...clip.curve({ preset: presetName, method: m, start: e.start, end: e.end }), seconds: (e.end - e.start - 1) / rate });
+            for (const v of variants)
+              (v ? mirrored : curves)[m].push({ ...clip.curve({ preset: presetName, method: m, start: e.start, end: e.end, mirrored: v }), seconds: (e.end - e.start - 1) / rate });
         } finally {
           clip.dispose();
         }
@@ -272,7 +283,9 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
         checked(raw, sk.load(text, e.asf));
       }
       const amc = await read(e.amc, e, 'amc');
-      for (const m of methods) curves[m].push(checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end })).curve);
+      for (const m of methods)
+        for (const v of variants)
+          (v ? mirrored : curves)[m].push(checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end, mirrored: v })).curve);
       report({ phase: 'load', done: i + 1, total: entries.length });
       await tick();
     }
@@ -292,13 +305,15 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
 
   if (methods.includes('logsig')) {
     const features: Float64Array[] = [];
+    const mirroredFeatures: Float64Array[] = [];
     for (const [i, c] of curves.logsig.entries()) {
       check();
       features.push(ls.logSignature(c, { preset: presetName }));
+      if (mirror) mirroredFeatures.push(ls.logSignature(mirrored.logsig[i]!, { preset: presetName }));
       report({ phase: 'logsig', done: i + 1, total: n });
       if (i % 8 === 7) await tick();
     }
-    const D = ls.featureDistanceMatrix(features);
+    const D = ls.featureDistanceMatrix(features, mirror ? { mirrored: mirroredFeatures } : undefined);
     study.logsig = { distances: labelled(D), analysis: analyse(D) };
   }
 
@@ -309,7 +324,11 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     if (preset.dp.firstCurveByName) order.sort((a, b) => (names[a]! < names[b]! ? -1 : names[a]! > names[b]! ? 1 : a - b));
     const pool = o.pool ?? (await createDistancePool());
     try {
-      const run = { onProgress: (p: Progress) => report({ phase: 'dp', done: p.done, total: p.total, pool: p }), ...(signal ? { signal } : {}) };
+      const run = {
+        onProgress: (p: Progress) => report({ phase: 'dp', done: p.done, total: p.total, pool: p }),
+        ...(signal ? { signal } : {}),
+        ...(mirror ? { mirrored: order.map((i) => mirrored.dp[i]!) } : {}),
+      };
       const D0 = await pool.distanceMatrix(order.map((i) => curves.dp[i]!), { preset: presetName }, run);
       const D = permuted(D0, n, order);
       study.dp = { distances: labelled(D), analysis: analyse(D) };

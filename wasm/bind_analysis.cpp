@@ -120,13 +120,22 @@ val silhouette(val data, int n, val labels_js) {
   return out;
 }
 
-/// (4.28) between all pairs of feature vectors (an array of Float64Array) -> row-major Float64Array.
-val feature_distance_matrix(val features) {
+std::vector<VectorXd> feature_vectors(val features, const std::string& what) {
+  if (!features.isArray()) throw InvalidArgument(what + " must be an array of Float64Array");
   const unsigned n = features["length"].as<unsigned>();
   std::vector<VectorXd> f;
   f.reserve(n);
-  for (unsigned i = 0; i < n; ++i) f.push_back(to_eigen(features[i], "features[" + std::to_string(i) + "]"));
-  const RowMatrix D = analysis::normalized_feature_distance_matrix(f);
+  for (unsigned i = 0; i < n; ++i) f.push_back(to_eigen(features[i], what + "[" + std::to_string(i) + "]"));
+  return f;
+}
+
+/// (4.28) between all pairs of feature vectors (an array of Float64Array) -> row-major Float64Array.
+/// mirrored (null, or one vector per object: its mirror's features): the mirror-invariant matrix.
+val feature_distance_matrix(val features, val mirrored) {
+  const std::vector<VectorXd> f = feature_vectors(features, "features");
+  const RowMatrix D = mirrored.isUndefined() || mirrored.isNull()
+                          ? analysis::normalized_feature_distance_matrix(f)
+                          : analysis::mirror_invariant_feature_distance_matrix(f, feature_vectors(mirrored, "mirrored"));
   return to_float64_array(D.data(), static_cast<size_t>(D.size()));
 }
 

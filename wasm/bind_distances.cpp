@@ -6,6 +6,7 @@
 // align::align_dp(c_i, c_j).distance bit for bit (tested in tests/cpp and tests/js).
 #include <emscripten/bind.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -16,6 +17,7 @@
 #include "analysis/dp_distance_matrix.hpp"
 #include "binding_options.hpp"
 #include "binding_support.hpp"
+#include "core/error_context.hpp"
 
 namespace lieshape::wasm {
 namespace {
@@ -24,20 +26,36 @@ class CurveSet {
  public:
   std::vector<curve::DiscreteCurve> curves;
   std::vector<double> seconds;  ///< durations for the resolution policy (0 = unknown)
+  /// Empty, or the mirrored curve of every curve (mocap/mirror.hpp): then the distance of a pair
+  /// is min(d(c_i, c_j), d(c_i, mirror c_j)), as study::StudyPairs computes it (`--mirror`).
+  std::vector<curve::DiscreteCurve> mirrors;
 
-  /// The curves prepared for `o` (recomputed only when the SRVT options change).
+  /// The curves prepared for `o` (recomputed only when the SRVT options change), then the mirrors.
   const std::vector<analysis::DpPreparedCurve>& prepared(const srvt::SrvtOptions& o) {
+    if (!mirrors.empty() && mirrors.size() != curves.size())
+      throw InvalidArgument("the set has " + std::to_string(mirrors.size()) + " mirrored curves for " +
+                            std::to_string(curves.size()) + " curves: give one per curve, or none");
     const auto key = std::make_tuple(static_cast<int>(o.normalization), o.metric.rotation_weight, o.zero_tolerance,
                                      o.normalization_metric ? o.normalization_metric->rotation_weight : -1.0);
-    if (!prepared_ || key != key_ || prepared_->size() != curves.size()) {
+    if (!prepared_ || key != key_ || prepared_->size() != curves.size() + mirrors.size()) {
       prepared_.reset();
       std::vector<analysis::DpPreparedCurve> p;
-      p.reserve(curves.size());
+      p.reserve(curves.size() + mirrors.size());
       for (size_t k = 0; k < curves.size(); ++k) p.push_back(align::prepare_curve(curves[k], o, seconds[k]));
+      for (size_t k = 0; k < mirrors.size(); ++k)
+        p.push_back(with_context("mirrored curve " + std::to_string(k),
+                                 [&] { return align::prepare_curve(mirrors[k], o, seconds[k]); }));
       prepared_ = std::move(p);
       key_ = key;
     }
     return *prepared_;
+  }
+
+  /// The distance of pair (i, j) (mirror invariant when the set has mirrors).
+  double distance(const std::vector<analysis::DpPreparedCurve>& p, int i, int j, const align::AlignmentOptions& o) const {
+    const size_t n = curves.size(), a = static_cast<size_t>(i), b = static_cast<size_t>(j);
+    const double d = analysis::dp_pair_distance(p[a], p[b], o);
+    return mirrors.empty() ? d : std::min(d, analysis::dp_pair_distance(p[a], p[n + b], o));
   }
 
  private:
@@ -60,9 +78,20 @@ val curve_set_add(CurveSet& set, val c) {
   return val(static_cast<int>(set.curves.size()) - 1);
 }
 
+/// The mirrored curve of curve set.mirrors.size() (add them in the curves' order).
+val curve_set_add_mirrored(CurveSet& set, val c) {
+  const size_t k = set.mirrors.size();
+  if (k >= set.curves.size())
+    throw InvalidArgument("mirrored curve " + std::to_string(k) + " has no curve " + std::to_string(k) +
+                          " to belong to (add the curves first)");
+  set.mirrors.push_back(curve_from_js(c, "mirrored curve " + std::to_string(k)));
+  return val(static_cast<int>(k));
+}
+
 val curve_set_size(CurveSet& set) { return val(static_cast<int>(set.curves.size())); }
 
-/// pairs = Int32Array (i0, j0, i1, j1, ...) -> Float64Array of align_dp(c_i, c_j).distance.
+/// pairs = Int32Array (i0, j0, i1, j1, ...) -> Float64Array of align_dp(c_i, c_j).distance (with
+/// mirrors: the smaller of it and align_dp(c_i, mirror c_j).distance).
 val curve_set_align_pairs(CurveSet& set, val pairs, val options) {
   const std::vector<int> p = to_int_vector(pairs, "pairs");
   if (p.size() % 2 != 0) throw InvalidArgument("pairs must hold an even number of indices (i, j pairs)");
@@ -76,7 +105,7 @@ val curve_set_align_pairs(CurveSet& set, val pairs, val options) {
       throw InvalidArgument("pair " + std::to_string(k) + " = (" + std::to_string(i) + ", " + std::to_string(j) +
                             ") is out of range for " + std::to_string(n) + " curves");
     try {
-      out[k] = analysis::dp_pair_distance(prepared[static_cast<size_t>(i)], prepared[static_cast<size_t>(j)], opts);
+      out[k] = set.distance(prepared, i, j, opts);
     } catch (const InvalidArgument& e) {
       throw InvalidArgument("curves " + std::to_string(i) + " and " + std::to_string(j) + ": " + e.what());
     } catch (const DimensionMismatch& e) {
@@ -107,7 +136,7 @@ val curve_set_align_pairs_report(CurveSet& set, val pairs, val options) {
     const char* kind = nullptr;
     std::string message;
     try {
-      out[k] = analysis::dp_pair_distance(prepared[static_cast<size_t>(i)], prepared[static_cast<size_t>(j)], opts);
+      out[k] = set.distance(prepared, i, j, opts);
     } catch (const InvalidArgument& e) {
       kind = "InvalidArgument", message = e.what();
     } catch (const DimensionMismatch& e) {
@@ -140,6 +169,7 @@ EMSCRIPTEN_BINDINGS(lieshape_distances) {
   emscripten::class_<CurveSet>("CurveSet")
       .constructor<>()
       .function("add", guarded<&curve_set_add>)
+      .function("addMirrored", guarded<&curve_set_add_mirrored>)
       .function("size", guarded<&curve_set_size>)
       .function("alignPairs", guarded<&curve_set_align_pairs>)
       .function("alignPairsReport", guarded<&curve_set_align_pairs_report>);

@@ -16,6 +16,7 @@
 #include "mocap/asf_parser.hpp"
 #include "mocap/forward_kinematics.hpp"
 #include "mocap/manifest.hpp"
+#include "mocap/mirror.hpp"
 #include "mocap/motion_curve.hpp"
 #include "srvt/unit_length.hpp"
 #include "study/motion_study.hpp"
@@ -123,11 +124,15 @@ std::vector<std::string> joints_option(const val& options, std::vector<std::stri
 /// options.unitLength (per-joint, Euclidean; srvt/unit_length.hpp). Joints are canonical (CMU
 /// ASF) names, found through the skeleton's joint mapping (mocap/joint_mapping.hpp;
 /// options.jointMap = the text of a mapping file overrides it), as the CLI's study does.
+/// options.mirrored: the curve of the mirrored clip (mocap/mirror.hpp; left <-> right), which the
+/// mirror-invariant distance compares with (`lieshape distances --mirror`). It needs the joints by
+/// canonical name: a preset, kind 'thesis', or options.joints.
 val clip_curve(MocapClip& c, val options) {
   const MocapClip& clip = loaded(c);
   const mocap::FrameRange r = range_option(clip, options);
   const std::string preset = string_option(options, "preset", "");
   const std::string kind = string_option(options, "kind", "");
+  const bool mirrored = bool_option(options, "mirrored", false);
   const std::string map_text = string_option(options, "jointMap", "");
   const mocap::JointMapOverrides overrides = map_text.empty() ? mocap::JointMapOverrides{}
                                                               : mocap::parse_joint_map(map_text, "jointMap");
@@ -138,33 +143,38 @@ val clip_curve(MocapClip& c, val options) {
     study::StudyOptions o = study::preset(preset, study::parse_method(string_option(options, "method", "dp")));
     o.joint_map = overrides;
     return with_context(escape(clip.motion_file, 200), [&] {
-      return curve_to_js(study::study_curve(clip.skeleton, clip.motion, r, o, clip.motion_file));
+      return curve_to_js(study::study_curve(clip.skeleton, clip.motion, r, o, clip.motion_file, mirrored));
     });
   }
   if (!options["method"].isUndefined()) throw InvalidArgument("options.method needs options.preset");
-  auto finish = [&](curve::DiscreteCurve curve) {
+  const std::vector<std::string> joints = joints_option(options, {});
+  if (mirrored && joints.empty() && kind != "thesis")
+    throw InvalidArgument("options.mirrored needs the joints by name (left/right pairs): give options.joints, "
+                          "kind 'thesis' or a preset");
+  // factors: the canonical joint of each factor of `curve` ("" = an identity slot).
+  auto finish = [&](curve::DiscreteCurve curve, const std::vector<std::string>& factors) {
+    if (mirrored) curve = mocap::mirror_curve(curve, mocap::mirror_partners(factors));
     if (bool_option(options, "unitLength", false))
       curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});
     return curve_to_js(curve);
   };
-  const std::vector<std::string> joints = joints_option(options, {});
   std::optional<mocap::MappedJoints> mapped;
   if (!joints.empty() && kind != "thesis")
     mapped = mocap::resolve_mapped_joints(clip.skeleton, mocap::match_joints(clip.skeleton, overrides, clip.motion_file),
                                           joints, clip.motion_file);
   if (kind == "rotations" || kind.empty()) {
-    if (mapped) return finish(mocap::mapped_rotation_curve(clip.skeleton, clip.motion, r, *mapped));
-    return finish(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r, {}));
+    if (mapped) return finish(mocap::mapped_rotation_curve(clip.skeleton, clip.motion, r, *mapped), joints);
+    return finish(mocap::joint_rotation_curve(clip.skeleton, clip.motion, r, {}), {});
   }
   if (kind == "thesis" && mocap::is_bvh_path(clip.motion_file))
     throw InvalidArgument(clip.motion_file + ": the thesis curve reproduces the thesis's code on CMU ASF/AMC files only "
                                             "(its curves hold the raw AMC angles); use kind 'rotations' for BVH files");
-  if (kind == "thesis") return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r));
+  if (kind == "thesis") return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r), mocap::thesis_slot_joints());
   if (kind == "poses") {
     mocap::PoseCurveOptions po;
     po.length_scale = number_option(options, "lengthScale", mocap::cmu_meters_per_unit(clip.skeleton.units));
-    if (mapped) return finish(mocap::mapped_pose_curve(clip.skeleton, clip.motion, r, *mapped, po.length_scale));
-    return finish(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po));
+    if (mapped) return finish(mocap::mapped_pose_curve(clip.skeleton, clip.motion, r, *mapped, po.length_scale), joints);
+    return finish(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po), {});
   }
   throw InvalidArgument("unknown curve kind '" + kind + "' (rotations, thesis or poses)");
 }

@@ -81,7 +81,8 @@ val skeleton_load(StudySkeleton& s, std::string text, std::string file) {
 
 /// The preset's curve of frames [start, end) of an AMC text (end default: the file's frame
 /// count). options: {preset: name, method: "dp"|"logsig", start, end} -> {curve, frames} where
-/// frames is the number of frames used; the curve carries its duration `seconds`.
+/// frames is the number of frames used; the curve carries its duration `seconds`. options.mirrored:
+/// the curve of the mirrored clip (study::build_mirrored_curves; `distances --mirror`).
 val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file, val options) {
   if (!s.loaded) throw InvalidArgument("StudySkeleton: load() has not succeeded");
   const study::StudyOptions o =
@@ -92,7 +93,8 @@ val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file,
   return with_context(escape(amc_file, 200), [&] {
     const mocap::Motion motion = mocap::parse_amc_frames(amc_text, amc_file, s.skeleton, {start, end});
     val out = val::object();
-    val curve = curve_to_js(study::study_curve(s.skeleton, motion, {0, motion.frames()}, o, amc_file));
+    val curve = curve_to_js(study::study_curve(s.skeleton, motion, {0, motion.frames()}, o, amc_file,
+                                               bool_option(options, "mirrored", false)));
     // Its duration, as build_curves gives the CLI's resolution policy (AMC: 120 Hz).
     curve.set("seconds", static_cast<double>(motion.frames() - 1) / study::kAcclaimFramesPerSecond);
     out.set("curve", curve);

@@ -20,4 +20,14 @@ inline double unit_feature_distance(const VectorXd& unit_a, const VectorXd& unit
 RowMatrix normalized_feature_distance_matrix(const std::vector<VectorXd>& features,
                                              const DistanceMatrixOptions& matrix = {});
 
+/// Mirror invariance (mocap/mirror.hpp): D(i, j) = min((4.28)(f_i, f_j), (4.28)(f_i, m_j)), where
+/// m_j = mirrored[j] are the features of object j's mirror (one per object; errors name the
+/// index, the mirrored ones as "feature vector n + j"), for i < j, and D(j, i) = D(i, j) -- as
+/// study::StudyPairs. (4.28) on Lyndon coordinates is not exactly mirror symmetric: the mirror's
+/// signed permutation of the letters is not orthogonal on the Lyndon basis, so (4.28)(f_j, m_i)
+/// can differ from (4.28)(f_i, m_j) (by 0.7% on two CMU walks).
+RowMatrix mirror_invariant_feature_distance_matrix(const std::vector<VectorXd>& features,
+                                                   const std::vector<VectorXd>& mirrored,
+                                                   const DistanceMatrixOptions& matrix = {});
+
 }  // namespace lieshape::analysis

@@ -36,6 +36,13 @@ const std::vector<std::string>& thesis_joint_names() {
   return names;
 }
 
+std::vector<std::string> thesis_slot_joints() {
+  std::vector<std::string> slots = {""};
+  for (const std::string& j : thesis_joint_names()) slots.push_back(j);
+  slots.push_back("");
+  return slots;
+}
+
 namespace {
 
 std::string join_names(const std::vector<std::string>& names) {

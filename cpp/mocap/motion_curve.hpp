@@ -71,6 +71,9 @@ std::vector<std::string> default_curve_joints(const Skeleton& skeleton);
 const std::vector<std::string>& thesis_joint_names();
 /// Number of rotation slots per frame in the thesis preset (23).
 constexpr int kThesisSlots = 23;
+/// The joint of each of the thesis's 23 slots: "" (slot 0, the identity), thesis_joint_names(),
+/// "" (slot 22, the identity).
+std::vector<std::string> thesis_slot_joints();
 
 curve::DiscreteCurve joint_rotation_curve(const Skeleton& skeleton, const Motion& motion,
                                           const FrameRange& range,

@@ -61,8 +61,8 @@ StudyOptions preset(const std::string& name, Method method) {
     o.dp.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt};
     // Version 2, chosen by leave-one-subject-out (docs/evaluation.md) among the candidates every
     // front end computes: the DP's dp:default+heading+squared, the log-signature's
-    // logsig:default+heading. (The mirror candidates score higher but need the pair-level min over
-    // the mirrored clip, which only the CLI has: `--mirror`.)
+    // logsig:default+heading. (The mirror candidates score higher; every front end now computes
+    // them on request -- `--mirror`, npm `mirrored`, the demo's Mirror box -- at two DPs a pair.)
     o.heading = mocap::Heading::RemoveInitial;
     o.dp.dp = {10, method == Method::Dp ? align::DpEnergy::SquaredL2 : align::DpEnergy::SumOfNorms, 0.0, false};
     o.logsig = {3, signature::LogSignatureInput::Increments, lie::AlgebraMetric::euclidean()};
@@ -130,9 +130,7 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
       if (mocap::is_bvh_path(file))
         throw InvalidArgument(std::string("the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
                                           "(its curves hold the raw AMC angles); use --preset default for BVH files"));
-      factors = {""};
-      for (const std::string& j : mocap::thesis_joint_names()) factors.push_back(j);
-      factors.push_back("");
+      factors = mocap::thesis_slot_joints();
       return mocap::thesis_rotation_curve(skeleton, motion, range);
     }
     if (options.joints.empty()) {
@@ -156,8 +154,9 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
 }  // namespace
 
 curve::DiscreteCurve study_curve(const mocap::Skeleton& skeleton, const mocap::Motion& motion,
-                                 const mocap::FrameRange& range, const StudyOptions& options, const std::string& file) {
-  return make_curve(skeleton, motion, range, options, file, false);
+                                 const mocap::FrameRange& range, const StudyOptions& options, const std::string& file,
+                                 bool mirrored) {
+  return make_curve(skeleton, motion, range, options, file, mirrored);
 }
 
 namespace {
@@ -290,8 +289,9 @@ double StudyPairs::between(int a, int b) const {
 }
 
 double StudyPairs::operator()(int i, int j) const {
-  // Mirror invariance: min(d(a, b), d(a, mirror b)); d(a, mirror b) = d(mirror a, b) since the
-  // mirror is an isometry of the SRVT norms and of the log-signature coordinates.
+  // Mirror invariance: min(d(a, b), d(a, mirror b)). For the DP d(a, mirror b) = d(mirror a, b),
+  // the mirror being an isometry of the SRVT norms; for (4.28) only nearly, the Lyndon basis not
+  // being orthonormal (analysis/feature_distance_matrix.hpp), so i < j decides which is mirrored.
   return options_.mirror ? std::min(between(i, j), between(i, n_ + j)) : between(i, j);
 }
 

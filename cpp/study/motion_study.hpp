@@ -97,9 +97,10 @@ int preset_version(const std::string& name);
 /// One clip's curve under `options` (curve kind, joints mapped through options.joint_map, heading, joint weights, unit
 /// length) on `range` of `motion`; `file` names the clip in messages (and marks BVH clips by its
 /// name). build_curves builds every clip with it, after resolving the joints across the clips.
+/// `mirrored`: the curve of the mirrored clip (mocap/mirror.hpp), as build_mirrored_curves builds it.
 curve::DiscreteCurve study_curve(const mocap::Skeleton& skeleton, const mocap::Motion& motion,
                                  const mocap::FrameRange& range, const StudyOptions& options,
-                                 const std::string& file = "");
+                                 const std::string& file = "", bool mirrored = false);
 
 /// One clip: its texts (file names for messages) and frame range. A BVH clip has its file in
 /// amc_file/amc_text (mocap/clip_source.hpp: the format follows the name) and asf_file "-".

@@ -57,6 +57,12 @@ export interface RunOptions {
    * Without it the first failing pair rejects the promise.
    */
   onPairError?: (error: PairError) => void;
+  /**
+   * Mirror invariance: the mirrored curve of every curve (same order; see
+   * {@link CurveSetOptions.mirrored}). Entry (i, j) is then the smaller of d_S*(c_i, c_j) and
+   * d_S*(c_i, mirror c_j), each pair costing two DPs.
+   */
+  mirrored?: readonly Curve[];
 }
 
 interface Slot {
@@ -86,8 +92,10 @@ interface Job {
   distances: Float64Array;
   started: number;
   run: RunOptions;
-  /** What a replacement worker is sent to join the job. */
+  /** What a replacement worker is sent to join the job: the curves, then their mirrors (if any). */
   curves: readonly Curve[];
+  /** Number of mirrored curves at the end of `curves` (0 or n). */
+  mirrored: number;
   options: AlignOptions;
   resolve: (m: Float64Array) => void;
   reject: (e: unknown) => void;
@@ -318,6 +326,12 @@ export class DistancePool {
     if (total === 0) return Promise.resolve(new Float64Array(n * n));
     if (run.blockSize !== undefined && (!Number.isInteger(run.blockSize) || run.blockSize < 1))
       invalid(`blockSize must be an integer >= 1, got ${String(run.blockSize)}`);
+    const { mirrored } = run;
+    if (mirrored !== undefined) {
+      if (!Array.isArray(mirrored)) invalid('mirrored must be an array of curves (one per curve)');
+      if (mirrored.length !== n) invalid(`mirrored has ${mirrored.length} curves for ${n} curves (one per curve)`);
+      mirrored.forEach(checkedCurve);
+    }
     const cost = pairCosts(curves, pairs, opts);
     const blockStart = makeBlocks(cost, run.blockSize, this.#slots.length);
 
@@ -340,7 +354,8 @@ export class DistancePool {
         distances: new Float64Array(total),
         started: now(),
         run,
-        curves,
+        curves: mirrored ? [...curves, ...mirrored] : curves,
+        mirrored: mirrored ? n : 0,
         options: opts,
         n,
         finished: false,
@@ -402,7 +417,8 @@ export class DistancePool {
         if (c.translations) transfer.push(c.translations.buffer as ArrayBuffer);
       }
       const more = ++k < chunks.length;
-      if (k === 1) slot.port.post({ type: 'job', job: job.id, curves: copies, options: job.options, collect: job.run.onPairError !== undefined, more }, transfer);
+      if (k === 1)
+        slot.port.post({ type: 'job', job: job.id, curves: copies, mirrored: job.mirrored, options: job.options, collect: job.run.onPairError !== undefined, more }, transfer);
       else slot.port.post({ type: 'curves', job: job.id, curves: copies, more }, transfer);
       if (more) {
         setTimeout(step, 0);

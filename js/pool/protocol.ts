@@ -10,8 +10,11 @@ import type { PairError } from '../results.js';
 
 export type ToWorker =
   | { type: 'init'; wasmModule: CompiledWasm }
-  /** `more`: further curves follow in 'curves' messages; the last one has `more` false. */
-  | { type: 'job'; job: number; curves: Curve[]; options: AlignOptions; collect: boolean; more: boolean }
+  /**
+   * `more`: further curves follow in 'curves' messages; the last one has `more` false. The last
+   * `mirrored` curves of all are the mirrors of the others (CurveSetOptions.mirrored).
+   */
+  | { type: 'job'; job: number; curves: Curve[]; mirrored: number; options: AlignOptions; collect: boolean; more: boolean }
   | { type: 'curves'; job: number; curves: Curve[]; more: boolean }
   | { type: 'block'; job: number; block: number; pairs: Int32Array }
   | { type: 'end'; job: number }

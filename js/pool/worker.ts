@@ -39,7 +39,7 @@ function mustRecycle(e: unknown): boolean {
 function serve(post: Post): (m: ToWorker) => void {
   let lieshape: Promise<Lieshape> | undefined;
   const jobs = new Map<number, { set: CurveSet | null; error: RawError | null; options: AlignOptions; collect: boolean }>();
-  const incoming = new Map<number, { curves: Curve[]; options: AlignOptions; collect: boolean }>();
+  const incoming = new Map<number, { curves: Curve[]; mirrored: number; options: AlignOptions; collect: boolean }>();
   // Messages are handled strictly in order (an init's instantiation is awaited by later messages).
   let queue: Promise<void> = Promise.resolve();
   const handle = async (m: ToWorker): Promise<void> => {
@@ -56,7 +56,7 @@ function serve(post: Post): (m: ToWorker) => void {
       case 'job':
       case 'curves': {
         // The curves arrive in chunks; the set is built from all of them.
-        if (m.type === 'job') incoming.set(m.job, { curves: [], options: m.options, collect: m.collect });
+        if (m.type === 'job') incoming.set(m.job, { curves: [], mirrored: m.mirrored, options: m.options, collect: m.collect });
         const pending = incoming.get(m.job);
         if (!pending) return;
         pending.curves.push(...m.curves);
@@ -64,7 +64,9 @@ function serve(post: Post): (m: ToWorker) => void {
         incoming.delete(m.job);
         const ls = await lieshape!;
         try {
-          jobs.set(m.job, { set: ls.curveSet(pending.curves), error: null, options: pending.options, collect: pending.collect });
+          const n = pending.curves.length - pending.mirrored;
+          const set = pending.mirrored > 0 ? ls.curveSet(pending.curves.slice(0, n), { mirrored: pending.curves.slice(n) }) : ls.curveSet(pending.curves);
+          jobs.set(m.job, { set, error: null, options: pending.options, collect: pending.collect });
         } catch (e) {
           jobs.set(m.job, { set: null, error: toRawError(e), options: pending.options, collect: pending.collect });
         }

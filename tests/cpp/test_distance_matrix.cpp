@@ -211,3 +211,39 @@ TEST(FeatureDistance, RejectsBadInput) {
     EXPECT_NE(std::string(e.what()).find("feature vector 2"), std::string::npos) << e.what();
   }
 }
+
+TEST(FeatureDistance, MirrorInvariantMatrixTakesTheCloserOfEachObjectAndItsMirror) {
+  // Objects 0..5 and their "mirrors": a fixed linear map (swap of the coordinate halves with a
+  // sign, as the mirror acts on log-signature coordinates) applied to each vector.
+  std::vector<VectorXd> f, m;
+  for (int i = 0; i < 6; ++i) {
+    VectorXd v(4);
+    for (int c = 0; c < 4; ++c) v[c] = std::sin(1.3 * i + 0.7 * c) + 0.2;
+    f.push_back(v);
+    VectorXd w(4);
+    w << v[2], -v[3], v[0], -v[1];
+    m.push_back(w);
+  }
+  const RowMatrix D = mirror_invariant_feature_distance_matrix(f, m);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const auto a = static_cast<size_t>(i), b = static_cast<size_t>(j);
+      const double want = i == j ? 0.0
+                                 : std::min(signature::normalized_signature_distance(f[a], f[b]),
+                                            signature::normalized_signature_distance(f[a], m[b]));
+      EXPECT_NEAR(D(i, j), want, 1e-15) << i << " " << j;
+    }
+  // An object's mirror added as an object of its own is at distance 0 from it.
+  std::vector<VectorXd> f2 = {f[0], m[0]}, m2 = {m[0], f[0]};
+  EXPECT_NEAR(mirror_invariant_feature_distance_matrix(f2, m2)(0, 1), 0.0, 1e-15);
+  EXPECT_GT(normalized_feature_distance_matrix(f2)(0, 1), 0.1);  // and not without the mirror
+  EXPECT_THROW(mirror_invariant_feature_distance_matrix(f, {m[0]}), DimensionMismatch);
+  VectorXd nan = m[1];
+  nan[0] = std::nan("");
+  try {
+    mirror_invariant_feature_distance_matrix({f[0], f[1]}, {m[0], nan});
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("feature vector 3"), std::string::npos) << e.what();
+  }
+}

@@ -111,6 +111,33 @@ test('built-in synthetic samples compute a distance matrix without blocking the 
   await context.close();
 });
 
+test('the Mirror box gives mirror-invariant distances: none above the plain matrix, some below', async () => {
+  const { page, context, errors } = await openPage(app);
+  await waitForMotions(page, SAMPLES);
+  await page.selectOption('#sig-level', '0'); // the DP matrix only
+  const matrix = async () => {
+    const [d] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+    return readFileSync(await d.path(), 'utf8').trim().split('\n').slice(1).map((l) => l.split(',').slice(1).map(Number));
+  };
+  let { text } = await computeAndWait(page);
+  assert.match(text, /^Done: 12 motions/, text);
+  const plain = await matrix();
+  await page.check('#mirror');
+  ({ text } = await computeAndWait(page));
+  assert.match(text, /^Done: 12 motions/, text);
+  const mirrored = await matrix();
+  let smaller = 0;
+  for (let i = 0; i < SAMPLES; ++i)
+    for (let j = 0; j < SAMPLES; ++j) {
+      assert.ok(mirrored[i][j] <= plain[i][j] * (1 + 1e-12), `(${i}, ${j}): ${mirrored[i][j]} > ${plain[i][j]}`);
+      if (mirrored[i][j] < plain[i][j] * (1 - 1e-9)) ++smaller;
+    }
+  console.log(`# mirror: ${smaller / 2} of ${(SAMPLES * (SAMPLES - 1)) / 2} pairs closer to the other's mirror`);
+  assert.ok(smaller > 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a malformed AMC shows its error naming file and line, and the app keeps working', async () => {
   const { page, context, errors } = await openPage(app);
   await waitForMotions(page, SAMPLES);

@@ -47,9 +47,9 @@ afterAll(async () => {
 });
 
 /** The CLI's matrix (CSV `motion,<names>` then one row per motion). */
-function cliMatrix(preset: string, method: string): { names: string[]; data: Float64Array } {
-  const out = join(tmp.dir, `${preset}-${method}.csv`);
-  execFileSync(cliPath, ['distances', '--manifest', manifest, '--method', method, '--preset', preset, '--quiet', '--threads', '2', '--out', out]);
+function cliMatrix(preset: string, method: string, extra: string[] = []): { names: string[]; data: Float64Array } {
+  const out = join(tmp.dir, `${preset}-${method}${extra.join('')}.csv`);
+  execFileSync(cliPath, ['distances', '--manifest', manifest, '--method', method, '--preset', preset, '--quiet', '--threads', '2', ...extra, '--out', out]);
   const lines = readFileSync(out, 'utf8').trim().split('\n');
   const names = lines[0]!.split(',').slice(1);
   const data = Float64Array.from(lines.slice(1).flatMap((l) => l.split(',').slice(1).map(Number)));
@@ -87,6 +87,25 @@ describe.skipIf(!haveData)('loadStudy', () => {
       expect(r.analysis.pcaCosine.kMedoids.medoids.length).toBe(5);
       expect(r.analysis.pcaCosine.silhouetteTrueLabels).not.toBeNull();
     }
+  });
+
+  it('mirror: true equals `lieshape distances --mirror` and is at most the plain matrix', async () => {
+    const plain = await loadStudy({ manifest, lieshape: ls, pool });
+    const study = await loadStudy({ manifest, mirror: true, lieshape: ls, pool });
+    for (const method of ['dp', 'logsig'] as const) {
+      const native = cliMatrix('default', method, ['--mirror']);
+      const D = study[method]!.distances.data;
+      expect(maxRel(D, native.data)).toBeLessThan(method === 'dp' ? 1e-10 : 1e-13);
+      const P = plain[method]!.distances.data;
+      let smaller = 0;
+      for (let k = 0; k < D.length; ++k) {
+        expect(D[k]!).toBeLessThanOrEqual(P[k]!);
+        if (D[k]! < P[k]! * (1 - 1e-9)) ++smaller;
+      }
+      // Some pairs are closer to the other's mirror (walks starting on the other foot).
+      expect(smaller).toBeGreaterThan(0);
+    }
+    await expect(loadStudy({ manifest, mirror: 'yes' as unknown as boolean, lieshape: ls, pool })).rejects.toThrow(/mirror must be true or false/);
   });
 
   it('reads BVH rows (asf -) like the CLI: mapped joints, durations from Frame Time', async () => {

@@ -10,6 +10,8 @@ export interface Method {
   resolution: number;
   /** null: the preset's own energy. */
   energy: 'squared' | 'sum-of-norms' | null;
+  /** Mirror invariance: min(d(a, b), d(a, mirrored b)) (`lieshape distances --mirror`). */
+  mirror: boolean;
   /** 0 = no log-signatures. */
   sigLevel: number;
   k: number;
@@ -61,5 +63,5 @@ export function signatureOptions(m: Method): LogSignatureOptions {
 
 export function describeMethod(m: Method): string {
   const sig = m.sigLevel > 0 ? `, log-signature level ${m.sigLevel}` : '';
-  return `${m.preset} preset, ${m.resolution} samples/s, DP depth ${m.depth}, ${m.energy ?? "the preset's"} energy${sig}`;
+  return `${m.preset} preset, ${m.resolution} samples/s, DP depth ${m.depth}, ${m.energy ?? "the preset's"} energy${m.mirror ? ', mirror invariant' : ''}${sig}`;
 }

@@ -33,6 +33,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   const depth = byId<HTMLInputElement>('depth');
   const resolution = byId<HTMLSelectElement>('resolution');
   const energy = byId<HTMLSelectElement>('energy');
+  const mirror = byId<HTMLInputElement>('mirror');
   const sigLevel = byId<HTMLSelectElement>('sig-level');
   const kInput = byId<HTMLInputElement>('k');
   const computeBtn = byId<HTMLButtonElement>('compute');
@@ -59,6 +60,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
     depth: Math.max(1, Math.min(20, Math.round(Number(depth.value)) || 10)),
     resolution: Number(resolution.value) || 120,
     energy: (energy.value || null) as Method['energy'],
+    mirror: mirror.checked,
     sigLevel: Number(sigLevel.value),
     k: Math.max(2, Math.round(Number(kInput.value)) || 5),
   });
@@ -147,7 +149,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   const setRunning = (running: boolean) => {
     computeBtn.disabled = running;
     cancelBtn.disabled = !running;
-    for (const c of [preset, resolution, depth, energy, sigLevel, kInput]) c.disabled = running;
+    for (const c of [preset, resolution, depth, energy, mirror, sigLevel, kInput]) c.disabled = running;
   };
 
   const compute = async () => {

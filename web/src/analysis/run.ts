@@ -74,6 +74,8 @@ export async function runAnalysis(
 
   onProgress({ fraction: 0, etaMs: null, elapsedMs: 0, text: 'Building curves…' });
   const curves = await clipCurves<Curve>(client, motions, curveOptions(method, 'dp'));
+  // Mirror invariance: the curves of the mirrored clips too (each pair then costs two DPs).
+  const mirroredCurves = method.mirror ? await clipCurves<Curve>(client, motions, { ...curveOptions(method, 'dp'), mirrored: true }) : null;
   const sigCurveOptions = curveOptions(method, 'logsig');
   // Log-signature curves of their own are built after the DP (less memory in the page meanwhile).
   const sharedSigCurves = JSON.stringify(sigCurveOptions) === JSON.stringify(curveOptions(method, 'dp'));
@@ -85,7 +87,8 @@ export async function runAnalysis(
   const withSig = method.sigLevel > 0;
   const dpUnit = 1;
   const sigUnit = withSig ? (method.sigLevel >= 3 ? 12 : 1) : 0;
-  const totalUnits = pairs * dpUnit + n * sigUnit;
+  const sigTotal = method.mirror ? 2 * n : n;
+  const totalUnits = pairs * dpUnit + sigTotal * sigUnit;
   let dpDone = 0;
   let dpFraction = 0;
   let sigDone = 0;
@@ -107,7 +110,7 @@ export async function runAnalysis(
       fraction: f,
       etaMs: eta,
       elapsedMs: elapsed,
-      text: `DP ${dpDone}/${pairs} pairs${withSig ? ` · log-signatures ${sigDone}/${n}` : ''}`,
+      text: `DP ${dpDone}/${pairs} pairs${withSig ? ` · log-signatures ${sigDone}/${sigTotal}` : ''}`,
     });
   };
   emit();
@@ -117,8 +120,10 @@ export async function runAnalysis(
   const tDp = performance.now();
   const order = pairOrder(method, refs.map((r) => r.name));
   const pairErrors: PairError[] = [];
-  const ordered = await pool.distanceMatrix(order ? order.map((i) => curves[i]!) : curves, alignOptions(method), {
+  const inOrder = (cs: Curve[]) => (order ? order.map((i) => cs[i]!) : cs);
+  const ordered = await pool.distanceMatrix(inOrder(curves), alignOptions(method), {
     signal,
+    ...(mirroredCurves ? { mirrored: inOrder(mirroredCurves) } : {}),
     // Copies, not transfers: a pool worker replaced during the run (out of memory) is sent the
     // curves again.
     onProgress: (p) => {
@@ -144,11 +149,14 @@ export async function runAnalysis(
   let sig: Float64Array | null = null;
   if (withSig) {
     const tSig = performance.now();
-    const sigCurves = sharedSigCurves ? curves : await clipCurves<Curve>(client, motions, sigCurveOptions);
+    let sigCurves = sharedSigCurves ? curves : await clipCurves<Curve>(client, motions, sigCurveOptions);
+    if (mirroredCurves)
+      // Curves 0..n-1, then the mirrored clips' n..2n-1.
+      sigCurves = sigCurves.concat(sharedSigCurves ? mirroredCurves : await clipCurves<Curve>(client, motions, { ...sigCurveOptions, mirrored: true }));
     if (signal.aborted) throw signal.reason;
     const options = signatureOptions(method);
-    const features = await client.map(
-      n,
+    const all = await client.map(
+      sigCurves.length,
       // The curves are not needed afterwards: transfer them instead of copying.
       (i, w) => client.call<Float64Array>('logSignature', [sigCurves[i], options], { worker: w, transfer: curveBuffers(sigCurves[i]!) }),
       {
@@ -159,7 +167,9 @@ export async function runAnalysis(
         },
       },
     );
-    sig = await client.call<Float64Array>('featureMatrix', [features], { transfer: features.map((f) => f.buffer) });
+    const features = all.slice(0, n);
+    const mirroredFeatures = mirroredCurves ? all.slice(n) : null;
+    sig = await client.call<Float64Array>('featureMatrix', [features, mirroredFeatures], { transfer: all.map((f) => f.buffer) });
     timings['logsig'] = performance.now() - tSig;
     if (signal.aborted) throw signal.reason;
   }

@@ -97,7 +97,8 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     return ls.searchSubsequence(query, recording, search).map((m) => ({ start: m.start, end: m.end, distance: m.distance }));
   },
   logSignature: (ls, curve: Curve, options: LogSignatureOptions) => ls.logSignature(curve, options),
-  featureMatrix: (ls, features: Float64Array[]) => ls.featureDistanceMatrix(features),
+  featureMatrix: (ls, features: Float64Array[], mirrored: Float64Array[] | null) =>
+    ls.featureDistanceMatrix(features, mirrored ? { mirrored } : undefined),
   analyze: (ls, D: Float64Array, labels: Int32Array, options: AnalysisOptions) => ls.analyze(D, labels, options),
   align(ls, a: Curve, b: Curve, options: AlignOptions) {
     const r = ls.align(a, b, options);
