@@ -41,9 +41,16 @@ if(LIESHAPE_SANITIZE)
   # LIESHAPE_UNDER_SANITIZER is defined.
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # Line tables are all a sanitizer report needs (file:line per frame) and compile much faster
-  # than full debug info (scripts/test.sh builds this with clang++: 2.4x faster than g++ here).
+  # than full debug info (scripts/test.sh builds this with clang++: 1.9x less CPU than g++ -g).
   add_compile_options($<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
   add_compile_definitions(LIESHAPE_UNDER_SANITIZER=1)
+  if(LIESHAPE_BUILD_FUZZ)
+    # One build for the sanitized tests and the libFuzzer targets (fuzz/CMakeLists.txt): the
+    # library carries libFuzzer's edge counters, which other programs ignore. Only the counters:
+    # -fsanitize=fuzzer-no-link's comparison tracing made the sanitized tests 2.4x slower (416 s
+    # against 170 s); the fuzzers have dictionaries, and scripts/fuzz.sh's own build keeps it.
+    add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -15,10 +15,18 @@ mode=short
 [[ "${1:-}" == "--long" ]] && mode=long
 seconds="${FUZZ_SECONDS:-20}"
 runs="${FUZZ_RUNS:-1000000}"
-build=build-fuzz
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DLIESHAPE_BUILD_FUZZ=ON -DLIESHAPE_BUILD_TESTS=OFF -DLIESHAPE_BUILD_BENCH=OFF \
-  -DLIESHAPE_BUILD_CLI=OFF >/dev/null
+# LIESHAPE_FUZZ_BUILD=DIR: a build folder already configured with clang++ and
+# -DLIESHAPE_BUILD_FUZZ=ON (scripts/test.sh passes its sanitizer build, which then needs no second
+# compile of the library); default: build-fuzz, configured here (optimised, fuzz targets only).
+build="${LIESHAPE_FUZZ_BUILD:-build-fuzz}"
+if [[ -z "${LIESHAPE_FUZZ_BUILD:-}" ]]; then
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    -DLIESHAPE_BUILD_FUZZ=ON -DLIESHAPE_BUILD_TESTS=OFF -DLIESHAPE_BUILD_BENCH=OFF \
+    -DLIESHAPE_BUILD_CLI=OFF >/dev/null
+elif ! grep -q "^LIESHAPE_BUILD_FUZZ:BOOL=ON" "$build/CMakeCache.txt" 2>/dev/null; then
+  echo "fuzz.sh: LIESHAPE_FUZZ_BUILD=$build is not a build configured with -DLIESHAPE_BUILD_FUZZ=ON" >&2
+  exit 1
+fi
 targets=()
 for src in fuzz/fuzz_*.cpp; do
   name="$(basename "$src" .cpp)"

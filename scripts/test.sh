@@ -23,8 +23,9 @@ scripts/build-native.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 
 stage "sanitizer build (ASan + UBSan, clang++: it compiles this build 2.4x faster than g++) + tests"
+# The same build holds the libFuzzer targets (fuzzed at the end), so the library compiles once.
 cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DLIESHAPE_SANITIZE=ON \
-  -DLIESHAPE_BUILD_BENCH=OFF >/dev/null
+  -DLIESHAPE_BUILD_FUZZ=ON -DLIESHAPE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)"
@@ -42,7 +43,7 @@ LIESHAPE_SKIP_PKG_BUILD=1 scripts/build-web.sh
 npm run --silent test:e2e
 
 stage "fuzzing (libFuzzer)"
-scripts/fuzz.sh  # libFuzzer: every parser + DP/SRVT on parsed curves, FUZZ_SECONDS each (default 20)
+LIESHAPE_FUZZ_BUILD=build-sanitize scripts/fuzz.sh  # libFuzzer: every parser + DP/SRVT on parsed curves, FUZZ_SECONDS each (default 20)
 stage ""
 printf '%s\n' "${timings[@]}"
 echo "all test suites passed in $SECONDS s"
