@@ -47,6 +47,17 @@ export interface CurveLayout {
   grid?: ArrayLike<number>;
 }
 
+/**
+ * The `mirrored` option of a curve set or pool run: undefined, or one curve per curve (each
+ * curve's mirror, in the same order). @internal
+ */
+export function checkMirrored(mirrored: unknown, n: number): readonly Curve[] | undefined {
+  if (mirrored === undefined) return undefined;
+  if (!Array.isArray(mirrored)) invalid('mirrored must be an array of curves (one per curve)');
+  if (mirrored.length !== n) invalid(`mirrored has ${mirrored.length} curves for ${n} curves (one per curve)`);
+  return mirrored as readonly Curve[];
+}
+
 /** The uniform grid 0, 1/N, ..., 1 with `samples` = N + 1 points. */
 export function uniformGrid(samples: number): Float64Array {
   if (!Number.isInteger(samples) || samples < 2) invalid(`uniformGrid: samples must be an integer >= 2, got ${samples}`);

@@ -3,7 +3,7 @@
  * @module
  */
 import { checked, invalid, LieshapeError, type LieshapeErrorKind } from './errors.js';
-import { type Curve, type CurveLayout, type GroupKind, makeCurve } from './curve.js';
+import { checkMirrored, type Curve, type CurveLayout, type GroupKind, makeCurve } from './curve.js';
 import {
   ALIGN_OPTION_NAMES,
   type AlignOptions,
@@ -59,12 +59,7 @@ export class CurveSet {
   /** @internal */
   constructor(raw: RawModule, curves: readonly Curve[], options?: CurveSetOptions) {
     if (!Array.isArray(curves)) invalid('curves must be an array of curves');
-    const { mirrored } = checkOptions(options, ['mirrored'], 'curve set option') as CurveSetOptions;
-    if (mirrored !== undefined) {
-      if (!Array.isArray(mirrored)) invalid('mirrored must be an array of curves (one per curve)');
-      if (mirrored.length !== curves.length)
-        invalid(`mirrored has ${mirrored.length} curves for ${curves.length} curves (one per curve)`);
-    }
+    const mirrored = checkMirrored(checkOptions(options, ['mirrored'], 'curve set option').mirrored, curves.length);
     this.#raw = raw;
     const set = new raw.CurveSet();
     try {
@@ -342,8 +337,8 @@ export class Lieshape {
    * i < j = d_S* of aligning curve j to curve i; single-threaded. For many curves use
    * {@link createDistancePool}, which returns the identical matrix.
    */
-  distanceMatrix(curves: readonly Curve[], options?: AlignOptions, set_?: CurveSetOptions): Float64Array {
-    const set = this.curveSet(curves, set_);
+  distanceMatrix(curves: readonly Curve[], options?: AlignOptions, setOptions?: CurveSetOptions): Float64Array {
+    const set = this.curveSet(curves, setOptions);
     try {
       return set.distanceMatrix(options);
     } finally {

@@ -3,7 +3,7 @@
  * Node), one wasm instance each, computing blocks of curve pairs.
  * @module
  */
-import type { Curve } from '../curve.js';
+import { checkMirrored, type Curve } from '../curve.js';
 import type { PairError } from '../results.js';
 import { invalid, LieshapeError } from '../errors.js';
 import { type CompiledWasm, compileWasm, type WasmSource } from '../loader.js';
@@ -326,12 +326,8 @@ export class DistancePool {
     if (total === 0) return Promise.resolve(new Float64Array(n * n));
     if (run.blockSize !== undefined && (!Number.isInteger(run.blockSize) || run.blockSize < 1))
       invalid(`blockSize must be an integer >= 1, got ${String(run.blockSize)}`);
-    const { mirrored } = run;
-    if (mirrored !== undefined) {
-      if (!Array.isArray(mirrored)) invalid('mirrored must be an array of curves (one per curve)');
-      if (mirrored.length !== n) invalid(`mirrored has ${mirrored.length} curves for ${n} curves (one per curve)`);
-      mirrored.forEach(checkedCurve);
-    }
+    const mirrored = checkMirrored(run.mirrored, n);
+    mirrored?.forEach(checkedCurve);
     const cost = pairCosts(curves, pairs, opts);
     const blockStart = makeBlocks(cost, run.blockSize, this.#slots.length);
 
