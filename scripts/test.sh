@@ -22,7 +22,7 @@ stage "native build + tests"
 scripts/build-native.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 
-stage "sanitizer build (ASan + UBSan, clang++: it compiles this build 2.4x faster than g++) + tests"
+stage "sanitizer build (clang++, ASan + UBSan, also the libFuzzer targets) + tests"
 # The same build holds the libFuzzer targets (fuzzed at the end), so the library compiles once.
 cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DLIESHAPE_SANITIZE=ON \
   -DLIESHAPE_BUILD_FUZZ=ON -DLIESHAPE_BUILD_BENCH=OFF >/dev/null
