@@ -187,7 +187,9 @@ TEST(CheckpointCli, KilledRunResumesWithoutRecomputingAndGivesTheSameBytes) {
     std::size_t n = 0;
     if (fs::exists(ck))
       for (const auto& e : fs::directory_iterator(ck))
-        if (e.path().filename().string().rfind("pairs-", 0) == 0) ++n;
+        // A finished block only: the temporary file a block is written to before its rename
+        // (pairs-<first>-<end>.part.tmp.<pid>) also starts with "pairs-".
+        if (e.path().filename().string().rfind("pairs-", 0) == 0 && e.path().extension() == ".part") ++n;
     return n;
   };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
