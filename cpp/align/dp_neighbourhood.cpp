@@ -3,6 +3,7 @@
 #include <numeric>
 #include <string>
 
+#include "align/banded_dp.hpp"  // format_bytes
 #include "core/error.hpp"
 
 namespace lieshape::align {
@@ -26,16 +27,45 @@ std::vector<CellCrossing> crossings(int di, int dj) {
   }
   return cells;
 }
+
+void check_depth(int depth) {
+  if (depth < 1) throw InvalidArgument("DP depth must be >= 1, got " + std::to_string(depth));
+  if (depth > 1000) throw InvalidArgument("DP depth " + std::to_string(depth) + " is absurd (max 1000)");
+}
 }  // namespace
 
 std::vector<DpStep> dp_steps(int depth) {
-  if (depth < 1) throw InvalidArgument("DP depth must be >= 1, got " + std::to_string(depth));
-  if (depth > 1000) throw InvalidArgument("DP depth " + std::to_string(depth) + " is absurd (max 1000)");
+  check_depth(depth);
   std::vector<DpStep> steps;
   for (int di = depth; di >= 1; --di)
     for (int dj = depth; dj >= 1; --dj)
       if (std::gcd(di, dj) == 1) steps.push_back({di, dj, crossings(di, dj)});
   return steps;
+}
+
+double dp_step_bytes(int depth) {
+  check_depth(depth);
+  double cells = 0.0, steps = 0.0;
+  for (int di = 1; di <= depth; ++di)
+    for (int dj = 1; dj <= depth; ++dj)
+      if (std::gcd(di, dj) == 1) {
+        cells += di + dj - 1;
+        steps += 1.0;
+      }
+  // Per crossed cell: a CellCrossing here and its row, column and length in each recursion
+  // object, with the vectors' spare capacity: 72 bytes (measured: peak RSS grew by 68 bytes per
+  // cell between depths 100 and 300, `distances` on two 160-frame clips). Per step: a DpStep,
+  // its energy arguments and constants.
+  return cells * 72.0 + steps * 128.0;
+}
+
+std::vector<DpStep> checked_steps_of_depth(int depth, double max_bytes) {
+  const double bytes = dp_step_bytes(depth);
+  if (bytes > max_bytes)
+    throw ResourceLimit("DP depth " + std::to_string(depth) + " needs " + format_bytes(bytes) +
+                        " for its steps alone, above the limit of " + format_bytes(max_bytes) +
+                        " (the step tables grow as depth^3); use a smaller depth (the thesis uses 10)");
+  return dp_steps(depth);
 }
 
 int dp_step_count(int depth) {

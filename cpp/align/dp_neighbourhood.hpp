@@ -30,6 +30,15 @@ struct DpStep {
 /// All steps of depth `depth` (>= 1; throws InvalidArgument otherwise).
 std::vector<DpStep> dp_steps(int depth);
 
+/// Bytes that the steps of a depth take, here and in the recursion's per-cell tables
+/// (banded_dp.cpp): ~0.6 depth^3 crossed cells of 72 bytes (depth 10: 0.1 MiB, 100: 42 MiB,
+/// 200: 0.33 GiB, 300: 1.1 GiB).
+double dp_step_bytes(int depth);
+
+/// dp_steps(depth), after checking dp_step_bytes(depth) against `max_bytes` (DpOptions::
+/// max_table_bytes): throws ResourceLimit naming the depth, the bytes and the limit.
+std::vector<DpStep> checked_steps_of_depth(int depth, double max_bytes);
+
 /// Number of steps of a depth (|N| in 3.30): the count of coprime pairs in [1, m]^2.
 int dp_step_count(int depth);
 

@@ -118,7 +118,7 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
                                                  const curve::DiscreteCurve& recording,
                                                  const SubsequenceOptions& options) {
   const DpOptions& dp = options.alignment.dp;
-  const std::vector<DpStep> steps = dp_steps(dp.depth);
+  const std::vector<DpStep> steps = checked_steps_of_depth(dp.depth, dp.max_table_bytes);
   if (options.top < 1) throw InvalidArgument("search: top must be >= 1, got " + std::to_string(options.top));
   if (options.extra_candidates < 0 || options.refinements < 0)
     throw InvalidArgument("search: extra_candidates and refinements must be >= 0");

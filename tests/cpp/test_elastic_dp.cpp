@@ -10,6 +10,7 @@
 #include <set>
 #include <random>
 
+#include "align/banded_dp.hpp"
 #include "align/dp_alignment.hpp"
 #include "align/dp_neighbourhood.hpp"
 #include "align/dp_trace.hpp"
@@ -59,6 +60,33 @@ TEST(DpNeighbourhood, CoprimeStepsInThesisOrder) {
     EXPECT_NEAR(total, st.di, 1e-12);
   }
   EXPECT_THROW(dp_steps(0), InvalidArgument);
+}
+
+TEST(DpNeighbourhood, StepBytesCountTheCrossedCellsAndAreCheckedBeforeTheStepsAreBuilt) {
+  for (int depth : {1, 3, 10, 17}) {
+    double cells = 0.0;
+    const auto steps = dp_steps(depth);
+    for (const auto& st : steps) cells += static_cast<double>(st.cells.size());
+    EXPECT_DOUBLE_EQ(dp_step_bytes(depth), 72.0 * cells + 128.0 * static_cast<double>(steps.size())) << depth;
+  }
+  // ~0.6 depth^3 cells: a depth the limit cannot hold is refused by name before anything is built
+  // (depth 1000 would need 41 GiB).
+  try {
+    checked_steps_of_depth(1000, 512.0 * 1024 * 1024);
+    ADD_FAILURE() << "no error";
+  } catch (const ResourceLimit& e) {
+    EXPECT_NE(std::string(e.what()).find("DP depth 1000 needs " + format_bytes(dp_step_bytes(1000)) +
+                                         " for its steps alone, above the limit of 512.0 MiB"),
+              std::string::npos)
+        << e.what();
+    EXPECT_GT(dp_step_bytes(1000), 40.0 * 1024 * 1024 * 1024);  // 0.6 depth^3 cells of 72 bytes
+  }
+  std::mt19937_64 rng(5);
+  const srvt::Srvt q = srvt::srvt(testutil::random_curve(rng, ProductGroup{GroupKind::SO3, 1}, 12));
+  DpOptions o{400};
+  EXPECT_THROW(solve_dp(q, q, o), ResourceLimit);
+  o.max_table_bytes = 1e12;  // allowed when the caller raises the limit (checked on a tiny depth only)
+  EXPECT_EQ(checked_steps_of_depth(20, o.max_table_bytes).size(), static_cast<size_t>(dp_step_count(20)));
 }
 
 TEST(ElasticDp, MatchesBruteForce) {
