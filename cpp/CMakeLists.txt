@@ -37,6 +37,8 @@ if(LIESHAPE_BUILD_CLI)
   add_executable(lieshape_cli ${cli_commands})
   set_target_properties(lieshape_cli PROPERTIES OUTPUT_NAME lieshape RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   target_link_libraries(lieshape_cli PRIVATE lieshape_cli_support)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp PROPERTIES
+                              COMPILE_DEFINITIONS LIESHAPE_VERSION="${PROJECT_VERSION}")
   target_compile_options(lieshape_cli PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
   # lieshape-mpi (cpp/mpi/): only when an MPI implementation is found (Debian: libopenmpi-dev).

@@ -4,6 +4,7 @@
 //   scores.tsv  amc, label, then the score on each component
 //   mean.csv    the mean curve (curve CSV); history.tsv its iterations
 //   pc<k>_<t>sigma.csv  the curve at mean + t sigma_k along component k (k from 1), e.g. pc1_-2sigma.csv
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -68,6 +69,10 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                             (args->flags.label.empty() ? "" : " with label '" + args->flags.label + "'"));
     const shape::ElasticMean m = cli::class_mean(set, args->flags);
     const shape::ElasticPca pca = shape::elastic_pca(m, po);
+    if (pca.variance.size() < args->components)
+      std::fprintf(stderr, "lieshape modes: note: %zu motions have %d principal components of nonzero variance "
+                   "(at most n - 1); writing %d, not the %d asked for\n", set.curves.size(),
+                   static_cast<int>(pca.variance.size()), static_cast<int>(pca.variance.size()), args->components);
     const std::vector<std::string> stems = cli::member_stems(set.sources);
 
     const std::filesystem::path dir(args->out);

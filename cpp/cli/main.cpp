@@ -1,5 +1,6 @@
 // lieshape: command-line front end. Subcommands live in cmd_*.cpp and register themselves.
 #include <iostream>
+#include <string>
 
 #include "cli/command_registry.hpp"
 #include "core/error.hpp"
@@ -7,7 +8,24 @@
 int main(int argc, char** argv) {
   CLI::App app{"lieshape: elastic shape analysis of curves in Lie groups (SO(3)^n, SE(3)^n)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("lieshape ") + LIESHAPE_VERSION);
   for (const auto& setup : lieshape::cli::command_setups()) setup(app);
+  // A mistyped command: name it and list the commands (CLI11 alone says "argument not expected").
+  const auto known = [&app](const std::string& name) {
+    try {
+      return app.get_subcommand(name) != nullptr;
+    } catch (const CLI::OptionNotFound&) {
+      return false;
+    }
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    std::cerr << "lieshape: error: unknown command '" << lieshape::escape(argv[1], 80) << "' (commands: " << names
+              << "; lieshape --help describes them)\n";
+    return 1;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "cli_runner.hpp"
@@ -66,6 +67,16 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   EXPECT_NE(r.out.find("DP depth must be >= 1"), std::string::npos) << r.out;
   r = run("align " + good + " " + good + " --energy fast");
   EXPECT_NE(r.out.find("unknown --energy 'fast'"), std::string::npos) << r.out;
+  // A mistyped command is named, with the list of commands.
+  r = run("distance --manifest m.tsv");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("unknown command 'distance' (commands: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("distances, "), std::string::npos) << r.out;
+  // --version: the project's version (CMakeLists.txt), the same as the npm package's.
+  r = run("--version");
+  EXPECT_EQ(r.status, 0) << r.out;
+  std::ifstream package(std::string(LIESHAPE_SOURCE_DIR) + "/package.json");
+  EXPECT_EQ(r.out, "lieshape " + nlohmann::json::parse(package)["version"].get<std::string>() + "\n");
 }
 
 TEST(Cli, DemoRunsWithoutInput) {

@@ -81,8 +81,11 @@ TEST(ShapeCli, ModesWriteTheTableScoresAndModeCurves) {
   LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
   const auto dir = temp_dir("modes");
   const auto r = run_cli("modes --manifest " + manifest + " --label 'Climb Stairs' --out " + dir.string() +
-                         " --components 2 --steps -2,0,2 --quiet");
+                         " --components 5 --steps -2,0,2 --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
+  // 3 curves have 2 components: the other 3 asked for are not silently dropped from the report.
+  EXPECT_NE(r.out.find("3 motions have 2 principal components of nonzero variance (at most n - 1); writing 2, not "
+                       "the 5 asked for"), std::string::npos) << r.out;
   const auto pca = tsv(slurp(dir / "pca.tsv"));
   ASSERT_EQ(pca.size(), 3u);  // header + 2 components (3 curves)
   const double e1 = std::stod(pca[1][3]), e2 = std::stod(pca[2][3]);
