@@ -41,6 +41,26 @@ std::map<std::string, std::string> convention_names(const std::string& which) {
   throw InvalidArgument("unknown --names '" + which + "' (asf, cmu-bvh, mixamo or lafan1)");
 }
 
+// True when `a` ends with `ext` (case-insensitive, e.g. ".bvh").
+bool has_extension(const std::string& path, const std::string& ext) {
+  return mocap::text::lower(std::filesystem::path(path).extension().string()) == ext;
+}
+
+// Refuses an output that is missing its extension or would overwrite an input (or the other output).
+void check_output(const std::string& out, const std::string& ext, const std::string& flag,
+                  const std::vector<std::string>& others) {
+  if (!has_extension(out, ext))
+    throw InvalidArgument("convert: " + flag + " '" + out + "' must be a " + ext + " file");
+  for (const std::string& other : others) {
+    std::error_code ec;
+    const bool same = std::filesystem::equivalent(out, other, ec) ||
+                      std::filesystem::weakly_canonical(out, ec) == std::filesystem::weakly_canonical(other, ec);
+    if (same)
+      throw InvalidArgument("convert: " + flag + " '" + out + "' is the same file as '" + other +
+                            "'; it would be overwritten, choose another name");
+  }
+}
+
 const cli::RegisterCommand reg([](CLI::App& app) {
   auto a = std::make_shared<ConvertArgs>();
   CLI::App* cmd = app.add_subcommand("convert", "convert a clip: ASF + AMC -> BVH, or BVH -> ASF + AMC");
@@ -64,6 +84,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       const auto clip = mocap::parse_clip("", "", cli::read_file(a->inputs[0]), a->inputs[0]);
       std::string asf = a->asf_out;
       if (asf.empty()) asf = std::filesystem::path(a->out).replace_extension(".asf").string();
+      check_output(a->out, ".amc", "--out", {a->inputs[0]});
+      check_output(asf, ".asf", a->asf_out.empty() ? "the ASF (--out with .asf)" : "--asf", {a->inputs[0], a->out});
       const std::string stem = std::filesystem::path(a->inputs[0]).stem().string();
       cli::write_file(asf, mocap::write_asf(clip.skeleton, stem));
       cli::write_file(a->out, mocap::write_amc(clip.skeleton, clip.motion));
@@ -71,6 +93,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     }
     const std::string& asf = a->inputs[0];
     const std::string& amc = a->inputs[1];
+    if (has_extension(asf, ".amc") && has_extension(amc, ".asf"))
+      throw InvalidArgument("convert: give the skeleton first: IN.asf IN.amc (got '" + asf + "' '" + amc + "')");
+    check_output(a->out, ".bvh", "--out", {asf, amc});
     const auto clip = mocap::parse_clip(cli::read_file(asf), asf, cli::read_file(amc), amc);
     mocap::BvhWriteOptions o;
     o.rotation_order = a->order;

@@ -90,4 +90,36 @@ TEST(BvhCli, ConvertJointsAndMixedManifest) {
   fs::remove_all(tmp);
 }
 
+TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  const std::string d = mocap_test::shared_path("data/cmu/subjects/16");
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_convert_guard_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  fs::copy_file(d + "/16.asf", tmp / "16.asf");
+  fs::copy_file(d + "/16_16.amc", tmp / "16_16.amc");
+  const std::string asf = (tmp / "16.asf").string(), amc = (tmp / "16_16.amc").string();
+  const std::string amc_text = slurp(amc);
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    const auto r = run_cli("convert " + args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+  };
+  refused(asf + " " + amc + " --end 20 --out " + amc, "must be a .bvh file");
+  refused(asf + " " + amc + " --end 20 --out " + (tmp / "x").string(), "must be a .bvh file");
+  refused(amc + " " + asf + " --out " + (tmp / "x.bvh").string(), "give the skeleton first");
+  refused(asf + " " + amc + " --end 20 --frame-rate -5 --out " + (tmp / "x.bvh").string(), "frame rate");
+  auto r = run_cli("convert " + asf + " " + amc + " --end 20 --out " + (tmp / "c.bvh").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string bvh = (tmp / "c.bvh").string(), bvh_text = slurp(bvh);
+  refused(bvh + " --out " + bvh, "must be a .amc file");
+  refused(bvh + " --out " + (tmp / "c.amc").string() + " --asf " + bvh, "must be a .asf file");
+  refused(bvh + " --out " + (tmp / "d.amc").string() + " --asf " + (tmp / "d.amc").string(), "must be a .asf file");
+  // Nothing was overwritten.
+  EXPECT_EQ(slurp(amc), amc_text);
+  EXPECT_EQ(slurp(asf), asf_text);
+  EXPECT_EQ(slurp(bvh), bvh_text);
+  fs::remove_all(tmp);
+}
+
 }  // namespace
