@@ -1,5 +1,6 @@
 #include "align/dp_neighbourhood.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <string>
 
@@ -59,7 +60,8 @@ double dp_step_bytes(int depth) {
   return cells * 72.0 + steps * 128.0;
 }
 
-std::vector<DpStep> checked_steps_of_depth(int depth, double max_bytes) {
+std::vector<DpStep> checked_steps_of_depth(int depth, double max_table_bytes) {
+  const double max_bytes = std::max(max_table_bytes, kMinStepTableBytes);
   const double bytes = dp_step_bytes(depth);
   if (bytes > max_bytes)
     throw ResourceLimit("DP depth " + std::to_string(depth) + " needs " + format_bytes(bytes) +

@@ -35,9 +35,15 @@ std::vector<DpStep> dp_steps(int depth);
 /// 200: 0.33 GiB, 300: 1.1 GiB).
 double dp_step_bytes(int depth);
 
-/// dp_steps(depth), after checking dp_step_bytes(depth) against `max_bytes` (DpOptions::
-/// max_table_bytes): throws ResourceLimit naming the depth, the bytes and the limit.
-std::vector<DpStep> checked_steps_of_depth(int depth, double max_bytes);
+/// The least memory the step tables may take, whatever DpOptions::max_table_bytes says (its
+/// default, 512 MiB: depths up to ~220).
+inline constexpr double kMinStepTableBytes = 512.0 * 1024 * 1024;
+
+/// dp_steps(depth), after checking dp_step_bytes(depth) against max(`max_table_bytes`,
+/// kMinStepTableBytes): raising the table limit raises it for the steps too; lowering it (to bound
+/// the n1 x n2 tables) leaves every depth that fits the default usable. Throws ResourceLimit
+/// naming the depth, the bytes and the limit.
+std::vector<DpStep> checked_steps_of_depth(int depth, double max_table_bytes);
 
 /// Number of steps of a depth (|N| in 3.30): the count of coprime pairs in [1, m]^2.
 int dp_step_count(int depth);

@@ -87,6 +87,10 @@ TEST(DpNeighbourhood, StepBytesCountTheCrossedCellsAndAreCheckedBeforeTheStepsAr
   EXPECT_THROW(solve_dp(q, q, o), ResourceLimit);
   o.max_table_bytes = 1e12;  // allowed when the caller raises the limit (checked on a tiny depth only)
   EXPECT_EQ(checked_steps_of_depth(20, o.max_table_bytes).size(), static_cast<size_t>(dp_step_count(20)));
+  // A lowered table limit bounds the n1 x n2 tables, not the default's depths (depth 10: 49 KiB).
+  EXPECT_GT(dp_step_bytes(10), 10e3);
+  EXPECT_EQ(checked_steps_of_depth(10, 10e3).size(), static_cast<size_t>(dp_step_count(10)));
+  EXPECT_THROW(checked_steps_of_depth(250, 10e3), ResourceLimit);  // 0.64 GiB > the 512 MiB floor
 }
 
 TEST(ElasticDp, MatchesBruteForce) {
