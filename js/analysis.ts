@@ -55,7 +55,7 @@ export interface AnalysisReport {
 }
 
 export interface AnalysisOptions {
-  /** PCA components of the PCA-cosine matrix (default 4). */
+  /** PCA components of the PCA-cosine matrix (default 4, or n for fewer than 4 objects). */
   pcaComponents?: number;
   /** Clusters of k-medoids (default: the number of distinct labels). */
   k?: number;
@@ -155,6 +155,7 @@ export function analyze(raw: RawModule, D: ArrayLike<number>, labels: readonly s
   matching(n, l.codes);
   const o = checkOptions(options, ['pcaComponents', 'k', 'seed', 'mdsDimensions', 'exhaustivePamLimit'], 'analysis option');
   o['k'] ??= l.classes.length;
+  o['pcaComponents'] ??= Math.min(4, n);  // the default 4, at most one per object (small studies)
   const report = checked(r, r.analyzeDistanceMatrix(data, n, l.codes, o));
   return { ...report, classes: l.classes, k: o['k'] as number };
 }

@@ -3,7 +3,10 @@
 // the manifest's labels as ground truth. Rows of D.csv are matched to manifest rows by AMC file
 // name (mocap::ManifestEntry::name(), e.g. "16_05.amc"); D.csv may hold more motions than the
 // manifest (they are ignored), but every manifest motion must be in it.
+#include <algorithm>
+#include <cstdio>
 #include <memory>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -73,19 +76,24 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       "analyze", "post-process a distance matrix (5.3): silhouettes, PCA-cosine, k-medoids, cMDS");
   cmd->add_option("D", args->distances, "distance matrix CSV (header motion,<names>; one row per motion)")
       ->required();
-  cmd->add_option("--manifest", args->manifest, "motion manifest TSV (label amc asf start end)")->required();
-  cmd->add_option("--pca", args->pca, "PCA components before the cosine distances (5.3.1)")->capture_default_str();
+  cmd->add_option("--manifest", args->manifest, "motion manifest TSV (label amc asf [start end])")->required();
+  CLI::Option* pca = cmd->add_option("--pca", args->pca, "PCA components before the cosine distances (5.3.1; "
+                                                          "default 4, or n for fewer than 4 motions)")
+                         ->capture_default_str();
   cmd->add_option("--k", args->k, "number of k-medoids clusters")->capture_default_str();
   CLI::Option* init = cmd->add_option("--init", args->init, "k-medoids initialisation: build or random")
                           ->capture_default_str();
   CLI::Option* seed = cmd->add_option("--seed", args->seed, "seed of the random k-medoids initialisation "
-                                                              "(implies --init random unless --init is given)");
+                                                              "(implies --init random unless --init is given)")
+                            ->check([](const std::string& v) {  // an unsigned option would wrap -1 silently
+                              return v.find('-') == std::string::npos ? std::string() : "must be >= 0, got " + v;
+                            });
   cmd->add_option("--mds-dims", args->mds_dimensions, "cMDS output dimensions")->capture_default_str();
   cmd->add_option("--exhaustive-limit", args->exhaustive_limit,
                   "also run exhaustive PAM when C(n, k) is at most this (0: never)")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "report JSON ('-' = stdout)")->capture_default_str();
-  cmd->callback([args, init, seed] {
+  cmd->callback([args, init, seed, pca] {
     const std::string init_name = (seed->count() > 0 && init->count() == 0) ? "random" : args->init;
     analysis::AnalysisOptions o;
     if (init_name == "build") o.init = analysis::KMedoidsInit::Build;
@@ -111,7 +119,17 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     } catch (const InvalidArgument& e) {
       throw InvalidArgument(args->distances + ": " + e.what() + " (a motion of " + args->manifest + ")");
     }
+    if (all.names.size() > names.size()) {  // a subset is analysed: say which motions are left out
+      const std::set<std::string> kept(names.begin(), names.end());
+      std::string left;
+      size_t count = 0;
+      for (const std::string& name : all.names)
+        if (!kept.count(name)) left += (count++ == 0 ? "" : ", ") + name;
+      std::fprintf(stderr, "lieshape analyze: note: %s has %zu motions that %s does not list, left out: %s\n",
+                   args->distances.c_str(), count, args->manifest.c_str(), left.c_str());
+    }
     const int n = static_cast<int>(names.size());
+    if (pca->count() == 0) o.pca_components = std::min(o.pca_components, n);
     if (o.k < 1 || o.k > n)
       throw InvalidArgument("--k " + std::to_string(o.k) + " must be in [1, " + std::to_string(n) + "] for " +
                             std::to_string(n) + " motions");

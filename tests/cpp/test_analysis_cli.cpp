@@ -119,6 +119,7 @@ TEST(AnalyzeCli, BadInputGetsClearErrors) {
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --k 15 --out -", "--k 15 must be in [1, 14]");
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --pca 20 --out -", "--pca 20 must be in [1, 14]");
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --init kmeans++ --out -", "unknown --init");
+  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --seed -1 --out -", "--seed: must be >= 0, got -1");
   const std::string extra = temp_file("extra.tsv", "label\tamc\tasf\tstart\tend\nA\tm1.amc\ts.asf\t0\t5\n"
                                                    "B\tx/unknown.amc\ts.asf\t0\t5\nA\tm2.amc\ts.asf\t0\t5\n");
   expect_error("analyze " + s.csv + " --manifest " + extra + " --out -", "no motion named 'unknown.amc'");
@@ -137,4 +138,30 @@ TEST(AnalyzeCli, BadInputGetsClearErrors) {
   const CliRun r = run("analyze " + s.csv + " --manifest " + temp_file("one.tsv", one) + " --k 3 --out " + out);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(read_json(out)["raw"]["silhouette_true_labels"].is_null());
+}
+
+TEST(AnalyzeCli, ASubsetNamesTheMotionsLeftOutAndSmallStudiesTakeOnePcaComponentPerMotion) {
+  REQUIRE_CLI();
+  const SmallStudy s = small_study();
+  // Three of the 14 motions: the other 11 are named on stderr, and --pca defaults to min(4, n) = 3.
+  const std::string three = temp_file("three.tsv", "label\tamc\tasf\nA\tm1.amc\ts.asf\nB\tm5.amc\ts.asf\n"
+                                                   "A\tm2.amc\ts.asf\n");
+  const std::string out = temp_path("three.json");
+  const CliRun r = run("analyze " + s.csv + " --manifest " + three + " --k 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("has 11 motions that " + three + " does not list, left out: m0.amc, m3.amc, m4.amc, m6.amc"),
+            std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("m1.amc,"), std::string::npos) << r.out;  // listed motions are not reported
+  const nlohmann::json j = read_json(out);
+  const CliRun given = run("analyze " + s.csv + " --manifest " + three + " --k 2 --pca 3 --out " + out + ".3");
+  ASSERT_EQ(given.status, 0) << given.out;
+  EXPECT_EQ(j["pca_cosine"], read_json(out + ".3")["pca_cosine"]);
+  // Given explicitly, a count above n is still an error.
+  const CliRun four = run("analyze " + s.csv + " --manifest " + three + " --k 2 --pca 4 --out -");
+  EXPECT_NE(four.status, 0);
+  EXPECT_NE(four.out.find("--pca 4 must be in [1, 3]"), std::string::npos) << four.out;
+  // The whole matrix: no note.
+  const CliRun all = run("analyze " + s.csv + " --manifest " + s.manifest + " --out " + out);
+  ASSERT_EQ(all.status, 0) << all.out;
+  EXPECT_EQ(all.out.find("left out"), std::string::npos) << all.out;
 }
