@@ -373,8 +373,9 @@ export class Lieshape {
   }
 
   /**
-   * Parses a motion manifest TSV (header `label amc asf start end`; paths relative to the
-   * manifest's folder; zero-based end-exclusive frame ranges). See also {@link loadStudy}.
+   * Parses a motion manifest TSV (header `label amc asf start end`, or `label amc asf` for whole
+   * files; paths relative to the manifest's folder; zero-based end-exclusive frame ranges, `-` in
+   * start and end for a whole file, whose `end` is then null). See also {@link loadStudy}.
    */
   parseManifest(manifestText: string, options: { file?: string } = {}): mocap.ManifestEntry[] {
     const o = checkOptions(options, ['file'], 'parseManifest option');

@@ -59,15 +59,17 @@ export interface JointMapping {
   joints: JointMappingEntry[];
 }
 
-/** One manifest row (`label amc asf start end`, zero-based end-exclusive frame range). */
+/** One manifest row (`label amc asf start end`, zero-based end-exclusive frame range; whole files: `-` in start and end, or no such columns). */
 export interface ManifestEntry {
   label: string;
   /** The AMC path as written, relative to the manifest's folder. */
   amc: string;
   /** The ASF path as written, relative to the manifest's folder. */
   asf: string;
+  /** Zero-based first frame (0 for a whole file). */
   start: number;
-  end: number;
+  /** End-exclusive frame; `null` for a whole file (`-` in start and end, or a manifest without those columns). */
+  end: number | null;
   /** 1-based line in the manifest. */
   line: number;
   /** The AMC file name without folders. */

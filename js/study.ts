@@ -31,7 +31,7 @@ export interface NamedText {
 /** Options of {@link loadStudy}. */
 export interface LoadStudyOptions {
   /**
-   * The manifest TSV (`label amc asf start end`): in Node a path (string or file: URL); anywhere
+   * The manifest TSV (`label amc asf start end`, or `label amc asf` for whole files): in Node a path (string or file: URL); anywhere
    * a Blob/File or `{ text, name }`.
    */
   manifest: string | URL | Blob | NamedText;
@@ -95,7 +95,7 @@ export interface StudyClip {
   label: string;
   /** Manifest line. */
   line: number;
-  /** The frame range used. */
+  /** The frame range used (zero-based, end-exclusive; a whole-file row: 0 to the clip's frame count). */
   start: number;
   end: number;
 }
@@ -255,6 +255,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   if (o.mirror !== undefined && typeof o.mirror !== 'boolean') invalid(`mirror must be true or false, got ${JSON.stringify(o.mirror)}`);
   const mirrored: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
   const variants = mirror ? [false, true] : [false];
+  const used: { start: number; end: number }[] = [];  // each clip's frame range, whole files resolved
   const report = (p: StudyProgress) => o.onProgress?.(p);
   try {
     for (const [i, e] of entries.entries()) {
@@ -265,9 +266,11 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
         const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc });
         try {
           const rate = clip.info.frameRate > 0 ? clip.info.frameRate : 120;
+          const end = e.end ?? clip.info.frames;
+          used.push({ start: e.start, end });
           for (const m of methods)
             for (const v of variants)
-              (v ? mirrored : curves)[m].push({ ...clip.curve({ preset: presetName, method: m, start: e.start, end: e.end, mirrored: v }), seconds: (e.end - e.start - 1) / rate });
+              (v ? mirrored : curves)[m].push({ ...clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v }), seconds: (end - e.start - 1) / rate });
         } finally {
           clip.dispose();
         }
@@ -283,9 +286,14 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
         checked(raw, sk.load(text, e.asf));
       }
       const amc = await read(e.amc, e, 'amc');
+      let frames = 0;
       for (const m of methods)
-        for (const v of variants)
-          (v ? mirrored : curves)[m].push(checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end, mirrored: v })).curve);
+        for (const v of variants) {
+          const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v }));
+          (v ? mirrored : curves)[m].push(r.curve);
+          frames = r.frames;
+        }
+      used.push({ start: e.start, end: e.start + frames });
       report({ phase: 'load', done: i + 1, total: entries.length });
       await tick();
     }
@@ -299,7 +307,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const labelled = (data: Float64Array): LabelledMatrix => ({ names, labels, n, data });
   const study: Study = {
     preset,
-    clips: entries.map((e) => ({ name: e.name, label: e.label, line: e.line, start: e.start, end: e.end })),
+    clips: entries.map((e, i) => ({ name: e.name, label: e.label, line: e.line, ...used[i]! })),
   };
   const analyse = (D: Float64Array) => ls.analyze(D, labels, o.analysis);
 

@@ -31,7 +31,7 @@ namespace {
 /// Parses an ASF alone (to report its errors at once); -> skeleton_to_js.
 val parse_asf(std::string text, std::string file) { return skeleton_to_js(mocap::parse_asf(text, file)); }
 
-/// Parses a manifest TSV -> [{label, amc, asf, start, end, line, name}].
+/// Parses a manifest TSV -> [{label, amc, asf, start, end, line, name}] (end null: to the end of the file).
 val parse_manifest(std::string text, std::string file) {
   const auto entries = mocap::parse_manifest(text, file);
   val out = val::array();
@@ -41,8 +41,10 @@ val parse_manifest(std::string text, std::string file) {
     row.set("label", e.label);
     row.set("amc", e.amc);
     row.set("asf", e.asf);
+    // A whole-file row ({0, 0}, manifest.hpp): start 0, end null (the end of the file).
+    const bool whole = e.range.start == 0 && e.range.end == 0;
     row.set("start", e.range.start);
-    row.set("end", e.range.end);
+    row.set("end", whole ? val::null() : val(e.range.end));
     row.set("line", e.line);
     row.set("name", e.name());
     out.set(static_cast<unsigned>(i), row);

@@ -15,7 +15,7 @@
 namespace lieshape::cli {
 
 void ClassMeanFlags::add_to(CLI::App& cmd, bool with_median) {
-  cmd.add_option("--manifest", manifest, "TSV with header 'label amc asf start end' (paths relative to it)")
+  cmd.add_option("--manifest", manifest, "TSV with header 'label amc asf start end' (paths relative to it; start/end '-' or absent: whole files)")
       ->required();
   cmd.add_option("--label", label, "use only the rows with this label (default: all rows)");
   cmd.add_option("--preset", preset, "motion-study preset: default or thesis (curves and DP options)")

@@ -51,7 +51,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<EvaluateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "evaluate", "leave-one-subject-out comparison of methods; chooses the defaults without the test fold");
-  cmd->add_option("--manifest", args->manifest, "TSV with header 'label amc asf start end' (CMU names NN_MM.amc)")
+  cmd->add_option("--manifest", args->manifest, "TSV with header 'label amc asf start end' ('-' '-' or no start/end columns: whole files; CMU names NN_MM.amc)")
       ->required();
   cmd->add_option("--candidates", args->candidates, "all, dp, logsig, combined or candidate names, comma-separated")
       ->capture_default_str();

@@ -36,7 +36,7 @@ std::string number(double x) {
 const cli::RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<SearchArgs>();
   CLI::App* cmd = app.add_subcommand("search", "find a manifest row's motion inside the whole files of the other rows");
-  cmd->add_option("--manifest", args->manifest, "TSV with header 'label amc asf start end' (paths relative to it)")
+  cmd->add_option("--manifest", args->manifest, "TSV with header 'label amc asf start end' (paths relative to it; start/end '-' or absent: whole files)")
       ->required();
   cmd->add_option("--query", args->query, "zero-based data row of the manifest whose frame range is the query")
       ->required();

@@ -86,7 +86,7 @@ std::string identity_options(const CLI::App& cmd) {
 
 void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads) {
   a.threads = default_threads;
-  cmd.add_option("--manifest", a.manifest, "TSV with header 'label amc asf start end' (paths relative to it)")
+  cmd.add_option("--manifest", a.manifest, "TSV with header 'label amc asf start end' (paths relative to it; start/end '-' or absent: whole files)")
       ->required();
   cmd.add_option("--method", a.method, "dp or logsig")->capture_default_str();
   cmd.add_option("--preset", a.preset, "thesis (reproduces the thesis's code) or default")->capture_default_str();

@@ -40,6 +40,7 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
   std::vector<ManifestEntry> rows;
   std::map<std::string, int> names;  // AMC file name -> line
   bool header = false;
+  size_t columns = 5;  // 3: the header has no start and end (whole files)
   io::TextLines lines(text, file);
   io::TextLine tl;
   int line_no = 0;
@@ -50,24 +51,29 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
     if (first == std::string_view::npos || line[first] == '#') continue;
     const std::vector<std::string_view> f = split_tabs(line);
     if (!header) {
-      bool ok = f.size() == 5;
-      for (size_t c = 0; ok && c < 5; ++c) ok = text::lower(f[c]) == kColumns[c];
+      bool ok = f.size() == 5 || f.size() == 3;
+      for (size_t c = 0; ok && c < f.size(); ++c) ok = text::lower(f[c]) == kColumns[c];
       if (!ok)
         throw ParseError(file, line_no, "header", "got " + text::quote(line),
-                         "expected the tab-separated header 'label amc asf start end'");
+                         "expected the tab-separated header 'label amc asf start end', or 'label amc asf' for "
+                         "whole files");
+      columns = f.size();
       header = true;
       continue;
     }
-    if (f.size() < 5)
+    const std::string expected = columns == 5 ? "expected 5: label, amc, asf, start, end; '-' in start and end for the whole file"
+                                              : "expected 3: label, amc, asf (the header has no start and end)";
+    if (f.size() < columns)  // (empty fields at the end of a line arrive here: trailing tabs are trimmed)
       throw ParseError(file, line_no, kColumns[f.size()],
-                       "missing (the row has " + std::to_string(f.size()) + " tab-separated fields)",
-                       "expected 5: label, amc, asf, start, end");
-    if (f.size() > 5)
-      throw ParseError(file, line_no, "row",
-                       "has " + std::to_string(f.size()) + " tab-separated fields",
-                       "expected 5: label, amc, asf, start, end");
-    for (size_t c = 0; c < 5; ++c)
-      if (f[c].empty()) throw ParseError(file, line_no, kColumns[c], "is empty");
+                       "missing or empty (the row ends after " + std::to_string(f.size()) +
+                           (f.size() == 1 ? " field)" : " tab-separated fields)"),
+                       f.size() >= 3 ? "write '-' in start and end for the whole file" : expected);
+    if (f.size() > columns)
+      throw ParseError(file, line_no, "row", "has " + std::to_string(f.size()) + " tab-separated fields", expected);
+    for (size_t c = 0; c < columns; ++c)
+      if (f[c].empty())
+        throw ParseError(file, line_no, kColumns[c], "is empty",
+                         c < 3 ? std::string() : std::string("write '-' in start and end for the whole file"));
     if (rows.size() >= max_rows)
       throw ParseError(file, line_no, "row", "more than " + std::to_string(max_rows) + " rows");
     ManifestEntry e;
@@ -82,14 +88,23 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
     if (!is_bvh_path(e.amc) && e.asf == "-")
       throw ParseError(file, line_no, "asf",
                        "'-' is only for BVH files; the AMC file " + text::quote(e.amc) + " needs its ASF skeleton");
-    long long v[2];
-    for (int c = 0; c < 2; ++c) {
+    const bool whole = columns == 3 || (f[3] == "-" && f[4] == "-");
+    if (columns == 5 && !whole && (f[3] == "-" || f[4] == "-"))
+    {
+      const bool start_dash = f[3] == "-";
+      throw ParseError(file, line_no, start_dash ? "start" : "end",
+                       std::string("is '-' but ") + (start_dash ? "end" : "start") + " is " +
+                           text::quote(start_dash ? f[4] : f[3]),
+                       "'-' in both start and end means the whole file");
+    }
+    long long v[2] = {0, 0};
+    for (int c = 0; c < 2 && !whole; ++c) {
       if (!text::parse_integer(f[3 + c], v[c]) || v[c] > INT_MAX)
         throw ParseError(file, line_no, kColumns[3 + c],
                          text::quote(f[3 + c]) + " is not an integer frame index");
     }
-    if (v[0] < 0) throw ParseError(file, line_no, "start", "must be >= 0, got " + text::quote(f[3]));
-    if (v[0] >= v[1])
+    if (!whole && v[0] < 0) throw ParseError(file, line_no, "start", "must be >= 0, got " + text::quote(f[3]));
+    if (!whole && v[0] >= v[1])
       throw ParseError(file, line_no, "end",
                        "must be greater than start (" + std::to_string(v[0]) + "), got " +
                            text::quote(f[4]));

@@ -3,7 +3,9 @@
 /// Motion manifests: tab-separated text with the header `label amc asf start end`, one motion
 /// per line (e.g. ../shared/data/cmu/thesis_motions.tsv). Paths are relative to the manifest's
 /// folder (resolving them and reading files is the caller's job); start/end are a zero-based,
-/// end-exclusive frame range (motion_curve.hpp). Lines that are blank or start with '#' are
+/// end-exclusive frame range (motion_curve.hpp). Whole files: `-` in both start and end, or the
+/// header `label amc asf` without those columns; their range is {0, 0} (study::MotionSource's
+/// "the whole file"), resolved when the clip is read. Lines that are blank or start with '#' are
 /// skipped; CRLF accepted; fields are separated by TABS only (labels may contain spaces) and
 /// trimmed of surrounding spaces. A BVH clip is a row whose `amc` column names a `.bvh` file and
 /// whose `asf` column is `-` (the BVH holds its own skeleton); frames as for AMC.
@@ -27,8 +29,8 @@ struct ManifestEntry {
 };
 
 /// Parses manifest `text` (`file` names it in messages). Throws ParseError(file, line, field)
-/// for: a missing or wrong header, a row without exactly 5 fields, an empty field, a start/end
-/// that is not an integer, start < 0, start >= end, two rows with the same AMC file name, a BVH
+/// for: a missing or wrong header, a row without exactly the header's 5 (or 3) fields, an empty
+/// field, one of start/end `-` and not the other, a start/end that is not an integer or `-`, start < 0, start >= end, two rows with the same AMC file name, a BVH
 /// row whose asf is not `-`, an AMC row whose asf is `-`, no rows,
 /// or more than `max_rows` rows.
 std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::string& file,

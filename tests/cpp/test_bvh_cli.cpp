@@ -122,4 +122,38 @@ TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) 
   fs::remove_all(tmp);
 }
 
+TEST(BvhCli, AManifestWithoutFrameRangesUsesWholeFiles) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  const std::string d = mocap_test::shared_path("data/cmu/subjects/16");
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  using namespace lieshape::mocap;
+  const Skeleton sk = parse_asf(asf_text, "16.asf");
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_whole_manifest_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::vector<std::string> clips = {"16_05", "16_16", "16_35"};
+  {
+    std::ofstream ranges(tmp / "ranges.tsv"), dashes(tmp / "dashes.tsv"), three(tmp / "three.tsv");
+    ranges << "label\tamc\tasf\tstart\tend\n";
+    dashes << "label\tamc\tasf\tstart\tend\n";
+    three << "label\tamc\tasf\n";
+    for (const std::string& c : clips) {
+      const int frames = parse_amc(slurp(d + "/" + c + ".amc"), c + ".amc", sk).frames();
+      const std::string row = "M\t" + d + "/" + c + ".amc\t" + d + "/16.asf";
+      ranges << row << "\t0\t" << frames << "\n";
+      dashes << row << "\t-\t-\n";
+      three << row << "\n";
+    }
+  }
+  std::string expected;
+  for (const char* m : {"ranges", "dashes", "three"}) {
+    const auto r = run_cli(std::string("distances --manifest ") + (tmp / (std::string(m) + ".tsv")).string() +
+                           " --quiet --out " + (tmp / (std::string(m) + ".csv")).string());
+    ASSERT_EQ(r.status, 0) << m << ": " << r.out;
+    const std::string out = slurp(tmp / (std::string(m) + ".csv"));
+    if (expected.empty()) expected = out;
+    EXPECT_EQ(out, expected) << m;  // whole files = the explicit ranges [0, frames), byte for byte
+  }
+  fs::remove_all(tmp);
+}
+
 }  // namespace

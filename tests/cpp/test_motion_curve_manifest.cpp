@@ -37,6 +37,31 @@ TEST(Manifest, ParsesRowsWithLabelsContainingSpacesAndCrlf) {
   EXPECT_EQ(rows[1].line, 5);
 }
 
+TEST(Manifest, WholeFilesAreADashInStartAndEndOrAHeaderWithoutThem) {
+  // {0, 0} is study::MotionSource's "the whole file" (resolved when the clip is read).
+  const auto dashed = parse_manifest("label\tamc\tasf\tstart\tend\nWalk\ta.amc\ta.asf\t-\t-\n"
+                                     "Run\tb.amc\tb.asf\t5\t50\n", "m.tsv");
+  ASSERT_EQ(dashed.size(), 2u);
+  EXPECT_EQ(dashed[0].range.start, 0);
+  EXPECT_EQ(dashed[0].range.end, 0);
+  EXPECT_EQ(dashed[1].range.start, 5);
+  EXPECT_EQ(dashed[1].range.end, 50);
+  const auto three = parse_manifest("label\tamc\tasf\r\nWalk\ta.amc\ta.asf\r\nJump\tc.bvh\t-\r\n", "m.tsv");
+  ASSERT_EQ(three.size(), 2u);
+  for (const auto& r : three) {
+    EXPECT_EQ(r.range.start, 0);
+    EXPECT_EQ(r.range.end, 0);
+  }
+  EXPECT_EQ(three[1].asf, "-");
+  // An empty start/end is an error whose message tells how to ask for the whole file.
+  try {
+    parse_manifest(with_line("Walk\tb.amc\tb.asf\t\t"), "m.tsv");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("'-' in start and end for the whole file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Manifest, MalformedManifestsNameLineAndField) {
   struct Case {
     const char* what;
@@ -58,6 +83,10 @@ TEST(Manifest, MalformedManifestsNameLineAndField) {
       {"negative start", with_line("Walk\tb.amc\tb.asf\t-5\t10"), 3, "start"},
       {"start equals end", with_line("Walk\tb.amc\tb.asf\t10\t10"), 3, "end"},
       {"start after end", with_line("Walk\tb.amc\tb.asf\t20\t10"), 3, "end"},
+      {"one of start/end '-'", with_line("Walk\tb.amc\tb.asf\t-\t10"), 3, "start"},
+      {"end '-' alone", with_line("Walk\tb.amc\tb.asf\t0\t-"), 3, "end"},
+      {"five fields under a three-column header", "label\tamc\tasf\nWalk\ta.amc\ta.asf\t0\t10\n", 2, "row"},
+      {"four-column header", "label\tamc\tasf\tstart\nWalk\ta.amc\ta.asf\t0\n", 1, "header"},
       {"duplicate AMC name", with_line("Run\tother/1.amc\tother/1.asf\t0\t10"), 3, "amc"},
   };
   for (const Case& c : cases) {

@@ -3,7 +3,7 @@
 // match overlapping that clip's own jump window, and "Play side by side" opens query and match
 // time-aligned in the viewer.
 import assert from 'node:assert/strict';
-import { existsSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
@@ -33,11 +33,15 @@ test('a jump searched in the other jumps\' whole files lands on their jumps; que
   }
   const tmp = mkdtempSync(join(tmpdir(), 'lieshape-search-e2e-'));
   const manifest = join(tmp, 'jumps.tsv');
-  writeFileSync(manifest, `label\tamc\tasf\tstart\tend\n${ROWS.map(([c, s, e]) => `Forward Jump\t${c}.amc\t16.asf\t${s}\t${e}`).join('\n')}\n`);
+  // The query row has its window; the others are whole files ('-' in start and end).
+  writeFileSync(manifest, `label\tamc\tasf\tstart\tend\n${ROWS.map(([c, s, e], k) => `Forward Jump\t${c}.amc\t16.asf\t${k === 0 ? s : '-'}\t${k === 0 ? e : '-'}`).join('\n')}\n`);
+  const frames = ROWS.map(([c]) => readFileSync(join(dir16, `${c}.amc`), 'utf8').split(/\r?\n/).filter((l) => /^\d+$/.test(l.trim())).length);
   const { page, context, errors } = await openPage(app, 'index.html?empty');
   await page.waitForFunction(() => document.body.dataset.ready === 'true');
   await page.setInputFiles('#file-input', [manifest, join(dir16, '16.asf'), ...ROWS.map(([c]) => join(dir16, `${c}.amc`))]);
   await waitForMotions(page, ROWS.length, 120_000);
+  const ranges = await page.$$eval('input[data-key^="start-"]', (inputs) => inputs.map((i) => [i.getAttribute('aria-label').replace('first frame of ', ''), Number(i.value), Number(i.closest('tr').querySelector('input[data-key^="end-"]').value)]));
+  assert.deepEqual(ranges.sort(), ROWS.map(([c, s, e], k) => [`${c}.amc`, k === 0 ? s : 0, k === 0 ? e : frames[k]]).sort(), 'the manifest\'s ranges, whole files for the dash rows');
   await page.waitForFunction((n) => document.querySelector('#search-query').options.length === n, ROWS.length);
   await page.selectOption('#search-query', { index: 0 });
   await page.click('#search-run');

@@ -130,6 +130,45 @@ describe.skipIf(!haveData)('loadStudy', () => {
     expect(Math.max(...study.dp!.distances.data)).toBeGreaterThan(0.1);
   });
 
+  it('whole-file rows (`-` in start and end, or a manifest without those columns) equal the explicit full ranges', async () => {
+    // The three smallest AMC files of the subset (whole recordings, not the thesis's windows).
+    const small = [...rows].sort((a, b) => readFileSync(a[1]!).length - readFileSync(b[1]!).length).slice(0, 3);
+    const frames = small.map((r) => {
+      const clip = ls.loadMocapClip({ asf: readFileSync(r[2]!, 'utf8'), asfFile: r[2]!, amc: readFileSync(r[1]!, 'utf8'), amcFile: r[1]! });
+      try {
+        return clip.info.frames;
+      } finally {
+        clip.dispose();
+      }
+    });
+    const write = (name: string, header: string, cols: (r: string[], k: number) => string[]) => {
+      const path = join(tmp.dir, name);
+      writeFileSync(path, [header, ...small.map((r, k) => cols(r, k).join('\t'))].join('\n') + '\n');
+      return path;
+    };
+    const explicit = write('explicit.tsv', 'label\tamc\tasf\tstart\tend', (r, k) => [r[0]!, r[1]!, r[2]!, '0', String(frames[k])]);
+    const dashes = write('dashes.tsv', 'label\tamc\tasf\tstart\tend', (r) => [r[0]!, r[1]!, r[2]!, '-', '-']);
+    const three = write('three.tsv', 'label\tamc\tasf', (r) => [r[0]!, r[1]!, r[2]!]);
+    const entries = ls.parseManifest(readFileSync(three, 'utf8'), { file: 'three.tsv' });
+    expect(entries.map((e) => [e.start, e.end])).toEqual(small.map(() => [0, null]));
+    expect(ls.parseManifest(readFileSync(dashes, 'utf8')).map((e) => e.end)).toEqual([null, null, null]);
+    const ref = await loadStudy({ manifest: explicit, lieshape: ls, pool });
+    expect(ref.clips.map((c) => [c.start, c.end])).toEqual(frames.map((f) => [0, f]));
+    expect(Math.max(...frames)).toBeGreaterThan(130);  // longer than the thesis's windows
+    for (const m of [dashes, three]) {
+      const s = await loadStudy({ manifest: m, lieshape: ls, pool });
+      expect(s.clips.map((c) => [c.start, c.end])).toEqual(frames.map((f) => [0, f]));
+      for (const method of ['dp', 'logsig'] as const) expect(Array.from(s[method]!.distances.data)).toEqual(Array.from(ref[method]!.distances.data));
+    }
+    // A 3-object study is analysed (PCA components default to min(4, n)): as with 3 given.
+    const D = ref.dp!.distances;
+    expect(ls.analyze(D.data, D.labels)).toEqual(ls.analyze(D.data, D.labels, { pcaComponents: 3 }));
+    expect(() => ls.analyze(D.data, D.labels, { pcaComponents: 4 })).toThrow(/PCA component count 4/);
+    // One dash alone is an error naming the line and field.
+    const half = write('half.tsv', 'label\tamc\tasf\tstart\tend', (r) => [r[0]!, r[1]!, r[2]!, '-', '50']);
+    expect(() => ls.parseManifest(readFileSync(half, 'utf8'), { file: 'half.tsv' })).toThrow(/half\.tsv:2/);
+  });
+
   it('takes File/Blob objects (the browser path) and gives the same matrices', async () => {
     const byFolder = await loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'] });
     const files: Record<string, Blob> = {};

@@ -34,8 +34,8 @@ export interface Motion {
   asfChosen: boolean;
   bones: string[];
   parents: Int32Array | null;
-  /** Range requested by a manifest before the clip was parsed. */
-  wantRange: { start: number; end: number; source: string } | null;
+  /** Range requested by a manifest before the clip was parsed (end null: to the end of the file). */
+  wantRange: { start: number; end: number | null; source: string } | null;
 }
 
 export interface ManifestRow {
@@ -43,7 +43,8 @@ export interface ManifestRow {
   amc: string;
   asf: string;
   start: number;
-  end: number;
+  /** null: the whole file (`-` in start and end, or a manifest without those columns). */
+  end: number | null;
   line: number;
   name: string;
 }
@@ -284,13 +285,14 @@ export class MotionStore extends EventTarget {
         m.status = 'ok';
         m.error = '';
         const want = m.wantRange;
-        if (want && (want.start < 0 || want.end > m.frames || want.end - want.start < 2)) {
-          this.problems.push({ file: want.source, message: `${want.source}: frames [${want.start}, ${want.end}) lie outside ${m.name} (${m.frames} frames); using all frames` });
+        const wantEnd = want ? (want.end ?? m.frames) : 0;
+        if (want && (want.start < 0 || wantEnd > m.frames || wantEnd - want.start < 2)) {
+          this.problems.push({ file: want.source, message: `${want.source}: frames [${want.start}, ${wantEnd}) lie outside ${m.name} (${m.frames} frames); using all frames` });
           m.start = 0;
           m.end = m.frames;
         } else if (want) {
           m.start = want.start;
-          m.end = want.end;
+          m.end = wantEnd;
         } else if (!(m.end > m.start && m.end <= m.frames)) {
           m.start = 0;
           m.end = m.frames;
