@@ -98,6 +98,8 @@ export function makeCurve(
   translations: ArrayLike<number> | null,
   layout: CurveLayout,
 ): Curve {
+  if (layout === null || typeof layout !== 'object')
+    invalid(`the curve's layout must be an object such as { factors: 23 } (factors per sample; optional grid), got ${String(layout)}`);
   const { factors } = layout;
   if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${String(factors)}`);
   const R = toFloat64(rotations, 'rotations');

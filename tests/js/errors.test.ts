@@ -72,6 +72,9 @@ describe('errors from the C++ core', () => {
   it('array lengths that do not fit the layout are named', () => {
     expectError(() => ls.align(a, { ...b, factors: 2 }), 'DimensionMismatch', /curve b\.rotations has 1080 numbers, expected 720/);
     expectError(() => ls.so3Curve(new Float64Array(20), { factors: 1 }), 'InvalidArgument', /not a whole number of samples/);
+    // A forgotten layout (plain JS) is an InvalidArgument that says what to pass, not a TypeError.
+    expectError(() => (ls.so3Curve as (r: Float64Array) => unknown)(new Float64Array(18)), 'InvalidArgument', /layout must be an object such as \{ factors: 23 \}/);
+    expectError(() => ls.se3Curve(new Float64Array(18), new Float64Array(6), null as never), 'InvalidArgument', /layout must be an object/);
   });
 
   it('bad options are named', () => {
