@@ -4,7 +4,8 @@
 // per other clip in manifest order (K rows with --top K, best first), frames zero-based and
 // end-exclusive in the whole file; distance = the preset's pairwise DP distance between the
 // query and the window cut out as its own clip. A clip that cannot be searched is reported on
-// stderr (naming its file) and written with start = end = -1 and distance nan.
+// stderr (naming its file) and written with start = end = -1 and distance nan; the others' rows
+// are written too, and the exit status is then 1.
 #include <atomic>
 #include <cstdio>
 #include <memory>
@@ -80,18 +81,24 @@ const cli::RegisterCommand reg([](CLI::App& app) {
 
     std::ostringstream os;
     os << "amc\tstart\tend\tdistance\n";
+    size_t failed = 0;
     for (size_t k = 0; k < others.size(); ++k) {
       const mocap::ManifestEntry& e = entries[others[k]];
       if (!results[k].error.empty()) {
         std::fprintf(stderr, "lieshape search: %s:%d: amc: %s\n", args->manifest.c_str(), e.line,
                      results[k].error.c_str());
         os << e.amc << "\t-1\t-1\tnan\n";
+        ++failed;
         continue;
       }
       for (const align::SubsequenceMatch& m : results[k].windows)
         os << e.amc << '\t' << m.start << '\t' << m.end << '\t' << number(m.distance) << '\n';
     }
     cli::write_file(args->out, os.str());
+    if (failed > 0)  // the others' rows are written; the exit status says that some are missing
+      throw Error(std::to_string(failed) + " of " + std::to_string(others.size()) +
+                  " clips could not be searched (the reasons are above; their rows in " + args->out +
+                  " read -1 -1 nan)");
   });
 });
 

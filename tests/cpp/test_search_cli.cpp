@@ -56,6 +56,22 @@ TEST(SearchCli, FindsTheJumpsInWholeFiles) {
     const int s2 = std::stoi(second[1]), e2 = std::stoi(second[2]);
     EXPECT_TRUE(e2 <= s || e <= s2) << "windows overlap";
   }
+  // A clip that cannot be searched (a damaged AMC): its row reads -1 -1 nan, the others are
+  // searched, and the exit status is not 0.
+  const std::string damaged = (dir / "damaged.amc").string(), partial = (dir / "partial.tsv").string();
+  std::ofstream(damaged) << ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 zero\n";
+  std::ofstream(partial) << "label\tamc\tasf\tstart\tend\n"
+                         << "jump\t" << cmu << "/subjects/16/16_05.amc\t" << cmu << "/subjects/16/16.asf\t90\t220\n"
+                         << "jump\t" << damaged << "\t" << cmu << "/subjects/16/16.asf\t-\t-\n"
+                         << "jump\t" << cmu << "/subjects/16/16_06.amc\t" << cmu << "/subjects/16/16.asf\t-\t-\n";
+  const auto some = lieshape::testutil::run_cli("search --manifest " + partial + " --query 0 --quiet --out " + out);
+  EXPECT_NE(some.status, 0) << some.out;
+  EXPECT_NE(some.out.find("partial.tsv:3: amc: "), std::string::npos) << some.out;
+  EXPECT_NE(some.out.find("1 of 2 clips could not be searched"), std::string::npos) << some.out;
+  const auto p = rows(slurp(out));
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[1], (std::vector<std::string>{damaged, "-1", "-1", "nan"}));
+  EXPECT_TRUE(std::stoi(p[2][1]) < 330 && 200 < std::stoi(p[2][2])) << p[2][1] << " " << p[2][2];  // 16_06's jump
   const auto bad = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 3 --out " + out);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("has 3 data rows"), std::string::npos) << bad.out;
