@@ -1,5 +1,5 @@
 // libFuzzer target: parse_manifest on arbitrary bytes; every row must come back with a non-empty
-// label/amc/asf, 0 <= start < end, and no control byte or NUL in a path.
+// label/amc/asf, 0 <= start < end or the whole file ({0, 0}), and no control byte or NUL in a path.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     for (const auto& e : lieshape::mocap::parse_manifest(text, "fuzz.tsv")) {
       if (e.label.empty() || e.amc.empty() || e.asf.empty()) std::abort();
-      if (!(0 <= e.range.start && e.range.start < e.range.end)) std::abort();
+      const bool whole = e.range.start == 0 && e.range.end == 0;  // '-' '-' or a 3-column header
+      if (!whole && !(0 <= e.range.start && e.range.start < e.range.end)) std::abort();
       for (const std::string* s : {&e.amc, &e.asf, &e.label})
         for (char c : *s)
           if (c == '\0' || c == '\n' || c == '\r' || c == '\t') std::abort();
