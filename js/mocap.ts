@@ -79,7 +79,14 @@ export interface ManifestEntry {
 /** Zero-based, end-exclusive frame range; default: the whole clip. */
 export interface FrameRangeOptions {
   start?: number;
-  end?: number;
+  /** End-exclusive frame; absent or `null` (a whole-file manifest row's `end`): the clip's last frame + 1. */
+  end?: number | null;
+}
+
+/** The options with a `null` end left out (the core reads an absent end as the clip's end). */
+function rangeOptions(o: Record<string, unknown>): Record<string, unknown> {
+  if (o['end'] === null) delete o['end'];
+  return o;
 }
 
 /**
@@ -201,12 +208,12 @@ export class MocapClip {
    * frames x bones x 6 (start xyz, end xyz), metres by default, CMU global frame (Y up).
    */
   jointPositions(options: JointPositionOptions = {}): Float32Array {
-    return checked(this.#raw, this.#live().jointPositions(checkOptions(options, JOINT_OPTIONS, 'joint position option')));
+    return checked(this.#raw, this.#live().jointPositions(rangeOptions(checkOptions(options, JOINT_OPTIONS, 'joint position option'))));
   }
 
   /** The motion's curve on a frame range (one sample per frame, uniform grid). */
   curve(options: MotionCurveOptions = {}): Curve {
-    return checked(this.#raw, this.#live().curve(checkOptions(options, CURVE_OPTIONS, 'motion curve option')));
+    return checked(this.#raw, this.#live().curve(rangeOptions(checkOptions(options, CURVE_OPTIONS, 'motion curve option'))));
   }
 
   /**

@@ -36,8 +36,12 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
     try {
       const a = c1.curve({ preset: 'thesis', start: e1.start, end: e1.end });
       const b = c2.curve({ preset: 'thesis', start: e2.start, end: e2.end });
-      expect([a.factors, a.samples]).toEqual([23, e1.end - e1.start]);
+      expect([a.factors, a.samples]).toEqual([23, e1.end! - e1.start]);
       const positions = c1.jointPositions({ start: 0, end: 10 });
+      // end: null (a whole-file manifest row's end) is the clip's end, as an absent end is.
+      const frames = c1.info.frames;
+      expect(c1.curve({ preset: 'thesis', start: 5, end: null })).toEqual(c1.curve({ preset: 'thesis', start: 5, end: frames }));
+      expect(c1.jointPositions({ start: frames - 3, end: null }).length).toBe(3 * c1.info.skeleton.bones.length * 6);
       expect(positions.length).toBe(10 * c1.info.skeleton.bones.length * 6);
       const thesis = { depth: 4, energy: 'sum-of-norms', normalization: 'per-factor', rotationWeight: 2, lambda: 1e-9, thesisQuirks: true } as const;
       const wasm = ls.align(a, b, thesis);
