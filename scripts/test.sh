@@ -34,8 +34,9 @@ stage "core + wasm module compiled with Emscripten (-> dist/wasm)"
 emcmake cmake -S . -B build-wasm -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build-wasm -j"$(nproc)"
 
-stage "TypeScript package + Vitest (tests/js; compares wasm with build/bin/lieshape)"
+stage "TypeScript package + typecheck + Vitest (tests/js; compares wasm with build/bin/lieshape)"
 npm run --silent build:ts
+npm run --silent typecheck  # the package, its tests, the benchmarks' JS and the demo (web/)
 npx vitest run
 
 stage "web demo (Vite build) + end-to-end tests in Chromium (tests/e2e; screenshots in artifacts/e2e)"

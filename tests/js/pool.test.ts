@@ -165,7 +165,8 @@ describe('DistancePool', () => {
       const run = p.distanceMatrix(heavy, OPTIONS, {
         blockSize: 1,
         onProgress: () => {
-          if (!crashed) p.crashWorkerForTesting(1);
+          // An @internal test hook: stripped from the published typings, present at run time.
+          if (!crashed) (p as unknown as { crashWorkerForTesting(index: number): void }).crashWorkerForTesting(1);
           crashed = true;
         },
       });
