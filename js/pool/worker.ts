@@ -94,9 +94,12 @@ function serve(post: Post): (m: ToWorker) => void {
         return;
       }
       case 'crash':
-        setTimeout(() => {
+        // Uncaught, so the worker dies. A microtask, not a timer: it runs in order with the
+        // messages queued before and after it, where a timer waited for the whole queue (the
+        // blocks already sent) and the crash could come after the run had finished.
+        queueMicrotask(() => {
           throw new Error('crash requested by the pool (test hook)');
-        }, 0);
+        });
         return;
       case 'end':
         incoming.delete(m.job);

@@ -154,9 +154,10 @@ describe('DistancePool', () => {
   }, 120_000);
 
   it('replaces a worker that dies mid-computation: the run rejects naming it, the pool computes again', async () => {
-    // Pairs slow enough (about 400 samples each) that worker 2 still has work when the crash,
-    // requested at the first progress report, reaches it.
-    const heavy = Array.from({ length: 9 }, (_, i) => smoothSo3Curve(ls, 380 + 10 * i, 3, 1 + (i % 4), i % 2 ? warp : undefined));
+    // Pairs slow enough (about 1,500 samples each) that worker 2 still has work when the crash,
+    // requested at the first progress report, reaches it after the blocks already queued to it.
+    // (With ~400 samples and the crash on a timer, 1 run in 4 finished before the crash.)
+    const heavy = Array.from({ length: 9 }, (_, i) => smoothSo3Curve(ls, 1500 + 10 * i, 3, 1 + (i % 4), i % 2 ? warp : undefined));
     const heavyReference = ls.distanceMatrix(heavy, OPTIONS);
     const p = await createDistancePool({ size: 2 });
     try {
