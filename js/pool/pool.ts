@@ -48,7 +48,9 @@ export interface RunOptions {
   blockSize?: number;
   /**
    * The caller does not need the curves afterwards: the last worker gets their arrays
-   * transferred (they become detached here) instead of copies. Default false.
+   * transferred (they become detached here) instead of copies. Workers are sent the curves one
+   * after the other, so when the first ones finish every pair before the last is reached (small
+   * matrices), nothing is transferred and the arrays stay usable. Default false.
    */
   transferCurves?: boolean;
   /**

@@ -65,9 +65,16 @@ describe('per-pair errors', () => {
   it('transferCurves: the same matrix, the caller\'s arrays handed to the last worker', async () => {
     const curves = [make()[0]!, make()[1]!, make()[3]!];
     const want = await pool.distanceMatrix(curves, options);
-    const got = await pool.distanceMatrix(curves, options, { transferCurves: true });
-    expect(Array.from(got)).toEqual(Array.from(want));
-    expect(curves[0]!.rotations.byteLength).toBe(0); // detached: transferred, not copied
+    // A one-worker pool: its worker is the last, so the transfer always happens (with more
+    // workers, the first may finish these 3 pairs before the last is sent anything).
+    const single = await createDistancePool({ size: 1 });
+    try {
+      const got = await single.distanceMatrix(curves, options, { transferCurves: true });
+      expect(Array.from(got)).toEqual(Array.from(want));
+      expect(curves[0]!.rotations.byteLength).toBe(0); // detached: transferred, not copied
+    } finally {
+      await single.dispose();
+    }
   });
 
   it('CurveSet.alignPairsReport gives the same NaN cells and reasons', () => {
