@@ -61,13 +61,17 @@ double dp_step_bytes(int depth) {
 }
 
 std::vector<DpStep> checked_steps_of_depth(int depth, double max_table_bytes) {
+  check_step_memory(depth, max_table_bytes);
+  return dp_steps(depth);
+}
+
+void check_step_memory(int depth, double max_table_bytes) {
   const double max_bytes = std::max(max_table_bytes, kMinStepTableBytes);
   const double bytes = dp_step_bytes(depth);
   if (bytes > max_bytes)
     throw ResourceLimit("DP depth " + std::to_string(depth) + " needs " + format_bytes(bytes) +
                         " for its steps alone, above the limit of " + format_bytes(max_bytes) +
                         " (the step tables grow as depth^3); use a smaller depth (the thesis uses 10)");
-  return dp_steps(depth);
 }
 
 int dp_step_count(int depth) {

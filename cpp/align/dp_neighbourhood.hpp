@@ -45,6 +45,10 @@ inline constexpr double kMinStepTableBytes = 512.0 * 1024 * 1024;
 /// naming the depth, the bytes and the limit.
 std::vector<DpStep> checked_steps_of_depth(int depth, double max_table_bytes);
 
+/// The checks of checked_steps_of_depth without building the steps (front ends validate their
+/// options with it before any work).
+void check_step_memory(int depth, double max_table_bytes);
+
 /// Number of steps of a depth (|N| in 3.30): the count of coprime pairs in [1, m]^2.
 int dp_step_count(int depth);
 

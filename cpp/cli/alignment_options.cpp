@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "align/dp_neighbourhood.hpp"
 #include "core/error.hpp"
 
 namespace lieshape::cli {
@@ -64,6 +65,7 @@ void AlignmentFlags::override_given(const CLI::App& cmd, align::AlignmentOptions
   if (set("--max-table-mib")) o.dp.max_table_bytes = given.dp.max_table_bytes;
   if (set("--normalization")) o.srvt.normalization = given.srvt.normalization;
   if (set("--rotation-weight")) o.srvt.metric = given.srvt.metric;
+  align::check_step_memory(o.dp.depth, o.dp.max_table_bytes);  // before any clip is read
 }
 
 }  // namespace lieshape::cli

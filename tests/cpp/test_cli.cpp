@@ -65,6 +65,11 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   r = run("align " + good + " " + good + " --depth 0");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("DP depth must be >= 1"), std::string::npos) << r.out;
+  // A depth whose step tables alone exceed the memory limit is refused with the options, by name.
+  r = run("align " + good + " " + good + " --depth 400");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("lieshape: error: DP depth 400 needs "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("above the limit of 512.0 MiB"), std::string::npos) << r.out;
   r = run("align " + good + " " + good + " --energy fast");
   EXPECT_NE(r.out.find("unknown --energy 'fast'"), std::string::npos) << r.out;
   // A mistyped command is named, with the list of commands.

@@ -300,7 +300,7 @@ TEST(DpLimits, CheckedBeforeAllocating) {
     EXPECT_NE(m.find("3001 and 2001 samples"), std::string::npos) << m;
     EXPECT_NE(m.find("limit of 976.6 KiB"), std::string::npos) << m;
     // What to do instead, in the user's words (CLI flags and npm options).
-    EXPECT_NE(m.find("without --exact"), std::string::npos) << m;
+    EXPECT_NE(m.find("the exact DP (--exact, npm exact: true) needs far more"), std::string::npos) << m;
     EXPECT_NE(m.find("--max-table-mib"), std::string::npos) << m;
   }
   // The banded DP needs far less: the same pair fits.
