@@ -61,8 +61,9 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
       header = true;
       continue;
     }
-    const std::string expected = columns == 5 ? "expected 5: label, amc, asf, start, end; '-' in start and end for the whole file"
-                                              : "expected 3: label, amc, asf (the header has no start and end)";
+    const std::string expected = columns == 5
+                                     ? "expected 5: label, amc, asf, start, end; '-' in start and end for the whole file"
+                                     : "expected 3: label, amc, asf (the header has no start and end)";
     if (f.size() < columns)  // (empty fields at the end of a line arrive here: trailing tabs are trimmed)
       throw ParseError(file, line_no, kColumns[f.size()],
                        "missing or empty (the row ends after " + std::to_string(f.size()) +
@@ -89,8 +90,7 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
       throw ParseError(file, line_no, "asf",
                        "'-' is only for BVH files; the AMC file " + text::quote(e.amc) + " needs its ASF skeleton");
     const bool whole = columns == 3 || (f[3] == "-" && f[4] == "-");
-    if (columns == 5 && !whole && (f[3] == "-" || f[4] == "-"))
-    {
+    if (columns == 5 && !whole && (f[3] == "-" || f[4] == "-")) {
       const bool start_dash = f[3] == "-";
       throw ParseError(file, line_no, start_dash ? "start" : "end",
                        std::string("is '-' but ") + (start_dash ? "end" : "start") + " is " +

@@ -30,9 +30,9 @@ struct ManifestEntry {
 
 /// Parses manifest `text` (`file` names it in messages). Throws ParseError(file, line, field)
 /// for: a missing or wrong header, a row without exactly the header's 5 (or 3) fields, an empty
-/// field, one of start/end `-` and not the other, a start/end that is not an integer or `-`, start < 0, start >= end, two rows with the same AMC file name, a BVH
-/// row whose asf is not `-`, an AMC row whose asf is `-`, no rows,
-/// or more than `max_rows` rows.
+/// field, one of start/end `-` and not the other, a start/end that is not an integer or `-`,
+/// start < 0, start >= end, two rows with the same AMC file name, a BVH row whose asf is not `-`,
+/// an AMC row whose asf is `-`, no rows, or more than `max_rows` rows.
 std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::string& file,
                                           size_t max_rows = 100000);
 
