@@ -13,8 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     for (const auto& e : lieshape::mocap::parse_manifest(text, "fuzz.tsv")) {
       if (e.label.empty() || e.amc.empty() || e.asf.empty()) std::abort();
-      const bool whole = e.range.start == 0 && e.range.end == 0;  // '-' '-' or a 3-column header
-      if (!whole && !(0 <= e.range.start && e.range.start < e.range.end)) std::abort();
+      // A whole-file row ('-' '-' or a 3-column header) is {0, 0}.
+      if (!e.range.whole_file() && !(0 <= e.range.start && e.range.start < e.range.end)) std::abort();
       for (const std::string* s : {&e.amc, &e.asf, &e.label})
         for (char c : *s)
           if (c == '\0' || c == '\n' || c == '\r' || c == '\t') std::abort();

@@ -42,9 +42,8 @@ val parse_manifest(std::string text, std::string file) {
     row.set("amc", e.amc);
     row.set("asf", e.asf);
     // A whole-file row ({0, 0}, manifest.hpp): start 0, end null (the end of the file).
-    const bool whole = e.range.start == 0 && e.range.end == 0;
     row.set("start", e.range.start);
-    row.set("end", whole ? val::null() : val(e.range.end));
+    row.set("end", e.range.whole_file() ? val::null() : val(e.range.end));
     row.set("line", e.line);
     row.set("name", e.name());
     out.set(static_cast<unsigned>(i), row);

@@ -40,6 +40,9 @@ struct FrameRange {
   int start = 0;
   int end = 0;
   int size() const { return end - start; }
+  /// {0, 0}, the default: "the whole file" where a range is given before the file is read
+  /// (study::MotionSource, mocap::ManifestEntry); never a valid range of frames itself.
+  bool whole_file() const { return start == 0 && end == 0; }
 };
 
 /// Throws InvalidArgument unless 0 <= start, start + 2 <= end <= frames (a curve needs two

@@ -88,7 +88,7 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
 }
 
 std::string clip_context(const MotionSource& m) {
-  const std::string frames = m.range.start == 0 && m.range.end == 0
+  const std::string frames = m.range.whole_file()
                                  ? std::string("all frames")
                                  : "frames " + std::to_string(m.range.start) + " to " + std::to_string(m.range.end);
   return "clip " + escape(m.name.empty() ? m.amc_file : m.name) + " (" + escape(m.amc_file, 200) + ", " + frames + ")";
@@ -176,7 +176,7 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
       mocap::SkeletonMotion sm;
       sm.skeleton = it->second;
       // Only the range's frames are parsed (mocap/amc_window.hpp); {0, 0} = the whole file.
-      const bool whole = m.range.start == 0 && m.range.end == 0;
+      const bool whole = m.range.whole_file();
       sm.motion = whole ? mocap::parse_amc(m.amc_text, m.amc_file, it->second)
                         : with_context(clip_context(m), [&] {
                             return mocap::parse_amc_frames(m.amc_text, m.amc_file, it->second, m.range);
@@ -202,7 +202,7 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
     const mocap::Skeleton& skeleton = clips[i].skeleton;
     const mocap::Motion& motion = clips[i].motion;
     with_context(clip_context(m), [&] {
-      const mocap::FrameRange range = m.range.start == 0 && m.range.end == 0 ? mocap::all_frames(motion)
+      const mocap::FrameRange range = m.range.whole_file() ? mocap::all_frames(motion)
                                       : windowed[i]                         ? mocap::all_frames(motion)
                                                                              : m.range;
       mocap::check_frame_range(range, motion.frames(), "frames");
