@@ -40,7 +40,7 @@ class Writer {
     if (o_.frame_step < 1) throw InvalidArgument("BVH export: frame_step must be >= 1");
     if (!(o_.frame_rate >= 0.0) || !std::isfinite(o_.frame_rate))
       throw InvalidArgument("BVH export: the frame rate must be a finite number of frames per second > 0 "
-                            "(or 0: the clip's own, else 120), got " + std::to_string(o_.frame_rate));
+                            "(or 0: the clip's own, else 120), got " + format_number(o_.frame_rate));
     if (!(o_.length_scale > 0) || !std::isfinite(o_.length_scale))
       throw InvalidArgument("BVH export: length_scale must be finite and > 0");
     if (o_.newline != "\n" && o_.newline != "\r\n") throw InvalidArgument("BVH export: newline must be \\n or \\r\\n");
