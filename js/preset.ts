@@ -20,6 +20,11 @@ export interface PresetMethodInfo {
   unitLength: boolean;
   /** Each DP pair aligned with the clip whose AMC name sorts first as the first curve (the thesis's code). */
   firstCurveByName: boolean;
+  /**
+   * Mirror invariance: a pair's distance is the smaller of d(a, b) and d(a, mirrored b), as
+   * `lieshape distances --mirror` ({@link loadStudy} follows it unless told `mirror`).
+   */
+  mirror: boolean;
   /** The DP's options. */
   align: Required<Omit<AlignOptions, 'preset' | 'aligned'>>;
   /** The log-signature's options. */

@@ -24,6 +24,13 @@ export interface LogSignatureOptions {
   input?: 'increments' | 'thesis';
   /** Weight w of |omega|^2 (rotational coordinates scaled by sqrt(w)); default 1. */
   rotationWeight?: number;
+  /**
+   * Time as one more path coordinate (its increments s_{k+1} - s_k), as `lieshape distances
+   * --time`: the path never retraces itself. Default: the preset's (the default preset has it), else false.
+   */
+  timeAugmented?: boolean;
+  /** The lead-lag path (each step x_k as (x_k, 0) then (0, x_k)); default: the preset's, else false. */
+  leadLag?: boolean;
 }
 
 /** Options of {@link Lieshape.pathLogSignature}. */
@@ -92,7 +99,7 @@ function integer(v: unknown, what: string): number {
 /** @internal */
 export function logSignature(raw: RawModule, curve: Curve, options?: LogSignatureOptions): Float64Array {
   const r = sigRaw(raw);
-  return checked(r, r.logSignature(curve, checkOptions(options, ['preset', 'level', 'input', 'rotationWeight'], 'log-signature option')));
+  return checked(r, r.logSignature(curve, checkOptions(options, ['preset', 'level', 'input', 'rotationWeight', 'timeAugmented', 'leadLag'], 'log-signature option')));
 }
 
 /** @internal */

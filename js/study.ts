@@ -47,8 +47,10 @@ export interface LoadStudyOptions {
   /** Which distances (default both, `['dp', 'logsig']`). */
   methods?: StudyMethod[];
   /**
-   * Mirror invariance (left <-> right), as `lieshape distances --mirror`: each distance is the
-   * smaller of d(a, b) and d(a, mirrored b). Doubles the DP's work. Default false.
+   * Mirror invariance (left <-> right), as `lieshape distances --mirror` / `--no-mirror`: each
+   * distance is the smaller of d(a, b) and d(a, mirrored b); true or false for both methods.
+   * Default: each method's preset value (`preset.dp.mirror`, `preset.logsig.mirror`; the default preset's
+   * log-signature has it, its DP does not: it doubles the DP's work).
    */
   mirror?: boolean;
   /** Options of the analysis; k defaults to the number of distinct labels. */
@@ -251,10 +253,10 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const skeletons = new Map<string, RawSkeleton>();
   const curves: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
   // With mirror: the curves of the mirrored clips, in the same order.
-  const mirror = o.mirror === true;
   if (o.mirror !== undefined && typeof o.mirror !== 'boolean') invalid(`mirror must be true or false, got ${JSON.stringify(o.mirror)}`);
+  const mirror: Record<StudyMethod, boolean> = { dp: o.mirror ?? preset.dp.mirror, logsig: o.mirror ?? preset.logsig.mirror };
   const mirrored: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
-  const variants = mirror ? [false, true] : [false];
+  const variants = (m: StudyMethod) => (mirror[m] ? [false, true] : [false]);
   const used: { start: number; end: number }[] = [];  // each clip's frame range, whole files resolved
   const report = (p: StudyProgress) => o.onProgress?.(p);
   try {
@@ -269,7 +271,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
           const end = e.end ?? clip.info.frames;
           used.push({ start: e.start, end });
           for (const m of methods)
-            for (const v of variants)
+            for (const v of variants(m))
               (v ? mirrored : curves)[m].push({ ...clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v }), seconds: (end - e.start - 1) / rate });
         } finally {
           clip.dispose();
@@ -288,7 +290,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
       const amc = await read(e.amc, e, 'amc');
       let frames = 0;
       for (const m of methods)
-        for (const v of variants) {
+        for (const v of variants(m)) {
           const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v }));
           (v ? mirrored : curves)[m].push(r.curve);
           frames = r.frames;
@@ -317,11 +319,11 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     for (const [i, c] of curves.logsig.entries()) {
       check();
       features.push(ls.logSignature(c, { preset: presetName }));
-      if (mirror) mirroredFeatures.push(ls.logSignature(mirrored.logsig[i]!, { preset: presetName }));
+      if (mirror.logsig) mirroredFeatures.push(ls.logSignature(mirrored.logsig[i]!, { preset: presetName }));
       report({ phase: 'logsig', done: i + 1, total: n });
       if (i % 8 === 7) await tick();
     }
-    const D = ls.featureDistanceMatrix(features, mirror ? { mirrored: mirroredFeatures } : undefined);
+    const D = ls.featureDistanceMatrix(features, mirror.logsig ? { mirrored: mirroredFeatures } : undefined);
     study.logsig = { distances: labelled(D), analysis: analyse(D) };
   }
 
@@ -335,7 +337,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
       const run = {
         onProgress: (p: Progress) => report({ phase: 'dp', done: p.done, total: p.total, pool: p }),
         ...(signal ? { signal } : {}),
-        ...(mirror ? { mirrored: order.map((i) => mirrored.dp[i]!) } : {}),
+        ...(mirror.dp ? { mirrored: order.map((i) => mirrored.dp[i]!) } : {}),
       };
       const D0 = await pool.distanceMatrix(order.map((i) => curves.dp[i]!), { preset: presetName }, run);
       const D = permuted(D0, n, order);

@@ -154,7 +154,11 @@ val clip_curve(MocapClip& c, val options) {
                           "kind 'thesis' or a preset");
   // factors: the canonical joint of each factor of `curve` ("" = an identity slot).
   auto finish = [&](curve::DiscreteCurve curve, const std::vector<std::string>& factors) {
-    if (mirrored) curve = mocap::mirror_curve(curve, mocap::mirror_partners(factors));
+    if (mirrored)
+      curve = mocap::mirror_curve(curve, mocap::mirror_partners(factors),
+                                  kind == "thesis" ? 0
+                                                   : mocap::mirror_axis(clip.skeleton, mocap::match_joints(clip.skeleton, overrides, clip.motion_file),
+                                                                        clip.motion_file));
     if (bool_option(options, "unitLength", false))
       curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});
     return curve_to_js(curve);

@@ -31,6 +31,7 @@ val method_info(const study::StudyOptions& o) {
   out.set("joints", to_string_array(o.joints));
   out.set("unitLength", o.unit_length);
   out.set("firstCurveByName", o.first_curve_by_name);
+  out.set("mirror", o.mirror);
   val a = val::object();
   a.set("depth", o.dp.dp.depth);
   a.set("energy", std::string(o.dp.dp.energy == align::DpEnergy::SquaredL2 ? "squared" : "sum-of-norms"));
@@ -46,6 +47,8 @@ val method_info(const study::StudyOptions& o) {
   s.set("level", o.logsig.level);
   s.set("input", std::string(o.logsig.input == signature::LogSignatureInput::Increments ? "increments" : "thesis"));
   s.set("rotationWeight", o.logsig.metric.rotation_weight);
+  s.set("timeAugmented", o.logsig.time_augmented);
+  s.set("leadLag", o.logsig.lead_lag);
   out.set("logSignature", s);
   return out;
 }

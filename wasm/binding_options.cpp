@@ -72,6 +72,8 @@ signature::CurveSignatureOptions signature_options_from_js(const val& o) {
   else throw InvalidArgument("unknown log-signature input '" + input + "' (increments or thesis)");
   s.metric.rotation_weight = number_option(o, "rotationWeight", s.metric.rotation_weight);
   s.metric.validate();
+  s.time_augmented = bool_option(o, "timeAugmented", s.time_augmented);
+  s.lead_lag = bool_option(o, "leadLag", s.lead_lag);
   return s;
 }
 

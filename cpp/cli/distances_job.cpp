@@ -32,6 +32,7 @@ void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOp
   if (set("--unit-length")) o.unit_length = a.unit_length;
   if (set("--heading")) o.heading = mocap::parse_heading(a.heading);
   if (set("--mirror")) o.mirror = a.mirror;
+  if (set("--time")) o.logsig.time_augmented = a.time;
   if (!a.joint_map.empty()) o.joint_map = mocap::parse_joint_map(read_file(a.joint_map), a.joint_map);
   if (set("--joints")) {
     o.joints.clear();
@@ -104,8 +105,12 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   cmd.add_flag("--unit-length", a.unit_length, "rescale each curve to unit SRVT length first");
   cmd.add_option("--heading", a.heading, "global heading of the root: keep, initial (remove the first frame's) or per-frame "
                  "(default: the preset's; the default preset removes the first frame's, the thesis preset keeps it)");
-  cmd.add_flag("--mirror", a.mirror,
-               "mirror invariance: a pair's distance is the smaller of d(a, b) and d(a, mirrored b) (left <-> right)");
+  cmd.add_flag("--mirror,!--no-mirror", a.mirror,
+               "mirror invariance: a pair's distance is the smaller of d(a, b) and d(a, mirrored b) (left <-> right; "
+               "default: the preset's: the default preset's log-signature has it, its DP does not, at two DPs a pair)");
+  cmd.add_flag("--time,!--no-time", a.time,
+               "log-signature: time as one more path coordinate (signature/curve_signature.hpp; default: the "
+               "preset's: the default preset has it)");
   cmd.add_option("--shard", a.shard,
                  "compute only shard I of N (I/N, cost-balanced) and write a part file for `lieshape merge`");
   cmd.add_option("--checkpoint", a.checkpoint,
@@ -152,7 +157,8 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
   curves.clear();
   curves.shrink_to_fit();
   job.header.inputs_sha256 = inputs.hex();
-  job.header.options = identity_options(cmd);
+  // The preset's version too: a checkpoint or part file of other preset values is not resumed.
+  job.header.options = identity_options(cmd) + " preset-version=" + std::to_string(job.options.preset_version);
   job.header.names = job.names;
   batch::finish_job_header(job.header);
   return job;

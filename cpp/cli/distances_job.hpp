@@ -22,7 +22,8 @@ struct DistancesArgs {
   double pose_scale = 1.0;
   bool quiet = false, unit_length = false;
   std::string heading;  ///< --heading (mocap::parse_heading)
-  bool mirror = false;  ///< --mirror
+  bool mirror = false;  ///< --mirror / --no-mirror
+  bool time = false;    ///< --time / --no-time (log-signature time augmentation)
   AlignmentFlags flags;
   std::string shard;       ///< "I/N" or empty
   std::string checkpoint;  ///< folder or empty

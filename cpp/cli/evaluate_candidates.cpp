@@ -27,11 +27,14 @@ std::vector<std::string> without(std::vector<std::string> v, const std::string& 
 }  // namespace
 
 // The base every candidate edits: the `default` preset of version 1 (no heading removal,
-// sum-of-norms DP energy), so that candidate names keep their meaning when the preset changes.
+// sum-of-norms DP energy, no mirror, no time augmentation), so that candidate names keep their
+// meaning when the preset changes.
 static StudyOptions base(Method method) {
   StudyOptions o = study::preset("default", method);
   o.heading = mocap::Heading::Keep;
   o.dp.dp.energy = align::DpEnergy::SumOfNorms;
+  o.mirror = false;
+  o.logsig.time_augmented = false;
   return o;
 }
 

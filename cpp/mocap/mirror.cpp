@@ -1,6 +1,10 @@
 #include "mocap/mirror.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
+#include "core/user_text.hpp"
+#include "mocap/forward_kinematics.hpp"
 
 namespace lieshape::mocap {
 
@@ -29,12 +33,38 @@ std::vector<int> mirror_partners(const std::vector<std::string>& joints) {
   return partners;
 }
 
-curve::DiscreteCurve mirror_curve(const curve::DiscreteCurve& c, const std::vector<int>& partners) {
+int mirror_axis(const Skeleton& skeleton, const JointMapping& mapping, const std::string& file) {
+  // Hips first: the widest and most reliably symmetric pair.
+  static const char* const pairs[] = {"hipjoint", "femur", "tibia", "clavicle", "humerus", "foot", "radius"};
+  const std::vector<BonePose> rest = rest_pose(skeleton);
+  for (const char* part : pairs) {
+    const int l = mapping.bone(std::string("l") + part), r = mapping.bone(std::string("r") + part);
+    if (l < 0 || r < 0) continue;
+    const Vector3 d = rest[static_cast<size_t>(l)].end - rest[static_cast<size_t>(r)].end;
+    if (!(d.norm() > 0.0)) continue;
+    Eigen::Index axis = 0;
+    d.cwiseAbs().maxCoeff(&axis);
+    if (axis != 1 && std::abs(d[axis]) >= 0.8 * d.norm()) return static_cast<int>(axis);
+    throw InvalidArgument("mirror: in " + escape(file, 200) + " the left and right " + part + " (bones '" +
+                          skeleton.bones[static_cast<size_t>(l)].name + "', '" + skeleton.bones[static_cast<size_t>(r)].name +
+                          "') lie apart along (" + format_number(d.x()) + ", " + format_number(d.y()) + ", " +
+                          format_number(d.z()) + ") in the rest pose; the mirror needs the sides apart along X or Z "
+                          "(Y up), so leave mirror invariance off for this skeleton");
+  }
+  throw InvalidArgument("mirror: " + escape(file, 200) +
+                        " has no left/right pair of hips, legs or arms mapped (see `lieshape joints`), so its mirror "
+                        "is not defined; leave mirror invariance off or map its joints (--joint-map)");
+}
+
+curve::DiscreteCurve mirror_curve(const curve::DiscreteCurve& c, const std::vector<int>& partners, int axis) {
+  if (axis != 0 && axis != 2) throw InvalidArgument("mirror: the axis must be 0 (X) or 2 (Z), got " + std::to_string(axis));
   const lie::ProductGroup& g = c.group();
   if (static_cast<int>(partners.size()) != g.factors)
     throw DimensionMismatch("mirror: " + std::to_string(partners.size()) + " partners for a curve with " +
                             std::to_string(g.factors) + " factors");
-  const Eigen::Matrix3d P = Eigen::Vector3d(-1.0, 1.0, 1.0).asDiagonal();
+  Eigen::Vector3d diagonal = Eigen::Vector3d::Ones();
+  diagonal[axis] = -1.0;
+  const Eigen::Matrix3d P = diagonal.asDiagonal();
   std::vector<lie::ProductElement> points;
   points.reserve(static_cast<size_t>(c.size()));
   for (const lie::ProductElement& x : c.points()) {

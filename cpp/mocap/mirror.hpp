@@ -5,9 +5,13 @@
 /// every rotation.
 ///
 /// Conventions (tested in tests/cpp/test_mirror_invariance.cpp):
-///  - The mirror is the reflection P = diag(-1, 1, 1) of the skeleton's rest frame: CMU skeletons
-///    have their left side along +X (lhumerus points to +x), Y up, and left/right bones with
-///    mirrored axes (C_r = P C_l P, e.g. lfemur axis 0 0 20, rfemur 0 0 -20).
+///  - The mirror is the reflection P of the skeleton's rest frame across the plane between its
+///    left and right sides: P = diag(-1, 1, 1) when the sides lie apart along X (CMU skeletons:
+///    the left side along +X, lhumerus points to +x, Y up; most BVH files), diag(1, 1, -1) along Z.
+///    `mirror_axis` finds it from the rest pose; Y is the vertical (heading.hpp), so a skeleton
+///    whose sides lie apart along Y, or along no axis, is refused rather than mirrored wrongly.
+///    Left/right bones have mirrored axes (C_r = P C_l P, e.g. CMU's lfemur axis 0 0 20, rfemur
+///    0 0 -20; BVH rest frames are the identity).
 ///  - Joint correspondence on the canonical (CMU ASF) joint names of the study's curves
 ///    (mocap/joint_mapping.hpp maps other skeletons onto them): l/r + hipjoint, femur, tibia, foot,
 ///    toes, clavicle, humerus, radius, wrist, hand, fingers, thumb pair up (lfemur <-> rfemur);
@@ -22,6 +26,8 @@
 #include <vector>
 
 #include "curve/discrete_curve.hpp"
+#include "mocap/joint_mapping.hpp"
+#include "mocap/skeleton.hpp"
 
 namespace lieshape::mocap {
 
@@ -33,7 +39,14 @@ std::string mirror_joint_name(const std::string& name);
 /// slot) is its own partner.
 std::vector<int> mirror_partners(const std::vector<std::string>& joints);
 
-/// The mirrored curve (file comment). `partners` has one entry per factor (mirror_partners).
-curve::DiscreteCurve mirror_curve(const curve::DiscreteCurve& c, const std::vector<int>& partners);
+/// The axis (0 = X, 2 = Z) along which the skeleton's left and right sides lie apart in its rest
+/// pose: the dominant axis of E_l - E_r over the mapped lateral pairs (femur, hipjoint, humerus,
+/// ...; E = where the bone ends). Throws InvalidArgument naming `file` when no pair is mapped, or
+/// the dominant axis is Y or under 80 % of the offset's length.
+int mirror_axis(const Skeleton& skeleton, const JointMapping& mapping, const std::string& file);
+
+/// The mirrored curve (file comment). `partners` has one entry per factor (mirror_partners);
+/// `axis` is mirror_axis's (0: CMU's X).
+curve::DiscreteCurve mirror_curve(const curve::DiscreteCurve& c, const std::vector<int>& partners, int axis = 0);
 
 }  // namespace lieshape::mocap

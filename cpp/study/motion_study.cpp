@@ -33,7 +33,9 @@ CurveKind parse_curve_kind(const std::string& name) {
 std::vector<std::string> preset_names() { return {"default", "thesis"}; }
 
 int preset_version(const std::string& name) {
-  if (name == "default") return 2;  // 2: heading removed, squared-L2 DP energy (docs/evaluation.md)
+  // 2: heading removed, squared-L2 DP energy; 3: mirror-invariant, time-augmented log-signature
+  // (docs/evaluation.md)
+  if (name == "default") return 3;
   if (name == "thesis") return 1;
   throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
 }
@@ -59,13 +61,17 @@ StudyOptions preset(const std::string& name, Method method) {
     // Unit length helps the DP (0.896 vs 0.793) but hurts the log-signature (0.153 vs 0.670).
     o.unit_length = method == Method::Dp;
     o.dp.srvt = {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt};
-    // Version 2, chosen by leave-one-subject-out (docs/evaluation.md) among the candidates every
-    // front end computes: the DP's dp:default+heading+squared, the log-signature's
-    // logsig:default+heading. (The mirror candidates score higher; every front end now computes
-    // them on request -- `--mirror`, npm `mirrored`, the demo's Mirror box -- at two DPs a pair.)
+    // Chosen by leave-one-subject-out on the thesis's windows and on whole recordings
+    // (docs/evaluation.md): the log-signature's logsig:default+heading+mirror+time is the
+    // protocol's choice on both; the DP's dp:default+heading+squared is the best candidate at one
+    // DP a pair (the mirror candidates cost two; `--mirror` turns them on).
     o.heading = mocap::Heading::RemoveInitial;
     o.dp.dp = {10, method == Method::Dp ? align::DpEnergy::SquaredL2 : align::DpEnergy::SumOfNorms, 0.0, false};
     o.logsig = {3, signature::LogSignatureInput::Increments, lie::AlgebraMetric::euclidean()};
+    if (method == Method::LogSignature) {
+      o.mirror = true;
+      o.logsig.time_augmented = true;
+    }
     return o;
   }
   throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
@@ -97,8 +103,9 @@ std::string clip_context(const MotionSource& m) {
 namespace {
 
 // Heading, per-joint weights, mirror and unit length on a built curve whose factors are `joints`.
+// `mirror_axis`: mocap::mirror_axis of the clip's skeleton when `mirrored`.
 curve::DiscreteCurve finish_curve(curve::DiscreteCurve c, const std::vector<std::string>& joints,
-                                  const StudyOptions& options, bool mirrored) {
+                                  const StudyOptions& options, bool mirrored, int mirror_axis) {
   if (options.heading != mocap::Heading::Keep) {
     if (options.curves == CurveKind::ThesisSlots)
       throw InvalidArgument("heading removal applies to rotation and pose curves, not to the thesis's slots");
@@ -114,7 +121,7 @@ curve::DiscreteCurve finish_curve(curve::DiscreteCurve c, const std::vector<std:
     }
     c = curve::weight_factors(c, w);
   }
-  if (mirrored) c = mocap::mirror_curve(c, mocap::mirror_partners(joints));
+  if (mirrored) c = mocap::mirror_curve(c, mocap::mirror_partners(joints), mirror_axis);
   if (options.unit_length) c = srvt::unit_length_curve(c, options.dp.srvt);
   return c;
 }
@@ -148,7 +155,18 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
     if (options.curves == CurveKind::JointRotations) return mocap::mapped_rotation_curve(skeleton, motion, range, mapped);
     return mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale);
   }();
-  return finish_curve(std::move(c), factors, options, mirrored);
+  // The thesis's slots hold raw AMC angles of CMU skeletons: their mirror is along X.
+  int axis = 0;
+  if (mirrored && options.curves != CurveKind::ThesisSlots) {
+    const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, file);
+    // The partners are found by CMU name (mirror.hpp): the skeleton's own names must be those.
+    if (options.joints.empty() && !mapping.identity(skeleton))
+      throw InvalidArgument("mirror: the curve has every joint of " + escape(file, 200) +
+                            " under its own names, which are not CMU's, so left and right cannot be paired; "
+                            "select the joints by CMU name (e.g. --joints thesis)");
+    axis = mocap::mirror_axis(skeleton, mapping, file);
+  }
+  return finish_curve(std::move(c), factors, options, mirrored, axis);
 }
 
 }  // namespace
@@ -251,8 +269,9 @@ StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const St
                        const std::vector<curve::DiscreteCurve>& mirrored)
     : n_(static_cast<int>(curves.size())), options_(options), names_(names) {
   if (options.mirror && mirrored.size() != curves.size())
-    throw DimensionMismatch("mirror invariance needs the mirrored curve of every clip (" +
-                            std::to_string(mirrored.size()) + " for " + std::to_string(curves.size()) + " clips)");
+    throw DimensionMismatch("mirror invariance (options.mirror; the default preset's log-signature has it) needs the "
+                            "mirrored curve of every clip (build_mirrored_curves): " +
+                            std::to_string(mirrored.size()) + " for " + std::to_string(curves.size()) + " clips");
   // Curves 0..n-1, then (mirror) their mirrors n..2n-1.
   const auto each = [&](auto&& f) {
     for (size_t k = 0; k < curves.size(); ++k) f(curves[k], k);

@@ -65,7 +65,8 @@ TEST(BvhStudy, EveryExportVariantGivesTheAmcDistanceMatrices) {
   LOAD_CLIPS(c);
   for (const study::Method method : {study::Method::Dp, study::Method::LogSignature}) {
     const study::StudyOptions o = study::preset("default", method);
-    const RowMatrix ref = study::distance_matrix(study::build_curves(c.amc, o), o);
+    // With the preset's mirror (the log-signature's): the BVH skeletons' mirrors agree too.
+    const RowMatrix ref = study::motion_distance_matrix(c.amc, o);
     std::vector<bvh_variants::Variant> variants = bvh_variants::variants();
 #ifdef LIESHAPE_UNDER_SANITIZER
     variants.resize(2);
@@ -73,7 +74,7 @@ TEST(BvhStudy, EveryExportVariantGivesTheAmcDistanceMatrices) {
     for (const auto& v : variants) {
       std::vector<study::MotionSource> bvh;
       for (size_t i = 0; i < c.amc.size(); ++i) bvh.push_back(as_bvh(c, i, v.options));
-      const RowMatrix got = study::distance_matrix(study::build_curves(bvh, o), o);
+      const RowMatrix got = study::motion_distance_matrix(bvh, o);
       EXPECT_LT(relative_difference(ref, got), 1e-9) << v.name << (method == study::Method::Dp ? " dp" : " logsig");
     }
   }

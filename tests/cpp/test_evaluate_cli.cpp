@@ -106,3 +106,29 @@ TEST(EvaluateCli, DistancesMirrorTakesTheNearerOfEachPairAndItsMirror) {
   // Some pairs are nearer to the other's mirror (measured: 8 of the 12 off-diagonal entries).
   EXPECT_GT(smaller, 0);
 }
+
+// The default preset (version 3): the log-signature is mirror invariant and time augmented,
+// `--no-mirror` / `--no-time` turn them off, `--mirror --time` spell the same as the preset.
+TEST(EvaluateCli, DefaultLogSignatureIsMirrorInvariantWithTimeAndBothCanBeTurnedOff) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(asf, "data/cmu/subjects/16/16.asf");
+  const fs::path m = write_manifest("mirror-logsig.tsv", "Walk\tCMU/subjects/16/16_16.amc\tCMU/subjects/16/16.asf\t0\t120\n"
+                                                         "Walk\tCMU/subjects/35/35_12.amc\tCMU/subjects/35/35.asf\t0\t120\n"
+                                                         "Run\tCMU/subjects/16/16_45.amc\tCMU/subjects/16/16.asf\t0\t100\n");
+  const std::string base = "distances --method logsig --manifest " + m.string() + " --quiet --out -";
+  const auto preset = run_cli(base), spelled = run_cli(base + " --mirror --time"),
+             no_mirror = run_cli(base + " --no-mirror"), neither = run_cli(base + " --no-mirror --no-time");
+  for (const auto* r : {&preset, &spelled, &no_mirror, &neither}) ASSERT_EQ(r->status, 0) << r->out;
+  EXPECT_EQ(preset.out, spelled.out);
+  const auto a = csv_values(preset.out), b = csv_values(no_mirror.out), c = csv_values(neither.out);
+  int smaller = 0, timed = 0;
+  for (size_t i = 0; i < 3; ++i)
+    for (size_t j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      EXPECT_LE(a[i][j], b[i][j] * (1 + 1e-12)) << i << "," << j;  // the min over the mirror
+      smaller += a[i][j] < b[i][j] * (1 - 1e-6);
+      timed += std::abs(b[i][j] - c[i][j]) > 1e-6 * c[i][j];
+    }
+  EXPECT_GT(smaller, 0);
+  EXPECT_EQ(timed, 6) << "time augmentation should change every distance";
+}

@@ -5,13 +5,17 @@
 // checks that the copy is NOT close without it, so the test can fail.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "file_text.hpp"
 #include "amc_transforms.hpp"
+#include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
+#include "mocap/heading.hpp"
+#include "mocap/mirror.hpp"
 #include "study/motion_study.hpp"
 #include "test_support.hpp"
 
@@ -121,9 +125,15 @@ TEST(Invariances, MirrorWithTheOption) {
         worst = std::max(worst, (a[0].point(k).rotation(i) - b[0].point(k).rotation(i)).cwiseAbs().maxCoeff());
     EXPECT_LE(worst, 1e-9) << "mirror_curve of the clip differs from the curve of the mirrored AMC";
   }
+  // The default preset (version 3): the log-signature is mirror invariant, the DP is not.
+  EXPECT_FALSE(study::preset("default", study::Method::Dp).mirror);
+  EXPECT_TRUE(study::preset("default", study::Method::LogSignature).mirror);
+  EXPECT_FALSE(study::preset("thesis", study::Method::LogSignature).mirror);
+  EXPECT_LE(relative_distance(c, source("mirror.amc", c.asf, mirrored), study::preset("default", study::Method::LogSignature)), 1e-9);
   for (const char* method : {"dp", "logsig"}) {
     study::StudyOptions o = study::preset("default", study::parse_method(method));
     o.heading = mocap::Heading::RemoveInitial;
+    o.mirror = false;
     const study::MotionSource copy = source("mirror.amc", c.asf, mirrored);
     const double without = relative_distance(c, copy, o);
     o.mirror = true;
@@ -142,6 +152,59 @@ TEST(Invariances, MirrorWithTheOption) {
     ADD_FAILURE() << "expected an error for lfemur without rfemur";
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("rfemur"), std::string::npos) << e.what();
+  }
+}
+
+// The skeleton turned by `R` as a whole: every bone's rest direction and axis frame C.
+static mocap::Skeleton turned_skeleton(mocap::Skeleton s, const Eigen::Matrix3d& R) {
+  for (mocap::Bone& b : s.bones) {
+    b.direction = R * b.direction;
+    b.axis_rotation = R * b.axis_rotation;
+  }
+  s.root_position = R * s.root_position;
+  return s;
+}
+
+// mirror.hpp: the reflection is across the plane between the skeleton's sides, found from its
+// rest pose. A skeleton turned by 90 degrees about Y has its sides apart along Z; its local
+// rotations are R L R^T, and the mirror of its curve must be R (P_x L P_x) R^T, i.e. the same
+// motion mirrored. Sides apart along Y (turned about Z) or along no axis are refused.
+TEST(Invariances, MirrorAcrossTheSkeletonsOwnSidePlane) {
+  LOAD_CLIPS(c);
+  const mocap::Motion motion = mocap::parse_amc(testutil::write_amc_text(c.clip), "16_05.amc", c.skeleton);
+  const mocap::FrameRange range{0, motion.frames()};
+  study::StudyOptions o = study::preset("default", study::Method::Dp);
+  o.heading = mocap::Heading::Keep;
+  o.unit_length = false;
+  EXPECT_EQ(mocap::mirror_axis(c.skeleton, mocap::match_joints(c.skeleton), "16.asf"), 0);
+  const Eigen::Matrix3d Ry = mocap::yaw_rotation(M_PI / 2);
+  const mocap::Skeleton side_z = turned_skeleton(c.skeleton, Ry);
+  EXPECT_EQ(mocap::mirror_axis(side_z, mocap::match_joints(side_z), "turned.asf"), 2);
+  const curve::DiscreteCurve m = study::study_curve(c.skeleton, motion, range, o, "16_05.amc", true);
+  const curve::DiscreteCurve mz = study::study_curve(side_z, motion, range, o, "turned.amc", true);
+  const curve::DiscreteCurve plain = study::study_curve(side_z, motion, range, o, "turned.amc", false);
+  double worst = 0.0, moved = 0.0;
+  for (int k = 0; k < m.size(); ++k)
+    for (int i = 0; i < m.group().factors; ++i) {
+      worst = std::max(worst, (mz.point(k).rotation(i) - Ry * m.point(k).rotation(i) * Ry.transpose()).cwiseAbs().maxCoeff());
+      moved = std::max(moved, (mz.point(k).rotation(i) - plain.point(k).rotation(i)).cwiseAbs().maxCoeff());
+    }
+  EXPECT_LE(worst, 1e-12) << "the mirror of the turned skeleton is not the turned mirror";
+  EXPECT_GT(moved, 0.1) << "the mirrored curve should differ from the curve";
+  // Sides apart along the vertical, or diagonally: refused, naming the file and the bones.
+  for (const Eigen::Matrix3d& R : {Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())),
+                           Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitY()))}) {
+    const mocap::Skeleton bad = turned_skeleton(c.skeleton, R);
+    try {
+      study::study_curve(bad, motion, range, o, "tilted.amc", true);
+      ADD_FAILURE() << "expected the mirror to be refused";
+    } catch (const InvalidArgument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("tilted.amc"), std::string::npos) << what;
+      EXPECT_NE(what.find("lhipjoint"), std::string::npos) << what;
+      EXPECT_NE(what.find("along X or Z"), std::string::npos) << what;
+    }
+    EXPECT_NO_THROW(study::study_curve(bad, motion, range, o, "tilted.amc", false));
   }
 }
 

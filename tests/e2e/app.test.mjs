@@ -268,3 +268,32 @@ test('teaching page: synthetic curves, DP grid with neighbourhood, phi-hat, Lynd
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the log-signature follows the preset (mirror invariant); "off" gives the plain matrix, none below it', async () => {
+  const { page, context, errors } = await openPage(app);
+  await waitForMotions(page, SAMPLES);
+  const sigMatrix = async () => {
+    await page.click('.tabs [data-matrix=sig]');
+    const [d] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+    return readFileSync(await d.path(), 'utf8').trim().split('\n').slice(1).map((l) => l.split(',').slice(1).map(Number));
+  };
+  let { text } = await computeAndWait(page);
+  assert.match(text, /^Done: 12 motions/, text);
+  assert.match(await page.textContent('#heatmap-caption'), /log-signature level 3, mirror invariant/);
+  const byPreset = await sigMatrix();
+  await page.selectOption('#sig-mirror', 'off');
+  ({ text } = await computeAndWait(page));
+  assert.match(text, /^Done: 12 motions/, text);
+  const plain = await sigMatrix();
+  assert.doesNotMatch(await page.textContent('#heatmap-caption'), /mirror invariant/);
+  let smaller = 0;
+  for (let i = 0; i < SAMPLES; ++i)
+    for (let j = 0; j < SAMPLES; ++j) {
+      assert.ok(byPreset[i][j] <= plain[i][j] * (1 + 1e-12), `(${i}, ${j}): ${byPreset[i][j]} > ${plain[i][j]}`);
+      if (byPreset[i][j] < plain[i][j] * (1 - 1e-9)) ++smaller;
+    }
+  console.log(`# log-signature mirror: ${smaller / 2} of ${(SAMPLES * (SAMPLES - 1)) / 2} pairs closer to the other's mirror`);
+  assert.ok(smaller > 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -102,6 +102,22 @@ describe('log-signatures', () => {
     expect(wasm.length).toBe(69 + (69 * 68) / 2 + (69 * 69 * 69 - 69) / 3);
     expect(maxRelDiff(wasm, native)).toBeLessThan(1e-12);
   });
+
+  it('time augmentation adds one path dimension, as the default preset does; leadLag doubles it', () => {
+    const c = smoothSo3Curve(ls, 30, 2, 3);  // SO(3)^2: a path in R^6
+    const size = (d: number) => d + (d * (d - 1)) / 2 + (d * d * d - d) / 3;  // Lyndon words of levels 1-3
+    expect(ls.logSignature(c, { level: 3 }).length).toBe(size(6));
+    const timed = ls.logSignature(c, { level: 3, timeAugmented: true });
+    expect(timed.length).toBe(size(7));
+    // The preset's log-signature is the time-augmented one; timeAugmented: false overrides it.
+    expect(ls.logSignature(c, { preset: 'default' })).toEqual(timed);
+    expect(ls.logSignature(c, { preset: 'default', timeAugmented: false })).toEqual(ls.logSignature(c, { level: 3 }));
+    expect(ls.logSignature(c, { level: 2, timeAugmented: true, leadLag: true }).length).toBe(14 + (14 * 13) / 2);
+    // Level 1 of the time-augmented path: the total increment, and the time's is 1 (s from 0 to 1).
+    const l1 = ls.logSignature(c, { level: 1, timeAugmented: true });
+    expect(l1[6]).toBeCloseTo(1, 14);
+    expect(() => ls.logSignature(c, { timeAugmented: 'yes' as unknown as boolean })).toThrow(/timeAugmented.*boolean/);
+  });
 });
 
 describe('signature step by step (teaching)', () => {

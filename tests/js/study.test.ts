@@ -89,9 +89,16 @@ describe.skipIf(!haveData)('loadStudy', () => {
     }
   });
 
-  it('mirror: true equals `lieshape distances --mirror` and is at most the plain matrix', async () => {
-    const plain = await loadStudy({ manifest, lieshape: ls, pool });
+  it('mirror follows the preset (its log-signature), true / false equal `lieshape distances --mirror` / `--no-mirror`', async () => {
+    expect(ls.preset('default').logsig.mirror).toBe(true);
+    expect(ls.preset('default').dp.mirror).toBe(false);
+    expect(ls.preset('default').logsig.logSignature.timeAugmented).toBe(true);
+    expect(ls.preset('thesis').logsig.mirror).toBe(false);
+    const plain = await loadStudy({ manifest, mirror: false, lieshape: ls, pool });
     const study = await loadStudy({ manifest, mirror: true, lieshape: ls, pool });
+    const byPreset = await loadStudy({ manifest, methods: ['logsig'], lieshape: ls, pool });
+    expect(byPreset.logsig!.distances.data).toEqual(study.logsig!.distances.data);
+    expect(maxRel(plain.logsig!.distances.data, cliMatrix('default', 'logsig', ['--no-mirror']).data)).toBeLessThan(1e-13);
     for (const method of ['dp', 'logsig'] as const) {
       const native = cliMatrix('default', method, ['--mirror']);
       const D = study[method]!.distances.data;

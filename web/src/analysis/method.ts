@@ -10,8 +10,10 @@ export interface Method {
   resolution: number;
   /** null: the preset's own energy. */
   energy: 'squared' | 'sum-of-norms' | null;
-  /** Mirror invariance: min(d(a, b), d(a, mirrored b)) (`lieshape distances --mirror`). */
+  /** DP mirror invariance: min(d(a, b), d(a, mirrored b)) (`lieshape distances --mirror`); two DPs a pair. */
   mirror: boolean;
+  /** Log-signature mirror invariance: the preset's (the core's `mirror` of its log-signature), on or off. */
+  sigMirror: 'preset' | 'on' | 'off';
   /** 0 = no log-signatures. */
   sigLevel: number;
   k: number;
@@ -62,6 +64,7 @@ export function signatureOptions(m: Method): LogSignatureOptions {
 }
 
 export function describeMethod(m: Method): string {
-  const sig = m.sigLevel > 0 ? `, log-signature level ${m.sigLevel}` : '';
-  return `${m.preset} preset, ${m.resolution} samples/s, DP depth ${m.depth}, ${m.energy ?? "the preset's"} energy${m.mirror ? ', mirror invariant' : ''}${sig}`;
+  const sigMirror = m.sigMirror === 'preset' ? " (the preset's mirror setting)" : m.sigMirror === 'on' ? ', mirror invariant' : '';
+  const sig = m.sigLevel > 0 ? `, log-signature level ${m.sigLevel}${sigMirror}` : '';
+  return `${m.preset} preset, ${m.resolution} samples/s, DP depth ${m.depth}, ${m.energy ?? "the preset's"} energy${m.mirror ? ', DP mirror invariant' : ''}${sig}`;
 }

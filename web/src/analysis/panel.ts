@@ -34,6 +34,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   const resolution = byId<HTMLSelectElement>('resolution');
   const energy = byId<HTMLSelectElement>('energy');
   const mirror = byId<HTMLInputElement>('mirror');
+  const sigMirror = byId<HTMLSelectElement>('sig-mirror');
   const sigLevel = byId<HTMLSelectElement>('sig-level');
   const kInput = byId<HTMLInputElement>('k');
   const computeBtn = byId<HTMLButtonElement>('compute');
@@ -61,6 +62,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
     resolution: Number(resolution.value) || 120,
     energy: (energy.value || null) as Method['energy'],
     mirror: mirror.checked,
+    sigMirror: (sigMirror.value || 'preset') as Method['sigMirror'],
     sigLevel: Number(sigLevel.value),
     k: Math.max(2, Math.round(Number(kInput.value)) || 5),
   });
@@ -149,7 +151,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   const setRunning = (running: boolean) => {
     computeBtn.disabled = running;
     cancelBtn.disabled = !running;
-    for (const c of [preset, resolution, depth, energy, mirror, sigLevel, kInput]) c.disabled = running;
+    for (const c of [preset, resolution, depth, energy, mirror, sigMirror, sigLevel, kInput]) c.disabled = running;
   };
 
   const compute = async () => {

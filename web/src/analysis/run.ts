@@ -1,7 +1,7 @@
 // One analysis run: curves (compute worker) -> DP distance matrix (the package's DistancePool)
 // and, at the same time, log-signatures spread over the compute workers -> d_sig* (4.28) ->
 // chapter-5 analysis of each matrix. Reports progress with an ETA and stops on abort.
-import type { Curve, DistancePool, PairError } from 'lieshape';
+import type { Curve, DistancePool, PairError, PresetInfo } from 'lieshape';
 import type { AnalysisReport } from 'lieshape/analysis.js';
 import { clipCurves, type ComputeClient } from '../compute/client';
 import type { Motion } from '../load/motions';
@@ -76,6 +76,11 @@ export async function runAnalysis(
   const curves = await clipCurves<Curve>(client, motions, curveOptions(method, 'dp'));
   // Mirror invariance: the curves of the mirrored clips too (each pair then costs two DPs).
   const mirroredCurves = method.mirror ? await clipCurves<Curve>(client, motions, { ...curveOptions(method, 'dp'), mirrored: true }) : null;
+  const sigOptions = signatureOptions(method);
+  // The log-signature's mirror setting: the preset's as the core defines it, unless set.
+  const sigMirror =
+    method.sigMirror === 'preset' ? (await client.call<PresetInfo>('presetInfo', [sigOptions.preset])).logsig.mirror : method.sigMirror === 'on';
+  const resolved: Method = { ...method, sigMirror: sigMirror ? 'on' : 'off' };
   const sigCurveOptions = curveOptions(method, 'logsig');
   // Log-signature curves of their own are built after the DP (less memory in the page meanwhile).
   const sharedSigCurves = JSON.stringify(sigCurveOptions) === JSON.stringify(curveOptions(method, 'dp'));
@@ -87,7 +92,7 @@ export async function runAnalysis(
   const withSig = method.sigLevel > 0;
   const dpUnit = 1;
   const sigUnit = withSig ? (method.sigLevel >= 3 ? 12 : 1) : 0;
-  const sigTotal = method.mirror ? 2 * n : n;
+  const sigTotal = sigMirror ? 2 * n : n;
   const totalUnits = pairs * dpUnit + sigTotal * sigUnit;
   let dpDone = 0;
   let dpFraction = 0;
@@ -150,11 +155,13 @@ export async function runAnalysis(
   if (withSig) {
     const tSig = performance.now();
     let sigCurves = sharedSigCurves ? curves : await clipCurves<Curve>(client, motions, sigCurveOptions);
-    if (mirroredCurves)
+    if (sigMirror)
       // Curves 0..n-1, then the mirrored clips' n..2n-1.
-      sigCurves = sigCurves.concat(sharedSigCurves ? mirroredCurves : await clipCurves<Curve>(client, motions, { ...sigCurveOptions, mirrored: true }));
+      sigCurves = sigCurves.concat(
+        sharedSigCurves && mirroredCurves ? mirroredCurves : await clipCurves<Curve>(client, motions, { ...sigCurveOptions, mirrored: true }),
+      );
     if (signal.aborted) throw signal.reason;
-    const options = signatureOptions(method);
+    const options = sigOptions;
     const all = await client.map(
       sigCurves.length,
       // The curves are not needed afterwards: transfer them instead of copying.
@@ -168,7 +175,7 @@ export async function runAnalysis(
       },
     );
     const features = all.slice(0, n);
-    const mirroredFeatures = mirroredCurves ? all.slice(n) : null;
+    const mirroredFeatures = sigMirror ? all.slice(n) : null;
     sig = await client.call<Float64Array>('featureMatrix', [features, mirroredFeatures], { transfer: all.map((f) => f.buffer) });
     timings['logsig'] = performance.now() - tSig;
     if (signal.aborted) throw signal.reason;
@@ -192,7 +199,7 @@ export async function runAnalysis(
   if (signal.aborted) throw signal.reason;
   timings['analysis'] = performance.now() - tA;
   timings['total'] = performance.now() - t0;
-  return { method, motions: refs, labels, dp, pairErrors, dpAnalysed, dpAnalysis, sig, sigAnalysis, timings };
+  return { method: resolved, motions: refs, labels, dp, pairErrors, dpAnalysed, dpAnalysis, sig, sigAnalysis, timings };
 }
 
 /** The motions left after repeatedly dropping the one with the most failed pairs, in order. */

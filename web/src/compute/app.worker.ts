@@ -11,6 +11,7 @@ import {
   LieshapeError,
   type LogSignatureOptions,
   type MocapClip,
+  type PresetName,
   type MotionCurveOptions,
   type SearchOptions,
   type TruncationStudyOptions,
@@ -96,6 +97,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     const recording = c.curve({ ...options, start: 0, end: c.info.frames });
     return ls.searchSubsequence(query, recording, search).map((m) => ({ start: m.start, end: m.end, distance: m.distance }));
   },
+  presetInfo: (ls, name: PresetName) => ls.preset(name),
   logSignature: (ls, curve: Curve, options: LogSignatureOptions) => ls.logSignature(curve, options),
   featureMatrix: (ls, features: Float64Array[], mirrored: Float64Array[] | null) =>
     ls.featureDistanceMatrix(features, mirrored ? { mirrored } : undefined),
