@@ -68,6 +68,7 @@ TEST(MultiresDp, MatchesTheExactDpOnWarpedCurves) {
       AlignmentOptions exact, multi;
       exact.dp.energy = multi.dp.energy = energy;
       exact.exact = true;
+      multi.multires.exact_below = 0;  // the multi-resolution path at any size
       const Alignment e = align_dp(c, w, exact), m = align_dp(c, w, multi);
       EXPECT_GT(last_multires_stats().levels, 1);
       // An upper bound of the exact optimum (the same DP, a restricted set of paths) ...
@@ -90,22 +91,32 @@ TEST(MultiresDp, RoughRandomCurvesStayClose) {
     const curve::DiscreteCurve b = testutil::random_curve(rng, g, kSamples);
     AlignmentOptions exact, multi;
     exact.exact = true;
+    multi.multires.exact_below = 0;
     const Alignment e = align_dp(a, b, exact), m = align_dp(a, b, multi);
+    EXPECT_GT(last_multires_stats().levels, 1);
     EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
     EXPECT_LT(relative(m.distance, e.distance), 1e-2) << "trial " << trial;
   }
 }
 
 TEST(MultiresDp, SmallPairsAreSolvedExactly) {
+  // Up to exact_below segments, by default: the thesis's 130-frame windows among them.
   std::mt19937_64 rng(12);
   const lie::ProductGroup g{lie::GroupKind::SE3, 2};
-  const curve::DiscreteCurve a = testutil::random_curve(rng, g, 131), b = testutil::random_curve(rng, g, 131);
-  AlignmentOptions exact;
-  exact.exact = true;
-  const Alignment e = align_dp(a, b, exact), m = align_dp(a, b);
-  EXPECT_EQ(last_multires_stats().levels, 1);
-  EXPECT_EQ(m.distance, e.distance);
-  EXPECT_EQ(m.path, e.path);
+  const int limit = MultiresOptions{}.exact_below;
+  for (const int n : {131, limit + 21}) {  // samples; the DP counts segments (n - 1)
+    const curve::DiscreteCurve a = testutil::random_curve(rng, g, n), b = testutil::random_curve(rng, g, n - 20);
+    AlignmentOptions exact;
+    exact.exact = true;
+    const Alignment e = align_dp(a, b, exact), m = align_dp(a, b);
+    if (n - 1 <= limit) {
+      EXPECT_EQ(last_multires_stats().levels, 1);
+      EXPECT_EQ(m.distance, e.distance);
+      EXPECT_EQ(m.path, e.path);
+    } else {
+      EXPECT_GT(last_multires_stats().levels, 1) << "above exact_below the multi-resolution DP runs";
+    }
+  }
 }
 
 TEST(BandedDp, ExactInsideABandHoldingTheOptimum) {
@@ -227,6 +238,7 @@ TEST(MultiresDp, SinglePrecisionSearchReportsDoubleEnergies) {
   const srvt::Srvt q1 = srvt::srvt(c), q2 = srvt::srvt(warped_copy(rng, c, kSamples - 50, 0.8));
   const DpOptions o;
   MultiresOptions single, twice;
+  single.exact_below = twice.exact_below = 0;
   twice.precision = DpPrecision::Double;
   const DpSolution exact = solve_dp(q1, q2, o);
   const DpSolution s = solve_dp_multires(q1, q2, o, single), d = solve_dp_multires(q1, q2, o, twice);
@@ -331,9 +343,11 @@ TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
 #endif
     curves.push_back(mocap::joint_rotation_curve(skeleton, motion, range, {o.joints}));
   }
-  AlignmentOptions exact = o.dp;
+  AlignmentOptions exact = o.dp, multi = o.dp;
   exact.exact = true;
-  const Alignment e = align_dp(curves[0], curves[1], exact), m = align_dp(curves[0], curves[1], o.dp);
+  multi.multires.exact_below = 0;  // the multi-resolution path whatever the default's exact_below
+  const Alignment e = align_dp(curves[0], curves[1], exact), m = align_dp(curves[0], curves[1], multi);
+  EXPECT_GT(last_multires_stats().levels, 1);
   // Measured on whole CMU clips: median 0, maximum 5.7e-3 over 24 pairs (this pair cut to 300
   // frames); not a guaranteed bound (docs/benchmarks.md has a 2.8e-2 counterexample).
   EXPECT_LT(relative(m.distance, e.distance), 1e-2) << m.distance << " vs " << e.distance;
