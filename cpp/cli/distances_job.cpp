@@ -153,7 +153,7 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
   sources.clear();
   sources.shrink_to_fit();
   for (const auto& c : curves) job.samples.push_back(c.size());
-  job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds, mirrored);
+  job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds, mirrored, args.threads);
   curves.clear();
   curves.shrink_to_fit();
   job.header.inputs_sha256 = inputs.hex();

@@ -49,11 +49,12 @@ int mirror_axis(const Skeleton& skeleton, const JointMapping& mapping, const std
                           skeleton.bones[static_cast<size_t>(l)].name + "', '" + skeleton.bones[static_cast<size_t>(r)].name +
                           "') lie apart along (" + format_number(d.x()) + ", " + format_number(d.y()) + ", " +
                           format_number(d.z()) + ") in the rest pose; the mirror needs the sides apart along X or Z "
-                          "(Y up), so leave mirror invariance off for this skeleton");
+                          "(Y up), so leave mirror invariance off for this skeleton (--no-mirror; npm mirror: false)");
   }
   throw InvalidArgument("mirror: " + escape(file, 200) +
-                        " has no left/right pair of hips, legs or arms mapped (see `lieshape joints`), so its mirror "
-                        "is not defined; leave mirror invariance off or map its joints (--joint-map)");
+                        " has no left/right pair of hips, legs or arms that is mapped (see `lieshape joints`) and lies "
+                        "apart in the rest pose, so its mirror is not defined; map its joints (--joint-map) or leave "
+                        "mirror invariance off (--no-mirror; npm mirror: false)");
 }
 
 curve::DiscreteCurve mirror_curve(const curve::DiscreteCurve& c, const std::vector<int>& partners, int axis) {

@@ -1,11 +1,13 @@
 #include "study/motion_study.hpp"
 
 #include <map>
+#include <optional>
 
 #include "analysis/dp_distance_matrix.hpp"
 #include "analysis/feature_distance_matrix.hpp"
 #include "core/error.hpp"
 #include "core/error_context.hpp"
+#include "core/parallel_for.hpp"
 #include "curve/factor_weights.hpp"
 #include "mocap/mirror.hpp"
 #include "mocap/amc_parser.hpp"
@@ -266,22 +268,24 @@ std::string curve_name(const std::vector<std::string>& names, size_t i) {
 
 StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
                        const std::vector<std::string>& names, const std::vector<double>& seconds,
-                       const std::vector<curve::DiscreteCurve>& mirrored)
+                       const std::vector<curve::DiscreteCurve>& mirrored, int threads)
     : n_(static_cast<int>(curves.size())), options_(options), names_(names) {
   if (options.mirror && mirrored.size() != curves.size())
     throw DimensionMismatch("mirror invariance (options.mirror; the default preset's log-signature has it) needs the "
                             "mirrored curve of every clip (build_mirrored_curves): " +
                             std::to_string(mirrored.size()) + " for " + std::to_string(curves.size()) + " clips");
-  // Curves 0..n-1, then (mirror) their mirrors n..2n-1.
+  // Curves 0..n-1, then (mirror) their mirrors n..2n-1: f(curve, clip) into slot k, in parallel.
+  const size_t total = curves.size() + (options.mirror ? mirrored.size() : 0);
   const auto each = [&](auto&& f) {
-    for (size_t k = 0; k < curves.size(); ++k) f(curves[k], k);
-    if (options.mirror)
-      for (size_t k = 0; k < mirrored.size(); ++k) f(mirrored[k], k);
+    parallel_for(total, threads, [&](size_t k) {
+      if (k < curves.size()) f(curves[k], k, k);
+      else f(mirrored[k - curves.size()], k - curves.size(), k);
+    });
   };
   if (options.method == Method::LogSignature) {
-    std::vector<VectorXd> features;
-    each([&](const curve::DiscreteCurve& c, size_t k) {
-      features.push_back(with_context(curve_name(names, k), [&] { return signature::curve_log_signature(c, options.logsig); }));
+    std::vector<VectorXd> features(total);
+    each([&](const curve::DiscreteCurve& c, size_t clip, size_t k) {
+      features[k] = with_context(curve_name(names, clip), [&] { return signature::curve_log_signature(c, options.logsig); });
     });
     unit_features_ = analysis::normalized_features(features);
     return;
@@ -292,11 +296,14 @@ StudyPairs::StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const St
     throw DimensionMismatch(std::to_string(seconds.size()) + " durations for " + std::to_string(curves.size()) +
                             " curves");
   options.dp.resolution.validate();
-  each([&](const curve::DiscreteCurve& c, size_t k) {
-    prepared_.push_back(with_context(curve_name(names, k), [&] {
-      return align::prepare_curve(c, options.dp.srvt, seconds.empty() ? 0.0 : seconds[k]);
-    }));
+  std::vector<std::optional<align::PreparedCurve>> prepared(total);
+  each([&](const curve::DiscreteCurve& c, size_t clip, size_t k) {
+    prepared[k] = with_context(curve_name(names, clip), [&] {
+      return align::prepare_curve(c, options.dp.srvt, seconds.empty() ? 0.0 : seconds[clip]);
+    });
   });
+  prepared_.reserve(total);
+  for (auto& p : prepared) prepared_.push_back(std::move(*p));
 }
 
 double StudyPairs::between(int a, int b) const {
@@ -317,7 +324,7 @@ double StudyPairs::operator()(int i, int j) const {
 RowMatrix distance_matrix(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
                           const analysis::DistanceMatrixOptions& matrix, const std::vector<std::string>& names,
                           const std::vector<double>& seconds, const std::vector<curve::DiscreteCurve>& mirrored) {
-  const StudyPairs pairs(curves, options, names, seconds, mirrored);
+  const StudyPairs pairs(curves, options, names, seconds, mirrored, matrix.threads);
   return analysis::distance_matrix(pairs.size(), [&pairs](int i, int j) { return pairs(i, j); }, matrix);
 }
 

@@ -139,12 +139,14 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
 /// several threads. `names` (one per curve) is needed only with first_curve_by_name; `seconds`
 /// (one per curve, from build_curves; empty = unknown) goes to the resolution policy; `mirrored`
 /// (build_mirrored_curves of the same clips) is needed only with options.mirror. It keeps its
-/// own copies of what it needs (the curves may go after construction).
+/// own copies of what it needs (the curves may go after construction). `threads` (core/
+/// parallel_for.hpp) computes the log-signatures or prepares the DP curves in parallel; the
+/// values do not depend on it.
 class StudyPairs {
  public:
   StudyPairs(const std::vector<curve::DiscreteCurve>& curves, const StudyOptions& options,
              const std::vector<std::string>& names = {}, const std::vector<double>& seconds = {},
-             const std::vector<curve::DiscreteCurve>& mirrored = {});
+             const std::vector<curve::DiscreteCurve>& mirrored = {}, int threads = 1);
   int size() const { return n_; }
   double operator()(int i, int j) const;
 

@@ -72,3 +72,27 @@ TEST(MotionStudy, PresetsAndErrors) {
     EXPECT_NE(std::string(e.what()).find("x.amc"), std::string::npos) << e.what();
   }
 }
+
+// StudyPairs computes its log-signatures (with the default preset's mirrors) and prepares its DP
+// curves over `threads` (core/parallel_for.hpp): the matrices are the same bit for bit.
+TEST(MotionStudy, MatricesDoNotDependOnTheThreadCount) {
+  LIESHAPE_SHARED_FILE(manifest_path, "data/cmu/thesis_motions.tsv");
+  const std::string folder = std::filesystem::path(manifest_path).parent_path().string();
+  auto entries = mocap::parse_manifest(slurp(manifest_path), manifest_path);
+  entries.resize(5);
+  std::vector<study::MotionSource> sources;
+  for (const auto& e : entries)
+    sources.push_back({e.name(), e.label, folder + "/" + e.asf, slurp(folder + "/" + e.asf), folder + "/" + e.amc,
+                       slurp(folder + "/" + e.amc), e.range});
+  for (const study::Method method : {study::Method::LogSignature, study::Method::Dp}) {
+    const study::StudyOptions o = study::preset("default", method);
+    const auto curves = study::build_curves(sources, o);
+    const auto mirrored = study::build_mirrored_curves(sources, o);
+    analysis::DistanceMatrixOptions one, three;
+    three.threads = 3;
+    const RowMatrix a = study::distance_matrix(curves, o, one, {}, {}, o.mirror ? mirrored : decltype(mirrored){});
+    const RowMatrix b = study::distance_matrix(curves, o, three, {}, {}, o.mirror ? mirrored : decltype(mirrored){});
+    EXPECT_TRUE((a.array() == b.array()).all()) << (method == study::Method::Dp ? "dp" : "logsig");
+    EXPECT_GT(a.maxCoeff(), 0.1);
+  }
+}

@@ -1,0 +1,49 @@
+// core/parallel_for.hpp: each index once on any thread count, the first exception rethrown,
+// `stop` honoured, and the study's per-clip work independent of the thread count.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parallel_for.hpp"
+
+using namespace lieshape;
+
+TEST(ParallelFor, RunsEveryIndexOnceOnAnyThreadCount) {
+  for (const int threads : {0, 1, 2, 3, 64}) {
+    for (const std::size_t n : {0u, 1u, 7u, 1000u}) {
+      std::vector<std::atomic<int>> hits(n);
+      parallel_for(n, threads, [&](std::size_t i) { ++hits[i]; });
+      for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), 1) << "index " << i << ", " << threads << " threads";
+    }
+  }
+  // One thread: in order, on the calling thread.
+  std::vector<std::size_t> order;
+  parallel_for(5, 1, [&](std::size_t i) { order.push_back(i); });
+  EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  EXPECT_THROW(parallel_for(3, -1, [](std::size_t) {}), InvalidArgument);
+}
+
+TEST(ParallelFor, RethrowsTheFirstErrorAndStopsHandingOutIndices) {
+  for (const int threads : {1, 2, 4}) {
+    std::atomic<int> ran{0};
+    try {
+      parallel_for(10000, threads, [&](std::size_t i) {
+        ++ran;
+        if (i == 3) throw InvalidArgument("index 3 is bad");
+      });
+      ADD_FAILURE() << "expected the body's error";
+    } catch (const InvalidArgument& e) {
+      EXPECT_STREQ(e.what(), "index 3 is bad");
+    }
+    // The other workers finish their current index and take no more (far fewer than 10,000).
+    EXPECT_LT(ran.load(), 1000) << threads << " threads";
+  }
+  // stop: no further index once it says so, and no exception.
+  std::atomic<int> ran{0};
+  parallel_for(10000, 2, [&](std::size_t) { ++ran; }, [&] { return ran.load() >= 10; });
+  EXPECT_GE(ran.load(), 10);
+  EXPECT_LT(ran.load(), 100);
+}
