@@ -46,10 +46,8 @@ void BM_WholeStudy(benchmark::State& state) {
   threads.threads = 2;
   for (auto _ : state) {
     for (study::Method m : {study::Method::Dp, study::Method::LogSignature}) {
-      study::StudyOptions o = study::preset(preset, m);
-      std::vector<std::string> names;
-      for (const auto& s : c.sources) names.push_back(s.name);
-      const RowMatrix D = study::distance_matrix(study::build_curves(c.sources, o), o, threads, names);
+      // With the preset's mirrors (the default log-signature's), as `lieshape distances` runs it.
+      const RowMatrix D = study::motion_distance_matrix(c.sources, study::preset(preset, m), threads);
       benchmark::DoNotOptimize(analysis::analyze_distance_matrix(D, analysis::encode_labels(c.labels)).raw.mds.most_negative_eigenvalue);
     }
   }

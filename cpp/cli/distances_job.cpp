@@ -147,9 +147,10 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
   }
   // All clips at once: the joints a study uses can depend on every clip's skeleton.
   std::vector<double> seconds;
-  std::vector<curve::DiscreteCurve> curves = study::build_curves(sources, job.options, &seconds);
-  const std::vector<curve::DiscreteCurve> mirrored =
-      job.options.mirror ? study::build_mirrored_curves(sources, job.options) : std::vector<curve::DiscreteCurve>{};
+  std::vector<curve::DiscreteCurve> curves = study::build_curves(sources, job.options, &seconds, args.threads);
+  const std::vector<curve::DiscreteCurve> mirrored = job.options.mirror
+                                                         ? study::build_mirrored_curves(sources, job.options, args.threads)
+                                                         : std::vector<curve::DiscreteCurve>{};
   sources.clear();
   sources.shrink_to_fit();
   for (const auto& c : curves) job.samples.push_back(c.size());

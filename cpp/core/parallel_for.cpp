@@ -24,6 +24,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   std::atomic<bool> halt{false};
   std::mutex mutex;
   std::exception_ptr error;
+  std::size_t error_index = 0;
   const auto work = [&] {
     while (!halt.load()) {
       if (stop && stop()) {
@@ -36,7 +37,10 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
         body(i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
+        if (!error || i < error_index) {
+          error = std::current_exception();
+          error_index = i;
+        }
         halt = true;
         return;
       }

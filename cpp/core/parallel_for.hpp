@@ -4,9 +4,11 @@
 /// once, in no fixed order: for loops whose iterations write their own slots.
 ///  - threads = 0: std::thread::hardware_concurrency(); 1 (or a build without threads: Emscripten
 ///    without -pthread) runs every index on the calling thread, in order, without a std::thread.
-///  - The first exception thrown by a body stops the handing out of further indices and is
-///    rethrown once the running ones finish. `stop` (asked before each index) returning true
-///    stops it the same way without an exception: the caller knows why it stopped.
+///  - An exception thrown by a body stops the handing out of further indices; once the running
+///    ones finish, that of the lowest index is rethrown. Indices are handed out in increasing
+///    order, so every lower index has run: it is the error a serial loop would throw, on any
+///    thread count. `stop` (asked before each index) returning true stops the loop the same way
+///    without an exception: the caller knows why it stopped.
 #include <cstddef>
 #include <functional>
 

@@ -1,5 +1,6 @@
 #include "study/motion_study.hpp"
 
+#include <exception>
 #include <map>
 #include <optional>
 
@@ -182,29 +183,44 @@ curve::DiscreteCurve study_curve(const mocap::Skeleton& skeleton, const mocap::M
 namespace {
 
 std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions, const StudyOptions& options,
-                                        bool mirrored, std::vector<double>* seconds) {
-  std::map<std::string, mocap::Skeleton> asf_skeletons;  // by ASF file name
-  std::vector<mocap::SkeletonMotion> clips;
-  clips.reserve(motions.size());
-  std::vector<bool> windowed(motions.size(), false);  // parsed as the range's frames only
-  for (const MotionSource& m : motions) {
-    if (mocap::is_bvh_path(m.amc_file)) {
-      clips.push_back(mocap::parse_clip("", "", m.amc_text, m.amc_file));
-    } else {
-      auto it = asf_skeletons.find(m.asf_file);
-      if (it == asf_skeletons.end()) it = asf_skeletons.emplace(m.asf_file, mocap::parse_asf(m.asf_text, m.asf_file)).first;
-      mocap::SkeletonMotion sm;
-      sm.skeleton = it->second;
-      // Only the range's frames are parsed (mocap/amc_window.hpp); {0, 0} = the whole file.
-      const bool whole = m.range.whole_file();
-      sm.motion = whole ? mocap::parse_amc(m.amc_text, m.amc_file, it->second)
-                        : with_context(clip_context(m), [&] {
-                            return mocap::parse_amc_frames(m.amc_text, m.amc_file, it->second, m.range);
-                          });
-      windowed[clips.size()] = !whole;
-      clips.push_back(std::move(sm));
+                                        bool mirrored, std::vector<double>* seconds, int threads) {
+  // Each distinct ASF once (serially, in order), then the clips in parallel (core/parallel_for:
+  // the error of the first bad clip in manifest order, as a serial loop gives).
+  // An ASF's error is thrown by its first clip, as a serial loop would.
+  struct Asf {
+    std::optional<mocap::Skeleton> skeleton;
+    std::exception_ptr error;
+  };
+  std::map<std::string, Asf> asf_skeletons;  // by ASF file name
+  for (const MotionSource& m : motions)
+    if (!mocap::is_bvh_path(m.amc_file) && !asf_skeletons.count(m.asf_file)) {
+      Asf& a = asf_skeletons[m.asf_file];
+      try {
+        a.skeleton = mocap::parse_asf(m.asf_text, m.asf_file);
+      } catch (...) {
+        a.error = std::current_exception();
+      }
     }
-  }
+  std::vector<mocap::SkeletonMotion> clips(motions.size());
+  std::vector<char> windowed(motions.size(), 0);  // parsed as the range's frames only
+  parallel_for(motions.size(), threads, [&](size_t i) {
+    const MotionSource& m = motions[i];
+    if (mocap::is_bvh_path(m.amc_file)) {
+      clips[i] = mocap::parse_clip("", "", m.amc_text, m.amc_file);
+      return;
+    }
+    const Asf& asf = asf_skeletons.at(m.asf_file);
+    if (asf.error) std::rethrow_exception(asf.error);
+    const mocap::Skeleton& skeleton = *asf.skeleton;
+    clips[i].skeleton = skeleton;
+    // Only the range's frames are parsed (mocap/amc_window.hpp); {0, 0} = the whole file.
+    const bool whole = m.range.whole_file();
+    clips[i].motion = whole ? mocap::parse_amc(m.amc_text, m.amc_file, skeleton)
+                            : with_context(clip_context(m), [&] {
+                                return mocap::parse_amc_frames(m.amc_text, m.amc_file, skeleton, m.range);
+                              });
+    windowed[i] = !whole ? 1 : 0;
+  });
   std::vector<const mocap::Skeleton*> skeletons;
   std::vector<std::string> files;
   for (size_t i = 0; i < clips.size(); ++i) {
@@ -212,12 +228,12 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
     files.push_back(motions[i].amc_file);
   }
   const std::vector<std::string> joints = study_joints(skeletons, files, options);
-  std::vector<std::string> all_joints;  // "all joints" mode: the first clip's
-  std::vector<curve::DiscreteCurve> curves;
-  curves.reserve(motions.size());
   StudyOptions resolved = options;
   resolved.joints = joints;
-  for (size_t i = 0; i < clips.size(); ++i) {
+  std::vector<std::string> all_joints;  // "all joints" mode: the first clip's
+  std::vector<std::optional<curve::DiscreteCurve>> built(clips.size());
+  std::vector<double> durations(clips.size(), 0.0);
+  parallel_for(clips.size(), threads, [&](size_t i) {
     const MotionSource& m = motions[i];
     const mocap::Skeleton& skeleton = clips[i].skeleton;
     const mocap::Motion& motion = clips[i].motion;
@@ -228,36 +244,41 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
       mocap::check_frame_range(range, motion.frames(), "frames");
       if (options.curves != CurveKind::ThesisSlots && joints.empty()) {
         const std::vector<std::string> own = mocap::default_curve_joints(skeleton);
-        if (i == 0) all_joints = own;
-        else if (own != all_joints)
+        const std::vector<std::string> first = mocap::default_curve_joints(clips[0].skeleton);
+        if (own != first)
           throw InvalidArgument("every joint of the skeleton (--joints all) needs one shared skeleton, but its "
                                 "joints differ from those of " + motions[0].amc_file +
-                                " (" + std::to_string(own.size()) + " vs " + std::to_string(all_joints.size()) +
+                                " (" + std::to_string(own.size()) + " vs " + std::to_string(first.size()) +
                                 " rotating joints); compare canonical joints instead (e.g. --joints thesis)");
       }
-      curves.push_back(make_curve(skeleton, motion, range, resolved, m.amc_file, mirrored));
+      built[i] = make_curve(skeleton, motion, range, resolved, m.amc_file, mirrored);
       if (seconds) {
         const double fps = m.frames_per_second > 0.0 ? m.frames_per_second
                            : motion.frame_rate > 0.0 ? motion.frame_rate
                                                      : kAcclaimFramesPerSecond;
         if (!std::isfinite(fps)) throw InvalidArgument("the frame rate must be a finite number of frames per second");
-        seconds->push_back(static_cast<double>(curves.back().size() - 1) / fps);
+        durations[i] = static_cast<double>(built[i]->size() - 1) / fps;
       }
     });
-  }
+  });
+  std::vector<curve::DiscreteCurve> curves;
+  curves.reserve(built.size());
+  for (auto& c : built) curves.push_back(std::move(*c));
+  if (seconds) seconds->insert(seconds->end(), durations.begin(), durations.end());
   return curves;
 }
 
 }  // namespace
 
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
-                                               const StudyOptions& options, std::vector<double>* seconds) {
-  return build(motions, options, false, seconds);
+                                               const StudyOptions& options, std::vector<double>* seconds,
+                                               int threads) {
+  return build(motions, options, false, seconds, threads);
 }
 
 std::vector<curve::DiscreteCurve> build_mirrored_curves(const std::vector<MotionSource>& motions,
-                                                        const StudyOptions& options) {
-  return build(motions, options, true, nullptr);
+                                                        const StudyOptions& options, int threads) {
+  return build(motions, options, true, nullptr, threads);
 }
 
 namespace {
@@ -333,9 +354,9 @@ RowMatrix motion_distance_matrix(const std::vector<MotionSource>& motions, const
   std::vector<std::string> names;
   for (const auto& m : motions) names.push_back(m.name);
   std::vector<double> seconds;
-  const std::vector<curve::DiscreteCurve> curves = build_curves(motions, options, &seconds);
+  const std::vector<curve::DiscreteCurve> curves = build_curves(motions, options, &seconds, matrix.threads);
   const std::vector<curve::DiscreteCurve> mirrored =
-      options.mirror ? build_mirrored_curves(motions, options) : std::vector<curve::DiscreteCurve>{};
+      options.mirror ? build_mirrored_curves(motions, options, matrix.threads) : std::vector<curve::DiscreteCurve>{};
   return distance_matrix(curves, options, matrix, names, seconds, mirrored);
 }
 

@@ -124,9 +124,12 @@ inline constexpr double kAcclaimFramesPerSecond = 120.0;
 /// Parses every clip (each distinct ASF text once, only the frames of its range:
 /// mocap::parse_amc_frames) and builds its curve. Errors name the clip and file. With `seconds`,
 /// also gives each curve's duration ((samples - 1) / frame rate), which the resolution policy
-/// (align/resolution_policy.hpp) uses to treat clips of different frame rates alike.
+/// (align/resolution_policy.hpp) uses to treat clips of different frame rates alike. `threads`
+/// (core/parallel_for.hpp) parses and builds the clips in parallel; the curves and the error
+/// reported (the first bad clip's, in order) do not depend on it.
 std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& motions,
-                                               const StudyOptions& options, std::vector<double>* seconds = nullptr);
+                                               const StudyOptions& options, std::vector<double>* seconds = nullptr,
+                                               int threads = 1);
 
 /// The joints build_curves uses with `options` for these skeletons (one per clip, `files` name
 /// them): `options.joints`, narrowed to those every skeleton maps with joints_available.
@@ -161,7 +164,7 @@ class StudyPairs {
 
 /// The curves of the mirrored clips (mocap/mirror.hpp), built like build_curves.
 std::vector<curve::DiscreteCurve> build_mirrored_curves(const std::vector<MotionSource>& motions,
-                                                        const StudyOptions& options);
+                                                        const StudyOptions& options, int threads = 1);
 
 /// The distance matrix of the curves under `options` (DP: each curve prepared once, then
 /// align::align_prepared per pair at the resolution policy's common sample count; log-signature:

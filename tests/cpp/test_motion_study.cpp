@@ -86,13 +86,28 @@ TEST(MotionStudy, MatricesDoNotDependOnTheThreadCount) {
                        slurp(folder + "/" + e.amc), e.range});
   for (const study::Method method : {study::Method::LogSignature, study::Method::Dp}) {
     const study::StudyOptions o = study::preset("default", method);
-    const auto curves = study::build_curves(sources, o);
-    const auto mirrored = study::build_mirrored_curves(sources, o);
     analysis::DistanceMatrixOptions one, three;
     three.threads = 3;
-    const RowMatrix a = study::distance_matrix(curves, o, one, {}, {}, o.mirror ? mirrored : decltype(mirrored){});
-    const RowMatrix b = study::distance_matrix(curves, o, three, {}, {}, o.mirror ? mirrored : decltype(mirrored){});
+    // Curves built, log-signatures / prepared curves and pairs, each over 1 and 3 threads.
+    const RowMatrix a = study::motion_distance_matrix(sources, o, one);
+    const RowMatrix b = study::motion_distance_matrix(sources, o, three);
     EXPECT_TRUE((a.array() == b.array()).all()) << (method == study::Method::Dp ? "dp" : "logsig");
     EXPECT_GT(a.maxCoeff(), 0.1);
+  }
+  // With several bad clips the error is the first one's in manifest order, on any thread count.
+  std::vector<study::MotionSource> bad = sources;
+  bad[1].amc_text = ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 three\n";
+  bad[3].asf_file = "broken.asf";
+  bad[3].asf_text = ":version 1.10\n:units\n  mass oops\n";
+  std::string first;
+  for (const int threads : {1, 4}) {
+    try {
+      study::build_curves(bad, study::preset("default", study::Method::Dp), nullptr, threads);
+      ADD_FAILURE() << "expected an error";
+    } catch (const Error& e) {
+      if (first.empty()) first = e.what();
+      EXPECT_EQ(first, e.what()) << threads << " threads";
+      EXPECT_NE(std::string(e.what()).find(bad[1].amc_file), std::string::npos) << e.what();
+    }
   }
 }

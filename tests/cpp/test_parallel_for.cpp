@@ -1,9 +1,11 @@
-// core/parallel_for.hpp: each index once on any thread count, the first exception rethrown,
+// core/parallel_for.hpp: each index once on any thread count, the lowest index's exception rethrown,
 // `stop` honoured, and the study's per-clip work independent of the thread count.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "core/error.hpp"
@@ -26,13 +28,18 @@ TEST(ParallelFor, RunsEveryIndexOnceOnAnyThreadCount) {
   EXPECT_THROW(parallel_for(3, -1, [](std::size_t) {}), InvalidArgument);
 }
 
-TEST(ParallelFor, RethrowsTheFirstErrorAndStopsHandingOutIndices) {
+TEST(ParallelFor, RethrowsTheLowestIndexsErrorAndStopsHandingOutIndices) {
   for (const int threads : {1, 2, 4}) {
     std::atomic<int> ran{0};
     try {
       parallel_for(10000, threads, [&](std::size_t i) {
         ++ran;
-        if (i == 3) throw InvalidArgument("index 3 is bad");
+        if (i == 5) throw InvalidArgument("index 5 is bad");
+        if (i == 3) {
+          // Thrown after index 5's on more than one thread: the lowest index's error still wins.
+          if (threads > 1) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+          throw InvalidArgument("index 3 is bad");
+        }
       });
       ADD_FAILURE() << "expected the body's error";
     } catch (const InvalidArgument& e) {
