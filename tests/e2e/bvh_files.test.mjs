@@ -94,3 +94,42 @@ test('whole CMU clips as BVH files of three skeleton conventions: dropped and co
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a BVH skeleton whose sides are not apart along X or Z: default settings still compute, the log-signatures without the mirror, with a note', async (t) => {
+  const cmu = join(sharedDir, 'data/cmu/subjects');
+  const cli = join(repo, 'build/bin/lieshape');
+  const clips = ['16/16_05', '16/16_35', '35/35_22'];
+  if (!clips.every((c) => existsSync(join(cmu, `${c}.amc`))) || !existsSync(cli)) {
+    assert.ok(!requireData, `LIESHAPE_REQUIRE_DATA=1 but CMU clips or ${cli} are missing`);
+    t.skip('CMU data or the CLI not found');
+    return;
+  }
+  const files = clips.map((c) => {
+    const [subject] = c.split('/');
+    const out = join(dir, `turned_${c.replace('/', '_')}.bvh`);
+    execFileSync(cli, ['convert', join(cmu, `${subject}/${subject}.asf`), join(cmu, `${c}.amc`), '--names', 'cmu-bvh', '--out', out]);
+    return out;
+  });
+  // The first file's skeleton turned by 45 degrees about the vertical: its hips lie apart diagonally.
+  const c = Math.SQRT1_2;
+  const turned = readFileSync(files[0], 'utf8').replace(/^(\s*OFFSET)\s+(\S+)\s+(\S+)\s+(\S+)/gm, (_, head, x, y, z) =>
+    `${head} ${(c * Number(x) + c * Number(z)).toFixed(6)} ${y} ${(-c * Number(x) + c * Number(z)).toFixed(6)}`);
+  writeFileSync(files[0], turned);
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', files);
+  await waitForMotions(page, files.length, 120_000);
+  const run = await computeAndWait(page, 600_000);
+  assert.match(run.text, /^Done: 3 motions \(settings changed, see below\)/, run.text);
+  const notes = await page.textContent('#pair-problems');
+  assert.match(notes, /Log-signatures computed without mirror invariance \(the preset's setting\): .*mirror: in .*turned_16_16_05\.bvh.* along X or Z/, notes);
+  assert.deepEqual(await heatmapCells(page), { n: 3, failed: 0 });
+  await page.click('.tabs [data-matrix=sig]');
+  assert.doesNotMatch(await page.textContent('#heatmap-caption'), /mirror invariant/);
+  // Asked for explicitly, it is an error that names the file.
+  await page.selectOption('#sig-mirror', 'on');
+  const explicit = await computeAndWait(page, 600_000);
+  assert.match(explicit.text, /turned_16_16_05\.bvh/, explicit.text);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

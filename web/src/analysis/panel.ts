@@ -144,6 +144,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   const renderPairProblems = (r: RunResult | null) => {
     clear(pairProblems);
     if (!r) return;
+    for (const note of r.notes) pairProblems.append(el('li', { text: note }));
     for (const e of r.pairErrors)
       pairProblems.append(el('li', { text: `${r.motions[e.i]!.name} × ${r.motions[e.j]!.name}: ${e.message}` }));
   };
@@ -189,7 +190,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
       document.body.dataset['renderedMs'] = String(performance.now() - startedAt);
       progress.value = 1;
       renderPairProblems(r);
-      progressText.textContent = `Done: ${r.motions.length} motions${r.pairErrors.length ? ` (${r.pairErrors.length} pair(s) could not be computed, see below)` : ''} in ${formatMs(r.timings['total']!)} (curves ${formatMs(r.timings['curves']!)}, DP ${formatMs(r.timings['dp']!)}${r.timings['logsig'] !== undefined ? `, log-signatures ${formatMs(r.timings['logsig'])}` : ''}, analysis ${formatMs(r.timings['analysis']!)}).`;
+      progressText.textContent = `Done: ${r.motions.length} motions${r.pairErrors.length ? ` (${r.pairErrors.length} pair(s) could not be computed, see below)` : ''}${r.notes.length ? ' (settings changed, see below)' : ''} in ${formatMs(r.timings['total']!)} (curves ${formatMs(r.timings['curves']!)}, DP ${formatMs(r.timings['dp']!)}${r.timings['logsig'] !== undefined ? `, log-signatures ${formatMs(r.timings['logsig'])}` : ''}, analysis ${formatMs(r.timings['analysis']!)}).`;
       document.body.dataset['lastRunMs'] = String(r.timings['total']);
     } catch (e) {
       live = false;

@@ -36,6 +36,8 @@ export interface RunResult {
   dpAnalysis: AnalysisReport;
   sig: Float64Array | null;
   sigAnalysis: AnalysisReport | null;
+  /** What the run changed of the settings, and why (listed with the problems). */
+  notes: string[];
   /** Milliseconds per stage. */
   timings: Record<string, number>;
 }
@@ -80,7 +82,8 @@ export async function runAnalysis(
   // The log-signature's mirror setting: the preset's as the core defines it, unless set.
   const sigMirror =
     method.sigMirror === 'preset' ? (await client.call<PresetInfo>('presetInfo', [sigOptions.preset])).logsig.mirror : method.sigMirror === 'on';
-  const resolved: Method = { ...method, sigMirror: sigMirror ? 'on' : 'off' };
+  let resolved: Method = { ...method, sigMirror: sigMirror ? 'on' : 'off' };
+  const notes: string[] = [];
   const sigCurveOptions = curveOptions(method, 'logsig');
   // Log-signature curves of their own are built after the DP (less memory in the page meanwhile).
   const sharedSigCurves = JSON.stringify(sigCurveOptions) === JSON.stringify(curveOptions(method, 'dp'));
@@ -92,8 +95,8 @@ export async function runAnalysis(
   const withSig = method.sigLevel > 0;
   const dpUnit = 1;
   const sigUnit = withSig ? (method.sigLevel >= 3 ? 12 : 1) : 0;
-  const sigTotal = sigMirror ? 2 * n : n;
-  const totalUnits = pairs * dpUnit + sigTotal * sigUnit;
+  let sigTotal = sigMirror ? 2 * n : n;
+  let totalUnits = pairs * dpUnit + sigTotal * sigUnit;
   let dpDone = 0;
   let dpFraction = 0;
   let sigDone = 0;
@@ -155,11 +158,22 @@ export async function runAnalysis(
   if (withSig) {
     const tSig = performance.now();
     let sigCurves = sharedSigCurves ? curves : await clipCurves<Curve>(client, motions, sigCurveOptions);
-    if (sigMirror)
-      // Curves 0..n-1, then the mirrored clips' n..2n-1.
-      sigCurves = sigCurves.concat(
-        sharedSigCurves && mirroredCurves ? mirroredCurves : await clipCurves<Curve>(client, motions, { ...sigCurveOptions, mirrored: true }),
-      );
+    let sigMirrored: Curve[] | null = null;
+    if (sigMirror) {
+      try {
+        sigMirrored = sharedSigCurves && mirroredCurves ? mirroredCurves : await clipCurves<Curve>(client, motions, { ...sigCurveOptions, mirrored: true });
+      } catch (e) {
+        // A skeleton whose mirror is not defined (mocap/mirror.hpp): under the preset's setting the
+        // log-signatures go on without it, and say so; asked for explicitly, it is an error.
+        if (method.sigMirror !== 'preset' || !(e instanceof Error) || !/mirror: /.test(e.message)) throw e;
+        notes.push(`Log-signatures computed without mirror invariance (the preset's setting): ${e.message.replace(/^motion \d+: /, '')}`);
+        resolved = { ...resolved, sigMirror: 'off' };
+        sigTotal = n;
+        totalUnits = pairs * dpUnit + sigTotal * sigUnit;
+      }
+    }
+    // Curves 0..n-1, then the mirrored clips' n..2n-1.
+    if (sigMirrored) sigCurves = sigCurves.concat(sigMirrored);
     if (signal.aborted) throw signal.reason;
     const options = sigOptions;
     const all = await client.map(
@@ -175,7 +189,7 @@ export async function runAnalysis(
       },
     );
     const features = all.slice(0, n);
-    const mirroredFeatures = sigMirror ? all.slice(n) : null;
+    const mirroredFeatures = sigMirrored ? all.slice(n) : null;
     sig = await client.call<Float64Array>('featureMatrix', [features, mirroredFeatures], { transfer: all.map((f) => f.buffer) });
     timings['logsig'] = performance.now() - tSig;
     if (signal.aborted) throw signal.reason;
@@ -199,7 +213,7 @@ export async function runAnalysis(
   if (signal.aborted) throw signal.reason;
   timings['analysis'] = performance.now() - tA;
   timings['total'] = performance.now() - t0;
-  return { method: resolved, motions: refs, labels, dp, pairErrors, dpAnalysed, dpAnalysis, sig, sigAnalysis, timings };
+  return { method: resolved, motions: refs, labels, dp, pairErrors, dpAnalysed, dpAnalysis, sig, sigAnalysis, notes, timings };
 }
 
 /** The motions left after repeatedly dropping the one with the most failed pairs, in order. */
