@@ -5,7 +5,7 @@
 // both methods. Not run in CI (the exact DP over 595 whole-clip pairs takes many CPU-minutes).
 //
 //   build/bench/multires_accuracy MANIFEST.tsv [--threads T] [--radius R] [--max-pairs P]
-//                                 [--coarsest C] [--exact-below E] [--margin M]
+//                                 [--coarsest C] [--exact-below E] [--full-below F] [--margin M]
 //                                 [--skip-exact] [--verbose] [--exclude MANIFEST2.tsv]
 //                                 [--reference LOG] [--energy squared|sum-of-norms]
 //                                 [--pairs-from LOG MIN_REL]
@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
     else if (a == "--margin" && k + 1 < argc) mr.margin = std::stoi(argv[++k]);
     else if (a == "--coarsest" && k + 1 < argc) mr.coarsest = std::stoi(argv[++k]);
     else if (a == "--exact-below" && k + 1 < argc) mr.exact_below = std::stoi(argv[++k]);
+    else if (a == "--full-below" && k + 1 < argc) mr.full_below = std::stoi(argv[++k]);
     else if (a == "--reference" && k + 1 < argc) reference_log = argv[++k];
     else if (a == "--energy" && k + 1 < argc) energy = argv[++k];
     else if (a == "--pairs-from" && k + 2 < argc) pairs_log = argv[++k], pairs_min_rel = std::stod(argv[++k]);

@@ -98,6 +98,7 @@ void MultiresOptions::validate() const {
   if (coarsest < 2) throw InvalidArgument("multires coarsest must be >= 2, got " + std::to_string(coarsest));
   if (exact_below < 0) throw InvalidArgument("multires exact_below must be >= 0, got " + std::to_string(exact_below));
   if (margin < 0) throw InvalidArgument("multires margin must be >= 0, got " + std::to_string(margin));
+  if (full_below < 0) throw InvalidArgument("multires full_below must be >= 0, got " + std::to_string(full_below));
   if (max_widenings < 0)
     throw InvalidArgument("multires max_widenings must be >= 0, got " + std::to_string(max_widenings));
   if (polish_radius < 0)
@@ -126,7 +127,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
     int m1 = n1, m2 = n2;
     const RowMatrix* a = &q1.q;
     const RowMatrix* b = &q2.q;
-    while (std::max(m1, m2) > mr.coarsest) {
+    while (std::max(m1, m2) > mr.coarsest && std::max(n1, n2) > mr.full_below) {
       const int c1 = (m1 + 1) / 2, c2 = (m2 + 1) / 2;
       if (c2 > options.depth * c1 || c1 > options.depth * c2 || std::min(c1, c2) < 1) break;
       p1.push_back(coarsen(*a, c1));

@@ -22,7 +22,8 @@
 ///     inside a band of `polish_radius` columns around the nodes of the finest level's path, so
 ///     the result is the double-precision optimum over a band that holds that path.
 ///  Pairs with both counts <= `exact_below` are solved by the exact DP (the 130-frame windows
-///  of the thesis's study are, so their results are unchanged).
+///  of the thesis's study are, so their results are unchanged); pairs with both counts <=
+///  `full_below` skip steps 1-4: one full-band search in `precision`, then step 5.
 ///
 /// Error behaviour (stated, and tested against the exact DP in tests/cpp/test_multires_dp.cpp):
 ///  - The result is a path of the same DP (same steps, energy, regulariser), so its energy is an
@@ -33,10 +34,10 @@
 ///    a better path far outside the projected coarse path is not seen. The band widening removes
 ///    the common failure, a fine path pressed against the band edge.
 ///  - Measured (bench/multires_accuracy.cpp, docs/benchmarks.md): on the 595 pairs of the 35
-///    shared whole CMU clips, default preset (squared energy), with a double-precision search, the
-///    relative difference of the aligned distance to the exact DP's has median 5.6e-10, 90th
-///    percentile 3.3e-3, maximum 1.4e-2 (3 pairs above 1e-2); the DP objective's excess has the
-///    same size. The single-precision search changes 494 of the 595 distances by less than 1e-5
+///    shared whole CMU clips, default preset (squared energy), the relative difference of the
+///    aligned distance to the exact DP's has median 3.9e-10, 90th percentile 3.0e-3, maximum
+///    1.03e-2 (1 pair above 1e-2; without full_below: 2.2e-5 / 3.4e-3 / 1.38e-2, 3 pairs); the DP
+///    objective's excess has the same size. The single-precision search changes 494 of the 595 distances by less than 1e-5
 ///    (relative); on the other 101 the difference to the exact DP has median 1.6e-3 (double
 ///    search 1.3e-3), the same maximum 1.4e-2, 38 pairs closer and 38 further. Those are near
 ///    ties: paths whose energies agree to 1e-10 but whose distances d_S* differ by up to 4e-3
@@ -60,6 +61,13 @@ struct MultiresOptions {
   int coarsest = 256;
   /// Pairs whose segment counts are both at most this are solved exactly.
   int exact_below = 256;
+  /// Pairs above exact_below whose segment counts are both at most this are searched over the
+  /// full band (one level, no coarsening) in `precision`, then polished in double (step 5): the
+  /// exact optimum up to the single-precision search. 512 (2026-12-22): most whole CMU clips are
+  /// that short (28 of the 35 shared ones), and their pairs' coarse-to-fine search was where the
+  /// largest errors were (docs/benchmarks.md): over the 595 whole-clip pairs 1.05x the CPU of
+  /// coarse-to-fine for them, maximum relative difference 1.38e-2 -> 1.03e-2.
+  int full_below = 512;
   /// A path node closer than this to a band edge (not the grid boundary) triggers widening.
   int margin = 4;
   /// Widening rounds per level (each doubles the radius around the touching nodes).

@@ -10,6 +10,8 @@ std::uint64_t estimated_pair_cost(const study::StudyOptions& options, int sample
   const int m = std::clamp(std::max(samples_i, samples_j), 2, a.resolution.max_samples);
   const auto s = static_cast<std::uint64_t>(m - 1);
   if (a.exact || s <= static_cast<std::uint64_t>(a.multires.exact_below)) return s * s;
+  // One full-band search in single precision (twice the lanes of the exact DP's double).
+  if (s <= static_cast<std::uint64_t>(a.multires.full_below)) return s * s / 2;
   // The coarsest level has ceil(s / 2^k) <= coarsest segments (multires_dp.cpp halves the counts).
   std::uint64_t c = s;
   while (c > static_cast<std::uint64_t>(a.multires.coarsest)) c = (c + 1) / 2;

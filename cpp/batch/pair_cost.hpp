@@ -9,6 +9,8 @@
 /// own counts stand for their durations here) and S = M - 1 segments:
 ///  - exact DP (`exact`, or S <= multires.exact_below, which multires_dp.hpp solves exactly): the
 ///    full S x S grid, S^2; the neighbourhood size (depth) is the same for every pair and drops out;
+///  - one full-band single-precision search (S <= multires.full_below): S^2 / 2 (twice the SIMD
+///    lanes of the exact DP's double);
 ///  - multi-resolution DP: the finest band, S (2 radius + 1), twice (the coarser levels sum to
 ///    less than the finest), plus the exact solve of its coarsest level, at most coarsest^2;
 ///  - log-signature: 1 per pair (a difference of two precomputed vectors).

@@ -68,7 +68,7 @@ TEST(MultiresDp, MatchesTheExactDpOnWarpedCurves) {
       AlignmentOptions exact, multi;
       exact.dp.energy = multi.dp.energy = energy;
       exact.exact = true;
-      multi.multires.exact_below = 0;  // the multi-resolution path at any size
+      multi.multires.exact_below = multi.multires.full_below = 0;  // the coarse-to-fine path at any size
       const Alignment e = align_dp(c, w, exact), m = align_dp(c, w, multi);
       EXPECT_GT(last_multires_stats().levels, 1);
       // An upper bound of the exact optimum (the same DP, a restricted set of paths) ...
@@ -91,7 +91,7 @@ TEST(MultiresDp, RoughRandomCurvesStayClose) {
     const curve::DiscreteCurve b = testutil::random_curve(rng, g, kSamples);
     AlignmentOptions exact, multi;
     exact.exact = true;
-    multi.multires.exact_below = 0;
+    multi.multires.exact_below = multi.multires.full_below = 0;
     const Alignment e = align_dp(a, b, exact), m = align_dp(a, b, multi);
     EXPECT_GT(last_multires_stats().levels, 1);
     EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
@@ -100,23 +100,36 @@ TEST(MultiresDp, RoughRandomCurvesStayClose) {
 }
 
 TEST(MultiresDp, SmallPairsAreSolvedExactly) {
-  // Up to exact_below segments, by default: the thesis's 130-frame windows among them.
+  // Up to exact_below segments, by default: the thesis's 130-frame windows among them, exactly;
+  // up to full_below, one full-band search in single precision polished in double; above, coarse
+  // to fine.
   std::mt19937_64 rng(12);
-  const lie::ProductGroup g{lie::GroupKind::SE3, 2};
-  const int limit = MultiresOptions{}.exact_below;
-  for (const int n : {131, limit + 21}) {  // samples; the DP counts segments (n - 1)
-    const curve::DiscreteCurve a = testutil::random_curve(rng, g, n), b = testutil::random_curve(rng, g, n - 20);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 3};
+  const MultiresOptions defaults;
+  ASSERT_LT(defaults.exact_below, defaults.full_below);
+  int same_path = 0;
+  for (const int n : {131, defaults.exact_below + 41, defaults.full_below + 1, defaults.full_below + 41}) {
+    // Samples; the DP counts segments (n - 1). A warped copy: the optimum is well defined.
+    const curve::DiscreteCurve a = smooth_curve(rng, g, n), b = warped_copy(rng, a, n - 20, 0.7);
     AlignmentOptions exact;
     exact.exact = true;
     const Alignment e = align_dp(a, b, exact), m = align_dp(a, b);
-    if (n - 1 <= limit) {
+    const int segments = n - 1;
+    if (segments <= defaults.exact_below) {
       EXPECT_EQ(last_multires_stats().levels, 1);
       EXPECT_EQ(m.distance, e.distance);
       EXPECT_EQ(m.path, e.path);
+    } else if (segments <= defaults.full_below) {
+      EXPECT_EQ(last_multires_stats().levels, 1) << n;
+      EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
+      EXPECT_LT(relative(m.energy, e.energy), 1e-6) << n;  // the single-precision search's bound
+      same_path += m.path == e.path;
     } else {
-      EXPECT_GT(last_multires_stats().levels, 1) << "above exact_below the multi-resolution DP runs";
+      EXPECT_GT(last_multires_stats().levels, 1) << "above full_below the coarse-to-fine DP runs";
+      EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
     }
   }
+  EXPECT_EQ(same_path, 2) << "both full-band pairs should find the exact DP's path";
 }
 
 TEST(BandedDp, ExactInsideABandHoldingTheOptimum) {
@@ -238,7 +251,7 @@ TEST(MultiresDp, SinglePrecisionSearchReportsDoubleEnergies) {
   const srvt::Srvt q1 = srvt::srvt(c), q2 = srvt::srvt(warped_copy(rng, c, kSamples - 50, 0.8));
   const DpOptions o;
   MultiresOptions single, twice;
-  single.exact_below = twice.exact_below = 0;
+  single.exact_below = twice.exact_below = single.full_below = twice.full_below = 0;
   twice.precision = DpPrecision::Double;
   const DpSolution exact = solve_dp(q1, q2, o);
   const DpSolution s = solve_dp_multires(q1, q2, o, single), d = solve_dp_multires(q1, q2, o, twice);
@@ -345,7 +358,7 @@ TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
   }
   AlignmentOptions exact = o.dp, multi = o.dp;
   exact.exact = true;
-  multi.multires.exact_below = 0;  // the multi-resolution path whatever the default's exact_below
+  multi.multires.exact_below = multi.multires.full_below = 0;  // coarse-to-fine, whatever the defaults
   const Alignment e = align_dp(curves[0], curves[1], exact), m = align_dp(curves[0], curves[1], multi);
   EXPECT_GT(last_multires_stats().levels, 1);
   // Measured on whole CMU clips: median 0, maximum 5.7e-3 over 24 pairs (this pair cut to 300
