@@ -45,9 +45,9 @@ int mirror_axis(const Skeleton& skeleton, const JointMapping& mapping, const std
     Eigen::Index axis = 0;
     d.cwiseAbs().maxCoeff(&axis);
     if (axis != 1 && std::abs(d[axis]) >= 0.8 * d.norm()) return static_cast<int>(axis);
-    throw InvalidArgument("mirror: in " + escape(file, 200) + " the left and right " + part + " (bones '" +
-                          skeleton.bones[static_cast<size_t>(l)].name + "', '" + skeleton.bones[static_cast<size_t>(r)].name +
-                          "') lie apart along (" + format_number(d.x()) + ", " + format_number(d.y()) + ", " +
+    throw InvalidArgument("mirror: in " + escape(file, 200) + " the left and right " + part + " (bones " +
+                          quote(skeleton.bones[static_cast<size_t>(l)].name) + ", " +
+                          quote(skeleton.bones[static_cast<size_t>(r)].name) + ") lie apart along (" + format_number(d.x()) + ", " + format_number(d.y()) + ", " +
                           format_number(d.z()) + ") in the rest pose; the mirror needs the sides apart along X or Z "
                           "(Y up), so leave mirror invariance off for this skeleton (--no-mirror; npm mirror: false)");
   }

@@ -185,8 +185,8 @@ namespace {
 std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions, const StudyOptions& options,
                                         bool mirrored, std::vector<double>* seconds, int threads) {
   // Each distinct ASF once (serially, in order), then the clips in parallel (core/parallel_for:
-  // the error of the first bad clip in manifest order, as a serial loop gives).
-  // An ASF's error is thrown by its first clip, as a serial loop would.
+  // the error of the first bad clip in manifest order, as a serial loop gives; a bad ASF's error
+  // is thrown by the clips that use it).
   struct Asf {
     std::optional<mocap::Skeleton> skeleton;
     std::exception_ptr error;
