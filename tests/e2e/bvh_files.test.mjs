@@ -123,6 +123,7 @@ test('a BVH skeleton whose sides are not apart along X or Z: default settings st
   assert.match(run.text, /^Done: 3 motions \(settings changed, see below\)/, run.text);
   const notes = await page.textContent('#pair-problems');
   assert.match(notes, /Log-signatures computed without mirror invariance \(the preset's setting\): .*mirror: in .*turned_16_16_05\.bvh.* along X or Z/, notes);
+  assert.doesNotMatch(notes, /--no-mirror/, 'the page names its own control, not the CLI switch');
   assert.deepEqual(await heatmapCells(page), { n: 3, failed: 0 });
   await page.click('.tabs [data-matrix=sig]');
   assert.doesNotMatch(await page.textContent('#heatmap-caption'), /mirror invariant/);

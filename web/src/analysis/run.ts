@@ -166,7 +166,9 @@ export async function runAnalysis(
         // A skeleton whose mirror is not defined (mocap/mirror.hpp): under the preset's setting the
         // log-signatures go on without it, and say so; asked for explicitly, it is an error.
         if (method.sigMirror !== 'preset' || !(e instanceof Error) || !/mirror: /.test(e.message)) throw e;
-        notes.push(`Log-signatures computed without mirror invariance (the preset's setting): ${e.message.replace(/^motion \d+: /, '')}`);
+        // (The core's message names the CLI/npm switch; here the choice is the page's.)
+        const why = e.message.replace(/^motion \d+: /, '').replace(/ \(--no-mirror; npm mirror: false\)/, '');
+        notes.push(`Log-signatures computed without mirror invariance (the preset's setting): ${why}`);
         resolved = { ...resolved, sigMirror: 'off' };
         sigTotal = n;
         totalUnits = pairs * dpUnit + sigTotal * sigUnit;
