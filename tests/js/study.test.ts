@@ -137,6 +137,28 @@ describe.skipIf(!haveData)('loadStudy', () => {
     expect(Math.max(...study.dp!.distances.data)).toBeGreaterThan(0.1);
   });
 
+  it('a BVH skeleton whose sides lie apart diagonally: the default log-signature says to turn the mirror off, and mirror: false works', async () => {
+    const bvhRows: string[][] = [];
+    for (const [k, r] of rows.slice(0, 3).entries()) {
+      const out = join(tmp.dir, `side${k}.bvh`);
+      execFileSync(cliPath, ['convert', r[2]!, r[1]!, '--start', r[3]!, '--end', r[4]!, '--names', 'cmu-bvh', '--out', out]);
+      bvhRows.push([r[0]!, out, '-', '-', '-']);
+    }
+    // The first skeleton turned by 45 degrees about the vertical (its OFFSETs).
+    const c = Math.SQRT1_2;
+    const first = bvhRows[0]![1]!;
+    writeFileSync(first, readFileSync(first, 'utf8').replace(/^(\s*OFFSET)\s+(\S+)\s+(\S+)\s+(\S+)/gm, (_, head: string, x: string, y: string, z: string) =>
+      `${head} ${(c * Number(x) + c * Number(z)).toFixed(6)} ${y} ${(-c * Number(x) + c * Number(z)).toFixed(6)}`));
+    const manifest = join(tmp.dir, 'side.tsv');
+    writeFileSync(manifest, ['label\tamc\tasf\tstart\tend', ...bvhRows.map((r) => r.join('\t'))].join('\n') + '\n');
+    await expect(loadStudy({ manifest, lieshape: ls, pool, methods: ['logsig'] })).rejects.toThrow(/side0\.bvh.*along X or Z.*mirror: false/);
+    const plain = await loadStudy({ manifest, lieshape: ls, pool, methods: ['logsig'], mirror: false });
+    expect(Math.max(...plain.logsig!.distances.data)).toBeGreaterThan(0.01);
+    // The DP (no mirror in the preset) does not need it.
+    const dp = await loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'] });
+    expect(Math.max(...dp.dp!.distances.data)).toBeGreaterThan(0.1);
+  });
+
   it('whole-file rows (`-` in start and end, or a manifest without those columns) equal the explicit full ranges', async () => {
     // The three smallest AMC files of the subset (whole recordings, not the thesis's windows).
     const small = [...rows].sort((a, b) => readFileSync(a[1]!).length - readFileSync(b[1]!).length).slice(0, 3);
