@@ -230,7 +230,10 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
   const std::vector<std::string> joints = study_joints(skeletons, files, options);
   StudyOptions resolved = options;
   resolved.joints = joints;
-  std::vector<std::string> all_joints;  // "all joints" mode: the first clip's
+  const bool own_joints = options.curves != CurveKind::ThesisSlots && joints.empty();
+  // "All joints" mode: every clip must have the first clip's.
+  const std::vector<std::string> first =
+      own_joints && !clips.empty() ? mocap::default_curve_joints(clips[0].skeleton) : std::vector<std::string>{};
   std::vector<std::optional<curve::DiscreteCurve>> built(clips.size());
   std::vector<double> durations(clips.size(), 0.0);
   parallel_for(clips.size(), threads, [&](size_t i) {
@@ -242,9 +245,8 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
                                       : windowed[i]                         ? mocap::all_frames(motion)
                                                                              : m.range;
       mocap::check_frame_range(range, motion.frames(), "frames");
-      if (options.curves != CurveKind::ThesisSlots && joints.empty()) {
+      if (own_joints) {
         const std::vector<std::string> own = mocap::default_curve_joints(skeleton);
-        const std::vector<std::string> first = mocap::default_curve_joints(clips[0].skeleton);
         if (own != first)
           throw InvalidArgument("every joint of the skeleton (--joints all) needs one shared skeleton, but its "
                                 "joints differ from those of " + motions[0].amc_file +

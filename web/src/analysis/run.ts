@@ -177,11 +177,10 @@ export async function runAnalysis(
     // Curves 0..n-1, then the mirrored clips' n..2n-1.
     if (sigMirrored) sigCurves = sigCurves.concat(sigMirrored);
     if (signal.aborted) throw signal.reason;
-    const options = sigOptions;
     const all = await client.map(
       sigCurves.length,
       // The curves are not needed afterwards: transfer them instead of copying.
-      (i, w) => client.call<Float64Array>('logSignature', [sigCurves[i], options], { worker: w, transfer: curveBuffers(sigCurves[i]!) }),
+      (i, w) => client.call<Float64Array>('logSignature', [sigCurves[i], sigOptions], { worker: w, transfer: curveBuffers(sigCurves[i]!) }),
       {
         signal,
         onDone: (d) => {
