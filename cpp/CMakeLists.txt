@@ -20,7 +20,7 @@ endif()
 target_compile_options(lieshape PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 # The DP's hot loops take square roots of clamped (non-negative) energies; without errno the
 # compiler vectorises them. Values are unchanged (IEEE sqrt is exact-rounded either way).
-set_source_files_properties(align/banded_dp.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+set_source_files_properties(align/banded_dp.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-ffp-contract=off>")
 
 if(LIESHAPE_BUILD_CLI)
   # Subcommands self-register (cli/command_registry.hpp); each lives in its own cmd_*.cpp and is

@@ -20,11 +20,12 @@ namespace lieshape::align {
 
 namespace {
 
-// The hot loop of the recursion (one step's local energies into row i), compiled twice on x86-64
-// GCC -- AVX2 and baseline -- and picked at load time. No FMA: the sums round as on any target
-// (wasm, other CPUs), so results stay bit-identical across machines.
+// The hot loops of the recursion (one step's local energies into row i, a Gram row), compiled three
+// times on x86-64 GCC -- AVX-512 (x86-64-v4), AVX2 and baseline -- and picked at load time. No FMA
+// (-ffp-contract=off for this file) and no reduction across lanes: every lane sums in the same
+// order as on any target (wasm, other CPUs), so results stay bit-identical across machines.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__EMSCRIPTEN__)
-#define LIESHAPE_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#define LIESHAPE_MULTIVERSION __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define LIESHAPE_MULTIVERSION
 #endif
@@ -107,6 +108,22 @@ void step_energies(double* __restrict e, const StepEnergyArgs<double>& a) { step
 LIESHAPE_MULTIVERSION
 void step_energies(float* __restrict e, const StepEnergyArgs<float>& a) { step_energies_body(e, a); }
 
+// One Gram row in single precision: out[t] = <q1_a, q2_(lo + t)> for t < len, from q2 stored
+// transposed (q2t[k * stride + b]); the lanes run over columns and each sums over k in order, so
+// the result does not depend on the vector width.
+LIESHAPE_MULTIVERSION
+void gram_row_single(float* __restrict out, const float* __restrict q1a, const float* __restrict q2t, long stride,
+                     int lo, int len, int dimension) {
+  const float* __restrict col = q2t + lo;
+  const float w0 = q1a[0];
+  for (int t = 0; t < len; ++t) out[t] = 0.0f + w0 * col[t];
+  for (int k = 1; k < dimension; ++k) {
+    const float* __restrict c = q2t + k * stride + lo;
+    const float w = q1a[k];
+    for (int t = 0; t < len; ++t) out[t] += w * c[t];
+  }
+}
+
 // The relaxation (3.29) of one step into row i: a = min(a, a_prev + e), with the step index kept
 // as a Real in `best` (exact: indices below 2^24) and narrowed once per row. Ties keep the
 // earlier step.
@@ -153,10 +170,41 @@ __attribute__((target("avx2"))) void relax_avx2(float* __restrict a, float* __re
   relax_portable(a + t, best + t, a_prev + t, e + t, len - t, step);
 }
 
+// AVX-512: the same comparison and selects on twice the lanes, with mask registers.
+__attribute__((target("avx512f"))) void relax_avx512(double* __restrict a, double* __restrict best,
+                                                     const double* __restrict a_prev, const double* __restrict e,
+                                                     int len, double step) {
+  const __m512d s = _mm512_set1_pd(step);
+  int t = 0;
+  for (; t + 8 <= len; t += 8) {
+    const __m512d cand = _mm512_add_pd(_mm512_loadu_pd(a_prev + t), _mm512_loadu_pd(e + t));
+    const __m512d old = _mm512_loadu_pd(a + t);
+    const __mmask8 better = _mm512_cmp_pd_mask(cand, old, _CMP_LT_OQ);
+    _mm512_storeu_pd(a + t, _mm512_mask_blend_pd(better, old, cand));
+    _mm512_storeu_pd(best + t, _mm512_mask_blend_pd(better, _mm512_loadu_pd(best + t), s));
+  }
+  relax_avx2(a + t, best + t, a_prev + t, e + t, len - t, step);
+}
+__attribute__((target("avx512f"))) void relax_avx512(float* __restrict a, float* __restrict best,
+                                                     const float* __restrict a_prev, const float* __restrict e,
+                                                     int len, float step) {
+  const __m512 s = _mm512_set1_ps(step);
+  int t = 0;
+  for (; t + 16 <= len; t += 16) {
+    const __m512 cand = _mm512_add_ps(_mm512_loadu_ps(a_prev + t), _mm512_loadu_ps(e + t));
+    const __m512 old = _mm512_loadu_ps(a + t);
+    const __mmask16 better = _mm512_cmp_ps_mask(cand, old, _CMP_LT_OQ);
+    _mm512_storeu_ps(a + t, _mm512_mask_blend_ps(better, old, cand));
+    _mm512_storeu_ps(best + t, _mm512_mask_blend_ps(better, _mm512_loadu_ps(best + t), s));
+  }
+  relax_avx2(a + t, best + t, a_prev + t, e + t, len - t, step);
+}
+
 template <class Real>
 void relax(Real* a, Real* best, const Real* a_prev, const Real* e, int len, Real step) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) relax_avx2(a, best, a_prev, e, len, step);
+  static const int level = __builtin_cpu_supports("avx512f") ? 2 : __builtin_cpu_supports("avx2") ? 1 : 0;
+  if (level == 2) relax_avx512(a, best, a_prev, e, len, step);
+  else if (level == 1) relax_avx2(a, best, a_prev, e, len, step);
   else relax_portable(a, best, a_prev, e, len, step);
 }
 #else
@@ -223,7 +271,7 @@ struct BandedRecursion {
   const DpObserver* observer = nullptr;
   VectorXd norm1, norm2, prefix1, prefix2;
   std::vector<Real> p2_diff;    // (depth + 1) x (n2 + 1): prefix2[j] - prefix2[j - dj] at dj (n2 + 1) + j
-  MatrixR q1_single, q2_single; // the inputs rounded to Real (empty when Real is double)
+  MatrixR q1_single, q2t_single; // q1 and q2 transposed, rounded to Real (empty when Real is double)
   static constexpr Parent kNone = std::numeric_limits<Parent>::max();
 
   BandedRecursion(const RowMatrix& a, const RowMatrix& b, const DpOptions& o, const std::vector<DpStep>& st,
@@ -278,16 +326,8 @@ struct BandedRecursion {
             static_cast<Real>(prefix2[j] - prefix2[j - dj]);
     if constexpr (!std::is_same_v<Real, double>) {
       q1_single = q1.template cast<Real>();
-      q2_single = q2.template cast<Real>();
+      q2t_single = q2.transpose().template cast<Real>();
     }
-  }
-  const MatrixR& q1r() const {
-    if constexpr (std::is_same_v<Real, double>) return q1;
-    else return q1_single;
-  }
-  const MatrixR& q2r() const {
-    if constexpr (std::is_same_v<Real, double>) return q2;
-    else return q2_single;
   }
 
   // Lays the tables out for `bd`. With all_rows, rows below `keep` (whose band rows are
@@ -323,7 +363,11 @@ struct BandedRecursion {
     g_lo[slot] = g.lo;
     if (g.hi <= g.lo) return;
     Eigen::Map<VectorR> out(&g_ring[slot * static_cast<size_t>(widths.gram)], g.hi - g.lo);
-    out.noalias() = q2r().middleRows(g.lo, g.hi - g.lo) * q1r().row(a).transpose();
+    if constexpr (std::is_same_v<Real, double>)
+      out.noalias() = q2.middleRows(g.lo, g.hi - g.lo) * q1.row(a).transpose();
+    else
+      gram_row_single(out.data(), q1_single.row(a).data(), q2t_single.data(), q2t_single.cols(), g.lo, g.hi - g.lo,
+                      static_cast<int>(q1_single.cols()));
   }
   double gram(int a, int b) const { return g_row(a)[b]; }
 
