@@ -52,7 +52,8 @@ Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const
 
   std::vector<lie::ProductElement> warped;
   warped.reserve(static_cast<size_t>(e1.size()));
-  for (Eigen::Index m = 0; m < phi.size(); ++m) warped.push_back(curve::evaluate(e2, phi[m]));
+  curve::CurveEvaluator at(e2);
+  for (Eigen::Index m = 0; m < phi.size(); ++m) warped.push_back(at(phi[m]));
   curve::DiscreteCurve aligned = curve::right_translate_to_identity(
       curve::DiscreteCurve::from_trusted(e1.group(), e1.grid(), std::move(warped)));
   const srvt::Srvt q2_aligned = srvt::srvt(aligned, options.srvt);

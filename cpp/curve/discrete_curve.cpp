@@ -91,22 +91,29 @@ DiscreteCurve right_translate_to_identity(const DiscreteCurve& c) {
   return DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
 }
 
-ProductElement evaluate(const DiscreteCurve& c, double t) {
+ProductElement evaluate(const DiscreteCurve& c, double t) { return CurveEvaluator(c)(t); }
+
+ProductElement CurveEvaluator::operator()(double t) {
   if (!(t >= 0.0 && t <= 1.0))
     throw InvalidArgument("curve evaluated at t = " + format_number(t) + ", outside [0, 1]");
-  const VectorXd& s = c.grid();
+  const VectorXd& s = c_.grid();
   const int k = segment_of(s, t);
   const double u = (t - s[k]) / (s[k + 1] - s[k]);
-  if (u == 0.0) return c.point(k);
-  if (u == 1.0) return c.point(k + 1);
-  return lie::geodesic(c.point(k), c.point(k + 1), u);  // (3.3)
+  if (u == 0.0) return c_.point(k);
+  if (u == 1.0) return c_.point(k + 1);
+  if (k != segment_) {
+    xi_ = lie::geodesic_direction(c_.point(k), c_.point(k + 1));
+    segment_ = k;
+  }
+  return lie::geodesic_at(c_.point(k), xi_, u);  // (3.3)
 }
 
 DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid) {
   validate_grid(new_grid, "resampling grid");
   std::vector<ProductElement> points;
   points.reserve(static_cast<size_t>(new_grid.size()));
-  for (Eigen::Index i = 0; i < new_grid.size(); ++i) points.push_back(evaluate(c, new_grid[i]));
+  CurveEvaluator at(c);
+  for (Eigen::Index i = 0; i < new_grid.size(); ++i) points.push_back(at(new_grid[i]));
   return DiscreteCurve::from_trusted(c.group(), new_grid, std::move(points));
 }
 
@@ -124,8 +131,8 @@ DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi) {
     throw InvalidArgument("reparameterization must satisfy phi(0) = 0 and phi(1) = 1");
   std::vector<ProductElement> points;
   points.reserve(static_cast<size_t>(c.size()));
-  for (Eigen::Index i = 0; i < phi.size(); ++i)
-    points.push_back(evaluate(c, std::clamp(phi[i], 0.0, 1.0)));
+  CurveEvaluator at(c);
+  for (Eigen::Index i = 0; i < phi.size(); ++i) points.push_back(at(std::clamp(phi[i], 0.0, 1.0)));
   return DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
 }
 

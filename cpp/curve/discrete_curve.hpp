@@ -66,6 +66,20 @@ DiscreteCurve right_translate_to_identity(const DiscreteCurve& c);
 /// The piecewise-geodesic curve (3.1) at t in [0, 1]. Throws InvalidArgument outside [0, 1].
 ProductElement evaluate(const DiscreteCurve& c, double t);
 
+/// evaluate() at many t, caching log(c_{k+1} c_k^{-1}) of the last segment used: the same values,
+/// one logarithm per segment visited instead of one per call (for increasing t, as in resampling
+/// and reparameterisation). Holds a reference to `c`.
+class CurveEvaluator {
+ public:
+  explicit CurveEvaluator(const DiscreteCurve& c) : c_(c) {}
+  ProductElement operator()(double t);
+
+ private:
+  const DiscreteCurve& c_;
+  int segment_ = -1;
+  Eigen::VectorXd xi_;
+};
+
 /// The curve sampled at `new_grid` (a valid grid) by (3.1).
 DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid);
 

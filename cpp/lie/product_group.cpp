@@ -96,9 +96,14 @@ void ProductElement::validate(const std::string& what, double tolerance) const {
   if (!p.empty()) throw InvalidArgument(what + ", " + p);
 }
 
-ProductElement geodesic(const ProductElement& a, const ProductElement& b, double t) {
-  const Eigen::VectorXd xi = (b * a.inverse()).log();
+Eigen::VectorXd geodesic_direction(const ProductElement& a, const ProductElement& b) { return (b * a.inverse()).log(); }
+
+ProductElement geodesic_at(const ProductElement& a, const Eigen::VectorXd& xi, double t) {
   return ProductElement::exp(a.group(), t * xi) * a;
+}
+
+ProductElement geodesic(const ProductElement& a, const ProductElement& b, double t) {
+  return geodesic_at(a, geodesic_direction(a, b), t);
 }
 
 }  // namespace lieshape::lie
