@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -33,7 +34,13 @@ namespace {
 // The energy kernel runs whole 256-bit vectors past the end of a row (the lanes are independent;
 // the extra values are never read), so the buffers it reads and writes -- the Gram ring, the
 // p2 differences and the energies -- end in this many spare elements.
-constexpr int kPad = 8;
+constexpr int kPad = 16;
+
+#if defined(__GNUC__)
+#define LIESHAPE_INLINE __attribute__((always_inline)) inline
+#else
+#define LIESHAPE_INLINE inline
+#endif
 
 template <class Real>
 struct StepEnergyArgs {
@@ -46,67 +53,143 @@ struct StepEnergyArgs {
   bool sum_of_norms;
   double lambda, alpha0, alpha1, beta;  // Psi (3.28): sum_{r=1..di} (alpha0 + alpha1 l + beta r)^2
   int di, l0;                   // l = l0 + t
+  const Real* observed = nullptr;  // the final energies, already computed (for the observer)
 };
 
+// The kernels work on blocks of 64 bytes of nodes, as GCC/Clang vectors: one 512-bit register,
+// two 256-bit or four 128-bit ones (wasm), whatever the target.
 template <class Real>
-#if defined(__GNUC__)
-__attribute__((always_inline))
+struct Block;
+template <>
+struct Block<float> {
+  typedef float V __attribute__((vector_size(64)));
+};
+template <>
+struct Block<double> {
+  typedef double V __attribute__((vector_size(64)));
+};
+template <class Real>
+constexpr int kBlock = 64 / static_cast<int>(sizeof(Real));
+static_assert(kBlock<float> <= kPad);
+
+// Passing 64-byte vectors by value would change the ABI between the clones; these helpers are
+// always inlined inside this file, so no call passes one.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
 #endif
-inline void step_energies_body(Real* __restrict e, const StepEnergyArgs<Real>& a) {
-  constexpr int lanes = 32 / static_cast<int>(sizeof(Real));
-  static_assert(lanes <= kPad);
-  const int len = (a.len + lanes - 1) / lanes * lanes;
+template <class V>
+LIESHAPE_INLINE V load(const void* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V>
+LIESHAPE_INLINE void store(void* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// The local energies (3.26) + lambda Psi (3.28) of the N blocks of nodes from t into v. The cross
+// term sums the cells in order, so every lane rounds as a scalar loop would; the N blocks are
+// independent sums (the adds of one block form a chain, so one block alone waits on latency).
+// With no crossed cells (quirk a) the squared energies come precomputed in e_in.
+template <int N, class Real, class V = typename Block<Real>::V>
+LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, const Real* e_in) {
+  constexpr int L = kBlock<Real>;
+  if (a.observed) {
+    for (int n = 0; n < N; ++n) v[n] = load<V>(a.observed + t + n * L);
+    return;
+  }
   if (a.cells > 0) {
-    {
-      const Real* __restrict g = a.gram[0];
-      const Real w = a.lengths[0];
-      for (int t = 0; t < len; ++t) e[t] = Real(0) + w * g[t];
-    }
-    // Up to four cells per pass, summed in cell order as one at a time would.
-    int c = 1;
-    for (; c + 3 < a.cells; c += 4) {
-      const Real* __restrict g0 = a.gram[c];
-      const Real* __restrict g1 = a.gram[c + 1];
-      const Real* __restrict g2 = a.gram[c + 2];
-      const Real* __restrict g3 = a.gram[c + 3];
-      const Real w0 = a.lengths[c], w1 = a.lengths[c + 1], w2 = a.lengths[c + 2], w3 = a.lengths[c + 3];
-      for (int t = 0; t < len; ++t) e[t] = (((e[t] + w0 * g0[t]) + w1 * g1[t]) + w2 * g2[t]) + w3 * g3[t];
-    }
-    for (; c + 1 < a.cells; c += 2) {
-      const Real* __restrict g0 = a.gram[c];
-      const Real* __restrict g1 = a.gram[c + 1];
-      const Real w0 = a.lengths[c], w1 = a.lengths[c + 1];
-      for (int t = 0; t < len; ++t) e[t] = (e[t] + w0 * g0[t]) + w1 * g1[t];
-    }
-    if (c < a.cells) {
-      const Real* __restrict g = a.gram[c];
+    for (int n = 0; n < N; ++n) v[n] = Real(0) + a.lengths[0] * load<V>(a.gram[0] + t + n * L);
+    for (int c = 1; c < a.cells; ++c) {
       const Real w = a.lengths[c];
-      for (int t = 0; t < len; ++t) e[t] += w * g[t];
+      const Real* g = a.gram[c] + t;
+      for (int n = 0; n < N; ++n) v[n] += w * load<V>(g + n * L);
     }
-    const Real s1 = a.s1, coef = a.cross_coef;
-    const Real* __restrict p2 = a.p2_diff;
-    for (int t = 0; t < len; ++t) e[t] = s1 + p2[t] - coef * e[t];
-  }
-  if (a.sum_of_norms) {
-    for (int t = 0; t < len; ++t) e[t] = std::sqrt(std::max(e[t], Real(0)));
+    for (int n = 0; n < N; ++n) v[n] = a.s1 + load<V>(a.p2_diff + t + n * L) - a.cross_coef * v[n];
   } else {
-    for (int t = 0; t < len; ++t) e[t] = std::max(e[t], Real(0));
+    for (int n = 0; n < N; ++n) v[n] = load<V>(e_in + t + n * L);
   }
+  for (int n = 0; n < N; ++n) v[n] = v[n] < Real(0) ? V{} : v[n];  // std::max(v, 0)
+  if (a.sum_of_norms)
+    for (int n = 0; n < N; ++n)
+      for (int l = 0; l < L; ++l) v[n][l] = std::sqrt(v[n][l]);
   if (a.lambda > 0.0) {
     // In double for either Real: alpha grows with k and l under the thesis's quirks.
-    const int n = a.di;
-    const double r1 = 0.5 * n * (n + 1.0), r2 = n * (n + 1.0) * (2.0 * n + 1.0) / 6.0;
-    for (int t = 0; t < len; ++t) {
-      const double alpha = a.alpha0 + a.alpha1 * (a.l0 + t);
-      e[t] = static_cast<Real>(e[t] + a.lambda * (n * alpha * alpha + 2.0 * alpha * a.beta * r1 + a.beta * a.beta * r2));
+    const int di = a.di;
+    const double r1 = 0.5 * di * (di + 1.0), r2 = di * (di + 1.0) * (2.0 * di + 1.0) / 6.0;
+    for (int n = 0; n < N; ++n)
+      for (int l = 0; l < L; ++l) {
+        const double alpha = a.alpha0 + a.alpha1 * (a.l0 + t + n * L + l);
+        v[n][l] = static_cast<Real>(v[n][l] + a.lambda * (di * alpha * alpha + 2.0 * alpha * a.beta * r1 + a.beta * a.beta * r2));
+      }
+  }
+}
+
+// One step's local energies into e[0 .. len) (and up to kBlock - 1 past it): for the observer.
+template <class Real>
+LIESHAPE_INLINE void step_energies_body(Real* e, const StepEnergyArgs<Real>& a) {
+  using V = typename Block<Real>::V;
+  for (int t = 0; t < a.len; t += kBlock<Real>) {
+    V v[1];
+    block_energies<1>(v, t, a, e);
+    store(e + t, v[0]);
+  }
+}
+
+// N blocks of the relaxation (3.29) of one step into row i, fused with their energies:
+// A = min(A, A_prev + E), the step index kept as a Real in `best` (exact: indices below 2^24) and
+// narrowed once per row. Ties keep the earlier step. Only nodes below `end` are written.
+template <int N, class Real>
+LIESHAPE_INLINE void relax_blocks(Real* A, Real* best, const Real* a_prev, Real step, int t, int end,
+                                  const StepEnergyArgs<Real>& a, const Real* e_in) {
+  using V = typename Block<Real>::V;
+  constexpr int L = kBlock<Real>;
+  V v[N];
+  block_energies<N>(v, t, a, e_in);
+  for (int n = 0; n < N; ++n) {
+    const int at = t + n * L;
+    if (at + L <= end) {
+      const V cand = load<V>(a_prev + at) + v[n], old = load<V>(A + at);
+      const auto better = cand < old;
+      store(A + at, better ? cand : old);
+      store(best + at, better ? V{} + step : load<V>(best + at));
+    } else {
+      for (int l = 0; l < end - at; ++l) {
+        const Real cand = a_prev[at + l] + v[n][l], old = A[at + l];
+        const bool better = cand < old;
+        A[at + l] = better ? cand : old;
+        best[at + l] = better ? step : best[at + l];
+      }
     }
   }
+}
+
+template <class Real>
+LIESHAPE_INLINE void step_relax_body(Real* A, Real* best, const Real* a_prev, Real step,
+                                     const StepEnergyArgs<Real>& a, const Real* e_in) {
+  constexpr int L = kBlock<Real>;
+  int t = 0;
+  for (; t + 4 * L <= a.len; t += 4 * L) relax_blocks<4>(A, best, a_prev, step, t, a.len, a, e_in);
+  const int rest = (a.len - t + L - 1) / L;  // 0..4 blocks, the last one partial
+  if (rest == 4) relax_blocks<4>(A, best, a_prev, step, t, a.len, a, e_in);
+  else if (rest == 3) relax_blocks<3>(A, best, a_prev, step, t, a.len, a, e_in);
+  else if (rest == 2) relax_blocks<2>(A, best, a_prev, step, t, a.len, a, e_in);
+  else if (rest == 1) relax_blocks<1>(A, best, a_prev, step, t, a.len, a, e_in);
 }
 
 LIESHAPE_MULTIVERSION
 void step_energies(double* __restrict e, const StepEnergyArgs<double>& a) { step_energies_body(e, a); }
 LIESHAPE_MULTIVERSION
-void step_energies(float* __restrict e, const StepEnergyArgs<float>& a) { step_energies_body(e, a); }
+void step_relax(double* A, double* best, const double* a_prev, double step, const StepEnergyArgs<double>& a,
+                const double* e_in) {
+  step_relax_body(A, best, a_prev, step, a, e_in);
+}
+LIESHAPE_MULTIVERSION
+void step_relax(float* A, float* best, const float* a_prev, float step, const StepEnergyArgs<float>& a,
+                const float* e_in) {
+  step_relax_body(A, best, a_prev, step, a, e_in);
+}
 
 // One Gram row in single precision: out[t] = <q1_a, q2_(lo + t)> for t < len, from q2 stored
 // transposed (q2t[k * stride + b]); the lanes run over columns and each sums over k in order, so
@@ -123,96 +206,6 @@ void gram_row_single(float* __restrict out, const float* __restrict q1a, const f
     for (int t = 0; t < len; ++t) out[t] += w * c[t];
   }
 }
-
-// The relaxation (3.29) of one step into row i: a = min(a, a_prev + e), with the step index kept
-// as a Real in `best` (exact: indices below 2^24) and narrowed once per row. Ties keep the
-// earlier step.
-template <class Real>
-void relax_portable(Real* __restrict a, Real* __restrict best, const Real* __restrict a_prev,
-                    const Real* __restrict e, int len, Real step) {
-  for (int t = 0; t < len; ++t) {
-    const Real cand = a_prev[t] + e[t], old = a[t], old_best = best[t];
-    const bool better = cand < old;
-    a[t] = better ? cand : old;
-    best[t] = better ? step : old_best;
-  }
-}
-
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__EMSCRIPTEN__)
-// The same with unconditional blends: GCC vectorises the portable loop with masked stores, which
-// are slow on AMD (a quarter of W1's time).
-__attribute__((target("avx2"))) void relax_avx2(double* __restrict a, double* __restrict best,
-                                                const double* __restrict a_prev, const double* __restrict e,
-                                                int len, double step) {
-  const __m256d s = _mm256_set1_pd(step);
-  int t = 0;
-  for (; t + 4 <= len; t += 4) {
-    const __m256d cand = _mm256_add_pd(_mm256_loadu_pd(a_prev + t), _mm256_loadu_pd(e + t));
-    const __m256d old = _mm256_loadu_pd(a + t);
-    const __m256d better = _mm256_cmp_pd(cand, old, _CMP_LT_OQ);
-    _mm256_storeu_pd(a + t, _mm256_blendv_pd(old, cand, better));
-    _mm256_storeu_pd(best + t, _mm256_blendv_pd(_mm256_loadu_pd(best + t), s, better));
-  }
-  relax_portable(a + t, best + t, a_prev + t, e + t, len - t, step);
-}
-__attribute__((target("avx2"))) void relax_avx2(float* __restrict a, float* __restrict best,
-                                                const float* __restrict a_prev, const float* __restrict e,
-                                                int len, float step) {
-  const __m256 s = _mm256_set1_ps(step);
-  int t = 0;
-  for (; t + 8 <= len; t += 8) {
-    const __m256 cand = _mm256_add_ps(_mm256_loadu_ps(a_prev + t), _mm256_loadu_ps(e + t));
-    const __m256 old = _mm256_loadu_ps(a + t);
-    const __m256 better = _mm256_cmp_ps(cand, old, _CMP_LT_OQ);
-    _mm256_storeu_ps(a + t, _mm256_blendv_ps(old, cand, better));
-    _mm256_storeu_ps(best + t, _mm256_blendv_ps(_mm256_loadu_ps(best + t), s, better));
-  }
-  relax_portable(a + t, best + t, a_prev + t, e + t, len - t, step);
-}
-
-// AVX-512: the same comparison and selects on twice the lanes, with mask registers.
-__attribute__((target("avx512f"))) void relax_avx512(double* __restrict a, double* __restrict best,
-                                                     const double* __restrict a_prev, const double* __restrict e,
-                                                     int len, double step) {
-  const __m512d s = _mm512_set1_pd(step);
-  int t = 0;
-  for (; t + 8 <= len; t += 8) {
-    const __m512d cand = _mm512_add_pd(_mm512_loadu_pd(a_prev + t), _mm512_loadu_pd(e + t));
-    const __m512d old = _mm512_loadu_pd(a + t);
-    const __mmask8 better = _mm512_cmp_pd_mask(cand, old, _CMP_LT_OQ);
-    _mm512_storeu_pd(a + t, _mm512_mask_blend_pd(better, old, cand));
-    _mm512_storeu_pd(best + t, _mm512_mask_blend_pd(better, _mm512_loadu_pd(best + t), s));
-  }
-  relax_avx2(a + t, best + t, a_prev + t, e + t, len - t, step);
-}
-__attribute__((target("avx512f"))) void relax_avx512(float* __restrict a, float* __restrict best,
-                                                     const float* __restrict a_prev, const float* __restrict e,
-                                                     int len, float step) {
-  const __m512 s = _mm512_set1_ps(step);
-  int t = 0;
-  for (; t + 16 <= len; t += 16) {
-    const __m512 cand = _mm512_add_ps(_mm512_loadu_ps(a_prev + t), _mm512_loadu_ps(e + t));
-    const __m512 old = _mm512_loadu_ps(a + t);
-    const __mmask16 better = _mm512_cmp_ps_mask(cand, old, _CMP_LT_OQ);
-    _mm512_storeu_ps(a + t, _mm512_mask_blend_ps(better, old, cand));
-    _mm512_storeu_ps(best + t, _mm512_mask_blend_ps(better, _mm512_loadu_ps(best + t), s));
-  }
-  relax_avx2(a + t, best + t, a_prev + t, e + t, len - t, step);
-}
-
-template <class Real>
-void relax(Real* a, Real* best, const Real* a_prev, const Real* e, int len, Real step) {
-  static const int level = __builtin_cpu_supports("avx512f") ? 2 : __builtin_cpu_supports("avx2") ? 1 : 0;
-  if (level == 2) relax_avx512(a, best, a_prev, e, len, step);
-  else if (level == 1) relax_avx2(a, best, a_prev, e, len, step);
-  else relax_portable(a, best, a_prev, e, len, step);
-}
-#else
-template <class Real>
-void relax(Real* a, Real* best, const Real* a_prev, const Real* e, int len, Real step) {
-  relax_portable(a, best, a_prev, e, len, step);
-}
-#endif
 
 bool uses_wide_parents(size_t steps) { return steps >= std::numeric_limits<std::uint16_t>::max(); }
 
@@ -430,10 +423,17 @@ struct BandedRecursion {
         const double ratio = static_cast<double>(st.dj) / st.di;
         args.alpha0 = opt.thesis_quirks ? -k * ratio + k * h1 * (ratio - 1.0) : -k * h1;
         args.l0 = jlo - st.dj;
-        step_energies(e + jlo, args);
-        if constexpr (std::is_same_v<Real, double>)
-          if (observer) (*observer)(i, static_cast<int>(si), jlo, len, e + jlo, Ak - st.dj + jlo);
-        relax(Ai + jlo, Bi + jlo, Ak - st.dj + jlo, e + jlo, len, static_cast<Real>(si));
+        if constexpr (std::is_same_v<Real, double>) {
+          if (observer) {
+            step_energies(e + jlo, args);
+            (*observer)(i, static_cast<int>(si), jlo, len, e + jlo, Ak - st.dj + jlo);
+            args.observed = e + jlo;  // relax the energies just observed
+            step_relax(Ai + jlo, Bi + jlo, Ak - st.dj + jlo, static_cast<Real>(si), args, e + jlo);
+            args.observed = nullptr;
+            continue;
+          }
+        }
+        step_relax(Ai + jlo, Bi + jlo, Ak - st.dj + jlo, static_cast<Real>(si), args, e + jlo);
       }
       Parent* Pi = parent.data() + offset[static_cast<size_t>(i)] - lo_i;
       for (int j = lo_i; j <= hi_i; ++j) Pi[j] = static_cast<Parent>(Bi[j]);
