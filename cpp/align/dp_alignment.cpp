@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "curve/geodesic_sampling.hpp"
 #include "srvt/l2_distance.hpp"
 
 namespace lieshape::align {
@@ -11,8 +12,10 @@ namespace lieshape::align {
 PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptions& options, double seconds) {
   effective_samples({c.size(), seconds, "a curve"}, ResolutionPolicy{});  // refuses oversized curves first
   curve::DiscreteCurve translated = curve::right_translate_to_identity(c);
-  srvt::Srvt q = srvt::srvt(translated, options);
-  return {std::move(translated), std::move(q), seconds};
+  RowMatrix logs = curve::segment_logs(translated);
+  srvt::Srvt q = srvt::srvt_from_velocities(translated.group(), translated.grid(),
+                                            curve::velocities_from_logs(logs, translated.grid()), options);
+  return {std::move(translated), std::move(q), seconds, std::move(logs)};
 }
 
 namespace {
@@ -23,9 +26,10 @@ const PreparedCurve& at_samples(const PreparedCurve& c, int samples, const srvt:
   if (c.translated.size() == samples) return c;
   // Right translation maps geodesics to geodesics, so resampling the translated curve is the
   // translated resampled curve; its first sample stays the identity.
-  curve::DiscreteCurve r = curve::resample(c.translated, curve::uniform_grid(samples));
-  srvt::Srvt q = srvt::srvt(r, options);
-  storage.emplace(PreparedCurve{std::move(r), std::move(q), c.seconds});
+  const VectorXd grid = curve::uniform_grid(samples);
+  curve::SampledCurve r = curve::sample_with_logs(c.translated, c.logs, grid, grid);
+  srvt::Srvt q = srvt::srvt_from_velocities(r.curve.group(), grid, curve::velocities_from_logs(r.logs, grid), options);
+  storage.emplace(PreparedCurve{std::move(r.curve), std::move(q), c.seconds, std::move(r.logs)});
   return *storage;
 }
 
@@ -50,13 +54,11 @@ Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const
   phi[phi.size() - 1] = 1.0;
   for (Eigen::Index m = 1; m < phi.size(); ++m) phi[m] = std::clamp(phi[m], phi[m - 1], 1.0);
 
-  std::vector<lie::ProductElement> warped;
-  warped.reserve(static_cast<size_t>(e1.size()));
-  curve::CurveEvaluator at(e2);
-  for (Eigen::Index m = 0; m < phi.size(); ++m) warped.push_back(at(phi[m]));
-  curve::DiscreteCurve aligned = curve::right_translate_to_identity(
-      curve::DiscreteCurve::from_trusted(e1.group(), e1.grid(), std::move(warped)));
-  const srvt::Srvt q2_aligned = srvt::srvt(aligned, options.srvt);
+  // c2 o phi on c1's grid (3.7); right translation leaves its segment logarithms unchanged.
+  curve::SampledCurve warped = curve::sample_with_logs(e2, c2.logs, phi, e1.grid());
+  curve::DiscreteCurve aligned = curve::right_translate_to_identity(warped.curve);
+  const srvt::Srvt q2_aligned = srvt::srvt_from_velocities(
+      aligned.group(), aligned.grid(), curve::velocities_from_logs(std::move(warped.logs), aligned.grid()), options.srvt);
 
   return Alignment{srvt::l2_distance(c1.q, q2_aligned),
                    srvt::l2_distance(c1.q, c2.q),

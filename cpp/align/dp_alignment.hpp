@@ -52,6 +52,8 @@ struct PreparedCurve {
   curve::DiscreteCurve translated;
   srvt::Srvt q;
   double seconds = 0.0;
+  /// segment_logs(translated) (discrete_curve.hpp), from which q was computed.
+  RowMatrix logs;
 };
 
 /// Steps 1-2 of the alignment, done once per curve when it is compared many times.

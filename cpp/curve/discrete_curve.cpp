@@ -101,11 +101,13 @@ ProductElement CurveEvaluator::operator()(double t) {
   const double u = (t - s[k]) / (s[k + 1] - s[k]);
   if (u == 0.0) return c_.point(k);
   if (u == 1.0) return c_.point(k + 1);
+  if (logs_) return lie::geodesic_at(c_.point(k), logs_->row(k).transpose(), u);  // (3.3)
   if (k != segment_) {
-    xi_ = lie::geodesic_direction(c_.point(k), c_.point(k + 1));
+    xi_.resize(c_.group().dim());
+    segment_log(c_.point(k), c_.point(k + 1), xi_.data());
     segment_ = k;
   }
-  return lie::geodesic_at(c_.point(k), xi_, u);  // (3.3)
+  return lie::geodesic_at(c_.point(k), xi_, u);
 }
 
 DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid) {
@@ -136,26 +138,32 @@ DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi) {
   return DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
 }
 
-RowMatrix right_log_derivative(const DiscreteCurve& c) {
-  const ProductGroup& g = c.group();
+void segment_log(const ProductElement& a, const ProductElement& b, double* out) {
+  const ProductGroup& g = a.group();
   const int d = g.factor_dim();
-  RowMatrix eta(c.segments(), g.dim());
-  for (int k = 0; k < c.segments(); ++k) {
-    const double inv_ds = 1.0 / (c.grid()[k + 1] - c.grid()[k]);
-    const ProductElement& a = c.point(k);
-    const ProductElement& b = c.point(k + 1);
-    for (int i = 0; i < g.factors; ++i) {
-      // log(c_{k+1} c_k^{-1}) factor by factor, without forming the product element.
-      const lie::Matrix3 dR = b.rotation(i) * a.rotation(i).transpose();
-      if (g.kind == lie::GroupKind::SO3) {
-        eta.row(k).segment<3>(d * i) = inv_ds * lie::so3_log(dR).transpose();
-      } else {
-        const lie::Vector3 dt = b.translation(i) - dR * a.translation(i);
-        eta.row(k).segment<6>(d * i) = inv_ds * lie::se3_log({dR, dt}).transpose();
-      }
+  for (int i = 0; i < g.factors; ++i) {
+    // log(b a^{-1}) factor by factor, without forming the product element.
+    const lie::Matrix3 dR = b.rotation(i) * a.rotation(i).transpose();
+    if (g.kind == lie::GroupKind::SO3) {
+      Eigen::Map<lie::Vector3>(out + d * i) = lie::so3_log(dR);
+    } else {
+      const lie::Vector3 dt = b.translation(i) - dR * a.translation(i);
+      Eigen::Map<Eigen::Matrix<double, 6, 1>>(out + d * i) = lie::se3_log({dR, dt});
     }
   }
-  return eta;
+}
+
+RowMatrix segment_logs(const DiscreteCurve& c) {
+  RowMatrix xi(c.segments(), c.group().dim());
+  for (int k = 0; k < c.segments(); ++k) segment_log(c.point(k), c.point(k + 1), xi.row(k).data());
+  return xi;
+}
+
+RowMatrix right_log_derivative(const DiscreteCurve& c) { return velocities_from_logs(segment_logs(c), c.grid()); }
+
+RowMatrix velocities_from_logs(RowMatrix xi, const VectorXd& grid) {
+  for (Eigen::Index k = 0; k < xi.rows(); ++k) xi.row(k) *= 1.0 / (grid[k + 1] - grid[k]);  // (3.4)
+  return xi;
 }
 
 }  // namespace lieshape::curve

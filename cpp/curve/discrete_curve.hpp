@@ -66,16 +66,18 @@ DiscreteCurve right_translate_to_identity(const DiscreteCurve& c);
 /// The piecewise-geodesic curve (3.1) at t in [0, 1]. Throws InvalidArgument outside [0, 1].
 ProductElement evaluate(const DiscreteCurve& c, double t);
 
-/// evaluate() at many t, caching log(c_{k+1} c_k^{-1}) of the last segment used: the same values,
+/// evaluate() at many t, caching the segment logarithm of the last segment used: the same values,
 /// one logarithm per segment visited instead of one per call (for increasing t, as in resampling
-/// and reparameterisation). Holds a reference to `c`.
+/// and reparameterisation), none with `logs` (segment_logs(c), held by pointer). Holds a
+/// reference to `c`.
 class CurveEvaluator {
  public:
-  explicit CurveEvaluator(const DiscreteCurve& c) : c_(c) {}
+  explicit CurveEvaluator(const DiscreteCurve& c, const RowMatrix* logs = nullptr) : c_(c), logs_(logs) {}
   ProductElement operator()(double t);
 
  private:
   const DiscreteCurve& c_;
+  const RowMatrix* logs_;
   int segment_ = -1;
   Eigen::VectorXd xi_;
 };
@@ -87,6 +89,12 @@ DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid);
 /// value per sample, be non-decreasing, finite, with phi_0 = 0 and phi_N = 1.
 DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi);
 
+/// The segment logarithm log(b a^{-1}) of a, b in one group, factor by factor, into out[0 .. dim).
+void segment_log(const ProductElement& a, const ProductElement& b, double* out);
+/// Segment logarithms xi_k = log(c_{k+1} c_k^{-1}), one row per segment, vee coordinates.
+RowMatrix segment_logs(const DiscreteCurve& c);
+/// eta_k = xi_k / (s_{k+1} - s_k) (3.4).
+RowMatrix velocities_from_logs(RowMatrix xi, const VectorXd& grid);
 /// Right logarithmic derivatives eta_k (3.4), one row per segment, vee coordinates.
 RowMatrix right_log_derivative(const DiscreteCurve& c);
 
