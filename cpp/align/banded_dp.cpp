@@ -46,7 +46,11 @@ template <class Real>
 struct StepEnergyArgs {
   int len;                      // nodes j = jlo .. jlo + len - 1
   int cells;                    // crossed cells
-  const Real* const* gram;      // per cell: Gram row pointer at column jlo - dj + db
+  const Real* const* gram;      // per cell: Gram row pointer at column jlo - dj + db, or null:
+  const Real* const* row_gram;  // Gram row i - d (indexed by the absolute column) at index d
+  const int* cell_row;          // per cell: d of its Gram row
+  const int* cell_col;          // per cell: db - dj, its column relative to the node's
+  int jlo;                      // the column of node t = 0
   const Real* lengths;          // per cell: crossing length
   Real s1, cross_coef;          // (3.26): s1 + (p2[j] - p2[j - dj]) - cross_coef * cross
   const Real* p2_diff;          // prefix2[j] - prefix2[j - dj] from j = jlo
@@ -70,6 +74,10 @@ struct Block<double> {
 };
 template <class Real>
 constexpr int kBlock = 64 / static_cast<int>(sizeof(Real));
+// Rows of more blocks than this address the cells' Gram rows through a table filled once per
+// step and row, narrower ones directly in the kernel (same values either way; on W4, 8 was 5 %
+// faster than always the table on the long clips' narrow bands, and 4 was slower on full bands).
+constexpr int kTableFrom = 8;
 static_assert(kBlock<float> <= kPad);
 
 // Passing 64-byte vectors by value would change the ABI between the clones; these helpers are
@@ -92,7 +100,7 @@ LIESHAPE_INLINE void store(void* p, const V& v) {
 // term sums the cells in order, so every lane rounds as a scalar loop would; the N blocks are
 // independent sums (the adds of one block form a chain, so one block alone waits on latency).
 // With no crossed cells (quirk a) the squared energies come precomputed in e_in.
-template <int N, class Real, class V = typename Block<Real>::V>
+template <int N, bool kTable, class Real, class V = typename Block<Real>::V>
 LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, const Real* e_in) {
   constexpr int L = kBlock<Real>;
   if (a.observed) {
@@ -100,10 +108,17 @@ LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, 
     return;
   }
   if (a.cells > 0) {
-    for (int n = 0; n < N; ++n) v[n] = Real(0) + a.lengths[0] * load<V>(a.gram[0] + t + n * L);
+    // A narrow row reads the cells' Gram rows once or twice: address them here; a wide one from
+    // the table `gram` filled once per row.
+    const auto cell = [&](int c) {
+      if constexpr (kTable) return a.gram[c] + t;
+      else return a.row_gram[a.cell_row[c]] + a.cell_col[c] + a.jlo + t;
+    };
+    const Real* g0 = cell(0);
+    for (int n = 0; n < N; ++n) v[n] = Real(0) + a.lengths[0] * load<V>(g0 + n * L);
     for (int c = 1; c < a.cells; ++c) {
       const Real w = a.lengths[c];
-      const Real* g = a.gram[c] + t;
+      const Real* g = cell(c);
       for (int n = 0; n < N; ++n) v[n] += w * load<V>(g + n * L);
     }
     for (int n = 0; n < N; ++n) v[n] = a.s1 + load<V>(a.p2_diff + t + n * L) - a.cross_coef * v[n];
@@ -132,7 +147,8 @@ LIESHAPE_INLINE void step_energies_body(Real* e, const StepEnergyArgs<Real>& a) 
   using V = typename Block<Real>::V;
   for (int t = 0; t < a.len; t += kBlock<Real>) {
     V v[1];
-    block_energies<1>(v, t, a, e);
+    if (a.gram) block_energies<1, true>(v, t, a, e);
+    else block_energies<1, false>(v, t, a, e);
     store(e + t, v[0]);
   }
 }
@@ -140,13 +156,13 @@ LIESHAPE_INLINE void step_energies_body(Real* e, const StepEnergyArgs<Real>& a) 
 // N blocks of the relaxation (3.29) of one step into row i, fused with their energies:
 // A = min(A, A_prev + E), the step index kept as a Real in `best` (exact: indices below 2^24) and
 // narrowed once per row. Ties keep the earlier step. Only nodes below `end` are written.
-template <int N, class Real>
+template <int N, bool kTable, class Real>
 LIESHAPE_INLINE void relax_blocks(Real* A, Real* best, const Real* a_prev, Real step, int t, int end,
                                   const StepEnergyArgs<Real>& a, const Real* e_in) {
   using V = typename Block<Real>::V;
   constexpr int L = kBlock<Real>;
   V v[N];
-  block_energies<N>(v, t, a, e_in);
+  block_energies<N, kTable>(v, t, a, e_in);
   for (int n = 0; n < N; ++n) {
     const int at = t + n * L;
     if (at + L <= end) {
@@ -170,12 +186,23 @@ LIESHAPE_INLINE void step_relax_body(Real* A, Real* best, const Real* a_prev, Re
                                      const StepEnergyArgs<Real>& a, const Real* e_in) {
   constexpr int L = kBlock<Real>;
   int t = 0;
-  for (; t + 4 * L <= a.len; t += 4 * L) relax_blocks<4>(A, best, a_prev, step, t, a.len, a, e_in);
+  if (a.gram) {
+    for (; t + 4 * L <= a.len; t += 4 * L) relax_blocks<4, true>(A, best, a_prev, step, t, a.len, a, e_in);
+  } else {
+    for (; t + 4 * L <= a.len; t += 4 * L) relax_blocks<4, false>(A, best, a_prev, step, t, a.len, a, e_in);
+  }
   const int rest = (a.len - t + L - 1) / L;  // 0..4 blocks, the last one partial
-  if (rest == 4) relax_blocks<4>(A, best, a_prev, step, t, a.len, a, e_in);
-  else if (rest == 3) relax_blocks<3>(A, best, a_prev, step, t, a.len, a, e_in);
-  else if (rest == 2) relax_blocks<2>(A, best, a_prev, step, t, a.len, a, e_in);
-  else if (rest == 1) relax_blocks<1>(A, best, a_prev, step, t, a.len, a, e_in);
+  if (a.gram) {
+    if (rest == 4) relax_blocks<4, true>(A, best, a_prev, step, t, a.len, a, e_in);
+    else if (rest == 3) relax_blocks<3, true>(A, best, a_prev, step, t, a.len, a, e_in);
+    else if (rest == 2) relax_blocks<2, true>(A, best, a_prev, step, t, a.len, a, e_in);
+    else if (rest == 1) relax_blocks<1, true>(A, best, a_prev, step, t, a.len, a, e_in);
+  } else {
+    if (rest == 4) relax_blocks<4, false>(A, best, a_prev, step, t, a.len, a, e_in);
+    else if (rest == 3) relax_blocks<3, false>(A, best, a_prev, step, t, a.len, a, e_in);
+    else if (rest == 2) relax_blocks<2, false>(A, best, a_prev, step, t, a.len, a, e_in);
+    else if (rest == 1) relax_blocks<1, false>(A, best, a_prev, step, t, a.len, a, e_in);
+  }
 }
 
 LIESHAPE_MULTIVERSION
@@ -253,7 +280,7 @@ struct BandedRecursion {
   std::vector<Parent> parent;   // step index per band node; kNone at unreachable nodes
   std::vector<Real> a_store, g_ring, energy, best;
   std::vector<int> g_lo;        // gram column origin per ring slot
-  std::vector<const Real*> cell_rows;
+  std::vector<const Real*> cell_rows;  // the table StepEnergyArgs::gram of wide rows
   std::vector<int> cell_begin;       // per step: its first entry in cell_gram_row, cell_column, cell_length
   std::vector<int> cell_gram_row;    // per crossed cell: d with Gram row i - d (index into row_gram)
   std::vector<int> cell_column;      // per crossed cell: db - dj (its column relative to the node's)
@@ -301,7 +328,9 @@ struct BandedRecursion {
       StepEnergyArgs<Real>& a = step_args[si];
       const bool diagonal_quirk = opt.thesis_quirks && st.di == 1 && st.dj == 1;
       a.cells = diagonal_quirk ? 0 : cell_begin[si + 1] - cell_begin[si];
-      a.gram = cell_rows.data();
+      a.row_gram = row_gram.data();
+      a.cell_row = cell_gram_row.data() + cell_begin[si];
+      a.cell_col = cell_column.data() + cell_begin[si];
       a.lengths = cell_length.data() + cell_begin[si];
       a.cross_coef = static_cast<Real>(2.0 * step_c[si] * h1);
       a.sum_of_norms = opt.energy == DpEnergy::SumOfNorms;
@@ -410,18 +439,21 @@ struct BandedRecursion {
         args.len = len;
         if (args.cells == 0) {  // quirk (a)
           for (int j = jlo; j <= jhi; ++j) e[j] = static_cast<Real>(quirk_diagonal_energy2(k, j - st.dj, step_c[si]));
-        } else {
-          // Cross term of (3.26): sum over the crossed cells of length * <q1_a, q2_b>.
-          const int c0 = cell_begin[si];
-          const int* rows = &cell_gram_row[static_cast<size_t>(c0)];
-          const int* columns = &cell_column[static_cast<size_t>(c0)];
+        }
+        // The cross term of (3.26) reads Gram row i - d at column jlo + db - dj.
+        args.jlo = jlo;
+        args.gram = nullptr;
+        if (len > kTableFrom * kBlock<Real>) {
           for (int ci = 0; ci < args.cells; ++ci)
-            cell_rows[static_cast<size_t>(ci)] = row_gram[static_cast<size_t>(rows[ci])] + columns[ci] + jlo;
+            cell_rows[static_cast<size_t>(ci)] = args.row_gram[args.cell_row[ci]] + args.cell_col[ci] + jlo;
+          args.gram = cell_rows.data();
         }
         args.s1 = static_cast<Real>(prefix1[i] - prefix1[k]);
         args.p2_diff = &p2_diff[static_cast<size_t>(st.dj) * static_cast<size_t>(n2 + 1) + static_cast<size_t>(jlo)];
-        const double ratio = static_cast<double>(st.dj) / st.di;
-        args.alpha0 = opt.thesis_quirks ? -k * ratio + k * h1 * (ratio - 1.0) : -k * h1;
+        if (opt.lambda > 0.0) {
+          const double ratio = static_cast<double>(st.dj) / st.di;
+          args.alpha0 = opt.thesis_quirks ? -k * ratio + k * h1 * (ratio - 1.0) : -k * h1;
+        }
         args.l0 = jlo - st.dj;
         if constexpr (std::is_same_v<Real, double>) {
           if (observer) {
