@@ -67,10 +67,12 @@ struct Block;
 template <>
 struct Block<float> {
   typedef float V __attribute__((vector_size(64)));
+  typedef float U __attribute__((vector_size(64), aligned(alignof(float)), may_alias));  // unaligned
 };
 template <>
 struct Block<double> {
   typedef double V __attribute__((vector_size(64)));
+  typedef double U __attribute__((vector_size(64), aligned(alignof(double)), may_alias));
 };
 template <class Real>
 constexpr int kBlock = 64 / static_cast<int>(sizeof(Real));
@@ -85,15 +87,13 @@ static_assert(kBlock<float> <= kPad);
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
-template <class V>
-LIESHAPE_INLINE V load(const void* p) {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+template <class Real>
+LIESHAPE_INLINE typename Block<Real>::V load(const Real* p) {
+  return *reinterpret_cast<const typename Block<Real>::U*>(p);
 }
-template <class V>
-LIESHAPE_INLINE void store(void* p, const V& v) {
-  std::memcpy(p, &v, sizeof v);
+template <class Real>
+LIESHAPE_INLINE void store(Real* p, const typename Block<Real>::V& v) {
+  *reinterpret_cast<typename Block<Real>::U*>(p) = v;
 }
 
 // The local energies (3.26) + lambda Psi (3.28) of the N blocks of nodes from t into v. The cross
@@ -104,7 +104,7 @@ template <int N, bool kTable, class Real, class V = typename Block<Real>::V>
 LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, const Real* e_in) {
   constexpr int L = kBlock<Real>;
   if (a.observed) {
-    for (int n = 0; n < N; ++n) v[n] = load<V>(a.observed + t + n * L);
+    for (int n = 0; n < N; ++n) v[n] = load(a.observed + t + n * L);
     return;
   }
   if (a.cells > 0) {
@@ -115,15 +115,15 @@ LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, 
       else return a.row_gram[a.cell_row[c]] + a.cell_col[c] + a.jlo + t;
     };
     const Real* g0 = cell(0);
-    for (int n = 0; n < N; ++n) v[n] = Real(0) + a.lengths[0] * load<V>(g0 + n * L);
+    for (int n = 0; n < N; ++n) v[n] = Real(0) + a.lengths[0] * load(g0 + n * L);
     for (int c = 1; c < a.cells; ++c) {
       const Real w = a.lengths[c];
       const Real* g = cell(c);
-      for (int n = 0; n < N; ++n) v[n] += w * load<V>(g + n * L);
+      for (int n = 0; n < N; ++n) v[n] += w * load(g + n * L);
     }
-    for (int n = 0; n < N; ++n) v[n] = a.s1 + load<V>(a.p2_diff + t + n * L) - a.cross_coef * v[n];
+    for (int n = 0; n < N; ++n) v[n] = a.s1 + load(a.p2_diff + t + n * L) - a.cross_coef * v[n];
   } else {
-    for (int n = 0; n < N; ++n) v[n] = load<V>(e_in + t + n * L);
+    for (int n = 0; n < N; ++n) v[n] = load(e_in + t + n * L);
   }
   for (int n = 0; n < N; ++n) v[n] = v[n] < Real(0) ? V{} : v[n];  // std::max(v, 0)
   if (a.sum_of_norms)
@@ -166,10 +166,10 @@ LIESHAPE_INLINE void relax_blocks(Real* A, Real* best, const Real* a_prev, Real 
   for (int n = 0; n < N; ++n) {
     const int at = t + n * L;
     if (at + L <= end) {
-      const V cand = load<V>(a_prev + at) + v[n], old = load<V>(A + at);
+      const V cand = load(a_prev + at) + v[n], old = load(A + at);
       const auto better = cand < old;
       store(A + at, better ? cand : old);
-      store(best + at, better ? V{} + step : load<V>(best + at));
+      store(best + at, better ? V{} + step : load(best + at));
     } else {
       for (int l = 0; l < end - at; ++l) {
         const Real cand = a_prev[at + l] + v[n][l], old = A[at + l];
@@ -181,28 +181,39 @@ LIESHAPE_INLINE void relax_blocks(Real* A, Real* best, const Real* a_prev, Real 
   }
 }
 
+// The blocks one call relaxes together (independent sums): four natively, where a block is one
+// or two registers; one in wasm, where a block is already four SIMD128 registers and more
+// accumulators spill in the engine's register allocation.
+#if defined(__EMSCRIPTEN__)
+constexpr int kChunk = 1;
+#else
+constexpr int kChunk = 4;
+#endif
+
+// The last 1 .. kChunk blocks from t.
+template <bool kTable, int N = kChunk, class Real>
+LIESHAPE_INLINE void relax_rest(Real* A, Real* best, const Real* a_prev, Real step, int t,
+                                const StepEnergyArgs<Real>& a, const Real* e_in, int blocks) {
+  if constexpr (N > 0) {
+    if (blocks == N) relax_blocks<N, kTable>(A, best, a_prev, step, t, a.len, a, e_in);
+    else relax_rest<kTable, N - 1>(A, best, a_prev, step, t, a, e_in, blocks);
+  }
+}
+
+template <bool kTable, class Real>
+LIESHAPE_INLINE void relax_row(Real* A, Real* best, const Real* a_prev, Real step, const StepEnergyArgs<Real>& a,
+                               const Real* e_in) {
+  constexpr int L = kBlock<Real>;
+  int t = 0;
+  for (; t + kChunk * L <= a.len; t += kChunk * L) relax_blocks<kChunk, kTable>(A, best, a_prev, step, t, a.len, a, e_in);
+  relax_rest<kTable>(A, best, a_prev, step, t, a, e_in, (a.len - t + L - 1) / L);  // the last one partial
+}
+
 template <class Real>
 LIESHAPE_INLINE void step_relax_body(Real* A, Real* best, const Real* a_prev, Real step,
                                      const StepEnergyArgs<Real>& a, const Real* e_in) {
-  constexpr int L = kBlock<Real>;
-  int t = 0;
-  if (a.gram) {
-    for (; t + 4 * L <= a.len; t += 4 * L) relax_blocks<4, true>(A, best, a_prev, step, t, a.len, a, e_in);
-  } else {
-    for (; t + 4 * L <= a.len; t += 4 * L) relax_blocks<4, false>(A, best, a_prev, step, t, a.len, a, e_in);
-  }
-  const int rest = (a.len - t + L - 1) / L;  // 0..4 blocks, the last one partial
-  if (a.gram) {
-    if (rest == 4) relax_blocks<4, true>(A, best, a_prev, step, t, a.len, a, e_in);
-    else if (rest == 3) relax_blocks<3, true>(A, best, a_prev, step, t, a.len, a, e_in);
-    else if (rest == 2) relax_blocks<2, true>(A, best, a_prev, step, t, a.len, a, e_in);
-    else if (rest == 1) relax_blocks<1, true>(A, best, a_prev, step, t, a.len, a, e_in);
-  } else {
-    if (rest == 4) relax_blocks<4, false>(A, best, a_prev, step, t, a.len, a, e_in);
-    else if (rest == 3) relax_blocks<3, false>(A, best, a_prev, step, t, a.len, a, e_in);
-    else if (rest == 2) relax_blocks<2, false>(A, best, a_prev, step, t, a.len, a, e_in);
-    else if (rest == 1) relax_blocks<1, false>(A, best, a_prev, step, t, a.len, a, e_in);
-  }
+  if (a.gram) relax_row<true>(A, best, a_prev, step, a, e_in);
+  else relax_row<false>(A, best, a_prev, step, a, e_in);
 }
 
 LIESHAPE_MULTIVERSION
