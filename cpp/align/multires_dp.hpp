@@ -35,8 +35,9 @@
 ///    the common failure, a fine path pressed against the band edge.
 ///  - Measured (bench/multires_accuracy.cpp, docs/benchmarks.md): on the 595 pairs of the 35
 ///    shared whole CMU clips, default preset (squared energy), the relative difference of the
-///    aligned distance to the exact DP's has median 3.9e-10, 90th percentile 3.0e-3, maximum
-///    1.03e-2 (1 pair above 1e-2; without full_below: 2.2e-5 / 3.4e-3 / 1.38e-2, 3 pairs); the DP
+///    aligned distance to the exact DP's has median 0 (more than half the pairs are bit-identical
+///    to it; 3.9e-10 against an older build's exact DP), 90th percentile 3.0e-3, maximum 1.03e-2
+///    (1 pair above 1e-2; without full_below: 2.2e-5 / 3.4e-3 / 1.38e-2, 3 pairs); the DP
 ///    objective's excess has the same size. The single-precision search changes 494 of the 595 distances by less than 1e-5
 ///    (relative); on the other 101 the difference to the exact DP has median 1.6e-3 (double
 ///    search 1.3e-3), the same maximum 1.4e-2, 38 pairs closer and 38 further. Those are near
