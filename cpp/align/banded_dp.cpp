@@ -13,10 +13,6 @@
 
 #include "core/error.hpp"
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__EMSCRIPTEN__)
-#include <immintrin.h>
-#endif
-
 namespace lieshape::align {
 
 namespace {
@@ -31,9 +27,9 @@ namespace {
 #define LIESHAPE_MULTIVERSION
 #endif
 
-// The energy kernel runs whole 256-bit vectors past the end of a row (the lanes are independent;
-// the extra values are never read), so the buffers it reads and writes -- the Gram ring, the
-// p2 differences and the energies -- end in this many spare elements.
+// The kernels compute whole 64-byte blocks past the end of a row (the lanes are independent; the
+// extra values are never stored into A), so the buffers they read -- the Gram ring, the p2
+// differences and the energies -- end in this many spare elements (one block of floats).
 constexpr int kPad = 16;
 
 #if defined(__GNUC__)
@@ -46,7 +42,9 @@ template <class Real>
 struct StepEnergyArgs {
   int len;                      // nodes j = jlo .. jlo + len - 1
   int cells;                    // crossed cells
-  const Real* const* gram;      // per cell: Gram row pointer at column jlo - dj + db, or null:
+  // The cells' Gram rows: a table of pointers per cell (at column jlo - dj + db, wide rows), or,
+  // when `gram` is null, row_gram[cell_row[c]] + cell_col[c] + jlo.
+  const Real* const* gram;
   const Real* const* row_gram;  // Gram row i - d (indexed by the absolute column) at index d
   const int* cell_row;          // per cell: d of its Gram row
   const int* cell_col;          // per cell: db - dj, its column relative to the node's
