@@ -81,6 +81,12 @@ TEST_P(GeodesicSampling, EvaluatorWithCachedLogsGivesTheSameValues) {
     EXPECT_EQ(max_element_gap(a, b), 0.0) << t;
     EXPECT_EQ(max_element_gap(a, e), 0.0) << t;
   }
+  // evaluate() against the group's own geodesic (2.19), computed with ProductElement products.
+  for (const double t : {0.013, 0.2, 0.51, 0.99}) {
+    const int k = static_cast<int>(t * c.segments());
+    const double u = t * c.segments() - k;
+    EXPECT_LT(max_element_gap(evaluate(c, t), lie::geodesic(c.point(k), c.point(k + 1), u)), 1e-14) << t;
+  }
   // The velocities (3.4) are the logarithms over the segment lengths.
   const RowMatrix eta = right_log_derivative(c);
   for (int k = 0; k < c.segments(); ++k)
