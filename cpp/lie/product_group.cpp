@@ -96,14 +96,12 @@ void ProductElement::validate(const std::string& what, double tolerance) const {
   if (!p.empty()) throw InvalidArgument(what + ", " + p);
 }
 
-Eigen::VectorXd geodesic_direction(const ProductElement& a, const ProductElement& b) { return (b * a.inverse()).log(); }
-
 ProductElement geodesic_at(const ProductElement& a, const Eigen::VectorXd& xi, double t) {
   return ProductElement::exp(a.group(), t * xi) * a;
 }
 
 ProductElement geodesic(const ProductElement& a, const ProductElement& b, double t) {
-  return geodesic_at(a, geodesic_direction(a, b), t);
+  return geodesic_at(a, (b * a.inverse()).log(), t);
 }
 
 }  // namespace lieshape::lie

@@ -73,8 +73,7 @@ class ProductElement {
 
 /// Geodesic interpolation zeta(t) = exp(t log(b a^{-1})) a, (2.19).
 ProductElement geodesic(const ProductElement& a, const ProductElement& b, double t);
-/// Its two halves, for many t on one geodesic: xi = log(b a^{-1}), then exp(t xi) a.
-Eigen::VectorXd geodesic_direction(const ProductElement& a, const ProductElement& b);
+/// The same from xi = log(b a^{-1}), for many t on one geodesic: exp(t xi) a.
 ProductElement geodesic_at(const ProductElement& a, const Eigen::VectorXd& xi, double t);
 
 }  // namespace lieshape::lie
