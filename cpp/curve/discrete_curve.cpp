@@ -9,15 +9,6 @@ namespace lieshape::curve {
 
 namespace {
 constexpr double kGridEndTolerance = 1e-12;
-
-// Index k of the segment [s_k, s_{k+1}) holding t (the last segment also holds t = 1).
-int segment_of(const VectorXd& grid, double t) {
-  const double* begin = grid.data();
-  const double* end = begin + grid.size();
-  const auto it = std::upper_bound(begin, end, t);
-  const int k = static_cast<int>(it - begin) - 1;
-  return std::clamp(k, 0, static_cast<int>(grid.size()) - 2);
-}
 }  // namespace
 
 void validate_grid(const VectorXd& grid, const std::string& what) {
@@ -93,12 +84,20 @@ DiscreteCurve right_translate_to_identity(const DiscreteCurve& c) {
 
 ProductElement evaluate(const DiscreteCurve& c, double t) { return CurveEvaluator(c)(t); }
 
-ProductElement CurveEvaluator::operator()(double t) {
+CurvePosition locate(const DiscreteCurve& c, double t) {
   if (!(t >= 0.0 && t <= 1.0))
     throw InvalidArgument("curve evaluated at t = " + format_number(t) + ", outside [0, 1]");
-  const VectorXd& s = c_.grid();
-  const int k = segment_of(s, t);
-  const double u = (t - s[k]) / (s[k + 1] - s[k]);
+  const VectorXd& s = c.grid();
+  const int k = std::clamp(static_cast<int>(std::upper_bound(s.data(), s.data() + s.size(), t) - s.data()) - 1, 0,
+                           c.segments() - 1);
+  return {k, (t - s[k]) / (s[k + 1] - s[k])};
+}
+
+ProductElement CurveEvaluator::operator()(double t) { return at(locate(c_, t)); }
+
+ProductElement CurveEvaluator::at(const CurvePosition& p) {
+  const int k = p.segment;
+  const double u = p.u;
   if (u == 0.0) return c_.point(k);
   if (u == 1.0) return c_.point(k + 1);
   if (logs_) return lie::geodesic_at(c_.point(k), logs_->row(k).transpose(), u);  // (3.3)

@@ -66,6 +66,14 @@ DiscreteCurve right_translate_to_identity(const DiscreteCurve& c);
 /// The piecewise-geodesic curve (3.1) at t in [0, 1]. Throws InvalidArgument outside [0, 1].
 ProductElement evaluate(const DiscreteCurve& c, double t);
 
+/// Where t in [0, 1] lies on c: the segment [s_k, s_{k+1}) holding it (the last one also holds
+/// t = 1) and u = (t - s_k) / (s_{k+1} - s_k). Throws InvalidArgument outside [0, 1].
+struct CurvePosition {
+  int segment;
+  double u;
+};
+CurvePosition locate(const DiscreteCurve& c, double t);
+
 /// evaluate() at many t, caching the segment logarithm of the last segment used: the same values,
 /// one logarithm per segment visited instead of one per call (for increasing t, as in resampling
 /// and reparameterisation), none with `logs` (segment_logs(c), held by pointer). Holds a
@@ -74,6 +82,8 @@ class CurveEvaluator {
  public:
   explicit CurveEvaluator(const DiscreteCurve& c, const RowMatrix* logs = nullptr) : c_(c), logs_(logs) {}
   ProductElement operator()(double t);
+  /// The same at a position locate() found.
+  ProductElement at(const CurvePosition& p);
 
  private:
   const DiscreteCurve& c_;
