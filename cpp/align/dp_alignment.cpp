@@ -13,8 +13,7 @@ PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptio
   effective_samples({c.size(), seconds, "a curve"}, ResolutionPolicy{});  // refuses oversized curves first
   curve::DiscreteCurve translated = curve::right_translate_to_identity(c);
   RowMatrix logs = curve::segment_logs(translated);
-  srvt::Srvt q = srvt::srvt_from_velocities(translated.group(), translated.grid(),
-                                            curve::velocities_from_logs(logs, translated.grid()), options);
+  srvt::Srvt q = srvt::srvt_from_logs(translated.group(), translated.grid(), logs, options);
   return {std::move(translated), std::move(q), seconds, std::move(logs)};
 }
 
@@ -28,7 +27,7 @@ const PreparedCurve& at_samples(const PreparedCurve& c, int samples, const srvt:
   // translated resampled curve; its first sample stays the identity.
   const VectorXd grid = curve::uniform_grid(samples);
   curve::SampledCurve r = curve::sample_with_logs(c.translated, c.logs, grid, grid);
-  srvt::Srvt q = srvt::srvt_from_velocities(r.curve.group(), grid, curve::velocities_from_logs(r.logs, grid), options);
+  srvt::Srvt q = srvt::srvt_from_logs(r.curve.group(), grid, r.logs, options);
   storage.emplace(PreparedCurve{std::move(r.curve), std::move(q), c.seconds, std::move(r.logs)});
   return *storage;
 }
@@ -57,8 +56,7 @@ Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const
   // c2 o phi on c1's grid (3.7); right translation leaves its segment logarithms unchanged.
   curve::SampledCurve warped = curve::sample_with_logs(e2, c2.logs, phi, e1.grid());
   curve::DiscreteCurve aligned = curve::right_translate_to_identity(warped.curve);
-  const srvt::Srvt q2_aligned = srvt::srvt_from_velocities(
-      aligned.group(), aligned.grid(), curve::velocities_from_logs(std::move(warped.logs), aligned.grid()), options.srvt);
+  const srvt::Srvt q2_aligned = srvt::srvt_from_logs(aligned.group(), aligned.grid(), std::move(warped.logs), options.srvt);
 
   return Alignment{srvt::l2_distance(c1.q, q2_aligned),
                    srvt::l2_distance(c1.q, c2.q),

@@ -54,6 +54,10 @@ Srvt srvt_from_velocities(const ProductGroup& group, const VectorXd& grid, const
   return out;
 }
 
+Srvt srvt_from_logs(const ProductGroup& group, const VectorXd& grid, RowMatrix logs, const SrvtOptions& options) {
+  return srvt_from_velocities(group, grid, curve::velocities_from_logs(std::move(logs), grid), options);
+}
+
 Srvt srvt(const DiscreteCurve& c, const SrvtOptions& options) {
   return srvt_from_velocities(c.group(), c.grid(), curve::right_log_derivative(c), options);
 }

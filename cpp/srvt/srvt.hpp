@@ -50,6 +50,8 @@ struct Srvt {
 /// SRVT of the right logarithmic derivatives `eta` (rows in vee coordinates) on `grid`.
 Srvt srvt_from_velocities(const ProductGroup& group, const VectorXd& grid, const RowMatrix& eta,
                           const SrvtOptions& options = {});
+/// SRVT from segment logarithms xi_k (curve::segment_logs): eta_k = xi_k / (s_{k+1} - s_k) (3.4).
+Srvt srvt_from_logs(const ProductGroup& group, const VectorXd& grid, RowMatrix logs, const SrvtOptions& options = {});
 /// SRVT of a discrete curve: eta by (3.4), then (3.8).
 Srvt srvt(const DiscreteCurve& c, const SrvtOptions& options = {});
 
