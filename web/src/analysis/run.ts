@@ -96,7 +96,6 @@ export async function runAnalysis(
   const dpUnit = 1;
   const sigUnit = withSig ? (method.sigLevel >= 3 ? 12 : 1) : 0;
   let sigTotal = sigMirror ? 2 * n : n;
-  let totalUnits = pairs * dpUnit + sigTotal * sigUnit;
   let dpDone = 0;
   let dpFraction = 0;
   let sigDone = 0;
@@ -111,7 +110,7 @@ export async function runAnalysis(
   };
   const emit = () => {
     const done = dpFraction * pairs * dpUnit + sigDone * sigUnit;
-    const f = done / totalUnits;
+    const f = done / (pairs * dpUnit + sigTotal * sigUnit);
     const elapsed = performance.now() - t0;
     const eta = f > 0.02 ? (elapsed * (1 - f)) / f : null;
     onProgress({
@@ -171,7 +170,6 @@ export async function runAnalysis(
         notes.push(`Log-signatures computed without mirror invariance (the preset's setting): ${why}`);
         resolved = { ...resolved, sigMirror: 'off' };
         sigTotal = n;
-        totalUnits = pairs * dpUnit + sigTotal * sigUnit;
       }
     }
     // Curves 0..n-1, then the mirrored clips' n..2n-1.
