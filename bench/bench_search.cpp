@@ -27,17 +27,22 @@ bool have_data() { return std::filesystem::exists(std::string(LIESHAPE_SHARED_DI
 void BM_Search130In5000(benchmark::State& state) {
   if (!have_data()) return state.SkipWithError("../shared/data/cmu not found");
   const study::StudyOptions o = study::preset("default", study::Method::Dp);
-  const curve::DiscreteCurve query = study::search_query_curve(source("16", "16_05", {90, 220}), o);
+  const study::SearchQuery query = study::search_query(source("16", "16_05", {90, 220}), o);
   study::StudyOptions raw = o;
   raw.unit_length = false;
-  const curve::DiscreteCurve rec = study::build_curves({source("14", "14_02", {0, 5000})}, raw).front();
-  const align::SubsequenceOptions so = study::search_options(o, 1);
+  raw.heading = mocap::Heading::Keep;  // as the search builds its curves (motion_search.cpp)
+  std::vector<double> seconds;
+  const curve::DiscreteCurve rec = study::build_curves({source("14", "14_02", {0, 5000})}, raw, &seconds).front();
+  align::SubsequenceOptions so = study::search_options(o, 1);
+  // range(0): the resolution policy's samples per second (the preset's first, then 120: every frame).
+  if (state.range(0) > 0) so.alignment.resolution.samples_per_second = static_cast<double>(state.range(0));
   align::SubsequenceMatch m;
-  for (auto _ : state) m = align::search_subsequence(query, rec, so).front();
-  state.SetLabel("default preset: 131-sample query, 5000-sample recording; best [" + std::to_string(m.start) + ", " +
+  for (auto _ : state) m = align::search_at_resolution(query.curve, query.seconds, rec, seconds.front(), so).front();
+  state.SetLabel("default preset at " + std::to_string(static_cast<int>(so.alignment.resolution.samples_per_second)) +
+                 " samples/s: 130-frame query, 5000-frame recording; best [" + std::to_string(m.start) + ", " +
                  std::to_string(m.end) + ") d = " + std::to_string(m.distance));
 }
-BENCHMARK(BM_Search130In5000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Search130In5000)->Arg(0)->Arg(120)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_PeerPair130(benchmark::State& state) {
   if (!have_data()) return state.SkipWithError("../shared/data/cmu not found");

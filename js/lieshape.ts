@@ -277,7 +277,10 @@ export class Lieshape {
 
   // ---- alignment --------------------------------------------------------------------------
 
-  /** Aligns curve b to curve a by SRVT + dynamic programming (thesis Algorithm 1). */
+  /**
+   * Aligns curve b to curve a by SRVT + dynamic programming (thesis Algorithm 1), at the
+   * resolution policy's common sample count (the curves' `seconds` count, as in a distance matrix).
+   */
   align(a: Curve, b: Curve, options?: AlignOptions): Alignment {
     const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
     return checked(this.raw, this.raw.alignDp(a, b, o));

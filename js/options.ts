@@ -57,7 +57,8 @@ export interface AlignOptions extends SrvtOptions {
   exact?: boolean;
   /**
    * Resolution policy: samples per second of a curve whose duration (`seconds`) is known
-   * (default 120, CMU's frame rate). Both curves are compared at the finer of their counts.
+   * (default 120, CMU's frame rate; the `default` preset's is 30: `preset('default').dp.align`).
+   * Both curves are compared at the finer of their counts.
    */
   samplesPerSecond?: number;
   /** Resolution policy: cap of a pair's common sample count (default 20000). */

@@ -4,7 +4,11 @@
  *
  * The distance of a found window is the pairwise distance {@link Lieshape.align} gives for the
  * query and the window cut out as its own curve (grid rescaled to [0, 1]; with `unitLength` both
- * rescaled to unit SRVT length first, as the `default` motion preset does). Reached through
+ * rescaled to unit SRVT length first, as the `default` motion preset does). Curves with a
+ * duration (`seconds`) are searched at the resolution policy's `samplesPerSecond` when that is
+ * below their own rate (never above it), and the window (its share of the recording's duration)
+ * and the query are compared under the policy; `start` / `end` are always samples of the
+ * recording as given (cpp/align/search_resolution.hpp). Reached through
  * {@link Lieshape.searchSubsequence}.
  * @module
  */

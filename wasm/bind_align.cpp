@@ -18,7 +18,8 @@ namespace {
 val align_dp(val a, val b, val options) {
   const curve::DiscreteCurve c1 = curve_from_js(a, "curve a");
   const curve::DiscreteCurve c2 = curve_from_js(b, "curve b");
-  const align::Alignment r = align::align_dp(c1, c2, alignment_options_from_js(options));
+  const align::Alignment r =
+      align::align_dp(c1, c2, alignment_options_from_js(options), curve_seconds(a, "curve a"), curve_seconds(b, "curve b"));
   std::vector<int> path;
   path.reserve(r.path.size() * 2);
   for (const auto& node : r.path) {

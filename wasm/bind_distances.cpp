@@ -67,12 +67,7 @@ class CurveSet {
 /// resolution policy (align/resolution_policy.hpp).
 val curve_set_add(CurveSet& set, val c) {
   const std::string what = "curve " + std::to_string(set.curves.size());
-  double seconds = 0.0;
-  if (!c.isUndefined() && !c.isNull() && c.hasOwnProperty("seconds") && !c["seconds"].isUndefined()) {
-    if (!c["seconds"].isNumber()) throw InvalidArgument(what + ": 'seconds' must be a number");
-    seconds = c["seconds"].as<double>();
-    if (!(std::isfinite(seconds) && seconds >= 0.0)) throw InvalidArgument(what + ": 'seconds' must be finite and >= 0");
-  }
+  const double seconds = curve_seconds(c, what);
   set.curves.push_back(curve_from_js(c, what));
   set.seconds.push_back(seconds);
   return val(static_cast<int>(set.curves.size()) - 1);

@@ -2,7 +2,7 @@
 // recording. js/search.ts is the public API.
 #include <emscripten/bind.h>
 
-#include "align/subsequence_search.hpp"
+#include "align/search_resolution.hpp"
 #include "binding_options.hpp"
 #include "binding_support.hpp"
 
@@ -10,13 +10,16 @@ namespace lieshape::wasm {
 namespace {
 
 /// options: the alignment options (binding_options.hpp) plus {unitLength: boolean, top: int}.
+/// The curves' optional `seconds` go to the resolution policy (align/search_resolution.hpp).
 /// -> [{start, end, distance, score, grid, phi}], best first.
 val search_subsequence(val query, val recording, val options) {
   align::SubsequenceOptions o;
   o.alignment = alignment_options_from_js(options);
   o.unit_length = bool_option(options, "unitLength", false);
   o.top = int_option(options, "top", 1);
-  const auto found = align::search_subsequence(curve_from_js(query, "query"), curve_from_js(recording, "recording"), o);
+  const auto found = align::search_at_resolution(curve_from_js(query, "query"), curve_seconds(query, "query"),
+                                                 curve_from_js(recording, "recording"),
+                                                 curve_seconds(recording, "recording"), o);
   val out = val::array();
   for (size_t k = 0; k < found.size(); ++k) {
     const auto& m = found[k];

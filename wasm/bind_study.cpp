@@ -37,6 +37,10 @@ val method_info(const study::StudyOptions& o) {
   a.set("energy", std::string(o.dp.dp.energy == align::DpEnergy::SquaredL2 ? "squared" : "sum-of-norms"));
   a.set("lambda", o.dp.dp.lambda);
   a.set("thesisQuirks", o.dp.dp.thesis_quirks);
+  a.set("exact", o.dp.exact);
+  a.set("samplesPerSecond", o.dp.resolution.samples_per_second);
+  a.set("maxSamples", o.dp.resolution.max_samples);
+  a.set("maxTableMiB", o.dp.dp.max_table_bytes / (1024.0 * 1024.0));
   a.set("normalization", std::string(o.dp.srvt.normalization == srvt::SrvtNormalization::Product ? "product" : "per-factor"));
   a.set("rotationWeight", o.dp.srvt.metric.rotation_weight);
   a.set("zeroTolerance", o.dp.srvt.zero_tolerance);

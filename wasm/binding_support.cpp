@@ -152,6 +152,14 @@ std::string string_option(const val& options, const char* name, const std::strin
   return v.as<std::string>();
 }
 
+double curve_seconds(const val& c, const std::string& what) {
+  if (c.isUndefined() || c.isNull() || !c.hasOwnProperty("seconds") || c["seconds"].isUndefined()) return 0.0;
+  if (!c["seconds"].isNumber()) throw InvalidArgument(what + ": 'seconds' must be a number");
+  const double seconds = c["seconds"].as<double>();
+  if (!(std::isfinite(seconds) && seconds >= 0.0)) throw InvalidArgument(what + ": 'seconds' must be finite and >= 0");
+  return seconds;
+}
+
 curve::DiscreteCurve curve_from_js(const val& c, const std::string& what) {
   if (c.isUndefined() || c.isNull() || c.typeOf().as<std::string>() != "object")
     throw InvalidArgument(what + " must be a curve object {group, factors, grid, rotations[, translations]}");

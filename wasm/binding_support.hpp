@@ -95,6 +95,9 @@ std::string string_option(const val& options, const char* name, const std::strin
 
 /// The JS curve object (file comment) -> a validated DiscreteCurve. `what` names it in errors.
 curve::DiscreteCurve curve_from_js(const val& curve, const std::string& what);
+/// A curve object's optional `seconds` (its duration for the resolution policy,
+/// align/resolution_policy.hpp); 0 when absent. Throws InvalidArgument naming `what` otherwise.
+double curve_seconds(const val& curve, const std::string& what);
 /// DiscreteCurve -> the JS curve object.
 val curve_to_js(const curve::DiscreteCurve& c);
 

@@ -69,13 +69,13 @@ Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const
                    std::move(aligned)};
 }
 
-Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c2,
-                   const AlignmentOptions& options) {
+Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c2, const AlignmentOptions& options,
+                   double seconds1, double seconds2) {
   if (c1.group() != c2.group())
     throw DimensionMismatch("cannot align a curve in " + c1.group().name() + " with one in " +
                             c2.group().name());
   options.resolution.validate();
-  return align_prepared(prepare_curve(c1, options.srvt), prepare_curve(c2, options.srvt), options);
+  return align_prepared(prepare_curve(c1, options.srvt, seconds1), prepare_curve(c2, options.srvt, seconds2), options);
 }
 
 }  // namespace lieshape::align

@@ -63,7 +63,8 @@ PreparedCurve prepare_curve(const curve::DiscreteCurve& c, const srvt::SrvtOptio
 Alignment align_prepared(const PreparedCurve& c1, const PreparedCurve& c2, const AlignmentOptions& options);
 
 /// Aligns c2 to c1. Curves must be in the same group; sample counts may differ in any ratio.
+/// `seconds1`, `seconds2`: the curves' durations for the resolution policy (0 = unknown).
 Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c2,
-                   const AlignmentOptions& options = {});
+                   const AlignmentOptions& options = {}, double seconds1 = 0.0, double seconds2 = 0.0);
 
 }  // namespace lieshape::align

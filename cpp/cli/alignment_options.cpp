@@ -20,8 +20,8 @@ void AlignmentFlags::add_to(CLI::App& cmd) {
   cmd.add_flag("--thesis-quirks", thesis_quirks, "emulate the two DP quirks of the thesis's code");
   cmd.add_flag("--exact", exact, "exact DP over all nodes instead of the multi-resolution DP (O(N^2) time and memory)");
   cmd.add_option("--samples-per-second", samples_per_second,
-                 "resolution policy: samples per second of curves with a known duration (motion clips)")
-      ->capture_default_str();
+                 "resolution policy: samples per second of curves with a known duration (motion clips); default: the "
+                 "preset's (default 30, thesis 120)");
   cmd.add_option("--max-samples", max_samples, "resolution policy: cap of the common sample count of a pair")
       ->capture_default_str();
   cmd.add_option("--max-table-mib", max_table_mib,

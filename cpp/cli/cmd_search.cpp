@@ -1,6 +1,7 @@
-// `lieshape search --manifest M.tsv --query ROW --out R.tsv [--top K] [--preset default|thesis]`:
-// searches the clip of manifest row ROW (zero-based data row, its frame range) in the WHOLE file
-// of every other row (study/motion_search.hpp). R.tsv: header `amc start end distance`, one row
+// `lieshape search --manifest M.tsv --query ROW --out R.tsv [--top K] [--preset default|thesis]
+// [--samples-per-second R]`: searches the clip of manifest row ROW (zero-based data row, its frame
+// range) in the WHOLE file of every other row (study/motion_search.hpp), at the preset's
+// resolution or R (align/search_resolution.hpp). R.tsv: header `amc start end distance`, one row
 // per other clip in manifest order (K rows with --top K, best first), frames zero-based and
 // end-exclusive in the whole file; distance = the preset's pairwise DP distance between the
 // query and the window cut out as its own clip. A clip that cannot be searched is reported on
@@ -25,6 +26,7 @@ using namespace lieshape;
 struct SearchArgs {
   std::string manifest, preset = "default", out = "-";
   int query = 0, top = 1, threads = 0;
+  double samples_per_second = 0.0;  // 0: the preset's
   bool quiet = false;
 };
 
@@ -43,13 +45,20 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       ->required();
   cmd->add_option("--top", args->top, "the K best non-overlapping windows per clip")->capture_default_str();
   cmd->add_option("--preset", args->preset, "motion-study preset: default or thesis")->capture_default_str();
+  cmd->add_option("--samples-per-second", args->samples_per_second,
+                  "resolution policy: samples per second of motion the clips are searched and compared at (default: the "
+                  "preset's)");
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--out", args->out, "output TSV ('-' = stdout)")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
     if (args->top < 1) throw InvalidArgument("--top must be >= 1, got " + std::to_string(args->top));
     if (args->threads < 0) throw InvalidArgument("--threads must be >= 0, got " + std::to_string(args->threads));
-    const study::StudyOptions options = study::preset(args->preset, study::Method::Dp);
+    study::StudyOptions options = study::preset(args->preset, study::Method::Dp);
+    if (cmd->get_option("--samples-per-second")->count() > 0) {
+      options.dp.resolution.samples_per_second = args->samples_per_second;
+      options.dp.resolution.validate();
+    }
     const std::vector<mocap::ManifestEntry> entries =
         mocap::parse_manifest(cli::read_file(args->manifest), args->manifest);
     const int rows = static_cast<int>(entries.size());
@@ -58,7 +67,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                             std::to_string(rows) + " data rows (0 to " + std::to_string(rows - 1) + ")");
     if (rows < 2) throw InvalidArgument(args->manifest + ": search needs at least one row besides the query");
     const std::vector<study::MotionSource> sources = cli::manifest_sources(args->manifest, entries);
-    const curve::DiscreteCurve query = study::search_query_curve(sources[static_cast<size_t>(args->query)], options);
+    const study::SearchQuery query = study::search_query(sources[static_cast<size_t>(args->query)], options);
 
     std::vector<size_t> others;
     for (size_t r = 0; r < sources.size(); ++r)

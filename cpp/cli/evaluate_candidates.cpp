@@ -27,14 +27,15 @@ std::vector<std::string> without(std::vector<std::string> v, const std::string& 
 }  // namespace
 
 // The base every candidate edits: the `default` preset of version 1 (no heading removal,
-// sum-of-norms DP energy, no mirror, no time augmentation), so that candidate names keep their
-// meaning when the preset changes.
+// sum-of-norms DP energy, no mirror, no time augmentation, 120 samples per second), so that
+// candidate names keep their meaning when the preset changes.
 static StudyOptions base(Method method) {
   StudyOptions o = study::preset("default", method);
   o.heading = mocap::Heading::Keep;
   o.dp.dp.energy = align::DpEnergy::SumOfNorms;
   o.mirror = false;
   o.logsig.time_augmented = false;
+  o.dp.resolution.samples_per_second = 120.0;
   return o;
 }
 
@@ -87,6 +88,16 @@ std::vector<Candidate> evaluate_candidates() {
     o.heading = mocap::Heading::RemoveInitial;
     o.dp.dp.energy = align::DpEnergy::SquaredL2;
   });
+  // The resolution policy's rate (align/resolution_policy.hpp) under the shipped DP default: a
+  // clip of n frames at 120 Hz is compared at about n / 2 or n / 4 samples.
+  for (const int hz : {60, 30})
+    dp("default+heading+squared+" + std::to_string(hz) + "hz",
+       "default+heading+squared, resolution policy at " + std::to_string(hz) + " samples per second",
+       [hz](StudyOptions& o) {
+         o.heading = mocap::Heading::RemoveInitial;
+         o.dp.dp.energy = align::DpEnergy::SquaredL2;
+         o.dp.resolution.samples_per_second = hz;
+       });
   dp("default+heading+all-joints", "default+heading with every rotating joint (fingers, toes, ...)",
      [](StudyOptions& o) {
        o.heading = mocap::Heading::RemoveInitial;

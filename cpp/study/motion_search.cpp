@@ -27,19 +27,22 @@ align::SubsequenceOptions search_options(const StudyOptions& options, int top) {
   return o;
 }
 
-curve::DiscreteCurve search_query_curve(const MotionSource& query, const StudyOptions& options) {
-  return build_curves({query}, search_curve_options(options)).front();
+SearchQuery search_query(const MotionSource& query, const StudyOptions& options) {
+  std::vector<double> seconds;
+  curve::DiscreteCurve c = build_curves({query}, search_curve_options(options), &seconds).front();
+  return {std::move(c), seconds.front()};
 }
 
-RecordingMatches search_recording(const curve::DiscreteCurve& query, const MotionSource& recording,
-                                  const StudyOptions& options, int top) {
+RecordingMatches search_recording(const SearchQuery& query, const MotionSource& recording, const StudyOptions& options,
+                                  int top) {
   const align::SubsequenceOptions so = search_options(options, top);
   RecordingMatches out;
   try {
     MotionSource whole = recording;
     whole.range = {};  // the whole file
-    const curve::DiscreteCurve c = build_curves({whole}, search_curve_options(options)).front();
-    out.windows = align::search_subsequence(query, c, so);
+    std::vector<double> seconds;
+    const curve::DiscreteCurve c = build_curves({whole}, search_curve_options(options), &seconds).front();
+    out.windows = align::search_at_resolution(query.curve, query.seconds, c, seconds.front(), so);
   } catch (const Error& e) {
     out.error = recording.amc_file + ": " + e.what();
   }

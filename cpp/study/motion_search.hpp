@@ -2,13 +2,14 @@
 /// \file motion_search.hpp
 /// Searching one motion clip inside whole recordings (align/subsequence_search.hpp) with the
 /// curves and comparison of a motion-study preset: the query is its clip's frame range, each
-/// recording its whole file; the distance of a found window is the preset's pairwise DP distance
-/// between the query and the window cut out as its own clip (what `lieshape distances` reports
-/// for a manifest row with that range).
+/// recording its whole file, both at the preset's resolution (align/search_resolution.hpp); the
+/// distance of a found window is the preset's pairwise DP distance between the query and the
+/// window cut out as its own clip (what `lieshape distances` reports for a manifest row with that
+/// range).
 #include <string>
 #include <vector>
 
-#include "align/subsequence_search.hpp"
+#include "align/search_resolution.hpp"
 #include "study/motion_study.hpp"
 
 namespace lieshape::study {
@@ -24,13 +25,19 @@ struct RecordingMatches {
 };
 
 /// The query's curve without the unit-length rescaling (the search applies it to the query and
-/// each window alike). Throws for a clip that cannot be built.
-curve::DiscreteCurve search_query_curve(const MotionSource& query, const StudyOptions& options);
+/// each window alike), and its duration for the resolution policy.
+struct SearchQuery {
+  curve::DiscreteCurve curve;
+  double seconds = 0.0;
+};
 
-/// Searches the query curve (from search_query_curve) in the whole file of `recording` (its
-/// range is ignored). Never throws for the recording's own problems: they go to `error`, naming
-/// its AMC file.
-RecordingMatches search_recording(const curve::DiscreteCurve& query, const MotionSource& recording,
-                                  const StudyOptions& options, int top);
+/// Builds the query of a clip. Throws for a clip that cannot be built.
+SearchQuery search_query(const MotionSource& query, const StudyOptions& options);
+
+/// Searches the query (from search_query) in the whole file of `recording` (its range is
+/// ignored). Never throws for the recording's own problems: they go to `error`, naming its AMC
+/// file.
+RecordingMatches search_recording(const SearchQuery& query, const MotionSource& recording, const StudyOptions& options,
+                                  int top);
 
 }  // namespace lieshape::study

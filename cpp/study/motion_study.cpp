@@ -36,9 +36,9 @@ CurveKind parse_curve_kind(const std::string& name) {
 std::vector<std::string> preset_names() { return {"default", "thesis"}; }
 
 int preset_version(const std::string& name) {
-  // 2: heading removed, squared-L2 DP energy; 3: mirror-invariant, time-augmented log-signature
-  // (docs/evaluation.md)
-  if (name == "default") return 3;
+  // 2: heading removed, squared-L2 DP energy; 3: mirror-invariant, time-augmented log-signature;
+  // 4: the DP at 30 samples per second (docs/evaluation.md)
+  if (name == "default") return 4;
   if (name == "thesis") return 1;
   throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
 }
@@ -70,6 +70,9 @@ StudyOptions preset(const std::string& name, Method method) {
     // DP a pair (the mirror candidates cost two; `--mirror` turns them on).
     o.heading = mocap::Heading::RemoveInitial;
     o.dp.dp = {10, method == Method::Dp ? align::DpEnergy::SquaredL2 : align::DpEnergy::SumOfNorms, 0.0, false};
+    // Version 4: the same protocol over the resolution policy's rate (120, 60 or 30 samples per
+    // second; mean criterion 0.899, 0.894, 0.907) chose 30, at a quarter of the DP's work.
+    o.dp.resolution.samples_per_second = 30.0;
     o.logsig = {3, signature::LogSignatureInput::Increments, lie::AlgebraMetric::euclidean()};
     if (method == Method::LogSignature) {
       o.mirror = true;

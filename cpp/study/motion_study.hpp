@@ -9,20 +9,23 @@
 ///    Frobenius norm, in vee coordinates (zero tolerance 1e-6), sum-of-norms energy, lambda = 1e-9 and the code's two quirks;
 ///    log-signature of the velocities eta_k taken as path points (ThesisVelocityPoints); each DP
 ///    pair aligned with the clip whose name sorts first as the first curve.
-///  - "default" (version 3): our best method, chosen by the leave-one-subject-out protocol
+///  - "default" (version 4): our best method, chosen by the leave-one-subject-out protocol
 ///    (docs/evaluation.md, `lieshape evaluate`) on the thesis's windows and on whole recordings,
 ///    among the candidates that the CLI, the npm package and the demo all compute, at one DP a
 ///    pair: joint-local rotations C M C^{-1} (mocap::joint_rotation_curve) of the thesis's 21
 ///    joints (hands, fingers, thumbs and toes left out), the root's heading at the clip's first
 ///    frame removed (mocap/heading.hpp: a turned copy gives the same curve), per-joint SRVT in the
 ///    Euclidean vee norm; DP: each curve rescaled to unit SRVT length (`unit_length`), squared-L2
-///    energy (the direct discretisation of 2.18) at depth 10 without quirks or regulariser (LOSO
-///    mean PCA-cosine silhouette / ARI: whole recordings 0.905 / 0.973, windows 0.839 / 0.879;
-///    the thesis's 0.183 / 0.530 and 0.709 / 0.863); log-signature: level 3 of the increments
-///    (4.13) of the same curves without the rescaling, time augmented, mirror invariant (`mirror`:
+///    energy (the direct discretisation of 2.18) at depth 10 without quirks or regulariser, compared
+///    at 30 samples per second of motion (the resolution policy, align/resolution_policy.hpp: a
+///    whole CMU clip of n frames at 120 Hz at about n / 4 + 1 samples; LOSO mean PCA-cosine
+///    silhouette / ARI: whole recordings 0.871 / 0.973, windows 0.866 / 0.919; at 120 samples per
+///    second 0.906 / 0.973 and 0.839 / 0.879; the thesis's 0.183 / 0.530 and 0.709 / 0.863);
+///    log-signature: level 3 of the increments (4.13) of the same curves without the rescaling, time augmented, mirror invariant (`mirror`:
 ///    the nearer of a clip and its mirror; whole recordings 0.776 / 0.915, windows 0.840 / 0.902;
-///    the thesis's 0.656 / 0.733 and 0.557 / 0.658). Version 2 (2026-12-21) had the log-signature
-///    without time and mirror; version 1 no heading removal and the sum-of-norms DP energy.
+///    the thesis's 0.656 / 0.733 and 0.557 / 0.658). Version 3 (2026-12-22) compared the DP's
+///    clips at 120 samples per second; version 2 (2026-12-21) had the log-signature without time
+///    and mirror; version 1 no heading removal and the sum-of-norms DP energy.
 ///
 /// A preset is a named, versioned pipeline configuration and is defined only here: the CLI
 /// (`--preset`), the wasm module (the `preset` option of js/, bind_study.cpp) and so the npm

@@ -248,12 +248,12 @@ TEST(MpiCli, AFailingPairNamesTheRankAndThePairAndWritesNothing) {
   REQUIRE_MPI();
   LIESHAPE_SHARED_FILE(thesis, "data/cmu/thesis_motions.tsv");
   const std::string dir = temp_dir("mpi_fail");
-  // The last clip has 200 frames: its pairs need 201 x 201 DP nodes, above a 100 KiB table limit
-  // that the 131 x 131 pairs of the others stay under.
+  // The last clip has 200 frames: at every frame (120 samples per second) its pairs need
+  // 201 x 201 DP nodes, above a 100 KiB table limit that the 131 x 131 pairs of the others stay under.
   const std::string m = manifest_of(thesis, 5, dir, 200);
   const std::string out = dir + "/P.csv";
-  const std::string cmd =
-      mpirun_prefix(2) + "distances --manifest " + m + " --max-table-mib 0.1 --quiet --out " + out + " 2>&1";
+  const std::string cmd = mpirun_prefix(2) + "distances --manifest " + m +
+                          " --samples-per-second 120 --max-table-mib 0.1 --quiet --out " + out + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string log;

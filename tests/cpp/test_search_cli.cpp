@@ -1,5 +1,6 @@
 // `lieshape search` end to end: a manifest of three CMU jumps, the first row's window searched
-// in the other two whole files; the R.tsv format, --top, and errors for a bad --query.
+// in the other two whole files; the R.tsv format, --top, --samples-per-second, and errors for a bad
+// --query or rate.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -72,6 +73,18 @@ TEST(SearchCli, FindsTheJumpsInWholeFiles) {
   ASSERT_EQ(p.size(), 3u);
   EXPECT_EQ(p[1], (std::vector<std::string>{damaged, "-1", "-1", "nan"}));
   EXPECT_TRUE(std::stoi(p[2][1]) < 330 && 200 < std::stoi(p[2][2])) << p[2][1] << " " << p[2][2];  // 16_06's jump
+  // --samples-per-second: at every frame (120) the jumps are found too, and a bad rate is named.
+  const auto every = lieshape::testutil::run_cli("search --manifest " + manifest +
+                                                 " --query 0 --samples-per-second 120 --quiet --out " + out);
+  ASSERT_EQ(every.status, 0) << every.out;
+  const auto f = rows(slurp(out));
+  ASSERT_EQ(f.size(), 3u);
+  for (int clip = 0; clip < 2; ++clip)
+    EXPECT_TRUE(std::stoi(f[1 + clip][1]) < jump[clip][1] && jump[clip][0] < std::stoi(f[1 + clip][2]));
+  EXPECT_NE(f[1][3], t[1][3]) << "the rate changes the comparison";
+  const auto rate = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 0 --samples-per-second 0 --out " + out);
+  EXPECT_NE(rate.status, 0);
+  EXPECT_NE(rate.out.find("samples_per_second must be finite and > 0, got 0"), std::string::npos) << rate.out;
   const auto bad = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 3 --out " + out);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("has 3 data rows"), std::string::npos) << bad.out;

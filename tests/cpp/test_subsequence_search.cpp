@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "file_text.hpp"
+#include "align/search_resolution.hpp"
 #include "align/subsequence_search.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
@@ -167,6 +168,72 @@ TEST(SubsequenceSearch, DistanceAndPhiAreThoseOfAligningTheCutWindow) {
   }
 }
 
+// align/search_resolution.hpp: the rate of the resolution policy decides the samples searched
+// (never more than a curve's own), windows come back in the recording's own samples, and each
+// distance is the pairwise comparison of the query and the cut window with their durations.
+TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwiseDistance) {
+  std::mt19937_64 rng(21);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
+  const auto query = testutil::random_curve(rng, g, 41);
+  const auto rec = planted(rng, query, 361, 150, 81);  // the copy spans samples 150..230
+  const double fps = 120.0, qs = 40 / fps, rs = 360 / fps;
+  for (bool unit : {false, true}) {
+    align::SubsequenceOptions o = squared_options(6, unit);
+    o.top = 3;
+    o.extra_candidates = 2;
+    // At the curves' own rate the policy changes nothing: the plain search, bit for bit.
+    o.alignment.resolution.samples_per_second = fps;
+    const auto own = align::search_at_resolution(query, qs, rec, rs, o);
+    const auto plain = align::search_subsequence(query, rec, o);
+    ASSERT_EQ(own.size(), plain.size());
+    for (size_t k = 0; k < own.size(); ++k) {
+      EXPECT_EQ(own[k].start, plain[k].start);
+      EXPECT_EQ(own[k].end, plain[k].end);
+      EXPECT_EQ(own[k].distance, plain[k].distance);
+    }
+    for (double rate : {30.0, 40.0, 480.0}) {
+      o.alignment.resolution.samples_per_second = rate;
+      const auto found = align::search_at_resolution(query, qs, rec, rs, o);
+      ASSERT_EQ(found.size(), 3u) << rate;
+      // Rule 1 and 2: the windows of the plain search over the resampled curves (none for a rate
+      // above the curves' own), mapped to the recording's samples.
+      const int nq = std::min(41, static_cast<int>(std::lround(qs * rate)) + 1);
+      const int nr = std::min(361, static_cast<int>(std::lround(rs * rate)) + 1);
+      const auto coarse = align::search_subsequence(curve::resample(query, curve::uniform_grid(nq)),
+                                                    curve::resample(rec, curve::uniform_grid(nr)), o);
+      const double r = 360.0 / (nr - 1);
+      std::vector<std::pair<int, int>> mapped, got;
+      for (const auto& m : coarse)
+        mapped.push_back({static_cast<int>(std::lround(m.start * r)), static_cast<int>(std::lround((m.end - 1) * r)) + 1});
+      for (const auto& m : found) got.push_back({m.start, m.end});
+      std::sort(mapped.begin(), mapped.end());
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, mapped) << "rate " << rate;
+      for (size_t k = 0; k < found.size(); ++k) {
+        const auto& m = found[k];
+        EXPECT_GE(m.end - m.start, 2);
+        // Rule 3: the pairwise distance of the two clips under the policy.
+        auto q = query;
+        auto w = align::cut_window(rec, m.start, m.end);
+        if (unit) {
+          q = srvt::unit_length_curve(q, o.alignment.srvt);
+          w = srvt::unit_length_curve(w, o.alignment.srvt);
+        }
+        const auto al = align::align_dp(q, w, o.alignment, qs, (m.end - m.start - 1) / fps);
+        EXPECT_EQ(m.distance, al.distance) << "rate " << rate << " window " << k;
+        EXPECT_TRUE(m.phi.isApprox(al.phi, 0.0));
+        if (k > 0) EXPECT_LE(found[k - 1].distance, m.distance);
+        for (size_t l = 0; l < k; ++l) EXPECT_TRUE(m.end <= found[l].start || found[l].end <= m.start) << "overlap";
+      }
+      EXPECT_LE(std::abs(found[0].start - 150), 2 * r) << "unit " << unit << " rate " << rate;
+      EXPECT_LE(std::abs(found[0].end - 231), 2 * r) << "unit " << unit << " rate " << rate;
+    }
+  }
+  align::SubsequenceOptions o = squared_options(6, false);
+  EXPECT_THROW(align::search_at_resolution(query, -1.0, rec, rs, o), InvalidArgument);
+  EXPECT_THROW(align::search_at_resolution(query, qs, rec, std::nan(""), o), InvalidArgument);
+}
+
 TEST(SubsequenceSearch, RejectsBadInput) {
   std::mt19937_64 rng(1);
   const auto q = testutil::random_curve(rng, lie::ProductGroup{lie::GroupKind::SO3, 2}, 40);
@@ -200,7 +267,7 @@ TEST(SubsequenceSearch, ThesisJumpsLandOnTheOtherJumps) {
   const std::vector<size_t> queries{0, 5};  // one of subject 16, one of subject 13
 #endif
   for (size_t qi : queries) {
-    const auto query = study::search_query_curve(jumps[qi], options);
+    const auto query = study::search_query(jumps[qi], options);
     for (size_t r = 0; r < jumps.size(); ++r) {
       if (r == qi) continue;
       const auto res = study::search_recording(query, jumps[r], options, 1);
@@ -216,8 +283,12 @@ TEST(SubsequenceSearch, ThesisJumpsLandOnTheOtherJumps) {
       // The search keeps the root's heading (motion_search.cpp); so does this pairwise check.
       study::StudyOptions pair_options = options;
       pair_options.heading = mocap::Heading::Keep;
-      const auto curves = study::build_curves({jumps[qi], cut}, pair_options);
-      const double pairwise = align::align_dp(curves[0], curves[1], options.dp).distance;
+      std::vector<double> seconds;
+      const auto curves = study::build_curves({jumps[qi], cut}, pair_options, &seconds);
+      const double pairwise = align::align_prepared(align::prepare_curve(curves[0], options.dp.srvt, seconds[0]),
+                                                    align::prepare_curve(curves[1], options.dp.srvt, seconds[1]),
+                                                    options.dp)
+                                  .distance;
       EXPECT_NEAR(m.distance, pairwise, 1e-12 * pairwise) << jumps[r].name;
     }
   }

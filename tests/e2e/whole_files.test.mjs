@@ -8,6 +8,7 @@ import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
+import { createLieshape } from '../../dist/index.js';
 import { computeAndWait, describeTasks, longTaskLimitMs, openPage, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
 
 const CLIPS = [
@@ -40,6 +41,11 @@ test('22 whole CMU clips without a manifest, default settings: Compute gives the
   assert.equal(await page.textContent('#problems'), '');
   assert.equal(await page.inputValue('#preset'), 'default');
   assert.ok(await page.isVisible('#resolution'), 'the resolution control is visible');
+  // It starts on the preset's rate and names it (the core's preset, as the package reports it).
+  assert.equal(await page.inputValue('#resolution'), '');
+  const ls = await createLieshape();
+  const rate = ls.preset('default').dp.align.samplesPerSecond;
+  await page.waitForFunction((r) => document.querySelector('#resolution').options[0].textContent === `the preset's (${r} samples/s)`, rate);
   // Whole files: each motion's range is all of its frames.
   const frames = await page.$$eval('#motion-table tbody tr', (rows) => rows.map((r) => [...r.querySelectorAll('td')].map((td) => td.textContent.trim())));
   assert.equal(frames.length, CLIPS.length);

@@ -261,6 +261,17 @@ describe('presets through the options', () => {
       expect(ls.align(a, b, { preset: name, depth: 3 }).distance).toBe(ls.align(a, b, { ...p, depth: 3 }).distance);
     }
     expect(ls.align(a, b, { preset: 'default' }).distance).not.toBe(ls.align(a, b).distance);
+    // The resolution policy's rate is part of the preset: with durations (29 frames at 120 Hz)
+    // the listed rate is the one applied, and another rate compares the clips at another count.
+    const [ta, tb] = [{ ...curve(0.1), seconds: 29 / 120 }, { ...curve(0.7), seconds: 29 / 120 }];
+    for (const name of ['default', 'thesis'] as const) {
+      const p = ls.preset(name).dp.align;
+      const other = p.samplesPerSecond === 120 ? 60 : 120;
+      const r = ls.align(ta, tb, { preset: name });
+      expect(r).toEqual(ls.align(ta, tb, { ...p }));
+      expect(r.distance).not.toBe(ls.align(ta, tb, { preset: name, samplesPerSecond: other }).distance);
+      expect(r.solutionGrid1.length).toBe(Math.round((29 / 120) * p.samplesPerSecond) + 1);
+    }
     expect(() => ls.align(a, b, { preset: 'best' as never })).toThrow(/unknown preset 'best'/);
   });
 });

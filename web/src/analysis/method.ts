@@ -6,8 +6,8 @@ export type Preset = 'thesis' | 'default' | 'se3';
 export interface Method {
   preset: Preset;
   depth: number;
-  /** Samples per second of motion at which pairs are compared (the resolution policy). */
-  resolution: number;
+  /** Samples per second of motion at which pairs are compared (the resolution policy); null: the preset's. */
+  resolution: number | null;
   /** null: the preset's own energy. */
   energy: 'squared' | 'sum-of-norms' | null;
   /** DP mirror invariance: min(d(a, b), d(a, mirrored b)) (`lieshape distances --mirror`); two DPs a pair. */
@@ -25,13 +25,13 @@ export interface Method {
  * and energy over it. 'se3' compares SE(3) poses with the default preset's DP options.
  */
 export function alignOptions(m: Method): AlignOptions {
-  // m.resolution: the resolution policy's samples per second, with the curves' durations
-  // (compute worker: frames / 120 Hz).
+  // m.resolution: the resolution policy's samples per second (else the preset's), with the
+  // curves' durations (compute worker: frames / 120 Hz).
   return {
     preset: m.preset === 'thesis' ? 'thesis' : 'default',
     depth: m.depth,
     ...(m.energy ? { energy: m.energy } : {}),
-    samplesPerSecond: m.resolution,
+    ...(m.resolution ? { samplesPerSecond: m.resolution } : {}),
   };
 }
 
@@ -66,5 +66,6 @@ export function signatureOptions(m: Method): LogSignatureOptions {
 export function describeMethod(m: Method): string {
   const sigMirror = m.sigMirror === 'preset' ? " (the preset's mirror setting)" : m.sigMirror === 'on' ? ', mirror invariant' : '';
   const sig = m.sigLevel > 0 ? `, log-signature level ${m.sigLevel}${sigMirror}` : '';
-  return `${m.preset} preset, ${m.resolution} samples/s, DP depth ${m.depth}, ${m.energy ?? "the preset's"} energy${m.mirror ? ', DP mirror invariant' : ''}${sig}`;
+  const rate = m.resolution ? `${m.resolution} samples/s` : "the preset's resolution";
+  return `${m.preset} preset, ${rate}, DP depth ${m.depth}, ${m.energy ?? "the preset's"} energy${m.mirror ? ', DP mirror invariant' : ''}${sig}`;
 }

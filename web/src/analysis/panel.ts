@@ -1,6 +1,6 @@
 // The "Distances and analysis" section: method controls, Compute / Cancel with progress and
 // ETA, heatmaps (DP, PCA-cosine, log-signature), cMDS scatter, silhouette table, exports.
-import type { DistancePool } from 'lieshape';
+import type { DistancePool, PresetInfo } from 'lieshape';
 import type { MatrixAnalysis } from 'lieshape/analysis.js';
 import { byId, clear, el, formatMs } from '../common/dom';
 import { type ComputeClient, describeError } from '../compute/client';
@@ -52,14 +52,31 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   let current: MatrixKey = 'dp';
   let controller: AbortController | null = null;
 
+  // The resolution control's first entry is the preset's rate (cpp/study/motion_study.hpp); its
+  // label shows the number once the worker has the module.
+  const presetRate = resolution.options[0]!;
+  const showPresetRate = (): void => {
+    const name = preset.value === 'thesis' ? 'thesis' : 'default';
+    client
+      .call<PresetInfo>('presetInfo', [name])
+      .then((info) => {
+        if ((preset.value === 'thesis' ? 'thesis' : 'default') === name)
+          presetRate.textContent = `the preset's (${info.dp.align.samplesPerSecond} samples/s)`;
+      })
+      .catch(() => {
+        presetRate.textContent = "the preset's";  // the run reports a module that failed to load
+      });
+  };
+  showPresetRate();
   preset.addEventListener('change', () => {
     energy.value = '';  // each preset's own energy (cpp/study/motion_study.hpp)
+    showPresetRate();
   });
 
   const method = (): Method => ({
     preset: preset.value as Preset,
     depth: Math.max(1, Math.min(20, Math.round(Number(depth.value)) || 10)),
-    resolution: Number(resolution.value) || 120,
+    resolution: Number(resolution.value) || null,
     energy: (energy.value || null) as Method['energy'],
     mirror: mirror.checked,
     sigMirror: (sigMirror.value || 'preset') as Method['sigMirror'],

@@ -1,0 +1,56 @@
+#include "align/search_resolution.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "align/resolution_policy.hpp"
+#include "srvt/unit_length.hpp"
+
+namespace lieshape::align {
+
+namespace {
+
+
+curve::DiscreteCurve at_samples(const curve::DiscreteCurve& c, int samples) {
+  return samples == c.size() ? c : curve::resample(c, curve::uniform_grid(samples));
+}
+
+}  // namespace
+
+std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& query, double query_seconds,
+                                                   const curve::DiscreteCurve& recording, double recording_seconds,
+                                                   const SubsequenceOptions& options) {
+  const ResolutionPolicy& policy = options.alignment.resolution;
+  policy.validate();
+  const int eq = effective_samples({query.size(), query_seconds, "the query"}, policy);
+  const int er = effective_samples({recording.size(), recording_seconds, "the recording"}, policy);
+  // The policy leaves both curves as they are: search_subsequence's own distances are rule 3's.
+  if (eq == query.size() && er == recording.size()) return search_subsequence(query, recording, options);
+  // Rule 1.
+  const int nq = std::max(2, std::min({query.size(), eq, policy.max_samples}));
+  const int nr = std::max(2, std::min({recording.size(), er, policy.max_samples}));
+  std::vector<SubsequenceMatch> found = search_subsequence(at_samples(query, nq), at_samples(recording, nr), options);
+
+  // Rules 2 and 3.
+  const srvt::SrvtOptions& so = options.alignment.srvt;
+  const PreparedCurve pq =
+      prepare_curve(options.unit_length ? srvt::unit_length_curve(query, so) : query, so, query_seconds);
+  const int own = recording.size();
+  const double r = (own - 1.0) / (nr - 1.0);
+  for (SubsequenceMatch& m : found) {
+    m.start = static_cast<int>(std::lround(m.start * r));
+    m.end = std::min(own, static_cast<int>(std::lround((m.end - 1) * r)) + 1);
+    curve::DiscreteCurve cut = cut_window(recording, m.start, m.end);
+    if (options.unit_length) cut = srvt::unit_length_curve(cut, so);
+    const double seconds = recording_seconds * (m.end - m.start - 1) / (own - 1.0);
+    const Alignment al = align_prepared(pq, prepare_curve(cut, so, seconds), options.alignment);
+    m.distance = al.distance;
+    m.grid = al.grid;
+    m.phi = al.phi;
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const SubsequenceMatch& a, const SubsequenceMatch& b) { return a.distance < b.distance; });
+  return found;
+}
+
+}  // namespace lieshape::align

@@ -1,0 +1,34 @@
+#pragma once
+/// \file search_resolution.hpp
+/// Subsequence search (subsequence_search.hpp) under the resolution policy (resolution_policy.hpp),
+/// so that a search compares clips as `distances` and align_prepared do.
+///
+/// The rule:
+///  1. Each curve of known duration (seconds > 0) is searched at
+///     min(its own samples, effective_samples, max_samples) samples: resampled by geodesic
+///     interpolation (3.1) onto a uniform grid when the policy's rate is below the curve's own.
+///     A rate above it adds no sample a window could start at, so curves are never upsampled for
+///     the search. Curves of unknown duration keep their samples.
+///  2. Each window found, [a, b) in the searched recording's samples, is mapped back to the
+///     recording's own samples: start = round(a r), end = round((b - 1) r) + 1 with
+///     r = (own - 1) / (searched - 1) >= 1. Windows that did not overlap do not overlap after the
+///     mapping (r >= 1), and every window keeps >= 2 samples.
+///  3. A mapped window's `distance`, grid and phi are recomputed as the pairwise comparison of
+///     the query and the window cut out of the recording at its own samples, both with their
+///     durations (the window's: its share of the recording's), so the resolution policy decides
+///     their common count. That is the number `distances` gives for the two clips. `score` stays
+///     the search's, at the searched resolution. The result is sorted by distance again.
+#include <vector>
+
+#include "align/subsequence_search.hpp"
+
+namespace lieshape::align {
+
+/// The best `options.top` windows of `recording` matching `query` (rules above; `seconds`: the
+/// curves' durations, 0 = unknown), in the recording's own samples, best first. Throws as
+/// search_subsequence does, and for a bad duration.
+std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& query, double query_seconds,
+                                                   const curve::DiscreteCurve& recording, double recording_seconds,
+                                                   const SubsequenceOptions& options);
+
+}  // namespace lieshape::align
