@@ -8,8 +8,9 @@
 //                                 [--coarsest C] [--exact-below E] [--full-below F] [--margin M]
 //                                 [--skip-exact] [--verbose] [--exclude MANIFEST2.tsv]
 //                                 [--reference LOG] [--energy squared|sum-of-norms]
+//                                 [--samples-per-second R]
 //                                 [--pairs-from LOG MIN_REL]
-// --energy overrides the default preset's DP energy; --pairs-from keeps only the pairs whose
+// --energy and --samples-per-second override the default preset's DP energy and resolution; --pairs-from keeps only the pairs whose
 // relative difference in LOG (a --verbose run) is at least MIN_REL.
 // --reference takes the exact distances from an earlier --verbose run's output (lines
 // "a.amc b.amc n1 n2 multires X exact Y ..."), so that trying other band parameters does not
@@ -98,14 +99,14 @@ double quantile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s MANIFEST.tsv [--threads T] [--radius R] [--max-pairs P] [--skip-exact] [--verbose] [--exclude M2]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MANIFEST.tsv [--threads T] [--radius R] [--max-pairs P] [--skip-exact] [--verbose] [--exclude M2] [--samples-per-second R] ...\n", argv[0]);
     return 2;
   }
   const std::string manifest = argv[1];
   int threads = 2, max_pairs = 0;
   bool skip_exact = false, verbose = false;
   std::string exclude, reference_log, energy, pairs_log;
-  double pairs_min_rel = 0;
+  double pairs_min_rel = 0, rate = 0;
   align::MultiresOptions mr;
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
     else if (a == "--full-below" && k + 1 < argc) mr.full_below = std::stoi(argv[++k]);
     else if (a == "--reference" && k + 1 < argc) reference_log = argv[++k];
     else if (a == "--energy" && k + 1 < argc) energy = argv[++k];
+    else if (a == "--samples-per-second" && k + 1 < argc) rate = std::stod(argv[++k]);
     else if (a == "--pairs-from" && k + 2 < argc) pairs_log = argv[++k], pairs_min_rel = std::stod(argv[++k]);
     else if (a == "--max-pairs" && k + 1 < argc) max_pairs = std::stoi(argv[++k]);
     else if (a == "--exclude" && k + 1 < argc) exclude = argv[++k];
@@ -144,6 +146,7 @@ int main(int argc, char** argv) {
               files.end());
 
   study::StudyOptions o = study::preset("default", study::Method::Dp);
+  if (rate > 0) o.dp.resolution.samples_per_second = rate;
   if (energy == "squared") o.dp.dp.energy = align::DpEnergy::SquaredL2;
   else if (energy == "sum-of-norms") o.dp.dp.energy = align::DpEnergy::SumOfNorms;
   else if (!energy.empty()) {

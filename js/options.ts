@@ -50,9 +50,9 @@ export interface AlignOptions extends SrvtOptions {
   aligned?: boolean;
   /**
    * The exact DP over all N x N nodes instead of the multi-resolution banded DP (default false;
-   * the multi-resolution DP is O(N w) and exact for pairs up to 257 samples; above, it is an
-   * approximation without a guaranteed bound: measured within 5.7e-3 relative of the exact
-   * distance on 24 whole-clip pairs, 2.8e-2 on one upsampled 30 Hz pair; docs/benchmarks.md).
+   * the multi-resolution DP is exact for pairs up to 257 samples, a full-band single-precision
+   * search up to 2,049 (within 2.9e-3 relative of the exact distance on 595 whole-clip pairs),
+   * and above that O(N w), an approximation without a guaranteed bound; docs/benchmarks.md).
    */
   exact?: boolean;
   /**

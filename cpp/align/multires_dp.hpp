@@ -64,11 +64,13 @@ struct MultiresOptions {
   int exact_below = 256;
   /// Pairs above exact_below whose segment counts are both at most this are searched over the
   /// full band (one level, no coarsening) in `precision`, then polished in double (step 5): the
-  /// exact optimum up to the single-precision search. 512 (2026-12-22): most whole CMU clips are
-  /// that short (28 of the 35 shared ones), and their pairs' coarse-to-fine search was where the
-  /// largest errors were (docs/benchmarks.md): over the 595 whole-clip pairs 1.05x the CPU of
-  /// coarse-to-fine for them, maximum relative difference 1.38e-2 -> 1.03e-2.
-  int full_below = 512;
+  /// exact optimum up to the single-precision search. 2048 (2026-12-22, with the default preset's
+  /// 30 samples per second: every whole clip up to 68 s, all 35 shared ones): coarse-to-fine was
+  /// where the errors were, and the full band's error bound does not depend on band parameters
+  /// chosen on data. Over the 595 whole-clip pairs (docs/benchmarks.md) 1.8x the CPU of 512 at
+  /// 30 samples per second (W4 2.5 -> 4.1 s), maximum relative difference 2.5e-2 -> 2.9e-3; at
+  /// 120, 1.4x the CPU, 1.03e-2 -> 6.6e-3.
+  int full_below = 2048;
   /// A path node closer than this to a band edge (not the grid boundary) triggers widening.
   int margin = 4;
   /// Widening rounds per level (each doubles the radius around the touching nodes).
