@@ -4,7 +4,8 @@
 // settings (the page's default preset and resolution), in headless Chromium on this machine; time
 // from "Compute" to the rendered heatmaps and cMDS plot (the page's own performance.now()).
 // Goal: <= 20 s on 2 cores. Prints the figure and the CPU time Chromium used; not a test threshold.
-//   npm run web:build && node bench/browser_w4.mjs [--runs 1]
+//   npm run web:build && node bench/browser_w4.mjs [--runs 1] [--resolution 120]
+// --resolution picks that entry of the page's Resolution control (a same-run peer of the default).
 import { existsSync, readFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
@@ -12,6 +13,7 @@ import { longTasksBetween, openPage, sharedDir, startApp, waitForMotions } from 
 import { treeCpuSeconds } from './process_cpu.mjs';
 
 const runs = Number(process.argv[process.argv.indexOf('--runs') + 1] || 1) || 1;
+const resolution = process.argv.includes('--resolution') ? process.argv[process.argv.indexOf('--resolution') + 1] : null;
 const cmu = join(sharedDir, 'data/cmu');
 const manifest = join(cmu, 'thesis_motions.tsv');
 if (!existsSync(manifest)) {
@@ -30,6 +32,7 @@ try {
   await waitForMotions(page, rows.length, 300_000);
   const loadMs = Date.now() - tLoad;
   const frames = await page.$$eval('#motion-table tbody tr', (trs) => trs.length);
+  if (resolution !== null) await page.selectOption('#resolution', resolution);
   const setting = await page.evaluate(() => ({
     preset: document.querySelector('#preset').value,
     resolution: document.querySelector('#resolution')?.value ?? '(none)',

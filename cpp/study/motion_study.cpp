@@ -71,7 +71,7 @@ StudyOptions preset(const std::string& name, Method method) {
     o.heading = mocap::Heading::RemoveInitial;
     o.dp.dp = {10, method == Method::Dp ? align::DpEnergy::SquaredL2 : align::DpEnergy::SumOfNorms, 0.0, false};
     // Version 4: the same protocol over the resolution policy's rate (120, 60 or 30 samples per
-    // second; mean criterion 0.899, 0.894, 0.907) chose 30, at a quarter of the DP's work.
+    // second; mean criterion 0.897, 0.890, 0.907) chose 30, at a quarter of the DP's work.
     o.dp.resolution.samples_per_second = 30.0;
     o.logsig = {3, signature::LogSignatureInput::Increments, lie::AlgebraMetric::euclidean()};
     if (method == Method::LogSignature) {

@@ -19,8 +19,8 @@
 ///    energy (the direct discretisation of 2.18) at depth 10 without quirks or regulariser, compared
 ///    at 30 samples per second of motion (the resolution policy, align/resolution_policy.hpp: a
 ///    whole CMU clip of n frames at 120 Hz at about n / 4 + 1 samples; LOSO mean PCA-cosine
-///    silhouette / ARI: whole recordings 0.871 / 0.973, windows 0.866 / 0.919; at 120 samples per
-///    second 0.906 / 0.973 and 0.839 / 0.879; the thesis's 0.183 / 0.530 and 0.709 / 0.863);
+///    silhouette / ARI: whole recordings 0.870 / 0.973, windows 0.866 / 0.919; at 120 samples per
+///    second 0.896 / 0.973 and 0.839 / 0.879; the thesis's 0.183 / 0.530 and 0.709 / 0.863);
 ///    log-signature: level 3 of the increments (4.13) of the same curves without the rescaling, time augmented, mirror invariant (`mirror`:
 ///    the nearer of a clip and its mirror; whole recordings 0.776 / 0.915, windows 0.840 / 0.902;
 ///    the thesis's 0.656 / 0.733 and 0.557 / 0.658). Version 3 (2026-12-22) compared the DP's
