@@ -10,7 +10,6 @@ namespace lieshape::align {
 
 namespace {
 
-
 curve::DiscreteCurve at_samples(const curve::DiscreteCurve& c, int samples) {
   return samples == c.size() ? c : curve::resample(c, curve::uniform_grid(samples));
 }

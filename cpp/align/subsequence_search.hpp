@@ -8,8 +8,10 @@
 ///    is compared as its own clip: `cut_window` rescales its grid to [0, 1]; with `unit_length`
 ///    both the query and the cut window are rescaled to unit SRVT length (srvt/unit_length.hpp).
 ///  - The reported `distance` of a window IS the pairwise shape distance
-///    align_prepared(query', window', alignment).distance (dp_alignment.hpp) -- the same number
-///    `lieshape distances` would give for the two clips -- and `phi` is that alignment's warp.
+///    align_prepared(query', window', alignment).distance (dp_alignment.hpp) of the curves at
+///    their own samples -- the same number `lieshape distances` would give for the two clips
+///    when the resolution policy keeps their samples (search_resolution.hpp applies the policy to
+///    clips of known duration) -- and `phi` is that alignment's warp.
 ///  - Which windows: an open-begin/open-end DP (thesis 3.29 with A(0, l) = 0 for every l and the
 ///    minimum taken over the last row) over the recording's SRVT in its own parameter, always with
 ///    the squared-L2 energy (lambda 0, no quirks): the sum-of-norms energy counts edges, so with a
