@@ -1,13 +1,15 @@
 // The demo's search (issue 10 item 5): four thesis jump windows uploaded with their manifest;
 // the first is searched in the other three WHOLE files; every clip's timeline gets a highlighted
 // match overlapping that clip's own jump window, and "Play side by side" opens query and match
-// time-aligned in the viewer.
+// time-aligned in the viewer. The windows and distances are the native CLI's `search` (both at the
+// default preset's resolution, cpp/align/search_resolution.hpp).
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { openPage, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
+import { openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
 
 let app;
 before(async () => {
@@ -57,6 +59,21 @@ test('a jump searched in the other jumps\' whole files lands on their jumps; que
     assert.ok(r.start < e && s < r.end, `${r.name}: match [${r.start}, ${r.end}) misses its jump [${s}, ${e})`);
     assert.ok(r.distance > 0 && Number.isFinite(r.distance));
   }
+  // The same search natively: the same windows, the same distances up to the ulps by which wasm
+  // and native inputs differ (libm).
+  const cli = join(repo, 'build/bin/lieshape');
+  if (existsSync(cli)) {
+    writeFileSync(join(tmp, 'abs.tsv'), readFileSync(manifest, 'utf8').replaceAll('16.asf', join(dir16, '16.asf')).replace(/\t(16_\d\d\.amc)/g, (_, f) => `\t${join(dir16, f)}`));
+    const native = execFileSync(cli, ['search', '--manifest', join(tmp, 'abs.tsv'), '--query', '0', '--quiet'], { encoding: 'utf8' })
+      .trim().split('\n').slice(1).map((l) => l.split('\t'));
+    assert.equal(native.length, rows.length);
+    for (const [amc, s, e, d] of native) {
+      const r = rows.find((x) => amc.endsWith(x.name.split(' ')[0]));
+      assert.ok(r, `no demo row for ${amc}`);
+      assert.deepEqual([r.start, r.end], [Number(s), Number(e)], `${amc}: demo window [${r.start}, ${r.end}) against the CLI's [${s}, ${e})`);
+      assert.ok(Math.abs(r.distance - Number(d)) <= 1e-7 * Number(d), `${amc}: demo distance ${r.distance} against the CLI's ${d}`);
+    }
+  } else assert.ok(!requireData, `LIESHAPE_REQUIRE_DATA=1 but ${cli} is missing`);
   await page.click('#search-results li:first-child button');
   await page.waitForFunction(() => /d_S\* =/.test(document.querySelector('#viewer-status').textContent), null, { timeout: 60_000 });
   const viewer = await page.textContent('#viewer-status');
