@@ -500,6 +500,8 @@ export class Lieshape {
    * The elastic mean (or median) of >= 1 curves of one group, with every curve's alignment to it.
    * The iteration starts at the medoid and stops when the Frechet function F = (1/n) sum d_i^2
    * (median: (1/n) sum d_i) decreases by less than `tolerance` of its value, or increases.
+   * Every curve is first resampled to the set's common sample count (the resolution policy,
+   * with the curves' `seconds`).
    */
   elasticMean(curves: readonly Curve[], options?: shape.ElasticMeanOptions): shape.ElasticMean {
     return shape.elasticMean(this.raw, curves, options);

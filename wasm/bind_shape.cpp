@@ -73,9 +73,14 @@ val elastic_mean(val curves_js, val options, val pca_options, val progress) {
   const int n = curves_js["length"].as<int>();
   std::vector<curve::DiscreteCurve> curves;
   curves.reserve(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) curves.push_back(curve_from_js(curves_js[i], "curve " + std::to_string(i)));
+  std::vector<double> seconds;
+  for (int i = 0; i < n; ++i) {
+    curves.push_back(curve_from_js(curves_js[i], "curve " + std::to_string(i)));
+    seconds.push_back(curve_seconds(curves_js[i], "curve " + std::to_string(i)));
+  }
   std::atomic<bool> cancel{false};
   shape::ElasticMeanOptions o = mean_options_from_js(options.isUndefined() ? val::object() : options, cancel);
+  o.seconds = std::move(seconds);
   if (!progress.isUndefined() && !progress.isNull()) {
     if (progress.typeOf().as<std::string>() != "function") throw InvalidArgument("progress must be a function");
     o.progress = [&](int iteration, std::size_t done, std::size_t total) {

@@ -47,13 +47,14 @@ ClassCurves load_class(const ClassMeanFlags& flags) {
     throw InvalidArgument(flags.manifest + ": no row has the label '" + flags.label + "' (labels: " + known + ")");
   }
   out.sources = manifest_sources(flags.manifest, chosen);
-  out.curves = study::build_curves(out.sources, out.options);
+  out.curves = study::build_curves(out.sources, out.options, &out.seconds);
   return out;
 }
 
 shape::ElasticMean class_mean(const ClassCurves& set, const ClassMeanFlags& flags) {
   shape::ElasticMeanOptions o;
   o.alignment = set.options.dp;
+  o.seconds = set.seconds;
   o.statistic = flags.median ? shape::Statistic::Median : shape::Statistic::Mean;
   o.max_iterations = flags.max_iterations;
   o.relative_tolerance = flags.tolerance;

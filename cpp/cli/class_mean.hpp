@@ -26,6 +26,7 @@ struct ClassCurves {
   study::StudyOptions options;
   std::vector<study::MotionSource> sources;  ///< the selected rows, in manifest order
   std::vector<curve::DiscreteCurve> curves;  ///< their curves, as the preset uses them
+  std::vector<double> seconds;               ///< their durations (the resolution policy's)
 };
 
 /// Reads the manifest, keeps the rows with --label (all rows without it) and builds the curves.

@@ -95,6 +95,9 @@ void validate(const std::vector<curve::DiscreteCurve>& curves, const ElasticMean
     if (curves[i].group() != curves.front().group())
       throw DimensionMismatch("elastic mean: curve " + std::to_string(i) + " is in " + curves[i].group().name() +
                               ", curve 0 in " + curves.front().group().name());
+  if (!o.seconds.empty() && o.seconds.size() != curves.size())
+    throw InvalidArgument("elastic mean: " + std::to_string(o.seconds.size()) + " durations for " +
+                          std::to_string(curves.size()) + " curves (one per curve, or none)");
   if (o.max_iterations < 0) throw InvalidArgument("elastic mean: max_iterations must be >= 0");
   if (!(o.relative_tolerance >= 0.0) || !std::isfinite(o.relative_tolerance))
     throw InvalidArgument("elastic mean: relative_tolerance must be finite and >= 0");
@@ -116,7 +119,8 @@ ElasticMean elastic_mean(const std::vector<curve::DiscreteCurve>& curves, const 
   // Every curve at the set's common sample count (align/resolution_policy.hpp), so that each
   // aligned curve lies on the mean's grid.
   std::vector<align::CurveExtent> extents;
-  for (std::size_t i = 0; i < n; ++i) extents.push_back({curves[i].size(), 0.0, "curve " + std::to_string(i)});
+  for (std::size_t i = 0; i < n; ++i)
+    extents.push_back({curves[i].size(), options.seconds.empty() ? 0.0 : options.seconds[i], "curve " + std::to_string(i)});
   const int samples = align::common_samples(extents, options.alignment.resolution);
   for (const auto& c : curves) {
     prepared.push_back(align::prepare_curve(

@@ -11,6 +11,8 @@
 ///    (options.alignment.dp), so d is the distance at the DP's warp, not a minimum over all warps.
 ///  - Frechet function: F(mu) = (1/n) sum_i d(mu, c_i)^2 (Mean), F(mu) = (1/n) sum_i d(mu, c_i)
 ///    (Median).
+///  - Resolution: every curve is resampled (3.1) to the set's common sample count, the finest
+///    effective count of align::common_samples with the curves' `seconds`, before anything else.
 ///  - Start: the input minimising F (the medoid, which needs the n(n-1) alignments c_i -> c_j),
 ///    unless `initial` names one. The mean lives on that curve's grid.
 ///  - One iteration from mu_k, whose alignment (phi_i, q_i = R(c_i o phi_i) on mu_k's grid, by
@@ -49,6 +51,9 @@ struct ElasticMeanOptions {
   bool centre = true;
   /// Index of the starting curve; unset: the medoid.
   std::optional<int> initial;
+  /// The curves' durations for the resolution policy (align/resolution_policy.hpp), one per
+  /// curve; empty: unknown (each curve counts its own samples).
+  std::vector<double> seconds;
   /// Worker threads and cancellation of the alignments (parallel.progress is ignored: see below).
   ParallelOptions parallel;
   /// Called after each alignment with (iteration, done, total): iteration -1 is the medoid

@@ -273,6 +273,35 @@ TEST(ElasticMean, MedianResistsAnOutlier) {
   EXPECT_LT(d_median, 0.5 * d_mean);
 }
 
+TEST(ElasticMean, DurationsSetTheCommonCountByTheResolutionPolicy) {
+  // The noisy set as clips of 120 Hz (seconds = (samples - 1) / 120) compared at 30 samples per
+  // second: the mean is the mean of the set resampled to the finest effective count, bit for bit.
+  const ProductGroup g{GroupKind::SO3, 2};
+  const std::vector<DiscreteCurve> set = noisy_set(g);
+  shape::ElasticMeanOptions o;
+  o.alignment = sum_of_norms();
+  o.alignment.resolution.samples_per_second = 30.0;
+  int m = 0;
+  for (const auto& c : set) {
+    o.seconds.push_back((c.size() - 1) / 120.0);
+    m = std::max(m, static_cast<int>(std::lround(o.seconds.back() * 30.0)) + 1);
+  }
+  ASSERT_LT(m, set.front().size());
+  const shape::ElasticMean timed = shape::elastic_mean(set, o);
+  EXPECT_EQ(timed.curve.size(), m);
+  std::vector<DiscreteCurve> resampled;
+  for (const auto& c : set) resampled.push_back(curve::resample(c, curve::uniform_grid(m)));
+  shape::ElasticMeanOptions plain = o;
+  plain.seconds.clear();
+  const shape::ElasticMean direct = shape::elastic_mean(resampled, plain);
+  EXPECT_EQ(max_point_difference(timed.curve, direct.curve), 0.0);
+  EXPECT_EQ(timed.frechet, direct.frechet);
+  // Without durations the counts are the curves' own (the finest is 70).
+  EXPECT_EQ(shape::elastic_mean(set, plain).curve.size(), 70);
+  o.seconds.pop_back();
+  EXPECT_THROW(shape::elastic_mean(set, o), InvalidArgument);
+}
+
 TEST(ElasticMean, SingleCurveAndErrors) {
   const ProductGroup g{GroupKind::SO3, 2};
   const DiscreteCurve c = sampled(g, curve::uniform_grid(30), 0.0);
