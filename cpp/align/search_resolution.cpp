@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "align/resolution_policy.hpp"
+#include "core/error.hpp"
+#include "core/user_text.hpp"
 #include "srvt/unit_length.hpp"
 
 namespace lieshape::align {
@@ -28,7 +30,16 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
   // Rule 1.
   const int nq = std::max(2, std::min({query.size(), eq, policy.max_samples}));
   const int nr = std::max(2, std::min({recording.size(), er, policy.max_samples}));
-  std::vector<SubsequenceMatch> found = search_subsequence(at_samples(query, nq), at_samples(recording, nr), options);
+  std::vector<SubsequenceMatch> found;
+  try {
+    found = search_subsequence(at_samples(query, nq), at_samples(recording, nr), options);
+  } catch (const InvalidArgument& e) {
+    // Its sample counts are the resampled ones: say so.
+    throw InvalidArgument(e.what() + std::string(" (query and recording of ") + std::to_string(query.size()) + " and " +
+                          std::to_string(recording.size()) + " samples, searched at " + std::to_string(nq) + " and " +
+                          std::to_string(nr) + ": the resolution policy's " +
+                          format_number(policy.samples_per_second) + " samples per second)");
+  }
 
   // Rules 2 and 3.
   const srvt::SrvtOptions& so = options.alignment.srvt;

@@ -230,6 +230,19 @@ TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwis
     }
   }
   align::SubsequenceOptions o = squared_options(6, false);
+  // A recording too short at the searched rate: the message names both counts and the rate.
+  o.alignment.resolution.samples_per_second = 2.0;
+  try {
+    align::search_at_resolution(query, 0.0, align::cut_window(rec, 0, 31), 30 / fps, o);
+    ADD_FAILURE() << "a recording of 2 samples was searched for a query of 41";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("too short"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(query and recording of 41 and 31 samples, searched at 41 and 2: the "
+                                          "resolution policy's 2 samples per second)"),
+              std::string::npos)
+        << e.what();
+  }
+  o.alignment.resolution.samples_per_second = 30.0;
   EXPECT_THROW(align::search_at_resolution(query, -1.0, rec, rs, o), InvalidArgument);
   EXPECT_THROW(align::search_at_resolution(query, qs, rec, std::nan(""), o), InvalidArgument);
 }
