@@ -211,7 +211,10 @@ export class MocapClip {
     return checked(this.#raw, this.#live().jointPositions(rangeOptions(checkOptions(options, JOINT_OPTIONS, 'joint position option'))));
   }
 
-  /** The motion's curve on a frame range (one sample per frame, uniform grid). */
+  /**
+   * The motion's curve on a frame range (one sample per frame, uniform grid), with its duration
+   * `seconds` = (frames - 1) / frame rate (120 for AMC), which the resolution policy reads.
+   */
   curve(options: MotionCurveOptions = {}): Curve {
     return checked(this.#raw, this.#live().curve(rangeOptions(checkOptions(options, CURVE_OPTIONS, 'motion curve option'))));
   }

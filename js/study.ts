@@ -264,15 +264,14 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
       check();
       if (/\.bvh$/i.test(e.amc)) {
         // A BVH row (asf '-'): the file holds its skeleton; joints are mapped onto CMU's, and its
-        // Frame Time gives the duration, as the CLI's study does.
+        // Frame Time gives the curve's duration (MocapClip.curve), as the CLI's study does.
         const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc });
         try {
-          const rate = clip.info.frameRate > 0 ? clip.info.frameRate : 120;
           const end = e.end ?? clip.info.frames;
           used.push({ start: e.start, end });
           for (const m of methods)
             for (const v of variants(m))
-              (v ? mirrored : curves)[m].push({ ...clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v }), seconds: (end - e.start - 1) / rate });
+              (v ? mirrored : curves)[m].push(clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v }));
         } finally {
           clip.dispose();
         }

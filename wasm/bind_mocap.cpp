@@ -128,7 +128,7 @@ std::vector<std::string> joints_option(const val& options, std::vector<std::stri
 /// options.mirrored: the curve of the mirrored clip (mocap/mirror.hpp; left <-> right), which the
 /// mirror-invariant distance compares with (`lieshape distances --mirror`). It needs the joints by
 /// canonical name: a preset, kind 'thesis', or options.joints.
-val clip_curve(MocapClip& c, val options) {
+val clip_curve_at_samples(MocapClip& c, val options) {
   const MocapClip& clip = loaded(c);
   const mocap::FrameRange r = range_option(clip, options);
   const std::string preset = string_option(options, "preset", "");
@@ -182,6 +182,18 @@ val clip_curve(MocapClip& c, val options) {
     return finish(mocap::joint_pose_curve(clip.skeleton, clip.motion, r, po), {});
   }
   throw InvalidArgument("unknown curve kind '" + kind + "' (rotations, thesis or poses)");
+}
+
+/// clip_curve_at_samples's curve with its duration `seconds` ((frames - 1) / the file's frame rate,
+/// 120 for AMC), which the resolution policy reads wherever the curve goes (align, curve sets,
+/// search, the elastic mean), as the CLI's study does (study::build_curves).
+val clip_curve(MocapClip& c, val options) {
+  val curve = clip_curve_at_samples(c, options);
+  const MocapClip& clip = loaded(c);
+  const mocap::FrameRange r = range_option(clip, options);
+  const double fps = clip.motion.frame_rate > 0.0 ? clip.motion.frame_rate : study::kAcclaimFramesPerSecond;
+  curve.set("seconds", static_cast<double>(r.end - r.start - 1) / fps);
+  return curve;
 }
 
 }  // namespace

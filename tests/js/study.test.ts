@@ -238,6 +238,28 @@ describe.skipIf(!haveData)('loadStudy', () => {
   });
 });
 
+describe.skipIf(!haveData)('clip curves and the resolution policy', () => {
+  it('MocapClip.curve carries its duration: ls.align of two whole clips under the default preset is the CLI distances entry', () => {
+    const [r0, r1] = [rows[0]!, rows[2]!];
+    const clips = [r0, r1].map((r) => ls.loadMocapClip({ asf: readFileSync(r[2]!, 'utf8'), asfFile: r[2]!, amc: readFileSync(r[1]!, 'utf8'), amcFile: r[1]! }));
+    try {
+      const [a, b] = clips.map((c) => c.curve({ preset: 'default' }));
+      clips.forEach((c, k) => expect([a, b][k]!.seconds).toBe((c.info.frames - 1) / 120));
+      const rate = ls.preset('default').dp.align.samplesPerSecond;
+      const r = ls.align(a!, b!, { preset: 'default' });
+      expect(r.solutionGrid1.length).toBe(Math.max(...[a!, b!].map((c) => Math.round(c.seconds! * rate) + 1)));
+      const whole = join(tmp.dir, 'whole2.tsv');
+      writeFileSync(whole, `label\tamc\tasf\n${r0[0]}\t${r0[1]}\t${r0[2]}\n${r1[0]}\t${r1[1]}\t${r1[2]}\n`);
+      const out = join(tmp.dir, 'whole2.csv');
+      execFileSync(cliPath, ['distances', '--manifest', whole, '--method', 'dp', '--quiet', '--out', out]);
+      const native = Number(readFileSync(out, 'utf8').trim().split('\n')[1]!.split(',')[2]);
+      expect(Math.abs(r.distance - native)).toBeLessThan(1e-9 * native);
+    } finally {
+      clips.forEach((c) => c.dispose());
+    }
+  });
+});
+
 describe('presets through the options', () => {
   it('the preset is the CLI one: align({preset}) = align with its listed values; overrides apply', () => {
     const info = ls.preset('thesis');

@@ -43,14 +43,6 @@ function clip(id: number): MocapClip {
   return c;
 }
 
-/**
- * A clip's curve of `frames` frames with its duration for the resolution policy: a BVH file states
- * its frame rate; CMU's AMC files are recorded at 120 Hz.
- */
-function timed(m: MocapClip, c: Curve, frames: number): Curve {
-  return { ...c, seconds: (frames - 1) / (m.info.frameRate || 120) };
-}
-
 const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   load(ls, id: number, asfName: string, asfText: string, amcName: string, amcText: string) {
     clips.get(id)?.dispose();
@@ -77,8 +69,8 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   curves(_ls, items: { id: number; start: number; end: number }[], options: MotionCurveOptions) {
     return items.map((it) => {
       try {
-        const m = clip(it.id);
-        return timed(m, m.curve({ ...options, start: it.start, end: it.end }), it.end - it.start);
+        // The curve carries its duration for the resolution policy (MocapClip.curve).
+        return clip(it.id).curve({ ...options, start: it.start, end: it.end });
       } catch (e) {
         if (e instanceof LieshapeError) throw new LieshapeError(e.kind, `motion ${it.id}: ${e.message}`, e);
         throw e;
@@ -98,7 +90,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   /** The query curve searched in the whole file of motion `id` (subsequence search). */
   search(ls, query: Curve, id: number, options: MotionCurveOptions, search: SearchOptions) {
     const c = clip(id);
-    const recording = timed(c, c.curve({ ...options, start: 0, end: c.info.frames }), c.info.frames);
+    const recording = c.curve({ ...options, start: 0, end: c.info.frames });
     return ls.searchSubsequence(query, recording, search).map((m) => ({ start: m.start, end: m.end, distance: m.distance }));
   },
   presetInfo: (ls, name: PresetName) => ls.preset(name),
