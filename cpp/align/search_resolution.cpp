@@ -10,14 +10,6 @@
 
 namespace lieshape::align {
 
-namespace {
-
-curve::DiscreteCurve at_samples(const curve::DiscreteCurve& c, int samples) {
-  return samples == c.size() ? c : curve::resample(c, curve::uniform_grid(samples));
-}
-
-}  // namespace
-
 std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& query, double query_seconds,
                                                    const curve::DiscreteCurve& recording, double recording_seconds,
                                                    const SubsequenceOptions& options) {
@@ -32,7 +24,7 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
   const int nr = std::max(2, std::min({recording.size(), er, policy.max_samples}));
   std::vector<SubsequenceMatch> found;
   try {
-    found = search_subsequence(at_samples(query, nq), at_samples(recording, nr), options);
+    found = search_subsequence(curve::at_sample_count(query, nq), curve::at_sample_count(recording, nr), options);
   } catch (const InvalidArgument& e) {
     // Its sample counts are the resampled ones: say so.
     throw InvalidArgument(e.what() + std::string(" (query and recording of ") + std::to_string(query.size()) + " and " +

@@ -65,11 +65,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       for (const auto& a : m.alignment.curves) warps.push_back(a.phi);
       // As the mean used them: at the set's common sample count (shape/elastic_mean.hpp).
       const int samples = m.curve.size();
-      for (std::size_t i = 0; i < set.curves.size(); ++i) {
-        const curve::DiscreteCurve& c = set.curves[i];
+      for (std::size_t i = 0; i < set.curves.size(); ++i)
         cli::write_file((dir / (stems[i] + ".csv")).string(),
-                        io::write_curve_csv(c.size() == samples ? c : curve::resample(c, curve::uniform_grid(samples))));
-      }
+                        io::write_curve_csv(curve::at_sample_count(set.curves[i], samples)));
       cli::write_file((dir / "warps.csv").string(), table);
       cli::write_file((dir / "warps.svg").string(),
                       cli::warp_plot_svg(m.alignment.grid, warps, stems, "warps aligning each input to the mean"));

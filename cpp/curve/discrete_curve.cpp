@@ -109,6 +109,10 @@ ProductElement CurveEvaluator::at(const CurvePosition& p) {
   return lie::geodesic_at(c_.point(k), xi_, u);
 }
 
+DiscreteCurve at_sample_count(const DiscreteCurve& c, int samples) {
+  return c.size() == samples ? c : resample(c, uniform_grid(samples));
+}
+
 DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid) {
   validate_grid(new_grid, "resampling grid");
   std::vector<ProductElement> points;

@@ -95,6 +95,10 @@ class CurveEvaluator {
 /// The curve sampled at `new_grid` (a valid grid) by (3.1).
 DiscreteCurve resample(const DiscreteCurve& c, const VectorXd& new_grid);
 
+/// The curve at `samples` samples as the resolution policy holds it (align/resolution_policy.hpp,
+/// rule 3): itself when it has that many, else resampled (3.1) onto the uniform grid.
+DiscreteCurve at_sample_count(const DiscreteCurve& c, int samples);
+
 /// c o phi on c's grid (3.6)-(3.7): sample i is c~(phi_i), phi_i = phi(s_i). `phi` must have one
 /// value per sample, be non-decreasing, finite, with phi_0 = 0 and phi_N = 1.
 DiscreteCurve reparameterize(const DiscreteCurve& c, const VectorXd& phi);

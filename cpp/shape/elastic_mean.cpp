@@ -123,8 +123,7 @@ ElasticMean elastic_mean(const std::vector<curve::DiscreteCurve>& curves, const 
     extents.push_back({curves[i].size(), options.seconds.empty() ? 0.0 : options.seconds[i], "curve " + std::to_string(i)});
   const int samples = align::common_samples(extents, options.alignment.resolution);
   for (const auto& c : curves) {
-    prepared.push_back(align::prepare_curve(
-        c.size() == samples ? c : curve::resample(c, curve::uniform_grid(samples)), options.alignment.srvt));
+    prepared.push_back(align::prepare_curve(curve::at_sample_count(c, samples), options.alignment.srvt));
     starts.push_back(c.point(0));
   }
   const lie::ProductElement start = exponential_barycentre(starts);
