@@ -189,10 +189,7 @@ val clip_curve_at_samples(MocapClip& c, val options) {
 /// search, the elastic mean), as the CLI's study does (study::build_curves).
 val clip_curve(MocapClip& c, val options) {
   val curve = clip_curve_at_samples(c, options);
-  const MocapClip& clip = loaded(c);
-  const mocap::FrameRange r = range_option(clip, options);
-  const double fps = clip.motion.frame_rate > 0.0 ? clip.motion.frame_rate : study::kAcclaimFramesPerSecond;
-  curve.set("seconds", static_cast<double>(r.end - r.start - 1) / fps);
+  curve.set("seconds", (curve["samples"].as<double>() - 1.0) / study::clip_frame_rate(loaded(c).motion.frame_rate));
   return curve;
 }
 

@@ -103,7 +103,7 @@ val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file,
     val curve = curve_to_js(study::study_curve(s.skeleton, motion, {0, motion.frames()}, o, amc_file,
                                                bool_option(options, "mirrored", false)));
     // Its duration, as build_curves gives the CLI's resolution policy (AMC: 120 Hz).
-    curve.set("seconds", static_cast<double>(motion.frames() - 1) / study::kAcclaimFramesPerSecond);
+    curve.set("seconds", static_cast<double>(motion.frames() - 1) / study::clip_frame_rate(motion.frame_rate));
     out.set("curve", curve);
     out.set("frames", motion.frames());
     return out;

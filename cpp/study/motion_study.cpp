@@ -35,6 +35,10 @@ CurveKind parse_curve_kind(const std::string& name) {
 
 std::vector<std::string> preset_names() { return {"default", "thesis"}; }
 
+double clip_frame_rate(double file_rate, double given) {
+  return given > 0.0 ? given : file_rate > 0.0 ? file_rate : kAcclaimFramesPerSecond;
+}
+
 int preset_version(const std::string& name) {
   // 2: heading removed, squared-L2 DP energy; 3: mirror-invariant, time-augmented log-signature;
   // 4: the DP at 30 samples per second (docs/evaluation.md)
@@ -258,9 +262,7 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
       }
       built[i] = make_curve(skeleton, motion, range, resolved, m.amc_file, mirrored);
       if (seconds) {
-        const double fps = m.frames_per_second > 0.0 ? m.frames_per_second
-                           : motion.frame_rate > 0.0 ? motion.frame_rate
-                                                     : kAcclaimFramesPerSecond;
+        const double fps = clip_frame_rate(motion.frame_rate, m.frames_per_second);
         if (!std::isfinite(fps)) throw InvalidArgument("the frame rate must be a finite number of frames per second");
         durations[i] = static_cast<double>(built[i]->size() - 1) / fps;
       }

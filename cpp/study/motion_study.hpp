@@ -124,6 +124,11 @@ struct MotionSource {
 /// The frame rate assumed for AMC files (CMU's capture rate).
 inline constexpr double kAcclaimFramesPerSecond = 120.0;
 
+/// A clip's frame rate: `given` when > 0 (MotionSource::frames_per_second), else the file's own
+/// (`file_rate`, a BVH file's Frame Time), else kAcclaimFramesPerSecond. Its durations for the
+/// resolution policy are (frames - 1) / this.
+double clip_frame_rate(double file_rate, double given = 0.0);
+
 /// Parses every clip (each distinct ASF text once, only the frames of its range:
 /// mocap::parse_amc_frames) and builds its curve. Errors name the clip and file. With `seconds`,
 /// also gives each curve's duration ((samples - 1) / frame rate), which the resolution policy
