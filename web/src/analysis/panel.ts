@@ -7,7 +7,7 @@ import { type ComputeClient, describeError } from '../compute/client';
 import type { MotionStore } from '../load/motions';
 import { downloadCanvas, downloadText, matrixCsv, plain } from './export';
 import { Heatmap } from './heatmap';
-import { describeMethod, type Method, type Preset } from './method';
+import { alignOptions, describeMethod, type Method, type Preset } from './method';
 import { type RunResult, runAnalysis } from './run';
 import { Scatter } from './scatter';
 
@@ -52,15 +52,26 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   let current: MatrixKey = 'dp';
   let controller: AbortController | null = null;
 
+  const method = (): Method => ({
+    preset: preset.value as Preset,
+    depth: Math.max(1, Math.min(20, Math.round(Number(depth.value)) || 10)),
+    resolution: Number(resolution.value) || null,
+    energy: (energy.value || null) as Method['energy'],
+    mirror: mirror.checked,
+    sigMirror: (sigMirror.value || 'preset') as Method['sigMirror'],
+    sigLevel: Number(sigLevel.value),
+    k: Math.max(2, Math.round(Number(kInput.value)) || 5),
+  });
+
   // The resolution control's first entry is the preset's rate (cpp/study/motion_study.hpp); its
   // label shows the number once the worker has the module.
   const presetRate = resolution.options[0]!;
   const showPresetRate = (): void => {
-    const name = preset.value === 'thesis' ? 'thesis' : 'default';
+    const name = alignOptions(method()).preset;
     client
       .call<PresetInfo>('presetInfo', [name])
       .then((info) => {
-        if ((preset.value === 'thesis' ? 'thesis' : 'default') === name)
+        if (alignOptions(method()).preset === name)
           presetRate.textContent = `the preset's (${info.dp.align.samplesPerSecond} samples/s)`;
       })
       .catch(() => {
@@ -71,17 +82,6 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   preset.addEventListener('change', () => {
     energy.value = '';  // each preset's own energy (cpp/study/motion_study.hpp)
     showPresetRate();
-  });
-
-  const method = (): Method => ({
-    preset: preset.value as Preset,
-    depth: Math.max(1, Math.min(20, Math.round(Number(depth.value)) || 10)),
-    resolution: Number(resolution.value) || null,
-    energy: (energy.value || null) as Method['energy'],
-    mirror: mirror.checked,
-    sigMirror: (sigMirror.value || 'preset') as Method['sigMirror'],
-    sigLevel: Number(sigLevel.value),
-    k: Math.max(2, Math.round(Number(kInput.value)) || 5),
   });
 
   /**
