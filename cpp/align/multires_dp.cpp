@@ -107,6 +107,14 @@ void MultiresOptions::validate() const {
 
 const MultiresStats& last_multires_stats() { return g_stats; }
 
+std::string identity(const MultiresOptions& mr) {
+  return "radius=" + std::to_string(mr.radius) + ",coarsest=" + std::to_string(mr.coarsest) +
+         ",exact_below=" + std::to_string(mr.exact_below) + ",full_below=" + std::to_string(mr.full_below) +
+         ",margin=" + std::to_string(mr.margin) + ",max_widenings=" + std::to_string(mr.max_widenings) +
+         ",precision=" + (mr.precision == DpPrecision::Single ? "single" : "double") +
+         ",polish_radius=" + std::to_string(mr.polish_radius);
+}
+
 DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options,
                              const MultiresOptions& mr) {
   mr.validate();
@@ -115,19 +123,25 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
   const int n1 = static_cast<int>(q1.q.rows()), n2 = static_cast<int>(q2.q.rows());
   const bool uniform = is_uniform_grid(q1.grid) && is_uniform_grid(q2.grid);
   const bool merge = options.thesis_quirks && (q1.grid.size() != q2.grid.size() || q1.grid != q2.grid);
-  if (!uniform || merge || std::max(n1, n2) <= mr.exact_below || std::max(n1, n2) <= mr.coarsest) {
+  if (!uniform || merge || std::max(n1, n2) <= mr.exact_below) {
     g_stats.levels = 1;
     return solve_dp(q1, q2, options);
   }
   const std::string what = "between curves of " + std::to_string(n1 + 1) + " and " + std::to_string(n2 + 1) + " samples";
 
-  // 1. The pyramid (level 0 = the inputs, not copied).
+  // 1. The pyramid (level 0 = the inputs, not copied), down to a level that fits one full-band
+  // search: at most `coarsest` segments (unless the pair is within full_below), and tables within
+  // the limit (a lower --max-table-mib coarsens further instead of refusing the pair).
   std::vector<RowMatrix> p1, p2;
   {
+    const auto full_band_fits = [&](int m1, int m2) {
+      return dp_table_bytes(DpBand::full(m1, m2), m2, options.depth, q1.q.cols(), false, mr.precision) <=
+             options.max_table_bytes;
+    };
     int m1 = n1, m2 = n2;
     const RowMatrix* a = &q1.q;
     const RowMatrix* b = &q2.q;
-    while (std::max(m1, m2) > mr.coarsest && std::max(n1, n2) > mr.full_below) {
+    while ((std::max(m1, m2) > mr.coarsest && std::max(n1, n2) > mr.full_below) || !full_band_fits(m1, m2)) {
       const int c1 = (m1 + 1) / 2, c2 = (m2 + 1) / 2;
       if (c2 > options.depth * c1 || c1 > options.depth * c2 || std::min(c1, c2) < 1) break;
       p1.push_back(coarsen(*a, c1));
@@ -145,7 +159,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
     return which == 1 ? p1[static_cast<size_t>(L - 1)] : p2[static_cast<size_t>(L - 1)];
   };
 
-  // 2. Coarsest level, exactly.
+  // 2. The coarsest level, over its full band.
   int L = levels - 1;
   {
     const RowMatrix& a = level_q(L, 1);

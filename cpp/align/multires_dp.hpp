@@ -8,7 +8,7 @@
 ///  1. Pyramid: level 0 is (q1, q2); level L+1 halves the segment counts (ceil(n / 2)) by the L2
 ///     projection of the piecewise-constant SRVTs onto the coarser uniform grid (cell averages).
 ///     Coarsening stops once both counts are <= `coarsest`.
-///  2. The coarsest level is solved exactly (full band).
+///  2. The coarsest level is searched over its full band (in `precision`).
 ///  3. Each finer level: the coarser path, scaled to the finer index space, is widened by `radius`
 ///     columns on either side of every row (the band), made monotone, and the recursion (3.29)
 ///     runs inside it (banded_dp.hpp).
@@ -33,17 +33,19 @@
 ///    recovers the double optimum near it). No a-priori bound holds in general (as for FastDTW):
 ///    a better path far outside the projected coarse path is not seen. The band widening removes
 ///    the common failure, a fine path pressed against the band edge.
-///  - Measured (bench/multires_accuracy.cpp, docs/benchmarks.md): on the 595 pairs of the 35
-///    shared whole CMU clips, default preset (squared energy), the relative difference of the
-///    aligned distance to the exact DP's has median 0 (more than half the pairs are bit-identical
-///    to it; 3.9e-10 against an older build's exact DP), 90th percentile 3.0e-3, maximum 1.03e-2
-///    (1 pair above 1e-2; without full_below: 2.2e-5 / 3.4e-3 / 1.38e-2, 3 pairs); the DP
-///    objective's excess has the same size. The single-precision search changes 494 of the 595 distances by less than 1e-5
-///    (relative); on the other 101 the difference to the exact DP has median 1.6e-3 (double
-///    search 1.3e-3), the same maximum 1.4e-2, 38 pairs closer and 38 further. Those are near
-///    ties: paths whose energies agree to 1e-10 but whose distances d_S* differ by up to 4e-3
-///    (d_S* is not the DP's objective). (With the sum-of-norms energy the distance can differ by
-///    up to 7e-2 while the objective is within 3e-3: that energy's optimum is flatter still.)
+///  - Measured (bench/multires_accuracy.cpp, docs/benchmarks.md), default preset, relative
+///    difference of the aligned distance to the exact DP's:
+///    - the 595 pairs of the 35 shared whole CMU clips (at most 1,357 samples at 30 samples per
+///      second, so one full-band search each): median 2.5e-10, p90 4.5e-10, max 2.9e-3;
+///    - the same at 120 samples per second (pairs up to 5,424 samples; 134 run coarse to fine):
+///      median 3.2e-10, p90 5.5e-4, max 5.8e-3;
+///    - recordings over 68 s (clips of one subject joined, 2,295 to 2,828 samples, against the
+///      others): p90 2.0e-3 (tuning) / 4.1e-3 (held out), max 2.3e-2 / 2.0e-2, the DP objective
+///      within 3.7e-3 of the optimum.
+///    The differences above 1e-3 are near ties: paths whose objectives agree closely while their
+///    distances d_S* (not the DP's objective) differ, as for a clip against a recording that
+///    contains it twice. (With the sum-of-norms energy the distance can differ by up to 7e-2
+///    while the objective is within 3e-3: that energy's optimum is flatter still.)
 ///  - Cost: levels sum to < 2x the finest; the finest costs about N (2 radius + slope) |steps|
 ///    depth operations; memory is dp_table_bytes(..., all_rows, precision) of the band (uint16
 ///    parent + float A per node; rolling rows of A where that exceeds the limit, BandedResolver).
@@ -55,11 +57,15 @@ namespace lieshape::align {
 struct MultiresOptions {
   /// Band half-width in columns around the projected path (>= 1).
   int radius = 16;
-  /// Coarsening stops when both segment counts are at most this (>= 2). 256 (one exact solve of
-  /// at most 256 x 256 segments; 5 % more CPU than 64 over the 595 whole-clip pairs) was chosen
-  /// over 64 and 128 on the pairs of subject 16's clips only, then measured on the other 459
-  /// pairs (bench/multires_accuracy.cpp, docs/benchmarks.md).
-  int coarsest = 256;
+  /// Coarsening stops when both segment counts are at most this (>= 2); that level is searched
+  /// over its full band. 2048 (2026-12-23), the full-band budget of `full_below`: a pair too long
+  /// for one full-band search is halved only until it fits one. Chosen among 256 (before), 512,
+  /// 1024 and 2048 on whole recordings over 68 s at 30 samples per second (subjects 13 and 14,
+  /// their clips joined, against the 35 shared clips), then measured on held-out ones (subjects
+  /// 16 and 35): maximum relative difference 1.01e-1 -> 2.3e-2 on the tuning pairs, 2.9e-2 ->
+  /// 2.0e-2 held out (p90 9.0e-3 -> 4.1e-3), for 1.6x the CPU of those pairs, a fifth of the
+  /// exact DP's (docs/benchmarks.md, "Recordings over 68 s").
+  int coarsest = 2048;
   /// Pairs whose segment counts are both at most this are solved exactly.
   int exact_below = 256;
   /// Pairs above exact_below whose segment counts are both at most this are searched over the
@@ -98,5 +104,9 @@ struct MultiresStats {
   double peak_table_bytes = 0;
 };
 const MultiresStats& last_multires_stats();
+
+/// The options as one token ("radius=16,coarsest=2048,..."): part of a batch job's identity
+/// (cli/distances_job.cpp), so that results of other approximation parameters are not mixed in.
+std::string identity(const MultiresOptions& mr);
 
 }  // namespace lieshape::align

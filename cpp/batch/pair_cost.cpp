@@ -15,7 +15,7 @@ std::uint64_t estimated_pair_cost(const study::StudyOptions& options, int sample
   // The coarsest level has ceil(s / 2^k) <= coarsest segments (multires_dp.cpp halves the counts).
   std::uint64_t c = s;
   while (c > static_cast<std::uint64_t>(a.multires.coarsest)) c = (c + 1) / 2;
-  return 2 * s * static_cast<std::uint64_t>(2 * a.multires.radius + 1) + c * c;
+  return 2 * s * static_cast<std::uint64_t>(2 * a.multires.radius + 1) + c * c / 2;
 }
 
 }  // namespace lieshape::batch

@@ -12,7 +12,8 @@
 ///  - one full-band single-precision search (S <= multires.full_below): S^2 / 2 (twice the SIMD
 ///    lanes of the exact DP's double);
 ///  - multi-resolution DP: the finest band, S (2 radius + 1), twice (the coarser levels sum to
-///    less than the finest), plus the exact solve of its coarsest level, at most coarsest^2;
+///    less than the finest), plus the full-band single-precision search of its coarsest level
+///    (C segments, C <= coarsest), C^2 / 2;
 ///  - log-signature: 1 per pair (a difference of two precomputed vectors).
 /// Nothing else depends on the formula.
 #include <cstdint>

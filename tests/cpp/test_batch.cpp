@@ -277,11 +277,12 @@ TEST(PairCost, ModelFollowsTheDpGridAndIsFlatForLogSignatures) {
   // The pair is compared at the finer count (resolution policy): exactly up to 257 samples ...
   EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 201), 200u * 200u);
   EXPECT_EQ(batch::estimated_pair_cost(dp, 201, 131), batch::estimated_pair_cost(dp, 131, 201));
-  // ... by one full-band single-precision search up to 513 (half the exact cost) ...
+  // ... by one full-band single-precision search up to 2049 (half the exact cost) ...
   EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 401), 400u * 400u / 2);
+  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 2049), 2048u * 2048u / 2);
   // ... by the multi-resolution DP's band above, unless the exact DP is asked for.
-  // 5000 segments coarsen to 2500, 1250, 625, 313, 157 <= 256: an exact solve of 157^2 on top.
-  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 2u * 5000u * (2u * 16u + 1u) + 157u * 157u);
+  // 5000 segments coarsen to 2500, 1250 <= 2048: a full-band single-precision search of 1250^2.
+  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 2u * 5000u * (2u * 16u + 1u) + 1250u * 1250u / 2);
   dp.dp.exact = true;
   EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 5000u * 5000u);
   study::StudyOptions logsig;

@@ -32,6 +32,15 @@ constexpr int kSamples = 300;
 constexpr int kSamples = 700;
 #endif
 
+// The coarse-to-fine path at any size: no exact or full-band shortcut, and the pyramid of the
+// defaults before 2026-12-23 (coarsest level 256), on which these tests' figures were measured.
+MultiresOptions coarse_to_fine() {
+  MultiresOptions m;
+  m.exact_below = m.full_below = 0;
+  m.coarsest = 256;
+  return m;
+}
+
 // A warped, perturbed copy of a smooth curve: c2(s) = c(gamma(s)) exp(noise).
 curve::DiscreteCurve warped_copy(std::mt19937_64& rng, const curve::DiscreteCurve& c, int samples, double bend) {
   const VectorXd grid = curve::uniform_grid(samples);
@@ -68,7 +77,7 @@ TEST(MultiresDp, MatchesTheExactDpOnWarpedCurves) {
       AlignmentOptions exact, multi;
       exact.dp.energy = multi.dp.energy = energy;
       exact.exact = true;
-      multi.multires.exact_below = multi.multires.full_below = 0;  // the coarse-to-fine path at any size
+      multi.multires = coarse_to_fine();
       const Alignment e = align_dp(c, w, exact), m = align_dp(c, w, multi);
       EXPECT_GT(last_multires_stats().levels, 1);
       // An upper bound of the exact optimum (the same DP, a restricted set of paths) ...
@@ -91,7 +100,7 @@ TEST(MultiresDp, RoughRandomCurvesStayClose) {
     const curve::DiscreteCurve b = testutil::random_curve(rng, g, kSamples);
     AlignmentOptions exact, multi;
     exact.exact = true;
-    multi.multires.exact_below = multi.multires.full_below = 0;
+    multi.multires = coarse_to_fine();
     const Alignment e = align_dp(a, b, exact), m = align_dp(a, b, multi);
     EXPECT_GT(last_multires_stats().levels, 1);
     EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
@@ -125,8 +134,12 @@ TEST(MultiresDp, SmallPairsAreSolvedExactly) {
       EXPECT_LT(relative(m.energy, e.energy), 1e-6) << n;  // the single-precision search's bound
       same_path += m.path == e.path;
     } else {
-      EXPECT_GT(last_multires_stats().levels, 1) << "above full_below the coarse-to-fine DP runs";
+      // Above full_below, coarse to fine from the largest level that fits one full-band search:
+      // 2088 segments are halved once, to 1044 <= coarsest.
+      ASSERT_GE(defaults.coarsest, (segments + 1) / 2);
+      EXPECT_EQ(last_multires_stats().levels, 2) << n;
       EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
+      EXPECT_LT(relative(m.energy, e.energy), 1e-6) << n;  // the exact optimum lies in the band
     }
   }
   EXPECT_EQ(same_path, 2) << "both full-band pairs should find the exact DP's path";
@@ -250,8 +263,7 @@ TEST(MultiresDp, SinglePrecisionSearchReportsDoubleEnergies) {
   const curve::DiscreteCurve c = smooth_curve(rng, g, kSamples);
   const srvt::Srvt q1 = srvt::srvt(c), q2 = srvt::srvt(warped_copy(rng, c, kSamples - 50, 0.8));
   const DpOptions o;
-  MultiresOptions single, twice;
-  single.exact_below = twice.exact_below = single.full_below = twice.full_below = 0;
+  MultiresOptions single = coarse_to_fine(), twice = coarse_to_fine();
   twice.precision = DpPrecision::Double;
   const DpSolution exact = solve_dp(q1, q2, o);
   const DpSolution s = solve_dp_multires(q1, q2, o, single), d = solve_dp_multires(q1, q2, o, twice);
@@ -328,8 +340,20 @@ TEST(DpLimits, CheckedBeforeAllocating) {
     EXPECT_NE(m.find("the exact DP (--exact, npm exact: true) needs far more"), std::string::npos) << m;
     EXPECT_NE(m.find("--max-table-mib"), std::string::npos) << m;
   }
-  // The banded DP needs far less: the same pair fits.
+  // The banded DP needs far less: the same pair fits. Its coarsest level is searched over the
+  // full band, so the pyramid goes down to a level whose full band fits the limit (3000 x 2000
+  // segments: 750 x 500, the third level), and no level's tables exceed it.
   EXPECT_NO_THROW(solve_dp_multires(q1, q2, o));
+  EXPECT_EQ(last_multires_stats().levels, 3);
+  EXPECT_LE(last_multires_stats().peak_table_bytes, o.max_table_bytes);
+  // So does a pair within full_below whose full band alone would exceed the limit.
+  const srvt::Srvt r1 = srvt::srvt(testutil::random_curve(rng, g, 1001));
+  const srvt::Srvt r2 = srvt::srvt(testutil::random_curve(rng, g, 801));
+  ASSERT_LE(1000, MultiresOptions{}.full_below);
+  ASSERT_GT(dp_table_bytes(DpBand::full(1000, 800), 800, o.depth, 3, false, DpPrecision::Single), o.max_table_bytes);
+  EXPECT_NO_THROW(solve_dp_multires(r1, r2, o));
+  EXPECT_EQ(last_multires_stats().levels, 2);
+  EXPECT_LE(last_multires_stats().peak_table_bytes, o.max_table_bytes);
   // An oversized curve is refused by name before its SRVT is computed.
   std::vector<lie::ProductElement> pts(100001, lie::ProductElement(g));
   const curve::DiscreteCurve huge = curve::DiscreteCurve::uniform(g, pts);
@@ -358,7 +382,7 @@ TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
   }
   AlignmentOptions exact = o.dp, multi = o.dp;
   exact.exact = true;
-  multi.multires.exact_below = multi.multires.full_below = 0;  // coarse-to-fine, whatever the defaults
+  multi.multires = coarse_to_fine();
   const Alignment e = align_dp(curves[0], curves[1], exact), m = align_dp(curves[0], curves[1], multi);
   EXPECT_GT(last_multires_stats().levels, 1);
   // Measured on whole CMU clips: median 0, maximum 5.7e-3 over 24 pairs (this pair cut to 300
