@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "align/multires_dp.hpp"
 #include "batch/pair_cost.hpp"
 #include "batch/sha256.hpp"
 #include "cli/file_io.hpp"
@@ -158,8 +159,11 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
   curves.clear();
   curves.shrink_to_fit();
   job.header.inputs_sha256 = inputs.hex();
-  // The preset's version too: a checkpoint or part file of other preset values is not resumed.
+  // The preset's version and the multi-resolution DP's parameters too: a checkpoint or part file
+  // of other preset values, or of another approximation, is not resumed or merged.
   job.header.options = identity_options(cmd) + " preset-version=" + std::to_string(job.options.preset_version);
+  if (job.options.method == study::Method::Dp && !job.options.dp.exact)
+    job.header.options += " multires=" + align::identity(job.options.dp.multires);
   job.header.names = job.names;
   batch::finish_job_header(job.header);
   return job;

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "align/multires_dp.hpp"
 #include "file_text.hpp"
 #include "cli_runner.hpp"
 #include "test_support.hpp"
@@ -136,6 +137,10 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   shard("2/3", "a2.part");
   shard("3/3", "a3.part");
   shard("2/3", "d2.part", " --depth 4");
+  // A part's job identity names the multi-resolution DP's parameters, so results of another
+  // approximation (another build's defaults) are not merged with these.
+  EXPECT_NE(slurp(dir + "/a1.part").find(" multires=" + lieshape::align::identity(lieshape::align::MultiresOptions{}) + "\n"),
+            std::string::npos);
   const std::string out = dir + "/M.csv";
   auto r = run_cli("merge " + dir + "/a1.part " + dir + "/a3.part --out " + out);
   EXPECT_NE(r.status, 0);
