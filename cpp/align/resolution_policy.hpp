@@ -16,15 +16,22 @@
 ///     drops samples (M below its count) and by the corner-cutting of geodesic interpolation.
 ///  4. Both SRVTs then have M - 1 segments; the DP's length-ratio constraint (slopes in
 ///     [1/depth, depth]) can no longer refuse the pair.
-/// Curves with more than kMaxCurveSamples samples are refused (ResourceLimit naming them).
+/// Curves with more than kMaxCurveSamples samples are refused (ResourceLimit naming them), unless
+/// their duration is known: such a recording is compared at its effective count (rule 1, capped
+/// by rule 2), so it may have up to kMaxRecordingSamples samples of its own (e.g. a 15-minute
+/// recording at 120 Hz, 108,001 frames, counts 27,001 samples at 30 per second).
 /// The thesis's 130-frame windows (all 131 samples at 120 Hz) are compared exactly as before.
 #include <string>
 #include <vector>
 
 namespace lieshape::align {
 
-/// Curves longer than this are refused before any allocation for the pair.
+/// Curves longer than this are refused before any allocation for the pair, unless their duration
+/// is known (then kMaxRecordingSamples); also the largest effective count.
 inline constexpr int kMaxCurveSamples = 100000;
+/// Own samples of a curve of known duration (about 2.3 hours at 120 Hz): its memory grows with
+/// this count (the prepared curve keeps every sample), the DP's with the effective count only.
+inline constexpr int kMaxRecordingSamples = 1000000;
 
 struct ResolutionPolicy {
   /// Samples per second of a curve whose duration is known (120: CMU's frame rate, so its clips
@@ -46,7 +53,8 @@ struct CurveExtent {
 };
 
 /// The effective sample count of rule 1 (before the cap). Throws ResourceLimit / InvalidArgument
-/// naming the curve for more than kMaxCurveSamples samples or a bad duration.
+/// naming the curve for more than kMaxCurveSamples samples (kMaxRecordingSamples with a duration)
+/// or a bad duration.
 int effective_samples(const CurveExtent& c, const ResolutionPolicy& policy);
 
 /// The pair's common sample count M (rule 2).

@@ -283,6 +283,14 @@ TEST(ResolutionPolicy, CommonSampleCount) {
   EXPECT_EQ(common_samples({31, 1.0}, {31, 1.0}, p), 121);
   EXPECT_EQ(common_samples({31, 1.0}, {121, 1.0}, p), 121);
   EXPECT_THROW(common_samples({100001}, {10}, p), ResourceLimit);
+  // A recording of known duration may have more samples of its own: it counts its effective
+  // samples (15 minutes at 120 Hz: 108,001 frames, 27,001 at 30 per second), capped.
+  ResolutionPolicy at30 = p;
+  at30.samples_per_second = 30.0;
+  EXPECT_EQ(effective_samples({108001, 900.0}, at30), 27001);
+  EXPECT_EQ(common_samples({108001, 900.0}, {10}, at30), at30.max_samples);
+  EXPECT_EQ(common_samples({500000, 100.0}, {10}, at30), 3001);
+  EXPECT_THROW(common_samples({kMaxRecordingSamples + 1, 10000.0}, {10}, at30), ResourceLimit);
   EXPECT_THROW(common_samples({1}, {10}, p), InvalidArgument);
   EXPECT_THROW(common_samples({10, -1.0}, {10}, p), InvalidArgument);
   EXPECT_THROW(common_samples({10}, {10}, ResolutionPolicy{0.0, 100}), InvalidArgument);
@@ -363,6 +371,17 @@ TEST(DpLimits, CheckedBeforeAllocating) {
   } catch (const ResourceLimit& e) {
     EXPECT_NE(std::string(e.what()).find("100001 samples; at most 100000"), std::string::npos) << e.what();
   }
+  // The same curve with a known duration is a recording: compared at its effective count (here
+  // 100,001 samples over 1,000 s at 5 per second: 5,001), as if resampled to it first.
+  AlignmentOptions at5;
+  at5.resolution.samples_per_second = 5.0;
+  const curve::DiscreteCurve long_curve = smooth_curve(rng, g, 100001), short_curve = smooth_curve(rng, g, 300);
+  const Alignment direct = align_prepared(prepare_curve(long_curve, at5.srvt, 1000.0),
+                                          prepare_curve(short_curve, at5.srvt, 10.0), at5);
+  const Alignment resampled = align_prepared(prepare_curve(curve::at_sample_count(long_curve, 5001), at5.srvt, 1000.0),
+                                             prepare_curve(short_curve, at5.srvt, 10.0), at5);
+  EXPECT_EQ(direct.path.size(), resampled.path.size());
+  EXPECT_LT(relative(direct.distance, resampled.distance), 1e-9) << direct.distance << " vs " << resampled.distance;
 }
 
 TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {

@@ -356,8 +356,9 @@ export class MotionStore extends EventTarget {
 /** Reads browser File objects as text. */
 /**
  * Largest file the page reads, by kind. A CMU AMC takes about 1 KB per frame, so 128 MiB holds
- * more than the core's limit of 100,000 frames (kMaxCurveSamples); a larger file is surely not a
- * motion for this page (use the CLI for batch work) and reading it could take the tab down.
+ * more than 100,000 frames (the core takes recordings of up to 1,000,000: kMaxRecordingSamples);
+ * a larger file is surely not a motion for this page (use the CLI for batch work) and reading it
+ * could take the tab down.
  */
 export const FILE_LIMITS: readonly { pattern: RegExp; what: string; bytes: number }[] = [
   { pattern: /\.(amc|bvh)$/i, what: 'motion file', bytes: 128 * 2 ** 20 },
