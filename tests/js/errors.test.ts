@@ -98,6 +98,16 @@ describe('errors from the C++ core', () => {
     expect(ls.align(a, long, { depth: 2 }).distance).toBe(r.distance); // still usable
   });
 
+  it('a curve over 100,000 samples is refused unless it is a recording of known duration', () => {
+    const huge = smoothSo3Curve(ls, 100001, 1, 6);
+    const short = smoothSo3Curve(ls, 50, 1, 7);
+    expectError(() => ls.align(huge, short), 'ResourceLimit', /100001 samples; at most 100000 are supported for a curve of unknown duration/);
+    // 1,000 s at 2 samples per second: compared at 2,001 samples.
+    const r = ls.align({ ...huge, seconds: 1000 }, { ...short, seconds: 10 }, { samplesPerSecond: 2 });
+    expect(r.phi.length).toBe(2001);
+    expect(Number.isFinite(r.distance)).toBe(true);
+  });
+
   it('CSV parse errors carry file, line and field', () => {
     const text = '# header comment\n0,1,0,0,0,1,0,0,0,1\n1,1,0,0,0,1,0,0,x,1\n';
     const e = expectError(() => ls.parseCurveCsv(text, { file: 'walk.csv' }), 'ParseError', /^walk\.csv:3: column 9: 'x' is not a number \(expected a decimal number such as -1\.25e-3\)$/);
