@@ -144,6 +144,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
     while ((std::max(m1, m2) > mr.coarsest && std::max(n1, n2) > mr.full_below) || !full_band_fits(m1, m2)) {
       const int c1 = (m1 + 1) / 2, c2 = (m2 + 1) / 2;
       if (c2 > options.depth * c1 || c1 > options.depth * c2 || std::min(c1, c2) < 1) break;
+      if (c1 == m1 && c2 == m2) break;  // one segment each: nothing left to halve (the solve below reports the limit)
       p1.push_back(coarsen(*a, c1));
       p2.push_back(coarsen(*b, c2));
       a = &p1.back();

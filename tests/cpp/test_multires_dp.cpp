@@ -362,6 +362,10 @@ TEST(DpLimits, CheckedBeforeAllocating) {
   EXPECT_NO_THROW(solve_dp_multires(r1, r2, o));
   EXPECT_EQ(last_multires_stats().levels, 2);
   EXPECT_LE(last_multires_stats().peak_table_bytes, o.max_table_bytes);
+  // A limit that no level fits ends in the same clear error, not in halving forever.
+  DpOptions tiny = o;
+  tiny.max_table_bytes = 1;
+  EXPECT_THROW(solve_dp_multires(r1, r2, tiny), ResourceLimit);
   // An oversized curve is refused by name before its SRVT is computed.
   std::vector<lie::ProductElement> pts(100001, lie::ProductElement(g));
   const curve::DiscreteCurve huge = curve::DiscreteCurve::uniform(g, pts);
