@@ -25,14 +25,17 @@ test('the mean of a label: progress, history with F decreasing from the medoid, 
   await page.click('#mean-cancel');
   assert.equal(await page.textContent('#mean-status'), 'cancelled');
   assert.equal(await page.isDisabled('#mean-run'), false);
-  const seen = new Set();
+  // Every status line the page shows, recorded in the page as it is written (polling from here
+  // missed them all when the mean took less than the polling interval on a quiet machine).
+  await page.evaluate(() => {
+    window.meanStatusSeen = [];
+    new MutationObserver((records) => {
+      for (const r of records) for (const n of r.addedNodes) window.meanStatusSeen.push(n.textContent);
+    }).observe(document.querySelector('#mean-status'), { childList: true });
+  });
   await page.click('#mean-run');
-  const sampler = setInterval(() => page.textContent('#mean-status').then((s) => seen.add(s), () => {}), 100);
-  try {
-    await page.waitForFunction(() => /^mean of \d+/.test(document.querySelector('#mean-status').textContent), null, { timeout: 300_000 });
-  } finally {
-    clearInterval(sampler);
-  }
+  await page.waitForFunction(() => /^mean of \d+/.test(document.querySelector('#mean-status').textContent), null, { timeout: 300_000 });
+  const seen = new Set(await page.evaluate(() => window.meanStatusSeen));
   const status = await page.textContent('#mean-status');
   console.log(`# ${labels[0]}: ${status}; progress lines seen ${seen.size}`);
   const [, n, F, medoid] = /^mean of (\d+): F = (\S+) \(medoid (\S+)\)/.exec(status).map(Number);
