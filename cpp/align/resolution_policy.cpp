@@ -20,12 +20,11 @@ int effective_samples(const CurveExtent& c, const ResolutionPolicy& policy) {
   const std::string who = c.name.empty() ? std::string("a curve") : c.name;
   if (!(std::isfinite(c.seconds) && c.seconds >= 0.0))
     throw InvalidArgument(who + ": duration must be finite and >= 0 seconds, got " + std::to_string(c.seconds));
-  if (c.seconds == 0.0 && c.samples > kMaxCurveSamples)
-    throw ResourceLimit(who + " has " + std::to_string(c.samples) + " samples; at most " +
-                        std::to_string(kMaxCurveSamples) + " are supported for a curve of unknown duration (resample it first)");
-  if (c.samples > kMaxRecordingSamples)
-    throw ResourceLimit(who + " has " + std::to_string(c.samples) + " samples; at most " +
-                        std::to_string(kMaxRecordingSamples) + " are supported (resample it first)");
+  const bool recording = c.seconds > 0.0;
+  const int limit = recording ? kMaxRecordingSamples : kMaxCurveSamples;
+  if (c.samples > limit)
+    throw ResourceLimit(who + " has " + std::to_string(c.samples) + " samples; at most " + std::to_string(limit) +
+                        " are supported" + (recording ? "" : " for a curve of unknown duration") + " (resample it first)");
   if (c.samples < 2) throw InvalidArgument(who + " has " + std::to_string(c.samples) + " samples; at least 2 are needed");
   if (c.seconds == 0.0) return c.samples;
   const double n = std::round(c.seconds * policy.samples_per_second) + 1.0;
