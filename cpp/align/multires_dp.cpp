@@ -132,16 +132,17 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
   // 1. The pyramid (level 0 = the inputs, not copied), down to a level that fits one full-band
   // search: at most `coarsest` segments (unless the pair is within full_below), and tables within
   // the limit (a lower --max-table-mib coarsens further instead of refusing the pair).
+  // Bytes of one full-band search of m1 x m2 segments (what step 2 allocates).
+  const auto full_band_bytes = [&](int m1, int m2) {
+    return dp_table_bytes(DpBand::full(m1, m2), m2, options.depth, q1.q.cols(), false, mr.precision);
+  };
   std::vector<RowMatrix> p1, p2;
   {
-    const auto full_band_fits = [&](int m1, int m2) {
-      return dp_table_bytes(DpBand::full(m1, m2), m2, options.depth, q1.q.cols(), false, mr.precision) <=
-             options.max_table_bytes;
-    };
     int m1 = n1, m2 = n2;
     const RowMatrix* a = &q1.q;
     const RowMatrix* b = &q2.q;
-    while ((std::max(m1, m2) > mr.coarsest && std::max(n1, n2) > mr.full_below) || !full_band_fits(m1, m2)) {
+    while ((std::max(m1, m2) > mr.coarsest && std::max(n1, n2) > mr.full_below) ||
+           full_band_bytes(m1, m2) > options.max_table_bytes) {
       const int c1 = (m1 + 1) / 2, c2 = (m2 + 1) / 2;
       if (c2 > options.depth * c1 || c1 > options.depth * c2 || std::min(c1, c2) < 1) break;
       if (c1 == m1 && c2 == m2) break;  // one segment each: nothing left to halve (the solve below reports the limit)
@@ -166,7 +167,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
     const RowMatrix& a = level_q(L, 1);
     const RowMatrix& b = level_q(L, 2);
     const DpBand full = DpBand::full(static_cast<int>(a.rows()), static_cast<int>(b.rows()));
-    g_stats.peak_table_bytes = dp_table_bytes(full, static_cast<int>(b.rows()), options.depth, a.cols(), false, mr.precision);
+    g_stats.peak_table_bytes = full_band_bytes(static_cast<int>(a.rows()), static_cast<int>(b.rows()));
     BandedSolution s = solve_banded(a, b, options, steps, full, what + " (coarsest level)", nullptr, mr.precision);
     if (s.path.empty()) throw InvalidArgument("DP " + what + " found no admissible path at its coarsest level");
     std::vector<std::array<int, 2>> path = std::move(s.path);
