@@ -5,7 +5,7 @@
 // both methods. Not run in CI (the exact DP over 595 whole-clip pairs takes many CPU-minutes).
 //
 //   build/bench/multires_accuracy MANIFEST.tsv [--threads T] [--radius R] [--max-pairs P]
-//                                 [--coarsest C] [--exact-below E] [--full-below F] [--margin M]
+//                                 [--coarsest C] [--slack S] [--exact-below E] [--full-below F] [--margin M]
 //                                 [--skip-exact] [--verbose] [--exclude MANIFEST2.tsv]
 //                                 [--reference LOG] [--energy squared|sum-of-norms]
 //                                 [--samples-per-second R]
@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
     else if (a == "--radius" && k + 1 < argc) mr.radius = std::stoi(argv[++k]);
     else if (a == "--margin" && k + 1 < argc) mr.margin = std::stoi(argv[++k]);
     else if (a == "--coarsest" && k + 1 < argc) mr.coarsest = std::stoi(argv[++k]);
+    else if (a == "--slack" && k + 1 < argc) mr.slack = std::stod(argv[++k]);
     else if (a == "--exact-below" && k + 1 < argc) mr.exact_below = std::stoi(argv[++k]);
     else if (a == "--full-below" && k + 1 < argc) mr.full_below = std::stoi(argv[++k]);
     else if (a == "--reference" && k + 1 < argc) reference_log = argv[++k];

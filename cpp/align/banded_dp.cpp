@@ -684,4 +684,11 @@ BandedSolution BandedResolver::solve(const DpBand& band) {
 
 int BandedResolver::resumed_from() const { return impl_->from; }
 
+BandedResolver::NodeEnergies BandedResolver::node_energies() const {
+  if (!impl_->solved) return {};
+  if (impl_->single) return {impl_->single->a_store.data(), nullptr, impl_->single->a_store.size()};
+  const std::vector<double>& a = impl_->narrow ? impl_->narrow->a_store : impl_->wide->a_store;
+  return {nullptr, a.data(), a.size()};
+}
+
 }  // namespace lieshape::align

@@ -101,6 +101,23 @@ class BandedResolver {
   double table_bytes(const DpBand& band) const;
   /// The first row the last solve recomputed (0 for the first solve).
   int resumed_from() const;
+  /// A (3.29) at every node of the last solve's band, row by row (row i from column lo[i]),
+  /// +inf where unreachable: a view of the resolver's tables, valid until its next solve; empty
+  /// when that solve kept rolling rows only (over the limit).
+  class NodeEnergies {
+   public:
+    NodeEnergies() = default;
+    NodeEnergies(const float* f, const double* d, size_t n) : f_(f), d_(d), n_(n) {}
+    size_t size() const { return n_; }
+    bool empty() const { return n_ == 0; }
+    double operator[](size_t k) const { return f_ ? static_cast<double>(f_[k]) : d_[k]; }
+
+   private:
+    const float* f_ = nullptr;
+    const double* d_ = nullptr;
+    size_t n_ = 0;
+  };
+  NodeEnergies node_energies() const;
 
  private:
   struct Impl;

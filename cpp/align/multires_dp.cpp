@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "align/banded_dp.hpp"
+#include "align/dp_corridor.hpp"
 #include "core/error.hpp"
 
 namespace lieshape::align {
@@ -60,6 +63,24 @@ PathExtent project_path(const std::vector<std::array<int, 2>>& coarse, int n1c, 
   return e;
 }
 
+// Adds to `e` the fine rows and columns of the coarse corridor's nodes (as project_path does for
+// a path's nodes: the rows i - 1 .. i + 1 of coarse row i, scaled).
+void add_corridor(PathExtent& e, const DpCorridor& c, int n1c, int n2c, int n1, int n2) {
+  const double sx = static_cast<double>(n1) / n1c, sy = static_cast<double>(n2) / n2c;
+  for (int i = 0; i <= n1c; ++i) {
+    const size_t r = static_cast<size_t>(i);
+    if (c.jmin[r] > c.jmax[r]) continue;
+    const int jlo = std::max(0, static_cast<int>(std::floor((c.jmin[r] - 1) * sy)));
+    const int jhi = std::min(n2, static_cast<int>(std::ceil((c.jmax[r] + 1) * sy)));
+    const int i0 = std::max(0, static_cast<int>(std::floor((i - 1) * sx)));
+    const int i1 = std::min(n1, static_cast<int>(std::ceil((i + 1) * sx)));
+    for (int f = i0; f <= i1; ++f) {
+      e.jmin[static_cast<size_t>(f)] = std::min(e.jmin[static_cast<size_t>(f)], jlo);
+      e.jmax[static_cast<size_t>(f)] = std::max(e.jmax[static_cast<size_t>(f)], jhi);
+    }
+  }
+}
+
 DpBand make_band(const PathExtent& e, const std::vector<int>& radius, int n1, int n2) {
   DpBand b;
   b.lo.resize(static_cast<size_t>(n1) + 1);
@@ -103,7 +124,17 @@ void MultiresOptions::validate() const {
     throw InvalidArgument("multires max_widenings must be >= 0, got " + std::to_string(max_widenings));
   if (polish_radius < 0)
     throw InvalidArgument("multires polish_radius must be >= 0, got " + std::to_string(polish_radius));
+  if (!(slack >= 0.0 && slack <= 1.0))
+    throw InvalidArgument("multires slack must be in [0, 1], got " + std::to_string(slack));
 }
+
+namespace {
+std::string format_slack(double slack) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", slack);
+  return buf;
+}
+}  // namespace
 
 const MultiresStats& last_multires_stats() { return g_stats; }
 
@@ -112,7 +143,7 @@ std::string identity(const MultiresOptions& mr) {
          ",exact_below=" + std::to_string(mr.exact_below) + ",full_below=" + std::to_string(mr.full_below) +
          ",margin=" + std::to_string(mr.margin) + ",max_widenings=" + std::to_string(mr.max_widenings) +
          ",precision=" + (mr.precision == DpPrecision::Single ? "single" : "double") +
-         ",polish_radius=" + std::to_string(mr.polish_radius);
+         ",polish_radius=" + std::to_string(mr.polish_radius) + ",slack=" + format_slack(mr.slack);
 }
 
 DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options,
@@ -167,8 +198,24 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
     const RowMatrix& a = level_q(L, 1);
     const RowMatrix& b = level_q(L, 2);
     const DpBand full = DpBand::full(static_cast<int>(a.rows()), static_cast<int>(b.rows()));
-    g_stats.peak_table_bytes = full_band_bytes(static_cast<int>(a.rows()), static_cast<int>(b.rows()));
-    BandedSolution s = solve_banded(a, b, options, steps, full, what + " (coarsest level)", nullptr, mr.precision);
+    const std::string at = what + " (coarsest level)";
+    BandedSolution s;
+    // The near-optimal nodes of a coarsest level that has a finer one, passed to it with the path
+    // (kept in the resolver's tables, which are freed before refining).
+    std::optional<DpCorridor> corridor;
+    if (mr.slack > 0.0 && levels > 1) {
+      BandedResolver coarsest(a, b, options, steps, at, mr.precision);
+      g_stats.peak_table_bytes = coarsest.table_bytes(full);
+      s = coarsest.solve(full);
+      if (!s.path.empty()) corridor = near_optimal_corridor(a, b, options, steps, full, coarsest, mr.slack, what, mr.precision);
+      if (corridor) {
+        g_stats.corridors = 1;
+        g_stats.peak_table_bytes += corridor_bytes(full, static_cast<int>(b.rows()), options, a.cols(), mr.precision);
+      }
+    } else {
+      g_stats.peak_table_bytes = full_band_bytes(static_cast<int>(a.rows()), static_cast<int>(b.rows()));
+      s = solve_banded(a, b, options, steps, full, at, nullptr, mr.precision);
+    }
     if (s.path.empty()) throw InvalidArgument("DP " + what + " found no admissible path at its coarsest level");
     std::vector<std::array<int, 2>> path = std::move(s.path);
     double energy = s.energy;
@@ -179,8 +226,17 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
       const RowMatrix& fb = level_q(L, 2);
       const int f1 = static_cast<int>(fa.rows()), f2 = static_cast<int>(fb.rows());
       const int c1 = static_cast<int>(level_q(L + 1, 1).rows()), c2 = static_cast<int>(level_q(L + 1, 2).rows());
-      const PathExtent extent = project_path(path, c1, c2, f1, f2);
+      PathExtent extent = project_path(path, c1, c2, f1, f2);
       std::vector<int> radius(static_cast<size_t>(f1) + 1, mr.radius);
+      if (corridor) {
+        // The corridor's band, unless its tables exceed the limit (then the path's alone).
+        PathExtent wide = extent;
+        add_corridor(wide, *corridor, c1, c2, f1, f2);
+        if (dp_table_bytes(make_band(wide, radius, f1, f2), f2, options.depth, fa.cols(), false, mr.precision) <=
+            options.max_table_bytes)
+          extent = std::move(wide);
+        corridor.reset();  // the coarsest level's, for the next level only
+      }
       BandedSolution best;
       BandedResolver resolver(fa, fb, options, steps, what, mr.precision);
       for (int round = 0;; ++round) {

@@ -8,10 +8,13 @@
 ///  1. Pyramid: level 0 is (q1, q2); level L+1 halves the segment counts (ceil(n / 2)) by the L2
 ///     projection of the piecewise-constant SRVTs onto the coarser uniform grid (cell averages).
 ///     Coarsening stops once both counts are <= `coarsest`.
-///  2. The coarsest level is searched over its full band (in `precision`).
-///  3. Each finer level: the coarser path, scaled to the finer index space, is widened by `radius`
-///     columns on either side of every row (the band), made monotone, and the recursion (3.29)
-///     runs inside it (banded_dp.hpp).
+///  2. The coarsest level is searched over its full band (in `precision`). Its near-optimal
+///     corridor (dp_corridor.hpp: the nodes through which some path is within `slack` of its
+///     optimum, from one more solve on the reversed curves) goes to the next level with the path,
+///     so that a near tie between two basins is decided at the finer level, not by the coarse one.
+///  3. Each finer level: the coarser path (and, below the coarsest, its corridor), scaled to the
+///     finer index space, is widened by `radius` columns on either side of every row (the band),
+///     made monotone, and the recursion (3.29) runs inside it (banded_dp.hpp).
 ///  4. Band widening: if a node of the banded optimum lies within `margin` columns of a band
 ///     edge that is not the grid's own boundary (the band constrained the path there), the
 ///     radius of the rows around it is doubled and the level is solved again, up to
@@ -40,15 +43,21 @@
 ///    - the same at 120 samples per second (pairs up to 5,424 samples; 134 run coarse to fine):
 ///      median 3.2e-10, p90 5.5e-4, max 5.8e-3;
 ///    - recordings over 68 s (clips of one subject joined, 2,295 to 2,828 samples, against the
-///      others): p90 2.0e-3 (tuning) / 4.1e-3 (held out), max 2.3e-2 / 2.0e-2, the DP objective
-///      within 3.7e-3 of the optimum.
+///      others), with the corridor: p90 1.2e-6 (tuning) / 2.0e-5 (held out), max 1.8e-4 /
+///      1.5e-3, the DP objective within 5.5e-6 of the optimum (without it, slack 0: max 2.3e-2 /
+///      2.0e-2, near ties: a clip against a recording that contains it, where the coarse level
+///      picked the other basin).
 ///    The differences above 1e-3 are near ties: paths whose objectives agree closely while their
-///    distances d_S* (not the DP's objective) differ, as for a clip against a recording that
-///    contains it twice. (With the sum-of-norms energy the distance can differ by up to 7e-2
-///    while the objective is within 3e-3: that energy's optimum is flatter still.)
+///    distances d_S* (not the DP's objective) differ. (With the sum-of-norms energy the distance
+///    can differ by up to 7e-2 while the objective is within 3e-3: that energy's optimum is
+///    flatter still.)
 ///  - Cost: levels sum to < 2x the finest; the finest costs about N (2 radius + slope) |steps|
 ///    depth operations; memory is dp_table_bytes(..., all_rows, precision) of the band (uint16
 ///    parent + float A per node; rolling rows of A where that exceeds the limit, BandedResolver).
+///    The corridor costs a second full-band solve of the coarsest level and a wider band at the
+///    level below it, at most that level's full band (4 coarsest^2 nodes), whatever N; the levels
+///    below stay O(N w). Measured: 2.0x the CPU on the recordings over 68 s, 1.5x at 120 samples
+///    per second on the shared clips; none at the default rate on clips up to 68 s (one level).
 #include "align/banded_dp.hpp"
 #include "align/elastic_dp.hpp"
 
@@ -83,6 +92,14 @@ struct MultiresOptions {
   int max_widenings = 4;
   /// Arithmetic of the levels' path search (DpPrecision); the reported energy is always double.
   DpPrecision precision = DpPrecision::Single;
+  /// The coarsest level passes to the next, besides its path, the nodes within this relative
+  /// slack of its optimum (dp_corridor.hpp, step 2), so that a near tie of two basins is decided
+  /// at the finer level (in [0, 1]; 0 = the path alone, as before 2026-12-24). 3e-3 (2026-12-24),
+  /// chosen among 0, 1e-3, 3e-3, 1e-2 and 3e-2 on the same tuning recordings as `coarsest`, the
+  /// smallest tuning maximum (3e-3 and above tie; the cheapest of those), then measured held out:
+  /// maximum relative difference 2.3e-2 -> 1.8e-4 tuning, 2.0e-2 -> 1.5e-3 held out, for 2.0x
+  /// the CPU of those pairs (docs/benchmarks.md, "Recordings over 68 s: a corridor").
+  double slack = 3e-3;
   /// Columns on either side of the found path's nodes in the final double-precision solve (>= 0;
   /// 0 = the path's own nodes, so the result is at most the path's double energy).
   int polish_radius = 1;
@@ -100,6 +117,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
 struct MultiresStats {
   int levels = 0;          ///< pyramid levels used (1 = solved exactly)
   int widenings = 0;       ///< band-widening re-solves over all levels
+  int corridors = 0;       ///< 1 when the coarsest level passed a near-optimal corridor on (MultiresOptions::slack)
   double finest_nodes = 0; ///< band nodes at level 0
   double peak_table_bytes = 0;
 };

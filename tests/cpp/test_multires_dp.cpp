@@ -18,6 +18,7 @@
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/motion_curve.hpp"
+#include "srvt/unit_length.hpp"
 #include "study/motion_study.hpp"
 #include "test_support.hpp"
 
@@ -33,11 +34,13 @@ constexpr int kSamples = 700;
 #endif
 
 // The coarse-to-fine path at any size: no exact or full-band shortcut, and the pyramid of the
-// defaults before 2026-12-23 (coarsest level 256), on which these tests' figures were measured.
+// defaults before 2026-12-23 (coarsest level 256, each level passing its path alone), on which
+// these tests' figures were measured.
 MultiresOptions coarse_to_fine() {
   MultiresOptions m;
   m.exact_below = m.full_below = 0;
   m.coarsest = 256;
+  m.slack = 0.0;
   return m;
 }
 
@@ -69,15 +72,17 @@ using lieshape::testutil::slurp;
 TEST(MultiresDp, MatchesTheExactDpOnWarpedCurves) {
   std::mt19937_64 rng(10);
   const lie::ProductGroup g{lie::GroupKind::SO3, 4};
-  int exact_matches = 0;
+  int exact_matches = 0, corridor_matches = 0;
   for (auto energy : {DpEnergy::SquaredL2, DpEnergy::SumOfNorms}) {
     for (int trial = 0; trial < 3; ++trial) {
       const curve::DiscreteCurve c = smooth_curve(rng, g, kSamples);
       const curve::DiscreteCurve w = warped_copy(rng, c, kSamples - 37 * trial, 0.6 + 0.5 * trial);
-      AlignmentOptions exact, multi;
-      exact.dp.energy = multi.dp.energy = energy;
+      AlignmentOptions exact, multi, corridor;
+      exact.dp.energy = multi.dp.energy = corridor.dp.energy = energy;
       exact.exact = true;
       multi.multires = coarse_to_fine();
+      corridor.multires = coarse_to_fine();
+      corridor.multires.slack = MultiresOptions{}.slack;
       const Alignment e = align_dp(c, w, exact), m = align_dp(c, w, multi);
       EXPECT_GT(last_multires_stats().levels, 1);
       // An upper bound of the exact optimum (the same DP, a restricted set of paths) ...
@@ -86,9 +91,16 @@ TEST(MultiresDp, MatchesTheExactDpOnWarpedCurves) {
       // the sixth 1.8e-4 in energy, 1.9e-3 in distance).
       exact_matches += relative(m.energy, e.energy) < 1e-12;
       EXPECT_LT(relative(m.distance, e.distance), 1e-2) << "trial " << trial;
+      // Passing each level's near-optimal corridor on (the default slack) never loses the
+      // optimum the path alone finds here (measured: the same 5; the sixth's is not a near tie).
+      const Alignment k = align_dp(c, w, corridor);
+      EXPECT_GT(last_multires_stats().corridors, 0);
+      EXPECT_GE(k.energy, e.energy * (1.0 - 1e-12));
+      corridor_matches += relative(k.energy, e.energy) < 1e-12;
     }
   }
   EXPECT_GE(exact_matches, 4);
+  EXPECT_GE(corridor_matches, exact_matches);
 }
 
 TEST(MultiresDp, RoughRandomCurvesStayClose) {
@@ -386,6 +398,55 @@ TEST(DpLimits, CheckedBeforeAllocating) {
                                              prepare_curve(short_curve, at5.srvt, 10.0), at5);
   EXPECT_EQ(direct.path.size(), resampled.path.size());
   EXPECT_LT(relative(direct.distance, resampled.distance), 1e-9) << direct.distance << " vs " << resampled.distance;
+}
+
+// A near tie: 14_23 against subject 14's clips joined end to end (the last of them 14_23 itself),
+// at the default preset's 30 samples per second: 331 against 2,295 samples, so one halving. The
+// coarsest level's optimum is a different basin than the exact one, whose objective is within
+// 6e-4 (docs/benchmarks.md, "Recordings over 68 s"); the corridor of near-optimal nodes lets the
+// finer level decide. Without it (slack 0) the distance was 2.3e-2 off.
+TEST(MultiresDp, ANearTieInALongRecordingIsDecidedAtTheFinerLevel) {
+  LIESHAPE_SHARED_FILE(asf_path, "data/cmu/subjects/14/14.asf");
+  const auto skeleton = mocap::parse_asf(slurp(asf_path), asf_path);
+  const study::StudyOptions o = study::preset("default", study::Method::Dp);
+  // The clips' frames one after another, renumbered (as bench/joined_recordings.sh joins them).
+  std::string joined, last;
+  int frame = 0;
+  for (const char* name : {"14_02.amc", "14_21.amc", "14_22.amc", "14_23.amc"}) {
+    last = std::string(LIESHAPE_SHARED_DIR) + "/data/cmu/subjects/14/" + name;
+    std::istringstream in(slurp(last));
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (!line.empty() && (line[0] == '#' || line[0] == ':')) {
+        if (frame == 0) joined += line + "\n";
+      } else if (!line.empty() && line.find_first_not_of("0123456789") == std::string::npos) {
+        joined += std::to_string(++frame) + "\n";
+      } else {
+        joined += line + "\n";
+      }
+    }
+  }
+  const auto prepared = [&](const std::string& text, const std::string& path) {
+    const auto motion = mocap::parse_amc(text, path, skeleton);
+    curve::DiscreteCurve c = mocap::joint_rotation_curve(skeleton, motion, mocap::all_frames(motion), {o.joints});
+    if (o.unit_length) c = srvt::unit_length_curve(c, o.dp.srvt);
+    return prepare_curve(c, o.dp.srvt, (c.size() - 1) / 120.0);  // CMU's 120 frames per second
+  };
+  const PreparedCurve query = prepared(slurp(last), last), recording = prepared(joined, "14_all.amc");
+  ASSERT_EQ(frame, 9178);
+  AlignmentOptions exact = o.dp, multi = o.dp, path_only = o.dp;
+  exact.exact = true;
+  path_only.multires.slack = 0.0;
+  const Alignment e = align_prepared(query, recording, exact);
+  const Alignment m = align_prepared(query, recording, multi);
+  EXPECT_EQ(last_multires_stats().levels, 2);  // 331 x 2,295 samples: one halving
+  EXPECT_EQ(last_multires_stats().corridors, 1);
+  const Alignment p = align_prepared(query, recording, path_only);
+  EXPECT_LT(relative(m.distance, e.distance), 1e-3) << m.distance << " vs " << e.distance;
+  EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
+  EXPECT_LT(m.energy, e.energy * (1.0 + 1e-6));
+  // The path alone misses the exact basin here (so this pair tests the corridor).
+  EXPECT_GT(relative(p.distance, e.distance), 1e-2) << p.distance << " vs " << e.distance;
 }
 
 TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
