@@ -23,7 +23,8 @@ std::optional<DpCorridor> near_optimal_corridor(const RowMatrix& q1, const RowMa
     rev.lo[static_cast<size_t>(n1 - i)] = n2 - band.hi[static_cast<size_t>(i)];
     rev.hi[static_cast<size_t>(n1 - i)] = n2 - band.lo[static_cast<size_t>(i)];
   }
-  if (corridor_bytes(rev, n2, options, q1.cols(), precision) > options.max_table_bytes) return std::nullopt;
+  if (forward.table_bytes(band) + corridor_bytes(rev, n2, options, q1.cols(), precision) > options.max_table_bytes)
+    return std::nullopt;  // both solves' tables together over the limit
   const BandedResolver::NodeEnergies a = forward.node_energies();
   if (a.empty()) return std::nullopt;
   const RowMatrix r1 = q1.colwise().reverse(), r2 = q2.colwise().reverse();

@@ -34,7 +34,8 @@ struct DpCorridor {
 double corridor_bytes(const DpBand& band, int n2, const DpOptions& options, long dimension, DpPrecision precision);
 
 /// The corridor of `band` (whose optimum `forward` has just solved: its node_energies() are A).
-/// Returns nothing when corridor_bytes exceeds options.max_table_bytes or
+/// Returns nothing when corridor_bytes and `forward`'s tables together exceed
+/// options.max_table_bytes, or when
 /// `forward` kept rolling rows only (the caller then uses its path alone); throws as solve_banded
 /// otherwise. `slack` >= 0.
 std::optional<DpCorridor> near_optimal_corridor(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,

@@ -140,7 +140,10 @@ TEST(DpCorridor, InsideANarrowBandAndUnderTheLimit) {
     EXPECT_LE(c->jmin[static_cast<size_t>(node[0])], node[1]);
     EXPECT_GE(c->jmax[static_cast<size_t>(node[0])], node[1]);
   }
-  // A limit below the corridor's own tables: no corridor (the caller keeps the path alone).
-  o.max_table_bytes = 0.9 * corridor_bytes(band, 100, o, q1.q.cols(), DpPrecision::Double);
+  // A limit below both solves' tables together: no corridor (the caller keeps the path alone).
+  const double both = forward.table_bytes(band) + corridor_bytes(band, 100, o, q1.q.cols(), DpPrecision::Double);
+  o.max_table_bytes = 0.98 * both;
   EXPECT_FALSE(near_optimal_corridor(q1.q, q2.q, o, steps, band, forward, 0.05, "test", DpPrecision::Double));
+  o.max_table_bytes = 1.02 * both;
+  EXPECT_TRUE(near_optimal_corridor(q1.q, q2.q, o, steps, band, forward, 0.05, "test", DpPrecision::Double));
 }
