@@ -15,7 +15,10 @@ std::uint64_t estimated_pair_cost(const study::StudyOptions& options, int sample
   // The coarsest level has ceil(s / 2^k) <= coarsest segments (multires_dp.cpp halves the counts).
   std::uint64_t c = s;
   while (c > static_cast<std::uint64_t>(a.multires.coarsest)) c = (c + 1) / 2;
-  return 2 * s * static_cast<std::uint64_t>(2 * a.multires.radius + 1) + c * c / 2;
+  // It is searched over its full band (C^2 / 2), and once more reversed for its corridor when
+  // slack > 0 (with the next level's wider band, measured 2.0x the CPU on recordings over 68 s).
+  const std::uint64_t coarsest = a.multires.slack > 0.0 ? c * c : c * c / 2;
+  return 2 * s * static_cast<std::uint64_t>(2 * a.multires.radius + 1) + coarsest;
 }
 
 }  // namespace lieshape::batch

@@ -281,7 +281,11 @@ TEST(PairCost, ModelFollowsTheDpGridAndIsFlatForLogSignatures) {
   EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 401), 400u * 400u / 2);
   EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 2049), 2048u * 2048u / 2);
   // ... by the multi-resolution DP's band above, unless the exact DP is asked for.
-  // 5000 segments coarsen to 2500, 1250 <= 2048: a full-band single-precision search of 1250^2.
+  // 5000 segments coarsen to 2500, 1250 <= 2048: full-band single-precision searches of 1250^2,
+  // forward and reversed (the corridor) ...
+  EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 2u * 5000u * (2u * 16u + 1u) + 1250u * 1250u);
+  // ... or forward only without it.
+  dp.dp.multires.slack = 0.0;
   EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 2u * 5000u * (2u * 16u + 1u) + 1250u * 1250u / 2);
   dp.dp.exact = true;
   EXPECT_EQ(batch::estimated_pair_cost(dp, 131, 5001), 5000u * 5000u);
