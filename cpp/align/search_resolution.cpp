@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "align/resolution_policy.hpp"
+#include "align/window_refinement.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 #include "srvt/unit_length.hpp"
@@ -42,13 +43,25 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
   for (SubsequenceMatch& m : found) {
     m.start = static_cast<int>(std::lround(m.start * r));
     m.end = std::min(own, static_cast<int>(std::lround((m.end - 1) * r)) + 1);
-    curve::DiscreteCurve cut = cut_window(recording, m.start, m.end);
-    if (options.unit_length) cut = srvt::unit_length_curve(cut, so);
-    const double seconds = recording_seconds * (m.end - m.start - 1) / (own - 1.0);
-    const Alignment al = align_prepared(pq, prepare_curve(cut, so, seconds), options.alignment);
+    const Alignment al = align_window(pq, recording, recording_seconds, m.start, m.end, options);
     m.distance = al.distance;
     m.grid = al.grid;
     m.phi = al.phi;
+  }
+  // Rule 4, best window first, each within the room its neighbours leave.
+  if (r > 1.0) {
+    const int reach = static_cast<int>(std::ceil(r - 1e-9));
+    std::stable_sort(found.begin(), found.end(),
+                     [](const SubsequenceMatch& a, const SubsequenceMatch& b) { return a.distance < b.distance; });
+    for (size_t k = 0; k < found.size(); ++k) {
+      int lo = 0, hi = own;
+      for (size_t l = 0; l < found.size(); ++l) {
+        if (l == k) continue;
+        if (found[l].end <= found[k].start) lo = std::max(lo, found[l].end);
+        if (found[l].start >= found[k].end) hi = std::min(hi, found[l].start);
+      }
+      found[k] = refine_window(pq, recording, recording_seconds, found[k], reach, lo, hi, options);
+    }
   }
   std::stable_sort(found.begin(), found.end(),
                    [](const SubsequenceMatch& a, const SubsequenceMatch& b) { return a.distance < b.distance; });

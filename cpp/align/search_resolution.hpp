@@ -17,7 +17,11 @@
 ///     the query and the window cut out of the recording at its own samples, both with their
 ///     durations (the window's: its share of the recording's), so the resolution policy decides
 ///     their common count. That is the number `distances` gives for the two clips. `score` stays
-///     the search's, at the searched resolution. The result is sorted by distance again.
+///     the search's, at the searched resolution.
+///  4. When the search ran below the recording's own rate (r > 1), each window's ends are then
+///     refined in the recording's own samples, best window first, to the least distance of rule 3
+///     within ceil(r) samples of each end (window_refinement.hpp). The result is sorted by
+///     distance again.
 #include <vector>
 
 #include "align/subsequence_search.hpp"

@@ -59,8 +59,10 @@ Best brute_force(const curve::DiscreteCurve& query, const curve::DiscreteCurve& 
   return best;
 }
 
-// A recording of `samples` with a time-warped copy of `query`'s motion planted at `at`.
-curve::DiscreteCurve planted(std::mt19937_64& rng, const curve::DiscreteCurve& query, int samples, int at, int copy) {
+// A recording of `samples` with a time-warped copy of `query`'s motion planted at `at` (warp
+// u -> u^warp; with warp 1 and copy = query.size(), the query's own samples).
+curve::DiscreteCurve planted(std::mt19937_64& rng, const curve::DiscreteCurve& query, int samples, int at, int copy,
+                             double warp = 1.3) {
   const auto& g = query.group();
   const curve::DiscreteCurve noise = testutil::random_curve(rng, g, samples, nullptr, 6.0);
   const RowMatrix eta_noise = curve::right_log_derivative(noise);
@@ -69,9 +71,9 @@ curve::DiscreteCurve planted(std::mt19937_64& rng, const curve::DiscreteCurve& q
   for (int k = 0; k + 1 < samples; ++k) {
     VectorXd step = h * eta_noise.row(k).transpose();
     if (k >= at && k < at + copy - 1) {
-      // query sampled along a warp u -> u^1.3 of the copy's own parameter
-      const double u0 = std::pow(static_cast<double>(k - at) / (copy - 1), 1.3);
-      const double u1 = std::pow(static_cast<double>(k + 1 - at) / (copy - 1), 1.3);
+      // query sampled along a warp u -> u^warp of the copy's own parameter
+      const double u0 = std::pow(static_cast<double>(k - at) / (copy - 1), warp);
+      const double u1 = std::pow(static_cast<double>(k + 1 - at) / (copy - 1), warp);
       const auto a = curve::evaluate(query, u0), b = curve::evaluate(query, u1);
       step = (b * a.inverse()).log();
     }
@@ -208,22 +210,60 @@ TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwis
       for (const auto& m : found) got.push_back({m.start, m.end});
       std::sort(mapped.begin(), mapped.end());
       std::sort(got.begin(), got.end());
-      EXPECT_EQ(got, mapped) << "rate " << rate;
-      for (size_t k = 0; k < found.size(); ++k) {
-        const auto& m = found[k];
-        EXPECT_GE(m.end - m.start, 2);
-        // Rule 3: the pairwise distance of the two clips under the policy.
+      // Rule 3: the pairwise distance of the two clips under the policy.
+      const auto distance = [&](int start, int end) {
         auto q = query;
-        auto w = align::cut_window(rec, m.start, m.end);
+        auto w = align::cut_window(rec, start, end);
         if (unit) {
           q = srvt::unit_length_curve(q, o.alignment.srvt);
           w = srvt::unit_length_curve(w, o.alignment.srvt);
         }
-        const auto al = align::align_dp(q, w, o.alignment, qs, (m.end - m.start - 1) / fps);
+        return align::align_dp(q, w, o.alignment, qs, (end - start - 1) / fps);
+      };
+      // Rule 4: below the recording's own rate each end moved by at most ceil(r) samples, to a
+      // distance no larger than the mapped window's; above it (480) the mapped windows as they are.
+      const int reach = static_cast<int>(std::ceil(r - 1e-9));
+      if (r == 1.0) EXPECT_EQ(got, mapped) << "rate " << rate;
+      for (size_t k = 0; k < got.size(); ++k) {
+        EXPECT_LE(std::abs(got[k].first - mapped[k].first), reach) << "rate " << rate;
+        EXPECT_LE(std::abs(got[k].second - mapped[k].second), reach) << "rate " << rate;
+        if (r > 1.0) {
+          const double before = distance(mapped[k].first, mapped[k].second).distance;
+          const double after = distance(got[k].first, got[k].second).distance;
+          EXPECT_LE(after, before) << "rate " << rate << " window " << k;
+        }
+      }
+      for (size_t k = 0; k < found.size(); ++k) {
+        const auto& m = found[k];
+        EXPECT_GE(m.end - m.start, 2);
+        const auto al = distance(m.start, m.end);
         EXPECT_EQ(m.distance, al.distance) << "rate " << rate << " window " << k;
         EXPECT_TRUE(m.phi.isApprox(al.phi, 0.0));
         if (k > 0) EXPECT_LE(found[k - 1].distance, m.distance);
         for (size_t l = 0; l < k; ++l) EXPECT_TRUE(m.end <= found[l].start || found[l].end <= m.start) << "overlap";
+      }
+      // The best window is a local minimum: moving either end by one sample (where the window
+      // keeps 2 samples, its room and each end within reach of the mapped one) does not lower its
+      // distance.
+      if (r > 1.0) {
+        const auto& m = found[0];
+        const auto origin = *std::min_element(mapped.begin(), mapped.end(), [&](const auto& a, const auto& b) {
+          return std::abs(a.first - m.start) < std::abs(b.first - m.start);
+        });
+        int lo = 0, hi = 361;
+        for (size_t l = 1; l < found.size(); ++l) {
+          if (found[l].end <= m.start) lo = std::max(lo, found[l].end);
+          if (found[l].start >= m.end) hi = std::min(hi, found[l].start);
+        }
+        int checked = 0;
+        for (const auto& [s, e] : {std::pair{m.start - 1, m.end}, std::pair{m.start + 1, m.end},
+                                   std::pair{m.start, m.end - 1}, std::pair{m.start, m.end + 1}}) {
+          if (s < lo || e > hi || e - s < 2 || std::abs(s - origin.first) > reach || std::abs(e - origin.second) > reach)
+            continue;
+          EXPECT_GE(distance(s, e).distance, m.distance) << s << " " << e;
+          ++checked;
+        }
+        EXPECT_GE(checked, 2);
       }
       EXPECT_LE(std::abs(found[0].start - 150), 2 * r) << "unit " << unit << " rate " << rate;
       EXPECT_LE(std::abs(found[0].end - 231), 2 * r) << "unit " << unit << " rate " << rate;
@@ -245,6 +285,26 @@ TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwis
   o.alignment.resolution.samples_per_second = 30.0;
   EXPECT_THROW(align::search_at_resolution(query, -1.0, rec, rs, o), InvalidArgument);
   EXPECT_THROW(align::search_at_resolution(query, qs, rec, std::nan(""), o), InvalidArgument);
+}
+
+// Rule 4 on an exact copy: the query's own samples inside a recording at 120 samples per second,
+// searched at 30. The search's window, mapped back, is off by up to 4 samples, which the noise
+// floor of resampling turns into a sizeable distance; refined, it is the copy itself.
+TEST(SubsequenceSearch, AtResolutionFindsAnExactCopyToTheSample) {
+  std::mt19937_64 rng(23);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
+  const auto query = testutil::random_curve(rng, g, 121);
+  const auto rec = planted(rng, query, 601, 237, 121, 1.0);  // the copy is samples 237..357
+  const double fps = 120.0;
+  for (bool unit : {false, true}) {
+    align::SubsequenceOptions o = squared_options(6, unit);
+    o.alignment.resolution.samples_per_second = 30.0;
+    const auto found = align::search_at_resolution(query, 120 / fps, rec, 600 / fps, o);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].start, 237) << "unit " << unit;
+    EXPECT_EQ(found[0].end, 358) << "unit " << unit;
+    EXPECT_LT(found[0].distance, 1e-9) << "unit " << unit;
+  }
 }
 
 TEST(SubsequenceSearch, RejectsBadInput) {
