@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -114,6 +114,14 @@ std::vector<int> touching_rows(const std::vector<std::array<int, 2>>& path, cons
 
 }  // namespace
 
+namespace {
+std::string format_slack(double slack) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", slack);
+  return buf;
+}
+}  // namespace
+
 void MultiresOptions::validate() const {
   if (radius < 1) throw InvalidArgument("multires radius must be >= 1, got " + std::to_string(radius));
   if (coarsest < 2) throw InvalidArgument("multires coarsest must be >= 2, got " + std::to_string(coarsest));
@@ -125,16 +133,8 @@ void MultiresOptions::validate() const {
   if (polish_radius < 0)
     throw InvalidArgument("multires polish_radius must be >= 0, got " + std::to_string(polish_radius));
   if (!(slack >= 0.0 && slack <= 1.0))
-    throw InvalidArgument("multires slack must be in [0, 1], got " + std::to_string(slack));
+    throw InvalidArgument("multires slack must be in [0, 1], got " + format_slack(slack));
 }
-
-namespace {
-std::string format_slack(double slack) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", slack);
-  return buf;
-}
-}  // namespace
 
 const MultiresStats& last_multires_stats() { return g_stats; }
 

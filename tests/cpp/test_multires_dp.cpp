@@ -284,6 +284,11 @@ TEST(MultiresDp, SinglePrecisionSearchReportsDoubleEnergies) {
   MultiresOptions bad;
   bad.polish_radius = -1;
   EXPECT_THROW(solve_dp_multires(q1, q2, o, bad), InvalidArgument);
+  for (double slack : {-1e-3, 1.5, std::nan("")}) {
+    MultiresOptions off;
+    off.slack = slack;
+    EXPECT_THROW(solve_dp_multires(q1, q2, o, off), InvalidArgument) << slack;
+  }
 }
 
 TEST(ResolutionPolicy, CommonSampleCount) {
