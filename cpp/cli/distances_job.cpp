@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "align/multires_dp.hpp"
+#include "align/resolution_policy.hpp"
 #include "batch/pair_cost.hpp"
 #include "batch/sha256.hpp"
 #include "cli/file_io.hpp"
@@ -154,7 +155,9 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
                                                          : std::vector<curve::DiscreteCurve>{};
   sources.clear();
   sources.shrink_to_fit();
-  for (const auto& c : curves) job.samples.push_back(c.size());
+  // What each curve is compared at (resolution_policy.hpp rule 1), for the cost model.
+  for (size_t k = 0; k < curves.size(); ++k)
+    job.samples.push_back(align::effective_samples({curves[k].size(), seconds[k], job.names[k]}, job.options.dp.resolution));
   job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds, mirrored, args.threads);
   curves.clear();
   curves.shrink_to_fit();

@@ -36,7 +36,7 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& args, int default_threa
 struct DistancesJob {
   study::StudyOptions options;
   std::vector<std::string> names;  ///< the clips' names, matrix order
-  std::vector<int> samples;        ///< each curve's sample count
+  std::vector<int> samples;        ///< each curve's effective sample count (the resolution policy's)
   std::shared_ptr<const study::StudyPairs> pairs;
   batch::JobHeader header;
 

@@ -17,6 +17,10 @@
 #include <thread>
 
 #include "align/multires_dp.hpp"
+#include "align/resolution_policy.hpp"
+#include "batch/pair_cost.hpp"
+#include "batch/pair_partition.hpp"
+#include "study/motion_study.hpp"
 #include "file_text.hpp"
 #include "cli_runner.hpp"
 #include "test_support.hpp"
@@ -122,6 +126,50 @@ TEST(ShardMergeCli, MergedShardsAreByteIdenticalToTheUnshardedRun) {
   }
   ASSERT_EQ(run_cli("merge " + parts + "--out " + dir + "/LM.csv").status, 0);
   EXPECT_EQ(slurp(dir + "/LM.csv"), slurp(dir + "/L.csv"));
+}
+
+// Shards are balanced by the cost model at the counts the pairs are compared at: each clip's
+// effective count under the resolution policy (30 samples per second by default), not its own
+// frames. Whole clips of 138 to 496 frames: by their own counts the longer ones would be modelled
+// as full-band searches (S^2 / 2) against exact DPs for the shorter, and the split would differ.
+TEST(ShardMergeCli, ShardsAreBalancedAtTheComparedSampleCounts) {
+  REQUIRE_CLI();
+  LIESHAPE_SHARED_FILE(asf16, "data/cmu/subjects/16/16.asf");
+  const std::string cmu = std::string(LIESHAPE_SHARED_DIR) + "/data/cmu/subjects/";
+  const std::string dir = temp_dir("balance");
+  const std::vector<std::string> clips = {"35/35_26", "35/35_22", "02/02_03", "16/16_05",
+                                          "16/16_22", "13/13_11", "16/16_15", "16/16_09"};  // by length
+  std::string manifest = "label\tamc\tasf\n";
+  std::vector<int> own, effective;
+  const lieshape::study::StudyOptions o = lieshape::study::preset("default", lieshape::study::Method::Dp);
+  for (const std::string& c : clips) {
+    const std::string subject = c.substr(0, 2);
+    manifest += "x\t" + cmu + c + ".amc\t" + cmu + subject + "/" + subject + ".asf\n";
+    int frames = 0;
+    std::istringstream in(slurp(cmu + c + ".amc"));
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      frames += !line.empty() && line.find_first_not_of("0123456789") == std::string::npos;
+    }
+    own.push_back(frames);
+    effective.push_back(lieshape::align::effective_samples({frames, (frames - 1) / 120.0, c}, o.dp.resolution));
+  }
+  std::ofstream(dir + "/m.tsv") << manifest;
+  const lieshape::analysis::PairIndex index(static_cast<int>(clips.size()));
+  const auto range_of = [&](const std::vector<int>& samples) {
+    return lieshape::batch::shard_range(index, {1, 2}, [&](int i, int j) {
+      return lieshape::batch::estimated_pair_cost(o, samples[static_cast<size_t>(i)], samples[static_cast<size_t>(j)]);
+    });
+  };
+  const lieshape::batch::PairRange want = range_of(effective), by_frames = range_of(own);
+  ASSERT_NE(want.end, by_frames.end) << "these clips no longer tell the two models apart";
+  const auto r = run_cli("distances --manifest " + dir + "/m.tsv --quiet --shard 1/2 --out " + dir + "/a.part");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::smatch m;
+  const std::string part = slurp(dir + "/a.part");
+  ASSERT_TRUE(std::regex_search(part, m, std::regex("\nrange ([0-9]+) ([0-9]+)\n"))) << part.substr(0, 400);
+  EXPECT_EQ(std::stoul(m[1]), want.first);
+  EXPECT_EQ(std::stoul(m[2]), want.end) << "by frames the shard would end at " << by_frames.end;
 }
 
 TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
