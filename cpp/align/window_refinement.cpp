@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <map>
+#include <optional>
 #include <utility>
 
+#include "core/error.hpp"
 #include "srvt/unit_length.hpp"
 
 namespace lieshape::align {
@@ -21,14 +24,27 @@ Alignment align_window(const PreparedCurve& query, const curve::DiscreteCurve& r
 SubsequenceMatch refine_window(const PreparedCurve& query, const curve::DiscreteCurve& recording,
                                double recording_seconds, const SubsequenceMatch& found, int reach, int lo, int hi,
                                const SubsequenceOptions& options, int rounds) {
-  std::map<std::pair<int, int>, Alignment> seen;
-  const auto at = [&](int s, int e) -> const Alignment& {
+  // Distances of the windows tried; a window that cannot be compared (one that does not move
+  // under unit_length, say) is no candidate.
+  std::map<std::pair<int, int>, std::optional<Alignment>> seen;
+  const auto at = [&](int s, int e) -> const std::optional<Alignment>& {
     auto it = seen.find({s, e});
-    if (it == seen.end()) it = seen.emplace(std::make_pair(s, e), align_window(query, recording, recording_seconds, s, e, options)).first;
+    if (it == seen.end()) {
+      std::optional<Alignment> al;
+      try {
+        al = align_window(query, recording, recording_seconds, s, e, options);
+      } catch (const InvalidArgument&) {
+      }
+      it = seen.emplace(std::make_pair(s, e), std::move(al)).first;
+    }
     return it->second;
   };
+  const auto distance = [&](int s, int e) {
+    const std::optional<Alignment>& al = at(s, e);
+    return al ? al->distance : std::numeric_limits<double>::infinity();
+  };
   int s = found.start, e = found.end;
-  double best = at(s, e).distance;
+  double best = found.distance;  // rule 3's comparison of this very window
   // One end within reach of where it was found: the least distance, ties to the smaller move from
   // where it is (then the earlier sample).
   const auto move = [&](bool start_end) {
@@ -38,7 +54,7 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
       for (int c : {here - d, here + d}) {
         const int ns = start_end ? c : s, ne = start_end ? e : c;
         if (std::abs(c - origin) > reach || ns < lo || ne > hi || ne - ns < 2) continue;
-        const double dist = at(ns, ne).distance;
+        const double dist = distance(ns, ne);
         if (dist < best) best = dist, chosen = c;
       }
     }
@@ -52,7 +68,8 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
     if (!moved_start && !moved_end) break;
   }
   SubsequenceMatch m = found;
-  const Alignment& al = at(s, e);
+  if (s == found.start && e == found.end) return m;
+  const Alignment& al = *at(s, e);
   m.start = s;
   m.end = e;
   m.distance = al.distance;

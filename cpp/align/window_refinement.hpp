@@ -25,7 +25,8 @@ namespace lieshape::align {
 Alignment align_window(const PreparedCurve& query, const curve::DiscreteCurve& recording, double recording_seconds,
                        int start, int end, const SubsequenceOptions& options);
 
-/// The window `found` refined as above (start, end, distance, grid and phi; score unchanged).
+/// The window `found` (its distance, grid and phi those of align_window) refined as above (start,
+/// end, distance, grid and phi; score unchanged). Windows that cannot be compared are skipped.
 SubsequenceMatch refine_window(const PreparedCurve& query, const curve::DiscreteCurve& recording,
                                double recording_seconds, const SubsequenceMatch& found, int reach, int lo, int hi,
                                const SubsequenceOptions& options, int rounds = 4);

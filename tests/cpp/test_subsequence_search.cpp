@@ -366,3 +366,24 @@ TEST(SubsequenceSearch, ThesisJumpsLandOnTheOtherJumps) {
     }
   }
 }
+
+// Rule 4 skips windows that cannot be compared: in a recording that is still except for one
+// step, windows that leave the step out do not move under unit length (an error for a pair), and
+// the refined window keeps the step.
+TEST(SubsequenceSearch, AtResolutionRefinementSkipsWindowsThatDoNotMove) {
+  std::mt19937_64 rng(29);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 2};
+  const auto query = testutil::random_curve(rng, g, 9);
+  std::vector<lie::ProductElement> pts(81, lie::ProductElement(g));  // the identity
+  Eigen::VectorXd xi(g.dim());
+  for (Eigen::Index i = 0; i < xi.size(); ++i) xi[i] = 0.3 + 0.1 * static_cast<double>(i);
+  for (int k = 41; k < 81; ++k) pts[static_cast<size_t>(k)] = lie::ProductElement::exp(g, xi);  // one step, 40 -> 41
+  const curve::DiscreteCurve rec(g, curve::uniform_grid(81), std::move(pts));
+  align::SubsequenceOptions o = squared_options(3, true);
+  o.alignment.resolution.samples_per_second = 30.0;
+  const auto found = align::search_at_resolution(query, 8 / 120.0, rec, 80 / 120.0, o);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_LE(found[0].start, 40);
+  EXPECT_GE(found[0].end, 42);
+  EXPECT_TRUE(std::isfinite(found[0].distance));
+}
