@@ -34,6 +34,7 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
       try {
         al = align_window(query, recording, recording_seconds, s, e, options);
       } catch (const InvalidArgument&) {
+      } catch (const ResourceLimit&) {  // a slightly longer window over the table limit
       }
       it = seen.emplace(std::make_pair(s, e), std::move(al)).first;
     }
