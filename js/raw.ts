@@ -58,6 +58,8 @@ export interface RawModule {
   geodesicCost(g: RawCurve, h: RawCurve, phi: Float64Array, rotationWeight: number): number | undefined;
 
   CurveSet: new () => RawCurveSet;
+  /** Cumulative estimated pair costs (batch/pair_cost.hpp at the effective counts), n pairs + 1. */
+  estimatedPairCosts(samples: Int32Array, seconds: Float64Array, pairs: Int32Array, options: object): Float64Array | undefined;
 
   /** Feature bindings that land later are looked up by name (see Lieshape.features). */
   [name: string]: unknown;

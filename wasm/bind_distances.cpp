@@ -14,7 +14,9 @@
 #include <tuple>
 
 #include "align/dp_alignment.hpp"
+#include "align/resolution_policy.hpp"
 #include "analysis/dp_distance_matrix.hpp"
+#include "batch/pair_cost.hpp"
 #include "binding_options.hpp"
 #include "binding_support.hpp"
 #include "core/error_context.hpp"
@@ -160,7 +162,43 @@ val curve_set_align_pairs_report(CurveSet& set, val pairs, val options) {
 
 }  // namespace
 
+/// samples (Int32Array), seconds (Float64Array, 0 = unknown), pairs (Int32Array i0, j0, ...) ->
+/// Float64Array of the cumulative estimated costs (n pairs + 1, starting at 0) under `options`:
+/// batch::estimated_pair_cost at each curve's effective count, the model sharding uses. The worker
+/// pool balances its blocks and weighs its progress by it (js/pool/pool.ts).
+val estimated_pair_costs(val samples, val seconds, val pairs, val options) {
+  const std::vector<int> n = to_int_vector(samples, "samples");
+  const std::vector<double> s = to_vector(seconds, "seconds");
+  const std::vector<int> p = to_int_vector(pairs, "pairs");
+  if (s.size() != n.size())
+    throw InvalidArgument(std::to_string(s.size()) + " durations for " + std::to_string(n.size()) + " curves");
+  if (p.size() % 2 != 0) throw InvalidArgument("pairs must hold an even number of indices (i, j pairs)");
+  study::StudyOptions study;
+  study.method = study::Method::Dp;
+  study.dp = alignment_options_from_js(options);
+  std::vector<int> effective(n.size());
+  for (size_t k = 0; k < n.size(); ++k) {
+    // A curve the policy refuses (bad duration, too many samples) is reported where it is
+    // compared, as before; its estimate here is its own count.
+    try {
+      effective[k] = align::effective_samples({std::max(n[k], 2), s[k], "curve " + std::to_string(k)}, study.dp.resolution);
+    } catch (const Error&) {
+      effective[k] = std::max(n[k], 2);
+    }
+  }
+  std::vector<double> out(p.size() / 2 + 1, 0.0);
+  for (size_t k = 0; k + 1 < out.size(); ++k) {
+    const int i = p[2 * k], j = p[2 * k + 1];
+    if (i < 0 || j < 0 || static_cast<size_t>(i) >= n.size() || static_cast<size_t>(j) >= n.size())
+      throw InvalidArgument("pair " + std::to_string(k) + " is out of range for " + std::to_string(n.size()) + " curves");
+    out[k + 1] = out[k] + static_cast<double>(batch::estimated_pair_cost(study, effective[static_cast<size_t>(i)],
+                                                                          effective[static_cast<size_t>(j)]));
+  }
+  return to_float64_array(out);
+}
+
 EMSCRIPTEN_BINDINGS(lieshape_distances) {
+  emscripten::function("estimatedPairCosts", guarded<&estimated_pair_costs>);
   emscripten::class_<CurveSet>("CurveSet")
       .constructor<>()
       .function("add", guarded<&curve_set_add>)

@@ -5,12 +5,13 @@
  */
 import { checkMirrored, type Curve } from '../curve.js';
 import type { PairError } from '../results.js';
-import { invalid, LieshapeError } from '../errors.js';
-import { type CompiledWasm, compileWasm, type WasmSource } from '../loader.js';
+import { checked, invalid, LieshapeError } from '../errors.js';
+import { type CompiledWasm, compileWasm, instantiateRaw, type WasmSource } from '../loader.js';
 import { ALIGN_OPTION_NAMES, type AlignOptions, checkOptions } from '../options.js';
 import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
 import { defaultPoolSize, spawnWorker, type Transfer, type WorkerPort } from './platform.js';
 import type { FromWorker } from './protocol.js';
+import type { RawModule } from '../raw.js';
 
 /** Progress of a distance-matrix computation. */
 export interface Progress {
@@ -131,6 +132,8 @@ export class DistancePool {
   #restarts = 0;
   #broken: Error | null = null;
   #disposed = false;
+  /** A wasm instance on this thread for the cost model (#pairCosts). */
+  #costModule: Promise<RawModule> | null = null;
 
   /** @internal */
   constructor(wasmModule: CompiledWasm) {
@@ -166,6 +169,19 @@ export class DistancePool {
   /** Test hook: makes worker `index` throw an uncaught error (it dies and is replaced). @internal */
   crashWorkerForTesting(index: number): void {
     this.#slots[index]?.port.post({ type: 'crash' });
+  }
+
+  /**
+   * Cumulative estimated cost of the pairs: the core's model (batch/pair_cost.hpp, the one sharding
+   * uses) at each curve's effective sample count under the alignment options, from a wasm instance
+   * of this thread made on first use.
+   */
+  async #pairCosts(curves: readonly Curve[], pairs: Int32Array, options: AlignOptions): Promise<Float64Array> {
+    this.#costModule ??= instantiateRaw({ wasmModule: this.#wasmModule });
+    const raw = await this.#costModule;
+    const samples = Int32Array.from(curves, (c) => c.samples);
+    const seconds = Float64Array.from(curves, (c) => c.seconds ?? 0);
+    return checked(raw, raw.estimatedPairCosts(samples, seconds, pairs, options));
   }
 
   /** Starts a worker in slot `index` (first start or replacement). */
@@ -330,10 +346,11 @@ export class DistancePool {
       invalid(`blockSize must be an integer >= 1, got ${String(run.blockSize)}`);
     const mirrored = checkMirrored(run.mirrored, n);
     mirrored?.forEach(checkedCurve);
-    const cost = pairCosts(curves, pairs, opts);
+    curves.forEach(checkedCurve);
+    const cost = await this.#pairCosts(curves, pairs, opts);
+    if (signal?.aborted) return Promise.reject(signal.reason);
     const blockStart = makeBlocks(cost, run.blockSize, this.#slots.length);
 
-    curves.forEach(checkedCurve);
     return new Promise<Float64Array>((resolve, reject) => {
       const id = this.#nextJobId++;
       const onAbort = () => {
@@ -433,6 +450,7 @@ export class DistancePool {
   async dispose(): Promise<void> {
     if (this.#disposed) return;
     this.#disposed = true;
+    this.#costModule = null;
     const e = new LieshapeError('InvalidArgument', 'the DistancePool was disposed');
     if (this.#job && !this.#job.finished) this.#finish(this.#job, e);
     // A replacement still starting is terminated here or, if its worker is not spawned yet, when
@@ -443,22 +461,6 @@ export class DistancePool {
   async [Symbol.asyncDispose](): Promise<void> {
     await this.dispose();
   }
-}
-
-/**
- * Cumulative estimated cost of the pairs: the DP of two curves costs about M^2 with the exact
- * DP and about M * 300 with the multi-resolution DP (band of a few dozen columns times the
- * steps), M = the larger sample count (the resolution policy's common count).
- */
-function pairCosts(curves: readonly Curve[], pairs: Int32Array, options: AlignOptions): Float64Array {
-  const total = pairs.length / 2;
-  const exact = (options as { exact?: boolean }).exact === true;
-  const out = new Float64Array(total + 1);
-  for (let k = 0; k < total; ++k) {
-    const m = Math.max(curves[pairs[2 * k]!]?.samples ?? 1, curves[pairs[2 * k + 1]!]?.samples ?? 1);
-    out[k + 1] = out[k]! + (exact || m <= 300 ? m * m : m * 300);
-  }
-  return out;
 }
 
 /** Block boundaries: fixed `blockSize`, or blocks of about equal cost (1..32 pairs). */

@@ -30,6 +30,41 @@ function cut(c: Curve, start: number, end: number): Curve {
   return ls.so3Curve(c.rotations.slice(start * c.factors * 9, end * c.factors * 9), { factors: c.factors });
 }
 
+describe('cost model', () => {
+  type Raw = { estimatedPairCosts(samples: Int32Array, seconds: Float64Array, pairs: Int32Array, options: object): Float64Array };
+  const raw = () => (ls as unknown as { raw: Raw }).raw;
+
+  it('is the core\'s batch model at each curve\'s effective count', () => {
+    // batch/pair_cost.hpp: S^2 exact up to 257 samples, S^2 / 2 one full band up to 2049.
+    const costs = raw().estimatedPairCosts(
+      Int32Array.of(131, 201, 401, 2049),
+      Float64Array.of(0, 0, 400 / 120, 0), // the third: 3.33 s, 101 samples at the default 30 per second
+      Int32Array.of(0, 1, 0, 2, 0, 3),
+      { preset: 'default' },
+    );
+    expect(Array.from(costs)).toEqual([0, 200 * 200, 200 * 200 + 130 * 130, 200 * 200 + 130 * 130 + (2048 * 2048) / 2]);
+  });
+
+  it('weighs the pool\'s progress', async () => {
+    const curves = [smoothSo3Curve(ls, 30, 3, 1), { ...smoothSo3Curve(ls, 121, 3, 2), seconds: 4 }, smoothSo3Curve(ls, 60, 3, 3)];
+    const single = await createDistancePool({ size: 1 });
+    try {
+      const seen: Progress[] = [];
+      await single.distanceMatrix(curves, { depth: 4 }, { blockSize: 1, onProgress: (p) => seen.push(p) });
+      const cost = raw().estimatedPairCosts(
+        Int32Array.of(30, 121, 60),
+        Float64Array.of(0, 4, 0),
+        Int32Array.of(0, 1, 0, 2, 1, 2),
+        { depth: 4 },
+      );
+      // One worker, one pair a block: the blocks finish in order.
+      expect(seen.map((p) => p.fraction)).toEqual([cost[1]! / cost[3]!, cost[2]! / cost[3]!, 1]);
+    } finally {
+      await single.dispose();
+    }
+  });
+});
+
 describe('per-pair errors', () => {
   // Curves 0, 1, 3 in SO(3)^3, curve 2 in SO(3)^2: pairs with curve 2 cannot be aligned.
   const make = () => [smoothSo3Curve(ls, 30, 3, 1), smoothSo3Curve(ls, 40, 3, 2), smoothSo3Curve(ls, 35, 2, 3), smoothSo3Curve(ls, 25, 3, 4)];
