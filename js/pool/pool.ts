@@ -177,7 +177,10 @@ export class DistancePool {
    * of this thread made on first use.
    */
   async #pairCosts(curves: readonly Curve[], pairs: Int32Array, options: AlignOptions): Promise<Float64Array> {
-    this.#costModule ??= instantiateRaw({ wasmModule: this.#wasmModule });
+    this.#costModule ??= instantiateRaw({ wasmModule: this.#wasmModule }).catch((e: unknown) => {
+      this.#costModule = null; // the next computation tries again
+      throw e;
+    });
     const raw = await this.#costModule;
     const samples = Int32Array.from(curves, (c) => c.samples);
     const seconds = Float64Array.from(curves, (c) => c.seconds ?? 0);
@@ -348,6 +351,9 @@ export class DistancePool {
     mirrored?.forEach(checkedCurve);
     curves.forEach(checkedCurve);
     const cost = await this.#pairCosts(curves, pairs, opts);
+    // The pool may have been disposed, broken or the run aborted meanwhile.
+    if (this.#disposed) return Promise.reject(new LieshapeError('InvalidArgument', 'this DistancePool has been disposed'));
+    if (this.#broken) return Promise.reject(this.#broken);
     if (signal?.aborted) return Promise.reject(signal.reason);
     const blockStart = makeBlocks(cost, run.blockSize, this.#slots.length);
 
