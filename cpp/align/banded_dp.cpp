@@ -686,9 +686,14 @@ int BandedResolver::resumed_from() const { return impl_->from; }
 
 BandedResolver::NodeEnergies BandedResolver::node_energies() const {
   if (!impl_->solved) return {};
-  if (impl_->single) return {impl_->single->a_store.data(), nullptr, impl_->single->a_store.size()};
-  const std::vector<double>& a = impl_->narrow ? impl_->narrow->a_store : impl_->wide->a_store;
-  return {nullptr, a.data(), a.size()};
+  if (impl_->single) {
+    const auto& rec = *impl_->single;
+    return {rec.a_store.data(), nullptr, rec.offset.data(), rec.band.lo.data()};
+  }
+  const auto view = [](const auto& rec) -> NodeEnergies {
+    return {nullptr, rec.a_store.data(), rec.offset.data(), rec.band.lo.data()};
+  };
+  return impl_->narrow ? view(*impl_->narrow) : view(*impl_->wide);
 }
 
 }  // namespace lieshape::align

@@ -101,21 +101,26 @@ class BandedResolver {
   double table_bytes(const DpBand& band) const;
   /// The first row the last solve recomputed (0 for the first solve).
   int resumed_from() const;
-  /// A (3.29) at every node of the last solve's band, row by row (row i from column lo[i]),
-  /// +inf where unreachable: a view of the resolver's tables, valid until its next solve; empty
-  /// when that solve kept rolling rows only (over the limit).
+  /// A (3.29) at the nodes of the last solve's band, +inf where unreachable: a view of the
+  /// resolver's tables, valid until its next solve; empty when that solve kept rolling rows only
+  /// (over the limit).
   class NodeEnergies {
    public:
     NodeEnergies() = default;
-    NodeEnergies(const float* f, const double* d, size_t n) : f_(f), d_(d), n_(n) {}
-    size_t size() const { return n_; }
-    bool empty() const { return n_ == 0; }
-    double operator[](size_t k) const { return f_ ? static_cast<double>(f_[k]) : d_[k]; }
+    NodeEnergies(const float* f, const double* d, const size_t* offset, const int* lo)
+        : f_(f), d_(d), offset_(offset), lo_(lo) {}
+    bool empty() const { return offset_ == nullptr; }
+    /// A(i, j) for a node (i, j) of the band.
+    double at(int i, int j) const {
+      const size_t k = offset_[i] + static_cast<size_t>(j - lo_[i]);
+      return f_ ? static_cast<double>(f_[k]) : d_[k];
+    }
 
    private:
     const float* f_ = nullptr;
     const double* d_ = nullptr;
-    size_t n_ = 0;
+    const size_t* offset_ = nullptr;  // the resolver's row offsets
+    const int* lo_ = nullptr;         // the band's first column per row
   };
   NodeEnergies node_energies() const;
 

@@ -33,23 +33,16 @@ std::optional<DpCorridor> near_optimal_corridor(const RowMatrix& q1, const RowMa
   const BandedResolver::NodeEnergies b = backward.node_energies();
   if (b.empty() || back.path.empty()) return std::nullopt;
 
-  // Row offsets of both tables (row i from lo[i]).
-  std::vector<size_t> off(static_cast<size_t>(n1) + 2, 0), roff(static_cast<size_t>(n1) + 2, 0);
-  for (int i = 0; i <= n1; ++i) {
-    off[static_cast<size_t>(i) + 1] = off[static_cast<size_t>(i)] + static_cast<size_t>(band.hi[static_cast<size_t>(i)] - band.lo[static_cast<size_t>(i)] + 1);
-    roff[static_cast<size_t>(i) + 1] = roff[static_cast<size_t>(i)] + static_cast<size_t>(rev.hi[static_cast<size_t>(i)] - rev.lo[static_cast<size_t>(i)] + 1);
-  }
-  const double optimum = a[off[static_cast<size_t>(n1)] + static_cast<size_t>(n2 - band.lo[static_cast<size_t>(n1)])];
+  const double optimum = a.at(n1, n2);
   if (!std::isfinite(optimum)) return std::nullopt;
   const double bound = optimum * (1.0 + slack);
   DpCorridor c;
   c.jmin.assign(static_cast<size_t>(n1) + 1, std::numeric_limits<int>::max());
   c.jmax.assign(static_cast<size_t>(n1) + 1, std::numeric_limits<int>::min());
   for (int i = 0; i <= n1; ++i) {
-    const size_t r = static_cast<size_t>(i), rr = static_cast<size_t>(n1 - i);
+    const size_t r = static_cast<size_t>(i);
     for (int j = band.lo[r]; j <= band.hi[r]; ++j) {
-      const double through = a[off[r] + static_cast<size_t>(j - band.lo[r])] +
-                             b[roff[rr] + static_cast<size_t>(n2 - j - rev.lo[rr])];
+      const double through = a.at(i, j) + b.at(n1 - i, n2 - j);
       if (through <= bound) {
         c.jmin[r] = std::min(c.jmin[r], j);
         c.jmax[r] = std::max(c.jmax[r], j);

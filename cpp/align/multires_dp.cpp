@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +10,7 @@
 #include "align/banded_dp.hpp"
 #include "align/dp_corridor.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::align {
 
@@ -114,14 +114,6 @@ std::vector<int> touching_rows(const std::vector<std::array<int, 2>>& path, cons
 
 }  // namespace
 
-namespace {
-std::string format_slack(double slack) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", slack);
-  return buf;
-}
-}  // namespace
-
 void MultiresOptions::validate() const {
   if (radius < 1) throw InvalidArgument("multires radius must be >= 1, got " + std::to_string(radius));
   if (coarsest < 2) throw InvalidArgument("multires coarsest must be >= 2, got " + std::to_string(coarsest));
@@ -133,7 +125,7 @@ void MultiresOptions::validate() const {
   if (polish_radius < 0)
     throw InvalidArgument("multires polish_radius must be >= 0, got " + std::to_string(polish_radius));
   if (!(slack >= 0.0 && slack <= 1.0))
-    throw InvalidArgument("multires slack must be in [0, 1], got " + format_slack(slack));
+    throw InvalidArgument("multires slack must be in [0, 1], got " + format_number(slack));
 }
 
 const MultiresStats& last_multires_stats() { return g_stats; }
@@ -143,7 +135,7 @@ std::string identity(const MultiresOptions& mr) {
          ",exact_below=" + std::to_string(mr.exact_below) + ",full_below=" + std::to_string(mr.full_below) +
          ",margin=" + std::to_string(mr.margin) + ",max_widenings=" + std::to_string(mr.max_widenings) +
          ",precision=" + (mr.precision == DpPrecision::Single ? "single" : "double") +
-         ",polish_radius=" + std::to_string(mr.polish_radius) + ",slack=" + format_slack(mr.slack);
+         ",polish_radius=" + std::to_string(mr.polish_radius) + ",slack=" + format_number(mr.slack);
 }
 
 DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options,
