@@ -10,6 +10,7 @@
  */
 import { checked, invalid, LieshapeError } from './errors.js';
 import { checkOptions } from './options.js';
+import { toFloat64 } from './curve.js';
 import type { RawModule } from './raw.js';
 
 export interface Clustering {
@@ -120,7 +121,7 @@ export function encodeLabels(names: readonly string[]): Int32Array {
 /** A square matrix as a Float64Array and its order n. */
 function square(D: ArrayLike<number>): { data: Float64Array; n: number } {
   if (D === null || typeof D !== 'object' || typeof D.length !== 'number') invalid('the distance matrix must be a Float64Array or an array of n*n numbers');
-  const data = D instanceof Float64Array ? D : Float64Array.from(D);
+  const data = toFloat64(D, 'the distance matrix');
   const n = Math.round(Math.sqrt(data.length));
   if (n < 1 || n * n !== data.length) invalid(`the distance matrix has ${data.length} numbers, which is not n*n for any n >= 1`);
   return { data, n };
@@ -206,6 +207,6 @@ export function featureDistanceMatrix(raw: RawModule, features: readonly ArrayLi
   if (!Array.isArray(features)) invalid('features must be an array of feature vectors');
   const { mirrored } = checkOptions(options, ['mirrored'], 'feature distance option') as FeatureDistanceOptions;
   if (mirrored !== undefined && !Array.isArray(mirrored)) invalid('mirrored must be an array of feature vectors (one per vector)');
-  const f64 = (v: readonly ArrayLike<number>[]) => v.map((f) => (f instanceof Float64Array ? f : Float64Array.from(f)));
-  return checked(r, r.featureDistanceMatrix(f64(features), mirrored === undefined ? null : f64(mirrored)));
+  const f64 = (v: readonly ArrayLike<number>[], what: string) => v.map((f, k) => toFloat64(f, `${what}[${k}]`));
+  return checked(r, r.featureDistanceMatrix(f64(features, 'features'), mirrored === undefined ? null : f64(mirrored, 'mirrored')));
 }

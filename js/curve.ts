@@ -85,10 +85,34 @@ export function normalizeGrid(values: ArrayLike<number>): Float64Array {
   return g;
 }
 
-function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
+/**
+ * `a` as a Float64Array (itself when it is one). A plain array must hold numbers only: strings,
+ * booleans and nested arrays are refused rather than coerced (`' 1 '` would become 1). @internal
+ */
+export function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
   if (a instanceof Float64Array) return a;
   if (a === null || typeof a !== 'object' || typeof a.length !== 'number') invalid(`${what} must be a Float64Array or an array of numbers`);
+  if (ArrayBuffer.isView(a)) {
+    if (a instanceof BigInt64Array || a instanceof BigUint64Array) invalid(`${what} must hold numbers, not BigInts`);
+    return Float64Array.from(a);
+  }
+  const n = a.length;
+  for (let k = 0; k < n; ++k) {
+    const v: unknown = a[k];
+    if (typeof v !== 'number') invalid(`${what}[${k}] must be a number, got ${v === null ? 'null' : typeof v}${typeof v === 'string' ? ` '${v.slice(0, 20)}'` : ''}`);
+  }
   return Float64Array.from(a);
+}
+
+/**
+ * Refuses a curve whose arrays were transferred to a worker (`transferCurves: true`): a detached
+ * array reads as empty, which would otherwise surface as a confusing size error or a TypeError.
+ * @internal
+ */
+export function checkAttached(c: Curve, what: string): void {
+  const arrays = [c.grid, c.rotations, c.translations];
+  if (c.samples > 0 && arrays.some((a) => a instanceof Float64Array && a.length === 0 && a.buffer.byteLength === 0))
+    invalid(`${what}'s arrays are detached: they were transferred to a worker (transferCurves: true); make the curve again or pass a copy`);
 }
 
 /** Builds the plain curve object and checks array lengths (the core checks the rest). @internal */

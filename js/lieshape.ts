@@ -3,7 +3,7 @@
  * @module
  */
 import { checked, invalid, LieshapeError, type LieshapeErrorKind } from './errors.js';
-import { checkMirrored, type Curve, type CurveLayout, type GroupKind, makeCurve } from './curve.js';
+import { checkMirrored, type Curve, type CurveLayout, type GroupKind, makeCurve, toFloat64 } from './curve.js';
 import {
   ALIGN_OPTION_NAMES,
   type AlignOptions,
@@ -182,23 +182,23 @@ export class Lieshape {
 
   /** exp: so(3) -> SO(3) (Rodrigues, 2.23); omega has 3 numbers, the result is row-major 3x3. */
   so3Exp(omega: ArrayLike<number>): Float64Array {
-    return checked(this.raw, this.raw.so3Exp(f64(omega)));
+    return checked(this.raw, this.raw.so3Exp(toFloat64(omega, 'so3Exp: omega')));
   }
   /** log: SO(3) -> so(3) (2.24); |result| in [0, pi]. */
   so3Log(R: ArrayLike<number>): Float64Array {
-    return checked(this.raw, this.raw.so3Log(f64(R)));
+    return checked(this.raw, this.raw.so3Log(toFloat64(R, 'so3Log: R')));
   }
   /** exp: se(3) -> SE(3); xi = (omega, v); the result is 12 numbers (R row-major, t). */
   se3Exp(xi: ArrayLike<number>): Float64Array {
-    return checked(this.raw, this.raw.se3Exp(f64(xi)));
+    return checked(this.raw, this.raw.se3Exp(toFloat64(xi, 'se3Exp: xi')));
   }
   /** log: SE(3) -> se(3); g = 12 numbers (R row-major, t); the result is (omega, v). */
   se3Log(g: ArrayLike<number>): Float64Array {
-    return checked(this.raw, this.raw.se3Log(f64(g)));
+    return checked(this.raw, this.raw.se3Log(toFloat64(g, 'se3Log: g')));
   }
   /** The nearest rotation to a 3x3 matrix (row-major). */
   projectToSO3(M: ArrayLike<number>): Float64Array {
-    return checked(this.raw, this.raw.projectToSO3(f64(M)));
+    return checked(this.raw, this.raw.projectToSO3(toFloat64(M, 'projectToSO3: M')));
   }
 
   // ---- curves -----------------------------------------------------------------------------
@@ -239,12 +239,12 @@ export class Lieshape {
 
   /** The piecewise-geodesic curve (3.1) sampled at a new grid. */
   resample(curve: Curve, grid: ArrayLike<number>): Curve {
-    return checked(this.raw, this.raw.resampleCurve(curve, f64(grid)));
+    return checked(this.raw, this.raw.resampleCurve(curve, toFloat64(grid, 'resample: grid')));
   }
 
   /** c o phi on c's grid (3.6-3.7); phi has one value per sample, non-decreasing from 0 to 1. */
   reparameterize(curve: Curve, phi: ArrayLike<number>): Curve {
-    return checked(this.raw, this.raw.reparameterizeCurve(curve, f64(phi)));
+    return checked(this.raw, this.raw.reparameterizeCurve(curve, toFloat64(phi, 'reparameterize: phi')));
   }
 
   /** c(t) c(0)^-1, the curve moved to start at the identity (2.15). */
@@ -311,7 +311,7 @@ export class Lieshape {
 
   /** C(phi) of (3.44) for phi given on h's grid. */
   geodesicCost(g: Curve, h: Curve, phi: ArrayLike<number>, rotationWeight = DEFAULT_GEODESIC_OPTIONS.rotationWeight): number {
-    return checked(this.raw, this.raw.geodesicCost(g, h, f64(phi), rotationWeight));
+    return checked(this.raw, this.raw.geodesicCost(g, h, toFloat64(phi, 'geodesicCost: phi'), rotationWeight));
   }
 
   /**
@@ -397,7 +397,7 @@ export class Lieshape {
    * (`points`: points x dim numbers, row-major), as iisignature's `logsig`.
    */
   pathLogSignature(points: ArrayLike<number>, options: signature.PathLogSignatureOptions): Float64Array {
-    return signature.pathLogSignature(this.raw, f64(points), options);
+    return signature.pathLogSignature(this.raw, toFloat64(points, 'logSignature: points'), options);
   }
 
   /**
@@ -406,7 +406,7 @@ export class Lieshape {
    * coordinates (equal to {@link pathLogSignature}).
    */
   signatureSteps(points: ArrayLike<number>, options: signature.PathLogSignatureOptions): signature.SignatureSteps {
-    return signature.signatureSteps(this.raw, f64(points), options);
+    return signature.signatureSteps(this.raw, toFloat64(points, 'signatureSteps: points'), options);
   }
 
   /** The Lyndon words over `dim` letters of length 1..level, by length then lexicographically (Table 4.1). */
@@ -528,12 +528,6 @@ export class Lieshape {
   }
 }
 
-function f64(a: ArrayLike<number>): Float64Array {
-  if (a instanceof Float64Array) return a;
-  if (a === null || typeof a !== 'object' || typeof (a as ArrayLike<number>).length !== 'number')
-    invalid('expected a Float64Array or an array of numbers');
-  return Float64Array.from(a);
-}
 
 /** Options of {@link createLieshape}. */
 export type CreateOptions = WasmSource;

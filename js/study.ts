@@ -225,6 +225,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const methods = o.methods ?? ['dp', 'logsig'];
   if (!Array.isArray(methods) || methods.length === 0 || methods.some((m) => m !== 'dp' && m !== 'logsig'))
     invalid(`methods must be a non-empty array of 'dp' and 'logsig', got ${JSON.stringify(methods)}`);
+  if (o.onProgress !== undefined && typeof o.onProgress !== 'function') invalid(`onProgress must be a function, got ${typeof o.onProgress}`);
   const presetName: PresetName = o.preset ?? 'default';
   const signal = o.signal;
   const check = () => {

@@ -6,7 +6,7 @@
  * @module
  */
 import { checked, invalid, LieshapeError } from './errors.js';
-import type { Curve, GroupKind } from './curve.js';
+import { toFloat64, type Curve, type GroupKind } from './curve.js';
 import { withDefaults } from './options.js';
 import type { RawModule } from './raw.js';
 
@@ -124,11 +124,6 @@ function curveOptions(o: SyntheticCurveOptions | undefined): Record<string, unkn
   return r;
 }
 
-function f64(a: ArrayLike<number>, what: string): Float64Array {
-  if (a instanceof Float64Array) return a;
-  if (a === null || typeof a !== 'object' || typeof a.length !== 'number') invalid(`${what} must be a Float64Array or an array of numbers`);
-  return Float64Array.from(a);
-}
 
 /** c_first^eq in G^factors, or c_first^eq o phi_{warpSeed} (3.42). @internal */
 export function syntheticCurve(ls: RawModule, group: GroupKind, factors: number, first: number, options?: SyntheticCurveOptions): Curve {
@@ -146,7 +141,7 @@ export function syntheticCurveAt(
   options?: SyntheticCurveOptions,
 ): Curve {
   const raw = synRaw(ls);
-  return checked(raw, raw.syntheticCurveAt(group, factors, first, f64(times, 'times'), curveOptions(options)));
+  return checked(raw, raw.syntheticCurveAt(group, factors, first, toFloat64(times, 'times'), curveOptions(options)));
 }
 
 /** The thesis's 12 curves for SO(3), SE(3), SO(3)^3 or SE(3)^3 (shape-major). @internal */
@@ -159,13 +154,13 @@ export function syntheticCurveSet(ls: RawModule, group: GroupKind, factors: numb
 export function sineDiffeomorphism(ls: RawModule, seed: number, x: ArrayLike<number>, options?: WarpOptions): Warp {
   const raw = synRaw(ls);
   const o = withDefaults<WarpOptions>(options, DEFAULT_WARP_OPTIONS, 'warp option');
-  return checked(raw, raw.sineDiffeomorphism(seed, f64(x, 'x'), o));
+  return checked(raw, raw.sineDiffeomorphism(seed, toFloat64(x, 'x'), o));
 }
 
 /** t_k = s_k + epsilon z_k on the interior points (3.3.4), z_k ~ N(0, 1) from `seed`. @internal */
 export function perturbedTimes(ls: RawModule, grid: ArrayLike<number>, epsilon: number, seed: number): Float64Array {
   const raw = synRaw(ls);
-  return checked(raw, raw.perturbedTimes(f64(grid, 'grid'), epsilon, seed));
+  return checked(raw, raw.perturbedTimes(toFloat64(grid, 'grid'), epsilon, seed));
 }
 
 /** Chapter 4's truncation study (4.31) on the 12 synthetic curves of a group. @internal */

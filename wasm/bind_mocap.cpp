@@ -114,7 +114,18 @@ std::vector<std::string> joints_option(const val& options, std::vector<std::stri
     if (j.as<std::string>() == "thesis") return mocap::thesis_joint_names();
     throw InvalidArgument("options.joints must be 'thesis' or an array of bone names");
   }
-  return emscripten::vecFromJSArray<std::string>(j);
+  if (!j.isArray()) throw InvalidArgument("options.joints must be 'thesis' or an array of bone names");
+  std::vector<std::string> names;
+  const unsigned n = j["length"].as<unsigned>();
+  for (unsigned k = 0; k < n; ++k) {
+    if (!j[k].isString())
+      throw InvalidArgument("options.joints[" + std::to_string(k) + "] must be a bone name (a string)");
+    names.push_back(j[k].as<std::string>());
+  }
+  // An empty list is not "every joint" (leaving the option out is).
+  if (names.empty())
+    throw InvalidArgument("options.joints is empty: give bone names or 'thesis', or leave it out for every rotating joint");
+  return names;
 }
 
 /// The clip's curve on frames [start, end). Either a study preset, options.preset 'default' |

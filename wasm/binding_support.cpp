@@ -78,6 +78,9 @@ void require_typed_array(const val& v, const std::string& what, const char* type
 
 std::vector<double> to_vector(const val& array, const std::string& what) {
   require_typed_array(array, what);
+  // convertJSArrayToNumberVector calls set() even for no elements, which throws a TypeError on a
+  // detached array (one transferred to a worker); an empty one is reported by the caller instead.
+  if (array["length"].as<size_t>() == 0) return {};
   return emscripten::convertJSArrayToNumberVector<double>(array);
 }
 
@@ -169,6 +172,9 @@ curve::DiscreteCurve curve_from_js(const val& c, const std::string& what) {
   const int factors = int_option(c, "factors", 0);
   if (factors < 1) throw InvalidArgument(what + ".factors must be an integer >= 1");
   const VectorXd grid = to_eigen(c["grid"], what + ".grid");
+  if (grid.size() == 0)
+    throw InvalidArgument(what + ".grid is empty: a curve needs at least 2 samples (a curve sent to a DistancePool with "
+                                 "transferCurves: true has its arrays transferred, and they are empty here)");
   const std::vector<double> R = to_vector(c["rotations"], what + ".rotations");
   const size_t samples = static_cast<size_t>(grid.size());
   const size_t nf = static_cast<size_t>(factors);

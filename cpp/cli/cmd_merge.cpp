@@ -49,6 +49,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     std::map<std::pair<int, int>, std::string> shard_files;
     for (const std::string& file : args->parts) {
       parts.push_back(batch::parse_part(cli::read_file(file), file));
+      // Another job's part is named as such first, even when its shard index collides.
+      if (parts.size() > 1) batch::check_same_job(parts.front().header, parts.back().header, file, args->parts.front());
       const batch::ShardSpec s = parts.back().shard;
       if (s.count > 0) {
         const auto [it, fresh] = shard_files.emplace(std::make_pair(s.index, s.count), file);
@@ -59,10 +61,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     }
     const analysis::PairIndex index(static_cast<int>(parts.front().header.names.size()));
     batch::PairStore store(parts.front().header, {0, index.pairs()});
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      if (k > 0) batch::check_same_job(parts.front().header, parts[k].header, args->parts[k], args->parts.front());
-      store.add(parts[k], args->parts[k]);
-    }
+    for (std::size_t k = 0; k < parts.size(); ++k) store.add(parts[k], args->parts[k]);
     if (!store.complete()) {
       try {
         store.values();

@@ -49,6 +49,10 @@ void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOp
       std::stringstream ss(a.joints);
       for (std::string j; std::getline(ss, j, ',');)
         if (!j.empty()) o.joints.push_back(j);
+      // An empty list would mean "every joint" below (o.joints empty), not what was typed.
+      if (o.joints.empty())
+        throw InvalidArgument("--joints '" + a.joints +
+                              "' names no joint: give comma-separated joint names, 'thesis', 'available' or 'all'");
     }
   }
 }

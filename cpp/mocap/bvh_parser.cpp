@@ -3,6 +3,8 @@
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "core/frame_rate.hpp"
+#include "core/user_text.hpp"
 #include "mocap/text_tokens.hpp"
 
 namespace lieshape::mocap {
@@ -232,6 +234,10 @@ void BvhParser::parse_motion() {
     double t = 0.0;
     if (text::parse_number(value, t) != text::NumberStatus::Ok || !(t > 0.0))
       fail(ln.number, "Frame Time", "expected a positive number of seconds, got " + text::quote(value));
+    if (!(t >= kMinFrameSeconds && t <= kMaxFrameSeconds))
+      fail(ln.number, "Frame Time",
+           "a frame time of " + text::quote(value) + " seconds is outside " + format_number(kMinFrameSeconds) + " to " +
+               format_number(kMaxFrameSeconds) + " s (" + format_number(1.0 / t) + " frames per second)");
     clip_.frame_time = t;
   }
   const long long per_frame = clip_.channels_per_frame();

@@ -93,6 +93,7 @@ bool JointMapping::identity(const Skeleton& skeleton) const {
 JointMapOverrides parse_joint_map(std::string_view text, const std::string& file) {
   JointMapOverrides out;
   std::map<std::string, int> lines;
+  std::map<std::string, std::pair<std::string, int>> joints;  // joint -> (canonical, line)
   io::TextLines reader(text, file);
   io::TextLine tl;
   while (reader.next(tl)) {
@@ -117,6 +118,13 @@ JointMapOverrides parse_joint_map(std::string_view text, const std::string& file
     const auto [it, inserted] = lines.emplace(canon, no);
     if (!inserted)
       throw ParseError(file, no, "canonical", "'" + canon + "' already mapped on line " + std::to_string(it->second));
+    if (joint != "-") {
+      const auto [at, fresh] = joints.emplace(std::string(joint), std::make_pair(canon, no));
+      if (!fresh)
+        throw ParseError(file, no, "joint",
+                         text::quote(joint) + " is already mapped to " + at->second.first + " on line " +
+                             std::to_string(at->second.second) + "; a joint can stand for one canonical joint only");
+    }
     out[canon] = joint == "-" ? std::nullopt : std::optional<std::string>(std::string(joint));
   }
   return out;
@@ -394,6 +402,16 @@ void check_hierarchy(const Skeleton& sk, JointMapping& m) {
 }
 
 }  // namespace
+
+bool mapping_applies(const Skeleton& sk, const JointMapOverrides& overrides) {
+  bool names_any = false;
+  for (const auto& [canon, joint] : overrides) {
+    if (!joint) continue;
+    names_any = true;
+    if (sk.find_bone(*joint) >= 0) return true;
+  }
+  return !names_any;  // only "-" lines (joints no skeleton has): every skeleton
+}
 
 JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides, const std::string& file) {
   JointMapping m;

@@ -75,6 +75,12 @@ using JointMapOverrides = std::map<std::string, std::optional<std::string>>;
 /// Parses a mapping file (see file comment). Errors: ParseError naming the file, line, field.
 JointMapOverrides parse_joint_map(std::string_view text, const std::string& file);
 
+/// True when `skeleton` has at least one joint that `overrides` names, or when it names none (only
+/// "-" lines, which hold for every skeleton). A study applies a mapping
+/// file only to such skeletons, so CMU ASF clips and a BVH export that needs a map can be compared
+/// together; inside a skeleton it applies to, every joint it names must exist (match_joints).
+bool mapping_applies(const Skeleton& skeleton, const JointMapOverrides& overrides);
+
 /// The mapping of `skeleton` (see file comment); `overrides` win over the automatic choice.
 /// `file` names the skeleton's source in errors (an override naming a joint the skeleton lacks).
 JointMapping match_joints(const Skeleton& skeleton, const JointMapOverrides& overrides = {},

@@ -1,5 +1,6 @@
 #include "study/motion_study.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <map>
 #include <optional>
@@ -87,6 +88,17 @@ StudyOptions preset(const std::string& name, Method method) {
   throw InvalidArgument("unknown preset '" + name + "' (thesis or default)");
 }
 
+namespace {
+
+// The mapping file's overrides for this skeleton: none when it names no joint of it (a CMU ASF
+// clip beside the BVH export the file was written for; mocap::mapping_applies).
+const mocap::JointMapOverrides& joint_map_for(const mocap::Skeleton& skeleton, const StudyOptions& options) {
+  static const mocap::JointMapOverrides none;
+  return mocap::mapping_applies(skeleton, options.joint_map) ? options.joint_map : none;
+}
+
+}  // namespace
+
 std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>& skeletons,
                                       const std::vector<std::string>& files, const StudyOptions& options) {
   if (!options.joints_available || options.joints.empty()) return options.joints;
@@ -94,7 +106,7 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
   for (const std::string& j : options.joints) {
     bool everywhere = true;
     for (const mocap::Skeleton* s : skeletons)
-      everywhere = everywhere && mocap::match_joints(*s, options.joint_map).bone(j) >= 0;
+      everywhere = everywhere && mocap::match_joints(*s, joint_map_for(*s, options)).bone(j) >= 0;
     if (everywhere) keep.push_back(j);
   }
   if (keep.empty())
@@ -160,7 +172,7 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
       return mocap::joint_pose_curve(skeleton, motion, range, po);
     }
     factors = options.joints;
-    const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, file);
+    const mocap::JointMapping mapping = mocap::match_joints(skeleton, joint_map_for(skeleton, options), file);
     const mocap::MappedJoints mapped = mocap::resolve_mapped_joints(skeleton, mapping, options.joints, file);
     if (options.curves == CurveKind::JointRotations) return mocap::mapped_rotation_curve(skeleton, motion, range, mapped);
     return mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale);
@@ -168,7 +180,7 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
   // The thesis's slots hold raw AMC angles of CMU skeletons: their mirror is along X.
   int axis = 0;
   if (mirrored && options.curves != CurveKind::ThesisSlots) {
-    const mocap::JointMapping mapping = mocap::match_joints(skeleton, options.joint_map, file);
+    const mocap::JointMapping mapping = mocap::match_joints(skeleton, joint_map_for(skeleton, options), file);
     // The partners are found by CMU name (mirror.hpp): the skeleton's own names must be those.
     if (options.joints.empty() && !mapping.identity(skeleton))
       throw InvalidArgument("mirror: the curve has every joint of " + escape(file, 200) +
@@ -234,6 +246,11 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
     skeletons.push_back(&clips[i].skeleton);
     files.push_back(motions[i].amc_file);
   }
+  if (!options.joint_map.empty() && !skeletons.empty() &&
+      std::none_of(skeletons.begin(), skeletons.end(),
+                   [&](const mocap::Skeleton* s) { return mocap::mapping_applies(*s, options.joint_map); }))
+    throw InvalidArgument("the joint mapping file names no joint of any clip's skeleton (it is applied to the skeletons "
+                          "that have at least one of its joints); check its joint names against `lieshape joints`");
   const std::vector<std::string> joints = study_joints(skeletons, files, options);
   StudyOptions resolved = options;
   resolved.joints = joints;

@@ -3,7 +3,7 @@
  * Node), one wasm instance each, computing blocks of curve pairs.
  * @module
  */
-import { checkMirrored, type Curve } from '../curve.js';
+import { checkAttached, checkMirrored, type Curve } from '../curve.js';
 import type { PairError } from '../results.js';
 import { checked, invalid, LieshapeError } from '../errors.js';
 import { type CompiledWasm, compileWasm, instantiateRaw, type WasmSource } from '../loader.js';
@@ -333,7 +333,8 @@ export class DistancePool {
     return result;
   }
 
-  async #run(curves: readonly Curve[], options: AlignOptions | undefined, run: RunOptions): Promise<Float64Array> {
+  async #run(curves: readonly Curve[], options: AlignOptions | undefined, runOptions: RunOptions): Promise<Float64Array> {
+    const run = checkRunOptions(runOptions, RUN_OPTION_NAMES);
     while (this.#starting.size > 0) await Promise.all(this.#starting);
     if (this.#disposed) return Promise.reject(new LieshapeError('InvalidArgument', 'this DistancePool has been disposed'));
     if (this.#broken) return Promise.reject(this.#broken);
@@ -345,11 +346,9 @@ export class DistancePool {
     const pairs = upperTrianglePairs(n);
     const total = pairs.length / 2;
     if (total === 0) return Promise.resolve(new Float64Array(n * n));
-    if (run.blockSize !== undefined && (!Number.isInteger(run.blockSize) || run.blockSize < 1))
-      invalid(`blockSize must be an integer >= 1, got ${String(run.blockSize)}`);
     const mirrored = checkMirrored(run.mirrored, n);
-    mirrored?.forEach(checkedCurve);
-    curves.forEach(checkedCurve);
+    mirrored?.forEach((c, k) => checkedCurve(c, `mirrored curve ${k}`));
+    curves.forEach((c, k) => checkedCurve(c, `curve ${k}`));
     const cost = await this.#pairCosts(curves, pairs, opts);
     // The pool may have been disposed, broken or the run aborted meanwhile.
     if (this.#disposed) return Promise.reject(new LieshapeError('InvalidArgument', 'this DistancePool has been disposed'));
@@ -431,7 +430,7 @@ export class DistancePool {
     let k = 0;
     const step = () => {
       if (job.finished || !slot.alive || this.#slots[slot.index] !== slot) return;
-      const copies = own ? chunks[k]!.map(checkedCurve) : chunks[k]!.map(copyCurve);
+      const copies = own ? chunks[k]!.map((c) => checkedCurve(c, 'a curve')) : chunks[k]!.map(copyCurve);
       const transfer: Transfer[] = [];
       for (const c of copies) {
         transfer.push(c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer);
@@ -489,15 +488,45 @@ function makeBlocks(cost: Float64Array, blockSize: number | undefined, workers: 
   return Int32Array.from(starts);
 }
 
-function checkedCurve(c: Curve): Curve {
+function checkedCurve(c: Curve, what: string): Curve {
   if (c === null || typeof c !== 'object' || !(c.grid instanceof Float64Array) || !(c.rotations instanceof Float64Array))
-    invalid('every curve must be a curve object with Float64Array grid and rotations');
+    invalid(`${what} must be a curve object with Float64Array grid and rotations`);
+  checkAttached(c, what);
   return c;
+}
+
+/** Most workers a pool starts: each holds its own wasm instance (tens of MiB and more). */
+export const MAX_POOL_SIZE = 256;
+
+const RUN_OPTION_NAMES = ['signal', 'onProgress', 'blockSize', 'transferCurves', 'onPairError', 'mirrored'] as const satisfies readonly (keyof RunOptions)[];
+const POOL_OPTION_NAMES = ['size', 'wasmModule', 'wasmBinary', 'wasmUrl'] as const satisfies readonly (keyof PoolOptions)[];
+
+/** The run options, checked by name and type (a typo must not silently change what a run does). */
+function checkRunOptions(run: RunOptions | undefined, known: readonly string[]): RunOptions {
+  const o = checkOptions(run, known, 'pool run option') as RunOptions;
+  const fn = (name: 'onProgress' | 'onPairError') => {
+    if (o[name] !== undefined && typeof o[name] !== 'function') invalid(`${name} must be a function, got ${typeof o[name]}`);
+  };
+  fn('onProgress');
+  fn('onPairError');
+  if (o.signal !== undefined && !(typeof AbortSignal !== 'undefined' && o.signal instanceof AbortSignal))
+    invalid(`signal must be an AbortSignal (from an AbortController), got ${o.signal === null ? 'null' : typeof o.signal}`);
+  if (o.transferCurves !== undefined && typeof o.transferCurves !== 'boolean')
+    invalid(`transferCurves must be true or false, got ${typeof o.transferCurves} ${String(o.transferCurves)}`);
+  if (o.blockSize !== undefined && (!Number.isInteger(o.blockSize) || o.blockSize < 1))
+    invalid(`blockSize must be an integer >= 1, got ${String(o.blockSize)}`);
+  return o;
+}
+
+function checkPoolSize(size: unknown): number {
+  if (typeof size !== 'number' || !Number.isInteger(size) || size < 1 || size > MAX_POOL_SIZE)
+    invalid(`pool size must be an integer from 1 to ${MAX_POOL_SIZE} (each worker holds its own wasm instance), got ${String(size)}`);
+  return size;
 }
 
 /** A copy with its own arrays (and the duration `seconds` the resolution policy uses, if any). */
 function copyCurve(c: Curve): Curve {
-  checkedCurve(c);
+  checkedCurve(c, 'a curve');
   const seconds = c.seconds; // passed on as given: the worker's core checks it
   return {
     ...(seconds !== undefined ? { seconds } : {}),
@@ -512,8 +541,8 @@ function copyCurve(c: Curve): Curve {
 
 /** Starts a pool of workers, each with its own wasm instance (the .wasm is compiled once, here). */
 export async function createDistancePool(options: PoolOptions = {}): Promise<DistancePool> {
-  const size = options.size ?? (await defaultPoolSize());
-  if (!Number.isInteger(size) || size < 1) invalid(`pool size must be an integer >= 1, got ${String(size)}`);
+  checkOptions(options, POOL_OPTION_NAMES, 'pool option');
+  const size = checkPoolSize(options.size ?? Math.min(await defaultPoolSize(), MAX_POOL_SIZE));
   const pool = new DistancePool(await compileWasm(options));
   await pool.start(size);
   return pool;
@@ -525,9 +554,12 @@ export async function distanceMatrixParallel(
   options?: AlignOptions,
   run: RunOptions & PoolOptions = {},
 ): Promise<Float64Array> {
-  const pool = await createDistancePool(run);
+  checkRunOptions(run, [...RUN_OPTION_NAMES, ...POOL_OPTION_NAMES]);
+  const { size, wasmModule, wasmBinary, wasmUrl, ...rest } = run;
+  const poolOptions = Object.fromEntries(Object.entries({ size, wasmModule, wasmBinary, wasmUrl }).filter(([, v]) => v !== undefined));
+  const pool = await createDistancePool(poolOptions as PoolOptions);
   try {
-    return await pool.distanceMatrix(curves, options, run);
+    return await pool.distanceMatrix(curves, options, rest);
   } finally {
     await pool.dispose();
   }

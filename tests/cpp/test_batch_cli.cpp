@@ -207,6 +207,14 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   r = run_cli("merge " + dir + "/a1.part " + dir + "/o2.part " + dir + "/a3.part --out " + out);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("its inputs (manifest or clip files) differ"), std::string::npos) << r.out;
+  // ... also when its shard index is one of this job's (not "given twice").
+  r = run_cli("merge " + dir + "/a1.part " + dir + "/a2.part " + dir + "/o2.part " + dir + "/a3.part --out " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("o2.part: belongs to another job"), std::string::npos) << r.out;
+  // An empty --joints list is refused, not taken as "every joint".
+  r = run_cli("distances --manifest " + m + " --quiet --joints , --out " + dir + "/J.csv");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--joints ',' names no joint"), std::string::npos) << r.out;
   // A truncated part, a D.csv given as a part, a bad --shard.
   const std::string text = slurp(dir + "/a2.part");
   std::ofstream(dir + "/t2.part") << text.substr(0, text.size() - 20);

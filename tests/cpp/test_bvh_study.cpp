@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
+#include "mocap/joint_mapping.hpp"
 #include "mocap/manifest.hpp"
 #include "study/motion_study.hpp"
 #include "test_asf_amc_data.hpp"
@@ -95,6 +96,36 @@ TEST(BvhStudy, MixedAmcAndBvhRowsGiveTheAmcMatrix) {
   poses.dp.dp.depth = 3;
   const RowMatrix pref = study::distance_matrix(study::build_curves(c.amc, poses), poses);
   EXPECT_LT(relative_difference(pref, study::distance_matrix(study::build_curves(mixed, poses), poses)), 1e-9);
+}
+
+// A mapping file written for the BVH export applies to the skeletons that have its joints: the
+// CMU ASF rows keep their own mapping (it used to fail on them: "the skeleton has no such joint").
+TEST(BvhStudy, AJointMapAppliesToTheSkeletonsThatHaveItsJoints) {
+  LOAD_CLIPS(c);
+  study::StudyOptions o = study::preset("default", study::Method::Dp);
+  const RowMatrix ref = study::distance_matrix(study::build_curves(c.amc, o), o);
+  std::vector<study::MotionSource> mixed = c.amc;
+  mixed[1] = as_bvh(c, 1, bvh_variants::variants()[2].options);  // mixamo names
+  // Left and right thighs as the export names them, written out by hand.
+  o.joint_map = mocap::parse_joint_map("lfemur\tmixamorig:LeftUpLeg\nrfemur\tmixamorig:RightUpLeg\n", "map.tsv");
+  EXPECT_LT(relative_difference(ref, study::distance_matrix(study::build_curves(mixed, o), o)), 1e-9);
+  // Inside a skeleton it applies to, a joint it lacks is still an error naming the clip.
+  o.joint_map = mocap::parse_joint_map("lfemur\tmixamorig:LeftUpLeg\nrfemur\tmixamorig:RightThigh\n", "map.tsv");
+  try {
+    study::build_curves(mixed, o);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("mixamorig:RightThigh"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(mixed[1].amc_file), std::string::npos) << e.what();
+  }
+  // A file naming no joint of any clip (a map for another skeleton, or all typos) is refused.
+  o.joint_map = mocap::parse_joint_map("lfemur\tthigh.L\n", "map.tsv");
+  try {
+    study::build_curves(mixed, o);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("names no joint of any clip's skeleton"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BvhStudy, ThesisPresetAndAllJointsModeOnMixedSkeletonsAreClearErrors) {

@@ -198,6 +198,15 @@ TEST(JointMapping, MappingFileErrorsNameLineAndField) {
   }
   EXPECT_THROW(parse_joint_map("lfemur A\n", "m.tsv"), ParseError);
   EXPECT_THROW(parse_joint_map("lfemur\tA\nlfemur\tB\n", "m.tsv"), ParseError);
+  // One joint for two canonical joints: refused, naming both lines ('-' may repeat).
+  try {
+    parse_joint_map("lfemur\tthigh.L\nltibia\t-\nrtibia\t-\nrfemur\tthigh.L\n", "m.tsv");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.field(), "joint");
+    EXPECT_NE(std::string(e.what()).find("already mapped to lfemur on line 1"), std::string::npos) << e.what();
+  }
   const Skeleton sk = skeleton_of(hierarchy_bvh({}));
   EXPECT_THROW(match_joints(sk, parse_joint_map("lfemur\tNoSuchJoint\n", "m.tsv"), "x.bvh"), InvalidArgument);
 }

@@ -314,6 +314,35 @@ TEST(ResolutionPolicy, CommonSampleCount) {
   EXPECT_THROW(common_samples({10}, {10}, ResolutionPolicy{120.0, 1}), InvalidArgument);
 }
 
+// core/frame_rate.hpp: rates and frame intervals outside one a minute .. 100 kHz are refused
+// rather than silently comparing a clip at 2 samples or at the cap.
+TEST(ResolutionPolicy, AbsurdRatesAndDurationsAreRefused) {
+  const auto message = [](const CurveExtent& a, const ResolutionPolicy& p) {
+    try {
+      common_samples(a, {10}, p);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  const ResolutionPolicy p;
+  EXPECT_EQ(common_samples({10}, {10}, ResolutionPolicy{1.0 / 60.0, 100}), 10);
+  EXPECT_EQ(common_samples({11, 1.0}, {10}, ResolutionPolicy{1e5, 20000}), 20000);
+  for (double rate : {1e-9, 0.01, 1e5 * 1.001, 1e9}) {
+    const std::string m = message({10}, ResolutionPolicy{rate, 100});
+    EXPECT_NE(m.find("samples_per_second must be from 1/60 (one sample a minute) to 100000"), std::string::npos) << m;
+  }
+  // A 20-frame BVH with `Frame Time: 1e300` (or 100 s) used to be compared at the 20,000 cap.
+  EXPECT_EQ(common_samples({20, 19 * 60.0}, {10}, p), 20000);
+  EXPECT_EQ(common_samples({1001, 1000 * 1e-5}, {10}, p), 10);
+  for (double seconds : {1e300, 19 * 200.0, 1000 * 1e-9}) {
+    CurveExtent a{seconds < 1.0 ? 1001 : 20, seconds, "clip.bvh"};
+    const std::string m = message(a, p);
+    EXPECT_NE(m.find("clip.bvh: a duration of "), std::string::npos) << m;
+    EXPECT_NE(m.find("outside 1e-5 to 60 s a frame"), std::string::npos) << m;
+  }
+}
+
 TEST(ResolutionPolicy, AnyLengthRatioAligns) {
   std::mt19937_64 rng(14);
   const lie::ProductGroup g{lie::GroupKind::SO3, 2};

@@ -84,7 +84,7 @@ TEST(SearchCli, FindsTheJumpsInWholeFiles) {
   EXPECT_NE(f[1][3], t[1][3]) << "the rate changes the comparison";
   const auto rate = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 0 --samples-per-second 0 --out " + out);
   EXPECT_NE(rate.status, 0);
-  EXPECT_NE(rate.out.find("samples_per_second must be finite and > 0, got 0"), std::string::npos) << rate.out;
+  EXPECT_NE(rate.out.find("samples_per_second must be from 1/60 (one sample a minute) to 100000, got 0"), std::string::npos) << rate.out;
   const auto bad = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 3 --out " + out);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("has 3 data rows"), std::string::npos) << bad.out;

@@ -120,8 +120,26 @@ describe('errors from the C++ core', () => {
 
   it('typed-array arguments are checked', () => {
     expectError(() => ls.so3Exp([1, 2]), 'DimensionMismatch', /omega must have 3 numbers, got 2/);
+    // Plain arrays hold numbers: strings, booleans and arrays are refused, not coerced.
+    expectError(() => ls.so3Exp([' 1 ', 0, 0] as never), 'InvalidArgument', /so3Exp: omega\[0\] must be a number, got string ' 1 '/);
+    expectError(() => ls.so3Curve([true, 0, 0, 0, 1, 0, 0, 0, 1] as never, { factors: 1 }), 'InvalidArgument', /rotations\[0\] must be a number, got boolean/);
     expectError(() => ls.align({ ...a, grid: [0, 1] as never }, b), 'InvalidArgument', /curve a\.grid must be a Float64Array/);
     expectError(() => ls.align(null as never, b), 'InvalidArgument', /curve a must be a curve object/);
+  });
+
+  it('Lie group helpers refuse non-finite entries, huge angles and non-rotations', () => {
+    expectError(() => ls.projectToSO3([NaN, 0, 0, 0, 1, 0, 0, 0, 1]), 'InvalidArgument', /projectToSO3: M\[0\] is NaN; every entry must be a finite number/);
+    expectError(() => ls.projectToSO3([1, 0, 0, 0, Infinity, 0, 0, 0, 1]), 'InvalidArgument', /M\[4\] is inf/);
+    expectError(() => ls.so3Exp([1e300, 0, 0]), 'InvalidArgument', /so3Exp: omega has angle \|omega\| = 1e\+?300, too large/);
+    expectError(() => ls.se3Exp([0, 0, 1e7, 0, 0, 0]), 'InvalidArgument', /rotation part has angle/);
+    expectError(() => ls.so3Log([0, 0, 0, 0, 0, 0, 0, 0, 0]), 'InvalidArgument', /so3Log: R is not a rotation \(rotation is not orthogonal/);
+    expectError(() => ls.so3Log([-1, 0, 0, 0, 1, 0, 0, 0, 1]), 'InvalidArgument', /not a rotation \(rotation has determinant <= 0/);
+    expectError(() => ls.se3Log([2, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]), 'InvalidArgument', /se3Log: R is not a rotation/);
+    // Valid input still works, within the tolerance curves accept.
+    const R = ls.so3Exp([0.3, 0.2, 0.1]);
+    const w = ls.so3Log(R.map((v, k) => v + (k === 0 ? 1e-9 : 0)));
+    expect(Math.abs(w[0]! - 0.3)).toBeLessThan(1e-8);
+    expect(Array.from(ls.projectToSO3([2, 0, 0, 0, 2, 0, 0, 0, 2]))).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1]);
   });
 
   it('every exception class reaches JS with its kind', () => {

@@ -43,6 +43,10 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
       expect(c1.curve({ preset: 'thesis', start: 5, end: null })).toEqual(c1.curve({ preset: 'thesis', start: 5, end: frames }));
       expect(c1.jointPositions({ start: frames - 3, end: null }).length).toBe(3 * c1.info.skeleton.bones.length * 6);
       expect(positions.length).toBe(10 * c1.info.skeleton.bones.length * 6);
+      // An empty joint list is an error, not "every joint" (leaving the option out is).
+      expect(() => c1.curve({ kind: 'rotations', joints: [] })).toThrow(/options\.joints is empty/);
+      expect(() => c1.curve({ kind: 'rotations', joints: [3] as never })).toThrow(/options\.joints\[0\] must be a bone name/);
+      expect(c1.curve({ kind: 'rotations', joints: ['lfemur'] }).factors).toBe(1);
       const thesis = { depth: 4, energy: 'sum-of-norms', normalization: 'per-factor', rotationWeight: 2, lambda: 1e-9, thesisQuirks: true } as const;
       const wasm = ls.align(a, b, thesis);
       const native = runCliAlign(ls, tmp.dir, a, b, ['--depth', '4', '--energy', 'sum-of-norms', '--normalization', 'per-factor', '--rotation-weight', '2', '--lambda', '1e-9', '--thesis-quirks']);

@@ -118,6 +118,22 @@ describe('DistancePool', () => {
     expectIdentical(await pool.distanceMatrix(curves, OPTIONS), reference);
   });
 
+  it('checks its options by name and type, and its size against a cap', async () => {
+    await expect(createDistancePool({ size: 1e6 })).rejects.toThrow(/pool size must be an integer from 1 to 256 .*got 1000000/);
+    await expect(createDistancePool({ sise: 1 } as never)).rejects.toThrow(/unknown pool option 'sise'/);
+    await expect(pool.distanceMatrix(curves, OPTIONS, { onPairErrors: () => {} } as never)).rejects.toThrow(
+      /unknown pool run option 'onPairErrors' \(did you mean 'onPairError'\?\)/,
+    );
+    await expect(pool.distanceMatrix(curves, OPTIONS, 'fast' as never)).rejects.toThrow(/pool run options must be an object, got string/);
+    await expect(pool.distanceMatrix(curves, OPTIONS, { onProgress: 5 } as never)).rejects.toThrow(/onProgress must be a function, got number/);
+    await expect(pool.distanceMatrix(curves, OPTIONS, { onPairError: 'x' } as never)).rejects.toThrow(/onPairError must be a function/);
+    await expect(pool.distanceMatrix(curves, OPTIONS, { signal: 'x' } as never)).rejects.toThrow(/signal must be an AbortSignal/);
+    await expect(pool.distanceMatrix(curves, OPTIONS, { transferCurves: 'yes' } as never)).rejects.toThrow(/transferCurves must be true or false/);
+    await expect(distanceMatrixParallel(curves, OPTIONS, { size: 1, sise: 2 } as never)).rejects.toThrow(/unknown pool run option 'sise'/);
+    expectIdentical(await distanceMatrixParallel(curves, OPTIONS, { size: 1, blockSize: 2 }), reference);
+    expectIdentical(await pool.distanceMatrix(curves, OPTIONS), reference);
+  });
+
   it('runs concurrent requests one after another, each correct', async () => {
     const [m1, m2] = await Promise.all([pool.distanceMatrix(curves, OPTIONS), pool.distanceMatrix(curves.slice(0, 4), OPTIONS)]);
     expectIdentical(m1, reference);
