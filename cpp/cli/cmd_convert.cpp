@@ -1,6 +1,7 @@
 // `lieshape convert IN.asf IN.amc --out OUT.bvh [...]`: an ASF/AMC clip as BVH (mocap/bvh_writer.hpp);
 // `lieshape convert IN.bvh --out OUT.amc [--asf OUT.asf]`: a BVH clip as ASF/AMC
 // (mocap/bvh_acclaim.hpp + mocap/acclaim_writer.hpp).
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "mocap/bvh_writer.hpp"
 #include "mocap/clip_source.hpp"
 #include "mocap/joint_mapping.hpp"
+#include "mocap/reroot.hpp"
 #include "mocap/text_tokens.hpp"
 
 namespace {
@@ -81,7 +83,15 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (a->inputs.size() == 1) {
       if (!mocap::is_bvh_path(a->inputs[0]))
         throw InvalidArgument("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
-      const auto clip = mocap::parse_clip("", "", cli::read_file(a->inputs[0]), a->inputs[0]);
+      auto clip = mocap::parse_clip("", "", cli::read_file(a->inputs[0]), a->inputs[0]);
+      // A joint above the hips (Blender's armature, Unreal's reference joint) is folded into the
+      // ASF root, so the written clip maps its root as the BVH does (mocap/reroot.hpp).
+      const int root = mocap::match_joints(clip.skeleton, {}, a->inputs[0]).bone("root");
+      if (root > 0) {
+        std::fprintf(stderr, "convert: the joints above '%s' (the hips) are folded into the ASF root\n",
+                     clip.skeleton.bones[static_cast<size_t>(root)].name.c_str());
+        clip = mocap::reroot(clip.skeleton, clip.motion, root);
+      }
       std::string asf = a->asf_out;
       if (asf.empty()) asf = std::filesystem::path(a->out).replace_extension(".asf").string();
       check_output(a->out, ".amc", "--out", {a->inputs[0]});
@@ -96,6 +106,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (has_extension(asf, ".amc") && has_extension(amc, ".asf"))
       throw InvalidArgument("convert: give the skeleton first: IN.asf IN.amc (got '" + asf + "' '" + amc + "')");
     check_output(a->out, ".bvh", "--out", {asf, amc});
+    if (!a->asf_out.empty())
+      throw InvalidArgument("convert: --asf names the ASF to write for a BVH input; for IN.asf IN.amc -> BVH leave it out");
     const auto clip = mocap::parse_clip(cli::read_file(asf), asf, cli::read_file(amc), amc);
     mocap::BvhWriteOptions o;
     o.rotation_order = a->order;

@@ -1,8 +1,9 @@
 #include "mocap/bvh_writer.hpp"
 
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "core/error.hpp"
 #include "mocap/forward_kinematics.hpp"
@@ -52,6 +53,19 @@ class Writer {
       throw InvalidArgument("BVH export: frames " + std::to_string(r.start) + " to " + std::to_string(r.end) +
                             " (zero-based, end exclusive) are not a non-empty range of the motion's " +
                             std::to_string(m_.frames()) + " frames");
+    // Joint names must be single tokens and unique, or the file cannot be read back.
+    std::set<std::string> written;
+    if (!o_.extra_root.empty()) written.insert(o_.extra_root);
+    for (const Bone& b : sk_.bones) {
+      const std::string n = name(b);
+      if (n.empty() || n.find_first_of(" \t\r\n{}") != std::string::npos)
+        throw InvalidArgument("BVH export: joint name '" + n + "' is empty or has a space, tab or brace");
+      if (!written.insert(n).second)
+        throw InvalidArgument("BVH export: joint name '" + n + "' would be written twice" +
+                              (n == o_.extra_root ? std::string(" (it is the extra root's name too; choose another)") : ""));
+    }
+    if (o_.extra_root.find_first_of(" \t\r\n{}") != std::string::npos)
+      throw InvalidArgument("BVH export: the extra root's name '" + o_.extra_root + "' has a space, tab or brace");
     double rate = o_.frame_rate > 0 ? o_.frame_rate : (m_.frame_rate > 0 ? m_.frame_rate : 120.0);
     position_.resize(sk_.bones.size());
     for (size_t k = 0; k < sk_.bones.size(); ++k)

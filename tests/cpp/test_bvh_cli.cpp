@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "analysis/distance_csv.hpp"
 #include "cli_runner.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
+#include "mocap/clip_source.hpp"
 #include "mocap/forward_kinematics.hpp"
 #include "test_asf_amc_data.hpp"
 
@@ -87,6 +89,91 @@ TEST(BvhCli, ConvertJointsAndMixedManifest) {
   r = run_cli("distances --manifest " + (tmp / "bad.tsv").string() + " --quiet --out " + (tmp / "b.csv").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("bad.tsv:2: asf: must be '-' for a BVH file"), std::string::npos) << r.out;
+  fs::remove_all(tmp);
+}
+
+// A joint above the hips (Blender's armature, Unreal's reference joint), here static but turned
+// and moved, or rotating: BVH -> ASF/AMC folds it into the ASF root (mocap/reroot.hpp), so every
+// world pose and the distances are the BVH's. Before, the static joint became the ASF root and the
+// hips an ordinary bone: the round trip was 0.237 from the BVH.
+TEST(BvhCli, AJointAboveTheHipsIsFoldedIntoTheAsfRoot) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  const std::string d = mocap_test::shared_path("data/cmu/subjects/16");
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_bvh_reroot_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  auto r = run_cli("convert " + d + "/16.asf " + d + "/16_16.amc --start 0 --end 140 --names cmu-bvh --extra-root Ref "
+                   "--six-channels --out " + (tmp / "ref.bvh").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string bvh = slurp(tmp / "ref.bvh");
+  for (const bool rotating : {false, true}) {
+    // Ref's six channels lead each frame line: give them a pose (and a turn that grows per frame).
+    std::istringstream in(bvh);
+    std::string out, line;
+    bool motion = false;
+    int frame = 0;
+    while (std::getline(in, line)) {
+      if (motion) {
+        std::istringstream values(line);
+        std::string skip;
+        for (int k = 0; k < 6; ++k) values >> skip;
+        std::string rest;
+        std::getline(values, rest);
+        line = "10 -3 5 " + std::to_string(rotating ? 0.5 * frame : 30.0) + " 20 -10" + rest;
+        ++frame;
+      }
+      if (line.rfind("Frame Time:", 0) == 0) motion = true;
+      out += line + "\n";
+    }
+    const std::string name = rotating ? "rot" : "static";
+    std::ofstream(tmp / (name + ".bvh")) << out;
+    r = run_cli("convert " + (tmp / (name + ".bvh")).string() + " --out " + (tmp / (name + ".amc")).string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("the joints above 'Hips' (the hips) are folded into the ASF root"), std::string::npos) << r.out;
+    using namespace lieshape::mocap;
+    const auto clip = parse_clip("", "", out, name + ".bvh");
+    const Skeleton b = parse_asf(slurp(tmp / (name + ".asf")), name + ".asf");
+    const Motion mb = parse_amc(slurp(tmp / (name + ".amc")), name + ".amc", b);
+    ASSERT_EQ(mb.frames(), 140);
+    ASSERT_EQ(b.size() + 1, clip.skeleton.size());  // Ref is gone
+    double worst = 0;
+    for (int f = 0; f < 140; f += 13) {
+      const auto pa = forward_kinematics(clip.skeleton, clip.motion, f), pb = forward_kinematics(b, mb, f);
+      for (int k = 1; k < clip.skeleton.size(); ++k) {
+        const std::string& n = clip.skeleton.bones[static_cast<size_t>(k)].name;
+        const int kb = n == "Hips" ? 0 : b.find_bone(n);
+        ASSERT_GE(kb, 0) << n;
+        worst = std::max(worst, (pa[k].start - pb[kb].start).norm() + (pa[k].rotation - pb[kb].rotation).norm());
+      }
+    }
+    EXPECT_LT(worst, 1e-9) << name;
+    {
+      std::ofstream m(tmp / "m.tsv");
+      m << "label\tamc\tasf\nA\t" << name << ".bvh\t-\nA\t" << name << ".amc\t" << name << ".asf\nB\t" << d
+        << "/16_05.amc\t" << d << "/16.asf\n";
+    }
+    for (const std::string curves : {"", " --curves poses"}) {
+      r = run_cli("distances --manifest " + (tmp / "m.tsv").string() + curves + " --quiet --out " + (tmp / "D.csv").string());
+      ASSERT_EQ(r.status, 0) << r.out;
+      const auto D = lieshape::analysis::parse_distance_csv(slurp(tmp / "D.csv"), "D.csv");
+      EXPECT_LT(D.values(0, 1), 1e-9 * D.values(0, 2)) << name << curves;
+      EXPECT_NEAR(D.values(0, 2), D.values(1, 2), 1e-9 * D.values(0, 2)) << name << curves;
+    }
+  }
+  // A joint beside the chain above the hips cannot be kept: refused, naming it.
+  std::ofstream(tmp / "prop.bvh") << "HIERARCHY\nROOT Ref\n{\nOFFSET 0 0 0\nCHANNELS 0\nJOINT Hips\n{\nOFFSET 0 1 0\n"
+                                     "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+                                     "JOINT LeftUpLeg\n{\nOFFSET 1 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+                                     "End Site\n{\nOFFSET 0 -1 0\n}\n}\n}\nJOINT Prop\n{\nOFFSET 2 0 0\n"
+                                     "CHANNELS 3 Zrotation Yrotation Xrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\n"
+                                     "MOTION\nFrames: 2\nFrame Time: 0.01\n0 0 0 0 0 0 0 0 0 0 0 0\n0 0 0 1 2 3 4 5 6 7 8 9\n";
+  r = run_cli("convert " + (tmp / "prop.bvh").string() + " --out " + (tmp / "prop.amc").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("with other joints below them ('Prop')"), std::string::npos) << r.out;
+  // --extra-root naming an existing joint would write a BVH nobody can read: refused.
+  r = run_cli("convert " + d + "/16.asf " + d + "/16_16.amc --end 20 --extra-root lfemur --out " + (tmp / "x.bvh").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("joint name 'lfemur' would be written twice (it is the extra root's name too"), std::string::npos) << r.out;
   fs::remove_all(tmp);
 }
 
