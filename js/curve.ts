@@ -30,6 +30,12 @@ export interface Curve {
    * compares the curve at `seconds * samplesPerSecond + 1` samples (see {@link AlignOptions}).
    */
   seconds?: number;
+  /**
+   * True on a curve rescaled to unit SRVT length as a whole ({@link MocapClip.curve} with a preset
+   * that does it, or `unitLength: true`). A subsequence search must rescale each window on its own,
+   * so it refuses such curves; build them with {@link MocapClip.searchCurve}.
+   */
+  unitLength?: boolean;
 }
 
 /** The shape of a curve the wasm module reads and writes. @internal */

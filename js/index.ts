@@ -36,6 +36,7 @@ export type {
   CurveKind,
   StudyMethod,
   MotionCurveOptions,
+  SearchCurveOptions,
   MocapTexts,
   BvhText,
   JointPositionOptions,

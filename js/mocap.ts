@@ -16,6 +16,7 @@
 import { checked, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
 import { checkOptions, type PresetName } from './options.js';
+import { presetInfo } from './preset.js';
 import type { RawModule } from './raw.js';
 
 /** A parsed skeleton (ASF), as plain data. */
@@ -152,6 +153,19 @@ export interface JointPositionOptions extends FrameRangeOptions {
 }
 
 const CURVE_OPTIONS = ['start', 'end', 'preset', 'method', 'kind', 'lengthScale', 'joints', 'jointMap', 'unitLength', 'mirrored'] as const;
+const SEARCH_CURVE_OPTIONS = ['start', 'end', 'preset', 'method', 'jointMap', 'mirrored'] as const satisfies readonly (keyof SearchCurveOptions)[];
+
+/** Options of {@link MocapClip.searchCurve}. */
+export interface SearchCurveOptions extends FrameRangeOptions {
+  /** Default 'default'. */
+  preset?: PresetName;
+  /** The DP's curve (default) or the log-signature's. */
+  method?: StudyMethod;
+  /** As for {@link MotionCurveOptions.jointMap}. */
+  jointMap?: string;
+  /** As for {@link MotionCurveOptions.mirrored}. */
+  mirrored?: boolean;
+}
 const JOINT_OPTIONS = ['start', 'end', 'stride', 'lengthScale'] as const;
 
 interface RawMocapClip {
@@ -216,7 +230,24 @@ export class MocapClip {
    * `seconds` = (frames - 1) / frame rate (120 for AMC), which the resolution policy reads.
    */
   curve(options: MotionCurveOptions = {}): Curve {
-    return checked(this.#raw, this.#live().curve(rangeOptions(checkOptions(options, CURVE_OPTIONS, 'motion curve option'))));
+    const o = checkOptions(options, CURVE_OPTIONS, 'motion curve option') as MotionCurveOptions;
+    const c = checked(this.#raw, this.#live().curve(rangeOptions(o as Record<string, unknown>)));
+    const rescaled = o.preset !== undefined ? presetInfo(this.#raw, o.preset)[o.method ?? 'dp'].unitLength : o.unitLength === true;
+    return rescaled ? { ...c, unitLength: true } : c;
+  }
+
+  /**
+   * The curve a subsequence search ({@link Lieshape.searchSubsequence}) takes for a study preset:
+   * the preset's curve before its unit-length rescaling, which the search applies to the query and
+   * to each window on its own (`searchSubsequence(q, r, { preset })` takes its `unitLength` from
+   * the preset). A window of a curve rescaled as a whole is not the window rescaled: an exact copy
+   * would be found at a distance of 0.01-0.6 instead of 0.
+   */
+  searchCurve(options: SearchCurveOptions = {}): Curve {
+    const o = checkOptions(options, SEARCH_CURVE_OPTIONS, 'search curve option') as SearchCurveOptions;
+    const p = presetInfo(this.#raw, o.preset ?? 'default')[o.method ?? 'dp'];
+    const { preset: _preset, method: _method, ...rest } = o;
+    return this.curve({ ...rest, kind: p.curves, ...(p.joints.length > 0 ? { joints: p.joints } : {}) });
   }
 
   /**

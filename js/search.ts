@@ -14,12 +14,13 @@
  */
 import { checked, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
-import { type AlignOptions, ALIGN_OPTION_NAMES, checkOptions } from './options.js';
+import { type AlignOptions, ALIGN_OPTION_NAMES, checkOptions, type PresetName } from './options.js';
+import { presetInfo } from './preset.js';
 import type { RawModule } from './raw.js';
 
 /** Options of {@link Lieshape.searchSubsequence}: the pairwise alignment's (a `preset` included) plus these. */
 export interface SearchOptions extends Omit<AlignOptions, 'aligned'> {
-  /** Compare unit-SRVT-length curves (the `default` motion preset does). Default false. */
+  /** Compare unit-SRVT-length curves (the `default` motion preset does). Default: the `preset`'s, else false. */
   unitLength?: boolean;
   /** Number of best non-overlapping windows (>= 1). Default 1. */
   top?: number;
@@ -56,6 +57,14 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
   const o = checkOptions(options, SEARCH_OPTION_NAMES, 'search option');
   const top = o['top'] ?? 1;
   if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${String(top)}`);
+  // A preset's unitLength is the search's: it rescales the query and each window itself.
+  if (o['unitLength'] === undefined && o['preset'] !== undefined) o['unitLength'] = presetInfo(r, o['preset'] as PresetName).dp.unitLength;
+  for (const [c, what] of [[query, 'query'], [recording, 'recording']] as const)
+    if (c !== null && typeof c === 'object' && c.unitLength === true)
+      invalid(
+        `the ${what} curve was rescaled to unit length as a whole (a preset's curve from MocapClip.curve), but the search ` +
+          'rescales the query and each window on its own: build both with MocapClip.searchCurve({ preset })',
+      );
   const raw = r as SearchRaw;
   return checked(raw, raw.searchSubsequence(query, recording, o));
 }

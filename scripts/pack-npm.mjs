@@ -12,6 +12,18 @@ import { fileURLToPath } from 'node:url';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const args = process.argv.slice(2);
+const usage = 'usage: node scripts/pack-npm.mjs [--pack-destination DIR] [--no-docs]';
+if (args.includes('--help') || args.includes('-h')) {
+  console.log(`${usage}\n  Packs lieshape-<version>.tgz (into DIR, default the repository root) from build-npm/.`);
+  process.exit(0);
+}
+for (let k = 0; k < args.length; ++k) {
+  if (args[k] === '--pack-destination' && k + 1 < args.length) ++k;
+  else if (args[k] !== '--no-docs') {
+    console.error(`pack-npm: unknown or incomplete argument '${args[k]}'\n${usage}`);
+    process.exit(2);
+  }
+}
 const destIndex = args.indexOf('--pack-destination');
 const dest = destIndex >= 0 ? resolve(args[destIndex + 1]) : root;
 const docs = !args.includes('--no-docs');

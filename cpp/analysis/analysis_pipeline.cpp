@@ -1,5 +1,6 @@
 #include "analysis/analysis_pipeline.hpp"
 
+#include <algorithm>
 #include <set>
 #include <unordered_map>
 
@@ -8,6 +9,7 @@
 #include "analysis/pca_cosine.hpp"
 #include "analysis/silhouette.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::analysis {
 
@@ -68,6 +70,17 @@ MatrixAnalysis analyze_matrix(const RowMatrix& D, const std::vector<int>& true_l
 
 AnalysisReport analyze_distance_matrix(const RowMatrix& D, const std::vector<int>& true_labels,
                                        const AnalysisOptions& options) {
+  validate_distance_matrix(D, "analyze");
+  const Eigen::Index n = D.rows();
+  if (n < 2) throw InvalidArgument("analyze: the matrix has " + std::to_string(n) + " motion; an analysis needs at least 2");
+  Eigen::Index i = 0, j = 0;
+  const double largest = D.maxCoeff(&i, &j);
+  if (largest == 0.0)
+    throw InvalidArgument("analyze: every distance is 0 (the motions are all the same), so there is nothing to analyse");
+  // cMDS (5.3) squares the distances and PCA-cosine their inner products: keep both finite.
+  if (largest > 1e150)
+    throw InvalidArgument("analyze: the distance " + format_number(largest) + " between motions " + std::to_string(std::min(i, j)) +
+                          " and " + std::to_string(std::max(i, j)) + " is too large: its square overflows; rescale the matrix");
   AnalysisReport r;
   r.options = options;
   r.raw = analyze_matrix(D, true_labels, options);

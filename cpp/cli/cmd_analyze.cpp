@@ -140,7 +140,12 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       throw InvalidArgument("--mds-dims " + std::to_string(o.mds_dimensions) + " must be in [1, " +
                             std::to_string(n) + "]");
     const std::vector<int> truth = analysis::encode_labels(label_names);
-    const analysis::AnalysisReport r = analysis::analyze_distance_matrix(D.values, truth, o);
+    analysis::AnalysisReport r;
+    try {
+      r = analysis::analyze_distance_matrix(D.values, truth, o);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument(args->distances + ": " + e.what());
+    }
 
     json j;
     j["distances"] = args->distances;

@@ -109,6 +109,11 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
                        "must be greater than start (" + std::to_string(v[0]) + "), got " +
                            text::quote(f[4]));
     e.range = {static_cast<int>(v[0]), static_cast<int>(v[1])};
+    // The name heads a row and a column of the distance CSV (analysis/distance_csv.hpp): checked
+    // here, before any pair is computed.
+    if (e.name().find_first_of(",\"") != std::string::npos)
+      throw ParseError(file, line_no, "amc",
+                       "motion name '" + e.name() + "' has a comma or a quote, which the distance CSV cannot hold; rename the file");
     const auto [it, inserted] = names.emplace(e.name(), line_no);
     if (!inserted)
       throw ParseError(file, line_no, "amc",

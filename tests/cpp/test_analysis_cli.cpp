@@ -131,6 +131,17 @@ TEST(AnalyzeCli, BadInputGetsClearErrors) {
   const std::string bad_manifest = temp_file("bad.tsv", "label\tamc\n");
   expect_error("analyze " + s.csv + " --manifest " + bad_manifest + " --out -", "bad.tsv:1");
   expect_error("analyze " + temp_path("missing.csv") + " --manifest " + s.manifest + " --out -", "cannot open");
+  // Degenerate matrices: one motion, all distances 0, distances whose squares overflow.
+  const std::string two = temp_file("two.tsv", "label\tamc\tasf\tstart\tend\nA\ta.amc\ts.asf\t0\t5\nB\tb.amc\ts.asf\t0\t5\n");
+  expect_error("analyze " + temp_file("one.csv", "motion,a.amc\na.amc,0\n") + " --manifest " +
+                   temp_file("a.tsv", "label\tamc\tasf\tstart\tend\nA\ta.amc\ts.asf\t0\t5\n") + " --k 1 --pca 1 --mds-dims 1 --out -",
+               "one.csv: analyze: the matrix has 1 motion; an analysis needs at least 2");
+  expect_error("analyze " + temp_file("zero.csv", "motion,a.amc,b.amc\na.amc,0,0\nb.amc,0,0\n") + " --manifest " + two +
+                   " --k 2 --out -",
+               "zero.csv: analyze: every distance is 0");
+  expect_error("analyze " + temp_file("huge.csv", "motion,a.amc,b.amc\na.amc,0,1e308\nb.amc,1e308,0\n") + " --manifest " + two +
+                   " --k 2 --out -",
+               "huge.csv: analyze: the distance 1e308 between motions 0 and 1 is too large");
   // A single label: the silhouette is undefined and reported as null, not a made-up number.
   std::string one = "label\tamc\tasf\tstart\tend\n";
   for (int i = 0; i < 14; ++i) one += "all\tm" + std::to_string(i) + ".amc\ts.asf\t0\t5\n";

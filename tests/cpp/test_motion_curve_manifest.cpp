@@ -88,6 +88,9 @@ TEST(Manifest, MalformedManifestsNameLineAndField) {
       {"five fields under a three-column header", "label\tamc\tasf\nWalk\ta.amc\ta.asf\t0\t10\n", 2, "row"},
       {"four-column header", "label\tamc\tasf\tstart\nWalk\ta.amc\ta.asf\t0\n", 1, "header"},
       {"duplicate AMC name", with_line("Run\tother/1.amc\tother/1.asf\t0\t10"), 3, "amc"},
+      // The distance CSV could not hold it: refused here, not after every pair is computed.
+      {"comma in a motion name", with_line("Run\tother/a,b.amc\tother/1.asf\t0\t10"), 3, "amc"},
+      {"quote in a motion name", with_line("Run\tother/a\"b.amc\tother/1.asf\t0\t10"), 3, "amc"},
   };
   for (const Case& c : cases) {
     try {

@@ -58,6 +58,26 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
     }
   });
 
+  it('searchCurve: the preset\'s search finds an exact piece of a whole recording at distance ~0', () => {
+    const clip = load({ asf: 'subjects/16/16.asf', amc: 'subjects/16/16_16.amc' });
+    try {
+      const recording = clip.searchCurve({ preset: 'default' });
+      const query = clip.searchCurve({ preset: 'default', start: 200, end: 260 });
+      expect(recording.unitLength).toBeUndefined();
+      // unitLength comes from the preset: each window is rescaled on its own, as the query is.
+      const [best] = ls.searchSubsequence(query, recording, { preset: 'default', top: 1 });
+      expect([best!.start, best!.end]).toEqual([200, 260]);
+      expect(best!.distance).toBeLessThan(1e-9);
+      // Curves rescaled as a whole (a window of them is not the window rescaled: 0.62 here) are refused.
+      const whole = clip.curve({ preset: 'default' });
+      expect(whole.unitLength).toBe(true);
+      expect(() => ls.searchSubsequence(query, whole, { preset: 'default' })).toThrow(/recording curve was rescaled to unit length as a whole.*MocapClip\.searchCurve/);
+      expect(() => clip.searchCurve({ kind: 'poses' } as never)).toThrow(/unknown search curve option 'kind'/);
+    } finally {
+      clip.dispose();
+    }
+  });
+
   it('AMC errors name file, line and field; loading and disposing leaves the heap flat', () => {
     const entry = { asf: 'subjects/16/16.asf', amc: 'subjects/16/16_05.amc' };
     const asf = readFileSync(join(cmu, entry.asf), 'utf8');
