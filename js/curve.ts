@@ -131,7 +131,7 @@ export function makeCurve(
   if (layout === null || typeof layout !== 'object')
     invalid(`the curve's layout must be an object such as { factors: 23 } (factors per sample; optional grid), got ${String(layout)}`);
   const { factors } = layout;
-  if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${String(factors)}`);
+  if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${typeof factors === 'string' ? `the string '${factors}'` : String(factors)}`);
   const R = toFloat64(rotations, 'rotations');
   const perSample = factors * 9;
   if (R.length === 0 || R.length % perSample !== 0)

@@ -537,8 +537,8 @@ export type CreateOptions = WasmSource;
  * own instance and heap). Works in browsers, Web Workers and Node >= 20.
  */
 export async function createLieshape(options: CreateOptions = {}): Promise<Lieshape> {
-  checkOptions(options, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof CreateOptions)[], 'create option');
-  return new Lieshape(await instantiateRaw(options));
+  const o = checkOptions(options, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof CreateOptions)[], 'create option') as CreateOptions;
+  return new Lieshape(await instantiateRaw(o));
 }
 
 let shared: Promise<Lieshape> | undefined;

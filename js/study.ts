@@ -260,47 +260,62 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const variants = (m: StudyMethod) => (mirror[m] ? [false, true] : [false]);
   const used: { start: number; end: number }[] = [];  // each clip's frame range, whole files resolved
   const report = (p: StudyProgress) => o.onProgress?.(p);
+  // An error of a row that names no file and line (a frame range past the clip's end, a joint
+  // the skeleton lacks) is given the manifest's, as the CLI's study does.
+  const located = (err: unknown, e: ManifestEntry): unknown => {
+    if (!(err instanceof LieshapeError) || err.file !== undefined) return err;
+    const field = /frame range/.test(err.message) ? 'start/end' : 'amc';
+    return new LieshapeError(err.kind, `${manifest.name}:${e.line}: ${field}: ${err.message}`, { file: manifest.name, line: e.line, field });
+  };
   try {
     for (const [i, e] of entries.entries()) {
       check();
-      if (/\.bvh$/i.test(e.amc)) {
-        // A BVH row (asf '-'): the file holds its skeleton; joints are mapped onto CMU's, and its
-        // Frame Time gives the curve's duration (MocapClip.curve), as the CLI's study does.
-        const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc });
-        try {
-          const end = e.end ?? clip.info.frames;
-          used.push({ start: e.start, end });
-          for (const m of methods)
-            for (const v of variants(m))
-              (v ? mirrored : curves)[m].push(clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v }));
-        } finally {
-          clip.dispose();
-        }
-        report({ phase: 'load', done: i + 1, total: entries.length });
-        await tick();
-        continue;
+      try {
+        await loadRow(i, e);
+      } catch (err) {
+        throw located(err, e);
       }
-      let sk = skeletons.get(e.asf);
-      if (sk === undefined) {
-        const text = await read(e.asf, e, 'asf');
-        sk = new raw.StudySkeleton();
-        skeletons.set(e.asf, sk);
-        checked(raw, sk.load(text, e.asf));
-      }
-      const amc = await read(e.amc, e, 'amc');
-      let frames = 0;
-      for (const m of methods)
-        for (const v of variants(m)) {
-          const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v }));
-          (v ? mirrored : curves)[m].push(r.curve);
-          frames = r.frames;
-        }
-      used.push({ start: e.start, end: e.start + frames });
-      report({ phase: 'load', done: i + 1, total: entries.length });
-      await tick();
     }
   } finally {
     for (const sk of skeletons.values()) sk.delete();
+  }
+
+  async function loadRow(i: number, e: ManifestEntry): Promise<void> {
+    if (/\.bvh$/i.test(e.amc)) {
+      // A BVH row (asf '-'): the file holds its skeleton; joints are mapped onto CMU's, and its
+      // Frame Time gives the curve's duration (MocapClip.curve), as the CLI's study does.
+      const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc });
+      try {
+        const end = e.end ?? clip.info.frames;
+        used.push({ start: e.start, end });
+        for (const m of methods)
+          for (const v of variants(m))
+            (v ? mirrored : curves)[m].push(clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v }));
+      } finally {
+        clip.dispose();
+      }
+      report({ phase: 'load', done: i + 1, total: entries.length });
+      await tick();
+      return;
+    }
+    let sk = skeletons.get(e.asf);
+    if (sk === undefined) {
+      const text = await read(e.asf, e, 'asf');
+      sk = new raw.StudySkeleton();
+      skeletons.set(e.asf, sk);
+      checked(raw, sk.load(text, e.asf));
+    }
+    const amc = await read(e.amc, e, 'amc');
+    let frames = 0;
+    for (const m of methods)
+      for (const v of variants(m)) {
+        const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v }));
+        (v ? mirrored : curves)[m].push(r.curve);
+        frames = r.frames;
+      }
+    used.push({ start: e.start, end: e.start + frames });
+    report({ phase: 'load', done: i + 1, total: entries.length });
+    await tick();
   }
 
   const names = entries.map((e) => e.name);

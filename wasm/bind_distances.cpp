@@ -107,6 +107,8 @@ val curve_set_align_pairs(CurveSet& set, val pairs, val options) {
       throw InvalidArgument("curves " + std::to_string(i) + " and " + std::to_string(j) + ": " + e.what());
     } catch (const DimensionMismatch& e) {
       throw DimensionMismatch("curves " + std::to_string(i) + " and " + std::to_string(j) + ": " + e.what());
+    } catch (const ResourceLimit& e) {
+      throw ResourceLimit("curves " + std::to_string(i) + " and " + std::to_string(j) + ": " + e.what());
     }
   }
   return to_float64_array(out);

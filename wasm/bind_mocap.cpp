@@ -174,6 +174,9 @@ val clip_curve_at_samples(MocapClip& c, val options) {
       curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});
     return curve_to_js(curve);
   };
+  if (kind != "poses" && !options["lengthScale"].isUndefined())
+    throw InvalidArgument("options.lengthScale scales positions: it applies to kind 'poses' only, not to '" +
+                          (kind.empty() ? std::string("rotations") : kind) + "'");
   std::optional<mocap::MappedJoints> mapped;
   if (!joints.empty() && kind != "thesis")
     mapped = mocap::resolve_mapped_joints(clip.skeleton, mocap::match_joints(clip.skeleton, overrides, clip.motion_file),

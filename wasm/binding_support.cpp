@@ -1,5 +1,7 @@
 #include "binding_support.hpp"
 
+#include "core/user_text.hpp"
+
 #include "curve/input_curve.hpp"
 
 #include <emscripten/bind.h>
@@ -136,8 +138,10 @@ double number_option(const val& options, const char* name, double fallback) {
 
 int int_option(const val& options, const char* name, int fallback) {
   const double d = number_option(options, name, fallback);
-  if (!std::isfinite(d) || d != std::floor(d) || std::abs(d) > 2147483647.0)
-    throw InvalidArgument(std::string("option '") + name + "' must be an integer, got " + std::to_string(d));
+  if (!std::isfinite(d) || d != std::floor(d))
+    throw InvalidArgument(std::string("option '") + name + "' must be an integer, got " + format_number(d));
+  if (std::abs(d) > 2147483647.0)
+    throw InvalidArgument(std::string("option '") + name + "' is " + format_number(d) + ", beyond any sensible value");
   return static_cast<int>(d);
 }
 
@@ -172,6 +176,11 @@ curve::DiscreteCurve curve_from_js(const val& c, const std::string& what) {
   const int factors = int_option(c, "factors", 0);
   if (factors < 1) throw InvalidArgument(what + ".factors must be an integer >= 1");
   const VectorXd grid = to_eigen(c["grid"], what + ".grid");
+  const val samples_field = c["samples"];
+  if (!samples_field.isUndefined() && grid.size() > 0 &&
+      !(samples_field.isNumber() && samples_field.as<double>() == static_cast<double>(grid.size())))
+    throw DimensionMismatch(what + ".samples says " + (samples_field.isNumber() ? format_number(samples_field.as<double>()) : "a non-number") +
+                            " but its grid has " + std::to_string(grid.size()) + " values");
   if (grid.size() == 0)
     throw InvalidArgument(what + ".grid is empty: a curve needs at least 2 samples (a curve sent to a DistancePool with "
                                  "transferCurves: true has its arrays transferred, and they are empty here)");

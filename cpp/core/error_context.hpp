@@ -15,6 +15,13 @@
 
 namespace lieshape {
 
+/// "context: what", or `what` itself when it already starts with "context: " (a core function
+/// that names the file itself).
+inline std::string in_context(const std::string& context, const char* what) {
+  const std::string w = what;
+  return w.compare(0, context.size() + 2, context + ": ") == 0 ? w : context + ": " + w;
+}
+
 template <class F>
 auto with_context(const std::string& context, F&& f) -> decltype(f()) {
   try {
@@ -22,13 +29,13 @@ auto with_context(const std::string& context, F&& f) -> decltype(f()) {
   } catch (const ParseError&) {
     throw;
   } catch (const InvalidArgument& e) {
-    throw InvalidArgument(context + ": " + e.what());
+    throw InvalidArgument(in_context(context, e.what()));
   } catch (const DimensionMismatch& e) {
-    throw DimensionMismatch(context + ": " + e.what());
+    throw DimensionMismatch(in_context(context, e.what()));
   } catch (const ResourceLimit& e) {
-    throw ResourceLimit(context + ": " + e.what());
+    throw ResourceLimit(in_context(context, e.what()));
   } catch (const Error& e) {
-    throw Error(context + ": " + e.what());
+    throw Error(in_context(context, e.what()));
   }
 }
 

@@ -58,14 +58,14 @@ class Writer {
     if (!o_.extra_root.empty()) written.insert(o_.extra_root);
     for (const Bone& b : sk_.bones) {
       const std::string n = name(b);
-      if (n.empty() || n.find_first_of(" \t\r\n{}") != std::string::npos)
-        throw InvalidArgument("BVH export: joint name '" + n + "' is empty or has a space, tab or brace");
+      if (n.empty() || n.find_first_of("\r\n{}") != std::string::npos)
+        throw InvalidArgument("BVH export: joint name '" + n + "' is empty or has a line break or brace");
       if (!written.insert(n).second)
         throw InvalidArgument("BVH export: joint name '" + n + "' would be written twice" +
                               (n == o_.extra_root ? std::string(" (it is the extra root's name too; choose another)") : ""));
     }
-    if (o_.extra_root.find_first_of(" \t\r\n{}") != std::string::npos)
-      throw InvalidArgument("BVH export: the extra root's name '" + o_.extra_root + "' has a space, tab or brace");
+    if (o_.extra_root.find_first_of("\r\n{}") != std::string::npos)
+      throw InvalidArgument("BVH export: the extra root's name '" + o_.extra_root + "' has a line break or brace");
     double rate = o_.frame_rate > 0 ? o_.frame_rate : (m_.frame_rate > 0 ? m_.frame_rate : 120.0);
     position_.resize(sk_.bones.size());
     for (size_t k = 0; k < sk_.bones.size(); ++k)

@@ -499,9 +499,9 @@ void require_joints(const JointMapping& m, const std::vector<std::string>& wante
   if (missing.empty()) return;
   std::string msg = file + ": the skeleton has no joint for " + missing +
                     " (CMU ASF names; see `lieshape joints " + file +
-                    "` for the mapping found). Fix: list them in a mapping file "
-                    "(--joint-map FILE, lines 'canonical<TAB>joint name'), compare only the joints every clip has "
-                    "(--joints available), or use every joint of one shared skeleton (--joints all)";
+                    "` for the mapping found). Fix: list them in a mapping file, lines 'canonical<TAB>joint name' "
+                    "(CLI: --joint-map FILE; npm package: the jointMap option), compare only the joints every clip "
+                    "has (CLI: --joints available), or use every joint of one shared skeleton (CLI: --joints all)";
   for (const auto& n : m.notes) msg += "; " + n;
   throw InvalidArgument(msg);
 }

@@ -541,9 +541,9 @@ function copyCurve(c: Curve): Curve {
 
 /** Starts a pool of workers, each with its own wasm instance (the .wasm is compiled once, here). */
 export async function createDistancePool(options: PoolOptions = {}): Promise<DistancePool> {
-  checkOptions(options, POOL_OPTION_NAMES, 'pool option');
-  const size = checkPoolSize(options.size ?? Math.min(await defaultPoolSize(), MAX_POOL_SIZE));
-  const pool = new DistancePool(await compileWasm(options));
+  const o = checkOptions(options, POOL_OPTION_NAMES, 'pool option') as PoolOptions;
+  const size = checkPoolSize(o.size ?? Math.min(await defaultPoolSize(), MAX_POOL_SIZE));
+  const pool = new DistancePool(await compileWasm(o));
   await pool.start(size);
   return pool;
 }

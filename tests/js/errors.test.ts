@@ -127,6 +127,13 @@ describe('errors from the C++ core', () => {
     expectError(() => ls.align(null as never, b), 'InvalidArgument', /curve a must be a curve object/);
   });
 
+  it('curve fields and creation options are checked, not coerced or ignored', async () => {
+    expectError(() => ls.validateCurve({ ...a, samples: 7 }), 'DimensionMismatch', /curve\.samples says 7 but its grid has 40 values/);
+    expectError(() => ls.so3Curve(a.rotations, { factors: '3' as never }), 'InvalidArgument', /factors must be an integer >= 1, got the string '3'/);
+    expectError(() => ls.align(a, b, { maxSamples: 1e12 }), 'InvalidArgument', /option 'maxSamples' is 1000000000000, beyond any sensible value/);
+    await expect(createLieshape(null as never)).resolves.toBeDefined();
+  });
+
   it('Lie group helpers refuse non-finite entries, huge angles and non-rotations', () => {
     expectError(() => ls.projectToSO3([NaN, 0, 0, 0, 1, 0, 0, 0, 1]), 'InvalidArgument', /projectToSO3: M\[0\] is NaN; every entry must be a finite number/);
     expectError(() => ls.projectToSO3([1, 0, 0, 0, Infinity, 0, 0, 0, 1]), 'InvalidArgument', /M\[4\] is inf/);

@@ -47,6 +47,7 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
       expect(() => c1.curve({ kind: 'rotations', joints: [] })).toThrow(/options\.joints is empty/);
       expect(() => c1.curve({ kind: 'rotations', joints: [3] as never })).toThrow(/options\.joints\[0\] must be a bone name/);
       expect(c1.curve({ kind: 'rotations', joints: ['lfemur'] }).factors).toBe(1);
+      expect(() => c1.curve({ kind: 'rotations', lengthScale: 2 })).toThrow(/lengthScale scales positions: it applies to kind 'poses' only, not to 'rotations'/);
       const thesis = { depth: 4, energy: 'sum-of-norms', normalization: 'per-factor', rotationWeight: 2, lambda: 1e-9, thesisQuirks: true } as const;
       const wasm = ls.align(a, b, thesis);
       const native = runCliAlign(ls, tmp.dir, a, b, ['--depth', '4', '--energy', 'sum-of-norms', '--normalization', 'per-factor', '--rotation-weight', '2', '--lambda', '1e-9', '--thesis-quirks']);

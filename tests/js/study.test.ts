@@ -234,7 +234,11 @@ describe.skipIf(!haveData)('loadStudy', () => {
     await expect(loadStudy({ manifest, lieshape: ls, pool, preset: 'best' as never })).rejects.toThrow(/unknown preset 'best'/);
     // A frame range beyond the clip names the AMC file.
     writeFileSync(bad, `label\tamc\tasf\tstart\tend\nA\t${rows[0]![1]}\t${rows[0]![2]}\t0\t50\nB\t${rows[1]![1]}\t${rows[1]![2]}\t0\t999999\n`);
-    await expect(loadStudy({ manifest: bad, lieshape: ls, pool })).rejects.toThrow(/\.amc: frames: frame range \[0, 999999\) is not a range of >= 2 frames within \[0, \d+\)/);
+    const range = await loadStudy({ manifest: bad, lieshape: ls, pool }).catch((x: unknown) => x);
+    expect((range as Error).message).toMatch(/bad\.tsv:3: start\/end: .*\.amc: frames: frame range \[0, 999999\) is not a range of >= 2 frames within \[0, \d+\)/);
+    // ... and carries the manifest's file, line and field.
+    expect(range).toMatchObject({ kind: 'InvalidArgument', file: bad, line: 3, field: 'start/end' });
+    await expect(loadStudy({ manifest, lieshape: ls, pool, onProgress: 3 } as never)).rejects.toThrow(/onProgress must be a function, got number/);
   });
 });
 
