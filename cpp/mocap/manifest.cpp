@@ -10,10 +10,16 @@
 
 namespace lieshape::mocap {
 
-std::string ManifestEntry::name() const {
-  const size_t slash = amc.find_last_of("/\\");
-  return slash == std::string::npos ? amc : amc.substr(slash + 1);
+namespace {
+
+std::string file_name(const std::string& path) {
+  const size_t slash = path.find_last_of("/\\");
+  return slash == std::string::npos ? path : path.substr(slash + 1);
 }
+
+}  // namespace
+
+std::string ManifestEntry::name() const { return window_name.empty() ? file_name(amc) : window_name; }
 
 namespace {
 
@@ -38,7 +44,7 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
                                           size_t max_rows) {
   static const char* const kColumns[5] = {"label", "amc", "asf", "start", "end"};
   std::vector<ManifestEntry> rows;
-  std::map<std::string, int> names;  // AMC file name -> line
+  std::map<std::string, size_t> names;  // AMC file name -> its first row
   bool header = false;
   size_t columns = 5;  // 3: the header has no start and end (whole files)
   io::TextLines lines(text, file);
@@ -114,11 +120,26 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
     if (e.name().find_first_of(",\"") != std::string::npos)
       throw ParseError(file, line_no, "amc",
                        "motion name '" + e.name() + "' has a comma or a quote, which the distance CSV cannot hold; rename the file");
-    const auto [it, inserted] = names.emplace(e.name(), line_no);
-    if (!inserted)
-      throw ParseError(file, line_no, "amc",
-                       "motion name '" + e.name() + "' already used on line " +
-                           std::to_string(it->second));
+    const auto [it, inserted] = names.emplace(e.name(), rows.size());
+    if (!inserted) {
+      // Several windows of one file are named by their windows; anything else would be two
+      // motions of one name.
+      const ManifestEntry& first_row = rows[it->second];
+      const auto window = [](const ManifestEntry& r) {
+        return file_name(r.amc) + ":" +
+               (r.range.whole_file() ? std::string("all") : std::to_string(r.range.start) + "-" + std::to_string(r.range.end));
+      };
+      if (first_row.amc != e.amc)
+        throw ParseError(file, line_no, "amc",
+                         "motion name '" + e.name() + "' already used on line " + std::to_string(first_row.line) +
+                             " by another file (" + text::quote(first_row.amc) + "); rename one of them");
+      e.window_name = window(e);
+      for (const ManifestEntry& r : rows)
+        if (r.amc == e.amc && window(r) == e.window_name)
+          throw ParseError(file, line_no, "start", "the same window of " + text::quote(e.amc) + " is already on line " +
+                                                       std::to_string(r.line));
+      rows[it->second].window_name = window(rows[it->second]);
+    }
     rows.push_back(std::move(e));
   }
   if (!header) throw ParseError(file, line_no, "header", "the manifest is empty (no header)");

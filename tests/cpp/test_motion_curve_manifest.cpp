@@ -62,6 +62,33 @@ TEST(Manifest, WholeFilesAreADashInStartAndEndOrAHeaderWithoutThem) {
   }
 }
 
+// Several windows cut from one recording are several motions, named by their windows; the same
+// window twice, or two files of one name, are refused.
+TEST(Manifest, WindowsOfOneFileAreNamedByTheirWindows) {
+  const auto rows = parse_manifest("label\tamc\tasf\tstart\tend\nWalk\tsubjects/14_all.amc\t14.asf\t0\t130\n"
+                                   "Jump\tsubjects/14_all.amc\t14.asf\t200\t330\nRun\tb.amc\tb.asf\t5\t50\n"
+                                   "All\tsubjects/14_all.amc\t14.asf\t-\t-\n", "m.tsv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].name(), "14_all.amc:0-130");
+  EXPECT_EQ(rows[1].name(), "14_all.amc:200-330");
+  EXPECT_EQ(rows[2].name(), "b.amc");
+  EXPECT_EQ(rows[3].name(), "14_all.amc:all");
+  try {
+    parse_manifest(with_line("Walk\ta/1.amc\ta/1.asf\t0\t10"), "m.tsv");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.field(), "start");
+    EXPECT_NE(std::string(e.what()).find("the same window of 'a/1.amc' is already on line 2"), std::string::npos) << e.what();
+  }
+  try {
+    parse_manifest(with_line("Run\tother/1.amc\tother/1.asf\t20\t30"), "m.tsv");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("already used on line 2 by another file ('a/1.amc')"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Manifest, MalformedManifestsNameLineAndField) {
   struct Case {
     const char* what;
