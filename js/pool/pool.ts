@@ -554,8 +554,7 @@ export async function distanceMatrixParallel(
   options?: AlignOptions,
   run: RunOptions & PoolOptions = {},
 ): Promise<Float64Array> {
-  checkRunOptions(run, [...RUN_OPTION_NAMES, ...POOL_OPTION_NAMES]);
-  const { size, wasmModule, wasmBinary, wasmUrl, ...rest } = run;
+  const { size, wasmModule, wasmBinary, wasmUrl, ...rest } = checkRunOptions(run, [...RUN_OPTION_NAMES, ...POOL_OPTION_NAMES]) as RunOptions & PoolOptions;
   const poolOptions = Object.fromEntries(Object.entries({ size, wasmModule, wasmBinary, wasmUrl }).filter(([, v]) => v !== undefined));
   const pool = await createDistancePool(poolOptions as PoolOptions);
   try {
