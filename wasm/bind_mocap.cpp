@@ -85,7 +85,10 @@ mocap::FrameRange range_option(const MocapClip& clip, const val& options) {
 val clip_joint_positions(MocapClip& c, val options) {
   const MocapClip& clip = loaded(c);
   const mocap::FrameRange r = range_option(clip, options);
-  mocap::check_frame_range(r, clip.motion.frames(), "jointPositions");
+  // One frame is a pose (curves need two, mocap::check_frame_range).
+  if (r.start < 0 || r.end > clip.motion.frames() || r.end <= r.start)
+    throw InvalidArgument("jointPositions: frame range [" + std::to_string(r.start) + ", " + std::to_string(r.end) +
+                          ") is not a range of >= 1 frame within [0, " + std::to_string(clip.motion.frames()) + ")");
   const int stride = int_option(options, "stride", 1);
   if (stride < 1) throw InvalidArgument("option 'stride' must be >= 1");
   mocap::FkOptions fk;

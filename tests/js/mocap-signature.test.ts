@@ -42,6 +42,9 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
       const frames = c1.info.frames;
       expect(c1.curve({ preset: 'thesis', start: 5, end: null })).toEqual(c1.curve({ preset: 'thesis', start: 5, end: frames }));
       expect(c1.jointPositions({ start: frames - 3, end: null }).length).toBe(3 * c1.info.skeleton.bones.length * 6);
+      // One frame is a pose; none is an error.
+      expect(c1.jointPositions({ start: 7, end: 8 })).toEqual(c1.jointPositions({ start: 0, end: 10 }).slice(7 * c1.info.skeleton.bones.length * 6, 8 * c1.info.skeleton.bones.length * 6));
+      expect(() => c1.jointPositions({ start: 8, end: 8 })).toThrow(/frame range \[8, 8\) is not a range of >= 1 frame/);
       expect(positions.length).toBe(10 * c1.info.skeleton.bones.length * 6);
       // An empty joint list is an error, not "every joint" (leaving the option out is).
       expect(() => c1.curve({ kind: 'rotations', joints: [] })).toThrow(/options\.joints is empty/);
