@@ -151,7 +151,10 @@ test('a malformed AMC shows its error naming file and line, and the app keeps wo
   writeFileSync(join(dir, 'notes.pdf'), 'not a motion');
   await page.setInputFiles('#file-input', [join(dir, 'broken.asf'), join(dir, 'broken_01.amc'), join(dir, 'notes.pdf')]);
   await page.waitForSelector('#motion-table tr[data-motion="broken_01.amc"] td.status-error');
+  // The user's first motion set the built-in samples aside, saying so.
+  assert.equal(await page.locator('#motion-table tbody tr').count(), 1);
   const problems = await page.textContent('#problems');
+  assert.match(problems, /built-in synthetic samples were set aside/, problems);
   assert.match(problems, new RegExp(`broken_01\\.amc:${lineNo}:`), problems);
   assert.match(problems, /notes\.pdf: not an \.asf, \.amc, \.bvh or manifest/);
   // File names are rendered as text, never as HTML.
@@ -161,7 +164,9 @@ test('a malformed AMC shows its error naming file and line, and the app keeps wo
   await page.waitForFunction((n) => [...document.querySelectorAll('#motion-table tr')].some((tr) => tr.dataset.motion === n && tr.querySelector('td.status-error')), html);
   assert.equal(await page.evaluate(() => window.__xss), undefined);
   assert.equal(await page.$$eval('#motion-table img, #problems img', (x) => x.length), 0);
-  // The rest still computes.
+  // The samples come back on request, beside the broken files, and the rest still computes.
+  await page.click('#load-samples');
+  await waitForMotions(page, SAMPLES);
   const { text } = await computeAndWait(page);
   assert.match(text, /^Done: 12 motions/, text);
   await screenshot(page, 'malformed-amc');

@@ -50,7 +50,7 @@ test('a jump searched in the other jumps\' whole files lands on their jumps; que
   await page.waitForFunction(() => document.querySelector('#search-results').dataset.done === 'true', null, { timeout: 300_000 });
   const status = await page.textContent('#search-status');
   console.log(`# ${status}`);
-  assert.match(status, /^Done: 16_05\.amc \[90, 220\) searched in 3 whole files/);
+  assert.match(status, /^Done: 16_05\.amc \[90, 220\) searched in 3 of 3 whole files in [^(]*\. Highlighted/);
   const rows = await page.$$eval('#search-results li', (lis) => lis.map((li) => ({ name: li.querySelector('.search-name').textContent, start: Number(li.dataset.start), end: Number(li.dataset.end), distance: Number(li.dataset.distance), highlighted: !li.querySelector('.match').hidden })));
   assert.equal(rows.length, 3);
   for (const r of rows) {

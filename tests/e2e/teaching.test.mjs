@@ -159,6 +159,15 @@ test('teaching page: chapter 3 experiments (Fig. 3.14-3.18) run live, equal the 
   const r = ls.align(pert, ls.syntheticCurve('SO3', 1, 1, { samples: 25 }), { depth: 10, ...DP });
   close(first[0], r.unalignedDistance, 'd_P*(c^eq, c^eps), eps = 3e-3');
   close(first[1], r.distance, 'd_S*(c^eq, c^eps), eps = 3e-3');
+  // At the page's default 100 points the largest eps is 1e-3 (3e-3 made the times non-increasing).
+  await page.selectOption('#exp-samples', '100');
+  await page.click('#exp-run-perturb');
+  await page.waitForFunction(() => document.querySelector('#exp-perturb-table').dataset.samples === '100', null, { timeout: 120_000 });
+  await progress(/perturbation: done/);
+  const eps100 = await page.$$eval('#exp-perturb-table tbody tr', (rows) => rows.slice(0, 5).map((r) => r.querySelector('td:nth-child(2)')?.textContent));
+  assert.equal(await page.getAttribute('#exp-perturb-table', 'data-samples'), '100');
+  assert.equal(eps100[0], '1e-3', `eps column: ${eps100}`);
+  await page.selectOption('#exp-samples', '25');
   // DP against geodesic interpolation (3.4): both estimates of phi_j as the library computes them.
   await page.click('#exp-run-geodesic');
   await progress(/DP vs geodesic interpolation: done/);

@@ -86,3 +86,30 @@ test('22 whole CMU clips without a manifest, default settings: Compute gives the
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// A manifest dropped before its files, cutting two windows of one recording (and a comment line):
+// each window is a motion of its own, named as the core names it, and the "not loaded" messages
+// of the manifest's first application go once the files arrive.
+test('a manifest with two windows of one file, dropped before the files: two motions, no stale messages', async (t) => {
+  const cmu = join(sharedDir, 'data/cmu/subjects');
+  const files = ['16/16.asf', '16/16_05.amc', '16/16_06.amc'].map((f) => join(cmu, f));
+  if (!files.every(existsSync)) {
+    assert.ok(!requireData, `LIESHAPE_REQUIRE_DATA=1 but CMU clips are missing under ${cmu}`);
+    t.skip(`CMU data not found at ${cmu}`);
+    return;
+  }
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  const manifest = '# two windows of 16_05\nlabel\tamc\tasf\tstart\tend\nJump\t16_05.amc\t16.asf\t90\t220\nWalk\t16_05.amc\t16.asf\t0\t80\nJump\t16_06.amc\t16.asf\t200\t330\n';
+  await page.setInputFiles('#file-input', [{ name: 'windows.tsv', mimeType: 'text/plain', buffer: Buffer.from(manifest) }]);
+  await page.waitForFunction(() => /windows\.tsv:3: 16_05\.amc is not among the loaded AMC files/.test(document.querySelector('#problems').textContent));
+  await page.setInputFiles('#file-input', files);
+  await waitForMotions(page, 3, 120_000);
+  const rows = await page.$$eval('#motion-table tbody tr', (trs) => trs.map((tr) => tr.dataset.motion));
+  assert.deepEqual(rows, ['16_05.amc:90-220', '16_05.amc:0-80', '16_06.amc']);
+  assert.doesNotMatch(await page.textContent('#problems'), /not among the loaded/);
+  const { text } = await computeAndWait(page, 300_000);
+  assert.match(text, /^Done: 3 motions/, text);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -11,8 +11,13 @@ export interface SourceFile {
 
 export interface Motion {
   id: number;
-  /** The AMC or BVH file name, e.g. "16_05.amc", "walk.bvh". */
+  /**
+   * The motion's name: its AMC or BVH file name, e.g. "16_05.amc", "walk.bvh", or, when a manifest
+   * cuts several windows of one file, the core's name of the window, "16_05.amc:90-220".
+   */
   name: string;
+  /** The file it is read from, e.g. "16_05.amc". */
+  file: string;
   /** A BVH file (its own skeleton; `asf` stays ''). */
   bvh: boolean;
   label: string;
@@ -82,6 +87,10 @@ export class MotionStore extends EventTarget {
   readonly #amcTexts = new Map<number, string>();
   #nextId = 1;
   #manifest: { file: string; rows: ManifestRow[] } | null = null;
+  /** Problems the manifest's last application reported (replaced when it is applied again). */
+  readonly #manifestProblems = new Set<Problem>();
+  /** ASF files that came with the built-in samples. */
+  readonly #sampleAsfs = new Set<string>();
   readonly #client: ComputeClient;
 
   constructor(client: ComputeClient) {
@@ -151,6 +160,25 @@ export class MotionStore extends EventTarget {
     const asfs = files.filter((f) => /\.asf$/i.test(f.name));
     const amcs = files.filter((f) => /\.(amc|bvh)$/i.test(f.name));
     const manifests = files.filter((f) => /\.(tsv|txt)$/i.test(f.name));
+    // A user's first motions replace the built-in samples (a study of one's own clips should not
+    // silently include synthetic ones); "Load synthetic samples" adds them back.
+    if (!options.synthetic && amcs.length > 0 && this.motions.length > 0 && this.motions.every((m) => m.synthetic)) {
+      for (const m of this.motions) {
+        void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
+        this.#amcTexts.delete(m.id);
+      }
+      this.motions.length = 0;
+      this.#manifest = null;  // the samples' own manifest
+      for (const a of this.#sampleAsfs) {
+        this.asfTexts.delete(a);
+        this.asfErrors.delete(a);
+      }
+      this.problems.push({
+        file: 'synthetic samples',
+        message: 'The built-in synthetic samples were set aside, so your files are compared on their own ("Load synthetic samples" adds them back).',
+      });
+    }
+    if (options.synthetic) for (const f of asfs) this.#sampleAsfs.add(f.name);
     for (const f of files)
       if (!asfs.includes(f) && !amcs.includes(f) && !manifests.includes(f))
         this.problems.push({ file: f.name, message: ignoredMessage(f.name) });
@@ -167,11 +195,17 @@ export class MotionStore extends EventTarget {
     }
     const touched = new Set<Motion>();
     for (const f of amcs) {
-      let m = this.motions.find((x) => x.name === f.name);
+      // A re-uploaded file replaces the text of every motion cut from it.
+      for (const w of this.motions.filter((x) => x.file === f.name)) {
+        this.#amcTexts.set(w.id, f.text);
+        touched.add(w);
+      }
+      let m = this.motions.find((x) => x.file === f.name);
       if (!m) {
         m = {
           id: this.#nextId++,
           name: f.name,
+          file: f.name,
           bvh: /\.bvh$/i.test(f.name),
           label: subjectPrefix(f.name),
           asf: '',
@@ -197,7 +231,7 @@ export class MotionStore extends EventTarget {
     for (const m of this.motions) {
       if (m.bvh) continue;
       if (!m.asfChosen) {
-        const asf = pairAsf(m.name, this.asfNames);
+        const asf = pairAsf(m.file, this.asfNames);
         if (asf !== m.asf) {
           m.asf = asf;
           touched.add(m);
@@ -210,7 +244,7 @@ export class MotionStore extends EventTarget {
         const rows = await this.#client.call<ManifestRow[]>('parseManifest', [f.name, f.text]);
         this.#manifest = { file: f.name, rows };
       } catch (e) {
-        this.problems.push({ file: f.name, message: describeError(e) });
+        this.problems.push({ file: f.name, message: `${describeError(e)} (none of its rows is applied; fix it and drop it again)` });
       }
     }
     if (this.#manifest) this.#applyManifest(touched);
@@ -221,13 +255,31 @@ export class MotionStore extends EventTarget {
   /** Labels, ASFs, ranges and order from the manifest (rows naming unknown files are reported). */
   #applyManifest(touched: Set<Motion>): void {
     const { file, rows } = this.#manifest!;
+    // Applied again as files arrive: its earlier "not loaded" messages no longer hold.
+    for (let k = this.problems.length - 1; k >= 0; --k) if (this.#manifestProblems.has(this.problems[k]!)) this.problems.splice(k, 1);
+    this.#manifestProblems.clear();
+    const report = (message: string) => {
+      const p = { file, message };
+      this.#manifestProblems.add(p);
+      this.problems.push(p);
+    };
     const order: Motion[] = [];
     for (const r of rows) {
-      const m = this.motions.find((x) => lower(x.name) === lower(r.name));
+      // Rows are matched to files by file name; a file with several windows gets a motion for each.
+      const fileName = baseName(r.amc);
+      const ofFile = this.motions.filter((x) => lower(x.file) === lower(fileName));
+      let m = ofFile.find((x) => !order.includes(x));
+      if (!m && ofFile.length > 0) {
+        const src = ofFile[0]!;
+        m = { ...src, id: this.#nextId++, status: 'pending', error: '', frames: 0, worker: 0, bones: [], parents: null };
+        this.#amcTexts.set(m.id, this.#amcTexts.get(src.id) ?? '');
+        this.motions.push(m);
+      }
       if (!m) {
-        this.problems.push({ file, message: `${file}:${r.line}: ${r.name} is not among the loaded AMC files` });
+        report(`${file}:${r.line}: ${fileName} is not among the loaded AMC files`);
         continue;
       }
+      m.name = r.name;
       m.label = r.label;
       m.wantRange = { start: r.start, end: r.end, source: `${file}:${r.line}` };
       touched.add(m);
@@ -236,7 +288,7 @@ export class MotionStore extends EventTarget {
       const asf = baseName(r.asf);
       const hit = this.asfNames.find((a) => lower(a) === lower(asf));
       if (hit) m.asf = hit;
-      else this.problems.push({ file, message: `${file}:${r.line}: skeleton ${asf} is not among the loaded ASF files` });
+      else report(`${file}:${r.line}: skeleton ${asf} is not among the loaded ASF files`);
     }
     // Manifest rows first, in manifest order; others after.
     const rest = this.motions.filter((m) => !order.includes(m));
@@ -259,7 +311,7 @@ export class MotionStore extends EventTarget {
       if (amc === undefined) return;
       if (!m.bvh && !m.asf) {
         m.status = 'error';
-        m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.name)}.asf or choose one`;
+        m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.file)}.asf or choose one`;
         this.#changed();
         return;
       }
@@ -276,7 +328,7 @@ export class MotionStore extends EventTarget {
         m.worker = worker;
         const info = await this.#client.call<{ frames: number; skeleton: { bones: string[]; parents: Int32Array } }>(
           m.bvh ? 'loadBvh' : 'load',
-          m.bvh ? [m.id, m.name, amc] : [m.id, m.asf, this.asfTexts.get(m.asf)!, m.name, amc],
+          m.bvh ? [m.id, m.file, amc] : [m.id, m.asf, this.asfTexts.get(m.asf)!, m.file, amc],
           { worker },
         );
         m.frames = info.frames;
@@ -320,7 +372,7 @@ export class MotionStore extends EventTarget {
   setLabel(id: number, label: string): void {
     const m = this.byId(id);
     if (!m) return;
-    m.label = label.trim() || subjectPrefix(m.name);
+    m.label = label.trim() || subjectPrefix(m.file);
     this.#changed();
   }
 

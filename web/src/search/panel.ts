@@ -89,6 +89,7 @@ export function mountSearchPanel(
     delete list.dataset['done'];
     const t0 = performance.now();
     let done = 0;
+    let failed = 0;
     const rows = new Map(others.map((o) => [o.id, row(q, o)]));
     for (const r of rows.values()) list.append(r.li);
     status.textContent = `Searching ${q.name} [${q.start}, ${q.end}) in ${others.length} whole files…`;
@@ -108,6 +109,7 @@ export function mountSearchPanel(
               else rows.get(o.id)!.show('no window fits');
             } catch (e) {
               rows.get(o.id)!.show(describeError(e));
+              failed++;
             }
             done++;
             status.textContent = `Searching ${q.name}: ${done}/${others.length} files · elapsed ${formatMs(performance.now() - t0)}`;
@@ -116,7 +118,7 @@ export function mountSearchPanel(
       );
       status.textContent = signal.aborted
         ? `Cancelled after ${done}/${others.length} files.`
-        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length} whole files in ${formatMs(performance.now() - t0)}. Highlighted: the best window; outlined: each clip's own range.`;
+        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range.`;
       list.dataset['done'] = 'true';
     } catch (e) {
       status.textContent = `Search failed: ${describeError(e)}`;

@@ -11,7 +11,15 @@ import { warpPlot } from './canvas';
 import { TEACHING_DP } from './synthetic';
 
 export const DEPTHS = [1, 2, 4, 6, 8, 10];
-export const EPSILONS = [3e-3, 1e-3, 3e-4, 1e-4, 3e-5];
+/**
+ * The perturbation sizes for N time points: the five largest of 3e-3, 1e-3, ..., 1e-5 up to a
+ * tenth of the grid spacing, so the perturbed times s_k + eps z_k stay increasing (a gap of ten
+ * standard deviations; 3e-3 at 100 points failed, the core's own study starts at 1e-3).
+ */
+export function epsilons(samples: number): number[] {
+  const all = [3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5];
+  return all.filter((e) => e <= 0.1 / (samples - 1)).slice(0, 5);
+}
 
 interface Setting {
   group: 'SO3' | 'SE3';
@@ -51,7 +59,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
       el('h2', { text: '7. Chapter 3’s experiments, live (Fig. 3.14–3.22)' }),
       el('p', {
         text:
-          'Depth (thesis Fig. 3.14, 3.15, 3.16): d_S* between c_i^eq and its reparameterisations c_i^j = c_i^eq ∘ φ_j (warp seeds j = 1, 2, 3), for i = 1, 2, 3 (products: the factors i, i+1, i+2 for i = 1, 4, 7), against the search depth m, and the mean wall time of one alignment in this browser. Perturbation (Fig. 3.17, 3.18): c^ε is the curve solved at the perturbed times s_k + ε z_k (z_k ~ N(0, 1), seed 1, 3.3.4; ε from 3·10⁻³ down to 3·10⁻⁵, small enough against the grid spacing for the times to stay increasing); the table gives d_P* (unaligned) and d_S* at depth 10 and the observed order log(d(ε₁)/d(ε₂))/log(ε₁/ε₂) between neighbouring ε (the thesis finds order about 1 for d_P*). Same DP options as above: squared energy, λ = 0, Euclidean product SRVT.',
+          'Depth (thesis Fig. 3.14, 3.15, 3.16): d_S* between c_i^eq and its reparameterisations c_i^j = c_i^eq ∘ φ_j (warp seeds j = 1, 2, 3), for i = 1, 2, 3 (products: the factors i, i+1, i+2 for i = 1, 4, 7), against the search depth m, and the mean wall time of one alignment in this browser. Perturbation (Fig. 3.17, 3.18): c^ε is the curve solved at the perturbed times s_k + ε z_k (z_k ~ N(0, 1), seed 1, 3.3.4; ε from the largest of 3·10⁻³, 10⁻³, … up to a tenth of the grid spacing (3·10⁻³ at 25 points, 10⁻³ at 100) down by a factor of 100, so the times stay increasing); the table gives d_P* (unaligned) and d_S* at depth 10 and the observed order log(d(ε₁)/d(ε₂))/log(ε₁/ε₂) between neighbouring ε (the thesis finds order about 1 for d_P*). Same DP options as above: squared energy, λ = 0, Euclidean product SRVT.',
       }),
       el('p', {
         text:
@@ -117,6 +125,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
     const { group: g, factors } = setting();
     const N = Number(samples.value);
     const is = firsts();
+    const EPSILONS = epsilons(N);
     const out: { i: number; dP: number[]; dS: number[] }[] = [];
     let done = 0;
     for (const i of is) {
