@@ -164,6 +164,13 @@ test('a malformed AMC shows its error naming file and line, and the app keeps wo
   await page.waitForFunction((n) => [...document.querySelectorAll('#motion-table tr')].some((tr) => tr.dataset.motion === n && tr.querySelector('td.status-error')), html);
   assert.equal(await page.evaluate(() => window.__xss), undefined);
   assert.equal(await page.$$eval('#motion-table img, #problems img', (x) => x.length), 0);
+  // An empty file and a binary one say so even without their skeleton (no ASF named e.g. 77.asf).
+  await page.setInputFiles('#file-input', [
+    { name: '77_01.amc', mimeType: 'text/plain', buffer: Buffer.from('') },
+    { name: '77_02.amc', mimeType: 'application/octet-stream', buffer: Buffer.from([0x89, 0x50, 0x4e, 0x47, 0, 0, 0, 13]) },
+  ]);
+  await page.waitForFunction(() => /77_02\.amc: it holds NUL bytes/.test(document.querySelector('#problems').textContent));
+  assert.match(await page.textContent('#problems'), /77_01\.amc: the file is empty/);
   // The samples come back on request, beside the broken files, and the rest still computes.
   await page.click('#load-samples');
   await waitForMotions(page, SAMPLES);
@@ -189,6 +196,11 @@ test('a running computation can be cancelled, and the next one completes', async
   await page.fill('#depth', '4');
   const { text } = await computeAndWait(page);
   assert.match(text, /^Done: 12 motions/, text);
+  // "Clear all" takes the results of the motions it removed with it.
+  assert.equal(await page.isVisible('#results'), true);
+  await page.click('#clear-motions');
+  await page.waitForFunction(() => document.querySelector('#results').hidden);
+  assert.equal(await page.textContent('#progress-text'), '');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -172,6 +172,16 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
     for (const c of [preset, resolution, depth, energy, mirror, sigMirror, sigLevel, kInput]) c.disabled = running;
   };
 
+  // "Clear all" (or removing every motion) also clears the results of motions no longer loaded.
+  store.addEventListener('change', () => {
+    if (result === null || store.motions.length > 0 || controller !== null) return;
+    result = null;
+    results.hidden = true;
+    renderPairProblems(null);
+    progress.value = 0;
+    progressText.textContent = '';
+  });
+
   const compute = async () => {
     const motions = store.ready;
     if (motions.length < 2) {

@@ -309,6 +309,15 @@ export class MotionStore extends EventTarget {
     {
       const amc = this.#amcTexts.get(m.id);
       if (amc === undefined) return;
+      // What is wrong with the file itself comes before the missing skeleton.
+      const unreadable = amc.trim() === '' ? 'the file is empty' : amc.includes('\0') ? 'it holds NUL bytes: a binary file, not motion text' : '';
+      if (unreadable) {
+        m.status = 'error';
+        m.error = `${m.name}: ${unreadable}`;
+        this.problems.push({ file: m.name, message: m.error });
+        this.#changed();
+        return;
+      }
       if (!m.bvh && !m.asf) {
         m.status = 'error';
         m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.file)}.asf or choose one`;
