@@ -253,6 +253,9 @@ test('teaching page: the DP stepped through node by node shows the core’s own 
   await page.dispatchEvent('#steps-n', 'change');
   await page.waitForFunction(() => /segments N must be a whole number from 2 to 12/.test(document.querySelector('#steps-status').textContent));
   assert.equal(await page.getAttribute('#steps-n', 'aria-invalid'), 'true');
+  // The refused value leaves nothing to step: the old table's buttons are off.
+  for (const id of ['#steps-fill', '#steps-next', '#steps-node', '#steps-back', '#steps-prev'])
+    assert.ok(await page.isDisabled(id), `${id} is disabled while N is refused`);
   await screenshot(page, 'teaching-dp-steps');
   assert.deepEqual(errors, []);
   await context.close();

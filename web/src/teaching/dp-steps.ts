@@ -290,8 +290,12 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
     } catch (e) {
       status.textContent = (e as Error).message;
       status.setAttribute('role', 'alert');
+      // The table shown is of the last valid values: stepping it would answer another question.
+      walk = null;
+      for (const b of [prev, next, nextNode, fill, backtrack, reset]) b.disabled = true;
       return;
     }
+    reset.disabled = false;
     status.removeAttribute('role');
     status.textContent = 'Recording the DP…';
     writeState({ 'steps-n': N, 'steps-m': m });
