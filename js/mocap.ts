@@ -232,7 +232,7 @@ export class MocapClip {
   curve(options: MotionCurveOptions = {}): Curve {
     const o = checkOptions(options, CURVE_OPTIONS, 'motion curve option') as MotionCurveOptions;
     const c = checked(this.#raw, this.#live().curve(rangeOptions(o as Record<string, unknown>)));
-    const rescaled = o.preset !== undefined ? presetInfo(this.#raw, o.preset)[o.method ?? 'dp'].unitLength : o.unitLength === true;
+    const rescaled = o.preset !== undefined ? presetInfo(this.#raw, o.preset)[o.method ?? 'dp']?.unitLength === true : o.unitLength === true;
     return rescaled ? { ...c, unitLength: true } : c;
   }
 
@@ -245,6 +245,7 @@ export class MocapClip {
    */
   searchCurve(options: SearchCurveOptions = {}): Curve {
     const o = checkOptions(options, SEARCH_CURVE_OPTIONS, 'search curve option') as SearchCurveOptions;
+    if (o.method !== undefined && o.method !== 'dp' && o.method !== 'logsig') invalid(`unknown method '${String(o.method)}' (dp or logsig)`);
     const p = presetInfo(this.#raw, o.preset ?? 'default')[o.method ?? 'dp'];
     const { preset: _preset, method: _method, ...rest } = o;
     return this.curve({ ...rest, kind: p.curves, ...(p.joints.length > 0 ? { joints: p.joints } : {}) });

@@ -51,12 +51,24 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
   const auto move = [&](bool start_end) {
     const int here = start_end ? s : e, origin = start_end ? found.start : found.end;
     int chosen = here;
-    for (int d = 0; d <= 2 * reach; ++d) {
-      for (int c : {here - d, here + d}) {
-        const int ns = start_end ? c : s, ne = start_end ? e : c;
-        if (std::abs(c - origin) > reach || ns < lo || ne > hi || ne - ns < 2) continue;
-        const double dist = distance(ns, ne);
-        if (dist < best) best = dist, chosen = c;
+    const auto consider = [&](int c) {
+      const int ns = start_end ? c : s, ne = start_end ? e : c;
+      if (std::abs(c - origin) > reach || ns < lo || ne > hi || ne - ns < 2) return;
+      const double dist = distance(ns, ne);
+      if (dist < best) best = dist, chosen = c;
+    };
+    if (reach <= kExhaustiveReach) {
+      for (int d = 0; d <= 2 * reach; ++d)
+        for (int c : {here - d, here + d}) consider(c);
+    } else {
+      // Coarse to fine: every stride-th sample of the reach, then a quarter of the stride around
+      // the best so far, down to one sample.
+      int stride = (reach + kExhaustiveReach - 1) / kExhaustiveReach;
+      for (int c = origin - reach; c <= origin + reach; c += stride) consider(c);
+      while (stride > 1) {
+        const int finer = std::max(1, stride / 4), center = chosen;
+        for (int c = center - stride; c <= center + stride; c += finer) consider(c);
+        stride = finer;
       }
     }
     if (chosen == here) return false;

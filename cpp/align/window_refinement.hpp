@@ -19,6 +19,13 @@
 
 namespace lieshape::align {
 
+/// Up to this reach each end tries every sample within reach (2 reach + 1 windows; at the default
+/// 30 samples per second of a 120 Hz recording the reach is 4). Beyond it (lower search rates) an
+/// end tries every ceil(reach / 8)-th sample, then a quarter of that stride around the best, down
+/// to one sample: about 17 + 9 log4(reach / 8) windows instead of 2 reach + 1 (reach 1,200 at 0.1
+/// per second took minutes), a local rather than the least distance within reach.
+inline constexpr int kExhaustiveReach = 8;
+
 /// Rule 3: the pairwise comparison of the prepared query and the samples [start, end) of
 /// `recording` cut out as a clip of their own, with the window's share of the recording's duration
 /// (`recording_seconds`, 0 = unknown) and unit SRVT length when options.unit_length.

@@ -75,14 +75,20 @@ shape::ElasticMean class_mean(const ClassCurves& set, const ClassMeanFlags& flag
 }
 
 std::vector<std::string> member_stems(const std::vector<study::MotionSource>& sources) {
-  std::map<std::string, int> count;
-  for (const auto& s : sources) ++count[std::filesystem::path(s.amc_file).stem().string()];
+  // The motion's name without the file's extension: "16_05", or "16_05_90-220" for a window the
+  // manifest names "16_05.amc:90-220" (mocap/manifest.hpp); a clash left is numbered.
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    std::string stem = std::filesystem::path(sources[i].amc_file).stem().string();
-    if (count[stem] > 1) stem += "_" + std::to_string(i);
+  std::map<std::string, int> count;
+  for (const auto& s : sources) {
+    const std::filesystem::path file(s.amc_file);
+    std::string stem = file.stem().string();
+    const std::string prefix = file.filename().string() + ":";
+    if (s.name.size() > prefix.size() && s.name.compare(0, prefix.size(), prefix) == 0) stem += "_" + s.name.substr(prefix.size());
     out.push_back(stem);
+    ++count[stem];
   }
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (count[out[i]] > 1) out[i] += "_" + std::to_string(i);
   return out;
 }
 

@@ -88,9 +88,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       // ASF root, so the written clip maps its root as the BVH does (mocap/reroot.hpp).
       const int root = mocap::match_joints(clip.skeleton, {}, a->inputs[0]).bone("root");
       if (root > 0) {
-        std::fprintf(stderr, "convert: the joints above '%s' (the hips) are folded into the ASF root\n",
-                     clip.skeleton.bones[static_cast<size_t>(root)].name.c_str());
+        const std::string hips = clip.skeleton.bones[static_cast<size_t>(root)].name;
         clip = mocap::reroot(clip.skeleton, clip.motion, root);
+        std::fprintf(stderr, "convert: the joints above '%s' (the hips) are folded into the ASF root\n", hips.c_str());
       }
       std::string asf = a->asf_out;
       if (asf.empty()) asf = std::filesystem::path(a->out).replace_extension(".asf").string();

@@ -469,6 +469,23 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
     if (it->second == "file: not in this skeleton") m.bones.erase(it->first);
     ++it;
   }
+  // A reference joint above the hips that carries a root's name (Unreal's `root` above `pelvis`,
+  // an extra `Hips` above Mixamo's): the canonical root is where the legs and the spine branch. So
+  // when the joint taken as root has one child joint, which branches, and no mapping file names
+  // the root, the mapping is made again with that child as the root.
+  if (!overrides.count("root") && m.bone("root") >= 0) {
+    const Bone& r = sk.bones[static_cast<size_t>(m.bone("root"))];
+    if (r.children.size() == 1 && sk.bones[static_cast<size_t>(r.children[0])].children.size() >= 2) {
+      const std::string hips = sk.bones[static_cast<size_t>(r.children[0])].name;
+      JointMapOverrides again = overrides;
+      again["root"] = hips;
+      JointMapping moved = match_joints(sk, again, file);
+      moved.how["root"] = "structure (below '" + r.name + "', where the legs and spine branch)";
+      moved.notes.push_back("'" + r.name + "' has the single child joint '" + hips +
+                            "', where the skeleton branches: that is taken as the root (a mapping file can name another)");
+      return moved;
+    }
+  }
   check_hierarchy(sk, m);
   return m;
 }

@@ -226,6 +226,21 @@ TEST(JointMapping, MissingJointsErrorNamesTheFileTheJointsAndTheFix) {
   }
 }
 
+// Unreal's reference joint is called `root`, above `pelvis`: the CMU name must not win over the
+// structure (the spine was shifted by one joint and the distance 0.667 instead of 0.620).
+TEST(JointMapping, AReferenceJointNamedRootAboveTheHipsIsNotTheRoot) {
+  for (const std::string extra : {"root", "Hips"}) {
+    const Skeleton sk = skeleton_of(hierarchy_bvh({{"root", "pelvis"}, {"lowerback", "spine_01"}}, extra));
+    const JointMapping m = match_joints(sk);
+    ASSERT_GE(m.bone("root"), 0) << extra;
+    EXPECT_EQ(sk.bones[static_cast<size_t>(m.bone("root"))].name, "pelvis") << extra;
+    EXPECT_EQ(sk.bones[static_cast<size_t>(m.bone("lowerback"))].name, "spine_01") << extra;
+    // A mapping file naming the root keeps its choice.
+    const JointMapping given = match_joints(sk, parse_joint_map("root\t" + extra + "\n", "m.tsv"));
+    EXPECT_EQ(sk.bones[static_cast<size_t>(given.bone("root"))].name, extra);
+  }
+}
+
 TEST(JointMapping, SkippedJointsAreFoldedIntoTheFactor) {
   // An extra, rotating root above the hips: the canonical root's factor is the hips' world
   // rotation; a child's factor stays its local rotation.

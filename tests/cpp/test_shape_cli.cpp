@@ -76,6 +76,33 @@ TEST(ShapeCli, MeanWritesCurvesThatAlignReproduces) {
   }
 }
 
+// Windows of one file are members of their own: each gets its own curve file, named after its
+// window (they used to share "16_05_0", one overwriting the other), and align reproduces each.
+TEST(ShapeCli, WindowsOfOneFileGetCurveFilesOfTheirOwn) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
+  const std::string d = std::filesystem::path(manifest).parent_path().string() + "/subjects/16/";
+  const auto dir = temp_dir("mean_windows");
+  std::ofstream(dir / "m.tsv") << "label\tamc\tasf\tstart\tend\nwalk\t" << d << "16_05.amc\t" << d << "16.asf\t90\t220\n"
+                               << "walk\t" << d << "16_05.amc\t" << d << "16.asf\t150\t280\nwalk\t" << d << "16_06.amc\t" << d
+                               << "16.asf\t0\t130\n";
+  const auto r = run_cli("mean --manifest " + (dir / "m.tsv").string() + " --out " + (dir / "mean.csv").string() +
+                         " --aligned " + (dir / "al").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rows = tsv(slurp(dir / "al" / "distances.tsv"));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1][0], "16_05_90-220");
+  EXPECT_EQ(rows[2][0], "16_05_150-280");
+  EXPECT_EQ(rows[3][0], "16_06");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto a = run_cli("align --preset default " + (dir / "mean.csv").string() + " " + (dir / "al" / (rows[i][0] + ".csv")).string());
+    ASSERT_EQ(a.status, 0) << a.out;
+    double dist = -1;
+    ASSERT_EQ(std::sscanf(a.out.c_str(), "distance %lf", &dist), 1) << a.out;
+    EXPECT_NEAR(dist, std::stod(rows[i][2]), 1e-12 * std::max(1.0, dist)) << rows[i][0];
+  }
+}
+
 TEST(ShapeCli, ModesWriteTheTableScoresAndModeCurves) {
   if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
   LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
