@@ -193,7 +193,7 @@ TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwis
       EXPECT_EQ(own[k].end, plain[k].end);
       EXPECT_EQ(own[k].distance, plain[k].distance);
     }
-    for (double rate : {30.0, 40.0, 480.0}) {
+    for (double rate : {30.0, 40.0, 10.0, 480.0}) {  // 10: a reach of 12, refined coarse to fine
       o.alignment.resolution.samples_per_second = rate;
       const auto found = align::search_at_resolution(query, qs, rec, rs, o);
       ASSERT_EQ(found.size(), 3u) << rate;
