@@ -1,12 +1,14 @@
 // `lieshape convert IN.asf IN.amc --out OUT.bvh [...]`: an ASF/AMC clip as BVH (mocap/bvh_writer.hpp);
 // `lieshape convert IN.bvh --out OUT.amc [--asf OUT.asf]`: a BVH clip as ASF/AMC
 // (mocap/bvh_acclaim.hpp + mocap/acclaim_writer.hpp).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "cli/command_registry.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 #include "mocap/acclaim_writer.hpp"
 #include "mocap/bvh_writer.hpp"
 #include "mocap/clip_source.hpp"
@@ -99,6 +101,12 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       const std::string stem = std::filesystem::path(a->inputs[0]).stem().string();
       cli::write_file(asf, mocap::write_asf(clip.skeleton, stem));
       cli::write_file(a->out, mocap::write_amc(clip.skeleton, clip.motion));
+      // An AMC states no frame rate: it is read as CMU's 120 Hz.
+      if (clip.motion.frame_rate > 0 && std::abs(clip.motion.frame_rate - 120.0) > 1e-6 * 120.0)
+        std::fprintf(stderr,
+                     "convert: note: AMC files state no frame rate and are read as 120 Hz, but this clip has %s frames "
+                     "per second (convert it back with --frame-rate %s)\n",
+                     format_number(clip.motion.frame_rate).c_str(), format_number(clip.motion.frame_rate).c_str());
       return;
     }
     const std::string& asf = a->inputs[0];

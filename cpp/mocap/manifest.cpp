@@ -1,6 +1,7 @@
 #include "mocap/manifest.hpp"
 
 #include <climits>
+#include <filesystem>
 #include <map>
 
 #include "core/error.hpp"
@@ -129,13 +130,16 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
         return file_name(r.amc) + ":" +
                (r.range.whole_file() ? std::string("all") : std::to_string(r.range.start) + "-" + std::to_string(r.range.end));
       };
-      if (first_row.amc != e.amc)
+      const auto same_file = [](const std::string& a, const std::string& b) {
+        return std::filesystem::path(a).lexically_normal() == std::filesystem::path(b).lexically_normal();
+      };
+      if (!same_file(first_row.amc, e.amc))
         throw ParseError(file, line_no, "amc",
                          "motion name '" + e.name() + "' already used on line " + std::to_string(first_row.line) +
                              " by another file (" + text::quote(first_row.amc) + "); rename one of them");
       e.window_name = window(e);
       for (const ManifestEntry& r : rows)
-        if (r.amc == e.amc && window(r) == e.window_name)
+        if (same_file(r.amc, e.amc) && window(r) == e.window_name)
           throw ParseError(file, line_no, "start", "the same window of " + text::quote(e.amc) + " is already on line " +
                                                        std::to_string(r.line));
       rows[it->second].window_name = window(rows[it->second]);

@@ -160,6 +160,13 @@ TEST(BvhCli, AJointAboveTheHipsIsFoldedIntoTheAsfRoot) {
       EXPECT_NEAR(D.values(0, 2), D.values(1, 2), 1e-9 * D.values(0, 2)) << name << curves;
     }
   }
+  // An AMC states no frame rate: converting a 30 Hz BVH says how to keep it.
+  r = run_cli("convert " + d + "/16.asf " + d + "/16_16.amc --end 80 --frame-step 4 --out " + (tmp / "b30.bvh").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  r = run_cli("convert " + (tmp / "b30.bvh").string() + " --out " + (tmp / "b30.amc").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("read as 120 Hz, but this clip has 30 frames per second (convert it back with --frame-rate 30)"),
+            std::string::npos) << r.out;
   // A joint beside the chain above the hips cannot be kept: refused, naming it.
   std::ofstream(tmp / "prop.bvh") << "HIERARCHY\nROOT Ref\n{\nOFFSET 0 0 0\nCHANNELS 0\nJOINT Hips\n{\nOFFSET 0 1 0\n"
                                      "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"

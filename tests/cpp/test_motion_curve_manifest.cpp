@@ -73,6 +73,9 @@ TEST(Manifest, WindowsOfOneFileAreNamedByTheirWindows) {
   EXPECT_EQ(rows[1].name(), "14_all.amc:200-330");
   EXPECT_EQ(rows[2].name(), "b.amc");
   EXPECT_EQ(rows[3].name(), "14_all.amc:all");
+  // One file, written two ways.
+  const auto dotted = parse_manifest("label\tamc\tasf\tstart\tend\nA\t./s/x.amc\tx.asf\t0\t10\nB\ts/x.amc\tx.asf\t5\t20\n", "m.tsv");
+  EXPECT_EQ(dotted[1].name(), "x.amc:5-20");
   try {
     parse_manifest(with_line("Walk\ta/1.amc\ta/1.asf\t0\t10"), "m.tsv");
     ADD_FAILURE() << "no error";
