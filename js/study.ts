@@ -53,6 +53,11 @@ export interface LoadStudyOptions {
    * log-signature has it, its DP does not: it doubles the DP's work).
    */
   mirror?: boolean;
+  /**
+   * Samples per second the DP compares the clips at (the resolution policy), as `lieshape
+   * distances --samples-per-second`; default the preset's (`preset.dp.align.samplesPerSecond`).
+   */
+  samplesPerSecond?: number;
   /** Options of the analysis; k defaults to the number of distinct labels. */
   analysis?: AnalysisOptions;
   /** The instance used to parse files and compute log-signatures (default: {@link init}'s). */
@@ -110,7 +115,7 @@ export interface Study {
   logsig?: StudyMethodResult;
 }
 
-const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'mirror', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
+const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'mirror', 'samplesPerSecond', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
 
 interface RawSkeleton {
   load(text: string, file: string): { name: string; bones: number } | undefined;
@@ -227,6 +232,10 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     invalid(`methods must be a non-empty array of 'dp' and 'logsig', got ${JSON.stringify(methods)}`);
   if (o.onProgress !== undefined && typeof o.onProgress !== 'function') invalid(`onProgress must be a function, got ${typeof o.onProgress}`);
   const presetName: PresetName = o.preset ?? 'default';
+  if (o.samplesPerSecond !== undefined && !(typeof o.samplesPerSecond === 'number' && Number.isFinite(o.samplesPerSecond)))
+    invalid(`samplesPerSecond must be a finite number, got ${String(o.samplesPerSecond)}`);
+  // Its range is checked by the core with the other alignment options.
+  const dpOptions = { preset: presetName, ...(o.samplesPerSecond !== undefined ? { samplesPerSecond: o.samplesPerSecond } : {}) };
   const signal = o.signal;
   const check = () => {
     if (signal?.aborted) throw signal.reason;
@@ -354,7 +363,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
         ...(signal ? { signal } : {}),
         ...(mirror.dp ? { mirrored: order.map((i) => mirrored.dp[i]!) } : {}),
       };
-      const D0 = await pool.distanceMatrix(order.map((i) => curves.dp[i]!), { preset: presetName }, run);
+      const D0 = await pool.distanceMatrix(order.map((i) => curves.dp[i]!), dpOptions, run);
       const D = permuted(D0, n, order);
       study.dp = { distances: labelled(D), analysis: analyse(D) };
     } finally {

@@ -89,6 +89,16 @@ describe.skipIf(!haveData)('loadStudy', () => {
     }
   });
 
+  it('samplesPerSecond equals `lieshape distances --samples-per-second` and changes the DP matrix', async () => {
+    const at60 = await loadStudy({ manifest, methods: ['dp'], samplesPerSecond: 60, lieshape: ls, pool });
+    const native = cliMatrix('default', 'dp', ['--samples-per-second', '60']);
+    expect(maxRel(at60.dp!.distances.data, native.data)).toBeLessThan(1e-10);
+    const dflt = cliMatrix('default', 'dp');
+    expect(maxRel(at60.dp!.distances.data, dflt.data)).toBeGreaterThan(1e-3);
+    await expect(loadStudy({ manifest, methods: ['dp'], samplesPerSecond: '60' as never, lieshape: ls, pool })).rejects.toThrow(/samplesPerSecond must be a finite number/);
+    await expect(loadStudy({ manifest, methods: ['dp'], samplesPerSecond: 1e9, lieshape: ls, pool })).rejects.toThrow(/samples_per_second must be from 1\/60/);
+  });
+
   it('mirror follows the preset (its log-signature), true / false equal `lieshape distances --mirror` / `--no-mirror`', async () => {
     expect(ls.preset('default').logsig.mirror).toBe(true);
     expect(ls.preset('default').dp.mirror).toBe(false);
