@@ -45,15 +45,10 @@ std::map<std::string, std::string> convention_names(const std::string& which) {
   throw InvalidArgument("unknown --names '" + which + "' (asf, cmu-bvh, mixamo or lafan1)");
 }
 
-// True when `a` ends with `ext` (case-insensitive, e.g. ".bvh").
-bool has_extension(const std::string& path, const std::string& ext) {
-  return mocap::text::lower(std::filesystem::path(path).extension().string()) == ext;
-}
-
 // Refuses an output that is missing its extension or would overwrite an input (or the other output).
 void check_output(const std::string& out, const std::string& ext, const std::string& flag,
                   const std::vector<std::string>& others) {
-  if (!has_extension(out, ext))
+  if (!cli::has_extension(out, ext))
     throw InvalidArgument("convert: " + flag + " '" + out + "' must be a " + ext + " file");
   for (const std::string& other : others) {
     std::error_code ec;
@@ -111,7 +106,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     }
     const std::string& asf = a->inputs[0];
     const std::string& amc = a->inputs[1];
-    if (has_extension(asf, ".amc") && has_extension(amc, ".asf"))
+    if (cli::has_extension(asf, ".amc") && cli::has_extension(amc, ".asf"))
       throw InvalidArgument("convert: give the skeleton first: IN.asf IN.amc (got '" + asf + "' '" + amc + "')");
     check_output(a->out, ".bvh", "--out", {asf, amc});
     if (!a->asf_out.empty())

@@ -1,12 +1,11 @@
 // `lieshape joints FILE.bvh | FILE.asf [--joint-map MAP.tsv]`: prints the joint mapping lieshape
 // finds for a skeleton (mocap/joint_mapping.hpp) as a table `canonical joint how`, which can be
 // edited and passed back as a mapping file (--joint-map).
-#include <cctype>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "core/error.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/bvh_acclaim.hpp"
@@ -27,9 +26,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--joint-map", *map, "mapping file to apply first (lines 'canonical<TAB>joint name')");
   cmd->add_option("--out", *out, "output ('-' = stdout)")->capture_default_str();
   cmd->callback([file, map, out] {
-    std::string ext = std::filesystem::path(*file).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".amc")
+    if (cli::has_extension(*file, ".amc"))
       throw InvalidArgument("joints: " + *file + " is a motion (AMC); give its skeleton, the .asf file (or a .bvh)");
     const std::string text = cli::read_file(*file);
     mocap::Skeleton sk = mocap::is_bvh_path(*file) ? mocap::acclaim_from_bvh(mocap::parse_bvh(text, *file)).skeleton

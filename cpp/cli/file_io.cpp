@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "core/user_text.hpp"
+#include "mocap/text_tokens.hpp"
 
 namespace lieshape::cli {
 
@@ -73,6 +74,10 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
     std::remove(temp.c_str());
     throw Error("cannot rename '" + temp + "' to '" + path + "': " + ec.message());
   }
+}
+
+bool has_extension(const std::string& path, const std::string& ext) {
+  return mocap::text::lower(std::filesystem::path(path).extension().string()) == mocap::text::lower(ext);
 }
 
 }  // namespace lieshape::cli

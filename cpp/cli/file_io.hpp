@@ -13,5 +13,7 @@ void write_file(const std::string& path, const std::string& contents);
 /// a temporary file beside it, which is then renamed over `path` ("-" = stdout). A process killed
 /// midway never leaves a partial file under `path`.
 void write_file_atomic(const std::string& path, const std::string& contents);
+/// True when `path` ends with `ext` (case-insensitive, e.g. ".bvh").
+bool has_extension(const std::string& path, const std::string& ext);
 
 }  // namespace lieshape::cli

@@ -71,18 +71,17 @@ SkeletonMotion reroot(const Skeleton& sk, const Motion& m, int r) {
   root.axis_rotation = Matrix3::Identity();
   root.direction = Vector3::Zero();
   root.length = 0.0;
-  // The attachment offset of r's children: (length_r + l_r) d_r, constant unless r has an `l` dof.
-  const bool moving_length = has_dof(old_root, Dof::L);
-  const Vector3 attach = old_root.length * old_root.direction;
-  for (int c : root.children) {
-    Bone& child = ns.bones[static_cast<size_t>(c)];
-    if (attach.squaredNorm() == 0.0 && !moving_length) continue;
-    for (Dof d : {Dof::TX, Dof::TY, Dof::TZ})
-      if (!has_dof(child, d)) {
-        child.dofs.push_back(d);
-        if (!child.limits.empty()) child.limits.push_back({-INFINITY, INFINITY});
-      }
-  }
+  // r's children attached at (length_r + l_r) d_r from its joint: nonzero unless r has no length and no `l` dof.
+  const bool shifted = old_root.length != 0.0 || has_dof(old_root, Dof::L);
+  if (shifted)
+    for (int c : root.children) {
+      Bone& child = ns.bones[static_cast<size_t>(c)];
+      for (Dof d : {Dof::TX, Dof::TY, Dof::TZ})
+        if (!has_dof(child, d)) {
+          child.dofs.push_back(d);
+          if (!child.limits.empty()) child.limits.push_back({-INFINITY, INFINITY});
+        }
+    }
   for (size_t k = 0; k < ns.bones.size(); ++k) ns.topological_order.push_back(static_cast<int>(k));
 
   Motion& nm = out.motion;
@@ -112,7 +111,7 @@ SkeletonMotion reroot(const Skeleton& sk, const Motion& m, int r) {
       const double* in = v.data() + m.offsets[static_cast<size_t>(k)];
       double* dst = out_v + nm.offsets[nk];
       for (size_t i = 0; i < ob.dofs.size(); ++i) dst[i] = in[i];
-      if (nb.parent != 0 || (attach.squaredNorm() == 0.0 && !moving_length)) continue;
+      if (nb.parent != 0 || !shifted) continue;
       const Vector3 shift = nb.axis_rotation.transpose() * ((old_root.length + l_r) * old_root.direction);
       for (size_t i = 0; i < nb.dofs.size(); ++i)
         if (is_translation(nb.dofs[i])) dst[i] += shift[nb.dofs[i] == Dof::TX ? 0 : nb.dofs[i] == Dof::TY ? 1 : 2];
