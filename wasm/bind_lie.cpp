@@ -45,12 +45,12 @@ void check_angle(const lie::Vector3& w, const char* what) {
                           ", too large to be meaningful (at most " + format_number(kMaxAngle) + " radians)");
 }
 
-// A rotation within the tolerance curves accept (DiscreteCurve's 1e-6).
+// A rotation within the tolerance curves accept (ProductElement::problem's default).
 lie::Matrix3 rotation(const VectorXd& v, const char* what) {
   const lie::Matrix3 R = matrix3(v);
   lie::ProductElement e(lie::ProductGroup{lie::GroupKind::SO3, 1});
   e.rotation(0) = R;
-  const std::string p = e.problem(1e-6);
+  const std::string p = e.problem();
   if (!p.empty())
     throw InvalidArgument(std::string(what) + " is not a rotation (" + p.substr(p.find(": ") + 2) +
                           "); projectToSO3 gives the nearest one");

@@ -53,19 +53,23 @@ class Writer {
       throw InvalidArgument("BVH export: frames " + std::to_string(r.start) + " to " + std::to_string(r.end) +
                             " (zero-based, end exclusive) are not a non-empty range of the motion's " +
                             std::to_string(m_.frames()) + " frames");
-    // Joint names must be single tokens and unique, or the file cannot be read back.
+    // Joint names must fit on their JOINT line and be unique, or the file cannot be read back.
+    const auto check_name = [](const std::string& n, const std::string& what) {
+      if (n.empty() || n.find_first_of("\r\n{}") != std::string::npos)
+        throw InvalidArgument("BVH export: " + what + " '" + n + "' is empty or has a line break or brace");
+    };
     std::set<std::string> written;
-    if (!o_.extra_root.empty()) written.insert(o_.extra_root);
+    if (!o_.extra_root.empty()) {
+      check_name(o_.extra_root, "the extra root's name");
+      written.insert(o_.extra_root);
+    }
     for (const Bone& b : sk_.bones) {
       const std::string n = name(b);
-      if (n.empty() || n.find_first_of("\r\n{}") != std::string::npos)
-        throw InvalidArgument("BVH export: joint name '" + n + "' is empty or has a line break or brace");
+      check_name(n, "joint name");
       if (!written.insert(n).second)
         throw InvalidArgument("BVH export: joint name '" + n + "' would be written twice" +
                               (n == o_.extra_root ? std::string(" (it is the extra root's name too; choose another)") : ""));
     }
-    if (o_.extra_root.find_first_of("\r\n{}") != std::string::npos)
-      throw InvalidArgument("BVH export: the extra root's name '" + o_.extra_root + "' has a line break or brace");
     double rate = o_.frame_rate > 0 ? o_.frame_rate : (m_.frame_rate > 0 ? m_.frame_rate : 120.0);
     position_.resize(sk_.bones.size());
     for (size_t k = 0; k < sk_.bones.size(); ++k)
