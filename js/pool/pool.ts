@@ -333,13 +333,18 @@ export class DistancePool {
     return result;
   }
 
+  /** Throws (rejecting the run) when the pool is disposed or broken or the run was aborted. */
+  #checkLive(signal: AbortSignal | undefined): void {
+    if (this.#disposed) throw new LieshapeError('InvalidArgument', 'this DistancePool has been disposed');
+    if (this.#broken) throw this.#broken;
+    if (signal?.aborted) throw signal.reason;
+  }
+
   async #run(curves: readonly Curve[], options: AlignOptions | undefined, runOptions: RunOptions): Promise<Float64Array> {
     const run = checkRunOptions(runOptions, RUN_OPTION_NAMES);
     while (this.#starting.size > 0) await Promise.all(this.#starting);
-    if (this.#disposed) return Promise.reject(new LieshapeError('InvalidArgument', 'this DistancePool has been disposed'));
-    if (this.#broken) return Promise.reject(this.#broken);
     const { signal } = run;
-    if (signal?.aborted) return Promise.reject(signal.reason);
+    this.#checkLive(signal);
     if (!Array.isArray(curves)) invalid('curves must be an array of curves');
     const opts: AlignOptions = { ...checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option'), aligned: false };
     const n = curves.length;
@@ -350,10 +355,7 @@ export class DistancePool {
     mirrored?.forEach((c, k) => checkedCurve(c, `mirrored curve ${k}`));
     curves.forEach((c, k) => checkedCurve(c, `curve ${k}`));
     const cost = await this.#pairCosts(curves, pairs, opts);
-    // The pool may have been disposed, broken or the run aborted meanwhile.
-    if (this.#disposed) return Promise.reject(new LieshapeError('InvalidArgument', 'this DistancePool has been disposed'));
-    if (this.#broken) return Promise.reject(this.#broken);
-    if (signal?.aborted) return Promise.reject(signal.reason);
+    this.#checkLive(signal);  // the pool may have been disposed, broken or the run aborted meanwhile
     const blockStart = makeBlocks(cost, run.blockSize, this.#slots.length);
 
     return new Promise<Float64Array>((resolve, reject) => {
