@@ -32,8 +32,19 @@ if(EMSCRIPTEN)
   add_compile_options(-fexceptions)
   add_link_options(-fexceptions)
   set(EIGEN3_INCLUDE_DIR /usr/include/eigen3 CACHE PATH "Eigen headers")
+  # fast_float (Debian's libfast-float-dev, header-only) lives in /usr/include/fast_float; putting
+  # all of /usr/include on emcc's path would mix the host's C headers into the wasm sysroot, so
+  # the build tree gets a directory holding only a link to it.
+  set(FASTFLOAT_HEADERS /usr/include/fast_float CACHE PATH "fast_float headers (libfast-float-dev)")
+  if(NOT EXISTS ${FASTFLOAT_HEADERS}/fast_float.h)
+    message(FATAL_ERROR "fast_float not found in ${FASTFLOAT_HEADERS}: apt-get install libfast-float-dev (scripts/setup.sh)")
+  endif()
+  set(FASTFLOAT_INCLUDE_DIR ${CMAKE_BINARY_DIR}/third_party)
+  file(MAKE_DIRECTORY ${FASTFLOAT_INCLUDE_DIR})
+  file(CREATE_LINK ${FASTFLOAT_HEADERS} ${FASTFLOAT_INCLUDE_DIR}/fast_float SYMBOLIC)
 else()
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(FastFloat 3.9 REQUIRED)
 endif()
 
 if(LIESHAPE_SANITIZE)

@@ -3,6 +3,7 @@
 //   W1: elastic DP alignment, depth 10, two curves in SO(3)^23 with 131 samples.
 //   W2: log-signature at level 3 of a 131-point path in R^69 (the thesis's mocap setting: the
 //       131 right log-derivatives of a 132-sample SO(3)^23 curve taken as path points).
+//   W3: reading a motion file, 16.asf + 16_15.amc from ../shared (parse only).
 // Native figures: the Google Benchmark programs (build/bench/bench_dp, bench_logsig; their own
 // random inputs of the same size) and the CLI on the *same* inputs as wasm (end to end: process
 // start, CSV parse, compute, output; the wasm end-to-end figure includes parsing the same CSV).
@@ -179,6 +180,21 @@ try {
     rows.push(['W2 log-signature, d = 69, level 3, 131 points', w2, w2gb, w2, w2cli, rows[0][5]]);
   } else {
     console.log('W2: the log-signature binding is not in this build (cpp/signature not bound yet)');
+  }
+
+  // ---- W3 -------------------------------------------------------------------------------------
+  // Reading a motion file: 16.asf + 16_15.amc (471 frames, 376 KB) from ../shared, parse only.
+  const cmu = resolve(root, '../shared/data/cmu/subjects/16');
+  if (existsSync(join(cmu, '16_15.amc'))) {
+    const asf = readFileSync(join(cmu, '16.asf'), 'utf8');
+    const amc = readFileSync(join(cmu, '16_15.amc'), 'utf8');
+    const w3 = time(() => ls.loadMocapClip({ asf, amc }).dispose(), RUNS, 3);
+    const asfGb = gbench('bench_mocap', '^BM_ParseAsf$');
+    const amcGb = gbench('bench_mocap', '^BM_ParseAmc$');
+    const gb = asfGb && amcGb ? { ms: asfGb.ms + amcGb.ms, cpu: asfGb.cpu + amcGb.cpu, name: 'BM_ParseAsf + BM_ParseAmc' } : undefined;
+    rows.push(['W3 parse 16.asf + 16_15.amc (471 frames, 376 KB)', w3, gb]);
+  } else {
+    console.log('W3: ../shared/data/cmu/subjects/16/16_15.amc not found (the AMC parse row is left out)');
   }
 
   console.log(`\nwasm vs native (median of ${RUNS} runs unless noted; ms)`);

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake g++ libeigen3-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
-          nlohmann-json3-dev libcli11-dev clang libclang-rt-14-dev libopenmpi-dev openmpi-bin)
+          nlohmann-json3-dev libcli11-dev libfast-float-dev clang libclang-rt-14-dev libopenmpi-dev openmpi-bin)
 if [ "${LIESHAPE_SETUP_MINIMAL:-0}" != 1 ]; then
   packages+=(emscripten chromium nodejs npm)
 fi

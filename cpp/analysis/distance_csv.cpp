@@ -1,13 +1,13 @@
 #include "analysis/distance_csv.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "io/decimal.hpp"
 
 namespace lieshape::analysis {
 
@@ -79,12 +79,11 @@ NamedDistanceMatrix parse_distance_csv(std::string_view text, const std::string&
                                                       m.names[row] + "' (rows must follow the header order)");
     for (size_t c = 0; c < n; ++c) {
       const std::string field(fields[c + 1]);
-      char* stop = nullptr;
-      errno = 0;
-      const double v = field.empty() ? 0.0 : std::strtod(field.c_str(), &stop);
-      if (field.empty() || stop != field.c_str() + field.size())
+      double v = 0.0;
+      const io::DecimalStatus status = io::parse_decimal(field, v);
+      if (status == io::DecimalStatus::NotANumber && !io::is_non_finite_word(field))
         throw ParseError(file, line_no, column_field(m.names, c), "'" + field + "' is not a number");
-      if (!std::isfinite(v)) throw ParseError(file, line_no, column_field(m.names, c), "'" + field + "' is not finite");
+      if (status != io::DecimalStatus::Ok) throw ParseError(file, line_no, column_field(m.names, c), "'" + field + "' is not finite");
       if (v < 0.0) throw ParseError(file, line_no, column_field(m.names, c), "negative distance " + field);
       if (c == row && v != 0.0)
         throw ParseError(file, line_no, column_field(m.names, c), "diagonal entry is " + field + ", not 0");

@@ -8,6 +8,7 @@
 
 #include "batch/sha256.hpp"
 #include "core/error.hpp"
+#include "io/decimal.hpp"
 
 namespace lieshape::batch {
 
@@ -186,9 +187,8 @@ Part parse_part(std::string_view text, const std::string& file) {
                      "expected pair " + std::to_string(i) + " " + std::to_string(j) + " (pair number " +
                          std::to_string(p) + "), found " + std::string(fields[0]) + " " + std::string(fields[1]));
     const std::string v(fields[2]);
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d) || d < 0.0)
+    double d = 0.0;
+    if (io::parse_decimal(v, d) != io::DecimalStatus::Ok || d < 0.0)
       throw in.error(in.number(), "distance", "'" + v + "' is not a finite number >= 0");
     part.values.push_back(d);
     if (++j == static_cast<int>(n)) {

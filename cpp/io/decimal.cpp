@@ -1,9 +1,9 @@
 #include "io/decimal.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <string>
+
+#include <fast_float/fast_float.h>
 
 namespace lieshape::io {
 
@@ -12,7 +12,7 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 }  // namespace
 
 DecimalStatus parse_decimal(std::string_view token, double& out) {
-  // Validate the shape first so strtod never sees hex, nan, inf or locale-specific forms.
+  // Validate the shape first: no hex, nan, inf or locale-specific forms reach the conversion.
   size_t i = 0;
   const size_t n = token.size();
   if (n == 0 || n > 64) return DecimalStatus::NotANumber;
@@ -32,15 +32,15 @@ DecimalStatus parse_decimal(std::string_view token, double& out) {
     if (exp_digits == 0) return DecimalStatus::NotANumber;
   }
   if (i != n) return DecimalStatus::NotANumber;
-  char buf[72];
-  token.copy(buf, n);
-  buf[n] = '\0';
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(buf, &end);
-  if (end != buf + n) return DecimalStatus::NotANumber;
+  // fast_float rounds correctly, as strtod does, with no locale and no long double: Emscripten's
+  // strtod works in soft-float long double, and was 70 % of loading an AMC file in wasm.
+  const char* first = token.data();
+  if (*first == '+') ++first;  // from_chars, like C++17's, takes no '+'
+  double v = 0.0;
+  const fast_float::from_chars_result r = fast_float::from_chars(first, token.data() + n, v);
+  if (r.ptr != token.data() + n) return DecimalStatus::NotANumber;
+  // Beyond the double range fast_float gives +-inf; below it, the nearest double (a denormal or 0).
   if (!std::isfinite(v)) return DecimalStatus::NonFinite;
-  // ERANGE with a finite result is underflow (a denormal or 0): accept the value.
   out = v;
   return DecimalStatus::Ok;
 }

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -109,6 +113,44 @@ TEST(Decimal, StrictCNotationUnderflowIsANumber) {
   EXPECT_GT(v, 0.0);
   EXPECT_EQ(io::parse_decimal("1e999", v), io::DecimalStatus::NonFinite);
   for (const char* bad : {"nan", "inf", "0x10", "1,5", "0..0", "1e", ".", "", "--1", "1 "})
+    EXPECT_EQ(io::parse_decimal(bad, v), io::DecimalStatus::NotANumber) << bad;
+}
+
+// parse_decimal converts with fast_float; every accepted token must read as the correctly rounded
+// double, which glibc's strtod (the native oracle) also gives: 17-digit round trips, halfway
+// cases, denormals, long mantissas, leading '+', '.5' and '5.' forms.
+TEST(Decimal, ReadsTheSameDoubleAsStrtod) {
+  std::mt19937_64 rng(20261224);
+  std::vector<std::string> tokens = {"+1", ".5", "5.", "-0", "+0.0e+0", "9007199254740993", "2.2250738585072011e-308",
+                                     "4.9406564584124654e-324", "1.7976931348623157e308", "0.1000000000000000055511151231257827",
+                                     "123456789012345678901234567890e-10", "1E5", "1e+5", "-.25E-2"};
+  char buf[64];
+  for (int k = 0; k < 20000; ++k) {
+    double x;
+    std::uint64_t bits = rng();
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isfinite(x)) continue;
+    const int digits = 1 + static_cast<int>(rng() % 17);
+    std::snprintf(buf, sizeof buf, k % 2 ? "%.*e" : "%.*g", digits, x);
+    tokens.emplace_back(buf);
+    std::snprintf(buf, sizeof buf, "%.*f", static_cast<int>(rng() % 12), std::ldexp(static_cast<double>(rng() % 100000), -static_cast<int>(rng() % 20)));
+    tokens.emplace_back(buf);
+  }
+  for (const std::string& t : tokens) {
+    double v = -1;
+    const double expected = std::strtod(t.c_str(), nullptr);
+    if (!std::isfinite(expected)) {  // "2e+308": 1.8e308 printed to one digit
+      EXPECT_EQ(io::parse_decimal(t, v), io::DecimalStatus::NonFinite) << t;
+      continue;
+    }
+    ASSERT_EQ(io::parse_decimal(t, v), io::DecimalStatus::Ok) << t;
+    EXPECT_EQ(std::memcmp(&v, &expected, sizeof v), 0) << t << ": " << v << " vs strtod " << expected;
+  }
+  double v = 0;
+  EXPECT_EQ(io::parse_decimal("-1e400", v), io::DecimalStatus::NonFinite);
+  EXPECT_EQ(io::parse_decimal("1e-400", v), io::DecimalStatus::Ok);
+  EXPECT_EQ(v, 0.0);
+  for (const char* bad : {"+", "+-1", "1e+", "1.2.3", "e5", "+.e1", "1e5.0", "\xef\xbc\x91"})
     EXPECT_EQ(io::parse_decimal(bad, v), io::DecimalStatus::NotANumber) << bad;
 }
 
