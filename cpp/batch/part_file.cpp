@@ -14,7 +14,9 @@ namespace lieshape::batch {
 
 namespace {
 
-constexpr const char* kMagic = "lieshape-pairs 1";
+constexpr const char* kMagic = "lieshape-pairs 2";
+// Format 1 had no checksum of its pairs (the `end` line held only the count).
+constexpr const char* kMagicFormat1 = "lieshape-pairs 1";
 
 bool has_line_break(const std::string& s) { return s.find_first_of("\r\n") != std::string::npos; }
 
@@ -50,6 +52,8 @@ class Lines {
     return ParseError(file_, line, field, message);
   }
   int number() const { return number_; }
+  /// Where the next line starts in the text.
+  std::size_t offset() const { return pos_; }
 
  private:
   std::string_view text_;
@@ -131,15 +135,19 @@ std::string write_part(const Part& part) {
       }
     }
   }
-  out += "end " + std::to_string(part.values.size()) + "\n";
+  out += "end " + std::to_string(part.values.size()) + " " + sha256_hex(out) + "\n";
   return out;
 }
 
 Part parse_part(std::string_view text, const std::string& file) {
   Lines in(text, file);
   std::string_view line;
-  if (!in.next(line) || line != kMagic)
+  if (!in.next(line) || line != kMagic) {
+    if (line == kMagicFormat1)
+      throw in.error(1, "header", "written by an older lieshape (part format 1, without a checksum of its pairs): "
+                                  "compute this part again (for a checkpoint folder, start with an empty folder)");
     throw in.error(1, "header", "not a lieshape part file (expected the first line '" + std::string(kMagic) + "')");
+  }
   Part part;
   JobHeader& h = part.header;
   const std::string job(in.expect("job"));
@@ -196,10 +204,16 @@ Part parse_part(std::string_view text, const std::string& file) {
       j = i + 1;
     }
   }
-  const std::size_t count = parse_count(in.expect("end"), in, "end");
+  const std::size_t body = in.offset();
+  const auto end = split_spaces(in.expect("end"));
+  if (end.size() != 2) throw in.error(in.number(), "end", "expected 'end <pairs> <sha256 of the lines above>'");
+  const std::size_t count = parse_count(end[0], in, "end");
   if (count != part.range.size())
     throw in.error(in.number(), "end", "says " + std::to_string(count) + " pairs, the range has " +
                                            std::to_string(part.range.size()));
+  if (!is_hex64(end[1])) throw in.error(in.number(), "end", "expected 64 hex digits after the count");
+  if (end[1] != sha256_hex(text.substr(0, body)))
+    throw in.error(in.number(), "end", "the checksum does not match the lines above it (the file was edited or damaged)");
   while (in.next(line))
     if (!line.empty()) throw in.error(in.number(), "end", "text after the 'end' line");
   return part;

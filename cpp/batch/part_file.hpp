@@ -4,7 +4,7 @@
 /// check that parts belong together. Written by `lieshape distances --shard I/N`, by checkpoints
 /// and by lieshape-mpi; read by `lieshape merge`. Text, one record per line:
 ///
-///     lieshape-pairs 1
+///     lieshape-pairs 2
 ///     job <sha256 of the three lines below and the names>
 ///     inputs <sha256 over the manifest and every clip's files and range>
 ///     options <the job's options, one line>
@@ -13,7 +13,8 @@
 ///     range <first> <end>              (pair numbers, analysis/pair_index.hpp; end exclusive)
 ///     shard <I> <N>                    (0 0 when the part is not a shard)
 ///     pair <i> <j> <distance>          (end - first lines, in pair order; %.17g, exact on reading)
-///     end <end - first>                (a truncated file has no such line)
+///     end <end - first> <sha256>       (sha256 of every byte above this line; a truncated file
+///                                       has no such line, an edited one another checksum)
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -50,8 +51,9 @@ std::string write_part(const Part& part);
 
 /// Parses a part; `file` names it in errors. Throws ParseError(file, line, field, ...) for any
 /// deviation from the format above, a pair line whose (i, j) is not the pair its position means,
-/// a distance that is not a finite number >= 0, a job line that does not match the header, or a
-/// missing `end` line ("truncated").
+/// a distance that is not a finite number >= 0, a job line that does not match the header, a
+/// missing `end` line ("truncated"), an `end` checksum that does not match, or format 1 (older
+/// lieshape, no checksum).
 Part parse_part(std::string_view text, const std::string& file);
 
 /// Throws InvalidArgument naming `file` and the first difference (inputs, options or names)

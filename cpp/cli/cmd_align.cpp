@@ -6,6 +6,7 @@
 #include "cli/alignment_options.hpp"
 #include "cli/alignment_report.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "core/error_context.hpp"
 #include "io/curve_csv.hpp"
 #include "study/motion_study.hpp"
@@ -31,6 +32,7 @@ const lieshape::cli::RegisterCommand reg([](CLI::App& app) {
   args->flags.add_to(*cmd);
   cmd->callback([args, cmd] {
     using namespace lieshape;
+    cli::check_output_path(args->out);
     align::AlignmentOptions options = study::preset(args->preset, study::Method::Dp).dp;
     args->flags.override_given(*cmd, options);
     const lie::GroupKind kind = lie::parse_group_kind(args->group);

@@ -13,6 +13,7 @@
 #include "analysis/analysis_pipeline.hpp"
 #include "analysis/distance_csv.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
 
@@ -94,6 +95,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "report JSON ('-' = stdout)")->capture_default_str();
   cmd->callback([args, init, seed, pca] {
+    cli::check_output_path(args->out);
     const std::string init_name = (seed->count() > 0 && init->count() == 0) ? "random" : args->init;
     analysis::AnalysisOptions o;
     if (init_name == "build") o.init = analysis::KMedoidsInit::Build;

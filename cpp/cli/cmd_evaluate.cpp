@@ -14,6 +14,7 @@
 #include "analysis/combined_distance.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/evaluate_candidates.hpp"
+#include "cli/file_io.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "study/leave_one_subject_out.hpp"
@@ -60,6 +61,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--out", args->out, "Markdown report ('-' = stdout)")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->callback([args] {
+    cli::check_output_path(args->out);
     const std::vector<cli::Candidate> candidates = cli::select_candidates(args->candidates);
     const std::vector<study::MotionSource> sources = cli::manifest_sources(
         args->manifest, mocap::parse_manifest(cli::read_file(args->manifest), args->manifest));

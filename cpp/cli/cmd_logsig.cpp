@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "io/csv_reader.hpp"
 #include "signature/log_signature.hpp"
 #include "signature/lyndon_basis.hpp"
@@ -44,6 +45,7 @@ void add_signature_command(CLI::App& app, bool log) {
   cmd->add_option("--out", args->out, "output file ('-' = stdout)")->capture_default_str();
   if (log) cmd->add_flag("--labels", args->labels, "prefix each value with its Lyndon bracket and a tab");
   cmd->callback([args, log] {
+    cli::check_output_path(args->out);
     const RowMatrix path = io::read_numeric_csv(cli::read_file(args->in), args->in).values;
     if (log) {
       const VectorXd ls = signature::log_signature(path, args->level);

@@ -10,6 +10,7 @@
 
 #include "cli/class_mean.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "cli/warp_plot.hpp"
 #include "io/curve_csv.hpp"
 
@@ -39,6 +40,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--aligned", args->aligned,
                   "folder for each input's curve as used (<amc stem>.csv), warps.csv/.svg, distances.tsv, history.tsv");
   cmd->callback([args] {
+    cli::check_output_path(args->out);
     const cli::ClassCurves set = cli::load_class(args->flags);
     const shape::ElasticMean m = cli::class_mean(set, args->flags);
     const std::vector<std::string> stems = cli::member_stems(set.sources);

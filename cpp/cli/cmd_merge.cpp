@@ -8,6 +8,7 @@
 #include "analysis/distance_csv.hpp"
 #include "batch/pair_store.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "core/error.hpp"
 
 namespace {
@@ -45,6 +46,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("parts", args->parts, "part files (any order)")->required();
   cmd->add_option("--out", args->out, "output CSV ('-' = stdout)")->capture_default_str();
   cmd->callback([args] {
+    cli::check_output_path(args->out);
     std::vector<batch::Part> parts;
     std::map<std::pair<int, int>, std::string> shard_files;
     for (const std::string& file : args->parts) {

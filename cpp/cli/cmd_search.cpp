@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
@@ -52,6 +53,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--out", args->out, "output TSV ('-' = stdout)")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->callback([args, cmd] {
+    cli::check_output_path(args->out);
     if (args->top < 1) throw InvalidArgument("--top must be >= 1, got " + std::to_string(args->top));
     if (args->threads < 0) throw InvalidArgument("--threads must be >= 0, got " + std::to_string(args->threads));
     study::StudyOptions options = study::preset(args->preset, study::Method::Dp);

@@ -20,8 +20,9 @@ namespace {
 
 // Options that do not change the distances and so are not part of the job's identity.
 // --manifest and --joint-map are paths: their contents are part of the inputs' hash instead.
+// --max-table-mib is a resource limit: a pair either fits and has the same distance, or fails.
 const std::set<std::string> kNotIdentity = {"--help", "--manifest", "--joint-map", "--out", "--threads", "--quiet",
-                                            "--shard", "--checkpoint"};
+                                            "--shard", "--checkpoint", "--max-table-mib"};
 
 // Applies the flags the user actually gave on top of the preset.
 void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOptions& o) {
@@ -132,6 +133,10 @@ batch::PairCostFn DistancesJob::cost() const {
 }
 
 DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) {
+  // Before any clip is read: a run must not end in an output it cannot write.
+  check_output_path(args.out);
+  if (cmd.get_option("--checkpoint")->count() > 0 && args.checkpoint.empty())
+    throw InvalidArgument("--checkpoint is empty: give a folder (an unset shell variable?)");
   DistancesJob job;
   job.options = study::preset(args.preset, study::parse_method(args.method));
   apply_overrides(cmd, args, job.options);

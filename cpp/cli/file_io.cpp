@@ -51,8 +51,47 @@ void write_file(const std::string& path, const std::string& contents) {
   if (!out) throw Error("error while writing '" + path + "'");
 }
 
-void write_file_atomic(const std::string& path, const std::string& contents) {
-  if (path == "-") {
+void check_output_path(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path == "-") return;
+  if (path.empty()) throw InvalidArgument(option + " is empty: give a file name ('-' = stdout)");
+  const std::string name = escape(path, 200);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);  // follows symbolic links
+  if (fs::is_directory(status)) throw InvalidArgument(option + " " + name + " is a folder (expected a file name)");
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    // A device, FIFO or socket (/dev/null, /dev/stdout, a pipe) is written to directly.
+    if (::access(path.c_str(), W_OK) != 0) throw InvalidArgument(option + " " + name + ": cannot write to it (permissions)");
+    return;
+  }
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  const fs::file_status dir = fs::status(parent, ec);
+  if (!fs::is_directory(dir))
+    throw InvalidArgument(option + " " + name + ": the folder " + escape(parent.string(), 200) + " does not exist");
+  if (::access(parent.c_str(), W_OK) != 0)
+    throw InvalidArgument(option + " " + name + ": cannot create files in the folder " + escape(parent.string(), 200) +
+                          " (permissions)");
+}
+
+void write_file_atomic(const std::string& path_given, const std::string& contents) {
+  namespace fs = std::filesystem;
+  if (path_given == "-") {
+    write_file(path_given, contents);
+    return;
+  }
+  // A symbolic link is followed: its target gets the text and the link stays. A device, FIFO or
+  // socket (/dev/null, a pipe) cannot be replaced by renaming; it is written to directly.
+  std::error_code ec;
+  fs::path link = path_given;
+  for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(link, ec)); ++hops) {  // a dangling link too
+    const fs::path target = fs::read_symlink(link, ec);
+    if (ec) break;
+    link = target.is_absolute() ? target : link.parent_path() / target;
+  }
+  const std::string path = link.string();
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
     write_file(path, contents);
     return;
   }
@@ -68,7 +107,6 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
       throw Error("error while writing '" + temp + "' (disk full?)");
     }
   }
-  std::error_code ec;
   std::filesystem::rename(temp, path, ec);
   if (ec) {
     std::remove(temp.c_str());

@@ -185,6 +185,14 @@ TEST(ParseShard, AcceptsIOverNAndExplainsErrors) {
   }
 }
 
+// 1-based number of the first line starting with `prefix`.
+static int line_of(const std::string& text, const std::string& prefix) {
+  int line = 1;
+  for (std::size_t p = 0; p < text.size(); p = text.find('\n', p) + 1, ++line)
+    if (text.compare(p, prefix.size(), prefix) == 0) return line;
+  return 0;
+}
+
 TEST(PartFile, RoundTripIsExactToTheBit) {
   const batch::JobHeader h = header(9);
   batch::Part p = make_part(h, {5, 23}, {2, 3});
@@ -228,6 +236,23 @@ TEST(PartFile, DamagedFilesAreClearErrors) {
   negative.replace(negative.find("pair 0 1 ") + 9, 1, "-");
   EXPECT_NE(error_of(negative).find("finite number >= 0"), std::string::npos);
   EXPECT_NE(error_of("motion,a,b\n").find("not a lieshape part file"), std::string::npos);
+  // A distance or the shard line changed to other valid values: only the end line's checksum
+  // over the lines above it notices.
+  std::string edited = text;
+  const std::size_t at = edited.find("pair 0 1 ") + 9;
+  edited.replace(at, edited.find('\n', at) - at, "9.99");
+  EXPECT_NE(error_of(edited).find("x.part:" + std::to_string(line_of(edited, "end ")) + ": end: the checksum does not match"),
+            std::string::npos)
+      << error_of(edited);
+  std::string reshard = text;
+  reshard.replace(reshard.find("shard 0 0"), 9, "shard 1 1");
+  EXPECT_NE(error_of(reshard).find("checksum does not match"), std::string::npos);
+  std::string no_sum = text.substr(0, text.rfind(' ')) + "\n";
+  EXPECT_NE(error_of(no_sum).find("expected 'end <pairs> <sha256"), std::string::npos);
+  // Format 1 (no checksum) is named, not just refused.
+  std::string v1 = text;
+  v1.replace(0, 16, "lieshape-pairs 1");
+  EXPECT_NE(error_of(v1).find("older lieshape (part format 1"), std::string::npos) << error_of(v1);
 }
 
 TEST(PairStore, MergesPartsAndFindsGapsOverlapsAndForeignParts) {

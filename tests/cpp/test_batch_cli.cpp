@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -185,12 +186,15 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   shard("2/3", "a2.part");
   shard("3/3", "a3.part");
   shard("2/3", "d2.part", " --depth 4");
+  shard("2/3", "m2.part", " --max-table-mib 300");  // a resource limit: the same job
   // A part's job identity names the multi-resolution DP's parameters, so results of another
   // approximation (another build's defaults) are not merged with these.
   EXPECT_NE(slurp(dir + "/a1.part").find(" multires=" + lieshape::align::identity(lieshape::align::MultiresOptions{}) + "\n"),
             std::string::npos);
   const std::string out = dir + "/M.csv";
-  auto r = run_cli("merge " + dir + "/a1.part " + dir + "/a3.part --out " + out);
+  auto r = run_cli("merge " + dir + "/a1.part " + dir + "/m2.part " + dir + "/a3.part --out " + dir + "/M2.csv");
+  EXPECT_EQ(r.status, 0) << r.out;
+  r = run_cli("merge " + dir + "/a1.part " + dir + "/a3.part --out " + out);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("shard 2/3 is missing"), std::string::npos) << r.out;
   r = run_cli("merge " + dir + "/a1.part " + dir + "/d2.part " + dir + "/a3.part --out " + out);
@@ -225,6 +229,49 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("--shard '4/3'"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Outputs are checked before any clip is read, and written through symbolic links and to
+// devices and FIFOs instead of being replaced by a renamed regular file.
+TEST(ShardMergeCli, OutputPathsAreCheckedFirstAndLinksAndDevicesAreWrittenThrough) {
+  REQUIRE_CLI();
+  LIESHAPE_SHARED_FILE(thesis, "data/cmu/thesis_motions.tsv");
+  const std::string dir = temp_dir("outputs");
+  const std::string m = manifest_of(thesis, 3, dir);
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    const auto r = run_cli("distances --manifest " + m + " --quiet " + args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << ": " << r.out;
+  };
+  refused("--out " + dir + "/no/such/D.csv", "the folder " + dir + "/no/such does not exist");
+  refused("--out " + dir, "is a folder");
+  refused("--out ''", "--out is empty");
+  refused("--out " + dir + "/D.csv --checkpoint ''", "--checkpoint is empty");
+  fs::create_directories(dir + "/sub");
+  auto r = run_cli("merge " + dir + "/none.part --out " + dir + "/sub");
+  EXPECT_NE(r.out.find("is a folder"), std::string::npos) << r.out;
+
+  const std::string plain = dir + "/D.csv";
+  ASSERT_EQ(run_cli("distances --manifest " + m + " --quiet --out " + plain).status, 0);
+  // A link (to a file not yet there): the target gets the matrix, the link stays a link.
+  fs::create_symlink(dir + "/target.csv", dir + "/link.csv");
+  ASSERT_EQ(run_cli("distances --manifest " + m + " --quiet --out " + dir + "/link.csv").status, 0);
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.csv"));
+  EXPECT_EQ(slurp(dir + "/target.csv"), slurp(plain));
+  // A FIFO is written to, not replaced (a reader on the other end gets the matrix).
+  const std::string fifo = dir + "/pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string piped;
+  std::thread reader([&] { piped = slurp(fifo); });
+  r = run_cli("distances --manifest " + m + " --quiet --out " + fifo);
+  reader.join();
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(piped, slurp(plain));
+  // /dev/null stays the device (as root the rename used to replace it with a regular file).
+  r = run_cli("distances --manifest " + m + " --quiet --out /dev/null");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
 TEST(CheckpointCli, KilledRunResumesWithoutRecomputingAndGivesTheSameBytes) {
