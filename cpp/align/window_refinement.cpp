@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "srvt/unit_length.hpp"
@@ -46,10 +47,30 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
   };
   int s = found.start, e = found.end;
   double best = found.distance;  // rule 3's comparison of this very window
+  // Step 1: the search again, in the region around the window at the recording's own samples.
+  const int margin = std::max(2 * reach, (found.end - found.start) / 4);
+  const int a = std::max(lo, found.start - margin), b = std::min(hi, found.end + margin);
+  if (b - a >= 2 && static_cast<double>(query.translated.size()) * (b - a) <= kLocalSearchNodes) {
+    SubsequenceOptions local = options;
+    local.top = 1;
+    local.extra_candidates = 0;
+    std::vector<SubsequenceMatch> hit;
+    try {
+      hit = search_subsequence(query.translated, cut_window(recording, a, b), local);
+    } catch (const InvalidArgument&) {  // a region too short for the query at the depth, say
+    } catch (const ResourceLimit&) {
+    }
+    if (!hit.empty() && distance(a + hit[0].start, a + hit[0].end) < best) {
+      s = a + hit[0].start;
+      e = a + hit[0].end;
+      best = distance(s, e);
+    }
+  }
   // One end within reach of where it was found: the least distance, ties to the smaller move from
   // where it is (then the earlier sample).
+  const int found_start = s, found_end = e;
   const auto move = [&](bool start_end) {
-    const int here = start_end ? s : e, origin = start_end ? found.start : found.end;
+    const int here = start_end ? s : e, origin = start_end ? found_start : found_end;
     int chosen = here;
     const auto consider = [&](int c) {
       const int ns = start_end ? c : s, ne = start_end ? e : c;

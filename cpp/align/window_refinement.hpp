@@ -7,13 +7,21 @@
 /// ends would otherwise be known to 4 frames, and an exact copy of the query would be reported at
 /// the resampling noise floor, docs/evaluation.md, instead of at distance 0.)
 ///
-/// Coordinate descent: the start moves to the sample of least distance within `reach` of where the
-/// search found it, then the end likewise (ties: the smaller move), until a round moves neither end
-/// or after `rounds` rounds. So each end stays within `reach` of the found one (the searched
-/// resolution's cell), the window keeps >= 2 samples and stays inside [lo, hi) (the room between
-/// its neighbouring windows, so windows that did not overlap still do not). The distance never
-/// increases; when the descent stops before `rounds`, no single end move inside those limits
-/// lowers it.
+/// 1. The search again (search_subsequence), in the recording's own samples of the region
+///    [start - m, end + m) around the window, m = max(2 reach, (end - start) / 4), within [lo, hi):
+///    where the query's start or end stands still, the coarse search cannot tell where the window
+///    begins (compressing a still part costs nothing), and the window it found can be off by more
+///    than one cell (measured: 7 frames at 30 per second, 121 frames for 130, so an exact copy came
+///    out at 0.22). At the own rate an exact copy has energy 0 and is found. Its window is taken
+///    when its distance is smaller. Skipped when query samples x region samples exceeds
+///    kLocalSearchNodes.
+/// 2. Coordinate descent: the start moves to the sample of least distance within `reach` of where
+///    step 1 left it, then the end likewise (ties: the smaller move), until a round moves neither
+///    end or after `rounds` rounds.
+/// So the window keeps >= 2 samples and stays inside [lo, hi) (the room between its neighbouring
+/// windows, so windows that did not overlap still do not), each end within m + reach of the found
+/// one. The distance never increases; when the descent stops before `rounds`, no single end move
+/// within reach lowers it.
 #include "align/dp_alignment.hpp"
 #include "align/subsequence_search.hpp"
 
@@ -25,6 +33,9 @@ namespace lieshape::align {
 /// to one sample: about 17 + 9 log4(reach / 8) windows instead of 2 reach + 1 (reach 1,200 at 0.1
 /// per second took minutes), a local rather than the least distance within reach.
 inline constexpr int kExhaustiveReach = 8;
+
+/// Step 1's limit: query samples x region samples (a 130-frame query in a 200-frame region is 26,000).
+inline constexpr double kLocalSearchNodes = 4e6;
 
 /// Rule 3: the pairwise comparison of the prepared query and the samples [start, end) of
 /// `recording` cut out as a clip of their own, with the window's share of the recording's duration

@@ -307,6 +307,38 @@ TEST(SubsequenceSearch, AtResolutionFindsAnExactCopyToTheSample) {
   }
 }
 
+// ... also when the query begins and ends nearly still (a jump's run-up and landing): the coarse
+// search cannot tell where a still part begins (compressing it costs almost nothing) and found
+// such a copy 7 frames late and 9 short, at the resampling noise floor (0.22 on a CMU jump). The
+// refinement's search at the recording's own samples around the window finds the copy. (Parts
+// that are exactly still would make every trimmed window the same shape: no test of that.)
+TEST(SubsequenceSearch, AtResolutionFindsAnExactCopyThatStartsAndEndsStill) {
+  std::mt19937_64 rng(29);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
+  const auto moving = testutil::random_curve(rng, g, 131);
+  const RowMatrix eta = curve::right_log_derivative(moving);
+  std::vector<lie::ProductElement> pts{moving.point(0)};
+  for (int k = 0; k + 1 < moving.size(); ++k) {
+    const double speed = k < 30 || k >= 110 ? 0.03 : 1.0;  // standing: a little sway, as in mocap
+    const VectorXd step = speed * eta.row(k).transpose() / (moving.size() - 1.0);
+    pts.push_back(lie::ProductElement::exp(g, step) * pts.back());
+  }
+  const auto query = curve::DiscreteCurve::from_trusted(g, moving.grid(), std::move(pts));
+  const double fps = 120.0;
+  for (int at : {601, 1499, 1502}) {
+    const auto rec = planted(rng, query, 3001, at, 131, 1.0);
+    for (bool unit : {false, true}) {
+      align::SubsequenceOptions o = squared_options(10, unit);
+      o.alignment.resolution.samples_per_second = 30.0;
+      const auto found = align::search_at_resolution(query, 130 / fps, rec, 3000 / fps, o);
+      ASSERT_EQ(found.size(), 1u);
+      EXPECT_EQ(found[0].start, at) << "at " << at << " unit " << unit;
+      EXPECT_EQ(found[0].end, at + 131) << "at " << at << " unit " << unit;
+      EXPECT_LT(found[0].distance, 1e-9) << "at " << at << " unit " << unit;
+    }
+  }
+}
+
 TEST(SubsequenceSearch, RejectsBadInput) {
   std::mt19937_64 rng(1);
   const auto q = testutil::random_curve(rng, lie::ProductGroup{lie::GroupKind::SO3, 2}, 40);
