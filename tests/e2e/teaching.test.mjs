@@ -563,3 +563,49 @@ test('teaching page: figures export as PNG (at the device pixel ratio) and table
   assert.equal(rows.length, 1 + ls.wittDimension(3, 3).total);
   await context.close();
 });
+
+test('teaching page: bad values in the URL fall back to defaults, a hand-edited fragment is read, fast input draws one table, counts are whole numbers', async () => {
+  const { page, context, errors } = await openPage(app, 'about:blank');
+  const ready = () => page.waitForFunction(() => document.querySelector('#synthetic-section')?.parentElement?.dataset.ready === 'true', null, { timeout: 120_000 });
+  // An unknown shape, truncation level and a negative seed: the defaults, not a stuck section.
+  await page.goto(new URL('teaching.html#shape=0&trunc-levels=9&ex-seed=-7', app.url).href);
+  await ready();
+  assert.equal(await page.inputValue('#syn-shape'), '1');
+  assert.notEqual(await page.inputValue('#trunc-levels'), '');
+  assert.equal(await page.inputValue('#ex-seed'), '1');
+  await page.waitForFunction(() => document.querySelector('#exercises-section')?.parentElement?.dataset.exReady === 'true');
+  assert.equal(await page.$$eval('#ex-list > li', (li) => li.length), 6);
+  // A fragment edited in place is read (the page reloads from it).
+  await page.evaluate(() => (location.hash = 'samples=40&ex-seed=9'));
+  await page.waitForFunction(() => document.querySelector('#syn-samples')?.value === '40', null, { timeout: 120_000 });
+  await ready();
+  assert.equal(await page.inputValue('#ex-seed'), '9');
+  // Two quick changes of d: one table, for the last d.
+  await page.fill('#lyndon-d', '3');
+  await page.fill('#lyndon-level', '3');
+  await page.dispatchEvent('#lyndon-level', 'change');
+  await page.fill('#lyndon-d', '4');
+  await page.dispatchEvent('#lyndon-d', 'change');
+  await page.waitForFunction(() => /^30 Lyndon words over 4 letters up to length 3/.test(document.querySelector('#lyndon-section .summary').textContent));
+  await page.waitForTimeout(500);  // any overtaken render would have drawn by now
+  assert.equal(await page.$$eval('#lyndon-table thead', (r) => r.length), 1);
+  assert.equal(await page.$$eval('#lyndon-table tbody tr', (r) => r.length), ls.wittDimension(4, 3).total);
+  assert.equal(await page.$$eval('#witt-table tbody tr', (r) => r.length), 4);  // d = 2, 3, 4, 69
+  // A count answered with a fraction or in hex is not a count.
+  await page.waitForFunction(() => document.querySelector('#exercises-section')?.parentElement?.dataset.exReady === 'true');
+  const prompt = await page.getAttribute('#ex-witt', 'data-prompt');
+  const n = Number(/SO\(3\)\^(\d+)/.exec(prompt)[1]), L = Number(/level-(\d+)/.exec(prompt)[1]);
+  const total = ls.wittDimension(3 * n, L).total;
+  for (const [answer, ok] of [[`${total}.05`, 'false'], [`0x${total.toString(16)}`, 'false'], [String(total), 'true']]) {
+    await page.fill('#ex-witt-answer', answer);
+    await page.click('#ex-witt-check');
+    await page.waitForFunction((want) => document.querySelector('#ex-witt-feedback').dataset.correct === want, ok);
+  }
+  // Coordinates whose products overflow are refused, not shown as NaN.
+  await page.fill('#sig-points', '0 0\n1e150 0\n1e150 1e150');
+  await page.click('#sig-apply');
+  await page.waitForFunction(() => /coordinates must be between/.test(document.querySelector('#sig-status').textContent));
+  assert.doesNotMatch(await page.textContent('#signature-section'), /NaN/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -207,10 +207,10 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
       const count = t.offsets[cur.n + 1]! - off;
       status.textContent =
         walk.shown === 0
-          ? `Node (${cur.i}, ${cur.j}), ${walk.node + 1} of ${walk.order.length}: |N(i, j)| = ${count} candidates at depth m = ${depth.value}. Press “Next candidate”.`
+          ? `Node (${cur.i}, ${cur.j}), ${walk.node + 1} of ${walk.order.length}: |N(i, j)| = ${count} ${count === 1 ? 'candidate' : 'candidates'} at depth m = ${depth.value}. Press “Next candidate”.`
           : walk.shown < count
             ? `Node (${cur.i}, ${cur.j}): candidate ${walk.shown} of ${count}; running minimum ${fmt(best)}.`
-            : `Node (${cur.i}, ${cur.j}): all ${count} candidates tried; A(${cur.i}, ${cur.j}) = ${fmt(t.value[cur.n]!)}.`;
+            : `Node (${cur.i}, ${cur.j}): ${count === 1 ? 'its one candidate' : `all ${count} candidates`} tried; A(${cur.i}, ${cur.j}) = ${fmt(t.value[cur.n]!)}.`;
     } else {
       const steps = t.path.length / 2 - 1;
       status.textContent =

@@ -22,12 +22,15 @@ export function seededRandom(seed: number): () => number {
 interface Exercise {
   id: string;
   prompt: string;
-  kind: 'number' | 'text';
+  /** count: a whole number, typed as one (91, not 91.05 or 0x5b). */
+  kind: 'number' | 'count' | 'text';
   /** The answer, computed by the core; `explain` is shown after a check. */
   solve: () => Promise<{ value: number | string; explain: string }>;
 }
 
 const pick = <T>(r: () => number, xs: readonly T[]): T => xs[Math.floor(r() * xs.length)]!;
+/** A factor in a product as one writes it: 2, (−1). */
+const signed = (v: number) => (v < 0 ? `(−${-v})` : String(v));
 
 function exercises(seed: number, client: ComputeClient): Exercise[] {
   const r = seededRandom(seed);
@@ -42,7 +45,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
   return [
     {
       id: 'ex-neighbours',
-      kind: 'number',
+      kind: 'count',
       prompt: `A node (i, j) with i, j > ${m}: how many predecessors (k, l) does the DP try at depth m = ${m} (3.30)?`,
       solve: async () => {
         const eq = await client.call<Curve>('syntheticCurve', ['SO3', 1, 1, m + 2, null]);
@@ -54,7 +57,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
     },
     {
       id: 'ex-witt',
-      kind: 'number',
+      kind: 'count',
       prompt: `How many coordinates does the level-${lvl} log-signature of a curve in SO(3)^${n} have (the curve's Lie algebra has d = ${d} coordinates)?`,
       solve: async () => {
         const w = await client.call<WittDimension>('wittDimension', [d, lvl]);
@@ -67,7 +70,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
       prompt: `The planar path (0, 0) → (${ax}, ${ay}) → (${ax + bx}, ${ay + by}): what is its Lévy area, the coordinate of [1,2] in its log-signature?`,
       solve: async () => {
         const s = await client.call<SignatureSteps>('signatureSteps', [Float64Array.from([0, 0, ax, ay, ax + bx, ay + by]), { dim: 2, level: 2 }]);
-        return { value: s.lyndon[2]!, explain: `[1,2] = ${s.lyndon[2]!.toPrecision(4)}: half the signed area of the triangle closed by the chord, ½ (Δ₁ × Δ₂) = ½ (${ax}·${by} − ${ay}·${bx}).` };
+        return { value: s.lyndon[2]!, explain: `[1,2] = ${s.lyndon[2]!.toPrecision(4)}: half the signed area of the triangle closed by the chord, ½ (Δ₁ × Δ₂) = ½ (${signed(ax)}·${signed(by)} − ${signed(ay)}·${signed(bx)}).` };
       },
     },
     {
@@ -102,16 +105,23 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
   ];
 }
 
-/** A number answer: within 1e-3 relative (or 1e-9 absolute); a text answer: equal without spaces. */
-export function isCorrect(given: string, expected: number | string): boolean {
+/**
+ * A number answer: a decimal (',' or '.') within 1e-3 relative (or 1e-9 absolute); a count: the
+ * whole number itself; a text answer: equal without spaces.
+ */
+export function isCorrect(given: string, expected: number | string, kind: 'number' | 'count' | 'text' = 'number'): boolean {
   if (typeof expected === 'string') return given.replace(/\s+/g, '') === expected.replace(/\s+/g, '');
-  const g = Number(given.trim().replace(',', '.'));
-  return given.trim() !== '' && Number.isFinite(g) && Math.abs(g - expected) <= Math.max(1e-9, 1e-3 * Math.abs(expected));
+  const t = given.trim();
+  if (kind === 'count') return /^[+-]?\d+$/.test(t) && Number(t) === expected;
+  if (!/^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$/.test(t)) return false;  // no hex, no "1e", no spaces inside
+  const g = Number(t.replace(',', '.'));
+  return Number.isFinite(g) && Math.abs(g - expected) <= Math.max(1e-9, 1e-3 * Math.abs(expected));
 }
 
 export async function mountExercises(root: HTMLElement, client: ComputeClient): Promise<void> {
   const state = readState();
-  const seedInput = el('input', { type: 'number', min: 0, step: 1, id: 'ex-seed', value: Number.isInteger(Number(state['ex-seed'])) ? state['ex-seed']! : '1' });
+  const validSeed = (text: string | undefined) => text !== undefined && /^\d+$/.test(text.trim()) && Number(text) <= 1e9;
+  const seedInput = el('input', { type: 'number', min: 0, step: 1, id: 'ex-seed', value: validSeed(state['ex-seed']) ? state['ex-seed']! : '1' });
   const fresh = el('button', { type: 'button', id: 'ex-new', text: 'New numbers' });
   const list = el('ol', { class: 'exercises', id: 'ex-list' });
   const score = el('p', { class: 'summary', 'aria-live': 'polite', id: 'ex-score' });
@@ -127,15 +137,17 @@ export async function mountExercises(root: HTMLElement, client: ComputeClient): 
     ),
   );
   const solved = new Set<string>();
+  let generation = 0;  // a Check still running when the set is rebuilt is not credited to the new set
   const build = () => {
     const seed = Number(seedInput.value);
-    if (!(Number.isInteger(seed) && seed >= 0 && seed <= 1e9)) {
+    if (!validSeed(seedInput.value)) {
       seedInput.setAttribute('aria-invalid', 'true');
       score.textContent = `seed of the numbers must be a whole number from 0 to 10⁹; got “${seedInput.value}”. The exercises were not changed.`;
       return;
     }
     seedInput.setAttribute('aria-invalid', 'false');
     writeState({ 'ex-seed': seed });
+    const mine = ++generation;
     solved.clear();
     list.replaceChildren();
     const all = exercises(seed, client);
@@ -144,7 +156,7 @@ export async function mountExercises(root: HTMLElement, client: ComputeClient): 
       root.dataset['exSolved'] = String(solved.size);
     };
     for (const ex of all) {
-      const input = el('input', { type: 'text', id: `${ex.id}-answer`, inputmode: ex.kind === 'number' ? 'decimal' : 'text', 'aria-label': `answer to: ${ex.prompt}` });
+      const input = el('input', { type: 'text', id: `${ex.id}-answer`, inputmode: ex.kind === 'count' ? 'numeric' : ex.kind === 'number' ? 'decimal' : 'text', 'aria-label': `answer to: ${ex.prompt}` });
       const check = el('button', { type: 'button', id: `${ex.id}-check`, text: 'Check' });
       const feedback = el('p', { class: 'feedback', id: `${ex.id}-feedback`, 'aria-live': 'polite' });
       const run = async () => {
@@ -153,7 +165,8 @@ export async function mountExercises(root: HTMLElement, client: ComputeClient): 
         feedback.textContent = 'Checking…';
         try {
           const { value, explain } = await ex.solve();
-          const ok = isCorrect(input.value, value);
+          if (mine !== generation) return;
+          const ok = isCorrect(input.value, value, ex.kind);
           feedback.textContent = `${ok ? 'Correct.' : input.value.trim() === '' ? 'Type an answer first.' : 'Not quite — try again.'}${ok ? ` ${explain}` : ''}`;
           feedback.dataset['correct'] = String(ok);
           if (ok) solved.add(ex.id);

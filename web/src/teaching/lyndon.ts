@@ -30,7 +30,11 @@ export async function mountLyndon(root: HTMLElement, client: ComputeClient): Pro
     ),
   );
 
+  // Each render asks the worker several times; only the latest inputs' answers are drawn (a
+  // render overtaken by a newer one draws nothing), and everything is drawn at once at the end.
+  let generation = 0;
   const render = async () => {
+    const mine = ++generation;
     const d = Number(dim.value), n = Number(level.value);
     const bad = [[dim, d, 'letters d'], [level, n, 'truncation level n']].find(([, v]) => !(Number.isInteger(v) && (v as number) >= 1 && (v as number) <= 6));
     for (const input of [dim, level]) input.setAttribute('aria-invalid', input === bad?.[0] ? 'true' : 'false');
@@ -41,31 +45,39 @@ export async function mountLyndon(root: HTMLElement, client: ComputeClient): Pro
     }
     note.removeAttribute('role');
     const w = await client.call<{ total: number; perLevel: number[] }>('wittDimension', [d, n]);
+    const words = w.total > 400 ? undefined : await client.call<Words>('lyndonWords', [d, n]);
+    const ds = [...new Set([2, 3, d, 69])].sort((a, b) => a - b);
+    const levels = [1, 2, 3, 4, 5, 6, 7];
+    const totals = new Map<string, number | undefined>();
+    for (const dd of ds)
+      for (const l of levels) {
+        try {
+          totals.set(`${dd},${l}`, (await client.call<{ total: number }>('wittDimension', [dd, l])).total);
+        } catch {
+          totals.set(`${dd},${l}`, undefined);
+        }
+      }
+    if (mine !== generation) return;
+
     clear(table);
-    if (w.total > 400) {
+    if (!words) {
       note.textContent = `W(${d}, ${n}) = ${w.total} words — too many to list; lower d or n.`;
     } else {
-      const words = await client.call<Words>('lyndonWords', [d, n]);
-      note.textContent = `${words.labels.length} Lyndon words over ${d} letters up to length ${n} (= W(${d}, ${n}), 4.29).`;
+      note.textContent = `${words.labels.length} Lyndon ${words.labels.length === 1 ? 'word' : 'words'} over ${d} ${d === 1 ? 'letter' : 'letters'} up to length ${n} (= W(${d}, ${n}), 4.29).`;
       table.append(el('thead', {}, el('tr', {}, el('th', { text: '#' }), el('th', { text: 'word' }), el('th', { text: 'bracketing σ(w)' }), el('th', { text: 'level' }))));
       const tb = el('tbody');
       words.labels.forEach((label, i) => tb.append(el('tr', {}, el('td', { text: String(i + 1) }), el('td', { text: Array.from(words.words[i]!).join('') }), el('td', { text: label }), el('td', { text: String(words.levels[i]) }))));
       table.append(tb);
     }
     clear(witt);
-    const ds = [...new Set([2, 3, d, 69])].sort((a, b) => a - b);
-    const levels = [1, 2, 3, 4, 5, 6, 7];
     witt.append(el('thead', {}, el('tr', {}, el('th', { text: 'd \\ n' }), ...levels.map((l) => el('th', { text: String(l) })))));
     const tb = el('tbody');
     for (const dd of ds) {
       const row = el('tr', {}, el('th', { scope: 'row', text: dd === 69 ? '69 (SO(3)²³)' : String(dd) }));
       for (const l of levels) {
-        try {
-          const r = await client.call<{ total: number }>('wittDimension', [dd, l]);
-          row.append(el('td', { text: r.total.toLocaleString('en') }));
-        } catch {
-          row.append(el('td', { text: '—' }));
-        }
+        const total = totals.get(`${dd},${l}`);
+        // The CSV export takes data-value (plain digits) over the text.
+        row.append(total === undefined ? el('td', { text: '—' }) : el('td', { text: total.toLocaleString('en'), 'data-value': total }));
       }
       tb.append(row);
     }

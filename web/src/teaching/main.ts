@@ -55,6 +55,9 @@ root.append(
     ),
   ),
 );
+// The state lives in the fragment (url-state.ts): a fragment edited by hand, or Back/Forward to
+// another one, is read afresh (the page's own updates use replaceState and fire no hashchange).
+window.addEventListener('hashchange', () => location.reload());
 const mounted = [
   mountSynthetic(syn, client).catch(fail(syn)),
   mountFrames3d(frames, client).catch(fail(frames)),

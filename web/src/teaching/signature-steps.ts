@@ -29,15 +29,22 @@ function words(d: number, level: number): string[] {
 }
 
 /** Parses "x y" lines; throws naming the line. */
+const MAX_COORDINATE = 1e6;
+
 export function parsePlanarPoints(text: string): number[] {
   const out: number[] = [];
   const lines = text.split('\n');
   lines.forEach((line, k) => {
     if (line.trim() === '') return;
-    const parts = line.trim().split(/[\s,;]+/);
+    // Not ';': the URL keeps the lines joined by ';'.
+    const parts = line.trim().split(/[\s,]+/);
     const xy = parts.map(Number);
     if (parts.length !== 2 || !xy.every(Number.isFinite))
       throw new RangeError(`points, line ${k + 1}: expected two numbers “x y”, got “${line.trim()}”. Nothing was recomputed.`);
+    // Level 3 multiplies three coordinates (and the log divides sums of such products): beyond
+    // 1e6 the numbers leave what the table shows meaningfully, and near 1e100 they overflow.
+    if (!xy.every((v) => Math.abs(v) <= MAX_COORDINATE))
+      throw new RangeError(`points, line ${k + 1}: coordinates must be between −${MAX_COORDINATE.toExponential()} and ${MAX_COORDINATE.toExponential()}, got “${line.trim()}”. Nothing was recomputed.`);
     out.push(xy[0]!, xy[1]!);
   });
   if (out.length < 4) throw new RangeError('points: a path needs at least 2 points (one “x y” per line). Nothing was recomputed.');

@@ -7,7 +7,7 @@ import { viridisTable } from '../common/colors';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT, warpPlot } from './canvas';
 import { readInt } from './inputs';
-import { readState, writeState } from './url-state';
+import { readState, restoreSelect, writeState } from './url-state';
 
 /**
  * The page's DP options: stated in the text, tested against the library (tests/e2e/teaching.test.mjs).
@@ -45,7 +45,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
   const claims = el('p', { class: 'summary', 'aria-live': 'polite', id: 'syn-claims' });
   const initial = readState();
   if (initial['group'] === 'SO3' || initial['group'] === 'SE3') group.value = initial['group'];
-  if (initial['shape']) shape.value = initial['shape'];
+  restoreSelect(shape, initial['shape']);
   // c2: the same shape (c1 is its reparameterisation) or another shape, to see what alignment cannot remove.
   const other = el('select', { id: 'syn-other' }, el('option', { value: 'same', text: 'c_i^eq (the same shape)' }), ...Array.from({ length: 9 }, (_, k) => el('option', { value: k + 1, text: `c_${k + 1}^eq (another shape)` })));
   if (initial['other'] && /^[1-9]$|^same$/.test(initial['other'])) other.value = initial['other'];
@@ -208,7 +208,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
       ctx.fillRect(bx, y, 10, 1.5);
     }
     gridCanvas.dataset['colourbar'] = `${lo.toPrecision(3)}..${hi.toPrecision(3)}`;
-    gridNote.textContent = `Node (${si}, ${sj}): |N(i, j)| = ${count} predecessors at depth m = ${m} (3.30); the path has ${align.path.length / 2 - 1} steps. d_P = ${align.unalignedDistance.toPrecision(4)} → d_S* = ${align.distance.toPrecision(4)}. Colour bar (right): ‖q₁(s_i) − q₂(t_j)‖² from ${lo.toPrecision(3)} (dark) to ${hi.toPrecision(3)} (yellow).`;
+    gridNote.textContent = `Node (${si}, ${sj}): |N(i, j)| = ${count} ${count === 1 ? 'predecessor' : 'predecessors'} at depth m = ${m} (3.30); the path has ${align.path.length / 2 - 1} steps. d_P = ${align.unalignedDistance.toPrecision(4)} → d_S* = ${align.distance.toPrecision(4)}. Colour bar (right): ‖q₁(s_i) − q₂(t_j)‖² from ${lo.toPrecision(3)} (dark) to ${hi.toPrecision(3)} (yellow).`;
     gridCanvas.setAttribute('aria-label', `DP grid, ${N} by ${N} segments; ${gridNote.textContent} Arrow keys move the selected node.`);
     gridCanvas.dataset['neighbours'] = String(count);
     gridCanvas.dataset['depth'] = String(m);
@@ -272,7 +272,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     const sigInc = dInc[1]!, sigPts = dPts[1]!;
     claims.textContent =
       k2 === i
-        ? `At these settings d_S* = ${align.distance.toPrecision(3)} is ${(align.unalignedDistance / align.distance).toPrecision(3)} times smaller than d_P = ${align.unalignedDistance.toPrecision(3)}. ` +
+        ? `At these settings d_S* = ${align.distance.toPrecision(3)} ${align.distance < 0.995 * align.unalignedDistance ? `is ${(align.unalignedDistance / align.distance).toPrecision(3)} times smaller than` : 'is no smaller than'} d_P = ${align.unalignedDistance.toPrecision(3)}. ` +
           `Log-signatures (level 3, 4.28) of c^eq and c^eq ∘ φ: d_sig* = ${sigInc.toExponential(2)} for the path of increments (s_{k+1} − s_k) η_k (4.13), which is independent of the parameterisation up to the sampling; ` +
           `d_sig* = ${sigPts.toPrecision(3)} for the thesis code’s path through the points η_k, which is not (it changes with the speed).`
         : `Different shapes, c_${i}^eq ∘ φ against c_${k2}^eq: d_S* = ${align.distance.toPrecision(3)} against d_P = ${align.unalignedDistance.toPrecision(3)} — the best warp removes ${(100 * (1 - align.distance / align.unalignedDistance)).toFixed(0)} % of the distance, and what stays is the difference of shape. ` +

@@ -4,7 +4,7 @@
 import type { TruncationRow } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
-import { readState, writeState } from './url-state';
+import { readState, restoreSelect, writeState } from './url-state';
 
 const GROUPS: Record<string, { group: 'SO3' | 'SE3'; factors: number; d: number; maxLevel: number; label: string }> = {
   SO3: { group: 'SO3', factors: 1, d: 3, maxLevel: 5, label: 'SO(3)' },
@@ -32,7 +32,7 @@ export async function mountTruncation(root: HTMLElement, client: ComputeClient):
     levels.value = String(Math.min(keep, max));
   };
   fillLevels();
-  if (initial['trunc-levels']) levels.value = initial['trunc-levels'];
+  restoreSelect(levels, initial['trunc-levels']);
   root.append(
     el(
       'article',

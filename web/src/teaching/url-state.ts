@@ -12,3 +12,8 @@ export function writeState(values: Record<string, string | number>): void {
   for (const [k, v] of Object.entries(values)) p.set(k, String(v));
   history.replaceState(null, '', `#${p.toString()}`);
 }
+
+/** Restores a select from the fragment only to one of its own options (an unknown value keeps the default). */
+export function restoreSelect(select: HTMLSelectElement, value: string | undefined): void {
+  if (value !== undefined && Array.from(select.options).some((o) => o.value === value)) select.value = value;
+}
