@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "core/frame_rate.hpp"
+
 namespace lieshape::align {
 
 /// Curves longer than this are refused before any allocation for the pair, unless their duration
@@ -31,7 +33,7 @@ namespace lieshape::align {
 inline constexpr int kMaxCurveSamples = 100000;
 /// Own samples of a curve of known duration (about 2.3 hours at 120 Hz): its memory grows with
 /// this count (the prepared curve keeps every sample), the DP's with the effective count only.
-inline constexpr int kMaxRecordingSamples = 1000000;
+inline constexpr int kMaxRecordingSamples = kMaxRecordingFrames;
 
 struct ResolutionPolicy {
   /// Samples per second of a curve whose duration is known (120: CMU's frame rate, so its clips

@@ -26,10 +26,13 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--joint-map", *map, "mapping file to apply first (lines 'canonical<TAB>joint name')");
   cmd->add_option("--out", *out, "output ('-' = stdout)")->capture_default_str();
   cmd->callback([file, map, out] {
+    cli::check_output_path(*out);
     if (cli::has_extension(*file, ".amc"))
       throw InvalidArgument("joints: " + *file + " is a motion (AMC); give its skeleton, the .asf file (or a .bvh)");
     const std::string text = cli::read_file(*file);
-    mocap::Skeleton sk = mocap::is_bvh_path(*file) ? mocap::acclaim_from_bvh(mocap::parse_bvh(text, *file)).skeleton
+    mocap::BvhLimits rest_pose;  // only the hierarchy is needed: a file of no frames will do
+    rest_pose.min_frames = 0;
+    mocap::Skeleton sk = mocap::is_bvh_path(*file) ? mocap::acclaim_from_bvh(mocap::parse_bvh(text, *file, rest_pose)).skeleton
                                                    : mocap::parse_asf(text, *file);
     mocap::JointMapOverrides overrides;
     if (!map->empty()) overrides = mocap::parse_joint_map(cli::read_file(*map), *map);

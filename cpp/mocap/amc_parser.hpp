@@ -15,13 +15,15 @@
 #include <string>
 #include <string_view>
 
+#include "core/frame_rate.hpp"
+
 #include "mocap/motion.hpp"
 #include "mocap/skeleton.hpp"
 
 namespace lieshape::mocap {
 
 struct AmcLimits {
-  int max_frames = 2000000;
+  int max_frames = kMaxRecordingFrames;  // core/frame_rate.hpp
   size_t max_text_bytes = size_t(1) << 30;  // 1 GiB
 };
 

@@ -218,8 +218,8 @@ void BvhParser::parse_motion() {
     if (k == "frames:" && ln.tokens.size() == 2) value = ln.tokens[1];
     else if (k.rfind("frames:", 0) == 0 && ln.tokens.size() == 1) value = ln.tokens[0].substr(7);
     else fail(ln.number, "Frames", "expected 'Frames: N', got " + text::quote(ln.raw));
-    if (!text::parse_integer(value, frames) || frames < 1)
-      fail(ln.number, "Frames", "expected a frame count >= 1, got " + text::quote(value));
+    if (!text::parse_integer(value, frames) || frames < limits_.min_frames)
+      fail(ln.number, "Frames", "expected a frame count >= " + std::to_string(limits_.min_frames) + ", got " + text::quote(value));
   }
   const int frames_line = ln.number;
   if (!next(ln)) fail(scanner_.line_number(), "Frame Time", "the file ends: expected 'Frame Time: t'");

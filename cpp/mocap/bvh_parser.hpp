@@ -24,6 +24,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/frame_rate.hpp"
+
 #include "mocap/bvh_clip.hpp"
 
 namespace lieshape::mocap {
@@ -31,7 +33,9 @@ namespace lieshape::mocap {
 struct BvhLimits {
   int max_joints = 2000;
   int max_depth = 500;
-  long long max_frames = 2000000;
+  long long max_frames = kMaxRecordingFrames;  // core/frame_rate.hpp
+  /// 0 accepts a hierarchy without motion (`Frames: 0`, a rest pose), for reading the skeleton.
+  long long min_frames = 1;
   long long max_values = 400000000;          ///< frames x channels (3.2 GB of doubles)
   size_t max_text_bytes = size_t(1) << 31;   ///< 2 GiB
 };

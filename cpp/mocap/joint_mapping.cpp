@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/text_lines.hpp"
+#include "mocap/clip_source.hpp"
 #include "mocap/text_tokens.hpp"
 
 namespace lieshape::mocap {
@@ -146,6 +147,29 @@ std::string strip_namespace(const std::string& name) {
   return p == std::string::npos ? name : name.substr(p + 1);
 }
 
+// A skeleton-wide name prefix such as MotionBuilder's "Character1_" (Character1_Hips,
+// Character1_LeftUpLeg, ...): the text up to the first '_', '.', '-' or space that at least three
+// quarters (and at least 3) of the joints' names (without namespace) start with and go on after.
+// Side prefixes ("L_", "R_") cover at most about half of a skeleton and are never taken.
+std::string common_prefix(const Skeleton& sk) {
+  std::map<std::string, int> count;
+  for (const Bone& b : sk.bones) {
+    const std::string name = strip_namespace(b.name);
+    const size_t p = name.find_first_of("_.- ");
+    if (p != std::string::npos && p > 0 && p + 1 < name.size()) ++count[name.substr(0, p + 1)];
+  }
+  for (const auto& [prefix, n] : count)
+    if (n >= 3 && 4 * n >= 3 * static_cast<int>(sk.bones.size())) return prefix;
+  return {};
+}
+
+// The name a joint is matched by: without namespace and without the skeleton's common prefix.
+std::string local_name(const std::string& name, const std::string& prefix) {
+  std::string out = strip_namespace(name);
+  if (!prefix.empty() && out.size() > prefix.size() && out.compare(0, prefix.size(), prefix) == 0) out.erase(0, prefix.size());
+  return out;
+}
+
 std::vector<std::string> split_tokens(const std::string& s) {
   std::vector<std::string> out;
   std::string cur;
@@ -184,11 +208,12 @@ const std::set<std::string>& known_words() {
   return w;
 }
 
-NameInfo name_info(const std::string& raw) {
+// `name`: a joint's local_name.
+NameInfo name_info(const std::string& name) {
   static const std::set<std::string> ignore = {"cc", "base", "bip", "mixamorig", "def", "jnt", "bone", "b", "j",
                                                "sk", "bn", "mch", "org", "rig", "char", "ctrl"};
   NameInfo info;
-  std::vector<std::string> tokens = split_tokens(strip_namespace(raw));
+  std::vector<std::string> tokens = split_tokens(name);
   std::string word;
   for (const std::string& t0 : tokens) {
     const std::string t = text::lower(t0);
@@ -220,7 +245,8 @@ class Matcher {
  public:
   Matcher(const Skeleton& sk, JointMapping& m) : sk_(sk), m_(m) {
     info_.reserve(sk.bones.size());
-    for (const Bone& b : sk.bones) info_.push_back(name_info(b.name));
+    const std::string prefix = common_prefix(sk);
+    for (const Bone& b : sk.bones) info_.push_back(name_info(local_name(b.name, prefix)));
     depth_.assign(sk.bones.size(), 0);
     for (int k : sk.topological_order) {
       const int p = sk.bones[static_cast<size_t>(k)].parent;
@@ -439,8 +465,9 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
   }
   // 2. The best built-in convention.
   if (m.bones.size() < 5) {
-    std::map<std::string, int> stripped;  // name without namespace -> bone
-    for (int k = 0; k < sk.size(); ++k) stripped.emplace(strip_namespace(sk.bones[static_cast<size_t>(k)].name), k);
+    std::map<std::string, int> stripped;  // local name -> bone
+    const std::string prefix = common_prefix(sk);
+    for (int k = 0; k < sk.size(); ++k) stripped.emplace(local_name(sk.bones[static_cast<size_t>(k)].name, prefix), k);
     const NamingConvention* best = nullptr;
     size_t best_hits = 0;
     for (const auto& c : builtin_conventions()) {
@@ -514,11 +541,13 @@ void require_joints(const JointMapping& m, const std::vector<std::string>& wante
   for (const auto& w : wanted)
     if (m.bone(w) < 0) missing += (missing.empty() ? "" : ", ") + w;
   if (missing.empty()) return;
-  std::string msg = file + ": the skeleton has no joint for " + missing +
-                    " (CMU ASF names; see `lieshape joints " + file +
-                    "` for the mapping found). Fix: list them in a mapping file, lines 'canonical<TAB>joint name' "
-                    "(CLI: --joint-map FILE; npm package: the jointMap option), compare only the joints every clip "
-                    "has (CLI: --joints available), or use every joint of one shared skeleton (CLI: --joints all)";
+  // `lieshape joints` reads skeletons: a BVH file itself, or the ASF file of an AMC motion.
+  const std::string see = is_bvh_path(file) ? "`lieshape joints " + file + "`" : "`lieshape joints` on its .asf skeleton";
+  std::string msg = file + ": the skeleton has no joint for " + missing + " (CMU ASF names; see " + see +
+                    " for the mapping found). Fix: list them in a mapping file, lines 'canonical<TAB>joint name' "
+                    "(CLI: --joint-map FILE; npm package: the jointMap option), or, in `lieshape distances`, compare "
+                    "only the joints every clip has (--joints available) or every joint of one shared skeleton "
+                    "(--joints all)";
   for (const auto& n : m.notes) msg += "; " + n;
   throw InvalidArgument(msg);
 }

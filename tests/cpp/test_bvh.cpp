@@ -64,6 +64,27 @@ TEST(Bvh, ParsesHierarchyChannelsAndFrameTime) {
   EXPECT_EQ(c.values[9 + 6], 90.0);
 }
 
+// Frame counts: more than a recording may have (core/frame_rate.hpp) is refused at the Frames
+// line, before any frame is read; a rest pose (Frames: 0) is a skeleton when only that is asked for.
+TEST(Bvh, FrameCountLimitsAreCheckedAtTheFramesLine) {
+  const std::string big = replace_all(kTwoJoints, "Frames: 2", "Frames: " + std::to_string(kMaxRecordingFrames + 1));
+  try {
+    parse_bvh(big, "t.bvh");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 17);
+    EXPECT_NE(std::string(e.what()).find("exceeds the limit of " + std::to_string(kMaxRecordingFrames)), std::string::npos) << e.what();
+  }
+  std::string rest = kTwoJoints;
+  rest = rest.substr(0, rest.find("Frames: 2")) + "Frames: 0\nFrame Time: 0.04\n";
+  EXPECT_THROW(parse_bvh(rest, "t.bvh"), ParseError);
+  BvhLimits skeleton_only;
+  skeleton_only.min_frames = 0;
+  const SkeletonMotion sm = acclaim_from_bvh(parse_bvh(rest, "t.bvh", skeleton_only));
+  EXPECT_EQ(sm.skeleton.bones.size(), 2u);
+  EXPECT_EQ(sm.motion.frames(), 0);
+}
+
 TEST(Bvh, ForwardKinematicsMatchesHandComputedPose) {
   const SkeletonMotion sm = load(kTwoJoints);
   EXPECT_DOUBLE_EQ(sm.motion.frame_rate, 25.0);

@@ -122,6 +122,24 @@ TEST(JointMapping, MixamoWithPrefixAndNoHipJointsOrUpperNeck) {
   EXPECT_LT(match_joints(sk).bone("upperneck"), 0);
 }
 
+// MotionBuilder / HumanIK: every name carries the character's prefix (Character1_, C1_, X_). A
+// prefix that three quarters of the joints share is the skeleton's, not part of a joint's name;
+// side prefixes (L_, R_) cover only half and stay.
+TEST(JointMapping, ASkeletonWidePrefixIsNotPartOfTheNames) {
+  for (const std::string prefix : {"Character1_", "C1_", "X_", "Char-"}) {
+    std::map<std::string, std::string> n;
+    for (const auto& [canon, joint] : builtin_conventions()[0].joints) n[canon] = prefix + joint;
+    expect_maps(n, with(kCore, {"lhipjoint", "ltoes"}));
+  }
+  auto lr = sided({{"root", "Pelvis"}, {"lowerback", "Spine"}, {"upperback", "Spine1"}, {"thorax", "Chest"},
+                   {"lowerneck", "Neck"}, {"upperneck", ""}, {"head", "Head"}},
+                  {{"hipjoint", {"", ""}}, {"femur", {"L_Thigh", "R_Thigh"}}, {"tibia", {"L_Calf", "R_Calf"}},
+                   {"foot", {"L_Foot", "R_Foot"}}, {"toes", {"", ""}}, {"clavicle", {"L_Clavicle", "R_Clavicle"}},
+                   {"humerus", {"L_UpperArm", "R_UpperArm"}}, {"radius", {"L_Forearm", "R_Forearm"}},
+                   {"wrist", {"L_Hand", "R_Hand"}}, {"hand", {"", ""}}, {"fingers", {"", ""}}, {"thumb", {"", ""}}});
+  expect_maps(lr, kCore);
+}
+
 TEST(JointMapping, UnrealStyleSuffixes) {
   auto n = sided({{"root", "pelvis"}, {"lowerback", "spine_01"}, {"upperback", "spine_02"}, {"thorax", "spine_03"},
                   {"lowerneck", "neck_01"}, {"upperneck", "neck_02"}, {"head", "head"}},
@@ -223,6 +241,14 @@ TEST(JointMapping, MissingJointsErrorNamesTheFileTheJointsAndTheFix) {
     EXPECT_NE(w.find("lfemur, ltibia, upperneck"), std::string::npos) << w;
     EXPECT_NE(w.find("--joint-map"), std::string::npos) << w;
     EXPECT_NE(w.find("--joints available"), std::string::npos) << w;
+    EXPECT_NE(w.find("see `lieshape joints walk.bvh`"), std::string::npos) << w;
+  }
+  // An AMC motion: `lieshape joints` takes its skeleton, not the .amc.
+  try {
+    resolve_mapped_joints(sk, m, {"lfemur"}, "walk.amc");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("see `lieshape joints` on its .asf skeleton"), std::string::npos) << e.what();
   }
 }
 
