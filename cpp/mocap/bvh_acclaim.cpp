@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "mocap/bvh_axes.hpp"
 
 namespace lieshape::mocap {
 
@@ -59,6 +60,12 @@ SkeletonMotion acclaim_from_bvh(const BvhClip& clip, const BvhImportOptions& opt
   if (clip.joints.empty()) throw InvalidArgument("acclaim_from_bvh: the clip has no joints");
   if (clip.values.size() != static_cast<size_t>(clip.frame_count) * static_cast<size_t>(clip.channels_per_frame()))
     throw DimensionMismatch("acclaim_from_bvh: value count does not equal frames x channels");
+  if (options.cmu_axes) {
+    const Matrix3 W = cmu_axes_change(clip);
+    BvhImportOptions as_is = options;
+    as_is.cmu_axes = false;
+    if (!W.isIdentity()) return acclaim_from_bvh(with_world_axes(clip, W), as_is);
+  }
   double mpu = options.meters_per_unit;
   if (mpu == 0.0) mpu = guess_meters_per_unit(bvh_rest_height(clip));
   if (!(mpu > 0) || !std::isfinite(mpu)) throw InvalidArgument("BVH file: the metres-per-unit scale must be finite and > 0");

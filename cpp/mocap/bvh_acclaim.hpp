@@ -19,6 +19,8 @@
 ///    t_0 = its position channels.
 ///  - units.length = 0.0254 / metres per unit (so cmu_meters_per_unit() reports it); angle deg.
 ///  - Motion::frame_rate = 1 / Frame Time.
+///  - World axes: CMU's (bvh_axes.hpp), unless options.cmu_axes is false: a Z-up file is read
+///    turned upright, as if written in CMU's axes.
 #include "mocap/bvh_clip.hpp"
 #include "mocap/motion.hpp"
 #include "mocap/skeleton.hpp"
@@ -28,6 +30,8 @@ namespace lieshape::mocap {
 struct BvhImportOptions {
   /// Metres per BVH length unit; 0 = guess_meters_per_unit().
   double meters_per_unit = 0.0;
+  /// Read the clip in CMU's world axes (bvh_axes.hpp: Y up, left +X), as detected from its rest pose.
+  bool cmu_axes = true;
 };
 
 /// A skeleton and its motion.

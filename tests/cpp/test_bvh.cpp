@@ -10,6 +10,7 @@
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/bvh_acclaim.hpp"
+#include "mocap/bvh_axes.hpp"
 #include "mocap/bvh_parser.hpp"
 #include "mocap/bvh_writer.hpp"
 #include "mocap/forward_kinematics.hpp"
@@ -198,6 +199,50 @@ TEST(Bvh, CmuClipRoundTripsThroughBvhToWithin1e9) {
   o.newline = "\r\n";
   o.names = {{"lfemur", "mixamorig:LeftUpLeg"}, {"root", "Hips"}};
   expect_round_trip(asf, amc, o, frames);
+}
+
+// World axes (bvh_axes.hpp): a CMU clip written as BVH is in CMU's axes and read unchanged; the
+// same clip in other axes (Z up, facing -Z, X up, ...) is read back into CMU's: every local
+// rotation and world pose equal to the Y-up file's, to rounding.
+TEST(Bvh, ClipsInOtherWorldAxesAreReadInCmusAxes) {
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16_15.amc", amc_text);
+  const Skeleton asf = parse_asf(asf_text, "16.asf");
+  const Motion amc = parse_amc(amc_text, "16_15.amc", asf);
+  BvhWriteOptions o;
+  o.range = {0, 60};
+  const BvhClip clip = parse_bvh(write_bvh(asf, amc, o), "y.bvh");
+  EXPECT_TRUE(cmu_axes_change(clip).isIdentity());
+  const SkeletonMotion ref = acclaim_from_bvh(clip);
+  Matrix3 Rx90, Ry180, Rz90;
+  Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
+  Ry180 << -1, 0, 0, 0, 1, 0, 0, 0, -1;
+  Rz90 << 0, -1, 0, 1, 0, 0, 0, 0, 1;  // Y up -> -X up
+  for (const Matrix3& V : {Rx90, Ry180, Rz90, Matrix3(Rx90 * Rz90), Matrix3(Ry180 * Rx90)}) {
+    const BvhClip turned = with_world_axes(clip, V);
+    EXPECT_TRUE((cmu_axes_change(turned) * V).isIdentity()) << V;
+    // Without the rule the curves differ (the distance of a Z-up copy was 0.79).
+    BvhImportOptions as_is;
+    as_is.cmu_axes = false;
+    const SkeletonMotion raw = acclaim_from_bvh(turned, as_is);
+    const SkeletonMotion back = acclaim_from_bvh(turned);
+    double worst = 0.0, raw_worst = 0.0;
+    for (int f = 0; f < 60; f += 7)
+      for (int k = 0; k < back.skeleton.size(); ++k) {
+        const Matrix3 La = local_rotation(ref.skeleton.bones[k], ref.motion.frame(f).data() + ref.motion.offsets[k]);
+        const Matrix3 Lb = local_rotation(back.skeleton.bones[k], back.motion.frame(f).data() + back.motion.offsets[k]);
+        const Matrix3 Lr = local_rotation(raw.skeleton.bones[k], raw.motion.frame(f).data() + raw.motion.offsets[k]);
+        worst = std::max(worst, (La - Lb).norm());
+        raw_worst = std::max(raw_worst, (La - Lr).norm());
+        const auto pa = forward_kinematics(ref.skeleton, ref.motion, f), pb = forward_kinematics(back.skeleton, back.motion, f);
+        worst = std::max(worst, (pa[k].start - pb[k].start).norm() / std::max(1.0, pa[k].start.norm()));
+      }
+    EXPECT_LT(worst, 1e-12) << V;
+    EXPECT_GT(raw_worst, 0.1) << V;
+  }
+  Matrix3 tilted = Matrix3::Identity();
+  tilted(0, 1) = 0.5;
+  EXPECT_THROW(with_world_axes(clip, tilted), InvalidArgument);
 }
 
 TEST(Bvh, WriterStatesFrameRateAndDecimation) {

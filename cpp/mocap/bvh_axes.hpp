@@ -1,0 +1,30 @@
+#pragma once
+/// \file bvh_axes.hpp
+/// BVH files come in any world axes: Y up (CMU's conversions, Mixamo, MotionBuilder), Z up
+/// (Blender or 3ds Max without axis conversion), facing +Z or -Z or +X. Joint rotation curves
+/// depend on them -- a world frame turned by W turns every local rotation L into W L W^T -- so a
+/// Z-up copy of a clip was 0.79 from the clip itself (farther than another subject's walk).
+///
+/// The rule: a BVH clip is read in CMU's axes (ASF conventions: +Y up, the skeleton's left along
+/// +X, facing +Z) when its rest pose says which of its axes are which:
+///  - up: from the root to the head (else upper neck, lower neck, thorax), left: from the right hip
+///    to the left hip (femur, else hip joint, else humerus), taking the joints the mapping
+///    (joint_mapping.hpp, built-in names and structure, no mapping file) finds;
+///  - each snapped to the nearest signed coordinate axis when within 35 degrees of it (left after
+///    removing its component along up). Otherwise, or when a joint is missing, the axes stay.
+/// The change W is then a signed permutation of the axes (a rotation: det +1), applied exactly:
+/// offsets and end sites become W o, and a channel about (or along) axis i becomes the channel
+/// about axis pi(i) with its values times the sign s_i, where W e_i = s_i e_pi(i); since
+/// W R_i(a) W^T = R_pi(i)(s_i a), every local rotation becomes W L W^T and every position W p.
+/// A clip already in CMU's axes is left untouched (bit for bit).
+#include "mocap/bvh_clip.hpp"
+
+namespace lieshape::mocap {
+
+/// W of the rule above (the identity when the axes stay).
+Matrix3 cmu_axes_change(const BvhClip& clip);
+
+/// The clip in world axes W (a signed permutation matrix; InvalidArgument otherwise).
+BvhClip with_world_axes(const BvhClip& clip, const Matrix3& W);
+
+}  // namespace lieshape::mocap
