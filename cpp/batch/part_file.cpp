@@ -224,7 +224,7 @@ void check_same_job(const JobHeader& expected, const JobHeader& header, const st
   if (expected.job == header.job) return;
   std::string why;
   if (expected.inputs_sha256 != header.inputs_sha256) {
-    why = "its inputs (manifest or clip files) differ (inputs " + header.inputs_sha256.substr(0, 12) + "... vs " +
+    why = "its inputs (manifest, clip files or joint map) differ (inputs " + header.inputs_sha256.substr(0, 12) + "... vs " +
           expected.inputs_sha256.substr(0, 12) + "...)";
   } else if (expected.options != header.options) {
     // Name the options only one side has ("key=value" items separated by spaces).

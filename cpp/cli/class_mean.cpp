@@ -1,6 +1,7 @@
 #include "cli/class_mean.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -10,6 +11,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 #include "mocap/manifest.hpp"
 
 namespace lieshape::cli {
@@ -57,6 +59,8 @@ shape::ElasticMean class_mean(const ClassCurves& set, const ClassMeanFlags& flag
   o.seconds = set.seconds;
   o.statistic = flags.median ? shape::Statistic::Median : shape::Statistic::Mean;
   o.max_iterations = flags.max_iterations;
+  if (!(std::isfinite(flags.tolerance) && flags.tolerance >= 0.0))
+    throw InvalidArgument("--tolerance must be a finite fraction >= 0, got " + format_number(flags.tolerance));
   o.relative_tolerance = flags.tolerance;
   o.parallel.threads = flags.threads;
   const auto start = std::chrono::steady_clock::now();

@@ -150,7 +150,15 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       const int chosen = study::choose_candidate(matrices, labels, subjects, protocol);
       md << "\n## " << group << "\n\nChosen by the protocol over all folds (best mean (sil PCA + ARI PCA) / 2): `"
          << members[static_cast<size_t>(chosen)]->candidate.name << "`.\n";
-      if (order.size() >= 3) {
+      std::string nested_problem;
+      try {
+        study::check_nested_subjects(subjects);
+      } catch (const InvalidArgument& e) {
+        nested_problem = e.what();
+      }
+      if (!nested_problem.empty()) {
+        md << "\nNested selection: not run (" << nested_problem << ").\n";
+      } else {
         const study::NestedSelection nested = study::nested_selection(matrices, labels, subjects, protocol);
         md << "\nNested selection (each fold scored with the candidate chosen on the other subjects only):\n\n"
               "| held-out subject | clips | chosen without it | sil raw | sil PCA | ARI raw | ARI PCA |\n"

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 #include "io/text_lines.hpp"
 #include "mocap/clip_source.hpp"
 #include "mocap/text_tokens.hpp"
@@ -93,6 +94,9 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
       throw ParseError(file, line_no, "asf",
                        "must be '-' for a BVH file (" + text::quote(e.amc) + " holds its own skeleton), got " +
                            text::quote(e.asf));
+    if (e.asf.size() >= 4 && text::lower(e.asf.substr(e.asf.size() - 4)) == ".amc")
+      throw ParseError(file, line_no, "asf",
+                       text::quote(e.asf) + " is a motion (AMC); this column takes the skeleton, the .asf file");
     if (!is_bvh_path(e.amc) && e.asf == "-")
       throw ParseError(file, line_no, "asf",
                        "'-' is only for BVH files; the AMC file " + text::quote(e.amc) + " needs its ASF skeleton");
@@ -136,7 +140,7 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
       if (!same_file(first_row.amc, e.amc))
         throw ParseError(file, line_no, "amc",
                          "motion name '" + e.name() + "' already used on line " + std::to_string(first_row.line) +
-                             " by another file (" + text::quote(first_row.amc) + "); rename one of them");
+                             " by another file ('" + escape(first_row.amc, 300) + "'); rename one of them");
       e.window_name = window(e);
       for (const ManifestEntry& r : rows)
         if (same_file(r.amc, e.amc) && window(r) == e.window_name)

@@ -145,13 +145,29 @@ int choose_candidate(const std::vector<RowMatrix>& candidates, const std::vector
   return best;
 }
 
+void check_nested_subjects(const std::vector<std::string>& subjects) {
+  const std::vector<std::string> order = distinct_in_order(subjects);
+  if (order.size() < 3)
+    throw InvalidArgument("nested leave-one-subject-out needs clips of at least three subjects");
+  // The choice inside a fold leaves out a second subject: every two subjects must leave 3 clips.
+  for (size_t a = 0; a < order.size(); ++a)
+    for (size_t b = a + 1; b < order.size(); ++b) {
+      const auto rest = std::count_if(subjects.begin(), subjects.end(),
+                                      [&](const std::string& x) { return x != order[a] && x != order[b]; });
+      if (rest < 3)
+        throw InvalidArgument("nested leave-one-subject-out: without subjects '" + order[a] + "' and '" + order[b] +
+                              "' only " + std::to_string(rest) +
+                              " clips remain; choosing a method while one subject is held out scores it with "
+                              "another subject left out, which needs at least 3 clips (add clips or subjects)");
+    }
+}
+
 NestedSelection nested_selection(const std::vector<RowMatrix>& candidates, const std::vector<std::string>& labels,
                                  const std::vector<std::string>& subjects, const ProtocolOptions& options) {
   if (candidates.empty()) throw InvalidArgument("leave-one-subject-out: no candidates to choose from");
   for (const RowMatrix& D : candidates) check_sizes(D, labels, subjects);
   const std::vector<std::string> order = distinct_in_order(subjects);
-  if (order.size() < 3)
-    throw InvalidArgument("nested leave-one-subject-out needs clips of at least three subjects");
+  check_nested_subjects(subjects);
   NestedSelection out;
   std::vector<FoldScores> scores;
   for (const std::string& held_out : order) {

@@ -75,6 +75,10 @@ struct NestedSelection {
   FoldScores mean, worst;
 };
 
+/// Throws InvalidArgument, naming the subjects, unless the nested protocol can run on clips of
+/// these subjects: at least three subjects, and 3 clips outside every two of them.
+void check_nested_subjects(const std::vector<std::string>& subjects);
+
 /// The nested protocol (file comment).
 NestedSelection nested_selection(const std::vector<RowMatrix>& candidates, const std::vector<std::string>& labels,
                                  const std::vector<std::string>& subjects, const ProtocolOptions& options = {});

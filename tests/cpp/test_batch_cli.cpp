@@ -210,7 +210,7 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   ASSERT_EQ(run_cli("distances --manifest " + other + " --quiet --shard 2/3 --out " + dir + "/o2.part").status, 0);
   r = run_cli("merge " + dir + "/a1.part " + dir + "/o2.part " + dir + "/a3.part --out " + out);
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("its inputs (manifest or clip files) differ"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("its inputs (manifest, clip files or joint map) differ"), std::string::npos) << r.out;
   // ... also when its shard index is one of this job's (not "given twice").
   r = run_cli("merge " + dir + "/a1.part " + dir + "/a2.part " + dir + "/o2.part " + dir + "/a3.part --out " + out);
   EXPECT_NE(r.status, 0);

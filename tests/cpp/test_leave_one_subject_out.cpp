@@ -116,6 +116,15 @@ TEST(LeaveOneSubjectOut, ErrorsNameTheProblem) {
   EXPECT_THROW(study::leave_one_subject_out(D, {"a", "b"}, {"01", "02"}), InvalidArgument);
   EXPECT_THROW(study::score_fold(D, {"a", "a", "b", "b"}, {"01", "02", "01", "02"}, "09"), InvalidArgument);
   EXPECT_THROW(study::nested_selection({D}, {"a", "a", "b", "b"}, {"01", "02", "01", "02"}), InvalidArgument);
+  // Nested: holding out 16 and choosing without 35 leaves 2 clips; said with both subjects.
+  const std::vector<std::string> subjects = {"16", "16", "16", "16", "35", "35", "13", "13"};
+  try {
+    study::check_nested_subjects(subjects);
+    ADD_FAILURE();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("without subjects '16' and '35' only 2 clips remain"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(study::check_nested_subjects({"16", "16", "16", "35", "35", "35", "13", "13", "13"}));
 }
 
 TEST(CombinedDistance, MeanScaledSum) {

@@ -143,4 +143,7 @@ TEST(ShapeCli, ErrorsNameTheProblem) {
   r = run_cli("align --preset fancy " + manifest + " " + manifest);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("unknown preset 'fancy'"), std::string::npos) << r.out;
+  r = run_cli("mean --manifest " + manifest + " --label Walk --tolerance -1 --out " + (dir / "m.csv").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--tolerance must be a finite fraction >= 0, got -1"), std::string::npos) << r.out;
 }

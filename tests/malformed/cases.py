@@ -95,6 +95,8 @@ case("manifest-label-spaces", "manifest", [R("walk\t", "slow walk\t")], "accept-
 case("manifest-missing-file", "manifest", [R("b.amc", "c.amc")], "fail", "motions.tsv:3: amc: file not found: ", npm=False)
 case("manifest-folder-as-file", "manifest", [R("skeleton.asf\t2", "sub\t2")], "fail", "sub: is a folder (expected a file)", npm=False)
 case("manifest-crlf-trailing-tab", "manifest", [{"op": "suffix-lines", "text": "\t"}, {"op": "eol", "text": "\r\n"}], "accept")
+case("manifest-amc-in-asf-column", "manifest", [R("walk\ta.amc\tskeleton.asf", "walk\ta.amc\tb.amc")], "fail",
+     "motions.tsv:2: asf: 'b.amc' is a motion (AMC); this column takes the skeleton, the .asf file")
 
 # Curve CSV
 case("curve-header", "curve", [{"op": "prepend", "text": "s,R11,R12,R13,R21,R22,R23,R31,R32,R33,S11,S12,S13,S21,S22,S23,S31,S32,S33\n"}], "accept")
