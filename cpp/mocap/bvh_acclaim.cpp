@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "mocap/bvh_axes.hpp"
+#include "mocap/bvh_positions.hpp"
 
 namespace lieshape::mocap {
 
@@ -60,6 +61,11 @@ SkeletonMotion acclaim_from_bvh(const BvhClip& clip, const BvhImportOptions& opt
   if (clip.joints.empty()) throw InvalidArgument("acclaim_from_bvh: the clip has no joints");
   if (clip.values.size() != static_cast<size_t>(clip.frame_count) * static_cast<size_t>(clip.channels_per_frame()))
     throw DimensionMismatch("acclaim_from_bvh: value count does not equal frames x channels");
+  if (options.detect_absolute_positions && position_channels_include_offset(clip)) {
+    BvhImportOptions additive = options;
+    additive.detect_absolute_positions = false;
+    return acclaim_from_bvh(with_additive_positions(clip), additive);
+  }
   if (options.cmu_axes) {
     const Matrix3 W = cmu_axes_change(clip);
     BvhImportOptions as_is = options;

@@ -21,6 +21,8 @@
 ///  - Motion::frame_rate = 1 / Frame Time.
 ///  - World axes: CMU's (bvh_axes.hpp), unless options.cmu_axes is false: a Z-up file is read
 ///    turned upright, as if written in CMU's axes.
+///  - Position channels that hold the OFFSET too (bvh_positions.hpp) are read as such, unless
+///    options.detect_absolute_positions is false.
 #include "mocap/bvh_clip.hpp"
 #include "mocap/motion.hpp"
 #include "mocap/skeleton.hpp"
@@ -32,6 +34,8 @@ struct BvhImportOptions {
   double meters_per_unit = 0.0;
   /// Read the clip in CMU's world axes (bvh_axes.hpp: Y up, left +X), as detected from its rest pose.
   bool cmu_axes = true;
+  /// Detect position channels that hold the whole translation (bvh_positions.hpp) and read them so.
+  bool detect_absolute_positions = true;
 };
 
 /// A skeleton and its motion.

@@ -36,6 +36,7 @@ Matrix3 cmu_axes_change(const BvhClip& clip) {
   hierarchy.frame_time = clip.frame_time;
   BvhImportOptions plain;
   plain.cmu_axes = false;
+  plain.detect_absolute_positions = false;
   const Skeleton sk = acclaim_from_bvh(hierarchy, plain).skeleton;
   const JointMapping m = match_joints(sk);
   // Rest positions: the sum of offsets (rest frames are world-aligned); bone k is joint k.

@@ -12,6 +12,7 @@
 #include "mocap/bvh_acclaim.hpp"
 #include "mocap/bvh_axes.hpp"
 #include "mocap/bvh_parser.hpp"
+#include "mocap/bvh_positions.hpp"
 #include "mocap/bvh_writer.hpp"
 #include "mocap/forward_kinematics.hpp"
 #include "test_asf_amc_data.hpp"
@@ -102,6 +103,34 @@ TEST(Bvh, ForwardKinematicsMatchesHandComputedPose) {
   EXPECT_NEAR((p1[1].end - Vector3(12, 2, 1)).norm(), 0, 1e-14);
   const Matrix3 expected = rotation_about(Axis::Z, 90 * kDeg) * rotation_about(Axis::X, 90 * kDeg);
   EXPECT_NEAR((p1[1].rotation - expected).norm(), 0, 1e-15);
+}
+
+// Position channels that hold the whole translation, OFFSET included (bvh_positions.hpp), read
+// as the additive file they equal; frame 0 decides, so a file whose values are small stays additive.
+TEST(Bvh, PositionChannelsHoldingTheOffsetAreRecognised) {
+  std::string additive = replace_all(kTwoJoints, "\t\tCHANNELS 3 Xrotation Yrotation Zrotation",
+                                     "\t\tCHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation");
+  additive = replace_all(additive, "0 0 0 0 0 0 0 0 0\n", "0 0 0 0 0 0 0.5 0 0 0 0 0\n");
+  additive = replace_all(additive, "10 0 0 90 0 0 90 0 0\n", "10 0 0 90 0 0 0 0.25 0 90 0 0\n");
+  // The same motion, every position channel holding OFFSET + value (root OFFSET 1 2 3, leg 0 -1 0).
+  std::string whole = replace_all(additive, "0 0 0 0 0 0 0.5 0 0 0 0 0\n", "1 2 3 0 0 0 0.5 -1 0 0 0 0\n");
+  whole = replace_all(whole, "10 0 0 90 0 0 0 0.25 0 90 0 0\n", "11 2 3 90 0 0 0 -0.75 0 90 0 0\n");
+  const BvhClip a = parse_bvh(additive, "a.bvh"), w = parse_bvh(whole, "w.bvh");
+  EXPECT_FALSE(position_channels_include_offset(a));
+  EXPECT_TRUE(position_channels_include_offset(w));
+  const SkeletonMotion sa = acclaim_from_bvh(a), sw = acclaim_from_bvh(w);
+  BvhImportOptions as_written;
+  as_written.detect_absolute_positions = false;
+  const SkeletonMotion raw = acclaim_from_bvh(w, as_written);
+  for (int f = 0; f < 2; ++f) {
+    const auto pa = forward_kinematics(sa.skeleton, sa.motion, f), pw = forward_kinematics(sw.skeleton, sw.motion, f),
+               pr = forward_kinematics(raw.skeleton, raw.motion, f);
+    for (size_t k = 0; k < pa.size(); ++k) {
+      EXPECT_NEAR((pa[k].start - pw[k].start).norm(), 0.0, 1e-14) << f << " " << k;
+      EXPECT_NEAR((pa[k].end - pw[k].end).norm(), 0.0, 1e-14) << f << " " << k;
+      EXPECT_GT((pa[k].start - pr[k].start).norm(), 0.5) << f << " " << k;  // read additively: off by the OFFSET
+    }
+  }
 }
 
 TEST(Bvh, RotationChannelsComposeInTheOrderWritten) {
