@@ -34,8 +34,11 @@ namespace lieshape::align {
 /// per second took minutes), a local rather than the least distance within reach.
 inline constexpr int kExhaustiveReach = 8;
 
-/// Step 1's limit: query samples x region samples (a 130-frame query in a 200-frame region is 26,000).
-inline constexpr double kLocalSearchNodes = 4e6;
+/// Step 1's limit: query samples x region samples. A 130-frame query in its 200-frame region is
+/// 26,000 (search CPU 1.55x without step 1 on 3,000-frame recordings); a 1,500-frame query's
+/// region, 3.4e6, is beyond it (with it, --top 10 in a 20,000-frame recording took 28 s instead
+/// of 5.4 s), so long queries keep the coordinate descent alone.
+inline constexpr double kLocalSearchNodes = 1e6;
 
 /// Rule 3: the pairwise comparison of the prepared query and the samples [start, end) of
 /// `recording` cut out as a clip of their own, with the window's share of the recording's duration

@@ -68,8 +68,17 @@ Matrix3 cmu_axes_change(const BvhClip& clip) {
   W(1, ku) = su;  // up -> +Y
   W(0, kl) = sl;  // left -> +X
   const int kf = 3 - ku - kl;
-  W(2, kf) = 1.0;
-  if (W.determinant() < 0) W(2, kf) = -1.0;  // a rotation, not a mirror
+  // Forward: from a foot to its toes, when both are found; else the axis that makes W a rotation.
+  double sf = 0.0;
+  for (const auto& [foot, toes] : {std::pair{"lfoot", "ltoes"}, {"rfoot", "rtoes"}})
+    if (sf == 0.0 && m.bone(foot) >= 0 && m.bone(toes) >= 0) {
+      Vector3 forward = p[static_cast<size_t>(m.bone(toes))] - p[static_cast<size_t>(m.bone(foot))];
+      forward[ku] = forward[kl] = 0.0;
+      const auto [k, sign] = snapped_axis(forward);
+      if (k == kf) sf = sign;
+    }
+  W(2, kf) = sf != 0.0 ? sf : 1.0;
+  if (sf == 0.0 && W.determinant() < 0) W(2, kf) = -1.0;
   return W;
 }
 
@@ -88,7 +97,8 @@ BvhClip with_world_axes(const BvhClip& clip, const Matrix3& W) {
     pi[i] = r;
     s[i] = W(r, i);
   }
-  if (!(std::abs(W.determinant() - 1.0) < 1e-12)) throw InvalidArgument("with_world_axes: W must be a rotation (det +1)");
+  // W R_n(a) W^T = R_{W n}(det(W) a): a reflection also turns the angles' sense.
+  const double det = W.determinant();
   BvhClip out = clip;
   std::vector<double> sign(static_cast<size_t>(clip.channels_per_frame()), 1.0);
   for (size_t j = 0; j < out.joints.size(); ++j) {
@@ -99,7 +109,7 @@ BvhClip with_world_axes(const BvhClip& clip, const Matrix3& W) {
       const int i = static_cast<int>(channel_axis(joint.channels[c]));
       const int base = is_rotation(joint.channels[c]) ? static_cast<int>(BvhChannel::Xrotation) : 0;
       joint.channels[c] = static_cast<BvhChannel>(base + pi[i]);
-      sign[static_cast<size_t>(clip.channel_offsets[j]) + c] = s[i];
+      sign[static_cast<size_t>(clip.channel_offsets[j]) + c] = is_rotation(clip.joints[j].channels[c]) ? s[i] * det : s[i];
     }
   }
   const size_t per_frame = sign.size();

@@ -12,10 +12,14 @@
 ///    (joint_mapping.hpp, built-in names and structure, no mapping file) finds;
 ///  - each snapped to the nearest signed coordinate axis when within 35 degrees of it (left after
 ///    removing its component along up). Otherwise, or when a joint is missing, the axes stay.
-/// The change W is then a signed permutation of the axes (a rotation: det +1), applied exactly:
-/// offsets and end sites become W o, and a channel about (or along) axis i becomes the channel
-/// about axis pi(i) with its values times the sign s_i, where W e_i = s_i e_pi(i); since
-/// W R_i(a) W^T = R_pi(i)(s_i a), every local rotation becomes W L W^T and every position W p.
+///  - forward: from a foot to its toes (snapped the same way, after removing up and left) says
+///    whether the file's axes are right- or left-handed (Unity's, a mirrored export); without
+///    toes they are taken to be right-handed.
+/// The change W is then a signed permutation of the axes (det +1, or -1 for left-handed axes),
+/// applied exactly: offsets and end sites become W o, and a channel along axis i becomes the
+/// channel along axis pi(i) with its values times s_i, where W e_i = s_i e_pi(i); a rotation
+/// channel's values are also times det W, since W R_i(a) W^T = R_pi(i)(s_i det(W) a). So every
+/// local rotation becomes W L W^T (a rotation for either sign of det W) and every position W p.
 /// A clip already in CMU's axes is left untouched (bit for bit).
 #include "mocap/bvh_clip.hpp"
 
@@ -24,7 +28,7 @@ namespace lieshape::mocap {
 /// W of the rule above (the identity when the axes stay).
 Matrix3 cmu_axes_change(const BvhClip& clip);
 
-/// The clip in world axes W (a signed permutation matrix; InvalidArgument otherwise).
+/// The clip in world axes W (a signed permutation matrix, det +1 or -1; InvalidArgument otherwise).
 BvhClip with_world_axes(const BvhClip& clip, const Matrix3& W);
 
 }  // namespace lieshape::mocap

@@ -7,12 +7,15 @@
 /// channels so). Read additively, such a file puts every joint at twice its offset: a copy whose
 /// channels hold the offsets was 0.18 from its source in pose curves.
 ///
-/// The rule, per file: the channels hold the offset when, over the joints with position channels
-/// and the axes where both a channel and a non-zero OFFSET component exist, frame 0's value is
-/// nearer the OFFSET component than 0 on more axes than not. Such a file is rewritten to the
-/// additive form (each such channel value minus its OFFSET component), exactly where the values
-/// allow. Files without such axes (OFFSET 0 where the channels are, the usual root) read the same
-/// either way.
+/// The rule, per file: bones do not stretch, so the channels of a joint below the root that hold
+/// the whole translation are constant and equal to its OFFSET, and added ones constant near 0.
+/// Over the joints other than the root, and the axes with both a channel and a non-zero OFFSET
+/// component whose values stay within 1 % of that component over the clip: the channels hold the
+/// offset when more such axes sit at the OFFSET (within 1 %) than at 0. Such a file is rewritten
+/// to the additive form (each such joint's channel values minus its OFFSET components). The root, and joints
+/// whose channels move (root motion below an extra root), do not vote: from their values alone
+/// the two readings cannot be told apart (a root 8.6 above its OFFSET of 8.6 is either), and they
+/// are read additively.
 #include "mocap/bvh_clip.hpp"
 
 namespace lieshape::mocap {
@@ -20,7 +23,8 @@ namespace lieshape::mocap {
 /// True when the clip's position channels hold the whole translation, OFFSET included (above).
 bool position_channels_include_offset(const BvhClip& clip);
 
-/// The clip with every position channel value minus its joint's OFFSET component on that axis.
+/// The clip with every position channel value of a joint below the root minus its joint's OFFSET
+/// component on that axis.
 BvhClip with_additive_positions(const BvhClip& clip);
 
 }  // namespace lieshape::mocap

@@ -106,15 +106,19 @@ TEST(Bvh, ForwardKinematicsMatchesHandComputedPose) {
 }
 
 // Position channels that hold the whole translation, OFFSET included (bvh_positions.hpp), read
-// as the additive file they equal; frame 0 decides, so a file whose values are small stays additive.
+// as the additive file they equal: a joint below the root whose channels stay at its OFFSET.
+// The root's channels do not tell (they are read additively in both files here).
 TEST(Bvh, PositionChannelsHoldingTheOffsetAreRecognised) {
   std::string additive = replace_all(kTwoJoints, "\t\tCHANNELS 3 Xrotation Yrotation Zrotation",
                                      "\t\tCHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation");
   additive = replace_all(additive, "0 0 0 0 0 0 0 0 0\n", "0 0 0 0 0 0 0.5 0 0 0 0 0\n");
-  additive = replace_all(additive, "10 0 0 90 0 0 90 0 0\n", "10 0 0 90 0 0 0 0.25 0 90 0 0\n");
-  // The same motion, every position channel holding OFFSET + value (root OFFSET 1 2 3, leg 0 -1 0).
-  std::string whole = replace_all(additive, "0 0 0 0 0 0 0.5 0 0 0 0 0\n", "1 2 3 0 0 0 0.5 -1 0 0 0 0\n");
-  whole = replace_all(whole, "10 0 0 90 0 0 0 0.25 0 90 0 0\n", "11 2 3 90 0 0 0 -0.75 0 90 0 0\n");
+  additive = replace_all(additive, "10 0 0 90 0 0 90 0 0\n", "10 0 0 90 0 0 0.5 0 0 90 0 0\n");
+  // The same motion, the leg's channels holding OFFSET (0 -1 0) + value.
+  std::string whole = replace_all(additive, "0 0 0 0 0 0 0.5 0 0 0 0 0\n", "0 0 0 0 0 0 0.5 -1 0 0 0 0\n");
+  whole = replace_all(whole, "10 0 0 90 0 0 0.5 0 0 90 0 0\n", "10 0 0 90 0 0 0.5 -1 0 90 0 0\n");
+  // A leg whose channels move is no evidence either way.
+  const std::string moving = replace_all(whole, "10 0 0 90 0 0 0.5 -1 0 90 0 0\n", "10 0 0 90 0 0 0.5 -0.9 0 90 0 0\n");
+  EXPECT_FALSE(position_channels_include_offset(parse_bvh(moving, "m.bvh")));
   const BvhClip a = parse_bvh(additive, "a.bvh"), w = parse_bvh(whole, "w.bvh");
   EXPECT_FALSE(position_channels_include_offset(a));
   EXPECT_TRUE(position_channels_include_offset(w));
@@ -128,7 +132,7 @@ TEST(Bvh, PositionChannelsHoldingTheOffsetAreRecognised) {
     for (size_t k = 0; k < pa.size(); ++k) {
       EXPECT_NEAR((pa[k].start - pw[k].start).norm(), 0.0, 1e-14) << f << " " << k;
       EXPECT_NEAR((pa[k].end - pw[k].end).norm(), 0.0, 1e-14) << f << " " << k;
-      EXPECT_GT((pa[k].start - pr[k].start).norm(), 0.5) << f << " " << k;  // read additively: off by the OFFSET
+      if (k > 0) EXPECT_GT((pa[k].start - pr[k].start).norm(), 0.5) << f << " " << k;  // read additively: off by the OFFSET
     }
   }
 }
@@ -247,7 +251,9 @@ TEST(Bvh, ClipsInOtherWorldAxesAreReadInCmusAxes) {
   Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
   Ry180 << -1, 0, 0, 0, 1, 0, 0, 0, -1;
   Rz90 << 0, -1, 0, 1, 0, 0, 0, 0, 1;  // Y up -> -X up
-  for (const Matrix3& V : {Rx90, Ry180, Rz90, Matrix3(Rx90 * Rz90), Matrix3(Ry180 * Rx90)}) {
+  // Left-handed axes too (Unity's: x to the right; all three negated), told by the toes.
+  const Matrix3 unity = Vector3(-1, 1, 1).asDiagonal(), negated = -Matrix3::Identity();
+  for (const Matrix3& V : {Rx90, Ry180, Rz90, Matrix3(Rx90 * Rz90), Matrix3(Ry180 * Rx90), unity, Matrix3(Rx90 * unity), negated}) {
     const BvhClip turned = with_world_axes(clip, V);
     EXPECT_TRUE((cmu_axes_change(turned) * V).isIdentity()) << V;
     // Without the rule the curves differ (the distance of a Z-up copy was 0.79).
@@ -267,7 +273,7 @@ TEST(Bvh, ClipsInOtherWorldAxesAreReadInCmusAxes) {
         worst = std::max(worst, (pa[k].start - pb[k].start).norm() / std::max(1.0, pa[k].start.norm()));
       }
     EXPECT_LT(worst, 1e-12) << V;
-    EXPECT_GT(raw_worst, 0.1) << V;
+    if (!V.isApprox(negated)) EXPECT_GT(raw_worst, 0.1) << V;  // -I L (-I)^T = L: only positions change
   }
   Matrix3 tilted = Matrix3::Identity();
   tilted(0, 1) = 0.5;
