@@ -23,7 +23,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cli::add_distances_options(*cmd, *args);
   cmd->callback([args, cmd] {
     const batch::ShardSpec shard = args->shard.empty() ? batch::ShardSpec{0, 0} : batch::parse_shard(args->shard);
-    const cli::DistancesJob job = cli::load_distances_job(*cmd, *args);
+    const cli::DistancesJob job = cli::load_distances_job(*cmd, *args, args->quiet ? "" : "lieshape distances");
     const batch::PairRange range = cli::job_range(job, *args);
     if (shard.count > 0 && !args->quiet) {
       const analysis::PairIndex index(job.size());

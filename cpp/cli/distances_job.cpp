@@ -1,6 +1,8 @@
 #include "cli/distances_job.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -132,7 +134,7 @@ batch::PairCostFn DistancesJob::cost() const {
   };
 }
 
-DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) {
+DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, const std::string& progress_prefix) {
   // Before any clip is read: a run must not end in an output it cannot write.
   check_output_path(args.out);
   if (cmd.get_option("--checkpoint")->count() > 0 && args.checkpoint.empty())
@@ -141,9 +143,25 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
   job.options = study::preset(args.preset, study::parse_method(args.method));
   apply_overrides(cmd, args, job.options);
 
+  // "<prefix>: <what>..." before a stage, "<prefix>: <what> done in 1.2 s" after it.
+  auto stage_start = std::chrono::steady_clock::now();
+  const auto begin = [&](const std::string& what) {
+    stage_start = std::chrono::steady_clock::now();
+    if (!progress_prefix.empty()) std::fprintf(stderr, "%s: %s...\n", progress_prefix.c_str(), what.c_str());
+  };
+  const auto done = [&](const std::string& what) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - stage_start).count();
+    if (!progress_prefix.empty()) std::fprintf(stderr, "%s: %s in %.1f s\n", progress_prefix.c_str(), what.c_str(), s);
+  };
   const std::string manifest_text = read_file(args.manifest);
   const std::vector<mocap::ManifestEntry> entries = mocap::parse_manifest(manifest_text, args.manifest);
+  begin("reading the files of " + std::to_string(entries.size()) + " clips");
   std::vector<study::MotionSource> sources = manifest_sources(args.manifest, entries);
+  std::size_t bytes = 0;
+  for (const study::MotionSource& source : sources) bytes += source.amc_text.size();
+  char megabytes[32];
+  std::snprintf(megabytes, sizeof megabytes, "%.1f", bytes / 1e6);
+  done("read " + std::string(megabytes) + " MB of motion files");
   batch::Sha256 inputs;
   inputs.update("manifest " + batch::sha256_hex(manifest_text) + "\n");
   if (!args.joint_map.empty()) inputs.update("joint-map " + batch::sha256_hex(read_file(args.joint_map)) + "\n");
@@ -157,6 +175,7 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
     job.names.push_back(source.name);
   }
   // All clips at once: the joints a study uses can depend on every clip's skeleton.
+  begin("parsing the clips and building their curves");
   std::vector<double> seconds;
   std::vector<curve::DiscreteCurve> curves = study::build_curves(sources, job.options, &seconds, args.threads);
   const std::vector<curve::DiscreteCurve> mirrored = job.options.mirror
@@ -164,10 +183,15 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args) 
                                                          : std::vector<curve::DiscreteCurve>{};
   sources.clear();
   sources.shrink_to_fit();
+  std::size_t samples = 0;
+  for (const curve::DiscreteCurve& c : curves) samples += static_cast<std::size_t>(c.size());
+  done("built " + std::to_string(curves.size()) + " curves (" + std::to_string(samples) + " samples)");
   // What each curve is compared at (resolution_policy.hpp rule 1), for the cost model.
   for (size_t k = 0; k < curves.size(); ++k)
     job.samples.push_back(align::effective_samples({curves[k].size(), seconds[k], job.names[k]}, job.options.dp.resolution));
+  begin("preparing the curves for the pairs");
   job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds, mirrored, args.threads);
+  done("prepared");
   curves.clear();
   curves.shrink_to_fit();
   job.header.inputs_sha256 = inputs.hex();

@@ -49,8 +49,10 @@ struct DistancesJob {
 /// clip texts and the curves themselves are dropped afterwards: only what the pairs need stays).
 /// `cmd` is the parsed command (for the options that identify the job: every option except
 /// --manifest (its content is hashed instead), --out, --threads, --quiet, --shard and --checkpoint).
-/// Errors name the manifest line and field, or the file.
-DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args);
+/// Errors name the manifest line and field, or the file. With a `progress_prefix`, each stage
+/// (reading the files, building the curves, preparing them) is announced on stderr before it
+/// starts and timed when it ends: long recordings take seconds to load before any pair runs.
+DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, const std::string& progress_prefix = "");
 
 /// The range of pairs this run computes: all pairs, or the shard's (--shard I/N).
 batch::PairRange job_range(const DistancesJob& job, const DistancesArgs& args);

@@ -253,6 +253,13 @@ TEST(ShardMergeCli, OutputPathsAreCheckedFirstAndLinksAndDevicesAreWrittenThroug
 
   const std::string plain = dir + "/D.csv";
   ASSERT_EQ(run_cli("distances --manifest " + m + " --quiet --out " + plain).status, 0);
+  // Without --quiet, loading is announced stage by stage before the first pair's line.
+  r = run_cli("distances --manifest " + m + " --out " + dir + "/D2.csv");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* stage : {"reading the files of 3 clips...", "parsing the clips and building their curves...",
+                            "built 3 curves (", "preparing the curves for the pairs...", "prepared in "})
+    EXPECT_LT(r.out.find(std::string("lieshape distances: ") + stage), r.out.find("pairs (")) << stage << "\n" << r.out;
+  EXPECT_EQ(slurp(dir + "/D2.csv"), slurp(plain));
   // A link (to a file not yet there): the target gets the matrix, the link stays a link.
   fs::create_symlink(dir + "/target.csv", dir + "/link.csv");
   ASSERT_EQ(run_cli("distances --manifest " + m + " --quiet --out " + dir + "/link.csv").status, 0);
