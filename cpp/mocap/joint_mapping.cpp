@@ -163,10 +163,17 @@ std::string common_prefix(const Skeleton& sk) {
   return {};
 }
 
-// The name a joint is matched by: without namespace and without the skeleton's common prefix.
-std::string local_name(const std::string& name, const std::string& prefix) {
-  std::string out = strip_namespace(name);
-  if (!prefix.empty() && out.size() > prefix.size() && out.compare(0, prefix.size(), prefix) == 0) out.erase(0, prefix.size());
+// The names the joints are matched by (bone order): without namespace and without the
+// skeleton's common prefix.
+std::vector<std::string> local_names(const Skeleton& sk) {
+  const std::string prefix = common_prefix(sk);
+  std::vector<std::string> out;
+  for (const Bone& b : sk.bones) {
+    std::string name = strip_namespace(b.name);
+    if (!prefix.empty() && name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0)
+      name.erase(0, prefix.size());
+    out.push_back(std::move(name));
+  }
   return out;
 }
 
@@ -243,10 +250,10 @@ NameInfo name_info(const std::string& name) {
 
 class Matcher {
  public:
-  Matcher(const Skeleton& sk, JointMapping& m) : sk_(sk), m_(m) {
-    info_.reserve(sk.bones.size());
-    const std::string prefix = common_prefix(sk);
-    for (const Bone& b : sk.bones) info_.push_back(name_info(local_name(b.name, prefix)));
+  // `names`: local_names(sk).
+  Matcher(const Skeleton& sk, JointMapping& m, const std::vector<std::string>& names) : sk_(sk), m_(m) {
+    info_.reserve(names.size());
+    for (const std::string& name : names) info_.push_back(name_info(name));
     depth_.assign(sk.bones.size(), 0);
     for (int k : sk.topological_order) {
       const int p = sk.bones[static_cast<size_t>(k)].parent;
@@ -409,8 +416,8 @@ class Matcher {
 };
 
 // Drops joints whose nearest mapped canonical ancestor is not their ancestor in the skeleton.
-void check_hierarchy(const Skeleton& sk, JointMapping& m) {
-  Matcher helper(sk, m);
+void check_hierarchy(const Skeleton& sk, JointMapping& m, const std::vector<std::string>& names) {
+  Matcher helper(sk, m, names);
   for (const auto& cj : canonical_joints()) {
     const int b = m.bone(cj.name);
     if (b < 0) continue;
@@ -455,6 +462,7 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
     m.how[canon] = "file";
   }
   auto unset = [&](const std::string& canon) { return !m.how.count(canon); };
+  const std::vector<std::string> names = local_names(sk);
   // 1. CMU ASF names.
   for (const auto& cj : canonical_joints()) {
     const int b = sk.find_bone(cj.name);
@@ -466,8 +474,7 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
   // 2. The best built-in convention.
   if (m.bones.size() < 5) {
     std::map<std::string, int> stripped;  // local name -> bone
-    const std::string prefix = common_prefix(sk);
-    for (int k = 0; k < sk.size(); ++k) stripped.emplace(local_name(sk.bones[static_cast<size_t>(k)].name, prefix), k);
+    for (int k = 0; k < sk.size(); ++k) stripped.emplace(names[static_cast<size_t>(k)], k);
     const NamingConvention* best = nullptr;
     size_t best_hits = 0;
     for (const auto& c : builtin_conventions()) {
@@ -488,7 +495,7 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
       }
   }
   // 3. Names and structure for the rest.
-  Matcher matcher(sk, m);
+  Matcher matcher(sk, m, names);
   matcher.limbs(Side::Left, 'l');
   matcher.limbs(Side::Right, 'r');
   matcher.trunk();
@@ -513,7 +520,7 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
       return moved;
     }
   }
-  check_hierarchy(sk, m);
+  check_hierarchy(sk, m, names);
   return m;
 }
 
