@@ -32,18 +32,25 @@ Vector3 attach_point(const BvhClip& clip, int j) {
 
 }  // namespace
 
-double bvh_rest_height(const BvhClip& clip) {
+std::vector<Vector3> bvh_rest_positions(const BvhClip& clip) {
   std::vector<Vector3> p(clip.joints.size());
+  for (size_t j = 0; j < clip.joints.size(); ++j) {
+    const BvhJoint& joint = clip.joints[j];
+    p[j] = joint.offset + (joint.parent < 0 ? Vector3::Zero() : p[static_cast<size_t>(joint.parent)]);
+  }
+  return p;
+}
+
+double bvh_rest_height(const BvhClip& clip) {
+  const std::vector<Vector3> p = bvh_rest_positions(clip);
   Vector3 lo = Vector3::Constant(INFINITY), hi = Vector3::Constant(-INFINITY);
   auto add = [&](const Vector3& x) {
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   };
   for (size_t j = 0; j < clip.joints.size(); ++j) {
-    const BvhJoint& joint = clip.joints[j];
-    p[j] = joint.offset + (joint.parent < 0 ? Vector3::Zero() : p[static_cast<size_t>(joint.parent)]);
     add(p[j]);
-    for (const Vector3& e : joint.end_sites) add(p[j] + e);
+    for (const Vector3& e : clip.joints[j].end_sites) add(p[j] + e);
   }
   return clip.joints.empty() ? 0.0 : (hi - lo).maxCoeff();
 }

@@ -53,6 +53,9 @@ SkeletonMotion acclaim_from_bvh(const BvhClip& clip, const BvhImportOptions& opt
 /// Only the viewer's scale depends on it (curves use file units).
 double guess_meters_per_unit(double height);
 
+/// Each joint's rest-pose position (all channels 0: the sum of the OFFSETs from the root's).
+std::vector<Vector3> bvh_rest_positions(const BvhClip& clip);
+
 /// The rest-pose height used by guess_meters_per_unit.
 double bvh_rest_height(const BvhClip& clip);
 

@@ -39,10 +39,7 @@ Matrix3 cmu_axes_change(const BvhClip& clip) {
   plain.detect_absolute_positions = false;
   const Skeleton sk = acclaim_from_bvh(hierarchy, plain).skeleton;
   const JointMapping m = match_joints(sk);
-  // Rest positions: the sum of offsets (rest frames are world-aligned); bone k is joint k.
-  std::vector<Vector3> p(clip.joints.size());
-  for (size_t j = 0; j < clip.joints.size(); ++j)
-    p[j] = clip.joints[j].offset + (clip.joints[j].parent < 0 ? Vector3::Zero() : p[static_cast<size_t>(clip.joints[j].parent)]);
+  const std::vector<Vector3> p = bvh_rest_positions(clip);  // bone k is joint k
   const auto first = [&](std::initializer_list<const char*> names) {
     for (const char* n : names)
       if (m.bone(n) >= 0) return m.bone(n);
