@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <set>
+#include <utility>
 
 #include "align/resolution_policy.hpp"
 #include "align/window_refinement.hpp"
@@ -11,6 +15,12 @@
 
 namespace lieshape::align {
 
+namespace {
+
+bool by_distance(const SubsequenceMatch& a, const SubsequenceMatch& b) { return a.distance < b.distance; }
+
+}  // namespace
+
 std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& query, double query_seconds,
                                                    const curve::DiscreteCurve& recording, double recording_seconds,
                                                    const SubsequenceOptions& options) {
@@ -18,54 +28,124 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
   policy.validate();
   const int eq = effective_samples({query.size(), query_seconds, "the query"}, policy);
   const int er = effective_samples({recording.size(), recording_seconds, "the recording"}, policy);
-  // The policy leaves both curves as they are: search_subsequence's own distances are rule 3's.
-  if (eq == query.size() && er == recording.size()) return search_subsequence(query, recording, options);
-  // Rule 1.
-  const int nq = std::max(2, std::min({query.size(), eq, policy.max_samples}));
-  const int nr = std::max(2, std::min({recording.size(), er, policy.max_samples}));
-  std::vector<SubsequenceMatch> found;
-  try {
-    found = search_subsequence(curve::at_sample_count(query, nq), curve::at_sample_count(recording, nr), options);
-  } catch (const InvalidArgument& e) {
-    // Its sample counts are the resampled ones: say so.
-    throw InvalidArgument(e.what() + std::string(" (query and recording of ") + std::to_string(query.size()) + " and " +
-                          std::to_string(recording.size()) + " samples, searched at " + std::to_string(nq) + " and " +
-                          std::to_string(nr) + ": the resolution policy's " +
-                          format_number(policy.samples_per_second) + " samples per second)");
-  }
-
-  // Rules 2 and 3.
+  // Rule 1. When the policy leaves both curves as they are, search_subsequence's own distances
+  // are rule 3's.
+  const bool as_they_are = eq == query.size() && er == recording.size();
+  const int nq = as_they_are ? query.size() : std::max(2, std::min({query.size(), eq, policy.max_samples}));
+  const int nr = as_they_are ? recording.size() : std::max(2, std::min({recording.size(), er, policy.max_samples}));
+  const curve::DiscreteCurve searched_query = as_they_are ? query : curve::at_sample_count(query, nq);
+  const curve::DiscreteCurve searched = as_they_are ? recording : curve::at_sample_count(recording, nr);
   const srvt::SrvtOptions& so = options.alignment.srvt;
-  const PreparedCurve pq =
-      prepare_curve(options.unit_length ? srvt::unit_length_curve(query, so) : query, so, query_seconds);
+  std::optional<PreparedCurve> pq;  // the query at its own samples, for rules 3 and 4
   const int own = recording.size();
   const double r = (own - 1.0) / (nr - 1.0);
-  for (SubsequenceMatch& m : found) {
-    m.start = static_cast<int>(std::lround(m.start * r));
-    m.end = std::min(own, static_cast<int>(std::lround((m.end - 1) * r)) + 1);
-    const Alignment al = align_window(pq, recording, recording_seconds, m.start, m.end, options);
-    m.distance = al.distance;
-    m.grid = al.grid;
-    m.phi = al.phi;
-  }
-  // Rule 4, best window first, each within the room its neighbours leave.
-  if (r > 1.0) {
-    const int reach = static_cast<int>(std::ceil(r - 1e-9));
-    std::stable_sort(found.begin(), found.end(),
-                     [](const SubsequenceMatch& a, const SubsequenceMatch& b) { return a.distance < b.distance; });
-    for (size_t k = 0; k < found.size(); ++k) {
-      int lo = 0, hi = own;
-      for (size_t l = 0; l < found.size(); ++l) {
-        if (l == k) continue;
-        if (found[l].end <= found[k].start) lo = std::max(lo, found[l].end);
-        if (found[l].start >= found[k].end) hi = std::min(hi, found[l].start);
+  const int reach = static_cast<int>(std::ceil(r - 1e-9));
+
+  std::vector<SubsequenceMatch> result;          // in the recording's own samples
+  std::vector<std::pair<int, int>> stretches{{0, nr}};  // searched samples [a, b) still to search
+  std::set<std::pair<int, int>> searched_stretches;
+  for (int pass = 0; pass < kMaxSearchPasses && !stretches.empty(); ++pass) {
+    // Rule 5: after the first pass, each stretch as a recording of its own, for as many windows as
+    // are still missing (at least one, which may beat one found).
+    SubsequenceOptions stretch_options = options;
+    if (pass > 0) stretch_options.top = std::max(1, options.top - static_cast<int>(result.size()));
+    std::vector<SubsequenceMatch> found;
+    for (const auto& [a, b] : stretches) {
+      searched_stretches.insert({a, b});
+      if (pass == 0) {
+        try {
+          found = search_subsequence(searched_query, searched, options);
+        } catch (const InvalidArgument& e) {
+          if (as_they_are) throw;
+          // Its sample counts are the resampled ones: say so.
+          throw InvalidArgument(e.what() + std::string(" (query and recording of ") + std::to_string(query.size()) +
+                                " and " + std::to_string(recording.size()) + " samples, searched at " +
+                                std::to_string(nq) + " and " + std::to_string(nr) + ": the resolution policy's " +
+                                format_number(policy.samples_per_second) + " samples per second)");
+        }
+        continue;
       }
-      found[k] = refine_window(pq, recording, recording_seconds, found[k], reach, lo, hi, options);
+      std::vector<SubsequenceMatch> hits;
+      try {
+        hits = search_subsequence(searched_query, cut_window(searched, a, b), stretch_options);
+      } catch (const InvalidArgument&) {  // a stretch too short for the query, or one that does not move
+        continue;
+      }
+      for (SubsequenceMatch& m : hits) {
+        m.start += a;
+        m.end += a;
+        found.push_back(std::move(m));
+      }
     }
+    if (!as_they_are) {
+      if (!pq) pq = prepare_curve(options.unit_length ? srvt::unit_length_curve(query, so) : query, so, query_seconds);
+      // Rules 2 and 3.
+      for (SubsequenceMatch& m : found) {
+        m.start = static_cast<int>(std::lround(m.start * r));
+        m.end = std::min(own, static_cast<int>(std::lround((m.end - 1) * r)) + 1);
+        const Alignment al = align_window(*pq, recording, recording_seconds, m.start, m.end, options);
+        m.distance = al.distance;
+        m.grid = al.grid;
+        m.phi = al.phi;
+      }
+      // Rule 4, best window first, each within the room its neighbours (of this pass and the
+      // earlier ones) leave.
+      if (r > 1.0) {
+        std::stable_sort(found.begin(), found.end(), by_distance);
+        for (size_t k = 0; k < found.size(); ++k) {
+          int lo = 0, hi = own;
+          const auto bound = [&](const SubsequenceMatch& other) {
+            if (other.end <= found[k].start) lo = std::max(lo, other.end);
+            if (other.start >= found[k].end) hi = std::min(hi, other.start);
+          };
+          for (size_t l = 0; l < found.size(); ++l)
+            if (l != k) bound(found[l]);
+          for (const SubsequenceMatch& other : result) bound(other);
+          found[k] = refine_window(*pq, recording, recording_seconds, found[k], reach, lo, hi, options);
+        }
+      }
+    }
+    // A window of a stretch cannot overlap an earlier one unless it is shorter than r samples
+    // around a window of a few samples; such a window is dropped.
+    std::vector<SubsequenceMatch> fresh;
+    for (SubsequenceMatch& m : found) {
+      bool clash = false;
+      for (const SubsequenceMatch& other : result) clash = clash || (m.start < other.end && other.start < m.end);
+      if (!clash) fresh.push_back(std::move(m));
+    }
+    if (fresh.empty()) break;
+    const double worst_kept = static_cast<int>(result.size()) >= options.top
+                                  ? result[static_cast<size_t>(options.top) - 1].distance
+                                  : std::numeric_limits<double>::infinity();
+    bool improves = false;
+    for (const SubsequenceMatch& m : fresh) improves = improves || m.distance < worst_kept;
+    result.insert(result.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
+    std::stable_sort(result.begin(), result.end(), by_distance);
+    if (!improves || options.top == 1) break;
+
+    // The stretches of searched samples no window (in the recording's own samples) reaches.
+    std::vector<char> blocked(static_cast<size_t>(nr), 0);
+    for (const SubsequenceMatch& m : result)
+      for (int k = std::max(0, static_cast<int>(std::floor(m.start / r)) - 1); k < nr; ++k) {
+        const long at = std::lround(k * r);
+        if (at >= m.end) break;
+        if (at >= m.start) blocked[static_cast<size_t>(k)] = 1;
+      }
+    std::vector<std::pair<int, int>> next;
+    for (int a = 0; a < nr;) {
+      if (blocked[static_cast<size_t>(a)]) {
+        ++a;
+        continue;
+      }
+      int b = a;
+      while (b < nr && !blocked[static_cast<size_t>(b)]) ++b;
+      if (b - a >= 2 && !searched_stretches.count({a, b})) next.push_back({a, b});
+      a = b;
+    }
+    stretches = std::move(next);
   }
-  std::stable_sort(found.begin(), found.end(),
-                   [](const SubsequenceMatch& a, const SubsequenceMatch& b) { return a.distance < b.distance; });
-  return found;
+  if (static_cast<int>(result.size()) > options.top) result.resize(static_cast<size_t>(options.top));
+  return result;
 }
 
 }  // namespace lieshape::align

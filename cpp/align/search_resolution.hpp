@@ -22,11 +22,23 @@
 ///     refined in the recording's own samples, best window first, to the least distance of rule 3
 ///     within ceil(r) samples of each end (window_refinement.hpp). The result is sorted by
 ///     distance again.
+///  5. Further passes, when fewer than `top` windows were found, or when a window's refinement
+///     freed searched samples its window as found had covered (copies next to each other: the
+///     first one's coarse window spilled into the next, which it then hid). The stretches of
+///     searched samples whose own-sample positions no window found so far reaches are searched
+///     again, each as a recording of its own (rules 1 to 4, for the windows still missing, at
+///     least one), when windows are missing or the stretch holds freed samples. All windows found
+///     are kept, sorted by distance, and the best `top` returned. Passes stop when one finds no
+///     window better than the `top`-th found so far, and after kMaxSearchPasses. With top = 1 the
+///     first pass decides.
 #include <vector>
 
 #include "align/subsequence_search.hpp"
 
 namespace lieshape::align {
+
+/// Rule 5's limit on passes: each costs at most one search of the whole recording.
+inline constexpr int kMaxSearchPasses = 4;
 
 /// The best `options.top` windows of `recording` matching `query` (rules above; `seconds`: the
 /// curves' durations, 0 = unknown), in the recording's own samples, best first. Throws as

@@ -59,10 +59,10 @@ Best brute_force(const curve::DiscreteCurve& query, const curve::DiscreteCurve& 
   return best;
 }
 
-// A recording of `samples` with a time-warped copy of `query`'s motion planted at `at` (warp
-// u -> u^warp; with warp 1 and copy = query.size(), the query's own samples).
-curve::DiscreteCurve planted(std::mt19937_64& rng, const curve::DiscreteCurve& query, int samples, int at, int copy,
-                             double warp = 1.3) {
+// A recording of `samples` with a time-warped copy of `query`'s motion planted at each of `at`
+// (warp u -> u^warp; with warp 1 and copy = query.size(), the query's own samples).
+curve::DiscreteCurve planted(std::mt19937_64& rng, const curve::DiscreteCurve& query, int samples,
+                             const std::vector<int>& at, int copy, double warp = 1.3) {
   const auto& g = query.group();
   const curve::DiscreteCurve noise = testutil::random_curve(rng, g, samples, nullptr, 6.0);
   const RowMatrix eta_noise = curve::right_log_derivative(noise);
@@ -70,16 +70,22 @@ curve::DiscreteCurve planted(std::mt19937_64& rng, const curve::DiscreteCurve& q
   const double h = 1.0 / (samples - 1);
   for (int k = 0; k + 1 < samples; ++k) {
     VectorXd step = h * eta_noise.row(k).transpose();
-    if (k >= at && k < at + copy - 1) {
+    for (const int first : at) {
+      if (k < first || k >= first + copy - 1) continue;
       // query sampled along a warp u -> u^warp of the copy's own parameter
-      const double u0 = std::pow(static_cast<double>(k - at) / (copy - 1), warp);
-      const double u1 = std::pow(static_cast<double>(k + 1 - at) / (copy - 1), warp);
+      const double u0 = std::pow(static_cast<double>(k - first) / (copy - 1), warp);
+      const double u1 = std::pow(static_cast<double>(k + 1 - first) / (copy - 1), warp);
       const auto a = curve::evaluate(query, u0), b = curve::evaluate(query, u1);
       step = (b * a.inverse()).log();
     }
     pts.push_back(lie::ProductElement::exp(g, step) * pts.back());
   }
   return curve::DiscreteCurve::from_trusted(g, noise.grid(), std::move(pts));
+}
+
+curve::DiscreteCurve planted(std::mt19937_64& rng, const curve::DiscreteCurve& query, int samples, int at, int copy,
+                             double warp = 1.3) {
+  return planted(rng, query, samples, std::vector<int>{at}, copy, warp);
 }
 
 }  // namespace
@@ -336,6 +342,35 @@ TEST(SubsequenceSearch, AtResolutionFindsAnExactCopyThatStartsAndEndsStill) {
       EXPECT_EQ(found[0].end, at + 131) << "at " << at << " unit " << unit;
       EXPECT_LT(found[0].distance, 1e-9) << "at " << at << " unit " << unit;
     }
+  }
+}
+
+// Rule 5 on repeated motions: exact copies next to each other (3 samples apart, and three
+// touching). The first pass's coarse windows spill a cell or two into the neighbouring copy, which
+// then overlaps them and is passed over (found: 2 of 5, and a noise window); the free stretches
+// searched again once the windows are refined hold every copy, each found to the sample.
+TEST(SubsequenceSearch, AtResolutionTopFindsCopiesNextToEachOther) {
+  std::mt19937_64 rng(31);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
+  const auto query = testutil::random_curve(rng, g, 121);
+  const std::vector<int> at{200, 324, 700, 821, 942};  // samples 200..320, 324..444; 700..820, 821..941, 942..1062
+  const auto rec = planted(rng, query, 1501, at, 121, 1.0);
+  const double fps = 120.0;
+  for (bool unit : {false, true}) {
+    align::SubsequenceOptions o = squared_options(6, unit);
+    o.alignment.resolution.samples_per_second = 30.0;
+    o.top = 5;
+    o.extra_candidates = 2;
+    const auto found = align::search_at_resolution(query, 120 / fps, rec, 1500 / fps, o);
+    ASSERT_EQ(found.size(), 5u) << "unit " << unit;
+    std::vector<int> starts;
+    for (const auto& m : found) {
+      starts.push_back(m.start);
+      EXPECT_EQ(m.end, m.start + 121) << "unit " << unit << " start " << m.start;
+      EXPECT_LT(m.distance, 1e-9) << "unit " << unit << " start " << m.start;
+    }
+    std::sort(starts.begin(), starts.end());
+    EXPECT_EQ(starts, at) << "unit " << unit;
   }
 }
 
