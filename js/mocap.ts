@@ -177,7 +177,7 @@ interface RawMocapClip {
 
 type MocapRaw = RawModule & {
   MocapClip: new () => RawMocapClip;
-  mocapClipLoadBvh(clip: RawMocapClip, text: string, file: string): ClipInfo | undefined;
+  mocapClipLoadBvh(clip: RawMocapClip, text: string, file: string, jointMap: string): ClipInfo | undefined;
   mocapClipJointMapping(clip: RawMocapClip, mapText: string): JointMapping | undefined;
   parseAsf(text: string, file: string): SkeletonInfo | undefined;
   parseManifest(text: string, file: string): ManifestEntry[] | undefined;
@@ -296,17 +296,25 @@ export interface BvhText {
   bvh: string;
   /** Default 'motion.bvh'. */
   bvhFile?: string;
+  /**
+   * The text of a joint mapping file (as for {@link MotionCurveOptions.jointMap}) for a file whose
+   * joint names only the map knows: the file's world axes (Y up or Z up, which way it faces) are
+   * found from the mapped joints' rest pose, so the map is needed here, at load. Curves asked
+   * for with a map that would read the axes differently are refused.
+   */
+  jointMap?: string;
 }
 
 /** Parses a BVH file. @internal */
 export function loadBvhClip(raw: RawModule, texts: BvhText): MocapClip {
   const m = mocapRaw(raw);
   if (typeof m.mocapClipLoadBvh !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no BVH support');
-  const t = checkOptions(texts, ['bvh', 'bvhFile'], 'BVH clip field') as Partial<Record<keyof BvhText, unknown>>;
+  const t = checkOptions(texts, ['bvh', 'bvhFile', 'jointMap'], 'BVH clip field') as Partial<Record<keyof BvhText, unknown>>;
   const clip = new m.MocapClip();
   try {
     const bvhFile = t.bvhFile === undefined ? 'motion.bvh' : text(t.bvhFile, 'bvhFile');
-    const info = checked(m, m.mocapClipLoadBvh(clip, text(t.bvh, 'bvh (the BVH text)'), bvhFile));
+    const jointMap = t.jointMap === undefined ? '' : text(t.jointMap, 'jointMap');
+    const info = checked(m, m.mocapClipLoadBvh(clip, text(t.bvh, 'bvh (the BVH text)'), bvhFile, jointMap));
     return new MocapClip(m, clip, info);
   } catch (e) {
     clip.delete();

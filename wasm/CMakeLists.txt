@@ -5,6 +5,11 @@
 # itself; that avoids the Node-ESM quirks of Emscripten 3.1.6 (../shared/TOOLCHAIN.md).
 # -msimd128 (WebAssembly SIMD: Chrome 91+, Firefox 89+, Safari 16.4+, Node 16.4+) measured on this
 # machine: W1 (DP) 8% and W2 (log-signature) 33% less CPU time, same results (bench/wasm_vs_native.mjs).
+# -fno-slp-vectorize goes with it: Emscripten 3.1.6's clang 14 SLP vectorizer miscompiles Eigen's
+# 3x3 matrix times 3-vector under -msimd128 at -O2/-O3 (v = W * v over a std::vector of offsets
+# gave (0, 0, 0) instead of (0, 10, 0): BVH files in other world axes were read with wrong bone
+# offsets while native builds were right; tests/js/bvh-three.test.ts). The loop vectorizer,
+# which the DP's inner loops use, is not affected.
 option(LIESHAPE_WASM_SIMD "Compile the wasm module (and the core) with -msimd128" ON)
 # Exception model. "wasm" (-fwasm-exceptions, native WebAssembly exception handling: zero cost
 # until a throw; Chrome 95+, Firefox 100+, Safari 15.2+, Node 17+) or "js" (-fexceptions,
@@ -31,8 +36,8 @@ elseif(NOT LIESHAPE_WASM_EXCEPTIONS STREQUAL "js")
   message(FATAL_ERROR "LIESHAPE_WASM_EXCEPTIONS must be wasm or js, not '${LIESHAPE_WASM_EXCEPTIONS}'")
 endif()
 if(LIESHAPE_WASM_SIMD)
-  target_compile_options(lieshape PRIVATE -msimd128)
-  target_compile_options(lieshape_wasm PRIVATE -msimd128)
+  target_compile_options(lieshape PRIVATE -msimd128 -fno-slp-vectorize)
+  target_compile_options(lieshape_wasm PRIVATE -msimd128 -fno-slp-vectorize)
   target_link_options(lieshape_wasm PRIVATE -msimd128)
 endif()
 target_link_options(lieshape_wasm PRIVATE

@@ -5,6 +5,7 @@
 
 #include "binding_support.hpp"
 #include "mocap/bvh_acclaim.hpp"
+#include "mocap/bvh_axes.hpp"
 #include "mocap/bvh_parser.hpp"
 #include "mocap/joint_mapping.hpp"
 #include "mocap_clip.hpp"
@@ -15,13 +16,24 @@ val skeleton_to_js(const mocap::Skeleton& s);  // bind_mocap.cpp
 
 namespace {
 
-/// Parses BVH text into the clip; -> {skeleton, frames, firstFrameNumber: 0, fullySpecified: false, frameRate}.
-val clip_load_bvh(MocapClip& clip, std::string text, std::string file) {
+mocap::JointMapOverrides overrides_of(const std::string& map_text) {
+  return map_text.empty() ? mocap::JointMapOverrides{} : mocap::parse_joint_map(map_text, "jointMap");
+}
+
+/// Parses BVH text into the clip, its world axes detected with the mapping file `map_text` ("" =
+/// none); -> {skeleton, frames, firstFrameNumber: 0, fullySpecified: false, frameRate}.
+val clip_load_bvh(MocapClip& clip, std::string text, std::string file, std::string map_text) {
   clip.loaded = false;
-  mocap::SkeletonMotion sm = mocap::acclaim_from_bvh(mocap::parse_bvh(text, file));
+  mocap::BvhImportOptions options;
+  options.joint_map = overrides_of(map_text);
+  const mocap::BvhClip bvh = mocap::parse_bvh(text, file);
+  const mocap::Matrix3 W = mocap::cmu_axes_change(bvh, options.joint_map);
+  mocap::SkeletonMotion sm = mocap::acclaim_from_bvh(bvh, options);
   clip.skeleton = std::move(sm.skeleton);
   clip.motion = std::move(sm.motion);
   clip.motion_file = file;
+  clip.bvh_rest = mocap::bvh_rest_positions(bvh);
+  for (mocap::Vector3& p : clip.bvh_rest) p = W * p;  // as acclaim_from_bvh turned the clip
   clip.loaded = true;
   val out = val::object();
   out.set("skeleton", skeleton_to_js(clip.skeleton));
@@ -35,8 +47,7 @@ val clip_load_bvh(MocapClip& clip, std::string text, std::string file) {
 /// The clip's joint mapping (optionally with a mapping file's text) -> {table, joints: [{canonical, joint, how}]}.
 val clip_joint_mapping(MocapClip& clip, std::string map_text) {
   if (!clip.loaded) throw InvalidArgument("MocapClip: load() has not succeeded");
-  const mocap::JointMapOverrides overrides =
-      map_text.empty() ? mocap::JointMapOverrides{} : mocap::parse_joint_map(map_text, "jointMap");
+  const mocap::JointMapOverrides overrides = overrides_of(map_text);
   const mocap::JointMapping m = mocap::match_joints(clip.skeleton, overrides, clip.motion_file);
   val joints = val::array();
   unsigned n = 0;
@@ -56,6 +67,14 @@ val clip_joint_mapping(MocapClip& clip, std::string map_text) {
 }
 
 }  // namespace
+
+void check_bvh_axes(const MocapClip& clip, const mocap::JointMapOverrides& joint_map) {
+  if (clip.bvh_rest.empty() || joint_map.empty()) return;
+  if (!mocap::cmu_axes_change(clip.skeleton, clip.bvh_rest, joint_map).isIdentity())
+    throw InvalidArgument(clip.motion_file + ": with this joint map the file's world axes read differently than when "
+                          "it was loaded (the axes are found from the mapped joints' rest pose): give the map when "
+                          "loading the clip, loadBvhClip({ bvh, bvhFile, jointMap })");
+}
 
 EMSCRIPTEN_BINDINGS(lieshape_bvh) {
   emscripten::function("mocapClipLoadBvh", guarded<&clip_load_bvh>);

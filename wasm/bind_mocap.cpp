@@ -59,6 +59,7 @@ const MocapClip& loaded(const MocapClip& clip) {
 /// Parses ASF + AMC into the clip; -> {skeleton: skeleton_to_js, frames, firstFrameNumber, fullySpecified}.
 val clip_load(MocapClip& clip, std::string asf_text, std::string asf_file, std::string amc_text, std::string amc_file) {
   clip.loaded = false;
+  clip.bvh_rest.clear();
   mocap::Skeleton s = mocap::parse_asf(asf_text, asf_file);
   mocap::Motion m = mocap::parse_amc(amc_text, amc_file, s);
   clip.skeleton = std::move(s);
@@ -151,6 +152,7 @@ val clip_curve_at_samples(MocapClip& c, val options) {
   const std::string map_text = string_option(options, "jointMap", "");
   const mocap::JointMapOverrides overrides = map_text.empty() ? mocap::JointMapOverrides{}
                                                               : mocap::parse_joint_map(map_text, "jointMap");
+  check_bvh_axes(clip, overrides);
   if (!preset.empty()) {
     if (!kind.empty() || !options["joints"].isUndefined() || !options["unitLength"].isUndefined() ||
         !options["lengthScale"].isUndefined())

@@ -30,12 +30,14 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (cli::has_extension(*file, ".amc"))
       throw InvalidArgument("joints: " + *file + " is a motion (AMC); give its skeleton, the .asf file (or a .bvh)");
     const std::string text = cli::read_file(*file);
-    mocap::BvhLimits rest_pose;  // only the hierarchy is needed: a file of no frames will do
-    rest_pose.min_frames = 0;
-    mocap::Skeleton sk = mocap::is_bvh_path(*file) ? mocap::acclaim_from_bvh(mocap::parse_bvh(text, *file, rest_pose)).skeleton
-                                                   : mocap::parse_asf(text, *file);
     mocap::JointMapOverrides overrides;
     if (!map->empty()) overrides = mocap::parse_joint_map(cli::read_file(*map), *map);
+    mocap::BvhLimits rest_pose;  // only the hierarchy is needed: a file of no frames will do
+    rest_pose.min_frames = 0;
+    mocap::BvhImportOptions bvh;
+    bvh.joint_map = overrides;  // as distances reads the file with the map (its world axes)
+    mocap::Skeleton sk = mocap::is_bvh_path(*file) ? mocap::acclaim_from_bvh(mocap::parse_bvh(text, *file, rest_pose), bvh).skeleton
+                                                   : mocap::parse_asf(text, *file);
     const mocap::JointMapping m = mocap::match_joints(sk, overrides, *file);
     cli::write_file(*out, mocap::describe_mapping(m, sk));
   });

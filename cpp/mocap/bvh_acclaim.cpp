@@ -74,7 +74,7 @@ SkeletonMotion acclaim_from_bvh(const BvhClip& clip, const BvhImportOptions& opt
     return acclaim_from_bvh(with_additive_positions(clip), additive);
   }
   if (options.cmu_axes) {
-    const Matrix3 W = cmu_axes_change(clip);
+    const Matrix3 W = cmu_axes_change(clip, options.joint_map);
     BvhImportOptions as_is = options;
     as_is.cmu_axes = false;
     if (!W.isIdentity()) return acclaim_from_bvh(with_world_axes(clip, W), as_is);

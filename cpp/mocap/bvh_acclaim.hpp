@@ -24,6 +24,7 @@
 ///  - Position channels that hold the OFFSET too (bvh_positions.hpp) are read as such, unless
 ///    options.detect_absolute_positions is false.
 #include "mocap/bvh_clip.hpp"
+#include "mocap/joint_mapping.hpp"
 #include "mocap/motion.hpp"
 #include "mocap/skeleton.hpp"
 
@@ -34,6 +35,9 @@ struct BvhImportOptions {
   double meters_per_unit = 0.0;
   /// Read the clip in CMU's world axes (bvh_axes.hpp: Y up, left +X), as detected from its rest pose.
   bool cmu_axes = true;
+  /// A mapping file's overrides (joint_mapping.hpp), used to find the joints the axes are detected
+  /// from when it applies to the skeleton: a file whose joint names only the mapping file knows.
+  JointMapOverrides joint_map;
   /// Detect position channels that hold the whole translation (bvh_positions.hpp) and read them so.
   bool detect_absolute_positions = true;
 };

@@ -26,9 +26,8 @@ std::pair<int, double> snapped_axis(const Vector3& v) {
 
 }  // namespace
 
-Matrix3 cmu_axes_change(const BvhClip& clip) {
-  const Matrix3 I = Matrix3::Identity();
-  if (clip.joints.empty()) return I;
+Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map) {
+  if (clip.joints.empty()) return Matrix3::Identity();
   // The mapping needs only the hierarchy: a copy without frames.
   BvhClip hierarchy;
   hierarchy.joints = clip.joints;
@@ -37,9 +36,20 @@ Matrix3 cmu_axes_change(const BvhClip& clip) {
   BvhImportOptions plain;
   plain.cmu_axes = false;
   plain.detect_absolute_positions = false;
-  const Skeleton sk = acclaim_from_bvh(hierarchy, plain).skeleton;
-  const JointMapping m = match_joints(sk);
-  const std::vector<Vector3> p = bvh_rest_positions(clip);  // bone k is joint k
+  return cmu_axes_change(acclaim_from_bvh(hierarchy, plain).skeleton, bvh_rest_positions(clip), joint_map);
+}
+
+Matrix3 cmu_axes_change(const Skeleton& sk, const std::vector<Vector3>& p, const JointMapOverrides& joint_map) {
+  const Matrix3 I = Matrix3::Identity();
+  if (sk.bones.empty() || p.size() != sk.bones.size()) return I;
+  // A mapping file that names a joint the skeleton lacks is reported where the curve needs it
+  // (match_joints with the file name); the axes are then found without it.
+  JointMapping m;
+  try {
+    m = match_joints(sk, mapping_applies(sk, joint_map) ? joint_map : JointMapOverrides{});
+  } catch (const InvalidArgument&) {
+    m = match_joints(sk);
+  }
   const auto first = [&](std::initializer_list<const char*> names) {
     for (const char* n : names)
       if (m.bone(n) >= 0) return m.bone(n);

@@ -9,7 +9,8 @@
 /// +X, facing +Z) when its rest pose says which of its axes are which:
 ///  - up: from the root to the head (else upper neck, lower neck, thorax), left: from the right hip
 ///    to the left hip (femur, else hip joint, else humerus), taking the joints the mapping
-///    (joint_mapping.hpp, built-in names and structure, no mapping file) finds;
+///    (joint_mapping.hpp: built-in names and structure, and the user's mapping file when one is
+///    given and applies to the skeleton, mapping_applies) finds;
 ///  - each snapped to the nearest signed coordinate axis when within 35 degrees of it (left after
 ///    removing its component along up). Otherwise, or when a joint is missing, the axes stay.
 ///  - forward: from a foot to its toes (snapped the same way, after removing up and left) says
@@ -21,12 +22,21 @@
 /// channel's values are also times det W, since W R_i(a) W^T = R_pi(i)(s_i det(W) a). So every
 /// local rotation becomes W L W^T (a rotation for either sign of det W) and every position W p.
 /// A clip already in CMU's axes is left untouched (bit for bit).
+#include <vector>
+
 #include "mocap/bvh_clip.hpp"
+#include "mocap/joint_mapping.hpp"
+#include "mocap/skeleton.hpp"
 
 namespace lieshape::mocap {
 
-/// W of the rule above (the identity when the axes stay).
-Matrix3 cmu_axes_change(const BvhClip& clip);
+/// W of the rule above (the identity when the axes stay), `joint_map` the mapping file's overrides.
+Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map = {});
+
+/// The same for a BVH clip already in the Acclaim model (bvh_acclaim.hpp): its skeleton and the
+/// rest-pose position of each bone (bvh_rest_positions of the clip it came from).
+Matrix3 cmu_axes_change(const Skeleton& skeleton, const std::vector<Vector3>& rest_positions,
+                        const JointMapOverrides& joint_map = {});
 
 /// The clip in world axes W (a signed permutation matrix, det +1 or -1; InvalidArgument otherwise).
 BvhClip with_world_axes(const BvhClip& clip, const Matrix3& W);

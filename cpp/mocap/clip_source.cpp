@@ -12,8 +12,12 @@ bool is_bvh_path(std::string_view path) {
 }
 
 SkeletonMotion parse_clip(std::string_view asf_text, const std::string& asf_file, std::string_view motion_text,
-                          const std::string& motion_file) {
-  if (is_bvh_path(motion_file)) return acclaim_from_bvh(parse_bvh(motion_text, motion_file));
+                          const std::string& motion_file, const JointMapOverrides& joint_map) {
+  if (is_bvh_path(motion_file)) {
+    BvhImportOptions options;
+    options.joint_map = joint_map;
+    return acclaim_from_bvh(parse_bvh(motion_text, motion_file), options);
+  }
   SkeletonMotion out;
   out.skeleton = parse_asf(asf_text, asf_file);
   out.motion = parse_amc(motion_text, motion_file, out.skeleton);

@@ -13,8 +13,9 @@ namespace lieshape::mocap {
 bool is_bvh_path(std::string_view path);
 
 /// Parses the clip. For BVH, `asf_text`/`asf_file` are ignored (pass ""); for AMC, the ASF text
-/// is parsed for it. Errors are ParseErrors naming the file.
+/// is parsed for it. Errors are ParseErrors naming the file. `joint_map`: a mapping file's
+/// overrides, with which a BVH file's world axes are detected (BvhImportOptions::joint_map).
 SkeletonMotion parse_clip(std::string_view asf_text, const std::string& asf_file, std::string_view motion_text,
-                          const std::string& motion_file);
+                          const std::string& motion_file, const JointMapOverrides& joint_map = {});
 
 }  // namespace lieshape::mocap

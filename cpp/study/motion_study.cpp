@@ -225,7 +225,7 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
   parallel_for(motions.size(), threads, [&](size_t i) {
     const MotionSource& m = motions[i];
     if (mocap::is_bvh_path(m.amc_file)) {
-      clips[i] = mocap::parse_clip("", "", m.amc_text, m.amc_file);
+      clips[i] = mocap::parse_clip("", "", m.amc_text, m.amc_file, options.joint_map);
       return;
     }
     const Asf& asf = asf_skeletons.at(m.asf_file);

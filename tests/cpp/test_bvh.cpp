@@ -280,6 +280,47 @@ TEST(Bvh, ClipsInOtherWorldAxesAreReadInCmusAxes) {
   EXPECT_THROW(with_world_axes(clip, tilted), InvalidArgument);
 }
 
+// A file whose joint names only a mapping file knows (j0, j1, ...): the built-in mapping finds
+// no joint to read the axes from, so a Z-up copy stayed Z up even with --joint-map (0.79). The
+// map finds them.
+TEST(Bvh, WorldAxesAreFoundThroughTheJointMap) {
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16_15.amc", amc_text);
+  const Skeleton asf = parse_asf(asf_text, "16.asf");
+  const Motion amc = parse_amc(amc_text, "16_15.amc", asf);
+  BvhWriteOptions o;
+  o.range = {0, 30};
+  BvhClip renamed = parse_bvh(write_bvh(asf, amc, o), "y.bvh");
+  const SkeletonMotion ref = acclaim_from_bvh(renamed);
+  JointMapOverrides map;
+  for (size_t k = 0; k < renamed.joints.size(); ++k) {
+    map[renamed.joints[k].name] = "j" + std::to_string(k);
+    renamed.joints[k].name = "j" + std::to_string(k);
+  }
+  Matrix3 Rx90;
+  Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
+  const BvhClip zup = with_world_axes(renamed, Rx90);
+  EXPECT_TRUE(cmu_axes_change(zup).isIdentity());  // nothing to read the axes from
+  EXPECT_TRUE((cmu_axes_change(zup, map) * Rx90).isIdentity());
+  // The Acclaim form's overload (the wasm clip's check) agrees, and a map that does not apply to
+  // the skeleton (it names none of its joints) is not used.
+  BvhImportOptions as_is;
+  as_is.cmu_axes = false;
+  EXPECT_TRUE((cmu_axes_change(acclaim_from_bvh(zup, as_is).skeleton, bvh_rest_positions(zup), map) * Rx90).isIdentity());
+  EXPECT_TRUE(cmu_axes_change(zup, JointMapOverrides{{"root", std::string("Hips")}}).isIdentity());
+  BvhImportOptions with_map;
+  with_map.joint_map = map;
+  const SkeletonMotion back = acclaim_from_bvh(zup, with_map);
+  double worst = 0.0;
+  for (int f = 0; f < 30; f += 7)
+    for (int k = 0; k < back.skeleton.size(); ++k) {
+      const Matrix3 La = local_rotation(ref.skeleton.bones[k], ref.motion.frame(f).data() + ref.motion.offsets[k]);
+      const Matrix3 Lb = local_rotation(back.skeleton.bones[k], back.motion.frame(f).data() + back.motion.offsets[k]);
+      worst = std::max(worst, (La - Lb).norm());
+    }
+  EXPECT_LT(worst, 1e-12);
+}
+
 TEST(Bvh, WriterStatesFrameRateAndDecimation) {
   const SkeletonMotion sm = load(kTwoJoints);
   BvhWriteOptions o;

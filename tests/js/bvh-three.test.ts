@@ -109,6 +109,52 @@ describe('BVH: lieshape vs three.js BVHLoader', () => {
     expect(clip.info.frameRate).toBeCloseTo(25, 12);
     expect(clip.jointPositions().length).toBe(2 * 2 * 6);
   });
+
+  // A Z-up file whose joint names only a mapping file knows: its world axes are read from the
+  // mapped joints (cpp/mocap/bvh_axes.hpp), so the map is given at load. The Z-up file is the
+  // Y-up one turned by Rx(90): offsets (x, y, z) -> (x, -z, y); a Y rotation becomes a Z rotation,
+  // a Z rotation a Y rotation of the opposite angle.
+  it('loadBvhClip({ jointMap }) reads a Z-up file of unknown joint names upright; a curve map that disagrees is refused', () => {
+    const bvh = (up: 'y' | 'z') => {
+      const o = (x: number, y: number, z: number) => (up === 'y' ? `${x} ${y} ${z}` : `${x} ${-z} ${y}`);
+      const rot = up === 'y' ? 'Zrotation Xrotation Yrotation' : 'Yrotation Xrotation Zrotation';
+      const pos = up === 'y' ? 'Xposition Yposition Zposition' : 'Xposition Zposition Yposition';
+      const joint = (name: string, x: number, y: number, z: number, end: [number, number, number]) =>
+        `JOINT ${name}\n{\nOFFSET ${o(x, y, z)}\nCHANNELS 3 ${rot}\nEnd Site\n{\nOFFSET ${o(...end)}\n}\n}\n`;
+      let text = `HIERARCHY\nROOT pelvis\n{\nOFFSET ${o(0, 90, 0)}\nCHANNELS 6 ${pos} ${rot}\n` +
+        joint('spine', 0, 10, 0, [0, 50, 0]) + joint('legL', 10, 0, 0, [0, -45, 0]) + joint('legR', -10, 0, 0, [0, -45, 0]) +
+        '}\nMOTION\nFrames: 5\nFrame Time: 0.0333333\n';
+      for (let f = 0; f < 5; ++f) {
+        // (position x y z, then z x y angles) per joint, in Y-up terms
+        const p = [f, 90 + f / 2, 2 * f];
+        const angles = [0, 1, 2, 3].map((j) => [5 * f + j, 3 * f - j, 7 * j - 2 * f]);
+        const line = [...(up === 'y' ? p : [p[0]!, p[1]!, -p[2]!])]; // X, Z = y, Y = -z
+        for (const [z, x, y] of angles) line.push(...(up === 'y' ? [z!, x!, y!] : [-z!, x!, y!]));
+        text += line.join(' ') + '\n';
+      }
+      return text;
+    };
+    const map = 'root\tpelvis\nhead\tspine\nlfemur\tlegL\nrfemur\tlegR\n';
+    using yUp = ls.loadBvhClip({ bvh: bvh('y'), bvhFile: 'y.bvh', jointMap: map });
+    using zUp = ls.loadBvhClip({ bvh: bvh('z'), bvhFile: 'z.bvh', jointMap: map });
+    using zAsIs = ls.loadBvhClip({ bvh: bvh('z'), bvhFile: 'z.bvh' });
+    const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>) => {
+      let m = 0;
+      for (let i = 0; i < a.length; ++i) m = Math.max(m, Math.abs(a[i]! - b[i]!));
+      return m;
+    };
+    const a = yUp.curve({ joints: ['lfemur', 'rfemur'], jointMap: map });
+    expect(maxDiff(a.rotations, zUp.curve({ joints: ['lfemur', 'rfemur'], jointMap: map }).rotations)).toBeLessThan(1e-12);
+    expect(maxDiff(yUp.jointPositions(), zUp.jointPositions())).toBeLessThan(1e-9);
+    // Loaded without the map, nothing told its axes: it stays Z up, and a curve asked for with the
+    // map (which would read them otherwise) is refused rather than computed in the wrong axes.
+    expect(maxDiff(a.rotations, zAsIs.curve({ kind: 'rotations' }).rotations.subarray(9, 9 + a.rotations.length))).toBeGreaterThan(0.01);
+    expect(() => zAsIs.curve({ joints: ['lfemur', 'rfemur'], jointMap: map })).toThrow(
+      /z\.bvh: with this joint map the file's world axes read differently .* loadBvhClip\(\{ bvh, bvhFile, jointMap \}\)/,
+    );
+    expect(zAsIs.curve({ kind: 'rotations' }).factors).toBe(4); // the clip stays usable
+    expect(() => ls.loadBvhClip({ bvh: bvh('z'), jointMap: 3 } as never)).toThrow(/jointMap must be a string, got number/);
+  });
 });
 
 describe.skipIf(!haveData)('BVH: CMU clips exported by lieshape convert (../shared)', () => {
