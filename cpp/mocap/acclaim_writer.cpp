@@ -4,13 +4,12 @@
 #include <cstdio>
 #include <set>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace lieshape::mocap {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v) {
   char buf[32];

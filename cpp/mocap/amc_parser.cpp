@@ -5,14 +5,13 @@
 #include <limits>
 #include <unordered_map>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "mocap/text_tokens.hpp"
 
 namespace lieshape::mocap {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string dof_list(const Bone& b) {
   std::string s;

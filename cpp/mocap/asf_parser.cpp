@@ -4,14 +4,13 @@
 #include <map>
 #include <set>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "mocap/text_tokens.hpp"
 
 namespace lieshape::mocap {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 using text::Line;
 using text::LineScanner;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "mocap/bvh_axes.hpp"
 #include "mocap/bvh_positions.hpp"
@@ -10,8 +11,6 @@
 namespace lieshape::mocap {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Dof rotation_dof(Axis a) { return a == Axis::X ? Dof::RX : a == Axis::Y ? Dof::RY : Dof::RZ; }
 

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "mocap/bvh_acclaim.hpp"
 #include "mocap/joint_mapping.hpp"
@@ -20,7 +21,7 @@ std::pair<int, double> snapped_axis(const Vector3& v) {
   if (!(n > 0.0) || !std::isfinite(n)) return {-1, 0.0};
   int k = 0;
   v.cwiseAbs().maxCoeff(&k);
-  if (std::abs(v[k]) < std::cos(35.0 * 3.14159265358979323846 / 180.0) * n) return {-1, 0.0};
+  if (std::abs(v[k]) < std::cos(35.0 * kPi / 180.0) * n) return {-1, 0.0};
   return {k, v[k] > 0 ? 1.0 : -1.0};
 }
 

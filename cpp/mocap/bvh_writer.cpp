@@ -5,14 +5,13 @@
 #include <cstdio>
 #include <set>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "mocap/forward_kinematics.hpp"
 
 namespace lieshape::mocap {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void append_number(std::string& out, double v) {
   char buf[32];

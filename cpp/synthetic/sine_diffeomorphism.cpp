@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "synthetic/normal_sampler.hpp"
 #include "synthetic/portable_math.hpp"
@@ -11,7 +12,6 @@
 namespace lieshape::synthetic {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 void check_x(double x, const char* what) {
   if (!(x >= 0.0 && x <= 1.0))
