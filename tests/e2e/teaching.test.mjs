@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { after, before, test } from 'node:test';
 
 import { createLieshape } from '../../dist/index.js';
-import { openPage, screenshot, startApp } from './support.mjs';
+import { longTaskLimitMs, longTasksBetween, openPage, screenshot, startApp } from './support.mjs';
 
 let app;
 let ls;
@@ -507,6 +507,18 @@ test('teaching page: the remaining controls (shape, random warp, samples, grid c
   const box = await page.locator('#dp-grid').boundingBox();
   await page.locator('#dp-grid').click({ position: { x: box.width / 2, y: box.height / 2 } });
   assert.match(await page.textContent('#dp-note'), /^Node \(20, 20\)/);
+  // The largest grid (N = 200) redraws per arrow key without a long task (40,000 fillRects took
+  // 40-217 ms a key; the mismatch is now one image per solve).
+  await page.fill('#syn-samples', '200');
+  await page.dispatchEvent('#syn-samples', 'change');
+  await page.waitForFunction(() => document.querySelector('#dp-grid').getAttribute('aria-label').includes('200 by 200'), null, { timeout: 60_000 });
+  await page.locator('#dp-grid').focus();
+  const k0 = await page.evaluate(() => performance.now());
+  for (let k = 0; k < 5; ++k) await page.keyboard.press('ArrowLeft');
+  await page.waitForFunction(() => /^Node \(195, 200\)/.test(document.querySelector('#dp-note').textContent));
+  const k1 = await page.evaluate(() => performance.now());
+  const slow = (await longTasksBetween(page, k0, k1)).filter((t) => t.duration > longTaskLimitMs);
+  assert.deepEqual(slow, [], `redrawing the 200 x 200 grid: long tasks ${JSON.stringify(slow)}`);
   // Lyndon level.
   await page.fill('#lyndon-d', '3');
   await page.dispatchEvent('#lyndon-d', 'change');

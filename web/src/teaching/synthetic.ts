@@ -93,7 +93,33 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     ),
   );
 
-  let state: { N: number; m: number; cost: Float64Array; align: Alignment; sel: [number, number]; phiTrue: Float64Array; grid: Float64Array } | null = null;
+  let state: {
+    N: number; m: number; align: Alignment; sel: [number, number]; phiTrue: Float64Array; grid: Float64Array;
+    /** The mismatch as an N x N image (one pixel per segment pair, j = 0 at the bottom) and its range. */
+    mismatch: HTMLCanvasElement; lo: number; hi: number;
+  } | null = null;
+
+  // One pixel per segment pair, drawn scaled: N = 200 as 40,000 fillRects took 170-217 ms per
+  // redraw (every arrow key), a long task; the image is built once per solve.
+  const mismatchImage = (N: number, cost: Float64Array) => {
+    const lut = viridisTable();
+    let lo = Infinity, hi = -Infinity;
+    for (const v of cost) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+    const image = el('canvas', { width: N, height: N });
+    const ctx = image.getContext('2d')!;
+    const px = ctx.createImageData(N, N);
+    for (let i = 0; i < N; ++i)
+      for (let j = 0; j < N; ++j) {
+        const c = 3 * Math.round((255 * (cost[i * N + j]! - lo)) / (hi - lo || 1));
+        const o = 4 * ((N - 1 - j) * N + i);
+        px.data[o] = lut[c]!;
+        px.data[o + 1] = lut[c + 1]!;
+        px.data[o + 2] = lut[c + 2]!;
+        px.data[o + 3] = 255;
+      }
+    ctx.putImageData(px, 0, 0);
+    return { mismatch: image, lo, hi };
+  };
 
   const drawCurves = (a: Curve, b: Curve) => {
     const W = 460, H = 380;
@@ -145,7 +171,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
 
   const drawGrid = () => {
     if (!state) return;
-    const { N, cost, align, sel, m } = state;
+    const { N, align, sel, m, mismatch, lo, hi } = state;
     const W = 520, pad = 44;
     const ctx = hiDpiContext(gridCanvas, W, W);
     const cell = (W - 2 * pad) / N;
@@ -155,14 +181,8 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
     ctx.fillRect(0, 0, W, W);
     // Mismatch per segment pair (i, j) in [i, i+1] x [j, j+1].
     const lut = viridisTable();
-    let lo = Infinity, hi = -Infinity;
-    for (const v of cost) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
-    for (let i = 0; i < N; ++i)
-      for (let j = 0; j < N; ++j) {
-        const c = 3 * Math.round((255 * (cost[i * N + j]! - lo)) / (hi - lo || 1));
-        ctx.fillStyle = `rgb(${lut[c]},${lut[c + 1]},${lut[c + 2]})`;
-        ctx.fillRect(X(i), Y(j + 1), cell + 0.5, cell + 0.5);
-      }
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(mismatch, X(0), Y(N), N * cell, N * cell);
     // Neighbourhood (3.30) of the selected node.
     const [si, sj] = sel;
     ctx.fillStyle = '#f0a500';
@@ -288,7 +308,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
         for (let c = 0; c < q1.cols; ++c) d += (q1.data[a * q1.cols + c]! - q2.data[b * q2.cols + c]!) ** 2;
         cost[a * N + b] = d;
       }
-    state = { N, m, cost, align, sel: state?.N === N ? state.sel : [N, N], phiTrue: truth.values, grid: warped.grid };
+    state = { N, m, align, sel: state?.N === N ? state.sel : [N, N], phiTrue: truth.values, grid: warped.grid, ...mismatchImage(N, cost) };
     drawCurves(eq, warped);
     drawGrid();
     drawPhiHat();
