@@ -22,7 +22,7 @@ using namespace lieshape;
 
 struct ConvertArgs {
   std::vector<std::string> inputs;
-  std::string out, asf_out, order = "ZYX", extra_root, names = "asf";
+  std::string out, asf_out, order = "ZYX", extra_root, names = "asf", joint_map;
   bool six = false, crlf = false;
   int step = 1, start = 0, end = -1;
   double rate = 0.0, scale = 1.0;
@@ -76,14 +76,21 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--frame-rate", a->rate, "frames per second of the AMC (0 = 120, CMU)")->capture_default_str();
   cmd->add_option("--scale", a->scale, "multiply lengths")->capture_default_str();
   cmd->add_flag("--crlf", a->crlf, "CRLF line endings");
+  cmd->add_option("--joint-map", a->joint_map,
+                  "BVH -> AMC: mapping file (lines 'canonical<TAB>joint name') for joint names only it knows: "
+                  "it finds the hips and the joints the world axes are read from");
   cmd->callback([a] {
     if (a->inputs.size() == 1) {
       if (!mocap::is_bvh_path(a->inputs[0]))
         throw InvalidArgument("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
-      auto clip = mocap::parse_clip("", "", cli::read_file(a->inputs[0]), a->inputs[0]);
+      mocap::JointMapOverrides map;
+      if (!a->joint_map.empty()) map = mocap::parse_joint_map(cli::read_file(a->joint_map), a->joint_map);
+      auto clip = mocap::parse_clip("", "", cli::read_file(a->inputs[0]), a->inputs[0], map);
+      if (!mocap::mapping_applies(clip.skeleton, map))
+        throw InvalidArgument("convert: " + a->joint_map + " names no joint of " + a->inputs[0]);
       // A joint above the hips (Blender's armature, Unreal's reference joint) is folded into the
       // ASF root, so the written clip maps its root as the BVH does (mocap/reroot.hpp).
-      const int root = mocap::match_joints(clip.skeleton, {}, a->inputs[0]).bone("root");
+      const int root = mocap::match_joints(clip.skeleton, map, a->inputs[0]).bone("root");
       if (root > 0) {
         const std::string hips = clip.skeleton.bones[static_cast<size_t>(root)].name;
         clip = mocap::reroot(clip.skeleton, clip.motion, root);
@@ -111,6 +118,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     check_output(a->out, ".bvh", "--out", {asf, amc});
     if (!a->asf_out.empty())
       throw InvalidArgument("convert: --asf names the ASF to write for a BVH input; for IN.asf IN.amc -> BVH leave it out");
+    if (!a->joint_map.empty())
+      throw InvalidArgument("convert: --joint-map reads a BVH input's joints; an ASF names CMU's joints already");
     const auto clip = mocap::parse_clip(cli::read_file(asf), asf, cli::read_file(amc), amc);
     mocap::BvhWriteOptions o;
     o.rotation_order = a->order;

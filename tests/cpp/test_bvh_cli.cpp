@@ -7,9 +7,13 @@
 #include <sstream>
 
 #include "analysis/distance_csv.hpp"
+#include "bvh_text.hpp"
 #include "cli_runner.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
+#include "mocap/bvh_axes.hpp"
+#include "mocap/bvh_parser.hpp"
+#include "mocap/bvh_writer.hpp"
 #include "mocap/clip_source.hpp"
 #include "mocap/forward_kinematics.hpp"
 #include "test_asf_amc_data.hpp"
@@ -213,6 +217,60 @@ TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) 
   EXPECT_EQ(slurp(amc), amc_text);
   EXPECT_EQ(slurp(asf), asf_text);
   EXPECT_EQ(slurp(bvh), bvh_text);
+  fs::remove_all(tmp);
+}
+
+// convert --joint-map: a Z-up BVH whose joint names only the map knows (j0, j1, ...) is written
+// as an upright ASF/AMC, the same poses as the clip it came from; without the map it stays Z up.
+TEST(BvhCli, ConvertWithAJointMapReadsTheWorldAxesThroughIt) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  using namespace lieshape::mocap;
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16_16.amc", amc_text);
+  const Skeleton a = parse_asf(asf_text, "16.asf");
+  const Motion ma = parse_amc(amc_text, "16_16.amc", a);
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_bvh_map_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  BvhWriteOptions w;
+  w.range = {0, 40};
+  std::string map;
+  for (int k = 0; k < a.size(); ++k) {
+    w.names[a.bones[static_cast<size_t>(k)].name] = "j" + std::to_string(k);
+    map += a.bones[static_cast<size_t>(k)].name + "\tj" + std::to_string(k) + "\n";
+  }
+  Matrix3 Rx90;
+  Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
+  std::ofstream(tmp / "zup.bvh") << lieshape::testutil::bvh_text(with_world_axes(parse_bvh(write_bvh(a, ma, w), "y.bvh"), Rx90));
+  std::ofstream(tmp / "map.tsv") << map;
+  const auto worst_against_source = [&](const std::string& extra) {
+    const auto r = run_cli("convert " + (tmp / "zup.bvh").string() + extra + " --out " + (tmp / "back.amc").string());
+    EXPECT_EQ(r.status, 0) << r.out;
+    const Skeleton b = parse_asf(slurp(tmp / "back.asf"), "back.asf");
+    const Motion mb = parse_amc(slurp(tmp / "back.amc"), "back.amc", b);
+    double worst = 0;
+    for (int f = 0; f < 40; f += 9) {
+      const auto pa = forward_kinematics(a, ma, f), pb = forward_kinematics(b, mb, f);
+      for (int k = 0; k < a.size(); ++k) {
+        const int kb = b.find_bone(k == 0 ? std::string("root") : "j" + std::to_string(k));  // an ASF root is "root"
+        EXPECT_GE(kb, 0) << k;
+        if (kb >= 0) worst = std::max(worst, (pa[k].start - pb[kb].start).norm() + (pa[k].rotation - pb[kb].rotation).norm());
+      }
+    }
+    return worst;
+  };
+  EXPECT_LT(worst_against_source(" --joint-map " + (tmp / "map.tsv").string()), 1e-9);
+  EXPECT_GT(worst_against_source(""), 0.5);
+  // A map for another skeleton, and a map for an ASF input, are refused by name.
+  std::ofstream(tmp / "other.tsv") << "lfemur\tthigh.L\n";
+  auto r = run_cli("convert " + (tmp / "zup.bvh").string() + " --joint-map " + (tmp / "other.tsv").string() + " --out " +
+                   (tmp / "x.amc").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("names no joint of"), std::string::npos) << r.out;
+  const std::string d = mocap_test::shared_path("data/cmu/subjects/16");
+  r = run_cli("convert " + d + "/16.asf " + d + "/16_16.amc --joint-map " + (tmp / "map.tsv").string() + " --out " +
+              (tmp / "x.bvh").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--joint-map reads a BVH input's joints"), std::string::npos) << r.out;
   fs::remove_all(tmp);
 }
 

@@ -5,9 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <functional>
-#include <sstream>
 
+#include "bvh_text.hpp"
 #include "bvh_variants.hpp"
 #include "core/error.hpp"
 #include "mocap/amc_parser.hpp"
@@ -53,35 +52,6 @@ study::MotionSource as_bvh(const Clips& c, size_t i, mocap::BvhWriteOptions o) {
   o.range = s.range;
   const std::string name = s.name.substr(0, s.name.size() - 4) + ".bvh";
   return {name, s.label, "-", "", name, mocap::write_bvh(c.parsed[i].first, c.parsed[i].second, o), {0, s.range.size()}};
-}
-
-// A parsed BVH clip written back as BVH text (17 significant digits).
-std::string bvh_text(const mocap::BvhClip& c) {
-  std::ostringstream s;
-  s.precision(17);
-  const auto vec = [&](const mocap::Vector3& v) { s << v.x() << ' ' << v.y() << ' ' << v.z() << '\n'; };
-  s << "HIERARCHY\n";
-  const std::function<void(int)> joint = [&](int j) {
-    const mocap::BvhJoint& J = c.joints[static_cast<size_t>(j)];
-    s << (J.parent < 0 ? "ROOT " : "JOINT ") << J.name << "\n{\nOFFSET ";
-    vec(J.offset);
-    s << "CHANNELS " << J.channels.size();
-    for (mocap::BvhChannel ch : J.channels) s << ' ' << mocap::to_string(ch);
-    s << '\n';
-    for (int k : J.children) joint(k);
-    for (const mocap::Vector3& e : J.end_sites) {
-      s << "End Site\n{\nOFFSET ";
-      vec(e);
-      s << "}\n";
-    }
-    s << "}\n";
-  };
-  joint(0);
-  s << "MOTION\nFrames: " << c.frame_count << "\nFrame Time: " << c.frame_time << '\n';
-  const int n = c.channels_per_frame();
-  for (int f = 0; f < c.frame_count; ++f)
-    for (int k = 0; k < n; ++k) s << c.values[static_cast<size_t>(f) * n + k] << (k + 1 < n ? ' ' : '\n');
-  return s.str();
 }
 
 double relative_difference(const RowMatrix& a, const RowMatrix& b) {
@@ -179,7 +149,7 @@ TEST(BvhStudy, AJointMapAlsoFindsTheWorldAxes) {
   mixed[1] = as_bvh(c, 1, w);
   mocap::Matrix3 Rx90;
   Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
-  mixed[1].amc_text = bvh_text(mocap::with_world_axes(mocap::parse_bvh(mixed[1].amc_text, "y.bvh"), Rx90));
+  mixed[1].amc_text = testutil::bvh_text(mocap::with_world_axes(mocap::parse_bvh(mixed[1].amc_text, "y.bvh"), Rx90));
   o.joint_map = mocap::parse_joint_map(map, "map.tsv");
   EXPECT_LT(relative_difference(ref, study::distance_matrix(study::build_curves(mixed, o), o)), 1e-9);
 }
