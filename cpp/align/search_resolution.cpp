@@ -92,7 +92,7 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
       // earlier ones) leave.
       if (r > 1.0) {
         std::stable_sort(found.begin(), found.end(), by_distance);
-        for (size_t k = 0; k < found.size(); ++k) {
+        const auto room = [&](size_t k) {
           int lo = 0, hi = own;
           const auto bound = [&](const SubsequenceMatch& other) {
             if (other.end <= found[k].start) lo = std::max(lo, other.end);
@@ -101,7 +101,22 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
           for (size_t l = 0; l < found.size(); ++l)
             if (l != k) bound(found[l]);
           for (const SubsequenceMatch& other : result) bound(other);
-          found[k] = refine_window(*pq, recording, recording_seconds, found[k], reach, lo, hi, options);
+          return std::pair{lo, hi};
+        };
+        const std::vector<SubsequenceMatch> mapped = found;
+        std::vector<std::pair<int, int>> used(found.size());
+        for (size_t k = 0; k < found.size(); ++k) {
+          used[k] = room(k);
+          found[k] = refine_window(*pq, recording, recording_seconds, found[k], reach, used[k].first, used[k].second, options);
+        }
+        // A window refined while a neighbour still had its coarse extent is refined again from
+        // its mapped window in the room the neighbour's refinement left, and kept when closer
+        // (touching copies: one frame off at 10 samples per second).
+        for (size_t k = 0; k < found.size(); ++k) {
+          const auto [lo, hi] = room(k);
+          if (std::pair{lo, hi} == used[k] || mapped[k].start < lo || mapped[k].end > hi) continue;
+          SubsequenceMatch again = refine_window(*pq, recording, recording_seconds, mapped[k], reach, lo, hi, options);
+          if (again.distance < found[k].distance) found[k] = std::move(again);
         }
       }
     }
@@ -114,14 +129,19 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
       if (!clash) fresh.push_back(std::move(m));
     }
     if (fresh.empty()) break;
-    const double worst_kept = static_cast<int>(result.size()) >= options.top
-                                  ? result[static_cast<size_t>(options.top) - 1].distance
-                                  : std::numeric_limits<double>::infinity();
-    bool improves = false;
-    for (const SubsequenceMatch& m : fresh) improves = improves || m.distance < worst_kept;
+    // Better than the top-th so far by more than rounding (exact copies tie at 1e-14); any window
+    // while fewer than `top` are found.
+    const bool full = static_cast<int>(result.size()) >= options.top;
+    const double worst_kept = full ? result[static_cast<size_t>(options.top) - 1].distance : 0.0;
+    bool improves = !full;
+    for (const SubsequenceMatch& m : fresh)
+      improves = improves || m.distance < worst_kept - kSearchImprovement * std::max(1.0, worst_kept);
     result.insert(result.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
     std::stable_sort(result.begin(), result.end(), by_distance);
-    if (!improves || options.top == 1) break;
+    // Without refinement (windows at the recording's own samples) no pass frees room: further
+    // passes only for windows still missing.
+    const bool refined = !as_they_are && r > 1.0;
+    if (!improves || options.top == 1 || (!refined && static_cast<int>(result.size()) >= options.top)) break;
 
     // The stretches of searched samples no window (in the recording's own samples) reaches.
     std::vector<char> blocked(static_cast<size_t>(nr), 0);

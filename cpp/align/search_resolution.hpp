@@ -20,8 +20,9 @@
 ///     the search's, at the searched resolution.
 ///  4. When the search ran below the recording's own rate (r > 1), each window's ends are then
 ///     refined in the recording's own samples, best window first, to the least distance of rule 3
-///     within ceil(r) samples of each end (window_refinement.hpp). The result is sorted by
-///     distance again.
+///     within ceil(r) samples of each end (window_refinement.hpp), within the room its neighbours
+///     leave; a window whose room grew when a neighbour was refined after it is refined once
+///     more. The result is sorted by distance again.
 ///  5. Further passes, when fewer than `top` windows were found, or when a window's refinement
 ///     freed searched samples its window as found had covered (copies next to each other: the
 ///     first one's coarse window spilled into the next, which it then hid). The stretches of
@@ -29,8 +30,9 @@
 ///     again, each as a recording of its own (rules 1 to 4, for the windows still missing, at
 ///     least one), when windows are missing or the stretch holds freed samples. All windows found
 ///     are kept, sorted by distance, and the best `top` returned. Passes stop when one finds no
-///     window better than the `top`-th found so far, and after kMaxSearchPasses. With top = 1 the
-///     first pass decides.
+///     window better than the `top`-th found so far (by more than kSearchImprovement), when no
+///     window was refined (r = 1) and `top` windows are found, and after kMaxSearchPasses. With
+///     top = 1 the first pass decides.
 #include <vector>
 
 #include "align/subsequence_search.hpp"
@@ -39,6 +41,9 @@ namespace lieshape::align {
 
 /// Rule 5's limit on passes: each costs at most one search of the whole recording.
 inline constexpr int kMaxSearchPasses = 4;
+/// Rule 5's margin: a window counts as better than the `top`-th by more than this times
+/// max(1, that distance) (exact copies tie at about 1e-14).
+inline constexpr double kSearchImprovement = 1e-9;
 
 /// The best `options.top` windows of `recording` matching `query` (rules above; `seconds`: the
 /// curves' durations, 0 = unknown), in the recording's own samples, best first. Throws as
