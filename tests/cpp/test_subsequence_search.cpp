@@ -356,22 +356,24 @@ TEST(SubsequenceSearch, AtResolutionTopFindsCopiesNextToEachOther) {
   const std::vector<int> at{200, 324, 700, 821, 942};  // samples 200..320, 324..444; 700..820, 821..941, 942..1062
   const auto rec = planted(rng, query, 1501, at, 121, 1.0);
   const double fps = 120.0;
-  for (bool unit : {false, true}) {
-    align::SubsequenceOptions o = squared_options(6, unit);
-    o.alignment.resolution.samples_per_second = 30.0;
-    o.top = 5;
-    o.extra_candidates = 2;
-    const auto found = align::search_at_resolution(query, 120 / fps, rec, 1500 / fps, o);
-    ASSERT_EQ(found.size(), 5u) << "unit " << unit;
-    std::vector<int> starts;
-    for (const auto& m : found) {
-      starts.push_back(m.start);
-      EXPECT_EQ(m.end, m.start + 121) << "unit " << unit << " start " << m.start;
-      EXPECT_LT(m.distance, 1e-9) << "unit " << unit << " start " << m.start;
+  // Also at 10 samples per second (a reach of 12 samples).
+  for (double rate : {30.0, 10.0})
+    for (bool unit : {false, true}) {
+      align::SubsequenceOptions o = squared_options(6, unit);
+      o.alignment.resolution.samples_per_second = rate;
+      o.top = 5;
+      o.extra_candidates = 2;
+      const auto found = align::search_at_resolution(query, 120 / fps, rec, 1500 / fps, o);
+      ASSERT_EQ(found.size(), 5u) << "unit " << unit << " rate " << rate;
+      std::vector<int> starts;
+      for (const auto& m : found) {
+        starts.push_back(m.start);
+        EXPECT_EQ(m.end, m.start + 121) << "unit " << unit << " rate " << rate << " start " << m.start;
+        EXPECT_LT(m.distance, 1e-9) << "unit " << unit << " rate " << rate << " start " << m.start;
+      }
+      std::sort(starts.begin(), starts.end());
+      EXPECT_EQ(starts, at) << "unit " << unit << " rate " << rate;
     }
-    std::sort(starts.begin(), starts.end());
-    EXPECT_EQ(starts, at) << "unit " << unit;
-  }
 }
 
 TEST(SubsequenceSearch, RejectsBadInput) {
