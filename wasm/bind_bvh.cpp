@@ -16,10 +16,6 @@ val skeleton_to_js(const mocap::Skeleton& s);  // bind_mocap.cpp
 
 namespace {
 
-mocap::JointMapOverrides overrides_of(const std::string& map_text) {
-  return map_text.empty() ? mocap::JointMapOverrides{} : mocap::parse_joint_map(map_text, "jointMap");
-}
-
 /// Parses BVH text into the clip, its world axes detected with the mapping file `map_text` ("" =
 /// none); -> {skeleton, frames, firstFrameNumber: 0, fullySpecified: false, frameRate}.
 val clip_load_bvh(MocapClip& clip, std::string text, std::string file, std::string map_text) {
@@ -67,6 +63,10 @@ val clip_joint_mapping(MocapClip& clip, std::string map_text) {
 }
 
 }  // namespace
+
+mocap::JointMapOverrides overrides_of(const std::string& map_text) {
+  return map_text.empty() ? mocap::JointMapOverrides{} : mocap::parse_joint_map(map_text, "jointMap");
+}
 
 void check_bvh_axes(const MocapClip& clip, const mocap::JointMapOverrides& joint_map) {
   if (clip.bvh_rest.empty() || joint_map.empty()) return;

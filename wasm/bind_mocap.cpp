@@ -150,8 +150,7 @@ val clip_curve_at_samples(MocapClip& c, val options) {
   const std::string kind = string_option(options, "kind", "");
   const bool mirrored = bool_option(options, "mirrored", false);
   const std::string map_text = string_option(options, "jointMap", "");
-  const mocap::JointMapOverrides overrides = map_text.empty() ? mocap::JointMapOverrides{}
-                                                              : mocap::parse_joint_map(map_text, "jointMap");
+  const mocap::JointMapOverrides overrides = overrides_of(map_text);
   check_bvh_axes(clip, overrides);
   if (!preset.empty()) {
     if (!kind.empty() || !options["joints"].isUndefined() || !options["unitLength"].isUndefined() ||

@@ -19,6 +19,9 @@ class MocapClip {
   bool loaded = false;
 };
 
+/// The overrides of a mapping file's text given as options.jointMap ("" = none).
+mocap::JointMapOverrides overrides_of(const std::string& map_text);
+
 /// Throws InvalidArgument when `joint_map` would have read a BVH clip in other world axes than
 /// it was loaded in (bvh_axes.hpp): the axes are fixed at load, so the map belongs there too.
 void check_bvh_axes(const MocapClip& clip, const mocap::JointMapOverrides& joint_map);
