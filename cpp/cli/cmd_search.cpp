@@ -1,5 +1,5 @@
 // `lieshape search --manifest M.tsv --query ROW --out R.tsv [--top K] [--preset default|thesis]
-// [--samples-per-second R]`: searches the clip of manifest row ROW (zero-based data row, its frame
+// [--samples-per-second R] [--joint-map MAP.tsv]`: searches the clip of manifest row ROW (zero-based data row, its frame
 // range) in the WHOLE file of every other row (study/motion_search.hpp), at the preset's
 // resolution or R (align/search_resolution.hpp). R.tsv: header `amc start end distance`, one row
 // per other clip in manifest order (K rows with --top K, best first), frames zero-based and
@@ -17,6 +17,7 @@
 #include "cli/file_io.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
+#include "mocap/joint_mapping.hpp"
 #include "mocap/manifest.hpp"
 #include "study/motion_search.hpp"
 
@@ -25,7 +26,7 @@ namespace {
 using namespace lieshape;
 
 struct SearchArgs {
-  std::string manifest, preset = "default", out = "-";
+  std::string manifest, preset = "default", out = "-", joint_map;
   int query = 0, top = 1, threads = 0;
   double samples_per_second = 0.0;  // 0: the preset's
   bool quiet = false;
@@ -51,6 +52,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                   "preset's)");
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--out", args->out, "output TSV ('-' = stdout)")->capture_default_str();
+  cmd->add_option("--joint-map", args->joint_map,
+                  "mapping file (lines 'canonical<TAB>joint name'), as for distances: for the skeletons that have "
+                  "a joint it names");
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->callback([args, cmd] {
     cli::check_output_path(args->out);
@@ -61,6 +65,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       options.dp.resolution.samples_per_second = args->samples_per_second;
       options.dp.resolution.validate();
     }
+    if (!args->joint_map.empty()) options.joint_map = mocap::parse_joint_map(cli::read_file(args->joint_map), args->joint_map);
     const std::vector<mocap::ManifestEntry> entries =
         mocap::parse_manifest(cli::read_file(args->manifest), args->manifest);
     const int rows = static_cast<int>(entries.size());

@@ -437,13 +437,18 @@ void check_hierarchy(const Skeleton& sk, JointMapping& m, const std::vector<std:
 }  // namespace
 
 bool mapping_applies(const Skeleton& sk, const JointMapOverrides& overrides) {
-  bool names_any = false;
-  for (const auto& [canon, joint] : overrides) {
-    if (!joint) continue;
-    names_any = true;
-    if (sk.find_bone(*joint) >= 0) return true;
+  // Lines that rename decide; an identity line ("root<TAB>root", which every CMU ASF skeleton
+  // has) only when there are none.
+  for (const bool renaming : {true, false}) {
+    bool names_any = false;
+    for (const auto& [canon, joint] : overrides) {
+      if (!joint || (*joint != canon) != renaming) continue;
+      names_any = true;
+      if (sk.find_bone(*joint) >= 0) return true;
+    }
+    if (names_any) return false;
   }
-  return !names_any;  // only "-" lines (joints no skeleton has): every skeleton
+  return true;  // only "-" lines (joints no skeleton has): every skeleton
 }
 
 JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides, const std::string& file) {

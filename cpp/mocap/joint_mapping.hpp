@@ -75,8 +75,10 @@ using JointMapOverrides = std::map<std::string, std::optional<std::string>>;
 /// Parses a mapping file (see file comment). Errors: ParseError naming the file, line, field.
 JointMapOverrides parse_joint_map(std::string_view text, const std::string& file);
 
-/// True when `skeleton` has at least one joint that `overrides` names, or when it names none (only
-/// "-" lines, which hold for every skeleton). A study applies a mapping
+/// True when `skeleton` has at least one joint that `overrides` names under another name than its
+/// canonical one (identity lines such as "root<TAB>root" count only when there are no others: a
+/// rig that keeps CMU's name for its root is still not a CMU ASF skeleton), or when it names
+/// none (only "-" lines, which hold for every skeleton). A study applies a mapping
 /// file only to such skeletons, so CMU ASF clips and a BVH export that needs a map can be compared
 /// together; inside a skeleton it applies to, every joint it names must exist (match_joints).
 bool mapping_applies(const Skeleton& skeleton, const JointMapOverrides& overrides);

@@ -246,7 +246,9 @@ std::vector<curve::DiscreteCurve> build(const std::vector<MotionSource>& motions
     skeletons.push_back(&clips[i].skeleton);
     files.push_back(motions[i].amc_file);
   }
-  if (!options.joint_map.empty() && !skeletons.empty() &&
+  // A study's check; search builds its clips one by one (study/motion_search.hpp), where a clip
+  // the map does not apply to is no error.
+  if (!options.joint_map.empty() && skeletons.size() > 1 &&
       std::none_of(skeletons.begin(), skeletons.end(),
                    [&](const mocap::Skeleton* s) { return mocap::mapping_applies(*s, options.joint_map); }))
     throw InvalidArgument("the joint mapping file names no joint of any clip's skeleton (it is applied to the skeletons "

@@ -15,6 +15,7 @@
 #include "mocap/bvh_parser.hpp"
 #include "mocap/joint_mapping.hpp"
 #include "mocap/manifest.hpp"
+#include "study/motion_search.hpp"
 #include "study/motion_study.hpp"
 #include "test_asf_amc_data.hpp"
 
@@ -152,6 +153,15 @@ TEST(BvhStudy, AJointMapAlsoFindsTheWorldAxes) {
   mixed[1].amc_text = testutil::bvh_text(mocap::with_world_axes(mocap::parse_bvh(mixed[1].amc_text, "y.bvh"), Rx90));
   o.joint_map = mocap::parse_joint_map(map, "map.tsv");
   EXPECT_LT(relative_difference(ref, study::distance_matrix(study::build_curves(mixed, o), o)), 1e-9);
+  // search --joint-map: part of the AMC clip is found in the mapped Z-up file, to the frame.
+  study::MotionSource part = c.amc[1];
+  part.range = {part.range.start + 20, part.range.start + 100};
+  const study::RecordingMatches found = study::search_recording(study::search_query(part, o), mixed[1], o, 1);
+  ASSERT_TRUE(found.error.empty()) << found.error;
+  ASSERT_EQ(found.windows.size(), 1u);
+  EXPECT_EQ(found.windows[0].start, 20);
+  EXPECT_EQ(found.windows[0].end, 100);
+  EXPECT_LT(found.windows[0].distance, 1e-9);
 }
 
 TEST(BvhStudy, ThesisPresetAndAllJointsModeOnMixedSkeletonsAreClearErrors) {

@@ -206,6 +206,22 @@ TEST(JointMapping, MappingFileOverridesAndDescribeRoundTrips) {
   EXPECT_EQ(again.bones, m.bones);
 }
 
+// A map for a rig that keeps CMU's name for its root ("root<TAB>root") must still leave the CMU
+// ASF rows of a study alone: lines that rename decide where it applies (it used to apply to every
+// ASF skeleton, and failed there on its other joints).
+TEST(JointMapping, AMapAppliesWhereItsRenamingLinesDo) {
+  const Skeleton cmu = skeleton_of(hierarchy_bvh({}));
+  const Skeleton rig = skeleton_of(hierarchy_bvh({{"head", "Bone.016"}, {"lfemur", "Bone.002"}}));
+  const JointMapOverrides keeps_root = parse_joint_map("root\troot\nhead\tBone.016\nlfemur\tBone.002\n", "m.tsv");
+  EXPECT_FALSE(mapping_applies(cmu, keeps_root));
+  EXPECT_TRUE(mapping_applies(rig, keeps_root));
+  // Identity lines alone apply where those joints are; "-" lines alone everywhere.
+  const JointMapOverrides identity = parse_joint_map("root\troot\n", "m.tsv");
+  EXPECT_TRUE(mapping_applies(cmu, identity));
+  EXPECT_FALSE(mapping_applies(skeleton_of(hierarchy_bvh({{"root", "Hips"}})), identity));
+  EXPECT_TRUE(mapping_applies(cmu, parse_joint_map("ltoes\t-\n", "m.tsv")));
+}
+
 TEST(JointMapping, MappingFileErrorsNameLineAndField) {
   try {
     parse_joint_map("lfemur\tA\nleftknee\tB\n", "m.tsv");
