@@ -12,6 +12,8 @@
 #include "mocap/acclaim_writer.hpp"
 #include "mocap/bvh_writer.hpp"
 #include "mocap/clip_source.hpp"
+#include "mocap/bvh_axes.hpp"
+#include "mocap/bvh_parser.hpp"
 #include "mocap/joint_mapping.hpp"
 #include "mocap/reroot.hpp"
 #include "mocap/text_tokens.hpp"
@@ -85,7 +87,16 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         throw InvalidArgument("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
       mocap::JointMapOverrides map;
       if (!a->joint_map.empty()) map = mocap::parse_joint_map(cli::read_file(a->joint_map), a->joint_map);
-      auto clip = mocap::parse_clip("", "", cli::read_file(a->inputs[0]), a->inputs[0], map);
+      const std::string bvh_text = cli::read_file(a->inputs[0]);
+      auto clip = mocap::parse_clip("", "", bvh_text, a->inputs[0], map);
+      // The ASF is written in CMU's axes only when the rest pose tells the file's (bvh_axes.hpp).
+      const mocap::AxesDetection axes = mocap::detect_cmu_axes(mocap::parse_bvh(bvh_text, a->inputs[0]), map);
+      if (!axes.found)
+        std::fprintf(stderr,
+                     "convert: warning: %s: its world axes could not be read from its rest pose (%s), so it is "
+                     "written as it is, taken to be in CMU's axes (Y up, left along +X); if it is not, give "
+                     "--joint-map naming its root, head and hips\n",
+                     a->inputs[0].c_str(), axes.why.c_str());
       if (!mocap::mapping_applies(clip.skeleton, map))
         throw InvalidArgument("convert: " + a->joint_map + " names no joint of " + a->inputs[0]);
       // A joint above the hips (Blender's armature, Unreal's reference joint) is folded into the

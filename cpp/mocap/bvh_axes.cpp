@@ -27,8 +27,8 @@ std::pair<int, double> snapped_axis(const Vector3& v) {
 
 }  // namespace
 
-Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map) {
-  if (clip.joints.empty()) return Matrix3::Identity();
+AxesDetection detect_cmu_axes(const BvhClip& clip, const JointMapOverrides& joint_map) {
+  if (clip.joints.empty()) return {Matrix3::Identity(), false, "the file has no joints"};
   // The mapping needs only the hierarchy: a copy without frames.
   BvhClip hierarchy;
   hierarchy.joints = clip.joints;
@@ -37,12 +37,20 @@ Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map)
   BvhImportOptions plain;
   plain.cmu_axes = false;
   plain.detect_absolute_positions = false;
-  return cmu_axes_change(acclaim_from_bvh(hierarchy, plain).skeleton, bvh_rest_positions(clip), joint_map);
+  return detect_cmu_axes(acclaim_from_bvh(hierarchy, plain).skeleton, bvh_rest_positions(clip), joint_map);
+}
+
+Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map) {
+  return detect_cmu_axes(clip, joint_map).W;
 }
 
 Matrix3 cmu_axes_change(const Skeleton& sk, const std::vector<Vector3>& p, const JointMapOverrides& joint_map) {
+  return detect_cmu_axes(sk, p, joint_map).W;
+}
+
+AxesDetection detect_cmu_axes(const Skeleton& sk, const std::vector<Vector3>& p, const JointMapOverrides& joint_map) {
   const Matrix3 I = Matrix3::Identity();
-  if (sk.bones.empty() || p.size() != sk.bones.size()) return I;
+  if (sk.bones.empty() || p.size() != sk.bones.size()) return {I, false, "the skeleton has no joints"};
   // A mapping file that names a joint the skeleton lacks is reported where the curve needs it
   // (match_joints with the file name); the axes are then found without it.
   JointMapping m;
@@ -64,14 +72,17 @@ Matrix3 cmu_axes_change(const Skeleton& sk, const std::vector<Vector3>& p, const
       right = m.bone(r);
       break;
     }
-  if (root < 0 || head < 0 || left < 0) return I;
+  if (root < 0 || head < 0 || left < 0)
+    return {I, false,
+            std::string("no ") + (root < 0 ? "root" : head < 0 ? "head (or neck, or thorax)" : "left and right hip (or shoulder)") +
+                " was found among its joints"};
   const Vector3 up = p[static_cast<size_t>(head)] - p[static_cast<size_t>(root)];
   const auto [ku, su] = snapped_axis(up);
-  if (ku < 0) return I;
+  if (ku < 0) return {I, false, "its root-to-head direction is not within 35 degrees of an axis"};
   Vector3 lateral = p[static_cast<size_t>(left)] - p[static_cast<size_t>(right)];
   lateral[ku] = 0.0;  // its part along the (snapped) up axis
   const auto [kl, sl] = snapped_axis(lateral);
-  if (kl < 0 || kl == ku) return I;
+  if (kl < 0 || kl == ku) return {I, false, "its right-to-left hip direction is not within 35 degrees of an axis"};
   Matrix3 W = Matrix3::Zero();
   W(1, ku) = su;  // up -> +Y
   W(0, kl) = sl;  // left -> +X
@@ -87,7 +98,7 @@ Matrix3 cmu_axes_change(const Skeleton& sk, const std::vector<Vector3>& p, const
     }
   W(2, kf) = sf != 0.0 ? sf : 1.0;
   if (sf == 0.0 && W.determinant() < 0) W(2, kf) = -1.0;
-  return W;
+  return {W, true, ""};
 }
 
 BvhClip with_world_axes(const BvhClip& clip, const Matrix3& W) {

@@ -22,6 +22,7 @@
 /// channel's values are also times det W, since W R_i(a) W^T = R_pi(i)(s_i det(W) a). So every
 /// local rotation becomes W L W^T (a rotation for either sign of det W) and every position W p.
 /// A clip already in CMU's axes is left untouched (bit for bit).
+#include <string>
 #include <vector>
 
 #include "mocap/bvh_clip.hpp"
@@ -29,6 +30,17 @@
 #include "mocap/skeleton.hpp"
 
 namespace lieshape::mocap {
+
+/// What the rest pose told: W of the rule above, and whether it could tell. When it could not (a
+/// joint missing, or not within 35 degrees of an axis), W is the identity and `why` says why.
+struct AxesDetection {
+  Matrix3 W = Matrix3::Identity();
+  bool found = false;
+  std::string why;
+};
+AxesDetection detect_cmu_axes(const BvhClip& clip, const JointMapOverrides& joint_map = {});
+AxesDetection detect_cmu_axes(const Skeleton& skeleton, const std::vector<Vector3>& rest_positions,
+                              const JointMapOverrides& joint_map = {});
 
 /// W of the rule above (the identity when the axes stay), `joint_map` the mapping file's overrides.
 Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map = {});

@@ -242,9 +242,11 @@ TEST(BvhCli, ConvertWithAJointMapReadsTheWorldAxesThroughIt) {
   Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
   std::ofstream(tmp / "zup.bvh") << lieshape::testutil::bvh_text(with_world_axes(parse_bvh(write_bvh(a, ma, w), "y.bvh"), Rx90));
   std::ofstream(tmp / "map.tsv") << map;
+  std::string said;
   const auto worst_against_source = [&](const std::string& extra) {
     const auto r = run_cli("convert " + (tmp / "zup.bvh").string() + extra + " --out " + (tmp / "back.amc").string());
     EXPECT_EQ(r.status, 0) << r.out;
+    said = r.out;
     const Skeleton b = parse_asf(slurp(tmp / "back.asf"), "back.asf");
     const Motion mb = parse_amc(slurp(tmp / "back.amc"), "back.amc", b);
     double worst = 0;
@@ -259,7 +261,13 @@ TEST(BvhCli, ConvertWithAJointMapReadsTheWorldAxesThroughIt) {
     return worst;
   };
   EXPECT_LT(worst_against_source(" --joint-map " + (tmp / "map.tsv").string()), 1e-9);
+  EXPECT_EQ(said.find("warning"), std::string::npos) << said;
+  // Without it the axes cannot be read, and convert says so (it used to write the file silently).
   EXPECT_GT(worst_against_source(""), 0.5);
+  EXPECT_NE(said.find("convert: warning: " + (tmp / "zup.bvh").string() +
+                      ": its world axes could not be read from its rest pose (no head (or neck, or thorax) was found among its joints)"),
+            std::string::npos)
+      << said;
   // A map for another skeleton, and a map for an ASF input, are refused by name.
   std::ofstream(tmp / "other.tsv") << "lfemur\tthigh.L\n";
   auto r = run_cli("convert " + (tmp / "zup.bvh").string() + " --joint-map " + (tmp / "other.tsv").string() + " --out " +
