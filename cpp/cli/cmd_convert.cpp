@@ -87,10 +87,12 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         throw InvalidArgument("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
       mocap::JointMapOverrides map;
       if (!a->joint_map.empty()) map = mocap::parse_joint_map(cli::read_file(a->joint_map), a->joint_map);
-      const std::string bvh_text = cli::read_file(a->inputs[0]);
-      auto clip = mocap::parse_clip("", "", bvh_text, a->inputs[0], map);
+      const mocap::BvhClip bvh = mocap::parse_bvh(cli::read_file(a->inputs[0]), a->inputs[0]);
+      mocap::BvhImportOptions import;
+      import.joint_map = map;
+      auto clip = mocap::acclaim_from_bvh(bvh, import);
       // The ASF is written in CMU's axes only when the rest pose tells the file's (bvh_axes.hpp).
-      const mocap::AxesDetection axes = mocap::detect_cmu_axes(mocap::parse_bvh(bvh_text, a->inputs[0]), map);
+      const mocap::AxesDetection axes = mocap::detect_cmu_axes(bvh, map);
       if (!axes.found)
         std::fprintf(stderr,
                      "convert: warning: %s: its world axes could not be read from its rest pose (%s), so it is "
