@@ -9,6 +9,13 @@
 
 namespace lieshape::testutil {
 
+/// The world change that turns a Y-up file into a Z-up one: Rx(90 degrees), (x, y, z) -> (x, -z, y).
+inline mocap::Matrix3 y_up_to_z_up() {
+  mocap::Matrix3 R;
+  R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  return R;
+}
+
 // A parsed BVH clip written back as BVH text (17 significant digits).
 inline std::string bvh_text(const mocap::BvhClip& c) {
   std::ostringstream s;

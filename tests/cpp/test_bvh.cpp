@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "bvh_text.hpp"
 #include "core/error.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
@@ -47,6 +48,19 @@ const char* kTwoJoints =
     "10 0 0 90 0 0 90 0 0\n";
 
 SkeletonMotion load(const std::string& text) { return acclaim_from_bvh(parse_bvh(text, "t.bvh")); }
+
+// The first `frames` frames of a CMU clip written as BVH (CMU's names and axes) and parsed back.
+BvhClip cmu_clip_as_bvh(const std::string& asf_text, const std::string& amc_text, int frames) {
+  const Skeleton asf = parse_asf(asf_text, "16.asf");
+  BvhWriteOptions o;
+  o.range = {0, frames};
+  return parse_bvh(write_bvh(asf, parse_amc(amc_text, "16_15.amc", asf), o), "y.bvh");
+}
+
+// Bone k's local rotation at frame f.
+Matrix3 local_rotation_at(const SkeletonMotion& sm, int k, int f) {
+  return local_rotation(sm.skeleton.bones[static_cast<size_t>(k)], sm.motion.frame(f).data() + sm.motion.offsets[static_cast<size_t>(k)]);
+}
 
 std::string replace_all(std::string s, const std::string& a, const std::string& b) {
   for (size_t p = s.find(a); p != std::string::npos; p = s.find(a, p + b.size())) s.replace(p, a.size(), b);
@@ -206,7 +220,7 @@ void expect_round_trip(const Skeleton& asf, const Motion& amc, const BvhWriteOpt
       worst = std::max(worst, (a[k].start - b[kb].start).norm() / std::max(1.0, a[k].start.norm()));
       worst_rot = std::max(worst_rot, (a[k].rotation - b[kb].rotation).norm());
       const Matrix3 La = local_rotation(asf.bones[k], amc.frame(f).data() + amc.offsets[k]);
-      const Matrix3 Lb = local_rotation(back.skeleton.bones[kb], back.motion.frame(g).data() + back.motion.offsets[kb]);
+      const Matrix3 Lb = local_rotation_at(back, kb, g);
       if (k > 0 || extra == 0) worst_rot = std::max(worst_rot, (La - Lb).norm());
     }
   }
@@ -240,15 +254,11 @@ TEST(Bvh, CmuClipRoundTripsThroughBvhToWithin1e9) {
 TEST(Bvh, ClipsInOtherWorldAxesAreReadInCmusAxes) {
   MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
   MOCAP_SHARED_TEXT("data/cmu/subjects/16/16_15.amc", amc_text);
-  const Skeleton asf = parse_asf(asf_text, "16.asf");
-  const Motion amc = parse_amc(amc_text, "16_15.amc", asf);
-  BvhWriteOptions o;
-  o.range = {0, 60};
-  const BvhClip clip = parse_bvh(write_bvh(asf, amc, o), "y.bvh");
+  const BvhClip clip = cmu_clip_as_bvh(asf_text, amc_text, 60);
   EXPECT_TRUE(cmu_axes_change(clip).isIdentity());
   const SkeletonMotion ref = acclaim_from_bvh(clip);
-  Matrix3 Rx90, Ry180, Rz90;
-  Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
+  const Matrix3 Rx90 = testutil::y_up_to_z_up();
+  Matrix3 Ry180, Rz90;
   Ry180 << -1, 0, 0, 0, 1, 0, 0, 0, -1;
   Rz90 << 0, -1, 0, 1, 0, 0, 0, 0, 1;  // Y up -> -X up
   // Left-handed axes too (Unity's: x to the right; all three negated), told by the toes.
@@ -264,9 +274,7 @@ TEST(Bvh, ClipsInOtherWorldAxesAreReadInCmusAxes) {
     double worst = 0.0, raw_worst = 0.0;
     for (int f = 0; f < 60; f += 7)
       for (int k = 0; k < back.skeleton.size(); ++k) {
-        const Matrix3 La = local_rotation(ref.skeleton.bones[k], ref.motion.frame(f).data() + ref.motion.offsets[k]);
-        const Matrix3 Lb = local_rotation(back.skeleton.bones[k], back.motion.frame(f).data() + back.motion.offsets[k]);
-        const Matrix3 Lr = local_rotation(raw.skeleton.bones[k], raw.motion.frame(f).data() + raw.motion.offsets[k]);
+        const Matrix3 La = local_rotation_at(ref, k, f), Lb = local_rotation_at(back, k, f), Lr = local_rotation_at(raw, k, f);
         worst = std::max(worst, (La - Lb).norm());
         raw_worst = std::max(raw_worst, (La - Lr).norm());
         const auto pa = forward_kinematics(ref.skeleton, ref.motion, f), pb = forward_kinematics(back.skeleton, back.motion, f);
@@ -286,19 +294,14 @@ TEST(Bvh, ClipsInOtherWorldAxesAreReadInCmusAxes) {
 TEST(Bvh, WorldAxesAreFoundThroughTheJointMap) {
   MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
   MOCAP_SHARED_TEXT("data/cmu/subjects/16/16_15.amc", amc_text);
-  const Skeleton asf = parse_asf(asf_text, "16.asf");
-  const Motion amc = parse_amc(amc_text, "16_15.amc", asf);
-  BvhWriteOptions o;
-  o.range = {0, 30};
-  BvhClip renamed = parse_bvh(write_bvh(asf, amc, o), "y.bvh");
+  BvhClip renamed = cmu_clip_as_bvh(asf_text, amc_text, 30);
   const SkeletonMotion ref = acclaim_from_bvh(renamed);
   JointMapOverrides map;
   for (size_t k = 0; k < renamed.joints.size(); ++k) {
     map[renamed.joints[k].name] = "j" + std::to_string(k);
     renamed.joints[k].name = "j" + std::to_string(k);
   }
-  Matrix3 Rx90;
-  Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
+  const Matrix3 Rx90 = testutil::y_up_to_z_up();
   const BvhClip zup = with_world_axes(renamed, Rx90);
   EXPECT_TRUE(cmu_axes_change(zup).isIdentity());  // nothing to read the axes from
   EXPECT_TRUE((cmu_axes_change(zup, map) * Rx90).isIdentity());
@@ -314,9 +317,7 @@ TEST(Bvh, WorldAxesAreFoundThroughTheJointMap) {
   double worst = 0.0;
   for (int f = 0; f < 30; f += 7)
     for (int k = 0; k < back.skeleton.size(); ++k) {
-      const Matrix3 La = local_rotation(ref.skeleton.bones[k], ref.motion.frame(f).data() + ref.motion.offsets[k]);
-      const Matrix3 Lb = local_rotation(back.skeleton.bones[k], back.motion.frame(f).data() + back.motion.offsets[k]);
-      worst = std::max(worst, (La - Lb).norm());
+      worst = std::max(worst, (local_rotation_at(ref, k, f) - local_rotation_at(back, k, f)).norm());
     }
   EXPECT_LT(worst, 1e-12);
 }

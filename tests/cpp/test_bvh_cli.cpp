@@ -238,9 +238,8 @@ TEST(BvhCli, ConvertWithAJointMapReadsTheWorldAxesThroughIt) {
     w.names[a.bones[static_cast<size_t>(k)].name] = "j" + std::to_string(k);
     map += a.bones[static_cast<size_t>(k)].name + "\tj" + std::to_string(k) + "\n";
   }
-  Matrix3 Rx90;
-  Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
-  std::ofstream(tmp / "zup.bvh") << lieshape::testutil::bvh_text(with_world_axes(parse_bvh(write_bvh(a, ma, w), "y.bvh"), Rx90));
+  std::ofstream(tmp / "zup.bvh") << lieshape::testutil::bvh_text(
+      with_world_axes(parse_bvh(write_bvh(a, ma, w), "y.bvh"), lieshape::testutil::y_up_to_z_up()));
   std::ofstream(tmp / "map.tsv") << map;
   std::string said;
   const auto worst_against_source = [&](const std::string& extra) {

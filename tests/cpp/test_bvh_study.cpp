@@ -148,9 +148,8 @@ TEST(BvhStudy, AJointMapAlsoFindsTheWorldAxes) {
   }
   std::vector<study::MotionSource> mixed = c.amc;
   mixed[1] = as_bvh(c, 1, w);
-  mocap::Matrix3 Rx90;
-  Rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // Y up -> Z up
-  mixed[1].amc_text = testutil::bvh_text(mocap::with_world_axes(mocap::parse_bvh(mixed[1].amc_text, "y.bvh"), Rx90));
+  mixed[1].amc_text =
+      testutil::bvh_text(mocap::with_world_axes(mocap::parse_bvh(mixed[1].amc_text, "y.bvh"), testutil::y_up_to_z_up()));
   o.joint_map = mocap::parse_joint_map(map, "map.tsv");
   EXPECT_LT(relative_difference(ref, study::distance_matrix(study::build_curves(mixed, o), o)), 1e-9);
   // search --joint-map: part of the AMC clip is found in the mapped Z-up file, to the frame.
