@@ -36,6 +36,12 @@ export interface Curve {
    * so it refuses such curves; build them with {@link MocapClip.searchCurve}.
    */
   unitLength?: boolean;
+  /**
+   * The factor that holds the root joint's orientation, on motion curves from
+   * {@link MocapClip.curve} / {@link MocapClip.searchCurve} whose joints include the root. A
+   * subsequence search removes the heading through it (the search option `heading`).
+   */
+  rootFactor?: number;
 }
 
 /** The shape of a curve the wasm module reads and writes. @internal */

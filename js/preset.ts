@@ -25,6 +25,12 @@ export interface PresetMethodInfo {
    * `lieshape distances --mirror` ({@link loadStudy} follows it unless told `mirror`).
    */
   mirror: boolean;
+  /**
+   * The root's heading (rotation about the vertical): 'initial' removes each clip's heading at its
+   * first frame, as `lieshape distances --heading initial` (a {@link Lieshape.searchSubsequence}
+   * with this preset removes each window's), 'per-frame' at every frame, 'keep' keeps it.
+   */
+  heading: 'keep' | 'initial' | 'per-frame';
   /** The DP's options. */
   align: Required<Omit<AlignOptions, 'preset' | 'aligned'>>;
   /** The log-signature's options. */

@@ -24,6 +24,16 @@ export interface SearchOptions extends Omit<AlignOptions, 'aligned'> {
   unitLength?: boolean;
   /** Number of best non-overlapping windows (>= 1). Default 1. */
   top?: number;
+  /**
+   * The root's heading (its rotation about the vertical), through the curves' `rootFactor`:
+   * 'initial' compares the query and each window each with its own heading at its first sample
+   * removed (as `lieshape distances` compares clips under the `default` preset) and searches both
+   * curves with every step seen from the heading of its first sample, so a copy facing another way
+   * is found as one facing the same way (cpp/study/motion_search.hpp); 'per-frame' removes it at
+   * every sample; 'keep' compares the curves as they are. Default: the `preset`'s for curves
+   * with a `rootFactor` (motion curves), else 'keep'.
+   */
+  heading?: 'keep' | 'initial' | 'per-frame';
 }
 
 /** One window of the recording that matches the query. */
@@ -46,6 +56,7 @@ export const SEARCH_OPTION_NAMES: readonly string[] = Object.freeze([
   ...ALIGN_OPTION_NAMES.filter((n) => n !== 'aligned'),
   'unitLength',
   'top',
+  'heading',
 ]);
 
 type SearchRaw = RawModule & { searchSubsequence(q: Curve, r: Curve, o: object): SubsequenceMatch[] | undefined };
@@ -65,6 +76,26 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
         `the ${what} curve was rescaled to unit length as a whole (a preset's curve from MocapClip.curve), but the search ` +
           'rescales the query and each window on its own: build both with MocapClip.searchCurve({ preset })',
       );
+  // The heading goes through the curves' root factor (MocapClip.curve sets it); a preset's applies
+  // to curves that have one.
+  const given = o['heading'];
+  let heading = given ?? (o['preset'] !== undefined ? presetInfo(r, o['preset'] as PresetName).dp.heading : 'keep');
+  if (heading !== 'keep') {
+    const rq = query?.rootFactor, rr = recording?.rootFactor;
+    if (rq === undefined || rr === undefined) {
+      if (given !== undefined)
+        invalid(
+          `search option heading '${String(given)}' needs curves that know their root joint's factor (rootFactor): ` +
+            `build them with MocapClip.searchCurve or MocapClip.curve with joints that include 'root'`,
+        );
+      heading = 'keep';
+    } else if (rq !== rr) {
+      invalid(`the query's root is factor ${rq} and the recording's factor ${rr}: build both curves with the same joints`);
+    } else {
+      o['rootFactor'] = rq;
+    }
+  }
+  o['heading'] = heading;
   const raw = r as SearchRaw;
   return checked(raw, raw.searchSubsequence(query, recording, o));
 }

@@ -2,6 +2,8 @@
 // -> curve (a study preset's, or SO(3)^n rotations, the thesis's SO(3)^23, SE(3)^n joint poses), manifests.
 // A parsed clip (skeleton + motion) is a handle (embind class MocapClip) so one AMC is parsed once
 // and then asked for joint positions and curves of any frame range; js/mocap.ts deletes it.
+#include <algorithm>
+
 #include <emscripten/bind.h>
 
 #include <cmath>
@@ -132,6 +134,15 @@ std::vector<std::string> joints_option(const val& options, std::vector<std::stri
   return names;
 }
 
+/// `curve` with `rootFactor`: the index of the factor of `factors` (each factor's joint) that is
+/// the root, which the search's heading removal turns (study::search_heading); none when no
+/// factor is.
+val with_root_factor(val curve, const std::vector<std::string>& factors) {
+  const auto root = std::find(factors.begin(), factors.end(), "root");
+  if (root != factors.end()) curve.set("rootFactor", static_cast<int>(root - factors.begin()));
+  return curve;
+}
+
 /// The clip's curve on frames [start, end). Either a study preset, options.preset 'default' |
 /// 'thesis' with options.method 'dp' (default) | 'logsig': exactly the curve `lieshape distances
 /// --preset NAME --method M` builds (study::study_curve); or a hand-built curve, options.kind
@@ -159,7 +170,10 @@ val clip_curve_at_samples(MocapClip& c, val options) {
     study::StudyOptions o = study::preset(preset, study::parse_method(string_option(options, "method", "dp")));
     o.joint_map = overrides;
     return with_context(escape(clip.motion_file, 200), [&] {
-      return curve_to_js(study::study_curve(clip.skeleton, clip.motion, r, o, clip.motion_file, mirrored));
+      return with_root_factor(curve_to_js(study::study_curve(clip.skeleton, clip.motion, r, o, clip.motion_file, mirrored)),
+                              o.curves == study::CurveKind::ThesisSlots ? std::vector<std::string>{}
+                              : o.joints.empty()                        ? mocap::default_curve_joints(clip.skeleton)
+                                                                        : o.joints);
     });
   }
   if (!options["method"].isUndefined()) throw InvalidArgument("options.method needs options.preset");
@@ -176,7 +190,9 @@ val clip_curve_at_samples(MocapClip& c, val options) {
                                                                         clip.motion_file));
     if (bool_option(options, "unitLength", false))
       curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});
-    return curve_to_js(curve);
+    return with_root_factor(curve_to_js(curve), kind == "thesis" ? std::vector<std::string>{}
+                                                : factors.empty() ? mocap::default_curve_joints(clip.skeleton)
+                                                                  : factors);
   };
   if (kind != "poses" && !options["lengthScale"].isUndefined())
     throw InvalidArgument("options.lengthScale scales positions: it applies to kind 'poses' only, not to '" +

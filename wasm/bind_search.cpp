@@ -3,20 +3,30 @@
 #include <emscripten/bind.h>
 
 #include "align/search_resolution.hpp"
+#include "mocap/heading.hpp"
+#include "study/motion_search.hpp"
 #include "binding_options.hpp"
 #include "binding_support.hpp"
 
 namespace lieshape::wasm {
 namespace {
 
-/// options: the alignment options (binding_options.hpp) plus {unitLength: boolean, top: int}.
-/// The curves' optional `seconds` go to the resolution policy (align/search_resolution.hpp).
+/// options: the alignment options (binding_options.hpp) plus {unitLength: boolean, top: int,
+/// heading: 'keep' | 'initial' | 'per-frame', rootFactor: int} (js/search.ts takes rootFactor from
+/// the curves; study::search_heading). The curves' optional `seconds` go to the resolution policy
+/// (align/search_resolution.hpp).
 /// -> [{start, end, distance, score, grid, phi}], best first.
 val search_subsequence(val query, val recording, val options) {
   align::SubsequenceOptions o;
   o.alignment = alignment_options_from_js(options);
   o.unit_length = bool_option(options, "unitLength", false);
   o.top = int_option(options, "top", 1);
+  const mocap::Heading heading = mocap::parse_heading(string_option(options, "heading", "keep"));
+  const int root = int_option(options, "rootFactor", -1);
+  if (heading != mocap::Heading::Keep && root < 0)
+    throw InvalidArgument("search option heading '" + mocap::to_string(heading) +
+                          "' needs the curves' root factor (rootFactor, which MocapClip.curve sets)");
+  study::search_heading(o, root, heading);
   const auto found = align::search_at_resolution(curve_from_js(query, "query"), curve_seconds(query, "query"),
                                                  curve_from_js(recording, "recording"),
                                                  curve_seconds(recording, "recording"), o);

@@ -32,6 +32,7 @@ val method_info(const study::StudyOptions& o) {
   out.set("unitLength", o.unit_length);
   out.set("firstCurveByName", o.first_curve_by_name);
   out.set("mirror", o.mirror);
+  out.set("heading", mocap::to_string(o.heading));
   val a = val::object();
   a.set("depth", o.dp.dp.depth);
   a.set("energy", std::string(o.dp.dp.energy == align::DpEnergy::SquaredL2 ? "squared" : "sum-of-norms"));

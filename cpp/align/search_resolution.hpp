@@ -14,10 +14,11 @@
 ///     r = (own - 1) / (searched - 1) >= 1. Windows that did not overlap do not overlap after the
 ///     mapping (r >= 1), and every window keeps >= 2 samples.
 ///  3. A mapped window's `distance`, grid and phi are recomputed as the pairwise comparison of
-///     the query and the window cut out of the recording at its own samples, both with their
-///     durations (the window's: its share of the recording's), so the resolution policy decides
-///     their common count. That is the number `distances` gives for the two clips. `score` stays
-///     the search's, at the searched resolution.
+///     the query and the window cut out of the recording at its own samples (both seen through
+///     options.compared_as, e.g. each with its initial heading removed), with their durations
+///     (the window's: its share of the recording's), so the resolution policy decides their
+///     common count. That is the number `distances` gives for the two clips. `score` stays the
+///     search's, at the searched resolution (of the searched_as curves).
 ///  4. When the search ran below the recording's own rate (r > 1), each window's ends are then
 ///     refined in the recording's own samples, best window first, to the least distance of rule 3
 ///     within ceil(r) samples of each end (window_refinement.hpp), within the room its neighbours

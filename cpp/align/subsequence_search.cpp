@@ -114,6 +114,8 @@ curve::DiscreteCurve cut_window(const curve::DiscreteCurve& c, int start, int en
   return curve::DiscreteCurve::from_trusted(c.group(), std::move(grid), std::move(points));
 }
 
+curve::DiscreteCurve viewed(const CurveView& view, const curve::DiscreteCurve& c) { return view ? view(c) : c; }
+
 std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& query,
                                                  const curve::DiscreteCurve& recording,
                                                  const SubsequenceOptions& options) {
@@ -134,8 +136,17 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
                           " (a window may be at most depth times shorter than the query)");
 
   const srvt::SrvtOptions& so = options.alignment.srvt;
-  const PreparedCurve pq = prepare_curve(options.unit_length ? srvt::unit_length_curve(query, so) : query, so);
-  const RowMatrix q2 = srvt::srvt(recording, so).q;
+  const auto as_compared = [&](const curve::DiscreteCurve& c) {
+    curve::DiscreteCurve v = viewed(options.compared_as, c);
+    return options.unit_length ? srvt::unit_length_curve(v, so) : v;
+  };
+  const PreparedCurve pq = prepare_curve(as_compared(query), so);
+  // The open DP's query: the compared one unless the search sees the curves otherwise.
+  const RowMatrix q1 =
+      options.searched_as
+          ? srvt::srvt(options.unit_length ? srvt::unit_length_curve(options.searched_as(query), so) : options.searched_as(query), so).q
+          : pq.q.q;
+  const RowMatrix q2 = srvt::srvt(viewed(options.searched_as, recording), so).q;
   const double h2 = 1.0 / N2;
   std::vector<double> P(static_cast<size_t>(N2) + 1, 0.0);  // prefix of ||q2||^2 h2
   for (int b = 0; b < N2; ++b) P[static_cast<size_t>(b) + 1] = P[static_cast<size_t>(b)] + h2 * q2.row(b).squaredNorm();
@@ -148,7 +159,7 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
   // E = |q1|^2 + alpha^2 L - 2 alpha C of its best start, so C and the score -C/sqrt(L) follow.
   const double q1_norm2 = [&] {
     double t = 0.0;
-    for (Eigen::Index a = 0; a < pq.q.q.rows(); ++a) t += pq.q.q.row(a).squaredNorm() / n1;
+    for (Eigen::Index a = 0; a < q1.rows(); ++a) t += q1.row(a).squaredNorm() / n1;
     return t;
   }();
   const auto score = [&](int a, int b, double energy, double alpha) {
@@ -179,7 +190,7 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
   }
   std::vector<Window> best(static_cast<size_t>(N2) + 1, Window{0, 0, kInf});  // per end node, energy = score
   for (double alpha : alphas) {
-    const OpenRow row = open_dp(pq.q.q, q2, alpha, h2, dp, steps);
+    const OpenRow row = open_dp(q1, q2, alpha, h2, dp, steps);
     for (int j = 1; j <= N2; ++j) {
       const double e = row.energy[static_cast<size_t>(j)];
       if (!std::isfinite(e)) continue;
@@ -203,7 +214,7 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
       const double alpha = C / L;
       const int m = win.end - win.start;
       const int r0 = std::max(0, win.start - m), r1 = std::min(N2, win.end + m);
-      const OpenRow row = open_dp(pq.q.q, q2.middleRows(r0, r1 - r0), alpha, h2, dp, steps);
+      const OpenRow row = open_dp(q1, q2.middleRows(r0, r1 - r0), alpha, h2, dp, steps);
       Window next = win;
       for (int j = 1; j <= r1 - r0; ++j) {
         const double e = row.energy[static_cast<size_t>(j)];
@@ -239,12 +250,9 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
       for (const SubsequenceMatch& m : accepted) clash = clash || overlaps(win.start, win.end + 1, m.start, m.end);
       if (clash) continue;
     }
-    curve::DiscreteCurve cut = cut_window(recording, win.start, win.end + 1);
-    if (options.unit_length) {
-      if (!(length(win.start, win.end) > 0.0)) continue;  // a window that does not move
-      cut = srvt::unit_length_curve(cut, so);
-    }
-    const Alignment al = align_prepared(pq, prepare_curve(cut, so), options.alignment);
+    if (options.unit_length && !(length(win.start, win.end) > 0.0)) continue;  // a window that does not move
+    const Alignment al =
+        align_prepared(pq, prepare_curve(as_compared(cut_window(recording, win.start, win.end + 1)), so), options.alignment);
     accepted.push_back({win.start, win.end + 1, al.distance, win.energy, al.grid, al.phi});
   }
   std::stable_sort(accepted.begin(), accepted.end(),

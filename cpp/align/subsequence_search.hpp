@@ -36,13 +36,24 @@
 ///    table and depth rows of the query-recording Gram matrix, and carries each node's window
 ///    start instead of back pointers. Time is O(query segments * recording segments * sum over
 ///    the depth's steps of (di + dj)).
+///  - Views (`compared_as`, `searched_as`): a preset that removes each clip's heading at its first
+///    frame compares the query with each window so (compared_as), and the open DP, which cannot
+///    know where a window starts, sees both curves with every increment in the root's heading
+///    frame of its own sample (searched_as = mocap::heading_frame_curve), so a copy facing
+///    elsewhere scores as one facing the same way. With views, `distance` stays the pairwise
+///    distance of the viewed query and window; the brute-force exactness above holds for the
+///    searched_as curves (whose windows need not compare as the compared_as ones do).
 /// Both curves must be on uniform grids (every motion curve is) and in the same group.
+#include <functional>
 #include <vector>
 
 #include "align/dp_alignment.hpp"
 #include "curve/discrete_curve.hpp"
 
 namespace lieshape::align {
+
+/// A view of a curve, e.g. the curve with its heading removed (mocap/heading.hpp).
+using CurveView = std::function<curve::DiscreteCurve(const curve::DiscreteCurve&)>;
 
 struct SubsequenceOptions {
   /// The pairwise comparison (SRVT, DP depth and energy) of query and window.
@@ -55,7 +66,17 @@ struct SubsequenceOptions {
   int extra_candidates = 2;
   /// Maximal refinement passes per candidate under unit_length.
   int refinements = 4;
+  /// Applied to the query and to each cut window before their pairwise comparison, as `distances`
+  /// treats each clip (before unit_length). Empty: the curves as they are.
+  CurveView compared_as;
+  /// Applied to the query and to the recording before the open DP looks for windows. It must
+  /// commute with cutting windows up to a constant right factor (which the SRVT ignores), since
+  /// the DP does not know where a window begins. Empty: the curves as they are.
+  CurveView searched_as;
 };
+
+/// `view(c)`, or c when the view is empty.
+curve::DiscreteCurve viewed(const CurveView& view, const curve::DiscreteCurve& c);
 
 struct SubsequenceMatch {
   int start = 0;  ///< first sample of the window in the recording

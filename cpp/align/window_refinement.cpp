@@ -16,7 +16,7 @@ namespace lieshape::align {
 Alignment align_window(const PreparedCurve& query, const curve::DiscreteCurve& recording, double recording_seconds,
                        int start, int end, const SubsequenceOptions& options) {
   const srvt::SrvtOptions& so = options.alignment.srvt;
-  curve::DiscreteCurve cut = cut_window(recording, start, end);
+  curve::DiscreteCurve cut = viewed(options.compared_as, cut_window(recording, start, end));
   if (options.unit_length) cut = srvt::unit_length_curve(cut, so);
   const double seconds = recording_seconds * (end - start - 1) / (recording.size() - 1.0);
   return align_prepared(query, prepare_curve(cut, so, seconds), options.alignment);
@@ -54,6 +54,7 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
     SubsequenceOptions local = options;
     local.top = 1;
     local.extra_candidates = 0;
+    local.compared_as = nullptr;  // `query` is viewed already, and only the window is taken
     std::vector<SubsequenceMatch> hit;
     try {
       hit = search_subsequence(query.translated, cut_window(recording, a, b), local);

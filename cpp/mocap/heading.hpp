@@ -16,6 +16,8 @@
 ///    a constant heading exactly and keeps the turns made during the clip.
 ///  - Heading::RemovePerFrame: Y(a_t)^T R_t at every frame t: the root keeps only its tilt and roll
 ///    relative to where it faces (turning while walking is removed too).
+///  - heading_frame_curve: every increment seen from the heading frame g_k of its first sample
+///    (a subsequence search's view, which cannot know where a window starts; below).
 #include <string>
 
 #include "curve/discrete_curve.hpp"
@@ -40,5 +42,21 @@ double heading_angle(const Matrix3& R);
 /// (R, S) -> (Y^T R, Y^T (S - h)), h = the root factor's position with y = 0. Throws
 /// InvalidArgument for a root index outside the factors.
 curve::DiscreteCurve remove_heading(const curve::DiscreteCurve& c, int root, Heading heading);
+
+/// The curve with every increment seen from the root's heading frame at its first sample:
+/// c'_0 = g_0^{-1} c_0 and c'_{k+1} c'_k^{-1} = g_k^{-1} (c_{k+1} c_k^{-1}) g_k, where g_k = Y(a_k)
+/// for the root's heading a_k at sample k (SE(3)^n: the rigid motion (Y(a_k), h_k), h_k the root's
+/// position with y = 0, acting on every factor, as in remove_heading; SO(3)^n: on the root factor
+/// only). Its segment logarithms are Ad_{g_k^{-1}} xi_k (discrete_curve.hpp), so:
+///  - a copy turned about the vertical (and moved, for poses) gives the same curve;
+///  - turns made during the curve are kept (the vertical component of the root's xi_k is
+///    unchanged; RemovePerFrame removes them);
+///  - the curve of a window [s, e) of c and the window of this curve differ by a constant right
+///    factor, which leaves every increment, the SRVT and geodesic interpolation (2.19) as they are,
+///    so windows need not be known in advance (align/subsequence_search.hpp's `searched_as`);
+///  - where the heading (and, for poses, the position) is constant, it is remove_heading(c, root,
+///    RemoveInitial).
+/// Throws as remove_heading for a bad root index.
+curve::DiscreteCurve heading_frame_curve(const curve::DiscreteCurve& c, int root);
 
 }  // namespace lieshape::mocap

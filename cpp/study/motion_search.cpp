@@ -1,15 +1,18 @@
 #include "study/motion_search.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
+#include "mocap/heading.hpp"
 
 namespace lieshape::study {
 
 namespace {
 
-// The search rescales the query and each window itself (SubsequenceOptions::unit_length). The
-// root keeps its heading: removing the heading of a clip's first frame (the default preset)
-// would refer the query to its own first frame and the recording to the recording's, not to the
-// window's, and the wasm search (web/src/compute/app.worker.ts) builds the same curves.
+// The search rescales the query and each window itself (SubsequenceOptions::unit_length) and
+// removes each one's heading (search_heading): removing the heading of the recording's first
+// frame would refer its windows to that frame, not to their own. The wasm search
+// (js/mocap.ts searchCurve) builds the same curves.
 StudyOptions search_curve_options(StudyOptions o) {
   o.unit_length = false;
   o.heading = mocap::Heading::Keep;
@@ -24,7 +27,29 @@ align::SubsequenceOptions search_options(const StudyOptions& options, int top) {
   o.alignment = options.dp;
   o.unit_length = options.unit_length;
   o.top = top;
+  if (options.heading != mocap::Heading::Keep) {
+    if (options.curves == CurveKind::ThesisSlots)
+      throw InvalidArgument("heading removal applies to rotation and pose curves, not to the thesis's slots");
+    if (options.joints.empty())
+      throw InvalidArgument("search: removing the heading needs the curves' joints listed (the root's factor)");
+    const auto root = std::find(options.joints.begin(), options.joints.end(), "root");
+    search_heading(o, root == options.joints.end() ? -1 : static_cast<int>(root - options.joints.begin()),
+                   options.heading);
+  }
   return o;
+}
+
+void search_heading(align::SubsequenceOptions& o, int root, mocap::Heading heading) {
+  if (root < 0 || heading == mocap::Heading::Keep) {
+    o.compared_as = nullptr;
+    o.searched_as = nullptr;
+    return;
+  }
+  o.compared_as = [root, heading](const curve::DiscreteCurve& c) { return mocap::remove_heading(c, root, heading); };
+  if (heading == mocap::Heading::RemovePerFrame)
+    o.searched_as = o.compared_as;  // each sample's own frame: cutting a window commutes with it
+  else
+    o.searched_as = [root](const curve::DiscreteCurve& c) { return mocap::heading_frame_curve(c, root); };
 }
 
 SearchQuery search_query(const MotionSource& query, const StudyOptions& options) {

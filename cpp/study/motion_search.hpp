@@ -14,8 +14,18 @@
 
 namespace lieshape::study {
 
-/// The search options of a DP study preset: its alignment, unit length and `top` windows.
+/// The search options of a DP study preset: its alignment, unit length, heading (search_heading,
+/// through the factor of the root among options.joints) and `top` windows. Throws for a heading
+/// removal on curves of every joint (options.joints empty), whose root factor is not known here.
 align::SubsequenceOptions search_options(const StudyOptions& options, int top);
+
+/// Sets the views of `o` (align/subsequence_search.hpp) for `heading` of the root factor `root`:
+/// RemoveInitial compares the query and each window each with its own initial heading removed,
+/// as `distances` compares clips, and searches mocap::heading_frame_curve of both curves;
+/// RemovePerFrame compares and searches the curves with it removed at every sample; Keep (or
+/// root < 0, curves without the root) leaves them as they are. The CLI (search_options) and the
+/// wasm search (wasm/bind_search.cpp) both set them here.
+void search_heading(align::SubsequenceOptions& o, int root, mocap::Heading heading);
 
 /// One recording's result: its windows (frames of the whole file, best first), or the reason it
 /// could not be searched (e.g. shorter than the query allows at the DP depth).
@@ -24,8 +34,8 @@ struct RecordingMatches {
   std::string error;
 };
 
-/// The query's curve without the unit-length rescaling (the search applies it to the query and
-/// each window alike), and its duration for the resolution policy.
+/// The query's curve without the unit-length rescaling and with its heading (the search applies
+/// both to the query and each window alike), and its duration for the resolution policy.
 struct SearchQuery {
   curve::DiscreteCurve curve;
   double seconds = 0.0;

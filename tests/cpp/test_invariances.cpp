@@ -8,10 +8,14 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "file_text.hpp"
+#include "align/subsequence_search.hpp"
 #include "amc_transforms.hpp"
+#include "core/error.hpp"
+#include "curve/discrete_curve.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/heading.hpp"
@@ -260,4 +264,90 @@ TEST(Invariances, SpeedByTheDpAlignment) {
               a.unaligned_distance);
   EXPECT_LE(a.distance, 0.2 * a.unaligned_distance);
   EXPECT_LT(relative_distance(c, copy, o), 0.5);
+}
+
+// mocap::heading_frame_curve, the subsequence search's view of a curve (heading.hpp): a copy
+// turned about the vertical (and moved, for poses) gives the same curve; its segment logs are the
+// original's seen from the root's heading frame g_k of each segment's first sample; cutting a
+// window commutes with it up to a constant right factor; with a constant heading it is the
+// initial removal.
+namespace {
+
+lie::ProductElement moved(const lie::ProductElement& x, const Eigen::Matrix3d& Y, const Eigen::Vector3d& t, int root) {
+  lie::ProductElement y = x;
+  const bool poses = x.group().kind == lie::GroupKind::SE3;
+  for (int i = 0; i < x.group().factors; ++i) {
+    if (!poses && i != root) continue;
+    y.rotation(i) = Y * x.rotation(i);
+    if (poses) y.translation(i) = Y * x.translation(i) + t;
+  }
+  return y;
+}
+
+curve::DiscreteCurve moved(const curve::DiscreteCurve& c, double yaw, const Eigen::Vector3d& t, int root) {
+  std::vector<lie::ProductElement> pts;
+  for (const auto& x : c.points()) pts.push_back(moved(x, mocap::yaw_rotation(yaw), t, root));
+  return curve::DiscreteCurve(c.group(), c.grid(), std::move(pts));
+}
+
+double max_abs(const RowMatrix& m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+TEST(HeadingFrameCurve, ATurnedCopyGivesTheSameCurve) {
+  std::mt19937_64 rng(71);
+  for (const lie::GroupKind kind : {lie::GroupKind::SO3, lie::GroupKind::SE3}) {
+    const lie::ProductGroup g{kind, 3};
+    const int root = 1;
+    const curve::DiscreteCurve c = testutil::random_curve(rng, g, 60, nullptr, 4.0);
+    const RowMatrix xi = curve::segment_logs(mocap::heading_frame_curve(c, root));
+    for (double yaw : {0.4, -2.3, M_PI}) {
+      const Eigen::Vector3d t = kind == lie::GroupKind::SE3 ? Eigen::Vector3d(0.7, 0.0, -1.9) : Eigen::Vector3d::Zero();
+      const curve::DiscreteCurve copy = moved(c, yaw, t, root);
+      const RowMatrix turned = curve::segment_logs(mocap::heading_frame_curve(copy, root));
+      EXPECT_LE(max_abs(turned - xi), 1e-12) << lie::to_string(kind) << " yaw " << yaw;
+      // The copy's own segment logs differ (the view is what makes them equal).
+      EXPECT_GT(max_abs(curve::segment_logs(copy) - curve::segment_logs(c)), 1e-2) << lie::to_string(kind);
+    }
+  }
+}
+
+TEST(HeadingFrameCurve, SegmentLogsAreSeenFromEachSamplesHeadingFrame) {
+  std::mt19937_64 rng(72);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 3};
+  const int root = 2;
+  const curve::DiscreteCurve c = testutil::random_curve(rng, g, 40, nullptr, 5.0);
+  const RowMatrix xi = curve::segment_logs(c), view = curve::segment_logs(mocap::heading_frame_curve(c, root));
+  for (int k = 0; k < c.segments(); ++k) {
+    const Eigen::Matrix3d Y = mocap::yaw_rotation(mocap::heading_angle(c.point(k).rotation(root)));
+    // Ad_{Y^T} w = Y^T w on so(3); the vertical component (the turn) is kept; other factors unchanged.
+    const Eigen::Vector3d w = xi.row(k).segment<3>(3 * root).transpose();
+    const Eigen::Vector3d want = Y.transpose() * w;
+    EXPECT_LE((view.row(k).segment<3>(3 * root).transpose() - want).norm(), 1e-12) << k;
+    EXPECT_NEAR(view(k, 3 * root + 1), w.y(), 1e-12) << k;
+    EXPECT_LE((view.row(k).head<6>() - xi.row(k).head<6>()).norm(), 1e-12) << k;
+  }
+  // A window of the view is the view of the window (up to a constant right factor: same logs).
+  const RowMatrix of_window = curve::segment_logs(mocap::heading_frame_curve(align::cut_window(c, 11, 31), root));
+  const RowMatrix window_of = curve::segment_logs(align::cut_window(mocap::heading_frame_curve(c, root), 11, 31));
+  EXPECT_LE(max_abs(of_window - window_of), 1e-12);
+}
+
+TEST(HeadingFrameCurve, IsTheInitialRemovalWhereTheHeadingIsConstant) {
+  // The root only tilts (heading_angle(Y(a) R_x(t)) = a): a constant heading.
+  std::mt19937_64 rng(73);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 2};
+  const curve::DiscreteCurve other = testutil::random_curve(rng, g, 30, nullptr, 3.0);
+  std::vector<lie::ProductElement> pts;
+  for (int k = 0; k < 30; ++k) {
+    lie::ProductElement x = other.point(k);
+    x.rotation(0) = mocap::yaw_rotation(1.2) * mocap::rotation_about(mocap::Axis::X, 0.03 * k + 0.4 * std::sin(0.2 * k));
+    pts.push_back(x);
+  }
+  const curve::DiscreteCurve c(g, other.grid(), std::move(pts));
+  const curve::DiscreteCurve view = mocap::heading_frame_curve(c, 0);
+  const curve::DiscreteCurve initial = mocap::remove_heading(c, 0, mocap::Heading::RemoveInitial);
+  for (int k = 0; k < c.size(); ++k)
+    for (int i = 0; i < 2; ++i) EXPECT_LE((view.point(k).rotation(i) - initial.point(k).rotation(i)).norm(), 1e-12) << k;
+  EXPECT_THROW(mocap::heading_frame_curve(c, 2), InvalidArgument);
 }

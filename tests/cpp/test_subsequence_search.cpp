@@ -11,6 +11,7 @@
 #include "file_text.hpp"
 #include "align/search_resolution.hpp"
 #include "align/subsequence_search.hpp"
+#include "amc_transforms.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
 #include "srvt/unit_length.hpp"
@@ -422,11 +423,9 @@ TEST(SubsequenceSearch, ThesisJumpsLandOnTheOtherJumps) {
           << "), jump at [" << want.start << ", " << want.end << ")";
       study::MotionSource cut = jumps[r];
       cut.range = {m.start, m.end};
-      // The search keeps the root's heading (motion_search.cpp); so does this pairwise check.
-      study::StudyOptions pair_options = options;
-      pair_options.heading = mocap::Heading::Keep;
+      // The pair as `distances` compares it: each clip with its own initial heading removed.
       std::vector<double> seconds;
-      const auto curves = study::build_curves({jumps[qi], cut}, pair_options, &seconds);
+      const auto curves = study::build_curves({jumps[qi], cut}, options, &seconds);
       const double pairwise = align::align_prepared(align::prepare_curve(curves[0], options.dp.srvt, seconds[0]),
                                                     align::prepare_curve(curves[1], options.dp.srvt, seconds[1]),
                                                     options.dp)
@@ -455,4 +454,41 @@ TEST(SubsequenceSearch, AtResolutionRefinementSkipsWindowsThatDoNotMove) {
   EXPECT_LE(found[0].start, 40);
   EXPECT_GE(found[0].end, 42);
   EXPECT_TRUE(std::isfinite(found[0].distance));
+}
+
+// The default preset removes each clip's initial heading, so the search compares the query with
+// each window so and searches both curves in their heading frames (study::search_heading): a
+// copy of the query facing elsewhere, planted in a recording, is found to the frame at distance
+// 0, as `distances` would compare it. With the heading kept it is not.
+TEST(SubsequenceSearch, DefaultPresetFindsACopyFacingElsewhere) {
+  LIESHAPE_SHARED_FILE(asf_path, "data/cmu/subjects/16/16.asf");
+  const std::string dir = std::filesystem::path(asf_path).parent_path().string();
+  const std::string asf = slurp(asf_path), jump = slurp(dir + "/16_05.amc");
+  testutil::AmcText query_frames = testutil::read_amc_text(jump);
+  query_frames.frames = {query_frames.frames.begin() + 90, query_frames.frames.begin() + 220};
+  const testutil::AmcText other = testutil::read_amc_text(slurp(dir + "/16_06.amc"));
+  const study::MotionSource query{"16_05.amc", "Forward Jump", "16.asf", asf, "16_05.amc", jump, {90, 220}};
+  const study::StudyOptions options = study::preset("default", study::Method::Dp);
+  study::StudyOptions keep = options;
+  keep.heading = mocap::Heading::Keep;
+  for (const double yaw : {0.0, 1.3, -2.6}) {
+    testutil::AmcText rec = other;
+    rec.frames.resize(200);
+    const testutil::AmcText turned = testutil::turn_root(query_frames, yaw);
+    rec.frames.insert(rec.frames.end(), turned.frames.begin(), turned.frames.end());
+    rec.frames.insert(rec.frames.end(), other.frames.begin() + 330, other.frames.end());
+    const study::MotionSource recording{"planted.amc", "", "16.asf", asf, "planted.amc", testutil::write_amc_text(rec), {}};
+    const auto found = study::search_recording(study::search_query(query, options), recording, options, 1);
+    ASSERT_TRUE(found.error.empty()) << found.error;
+    ASSERT_EQ(found.windows.size(), 1u);
+    EXPECT_EQ(found.windows[0].start, 200) << "yaw " << yaw;
+    EXPECT_EQ(found.windows[0].end, 330) << "yaw " << yaw;
+    EXPECT_LE(found.windows[0].distance, 1e-9) << "yaw " << yaw;
+    const auto kept = study::search_recording(study::search_query(query, keep), recording, keep, 1);
+    ASSERT_EQ(kept.windows.size(), 1u);
+    std::printf("yaw %.1f: found [%d, %d) at %.3g; with the heading kept [%d, %d) at %.3g\n", yaw,
+                found.windows[0].start, found.windows[0].end, found.windows[0].distance, kept.windows[0].start,
+                kept.windows[0].end, kept.windows[0].distance);
+    if (yaw != 0.0) EXPECT_GT(kept.windows[0].distance, 1e-2) << "yaw " << yaw << ": the heading should matter without it";
+  }
 }

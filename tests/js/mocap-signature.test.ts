@@ -26,6 +26,27 @@ function load(entry: { amc: string; asf: string }): MocapClip {
   return ls.loadMocapClip({ asf: readFileSync(join(cmu, entry.asf), 'utf8'), asfFile: entry.asf, amc: readFileSync(join(cmu, entry.amc), 'utf8'), amcFile: entry.amc });
 }
 
+/** The AMC's root turned about the vertical (+Y) by `yaw` radians: R -> Y R, t -> Y t (CMU root: R = Rz Ry Rx of its degrees). */
+function turnAmcRoot(amc: string, yaw: number): string {
+  const d = Math.PI / 180;
+  const mul = (A: number[], B: number[]) => [0, 1, 2].flatMap((i) => [0, 1, 2].map((j) => A[3 * i]! * B[j]! + A[3 * i + 1]! * B[3 + j]! + A[3 * i + 2]! * B[6 + j]!));
+  const rx = (a: number) => [1, 0, 0, 0, Math.cos(a), -Math.sin(a), 0, Math.sin(a), Math.cos(a)];
+  const ry = (a: number) => [Math.cos(a), 0, Math.sin(a), 0, 1, 0, -Math.sin(a), 0, Math.cos(a)];
+  const rz = (a: number) => [Math.cos(a), -Math.sin(a), 0, Math.sin(a), Math.cos(a), 0, 0, 0, 1];
+  const Y = ry(yaw);
+  return amc
+    .split('\n')
+    .map((line) => {
+      if (!line.startsWith('root ')) return line;
+      const v = line.trim().split(/\s+/).slice(1).map(Number);
+      const t = [0, 1, 2].map((i) => Y[3 * i]! * v[0]! + Y[3 * i + 1]! * v[1]! + Y[3 * i + 2]! * v[2]!);
+      const R = mul(Y, mul(rz(v[5]! * d), mul(ry(v[4]! * d), rx(v[3]! * d))));
+      const b = Math.asin(-R[6]!), a = Math.atan2(R[7]!, R[8]!), c = Math.atan2(R[3]!, R[0]!);
+      return ['root', ...t, a / d, b / d, c / d].map((x) => (typeof x === 'number' ? x.toPrecision(17) : x)).join(' ');
+    })
+    .join('\n');
+}
+
 describe.skipIf(!haveData)('motion capture (CMU data)', () => {
   it('thesis-preset curves align in wasm exactly as the native CLI aligns them', () => {
     const manifest = ls.parseManifest(readFileSync(join(cmu, 'thesis_motions.tsv'), 'utf8'), { file: 'thesis_motions.tsv' });
@@ -79,6 +100,43 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
       expect(() => clip.searchCurve({ kind: 'poses' } as never)).toThrow(/unknown search curve option 'kind'/);
     } finally {
       clip.dispose();
+    }
+  });
+
+  it('search with the default preset removes each window\'s heading: a turned copy is found at ~0, as the CLI finds it', () => {
+    const amc = readFileSync(join(cmu, 'subjects/16/16_16.amc'), 'utf8');
+    const turned = turnAmcRoot(amc, 2.1);
+    const turnedFile = join(tmp.dir, '16_16_turned.amc');
+    writeFileSync(turnedFile, turned);
+    const clip = load({ asf: 'subjects/16/16.asf', amc: 'subjects/16/16_16.amc' });
+    const copy = ls.loadMocapClip({ asf: readFileSync(join(cmu, 'subjects/16/16.asf'), 'utf8'), asfFile: '16.asf', amc: turned, amcFile: '16_16_turned.amc' });
+    try {
+      const query = clip.searchCurve({ preset: 'default', start: 200, end: 260 });
+      const recording = copy.searchCurve({ preset: 'default' });
+      expect(query.rootFactor).toBe(ls.preset('default').dp.joints.indexOf('root'));
+      expect(ls.preset('default').dp.heading).toBe('initial');
+      const [best] = ls.searchSubsequence(query, recording, { preset: 'default', top: 1 });
+      expect([best!.start, best!.end]).toEqual([200, 260]);
+      expect(best!.distance).toBeLessThan(1e-9);
+      // Keeping the heading, the turned copy is far (the test can fail).
+      const [kept] = ls.searchSubsequence(query, recording, { preset: 'default', heading: 'keep', top: 1 });
+      expect(kept!.distance).toBeGreaterThan(1e-2);
+      // The CLI's search of the same files: the same window and distance.
+      const manifest = join(tmp.dir, 'turned.tsv');
+      writeFileSync(manifest, `label\tamc\tasf\tstart\tend\njump\t${join(cmu, 'subjects/16/16_16.amc')}\t${join(cmu, 'subjects/16/16.asf')}\t200\t260\n` +
+        `jump\t${turnedFile}\t${join(cmu, 'subjects/16/16.asf')}\t-\t-\n`);
+      const out = execFileSync(requireCli(), ['search', '--manifest', manifest, '--query', '0', '--quiet'], { encoding: 'utf8' });
+      const [, row] = out.trim().split('\n');
+      const [, start, end, distance] = row!.split('\t');
+      expect([Number(start), Number(end)]).toEqual([200, 260]);
+      expect(Math.abs(Number(distance) - best!.distance)).toBeLessThan(1e-9);
+      // A hand-built curve without a root factor: the preset's heading does not apply; asked for, it is an error.
+      const bare = ls.so3Curve(query.rotations, { factors: query.factors });
+      expect(() => ls.searchSubsequence(bare, bare, { heading: 'initial' })).toThrow(/heading 'initial' needs curves that know their root joint's factor/);
+      expect(() => ls.searchSubsequence(query, recording, { heading: 'sideways' as never })).toThrow(/unknown heading option 'sideways'/);
+    } finally {
+      clip.dispose();
+      copy.dispose();
     }
   });
 

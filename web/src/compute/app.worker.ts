@@ -79,13 +79,16 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   },
   /**
    * The search compares curves before any unit-length rescaling and rescales the query and each
-   * window itself (its `unitLength`): a preset's curve, as the core defines it (ls.preset), is
-   * split into the curve without the rescaling and the search's unitLength.
+   * window itself (its `unitLength`), and removes each one's heading (its `heading`): a preset's
+   * curve, as the core defines it (ls.preset), is split into the curve without the rescaling and
+   * the heading, and the search's unitLength and heading. Hand-built curves keep their heading,
+   * as the distance matrix compares them.
    */
   searchCurves(ls, options: MotionCurveOptions) {
-    if (options.preset === undefined) return { curve: { ...options, unitLength: false }, unitLength: options.unitLength === true };
+    if (options.preset === undefined)
+      return { curve: { ...options, unitLength: false }, unitLength: options.unitLength === true, heading: 'keep' };
     const p = ls.preset(options.preset)[options.method ?? 'dp'];
-    return { curve: { kind: p.curves, ...(p.joints.length > 0 ? { joints: p.joints } : {}) }, unitLength: p.unitLength };
+    return { curve: { kind: p.curves, ...(p.joints.length > 0 ? { joints: p.joints } : {}) }, unitLength: p.unitLength, heading: p.heading };
   },
   /** The query curve searched in the whole file of motion `id` (subsequence search). */
   search(ls, query: Curve, id: number, options: MotionCurveOptions, search: SearchOptions) {

@@ -2,7 +2,7 @@
 // the WHOLE file of every other loaded motion (subsequence search, Lieshape.searchSubsequence, in the
 // compute workers that hold the clips), show each match as a highlighted window on that clip's
 // timeline next to the clip's own range, and play query and match side by side in the viewer.
-import type { Curve } from 'lieshape';
+import type { Curve, SearchOptions } from 'lieshape';
 import { byId, clear, el, formatMs } from '../common/dom';
 import { clipCurves, type ComputeClient, describeError } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
@@ -94,8 +94,11 @@ export function mountSearchPanel(
     for (const r of rows.values()) list.append(r.li);
     status.textContent = `Searching ${q.name} [${q.start}, ${q.end}) in ${others.length} whole files…`;
     try {
-      const { curve: raw, unitLength } = await client.call<{ curve: CurveOptions; unitLength: boolean }>('searchCurves', [curveOptions(m, 'dp')]);
-      const options = { ...alignOptions(m), unitLength, top: 1 };
+      const { curve: raw, unitLength, heading } = await client.call<{ curve: CurveOptions; unitLength: boolean; heading: SearchOptions['heading'] }>(
+        'searchCurves',
+        [curveOptions(m, 'dp')],
+      );
+      const options: SearchOptions = { ...alignOptions(m), unitLength, heading, top: 1 };
       const [query] = await clipCurves<Curve>(client, [q], raw);
       const byWorker = new Map<number, Motion[]>();
       for (const o of others) byWorker.set(o.worker, [...(byWorker.get(o.worker) ?? []), o]);
