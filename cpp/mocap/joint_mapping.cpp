@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -91,14 +93,23 @@ bool JointMapping::identity(const Skeleton& skeleton) const {
   return true;
 }
 
+std::string JointMapOverrides::where(const std::string& canonical) const {
+  const auto it = line.find(canonical);
+  if (it == line.end()) return "";
+  return " (" + (file.empty() ? std::string("mapping file") : file) + " line " + std::to_string(it->second) + ")";
+}
+
 JointMapOverrides parse_joint_map(std::string_view text, const std::string& file) {
   JointMapOverrides out;
+  out.file = file;
+  int last = 0;
   std::map<std::string, int> lines;
   std::map<std::string, std::pair<std::string, int>> joints;  // joint -> (canonical, line)
   io::TextLines reader(text, file);
   io::TextLine tl;
   while (reader.next(tl)) {
     const int no = tl.number;
+    last = no;
     const std::string_view line = tl.text;
     const size_t first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos || line[first] == '#') continue;
@@ -127,7 +138,12 @@ JointMapOverrides parse_joint_map(std::string_view text, const std::string& file
                              std::to_string(at->second.second) + "; a joint can stand for one canonical joint only");
     }
     out[canon] = joint == "-" ? std::nullopt : std::optional<std::string>(std::string(joint));
+    out.line[canon] = no;
   }
+  if (out.empty())
+    throw ParseError(file, std::max(1, last), "mapping",
+                     "the file has no mapping line (only comments, blank lines or the header); write one "
+                     "'canonical<TAB>joint name' line per joint, e.g. as `lieshape joints` prints them");
   return out;
 }
 
@@ -416,7 +432,42 @@ class Matcher {
 };
 
 // Drops joints whose nearest mapped canonical ancestor is not their ancestor in the skeleton.
-void check_hierarchy(const Skeleton& sk, JointMapping& m, const std::vector<std::string>& names) {
+// "; the closest of its joints' names: 'LeftUpLeg', 'LeftLeg'" (edit distance, case ignored), or "".
+std::string closest_names(const Skeleton& sk, const std::string& name) {
+  const auto lower = [](std::string t) {
+    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return t;
+  };
+  const std::string a = lower(name);
+  const auto distance = [&](const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    std::iota(row.begin(), row.end(), size_t{0});
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diag = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  size_t best = std::numeric_limits<size_t>::max();
+  std::vector<std::string> names;
+  for (const Bone& bone : sk.bones) {
+    const size_t d = distance(lower(bone.name));
+    if (d < best) best = d, names.clear();
+    if (d == best) names.push_back(bone.name);
+  }
+  if (names.empty() || best > std::max<size_t>(2, a.size() / 3)) return "";
+  std::string out = "; the closest of its joint names: ";
+  for (size_t k = 0; k < names.size() && k < 3; ++k) out += (k ? ", '" : "'") + names[k] + "'";
+  return out;
+}
+
+void check_hierarchy(const Skeleton& sk, JointMapping& m, const std::vector<std::string>& names,
+                     const JointMapOverrides& overrides) {
   Matcher helper(sk, m, names);
   for (const auto& cj : canonical_joints()) {
     const int b = m.bone(cj.name);
@@ -426,8 +477,12 @@ void check_hierarchy(const Skeleton& sk, JointMapping& m, const std::vector<std:
     if (a.empty()) continue;
     const int ab = m.bone(a);
     if (!helper.is_ancestor(ab, b)) {
-      m.notes.push_back(std::string(cj.name) + " -> '" + sk.bones[static_cast<size_t>(b)].name + "' dropped: it is not below '" +
+      const auto how = m.how.find(cj.name);
+      const bool from_file = how != m.how.end() && how->second == "file";
+      m.notes.push_back(std::string(cj.name) + " -> '" + sk.bones[static_cast<size_t>(b)].name +
+                        "'" + (from_file ? overrides.where(cj.name) : std::string()) + " dropped: it is not below '" +
                         sk.bones[static_cast<size_t>(ab)].name + "' (" + a + ") in the hierarchy");
+      if (from_file) m.dropped_from_file[cj.name] = overrides.where(cj.name);
       m.bones.erase(cj.name);
       m.how.erase(cj.name);
     }
@@ -462,7 +517,8 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
     const int b = sk.find_bone(*joint);
     if (b < 0)
       throw InvalidArgument((file.empty() ? std::string("skeleton") : file) + ": the joint mapping names '" + *joint +
-                            "' for " + canon + ", but the skeleton has no such joint");
+                            "' for " + canon + overrides.where(canon) + ", but the skeleton has no such joint" +
+                            closest_names(sk, *joint));
     m.bones[canon] = b;
     m.how[canon] = "file";
   }
@@ -525,7 +581,7 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
       return moved;
     }
   }
-  check_hierarchy(sk, m, names);
+  check_hierarchy(sk, m, names, overrides);
   return m;
 }
 
@@ -555,11 +611,25 @@ void require_joints(const JointMapping& m, const std::vector<std::string>& wante
   if (missing.empty()) return;
   // `lieshape joints` reads skeletons: a BVH file itself, or the ASF file of an AMC motion.
   const std::string see = is_bvh_path(file) ? "`lieshape joints " + file + "`" : "`lieshape joints` on its .asf skeleton";
+  // Joints the mapping file named but the hierarchy check dropped: that file's lines need fixing.
+  std::string dropped;
+  bool all_dropped = true;
+  for (const auto& w : wanted) {
+    if (m.bone(w) >= 0) continue;
+    const auto it = m.dropped_from_file.find(w);
+    if (it == m.dropped_from_file.end()) all_dropped = false;
+    else dropped += (dropped.empty() ? "" : ", ") + w + it->second;
+  }
   std::string msg = file + ": the skeleton has no joint for " + missing + " (CMU ASF names; see " + see +
-                    " for the mapping found). Fix: list them in a mapping file, lines 'canonical<TAB>joint name' "
-                    "(CLI: --joint-map FILE; npm package: the jointMap option), or, in `lieshape distances`, compare "
-                    "only the joints every clip has (--joints available) or every joint of one shared skeleton "
-                    "(--joints all)";
+                    " for the mapping found). Fix: ";
+  if (!dropped.empty())
+    msg += "the mapping file's lines for " + dropped + " name joints that break the hierarchy (below); correct "
+           "them, or map the joints above them too" + std::string(all_dropped ? "" : "; for the others, ");
+  if (!all_dropped)
+    msg += "list them in a mapping file, lines 'canonical<TAB>joint name' "
+           "(CLI: --joint-map FILE; npm package: the jointMap option), or, in `lieshape distances`, compare "
+           "only the joints every clip has (--joints available) or every joint of one shared skeleton "
+           "(--joints all)";
   for (const auto& n : m.notes) msg += "; " + n;
   throw InvalidArgument(msg);
 }

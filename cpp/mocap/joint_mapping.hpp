@@ -63,16 +63,27 @@ struct JointMapping {
   std::map<std::string, int> bones;     ///< canonical name -> bone index
   std::map<std::string, std::string> how;  ///< canonical name -> "CMU ASF", "Mixamo", "matched by name", "structure", "file"
   std::vector<std::string> notes;       ///< what was dropped and why, ambiguities
+  /// Canonical joints a mapping file named that were dropped (the hierarchy check), with where
+  /// the file names them (JointMapOverrides::where).
+  std::map<std::string, std::string> dropped_from_file;
   /// Bone index of a canonical joint, or -1.
   int bone(const std::string& canonical) const;
   /// True when every mapped canonical joint is a bone of the same name (a CMU ASF skeleton).
   bool identity(const Skeleton& skeleton) const;
 };
 
-/// User overrides: canonical name -> joint name (nullopt = "not in this skeleton").
-using JointMapOverrides = std::map<std::string, std::optional<std::string>>;
+/// User overrides: canonical name -> joint name (nullopt = "not in this skeleton"), and where
+/// each line came from, for messages.
+struct JointMapOverrides : std::map<std::string, std::optional<std::string>> {
+  using std::map<std::string, std::optional<std::string>>::map;
+  std::string file;                 ///< the mapping file ("" when built in code)
+  std::map<std::string, int> line;  ///< canonical name -> its line in `file`
+  /// " (map.tsv line 3)" for a canonical joint parse_joint_map read, else "".
+  std::string where(const std::string& canonical) const;
+};
 
-/// Parses a mapping file (see file comment). Errors: ParseError naming the file, line, field.
+/// Parses a mapping file (see file comment). Errors: ParseError naming the file, line, field;
+/// also for a file without a mapping line (only comments and blank lines).
 JointMapOverrides parse_joint_map(std::string_view text, const std::string& file);
 
 /// True when `skeleton` has at least one joint that `overrides` names under another name than its

@@ -245,6 +245,62 @@ TEST(JointMapping, MappingFileErrorsNameLineAndField) {
   EXPECT_THROW(match_joints(sk, parse_joint_map("lfemur\tNoSuchJoint\n", "m.tsv"), "x.bvh"), InvalidArgument);
 }
 
+// A map's own mistakes are reported at its line: a joint name with a typo (with the skeleton's
+// closest names), a file with no mapping line, and entries the hierarchy check drops (whose "Fix"
+// is then to correct those lines, not to write a mapping file).
+TEST(JointMapping, AMapsMistakesAreReportedAtItsLines) {
+  const Skeleton sk = skeleton_of(hierarchy_bvh({{"lfemur", "LeftUpLeg"}, {"ltibia", "LeftLeg"}}));
+  try {
+    match_joints(sk, parse_joint_map("# rig\nltibia\tLeftLeg\nlfemur\tLeftUpLg\n", "rig.map"), "walk.bvh");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("walk.bvh: the joint mapping names 'LeftUpLg' for lfemur (rig.map line 3)"), std::string::npos) << w;
+    EXPECT_NE(w.find("closest of its joint names: 'LeftUpLeg'"), std::string::npos) << w;
+  }
+  // Nothing close: no suggestion.
+  try {
+    match_joints(sk, parse_joint_map("lfemur\tQwertzuiop\n", "rig.map"), "walk.bvh");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(std::string(e.what()).find("closest"), std::string::npos) << e.what();
+  }
+  for (const char* empty : {"", "# only a comment\n\n", "canonical\tjoint\thow\n"}) {
+    try {
+      parse_joint_map(empty, "empty.map");
+      FAIL() << empty;
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.file(), "empty.map");
+      EXPECT_NE(std::string(e.what()).find("no mapping line"), std::string::npos) << e.what();
+    }
+  }
+  // The left shin mapped onto the right one, which is not below the left thigh: dropped.
+  const JointMapping dropped = match_joints(sk, parse_joint_map("lfemur\tLeftUpLeg\nltibia\trtibia\n", "rig.map"), "walk.bvh");
+  EXPECT_LT(dropped.bone("ltibia"), 0) << describe_mapping(dropped, sk);
+  ASSERT_EQ(dropped.dropped_from_file.count("ltibia"), 1u);
+  try {
+    require_joints(dropped, {"lfemur", "ltibia"}, "walk.bvh");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("the mapping file's lines for ltibia (rig.map line 2) name joints that break the hierarchy"),
+              std::string::npos) << w;
+    EXPECT_EQ(w.find("list them in a mapping file"), std::string::npos) << w;
+    EXPECT_NE(w.find("ltibia -> 'rtibia' (rig.map line 2) dropped: it is not below 'LeftUpLeg'"), std::string::npos) << w;
+  }
+  // A joint the map did not name still gets the general fix.
+  const Skeleton no_head = skeleton_of(hierarchy_bvh({{"lfemur", "LeftUpLeg"}, {"ltibia", "LeftLeg"}, {"head", ""}}));
+  const JointMapping both = match_joints(no_head, parse_joint_map("ltibia\trtibia\n", "rig.map"), "walk.bvh");
+  try {
+    require_joints(both, {"ltibia", "head"}, "walk.bvh");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("lines for ltibia (rig.map line 1)"), std::string::npos) << w;
+    EXPECT_NE(w.find("for the others, list them in a mapping file"), std::string::npos) << w;
+  }
+}
+
 TEST(JointMapping, MissingJointsErrorNamesTheFileTheJointsAndTheFix) {
   const Skeleton sk = skeleton_of(hierarchy_bvh({{"lfemur", "Bein"}, {"ltibia", "Knie"}, {"upperneck", ""}}));
   const JointMapping m = match_joints(sk);
