@@ -62,7 +62,7 @@ DiscreteCurve mapped_rotation_curve(const Skeleton& skeleton, const Motion& moti
     ProductElement g(group);
     const auto values = motion.frame(f);
     for (size_t i = 0; i < joints.paths.size(); ++i) {
-      Matrix3 R;
+      Matrix3 R = Matrix3::Identity();  // every path has a joint (resolve_mapped_joints)
       bool first = true;
       for (int k : joints.paths[i]) {
         const Bone& bone = skeleton.bones[static_cast<size_t>(k)];

@@ -32,8 +32,12 @@ TEST(ParallelFor, RethrowsTheLowestIndexsErrorAndStopsHandingOutIndices) {
   for (const int threads : {1, 2, 4}) {
     std::atomic<int> ran{0};
     try {
-      parallel_for(10000, threads, [&](std::size_t i) {
+      parallel_for(1000000, threads, [&](std::size_t i) {
         ++ran;
+        // Later indices take a while, so that a worker descheduled between taking index 5 and
+        // throwing (4 threads on a loaded 2-core machine: 1,169 indices had run) cannot let
+        // the others run a large share of them.
+        if (i > 5) std::this_thread::sleep_for(std::chrono::microseconds(10));
         if (i == 5) throw InvalidArgument("index 5 is bad");
         if (i == 3) {
           // Thrown after index 5's on more than one thread: the lowest index's error still wins.
@@ -45,8 +49,9 @@ TEST(ParallelFor, RethrowsTheLowestIndexsErrorAndStopsHandingOutIndices) {
     } catch (const InvalidArgument& e) {
       EXPECT_STREQ(e.what(), "index 3 is bad");
     }
-    // The other workers finish their current index and take no more (far fewer than 10,000).
-    EXPECT_LT(ran.load(), 1000) << threads << " threads";
+    // The other workers finish their current index and take no more (far fewer than 1,000,000:
+    // 100,000 of them take at least 0.25 s on 4 threads).
+    EXPECT_LT(ran.load(), 100000) << threads << " threads";
   }
   // stop: no further index once it says so, and no exception.
   std::atomic<int> ran{0};
