@@ -514,7 +514,10 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
       m.how[canon] = "file: not in this skeleton";
       continue;
     }
-    const int b = sk.find_bone(*joint);
+    int b = sk.find_bone(*joint);
+    // An ASF names its root "root" whatever the rig called it (`convert` writes a rig's hips so):
+    // a map's root line holds for it.
+    if (b < 0 && canon == "root" && sk.size() > 0 && sk.bones[0].name == "root") b = 0;
     if (b < 0)
       throw InvalidArgument((file.empty() ? std::string("skeleton") : file) + ": the joint mapping names '" + *joint +
                             "' for " + canon + overrides.where(canon) + ", but the skeleton has no such joint" +

@@ -31,7 +31,8 @@
 /// and a `canonical<TAB>joint...` header line are ignored, so describe_mapping's output can be
 /// edited and passed back; '#' comments, `-` for
 /// "not in this skeleton"); the joints it lists replace the automatic choice, the others are
-/// matched as above.
+/// matched as above. Its root line also holds for an ASF skeleton, whose root is always called
+/// `root` (so a rig's files converted to ASF/AMC read back with the rig's map).
 #include <map>
 #include <optional>
 #include <string>

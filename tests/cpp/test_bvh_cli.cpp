@@ -261,6 +261,19 @@ TEST(BvhCli, ConvertWithAJointMapReadsTheWorldAxesThroughIt) {
   };
   EXPECT_LT(worst_against_source(" --joint-map " + (tmp / "map.tsv").string()), 1e-9);
   EXPECT_EQ(said.find("warning"), std::string::npos) << said;
+  // The ASF/AMC it wrote keeps the rig's names but calls its root "root", as every ASF does: it
+  // reads back with the same map (whose root line names j0), at distance 0 from the BVH file.
+  std::ofstream(tmp / "pair.tsv") << "label\tamc\tasf\nz\tzup.bvh\t-\nback\tback.amc\tback.asf\n";
+  {
+    const auto d = run_cli("distances --manifest " + (tmp / "pair.tsv").string() + " --joint-map " +
+                           (tmp / "map.tsv").string() + " --quiet --out " + (tmp / "D.csv").string());
+    ASSERT_EQ(d.status, 0) << d.out;
+    std::istringstream csv(slurp(tmp / "D.csv"));
+    std::string header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    EXPECT_LT(std::stod(row.substr(row.rfind(',') + 1)), 1e-9) << row;
+  }
   // Without it the axes cannot be read, and convert says so (it used to write the file silently).
   EXPECT_GT(worst_against_source(""), 0.5);
   EXPECT_NE(said.find("convert: warning: " + (tmp / "zup.bvh").string() +
