@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cli/command_registry.hpp"
+#include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -22,6 +23,7 @@ void ClassMeanFlags::add_to(CLI::App& cmd, bool with_median) {
   cmd.add_option("--label", label, "use only the rows with this label (default: all rows)");
   cmd.add_option("--preset", preset, "motion-study preset: default or thesis (curves and DP options)")
       ->capture_default_str();
+  add_joint_map_option(cmd, joint_map);
   cmd.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd.add_option("--max-iterations", max_iterations, "at most this many mean updates")->capture_default_str();
   cmd.add_option("--tolerance", tolerance, "stop when the Frechet function decreases by less than this fraction")
@@ -36,6 +38,7 @@ ClassCurves load_class(const ClassMeanFlags& flags) {
     throw InvalidArgument("--max-iterations must be >= 0, got " + std::to_string(flags.max_iterations));
   ClassCurves out;
   out.options = study::preset(flags.preset, study::Method::Dp);
+  out.options.joint_map = read_joint_map(flags.joint_map);
   const std::vector<mocap::ManifestEntry> all = mocap::parse_manifest(read_file(flags.manifest), flags.manifest);
   std::vector<mocap::ManifestEntry> chosen;
   std::set<std::string> labels;

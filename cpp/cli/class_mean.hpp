@@ -12,12 +12,12 @@
 namespace lieshape::cli {
 
 struct ClassMeanFlags {
-  std::string manifest, label, preset = "default";
+  std::string manifest, label, preset = "default", joint_map;
   int threads = 0, max_iterations = 20;
   double tolerance = 1e-3;
   bool median = false, quiet = false;
 
-  /// Adds --manifest, --label, --preset, --threads, --max-iterations, --tolerance, --quiet
+  /// Adds --manifest, --label, --preset, --joint-map, --threads, --max-iterations, --tolerance, --quiet
   /// (and --median when `with_median`).
   void add_to(CLI::App& cmd, bool with_median);
 };

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/joint_map_file.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 #include "mocap/acclaim_writer.hpp"
@@ -85,8 +86,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (a->inputs.size() == 1) {
       if (!mocap::is_bvh_path(a->inputs[0]))
         throw InvalidArgument("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
-      mocap::JointMapOverrides map;
-      if (!a->joint_map.empty()) map = mocap::parse_joint_map(cli::read_file(a->joint_map), a->joint_map);
+      const mocap::JointMapOverrides map = cli::read_joint_map(a->joint_map);
       const mocap::BvhClip bvh = mocap::parse_bvh(cli::read_file(a->inputs[0]), a->inputs[0]);
       mocap::BvhImportOptions import;
       import.joint_map = map;

@@ -15,6 +15,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/evaluate_candidates.hpp"
 #include "cli/file_io.hpp"
+#include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "study/leave_one_subject_out.hpp"
@@ -24,7 +25,7 @@ namespace {
 using namespace lieshape;
 
 struct EvaluateArgs {
-  std::string manifest, candidates = "all", out = "-";
+  std::string manifest, candidates = "all", out = "-", joint_map;
   int threads = 0, pca = 4;
   bool quiet = false;
 };
@@ -59,9 +60,11 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--pca", args->pca, "PCA components of the PCA-cosine scores")->capture_default_str();
   cmd->add_option("--out", args->out, "Markdown report ('-' = stdout)")->capture_default_str();
+  cli::add_joint_map_option(*cmd, args->joint_map);
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->callback([args] {
     cli::check_output_path(args->out);
+    const mocap::JointMapOverrides joint_map = cli::read_joint_map(args->joint_map);
     const std::vector<cli::Candidate> candidates = cli::select_candidates(args->candidates);
     const std::vector<study::MotionSource> sources = cli::manifest_sources(
         args->manifest, mocap::parse_manifest(cli::read_file(args->manifest), args->manifest));
@@ -92,7 +95,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         } else {
           analysis::DistanceMatrixOptions matrix;
           matrix.threads = args->threads;
-          e.D = study::motion_distance_matrix(sources, c.options, matrix);
+          study::StudyOptions options = c.options;
+          options.joint_map = joint_map;
+          e.D = study::motion_distance_matrix(sources, options, matrix);
         }
       } catch (const Error& err) {  // a candidate that cannot be computed is reported, not fatal
         e.error = err.what();

@@ -6,6 +6,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
+#include "cli/joint_map_file.hpp"
 #include "core/error.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/bvh_acclaim.hpp"
@@ -30,8 +31,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (cli::has_extension(*file, ".amc"))
       throw InvalidArgument("joints: " + *file + " is a motion (AMC); give its skeleton, the .asf file (or a .bvh)");
     const std::string text = cli::read_file(*file);
-    mocap::JointMapOverrides overrides;
-    if (!map->empty()) overrides = mocap::parse_joint_map(cli::read_file(*map), *map);
+    const mocap::JointMapOverrides overrides = cli::read_joint_map(*map);
     mocap::BvhLimits rest_pose;  // only the hierarchy is needed: a file of no frames will do
     rest_pose.min_frames = 0;
     mocap::BvhImportOptions bvh;

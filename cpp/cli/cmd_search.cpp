@@ -15,9 +15,9 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
+#include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
-#include "mocap/joint_mapping.hpp"
 #include "mocap/manifest.hpp"
 #include "study/motion_search.hpp"
 
@@ -52,9 +52,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                   "preset's)");
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--out", args->out, "output TSV ('-' = stdout)")->capture_default_str();
-  cmd->add_option("--joint-map", args->joint_map,
-                  "mapping file (lines 'canonical<TAB>joint name'), as for distances: for the skeletons that have "
-                  "a joint it names");
+  cli::add_joint_map_option(*cmd, args->joint_map);
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->callback([args, cmd] {
     cli::check_output_path(args->out);
@@ -65,7 +63,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       options.dp.resolution.samples_per_second = args->samples_per_second;
       options.dp.resolution.validate();
     }
-    if (!args->joint_map.empty()) options.joint_map = mocap::parse_joint_map(cli::read_file(args->joint_map), args->joint_map);
+    options.joint_map = cli::read_joint_map(args->joint_map);
     const std::vector<mocap::ManifestEntry> entries =
         mocap::parse_manifest(cli::read_file(args->manifest), args->manifest);
     const int rows = static_cast<int>(entries.size());

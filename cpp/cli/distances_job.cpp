@@ -12,6 +12,7 @@
 #include "batch/pair_cost.hpp"
 #include "batch/sha256.hpp"
 #include "cli/file_io.hpp"
+#include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
@@ -38,7 +39,7 @@ void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOp
   if (set("--heading")) o.heading = mocap::parse_heading(a.heading);
   if (set("--mirror")) o.mirror = a.mirror;
   if (set("--time")) o.logsig.time_augmented = a.time;
-  if (!a.joint_map.empty()) o.joint_map = mocap::parse_joint_map(read_file(a.joint_map), a.joint_map);
+  o.joint_map = read_joint_map(a.joint_map);
   if (set("--joints")) {
     o.joints.clear();
     if (a.joints == "thesis") {
@@ -104,8 +105,7 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   cmd.add_option("--joints", a.joints,
                  "joints of rotation/pose curves: comma-separated canonical (CMU ASF) names, 'thesis' (its 21), "
                  "'available' (the preset's joints that every clip has) or 'all' (every joint of one shared skeleton)");
-  cmd.add_option("--joint-map", a.joint_map,
-                 "mapping file for other skeletons: lines 'canonical<TAB>joint name' (see `lieshape joints`)");
+  add_joint_map_option(cmd, a.joint_map);
   cmd.add_option("--level", a.level, "log-signature truncation level")->capture_default_str();
   cmd.add_option("--threads", a.threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd.add_option("--pose-scale", a.pose_scale, "scale of positions in SE(3) pose curves")->capture_default_str();

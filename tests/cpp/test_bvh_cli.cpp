@@ -329,3 +329,100 @@ TEST(BvhCli, AManifestWithoutFrameRangesUsesWholeFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+// The numbers of a text (CSV or TSV cells, Markdown table cells), in order.
+std::vector<double> numbers_in(const std::string& text) {
+  std::vector<double> out;
+  for (size_t i = 0; i < text.size();) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str() + i, &end);
+    const size_t used = static_cast<size_t>(end - (text.c_str() + i));
+    if (used > 0 && (i == 0 || std::string(",\t| \n").find(text[i - 1]) != std::string::npos)) {
+      out.push_back(v);
+      i += used;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// mean, modes and evaluate take --joint-map as distances and search do: BVH exports whose joint
+// names only a map knows (j0, j1, ...) give the numbers of their ASF/AMC sources; without the map
+// they are refused (mean, modes) or their candidate fails (evaluate).
+TEST(BvhCli, MeanModesAndEvaluateTakeAJointMap) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  using namespace lieshape::mocap;
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_bvh_map_study_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::string cmu = mocap_test::shared_path("data/cmu/subjects");
+  struct Row {
+    const char* label;
+    const char* subject;
+    const char* clip;
+  };
+  const std::vector<Row> rows = {{"Walk", "16", "16_16"}, {"Run", "16", "16_45"}, {"Walk", "35", "35_12"},
+                                 {"Run", "35", "35_26"},  {"Jump", "13", "13_11"}, {"Jump", "13", "13_13"}};
+  std::string asf_manifest = "label\tamc\tasf\tstart\tend\n", bvh_manifest = "label\tamc\tasf\n", map;
+  for (const Row& row : rows) {
+    const std::string dir = cmu + "/" + row.subject + "/";
+    MOCAP_SHARED_TEXT(std::string("data/cmu/subjects/") + row.subject + "/" + row.subject + ".asf", asf_text);
+    const Skeleton s = parse_asf(asf_text, "x.asf");
+    std::string amc_text;
+    ASSERT_TRUE(mocap_test::read_file(dir + row.clip + ".amc", amc_text));
+    BvhWriteOptions w;
+    w.range = {0, 40};
+    std::string this_map;
+    for (int k = 0; k < s.size(); ++k) {
+      w.names[s.bones[static_cast<size_t>(k)].name] = "j" + std::to_string(k);
+      this_map += s.bones[static_cast<size_t>(k)].name + "\tj" + std::to_string(k) + "\n";
+    }
+    ASSERT_TRUE(map.empty() || map == this_map) << "the subjects' ASF files list their bones alike";
+    map = this_map;
+    std::ofstream(tmp / (std::string(row.clip) + ".bvh")) << write_bvh(s, parse_amc(amc_text, "x.amc", s), w);
+    asf_manifest += std::string(row.label) + "\t" + dir + row.clip + ".amc\t" + dir + row.subject + ".asf\t0\t40\n";
+    bvh_manifest += std::string(row.label) + "\t" + row.clip + ".bvh\t-\n";
+  }
+  std::ofstream(tmp / "asf.tsv") << asf_manifest;
+  std::ofstream(tmp / "bvh.tsv") << bvh_manifest;
+  std::ofstream(tmp / "map.tsv") << map;
+  const auto same_numbers = [](const std::string& a, const std::string& b, double tol, const std::string& what) {
+    const std::vector<double> x = numbers_in(a), y = numbers_in(b);
+    ASSERT_EQ(x.size(), y.size()) << what << "\n" << a << "\n" << b;
+    ASSERT_GT(x.size(), 4u) << what;
+    for (size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], y[i], tol * std::max(1.0, std::abs(x[i]))) << what << " #" << i;
+  };
+  for (const char* manifest : {"asf", "bvh"}) {
+    const std::string m = (tmp / (std::string(manifest) + ".tsv")).string(), out = (tmp / manifest).string();
+    // (A map that names no joint of any clip is refused: the ASF rows go without it.)
+    const std::string with_map = std::string(manifest) == "bvh" ? " --joint-map " + (tmp / "map.tsv").string() : "";
+    auto r = run_cli("mean --manifest " + m + " --label Walk --quiet --out " + out + "_mean.csv" + with_map);
+    ASSERT_EQ(r.status, 0) << r.out;
+    r = run_cli("modes --manifest " + m + " --components 1 --quiet --out " + out + "_modes" + with_map);
+    ASSERT_EQ(r.status, 0) << r.out;
+    r = run_cli("evaluate --manifest " + m + " --candidates dp:default --pca 2 --threads 1 --quiet --out " + out +
+                "_eval.md" + with_map);
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  const auto body = [](std::string t) { return t.substr(t.find('\n') + 1); };  // mean.csv's first line names it
+  same_numbers(body(slurp(tmp / "asf_mean.csv")), body(slurp(tmp / "bvh_mean.csv")), 1e-9, "mean");
+  same_numbers(slurp(tmp / "asf_modes" / "pca.tsv"), slurp(tmp / "bvh_modes" / "pca.tsv"), 1e-9, "modes");
+  const auto table = [](std::string t) {  // the report's candidate row (its time column left out)
+    const size_t at = t.find("| dp:default |");
+    const std::string row = t.substr(at, t.find('\n', at) - at);
+    return row.substr(0, row.rfind('|', row.size() - 2));
+  };
+  same_numbers(table(slurp(tmp / "asf_eval.md")), table(slurp(tmp / "bvh_eval.md")), 0.0, "evaluate");
+  // Without the map: refused, naming the joints.
+  const std::string m = (tmp / "bvh.tsv").string();
+  auto r = run_cli("mean --manifest " + m + " --label Walk --quiet --out " + (tmp / "x.csv").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("the skeleton has no joint for"), std::string::npos) << r.out;
+  r = run_cli("evaluate --manifest " + m + " --candidates dp:default --pca 2 --quiet");
+  EXPECT_NE(r.out.find("| dp:default | failed:"), std::string::npos) << r.out;
+  fs::remove_all(tmp);
+}
