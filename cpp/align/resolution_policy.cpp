@@ -38,7 +38,7 @@ int effective_samples(const CurveExtent& c, const ResolutionPolicy& policy) {
                           " samples is " + format_number(interval) + " s a sample, outside " +
                           format_number(kMinFrameSeconds) + " to " + format_number(kMaxFrameSeconds) +
                           " s a frame (core/frame_rate.hpp)");
-  const double n = std::round(c.seconds * policy.samples_per_second) + 1.0;
+  const double n = std::floor(c.seconds * policy.samples_per_second + 0.5 + kHalfSampleTolerance) + 1.0;
   return static_cast<int>(std::clamp(n, 2.0, static_cast<double>(kMaxCurveSamples)));
 }
 

@@ -7,7 +7,11 @@
 /// The rule (docs/ARCHITECTURE.md, "Resolution and the DP"):
 ///  1. Each curve has an effective sample count: round(seconds * samples_per_second) + 1 when its
 ///     duration is known (seconds > 0, e.g. a motion clip: frames / frame rate), else its own
-///     sample count. A motion recorded at 30 Hz and at 120 Hz thus gets the same count.
+///     sample count. A motion recorded at 30 Hz and at 120 Hz thus gets the same count. Halves
+///     round up, also when rounding left the product up to kHalfSampleTolerance below one: a
+///     duration computed two ways (a window's share of a recording's duration, a clip's
+///     (frames - 1) / rate) gives the same count (a 171-frame window at 30 per second, 43.5
+///     samples, had 43 in a search and 44 in `distances`).
 ///  2. The pair's common count is M = clamp(max(effective_1, effective_2), 2, max_samples):
 ///     the finer of the two, capped.
 ///  3. A curve that already has M samples is used as it is (its own grid); any other curve is
@@ -34,6 +38,10 @@ inline constexpr int kMaxCurveSamples = 100000;
 /// Own samples of a curve of known duration (about 2.3 hours at 120 Hz): its memory grows with
 /// this count (the prepared curve keeps every sample), the DP's with the effective count only.
 inline constexpr int kMaxRecordingSamples = kMaxRecordingFrames;
+
+/// Rule 1's tolerance for halves: seconds * samples_per_second within this of k + 1/2 counts as
+/// k + 1/2 (rounding error of a few operations is below 1e-12 there).
+inline constexpr double kHalfSampleTolerance = 1e-9;
 
 struct ResolutionPolicy {
   /// Samples per second of a curve whose duration is known (120: CMU's frame rate, so its clips

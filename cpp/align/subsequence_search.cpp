@@ -110,6 +110,10 @@ curve::DiscreteCurve cut_window(const curve::DiscreteCurve& c, int start, int en
   for (int k = start; k < end; ++k) grid[k - start] = (g[k] - s0) / span;
   grid[0] = 0.0;
   grid[grid.size() - 1] = 1.0;
+  // A uniform window gets the grid a clip of its frames has, to the bit: the rescaled one differs
+  // in the last bits, which can tip the DP between near-tied warps (an exact copy came out at
+  // 3.8e-9 instead of `distances`' 2.9e-14).
+  if (is_uniform(grid)) grid = curve::uniform_grid(end - start);
   std::vector<lie::ProductElement> points(c.points().begin() + start, c.points().begin() + end);
   return curve::DiscreteCurve::from_trusted(c.group(), std::move(grid), std::move(points));
 }

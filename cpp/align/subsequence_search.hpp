@@ -91,7 +91,8 @@ struct SubsequenceMatch {
   VectorXd grid, phi;
 };
 
-/// The samples [start, end) of `c` as a curve of their own, grid rescaled to [0, 1].
+/// The samples [start, end) of `c` as a curve of their own, grid rescaled to [0, 1] (exactly
+/// uniform, k / (end - start - 1), when it is uniform to 1e-12).
 curve::DiscreteCurve cut_window(const curve::DiscreteCurve& c, int start, int end);
 
 /// The best `options.top` non-overlapping windows of `recording` matching `query`, best first

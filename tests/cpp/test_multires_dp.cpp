@@ -308,6 +308,14 @@ TEST(ResolutionPolicy, CommonSampleCount) {
   EXPECT_EQ(common_samples({108001, 900.0}, {10}, at30), at30.max_samples);
   EXPECT_EQ(common_samples({500000, 100.0}, {10}, at30), 3001);
   EXPECT_THROW(common_samples({kMaxRecordingSamples + 1, 10000.0}, {10}, at30), ResourceLimit);
+  // Halves round up, also when a duration computed another way lands an ulp below: a 171-frame
+  // window of a 5,000-frame recording at 120 Hz (43.5 samples at 30 per second) counts 44 both
+  // as (frames - 1) / 120 and as its share of the recording's duration (43 before the tolerance).
+  const double share = (4999.0 / 120.0) * 170.0 / 4999.0, own = 170.0 / 120.0;
+  EXPECT_NE(share * 30.0, own * 30.0);  // the two ways differ in the last bit
+  EXPECT_EQ(effective_samples({171, own}, at30), 44);
+  EXPECT_EQ(effective_samples({171, share}, at30), 44);
+  EXPECT_EQ(effective_samples({170, 169.0 / 120.0}, at30), 43);  // 43.25: no half
   EXPECT_THROW(common_samples({1}, {10}, p), InvalidArgument);
   EXPECT_THROW(common_samples({10, -1.0}, {10}, p), InvalidArgument);
   EXPECT_THROW(common_samples({10}, {10}, ResolutionPolicy{0.0, 100}), InvalidArgument);
