@@ -28,10 +28,11 @@ export interface SearchOptions extends Omit<AlignOptions, 'aligned'> {
    * The root's heading (its rotation about the vertical), through the curves' `rootFactor`:
    * 'initial' compares the query and each window each with its own heading at its first sample
    * removed (as `lieshape distances` compares clips under the `default` preset) and searches both
-   * curves with every step seen from the heading of its first sample, so a copy facing another way
+   * curves with every step seen from the root's heading at the step's first sample, so a copy facing another way
    * is found as one facing the same way (cpp/study/motion_search.hpp); 'per-frame' removes it at
    * every sample; 'keep' compares the curves as they are. Default: the `preset`'s for curves
-   * with a `rootFactor` (motion curves), else 'keep'.
+   * with a `rootFactor` (motion curves), else 'keep'; only one of the two curves with a
+   * `rootFactor` is an error.
    */
   heading?: 'keep' | 'initial' | 'per-frame';
 }
@@ -82,17 +83,22 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
   let heading = given ?? (o['preset'] !== undefined ? presetInfo(r, o['preset'] as PresetName).dp.heading : 'keep');
   if (heading !== 'keep') {
     const rq = query?.rootFactor, rr = recording?.rootFactor;
-    if (rq === undefined || rr === undefined) {
-      if (given !== undefined)
-        invalid(
-          `search option heading '${String(given)}' needs curves that know their root joint's factor (rootFactor): ` +
-            `build them with MocapClip.searchCurve or MocapClip.curve with joints that include 'root'`,
-        );
+    const how =
+      "curves whose joints include the root: MocapClip.searchCurve({ preset: 'default' }), or MocapClip.curve with " +
+      "joints that include 'root' (the thesis's slots have none; a curve rebuilt with so3Curve loses it)";
+    if (rq === undefined && rr === undefined) {
+      // Curves that are not motion curves (no root): the preset's heading does not apply.
+      if (given !== undefined) invalid(`search option heading '${String(given)}' needs ${how}`);
       heading = 'keep';
-    } else if (rq !== rr) {
+    } else if (rq === undefined || rr === undefined) {
+      invalid(
+        `the ${rq === undefined ? 'query' : 'recording'} curve has no rootFactor but the ` +
+          `${rq === undefined ? 'recording' : 'query'} has one, so heading '${String(heading)}' cannot be removed from both: build both as ${how}`,
+      );
+    } else if (rq !== rr && query.group === recording.group && query.factors === recording.factors) {
       invalid(`the query's root is factor ${rq} and the recording's factor ${rr}: build both curves with the same joints`);
     } else {
-      o['rootFactor'] = rq;
+      o['rootFactor'] = rq;  // curves of different groups or sizes: the core names that mismatch
     }
   }
   o['heading'] = heading;

@@ -132,8 +132,14 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
       expect(Math.abs(Number(distance) - best!.distance)).toBeLessThan(1e-9);
       // A hand-built curve without a root factor: the preset's heading does not apply; asked for, it is an error.
       const bare = ls.so3Curve(query.rotations, { factors: query.factors });
-      expect(() => ls.searchSubsequence(bare, bare, { heading: 'initial' })).toThrow(/heading 'initial' needs curves that know their root joint's factor/);
+      expect(() => ls.searchSubsequence(bare, bare, { heading: 'initial' })).toThrow(/heading 'initial' needs curves whose joints include the root/);
       expect(() => ls.searchSubsequence(query, recording, { heading: 'sideways' as never })).toThrow(/unknown heading option 'sideways'/);
+      // One curve with a root and one without: an error, not a silent 'keep' (the copy would be 0.2 off).
+      expect(() => ls.searchSubsequence(bare, recording, { preset: 'default' })).toThrow(/query curve has no rootFactor but the recording has one/);
+      // Curves of different groups: the core names the groups, not the root factors.
+      const poses = copy.curve({ kind: 'poses', joints: ['lfemur', 'root'] });
+      expect(poses.rootFactor).toBe(1);
+      expect(() => ls.searchSubsequence(query, poses, { preset: 'default' })).toThrow(/SO\(3\)\^\d+ and a recording in SE\(3\)/);
     } finally {
       clip.dispose();
       copy.dispose();
