@@ -7,12 +7,15 @@
 // query and the window cut out as its own clip. A clip that cannot be searched is reported on
 // stderr (naming its file) and written with start = end = -1 and distance nan; the others' rows
 // are written too, and the exit status is then 1.
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 #include <thread>
 
+#include "align/resolution_policy.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
 #include "cli/joint_map_file.hpp"
@@ -31,6 +34,9 @@ struct SearchArgs {
   double samples_per_second = 0.0;  // 0: the preset's
   bool quiet = false;
 };
+
+// Fewer samples than this for the query under the resolution policy draw a warning.
+constexpr int kFewQuerySamples = 16;
 
 std::string number(double x) {
   char buf[32];
@@ -73,6 +79,22 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (rows < 2) throw InvalidArgument(args->manifest + ": search needs at least one row besides the query");
     const std::vector<study::MotionSource> sources = cli::manifest_sources(args->manifest, entries);
     const study::SearchQuery query = study::search_query(sources[static_cast<size_t>(args->query)], options);
+    // A query compared at a handful of samples cannot tell windows apart well (touching copies
+    // of a 6-frame query at 30 per second: 1 of 2 found): say so, and how to compare it finer.
+    const align::ResolutionPolicy& policy = options.dp.resolution;
+    const int compared = align::effective_samples({query.curve.size(), query.seconds, "the query"}, policy);
+    if (compared < kFewQuerySamples && compared < query.curve.size()) {  // (so its duration is known)
+      const double own_rate = (query.curve.size() - 1) / query.seconds;
+      const double finer = std::min(own_rate, std::ceil((kFewQuerySamples - 1) / query.seconds));
+      std::fprintf(stderr,
+                   "lieshape search: warning: the query (%s:%d) has %d frames and is compared at %d samples at %s "
+                   "samples per second; windows this coarse are hard to tell apart (copies next to each other can be "
+                   "missed). Give --samples-per-second %s to compare it at %d samples.\n",
+                   args->manifest.c_str(), entries[static_cast<size_t>(args->query)].line, query.curve.size(), compared,
+                   number(policy.samples_per_second).c_str(), number(finer).c_str(),
+                   align::effective_samples({query.curve.size(), query.seconds, "the query"},
+                                            align::ResolutionPolicy{finer, policy.max_samples}));
+    }
 
     std::vector<size_t> others;
     for (size_t r = 0; r < sources.size(); ++r)

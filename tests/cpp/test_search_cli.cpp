@@ -85,6 +85,21 @@ TEST(SearchCli, FindsTheJumpsInWholeFiles) {
   const auto rate = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 0 --samples-per-second 0 --out " + out);
   EXPECT_NE(rate.status, 0);
   EXPECT_NE(rate.out.find("samples_per_second must be from 1/60 (one sample a minute) to 100000, got 0"), std::string::npos) << rate.out;
+  // A query of a few frames is compared at a few samples: a warning says so and which rate helps.
+  EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+  const std::string short_query = (dir / "short.tsv").string();
+  std::ofstream(short_query) << "label\tamc\tasf\tstart\tend\n"
+                             << "jump\t" << cmu << "/subjects/16/16_05.amc\t" << cmu << "/subjects/16/16.asf\t100\t106\n"
+                             << "jump\t" << cmu << "/subjects/16/16_06.amc\t" << cmu << "/subjects/16/16.asf\t-\t-\n";
+  auto few = lieshape::testutil::run_cli("search --manifest " + short_query + " --query 0 --quiet --out " + out);
+  ASSERT_EQ(few.status, 0) << few.out;
+  EXPECT_NE(few.out.find("warning: the query (" + short_query + ":2) has 6 frames and is compared at 2 samples at 30 "
+                         "samples per second"),
+            std::string::npos)
+      << few.out;
+  EXPECT_NE(few.out.find("Give --samples-per-second 120 to compare it at 6 samples"), std::string::npos) << few.out;
+  few = lieshape::testutil::run_cli("search --manifest " + short_query + " --query 0 --quiet --samples-per-second 120 --out " + out);
+  EXPECT_EQ(few.out.find("warning"), std::string::npos) << few.out;
   const auto bad = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 3 --out " + out);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("has 3 data rows"), std::string::npos) << bad.out;
