@@ -43,6 +43,11 @@ export interface ClipInfo {
   fullySpecified: boolean;
   /** Frames per second when the file states it (BVH `Frame Time`); 0 for AMC (CMU records at 120). */
   frameRate: number;
+  /**
+   * Loaded with a `jointMap`: whether the map applies to this skeleton (it renames one of its
+   * joints), as a study applies maps (`lieshape distances --joint-map`).
+   */
+  jointMapApplies?: boolean;
 }
 
 /** One mapped joint: which joint of the skeleton plays which canonical (CMU ASF) joint. */

@@ -58,6 +58,13 @@ export interface LoadStudyOptions {
    * distances --samples-per-second`; default the preset's (`preset.dp.align.samplesPerSecond`).
    */
   samplesPerSecond?: number;
+  /**
+   * The text of a mapping file (lines `canonical<TAB>joint name`, as `lieshape joints` prints),
+   * as `lieshape distances --joint-map`: applied to the skeletons that have a joint it renames,
+   * so one map for a BVH export leaves the CMU ASF rows alone. A map that applies to no clip is
+   * an error.
+   */
+  jointMap?: string;
   /** Options of the analysis; k defaults to the number of distinct labels. */
   analysis?: AnalysisOptions;
   /** The instance used to parse files and compute log-signatures (default: {@link init}'s). */
@@ -115,11 +122,11 @@ export interface Study {
   logsig?: StudyMethodResult;
 }
 
-const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'mirror', 'samplesPerSecond', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
+const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'mirror', 'samplesPerSecond', 'jointMap', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
 
 interface RawSkeleton {
   load(text: string, file: string): { name: string; bones: number } | undefined;
-  curve(amc: string, amcFile: string, options: object): { curve: Curve; frames: number } | undefined;
+  curve(amc: string, amcFile: string, options: object): { curve: Curve; frames: number; jointMapApplies?: boolean } | undefined;
   delete(): void;
 }
 
@@ -260,6 +267,10 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   }
 
   const raw = presetRaw(ls.raw) as unknown as StudyRaw;
+  if (o.jointMap !== undefined && typeof o.jointMap !== 'string')
+    invalid(`jointMap must be the text of a mapping file (a string), got ${o.jointMap === null ? 'null' : typeof o.jointMap}`);
+  const mapOption = o.jointMap !== undefined && o.jointMap !== '' ? { jointMap: o.jointMap } : {};
+  let mapApplied = false;
   const skeletons = new Map<string, RawSkeleton>();
   const curves: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
   // With mirror: the curves of the mirrored clips, in the same order.
@@ -288,18 +299,32 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   } finally {
     for (const sk of skeletons.values()) sk.delete();
   }
+  // As the CLI's study: a map that renames no joint of any clip is a mistake (a map for another rig).
+  if ('jointMap' in mapOption && entries.length > 1 && !mapApplied)
+    invalid(
+      "jointMap names no joint of any clip's skeleton (it is applied to the skeletons that have at least one of its " +
+        'joints); check its joint names against MocapClip.jointMapping() or `lieshape joints`',
+    );
 
   async function loadRow(i: number, e: ManifestEntry): Promise<void> {
     if (/\.bvh$/i.test(e.amc)) {
       // A BVH row (asf '-'): the file holds its skeleton; joints are mapped onto CMU's, and its
       // Frame Time gives the curve's duration (MocapClip.curve), as the CLI's study does.
-      const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc });
+      const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc, ...mapOption });
       try {
         const end = e.end ?? clip.info.frames;
         used.push({ start: e.start, end });
-        for (const m of methods)
-          for (const v of variants(m))
-            (v ? mirrored : curves)[m].push(clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v }));
+        if (clip.info.jointMapApplies === true) mapApplied = true;
+        try {
+          for (const m of methods)
+            for (const v of variants(m))
+              (v ? mirrored : curves)[m].push(clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v, ...mapOption }));
+        } catch (err) {
+          // A map for another rig: say that it was not applied here, as the CLI's study would.
+          if (err instanceof LieshapeError && clip.info.jointMapApplies === false)
+            throw new LieshapeError(err.kind, `${err.message}; the jointMap renames none of this file's joints, so it was not applied to it (a map for another rig?)`, err);
+          throw err;
+        }
       } finally {
         clip.dispose();
       }
@@ -318,7 +343,8 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     let frames = 0;
     for (const m of methods)
       for (const v of variants(m)) {
-        const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v }));
+        const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v, ...mapOption }));
+        if (r.jointMapApplies === true) mapApplied = true;
         (v ? mirrored : curves)[m].push(r.curve);
         frames = r.frames;
       }

@@ -17,7 +17,8 @@ val skeleton_to_js(const mocap::Skeleton& s);  // bind_mocap.cpp
 namespace {
 
 /// Parses BVH text into the clip, its world axes detected with the mapping file `map_text` ("" =
-/// none); -> {skeleton, frames, firstFrameNumber: 0, fullySpecified: false, frameRate}.
+/// none); -> {skeleton, frames, firstFrameNumber: 0, fullySpecified: false, frameRate,
+/// jointMapApplies (with a map: mocap::mapping_applies)}.
 val clip_load_bvh(MocapClip& clip, std::string text, std::string file, std::string map_text) {
   clip.loaded = false;
   mocap::BvhImportOptions options;
@@ -37,6 +38,7 @@ val clip_load_bvh(MocapClip& clip, std::string text, std::string file, std::stri
   out.set("firstFrameNumber", 0);
   out.set("fullySpecified", false);
   out.set("frameRate", clip.motion.frame_rate);
+  if (!options.joint_map.empty()) out.set("jointMapApplies", mocap::mapping_applies(clip.skeleton, options.joint_map));
   return out;
 }
 

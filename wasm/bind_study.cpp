@@ -6,6 +6,7 @@
 #include <emscripten/bind.h>
 
 #include "binding_support.hpp"
+#include "mocap_clip.hpp"
 #include "core/error_context.hpp"
 #include "core/user_text.hpp"
 #include "mocap/amc_window.hpp"
@@ -88,13 +89,15 @@ val skeleton_load(StudySkeleton& s, std::string text, std::string file) {
 }
 
 /// The preset's curve of frames [start, end) of an AMC text (end default: the file's frame
-/// count). options: {preset: name, method: "dp"|"logsig", start, end} -> {curve, frames} where
-/// frames is the number of frames used; the curve carries its duration `seconds`. options.mirrored:
+/// count). options: {preset: name, method: "dp"|"logsig", start, end, jointMap: text} -> {curve,
+/// frames, jointMapApplies (with a jointMap: mocap::mapping_applies)} where frames is the number
+/// of frames used; the curve carries its duration `seconds`. options.mirrored:
 /// the curve of the mirrored clip (study::build_mirrored_curves; `distances --mirror`).
 val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file, val options) {
   if (!s.loaded) throw InvalidArgument("StudySkeleton: load() has not succeeded");
-  const study::StudyOptions o =
+  study::StudyOptions o =
       study::preset(string_option(options, "preset", "default"), study::parse_method(string_option(options, "method", "dp")));
+  o.joint_map = overrides_of(string_option(options, "jointMap", ""));
   const int start = int_option(options, "start", 0);
   const val end_js = options.isUndefined() || options.isNull() ? val::undefined() : options["end"];
   const int end = end_js.isUndefined() || end_js.isNull() ? mocap::count_amc_frames(amc_text) : int_option(options, "end", 0);
@@ -107,6 +110,7 @@ val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file,
     curve.set("seconds", static_cast<double>(motion.frames() - 1) / study::clip_frame_rate(motion.frame_rate));
     out.set("curve", curve);
     out.set("frames", motion.frames());
+    if (!o.joint_map.empty()) out.set("jointMapApplies", mocap::mapping_applies(s.skeleton, o.joint_map));
     return out;
   });
 }

@@ -147,6 +147,45 @@ describe.skipIf(!haveData)('loadStudy', () => {
     expect(Math.max(...study.dp!.distances.data)).toBeGreaterThan(0.1);
   });
 
+  it('jointMap: BVH rows whose joint names only a map knows give the CLI --joint-map matrix; the AMC row is left alone', async () => {
+    const bvhRows: string[][] = [];
+    let map = '';
+    for (const [k, r] of rows.slice(0, 3).entries()) {
+      const out = join(tmp.dir, `opaque${k}.bvh`);
+      execFileSync(cliPath, ['convert', r[2]!, r[1]!, '--start', r[3]!, '--end', r[4]!, '--names', 'asf', '--out', out]);
+      const names: string[] = [];
+      const text = readFileSync(out, 'utf8').replace(/^(\s*(?:ROOT|JOINT)\s+)(\S+)/gm, (_, head: string, name: string) => {
+        names.push(name);
+        return `${head}j${names.length - 1}`;
+      });
+      writeFileSync(out, text);
+      map = names.map((n, i) => `${n}\tj${i}`).join('\n') + '\n';
+      bvhRows.push([r[0]!, out, '-', '-', '-']);
+    }
+    bvhRows.push(rows[3]!);
+    const manifest = join(tmp.dir, 'opaque.tsv');
+    writeFileSync(manifest, ['label\tamc\tasf\tstart\tend', ...bvhRows.map((r) => r.join('\t'))].join('\n') + '\n');
+    const mapFile = join(tmp.dir, 'opaque.map');
+    writeFileSync(mapFile, map);
+    const study = await loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'], jointMap: map });
+    const out = join(tmp.dir, 'opaque.csv');
+    execFileSync(cliPath, ['distances', '--manifest', manifest, '--method', 'dp', '--joint-map', mapFile, '--quiet', '--threads', '2', '--out', out]);
+    const lines = readFileSync(out, 'utf8').trim().split('\n');
+    const native = Float64Array.from(lines.slice(1).flatMap((l) => l.split(',').slice(1).map(Number)));
+    expect(maxRel(study.dp!.distances.data, native)).toBeLessThan(1e-10);
+    expect(Math.max(...study.dp!.distances.data)).toBeGreaterThan(0.1);
+    // Without the map the opaque joints are not found; a map for another rig applies to no clip.
+    await expect(loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'] })).rejects.toThrow(/opaque0\.bvh.*no joint for/);
+    await expect(loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'], jointMap: 'lfemur\tthigh.L\n' })).rejects.toThrow(
+      /opaque0\.bvh.*no joint for.*the jointMap renames none of this file's joints, so it was not applied/,
+    );
+    // A study whose rows all build without it (the AMC row): a map that applies to none of them is a mistake.
+    const amcOnly = join(tmp.dir, 'amc-only.tsv');
+    writeFileSync(amcOnly, ['label\tamc\tasf\tstart\tend', rows[3]!.join('\t'), rows[0]!.join('\t')].join('\n') + '\n');
+    await expect(loadStudy({ manifest: amcOnly, lieshape: ls, pool, methods: ['dp'], jointMap: map })).rejects.toThrow(/jointMap names no joint of any clip/);
+    await expect(loadStudy({ manifest, lieshape: ls, pool, methods: ['dp'], jointMap: 3 as never })).rejects.toThrow(/jointMap must be the text of a mapping file/);
+  });
+
   it('a BVH skeleton whose sides lie apart diagonally: the default log-signature says to turn the mirror off, and mirror: false works', async () => {
     const bvhRows: string[][] = [];
     for (const [k, r] of rows.slice(0, 3).entries()) {
