@@ -193,6 +193,17 @@ function mocapRaw(raw: RawModule): MocapRaw {
   return raw as MocapRaw;
 }
 
+/**
+ * A `jointMap` option: undefined (no map) or the non-empty text of a mapping file. An empty
+ * string is refused rather than read as no map (a file that failed to load, say). @internal
+ */
+export function jointMapText(v: unknown): string | undefined {
+  if (v === undefined) return undefined;
+  if (typeof v !== 'string') invalid(`jointMap must be the text of a mapping file (a string), got ${v === null ? 'null' : typeof v}`);
+  if (v.trim() === '') invalid('jointMap is empty: give the text of a mapping file (lines canonical<TAB>joint name), or leave the option out');
+  return v;
+}
+
 function text(v: unknown, what: string): string {
   if (typeof v !== 'string') invalid(`${what} must be a string, got ${v === null ? 'null' : typeof v}`);
   return v;
@@ -236,6 +247,7 @@ export class MocapClip {
    */
   curve(options: MotionCurveOptions = {}): Curve {
     const o = checkOptions(options, CURVE_OPTIONS, 'motion curve option') as MotionCurveOptions;
+    jointMapText(o.jointMap);
     const c = checked(this.#raw, this.#live().curve(rangeOptions(o as Record<string, unknown>)));
     const rescaled = o.preset !== undefined ? presetInfo(this.#raw, o.preset)[o.method ?? 'dp']?.unitLength === true : o.unitLength === true;
     return rescaled ? { ...c, unitLength: true } : c;
@@ -266,7 +278,7 @@ export class MocapClip {
     const raw = this.#raw as ReturnType<typeof mocapRaw>;
     if (typeof raw.mocapClipJointMapping !== 'function')
       throw new LieshapeError('InvalidArgument', 'this lieshape build has no joint mapping support');
-    return checked(this.#raw, raw.mocapClipJointMapping(this.#live(), text(o.jointMap ?? '', 'jointMap')));
+    return checked(this.#raw, raw.mocapClipJointMapping(this.#live(), jointMapText(o.jointMap) ?? ''));
   }
 
   /** Frees the wasm memory. Idempotent. */
@@ -318,7 +330,7 @@ export function loadBvhClip(raw: RawModule, texts: BvhText): MocapClip {
   const clip = new m.MocapClip();
   try {
     const bvhFile = t.bvhFile === undefined ? 'motion.bvh' : text(t.bvhFile, 'bvhFile');
-    const jointMap = t.jointMap === undefined ? '' : text(t.jointMap, 'jointMap');
+    const jointMap = jointMapText(t.jointMap) ?? '';
     const info = checked(m, m.mocapClipLoadBvh(clip, text(t.bvh, 'bvh (the BVH text)'), bvhFile, jointMap));
     return new MocapClip(m, clip, info);
   } catch (e) {

@@ -15,7 +15,7 @@ import type { Curve } from './curve.js';
 import { checked, invalid, LieshapeError } from './errors.js';
 import { init, type Lieshape } from './lieshape.js';
 import { isNode } from './loader.js';
-import type { ManifestEntry, StudyMethod } from './mocap.js';
+import { jointMapText, type ManifestEntry, type StudyMethod } from './mocap.js';
 import { checkOptions, type PresetName } from './options.js';
 import { createDistancePool, type DistancePool, type Progress } from './pool/pool.js';
 import { type PresetInfo, presetRaw } from './preset.js';
@@ -267,9 +267,8 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   }
 
   const raw = presetRaw(ls.raw) as unknown as StudyRaw;
-  if (o.jointMap !== undefined && typeof o.jointMap !== 'string')
-    invalid(`jointMap must be the text of a mapping file (a string), got ${o.jointMap === null ? 'null' : typeof o.jointMap}`);
-  const mapOption = o.jointMap !== undefined && o.jointMap !== '' ? { jointMap: o.jointMap } : {};
+  const mapText = jointMapText(o.jointMap);
+  const mapOption = mapText !== undefined ? { jointMap: mapText } : {};
   let mapApplied = false;
   const skeletons = new Map<string, RawSkeleton>();
   const curves: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };

@@ -79,9 +79,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--frame-rate", a->rate, "frames per second of the AMC (0 = 120, CMU)")->capture_default_str();
   cmd->add_option("--scale", a->scale, "multiply lengths")->capture_default_str();
   cmd->add_flag("--crlf", a->crlf, "CRLF line endings");
-  cmd->add_option("--joint-map", a->joint_map,
-                  "BVH -> AMC: mapping file (lines 'canonical<TAB>joint name') for joint names only it knows: "
-                  "it finds the hips and the joints the world axes are read from");
+  cli::add_joint_map_option(*cmd, a->joint_map,
+                            "BVH -> AMC: mapping file (lines 'canonical<TAB>joint name') for joint names only it knows: "
+                            "it finds the hips and the joints the world axes are read from");
   cmd->callback([a] {
     if (a->inputs.size() == 1) {
       if (!mocap::is_bvh_path(a->inputs[0]))

@@ -109,7 +109,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         e.all_ari_pca = r.pca_cosine.fasterpam.adjusted_rand_index;
       }
       e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (!args->quiet)
+      if (!args->quiet || !e.error.empty())  // a failure is reported even with --quiet
         std::fprintf(stderr, "lieshape evaluate: %s %s (%.1f s)\n", c.name.c_str(),
                      e.error.empty() ? ("mean PCA-cosine silhouette " + num(e.loso.mean.silhouette_pca) + ", ARI " +
                                         num(e.loso.mean.ari_pca))
@@ -181,6 +181,10 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         md << "| " << f.subject << " | " << f.clips << " | " << scores_cells(f) << " |\n";
     }
     cli::write_file(args->out, md.str());
+    // The report is written; when no candidate could be computed the command still failed.
+    if (std::all_of(results.begin(), results.end(), [](const Evaluated& e) { return !e.error.empty(); }))
+      throw Error("evaluate: none of the " + std::to_string(results.size()) +
+                  " candidates could be computed (the reasons are above and in the report)");
   });
 });
 

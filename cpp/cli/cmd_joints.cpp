@@ -24,7 +24,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   auto out = std::make_shared<std::string>("-");
   CLI::App* cmd = app.add_subcommand("joints", "print the mapping of a skeleton's joints to the canonical (CMU ASF) joints");
   cmd->add_option("file", *file, "a .bvh or .asf file")->required();
-  cmd->add_option("--joint-map", *map, "mapping file to apply first (lines 'canonical<TAB>joint name')");
+  cli::add_joint_map_option(*cmd, *map, "mapping file to apply first (lines 'canonical<TAB>joint name')");
   cmd->add_option("--out", *out, "output ('-' = stdout)")->capture_default_str();
   cmd->callback([file, map, out] {
     cli::check_output_path(*out);

@@ -4,10 +4,14 @@
 
 namespace lieshape::cli {
 
-void add_joint_map_option(CLI::App& cmd, std::string& path) {
+void add_joint_map_option(CLI::App& cmd, std::string& path, const std::string& help) {
   cmd.add_option("--joint-map", path,
-                 "mapping file for other skeletons: lines 'canonical<TAB>joint name' (see `lieshape joints`), applied "
-                 "to the skeletons that have a joint it names");
+                 help.empty() ? "mapping file for other skeletons: lines 'canonical<TAB>joint name' (see `lieshape "
+                                "joints`), applied to the skeletons that have a joint it names"
+                              : help)
+      ->check(CLI::Validator(
+          [](std::string& v) { return v.empty() ? std::string("needs the mapping file's path, got ''") : std::string(); },
+          "PATH"));
 }
 
 mocap::JointMapOverrides read_joint_map(const std::string& path) {

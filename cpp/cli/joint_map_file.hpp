@@ -10,8 +10,9 @@
 
 namespace lieshape::cli {
 
-/// Adds --joint-map to `cmd`, storing the path in `path`.
-void add_joint_map_option(CLI::App& cmd, std::string& path);
+/// Adds --joint-map to `cmd`, storing the path in `path` (an empty path is refused); `help`
+/// replaces the study commands' description.
+void add_joint_map_option(CLI::App& cmd, std::string& path, const std::string& help = "");
 
 /// The mapping file at `path` parsed (errors name its line and field), or no overrides for "".
 mocap::JointMapOverrides read_joint_map(const std::string& path);

@@ -93,6 +93,58 @@ bool JointMapping::identity(const Skeleton& skeleton) const {
   return true;
 }
 
+namespace {
+
+// "; the closest of <what>: 'LeftUpLeg', 'LeftLeg'" (edit distance, case ignored; at most 3 of
+// the nearest, within max(2, |name| / 3) edits), or "".
+std::string closest_names(const std::vector<std::string>& names, const std::string& name, const std::string& what) {
+  const auto lower = [](std::string t) {
+    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return t;
+  };
+  if (name.size() > 200) return "";  // not a name
+  const std::string a = lower(name);
+  const auto distance = [&](const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    std::iota(row.begin(), row.end(), size_t{0});
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diag = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  size_t best = std::numeric_limits<size_t>::max();
+  std::vector<std::string> nearest;
+  for (const std::string& n : names) {
+    const size_t d = distance(lower(n));
+    if (d < best) best = d, nearest.clear();
+    if (d == best) nearest.push_back(n);
+  }
+  if (nearest.empty() || best > std::max<size_t>(2, a.size() / 3)) return "";
+  std::string out = "; the closest of " + what + ": ";
+  for (size_t k = 0; k < nearest.size() && k < 3; ++k) out += (k ? ", " : "") + text::quote(nearest[k]);
+  return out;
+}
+
+std::vector<std::string> canonical_names() {
+  std::vector<std::string> out;
+  for (const auto& cj : canonical_joints()) out.push_back(cj.name);
+  return out;
+}
+
+std::vector<std::string> bone_names(const Skeleton& sk) {
+  std::vector<std::string> out;
+  for (const Bone& b : sk.bones) out.push_back(b.name);
+  return out;
+}
+
+}  // namespace
+
 std::string JointMapOverrides::where(const std::string& canonical) const {
   const auto it = line.find(canonical);
   if (it == line.end()) return "";
@@ -125,7 +177,8 @@ JointMapOverrides parse_joint_map(std::string_view text, const std::string& file
     while (!joint.empty() && (joint.back() == ' ' || joint.back() == '\t')) joint.remove_suffix(1);
     if (!is_canonical(canon))
       throw ParseError(file, no, "canonical",
-                       text::quote(canon) + " is not a canonical (CMU ASF) joint name such as lfemur, ltibia, root");
+                       text::quote(canon) + " is not a canonical (CMU ASF) joint name such as lfemur, ltibia, root" +
+                           closest_names(canonical_names(), canon, "the canonical names"));
     if (joint.empty()) throw ParseError(file, no, "joint", "is empty (write '-' for a joint the skeleton lacks)");
     const auto [it, inserted] = lines.emplace(canon, no);
     if (!inserted)
@@ -432,40 +485,6 @@ class Matcher {
 };
 
 // Drops joints whose nearest mapped canonical ancestor is not their ancestor in the skeleton.
-// "; the closest of its joints' names: 'LeftUpLeg', 'LeftLeg'" (edit distance, case ignored), or "".
-std::string closest_names(const Skeleton& sk, const std::string& name) {
-  const auto lower = [](std::string t) {
-    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    return t;
-  };
-  const std::string a = lower(name);
-  const auto distance = [&](const std::string& b) {
-    std::vector<size_t> row(b.size() + 1);
-    std::iota(row.begin(), row.end(), size_t{0});
-    for (size_t i = 1; i <= a.size(); ++i) {
-      size_t diag = row[0];
-      row[0] = i;
-      for (size_t j = 1; j <= b.size(); ++j) {
-        const size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diag = up;
-      }
-    }
-    return row[b.size()];
-  };
-  size_t best = std::numeric_limits<size_t>::max();
-  std::vector<std::string> names;
-  for (const Bone& bone : sk.bones) {
-    const size_t d = distance(lower(bone.name));
-    if (d < best) best = d, names.clear();
-    if (d == best) names.push_back(bone.name);
-  }
-  if (names.empty() || best > std::max<size_t>(2, a.size() / 3)) return "";
-  std::string out = "; the closest of its joint names: ";
-  for (size_t k = 0; k < names.size() && k < 3; ++k) out += (k ? ", '" : "'") + names[k] + "'";
-  return out;
-}
-
 void check_hierarchy(const Skeleton& sk, JointMapping& m, const std::vector<std::string>& names,
                      const JointMapOverrides& overrides) {
   Matcher helper(sk, m, names);
@@ -482,7 +501,13 @@ void check_hierarchy(const Skeleton& sk, JointMapping& m, const std::vector<std:
       m.notes.push_back(std::string(cj.name) + " -> '" + sk.bones[static_cast<size_t>(b)].name +
                         "'" + (from_file ? overrides.where(cj.name) : std::string()) + " dropped: it is not below '" +
                         sk.bones[static_cast<size_t>(ab)].name + "' (" + a + ") in the hierarchy");
-      if (from_file) m.dropped_from_file[cj.name] = overrides.where(cj.name);
+      if (from_file) {
+        m.dropped_from_file[cj.name] = overrides.where(cj.name);
+        if (a == "root" && overrides.count("root")) {
+          m.dropped_below_file_root.push_back(cj.name);
+          m.file_root_where = "'" + sk.bones[static_cast<size_t>(m.bone("root"))].name + "'" + overrides.where("root");
+        }
+      }
       m.bones.erase(cj.name);
       m.how.erase(cj.name);
     }
@@ -519,11 +544,24 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
     // a map's root line holds for it.
     if (b < 0 && canon == "root" && sk.size() > 0 && sk.bones[0].name == "root") b = 0;
     if (b < 0)
-      throw InvalidArgument((file.empty() ? std::string("skeleton") : file) + ": the joint mapping names '" + *joint +
-                            "' for " + canon + overrides.where(canon) + ", but the skeleton has no such joint" +
-                            closest_names(sk, *joint));
+      throw InvalidArgument((file.empty() ? std::string("skeleton") : file) + ": the joint mapping names " +
+                            text::quote(*joint) + " for " + canon + overrides.where(canon) + ", but the skeleton has no such joint" +
+                            closest_names(bone_names(sk), *joint, "its joint names"));
     m.bones[canon] = b;
     m.how[canon] = "file";
+  }
+  // A root that does not rotate leaves the root factor constant: the pelvis's motion (and the
+  // heading) would be lost without a word, 0.23 from the right mapping on a rig whose hips hang
+  // below a channel-less armature joint.
+  if (const auto root = m.bones.find("root"); root != m.bones.end() && overrides.count("root")) {
+    const Bone& r = sk.bones[static_cast<size_t>(root->second)];
+    if (std::none_of(r.dofs.begin(), r.dofs.end(), [](Dof d) { return is_rotation(d); })) {
+      std::string fix = "map root to the joint where the legs and the spine branch";
+      if (r.children.size() == 1) fix += ", probably its one child '" + sk.bones[static_cast<size_t>(r.children[0])].name + "'";
+      throw InvalidArgument((file.empty() ? std::string("skeleton") : file) + ": the joint mapping names '" + r.name +
+                            "' for root" + overrides.where("root") + ", but that joint does not rotate (it has no "
+                            "rotation channels), so the root's motion would be lost; " + fix);
+    }
   }
   auto unset = [&](const std::string& canon) { return !m.how.count(canon); };
   const std::vector<std::string> names = local_names(sk);
@@ -625,6 +663,11 @@ void require_joints(const JointMapping& m, const std::vector<std::string>& wante
   }
   std::string msg = file + ": the skeleton has no joint for " + missing + " (CMU ASF names; see " + see +
                     " for the mapping found). Fix: ";
+  if (m.dropped_below_file_root.size() >= 3) {
+    // Many lines "not below the root": the root's line is the likelier mistake.
+    msg += std::to_string(m.dropped_below_file_root.size()) + " of the mapping file's lines were dropped for not being "
+           "below the joint it names for root, " + m.file_root_where + ": check that line first; ";
+  }
   if (!dropped.empty())
     msg += "the mapping file's lines for " + dropped + " name joints that break the hierarchy (below); correct "
            "them, or map the joints above them too" + std::string(all_dropped ? "" : "; for the others, ");

@@ -67,6 +67,10 @@ struct JointMapping {
   /// Canonical joints a mapping file named that were dropped (the hierarchy check), with where
   /// the file names them (JointMapOverrides::where).
   std::map<std::string, std::string> dropped_from_file;
+  /// Of those, the ones dropped for not being below the root, when a mapping file names the root
+  /// (its line then is the likelier mistake).
+  std::vector<std::string> dropped_below_file_root;
+  std::string file_root_where;  ///< "'j3' (map.tsv line 2)": the root a mapping file names, and where
   /// Bone index of a canonical joint, or -1.
   int bone(const std::string& canonical) const;
   /// True when every mapped canonical joint is a bone of the same name (a CMU ASF skeleton).

@@ -69,7 +69,8 @@ RecordingMatches search_recording(const SearchQuery& query, const MotionSource& 
     const curve::DiscreteCurve c = build_curves({whole}, search_curve_options(options), &seconds).front();
     out.windows = align::search_at_resolution(query.curve, query.seconds, c, seconds.front(), so);
   } catch (const Error& e) {
-    out.error = recording.amc_file + ": " + e.what();
+    const std::string what = e.what();  // the clip's errors name its file already
+    out.error = what.find(recording.amc_file) != std::string::npos ? what : recording.amc_file + ": " + what;
   }
   return out;
 }

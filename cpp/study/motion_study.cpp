@@ -119,7 +119,9 @@ std::string clip_context(const MotionSource& m) {
   const std::string frames = m.range.whole_file()
                                  ? std::string("all frames")
                                  : "frames " + std::to_string(m.range.start) + " to " + std::to_string(m.range.end);
-  return "clip " + escape(m.name.empty() ? m.amc_file : m.name) + " (" + escape(m.amc_file, 200) + ", " + frames + ")";
+  const std::string name = m.name.empty() ? m.amc_file : m.name;
+  if (name == m.amc_file) return "clip " + escape(m.amc_file, 200) + " (" + frames + ")";  // named by its file
+  return "clip " + escape(name) + " (" + escape(m.amc_file, 200) + ", " + frames + ")";
 }
 
 namespace {

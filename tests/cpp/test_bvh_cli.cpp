@@ -424,5 +424,13 @@ TEST(BvhCli, MeanModesAndEvaluateTakeAJointMap) {
   EXPECT_NE(r.out.find("the skeleton has no joint for"), std::string::npos) << r.out;
   r = run_cli("evaluate --manifest " + m + " --candidates dp:default --pca 2 --quiet");
   EXPECT_NE(r.out.find("| dp:default | failed:"), std::string::npos) << r.out;
+  // An empty --joint-map is refused, not read as no map.
+  const auto empty = run_cli("distances --manifest " + m + " --joint-map '' --quiet --out " + (tmp / "e.csv").string());
+  EXPECT_NE(empty.status, 0);
+  EXPECT_NE(empty.out.find("--joint-map: needs the mapping file's path, got ''"), std::string::npos) << empty.out;
+  // Every candidate failed: said on stderr despite --quiet, and the exit status is not 0.
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("lieshape evaluate: dp:default failed: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("none of the 1 candidates could be computed"), std::string::npos) << r.out;
   fs::remove_all(tmp);
 }

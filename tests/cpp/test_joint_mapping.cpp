@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "mocap/bvh_acclaim.hpp"
@@ -274,6 +275,53 @@ TEST(JointMapping, AMapsMistakesAreReportedAtItsLines) {
       EXPECT_NE(std::string(e.what()).find("no mapping line"), std::string::npos) << e.what();
     }
   }
+  // An unknown canonical name gets the closest canonical ones; a huge name is not echoed in full.
+  for (const auto& [line, closest] : {std::pair{"hed\tHead\n", "'head'"}, std::pair{"LFemur\tX\n", "'lfemur'"},
+                                      std::pair{"rthumbs\tX\n", "'rthumb'"}}) {
+    try {
+      parse_joint_map(line, "rig.map");
+      FAIL() << line;
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("the closest of the canonical names: ") + closest), std::string::npos)
+          << e.what();
+    }
+  }
+  try {
+    match_joints(sk, parse_joint_map("lfemur\t" + std::string(100000, 'x') + "\n", "rig.map"), "walk.bvh");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+  }
+  // A root that does not rotate (an armature joint above the hips, no rotation channels) would
+  // lose the pelvis's motion: refused, naming its one child.
+  {
+    std::string bvh = hierarchy_bvh({}, "Armature");
+    const size_t at = bvh.find("CHANNELS", bvh.find("ROOT Armature"));
+    bvh.replace(at, bvh.find('\n', at) - at, "CHANNELS 0");
+    // ... and the armature's three values dropped from each frame.
+    std::istringstream in(bvh.substr(bvh.find("Frame Time")));
+    std::string rebuilt = bvh.substr(0, bvh.find("Frame Time")), line;
+    std::getline(in, line);
+    rebuilt += line + "\n";
+    while (std::getline(in, line)) {
+      std::istringstream values(line);
+      std::string v;
+      for (int k = 0; k < 3; ++k) values >> v;
+      std::getline(values, v);
+      rebuilt += v + "\n";
+    }
+    bvh = rebuilt;
+    const Skeleton armature = skeleton_of(bvh);
+    try {
+      match_joints(armature, parse_joint_map("root\tArmature\n", "rig.map"), "walk.bvh");
+      FAIL();
+    } catch (const InvalidArgument& e) {
+      const std::string w = e.what();
+      EXPECT_NE(w.find("names 'Armature' for root (rig.map line 1), but that joint does not rotate"), std::string::npos) << w;
+      EXPECT_NE(w.find("probably its one child 'root'"), std::string::npos) << w;
+    }
+    EXPECT_EQ(armature.bones[static_cast<size_t>(match_joints(armature).bone("root"))].name, "root");
+  }
   // The left shin mapped onto the right one, which is not below the left thigh: dropped.
   const JointMapping dropped = match_joints(sk, parse_joint_map("lfemur\tLeftUpLeg\nltibia\trtibia\n", "rig.map"), "walk.bvh");
   EXPECT_LT(dropped.bone("ltibia"), 0) << describe_mapping(dropped, sk);
@@ -287,6 +335,19 @@ TEST(JointMapping, AMapsMistakesAreReportedAtItsLines) {
               std::string::npos) << w;
     EXPECT_EQ(w.find("list them in a mapping file"), std::string::npos) << w;
     EXPECT_NE(w.find("ltibia -> 'rtibia' (rig.map line 2) dropped: it is not below 'LeftUpLeg'"), std::string::npos) << w;
+  }
+  // A root line on the knee drops the right lines below it: the root's line is named first.
+  const JointMapping knee = match_joints(
+      sk, parse_joint_map("root\tLeftLeg\nrfemur\trfemur\nrtibia\trtibia\nhead\thead\nlowerback\tlowerback\n", "rig.map"),
+      "walk.bvh");
+  try {
+    require_joints(knee, {"rfemur", "rtibia", "head", "lowerback"}, "walk.bvh");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("4 of the mapping file's lines were dropped for not being below the joint it names "
+                                         "for root, 'LeftLeg' (rig.map line 1): check that line first"),
+              std::string::npos)
+        << e.what();
   }
   // A joint the map did not name still gets the general fix.
   const Skeleton no_head = skeleton_of(hierarchy_bvh({{"lfemur", "LeftUpLeg"}, {"ltibia", "LeftLeg"}, {"head", ""}}));

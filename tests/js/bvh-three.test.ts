@@ -153,7 +153,9 @@ describe('BVH: lieshape vs three.js BVHLoader', () => {
       /z\.bvh: with this joint map the file's world axes read differently .* loadBvhClip\(\{ bvh, bvhFile, jointMap \}\)/,
     );
     expect(zAsIs.curve({ kind: 'rotations' }).factors).toBe(4); // the clip stays usable
-    expect(() => ls.loadBvhClip({ bvh: bvh('z'), jointMap: 3 } as never)).toThrow(/jointMap must be a string, got number/);
+    expect(() => ls.loadBvhClip({ bvh: bvh('z'), jointMap: 3 } as never)).toThrow(/jointMap must be the text of a mapping file \(a string\), got number/);
+    // An empty map is refused rather than read as no map (a file that failed to load).
+    expect(() => ls.loadBvhClip({ bvh: bvh('z'), jointMap: '' })).toThrow(/jointMap is empty/);
   });
 });
 
