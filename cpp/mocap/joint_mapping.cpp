@@ -565,6 +565,21 @@ JointMapping match_joints(const Skeleton& sk, const JointMapOverrides& overrides
   }
   auto unset = [&](const std::string& canon) { return !m.how.count(canon); };
   const std::vector<std::string> names = local_names(sk);
+  // A map's left line naming a joint whose name says right (or the other way round): a map with
+  // its sides swapped gives a valid hierarchy, and the mirrored clip (0.75 from the right map).
+  for (const auto& [canon, joint] : overrides) {
+    if (!joint || canon.size() < 2 || (canon[0] != 'l' && canon[0] != 'r')) continue;
+    const std::string partner = (canon[0] == 'l' ? "r" : "l") + canon.substr(1);
+    if (!is_canonical(partner)) continue;  // lowerback, root, ...
+    const Side want = canon[0] == 'l' ? Side::Left : Side::Right;
+    const Side says = name_info(names[static_cast<size_t>(m.bones.at(canon))]).side;
+    if (says != Side::None && says != want)
+      throw InvalidArgument((file.empty() ? std::string("skeleton") : file) + ": the joint mapping names " +
+                            text::quote(*joint) + " for " + canon + overrides.where(canon) + ", but its name says " +
+                            (says == Side::Left ? "left" : "right") + ": CMU's " + canon + " is on the subject's own " +
+                            (want == Side::Left ? "left" : "right") +
+                            " side; a map with left and right swapped compares the mirrored motion (swap its lines)");
+  }
   // 1. CMU ASF names.
   for (const auto& cj : canonical_joints()) {
     const int b = sk.find_bone(cj.name);

@@ -322,8 +322,8 @@ TEST(JointMapping, AMapsMistakesAreReportedAtItsLines) {
     }
     EXPECT_EQ(armature.bones[static_cast<size_t>(match_joints(armature).bone("root"))].name, "root");
   }
-  // The left shin mapped onto the right one, which is not below the left thigh: dropped.
-  const JointMapping dropped = match_joints(sk, parse_joint_map("lfemur\tLeftUpLeg\nltibia\trtibia\n", "rig.map"), "walk.bvh");
+  // The left shin mapped onto the lower neck, which is not below the left thigh: dropped.
+  const JointMapping dropped = match_joints(sk, parse_joint_map("lfemur\tLeftUpLeg\nltibia\tlowerneck\n", "rig.map"), "walk.bvh");
   EXPECT_LT(dropped.bone("ltibia"), 0) << describe_mapping(dropped, sk);
   ASSERT_EQ(dropped.dropped_from_file.count("ltibia"), 1u);
   try {
@@ -334,7 +334,7 @@ TEST(JointMapping, AMapsMistakesAreReportedAtItsLines) {
     EXPECT_NE(w.find("the mapping file's lines for ltibia (rig.map line 2) name joints that break the hierarchy"),
               std::string::npos) << w;
     EXPECT_EQ(w.find("list them in a mapping file"), std::string::npos) << w;
-    EXPECT_NE(w.find("ltibia -> 'rtibia' (rig.map line 2) dropped: it is not below 'LeftUpLeg'"), std::string::npos) << w;
+    EXPECT_NE(w.find("ltibia -> 'lowerneck' (rig.map line 2) dropped: it is not below 'LeftUpLeg'"), std::string::npos) << w;
   }
   // A root line on the knee drops the right lines below it: the root's line is named first.
   const JointMapping knee = match_joints(
@@ -349,9 +349,21 @@ TEST(JointMapping, AMapsMistakesAreReportedAtItsLines) {
               std::string::npos)
         << e.what();
   }
+  // A left line naming a joint whose name says right: refused (a swapped map compares the mirror).
+  const Skeleton sided = skeleton_of(hierarchy_bvh({{"lfemur", "LeftUpLeg"}, {"rfemur", "RightUpLeg"}, {"lhumerus", "arm.L"}}));
+  try {
+    match_joints(sided, parse_joint_map("rfemur\tLeftUpLeg\nlfemur\tRightUpLeg\n", "rig.map"), "walk.bvh");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("names 'RightUpLeg' for lfemur (rig.map line 2), but its name says right"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(match_joints(sided, parse_joint_map("rhumerus\tarm.L\n", "rig.map"), "walk.bvh"), InvalidArgument);
+  EXPECT_NO_THROW(match_joints(sided, parse_joint_map("lhumerus\tarm.L\nlowerback\tlowerback\n", "rig.map"), "walk.bvh"));
   // A joint the map did not name still gets the general fix.
   const Skeleton no_head = skeleton_of(hierarchy_bvh({{"lfemur", "LeftUpLeg"}, {"ltibia", "LeftLeg"}, {"head", ""}}));
-  const JointMapping both = match_joints(no_head, parse_joint_map("ltibia\trtibia\n", "rig.map"), "walk.bvh");
+  const JointMapping both = match_joints(no_head, parse_joint_map("ltibia\tlowerneck\n", "rig.map"), "walk.bvh");
   try {
     require_joints(both, {"ltibia", "head"}, "walk.bvh");
     FAIL();
