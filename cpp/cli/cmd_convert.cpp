@@ -103,7 +103,13 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         throw InvalidArgument("convert: " + a->joint_map + " names no joint of " + a->inputs[0]);
       // A joint above the hips (Blender's armature, Unreal's reference joint) is folded into the
       // ASF root, so the written clip maps its root as the BVH does (mocap/reroot.hpp).
-      const int root = mocap::match_joints(clip.skeleton, map, a->inputs[0]).bone("root");
+      const mocap::JointMapping mapping = mocap::match_joints(clip.skeleton, map, a->inputs[0]);
+      // The map's lines the hierarchy check dropped: the file is written, but they were not used.
+      for (const auto& dropped : mapping.dropped_from_file)
+        for (const std::string& note : mapping.notes)
+          if (note.rfind(dropped.first + " -> ", 0) == 0)
+            std::fprintf(stderr, "convert: warning: %s: the mapping's %s\n", a->inputs[0].c_str(), note.c_str());
+      const int root = mapping.bone("root");
       if (root > 0) {
         const std::string hips = clip.skeleton.bones[static_cast<size_t>(root)].name;
         clip = mocap::reroot(clip.skeleton, clip.motion, root);

@@ -280,6 +280,20 @@ TEST(BvhCli, ConvertWithAJointMapReadsTheWorldAxesThroughIt) {
                       ": its world axes could not be read from its rest pose (no head (or neck, or thorax) was found among its joints)"),
             std::string::npos)
       << said;
+  // A map line the hierarchy check drops is named (the file is written without it).
+  {  // lfemur on the head's joint (and no head line, a joint stands for one canonical joint)
+    std::string bad = map;
+    const size_t at = bad.find("lfemur\t");
+    bad.replace(at, bad.find('\n', at) - at, "lfemur\tj" + std::to_string(a.find_bone("head")));
+    bad.erase(bad.find("head\t"), bad.find('\n', bad.find("head\t")) - bad.find("head\t") + 1);
+    std::ofstream(tmp / "knee.tsv") << bad;
+  }
+  const auto dropped = run_cli("convert " + (tmp / "zup.bvh").string() + " --joint-map " + (tmp / "knee.tsv").string() +
+                               " --out " + (tmp / "k.amc").string());
+  EXPECT_NE(dropped.out.find("convert: warning: " + (tmp / "zup.bvh").string() + ": the mapping's lfemur -> 'j"),
+            std::string::npos)
+      << dropped.out;
+  EXPECT_NE(dropped.out.find("(" + (tmp / "knee.tsv").string() + " line "), std::string::npos) << dropped.out;
   // A map for another skeleton, and a map for an ASF input, are refused by name.
   std::ofstream(tmp / "other.tsv") << "lfemur\tthigh.L\n";
   auto r = run_cli("convert " + (tmp / "zup.bvh").string() + " --joint-map " + (tmp / "other.tsv").string() + " --out " +
