@@ -81,6 +81,17 @@ test('a jump searched in the other jumps\' whole files lands on their jumps; que
   const bFrame = Number(/B \S+ frame (\d+)/.exec(viewer)[1]);
   assert.ok(bFrame >= rows[0].start && bFrame < rows[0].end, `viewer shows B at frame ${bFrame}, outside the match [${rows[0].start}, ${rows[0].end})`);
   await screenshot(page, 'search-jumps');
+  assert.doesNotMatch(status, /compared at only/);
+  // A query of a few frames: the status says it is compared at too few samples.
+  const start = page.locator('input[data-key^="start-"]').first(), end = page.locator('input[data-key^="end-"]').first();
+  await end.fill('106');
+  await end.dispatchEvent('change');
+  await start.fill('100');
+  await start.dispatchEvent('change');
+  await page.selectOption('#search-query', { index: 0 });
+  await page.click('#search-run');
+  await page.waitForFunction(() => /^Done: 16_05\.amc \[100, 106\)/.test(document.querySelector('#search-status').textContent), null, { timeout: 120_000 });
+  assert.match(await page.textContent('#search-status'), /The query is compared at only 2 samples \(30 per second\): too few to tell windows next to each other apart/);
   assert.deepEqual(errors, []);
   await context.close();
 });

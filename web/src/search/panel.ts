@@ -2,7 +2,7 @@
 // the WHOLE file of every other loaded motion (subsequence search, Lieshape.searchSubsequence, in the
 // compute workers that hold the clips), show each match as a highlighted window on that clip's
 // timeline next to the clip's own range, and play query and match side by side in the viewer.
-import type { Curve, SearchOptions } from 'lieshape';
+import type { Curve, PresetInfo, SearchOptions } from 'lieshape';
 import { byId, clear, el, formatMs } from '../common/dom';
 import { clipCurves, type ComputeClient, describeError } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
@@ -100,6 +100,14 @@ export function mountSearchPanel(
       );
       const options: SearchOptions = { ...alignOptions(m), unitLength, heading, top: 1 };
       const [query] = await clipCurves<Curve>(client, [q], raw);
+      // A query compared at a handful of samples (the resolution policy, rule 1 of
+      // cpp/align/resolution_policy.hpp) cannot tell windows next to each other apart: say so.
+      const rate = options.samplesPerSecond ?? (await client.call<PresetInfo>('presetInfo', [options.preset])).dp.align.samplesPerSecond;
+      const compared = query!.seconds ? Math.floor(query!.seconds * rate + 0.5 + 1e-9) + 1 : query!.samples;
+      const coarse =
+        compared < 16 && compared < query!.samples
+          ? ` The query is compared at only ${compared} samples (${rate} per second): too few to tell windows next to each other apart; choose a finer Resolution to compare it at more.`
+          : '';
       const byWorker = new Map<number, Motion[]>();
       for (const o of others) byWorker.set(o.worker, [...(byWorker.get(o.worker) ?? []), o]);
       await Promise.all(
@@ -121,7 +129,7 @@ export function mountSearchPanel(
       );
       status.textContent = signal.aborted
         ? `Cancelled after ${done}/${others.length} files.`
-        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range.`;
+        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range.${coarse}`;
       list.dataset['done'] = 'true';
     } catch (e) {
       status.textContent = `Search failed: ${describeError(e)}`;
