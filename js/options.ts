@@ -68,6 +68,14 @@ export interface AlignOptions extends SrvtOptions {
    * with a ResourceLimit error before anything is allocated.
    */
   maxTableMiB?: number;
+  /**
+   * The distance reported: 'warped' (default, the thesis's d_S* on the DP's warp) or 'objective'
+   * (the square root of the DP objective; squared energy only). d_S* is not continuous in the
+   * curves: where two warps nearly tie, a change in the last bits of the input (a BVH copy of an
+   * AMC clip, this wasm build against the native one) can move it by 1e-2; 'objective' does not
+   * jump so, but has a floor of about 1e-7 (a curve from itself; d_S*: 0; cpp/align/dp_alignment.hpp).
+   */
+  distance?: 'warped' | 'objective';
 }
 
 /**
@@ -84,6 +92,7 @@ export const DEFAULT_ALIGN_OPTIONS: Readonly<Required<Omit<AlignOptions, 'preset
   samplesPerSecond: 120,
   maxSamples: 20000,
   maxTableMiB: 512,
+  distance: 'warped',
   normalization: 'product',
   rotationWeight: 1,
   zeroTolerance: 0,

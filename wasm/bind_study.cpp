@@ -40,6 +40,7 @@ val method_info(const study::StudyOptions& o) {
   a.set("lambda", o.dp.dp.lambda);
   a.set("thesisQuirks", o.dp.dp.thesis_quirks);
   a.set("exact", o.dp.exact);
+  a.set("distance", std::string(o.dp.distance == align::ReportedDistance::Objective ? "objective" : "warped"));
   a.set("samplesPerSecond", o.dp.resolution.samples_per_second);
   a.set("maxSamples", o.dp.resolution.max_samples);
   a.set("maxTableMiB", o.dp.dp.max_table_bytes / (1024.0 * 1024.0));

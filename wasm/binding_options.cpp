@@ -50,6 +50,11 @@ align::AlignmentOptions alignment_options_from_js(const val& o) {
   a.dp.lambda = number_option(o, "lambda", a.dp.lambda);
   a.dp.thesis_quirks = bool_option(o, "thesisQuirks", a.dp.thesis_quirks);
   a.exact = bool_option(o, "exact", a.exact);
+  const std::string distance =
+      string_option(o, "distance", a.distance == align::ReportedDistance::Objective ? "objective" : "warped");
+  if (distance == "warped") a.distance = align::ReportedDistance::WarpedCurve;
+  else if (distance == "objective") a.distance = align::ReportedDistance::Objective;
+  else throw InvalidArgument("unknown distance '" + distance + "' (warped or objective)");
   a.resolution.samples_per_second = number_option(o, "samplesPerSecond", a.resolution.samples_per_second);
   a.resolution.max_samples = int_option(o, "maxSamples", a.resolution.max_samples);
   a.resolution.validate();

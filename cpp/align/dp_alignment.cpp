@@ -1,6 +1,7 @@
 #include "align/dp_alignment.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "core/error.hpp"
@@ -38,6 +39,10 @@ Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const
   if (p1.translated.group() != p2.translated.group())
     throw DimensionMismatch("cannot align a curve in " + p1.translated.group().name() + " with one in " +
                             p2.translated.group().name());
+  const bool objective = options.distance == ReportedDistance::Objective;
+  if (objective && (options.dp.energy != DpEnergy::SquaredL2 || options.dp.lambda != 0.0))
+    throw InvalidArgument("the objective distance (the square root of the DP objective) needs the squared energy "
+                          "without regulariser (lambda 0)");
   const int samples = common_samples({p1.translated.size(), p1.seconds, "the first curve"},
                                      {p2.translated.size(), p2.seconds, "the second curve"}, options.resolution);
   std::optional<PreparedCurve> r1, r2;
@@ -58,7 +63,7 @@ Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const
   curve::DiscreteCurve aligned = curve::right_translate_to_identity(warped.curve);
   const srvt::Srvt q2_aligned = srvt::srvt_from_logs(aligned.group(), aligned.grid(), std::move(warped.logs), options.srvt);
 
-  return Alignment{srvt::l2_distance(c1.q, q2_aligned),
+  return Alignment{objective ? std::sqrt(std::max(sol.energy, 0.0)) : srvt::l2_distance(c1.q, q2_aligned),
                    srvt::l2_distance(c1.q, c2.q),
                    sol.energy,
                    e1.grid(),

@@ -19,6 +19,20 @@
 
 namespace lieshape::align {
 
+/// What Alignment::distance reports.
+enum class ReportedDistance {
+  /// d_S* as the thesis's code computes it on the DP's warp (2.18): ||q1 - R(c2 o phi)||. It is
+  /// not continuous in the curves: where two warps' objectives nearly tie (about 1e-10 apart), a
+  /// change of the input in the last bits picks the other, and d_S* moves with it (1e-2 measured).
+  WarpedCurve,
+  /// The square root of the DP objective: for the squared-L2 energy without regulariser, the L2
+  /// distance of q1 and sqrt(phi') (q2 o phi) for the path's piecewise-linear phi (3.26), which
+  /// is continuous wherever the optimum is. Needs DpEnergy::SquaredL2 and lambda = 0. Its floor
+  /// is about sqrt(machine epsilon) |q|: the objective is a difference of squared norms, so a curve
+  /// is about 1e-7 from itself (d_S*: 0).
+  Objective,
+};
+
 struct AlignmentOptions {
   srvt::SrvtOptions srvt;
   DpOptions dp;
@@ -26,10 +40,12 @@ struct AlignmentOptions {
   /// The exact DP over all nodes instead of the multi-resolution DP.
   bool exact = false;
   MultiresOptions multires;
+  ReportedDistance distance = ReportedDistance::WarpedCurve;
 };
 
 struct Alignment {
-  /// d_S* as the thesis's code computes it: ||q1 - R(c2 o phi)||_L2.
+  /// options.distance: d_S* as the thesis's code computes it, ||q1 - R(c2 o phi)||_L2, or
+  /// sqrt(energy).
   double distance = 0.0;
   /// d_P*(c1, c2) before alignment.
   double unaligned_distance = 0.0;

@@ -19,6 +19,10 @@ void AlignmentFlags::add_to(CLI::App& cmd) {
   cmd.add_option("--lambda", lambda, "regulariser weight (3.28)")->capture_default_str();
   cmd.add_flag("--thesis-quirks", thesis_quirks, "emulate the two DP quirks of the thesis's code");
   cmd.add_flag("--exact", exact, "exact DP over all nodes instead of the multi-resolution DP (O(N^2) time and memory)");
+  cmd.add_option("--distance", distance,
+                 "reported distance: warped (d_S* on the DP's warp, the thesis's) or objective (the square root of the "
+                 "DP objective, continuous in the curves; squared energy only)")
+      ->capture_default_str();
   cmd.add_option("--samples-per-second", samples_per_second,
                  "resolution policy: samples per second of curves with a known duration (motion clips); default: the "
                  "preset's (default 30, thesis 120)");
@@ -49,6 +53,9 @@ align::AlignmentOptions AlignmentFlags::options() const {
   else if (normalization == "per-factor") o.srvt.normalization = srvt::SrvtNormalization::PerFactor;
   else throw InvalidArgument("unknown --normalization '" + normalization + "' (product or per-factor)");
   o.srvt.metric.rotation_weight = rotation_weight;
+  if (distance == "warped") o.distance = align::ReportedDistance::WarpedCurve;
+  else if (distance == "objective") o.distance = align::ReportedDistance::Objective;
+  else throw InvalidArgument("unknown --distance '" + distance + "' (warped or objective)");
   return o;
 }
 
@@ -65,6 +72,7 @@ void AlignmentFlags::override_given(const CLI::App& cmd, align::AlignmentOptions
   if (set("--max-table-mib")) o.dp.max_table_bytes = given.dp.max_table_bytes;
   if (set("--normalization")) o.srvt.normalization = given.srvt.normalization;
   if (set("--rotation-weight")) o.srvt.metric = given.srvt.metric;
+  if (set("--distance")) o.distance = given.distance;
   align::check_step_memory(o.dp.depth, o.dp.max_table_bytes);  // before any clip is read
 }
 

@@ -19,6 +19,7 @@ struct AlignmentFlags {
   double samples_per_second = 120.0;
   int max_samples = 20000;
   double max_table_mib = 512.0;
+  std::string distance = "warped";
 
   void add_to(CLI::App& cmd);
   /// Throws lieshape::InvalidArgument for unknown names.

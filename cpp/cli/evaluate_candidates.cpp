@@ -88,6 +88,14 @@ std::vector<Candidate> evaluate_candidates() {
     o.heading = mocap::Heading::RemoveInitial;
     o.dp.dp.energy = align::DpEnergy::SquaredL2;
   });
+  dp("default+heading+squared+objective",
+     "default+heading+squared at 30 per second, reporting the square root of the DP objective instead of d_S*",
+     [](StudyOptions& o) {
+       o.heading = mocap::Heading::RemoveInitial;
+       o.dp.dp.energy = align::DpEnergy::SquaredL2;
+       o.dp.resolution.samples_per_second = 30;
+       o.dp.distance = align::ReportedDistance::Objective;
+     });
   // The resolution policy's rate (align/resolution_policy.hpp) under the shipped DP default: a
   // clip of n frames at 120 Hz is compared at about n / 2 or n / 4 samples.
   for (const int hz : {60, 30})

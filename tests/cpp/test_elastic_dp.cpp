@@ -3,6 +3,8 @@
 // thesis's quirks; plus alignment of a curve with a known reparameterisation of itself.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -296,4 +298,41 @@ TEST(DpAlignment, DepthOneIsTheIdentityWarp) {
   const Alignment a = align_dp(c1, c2, opt);
   EXPECT_NEAR(a.distance, srvt::d_P_star(c1, c2), 1e-12);
   EXPECT_NEAR(std::sqrt(a.energy), a.distance, 1e-12);  // squared energy, identity warp
+}
+
+// ReportedDistance::Objective: the square root of the DP objective, with the warp, grid and
+// energy of the d_S* alignment; it does not jump when the input changes in its last bits (d_S*
+// may: another warp of nearly the same objective wins); refused for an energy it is no distance of.
+TEST(DpAlignment, ObjectiveDistanceIsTheRootOfTheDpObjective) {
+  std::mt19937_64 rng(56);
+  const ProductGroup g{GroupKind::SO3, 3};
+  AlignmentOptions warped, objective;
+  objective.distance = ReportedDistance::Objective;
+  double worst_jump = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const DiscreteCurve c1 = testutil::random_curve(rng, g, 35), c2 = testutil::random_curve(rng, g, 29);
+    const Alignment w = align_dp(c1, c2, warped), o = align_dp(c1, c2, objective);
+    EXPECT_EQ(o.distance, std::sqrt(w.energy)) << trial;
+    EXPECT_EQ(o.energy, w.energy);
+    EXPECT_TRUE(o.phi.isApprox(w.phi, 0.0));
+    EXPECT_GT(o.distance, 0.0);
+    // c2 changed in its last bits: the objective moves by about as much (it is a minimum of
+    // continuous functions of the curves).
+    std::vector<lie::ProductElement> pts = c2.points();
+    for (auto& p : pts) p.rotation(1) = p.rotation(1) * Eigen::AngleAxisd(1e-13, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const DiscreteCurve nudged(g, c2.grid(), std::move(pts));
+    worst_jump = std::max(worst_jump, std::abs(align_dp(c1, nudged, objective).distance - o.distance));
+  }
+  EXPECT_LT(worst_jump, 1e-9);
+  AlignmentOptions bad = objective;
+  bad.dp.energy = DpEnergy::SumOfNorms;
+  const DiscreteCurve c = testutil::random_curve(rng, g, 20);
+  EXPECT_THROW(align_dp(c, c, bad), InvalidArgument);
+  bad = objective;
+  bad.dp.lambda = 1e-3;
+  EXPECT_THROW(align_dp(c, c, bad), InvalidArgument);
+  // Its floor: the objective is a difference of squared norms (3.26), so a curve is about
+  // sqrt(eps) |q| from itself (7e-8 here), where d_S* gives 0.
+  EXPECT_LT(align_dp(c, c, objective).distance, 1e-6);
+  EXPECT_LT(align_dp(c, c, warped).distance, 1e-12);
 }

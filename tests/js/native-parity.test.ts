@@ -25,6 +25,7 @@ function flagsOf(o: AlignOptions): string[] {
   if (o.rotationWeight !== undefined) f.push('--rotation-weight', String(o.rotationWeight));
   if (o.lambda !== undefined) f.push('--lambda', String(o.lambda));
   if (o.thesisQuirks) f.push('--thesis-quirks');
+  if (o.distance !== undefined) f.push('--distance', o.distance);
   return f;
 }
 
@@ -58,11 +59,23 @@ describe('wasm vs native CLI', () => {
     ['depth 4, sum-of-norms', { depth: 4, energy: 'sum-of-norms' }],
     ['per-factor normalisation, Frobenius weight', { depth: 6, normalization: 'per-factor', rotationWeight: 2 }],
     ['lambda', { depth: 5, lambda: 0.01 }],
+    ['the objective distance', { depth: 6, distance: 'objective' }],
     ['thesis quirks', { depth: 10, energy: 'sum-of-norms', normalization: 'per-factor', rotationWeight: 2, lambda: 1e-9, thesisQuirks: true }],
   ])('SO(3)^5, %s', (_name, options) => {
     const a = smoothSo3Curve(ls, 60, 5, 11);
     const b = smoothSo3Curve(ls, 60, 5, 11, warp);
     expectSame(a, b, options);
+  });
+
+  it("distance: 'objective' is the root of the DP objective, on the warp d_S* is evaluated on", () => {
+    const a = smoothSo3Curve(ls, 60, 5, 12);
+    const b = smoothSo3Curve(ls, 60, 5, 13, warp);
+    const w = ls.align(a, b, { depth: 6 }), o = ls.align(a, b, { depth: 6, distance: 'objective' });
+    expect(o.distance).toBe(Math.sqrt(w.energy));
+    expect(Array.from(o.phi)).toEqual(Array.from(w.phi));
+    expect(o.distance).not.toBe(w.distance);
+    expect(() => ls.align(a, b, { distance: 'objective', energy: 'sum-of-norms' })).toThrow(/needs the squared energy/);
+    expect(() => ls.align(a, b, { distance: 'nearest' as never })).toThrow(/unknown distance 'nearest' \(warped or objective\)/);
   });
 
   it('SE(3)^3 with different sample counts', () => {
