@@ -27,9 +27,7 @@ align::SubsequenceOptions search_options(const StudyOptions& options, int top) {
   o.alignment = options.dp;
   o.unit_length = options.unit_length;
   o.top = top;
-  if (options.heading != mocap::Heading::Keep) {
-    if (options.curves == CurveKind::ThesisSlots)
-      throw InvalidArgument("heading removal applies to rotation and pose curves, not to the thesis's slots");
+  if (options.heading != mocap::Heading::Keep) {  // (build_curves refuses it for the thesis's slots)
     if (options.joints.empty())
       throw InvalidArgument("search: removing the heading needs the curves' joints listed (the root's factor)");
     const auto root = std::find(options.joints.begin(), options.joints.end(), "root");

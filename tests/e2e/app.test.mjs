@@ -101,6 +101,18 @@ test('built-in synthetic samples compute a distance matrix without blocking the 
   await page.keyboard.press('Enter');
   await page.waitForFunction(() => /d_S\* =/.test(document.querySelector('#viewer-status').textContent), null, { timeout: 60_000 });
   assert.equal(await page.inputValue('#viewer-a'), await page.$eval('#viewer-a option:nth-child(2)', (o) => o.value));
+  // The viewer aligns the pair as the matrix did: its d_S* is the cell's, from either of the two cells.
+  const cell = Number(/distance (\S+)/.exec(tip)[1]);
+  const shown = async () => Number(/d_S\* = (\S+)/.exec(await page.textContent('#viewer-status'))[1]);
+  assert.ok(Math.abs((await shown()) - cell) <= 5e-4 * cell, `viewer ${await shown()} against the cell's ${cell}`);
+  await page.locator('#heatmap-figure canvas').focus();
+  for (const key of ['ArrowLeft', 'ArrowLeft', 'ArrowDown', 'ArrowDown']) await page.keyboard.press(key);  // (0, 2) -> (2, 0)
+  assert.equal(Number(/distance (\S+)/.exec(await page.textContent('#tooltip'))[1]), cell);
+  await page.evaluate(() => (document.querySelector('#viewer-status').textContent = ''));
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => /d_S\* =/.test(document.querySelector('#viewer-status').textContent), null, { timeout: 60_000 });
+  assert.ok(Math.abs((await shown()) - cell) <= 5e-4 * cell, `the mirror cell opens ${await shown()}, not the cell's ${cell}`);
+  assert.equal(await page.inputValue('#viewer-a'), await page.$eval('#viewer-a option:nth-child(2)', (o) => o.value));
   assert.equal(await page.isChecked('input[name=viewer-mode][value=aligned]'), true);
   await page.fill('#timeline', '500');
   await page.dispatchEvent('#timeline', 'input');

@@ -7,7 +7,7 @@ import { type ComputeClient, describeError } from '../compute/client';
 import type { MotionStore } from '../load/motions';
 import { downloadCanvas, downloadText, matrixCsv, plain } from './export';
 import { Heatmap } from './heatmap';
-import { alignOptions, describeMethod, type Method, type Preset } from './method';
+import { alignOptions, describeMethod, type Method, pairOrder, type Preset } from './method';
 import { type RunResult, runAnalysis } from './run';
 import { Scatter } from './scatter';
 
@@ -142,7 +142,8 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
   };
   for (const t of tabs) t.addEventListener('click', () => show(t.dataset['matrix'] as MatrixKey));
 
-  const fmt = (v: number | null) => (v === null ? 'undefined' : v.toFixed(3));
+  // null: a silhouette that is not defined (fewer motions than k + 1, or one cluster).
+  const fmt = (v: number | null) => (v === null ? 'n/a' : v.toFixed(3));
   // The thesis's Table 5.2: k-medoids silhouettes on its 35 CMU clips (raw and reduced matrices).
   const THESIS_TABLE_5_2: Record<MatrixKey, number> = { dp: 0.115, dpPca: 0.791, sig: 0.072, sigPca: 0.751 };
   const renderScores = () => {
@@ -243,7 +244,15 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
     compute,
   };
   heatmap.onPick = (i, j) => {
-    if (result) panel.onPick(result.motions[shownRows[i]!]!.id, result.motions[shownRows[j]!]!.id);
+    if (!result) return;
+    // The DP is not symmetric: the matrix holds each pair as the pool aligned it, the later clip
+    // (page order, or name order under the thesis preset: pairOrder) to the earlier one. The
+    // viewer opens it the same way, so its d_S* is the cell's.
+    let a = shownRows[i]!, b = shownRows[j]!;
+    const order = pairOrder(result.method, result.motions.map((m) => m.name));
+    const rank = (k: number) => (order ? order.indexOf(k) : k);
+    if (rank(b) < rank(a)) [a, b] = [b, a];
+    panel.onPick(result.motions[a]!.id, result.motions[b]!.id);
   };
 
   const base = () => `lieshape-${current}-${result?.motions.length ?? 0}`;

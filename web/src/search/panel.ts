@@ -106,7 +106,7 @@ export function mountSearchPanel(
       const compared = query!.seconds ? Math.floor(query!.seconds * rate + 0.5 + 1e-9) + 1 : query!.samples;
       const coarse =
         compared < 16 && compared < query!.samples
-          ? ` The query is compared at only ${compared} samples (${rate} per second): too few to tell windows next to each other apart; choose a finer Resolution to compare it at more.`
+          ? ` The query is compared at only ${compared} sample${compared === 1 ? '' : 's'} (${rate} per second): too few to tell windows next to each other apart; choose a finer Resolution to compare it at more.`
           : '';
       const byWorker = new Map<number, Motion[]>();
       for (const o of others) byWorker.set(o.worker, [...(byWorker.get(o.worker) ?? []), o]);
@@ -127,9 +127,9 @@ export function mountSearchPanel(
           }
         }),
       );
-      status.textContent = signal.aborted
+      status.textContent = signal.aborted && done < others.length
         ? `Cancelled after ${done}/${others.length} files.`
-        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range.${coarse}`;
+        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range. Each window is aligned to the query; the matrix aligns the later clip of a pair to the earlier one, and the DP is not symmetric, so a pair's two numbers can differ by a few percent.${coarse}`;
       list.dataset['done'] = 'true';
     } catch (e) {
       status.textContent = `Search failed: ${describeError(e)}`;

@@ -175,7 +175,10 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
         else if (r.type === 'result') {
           stop();
           result = { mean: r.mean, pca: r.pca };
-          status.textContent = `mean of ${members.length}: F = ${r.mean.frechet.toPrecision(4)} (medoid ${r.mean.history[0]!.frechet.toPrecision(4)}), ${r.mean.history.length - 1} updates, ${r.mean.converged ? 'converged' : 'not converged'}`;
+          status.textContent =
+            `mean of ${members.length}: F = ${r.mean.frechet.toPrecision(4)} (medoid ${r.mean.history[0]!.frechet.toPrecision(4)}), ${r.mean.history.length - 1} updates, ${r.mean.converged ? 'converged' : 'not converged'}. ` +
+            // The curves are the recorded rotations, so that the mean can be played as a skeleton.
+            "Its curves are the thesis joints' rotations as recorded, without the preset's heading removal and unit-length rescaling: F and each member's d are on their scale, not the distance matrix's.";
           history.textContent = r.mean.history.map((h, k) => `${k}\tF=${h.frechet.toPrecision(5)}\tstep=${h.step.toPrecision(3)}\t${h.accepted ? '' : 'rejected'}`).join('\n');
           clear(member);
           member.append(el('option', { value: 'all', text: `all ${members.length} members in sync (each warped by its phi_i)` }));
