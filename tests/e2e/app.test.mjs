@@ -193,6 +193,24 @@ test('a malformed AMC shows its error naming file and line, and the app keeps wo
   await context.close();
 });
 
+test("an AMC of one CMU subject is not paired with another subject's only ASF", async () => {
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  const asf = readFileSync(join(repo, 'web/public/synthetic/synthetic.asf'));
+  const amc = readFileSync(join(repo, 'web/public/synthetic/synthetic_walk_01.amc'));
+  await page.setInputFiles('#file-input', [
+    { name: '16.asf', mimeType: 'text/plain', buffer: asf },
+    { name: '16_01.amc', mimeType: 'text/plain', buffer: amc },
+    { name: '35_11.amc', mimeType: 'text/plain', buffer: amc },
+  ]);
+  await page.waitForSelector('#motion-table tr[data-motion="35_11.amc"] td.status-error');
+  await waitForMotions(page, 1);
+  const status = await page.textContent('#motion-table tr[data-motion="35_11.amc"] td.status-error');
+  assert.match(status, /35_11\.amc: no skeleton; load 35\.asf or choose one \(16\.asf is another subject's/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a running computation can be cancelled, and the next one completes', async () => {
   const { page, context, errors } = await openPage(app);
   await waitForMotions(page, SAMPLES);

@@ -71,12 +71,21 @@ export function subjectPrefix(amcName: string): string {
   return i > 0 ? stem.slice(0, i) : stem;
 }
 
-/** The ASF for an AMC by subject prefix among `asfNames`; the only ASF when there is one; else ''. */
+/**
+ * The ASF for an AMC by subject prefix among `asfNames`; the only ASF when there is one, unless
+ * both name CMU subjects and they differ (35_11.amc is not 16.asf's: another subject's bone axes
+ * give other joint rotations); else ''.
+ */
 export function pairAsf(amcName: string, asfNames: readonly string[]): string {
-  const want = lower(`${subjectPrefix(amcName)}.asf`);
+  const subject = subjectPrefix(amcName);
+  const want = lower(`${subject}.asf`);
   const hit = asfNames.find((a) => lower(a) === want);
   if (hit) return hit;
-  return asfNames.length === 1 ? asfNames[0]! : '';
+  if (asfNames.length !== 1) return '';
+  const only = asfNames[0]!;
+  const other = /^(\d+)\.asf$/i.exec(baseName(only));
+  if (other && /^\d+$/.test(subject) && Number(other[1]) !== Number(subject)) return '';
+  return only;
 }
 
 export class MotionStore extends EventTarget {
@@ -320,7 +329,8 @@ export class MotionStore extends EventTarget {
       }
       if (!m.bvh && !m.asf) {
         m.status = 'error';
-        m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.file)}.asf or choose one`;
+        const others = this.asfNames.length === 1 ? ` (${this.asfNames[0]} is another subject's: its bone axes give other joint rotations)` : '';
+        m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.file)}.asf or choose one${others}`;
         this.#changed();
         return;
       }
