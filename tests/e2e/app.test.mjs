@@ -211,6 +211,24 @@ test("an AMC of one CMU subject is not paired with another subject's only ASF", 
   await context.close();
 });
 
+test('a DP depth or k outside its range is refused by name, not clamped', async () => {
+  const { page, context, errors } = await openPage(app);
+  await waitForMotions(page, SAMPLES);
+  for (const [id, value, message] of [
+    ['#depth', '0', /DP depth m must be a whole number from 1 to 20, got '0'/],
+    ['#depth', '2.5', /DP depth m must be a whole number from 1 to 20, got '2.5'/],
+    ['#k', '1', /k-medoids k must be a whole number from 2 to 20, got '1'/],
+  ]) {
+    await page.fill(id, value);
+    await page.click('#compute');
+    await page.waitForFunction((re) => new RegExp(re).test(document.querySelector('#progress-text').textContent), message.source);
+    await page.fill(id, id === '#depth' ? '10' : '5');
+  }
+  assert.equal(await page.evaluate(() => document.body.dataset.computing), undefined);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a running computation can be cancelled, and the next one completes', async () => {
   const { page, context, errors } = await openPage(app);
   await waitForMotions(page, SAMPLES);

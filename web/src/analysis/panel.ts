@@ -183,10 +183,25 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
     progressText.textContent = '';
   });
 
+  // A value outside its input's range is refused by name, not clamped without a word.
+  const badInput = (): string | null => {
+    for (const [input, what] of [[depth, 'DP depth m'], [kInput, 'k-medoids k']] as const) {
+      const v = Number(input.value), lo = Number(input.min), hi = Number(input.max);
+      if (input.value.trim() === '' || !Number.isInteger(v) || v < lo || v > hi)
+        return `${what} must be a whole number from ${lo} to ${hi}, got '${input.value}'.`;
+    }
+    return null;
+  };
+
   const compute = async () => {
     const motions = store.ready;
     if (motions.length < 2) {
       progressText.textContent = 'Load at least two motions (the synthetic samples, or your own files) first.';
+      return;
+    }
+    const bad = badInput();
+    if (bad) {
+      progressText.textContent = bad;
       return;
     }
     const m = method();
