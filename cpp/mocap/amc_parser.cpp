@@ -114,10 +114,19 @@ Motion parse_amc(std::string_view text, const std::string& file, const Skeleton&
                std::to_string(seen_line[static_cast<size_t>(b)]) + ")");
     seen_line[static_cast<size_t>(b)] = ln.number;
     const size_t got = ln.tokens.size() - 1;
-    if (got != bone.dofs.size())
+    if (got != bone.dofs.size()) {
+      // Short on the file's last line: the file was cut off (a download or copy that stopped).
+      const std::string_view last = ln.tokens.back();
+      const bool at_end = got < bone.dofs.size() &&
+                          text.find_first_not_of(" \t\r\n", static_cast<size_t>(last.data() + last.size() - text.data())) ==
+                              std::string_view::npos;
       fail(ln.number, bone.name,
-           "has " + std::to_string(got) + " values, the skeleton expects " +
-               std::to_string(bone.dofs.size()) + " (dof " + dof_list(bone) + ")");
+           "has " + std::to_string(got) + " values, the skeleton expects " + std::to_string(bone.dofs.size()) +
+               " (dof " + dof_list(bone) + ")" +
+               (at_end ? "; the file ends here, in the middle of frame " + std::to_string(frame_number) +
+                             ": it looks cut off"
+                       : std::string()));
+    }
     double* out = m.values.data() + (m.values.size() - static_cast<size_t>(per_frame)) +
                   m.offsets[static_cast<size_t>(b)];
     for (size_t i = 0; i < got; ++i) {

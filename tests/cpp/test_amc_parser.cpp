@@ -157,6 +157,7 @@ TEST(AmcParser, MalformedInputNamesLineAndField) {
       {"frame missing a bone", replace_line(base, 9, ""), 8, "frame 2"},
       {"last frame missing a bone (truncated)", delete_from_line(base, 15), 12, "frame 3"},
       {"bone twice in a frame", replace_line(base, 9, "hip 0 0 0"), 11, "hip"},
+      {"cut off in its last line", base.substr(0, base.size() - 3), 15, "knee"},
       {"unknown header", replace_line(base, 2, ":SPEED 120"), 2, "header"},
       {"header after frames", replace_line(base, 12, ":DEGREES"), 12, "header"},
       {"both angle units", replace_line(base, 2, ":RADIANS"), 3, "header"},
@@ -172,6 +173,11 @@ TEST(AmcParser, MalformedInputNamesLineAndField) {
       EXPECT_EQ(e.file(), "bad.amc") << c.what;
       EXPECT_EQ(e.line(), c.line) << c.what << ": " << e.what();
       EXPECT_NE(e.field().find(c.field), std::string::npos) << c.what << ": " << e.what();
+      // Only a file that stops in a bone line is said to be cut off.
+      EXPECT_EQ(std::string(e.what()).find("the file ends here, in the middle of frame 3: it looks cut off") !=
+                    std::string::npos,
+                c.what == std::string("cut off in its last line"))
+          << c.what << ": " << e.what();
     } catch (const std::exception& e) {
       ADD_FAILURE() << c.what << ": wrong exception type: " << e.what();
     }
