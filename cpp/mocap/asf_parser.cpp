@@ -342,6 +342,12 @@ void AsfParser::parse_bone(const Line& begin) {
     } else if (key == "bodymass" || key == "cofmass") {
       // Not needed for kinematics; only checked to be numeric.
       for (size_t i = 1; i < ln.tokens.size(); ++i) number(ln, i, field);
+    } else if (ln.tokens[0].front() == '(') {
+      // A limits pair after the bone's limits are complete: more limits than dofs.
+      fail(ln.number, "limits",
+           "more limits than the bone's " + std::to_string(bone.dofs.size()) + " dof" +
+               (bone.dofs.size() == 1 ? "" : "s") + (dof_line > 0 ? " (dof, line " + std::to_string(dof_line) + ")" : "") +
+               ": one (min max) pair per dof");
     } else {
       fail(ln.number, "bonedata", "unknown bone keyword " + text::quote(ln.tokens[0]));
     }

@@ -220,6 +220,7 @@ TEST(AsfParser, MalformedInputNamesLineAndField) {
       {"duplicated dof", [&] { return replace_line(base, 23, "dof rx rx rz"); }, 23, "dof of hip"},
       {"too few limits", [&] { return replace_line(base, 26, ""); }, 17, "limits of hip"},
       {"too many limits", [&] { return replace_line(base, 35, "limits (-10 170) (0 1) (0 2)"); }, 35, "limits of knee"},
+      {"a limits line beyond the dofs", [&] { return replace_line(base, 23, "dof rx ry"); }, 26, "limits"},
       {"reversed limits", [&] { return replace_line(base, 25, "(70 -70)"); }, 25, "limits of hip"},
       {"unclosed limit", [&] { return replace_line(base, 25, "(-70 70"); }, 25, "limits of hip"},
       {"unknown bone keyword", [&] { return replace_line(base, 21, "colour red"); }, 21, "bonedata"},
