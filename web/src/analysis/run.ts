@@ -108,11 +108,21 @@ export async function runAnalysis(
       emit();
     });
   };
+  // Once log-signatures are done, their measured rate replaces the prior weight (sigUnit was 4-7x
+  // too heavy on whole files).
+  let sigStarted: number | null = null;
   const emit = () => {
-    const done = dpFraction * pairs * dpUnit + sigDone * sigUnit;
-    const f = done / (pairs * dpUnit + sigTotal * sigUnit);
     const elapsed = performance.now() - t0;
-    const eta = f > 0.02 ? (elapsed * (1 - f)) / f : null;
+    let f: number, eta: number | null;
+    if (sigStarted !== null && sigDone > 0) {
+      const remaining = ((performance.now() - sigStarted) / sigDone) * (sigTotal - sigDone);
+      f = elapsed / (elapsed + remaining);
+      eta = remaining;
+    } else {
+      const done = dpFraction * pairs * dpUnit + sigDone * sigUnit;
+      f = done / (pairs * dpUnit + sigTotal * sigUnit);
+      eta = f > 0.02 ? (elapsed * (1 - f)) / f : null;
+    }
     onProgress({
       fraction: f,
       etaMs: eta,
@@ -156,6 +166,7 @@ export async function runAnalysis(
   let sig: Float64Array | null = null;
   if (withSig) {
     const tSig = performance.now();
+    sigStarted = tSig;
     let sigCurves = sharedSigCurves ? curves : await clipCurves<Curve>(client, motions, sigCurveOptions);
     let sigMirrored: Curve[] | null = null;
     if (sigMirror) {
