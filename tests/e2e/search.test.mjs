@@ -83,14 +83,25 @@ test('a jump searched in the other jumps\' whole files lands on their jumps; que
   await screenshot(page, 'search-jumps');
   assert.doesNotMatch(status, /compared at only/);
   // A query of a few frames: the status says it is compared at too few samples.
-  const start = page.locator('input[data-key^="start-"]').first(), end = page.locator('input[data-key^="end-"]').first();
-  await end.fill('106');
-  await end.dispatchEvent('change');
-  await start.fill('100');
-  await start.dispatchEvent('change');
+  // Both ends in one change (the table is drawn again after each), then wait for the new range.
+  await page.evaluate(() => {
+    const start = document.querySelector('input[data-key^="start-"]');
+    const end = start.closest('tr').querySelector('input[data-key^="end-"]');
+    start.value = '100';
+    end.value = '106';
+    start.dispatchEvent(new Event('change'));
+  });
+  await page.waitForFunction(() => {
+    const start = document.querySelector('input[data-key^="start-"]');
+    return start.value === '100' && start.closest('tr').querySelector('input[data-key^="end-"]').value === '106';
+  });
   await page.selectOption('#search-query', { index: 0 });
   await page.click('#search-run');
-  await page.waitForFunction(() => /^Done: 16_05\.amc \[100, 106\)/.test(document.querySelector('#search-status').textContent), null, { timeout: 120_000 });
+  await page
+    .waitForFunction(() => /^Done: 16_05\.amc \[100, 106\)/.test(document.querySelector('#search-status').textContent), null, { timeout: 120_000 })
+    .catch(async (e) => {
+      throw new Error(`${e.message}; the status reads: ${await page.textContent('#search-status')}`);
+    });
   assert.match(await page.textContent('#search-status'), /The query is compared at only 2 samples \(30 per second\): too few to tell windows next to each other apart/);
   assert.deepEqual(errors, []);
   await context.close();
