@@ -11,7 +11,6 @@
 #include "align/window_refinement.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
-#include "srvt/unit_length.hpp"
 
 namespace lieshape::align {
 
@@ -78,10 +77,7 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
       }
     }
     if (!as_they_are) {
-      if (!pq) {
-        const curve::DiscreteCurve compared = viewed(options.compared_as, query);
-        pq = prepare_curve(options.unit_length ? srvt::unit_length_curve(compared, so) : compared, so, query_seconds);
-      }
+      if (!pq) pq = prepare_curve(compared_curve(query, options), so, query_seconds);
       // Rules 2 and 3.
       for (SubsequenceMatch& m : found) {
         m.start = static_cast<int>(std::lround(m.start * r));

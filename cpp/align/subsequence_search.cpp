@@ -120,6 +120,11 @@ curve::DiscreteCurve cut_window(const curve::DiscreteCurve& c, int start, int en
 
 curve::DiscreteCurve viewed(const CurveView& view, const curve::DiscreteCurve& c) { return view ? view(c) : c; }
 
+curve::DiscreteCurve compared_curve(const curve::DiscreteCurve& c, const SubsequenceOptions& options) {
+  curve::DiscreteCurve v = viewed(options.compared_as, c);
+  return options.unit_length ? srvt::unit_length_curve(v, options.alignment.srvt) : v;
+}
+
 std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& query,
                                                  const curve::DiscreteCurve& recording,
                                                  const SubsequenceOptions& options) {
@@ -140,16 +145,13 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
                           " (a window may be at most depth times shorter than the query)");
 
   const srvt::SrvtOptions& so = options.alignment.srvt;
-  const auto as_compared = [&](const curve::DiscreteCurve& c) {
-    curve::DiscreteCurve v = viewed(options.compared_as, c);
-    return options.unit_length ? srvt::unit_length_curve(v, so) : v;
-  };
-  const PreparedCurve pq = prepare_curve(as_compared(query), so);
+  const PreparedCurve pq = prepare_curve(compared_curve(query, options), so);
   // The open DP's query: the compared one unless the search sees the curves otherwise.
-  const RowMatrix q1 =
-      options.searched_as
-          ? srvt::srvt(options.unit_length ? srvt::unit_length_curve(options.searched_as(query), so) : options.searched_as(query), so).q
-          : pq.q.q;
+  const RowMatrix q1 = [&]() -> RowMatrix {
+    if (!options.searched_as) return pq.q.q;
+    const curve::DiscreteCurve searched = options.searched_as(query);
+    return srvt::srvt(options.unit_length ? srvt::unit_length_curve(searched, so) : searched, so).q;
+  }();
   const RowMatrix q2 = srvt::srvt(viewed(options.searched_as, recording), so).q;
   const double h2 = 1.0 / N2;
   std::vector<double> P(static_cast<size_t>(N2) + 1, 0.0);  // prefix of ||q2||^2 h2
@@ -256,7 +258,8 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
     }
     if (options.unit_length && !(length(win.start, win.end) > 0.0)) continue;  // a window that does not move
     const Alignment al =
-        align_prepared(pq, prepare_curve(as_compared(cut_window(recording, win.start, win.end + 1)), so), options.alignment);
+        align_prepared(pq, prepare_curve(compared_curve(cut_window(recording, win.start, win.end + 1), options), so),
+                       options.alignment);
     accepted.push_back({win.start, win.end + 1, al.distance, win.energy, al.grid, al.phi});
   }
   std::stable_sort(accepted.begin(), accepted.end(),

@@ -78,6 +78,10 @@ struct SubsequenceOptions {
 /// `view(c)`, or c when the view is empty.
 curve::DiscreteCurve viewed(const CurveView& view, const curve::DiscreteCurve& c);
 
+/// A query or cut window as its pairwise comparison takes it: through options.compared_as, then
+/// rescaled to unit SRVT length under options.unit_length.
+curve::DiscreteCurve compared_curve(const curve::DiscreteCurve& c, const SubsequenceOptions& options);
+
 struct SubsequenceMatch {
   int start = 0;  ///< first sample of the window in the recording
   int end = 0;    ///< one past its last sample

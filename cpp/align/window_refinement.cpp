@@ -9,15 +9,13 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "srvt/unit_length.hpp"
 
 namespace lieshape::align {
 
 Alignment align_window(const PreparedCurve& query, const curve::DiscreteCurve& recording, double recording_seconds,
                        int start, int end, const SubsequenceOptions& options) {
   const srvt::SrvtOptions& so = options.alignment.srvt;
-  curve::DiscreteCurve cut = viewed(options.compared_as, cut_window(recording, start, end));
-  if (options.unit_length) cut = srvt::unit_length_curve(cut, so);
+  const curve::DiscreteCurve cut = compared_curve(cut_window(recording, start, end), options);
   const double seconds = recording_seconds * (end - start - 1) / (recording.size() - 1.0);
   return align_prepared(query, prepare_curve(cut, so, seconds), options.alignment);
 }
