@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "align/banded_dp.hpp"
 #include "align/dp_alignment.hpp"
 #include "align/elastic_dp.hpp"
 
@@ -61,6 +62,27 @@ void BM_ThesisPresetLengths(benchmark::State& state) {
   state.SetLabel(n1 == n2 ? "thesis preset, equal lengths" : "thesis preset, unequal lengths");
 }
 
+// W1 with each register width of the DP's step kernels this CPU runs (align::dp_kernels_supported:
+// avx512, avx2, sse2 on x86-64), widest first: what a machine without AVX-512 or AVX2 measures.
+void BM_AlignDpKernel(benchmark::State& state) {
+  const std::vector<std::string> kernels = align::dp_kernels_supported();
+  const size_t which = static_cast<size_t>(state.range(0));
+  if (which >= kernels.size()) {
+    state.SkipWithError("this CPU runs fewer kernels");
+    return;
+  }
+  std::mt19937_64 rng(2024);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 23};
+  const curve::DiscreteCurve a = smooth_random_curve(rng, g, 131), b = smooth_random_curve(rng, g, 131);
+  align::AlignmentOptions opt;
+  opt.dp.depth = 10;
+  const std::string before = align::dp_kernel();
+  align::set_dp_kernel(kernels[which]);
+  for (auto _ : state) benchmark::DoNotOptimize(align::align_dp(a, b, opt).distance);
+  align::set_dp_kernel(before);
+  state.SetLabel("W1, " + kernels[which] + " kernels");
+}
+
 void BM_SolveDpOnly(benchmark::State& state) {
   const int samples = static_cast<int>(state.range(0));
   const int depth = static_cast<int>(state.range(1));
@@ -79,6 +101,7 @@ BENCHMARK(BM_AlignDp)
     ->Args({500, 10, 0})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThesisPresetLengths)->ArgNames({"n1", "n2"})->Args({316, 484})->Args({484, 484})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AlignDpKernel)->ArgName("kernel")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolveDpOnly)->ArgNames({"samples", "depth"})->Args({131, 10})->Args({500, 10})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

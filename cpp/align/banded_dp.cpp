@@ -1,9 +1,11 @@
 #include "align/banded_dp.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -17,13 +19,17 @@ namespace lieshape::align {
 
 namespace {
 
-// The hot loops of the recursion (one step's local energies into row i, a Gram row), compiled three
-// times on x86-64 GCC -- AVX-512 (x86-64-v4), AVX2 and baseline -- and picked at load time. No FMA
-// (-ffp-contract=off for this file) and no reduction across lanes: every lane sums in the same
-// order as on any target (wasm, other CPUs), so results stay bit-identical across machines.
+// The hot loops of the recursion (one step's local energies into row i, fused with its relaxation)
+// work on blocks of 64 bytes of nodes, held in registers of the target's width (Pack below). On
+// x86-64 GCC they are compiled three times -- AVX-512 (x86-64-v4), AVX2 and baseline SSE2, each with
+// its own register width -- and picked once at run time (kernels()). No FMA (-ffp-contract=off for
+// this file) and no reduction across lanes: every lane sums in the same order as on any target
+// (wasm, other CPUs), so results stay bit-identical across machines.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__EMSCRIPTEN__)
+#define LIESHAPE_X86_DISPATCH 1
 #define LIESHAPE_MULTIVERSION __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
+#define LIESHAPE_X86_DISPATCH 0
 #define LIESHAPE_MULTIVERSION
 #endif
 
@@ -58,19 +64,30 @@ struct StepEnergyArgs {
   const Real* observed = nullptr;  // the final energies, already computed (for the observer)
 };
 
-// The kernels work on blocks of 64 bytes of nodes, as GCC/Clang vectors: one 512-bit register,
-// two 256-bit or four 128-bit ones (wasm), whatever the target.
-template <class Real>
-struct Block;
-template <>
-struct Block<float> {
-  typedef float V __attribute__((vector_size(64)));
-  typedef float U __attribute__((vector_size(64), aligned(alignof(float)), may_alias));  // unaligned
-};
-template <>
-struct Block<double> {
-  typedef double V __attribute__((vector_size(64)));
-  typedef double U __attribute__((vector_size(64), aligned(alignof(double)), may_alias));
+// A block of 64 bytes of nodes as K GCC/Clang vectors of W bytes: one 512-bit register (W = 64),
+// two 256-bit (32) or four 128-bit ones (16: SSE2, NEON, wasm SIMD128). GCC keeps a vector wider
+// than the target's registers in memory, so each target gets its own W: one 64-byte vector in the
+// AVX2 and SSE2 clones made them 6.6x and 4.9x slower than the AVX-512 one on W1 (15.2 and 11.4 ms
+// against 2.31 ms), slower than the wasm build.
+template <class Real_, int W>
+struct Pack {
+  using Real = Real_;
+  typedef Real R __attribute__((vector_size(W)));
+  typedef Real U __attribute__((vector_size(W), aligned(alignof(Real)), may_alias));  // unaligned
+  static constexpr int K = 64 / W;                           // registers per block
+  static constexpr int per = W / static_cast<int>(sizeof(Real));  // lanes per register
+  R r[K];
+
+  static LIESHAPE_INLINE Pack load(const Real* p) {
+    Pack v;
+    for (int k = 0; k < K; ++k) v.r[k] = *reinterpret_cast<const U*>(p + k * per);
+    return v;
+  }
+  LIESHAPE_INLINE void store(Real* p) const {
+    for (int k = 0; k < K; ++k) *reinterpret_cast<U*>(p + k * per) = r[k];
+  }
+  LIESHAPE_INLINE Real get(int l) const { return r[l / per][l % per]; }
+  LIESHAPE_INLINE void set(int l, Real x) { r[l / per][l % per] = x; }
 };
 template <class Real>
 constexpr int kBlock = 64 / static_cast<int>(sizeof(Real));
@@ -80,29 +97,21 @@ constexpr int kBlock = 64 / static_cast<int>(sizeof(Real));
 constexpr int kTableFrom = 8;
 static_assert(kBlock<float> <= kPad);
 
-// Passing 64-byte vectors by value would change the ABI between the clones; these helpers are
-// always inlined inside this file, so no call passes one.
+// Passing vectors by value would change the ABI between the targets; these helpers are always
+// inlined inside this file, so no call passes one.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
-template <class Real>
-LIESHAPE_INLINE typename Block<Real>::V load(const Real* p) {
-  return *reinterpret_cast<const typename Block<Real>::U*>(p);
-}
-template <class Real>
-LIESHAPE_INLINE void store(Real* p, const typename Block<Real>::V& v) {
-  *reinterpret_cast<typename Block<Real>::U*>(p) = v;
-}
 
 // The local energies (3.26) + lambda Psi (3.28) of the N blocks of nodes from t into v. The cross
 // term sums the cells in order, so every lane rounds as a scalar loop would; the N blocks are
 // independent sums (the adds of one block form a chain, so one block alone waits on latency).
 // With no crossed cells (quirk a) the squared energies come precomputed in e_in.
-template <int N, bool kTable, class Real, class V = typename Block<Real>::V>
-LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, const Real* e_in) {
-  constexpr int L = kBlock<Real>;
+template <int N, bool kTable, class P, class Real = typename P::Real>
+LIESHAPE_INLINE void block_energies(P* v, int t, const StepEnergyArgs<Real>& a, const Real* e_in) {
+  constexpr int L = kBlock<Real>, K = P::K;
   if (a.observed) {
-    for (int n = 0; n < N; ++n) v[n] = load(a.observed + t + n * L);
+    for (int n = 0; n < N; ++n) v[n] = P::load(a.observed + t + n * L);
     return;
   }
   if (a.cells > 0) {
@@ -112,21 +121,32 @@ LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, 
       if constexpr (kTable) return a.gram[c] + t;
       else return a.row_gram[a.cell_row[c]] + a.cell_col[c] + a.jlo + t;
     };
+    const Real w0 = a.lengths[0];
     const Real* g0 = cell(0);
-    for (int n = 0; n < N; ++n) v[n] = Real(0) + a.lengths[0] * load(g0 + n * L);
+    for (int n = 0; n < N; ++n) {
+      const P g = P::load(g0 + n * L);
+      for (int k = 0; k < K; ++k) v[n].r[k] = Real(0) + w0 * g.r[k];
+    }
     for (int c = 1; c < a.cells; ++c) {
       const Real w = a.lengths[c];
-      const Real* g = cell(c);
-      for (int n = 0; n < N; ++n) v[n] += w * load(g + n * L);
+      const Real* gc = cell(c);
+      for (int n = 0; n < N; ++n) {
+        const P g = P::load(gc + n * L);
+        for (int k = 0; k < K; ++k) v[n].r[k] += w * g.r[k];
+      }
     }
-    for (int n = 0; n < N; ++n) v[n] = a.s1 + load(a.p2_diff + t + n * L) - a.cross_coef * v[n];
+    for (int n = 0; n < N; ++n) {
+      const P p2 = P::load(a.p2_diff + t + n * L);
+      for (int k = 0; k < K; ++k) v[n].r[k] = a.s1 + p2.r[k] - a.cross_coef * v[n].r[k];
+    }
   } else {
-    for (int n = 0; n < N; ++n) v[n] = load(e_in + t + n * L);
+    for (int n = 0; n < N; ++n) v[n] = P::load(e_in + t + n * L);
   }
-  for (int n = 0; n < N; ++n) v[n] = v[n] < Real(0) ? V{} : v[n];  // std::max(v, 0)
+  for (int n = 0; n < N; ++n)
+    for (int k = 0; k < K; ++k) v[n].r[k] = v[n].r[k] < Real(0) ? typename P::R{} : v[n].r[k];  // std::max(v, 0)
   if (a.sum_of_norms)
     for (int n = 0; n < N; ++n)
-      for (int l = 0; l < L; ++l) v[n][l] = std::sqrt(v[n][l]);
+      for (int l = 0; l < L; ++l) v[n].set(l, std::sqrt(v[n].get(l)));
   if (a.lambda > 0.0) {
     // In double for either Real: alpha grows with k and l under the thesis's quirks.
     const int di = a.di;
@@ -134,43 +154,49 @@ LIESHAPE_INLINE void block_energies(V* v, int t, const StepEnergyArgs<Real>& a, 
     for (int n = 0; n < N; ++n)
       for (int l = 0; l < L; ++l) {
         const double alpha = a.alpha0 + a.alpha1 * (a.l0 + t + n * L + l);
-        v[n][l] = static_cast<Real>(v[n][l] + a.lambda * (di * alpha * alpha + 2.0 * alpha * a.beta * r1 + a.beta * a.beta * r2));
+        v[n].set(l, static_cast<Real>(v[n].get(l) + a.lambda * (di * alpha * alpha + 2.0 * alpha * a.beta * r1 +
+                                                                  a.beta * a.beta * r2)));
       }
   }
 }
 
 // One step's local energies into e[0 .. len) (and up to kBlock - 1 past it): for the observer.
-template <class Real>
+template <class P, class Real = typename P::Real>
 LIESHAPE_INLINE void step_energies_body(Real* e, const StepEnergyArgs<Real>& a) {
-  using V = typename Block<Real>::V;
   for (int t = 0; t < a.len; t += kBlock<Real>) {
-    V v[1];
+    P v[1];
     if (a.gram) block_energies<1, true>(v, t, a, e);
     else block_energies<1, false>(v, t, a, e);
-    store(e + t, v[0]);
+    v[0].store(e + t);
   }
 }
 
 // N blocks of the relaxation (3.29) of one step into row i, fused with their energies:
 // A = min(A, A_prev + E), the step index kept as a Real in `best` (exact: indices below 2^24) and
 // narrowed once per row. Ties keep the earlier step. Only nodes below `end` are written.
-template <int N, bool kTable, class Real>
+template <int N, bool kTable, class P, class Real = typename P::Real>
 LIESHAPE_INLINE void relax_blocks(Real* A, Real* best, const Real* a_prev, Real step, int t, int end,
                                   const StepEnergyArgs<Real>& a, const Real* e_in) {
-  using V = typename Block<Real>::V;
-  constexpr int L = kBlock<Real>;
-  V v[N];
+  constexpr int L = kBlock<Real>, K = P::K;
+  P v[N];
   block_energies<N, kTable>(v, t, a, e_in);
+  const typename P::R steps = typename P::R{} + step;
   for (int n = 0; n < N; ++n) {
     const int at = t + n * L;
     if (at + L <= end) {
-      const V cand = load(a_prev + at) + v[n], old = load(A + at);
-      const auto better = cand < old;
-      store(A + at, better ? cand : old);
-      store(best + at, better ? V{} + step : load(best + at));
+      const P prev = P::load(a_prev + at), old = P::load(A + at), was = P::load(best + at);
+      P out, by;
+      for (int k = 0; k < K; ++k) {
+        const typename P::R cand = prev.r[k] + v[n].r[k];
+        const auto better = cand < old.r[k];
+        out.r[k] = better ? cand : old.r[k];
+        by.r[k] = better ? steps : was.r[k];
+      }
+      out.store(A + at);
+      by.store(best + at);
     } else {
       for (int l = 0; l < end - at; ++l) {
-        const Real cand = a_prev[at + l] + v[n][l], old = A[at + l];
+        const Real cand = a_prev[at + l] + v[n].get(l), old = A[at + l];
         const bool better = cand < old;
         A[at + l] = better ? cand : old;
         best[at + l] = better ? step : best[at + l];
@@ -179,52 +205,138 @@ LIESHAPE_INLINE void relax_blocks(Real* A, Real* best, const Real* a_prev, Real 
   }
 }
 
-// The blocks one call relaxes together (independent sums): four natively, where a block is one
-// or two registers; one in wasm, where a block is already four SIMD128 registers and more
-// accumulators spill in the engine's register allocation.
+// The blocks one call relaxes together (independent sums). Natively four, where a block is one
+// AVX-512 or two AVX2 registers, and two of four SSE2 ones (W1: 3.05 ms against 3.26 with one and
+// 3.2 with four; AVX2 2.31 against 2.45 with two). One in wasm, where more accumulators spill in
+// the engine's register allocation (two: W1 3.95 ms against 3.67).
+template <class P>
 #if defined(__EMSCRIPTEN__)
 constexpr int kChunk = 1;
 #else
-constexpr int kChunk = 4;
+constexpr int kChunk = P::K == 4 ? 2 : 4;
 #endif
 
-// The last 1 .. kChunk blocks from t.
-template <bool kTable, int N = kChunk, class Real>
+// The last 1 .. N blocks from t.
+template <bool kTable, class P, int N = kChunk<P>, class Real = typename P::Real>
 LIESHAPE_INLINE void relax_rest(Real* A, Real* best, const Real* a_prev, Real step, int t,
                                 const StepEnergyArgs<Real>& a, const Real* e_in, int blocks) {
   if constexpr (N > 0) {
-    if (blocks == N) relax_blocks<N, kTable>(A, best, a_prev, step, t, a.len, a, e_in);
-    else relax_rest<kTable, N - 1>(A, best, a_prev, step, t, a, e_in, blocks);
+    if (blocks == N) relax_blocks<N, kTable, P>(A, best, a_prev, step, t, a.len, a, e_in);
+    else relax_rest<kTable, P, N - 1>(A, best, a_prev, step, t, a, e_in, blocks);
   }
 }
 
-template <bool kTable, class Real>
+template <bool kTable, class P, class Real = typename P::Real>
 LIESHAPE_INLINE void relax_row(Real* A, Real* best, const Real* a_prev, Real step, const StepEnergyArgs<Real>& a,
                                const Real* e_in) {
-  constexpr int L = kBlock<Real>;
+  constexpr int L = kBlock<Real>, C = kChunk<P>;
   int t = 0;
-  for (; t + kChunk * L <= a.len; t += kChunk * L) relax_blocks<kChunk, kTable>(A, best, a_prev, step, t, a.len, a, e_in);
-  relax_rest<kTable>(A, best, a_prev, step, t, a, e_in, (a.len - t + L - 1) / L);  // the last one partial
+  for (; t + C * L <= a.len; t += C * L) relax_blocks<C, kTable, P>(A, best, a_prev, step, t, a.len, a, e_in);
+  relax_rest<kTable, P>(A, best, a_prev, step, t, a, e_in, (a.len - t + L - 1) / L);  // the last one partial
 }
 
-template <class Real>
+template <class P, class Real = typename P::Real>
 LIESHAPE_INLINE void step_relax_body(Real* A, Real* best, const Real* a_prev, Real step,
                                      const StepEnergyArgs<Real>& a, const Real* e_in) {
-  if (a.gram) relax_row<true>(A, best, a_prev, step, a, e_in);
-  else relax_row<false>(A, best, a_prev, step, a, e_in);
+  if (a.gram) relax_row<true, P>(A, best, a_prev, step, a, e_in);
+  else relax_row<false, P>(A, best, a_prev, step, a, e_in);
 }
 
-LIESHAPE_MULTIVERSION
-void step_energies(double* __restrict e, const StepEnergyArgs<double>& a) { step_energies_body(e, a); }
-LIESHAPE_MULTIVERSION
+// The kernels of one register width W, as plain functions the dispatch table points at.
+template <int W>
+struct KernelsOf {
+  static LIESHAPE_INLINE void energies(double* e, const StepEnergyArgs<double>& a) {
+    step_energies_body<Pack<double, W>>(e, a);
+  }
+  static LIESHAPE_INLINE void relax_d(double* A, double* best, const double* a_prev, double step,
+                                      const StepEnergyArgs<double>& a, const double* e_in) {
+    step_relax_body<Pack<double, W>>(A, best, a_prev, step, a, e_in);
+  }
+  static LIESHAPE_INLINE void relax_f(float* A, float* best, const float* a_prev, float step,
+                                      const StepEnergyArgs<float>& a, const float* e_in) {
+    step_relax_body<Pack<float, W>>(A, best, a_prev, step, a, e_in);
+  }
+};
+
+struct Kernels {
+  const char* target;
+  void (*energies)(double*, const StepEnergyArgs<double>&);
+  void (*relax_d)(double*, double*, const double*, double, const StepEnergyArgs<double>&, const double*);
+  void (*relax_f)(float*, float*, const float*, float, const StepEnergyArgs<float>&, const float*);
+};
+
+#define LIESHAPE_KERNELS(NAME, TARGET_ATTR, W)                                                         \
+  TARGET_ATTR void NAME##_energies(double* e, const StepEnergyArgs<double>& a) {                       \
+    KernelsOf<W>::energies(e, a);                                                                     \
+  }                                                                                                   \
+  TARGET_ATTR void NAME##_relax_d(double* A, double* b, const double* p, double s,                     \
+                                  const StepEnergyArgs<double>& a, const double* e) {                 \
+    KernelsOf<W>::relax_d(A, b, p, s, a, e);                                                          \
+  }                                                                                                   \
+  TARGET_ATTR void NAME##_relax_f(float* A, float* b, const float* p, float s,                         \
+                                  const StepEnergyArgs<float>& a, const float* e) {                   \
+    KernelsOf<W>::relax_f(A, b, p, s, a, e);                                                          \
+  }
+
+#if defined(__clang__)
+// Clang splits a 64-byte vector into the target's registers itself (wasm: four SIMD128 ones), and
+// its code for one wide vector was 2 % faster on W1 in wasm than for the four of Pack<.., 16>.
+LIESHAPE_KERNELS(w16, , 64)
+#else
+LIESHAPE_KERNELS(w16, , 16)
+#endif
+#if LIESHAPE_X86_DISPATCH
+LIESHAPE_KERNELS(avx2, __attribute__((target("avx2"))), 32)
+LIESHAPE_KERNELS(avx512, __attribute__((target("arch=x86-64-v4"))), 64)
+#endif
+#undef LIESHAPE_KERNELS
+
+// The kernels this CPU runs, widest first, and the ones in use (the widest unless a test or a
+// benchmark set another: set_dp_kernel).
+std::vector<Kernels> supported_kernels() {
+  std::vector<Kernels> k;
+#if LIESHAPE_X86_DISPATCH
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("x86-64-v4")) k.push_back({"avx512", avx512_energies, avx512_relax_d, avx512_relax_f});
+  if (__builtin_cpu_supports("avx2")) k.push_back({"avx2", avx2_energies, avx2_relax_d, avx2_relax_f});
+  k.push_back({"sse2", w16_energies, w16_relax_d, w16_relax_f});
+#else
+  k.push_back({"128-bit", w16_energies, w16_relax_d, w16_relax_f});
+#endif
+  return k;
+}
+const std::vector<Kernels>& all_kernels() {
+  static const std::vector<Kernels> k = supported_kernels();
+  return k;
+}
+std::atomic<const Kernels*> kernels_in_use{nullptr};
+const Kernels& kernels() {
+  const Kernels* k = kernels_in_use.load(std::memory_order_relaxed);
+  if (k == nullptr) {
+    // For measurements: LIESHAPE_DP_KERNEL=avx2 (or sse2) runs what a CPU without AVX-512 runs.
+    const char* env = std::getenv("LIESHAPE_DP_KERNEL");
+    if (env != nullptr && *env != '\0') {
+      try {
+        set_dp_kernel(env);
+      } catch (const InvalidArgument& e) {
+        throw InvalidArgument(std::string("the environment variable LIESHAPE_DP_KERNEL: ") + e.what());
+      }
+    } else {
+      kernels_in_use.store(&all_kernels().front(), std::memory_order_relaxed);
+    }
+    k = kernels_in_use.load(std::memory_order_relaxed);
+  }
+  return *k;
+}
+
+void step_energies(double* e, const StepEnergyArgs<double>& a) { kernels().energies(e, a); }
 void step_relax(double* A, double* best, const double* a_prev, double step, const StepEnergyArgs<double>& a,
                 const double* e_in) {
-  step_relax_body(A, best, a_prev, step, a, e_in);
+  kernels().relax_d(A, best, a_prev, step, a, e_in);
 }
-LIESHAPE_MULTIVERSION
 void step_relax(float* A, float* best, const float* a_prev, float step, const StepEnergyArgs<float>& a,
                 const float* e_in) {
-  step_relax_body(A, best, a_prev, step, a, e_in);
+  kernels().relax_f(A, best, a_prev, step, a, e_in);
 }
 
 // One Gram row in single precision: out[t] = <q1_a, q2_(lo + t)> for t < len, from q2 stored
@@ -694,6 +806,25 @@ BandedResolver::NodeEnergies BandedResolver::node_energies() const {
     return {nullptr, rec.a_store.data(), rec.offset.data(), rec.band.lo.data()};
   };
   return impl_->narrow ? view(*impl_->narrow) : view(*impl_->wide);
+}
+
+std::string dp_kernel() { return kernels().target; }
+
+std::vector<std::string> dp_kernels_supported() {
+  std::vector<std::string> names;
+  for (const Kernels& k : all_kernels()) names.emplace_back(k.target);
+  return names;
+}
+
+void set_dp_kernel(const std::string& name) {
+  for (const Kernels& k : all_kernels())
+    if (name == k.target) {
+      kernels_in_use.store(&k, std::memory_order_relaxed);
+      return;
+    }
+  std::string list;
+  for (const std::string& n : dp_kernels_supported()) list += (list.empty() ? "" : ", ") + n;
+  throw InvalidArgument("the DP kernel '" + name + "' does not run on this CPU (it runs: " + list + ")");
 }
 
 }  // namespace lieshape::align

@@ -129,4 +129,15 @@ class BandedResolver {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The register width the DP's step kernels run at: "avx512", "avx2" or "sse2" on x86-64 (the
+/// widest this CPU has, chosen at the first solve), "128-bit" elsewhere (wasm SIMD128, NEON). All
+/// give bit-identical results. The environment variable LIESHAPE_DP_KERNEL, read at the first solve,
+/// picks a narrower one for measurements (an unknown name is an error at that solve).
+std::string dp_kernel();
+/// The kernels this CPU can run, widest first.
+std::vector<std::string> dp_kernels_supported();
+/// For tests and benchmarks: run the step kernels at `name` (one of dp_kernels_supported()) from
+/// now on, in every thread. Throws InvalidArgument for another name.
+void set_dp_kernel(const std::string& name);
+
 }  // namespace lieshape::align

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "file_text.hpp"
 #include "align/banded_dp.hpp"
@@ -231,6 +232,61 @@ TEST(BandedDp, ResolverEqualsAFreshSolveAndResumesAtTheFirstChangedRow) {
     EXPECT_EQ(small.resumed_from(), 0);
     EXPECT_EQ(again.path, solve_banded(q1.q, q2.q, tight, steps, previous, "test", nullptr, precision).path);
   }
+}
+
+// The step kernels at every register width this CPU runs (AVX-512, AVX2, SSE2 on x86-64) give the
+// same bits: each lane sums in the same order whatever the width. Both energies, both precisions,
+// narrow rows (cells addressed in the kernel) and wide ones (the cell table), a partial last block,
+// and the observer's path.
+TEST(BandedDp, EveryKernelWidthGivesTheSameBits) {
+  const std::vector<std::string> kernels = dp_kernels_supported();
+  ASSERT_FALSE(kernels.empty());
+  EXPECT_EQ(dp_kernel(), kernels.front());  // the widest by default
+  std::mt19937_64 rng(23);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 3};
+  const int n1 = 151, n2 = 203;  // 203 + 1 columns: wide rows and a partial block
+  const srvt::Srvt q1 = srvt::srvt(testutil::random_curve(rng, g, n1 + 1));
+  const srvt::Srvt q2 = srvt::srvt(testutil::random_curve(rng, g, n2 + 1));
+  const std::vector<int> diagonal = [&] {
+    std::vector<int> p;
+    for (int i = 0; i <= n1; ++i) p.push_back(i * n2 / n1);
+    return p;
+  }();
+  std::vector<std::array<int, 2>> path;
+  for (int i = 0; i <= n1; ++i) path.push_back({i, diagonal[static_cast<size_t>(i)]});
+  const DpBand bands[] = {DpBand::full(n1, n2), DpBand::around(path, 5, n1, n2)};
+  std::vector<std::tuple<double, std::vector<std::array<int, 2>>, double>> first;
+  for (const std::string& kernel : kernels) {
+    SCOPED_TRACE("kernel " + kernel);
+    set_dp_kernel(kernel);
+    EXPECT_EQ(dp_kernel(), kernel);
+    size_t at = 0;
+    for (const DpBand& band : bands)
+      for (bool quirks : {false, true})
+        for (DpPrecision precision : {DpPrecision::Double, DpPrecision::Single})
+          for (bool observed : {false, true}) {
+            if (observed && precision == DpPrecision::Single) continue;  // the observer sees doubles only
+            const DpOptions o = quirks ? DpOptions{6, DpEnergy::SumOfNorms, 1e-3, true} : DpOptions{6, DpEnergy::SquaredL2, 0.0, false};
+            double sum = 0.0;  // of the observed energies
+            const DpObserver observer = [&](int, int, int, int len, const double* e, const double*) {
+              for (int t = 0; t < len; ++t) sum += e[t];
+            };
+            const BandedSolution s = solve_banded(q1.q, q2.q, o, dp_steps(o.depth), band, "test",
+                                                  observed ? &observer : nullptr, precision);
+            ASSERT_TRUE(std::isfinite(s.energy));
+            if (kernel == kernels.front()) {
+              first.emplace_back(s.energy, s.path, sum);
+            } else {
+              EXPECT_EQ(s.energy, std::get<0>(first[at])) << "case " << at;
+              EXPECT_EQ(s.path, std::get<1>(first[at])) << "case " << at;
+              EXPECT_EQ(sum, std::get<2>(first[at])) << "case " << at;
+            }
+            ++at;
+          }
+  }
+  set_dp_kernel(kernels.front());
+  EXPECT_THROW(set_dp_kernel("avx1024"), InvalidArgument);
+  EXPECT_EQ(dp_kernel(), kernels.front());
 }
 
 // DpPrecision::Single against the double recursion on the full band: the energy within the bound
