@@ -103,18 +103,22 @@ function cliTime(argv, runs) {
   return { median: median(ts), min: Math.min(...ts), cpu: cpu.length ? median(cpu) : NaN };
 }
 
-function gbench(program, filter) {
+// The median rows of a Google Benchmark program's benchmarks matching `filter` (skipped ones left out).
+function gbenchAll(program, filter) {
   const exe = join(args['bench-dir'], program);
-  if (!existsSync(exe)) return undefined;
+  if (!existsSync(exe)) return [];
   const out = execFileSync(exe, [`--benchmark_filter=${filter}`, '--benchmark_format=json', '--benchmark_repetitions=5', '--benchmark_report_aggregates_only=true'], {
     encoding: 'utf8',
     stdio: ['ignore', 'pipe', 'ignore'],
   });
-  const rows = JSON.parse(out).benchmarks.filter((b) => b.aggregate_name === 'median');
-  if (rows.length === 0) return undefined;
-  const scale = { ns: 1e-6, us: 1e-3, ms: 1, s: 1e3 }[rows[0].time_unit];
-  return { ms: rows[0].real_time * scale, cpu: rows[0].cpu_time * scale, name: rows[0].run_name };
+  return JSON.parse(out)
+    .benchmarks.filter((b) => b.aggregate_name === 'median' && !b.error_occurred)
+    .map((b) => {
+      const scale = { ns: 1e-6, us: 1e-3, ms: 1, s: 1e3 }[b.time_unit];
+      return { ms: b.real_time * scale, cpu: b.cpu_time * scale, name: b.run_name, label: b.label ?? '' };
+    });
 }
+const gbench = (program, filter) => gbenchAll(program, filter)[0];
 
 async function altModule(dir) {
   const { default: factory } = await import(pathToFileURL(join(resolve(dir), 'lieshape.mjs')).href);
@@ -148,6 +152,9 @@ try {
   const w1cli = haveCli ? cliTime(['align', join(tmp, 'a.csv'), join(tmp, 'b.csv'), '--depth', '10', '--energy', 'squared', '--normalization', 'product', '--format', 'json'], Math.min(RUNS, 15)) : undefined;
   const w1start = haveCli ? cliTime(['--help'], Math.min(RUNS, 15)) : undefined;
   rows.push(['W1 DP depth 10, SO(3)^23, 131 samples', w1, w1gb, w1e2e, w1cli, w1start]);
+  // The native DP at each register width this CPU runs (AVX-512, AVX2, SSE2): SSE2 is as wide as
+  // wasm's SIMD128, so its ratio is what wasm costs beyond the vector width.
+  const w1kernels = gbenchAll('bench_dp', '^BM_AlignDpKernel/');
 
   // ---- W2 -------------------------------------------------------------------------------------
   const haveSig = typeof ls.raw.logSignature === 'function';
@@ -214,6 +221,12 @@ try {
       console.log(`  native CLI, same input, end to end  wall ${fmt(cli.median)} (process start ${fmt(start?.median)}, net ${fmt(net)}), CPU net ${fmt(netCpu)}`);
       console.log(`  wasm, same input, end to end        wall ${fmt(wasmE2e.median)}, CPU ${fmt(wasmE2e.cpu)}   ratio CPU ${(wasmE2e.cpu / netCpu).toFixed(2)}`);
     }
+  }
+
+  if (w1kernels.length > 0) {
+    console.log('\nW1 natively at each DP kernel width (BM_AlignDpKernel; wasm SIMD128 is 128 bits, as SSE2)');
+    for (const k of w1kernels)
+      console.log(`  ${k.label.padEnd(34)} wall ${fmt(k.ms)}, CPU ${fmt(k.cpu)}   ratio wasm/native wall ${(w1.median / k.ms).toFixed(2)}, CPU ${(w1.cpu / k.cpu).toFixed(2)}`);
   }
 
   for (const dir of args['alt-wasm']) {
