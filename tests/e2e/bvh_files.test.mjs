@@ -89,6 +89,31 @@ test('whole CMU clips as BVH files of three skeleton conventions: dropped and co
   await page.keyboard.press('Enter');
   await page.waitForFunction(() => /d_S\* =/.test(document.querySelector('#viewer-status').textContent), null, { timeout: 60_000 });
   assert.match(await page.textContent('#viewer-status'), /A \S+\.bvh frame \d+ · B \S+\.bvh frame \d+/);
+  // Raw mode plays each clip in real time at its own frame rate: a 120 Hz clip against the 30 Hz
+  // Mixamo one (Frame Time 1/30), the shorter one holding its last frame.
+  const rates = [['cmu-bvh', 120], ['mixamo', 30]];
+  const picked = await page.evaluate((styles) => styles.map((st) => {
+    const o = [...document.querySelectorAll('#viewer-a option')].find((x) => x.textContent.includes(`_${st}.bvh`));
+    return o.value;
+  }), rates.map(([st]) => st));
+  const framesOf = rates.map(([st]) => Number(/^Frames:\s*(\d+)/m.exec(readFileSync(files.find((f) => f.endsWith(`_${st}.bvh`)), 'utf8'))[1]));
+  await page.selectOption('#viewer-a', picked[0]);
+  await page.selectOption('#viewer-b', picked[1]);
+  await page.check('input[name=viewer-mode][value=raw]');
+  for (const at of ['250', '700', '1000']) {
+    await page.fill('#timeline', at);
+    await page.dispatchEvent('#timeline', 'input');
+    const text = await page.textContent('#viewer-status');
+    const m = /A \S+_cmu-bvh\.bvh frame (\d+) · B \S+_mixamo\.bvh frame (\d+) \(t = \S+\) · (\S+) s/.exec(text);
+    assert.ok(m, text);
+    const seconds = Number(m[3]);
+    const span = Math.max(...rates.map(([, hz], k) => (framesOf[k] - 1) / hz));
+    assert.ok(Math.abs(seconds - (Number(at) / 1000) * span) < 0.01, `${text}: ${seconds} s, span ${span} s`);
+    rates.forEach(([, hz], k) => {
+      const want = Math.min(framesOf[k] - 1, seconds * hz);
+      assert.ok(Math.abs(Number(m[k + 1]) - want) <= 1.5, `${text}: clip ${k} at frame ${m[k + 1]}, want ${want} (${hz} Hz)`);
+    });
+  }
   await screenshot(page, 'bvh-files-viewer');
   await screenshot(page, 'bvh-files-heatmap');
   assert.deepEqual(errors, []);

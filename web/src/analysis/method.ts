@@ -26,7 +26,7 @@ export interface Method {
  */
 export function alignOptions(m: Method): AlignOptions {
   // m.resolution: the resolution policy's samples per second (else the preset's), with the
-  // curves' durations (compute worker: frames / 120 Hz).
+  // curves' durations (MocapClip.curve: frames over the file's frame rate, 120 Hz for AMC).
   return {
     preset: m.preset === 'thesis' ? 'thesis' : 'default',
     depth: m.depth,

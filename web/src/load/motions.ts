@@ -28,6 +28,8 @@ export interface Motion {
   end: number;
   /** Frames in the clip (0 until parsed). */
   frames: number;
+  /** Frames per second: a BVH file's `Frame Time`, 120 for AMC (CMU's capture rate). */
+  frameRate: number;
   status: 'pending' | 'ok' | 'error';
   error: string;
   /** Built-in synthetic sample (not recorded data). */
@@ -59,6 +61,9 @@ export interface Problem {
   file: string;
   message: string;
 }
+
+/** Frames per second of an AMC file, which does not state it: CMU records at 120 Hz. */
+export const kAmcFrameRate = 120;
 
 const ignoredMessage = (name: string) => `${name}: not an .asf, .amc, .bvh or manifest (.tsv) file; ignored`;
 const baseName = (p: string) => p.replace(/\\/g, '/').split('/').pop() ?? p;
@@ -221,6 +226,7 @@ export class MotionStore extends EventTarget {
           start: 0,
           end: 0,
           frames: 0,
+          frameRate: kAmcFrameRate,
           status: 'pending',
           error: '',
           synthetic: options.synthetic ?? false,
@@ -345,12 +351,13 @@ export class MotionStore extends EventTarget {
       try {
         if (m.worker !== worker) void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
         m.worker = worker;
-        const info = await this.#client.call<{ frames: number; skeleton: { bones: string[]; parents: Int32Array } }>(
+        const info = await this.#client.call<{ frames: number; frameRate: number; skeleton: { bones: string[]; parents: Int32Array } }>(
           m.bvh ? 'loadBvh' : 'load',
           m.bvh ? [m.id, m.file, amc] : [m.id, m.asf, this.asfTexts.get(m.asf)!, m.file, amc],
           { worker },
         );
         m.frames = info.frames;
+        m.frameRate = info.frameRate > 0 ? info.frameRate : kAmcFrameRate;
         m.bones = info.skeleton.bones;
         m.parents = info.skeleton.parents;
         m.status = 'ok';

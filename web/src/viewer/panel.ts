@@ -1,6 +1,7 @@
-// The "Skeleton viewer" section: choose motions A and B, play them side by side either on
-// linear (raw) normalised time or with B time-warped by the DP's phi so matching phases
-// coincide (B is shown at phi(t) when A is at t); scrubber, speed, orbit camera, phi plot.
+// The "Skeleton viewer" section: choose motions A and B, play them side by side either as
+// recorded (raw: real time, each at its own frame rate, the shorter one holding its last frame)
+// or with B time-warped by the DP's phi so matching phases coincide (B is shown at phi(t) when A
+// is at normalised time t, over A's duration); scrubber, speed, orbit camera, phi plot.
 import type { Curve } from 'lieshape';
 import { byId, clear, el } from '../common/dom';
 import { clipCurves, type ComputeClient, describeError } from '../compute/client';
@@ -8,8 +9,6 @@ import type { Motion, MotionStore } from '../load/motions';
 import { alignOptions, curveOptions, type Method } from '../analysis/method';
 import { drawPhi, evalPhi } from './phiPlot';
 import { type Clip, SkeletonView } from './skeleton';
-
-const FPS = 120; // CMU capture rate
 
 export interface ViewerPanel {
   showPair(a: number, b: number, mode?: 'raw' | 'aligned'): Promise<void>;
@@ -70,24 +69,33 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
     }
   };
 
+  // Seconds from a clip's first frame to its last.
+  const duration = (c: Clip | null, m: Motion | null) => (c && m ? Math.max(1, c.frames - 1) / m.frameRate : 0);
+  // What the timeline's t in [0, 1] spans: A's duration (aligned), or the longer clip's (raw).
+  const span = () => Math.max(duration(clipA, motionA), mode() === 'raw' ? duration(clipB, motionB) : 0) || 1;
+
+  // The frames shown at t, fractional, and each clip's normalised time.
   const frames = () => {
     const a = clipA, b = clipB;
-    const fa = a ? t * (a.frames - 1) : 0;
-    let tb = t;
-    if (mode() === 'aligned' && phi) tb = evalPhi(phi.grid, phi.phi, t);
-    const fb = b ? tb * (b.frames - 1) : 0;
-    return { fa, fb, tb };
+    if (mode() === 'aligned') {
+      const tb = phi ? evalPhi(phi.grid, phi.phi, t) : t;
+      return { fa: a ? t * (a.frames - 1) : 0, fb: b ? tb * (b.frames - 1) : 0, ta: t, tb, seconds: t * span() };
+    }
+    const seconds = t * span();
+    const at = (c: Clip | null, m: Motion | null) => (c && m ? Math.min(c.frames - 1, seconds * m.frameRate) : 0);
+    const fa = at(a, motionA), fb = at(b, motionB);
+    return { fa, fb, ta: a ? fa / Math.max(1, a.frames - 1) : 0, tb: b ? fb / Math.max(1, b.frames - 1) : 0, seconds };
   };
 
   const update = () => {
-    const { fa, fb, tb } = frames();
+    const { fa, fb, ta, tb, seconds } = frames();
     view?.pose(fa, fb);
     timeline.value = String(Math.round(t * 1000));
-    drawPhi(phiCanvas, phi?.grid ?? null, phi?.phi ?? null, t, mode());
+    drawPhi(phiCanvas, phi?.grid ?? null, phi?.phi ?? null, ta, mode() === 'aligned' ? null : tb);
     if (motionA) {
       const a = `A ${motionA.name} frame ${motionA.start + Math.round(fa)}`;
       const b = motionB && clipB ? ` · B ${motionB.name} frame ${motionB.start + Math.round(fb)} (t = ${tb.toFixed(3)})` : '';
-      const d = phi && mode() === 'aligned' ? ` · d_S* = ${phi.distance.toPrecision(4)}` : '';
+      const d = phi && mode() === 'aligned' ? ` · d_S* = ${phi.distance.toPrecision(4)}` : ` · ${seconds.toFixed(2)} s`;
       status.textContent = `${a}${b}${d}`;
     }
   };
@@ -132,8 +140,7 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
     if (!playing) return;
     const dt = (now - last) / 1000;
     last = now;
-    const dur = clipA ? Math.max(1, clipA.frames - 1) / FPS : 1;
-    t += (dt * Number(speed.value)) / dur;
+    t += (dt * Number(speed.value)) / span();
     if (t > 1) t -= Math.floor(t);
     update();
     requestAnimationFrame(tick);
@@ -178,7 +185,7 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
     }, 250);
   });
   fillSelects();
-  drawPhi(phiCanvas, null, null, 0, 'raw');
+  drawPhi(phiCanvas, null, null, 0, 0);
 
   return {
     async showMatch(a, b, start, end) {

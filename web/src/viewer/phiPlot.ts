@@ -1,6 +1,6 @@
 // The warp phi found by the DP (B's normalised time against A's) with the identity, and a
-// marker at the current time.
-export function drawPhi(canvas: HTMLCanvasElement, grid: Float64Array | null, phi: Float64Array | null, t: number, mode: 'raw' | 'aligned'): void {
+// marker at the current time: (t, phi(t)) when tb is null (aligned), else (t, tb) (raw).
+export function drawPhi(canvas: HTMLCanvasElement, grid: Float64Array | null, phi: Float64Array | null, t: number, tb: number | null): void {
   const ctx = canvas.getContext('2d')!;
   const W = canvas.width, H = canvas.height, p = 34;
   const X = (x: number) => p + x * (W - 1.5 * p);
@@ -26,7 +26,7 @@ export function drawPhi(canvas: HTMLCanvasElement, grid: Float64Array | null, ph
     for (let i = 0; i < grid.length; ++i) (i ? ctx.lineTo : ctx.moveTo).call(ctx, X(grid[i]!), Y(phi[i]!));
     ctx.stroke();
   }
-  const y = mode === 'aligned' && grid && phi ? evalPhi(grid, phi, t) : t;
+  const y = tb !== null ? tb : grid && phi ? evalPhi(grid, phi, t) : t;
   ctx.fillStyle = '#2a5bd7';
   ctx.beginPath(); ctx.arc(X(t), Y(y), 4, 0, 2 * Math.PI); ctx.fill();
   ctx.fillStyle = '#1d1d1f';
