@@ -207,6 +207,11 @@ test("an AMC of one CMU subject is not paired with another subject's only ASF", 
   await waitForMotions(page, 1);
   const status = await page.textContent('#motion-table tr[data-motion="35_11.amc"] td.status-error');
   assert.match(status, /35_11\.amc: no skeleton; load 35\.asf or choose one \(16\.asf is another subject's/);
+  // Also listed with the problems, until its skeleton comes.
+  assert.match(await page.textContent('#waiting-for-skeleton'), /^35_11\.amc: no skeleton; load 35\.asf/);
+  await page.setInputFiles('#file-input', [{ name: '35.asf', mimeType: 'text/plain', buffer: asf }]);
+  await waitForMotions(page, 2);
+  assert.equal(await page.locator('#waiting-for-skeleton').count(), 0);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -62,6 +62,14 @@ export function mountLoadPanel(store: MotionStore): { loadSamples: () => Promise
       problems.append(el('strong', { text: 'Problems with the loaded files:' }), ul, el('button', { type: 'button', id: 'dismiss-problems', text: 'Dismiss' }));
       problems.querySelector('#dismiss-problems')!.addEventListener('click', () => store.clearProblems());
     }
+    // Motions waiting for their skeleton: listed while they wait (they leave the list once an ASF
+    // is loaded or chosen for them), so they are not found only in their row's status.
+    const waiting = store.motions.filter((m) => m.status === 'error' && !m.bvh && !m.asf);
+    if (waiting.length) {
+      const ul = el('ul', { id: 'waiting-for-skeleton' });
+      for (const m of waiting) ul.append(el('li', { text: m.error }));
+      problems.append(el('strong', { text: `Not computed until their skeleton (ASF) is loaded or chosen in the table:` }), ul);
+    }
     // Keep focus on the edited field across re-renders.
     const focused = document.activeElement as HTMLElement | null;
     const focusKey = focused?.dataset['key'];
