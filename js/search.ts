@@ -22,7 +22,11 @@ import type { RawModule } from './raw.js';
 export interface SearchOptions extends Omit<AlignOptions, 'aligned'> {
   /** Compare unit-SRVT-length curves (the `default` motion preset does). Default: the `preset`'s, else false. */
   unitLength?: boolean;
-  /** Number of best non-overlapping windows (>= 1). Default 1. */
+  /**
+   * Number of best non-overlapping windows (>= 1). Default 1. Best among the windows compared (the
+   * open DP's top + 2 by its score, each compared as its own clip): copies are always found, but
+   * where a recording holds none, a larger `top` can find a window closer than `top: 1`'s.
+   */
   top?: number;
   /**
    * The root's heading (its rotation about the vertical), through the curves' `rootFactor`:

@@ -71,7 +71,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--asf", a->asf_out, "BVH -> AMC: the ASF to write (default: --out with .asf)");
   cmd->add_option("--order", a->order, "BVH rotation channel order as written (ZYX = Rz Ry Rx)")->capture_default_str();
   cmd->add_flag("--six-channels", a->six, "position + rotation channels on every joint");
-  cmd->add_option("--extra-root", a->extra_root, "add a joint of this name above the root");
+  CLI::Option* extra_root = cmd->add_option("--extra-root", a->extra_root, "add a joint of this name above the root");
   cmd->add_option("--names", a->names, "joint names: asf, cmu-bvh, mixamo or lafan1")->capture_default_str();
   cmd->add_option("--frame-step", a->step, "write every N-th frame (30 Hz from 120 Hz: 4)")->capture_default_str();
   cmd->add_option("--start", a->start, "first frame (zero-based)")->capture_default_str();
@@ -82,7 +82,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cli::add_joint_map_option(*cmd, a->joint_map,
                             "BVH -> AMC: mapping file (lines 'canonical<TAB>joint name') for joint names only it knows: "
                             "it finds the hips and the joints the world axes are read from");
-  cmd->callback([a] {
+  cmd->callback([a, extra_root] {
+    if (extra_root->count() > 0 && a->extra_root.empty())
+      throw InvalidArgument("convert: --extra-root is empty: give the joint's name (e.g. Armature), or leave the option out");
     if (a->inputs.size() == 1) {
       if (!mocap::is_bvh_path(a->inputs[0]))
         throw InvalidArgument("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
@@ -151,6 +153,10 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     o.length_scale = a->scale;
     o.newline = a->crlf ? "\r\n" : "\n";
     cli::write_file(a->out, mocap::write_bvh(clip.skeleton, clip.motion, o));
+    const int end = a->end < 0 ? clip.motion.frames() : a->end;
+    if ((end - a->start + a->step - 1) / a->step == 1)
+      std::fprintf(stderr, "convert: warning: %s holds 1 frame (--start, --end and --frame-step leave one): it can be "
+                   "read, but lieshape compares clips of at least 2 frames\n", a->out.c_str());
   });
 });
 

@@ -51,7 +51,10 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       ->required();
   cmd->add_option("--query", args->query, "zero-based data row of the manifest whose frame range is the query")
       ->required();
-  cmd->add_option("--top", args->top, "the K best non-overlapping windows per clip")->capture_default_str();
+  cmd->add_option("--top", args->top,
+                  "the K closest non-overlapping windows per clip that the search finds (K + 2 candidates are "
+                  "compared; where a clip holds no copy, a larger K can find a closer one)")
+      ->capture_default_str();
   cmd->add_option("--preset", args->preset, "motion-study preset: default or thesis")->capture_default_str();
   cmd->add_option("--samples-per-second", args->samples_per_second,
                   "resolution policy: samples per second of motion the clips are searched and compared at (default: the "
@@ -94,6 +97,13 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                    number(policy.samples_per_second).c_str(), number(finer).c_str(),
                    align::effective_samples({query.curve.size(), query.seconds, "the query"},
                                             align::ResolutionPolicy{finer, policy.max_samples}));
+    } else if (compared < kFewQuerySamples) {  // compared at all its frames, and still so few
+      std::fprintf(stderr,
+                   "lieshape search: warning: the query (%s:%d) has only %d frames; windows this short are hard to tell "
+                   "apart (copies next to each other can be missed): a query of %d frames or more is searched more "
+                   "reliably.\n",
+                   args->manifest.c_str(), entries[static_cast<size_t>(args->query)].line, query.curve.size(),
+                   kFewQuerySamples);
     }
 
     std::vector<size_t> others;

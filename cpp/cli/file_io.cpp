@@ -7,15 +7,41 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 #include "mocap/text_tokens.hpp"
 
 namespace lieshape::cli {
+
+namespace {
+// Every file this process has read, so that no output overwrites one of its inputs (a manifest,
+// a clip or a map given as --out by mistake).
+std::mutex inputs_mutex;
+std::vector<std::string> inputs_read;
+
+void note_input(const std::string& path) {
+  const std::lock_guard<std::mutex> lock(inputs_mutex);
+  inputs_read.push_back(path);
+}
+
+// Throws when `path` is (the same file as) an input read so far.
+void refuse_input_as_output(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::status(path, ec))) return;  // new files, devices, FIFOs
+  const std::lock_guard<std::mutex> lock(inputs_mutex);
+  for (const std::string& input : inputs_read)
+    if (fs::equivalent(path, input, ec) && !ec)
+      throw InvalidArgument(escape(path, 200) + " is one of the inputs (" + escape(input, 200) +
+                            "): writing the output there would overwrite it; give another file name");
+}
+}  // namespace
 
 std::string read_file(const std::string& path) {
   namespace fs = std::filesystem;
@@ -37,6 +63,7 @@ std::string read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw Error(name + ": error while reading the file");
+  if (fs::is_regular_file(status)) note_input(path);
   return ss.str();
 }
 
@@ -45,6 +72,7 @@ void write_file(const std::string& path, const std::string& contents) {
     std::cout << contents;
     return;
   }
+  refuse_input_as_output(path);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw Error("cannot open '" + path + "' for writing");
   out << contents;
@@ -90,6 +118,7 @@ void write_file_atomic(const std::string& path_given, const std::string& content
     link = target.is_absolute() ? target : link.parent_path() / target;
   }
   const std::string path = link.string();
+  refuse_input_as_output(path);
   const fs::file_status status = fs::status(path, ec);
   if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
     write_file(path, contents);

@@ -7,7 +7,8 @@ namespace lieshape::cli {
 
 /// Reads a whole file; throws lieshape::Error naming the path if it cannot be read.
 std::string read_file(const std::string& path);
-/// Writes a whole file (or stdout for "-"); throws lieshape::Error naming the path on failure.
+/// Writes a whole file (or stdout for "-"); throws lieshape::Error naming the path on failure, and
+/// InvalidArgument when the path is a file this process has read (an input: never overwritten).
 void write_file(const std::string& path, const std::string& contents);
 /// Checks, before any work, that `path` (the value of `option`) can be written: not empty, not a
 /// folder, in an existing folder where files can be created (or an existing device, FIFO or socket
@@ -16,7 +17,8 @@ void check_output_path(const std::string& path, const std::string& option = "--o
 /// Writes `path` so that it either has all of `contents` or is left as it was: the text goes to
 /// a temporary file beside it, which is then renamed over `path` ("-" = stdout). A process killed
 /// midway never leaves a partial file under `path`. A symbolic link is followed (its target is
-/// written, the link stays); a device, FIFO or socket (/dev/null, a pipe) is written directly.
+/// written, the link stays); a device, FIFO or socket (/dev/null, a pipe) is written directly. An
+/// input of this process is refused as write_file refuses it.
 void write_file_atomic(const std::string& path, const std::string& contents);
 /// True when `path` ends with `ext` (case-insensitive, e.g. ".bvh").
 bool has_extension(const std::string& path, const std::string& ext);

@@ -7,6 +7,7 @@
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "core/frame_rate.hpp"
 #include "mocap/forward_kinematics.hpp"
 
 namespace lieshape::mocap {
@@ -70,6 +71,14 @@ class Writer {
                               (n == o_.extra_root ? std::string(" (it is the extra root's name too; choose another)") : ""));
     }
     double rate = o_.frame_rate > 0 ? o_.frame_rate : (m_.frame_rate > 0 ? m_.frame_rate : 120.0);
+    // The frame time written must be one a BVH reader takes (ours: core/frame_rate.hpp).
+    const double frame_time = o_.frame_step / rate;
+    if (!(frame_time >= kMinFrameSeconds && frame_time <= kMaxFrameSeconds))
+      throw InvalidArgument("BVH export: " + format_number(rate) + " frames per second" +
+                            (o_.frame_step > 1 ? " every " + std::to_string(o_.frame_step) + " frames" : std::string()) +
+                            " gives a frame time of " + format_number(frame_time) + " s, outside " +
+                            format_number(kMinFrameSeconds) + " to " + format_number(kMaxFrameSeconds) +
+                            " s (what BVH files hold)");
     position_.resize(sk_.bones.size());
     for (size_t k = 0; k < sk_.bones.size(); ++k)
       position_[k] = o_.position_channels_everywhere || sk_.bones[k].parent < 0 || needs_position(sk_, sk_.bones[k]);

@@ -4,8 +4,15 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::shape {
+
+namespace {
+// ||R^T R - I|| above which a mode's sample is not a rotation (inverse_srvt composes exponentials,
+// which stay orthogonal to about 1e-15 per sample at any reasonable step).
+constexpr double kModeRotationTolerance = 1e-6;
+}  // namespace
 
 ElasticPca elastic_pca(const ElasticMean& mean, const ElasticPcaOptions& options) {
   const auto& members = mean.alignment.curves;
@@ -66,7 +73,15 @@ ElasticPca elastic_pca(const ElasticMean& mean, const ElasticPcaOptions& options
     for (double t : options.steps) {
       const srvt::Srvt q{mean.q.group, grid, qbar + t * sigma * out.components[static_cast<std::size_t>(k)].q,
                          mean.q.options};
-      out.modes.push_back({k, t, srvt::inverse_srvt(q, mean.start)});
+      curve::DiscreteCurve mode = srvt::inverse_srvt(q, mean.start);
+      // A step far outside the data (e.g. 1e20 sigma) integrates to rotations that are not
+      // rotations any more (NaN or not orthogonal): refuse it rather than write them.
+      for (const lie::ProductElement& p : mode.points())
+        if (!p.problem(kModeRotationTolerance).empty())
+          throw InvalidArgument("elastic PCA: the mode of component " + std::to_string(k + 1) + " at " + format_number(t) +
+                                " sigma does not give a curve of rotations (" + p.problem(kModeRotationTolerance) +
+                                "): the step is too far from the mean; steps are multiples of sigma, e.g. -2,-1,0,1,2");
+      out.modes.push_back({k, t, std::move(mode)});
     }
   }
   return out;

@@ -65,6 +65,14 @@ RecordingMatches search_recording(const SearchQuery& query, const MotionSource& 
     whole.range = {};  // the whole file
     std::vector<double> seconds;
     const curve::DiscreteCurve c = build_curves({whole}, search_curve_options(options), &seconds).front();
+    // The whole file is searched, but a range the manifest gives must still be one of its frames
+    // (as `distances` requires): a wrong range is a wrong manifest row.
+    const mocap::FrameRange& r = recording.range;
+    if (!r.whole_file() && !(r.start >= 0 && r.end <= c.size() && r.end - r.start >= 2))
+      throw InvalidArgument(recording.amc_file + ": frames [" + std::to_string(r.start) + ", " + std::to_string(r.end) +
+                            ") are not a range of >= 2 of its " + std::to_string(c.size()) +
+                            " frames (search reads the whole file of every row but the query, yet the row's "
+                            "range must be one of the file's; give - - for the whole file)");
     out.windows = align::search_at_resolution(query.curve, query.seconds, c, seconds.front(), so);
   } catch (const Error& e) {
     const std::string what = e.what();  // the clip's errors name its file already

@@ -207,6 +207,15 @@ TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) 
   refused(asf + " " + amc + " --end 20 --out " + (tmp / "x").string(), "must be a .bvh file");
   refused(amc + " " + asf + " --out " + (tmp / "x.bvh").string(), "give the skeleton first");
   refused(asf + " " + amc + " --end 20 --frame-rate -5 --out " + (tmp / "x.bvh").string(), "frame rate");
+  // Files its own reader would refuse are not written: a frame time outside 1e-5 to 60 s; an empty
+  // --extra-root is refused rather than ignored.
+  refused(asf + " " + amc + " --end 20 --frame-rate 1e12 --out " + (tmp / "x.bvh").string(), "outside 1e-5 to 60 s");
+  refused(asf + " " + amc + " --end 20 --frame-rate 0.001 --out " + (tmp / "x.bvh").string(), "outside 1e-5 to 60 s");
+  refused(asf + " " + amc + " --end 20 --extra-root '' --out " + (tmp / "x.bvh").string(), "--extra-root is empty");
+  EXPECT_FALSE(fs::exists(tmp / "x.bvh"));
+  const auto one = run_cli("convert " + asf + " " + amc + " --start 5 --end 6 --out " + (tmp / "one.bvh").string());
+  EXPECT_EQ(one.status, 0) << one.out;
+  EXPECT_NE(one.out.find("holds 1 frame"), std::string::npos) << one.out;
   auto r = run_cli("convert " + asf + " " + amc + " --end 20 --out " + (tmp / "c.bvh").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string bvh = (tmp / "c.bvh").string(), bvh_text = slurp(bvh);

@@ -98,10 +98,62 @@ TEST(SearchCli, FindsTheJumpsInWholeFiles) {
             std::string::npos)
       << few.out;
   EXPECT_NE(few.out.find("Give --samples-per-second 120 to compare it at 6 samples"), std::string::npos) << few.out;
+  // At every frame no finer rate helps, but 6 frames are still few: the warning says that instead.
   few = lieshape::testutil::run_cli("search --manifest " + short_query + " --query 0 --quiet --samples-per-second 120 --out " + out);
-  EXPECT_EQ(few.out.find("warning"), std::string::npos) << few.out;
+  EXPECT_EQ(few.out.find("--samples-per-second"), std::string::npos) << few.out;
+  EXPECT_NE(few.out.find("warning: the query (" + short_query + ":2) has only 6 frames"), std::string::npos) << few.out;
   const auto bad = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 3 --out " + out);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("has 3 data rows"), std::string::npos) << bad.out;
   std::filesystem::remove_all(dir);
+}
+
+// No output overwrites an input: a manifest or a clip given as --out is refused (exit 1, the file
+// unchanged), by `distances` and `search` alike; and a range of a row that is not the query must
+// still lie in its file (the whole file is searched).
+TEST(SearchCli, OutputsNeverOverwriteInputsAndEveryRowsRangeIsChecked) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(asf16, "data/cmu/subjects/16/16.asf");
+  namespace fs = std::filesystem;
+  const std::string d = fs::path(asf16).parent_path().string();
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_out_guard_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  fs::copy_file(d + "/16.asf", tmp / "16.asf");
+  fs::copy_file(d + "/16_05.amc", tmp / "16_05.amc");
+  fs::copy_file(d + "/16_06.amc", tmp / "16_06.amc");
+  const std::string manifest = (tmp / "m.tsv").string();
+  {
+    std::ofstream m(manifest);
+    m << "label\tamc\tasf\tstart\tend\n"
+      << "jump\t" << (tmp / "16_05.amc").string() << "\t" << (tmp / "16.asf").string() << "\t100\t230\n"
+      << "jump\t" << (tmp / "16_06.amc").string() << "\t" << (tmp / "16.asf").string() << "\t-\t-\n";
+  }
+  const std::string manifest_text = slurp(manifest), amc_text = slurp((tmp / "16_06.amc").string());
+  for (const std::string& cmd : {std::string("distances --quiet --manifest ") + manifest,
+                                 std::string("search --quiet --query 0 --manifest ") + manifest}) {
+    for (const std::string& victim : {manifest, (tmp / "16_06.amc").string(), (tmp / "16.asf").string()}) {
+      const auto r = lieshape::testutil::run_cli(cmd + " --out " + victim);
+      EXPECT_NE(r.status, 0) << cmd << " --out " << victim;
+      EXPECT_NE(r.out.find("is one of the inputs"), std::string::npos) << r.out;
+    }
+  }
+  EXPECT_EQ(slurp(manifest), manifest_text);
+  EXPECT_EQ(slurp((tmp / "16_06.amc").string()), amc_text);
+  // A symbolic link to an input is the input.
+  fs::create_symlink(tmp / "m.tsv", tmp / "link.tsv");
+  const auto linked = lieshape::testutil::run_cli("distances --quiet --manifest " + manifest + " --out " + (tmp / "link.tsv").string());
+  EXPECT_NE(linked.status, 0) << linked.out;
+  EXPECT_EQ(slurp(manifest), manifest_text);
+  // The second row's range ends past its file: named, its row -1 -1 nan, exit 1.
+  {
+    std::ofstream m(manifest);
+    m << "label\tamc\tasf\tstart\tend\n"
+      << "jump\t" << (tmp / "16_05.amc").string() << "\t" << (tmp / "16.asf").string() << "\t100\t230\n"
+      << "jump\t" << (tmp / "16_06.amc").string() << "\t" << (tmp / "16.asf").string() << "\t0\t100000\n";
+  }
+  const auto r = lieshape::testutil::run_cli("search --quiet --query 0 --manifest " + manifest + " --out -");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("are not a range of >= 2 of its"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-1\t-1\tnan"), std::string::npos) << r.out;
+  fs::remove_all(tmp);
 }

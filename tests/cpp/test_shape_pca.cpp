@@ -114,4 +114,16 @@ TEST(ElasticPca, RejectsTooFewCurvesAndBadOptions) {
   EXPECT_NEAR(p.explained[0], 1.0, 1e-12);
   o.steps = {NAN};
   EXPECT_THROW(shape::elastic_pca(two, o), InvalidArgument);
+  // A finite step far outside the data integrates to non-rotations (NaN at 1e100 sigma): refused,
+  // naming the component and the step; ordinary steps still give rotations.
+  o.steps = {-3.0, 3.0, 1e100};
+  try {
+    shape::elastic_pca(two, o);
+    ADD_FAILURE() << "a mode at 1e100 sigma was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("component 1 at 1e100 sigma"), std::string::npos) << e.what();
+  }
+  o.steps = {-3.0, 3.0};
+  for (const auto& mode : shape::elastic_pca(two, o).modes)
+    for (const auto& p : mode.curve.points()) EXPECT_EQ(p.problem(1e-9), "");
 }
