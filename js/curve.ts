@@ -4,6 +4,7 @@
  * @module
  */
 import { invalid } from './errors.js';
+import { checkOptions } from './options.js';
 
 /** The factor group: rotations SO(3) or rigid motions SE(3). */
 export type GroupKind = 'SO3' | 'SE3';
@@ -136,6 +137,7 @@ export function makeCurve(
 ): Curve {
   if (layout === null || typeof layout !== 'object')
     invalid(`the curve's layout must be an object such as { factors: 23 } (factors per sample; optional grid), got ${String(layout)}`);
+  checkOptions(layout, ['factors', 'grid'] satisfies (keyof CurveLayout)[], 'curve layout field');
   const { factors } = layout;
   if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${typeof factors === 'string' ? `the string '${factors}'` : String(factors)}`);
   const R = toFloat64(rotations, 'rotations');

@@ -144,6 +144,11 @@ export class Lieshape {
     this.#raw = null;
   }
 
+  /** True once {@link Lieshape.dispose} was called. */
+  get disposed(): boolean {
+    return this.#raw === null;
+  }
+
   [Symbol.dispose](): void {
     this.dispose();
   }
@@ -542,12 +547,20 @@ export async function createLieshape(options: CreateOptions = {}): Promise<Liesh
 }
 
 let shared: Promise<Lieshape> | undefined;
+let sharedInstance: Lieshape | undefined;
 
-/** The shared default instance (created on first call). */
+/** The shared default instance (created on first call, and again after it was disposed). */
 export function init(options: CreateOptions = {}): Promise<Lieshape> {
-  shared ??= createLieshape(options).catch((e: unknown) => {
+  if (sharedInstance?.disposed) {
     shared = undefined;
-    throw e;
-  });
+    sharedInstance = undefined;
+  }
+  shared ??= createLieshape(options).then(
+    (ls) => (sharedInstance = ls),
+    (e: unknown) => {
+      shared = undefined;
+      throw e;
+    },
+  );
   return shared;
 }

@@ -5,6 +5,7 @@
  */
 import createLieshapeModule from './wasm/lieshape.mjs';
 import type { RawModule } from './raw.js';
+import { checkOptions } from './options.js';
 
 /**
  * A compiled `WebAssembly.Module`. Spelled structurally so that these types check in a Node
@@ -48,6 +49,7 @@ let defaultModule: Promise<WebAssembly.Module> | undefined;
 
 /** Compiles the wasm (cached for the default URL). */
 export async function compileWasm(source: WasmSource = {}): Promise<CompiledWasm> {
+  checkOptions(source, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof WasmSource)[], 'compileWasm option');
   if (source.wasmModule) return source.wasmModule;
   if (source.wasmBinary) return WebAssembly.compile(source.wasmBinary as BufferSource);
   if (source.wasmUrl !== undefined) return compileFromUrl(new URL(String(source.wasmUrl), defaultWasmUrl()));

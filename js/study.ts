@@ -13,7 +13,7 @@
  */
 import type { Curve } from './curve.js';
 import { checked, invalid, LieshapeError } from './errors.js';
-import { init, type Lieshape } from './lieshape.js';
+import { init, Lieshape } from './lieshape.js';
 import { isNode } from './loader.js';
 import { jointMapText, type ManifestEntry, type StudyMethod } from './mocap.js';
 import { checkOptions, type PresetName } from './options.js';
@@ -237,6 +237,12 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const methods = o.methods ?? ['dp', 'logsig'];
   if (!Array.isArray(methods) || methods.length === 0 || methods.some((m) => m !== 'dp' && m !== 'logsig'))
     invalid(`methods must be a non-empty array of 'dp' and 'logsig', got ${JSON.stringify(methods)}`);
+  const twice = methods.find((m, i) => methods.indexOf(m) !== i);
+  if (twice !== undefined) invalid(`methods lists '${twice}' twice (${JSON.stringify(methods)}): give each method once`);
+  if (o.lieshape !== undefined && !(o.lieshape instanceof Lieshape))
+    invalid(`lieshape must be an instance from createLieshape() or init(), got ${o.lieshape === null ? 'null' : typeof o.lieshape}`);
+  if (o.files !== undefined && (o.files === null || (typeof o.files !== 'string' && typeof o.files !== 'object')))
+    invalid(`files must be a folder (a path or file: URL), File/Blob objects, or a map of paths to Blobs or texts; got ${typeof o.files}`);
   if (o.onProgress !== undefined && typeof o.onProgress !== 'function') invalid(`onProgress must be a function, got ${typeof o.onProgress}`);
   const presetName: PresetName = o.preset ?? 'default';
   if (o.samplesPerSecond !== undefined && !(typeof o.samplesPerSecond === 'number' && Number.isFinite(o.samplesPerSecond)))

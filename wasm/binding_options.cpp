@@ -57,11 +57,11 @@ align::AlignmentOptions alignment_options_from_js(const val& o) {
   else throw InvalidArgument("unknown distance '" + distance + "' (warped or objective)");
   a.resolution.samples_per_second = number_option(o, "samplesPerSecond", a.resolution.samples_per_second);
   a.resolution.max_samples = int_option(o, "maxSamples", a.resolution.max_samples);
-  a.resolution.validate();
   const double table_mib = number_option(o, "maxTableMiB", a.dp.max_table_bytes / (1024.0 * 1024.0));
   if (!(std::isfinite(table_mib) && table_mib > 0.0))
     throw InvalidArgument("option 'maxTableMiB' must be a positive number of MiB");
   a.dp.max_table_bytes = table_mib * 1024.0 * 1024.0;
+  a.validate();  // once, before any pair: an option error is not a pair's
   return a;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "align/dp_neighbourhood.hpp"
+#include "align/elastic_dp.hpp"
 #include "core/error.hpp"
 #include "curve/geodesic_sampling.hpp"
 #include "srvt/l2_distance.hpp"
@@ -33,16 +35,31 @@ const PreparedCurve& at_samples(const PreparedCurve& c, int samples, const srvt:
   return *storage;
 }
 
+void check_reported_distance(const AlignmentOptions& options) {
+  if (options.distance == ReportedDistance::Objective &&
+      (options.dp.energy != DpEnergy::SquaredL2 || options.dp.lambda != 0.0))
+    throw InvalidArgument("the objective distance (the square root of the DP objective) needs the squared energy "
+                          "without regulariser (lambda 0)");
+}
+
 }  // namespace
+
+void AlignmentOptions::validate() const {
+  srvt.metric.validate();
+  if (srvt.normalization_metric) srvt.normalization_metric->validate();
+  check_dp_options(dp);
+  check_step_memory(dp.depth, dp.max_table_bytes);
+  resolution.validate();
+  multires.validate();
+  check_reported_distance(*this);
+}
 
 Alignment align_prepared(const PreparedCurve& p1, const PreparedCurve& p2, const AlignmentOptions& options) {
   if (p1.translated.group() != p2.translated.group())
     throw DimensionMismatch("cannot align a curve in " + p1.translated.group().name() + " with one in " +
                             p2.translated.group().name());
+  check_reported_distance(options);
   const bool objective = options.distance == ReportedDistance::Objective;
-  if (objective && (options.dp.energy != DpEnergy::SquaredL2 || options.dp.lambda != 0.0))
-    throw InvalidArgument("the objective distance (the square root of the DP objective) needs the squared energy "
-                          "without regulariser (lambda 0)");
   const int samples = common_samples({p1.translated.size(), p1.seconds, "the first curve"},
                                      {p2.translated.size(), p2.seconds, "the second curve"}, options.resolution);
   std::optional<PreparedCurve> r1, r2;

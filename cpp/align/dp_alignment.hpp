@@ -41,6 +41,12 @@ struct AlignmentOptions {
   bool exact = false;
   MultiresOptions multires;
   ReportedDistance distance = ReportedDistance::WarpedCurve;
+
+  /// Throws (InvalidArgument, ResourceLimit for the depth's step tables) for options no pair can
+  /// be aligned with, so that front ends refuse them once, before any work, instead of failing
+  /// every pair: the SRVT's metrics, the DP's depth, lambda and table limit, the resolution
+  /// policy, the multi-resolution options, and the objective distance's energy.
+  void validate() const;
 };
 
 struct Alignment {

@@ -143,11 +143,15 @@ bool is_uniform_grid(const VectorXd& grid) {
   return true;
 }
 
-std::vector<DpStep> checked_dp_steps(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options) {
+void check_dp_options(const DpOptions& options) {
   if (!(std::isfinite(options.lambda) && options.lambda >= 0.0))
     throw InvalidArgument("DP lambda must be finite and >= 0, got " + format_number(options.lambda));
   if (!(options.max_table_bytes > 0.0))
     throw InvalidArgument("DP max_table_bytes must be > 0");
+}
+
+std::vector<DpStep> checked_dp_steps(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options) {
+  check_dp_options(options);
   std::vector<DpStep> steps = checked_steps_of_depth(options.depth, options.max_table_bytes);
   if (q1.group != q2.group)
     throw DimensionMismatch("DP between SRVTs in " + q1.group.name() + " and " + q2.group.name());

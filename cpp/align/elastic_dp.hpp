@@ -39,6 +39,10 @@ struct DpOptions {
   double max_table_bytes = 512.0 * 1024 * 1024;
 };
 
+/// Throws InvalidArgument for a lambda that is not finite and >= 0 or a table limit <= 0 (the
+/// options' checks that need no curves; the depth's are check_step_memory's).
+void check_dp_options(const DpOptions& options);
+
 struct DpSolution {
   /// Path nodes from (0, 0) to (N1, N2) as (i, j) indices into the grids of the solution.
   std::vector<std::array<int, 2>> path;

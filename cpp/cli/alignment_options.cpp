@@ -73,7 +73,7 @@ void AlignmentFlags::override_given(const CLI::App& cmd, align::AlignmentOptions
   if (set("--normalization")) o.srvt.normalization = given.srvt.normalization;
   if (set("--rotation-weight")) o.srvt.metric = given.srvt.metric;
   if (set("--distance")) o.distance = given.distance;
-  align::check_step_memory(o.dp.depth, o.dp.max_table_bytes);  // before any clip is read
+  o.validate();  // before any clip is read
 }
 
 }  // namespace lieshape::cli

@@ -545,7 +545,7 @@ function copyCurve(c: Curve): Curve {
 export async function createDistancePool(options: PoolOptions = {}): Promise<DistancePool> {
   const o = checkOptions(options, POOL_OPTION_NAMES, 'pool option') as PoolOptions;
   const size = checkPoolSize(o.size ?? Math.min(await defaultPoolSize(), MAX_POOL_SIZE));
-  const pool = new DistancePool(await compileWasm(o));
+  const pool = new DistancePool(await compileWasm({ wasmModule: o.wasmModule, wasmBinary: o.wasmBinary, wasmUrl: o.wasmUrl }));
   await pool.start(size);
   return pool;
 }

@@ -34,6 +34,19 @@ describe('loading', () => {
     held.dispose();
     expect(ls.version).toMatch(/^\d+\.\d+\.\d+$/);
   });
+
+  it('init() after the shared instance was disposed gives a new, working one', async () => {
+    const s1 = await init();
+    expect(s1.disposed).toBe(false);
+    s1.dispose();
+    expect(s1.disposed).toBe(true);
+    expect(() => s1.version).toThrow(/has been disposed/);
+    const s2 = await init();
+    expect(s2).not.toBe(s1);
+    expect(s2.disposed).toBe(false);
+    expect(s2.version).toMatch(/^\d+\.\d+\.\d+$/);
+    expect(await init()).toBe(s2);
+  });
 });
 
 describe('Lie group helpers', () => {

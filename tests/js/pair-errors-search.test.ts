@@ -126,9 +126,26 @@ describe('per-pair errors', () => {
       expect(r.errors).toHaveLength(1);
       expect(r.errors[0]).toMatchObject({ i: 0, j: 2, kind: 'DimensionMismatch' });
       expect(() => set.alignPairsReport(Int32Array.from([0, 9]), options)).toThrow(/out of range/);
+      // Options no pair can be aligned with throw once, naming the option, instead of a NaN per pair.
+      for (const [bad, reason] of [
+        [{ depth: 0 }, /DP depth must be >= 1, got 0/],
+        [{ lambda: -1 }, /DP lambda must be finite and >= 0/],
+        [{ distance: 'objective', energy: 'sum-of-norms' }, /objective distance .* needs the squared energy/],
+      ] as const) {
+        expect(() => set.alignPairsReport(Int32Array.from([0, 1, 0, 3]), bad)).toThrow(reason);
+        expect(() => set.alignPairsReport(Int32Array.from([0, 1, 0, 3]), bad)).not.toThrow(/curves 0 and 1/);
+      }
+      expect(set.alignPairsReport(Int32Array.from([0, 1]), options).distances[0]).toBeGreaterThan(0);  // still usable
     } finally {
       set.dispose();
     }
+  });
+
+  it('a pool given options no pair can be aligned with rejects, even with onPairError', async () => {
+    const errors: PairError[] = [];
+    await expect(pool.distanceMatrix(make(), { depth: 0 }, { onPairError: (e) => errors.push(e) })).rejects.toThrow(/DP depth must be >= 1/);
+    expect(errors).toEqual([]);
+    expect((await pool.distanceMatrix([make()[0]!, make()[1]!], options))[1]).toBeGreaterThan(0);
   });
 });
 

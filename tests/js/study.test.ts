@@ -99,6 +99,15 @@ describe.skipIf(!haveData)('loadStudy', () => {
     await expect(loadStudy({ manifest, methods: ['dp'], samplesPerSecond: 1e9, lieshape: ls, pool })).rejects.toThrow(/samples_per_second must be from 1\/60/);
   });
 
+  it('refuses a method listed twice, a lieshape that is not an instance, and files of the wrong type', async () => {
+    // ['dp', 'dp'] gave a matrix with wrong cells; ['logsig', 'logsig'] a label-count error.
+    await expect(loadStudy({ manifest, methods: ['dp', 'dp'], lieshape: ls, pool })).rejects.toThrow(/methods lists 'dp' twice/);
+    await expect(loadStudy({ manifest, methods: ['logsig', 'dp', 'logsig'], lieshape: ls, pool })).rejects.toThrow(/methods lists 'logsig' twice/);
+    await expect(loadStudy({ manifest, lieshape: {} as never, pool })).rejects.toThrow(/lieshape must be an instance from createLieshape\(\) or init\(\), got object/);
+    await expect(loadStudy({ manifest, files: 42 as never, lieshape: ls, pool })).rejects.toThrow(/files must be a folder .* got number/);
+    await expect(loadStudy({ manifest, files: null as never, lieshape: ls, pool })).rejects.toThrow(/files must be a folder/);
+  });
+
   it('mirror follows the preset (its log-signature), true / false equal `lieshape distances --mirror` / `--no-mirror`', async () => {
     expect(ls.preset('default').logsig.mirror).toBe(true);
     expect(ls.preset('default').dp.mirror).toBe(false);
