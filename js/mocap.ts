@@ -213,19 +213,24 @@ function text(v: unknown, what: string): string {
 export class MocapClip {
   #raw: RawModule;
   #clip: RawMocapClip | null;
-  /** Skeleton, frame count, ... */
-  readonly info: ClipInfo;
+  #info: ClipInfo;
 
   /** @internal */
   constructor(raw: RawModule, clip: RawMocapClip, info: ClipInfo) {
     this.#raw = raw;
     this.#clip = clip;
-    this.info = info;
+    this.#info = info;
   }
 
   #live(): RawMocapClip {
     if (this.#clip === null) throw new LieshapeError('InvalidArgument', 'this MocapClip has been disposed');
     return this.#clip;
+  }
+
+  /** Skeleton, frame count, ... (throws once disposed, like every other use). */
+  get info(): ClipInfo {
+    this.#live();
+    return this.#info;
   }
 
   /** Number of frames. */

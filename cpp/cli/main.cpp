@@ -1,6 +1,7 @@
 // lieshape: command-line front end. Subcommands live in cmd_*.cpp and register themselves.
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/command_registry.hpp"
 #include "core/error.hpp"
@@ -29,7 +30,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version end here too: CLI11 prints them.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    // A mistake in the options: in the CLI's own words and exit status (CLI11's codes are 100+).
+    const std::vector<CLI::App*> given = app.get_subcommands();
+    const std::string command = given.empty() ? "" : " " + given.front()->get_name();
+    std::cerr << "lieshape: error: " << e.what() << " (lieshape" << command << " --help lists the options)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "lieshape: error: " << e.what() << "\n";
     return 1;

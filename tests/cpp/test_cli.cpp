@@ -77,6 +77,16 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("unknown command 'distance' (commands: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("distances, "), std::string::npos) << r.out;
+  // Option mistakes the parser finds read like the CLI's other errors, with exit status 2.
+  for (const std::string& args : {"align " + good + " " + good + " --bogus", "align " + good,
+                                  "align " + good + " " + good + " --depth ten"}) {
+    r = run(args);
+    EXPECT_EQ(r.status, 2 << 8) << args << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("lieshape: error: ", 0), 0u) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("(lieshape align --help lists the options)"), std::string::npos) << r.out;
+  }
+  r = run("align --help");
+  EXPECT_EQ(r.status, 0) << r.out;
   // --version: the project's version (CMakeLists.txt), the same as the npm package's.
   r = run("--version");
   EXPECT_EQ(r.status, 0) << r.out;

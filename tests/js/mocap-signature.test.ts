@@ -101,6 +101,10 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
     } finally {
       clip.dispose();
     }
+    // A disposed clip throws on every use, its info and frame count too.
+    expect(() => clip.frames).toThrow(/this MocapClip has been disposed/);
+    expect(() => clip.info).toThrow(/this MocapClip has been disposed/);
+    expect(() => clip.curve()).toThrow(/this MocapClip has been disposed/);
   });
 
   it('search with the default preset removes each window\'s heading: a turned copy is found at ~0, as the CLI finds it', () => {
