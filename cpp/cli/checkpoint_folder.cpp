@@ -21,7 +21,7 @@ CheckpointFolder::CheckpointFolder(std::string dir, const batch::JobHeader& head
   if (fs::exists(job_file)) {
     batch::Part stored;
     try {
-      stored = batch::parse_part(read_file(job_file), job_file);
+      stored = batch::parse_part(read_file(job_file, FileRole::OwnState), job_file);
     } catch (const Error& e) {
       throw Error("--checkpoint '" + dir_ + "': its job.part is damaged (" + e.what() +
                   "); delete the folder to start afresh");
@@ -52,7 +52,7 @@ std::size_t CheckpointFolder::load_into(batch::PairStore& store,
   for (const std::string& file : files) {
     batch::Part part;
     try {
-      part = batch::parse_part(read_file(file), file);
+      part = batch::parse_part(read_file(file, FileRole::OwnState), file);
     } catch (const Error& e) {
       if (warn) warn(std::string("ignoring a damaged checkpoint file (its pairs are computed again): ") + e.what());
       continue;

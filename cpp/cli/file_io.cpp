@@ -43,7 +43,7 @@ void refuse_input_as_output(const std::string& path) {
 }
 }  // namespace
 
-std::string read_file(const std::string& path) {
+std::string read_file(const std::string& path, FileRole role) {
   namespace fs = std::filesystem;
   constexpr std::uintmax_t kMaxBytes = std::uintmax_t(1) << 30;  // 1 GiB: no input is that large
   const std::string name = escape(path, 200);
@@ -63,7 +63,7 @@ std::string read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw Error(name + ": error while reading the file");
-  if (fs::is_regular_file(status)) note_input(path);
+  if (role == FileRole::Input && fs::is_regular_file(status)) note_input(path);
   return ss.str();
 }
 

@@ -5,8 +5,12 @@
 
 namespace lieshape::cli {
 
+/// What a file read is to the run: an input (never overwritten by an output: write_file refuses
+/// it), or the run's own state that it rewrites (a checkpoint folder's parts).
+enum class FileRole { Input, OwnState };
+
 /// Reads a whole file; throws lieshape::Error naming the path if it cannot be read.
-std::string read_file(const std::string& path);
+std::string read_file(const std::string& path, FileRole role = FileRole::Input);
 /// Writes a whole file (or stdout for "-"); throws lieshape::Error naming the path on failure, and
 /// InvalidArgument when the path is a file this process has read (an input: never overwritten).
 void write_file(const std::string& path, const std::string& contents);

@@ -332,6 +332,20 @@ TEST(CheckpointCli, KilledRunResumesWithoutRecomputingAndGivesTheSameBytes) {
   EXPECT_EQ(resumed.out.find("lieshape distances: 1/"), std::string::npos) << resumed.out;
   EXPECT_EQ(slurp(out), slurp(dir + "/D.csv"));
 
+  // A damaged block is ignored, computed again and saved under its own name (the checkpoint's
+  // files are the run's state, not inputs an output may not overwrite).
+  std::string damaged;
+  for (const auto& e : fs::directory_iterator(ck))
+    if (e.path().filename().string().rfind("pairs-", 0) == 0 && e.path().extension() == ".part") damaged = e.path().string();
+  ASSERT_FALSE(damaged.empty());
+  std::ofstream(damaged) << "not a part file\n";
+  const std::string again_out = dir + "/again.csv";
+  const auto again = run_cli("distances --manifest " + m + " --threads 1 --checkpoint " + ck + " --out " + again_out);
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_NE(again.out.find("ignoring a damaged checkpoint file"), std::string::npos) << again.out;
+  EXPECT_EQ(slurp(again_out), slurp(dir + "/D.csv"));
+  EXPECT_NE(slurp(damaged), "not a part file\n");
+
   // A checkpoint folder of another job is refused.
   const auto other = run_cli("distances --manifest " + m + " --depth 4 --quiet --checkpoint " + ck + " --out " + dir + "/X.csv");
   EXPECT_NE(other.status, 0);
