@@ -145,6 +145,7 @@ export function makeCurve(
   if (R.length === 0 || R.length % perSample !== 0)
     invalid(`rotations has ${R.length} numbers, not a whole number of samples of ${factors} factors x 9`);
   const samples = R.length / perSample;
+  if (samples < 2) invalid(`a curve needs at least 2 samples; the rotations hold ${samples} (${R.length} numbers = ${samples} x ${factors} factors x 9)`);
   let t: Float64Array | null = null;
   if (group === 'SE3') {
     if (translations == null) invalid('an SE3 curve needs translations');
@@ -152,7 +153,7 @@ export function makeCurve(
     if (t.length !== samples * factors * 3)
       invalid(`translations has ${t.length} numbers, expected ${samples * factors * 3} (${samples} samples x ${factors} factors x 3)`);
   }
-  const grid = layout.grid === undefined ? uniformGrid(Math.max(samples, 2)) : normalizeGrid(layout.grid);
+  const grid = layout.grid === undefined ? uniformGrid(samples) : normalizeGrid(layout.grid);
   if (grid.length !== samples) invalid(`grid has ${grid.length} values but rotations hold ${samples} samples`);
   return { group, factors, samples, grid, rotations: R, translations: t };
 }

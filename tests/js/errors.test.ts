@@ -130,6 +130,8 @@ describe('errors from the C++ core', () => {
   it('curve fields and creation options are checked, not coerced or ignored', async () => {
     expectError(() => ls.validateCurve({ ...a, samples: 7 }), 'DimensionMismatch', /curve\.samples says 7 but its grid has 40 values/);
     expectError(() => ls.so3Curve(a.rotations, { factors: '3' as never }), 'InvalidArgument', /factors must be an integer >= 1, got the string '3'/);
+    // One sample is not a curve (it said "grid has 2 values", of a grid nobody gave).
+    expectError(() => ls.so3Curve([1, 0, 0, 0, 1, 0, 0, 0, 1], { factors: 1 }), 'InvalidArgument', /a curve needs at least 2 samples; the rotations hold 1/);
     // A misspelt layout field is an error, not the uniform grid in silence.
     expectError(() => ls.so3Curve(a.rotations, { factors: 3, gird: a.grid } as never), 'InvalidArgument', /unknown curve layout field 'gird'.*known: factors, grid/);
     expectError(() => ls.align(a, b, { maxSamples: 1e12 }), 'InvalidArgument', /option 'maxSamples' is 1000000000000, beyond any sensible value/);
