@@ -139,6 +139,15 @@ TEST(SearchCli, OutputsNeverOverwriteInputsAndEveryRowsRangeIsChecked) {
   }
   EXPECT_EQ(slurp(manifest), manifest_text);
   EXPECT_EQ(slurp((tmp / "16_06.amc").string()), amc_text);
+  // A cap a clip exceeds is noted (the whole 16_06 is compared at 103 samples at 30 per second).
+  const auto capped = lieshape::testutil::run_cli("distances --quiet --max-samples 40 --manifest " + manifest + " --out -");
+  EXPECT_EQ(capped.status, 0) << capped.out;
+  EXPECT_NE(capped.out.find("note: 1 clip(s) would be compared at more than --max-samples 40 samples at 30 per second "
+                            "(the longest, 16_06.amc, at "),
+            std::string::npos)
+      << capped.out;
+  EXPECT_EQ(lieshape::testutil::run_cli("distances --quiet --manifest " + manifest + " --out -").out.find("note:"),
+            std::string::npos);
   // A symbolic link to an input is the input.
   fs::create_symlink(tmp / "m.tsv", tmp / "link.tsv");
   const auto linked = lieshape::testutil::run_cli("distances --quiet --manifest " + manifest + " --out " + (tmp / "link.tsv").string());
