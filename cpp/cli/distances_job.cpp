@@ -187,6 +187,13 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, 
   std::size_t samples = 0;
   for (const curve::DiscreteCurve& c : curves) samples += static_cast<std::size_t>(c.size());
   done("built " + std::to_string(curves.size()) + " curves (" + std::to_string(samples) + " samples)");
+  // --joints available keeps the preset's joints that every clip has: say when that drops some.
+  if (job.options.joints_available && !curves.empty() &&
+      static_cast<std::size_t>(curves.front().group().factors) < job.options.joints.size())
+    std::fprintf(stderr,
+                 "lieshape distances: note: --joints available compares %d of the %zu joints asked for (the others "
+                 "are missing from some clip's skeleton; `lieshape joints FILE` shows which a file has)\n",
+                 curves.front().group().factors, job.options.joints.size());
   // What each curve is compared at (resolution_policy.hpp rule 1), for the cost model.
   for (size_t k = 0; k < curves.size(); ++k)
     job.samples.push_back(align::effective_samples({curves[k].size(), seconds[k], job.names[k]}, job.options.dp.resolution));

@@ -317,6 +317,28 @@ TEST(BvhCli, ConvertWithAJointMapReadsTheWorldAxesThroughIt) {
   fs::remove_all(tmp);
 }
 
+// --joints available on skeletons that have few of the preset's joints: computed, with a note of
+// how many joints are compared (a hips-and-spine BVH: the root alone; 0-distance matrices looked
+// like a result before).
+TEST(BvhCli, JointsAvailableSaysHowManyJointsItCompares) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_joints_available_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  for (int s : {1, 2}) {
+    std::ofstream f(tmp / ("c" + std::to_string(s) + ".bvh"));
+    f << "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         "JOINT Spine\n{\nOFFSET 0 10 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 10 0\n}\n}\n}\n"
+         "MOTION\nFrames: 3\nFrame Time: 0.0333333\n";
+    for (int k = 0; k < 3; ++k)
+      f << "0 0 0 " << k * s << ' ' << 2 * k * s << ' ' << 3 * k << ' ' << 4 * k << ' ' << 5 * k * s << ' ' << 6 * k << '\n';
+  }
+  std::ofstream(tmp / "m.tsv") << "label\tamc\tasf\na\tc1.bvh\t-\nb\tc2.bvh\t-\n";
+  const auto r = run_cli("distances --quiet --joints available --manifest " + (tmp / "m.tsv").string() + " --out -");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("note: --joints available compares 1 of the 21 joints asked for"), std::string::npos) << r.out;
+  fs::remove_all(tmp);
+}
+
 TEST(BvhCli, AManifestWithoutFrameRangesUsesWholeFiles) {
   if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
   const std::string d = mocap_test::shared_path("data/cmu/subjects/16");
