@@ -230,11 +230,14 @@ export class Lieshape {
     return curve;
   }
 
-  /** Parses the CLI's curve CSV (s, then per factor R row-major [, t]); `file` names it in errors. */
+  /**
+   * Parses the CLI's curve CSV (s, then per factor R row-major [, t]); `file` names it in errors.
+   * `group`: default what the text's first line says (as {@link curveToCsv} writes it), else 'SO3'.
+   */
   parseCurveCsv(text: string, options: { group?: GroupKind; file?: string } = {}): Curve {
     if (typeof text !== 'string') invalid('parseCurveCsv: text must be a string');
     checkOptions(options, ['group', 'file'], 'CSV option');
-    return checked(this.raw, this.raw.parseCurveCsv(text, options.file ?? '<input>', options.group ?? 'SO3'));
+    return checked(this.raw, this.raw.parseCurveCsv(text, options.file ?? '<input>', options.group ?? ''));
   }
 
   /** The curve in the CLI's CSV format (17 significant digits; round-trips exactly). */

@@ -1,6 +1,8 @@
 // Discrete curves (thesis 3.1), their CSV format, and the SRVT (3.8) / d_P (2.13).
 #include <emscripten/bind.h>
 
+#include <optional>
+
 #include "binding_options.hpp"
 #include "binding_support.hpp"
 #include "io/curve_csv.hpp"
@@ -14,7 +16,9 @@ namespace {
 val validate_curve(val c) { return val(curve_from_js(c, "curve").size()); }
 
 val parse_curve_csv(std::string text, std::string file, std::string group) {
-  return curve_to_js(io::read_curve_csv(text, file, lie::parse_group_kind(group)));
+  // group '' = the file's own first line (write_curve_csv names the group), else SO(3).
+  const std::optional<lie::GroupKind> given = group.empty() ? std::nullopt : std::optional(lie::parse_group_kind(group));
+  return curve_to_js(io::read_curve_csv(text, file, io::curve_csv_kind(text, file, given)));
 }
 
 val write_curve_csv(val c) { return val(io::write_curve_csv(curve_from_js(c, "curve"))); }

@@ -2,6 +2,7 @@
 // stored as CSV (io/curve_csv.hpp), with the DP options of a motion-study preset (the curves are
 // used as they are: the preset's choice of joints and unit length applies to clips, not to CSVs).
 #include <memory>
+#include <optional>
 
 #include "cli/alignment_options.hpp"
 #include "cli/alignment_report.hpp"
@@ -23,7 +24,7 @@ const lieshape::cli::RegisterCommand reg([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("align", "align curve B to curve A (SRVT + DP) and print d_S* and phi");
   cmd->add_option("A", args->a, "first curve (CSV: s, then per factor R row-major [, t])")->required();
   cmd->add_option("B", args->b, "second curve")->required();
-  cmd->add_option("--group", args->group, "so3 or se3")->capture_default_str();
+  cmd->add_option("--group", args->group, "so3 or se3 (default: what the files' first line says, else so3)");
   cmd->add_option("--format", args->format, "text or json")->capture_default_str();
   cmd->add_option("--out", args->out, "output file ('-' = stdout)")->capture_default_str();
   cmd->add_option("--preset", args->preset,
@@ -35,9 +36,15 @@ const lieshape::cli::RegisterCommand reg([](CLI::App& app) {
     cli::check_output_path(args->out);
     align::AlignmentOptions options = study::preset(args->preset, study::Method::Dp).dp;
     args->flags.override_given(*cmd, options);
-    const lie::GroupKind kind = lie::parse_group_kind(args->group);
-    const auto c1 = io::read_curve_csv(cli::read_file(args->a), args->a, kind);
-    const auto c2 = io::read_curve_csv(cli::read_file(args->b), args->b, kind);
+    // --group when given, else each file's first line (write_curve_csv names the group), else so3.
+    const std::optional<lie::GroupKind> given =
+        cmd->get_option("--group")->count() > 0 ? std::optional(lie::parse_group_kind(args->group)) : std::nullopt;
+    const auto read = [&](const std::string& file) {
+      const std::string text = cli::read_file(file);
+      return io::read_curve_csv(text, file, io::curve_csv_kind(text, file, given));
+    };
+    const auto c1 = read(args->a);
+    const auto c2 = read(args->b);
     const auto describe = [](const std::string& file, const curve::DiscreteCurve& c) {
       return escape(file, 200) + " (" + c.group().name() + ", " + std::to_string(c.size()) + " samples)";
     };

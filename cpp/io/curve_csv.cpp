@@ -63,6 +63,25 @@ curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& fi
   return curve::DiscreteCurve(group, std::move(grid), std::move(points));
 }
 
+std::optional<lie::GroupKind> curve_csv_group(std::string_view text) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF", kHead = "# lieshape curve: ";
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+  if (text.substr(0, kHead.size()) != kHead) return std::nullopt;
+  const std::string_view group = text.substr(kHead.size(), 5);
+  if (group == "SO(3)") return lie::GroupKind::SO3;
+  if (group == "SE(3)") return lie::GroupKind::SE3;
+  return std::nullopt;
+}
+
+lie::GroupKind curve_csv_kind(std::string_view text, const std::string& file, std::optional<lie::GroupKind> given) {
+  const std::optional<lie::GroupKind> own = curve_csv_group(text);
+  if (given && own && *given != *own)
+    throw InvalidArgument(file + ": its first line says it is a curve in " + lie::to_string(*own) +
+                          ", but it was to be read as one in " + lie::to_string(*given) +
+                          " (leave the group out to read it as the file says)");
+  return given ? *given : own ? *own : lie::GroupKind::SO3;
+}
+
 std::string write_curve_csv(const curve::DiscreteCurve& c) {
   std::string out = "# lieshape curve: " + c.group().name() +
                     ", columns: s, then per factor R row-major" +

@@ -42,6 +42,29 @@ TEST(CurveCsv, RoundTripsExactly) {
   }
 }
 
+// The group a file's first line names is the default (a written SE(3) curve reads back without
+// being told), a front end's group that contradicts it is an error naming the file, and a file
+// without that line is SO(3) unless told.
+TEST(CurveCsv, TheFirstLineNamesTheGroup) {
+  std::mt19937_64 rng(62);
+  const curve::DiscreteCurve se3 = testutil::random_curve(rng, lie::ProductGroup{lie::GroupKind::SE3, 2}, 5);
+  const std::string text = io::write_curve_csv(se3);
+  EXPECT_EQ(io::curve_csv_group(text), lie::GroupKind::SE3);
+  EXPECT_EQ(io::curve_csv_group("\xEF\xBB\xBF" + text), lie::GroupKind::SE3);  // after a BOM too
+  EXPECT_EQ(io::curve_csv_kind(text, "c.csv", std::nullopt), lie::GroupKind::SE3);
+  EXPECT_EQ(io::read_curve_csv(text, "c.csv", io::curve_csv_kind(text, "c.csv", std::nullopt)).group(), se3.group());
+  try {
+    io::curve_csv_kind(text, "c.csv", lie::GroupKind::SO3);
+    ADD_FAILURE() << "a contradicting group was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("c.csv: its first line says it is a curve in SE(3), but it was to be read as one in SO(3)"), std::string::npos) << e.what();
+  }
+  const std::string bare = text.substr(text.find('\n') + 1);
+  EXPECT_EQ(io::curve_csv_group(bare), std::nullopt);
+  EXPECT_EQ(io::curve_csv_kind(bare, "c.csv", std::nullopt), lie::GroupKind::SO3);
+  EXPECT_EQ(io::curve_csv_kind(bare, "c.csv", lie::GroupKind::SE3), lie::GroupKind::SE3);
+}
+
 TEST(CurveCsv, AcceptsHeaderCommentsCrlfAndMapsGridToUnitInterval) {
   const std::string text = "# a comment\r\ns,r00,r01,r02,r10,r11,r12,r20,r21,r22\r\n\r\n10" + kIdentityRow +
                            "\r\n12" + kIdentityRow + "\r\n20" + kIdentityRow + "\r\n";

@@ -93,6 +93,11 @@ describe('curves', () => {
     expect(back.rotations).toEqual(c.rotations);
     expect(back.translations).toEqual(c.translations);
     expect(back.grid).toEqual(c.grid);
+    // Without a group, the group the text's first line names (it said "25 columns ... is --group right?").
+    const own = ls.parseCurveCsv(ls.curveToCsv(c));
+    expect(own.group).toBe('SE3');
+    expect(own.translations).toEqual(c.translations);
+    expect(() => ls.parseCurveCsv(ls.curveToCsv(c), { group: 'SO3' })).toThrow(/its first line says it is a curve in SE\(3\)/);
   });
 
   it('evaluate interpolates along geodesics and hits the samples', () => {
