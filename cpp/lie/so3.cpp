@@ -3,6 +3,10 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::lie {
 
@@ -95,7 +99,15 @@ double orthogonality_error(const Matrix3& R) {
 }
 
 Matrix3 project_to_so3(const Matrix3& M) {
+  if (!M.allFinite()) throw InvalidArgument("project to SO(3): the matrix has a non-finite entry");
   Eigen::JacobiSVD<Matrix3> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // The nearest rotation is unique when the two larger singular values are not both 0 and the
+  // second is not 0 (rank >= 2); otherwise any of a family is as near, and none is "the" one.
+  const Eigen::Vector3d sv = svd.singularValues();
+  if (!(sv[1] > 1e-12 * sv[0]))
+    throw InvalidArgument("project to SO(3): the matrix has rank " + std::string(sv[0] > 0.0 ? "1" : "0") +
+                          " (singular values " + format_number(sv[0]) + ", " + format_number(sv[1]) + ", " +
+                          format_number(sv[2]) + "), so no rotation is the nearest one");
   Matrix3 D = Matrix3::Identity();
   D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
   return svd.matrixU() * D * svd.matrixV().transpose();

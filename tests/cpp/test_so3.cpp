@@ -5,6 +5,7 @@
 #include <random>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "core/error.hpp"
 #include "lie/so3.hpp"
 #include "test_support.hpp"
 
@@ -116,4 +117,15 @@ TEST(SO3, ProjectionGivesRotation) {
   const Matrix3 P = project_to_so3(noisy);
   EXPECT_LT(orthogonality_error(P), 1e-14);
   EXPECT_LT((P - R).norm(), 1e-2);
+  // A matrix of rank 2 has one nearest rotation (a reflection's det is fixed): R itself when the
+  // third column of R is dropped.
+  Matrix3 rank2 = R;
+  rank2.col(2).setZero();
+  EXPECT_LT((project_to_so3(rank2) - R).norm(), 1e-12);
+  // Rank 0 or 1 (and non-finite entries): no rotation is the nearest one; it said the identity.
+  Matrix3 rank1 = Matrix3::Zero();
+  rank1(0, 0) = 2.0;
+  EXPECT_THROW(project_to_so3(Matrix3::Zero()), lieshape::InvalidArgument);
+  EXPECT_THROW(project_to_so3(rank1), lieshape::InvalidArgument);
+  EXPECT_THROW(project_to_so3(Matrix3::Constant(NAN)), lieshape::InvalidArgument);
 }

@@ -140,6 +140,7 @@ describe('errors from the C++ core', () => {
 
   it('Lie group helpers refuse non-finite entries, huge angles and non-rotations', () => {
     expectError(() => ls.projectToSO3([NaN, 0, 0, 0, 1, 0, 0, 0, 1]), 'InvalidArgument', /projectToSO3: M\[0\] is NaN; every entry must be a finite number/);
+    expectError(() => ls.projectToSO3(new Float64Array(9)), 'InvalidArgument', /the matrix has rank 0 .* no rotation is the nearest one/);
     expectError(() => ls.projectToSO3([1, 0, 0, 0, Infinity, 0, 0, 0, 1]), 'InvalidArgument', /M\[4\] is inf/);
     expectError(() => ls.so3Exp([1e300, 0, 0]), 'InvalidArgument', /so3Exp: omega has angle \|omega\| = 1e\+?300, too large/);
     expectError(() => ls.se3Exp([0, 0, 1e7, 0, 0, 0]), 'InvalidArgument', /rotation part has angle/);
