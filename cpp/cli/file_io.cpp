@@ -8,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
-#include <sstream>
 #include <system_error>
 #include <unistd.h>
 #include <vector>
@@ -52,19 +51,30 @@ std::string read_file(const std::string& path, FileRole role) {
   if (ec || !fs::exists(status)) throw Error(name + ": cannot open the file (it does not exist)");
   if (fs::is_directory(status))
     throw Error(name + ": is a folder (expected a file)");
+  std::uintmax_t size = 0;
   if (fs::is_regular_file(status)) {
-    const std::uintmax_t size = fs::file_size(path, ec);
+    size = fs::file_size(path, ec);
     if (!ec && size > kMaxBytes)
       throw ResourceLimit(name + ": the file has " + std::to_string(size) +
                           " bytes (the limit is 1 GiB; is this the right file?)");
+    if (ec) size = 0;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(name + ": cannot open the file for reading (check its permissions)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // In blocks, so that a device or pipe without end (/dev/zero) stops at the limit.
+  std::string text;
+  text.reserve(static_cast<std::size_t>(size));
+  std::vector<char> block(std::size_t(1) << 20);
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    text.append(block.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxBytes)
+      throw ResourceLimit(name + ": more than " + std::to_string(kMaxBytes) +
+                          " bytes were read from it (the limit is 1 GiB; is this the right file?)");
+  }
   if (in.bad()) throw Error(name + ": error while reading the file");
   if (role == FileRole::Input && fs::is_regular_file(status)) note_input(path);
-  return ss.str();
+  return text;
 }
 
 void write_file(const std::string& path, const std::string& contents) {
