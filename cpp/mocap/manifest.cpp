@@ -3,6 +3,7 @@
 #include <climits>
 #include <filesystem>
 #include <map>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -46,7 +47,6 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
                                           size_t max_rows) {
   static const char* const kColumns[5] = {"label", "amc", "asf", "start", "end"};
   std::vector<ManifestEntry> rows;
-  std::map<std::string, size_t> names;  // AMC file name -> its first row
   bool header = false;
   size_t columns = 5;  // 3: the header has no start and end (whole files)
   io::TextLines lines(text, file);
@@ -120,38 +120,40 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
                        "must be greater than start (" + std::to_string(v[0]) + "), got " +
                            text::quote(f[4]));
     e.range = {static_cast<int>(v[0]), static_cast<int>(v[1])};
-    // The name heads a row and a column of the distance CSV (analysis/distance_csv.hpp): checked
-    // here, before any pair is computed.
-    if (e.name().find_first_of(",\"") != std::string::npos)
-      throw ParseError(file, line_no, "amc",
-                       "motion name '" + e.name() + "' has a comma or a quote, which the distance CSV cannot hold; rename the file");
-    const auto [it, inserted] = names.emplace(e.name(), rows.size());
-    if (!inserted) {
-      // Several windows of one file are named by their windows; anything else would be two
-      // motions of one name.
-      const ManifestEntry& first_row = rows[it->second];
-      const auto window = [](const ManifestEntry& r) {
-        return file_name(r.amc) + ":" +
-               (r.range.whole_file() ? std::string("all") : std::to_string(r.range.start) + "-" + std::to_string(r.range.end));
-      };
-      const auto same_file = [](const std::string& a, const std::string& b) {
-        return std::filesystem::path(a).lexically_normal() == std::filesystem::path(b).lexically_normal();
-      };
-      if (!same_file(first_row.amc, e.amc))
-        throw ParseError(file, line_no, "amc",
-                         "motion name '" + e.name() + "' already used on line " + std::to_string(first_row.line) +
-                             " by another file ('" + escape(first_row.amc, 300) + "'); rename one of them");
-      e.window_name = window(e);
-      for (const ManifestEntry& r : rows)
-        if (same_file(r.amc, e.amc) && window(r) == e.window_name)
-          throw ParseError(file, line_no, "start", "the same window of " + text::quote(e.amc) + " is already on line " +
-                                                       std::to_string(r.line));
-      rows[it->second].window_name = window(rows[it->second]);
-    }
     rows.push_back(std::move(e));
   }
   if (!header) throw ParseError(file, line_no, "header", "the manifest is empty (no header)");
   if (rows.empty()) throw ParseError(file, line_no, "row", "the manifest lists no motions");
+  // Names (ManifestEntry::name): the file's name; files that share one (take.bvh in two folders)
+  // are named by their paths as written; a file with several rows adds each row's window.
+  const auto normal = [](const std::string& p) { return std::filesystem::path(p).lexically_normal().generic_string(); };
+  std::map<std::string, std::vector<size_t>> by_name;
+  for (size_t i = 0; i < rows.size(); ++i) by_name[file_name(rows[i].amc)].push_back(i);
+  for (const auto& [base, group] : by_name) {
+    std::map<std::string, std::vector<size_t>> by_file;  // rows of each file, in row order
+    for (size_t i : group) by_file[normal(rows[i].amc)].push_back(i);
+    for (const auto& [path, same] : by_file) {
+      const std::string stem = by_file.size() > 1 ? path : base;
+      const auto window = [&](const ManifestEntry& r) {
+        return stem + ":" +
+               (r.range.whole_file() ? std::string("all") : std::to_string(r.range.start) + "-" + std::to_string(r.range.end));
+      };
+      for (size_t k = 0; k < same.size(); ++k) {
+        ManifestEntry& r = rows[same[k]];
+        r.window_name = same.size() > 1 ? window(r) : by_file.size() > 1 ? stem : std::string();
+        for (size_t l = 0; l < k; ++l)
+          if (same.size() > 1 && rows[same[l]].window_name == r.window_name)
+            throw ParseError(file, r.line, "start", "the same window of " + text::quote(r.amc) + " is already on line " +
+                                                        std::to_string(rows[same[l]].line));
+      }
+    }
+  }
+  // The name heads a row and a column of the distance CSV (analysis/distance_csv.hpp): checked
+  // here, before any pair is computed.
+  for (const ManifestEntry& r : rows)
+    if (r.name().find_first_of(",\"") != std::string::npos)
+      throw ParseError(file, r.line, "amc",
+                       "motion name '" + r.name() + "' has a comma or a quote, which the distance CSV cannot hold; rename the file");
   return rows;
 }
 

@@ -24,18 +24,19 @@ struct ManifestEntry {
   FrameRange range;
   int line = 0;        ///< 1-based source line, for later messages (e.g. range beyond the clip)
   /// The motion's name in distance-matrix CSVs: the AMC file name without folders
-  /// ("subjects/16/16_05.amc" -> "16_05.amc"), or, when rows take several windows of one file,
-  /// that name with the window ("14_all.amc:200-330"; a whole file: "14_all.amc:all").
+  /// ("subjects/16/16_05.amc" -> "16_05.amc"); when different files share that name, their paths
+  /// as written ("x/take.bvh", "y/take.bvh"); when rows take several windows of one file, that name
+  /// with the window ("14_all.amc:200-330"; a whole file: "14_all.amc:all").
   std::string name() const;
-  /// Set by parse_manifest for a file with several windows (see name()).
+  /// Set by parse_manifest where the name is not the file's name alone (see name()).
   std::string window_name;
 };
 
 /// Parses manifest `text` (`file` names it in messages). Throws ParseError(file, line, field)
 /// for: a missing or wrong header, a row without exactly the header's 5 (or 3) fields, an empty
 /// field, one of start/end `-` and not the other, a start/end that is not an integer or `-`,
-/// start < 0, start >= end, two rows with the same AMC file name (unless they are different windows of
-/// the same file, named by name()), a BVH row whose asf is not `-`,
+/// start < 0, start >= end, the same window of one file twice, a name with a comma or a quote (the
+/// distance CSV cannot hold it), a BVH row whose asf is not `-`,
 /// an AMC row whose asf is `-`, no rows, or more than `max_rows` rows.
 std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::string& file,
                                           size_t max_rows = 100000);

@@ -63,7 +63,7 @@ TEST(Manifest, WholeFilesAreADashInStartAndEndOrAHeaderWithoutThem) {
 }
 
 // Several windows cut from one recording are several motions, named by their windows; the same
-// window twice, or two files of one name, are refused.
+// window twice is refused.
 TEST(Manifest, WindowsOfOneFileAreNamedByTheirWindows) {
   const auto rows = parse_manifest("label\tamc\tasf\tstart\tend\nWalk\tsubjects/14_all.amc\t14.asf\t0\t130\n"
                                    "Jump\tsubjects/14_all.amc\t14.asf\t200\t330\nRun\tb.amc\tb.asf\t5\t50\n"
@@ -84,11 +84,24 @@ TEST(Manifest, WindowsOfOneFileAreNamedByTheirWindows) {
     EXPECT_EQ(e.field(), "start");
     EXPECT_NE(std::string(e.what()).find("the same window of 'a/1.amc' is already on line 2"), std::string::npos) << e.what();
   }
+  // Different files of one name (an exporter's take.bvh in each folder) are named by their paths,
+  // with their windows where one of them has several rows.
+  const auto folders = parse_manifest("label\tamc\tasf\tstart\tend\nA\tx/take.bvh\t-\t-\t-\nB\ty/take.bvh\t-\t-\t-\n"
+                                      "C\t./x/../y/take.bvh\t-\t0\t10\nD\tz.amc\tz.asf\t-\t-\n", "m.tsv");
+  ASSERT_EQ(folders.size(), 4u);
+  EXPECT_EQ(folders[0].name(), "x/take.bvh");
+  EXPECT_EQ(folders[1].name(), "y/take.bvh:all");
+  EXPECT_EQ(folders[2].name(), "y/take.bvh:0-10");
+  EXPECT_EQ(folders[3].name(), "z.amc");
+  const auto other = parse_manifest(with_line("Run\tother/1.amc\tother/1.asf\t20\t30"), "m.tsv");
+  EXPECT_EQ(other[0].name(), "a/1.amc");
+  EXPECT_EQ(other[1].name(), "other/1.amc");
   try {
-    parse_manifest(with_line("Run\tother/1.amc\tother/1.asf\t20\t30"), "m.tsv");
+    parse_manifest("label\tamc\tasf\tstart\tend\nA\tx,1/take.bvh\t-\t-\t-\nB\ty/take.bvh\t-\t-\t-\n", "m.tsv");
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("already used on line 2 by another file ('a/1.amc')"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("motion name 'x,1/take.bvh' has a comma"), std::string::npos) << e.what();
   }
 }
 
@@ -117,7 +130,7 @@ TEST(Manifest, MalformedManifestsNameLineAndField) {
       {"end '-' alone", with_line("Walk\tb.amc\tb.asf\t0\t-"), 3, "end"},
       {"five fields under a three-column header", "label\tamc\tasf\nWalk\ta.amc\ta.asf\t0\t10\n", 2, "row"},
       {"four-column header", "label\tamc\tasf\tstart\nWalk\ta.amc\ta.asf\t0\n", 1, "header"},
-      {"duplicate AMC name", with_line("Run\tother/1.amc\tother/1.asf\t0\t10"), 3, "amc"},
+      {"the same window twice", with_line("Run\ta/1.amc\ta/1.asf\t0\t10"), 3, "start"},
       // The distance CSV could not hold it: refused here, not after every pair is computed.
       {"comma in a motion name", with_line("Run\tother/a,b.amc\tother/1.asf\t0\t10"), 3, "amc"},
       {"quote in a motion name", with_line("Run\tother/a\"b.amc\tother/1.asf\t0\t10"), 3, "amc"},

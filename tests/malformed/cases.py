@@ -74,10 +74,10 @@ case("amc-bones-reordered", "amc", [R("lowerback 3.2436 6.4493 9.5793\nupperback
 case("amc-range-beyond-end", "manifest", [R("run\tb.amc\tskeleton.asf\t2\t12", "run\tb.amc\tskeleton.asf\t2\t40")], "fail", "frame range [2, 40) is not a range of >= 2 frames within [0, 12)", cli_message="clip b.amc (")
 
 # Manifest
-case("manifest-bad-header", "manifest", [R("label\tamc", "name\tamc")], "fail", "motions.tsv:1: header: got 'name\\tamc\\tasf\\tstart\\tend' (expected the tab-separated header 'label amc asf start end')")
+case("manifest-bad-header", "manifest", [R("label\tamc", "name\tamc")], "fail", "motions.tsv:1: header: got 'name\\tamc\\tasf\\tstart\\tend' (expected the tab-separated header 'label amc asf start end', or 'label amc asf' for whole files)")
 case("manifest-header-upper", "manifest", [R("label\tamc\tasf\tstart\tend", "LABEL\tAMC\tASF\tSTART\tEND")], "accept")
-case("manifest-spaces-not-tabs", "manifest", [R("walk\ta.amc\tskeleton.asf\t0\t12", "walk a.amc skeleton.asf 0 12")], "fail", "motions.tsv:2: amc: missing (the row has 1 tab-separated fields) (expected 5: label, amc, asf, start, end)")
-case("manifest-six-fields", "manifest", [R("walk\ta.amc\tskeleton.asf\t0\t12", "walk\ta.amc\tskeleton.asf\t0\t12\textra")], "fail", "motions.tsv:2: row: has 6 tab-separated fields (expected 5: label, amc, asf, start, end)")
+case("manifest-spaces-not-tabs", "manifest", [R("walk\ta.amc\tskeleton.asf\t0\t12", "walk a.amc skeleton.asf 0 12")], "fail", "motions.tsv:2: amc: missing or empty (the row ends after 1 field) (expected 5: label, amc, asf, start, end; '-' in start and end for the whole file)")
+case("manifest-six-fields", "manifest", [R("walk\ta.amc\tskeleton.asf\t0\t12", "walk\ta.amc\tskeleton.asf\t0\t12\textra")], "fail", "motions.tsv:2: row: has 6 tab-separated fields (expected 5: label, amc, asf, start, end; '-' in start and end for the whole file)")
 case("manifest-empty-field", "manifest", [R("walk\ta.amc\tskeleton.asf\t0\t12", "walk\ta.amc\tskeleton.asf\t0\t12\t")], "accept")
 case("manifest-empty-label", "manifest", [R("walk\ta.amc", " \ta.amc")], "fail", "motions.tsv:2: label: is empty")
 case("manifest-start-text", "manifest", [R("\t0\t12", "\tzero\t12")], "fail", "motions.tsv:2: start: 'zero' is not an integer frame index")
@@ -87,7 +87,7 @@ case("manifest-start-float", "manifest", [R("\t0\t12", "\t0.5\t12")], "fail", "m
 case("manifest-end-huge", "manifest", [R("\t0\t12", "\t0\t99999999999999999999")], "fail", "motions.tsv:2: end:")
 case("manifest-duplicate-amc", "manifest", [R("run\tb.amc\tskeleton.asf\t2\t12", "run\ta.amc\tskeleton.asf\t0\t12")], "fail", "motions.tsv:3: start: the same window of 'a.amc' is already on line 2")
 case("manifest-two-windows-of-one-file", "manifest", [R("run\tb.amc", "run\ta.amc")], "accept-different")
-case("manifest-same-name-other-folder", "manifest", [R("run\tb.amc", "run\tother/a.amc")], "fail", "motions.tsv:3: amc: motion name 'a.amc' already used on line 2 by another file ('a.amc'); rename one of them")
+case("manifest-same-name-other-folder", "manifest", [R("run\tb.amc", "run\tother/a.amc")], "fail", "motions.tsv:3: amc: file not found: ", npm=False)
 case("manifest-nul-in-path", "manifest", [R("a.amc", "a.amc\\x00x")], "fail", "motions.tsv:2: column 11: contains a NUL byte")
 case("manifest-header-only", "manifest", [{"op": "set", "text": "label\tamc\tasf\tstart\tend\n"}], "fail", "motions.tsv:1: row: the manifest lists no motions")
 case("manifest-comment-rows", "manifest", [R("walk\t", "# a note\nwalk\t")], "accept")
