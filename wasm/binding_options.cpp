@@ -52,9 +52,7 @@ align::AlignmentOptions alignment_options_from_js(const val& o) {
   a.exact = bool_option(o, "exact", a.exact);
   const std::string distance =
       string_option(o, "distance", a.distance == align::ReportedDistance::Objective ? "objective" : "warped");
-  if (distance == "warped") a.distance = align::ReportedDistance::WarpedCurve;
-  else if (distance == "objective") a.distance = align::ReportedDistance::Objective;
-  else throw InvalidArgument("unknown distance '" + distance + "' (warped or objective)");
+  a.distance = align::parse_reported_distance(distance, "distance");
   a.resolution.samples_per_second = number_option(o, "samplesPerSecond", a.resolution.samples_per_second);
   a.resolution.max_samples = int_option(o, "maxSamples", a.resolution.max_samples);
   const double table_mib = number_option(o, "maxTableMiB", a.dp.max_table_bytes / (1024.0 * 1024.0));

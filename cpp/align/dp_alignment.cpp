@@ -44,6 +44,12 @@ void check_reported_distance(const AlignmentOptions& options) {
 
 }  // namespace
 
+ReportedDistance parse_reported_distance(const std::string& name, const std::string& option) {
+  if (name == "warped") return ReportedDistance::WarpedCurve;
+  if (name == "objective") return ReportedDistance::Objective;
+  throw InvalidArgument("unknown " + option + " '" + name + "' (warped or objective)");
+}
+
 void AlignmentOptions::validate() const {
   srvt.metric.validate();
   if (srvt.normalization_metric) srvt.normalization_metric->validate();

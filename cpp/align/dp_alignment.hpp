@@ -9,6 +9,7 @@
 /// geodesic interpolation (3.1, 3.7); distance = ||q1 - R(c2 o phi)||_L2 on that grid, which is
 /// how the thesis's code reports d_S* (2.18).
 #include <array>
+#include <string>
 #include <vector>
 
 #include "align/elastic_dp.hpp"
@@ -32,6 +33,10 @@ enum class ReportedDistance {
   /// is about 1e-7 from itself (d_S*: 0).
   Objective,
 };
+
+/// "warped" or "objective" (the front ends' spelling); throws InvalidArgument "unknown <option>
+/// '<name>' (warped or objective)" for another name.
+ReportedDistance parse_reported_distance(const std::string& name, const std::string& option);
 
 struct AlignmentOptions {
   srvt::SrvtOptions srvt;

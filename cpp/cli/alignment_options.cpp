@@ -53,9 +53,7 @@ align::AlignmentOptions AlignmentFlags::options() const {
   else if (normalization == "per-factor") o.srvt.normalization = srvt::SrvtNormalization::PerFactor;
   else throw InvalidArgument("unknown --normalization '" + normalization + "' (product or per-factor)");
   o.srvt.metric.rotation_weight = rotation_weight;
-  if (distance == "warped") o.distance = align::ReportedDistance::WarpedCurve;
-  else if (distance == "objective") o.distance = align::ReportedDistance::Objective;
-  else throw InvalidArgument("unknown --distance '" + distance + "' (warped or objective)");
+  o.distance = align::parse_reported_distance(distance, "--distance");
   return o;
 }
 

@@ -199,17 +199,13 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, 
     job.samples.push_back(align::effective_samples({curves[k].size(), seconds[k], job.names[k]}, job.options.dp.resolution));
   // Rule 2 caps the common count: say so when it binds, as it changes what such clips compare at.
   const align::ResolutionPolicy& policy = job.options.dp.resolution;
-  std::size_t capped = 0, longest = 0;
-  for (size_t k = 0; k < job.samples.size(); ++k)
-    if (job.samples[k] > policy.max_samples) {
-      ++capped;
-      if (job.samples[k] > job.samples[longest] || job.samples[longest] <= policy.max_samples) longest = k;
-    }
+  const auto capped = std::count_if(job.samples.begin(), job.samples.end(), [&](int n) { return n > policy.max_samples; });
+  const size_t longest = static_cast<size_t>(std::max_element(job.samples.begin(), job.samples.end()) - job.samples.begin());
   if (capped > 0)
     std::fprintf(stderr,
                  "lieshape distances: note: %zu clip(s) would be compared at more than --max-samples %d samples at %s "
                  "per second (the longest, %s, at %d); their pairs are compared at %d samples\n",
-                 capped, policy.max_samples, format_number(policy.samples_per_second).c_str(),
+                 static_cast<std::size_t>(capped), policy.max_samples, format_number(policy.samples_per_second).c_str(),
                  job.names[longest].c_str(), job.samples[longest], policy.max_samples);
   begin("preparing the curves for the pairs");
   job.pairs = std::make_shared<const study::StudyPairs>(curves, job.options, job.names, seconds, mirrored, args.threads);

@@ -138,13 +138,14 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
         return stem + ":" +
                (r.range.whole_file() ? std::string("all") : std::to_string(r.range.start) + "-" + std::to_string(r.range.end));
       };
-      for (size_t k = 0; k < same.size(); ++k) {
-        ManifestEntry& r = rows[same[k]];
+      std::map<std::string, int> windows;  // this file's window names -> the first row's line
+      for (size_t i : same) {
+        ManifestEntry& r = rows[i];
         r.window_name = same.size() > 1 ? window(r) : by_file.size() > 1 ? stem : std::string();
-        for (size_t l = 0; l < k; ++l)
-          if (same.size() > 1 && rows[same[l]].window_name == r.window_name)
-            throw ParseError(file, r.line, "start", "the same window of " + text::quote(r.amc) + " is already on line " +
-                                                        std::to_string(rows[same[l]].line));
+        const auto [seen, first] = windows.emplace(r.window_name, r.line);
+        if (!first)
+          throw ParseError(file, r.line, "start", "the same window of " + text::quote(r.amc) + " is already on line " +
+                                                      std::to_string(seen->second));
       }
     }
   }
