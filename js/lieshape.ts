@@ -325,7 +325,9 @@ export class Lieshape {
   /**
    * The best `top` non-overlapping windows [start, end) of `recording` matching the whole of
    * `query` (open-begin / open-end DP), best (smallest distance)
-   * first; fewer when fewer fit. Both curves must be sampled uniformly and lie in the same group.
+   * first; fewer when fewer fit. Both curves must lie in the same group and be sampled uniformly,
+   * except a curve with a duration (`seconds`) that the resolution policy searches at fewer
+   * samples: it is resampled onto a uniform grid first (cpp/align/search_resolution.hpp, rule 1).
    * Throws LieshapeError for bad options, different groups, or a recording too short for the
    * query at the DP depth (a window may be at most depth times shorter than the query).
    */

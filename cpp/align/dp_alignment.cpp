@@ -7,6 +7,7 @@
 #include "align/dp_neighbourhood.hpp"
 #include "align/elastic_dp.hpp"
 #include "core/error.hpp"
+#include "core/error_context.hpp"
 #include "curve/geodesic_sampling.hpp"
 #include "srvt/l2_distance.hpp"
 
@@ -103,7 +104,9 @@ Alignment align_dp(const curve::DiscreteCurve& c1, const curve::DiscreteCurve& c
     throw DimensionMismatch("cannot align a curve in " + c1.group().name() + " with one in " +
                             c2.group().name());
   options.resolution.validate();
-  return align_prepared(prepare_curve(c1, options.srvt, seconds1), prepare_curve(c2, options.srvt, seconds2), options);
+  return align_prepared(with_context("the first curve", [&] { return prepare_curve(c1, options.srvt, seconds1); }),
+                        with_context("the second curve", [&] { return prepare_curve(c2, options.srvt, seconds2); }),
+                        options);
 }
 
 }  // namespace lieshape::align

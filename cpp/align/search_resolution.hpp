@@ -8,7 +8,8 @@
 ///     min(its own samples, effective_samples, max_samples) samples: resampled by geodesic
 ///     interpolation (3.1) onto a uniform grid when the policy's rate is below the curve's own.
 ///     A rate above it adds no sample a window could start at, so curves are never upsampled for
-///     the search. Curves of unknown duration keep their samples.
+///     the search. Curves of unknown duration keep their samples. So a curve resampled here may
+///     have any grid; every other must be uniform (search_subsequence refuses it otherwise).
 ///  2. Each window found, [a, b) in the searched recording's samples, is mapped back to the
 ///     recording's own samples: start = round(a r), end = round((b - 1) r) + 1 with
 ///     r = (own - 1) / (searched - 1) >= 1. Windows that did not overlap do not overlap after the

@@ -1,11 +1,31 @@
 #include "cli/alignment_options.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <utility>
 
 #include "align/dp_neighbourhood.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::cli {
+
+InvalidArgument in_flag_names(const InvalidArgument& e) {
+  static const std::pair<const char*, const char*> kNames[] = {
+      {"resolution samples_per_second", "--samples-per-second"},
+      {"resolution max_samples", "--max-samples"},
+      {"rotation_weight", "--rotation-weight"},
+      {"DP depth", "--depth"},
+      {"DP lambda", "--lambda"},
+      {"the objective distance (the square root of the DP objective) needs the squared energy without regulariser "
+       "(lambda 0)",
+       "--distance objective (the square root of the DP objective) needs --energy squared and --lambda 0"},
+  };
+  std::string m = e.what();
+  for (const auto& [core, flag] : kNames)
+    if (const size_t p = m.find(core); p != std::string::npos) m.replace(p, std::strlen(core), flag);
+  return InvalidArgument(m);
+}
 
 void AlignmentFlags::add_to(CLI::App& cmd) {
   cmd.add_option("--depth", depth, "DP search depth m (3.30)")->capture_default_str();
@@ -43,7 +63,7 @@ align::AlignmentOptions AlignmentFlags::options() const {
   o.resolution.samples_per_second = samples_per_second;
   o.resolution.max_samples = max_samples;
   if (!(std::isfinite(max_table_mib) && max_table_mib > 0.0))
-    throw InvalidArgument("--max-table-mib must be a positive number of MiB, got " + std::to_string(max_table_mib));
+    throw InvalidArgument("--max-table-mib must be a positive number of MiB, got " + format_number(max_table_mib));
   o.dp.max_table_bytes = max_table_mib * 1024.0 * 1024.0;
   o.resolution.validate();
   if (energy == "squared") o.dp.energy = align::DpEnergy::SquaredL2;
@@ -58,6 +78,14 @@ align::AlignmentOptions AlignmentFlags::options() const {
 }
 
 void AlignmentFlags::override_given(const CLI::App& cmd, align::AlignmentOptions& o) const {
+  try {
+    override_given_in_core_names(cmd, o);
+  } catch (const InvalidArgument& e) {
+    throw in_flag_names(e);
+  }
+}
+
+void AlignmentFlags::override_given_in_core_names(const CLI::App& cmd, align::AlignmentOptions& o) const {
   const align::AlignmentOptions given = options();
   const auto set = [&](const char* name) { return cmd.get_option(name)->count() > 0; };
   if (set("--depth")) o.dp.depth = given.dp.depth;

@@ -5,8 +5,14 @@
 #include <string>
 
 #include "align/dp_alignment.hpp"
+#include "core/error.hpp"
 
 namespace lieshape::cli {
+
+/// The core's options name their fields (AlignmentOptions::validate: "DP depth",
+/// "resolution samples_per_second"); a user of the CLI typed flags. `e` with those names
+/// rewritten as the flags (--depth, --samples-per-second).
+InvalidArgument in_flag_names(const InvalidArgument& e);
 
 struct AlignmentFlags {
   int depth = 10;
@@ -25,7 +31,11 @@ struct AlignmentFlags {
   /// Throws lieshape::InvalidArgument for unknown names.
   align::AlignmentOptions options() const;
   /// Sets in `o` (e.g. a preset's options) the values of the flags given on `cmd`'s command line.
+  /// Then checks `o` (AlignmentOptions::validate); its errors name the flags.
   void override_given(const CLI::App& cmd, align::AlignmentOptions& o) const;
+
+ private:
+  void override_given_in_core_names(const CLI::App& cmd, align::AlignmentOptions& o) const;
 };
 
 }  // namespace lieshape::cli

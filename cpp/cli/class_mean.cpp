@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cli/command_registry.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
@@ -24,7 +25,7 @@ void ClassMeanFlags::add_to(CLI::App& cmd, bool with_median) {
   cmd.add_option("--preset", preset, "motion-study preset: default or thesis (curves and DP options)")
       ->capture_default_str();
   add_joint_map_option(cmd, joint_map);
-  cmd.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd.add_option("--threads", threads, "worker threads (0 = all cores)")->check(at_least(0))->capture_default_str();
   cmd.add_option("--max-iterations", max_iterations, "at most this many mean updates")->capture_default_str();
   cmd.add_option("--tolerance", tolerance, "stop when the Frechet function decreases by less than this fraction")
       ->capture_default_str();

@@ -15,6 +15,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/evaluate_candidates.hpp"
 #include "cli/file_io.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
@@ -57,7 +58,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       ->required();
   cmd->add_option("--candidates", args->candidates, "all, dp, logsig, combined or candidate names, comma-separated")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->check(cli::at_least(0))->capture_default_str();
   cmd->add_option("--pca", args->pca, "PCA components of the PCA-cosine scores")->capture_default_str();
   cmd->add_option("--out", args->out, "Markdown report ('-' = stdout)")->capture_default_str();
   cli::add_joint_map_option(*cmd, args->joint_map);

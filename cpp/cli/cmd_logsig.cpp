@@ -7,6 +7,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
+#include "cli/flag_checks.hpp"
 #include "io/csv_reader.hpp"
 #include "signature/log_signature.hpp"
 #include "signature/lyndon_basis.hpp"
@@ -40,7 +41,7 @@ void add_signature_command(CLI::App& app, bool log) {
       log ? "logsig" : "sig",
       log ? "log-signature (Lyndon basis, iisignature order) of the piecewise-linear path in a CSV"
           : "signature (without the leading 1, iisignature order) of the piecewise-linear path in a CSV");
-  cmd->add_option("--level", args->level, "truncation level L >= 1")->capture_default_str();
+  cmd->add_option("--level", args->level, "truncation level L >= 1")->check(cli::at_least(1))->capture_default_str();
   cmd->add_option("--in", args->in, "CSV file, one point per row (d columns)")->required();
   cmd->add_option("--out", args->out, "output file ('-' = stdout)")->capture_default_str();
   if (log) cmd->add_flag("--labels", args->labels, "prefix each value with its Lyndon bracket and a tab");

@@ -16,8 +16,10 @@
 #include <thread>
 
 #include "align/resolution_policy.hpp"
+#include "cli/alignment_options.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
@@ -59,18 +61,21 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--samples-per-second", args->samples_per_second,
                   "resolution policy: samples per second of motion the clips are searched and compared at (default: the "
                   "preset's)");
-  cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->check(cli::at_least(0))->capture_default_str();
   cmd->add_option("--out", args->out, "output TSV ('-' = stdout)")->capture_default_str();
   cli::add_joint_map_option(*cmd, args->joint_map);
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->callback([args, cmd] {
     cli::check_output_path(args->out);
     if (args->top < 1) throw InvalidArgument("--top must be >= 1, got " + std::to_string(args->top));
-    if (args->threads < 0) throw InvalidArgument("--threads must be >= 0, got " + std::to_string(args->threads));
     study::StudyOptions options = study::preset(args->preset, study::Method::Dp);
     if (cmd->get_option("--samples-per-second")->count() > 0) {
       options.dp.resolution.samples_per_second = args->samples_per_second;
-      options.dp.resolution.validate();
+      try {
+        options.dp.resolution.validate();
+      } catch (const InvalidArgument& e) {
+        throw cli::in_flag_names(e);
+      }
     }
     options.joint_map = cli::read_joint_map(args->joint_map);
     const std::vector<mocap::ManifestEntry> entries =

@@ -12,6 +12,7 @@
 #include "batch/pair_cost.hpp"
 #include "batch/sha256.hpp"
 #include "cli/file_io.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
@@ -107,8 +108,8 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
                  "joints of rotation/pose curves: comma-separated canonical (CMU ASF) names, 'thesis' (its 21), "
                  "'available' (the preset's joints that every clip has) or 'all' (every joint of one shared skeleton)");
   add_joint_map_option(cmd, a.joint_map);
-  cmd.add_option("--level", a.level, "log-signature truncation level")->capture_default_str();
-  cmd.add_option("--threads", a.threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd.add_option("--level", a.level, "log-signature truncation level")->check(at_least(1))->capture_default_str();
+  cmd.add_option("--threads", a.threads, "worker threads (0 = all cores)")->check(at_least(0))->capture_default_str();
   cmd.add_option("--pose-scale", a.pose_scale, "scale of positions in SE(3) pose curves")->capture_default_str();
   cmd.add_option("--out", a.out, "output CSV ('-' = stdout); with --shard, the part file")->capture_default_str();
   cmd.add_flag("--quiet", a.quiet, "no progress lines on stderr");

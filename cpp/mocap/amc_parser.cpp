@@ -141,6 +141,10 @@ Motion parse_amc(std::string_view text, const std::string& file, const Skeleton&
           fail(ln.number, field, text::quote(ln.tokens[i + 1]) + " is not a number");
           break;
       }
+      if (is_rotation(bone.dofs[i]) && std::abs(v * to_rad) > kMaxFileAngleDegrees * (kPi / 180.0))
+        fail(ln.number, field,
+             text::quote(ln.tokens[i + 1]) + (to_rad == 1.0 ? " radians" : " degrees") +
+                 " is not a recorded angle (at most 1e9 degrees): the file looks damaged");
       out[i] = is_rotation(bone.dofs[i]) ? v * to_rad : v;
     }
   }

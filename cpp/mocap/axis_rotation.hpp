@@ -22,6 +22,11 @@ using Vector3 = Eigen::Vector3d;
 
 enum class Axis { X = 0, Y = 1, Z = 2 };
 
+/// The largest angle the motion readers (AMC, BVH) accept, in degrees: 1e9, about 2.8 million
+/// turns. Unwrapped angles of a long recording stay far below it; a larger one is damage (at 1e15
+/// degrees a double no longer resolves one degree, and 1e300 is no angle at all).
+inline constexpr double kMaxFileAngleDegrees = 1e9;
+
 /// The elementary rotation about `axis` by `angle` radians.
 Matrix3 rotation_about(Axis axis, double angle);
 

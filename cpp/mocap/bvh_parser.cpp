@@ -1,5 +1,6 @@
 #include "mocap/bvh_parser.hpp"
 
+#include <cmath>
 #include <unordered_map>
 
 #include "core/error.hpp"
@@ -275,6 +276,13 @@ void BvhParser::parse_motion() {
         fail(ln.number, j.name + " " + to_string(j.channels[static_cast<size_t>(owner[i].second)]),
              "frame " + std::to_string(count) + ": " + text::quote(ln.tokens[i]) +
                  (status == text::NumberStatus::NonFinite ? " is not a finite number" : " is not a number"));
+      }
+      const BvhChannel channel = clip_.joints[static_cast<size_t>(owner[i].first)].channels[static_cast<size_t>(owner[i].second)];
+      if (is_rotation(channel) && std::abs(v) > kMaxFileAngleDegrees) {
+        const BvhJoint& j = clip_.joints[static_cast<size_t>(owner[i].first)];
+        fail(ln.number, j.name + " " + to_string(channel),
+             "frame " + std::to_string(count) + ": " + text::quote(ln.tokens[i]) +
+                 " degrees is not a recorded angle (at most 1e9 degrees): the file looks damaged");
       }
       clip_.values.push_back(v);
     }

@@ -47,6 +47,10 @@ Srvt srvt_from_velocities(const ProductGroup& group, const VectorXd& grid, const
   for (Eigen::Index k = 0; k < out.q.rows(); ++k) {
     for_each_block(group, options.normalization, [&](int offset, int factors) {
       const double root = std::sqrt(block_norm(group, norm_metric, &eta(k, offset), factors));
+      if (!std::isfinite(root))  // |eta|^2 overflows past ~1.3e154: q would be 0, the distance silently 0
+        throw InvalidArgument("the velocity between samples " + std::to_string(k) + " and " + std::to_string(k + 1) +
+                              " has a norm beyond the range of a double (above about 1e154), so it has no SRVT; "
+                              "rescale the curve");
       if (root > options.zero_tolerance) out.q.row(k).segment(offset, factors * d) /= root;  // (3.8)
     });
   }

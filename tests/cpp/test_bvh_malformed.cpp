@@ -38,6 +38,14 @@ class BvhMalformed : public ::testing::TestWithParam<Case> {};
 
 TEST(BvhMalformedBaseline, TheUnmodifiedTextParses) { EXPECT_NO_THROW(mocap::parse_bvh(kGood, "good.bvh")); }
 
+// Unwrapped angles of a long recording (a joint turned 2,000 times) are angles, read as written;
+// the limit (kMaxFileAngleDegrees, 1e9) is far above them.
+TEST(BvhMalformedBaseline, UnwrappedAnglesAreRead) {
+  const mocap::BvhClip c = mocap::parse_bvh(replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 720008 -1e9"), "good.bvh");
+  EXPECT_EQ(c.values[16], 720008.0);
+  EXPECT_EQ(c.values[17], -1e9);
+}
+
 TEST_P(BvhMalformed, NamesFileLineAndField) {
   const Case& c = GetParam();
   try {
@@ -110,6 +118,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"too many values", replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8 9 10"), 20, "frame 1", "has 10 values"},
         Case{"value not a number", replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 x 8 9"), 20, "Spine Zrotation", "'x' is not a number"},
         Case{"value overflows", replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 1e999 5 6 7 8 9"), 20, "Hips Zrotation", "not a finite number"},
+        Case{"angle of 1e300 degrees", replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 -1e300 9"), 20, "Spine Xrotation",
+             "frame 1: '-1e300' degrees is not a recorded angle (at most 1e9 degrees)"},
+        Case{"angle of 9e9 degrees", replaced(kGood, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8 9e9"), 20, "Spine Yrotation",
+             "'9e9' degrees"},
         Case{"nan value", replaced(kGood, "1 2 3 4 5 6 7 8 9", "nan 2 3 4 5 6 7 8 9"), 20, "Hips Xposition", "not a number"},
         Case{"NUL byte", replaced(kGood, "1 2 3 4 5 6 7 8 9", std::string("1 2 3 4 5 6 7 8 9\0", 18)), 20, "column 18", "contains a NUL byte (expected a text file"},
         Case{"fewer frames than stated", replaced(kGood, "Frames: 2", "Frames: 3"), 20, "Frames", "'Frames: 3' (line 17) but the file has 2 frame lines"},

@@ -64,12 +64,26 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   EXPECT_NE(r.out.find("/nonexistent/x.csv: cannot open the file (it does not exist)"), std::string::npos) << r.out;
   r = run("align " + good + " " + good + " --depth 0");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("DP depth must be >= 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("lieshape: error: --depth must be >= 1, got 0"), std::string::npos) << r.out;
   // A depth whose step tables alone exceed the memory limit is refused with the options, by name.
   r = run("align " + good + " " + good + " --depth 400");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("lieshape: error: DP depth 400 needs "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("above the limit of 512.0 MiB"), std::string::npos) << r.out;
+  // Option values the core refuses are named by their flags, not the core's field names.
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--rotation-weight -1", "lieshape: error: --rotation-weight must be finite and > 0, got -1"},
+           {"--samples-per-second 0", "lieshape: error: --samples-per-second must be from 1/60"},
+           {"--max-samples 1", "lieshape: error: --max-samples must be in [2, 100000], got 1"},
+           {"--lambda nan", "lieshape: error: --lambda must be finite and >= 0, got NaN"},
+           {"--max-table-mib 0", "lieshape: error: --max-table-mib must be a positive number of MiB, got 0\n"},
+           {"--distance objective --lambda 1",
+            "lieshape: error: --distance objective (the square root of the DP objective) needs --energy squared and "
+            "--lambda 0"}}) {
+    r = run("align " + good + " " + good + " " + args);
+    EXPECT_EQ(r.status, 1 << 8) << args << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind(message, 0), 0u) << args << "\n" << r.out;
+  }
   r = run("align " + good + " " + good + " --energy fast");
   EXPECT_NE(r.out.find("unknown --energy 'fast'"), std::string::npos) << r.out;
   // A mistyped command is named, with the list of commands.
@@ -84,6 +98,16 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
     EXPECT_EQ(r.status, 2 << 8) << args << "\n" << r.out;
     EXPECT_EQ(r.out.rfind("lieshape: error: ", 0), 0u) << args << "\n" << r.out;
     EXPECT_NE(r.out.find("(lieshape align --help lists the options)"), std::string::npos) << r.out;
+  }
+  // Whole-number flags with a lower bound say so in the parser's words (exit 2).
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"logsig --level 0 --in " + good, "lieshape: error: --level: must be >= 1, got 0 (lieshape logsig --help"},
+           {"logsig --level 2.5 --in " + good, "lieshape: error: --level: '2.5' is not a whole number"},
+           {"distances --manifest m.tsv --out d.csv --threads -1", "lieshape: error: --threads: must be >= 0, got -1"},
+           {"search --manifest m.tsv --query 0 --out r.tsv --threads -3", "lieshape: error: --threads: must be >= 0, got -3"}}) {
+    r = run(args);
+    EXPECT_EQ(r.status, 2 << 8) << args << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind(message, 0), 0u) << args << "\n" << r.out;
   }
   r = run("align --help");
   EXPECT_EQ(r.status, 0) << r.out;

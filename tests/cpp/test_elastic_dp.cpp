@@ -289,6 +289,38 @@ TEST(DpAlignment, IdentityAndDifferentSampleCounts) {
   EXPECT_LT(b.distance, 1e-10);
 }
 
+// Translations so large that |eta|^2 overflows would give q = eta / sqrt(inf) = 0, and so a
+// distance of 0 between different curves: refused, naming the curve and the step (3.8).
+TEST(DpAlignment, OverflowingVelocitiesAreRefusedNotZero) {
+  std::mt19937_64 rng(57);
+  const ProductGroup g{GroupKind::SE3, 1};
+  const DiscreteCurve c = testutil::random_curve(rng, g, 20);
+  for (const double scale : {1e150, 1e160, 1e300}) {
+    std::vector<ProductElement> big;
+    for (int k = 0; k < c.size(); ++k) {
+      ProductElement p = c.point(k);
+      p.translation(0) *= scale;
+      big.push_back(p);
+    }
+    const DiscreteCurve b = DiscreteCurve::uniform(g, big);
+    if (scale < 1e154) {  // still finite: a positive distance, not 0
+      EXPECT_GT(align_dp(c, b).distance, 1.0);
+      continue;
+    }
+    for (const bool first : {true, false}) {
+      try {
+        first ? align_dp(b, c) : align_dp(c, b);
+        ADD_FAILURE() << "no error at scale " << scale;
+      } catch (const InvalidArgument& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind(first ? "the first curve: " : "the second curve: ", 0), 0u) << what;
+        EXPECT_NE(what.find("the velocity between samples 0 and 1 has a norm beyond the range of a double"),
+                  std::string::npos) << what;
+      }
+    }
+  }
+}
+
 TEST(DpAlignment, DepthOneIsTheIdentityWarp) {
   std::mt19937_64 rng(55);
   const ProductGroup g{GroupKind::SE3, 2};

@@ -87,7 +87,7 @@ TEST(LogsigCli, MalformedInputAndAbsurdLevelsAreClearErrors) {
   const std::string good = temp_file("good.csv", kPath);
   const CliRun zero = run("logsig --level 0 --in " + good);
   EXPECT_NE(zero.status, 0);
-  EXPECT_NE(zero.out.find("level must be >= 1"), std::string::npos) << zero.out;
+  EXPECT_NE(zero.out.find("--level: must be >= 1, got 0"), std::string::npos) << zero.out;
 
   const CliRun huge = run("logsig --level 60 --in " + good);
   EXPECT_NE(huge.status, 0);

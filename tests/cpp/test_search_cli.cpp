@@ -84,7 +84,7 @@ TEST(SearchCli, FindsTheJumpsInWholeFiles) {
   EXPECT_NE(f[1][3], t[1][3]) << "the rate changes the comparison";
   const auto rate = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 0 --samples-per-second 0 --out " + out);
   EXPECT_NE(rate.status, 0);
-  EXPECT_NE(rate.out.find("samples_per_second must be from 1/60 (one sample a minute) to 100000, got 0"), std::string::npos) << rate.out;
+  EXPECT_NE(rate.out.find("lieshape: error: --samples-per-second must be from 1/60 (one sample a minute) to 100000, got 0"), std::string::npos) << rate.out;
   // A query of a few frames is compared at a few samples: a warning says so and which rate helps.
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
   const std::string short_query = (dir / "short.tsv").string();

@@ -60,6 +60,8 @@ case("amc-too-few-values", "amc", [{"op": "line", "line": 6, "text": "lowerback 
 case("amc-too-many-values", "amc", [{"op": "line", "line": 6, "text": "lowerback 3.2436 6.4493 9.5793 1"}], "fail", "a.amc:6: lowerback")
 case("amc-nan-value", "amc", [{"op": "line", "line": 6, "text": "lowerback 3.2436 nan 9.5793"}], "fail", "a.amc:6:")
 case("amc-overflow-value", "amc", [{"op": "line", "line": 6, "text": "lowerback 3.2436 1e999 9.5793"}], "fail", "a.amc:6:")
+case("amc-angle-huge", "amc", [{"op": "line", "line": 6, "text": "lowerback 3.2436 2e9 9.5793"}], "fail", "a.amc:6: lowerback ry: '2e9' degrees is not a recorded angle (at most 1e9 degrees)")
+case("amc-angle-unwrapped", "amc", [{"op": "line", "line": 6, "text": "lowerback 3.2436 36006.4493 9.5793"}], "accept", tol=1e-9)
 case("amc-hex-value", "amc", [{"op": "line", "line": 6, "text": "lowerback 3.2436 0x10 9.5793"}], "fail", "a.amc:6:")
 case("amc-comma-decimal", "amc", [{"op": "line", "line": 6, "text": "lowerback 3,2436 6.4493 9.5793"}], "fail", "a.amc:6:")
 case("amc-frame-skipped", "amc", [{"op": "line", "line": 26, "text": "3"}], "fail", "a.amc:26: frame")
