@@ -60,6 +60,12 @@ export interface AnalysisOptions {
   pcaComponents?: number;
   /** Clusters of k-medoids (default: the number of distinct labels). */
   k?: number;
+  /**
+   * k-medoids start: `'build'` (PAM's BUILD, deterministic; the default) or `'random'` (k distinct
+   * points drawn with `seed`), like the CLI's `--init`.
+   */
+  init?: 'build' | 'random';
+  /** Seed of the random start, an integer in [0, 2^53); giving it implies `init: 'random'` unless `init` is given. */
   seed?: number;
   /** cMDS dimensions (default 2). */
   mdsDimensions?: number;
@@ -71,7 +77,9 @@ export interface AnalysisOptions {
 export interface KMedoidsOptions {
   /** Clusters (required). */
   k: number;
-  /** Seed (default 0). */
+  /** Start: `'build'` (PAM's BUILD, the default) or `'random'`, as in {@link AnalysisOptions.init}. */
+  init?: 'build' | 'random';
+  /** Seed of the random start; giving it implies `init: 'random'` unless `init` is given. */
   seed?: number;
   /** FasterPAM iterations (default 100). */
   maxIterations?: number;
@@ -154,7 +162,7 @@ export function analyze(raw: RawModule, D: ArrayLike<number>, labels: readonly s
   const { data, n } = square(D);
   const l = codes(labels);
   matching(n, l.codes);
-  const o = checkOptions(options, ['pcaComponents', 'k', 'seed', 'mdsDimensions', 'exhaustivePamLimit'], 'analysis option');
+  const o = checkOptions(options, ['pcaComponents', 'k', 'init', 'seed', 'mdsDimensions', 'exhaustivePamLimit'], 'analysis option');
   o['k'] ??= l.classes.length;
   o['pcaComponents'] ??= Math.min(4, n);  // the default 4, at most one per object (small studies)
   const report = checked(r, r.analyzeDistanceMatrix(data, n, l.codes, o));
@@ -165,7 +173,7 @@ export function analyze(raw: RawModule, D: ArrayLike<number>, labels: readonly s
 export function kMedoids(raw: RawModule, D: ArrayLike<number>, options: KMedoidsOptions): { medoids: Int32Array; labels: Int32Array; loss: number } {
   const r = anaRaw(raw);
   const { data, n } = square(D);
-  const o = checkOptions(options, ['k', 'seed', 'maxIterations'], 'k-medoids option');
+  const o = checkOptions(options, ['k', 'init', 'seed', 'maxIterations'], 'k-medoids option');
   if (o['k'] === undefined) invalid('kMedoids needs options.k, the number of clusters');
   return checked(r, r.kMedoids(data, n, o));
 }

@@ -2,6 +2,7 @@
 // (FasterPAM), classical MDS, silhouettes, ARI; and the normalised feature distance (4.28).
 #include <emscripten/bind.h>
 
+#include <cmath>
 #include <set>
 
 #include "analysis/analysis_pipeline.hpp"
@@ -23,6 +24,20 @@ RowMatrix square_from_js(const val& data, int n, const std::string& what) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) D(i, j) = v[static_cast<size_t>(i) * static_cast<size_t>(n) + static_cast<size_t>(j)];
   return D;
+}
+
+// options.init ('build' or 'random') and options.seed, as the CLI's --init / --seed: a seed
+// given without init means the random start it seeds (BUILD uses none).
+void kmedoids_start_from_js(const val& options, analysis::KMedoidsInit& init, std::uint64_t& seed) {
+  const double s = number_option(options, "seed", 0.0);
+  if (!(s >= 0) || s != std::floor(s) || s > 9007199254740991.0)
+    throw InvalidArgument("option 'seed' must be an integer in [0, 2^53), got " + format_number(s));
+  seed = static_cast<std::uint64_t>(s);
+  const bool seeded = has_option(options, "seed");
+  const std::string name = string_option(options, "init", seeded ? "random" : "build");
+  if (name == "build") init = analysis::KMedoidsInit::Build;
+  else if (name == "random") init = analysis::KMedoidsInit::Random;
+  else throw InvalidArgument("option 'init' must be 'build' or 'random', got '" + name + "'");
 }
 
 val clustering_to_js(const analysis::ClusteringSummary& s) {
@@ -58,7 +73,7 @@ val matrix_analysis_to_js(const analysis::MatrixAnalysis& a, const std::vector<i
 
 /// analyze_distance_matrix (analysis_pipeline.hpp) for the row-major n x n `D` and integer class
 /// labels -> {raw, pcaCosine}, each {distances, silhouetteTrueLabels, silhouetteSamples, kMedoids,
-/// exhaustivePam, mds}. Options: pcaComponents (4), k (5), seed (0), mdsDimensions (2),
+/// exhaustivePam, mds}. Options: pcaComponents (4), k (5), init ('build'), seed, mdsDimensions (2),
 /// exhaustivePamLimit (0 = off).
 val analyze(val data, int n, val labels_js, val options) {
   const RowMatrix D = square_from_js(data, n, "distance matrix");
@@ -66,7 +81,7 @@ val analyze(val data, int n, val labels_js, val options) {
   analysis::AnalysisOptions o;
   o.pca_components = int_option(options, "pcaComponents", o.pca_components);
   o.k = int_option(options, "k", o.k);
-  o.seed = static_cast<std::uint64_t>(int_option(options, "seed", 0));
+  kmedoids_start_from_js(options, o.init, o.seed);
   o.mds_dimensions = int_option(options, "mdsDimensions", o.mds_dimensions);
   o.exhaustive_pam_limit = static_cast<std::uint64_t>(number_option(options, "exhaustivePamLimit", 0));
   const analysis::AnalysisReport r = analysis::analyze_distance_matrix(D, labels, o);
@@ -76,12 +91,12 @@ val analyze(val data, int n, val labels_js, val options) {
   return out;
 }
 
-/// FasterPAM alone (PAM BUILD start; options k, seed, maxIterations) -> {medoids, labels, loss}.
+/// FasterPAM alone (options k, init, seed, maxIterations) -> {medoids, labels, loss}.
 val k_medoids(val data, int n, val options) {
   const RowMatrix D = square_from_js(data, n, "distance matrix");
   analysis::KMedoidsOptions o;
   o.k = int_option(options, "k", o.k);
-  o.seed = static_cast<std::uint64_t>(int_option(options, "seed", 0));
+  kmedoids_start_from_js(options, o.init, o.seed);
   o.max_iterations = int_option(options, "maxIterations", o.max_iterations);
   const analysis::KMedoidsResult r = analysis::fasterpam(D, o);
   val out = val::object();

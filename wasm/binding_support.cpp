@@ -129,6 +129,8 @@ val option(const val& options, const char* name) {
 }
 }  // namespace
 
+bool has_option(const val& options, const char* name) { return !option(options, name).isUndefined(); }
+
 double number_option(const val& options, const char* name, double fallback) {
   const val v = option(options, name);
   if (v.isUndefined()) return fallback;

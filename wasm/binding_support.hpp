@@ -88,6 +88,8 @@ val to_js_matrix(const RowMatrix& m);
 
 /// Reads property `name` of a plain options object, or returns `fallback` if it is undefined.
 /// Throws InvalidArgument if it has the wrong JS type.
+/// True when `options` (an object, undefined or null) has `name` set (not undefined).
+bool has_option(const val& options, const char* name);
 double number_option(const val& options, const char* name, double fallback);
 int int_option(const val& options, const char* name, int fallback);
 bool bool_option(const val& options, const char* name, bool fallback);

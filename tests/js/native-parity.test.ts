@@ -1,9 +1,13 @@
 // wasm numbers equal the native CLI's on the same inputs. The native outputs are produced during
 // the test run (build/bin/lieshape align ... --format json); nothing is stored.
+import { execFileSync } from 'node:child_process';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import { type AlignOptions, createLieshape, type Curve, type Lieshape } from '../../dist/index.js';
-import { maxRelDiff, requireCli, runCliAlign, smoothCurveData, smoothSe3Curve, smoothSo3Curve, tempDir } from './helpers.js';
+import { cliPath, maxRelDiff, requireCli, rng, runCliAlign, smoothCurveData, smoothSe3Curve, smoothSo3Curve, tempDir } from './helpers.js';
 
 let ls: Lieshape;
 let tmp: ReturnType<typeof tempDir>;
@@ -100,5 +104,42 @@ describe('wasm vs native CLI', () => {
     expect(a2.rotations).toEqual(a.rotations);
     expect(a2.grid).toEqual(a.grid);
     expect(ls.align(a2, b).distance).toBe(ls.align(a, b).distance);
+  });
+
+  it("k-medoids' start and seed are the CLI's (--init, --seed)", () => {
+    // 30 points of 3 overlapping clusters; D.csv and a manifest of labels (analyze opens no clip).
+    const n = 30;
+    const r = rng(7);
+    const pts = Array.from({ length: n }, (_, i) => [(i % 3) * 1.5 + r(), 2 * r(), r()]);
+    const D = new Float64Array(n * n);
+    for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) D[i * n + j] = Math.hypot(...pts[i]!.map((v, k) => v - pts[j]![k]!));
+    const labels = pts.map((_, i) => `c${i % 3}`);
+    const names = labels.map((_, i) => `m${i}.amc`);
+    const rows = names.map((m, i) => [m, ...Array.from(D.subarray(i * n, (i + 1) * n), String)].join(','));
+    writeFileSync(join(tmp.dir, 'D.csv'), ['motion,' + names.join(','), ...rows].join('\n') + '\n');
+    writeFileSync(join(tmp.dir, 'M.tsv'), ['label\tamc\tasf', ...names.map((m, i) => `${labels[i]}\t${m}\tx.asf`)].join('\n') + '\n');
+    const starts: string[] = [];
+    for (const [flags, options] of [
+      [[], {}],
+      [['--seed', '3'], { seed: 3 }],
+      [['--seed', '12345'], { seed: 12345 }],
+      [['--init', 'build', '--seed', '3'], { init: 'build', seed: 3 }],
+    ] as const) {
+      const out = join(tmp.dir, 'report.json');
+      execFileSync(cliPath, ['analyze', join(tmp.dir, 'D.csv'), '--manifest', join(tmp.dir, 'M.tsv'), '--k', '3', '--out', out, ...flags]);
+      const cli = JSON.parse(readFileSync(out, 'utf8'));
+      const js = ls.analyze(D, labels, { k: 3, ...options });
+      for (const [c, w] of [[cli.raw.kmedoids, js.raw.kMedoids], [cli.pca_cosine.kmedoids, js.pcaCosine.kMedoids]]) {
+        expect(Array.from(w.medoids)).toEqual(c.medoid_indices);
+        expect(Math.abs(w.loss - c.loss)).toBeLessThan(1e-12 * c.loss);  // PCA: Eigen natively and in wasm
+      }
+      const km = ls.kMedoids(D, { k: 3, ...options });
+      expect(Array.from(km.medoids)).toEqual(cli.raw.kmedoids.medoid_indices);
+      starts.push(JSON.stringify(Array.from(km.medoids)));
+    }
+    expect(new Set(starts).size).toBeGreaterThan(1);  // the seed is used
+    expect(starts[3]).toBe(starts[0]);  // BUILD takes no seed
+    expect(() => ls.kMedoids(D, { k: 3, seed: -1 })).toThrow(/option 'seed' must be an integer in \[0, 2\^53\), got -1/);
+    expect(() => ls.kMedoids(D, { k: 3, init: 'bogus' as never })).toThrow(/option 'init' must be 'build' or 'random', got 'bogus'/);
   });
 });
