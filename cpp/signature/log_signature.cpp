@@ -1,10 +1,17 @@
 #include "signature/log_signature.hpp"
 
+#include "core/error.hpp"
+
 namespace lieshape::signature {
 
 VectorXd log_signature_of_signature(const TruncatedTensor& S) {
   const auto basis = LyndonBasis::cached(S.shape().dim(), S.shape().level());
-  return basis->coordinates(tensor_log(S));
+  VectorXd coordinates = basis->coordinates(tensor_log(S));
+  // The series of log S (4.19) can overflow where S did not.
+  if (!coordinates.allFinite())
+    throw InvalidArgument("the log-signature at level " + std::to_string(S.shape().level()) +
+                          " overflows a double: the path moves too far; rescale the path");
+  return coordinates;
 }
 
 VectorXd log_signature(const RowMatrix& points, int level) {

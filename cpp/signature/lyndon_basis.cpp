@@ -53,8 +53,15 @@ LyndonBasis::LyndonBasis(int dim, int level, std::size_t max_coefficients)
   // Expand every P_w once; cache levels < L (they are factors of longer words) and record the
   // off-diagonal entries <P_u, w> of the triangular system for Lyndon words w != u.
   expansions_.resize(level_begin_[static_cast<std::size_t>(level)]);
+  std::size_t terms = 0;  // held in expansions_ and corrections_: the basis's memory, and its time
   for (std::size_t i = 0; i < n; ++i) {
     Expansion e = expansion_in_level(i);
+    terms += e.size();
+    if (terms > max_coefficients)
+      throw ResourceLimit("the Lyndon basis of dimension " + std::to_string(dim) + " at level " + std::to_string(level) +
+                          " needs more than " + std::to_string(max_coefficients) +
+                          " terms of its brackets' expansions (the limit; they grow about as 2^level per word); "
+                          "use a lower level");
     const int m = level_of_[i];
     const std::uint64_t own = flat_index_[i] - shape_.level_offset(m);
     for (const auto& [index, coefficient] : e) {

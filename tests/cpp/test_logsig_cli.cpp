@@ -94,6 +94,20 @@ TEST(LogsigCli, MalformedInputAndAbsurdLevelsAreClearErrors) {
   EXPECT_NE(huge.out.find("limit"), std::string::npos) << huge.out;
   EXPECT_EQ(huge.out.find("bad_alloc"), std::string::npos) << huge.out;
 
+  // Finite points whose signature or log-signature overflows: an error, not inf or NaN values.
+  const std::string far = temp_file("far.csv", "1e200,0\n-1e200,1\n");
+  for (const char* cmd : {"sig", "logsig"}) {
+    const CliRun r = run(std::string(cmd) + " --level 3 --in " + far);
+    EXPECT_EQ(r.status, 1 << 8) << r.out;
+    EXPECT_EQ(r.out, "lieshape: error: the signature at level 3 overflows a double: the path moves too far (an "
+                     "increment of 2e200 in one coordinate); rescale the path\n");
+  }
+  const std::string edge = temp_file("edge.csv", "0,0\n1e103,1e103\n");  // S_3 = 1.67e308, its log's terms overflow
+  EXPECT_EQ(run("sig --level 3 --in " + edge).status, 0);
+  const CliRun log = run("logsig --level 3 --in " + edge);
+  EXPECT_EQ(log.status, 1 << 8) << log.out;
+  EXPECT_NE(log.out.find("the log-signature at level 3 overflows a double"), std::string::npos) << log.out;
+
   const CliRun empty = run("logsig --level 2 --in " + temp_file("empty.csv", "# nothing\n"));
   EXPECT_NE(empty.status, 0);
   EXPECT_NE(empty.out.find("error"), std::string::npos) << empty.out;

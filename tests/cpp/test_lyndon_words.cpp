@@ -138,6 +138,27 @@ TEST(WittFormula, Table42AndMoebius) {
   EXPECT_THROW(LyndonBasis(1000, 10), ResourceLimit);
 }
 
+// The brackets' expansions grow about as 2^level per word, far faster than the tensor (d = 2 at
+// level 20: 2^21 coefficients, but gigabytes of expansion terms): their count is limited too, and
+// the basis is refused as it reaches the limit, not after it has taken the memory.
+TEST(LyndonBasis, ExpansionTermsAreLimited) {
+  std::size_t terms = 0;
+  {
+    const LyndonBasis b(2, 12);
+    for (std::size_t i = 0; i < b.size(); ++i) terms += b.bracket_expansion(i).size();
+  }
+  EXPECT_GT(terms, 2 * TensorShape(2, 12).size());
+  EXPECT_NO_THROW(LyndonBasis(2, 12, terms));
+  try {
+    LyndonBasis(2, 12, terms - 1);
+    ADD_FAILURE() << "no error";
+  } catch (const ResourceLimit& e) {
+    EXPECT_NE(std::string(e.what()).find("the Lyndon basis of dimension 2 at level 12 needs more than " +
+                                         std::to_string(terms - 1) + " terms of its brackets' expansions"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(LyndonBasis, ExpansionsAreUnitriangularAndMatchProductBrackets) {
   const LyndonBasis basis(3, 5);
   const TensorShape& s = basis.shape();
