@@ -79,8 +79,10 @@ AnalysisReport analyze_distance_matrix(const RowMatrix& D, const std::vector<int
     throw InvalidArgument("analyze: every distance is 0 (the motions are all the same), so there is nothing to analyse");
   // cMDS (5.3) squares the distances and PCA-cosine their inner products: keep both finite.
   if (largest > 1e150)
-    throw InvalidArgument("analyze: the distance " + format_number(largest) + " between motions " + std::to_string(std::min(i, j)) +
-                          " and " + std::to_string(std::max(i, j)) + " is too large: its square overflows; rescale the matrix");
+    throw InvalidArgument("analyze: the distance " + format_number(largest) + " between the motions of rows " +
+                          std::to_string(std::min(i, j)) + " and " + std::to_string(std::max(i, j)) +
+                          " (zero-based) is above 1e150, too large for the squared distances of cMDS (5.4); rescale "
+                          "the matrix");
   AnalysisReport r;
   r.options = options;
   r.raw = analyze_matrix(D, true_labels, options);

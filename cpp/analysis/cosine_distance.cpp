@@ -11,12 +11,11 @@ RowMatrix cosine_distance_matrix(const RowMatrix& rows) {
   if (!rows.allFinite()) throw InvalidArgument("cosine distances: non-finite entries");
   const Eigen::Index n = rows.rows();
   RowMatrix unit = rows;
+  const VectorXd norms = n > 0 ? VectorXd(rows.rowwise().stableNorm()) : VectorXd();
+  const double zero = n > 0 ? kZeroRowTolerance * norms.maxCoeff() : 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double norm = rows.row(i).norm();
-    if (!(norm > 0.0))
-      throw InvalidArgument("cosine distances: row " + std::to_string(i) +
-                            " is zero, its cosine distance (5.1) is undefined");
-    unit.row(i) /= norm;
+    if (norms[i] > zero) unit.row(i) /= norms[i];
+    else unit.row(i).setZero();  // similarity 0 to every row (see the header)
   }
   RowMatrix D(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {

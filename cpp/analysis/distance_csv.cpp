@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <unordered_map>
 
+#include "analysis/distance_matrix.hpp"
 #include "core/error.hpp"
 #include "io/decimal.hpp"
 
@@ -96,11 +97,12 @@ NamedDistanceMatrix parse_distance_csv(std::string_view text, const std::string&
   if (row < n)
     throw ParseError(file, line_no, "", "only " + std::to_string(row) + " rows for " + std::to_string(n) +
                                             " motions (truncated file?)");
+  const double largest = n > 0 ? m.values.cwiseAbs().maxCoeff() : 0.0;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j) {
       const double a = m.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
       const double b = m.values(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i));
-      if (std::abs(a - b) > symmetry_tolerance * std::max({1.0, std::abs(a), std::abs(b)})) {
+      if (!symmetric_entries(a, b, largest, symmetry_tolerance)) {
         char buf[96];
         std::snprintf(buf, sizeof buf, "%.17g vs %.17g", a, b);
         throw ParseError(file, line_of_row[j], column_field(m.names, i),

@@ -18,8 +18,8 @@ struct NamedDistanceMatrix {
 };
 
 /// Parses and validates: header first field `motion`, names non-empty and unique, one row per
-/// name in header order with n finite numbers, zero diagonal, non-negative, symmetric within
-/// |a - b| <= symmetry_tolerance * max(1, |a|, |b|). Throws ParseError(file, line, field, ...)
+/// name in header order with n finite numbers, zero diagonal, non-negative, symmetric
+/// (symmetric_entries of distance_matrix.hpp). Throws ParseError(file, line, field, ...)
 /// naming the line and the column (or the row/column names).
 NamedDistanceMatrix parse_distance_csv(std::string_view text, const std::string& file,
                                        double symmetry_tolerance = 1e-9);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -134,25 +135,30 @@ RowMatrix distance_matrix(int n, const PairDistance& pair, const DistanceMatrixO
   return D;
 }
 
+bool symmetric_entries(double a, double b, double largest, double tolerance) {
+  return std::abs(a - b) <= tolerance * std::max(std::abs(a), std::abs(b)) +
+                                4.0 * std::numeric_limits<double>::epsilon() * largest;
+}
+
 void validate_distance_matrix(const RowMatrix& D, const std::string& what, double symmetry_tolerance) {
   if (D.rows() != D.cols())
     throw InvalidArgument(what + ": distance matrix is " + std::to_string(D.rows()) + " x " +
                           std::to_string(D.cols()) + ", not square");
   const Eigen::Index n = D.rows();
+  const double largest = D.size() > 0 && D.allFinite() ? D.cwiseAbs().maxCoeff() : 0.0;  // else refused below
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j) {
       const double v = D(i, j);
       const std::string at = "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
       if (!std::isfinite(v)) throw InvalidArgument(what + ": entry " + at + " is not finite");
-      if (v < 0.0) throw InvalidArgument(what + ": entry " + at + " = " + std::to_string(v) + " is negative");
+      if (v < 0.0) throw InvalidArgument(what + ": entry " + at + " = " + format_number(v) + " is negative");
       if (i == j && v != 0.0)
-        throw InvalidArgument(what + ": diagonal entry " + at + " = " + std::to_string(v) + " is not 0");
+        throw InvalidArgument(what + ": diagonal entry " + at + " = " + format_number(v) + " is not 0");
       if (j > i) {
         const double w = D(j, i);
         if (!std::isfinite(w)) continue;  // reported when (j, i) is visited
-        if (std::abs(v - w) > symmetry_tolerance * std::max({1.0, std::abs(v), std::abs(w)}))
-          throw InvalidArgument(what + ": not symmetric at " + at + ": " + std::to_string(v) +
-                                " vs " + std::to_string(w));
+        if (!symmetric_entries(v, w, largest, symmetry_tolerance))
+          throw InvalidArgument(what + ": not symmetric at " + at + ": " + format_number(v) + " vs " + format_number(w));
       }
     }
 }

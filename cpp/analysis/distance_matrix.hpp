@@ -63,8 +63,13 @@ RowMatrix distance_matrix(int n, const PairDistance& pair, const DistanceMatrixO
 std::vector<double> pair_distances(int n, const PairDistance& pair, std::size_t first, std::size_t end,
                                    const DistanceMatrixOptions& options = {});
 
+/// Whether entries a = D(i,j) and b = D(j,i) of a matrix whose largest entry is `largest` agree:
+/// |a - b| <= tolerance * max(|a|, |b|) + 4 eps largest. Relative, so a matrix of small numbers is
+/// held to the same standard, with rounding at the matrix's own scale forgiven (0 vs 1e-17).
+bool symmetric_entries(double a, double b, double largest, double tolerance);
+
 /// Throws InvalidArgument naming `what` unless D is square, finite, has a zero diagonal, no
-/// negative entries and is symmetric: |D(i,j) - D(j,i)| <= tolerance * max(1, |D(i,j)|).
+/// negative entries and is symmetric (symmetric_entries).
 void validate_distance_matrix(const RowMatrix& D, const std::string& what,
                               double symmetry_tolerance = 1e-9);
 

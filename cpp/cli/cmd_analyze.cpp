@@ -14,6 +14,7 @@
 #include "analysis/distance_csv.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
 
@@ -86,12 +87,11 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                           ->capture_default_str();
   CLI::Option* seed = cmd->add_option("--seed", args->seed, "seed of the random k-medoids initialisation "
                                                               "(implies --init random unless --init is given)")
-                            ->check([](const std::string& v) {  // an unsigned option would wrap -1 silently
-                              return v.find('-') == std::string::npos ? std::string() : "must be >= 0, got " + v;
-                            });
+                            ->check(cli::unsigned_64());
   cmd->add_option("--mds-dims", args->mds_dimensions, "cMDS output dimensions")->capture_default_str();
   cmd->add_option("--exhaustive-limit", args->exhaustive_limit,
                   "also run exhaustive PAM when C(n, k) is at most this (0: never)")
+      ->check(cli::unsigned_64())
       ->capture_default_str();
   cmd->add_option("--out", args->out, "report JSON ('-' = stdout)")->capture_default_str();
   cmd->callback([args, init, seed, pca] {
@@ -131,6 +131,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                    args->distances.c_str(), count, args->manifest.c_str(), left.c_str());
     }
     const int n = static_cast<int>(names.size());
+    if (n < 2)  // before the options' ranges, which a single motion leaves empty of sense
+      throw InvalidArgument(args->manifest + " lists " + std::to_string(n) + " motion; an analysis needs at least 2");
     if (pca->count() == 0) o.pca_components = std::min(o.pca_components, n);
     if (o.k < 1 || o.k > n)
       throw InvalidArgument("--k " + std::to_string(o.k) + " must be in [1, " + std::to_string(n) + "] for " +

@@ -3,6 +3,7 @@
 /// CLI11 validators whose messages read like the CLI's others ("--threads: must be >= 0, got -1");
 /// CLI11's own ranges print the double limits in full.
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <string>
 
 namespace lieshape::cli {
@@ -16,6 +17,24 @@ inline CLI::Validator at_least(long long min) {
         return v < min ? "must be >= " + std::to_string(min) + ", got " + text : std::string();
       },
       "INT>=" + std::to_string(min));
+}
+
+/// An unsigned 64-bit flag (a seed, a count): CLI11 would wrap -1 to 2^64 - 1 and clamp a larger
+/// number to it, both in silence.
+inline CLI::Validator unsigned_64() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string message = "must be a whole number from 0 to 18446744073709551615, got " + text;
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return message;
+        try {
+          std::size_t used = 0;
+          (void)std::stoull(text, &used);
+          return used == text.size() ? std::string() : message;
+        } catch (const std::exception&) {
+          return message;
+        }
+      },
+      "UINT64");
 }
 
 }  // namespace lieshape::cli

@@ -119,7 +119,11 @@ TEST(AnalyzeCli, BadInputGetsClearErrors) {
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --k 15 --out -", "--k 15 must be in [1, 14]");
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --pca 20 --out -", "--pca 20 must be in [1, 14]");
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --init kmeans++ --out -", "unknown --init");
-  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --seed -1 --out -", "--seed: must be >= 0, got -1");
+  // Unsigned options would wrap -1 to 2^64 - 1, and clamp a larger number to it, in silence.
+  for (const char* flag : {"--seed", "--exhaustive-limit"})
+    for (const char* value : {"-1", "99999999999999999999999", "1e3"})
+      expect_error("analyze " + s.csv + " --manifest " + s.manifest + " " + flag + " " + value + " --out -",
+                   std::string(flag) + ": must be a whole number from 0 to 18446744073709551615, got " + value);
   const std::string extra = temp_file("extra.tsv", "label\tamc\tasf\tstart\tend\nA\tm1.amc\ts.asf\t0\t5\n"
                                                    "B\tx/unknown.amc\ts.asf\t0\t5\nA\tm2.amc\ts.asf\t0\t5\n");
   expect_error("analyze " + s.csv + " --manifest " + extra + " --out -", "no motion named 'unknown.amc'");
@@ -133,15 +137,17 @@ TEST(AnalyzeCli, BadInputGetsClearErrors) {
   expect_error("analyze " + temp_path("missing.csv") + " --manifest " + s.manifest + " --out -", "cannot open");
   // Degenerate matrices: one motion, all distances 0, distances whose squares overflow.
   const std::string two = temp_file("two.tsv", "label\tamc\tasf\tstart\tend\nA\ta.amc\ts.asf\t0\t5\nB\tb.amc\ts.asf\t0\t5\n");
-  expect_error("analyze " + temp_file("one.csv", "motion,a.amc\na.amc,0\n") + " --manifest " +
-                   temp_file("a.tsv", "label\tamc\tasf\tstart\tend\nA\ta.amc\ts.asf\t0\t5\n") + " --k 1 --pca 1 --mds-dims 1 --out -",
-               "one.csv: analyze: the matrix has 1 motion; an analysis needs at least 2");
+  // One motion: said first, whatever the options (the default --k 5 is no mistake of the user's).
+  for (const std::string options : {" --k 1 --pca 1 --mds-dims 1", ""})
+    expect_error("analyze " + temp_file("one.csv", "motion,a.amc\na.amc,0\n") + " --manifest " +
+                     temp_file("a.tsv", "label\tamc\tasf\tstart\tend\nA\ta.amc\ts.asf\t0\t5\n") + options + " --out -",
+                 "a.tsv lists 1 motion; an analysis needs at least 2");
   expect_error("analyze " + temp_file("zero.csv", "motion,a.amc,b.amc\na.amc,0,0\nb.amc,0,0\n") + " --manifest " + two +
                    " --k 2 --out -",
                "zero.csv: analyze: every distance is 0");
   expect_error("analyze " + temp_file("huge.csv", "motion,a.amc,b.amc\na.amc,0,1e308\nb.amc,1e308,0\n") + " --manifest " + two +
                    " --k 2 --out -",
-               "huge.csv: analyze: the distance 1e308 between motions 0 and 1 is too large");
+               "huge.csv: analyze: the distance 1e308 between the motions of rows 0 and 1 (zero-based) is above 1e150");
   // A single label: the silhouette is undefined and reported as null, not a made-up number.
   std::string one = "label\tamc\tasf\tstart\tend\n";
   for (int i = 0; i < 14; ++i) one += "all\tm" + std::to_string(i) + ".amc\ts.asf\t0\t5\n";

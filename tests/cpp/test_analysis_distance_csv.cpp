@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "analysis/distance_csv.hpp"
+#include "analysis/distance_matrix.hpp"
 #include "core/error.hpp"
 #include "test_support.hpp"
 
@@ -94,6 +95,14 @@ TEST(DistanceCsv, MalformedInputNamesLineAndField) {
             std::string::npos);
   EXPECT_NE(error_of("motion,a,b\na,0,1\nb,1.1,0\n").find("D.csv:3: column 2 (a): matrix is not symmetric"),
             std::string::npos) << error_of("motion,a,b\na,0,1\nb,1.1,0\n");
+  // Symmetry is relative: a matrix of small distances is held to the same standard (8x apart at
+  // 1e-10 is no rounding), and rounding at the matrix's scale passes (1e-17 vs 0 beside a 1).
+  EXPECT_NE(error_of("motion,a,b\na,0,8e-10\nb,1e-10,0\n").find("matrix is not symmetric: (a, b) vs (b, a): 8.0000000000000003e-10 vs 1e-10"),
+            std::string::npos) << error_of("motion,a,b\na,0,8e-10\nb,1e-10,0\n");
+  EXPECT_NO_THROW(parse_distance_csv("motion,a,b,c\na,0,1e-17,1\nb,0,0,1\nc,1,1,0\n", "D.csv"));
+  EXPECT_NO_THROW(parse_distance_csv("motion,a,b\na,0,1.0000000000000002e-10\nb,1e-10,0\n", "D.csv"));
+  EXPECT_THROW(validate_distance_matrix((RowMatrix(2, 2) << 0, 8e-10, 1e-10, 0).finished(), "D"), InvalidArgument);
+  EXPECT_NO_THROW(validate_distance_matrix((RowMatrix(2, 2) << 0, 1e-300, 1e-300 * (1 + 1e-15), 0).finished(), "D"));
   EXPECT_NE(error_of("motion,a,b,c\na,0,1,1\nb,1,0,1\n").find("only 2 rows for 3 motions"), std::string::npos);
   EXPECT_NE(error_of("motion,a\na,0\na,0\n").find("D.csv:3: more rows than the 1 header names"),
             std::string::npos);

@@ -50,6 +50,20 @@ TEST(ClassicalMds, NonEuclideanEigenvaluesMatchNumpy) {
   EXPECT_NEAR(YtY(0, 1), 0.0, 1e-8);
 }
 
+// cMDS is equivariant under scaling D: coordinates scale by s, eigenvalues by s^2, the negative
+// mass not at all, also where the squared distances would underflow (1e-160) or overflow (1e160).
+TEST(ClassicalMds, ScalesWithTheDistancesAtAnyMagnitude) {
+  const RowMatrix D = testana::l1_oracle_matrix();
+  const ClassicalMds ref = classical_mds(D, 2);
+  for (const double s : {1e-160, 1e-20, 1e20, 1e150}) {
+    const ClassicalMds m = classical_mds(D * s, 2);
+    EXPECT_LT((m.coordinates / s - ref.coordinates).cwiseAbs().maxCoeff(), 1e-12) << s;
+    if (s * s > 1e-300)  // else the eigenvalues themselves are subnormal
+      for (int e = 0; e < 14; ++e) EXPECT_NEAR(m.eigenvalues[e] / (s * s), ref.eigenvalues[e], 1e-10) << s << " " << e;
+    EXPECT_NEAR(m.negative_mass, ref.negative_mass, 1e-14) << s;
+  }
+}
+
 TEST(ClassicalMds, RejectsBadInput) {
   const RowMatrix D = testana::euclidean_oracle_matrix();
   EXPECT_THROW(classical_mds(D, 0), InvalidArgument);

@@ -27,6 +27,23 @@ TEST(StandardScaler, HandComputedPopulationStd) {
   for (int r = 0; r < 3; ++r) EXPECT_EQ(s.scaled(r, 1), 0.0);
 }
 
+// sklearn's constant-feature test is relative: a column constant up to rounding (0.1 + 0.2 and
+// 0.3) keeps scale 1 at any magnitude, and data of any scale standardise alike (distances around
+// 1e-15 were taken for constants by an absolute floor; squares of 1e-300 underflow).
+TEST(StandardScaler, ConstantColumnsAreFoundAtAnyScale) {
+  RowMatrix X(4, 3);
+  X << 1, 0.1 + 0.2, 7, 2, 0.3, 7, 4, 0.1 + 0.2, 7, 8, 0.3, 7;
+  ASSERT_NE(X(0, 1), X(1, 1));
+  for (const double scale : {1.0, 1e-15, 1e-100, 1e-300, 1e100, 1e300}) {
+    const StandardScaling s = standard_scale(X * scale);
+    EXPECT_NEAR(s.scale[0], scale * std::sqrt(7.1875), 1e-14 * scale) << scale;
+    EXPECT_EQ(s.scale[1], 1.0) << scale;
+    EXPECT_EQ(s.scale[2], 1.0) << scale;
+    const StandardScaling unit = standard_scale(X);
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(s.scaled(r, 0), unit.scaled(r, 0), 1e-14) << scale;
+  }
+}
+
 TEST(StandardScaler, MatchesSklearn) {
   const StandardScaling s = standard_scale(testana::euclidean_oracle_matrix());
   for (int c = 0; c < 14; ++c) EXPECT_NEAR(s.scaled(0, c), oracle::kScaledRow0[c], 1e-13) << c;
@@ -94,15 +111,33 @@ TEST(CosineDistance, HandComputed) {
   EXPECT_LT((cosine_distance_matrix(W) - D).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(CosineDistance, ZeroRowIsAnError) {
-  RowMatrix V(3, 2);
-  V << 1, 0, 0, 0, 1, 1;
-  try {
-    cosine_distance_matrix(V);
-    FAIL() << "no exception";
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("row 1"), std::string::npos) << e.what();
-  }
+// sklearn's convention: a zero row (also one of rounding size beside the others) has similarity
+// 0 to every row, so distance 1 to every other row.
+TEST(CosineDistance, ZeroRowsAreAtOneFromEveryOtherRow) {
+  RowMatrix V(4, 2);
+  V << 1, 0, 0, 0, 1, 1, 3e-17, -2e-17;
+  const RowMatrix D = cosine_distance_matrix(V);
+  for (const int zero : {1, 3})
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_EQ(D(zero, j), j == zero ? 0.0 : 1.0) << zero << " " << j;
+      EXPECT_EQ(D(j, zero), D(zero, j));
+    }
+  EXPECT_NEAR(D(0, 2), 1.0 - 1.0 / std::sqrt(2.0), 1e-15);
+  // A small row that is not rounding beside the others keeps its direction, at any overall scale.
+  V.row(3) << 1e-9, -1e-9;
+  EXPECT_NEAR(cosine_distance_matrix(V)(3, 0), 1.0 - 1.0 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(cosine_distance_matrix(V * 1e-200)(3, 0), 1.0 - 1.0 / std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(cosine_distance_matrix(RowMatrix::Zero(2, 3))(0, 1), 1.0);
+}
+
+// Three points on a line with one PCA component: the middle one scores 0 (up to rounding), so it
+// is at 1 from both ends, which are at 2 from each other (sklearn's pipeline gives the same).
+TEST(PcaCosine, TheCentreOfOneComponentIsAtOneFromEveryPoint) {
+  const RowMatrix D = (RowMatrix(3, 3) << 0, 1, 2, 1, 0, 1, 2, 1, 0).finished();
+  const RowMatrix P = pca_cosine_distances(D, 1);
+  EXPECT_NEAR(P(0, 2), 2.0, 1e-12);
+  EXPECT_EQ(P(0, 1), 1.0);
+  EXPECT_EQ(P(1, 2), 1.0);
 }
 
 TEST(PcaCosine, MatchesSklearnPipeline) {
