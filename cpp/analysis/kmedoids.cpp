@@ -221,7 +221,8 @@ KMedoidsResult exhaustive_pam(const RowMatrix& D, int k, std::uint64_t max_subse
       for (int m : subset) near = std::min(near, D(o, m));
       loss += near;
     }
-    if (loss < best_loss) {
+    // Ties stay with the earlier subset; a loss equal up to its summation's rounding is a tie.
+    if (best_loss == kInf || loss < best_loss - kTieTolerance * best_loss) {
       best_loss = loss;
       best_subset = subset;
     }

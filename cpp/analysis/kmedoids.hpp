@@ -53,8 +53,11 @@ KMedoidsResult fasterpam(const RowMatrix& D, const KMedoidsOptions& options);
 /// PAM's BUILD initialisation alone (medoids in the order chosen).
 std::vector<int> pam_build(const RowMatrix& D, int k);
 
-/// The globally optimal medoid set by enumerating all C(n, k) subsets (the first in lexicographic
-/// order on ties). Throws ResourceLimit when C(n, k) exceeds `max_subsets`.
+/// The globally optimal medoid set by enumerating all C(n, k) subsets: the first in lexicographic
+/// order on ties, a loss within kTieTolerance (relative) of the best being a tie (sums of the same
+/// distances in another order differ in their last bits). Throws ResourceLimit when C(n, k)
+/// exceeds `max_subsets`.
+inline constexpr double kTieTolerance = 1e-12;
 KMedoidsResult exhaustive_pam(const RowMatrix& D, int k, std::uint64_t max_subsets = 20'000'000);
 
 /// Assignment of every point to its nearest medoid and the resulting loss.

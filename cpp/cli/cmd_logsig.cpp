@@ -44,14 +44,19 @@ void add_signature_command(CLI::App& app, bool log) {
   cmd->add_option("--level", args->level, "truncation level L >= 1")->check(cli::at_least(1))->capture_default_str();
   cmd->add_option("--in", args->in, "CSV file, one point per row (d columns)")->required();
   cmd->add_option("--out", args->out, "output file ('-' = stdout)")->capture_default_str();
-  if (log) cmd->add_flag("--labels", args->labels, "prefix each value with its Lyndon bracket and a tab");
+  if (log)
+    cmd->add_flag("--labels", args->labels,
+                  "prefix each value with its Lyndon bracket and a tab (iisignature's, e.g. [1,[1,2]]; from 10 "
+                  "dimensions on the letters are numbers, [1,10], where iisignature writes ?)");
   cmd->callback([args, log] {
     cli::check_output_path(args->out);
     const RowMatrix path = io::read_numeric_csv(cli::read_file(args->in), args->in).values;
     if (log) {
       const VectorXd ls = signature::log_signature(path, args->level);
       std::vector<std::string> labels;
-      if (args->labels) labels = signature::LyndonBasis::cached(static_cast<int>(path.cols()), args->level)->labels();
+      if (args->labels)
+        labels = signature::LyndonBasis::cached(static_cast<int>(path.cols()), args->level)
+                     ->labels(path.cols() < 10 ? signature::LetterStyle::IISignature : signature::LetterStyle::Numbers);
       cli::write_file(args->out, render(ls, args->labels ? &labels : nullptr));
     } else {
       cli::write_file(args->out, render(signature::path_signature(path, args->level).without_unit(), nullptr));

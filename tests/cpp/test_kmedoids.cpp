@@ -72,6 +72,21 @@ TEST(ExhaustivePam, MatchesPythonBruteForce) {
   }
 }
 
+// Medoids 0 and 3 have the same loss, 0.1 + 0.2 + 0.3 and 0.3 + 0.2 + 0.1, which differ in the
+// last bit as summed: a tie, so the lexicographically first subset (0) is kept.
+TEST(ExhaustivePam, RoundingTiesKeepTheFirstSubset) {
+  RowMatrix D(4, 4);
+  D << 0, 0.1, 0.2, 0.3,  //
+      0.1, 0, 1, 0.2,     //
+      0.2, 1, 0, 0.1,     //
+      0.3, 0.2, 0.1, 0;
+  ASSERT_NE(0.0 + 0.1 + 0.2 + 0.3, 0.3 + 0.2 + 0.1 + 0.0);
+  const KMedoidsResult r = exhaustive_pam(D, 1);
+  EXPECT_EQ(r.medoids, std::vector<int>{0});
+  D(2, 3) = D(3, 2) = 0.0999;  // a real difference still decides
+  EXPECT_EQ(exhaustive_pam(D, 1).medoids, std::vector<int>{3});
+}
+
 TEST(FasterPam, HandExampleOnALine) {
   // Points 0, 1, 2, 10, 11, 12: the optimal 2 medoids are 1 and 11 with TD = 4.
   const double x[6] = {0, 1, 2, 10, 11, 12};

@@ -2,6 +2,8 @@
 // malformed CSV or absurd levels give a clear error (exit status 1, message naming the problem).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -71,6 +73,15 @@ TEST(LogsigCli, PrintsTheLibraryValuesOnePerLine) {
   const CliRun labelled = run("logsig --level 2 --labels --in " + file);
   ASSERT_EQ(labelled.status, 0) << labelled.out;
   EXPECT_NE(labelled.out.find("[1,3]\t"), std::string::npos) << labelled.out;
+  // From 10 letters on, iisignature writes '?'; the labels number them instead, so each is unique.
+  std::string wide;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 11; ++c) wide += std::to_string(std::sin(1.0 + r * 11 + c)) + (c < 10 ? "," : "\n");
+  const CliRun eleven = run("logsig --level 2 --labels --in " + temp_file("wide.csv", wide));
+  ASSERT_EQ(eleven.status, 0) << eleven.out;
+  EXPECT_NE(eleven.out.find("\n[1,10]\t"), std::string::npos) << eleven.out;
+  EXPECT_NE(eleven.out.find("\n11\t"), std::string::npos) << eleven.out;
+  EXPECT_EQ(eleven.out.find('?'), std::string::npos) << eleven.out;
 }
 
 TEST(LogsigCli, MalformedInputAndAbsurdLevelsAreClearErrors) {
