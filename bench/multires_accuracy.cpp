@@ -117,6 +117,8 @@ int main(int argc, char** argv) {
     else if (a == "--slack" && k + 1 < argc) mr.slack = std::stod(argv[++k]);
     else if (a == "--exact-below" && k + 1 < argc) mr.exact_below = std::stoi(argv[++k]);
     else if (a == "--full-below" && k + 1 < argc) mr.full_below = std::stoi(argv[++k]);
+    else if (a == "--max-doublings" && k + 1 < argc) mr.max_doublings = std::stoi(argv[++k]);
+    else if (a == "--rough-below" && k + 1 < argc) mr.rough_below = std::stod(argv[++k]);
     else if (a == "--reference" && k + 1 < argc) reference_log = argv[++k];
     else if (a == "--energy" && k + 1 < argc) energy = argv[++k];
     else if (a == "--samples-per-second" && k + 1 < argc) rate = std::stod(argv[++k]);

@@ -37,6 +37,15 @@ RowMatrix coarsen(const RowMatrix& q, int m) {
   return out;
 }
 
+// ||coarsen(q, ceil(n / 2))||^2 / ||q||^2 (L2 norms on the uniform grids): about 1 for an SRVT
+// that is smooth over two samples, 1/2 for white noise; 1 for q = 0.
+double retained_energy(const RowMatrix& q) {
+  const double fine = q.squaredNorm() / static_cast<double>(q.rows());
+  if (!(fine > 0.0) || q.rows() < 2) return 1.0;
+  const RowMatrix c = coarsen(q, static_cast<int>((q.rows() + 1) / 2));
+  return c.squaredNorm() / static_cast<double>(c.rows()) / fine;
+}
+
 struct PathExtent {
   std::vector<int> jmin, jmax;
 };
@@ -120,6 +129,12 @@ void MultiresOptions::validate() const {
   if (exact_below < 0) throw InvalidArgument("multires exact_below must be >= 0, got " + std::to_string(exact_below));
   if (margin < 0) throw InvalidArgument("multires margin must be >= 0, got " + std::to_string(margin));
   if (full_below < 0) throw InvalidArgument("multires full_below must be >= 0, got " + std::to_string(full_below));
+  if (!(rough_below >= 0.0 && rough_below <= 1.0))
+    throw InvalidArgument("multires rough_below must be in [0, 1], got " + format_number(rough_below));
+  if (max_doublings < 0)
+    throw InvalidArgument("multires max_doublings must be >= 0, got " + std::to_string(max_doublings));
+  if (!(converged >= 0.0 && converged < 1.0))
+    throw InvalidArgument("multires converged must be in [0, 1), got " + format_number(converged));
   if (max_widenings < 0)
     throw InvalidArgument("multires max_widenings must be >= 0, got " + std::to_string(max_widenings));
   if (polish_radius < 0)
@@ -135,7 +150,9 @@ std::string identity(const MultiresOptions& mr) {
          ",exact_below=" + std::to_string(mr.exact_below) + ",full_below=" + std::to_string(mr.full_below) +
          ",margin=" + std::to_string(mr.margin) + ",max_widenings=" + std::to_string(mr.max_widenings) +
          ",precision=" + (mr.precision == DpPrecision::Single ? "single" : "double") +
-         ",polish_radius=" + std::to_string(mr.polish_radius) + ",slack=" + format_number(mr.slack);
+         ",polish_radius=" + std::to_string(mr.polish_radius) + ",slack=" + format_number(mr.slack) +
+         ",max_doublings=" + std::to_string(mr.max_doublings) + ",converged=" + format_number(mr.converged) +
+         ",rough_below=" + format_number(mr.rough_below);
 }
 
 DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options,
@@ -160,12 +177,18 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
     return dp_table_bytes(DpBand::full(m1, m2), m2, options.depth, q1.q.cols(), false, mr.precision);
   };
   std::vector<RowMatrix> p1, p2;
+  // A rough curve (white-noise-like SRVT: a random walk, jumps between still stretches) loses
+  // much of its energy to the first halving, and its coarse optimum says little about the fine
+  // one: such a pair is searched over its full band, like a short one, where that fits.
+  g_stats.retained = std::min(retained_energy(q1.q), retained_energy(q2.q));
+  const bool full = std::max(n1, n2) <= mr.full_below ||
+                    (g_stats.retained < mr.rough_below && full_band_bytes(n1, n2) <= options.max_table_bytes);
+  g_stats.rough_full_band = full && std::max(n1, n2) > mr.full_below;
   {
     int m1 = n1, m2 = n2;
     const RowMatrix* a = &q1.q;
     const RowMatrix* b = &q2.q;
-    while ((std::max(m1, m2) > mr.coarsest && std::max(n1, n2) > mr.full_below) ||
-           full_band_bytes(m1, m2) > options.max_table_bytes) {
+    while ((std::max(m1, m2) > mr.coarsest && !full) || full_band_bytes(m1, m2) > options.max_table_bytes) {
       const int c1 = (m1 + 1) / 2, c2 = (m2 + 1) / 2;
       if (c2 > options.depth * c1 || c1 > options.depth * c2 || std::min(c1, c2) < 1) break;
       if (c1 == m1 && c2 == m2) break;  // one segment each: nothing left to halve (the solve below reports the limit)
@@ -254,6 +277,22 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
         radius = std::move(widened);
       }
       if (best.path.empty()) throw InvalidArgument("DP " + what + " found no admissible path in the band");
+      // 4b. Convergence: the band's radius is doubled everywhere while that lowers the optimum by
+      // more than `converged` (relative); a wider band can only lower it.
+      for (int round = 0; round < mr.max_doublings; ++round) {
+        std::vector<int> doubled = radius;
+        for (int& r : doubled) r *= 2;
+        const DpBand band = make_band(extent, doubled, f1, f2);
+        if (resolver.table_bytes(band) > options.max_table_bytes) break;
+        g_stats.peak_table_bytes = std::max(g_stats.peak_table_bytes, resolver.table_bytes(band));
+        if (L == 0) g_stats.finest_nodes = band.nodes();
+        ++g_stats.doublings;
+        BandedSolution wider = resolver.solve(band);
+        radius = std::move(doubled);
+        const bool better = !wider.path.empty() && wider.energy < best.energy * (1.0 - mr.converged);
+        if (!wider.path.empty() && wider.energy <= best.energy) best = std::move(wider);
+        if (!better || band.nodes() >= DpBand::full(f1, f2).nodes()) break;
+      }
       path = std::move(best.path);
       energy = best.energy;
     }

@@ -20,13 +20,19 @@
 ///     radius of the rows around it is doubled and the level is solved again, up to
 ///     `max_widenings` times. A re-solve recomputes only the rows from the first row whose band
 ///     changed (BandedResolver); the result is that of a full solve on the widened band.
+///  4b. Convergence: the level is then solved again with every row's radius doubled while that
+///     lowers its optimum by more than `converged` (relative), up to `max_doublings` times and
+///     within the table limit. Widening (4) sees a path pressed against the band; this sees a
+///     better path the band did not reach (a random walk's optimum wanders off the coarse one).
 ///  5. The levels above search in `precision` (single by default: twice the SIMD lanes, half
 ///     the memory). The energy reported is double: the recursion is solved once more in double
 ///     inside a band of `polish_radius` columns around the nodes of the finest level's path, so
 ///     the result is the double-precision optimum over a band that holds that path.
 ///  Pairs with both counts <= `exact_below` are solved by the exact DP (the 130-frame windows
 ///  of the thesis's study are, so their results are unchanged); pairs with both counts <=
-///  `full_below` skip steps 1-4: one full-band search in `precision`, then step 5.
+///  `full_below` skip steps 1-4: one full-band search in `precision`, then step 5. So do longer
+///  pairs of a rough curve (`rough_below`: one that loses much of its SRVT energy to the first
+///  halving, whose coarse levels misrepresent it) where their full band fits the table limit.
 ///
 /// Error behaviour (stated, and tested against the exact DP in tests/cpp/test_multires_dp.cpp):
 ///  - The result is a path of the same DP (same steps, energy, regulariser), so its energy is an
@@ -41,12 +47,19 @@
 ///    - the 595 pairs of the 35 shared whole CMU clips (at most 1,357 samples at 30 samples per
 ///      second, so one full-band search each): median 2.5e-10, p90 4.5e-10, max 2.9e-3;
 ///    - the same at 120 samples per second (pairs up to 5,424 samples; 134 run coarse to fine):
-///      median 3.2e-10, p90 5.5e-4, max 5.8e-3;
+///      median 0, p90 1.6e-5, max 5.8e-3 (the objective p90 4.3e-8, max 2.5e-4), for 1.5x the CPU
+///      of the search without step 4b (p90 9.2e-5; no clip is rough at 120 samples per second);
 ///    - recordings over 68 s (clips of one subject joined, 2,295 to 2,828 samples, against the
 ///      others), with the corridor: p90 1.2e-6 (tuning) / 2.0e-5 (held out), max 1.8e-4 /
 ///      1.5e-3, the DP objective within 5.5e-6 of the optimum (without it, slack 0: max 2.3e-2 /
 ///      2.0e-2, near ties: a clip against a recording that contains it, where the coarse level
 ///      picked the other basin).
+///    - random curves (2 to 20,000 samples, 11 families: smooth, random walks, piecewise
+///      constant with jumps, still stretches, near-antipodal steps, warped copies, length ratios
+///      up to 1:6,667; SO(3)^1, SO(3)^5, SE(3)^2; 312 pairs made by an adversarial tester, not
+///      used to choose the parameters): pairs of at least 2,050 samples median 1.0e-7, p90
+///      2.0e-6, max 9.3e-5 (the objective within 3.8e-5); before steps 4b and rough_below the
+///      walks and jumps gave p90 3.4e-3, max 3.1e-2 (2026-12-24, docs/benchmarks.md).
 ///    The differences above 1e-3 are near ties: paths whose objectives agree closely while their
 ///    distances d_S* (not the DP's objective) differ. (With the sum-of-norms energy the distance
 ///    can differ by up to 7e-2 while the objective is within 3e-3: that energy's optimum is
@@ -100,6 +113,18 @@ struct MultiresOptions {
   /// maximum relative difference 2.3e-2 -> 1.8e-4 tuning, 2.0e-2 -> 1.5e-3 held out, for 2.0x
   /// the CPU of those pairs (docs/benchmarks.md, "Recordings over 68 s: a corridor").
   double slack = 3e-3;
+  /// A pair longer than full_below is still searched over its full band (where its tables fit the
+  /// limit) when one curve keeps less than this fraction of its SRVT's energy (L2^2) through the
+  /// first halving of the pyramid: 1 - O(h^2) for an SRVT smooth at the scale of two samples, 1/2
+  /// for white noise (a random walk, jumps between still stretches), whose coarse optimum does
+  /// not locate the fine one. 0.75, the midpoint, not tuned on data; whole CMU clips at 120
+  /// samples per second keep 0.86 to 0.99 and so still run coarse to fine.
+  double rough_below = 0.75;
+  /// Convergence rounds per level (step 4b): the radius is doubled everywhere and the level
+  /// solved again while that lowers its optimum by more than `converged` (relative), at most this
+  /// many times, within the table limit (0 = off).
+  int max_doublings = 6;
+  double converged = 1e-6;
   /// Columns on either side of the found path's nodes in the final double-precision solve (>= 0;
   /// 0 = the path's own nodes, so the result is at most the path's double energy).
   int polish_radius = 1;
@@ -117,6 +142,9 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
 struct MultiresStats {
   int levels = 0;          ///< pyramid levels used (1 = solved exactly)
   int widenings = 0;       ///< band-widening re-solves over all levels
+  double retained = 1.0;          ///< the smaller retained_energy of the two curves (rough_below)
+  bool rough_full_band = false;  ///< searched over the full band for its roughness (rough_below)
+  int doublings = 0;       ///< convergence re-solves (step 4b) over all levels
   int corridors = 0;       ///< 1 when the coarsest level passed a near-optimal corridor on (MultiresOptions::slack)
   double finest_nodes = 0; ///< band nodes at level 0
   double peak_table_bytes = 0;

@@ -42,7 +42,21 @@ MultiresOptions coarse_to_fine() {
   m.exact_below = m.full_below = 0;
   m.coarsest = 256;
   m.slack = 0.0;
+  m.rough_below = 0.0;
+  m.max_doublings = 0;
   return m;
+}
+
+// A random walk: c_k = c_{k-1} exp(step xi_k), xi_k standard normal, the SRVT white noise.
+curve::DiscreteCurve random_walk(std::mt19937_64& rng, const lie::ProductGroup& g, int samples, double step) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<lie::ProductElement> pts{lie::ProductElement(g)};
+  Eigen::VectorXd xi(g.dim());
+  while (static_cast<int>(pts.size()) < samples) {
+    for (Eigen::Index i = 0; i < xi.size(); ++i) xi[i] = step * n(rng);
+    pts.push_back(pts.back() * lie::ProductElement::exp(g, xi));
+  }
+  return curve::DiscreteCurve::uniform(g, pts);
 }
 
 // A warped, perturbed copy of a smooth curve: c2(s) = c(gamma(s)) exp(noise).
@@ -121,6 +135,59 @@ TEST(MultiresDp, RoughRandomCurvesStayClose) {
   }
 }
 
+// Rough curves lose half their SRVT energy to the pyramid's first halving (rough_below), and
+// their coarse optimum misleads the fine search (random walks of 2,050 samples were 2e-3 to
+// 3.5e-3 off in distance, piecewise-constant ones 2.4e-2): they are searched over the full band.
+TEST(MultiresDp, RoughPairsLongerThanFullBelowGetTheFullBand) {
+  std::mt19937_64 rng(12);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 1};
+  const int n = MultiresOptions{}.full_below + 60;
+  const curve::DiscreteCurve a = random_walk(rng, g, n, 0.1), b = random_walk(rng, g, n - 40, 0.1);
+  AlignmentOptions exact, multi, before;
+  exact.exact = true;
+  before.multires.rough_below = 0.0;
+  before.multires.max_doublings = 0;
+  const Alignment e = align_dp(a, b, exact);
+  const Alignment m = align_dp(a, b, multi);
+  EXPECT_TRUE(last_multires_stats().rough_full_band);
+  EXPECT_EQ(last_multires_stats().levels, 1);
+  EXPECT_LT(relative(m.energy, e.energy), 1e-9);
+  EXPECT_LT(relative(m.distance, e.distance), 1e-6);
+  const Alignment o = align_dp(a, b, before);
+  EXPECT_GT(last_multires_stats().levels, 1);
+  EXPECT_GT(relative(o.energy, e.energy), 1e-4) << "this pair is no test of the rough case";
+  // A smooth pair of that length still runs coarse to fine (a noisy copy at this sampling would
+  // not: noise of 0.002 per sample is half its SRVT energy here).
+  align_dp(smooth_curve(rng, g, n), smooth_curve(rng, g, n - 40), multi);
+  EXPECT_FALSE(last_multires_stats().rough_full_band) << last_multires_stats().retained;
+  EXPECT_GT(last_multires_stats().levels, 1);
+}
+
+// Where the full band does not fit the table limit, each level's band is doubled while that
+// lowers its optimum (step 4b): the walks above, with a limit below their full band.
+TEST(MultiresDp, TheBandIsDoubledWhileTheOptimumFalls) {
+  std::mt19937_64 rng(13);
+  const lie::ProductGroup g{lie::GroupKind::SO3, 1};
+  const int n = MultiresOptions{}.full_below + 60;
+  const curve::DiscreteCurve a = random_walk(rng, g, n, 0.1), b = random_walk(rng, g, n - 40, 0.1);
+  AlignmentOptions exact, multi, once;
+  exact.exact = true;
+  multi.dp.max_table_bytes = once.dp.max_table_bytes = 6.0 * 1024 * 1024;  // the full band needs ~9 MB
+  once.multires.max_doublings = 0;
+  const Alignment e = align_dp(a, b, exact);
+  const Alignment o = align_dp(a, b, once);
+  EXPECT_FALSE(last_multires_stats().rough_full_band);
+  const Alignment m = align_dp(a, b, multi);
+  EXPECT_FALSE(last_multires_stats().rough_full_band);
+  EXPECT_GT(last_multires_stats().doublings, 0);
+  EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
+  EXPECT_LE(m.energy, o.energy);
+  std::printf("walks of %d samples within 6 MiB: energy %.3e above the exact optimum without doubling, %.3e with "
+              "(%d re-solves)\n",
+              n, relative(o.energy, e.energy), relative(m.energy, e.energy), last_multires_stats().doublings);
+  EXPECT_LT(relative(m.energy, e.energy), 0.5 * relative(o.energy, e.energy));
+}
+
 TEST(MultiresDp, SmallPairsAreSolvedExactly) {
   // Up to exact_below segments, by default: the thesis's 130-frame windows among them, exactly;
   // up to full_below, one full-band search in single precision polished in double; above, coarse
@@ -147,10 +214,11 @@ TEST(MultiresDp, SmallPairsAreSolvedExactly) {
       EXPECT_LT(relative(m.energy, e.energy), 1e-6) << n;  // the single-precision search's bound
       same_path += m.path == e.path;
     } else {
-      // Above full_below, coarse to fine from the largest level that fits one full-band search:
-      // 2088 segments are halved once, to 1044 <= coarsest.
-      ASSERT_GE(defaults.coarsest, (segments + 1) / 2);
-      EXPECT_EQ(last_multires_stats().levels, 2) << n;
+      // Above full_below: the warped copy's noise (0.002 per sample) is most of its SRVT's energy
+      // at this sampling, so the pair is rough and searched over the full band (rough_below).
+      EXPECT_LT(last_multires_stats().retained, defaults.rough_below);
+      EXPECT_TRUE(last_multires_stats().rough_full_band);
+      EXPECT_EQ(last_multires_stats().levels, 1) << n;
       EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
       EXPECT_LT(relative(m.energy, e.energy), 1e-6) << n;  // the exact optimum lies in the band
     }
@@ -532,9 +600,10 @@ TEST(MultiresDp, ANearTieInALongRecordingIsDecidedAtTheFinerLevel) {
   };
   const PreparedCurve query = prepared(slurp(last), last), recording = prepared(joined, "14_all.amc");
   ASSERT_EQ(frame, 9178);
-  AlignmentOptions exact = o.dp, multi = o.dp, path_only = o.dp;
+  AlignmentOptions exact = o.dp, multi = o.dp, path_only = o.dp, doubled = o.dp;
   exact.exact = true;
-  path_only.multires.slack = 0.0;
+  path_only.multires.slack = doubled.multires.slack = 0.0;
+  path_only.multires.max_doublings = 0;
   const Alignment e = align_prepared(query, recording, exact);
   const Alignment m = align_prepared(query, recording, multi);
   EXPECT_EQ(last_multires_stats().levels, 2);  // 331 x 2,295 samples: one halving
@@ -543,8 +612,12 @@ TEST(MultiresDp, ANearTieInALongRecordingIsDecidedAtTheFinerLevel) {
   EXPECT_LT(relative(m.distance, e.distance), 1e-3) << m.distance << " vs " << e.distance;
   EXPECT_GE(m.energy, e.energy * (1.0 - 1e-12));
   EXPECT_LT(m.energy, e.energy * (1.0 + 1e-6));
-  // The path alone misses the exact basin here (so this pair tests the corridor).
+  // The path alone misses the exact basin here (so this pair tests the corridor) ...
   EXPECT_GT(relative(p.distance, e.distance), 1e-2) << p.distance << " vs " << e.distance;
+  // ... and so does its band, until it is doubled while the optimum falls (step 4b).
+  const Alignment d = align_prepared(query, recording, doubled);
+  EXPECT_GT(last_multires_stats().doublings, 0);
+  EXPECT_LT(relative(d.distance, e.distance), 1e-3) << d.distance << " vs " << e.distance;
 }
 
 TEST(MultiresDp, WholeCmuClipsMatchTheExactDp) {
