@@ -7,6 +7,7 @@
 #include "align/dp_neighbourhood.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
+#include "study/motion_study.hpp"
 
 namespace lieshape::cli {
 
@@ -27,17 +28,37 @@ InvalidArgument in_flag_names(const InvalidArgument& e) {
   return InvalidArgument(m);
 }
 
-void AlignmentFlags::add_to(CLI::App& cmd) {
-  cmd.add_option("--depth", depth, "DP search depth m (3.30)")->capture_default_str();
-  cmd.add_option("--energy", energy, "DP energy: squared (L2^2, 2.18) or sum-of-norms (thesis code)")
-      ->capture_default_str();
-  cmd.add_option("--normalization", normalization, "SRVT normalisation: product (2.12) or per-factor")
-      ->capture_default_str();
-  cmd.add_option("--rotation-weight", rotation_weight,
-                 "weight of |omega|^2 in the algebra norm (1 Euclidean, 2 Frobenius)")
-      ->capture_default_str();
-  cmd.add_option("--lambda", lambda, "regulariser weight (3.28)")->capture_default_str();
-  cmd.add_flag("--thesis-quirks", thesis_quirks, "emulate the two DP quirks of the thesis's code");
+namespace {
+
+std::string energy_name(align::DpEnergy e) { return e == align::DpEnergy::SquaredL2 ? "squared" : "sum-of-norms"; }
+std::string normalization_name(srvt::SrvtNormalization n) {
+  return n == srvt::SrvtNormalization::Product ? "product" : "per-factor";
+}
+
+}  // namespace
+
+void AlignmentFlags::add_to(CLI::App& cmd, bool preset_defaults) {
+  // With --preset, a flag not given keeps the preset's value: the help names those, not the
+  // struct's defaults (which only commands without a preset use).
+  const align::AlignmentOptions d = study::preset("default", study::Method::Dp).dp;
+  const align::AlignmentOptions t = study::preset("thesis", study::Method::Dp).dp;
+  const auto option = [&](const char* name, auto& value, const std::string& help, const std::string& of_default,
+                          const std::string& of_thesis) {
+    CLI::Option* o = cmd.add_option(
+        name, value, preset_defaults ? help + " (default: the preset's, " + of_default + " for default, " + of_thesis + " for thesis)" : help);
+    if (!preset_defaults) o->capture_default_str();
+  };
+  option("--depth", depth, "DP search depth m (3.30)", std::to_string(d.dp.depth), std::to_string(t.dp.depth));
+  option("--energy", energy, "DP energy: squared (L2^2, 2.18) or sum-of-norms (thesis code)", energy_name(d.dp.energy),
+         energy_name(t.dp.energy));
+  option("--normalization", normalization, "SRVT normalisation: product (2.12) or per-factor",
+         normalization_name(d.srvt.normalization), normalization_name(t.srvt.normalization));
+  option("--rotation-weight", rotation_weight, "weight of |omega|^2 in the algebra norm (1 Euclidean, 2 Frobenius)",
+         format_number(d.srvt.metric.rotation_weight), format_number(t.srvt.metric.rotation_weight));
+  option("--lambda", lambda, "regulariser weight (3.28)", format_number(d.dp.lambda), format_number(t.dp.lambda));
+  cmd.add_flag("--thesis-quirks", thesis_quirks,
+               preset_defaults ? "emulate the two DP quirks of the thesis's code (the thesis preset does)"
+                               : "emulate the two DP quirks of the thesis's code");
   cmd.add_flag("--exact", exact, "exact DP over all nodes instead of the multi-resolution DP (O(N^2) time and memory)");
   cmd.add_option("--distance", distance,
                  "reported distance: warped (d_S* on the DP's warp, the thesis's) or objective (the square root of the "

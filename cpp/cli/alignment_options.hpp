@@ -27,7 +27,9 @@ struct AlignmentFlags {
   double max_table_mib = 512.0;
   std::string distance = "warped";
 
-  void add_to(CLI::App& cmd);
+  /// `preset_defaults`: the command has --preset, whose values the flags not given keep; the
+  /// help then names them instead of this struct's defaults.
+  void add_to(CLI::App& cmd, bool preset_defaults);
   /// Throws lieshape::InvalidArgument for unknown names.
   align::AlignmentOptions options() const;
   /// Sets in `o` (e.g. a preset's options) the values of the flags given on `cmd`'s command line.

@@ -30,7 +30,7 @@ const lieshape::cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--preset", args->preset,
                   "DP options of a motion-study preset, as in `distances`: default or thesis; the flags below override it")
       ->capture_default_str();
-  args->flags.add_to(*cmd);
+  args->flags.add_to(*cmd, true);
   cmd->callback([args, cmd] {
     using namespace lieshape;
     cli::check_output_path(args->out);

@@ -26,7 +26,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("demo", "align built-in synthetic curves (no input needed)");
   cmd->add_option("--samples", args->samples, "samples per curve")->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the random diffeomorphism phi (>= 0)")->capture_default_str();
-  args->flags.add_to(*cmd);
+  args->flags.add_to(*cmd, false);
   cmd->callback([args] {
     if (args->samples < 2) throw InvalidArgument("--samples must be >= 2, got " + std::to_string(args->samples));
     if (args->seed < 0) throw InvalidArgument("--seed must be >= 0, got " + std::to_string(args->seed));

@@ -226,7 +226,7 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
   cmd->add_option("--lm-matrices", args->lm_matrices, "LM distance matrices for: none, single (SO(3), SE(3), as the thesis) or all")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress messages on stderr");
-  args->flags.add_to(*cmd);
+  args->flags.add_to(*cmd, false);
   cmd->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();
     synthetic::Chapter3Options o;

@@ -127,7 +127,7 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   cmd.add_option("--checkpoint", a.checkpoint,
                  "folder for finished blocks of pairs: an interrupted run started again with the same "
                  "arguments continues where it stopped");
-  a.flags.add_to(cmd);
+  a.flags.add_to(cmd, true);
 }
 
 batch::PairCostFn DistancesJob::cost() const {

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     std::cerr << "lieshape: error: unknown command '" << lieshape::escape(argv[1], 80) << "' (commands: " << names
               << "; lieshape --help describes them)\n";
-    return 1;
+    return 2;  // a mistake in the command line, like an unknown flag
   }
   try {
     app.parse(argc, argv);

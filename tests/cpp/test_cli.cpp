@@ -88,7 +88,7 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   EXPECT_NE(r.out.find("unknown --energy 'fast'"), std::string::npos) << r.out;
   // A mistyped command is named, with the list of commands.
   r = run("distance --manifest m.tsv");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2 << 8);
   EXPECT_NE(r.out.find("unknown command 'distance' (commands: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("distances, "), std::string::npos) << r.out;
   // Option mistakes the parser finds read like the CLI's other errors, with exit status 2.
@@ -111,6 +111,14 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   }
   r = run("align --help");
   EXPECT_EQ(r.status, 0) << r.out;
+  // A flag not given keeps the preset's value, so the help names those (the default preset's SRVT
+  // normalisation is per-factor, not the struct's product).
+  EXPECT_EQ(r.out.find("TEXT=product"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SRVT normalisation: product (2.12) or per-factor (default: the preset's, per-factor for default, "
+                       "per-factor for thesis)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(default: the preset's, squared for default, sum-of-norms for thesis)"), std::string::npos) << r.out;
+  EXPECT_NE(run("demo --help").out.find("TEXT=product"), std::string::npos);  // no preset there: the flag's own
   // --version: the project's version (CMakeLists.txt), the same as the npm package's.
   r = run("--version");
   EXPECT_EQ(r.status, 0) << r.out;
