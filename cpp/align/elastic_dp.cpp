@@ -188,9 +188,14 @@ DpSolution solve_dp(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions&
   const double r1 = merge ? shared : static_cast<double>(n1 + 1), r2 = merge ? shared : static_cast<double>(n2 + 1);
   const double bytes = r1 * r2 * (8.0 + 8.0 + 4.0);
   if (bytes > options.max_table_bytes)
-    throw ResourceLimit("DP " + what + " on non-uniform grids needs " + format_bytes(bytes) +
-                        " of tables, above the limit of " + format_bytes(options.max_table_bytes) +
-                        "; resample the curves to fewer samples or a uniform grid");
+    throw ResourceLimit(
+        "DP " + what +
+        (merge ? " on the union of their grids (the thesis's quirks merge grids that differ, even in their last bits: " +
+                     std::to_string(static_cast<long long>(shared)) + " samples)"
+               : std::string(" on non-uniform grids")) +
+        " needs " + format_bytes(bytes) + " of tables, above the limit of " + format_bytes(options.max_table_bytes) +
+        (merge ? "; give both curves the same grid, or leave out the thesis's quirks"
+               : "; resample the curves to fewer samples or a uniform grid"));
   DpSolution sol;
   Tables tables;
   if (merge) {

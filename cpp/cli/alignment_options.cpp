@@ -83,8 +83,9 @@ align::AlignmentOptions AlignmentFlags::options() const {
   o.exact = exact;
   o.resolution.samples_per_second = samples_per_second;
   o.resolution.max_samples = max_samples;
-  if (!(std::isfinite(max_table_mib) && max_table_mib > 0.0))
-    throw InvalidArgument("--max-table-mib must be a positive number of MiB, got " + format_number(max_table_mib));
+  if (!(std::isfinite(max_table_mib) && max_table_mib >= 1.0 / 1024.0))
+    throw InvalidArgument("--max-table-mib must be a number of MiB from 1/1024 (1 KiB) up, got " +
+                          format_number(max_table_mib));
   o.dp.max_table_bytes = max_table_mib * 1024.0 * 1024.0;
   o.resolution.validate();
   if (energy == "squared") o.dp.energy = align::DpEnergy::SquaredL2;

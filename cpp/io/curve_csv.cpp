@@ -54,9 +54,18 @@ curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& fi
       if (kind == lie::GroupKind::SE3) p.translation(f) = v.row(k).segment<3>(c0 + 9).transpose();
     }
     const std::string problem = curve::input_sample_problem(p);
-    if (!problem.empty())
+    if (!problem.empty()) {
+      // 1 + 36 m columns are m SE(3) factors as well as 4m/3 SO(3) ones: the group may be the mistake.
+      const int other = per_factor == 9 ? 12 : 9;
+      const std::string hint =
+          (v.cols() - 1) % other == 0
+              ? "; its " + std::to_string(v.cols()) + " columns also fit " +
+                    lie::to_string(kind == lie::GroupKind::SO3 ? lie::GroupKind::SE3 : lie::GroupKind::SO3) + "^" +
+                    std::to_string((v.cols() - 1) / other) + ": is --group right?"
+              : std::string();
       throw ParseError(file, line_of(k), "sample " + std::to_string(k), problem,
-                       "expected rotation matrices to within 1e-4, i.e. at least 5 significant digits");
+                       "expected rotation matrices to within 1e-4, i.e. at least 5 significant digits" + hint);
+    }
     curve::project_rotations(p);
     points.push_back(std::move(p));
   }

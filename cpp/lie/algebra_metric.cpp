@@ -7,9 +7,10 @@
 namespace lieshape::lie {
 
 void AlgebraMetric::validate() const {
-  if (!(std::isfinite(rotation_weight) && rotation_weight > 0.0))
-    throw InvalidArgument("rotation_weight must be finite and > 0, got " +
-                          format_number(rotation_weight));
+  // Far outside [1e-6, 1e6] one part of the norm is rounding beside the other, and squares of
+  // ordinary velocities overflow (1e308 |omega|^2).
+  if (!(rotation_weight >= 1e-6 && rotation_weight <= 1e6))
+    throw InvalidArgument("rotation_weight must be from 1e-6 to 1e6, got " + format_number(rotation_weight));
 }
 
 void AlgebraMetric::apply(const ProductGroup& group, RowMatrix& rows,

@@ -26,7 +26,7 @@ struct AlgebraMetric {
   /// Multiplies the rotational coordinates of each row of `xi` (a row = one tangent vector of
   /// `group`) by sqrt(rotation_weight), or divides when `inverse` is true.
   void apply(const ProductGroup& group, RowMatrix& rows, bool inverse = false) const;
-  /// Throws InvalidArgument unless rotation_weight is finite and > 0.
+  /// Throws InvalidArgument unless rotation_weight is in [1e-6, 1e6].
   void validate() const;
 };
 

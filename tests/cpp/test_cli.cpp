@@ -72,11 +72,13 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   EXPECT_NE(r.out.find("above the limit of 512.0 MiB"), std::string::npos) << r.out;
   // Option values the core refuses are named by their flags, not the core's field names.
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
-           {"--rotation-weight -1", "lieshape: error: --rotation-weight must be finite and > 0, got -1"},
+           {"--rotation-weight -1", "lieshape: error: --rotation-weight must be from 1e-6 to 1e6, got -1"},
+           {"--rotation-weight 1e308", "lieshape: error: --rotation-weight must be from 1e-6 to 1e6, got 1e308"},
            {"--samples-per-second 0", "lieshape: error: --samples-per-second must be from 1/60"},
            {"--max-samples 1", "lieshape: error: --max-samples must be in [2, 100000], got 1"},
            {"--lambda nan", "lieshape: error: --lambda must be finite and >= 0, got NaN"},
-           {"--max-table-mib 0", "lieshape: error: --max-table-mib must be a positive number of MiB, got 0\n"},
+           {"--max-table-mib 0", "lieshape: error: --max-table-mib must be a number of MiB from 1/1024 (1 KiB) up, got 0\n"},
+           {"--max-table-mib 1e-9", "lieshape: error: --max-table-mib must be a number of MiB from 1/1024 (1 KiB) up, got 1e-9\n"},
            {"--distance objective --lambda 1",
             "lieshape: error: --distance objective (the square root of the DP objective) needs --energy squared and "
             "--lambda 0"}}) {

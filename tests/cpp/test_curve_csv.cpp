@@ -90,6 +90,15 @@ TEST(CurveCsv, ErrorsNameLineAndColumn) {
             std::string::npos);
   EXPECT_NE(parse_error("0" + kIdentityRow + "\n1" + kIdentityRow + "\n", lie::GroupKind::SE3).find("SE(3)"),
             std::string::npos);
+  // 37 columns are SO(3)^4 or SE(3)^3: an SE(3)^3 curve without its first line, read as SO(3), fails
+  // on a "rotation" made of translations, and the message says the group may be the mistake.
+  std::string se3_row;
+  for (int f = 0; f < 3; ++f) se3_row += kIdentityRow + ",1.5,2,3";
+  const std::string se3 = "0" + se3_row + "\n1" + se3_row + "\n";
+  EXPECT_NE(parse_error(se3).find("c.csv:1: sample 0: factor 1: rotation is not orthogonal"), std::string::npos);
+  EXPECT_NE(parse_error(se3).find("; its 37 columns also fit SE(3)^3: is --group right?)"), std::string::npos) << parse_error(se3);
+  EXPECT_NO_THROW(io::read_curve_csv(se3, "c.csv", lie::GroupKind::SE3));
+  EXPECT_EQ(parse_error("0" + kIdentityRow + "\n1,2,0,0,0,1,0,0,0,1\n").find("is --group right"), std::string::npos);  // 10 columns fit SO(3) only
 }
 
 TEST(NumericCsv, SeparatorsAndLimits) {

@@ -219,6 +219,20 @@ TEST(ElasticDp, RejectsBadInput) {
   srvt::Srvt bad = q1;
   bad.q(2, 1) = std::nan("");
   EXPECT_THROW(solve_dp(q1, bad, DpOptions{4}), InvalidArgument);
+  // The thesis's quirks merge grids that differ in their last bits: a limit reached there says so.
+  srvt::Srvt shifted = q1;
+  shifted.grid[3] = std::nextafter(shifted.grid[3], 1.0);
+  DpOptions quirks{4};
+  quirks.thesis_quirks = true;
+  quirks.max_table_bytes = 1000;
+  try {
+    solve_dp(q1, shifted, quirks);
+    ADD_FAILURE() << "no error";
+  } catch (const ResourceLimit& e) {
+    EXPECT_NE(std::string(e.what()).find("on the union of their grids (the thesis's quirks merge grids that differ, even "
+                                         "in their last bits: 20 samples)"),
+              std::string::npos) << e.what();
+  }
 }
 
 // A closed-form curve in G^n and the same curve traced with a known warp.
