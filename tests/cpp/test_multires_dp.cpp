@@ -138,16 +138,30 @@ TEST(MultiresDp, RoughRandomCurvesStayClose) {
 // Rough curves lose half their SRVT energy to the pyramid's first halving (rough_below), and
 // their coarse optimum misleads the fine search (random walks of 2,050 samples were 2e-3 to
 // 3.5e-3 off in distance, piecewise-constant ones 2.4e-2): they are searched over the full band.
-TEST(MultiresDp, RoughPairsLongerThanFullBelowGetTheFullBand) {
-  std::mt19937_64 rng(12);
+namespace {
+// Two random walks of SO(3) just longer than full_below, and their exact alignment.
+AlignmentOptions exact_dp() {
+  AlignmentOptions o;
+  o.exact = true;
+  return o;
+}
+struct WalkPair {
+  explicit WalkPair(std::uint64_t seed)
+      : rng(seed), a(random_walk(rng, g, n, 0.1)), b(random_walk(rng, g, n - 40, 0.1)), exact(align_dp(a, b, exact_dp())) {}
+  std::mt19937_64 rng;
   const lie::ProductGroup g{lie::GroupKind::SO3, 1};
   const int n = MultiresOptions{}.full_below + 60;
-  const curve::DiscreteCurve a = random_walk(rng, g, n, 0.1), b = random_walk(rng, g, n - 40, 0.1);
-  AlignmentOptions exact, multi, before;
-  exact.exact = true;
+  curve::DiscreteCurve a, b;
+  Alignment exact;
+};
+}  // namespace
+
+TEST(MultiresDp, RoughPairsLongerThanFullBelowGetTheFullBand) {
+  WalkPair w(12);
+  const auto& [a, b, e, g, n] = std::tie(w.a, w.b, w.exact, w.g, w.n);
+  AlignmentOptions multi, before;
   before.multires.rough_below = 0.0;
   before.multires.max_doublings = 0;
-  const Alignment e = align_dp(a, b, exact);
   const Alignment m = align_dp(a, b, multi);
   EXPECT_TRUE(last_multires_stats().rough_full_band);
   EXPECT_EQ(last_multires_stats().levels, 1);
@@ -158,7 +172,7 @@ TEST(MultiresDp, RoughPairsLongerThanFullBelowGetTheFullBand) {
   EXPECT_GT(relative(o.energy, e.energy), 1e-4) << "this pair is no test of the rough case";
   // A smooth pair of that length still runs coarse to fine (a noisy copy at this sampling would
   // not: noise of 0.002 per sample is half its SRVT energy here).
-  align_dp(smooth_curve(rng, g, n), smooth_curve(rng, g, n - 40), multi);
+  align_dp(smooth_curve(w.rng, g, n), smooth_curve(w.rng, g, n - 40), multi);
   EXPECT_FALSE(last_multires_stats().rough_full_band) << last_multires_stats().retained;
   EXPECT_GT(last_multires_stats().levels, 1);
 }
@@ -166,15 +180,11 @@ TEST(MultiresDp, RoughPairsLongerThanFullBelowGetTheFullBand) {
 // Where the full band does not fit the table limit, each level's band is doubled while that
 // lowers its optimum (step 4b): the walks above, with a limit below their full band.
 TEST(MultiresDp, TheBandIsDoubledWhileTheOptimumFalls) {
-  std::mt19937_64 rng(13);
-  const lie::ProductGroup g{lie::GroupKind::SO3, 1};
-  const int n = MultiresOptions{}.full_below + 60;
-  const curve::DiscreteCurve a = random_walk(rng, g, n, 0.1), b = random_walk(rng, g, n - 40, 0.1);
-  AlignmentOptions exact, multi, once;
-  exact.exact = true;
+  WalkPair w(13);
+  const auto& [a, b, e, n] = std::tie(w.a, w.b, w.exact, w.n);
+  AlignmentOptions multi, once;
   multi.dp.max_table_bytes = once.dp.max_table_bytes = 6.0 * 1024 * 1024;  // the full band needs ~9 MB
   once.multires.max_doublings = 0;
-  const Alignment e = align_dp(a, b, exact);
   const Alignment o = align_dp(a, b, once);
   EXPECT_FALSE(last_multires_stats().rough_full_band);
   const Alignment m = align_dp(a, b, multi);
