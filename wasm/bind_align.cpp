@@ -87,10 +87,7 @@ align::GeodesicLmOptions geodesic_options_from_js(const val& o) {
   align::GeodesicLmOptions g;
   g.pieces = int_option(o, "pieces", g.pieces);
   g.restarts = int_option(o, "restarts", g.restarts);
-  const double seed = number_option(o, "seed", 0.0);
-  if (!(seed >= 0) || seed != std::floor(seed) || seed > 9007199254740991.0)
-    throw InvalidArgument("option 'seed' must be an integer in [0, 2^53)");
-  g.seed = static_cast<std::uint64_t>(seed);
+  g.seed = seed_value(number_option(o, "seed", 0.0), "option 'seed'");
   g.initial_spread = number_option(o, "initialSpread", g.initial_spread);
   g.metric.rotation_weight = number_option(o, "rotationWeight", g.metric.rotation_weight);
   g.metric.validate();

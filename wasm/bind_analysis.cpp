@@ -2,7 +2,6 @@
 // (FasterPAM), classical MDS, silhouettes, ARI; and the normalised feature distance (4.28).
 #include <emscripten/bind.h>
 
-#include <cmath>
 #include <set>
 
 #include "analysis/analysis_pipeline.hpp"
@@ -29,10 +28,7 @@ RowMatrix square_from_js(const val& data, int n, const std::string& what) {
 // options.init ('build' or 'random') and options.seed, as the CLI's --init / --seed: a seed
 // given without init means the random start it seeds (BUILD uses none).
 void kmedoids_start_from_js(const val& options, analysis::KMedoidsInit& init, std::uint64_t& seed) {
-  const double s = number_option(options, "seed", 0.0);
-  if (!(s >= 0) || s != std::floor(s) || s > 9007199254740991.0)
-    throw InvalidArgument("option 'seed' must be an integer in [0, 2^53), got " + format_number(s));
-  seed = static_cast<std::uint64_t>(s);
+  seed = seed_value(number_option(options, "seed", 0.0), "option 'seed'");
   const bool seeded = has_option(options, "seed");
   const std::string name = string_option(options, "init", seeded ? "random" : "build");
   if (name == "build") init = analysis::KMedoidsInit::Build;

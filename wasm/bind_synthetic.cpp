@@ -14,12 +14,6 @@
 namespace lieshape::wasm {
 namespace {
 
-std::uint64_t seed_value(double seed, const char* what) {
-  if (!(seed >= 0) || seed != std::floor(seed) || seed > 9007199254740991.0)
-    throw InvalidArgument(std::string(what) + " must be an integer in [0, 2^53)");
-  return static_cast<std::uint64_t>(seed);
-}
-
 lie::ProductGroup group_of(const std::string& group, int factors) {
   if (factors < 1) throw InvalidArgument("factors must be >= 1");
   return lie::ProductGroup{lie::parse_group_kind(group), factors};

@@ -131,6 +131,12 @@ val option(const val& options, const char* name) {
 
 bool has_option(const val& options, const char* name) { return !option(options, name).isUndefined(); }
 
+std::uint64_t seed_value(double seed, const std::string& what) {
+  if (!(seed >= 0) || seed != std::floor(seed) || seed > 9007199254740991.0)
+    throw InvalidArgument(what + " must be an integer in [0, 2^53)");
+  return static_cast<std::uint64_t>(seed);
+}
+
 double number_option(const val& options, const char* name, double fallback) {
   const val v = option(options, name);
   if (v.isUndefined()) return fallback;

@@ -19,6 +19,7 @@
 ///    translations: Float64Array((N+1)*factors*3) for SE3 (ignored for SO3)}.
 #include <emscripten/val.h>
 
+#include <cstdint>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -88,6 +89,10 @@ val to_js_matrix(const RowMatrix& m);
 
 /// Reads property `name` of a plain options object, or returns `fallback` if it is undefined.
 /// Throws InvalidArgument if it has the wrong JS type.
+/// A seed given as a JS number: an integer in [0, 2^53) (above, doubles skip integers), else
+/// InvalidArgument "<what> must be an integer in [0, 2^53)".
+std::uint64_t seed_value(double seed, const std::string& what);
+
 /// True when `options` (an object, undefined or null) has `name` set (not undefined).
 bool has_option(const val& options, const char* name);
 double number_option(const val& options, const char* name, double fallback);

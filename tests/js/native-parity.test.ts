@@ -139,7 +139,7 @@ describe('wasm vs native CLI', () => {
     }
     expect(new Set(starts).size).toBeGreaterThan(1);  // the seed is used
     expect(starts[3]).toBe(starts[0]);  // BUILD takes no seed
-    expect(() => ls.kMedoids(D, { k: 3, seed: -1 })).toThrow(/option 'seed' must be an integer in \[0, 2\^53\), got -1/);
+    expect(() => ls.kMedoids(D, { k: 3, seed: -1 })).toThrow(/option 'seed' must be an integer in \[0, 2\^53\)/);
     expect(() => ls.kMedoids(D, { k: 3, init: 'bogus' as never })).toThrow(/option 'init' must be 'build' or 'random', got 'bogus'/);
   });
 });
