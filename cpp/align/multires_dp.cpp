@@ -180,10 +180,11 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
   // A rough curve (white-noise-like SRVT: a random walk, jumps between still stretches) loses
   // much of its energy to the first halving, and its coarse optimum says little about the fine
   // one: such a pair is searched over its full band, like a short one, where that fits.
-  g_stats.retained = std::min(retained_energy(q1.q), retained_energy(q2.q));
-  const bool full = std::max(n1, n2) <= mr.full_below ||
-                    (g_stats.retained < mr.rough_below && full_band_bytes(n1, n2) <= options.max_table_bytes);
-  g_stats.rough_full_band = full && std::max(n1, n2) > mr.full_below;
+  const bool longer = std::max(n1, n2) > mr.full_below;
+  if (longer) g_stats.retained = std::min(retained_energy(q1.q), retained_energy(q2.q));
+  const bool full =
+      !longer || (g_stats.retained < mr.rough_below && full_band_bytes(n1, n2) <= options.max_table_bytes);
+  g_stats.rough_full_band = full && longer;
   {
     int m1 = n1, m2 = n2;
     const RowMatrix* a = &q1.q;

@@ -142,7 +142,7 @@ DpSolution solve_dp_multires(const srvt::Srvt& q1, const srvt::Srvt& q2, const D
 struct MultiresStats {
   int levels = 0;          ///< pyramid levels used (1 = solved exactly)
   int widenings = 0;       ///< band-widening re-solves over all levels
-  double retained = 1.0;          ///< the smaller retained_energy of the two curves (rough_below)
+  double retained = 1.0;          ///< the smaller retained_energy of the two curves (rough_below; pairs above full_below)
   bool rough_full_band = false;  ///< searched over the full band for its roughness (rough_below)
   int doublings = 0;       ///< convergence re-solves (step 4b) over all levels
   int corridors = 0;       ///< 1 when the coarsest level passed a near-optimal corridor on (MultiresOptions::slack)

@@ -17,12 +17,13 @@ void require_finite(const RowMatrix& m, const char* what) {
 }
 
 namespace {
-// Chen's products of finite increments can still overflow (|x|^L / L! beyond 1.8e308);
-// `largest` is the largest increment coordinate, for the message.
-void require_finite_signature(const TruncatedTensor& S, double largest) {
+// Chen's products of finite increments can still overflow (|x|^L / L! beyond 1.8e308).
+// `largest()` gives the largest increment coordinate for the message (computed only then).
+template <typename Largest>
+void require_finite_signature(const TruncatedTensor& S, Largest largest) {
   if (S.coefficients().allFinite()) return;
   throw InvalidArgument("the signature at level " + std::to_string(S.shape().level()) +
-                        " overflows a double: the path moves too far (an increment of " + format_number(largest) +
+                        " overflows a double: the path moves too far (an increment of " + format_number(largest()) +
                         " in one coordinate); rescale the path");
 }
 }  // namespace
@@ -37,7 +38,7 @@ TruncatedTensor increments_signature(const RowMatrix& increments, int dim, int l
   TruncatedTensor S = TruncatedTensor::unit(shape);
   for (Eigen::Index k = 0; k < increments.rows(); ++k)
     multiply_by_segment_exp(S, increments.row(k).transpose());  // Chen (4.8)-(4.9)
-  require_finite_signature(S, increments.rows() > 0 ? increments.cwiseAbs().maxCoeff() : 0.0);
+  require_finite_signature(S, [&] { return increments.cwiseAbs().maxCoeff(); });
   return S;
 }
 
@@ -50,9 +51,9 @@ TruncatedTensor path_signature(const RowMatrix& points, int level, std::size_t m
   TruncatedTensor S = TruncatedTensor::unit(shape);
   for (Eigen::Index k = 0; k + 1 < points.rows(); ++k)
     multiply_by_segment_exp(S, (points.row(k + 1) - points.row(k)).transpose());
-  require_finite_signature(S, points.rows() > 1 ? (points.bottomRows(points.rows() - 1) - points.topRows(points.rows() - 1))
-                                                      .cwiseAbs().maxCoeff()
-                                                : 0.0);
+  require_finite_signature(S, [&] {
+    return (points.bottomRows(points.rows() - 1) - points.topRows(points.rows() - 1)).cwiseAbs().maxCoeff();
+  });
   return S;
 }
 
