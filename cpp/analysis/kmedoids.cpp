@@ -1,5 +1,6 @@
 #include "analysis/kmedoids.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -28,6 +29,26 @@ std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t m) {
   std::uint64_t x;
   do x = rng(); while (x >= reject_from);
   return x % m;
+}
+
+// Sum over o of min(near[o], row[o]) (row[o] when near is null): the loss of a subset whose last
+// medoid's distances are row. Eight running sums in a fixed order, the same on every platform.
+double last_level_loss(const double* row, const double* near, int n) {
+  constexpr int kLanes = 8;
+  double sums[kLanes] = {};
+  const auto add = [&](auto value) {
+    int o = 0;
+    for (; o + kLanes <= n; o += kLanes)
+      for (int l = 0; l < kLanes; ++l) sums[l] += value(o + l);
+    for (int l = 0; o < n; ++o, ++l) sums[l] += value(o);
+  };
+  if (near)
+    add([&](int o) { return std::min(near[o], row[o]); });
+  else
+    add([&](int o) { return row[o]; });
+  double loss = 0.0;
+  for (double s : sums) loss += s;
+  return loss;
 }
 
 std::vector<int> random_medoids(int n, int k, std::uint64_t seed) {
@@ -210,17 +231,27 @@ KMedoidsResult exhaustive_pam(const RowMatrix& D, int k, std::uint64_t max_subse
   if (subsets > static_cast<double>(max_subsets))
     throw ResourceLimit("k-medoids (exhaustive search): C(" + std::to_string(n) + ", " + std::to_string(k) + ") = " +
                         std::to_string(subsets) + " subsets exceed the limit " + std::to_string(max_subsets));
+  // Subsets in lexicographic order. near[i] holds min over subset[0..i] of D(o, subset[j]) for every o,
+  // so a step that changes subset[i] recomputes levels i.. only; the last level is fused with the
+  // loss. Columns of D are read as rows of its transpose (contiguous).
+  const RowMatrix Dt = D.transpose();
+  const auto un = static_cast<size_t>(n);
+  std::vector<std::vector<double>> near(static_cast<size_t>(std::max(k - 1, 0)), std::vector<double>(un));
   std::vector<int> subset(static_cast<size_t>(k));
   std::iota(subset.begin(), subset.end(), 0);
   std::vector<int> best_subset = subset;
   double best_loss = kInf;
+  int changed = 0;  // the first level whose medoid changed since the last subset
   while (true) {
-    double loss = 0.0;
-    for (int o = 0; o < n; ++o) {
-      double near = kInf;
-      for (int m : subset) near = std::min(near, D(o, m));
-      loss += near;
+    for (int i = changed; i < k - 1; ++i) {
+      const double* row = Dt.row(subset[static_cast<size_t>(i)]).data();
+      double* out = near[static_cast<size_t>(i)].data();
+      if (i == 0)
+        std::copy(row, row + n, out);
+      else
+        for (size_t o = 0, prev = static_cast<size_t>(i - 1); o < un; ++o) out[o] = std::min(near[prev][o], row[o]);
     }
+    const double loss = last_level_loss(Dt.row(subset.back()).data(), k > 1 ? near.back().data() : nullptr, n);
     // Ties stay with the earlier subset; a loss equal up to its summation's rounding is a tie.
     if (best_loss == kInf || loss < best_loss - kTieTolerance * best_loss) {
       best_loss = loss;
@@ -232,6 +263,7 @@ KMedoidsResult exhaustive_pam(const RowMatrix& D, int k, std::uint64_t max_subse
     if (i < 0) break;
     ++subset[static_cast<size_t>(i)];
     for (int j = i + 1; j < k; ++j) subset[static_cast<size_t>(j)] = subset[static_cast<size_t>(j - 1)] + 1;
+    changed = i;
   }
   return to_result(best_subset, assign(D, best_subset));
 }

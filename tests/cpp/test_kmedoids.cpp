@@ -72,6 +72,29 @@ TEST(ExhaustivePam, MatchesPythonBruteForce) {
   }
 }
 
+// Every subset of every size on random metrics whose n is not a multiple of the search's eight
+// running sums, against td() of each subset: the search's prefix minima and its summation order.
+TEST(ExhaustivePam, EqualsTheMinimumOverAllSubsets) {
+  std::mt19937_64 rng(7);
+  for (int n : {1, 2, 7, 9, 13, 17}) {
+    const RowMatrix D = random_metric(rng, n, 3);
+    for (int k = 1; k <= std::min(n, 5); ++k) {
+      double best = 1e300;
+      for (unsigned mask = 0; mask < (1u << n); ++mask) {
+        if (__builtin_popcount(mask) != k) continue;
+        std::vector<int> subset;
+        for (int i = 0; i < n; ++i)
+          if (mask >> i & 1u) subset.push_back(i);
+        best = std::min(best, td(D, subset));
+      }
+      // Near ties (L1 distances have some) may pick another subset of the same loss.
+      const KMedoidsResult r = exhaustive_pam(D, k);
+      EXPECT_NEAR(td(D, r.medoids), best, 1e-12 * best) << "n=" << n << " k=" << k;
+      EXPECT_NEAR(r.loss, best, 1e-12 * best) << "n=" << n << " k=" << k;
+    }
+  }
+}
+
 // Medoids 0 and 3 have the same loss, 0.1 + 0.2 + 0.3 and 0.3 + 0.2 + 0.1, which differ in the
 // last bit as summed: a tie, so the lexicographically first subset (0) is kept.
 TEST(ExhaustivePam, RoundingTiesKeepTheFirstSubset) {
