@@ -67,10 +67,11 @@ std::string read_file(const std::string& path, FileRole role) {
   std::vector<char> block(std::size_t(1) << 20);
   while (in) {
     in.read(block.data(), static_cast<std::streamsize>(block.size()));
-    text.append(block.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxBytes)
+    // Checked before appending: a string grown past 1 GiB would double its capacity to 2 GiB.
+    if (text.size() + static_cast<std::size_t>(in.gcount()) > kMaxBytes)
       throw ResourceLimit(name + ": more than " + std::to_string(kMaxBytes) +
                           " bytes were read from it (the limit is 1 GiB; is this the right file?)");
+    text.append(block.data(), static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw Error(name + ": error while reading the file");
   if (role == FileRole::Input && fs::is_regular_file(status)) note_input(path);
