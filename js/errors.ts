@@ -2,7 +2,17 @@
  * Errors thrown by lieshape.
  * @module
  */
-import type { RawError, RawModule } from './raw.js';
+/**
+ * An error as the binding layer records it (the C++ exception class and what()).
+ * @internal
+ */
+export interface RawError {
+  kind: string;
+  message: string;
+  file?: string;
+  line?: number;
+  field?: string;
+}
 
 /** The C++ exception class an error came from, or a JS-side check ("InvalidArgument"). */
 export type LieshapeErrorKind =
@@ -55,7 +65,7 @@ export function invalid(message: string): never {
  * Checks the result of a raw call: `undefined` means the C++ side recorded an error.
  * @internal
  */
-export function checked<T>(raw: RawModule, result: T | undefined): T {
+export function checked<T>(raw: { takeError(): RawError | null }, result: T | undefined): T {
   if (result !== undefined) return result;
   const e = raw.takeError();
   if (e) throw LieshapeError.fromRaw(e);

@@ -6,16 +6,11 @@
  * @module
  */
 import type { RawCurve } from './curve.js';
+import type { RawError } from './errors.js';
 import type { Alignment, DpTrace, GeodesicAlignment, Matrix } from './results.js';
 
 /** @internal */
-export interface RawError {
-  kind: string;
-  message: string;
-  file?: string;
-  line?: number;
-  field?: string;
-}
+export type { RawError } from './errors.js';
 
 /** @internal */
 export interface RawCurveSet {

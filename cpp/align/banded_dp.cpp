@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::align {
 
@@ -674,18 +675,6 @@ double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension, boo
          + a + (depth + 1.0) * std::max(1, w.gram) * real + 2.0 * w.a * real  // A, Gram ring, energies
          + 2.0 * (n1 + n2 + 2.0) * 8.0 + (depth + 1.0) * (n2 + 1.0) * real    // norms, prefix sums
          + copies + 3.0 * kPad * real;                                        // inputs in float, padding
-}
-
-std::string format_bytes(double bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
-  int u = 0;
-  while (bytes >= 1024.0 && u < 5) {
-    bytes /= 1024.0;
-    ++u;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", bytes, units[u]);
-  return buf;
 }
 
 namespace {

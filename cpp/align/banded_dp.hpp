@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "align/dp_neighbourhood.hpp"
-#include "align/elastic_dp.hpp"
+#include "align/dp_options.hpp"
 #include "core/types.hpp"
 
 namespace lieshape::align {
@@ -56,9 +56,6 @@ enum class DpPrecision { Double, Single };
 /// `all_rows`: what BandedResolver allocates, which keeps A at every node).
 double dp_table_bytes(const DpBand& band, int n2, int depth, long dimension, bool all_rows = false,
                       DpPrecision precision = DpPrecision::Double);
-
-/// Human-readable size ("1.5 GiB").
-std::string format_bytes(double bytes);
 
 struct BandedSolution {
   std::vector<std::array<int, 2>> path;  ///< (0, 0) ... (n1, n2)

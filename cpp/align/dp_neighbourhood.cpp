@@ -4,8 +4,8 @@
 #include <numeric>
 #include <string>
 
-#include "align/banded_dp.hpp"  // format_bytes
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::align {
 

@@ -8,6 +8,7 @@
 #include "align/banded_dp.hpp"
 #include "align/dp_neighbourhood.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::align {
 
@@ -141,13 +142,6 @@ bool is_uniform_grid(const VectorXd& grid) {
   for (Eigen::Index k = 0; k < grid.size(); ++k)
     if (std::abs(grid[k] - static_cast<double>(k) / n) > 1e-12) return false;
   return true;
-}
-
-void check_dp_options(const DpOptions& options) {
-  if (!(std::isfinite(options.lambda) && options.lambda >= 0.0))
-    throw InvalidArgument("DP lambda must be finite and >= 0, got " + format_number(options.lambda));
-  if (!(options.max_table_bytes > 0.0))
-    throw InvalidArgument("DP max_table_bytes must be > 0");
 }
 
 std::vector<DpStep> checked_dp_steps(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions& options) {

@@ -23,25 +23,10 @@
 #include <vector>
 
 #include "align/dp_neighbourhood.hpp"
+#include "align/dp_options.hpp"
 #include "srvt/srvt.hpp"
 
 namespace lieshape::align {
-
-enum class DpEnergy { SumOfNorms, SquaredL2 };
-
-struct DpOptions {
-  int depth = 10;
-  DpEnergy energy = DpEnergy::SquaredL2;
-  double lambda = 0.0;
-  bool thesis_quirks = false;
-  /// Memory the DP may allocate for its tables; checked before allocating (ResourceLimit).
-  /// 512 MiB keeps a wasm module (4 GiB address space, usually less available) usable.
-  double max_table_bytes = 512.0 * 1024 * 1024;
-};
-
-/// Throws InvalidArgument for a lambda that is not finite and >= 0 or a table limit <= 0 (the
-/// options' checks that need no curves; the depth's are check_step_memory's).
-void check_dp_options(const DpOptions& options);
 
 struct DpSolution {
   /// Path nodes from (0, 0) to (N1, N2) as (i, j) indices into the grids of the solution.

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "synthetic/normal_sampler.hpp"
+#include "core/normal_sampler.hpp"
 
 namespace lieshape::align {
 
@@ -163,7 +163,7 @@ GeodesicLmAlignment align_geodesic_lm(const curve::DiscreteCurve& g, const curve
   validate_options(options);
   GeodesicResidual residual(g, h, options.pieces, options.metric);
   const int n = residual.inputs();
-  synthetic::NormalSampler normal(options.seed);
+  NormalSampler normal(options.seed);
 
   GeodesicLmAlignment out;
   out.grid = h.grid();

@@ -17,7 +17,7 @@
 ///    3x3 / 4x4 matrix, as in 3.44); 3.45 is the same sum taken factor by factor.
 ///  - The curves are used as given (no right translation to the identity; 3.44 has none).
 ///  - Starts: start 0 is phi = id (theta = 0); starts 1..restarts-1 draw theta_i ~ N(0, spread^2)
-///    from NormalSampler(seed) (synthetic/normal_sampler.hpp), so results are reproducible.
+///    from NormalSampler(seed) (core/normal_sampler.hpp), so results are reproducible.
 ///    The best cost over all starts is returned.
 ///  - Jacobian: ChainRule (default) uses that residual k depends on theta only through
 ///    phi(s_k): dr_k/dtheta_j = dr_k/dphi * p_j (c_kj - phi(s_k)), c_kj the weight of p_j in

@@ -9,6 +9,7 @@
 ///  - `format_number`: a double as a person writes it: the shortest decimal that reads back to the
 ///    same double ("-1", "0.1", "1e-7", "1.5e308"), "NaN", "infinity", "-infinity"; integers below
 ///    1e15 in plain digits. Never C's "%f" ("-1.000000").
+///  - `format_bytes`: a size in binary units, one decimal ("1.5 GiB", "512 B").
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -18,6 +19,7 @@ namespace lieshape {
 std::string escape(std::string_view text, std::size_t max_chars = 60);
 std::string quote(std::string_view text, std::size_t max_chars = 40);
 std::string format_number(double value);
+std::string format_bytes(double bytes);
 
 /// Length (1..4) of the valid UTF-8 sequence that starts at text[i], or 0 when the bytes there are
 /// not UTF-8 (overlong forms, surrogates and code points above U+10FFFF are not).

@@ -324,6 +324,10 @@ BvhClip BvhParser::parse() {
 
 }  // namespace
 
+bool is_bvh_path(std::string_view path) {
+  return path.size() >= 4 && text::lower(path.substr(path.size() - 4)) == ".bvh";
+}
+
 BvhClip parse_bvh(std::string_view text, const std::string& file, const BvhLimits& limits) {
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
   return BvhParser(text, file, limits).parse();

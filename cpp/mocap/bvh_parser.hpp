@@ -40,6 +40,10 @@ struct BvhLimits {
   size_t max_text_bytes = size_t(1) << 31;   ///< 2 GiB
 };
 
+/// True when `path` ends in ".bvh" (any case): the front ends read such a file as BVH, any other
+/// motion file as AMC.
+bool is_bvh_path(std::string_view path);
+
 BvhClip parse_bvh(std::string_view text, const std::string& file, const BvhLimits& limits = {});
 
 }  // namespace lieshape::mocap

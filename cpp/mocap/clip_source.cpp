@@ -7,10 +7,6 @@
 
 namespace lieshape::mocap {
 
-bool is_bvh_path(std::string_view path) {
-  return path.size() >= 4 && text::lower(path.substr(path.size() - 4)) == ".bvh";
-}
-
 SkeletonMotion parse_clip(std::string_view asf_text, const std::string& asf_file, std::string_view motion_text,
                           const std::string& motion_file, const JointMapOverrides& joint_map) {
   if (is_bvh_path(motion_file)) {

@@ -6,11 +6,9 @@
 #include <string_view>
 
 #include "mocap/bvh_acclaim.hpp"
+#include "mocap/bvh_parser.hpp"  // is_bvh_path
 
 namespace lieshape::mocap {
-
-/// True when `path` ends in ".bvh" (any case).
-bool is_bvh_path(std::string_view path);
 
 /// Parses the clip. For BVH, `asf_text`/`asf_file` are ignored (pass ""); for AMC, the ASF text
 /// is parsed for it. Errors are ParseErrors naming the file. `joint_map`: a mapping file's

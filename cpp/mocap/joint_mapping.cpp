@@ -9,7 +9,7 @@
 
 #include "core/error.hpp"
 #include "io/text_lines.hpp"
-#include "mocap/clip_source.hpp"
+#include "mocap/bvh_parser.hpp"  // is_bvh_path
 #include "mocap/text_tokens.hpp"
 
 namespace lieshape::mocap {

@@ -6,8 +6,8 @@
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
-#include "synthetic/normal_sampler.hpp"
-#include "synthetic/portable_math.hpp"
+#include "core/normal_sampler.hpp"
+#include "core/portable_math.hpp"
 
 namespace lieshape::synthetic {
 

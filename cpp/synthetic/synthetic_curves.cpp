@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "synthetic/normal_sampler.hpp"
+#include "core/normal_sampler.hpp"
 
 namespace lieshape::synthetic {
 

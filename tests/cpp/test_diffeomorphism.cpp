@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "synthetic/normal_sampler.hpp"
+#include "core/normal_sampler.hpp"
 #include "synthetic/sine_diffeomorphism.hpp"
 
 namespace {

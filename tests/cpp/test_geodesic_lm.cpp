@@ -8,7 +8,7 @@
 
 #include "align/geodesic_lm_alignment.hpp"
 #include "core/error.hpp"
-#include "synthetic/normal_sampler.hpp"
+#include "core/normal_sampler.hpp"
 #include "synthetic/synthetic_curves.hpp"
 
 namespace {
@@ -25,7 +25,7 @@ constexpr bool kFullRuns = false;  // Debug / sanitizer builds: fewer pairs
 #endif
 
 TEST(SoftmaxWarp, MonotoneByConstructionWithExactEnds) {
-  synthetic::NormalSampler n(1);
+  NormalSampler n(1);
   for (int trial = 0; trial < 50; ++trial) {
     Eigen::VectorXd theta(19);
     for (auto& x : theta) x = (trial < 25 ? 1.0 : 30.0) * n.standard();
@@ -75,7 +75,7 @@ TEST(GeodesicResidual, ChainRuleJacobianMatchesNumericalDiff) {
     const auto ceq = synthetic::synthetic_curve(g, 4), cj = synthetic::synthetic_curve(g, 4, synthetic::SineDiffeomorphism::random(2));
     align::GeodesicResidual f(ceq, cj, 12, lie::AlgebraMetric::frobenius());
     Eigen::NumericalDiff<align::GeodesicResidual, Eigen::Central> nd(f);
-    synthetic::NormalSampler n(3);
+    NormalSampler n(3);
     Eigen::VectorXd theta(f.inputs());
     for (auto& x : theta) x = 0.4 * n.standard();
     Eigen::MatrixXd J1, J2(f.values(), f.inputs());

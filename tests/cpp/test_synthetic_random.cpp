@@ -9,14 +9,13 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "synthetic/normal_sampler.hpp"
-#include "synthetic/portable_math.hpp"
-#include "synthetic/random_generator.hpp"
+#include "core/normal_sampler.hpp"
+#include "core/portable_math.hpp"
+#include "core/random_generator.hpp"
 
 namespace {
 
 using namespace lieshape;
-using namespace lieshape::synthetic;
 
 TEST(SplitMix64, MatchesPublishedOutputsForSeedZero) {
   // Vigna's splitmix64.c from state 0.

@@ -1,12 +1,12 @@
-#include "synthetic/normal_sampler.hpp"
+#include "core/normal_sampler.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "core/error.hpp"
-#include "synthetic/portable_math.hpp"
+#include "core/portable_math.hpp"
 
-namespace lieshape::synthetic {
+namespace lieshape {
 
 double NormalSampler::standard() {
   if (has_cached_) {
@@ -29,4 +29,4 @@ double NormalSampler::normal(double mean, double stddev) {
   return mean + stddev * standard();
 }
 
-}  // namespace lieshape::synthetic
+}  // namespace lieshape

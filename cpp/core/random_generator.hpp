@@ -16,7 +16,7 @@
 #include <array>
 #include <cstdint>
 
-namespace lieshape::synthetic {
+namespace lieshape {
 
 /// SplitMix64: a 64-bit counter-based generator, used here to expand seeds.
 class SplitMix64 {
@@ -49,4 +49,4 @@ class Xoshiro256StarStar {
   std::array<std::uint64_t, 4> s_{};
 };
 
-}  // namespace lieshape::synthetic
+}  // namespace lieshape

@@ -1,11 +1,11 @@
-#include "synthetic/portable_math.hpp"
+#include "core/portable_math.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "core/error.hpp"
 
-namespace lieshape::synthetic {
+namespace lieshape {
 
 namespace {
 
@@ -81,4 +81,4 @@ SinCos sin_cos_turns(double u) {
   }
 }
 
-}  // namespace lieshape::synthetic
+}  // namespace lieshape

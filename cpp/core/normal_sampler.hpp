@@ -9,9 +9,9 @@
 /// log and sin/cos are portable_log / sin_cos_turns, sqrt is IEEE-exact.
 #include <cstdint>
 
-#include "synthetic/random_generator.hpp"
+#include "core/random_generator.hpp"
 
-namespace lieshape::synthetic {
+namespace lieshape {
 
 class NormalSampler {
  public:
@@ -29,4 +29,4 @@ class NormalSampler {
   bool has_cached_ = false;
 };
 
-}  // namespace lieshape::synthetic
+}  // namespace lieshape

@@ -1,8 +1,8 @@
-#include "synthetic/random_generator.hpp"
+#include "core/random_generator.hpp"
 
 #include "core/error.hpp"
 
-namespace lieshape::synthetic {
+namespace lieshape {
 
 namespace {
 constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;  // 2^-53, exact
@@ -47,4 +47,4 @@ double Xoshiro256StarStar::uniform53_open_closed() {
   return static_cast<double>((next() >> 11) + 1) * kTwoPowMinus53;
 }
 
-}  // namespace lieshape::synthetic
+}  // namespace lieshape

@@ -11,7 +11,7 @@
 /// Requires floating-point contraction to be off (no FMA fusion), which holds for the project's
 /// -std=c++17 builds (ISO mode: GCC/Clang use -ffp-contract=off resp. on-within-statement only for
 /// explicit fma; x86-64 baseline and wasm have no fused multiply-add instruction anyway).
-namespace lieshape::synthetic {
+namespace lieshape {
 
 /// Natural logarithm of a finite x > 0. Throws InvalidArgument otherwise.
 /// x = m 2^e with m in [sqrt(1/2), sqrt(2)); log m = 2 atanh(z), z = (m-1)/(m+1), by its series
@@ -29,4 +29,4 @@ struct SinCos {
 /// Throws InvalidArgument for non-finite u or |u| >= 2^52.
 SinCos sin_cos_turns(double u);
 
-}  // namespace lieshape::synthetic
+}  // namespace lieshape
