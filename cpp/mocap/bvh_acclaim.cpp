@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "mocap/bvh_axes.hpp"
 #include "mocap/bvh_positions.hpp"
+#include "mocap/forward_kinematics.hpp"
 
 namespace lieshape::mocap {
 
@@ -38,6 +39,40 @@ std::vector<Vector3> bvh_rest_positions(const BvhClip& clip) {
     p[j] = joint.offset + (joint.parent < 0 ? Vector3::Zero() : p[static_cast<size_t>(joint.parent)]);
   }
   return p;
+}
+
+AxesDetection detect_cmu_axes(const BvhClip& clip, const JointMapOverrides& joint_map) {
+  if (clip.joints.empty()) return {Matrix3::Identity(), false, "the file has no joints"};
+  // The mapping and forward kinematics need the hierarchy and a few frames: a copy with those.
+  constexpr int kPoseFrames = 64;
+  const int frames = std::min(clip.frame_count, kPoseFrames);
+  const auto per_frame = static_cast<size_t>(clip.channels_per_frame());
+  BvhClip sampled;
+  sampled.joints = clip.joints;
+  sampled.channel_offsets = clip.channel_offsets;
+  sampled.frame_time = clip.frame_time;
+  sampled.frame_count = frames;
+  for (int f = 0; f < frames; ++f) {
+    const auto from = static_cast<size_t>(static_cast<long>(f) * clip.frame_count / frames) * per_frame;
+    sampled.values.insert(sampled.values.end(), clip.values.begin() + static_cast<long>(from),
+                          clip.values.begin() + static_cast<long>(from + per_frame));
+  }
+  BvhImportOptions plain;
+  plain.cmu_axes = false;
+  const SkeletonMotion sm = acclaim_from_bvh(sampled, plain);
+  AxesDetection rest = detect_cmu_axes(sm.skeleton, bvh_rest_positions(clip), joint_map);
+  if (rest.upright || frames == 0) return rest;
+  std::vector<std::vector<Vector3>> poses;
+  for (int f = 0; f < frames; ++f) {
+    std::vector<Vector3> p;
+    for (const BonePose& bone : forward_kinematics(sm.skeleton, sm.motion, f)) p.push_back(bone.start);
+    poses.push_back(std::move(p));
+  }
+  return detect_cmu_up(sm.skeleton, poses, joint_map);
+}
+
+Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map) {
+  return detect_cmu_axes(clip, joint_map).W;
 }
 
 double bvh_rest_height(const BvhClip& clip) {

@@ -23,6 +23,7 @@
 ///    turned upright, as if written in CMU's axes.
 ///  - Position channels that hold the OFFSET too (bvh_positions.hpp) are read as such, unless
 ///    options.detect_absolute_positions is false.
+#include "mocap/bvh_axes.hpp"
 #include "mocap/bvh_clip.hpp"
 #include "mocap/joint_mapping.hpp"
 #include "mocap/motion.hpp"
@@ -59,6 +60,12 @@ double guess_meters_per_unit(double height);
 
 /// Each joint's rest-pose position (all channels 0: the sum of the OFFSETs from the root's).
 std::vector<Vector3> bvh_rest_positions(const BvhClip& clip);
+
+/// The world axes of a BVH file (bvh_axes.hpp's rule): from its rest pose, or, when that does
+/// not stand, from the poses of up to 64 of its frames, evenly spaced (detect_cmu_up).
+AxesDetection detect_cmu_axes(const BvhClip& clip, const JointMapOverrides& joint_map = {});
+/// W of detect_cmu_axes (the identity when the axes stay).
+Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map = {});
 
 /// The rest-pose height used by guess_meters_per_unit.
 double bvh_rest_height(const BvhClip& clip);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "bvh_text.hpp"
 #include "core/error.hpp"
 #include "mocap/amc_parser.hpp"
@@ -320,6 +322,85 @@ TEST(Bvh, WorldAxesAreFoundThroughTheJointMap) {
       worst = std::max(worst, (local_rotation_at(ref, k, f) - local_rotation_at(back, k, f)).norm());
     }
   EXPECT_LT(worst, 1e-12);
+}
+
+// `clip` with a bind rotation B_j on every joint with three rotation channels, taking its +X to
+// its first child's offset (LAFAN1's rig: every bone along its joint's +X, so the rest pose lies
+// folded, head and feet on one side). Offsets become B_P^T o_j and local rotations B_P^T L_j B_j
+// (the root's L_0 B_0): every frame's world positions stay the same.
+BvhClip with_bind_rotations(const BvhClip& clip) {
+  const size_t n = clip.joints.size();
+  std::vector<Matrix3> B(n, Matrix3::Identity());
+  std::vector<std::vector<size_t>> rotation_channels(n);
+  for (size_t j = 0; j < n; ++j) {
+    const BvhJoint& joint = clip.joints[j];
+    for (size_t c = 0; c < joint.channels.size(); ++c)
+      if (is_rotation(joint.channels[c])) rotation_channels[j].push_back(c);
+      else EXPECT_EQ(joint.parent, -1) << "only the root may translate here";
+    if (joint.parent >= 0) B[j] = B[static_cast<size_t>(joint.parent)];
+    if (rotation_channels[j].size() != 3) continue;
+    for (size_t c = j + 1; c < n; ++c)
+      if (clip.joints[c].parent == static_cast<int>(j) && clip.joints[c].offset.norm() > 0) {
+        B[j] = Eigen::Quaterniond::FromTwoVectors(Vector3::UnitX(), clip.joints[c].offset).toRotationMatrix();
+        break;
+      }
+  }
+  BvhClip out = clip;
+  for (size_t j = 0; j < n; ++j) {
+    const int parent = clip.joints[j].parent;
+    if (parent >= 0) out.joints[j].offset = B[static_cast<size_t>(parent)].transpose() * clip.joints[j].offset;
+    for (Vector3& e : out.joints[j].end_sites) e = B[j].transpose() * e;
+  }
+  const auto per_frame = static_cast<size_t>(clip.channels_per_frame());
+  for (int f = 0; f < clip.frame_count; ++f)
+    for (size_t j = 0; j < n; ++j) {
+      const std::vector<size_t>& rc = rotation_channels[j];
+      if (rc.size() != 3) continue;
+      const BvhJoint& joint = clip.joints[j];
+      double* v = out.values.data() + static_cast<size_t>(f) * per_frame + static_cast<size_t>(clip.channel_offsets[j]);
+      Matrix3 L = Matrix3::Identity();  // channels in the order written, each later one on the right
+      for (size_t c : rc) L = L * rotation_about(channel_axis(joint.channels[c]), v[c] * kDeg);
+      const int parent = joint.parent;
+      const Matrix3 bound = (parent < 0 ? L : Matrix3(B[static_cast<size_t>(parent)].transpose() * L)) * B[j];
+      const AxisOrder applied{channel_axis(joint.channels[rc[2]]), channel_axis(joint.channels[rc[1]]),
+                              channel_axis(joint.channels[rc[0]])};
+      const Vector3 angles = decompose_axis_rotations(applied, bound);
+      for (size_t c : rc) v[c] = angles[static_cast<int>(channel_axis(joint.channels[c]))] / kDeg;
+    }
+  return out;
+}
+
+// LAFAN1's rest pose does not stand: read as it lies, up came out as +X and heading removal turned
+// about a horizontal axis (yawed copies 0.39 apart). Its up is now read from its frames' poses:
+// the Y-up file is read as it is, a Z-up copy is turned upright, and every frame's world pose
+// equals the standing rig's.
+TEST(Bvh, ARestPoseThatDoesNotStandIsReadFromTheFramesPoses) {
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16_15.amc", amc_text);
+  const BvhClip clip = cmu_clip_as_bvh(asf_text, amc_text, 40);
+  const BvhClip folded = with_bind_rotations(clip);
+  BvhImportOptions as_is;
+  as_is.cmu_axes = false;
+  const SkeletonMotion ref = acclaim_from_bvh(clip), raw = acclaim_from_bvh(folded, as_is);
+  const AxesDetection rest = detect_cmu_axes(raw.skeleton, bvh_rest_positions(folded));
+  EXPECT_FALSE(rest.found);
+  EXPECT_FALSE(rest.upright) << rest.why;
+  EXPECT_TRUE(detect_cmu_axes(clip).upright);
+
+  const Matrix3 V = testutil::y_up_to_z_up();
+  for (const Matrix3& world : {Matrix3(Matrix3::Identity()), V}) {
+    const BvhClip file = with_world_axes(folded, world);
+    const AxesDetection axes = detect_cmu_axes(file);
+    EXPECT_TRUE(axes.found && axes.from_pose) << axes.why;
+    EXPECT_TRUE((axes.W * world).isIdentity()) << axes.W;
+    const SkeletonMotion back = acclaim_from_bvh(file);
+    double worst = 0.0;
+    for (int f = 0; f < 40; f += 3) {
+      const auto pa = forward_kinematics(ref.skeleton, ref.motion, f), pb = forward_kinematics(back.skeleton, back.motion, f);
+      for (size_t k = 0; k < pa.size(); ++k) worst = std::max(worst, (pa[k].start - pb[k].start).norm());
+    }
+    EXPECT_LT(worst, 1e-9) << world;
+  }
 }
 
 TEST(Bvh, WriterStatesFrameRateAndDecimation) {
