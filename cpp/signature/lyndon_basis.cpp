@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <list>
 #include <map>
 #include <mutex>
 #include <string>
@@ -111,17 +112,65 @@ LyndonBasis::Expansion LyndonBasis::expansion_in_level(std::size_t i) const {
   return merged;
 }
 
+std::size_t LyndonBasis::bytes() const {
+  std::size_t n = sizeof(*this) + flat_index_.capacity() * sizeof(std::size_t) + level_of_.capacity() * sizeof(int) +
+                  (left_.capacity() + right_.capacity()) * sizeof(std::uint32_t) +
+                  level_begin_.capacity() * sizeof(std::size_t) + corrections_.capacity() * sizeof(Correction) +
+                  expansions_.capacity() * sizeof(Expansion);
+  for (const Expansion& e : expansions_) n += e.capacity() * sizeof(Expansion::value_type);
+  return n;
+}
+
+namespace {
+struct CacheEntry {
+  std::pair<int, int> key;
+  std::shared_ptr<const LyndonBasis> basis;
+  std::size_t bytes;
+};
+std::mutex cache_mutex;
+std::list<CacheEntry> cache;  // most recently used first
+std::size_t cache_budget = std::size_t(256) << 20;
+
+void trim_cache(std::size_t total) {  // total: the cached bytes (plus one about to enter); lock held
+  while (total > cache_budget && !cache.empty()) {
+    total -= cache.back().bytes;
+    cache.pop_back();
+  }
+}
+}  // namespace
+
+void LyndonBasis::set_cache_budget(std::size_t bytes) {
+  std::lock_guard<std::mutex> lock(cache_mutex);
+  cache_budget = bytes;
+  std::size_t total = 0;
+  for (const CacheEntry& e : cache) total += e.bytes;
+  trim_cache(total);
+}
+
 std::shared_ptr<const LyndonBasis> LyndonBasis::cached(int dim, int level) {
-  static std::mutex mutex;
-  static std::map<std::pair<int, int>, std::shared_ptr<const LyndonBasis>> cache;
+  // The most recently used bases, at most cache_budget bytes together: a module that met many shapes
+  // kept every basis (1.6 GiB after d = 2..58 at level 4, and then ran out of memory for d = 59,
+  // which alone needs 184 MiB). A basis larger than the budget is returned but not kept.
+  const std::pair<int, int> key{dim, level};
   {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = cache.find({dim, level});
-    if (it != cache.end()) return it->second;
+    std::lock_guard<std::mutex> lock(cache_mutex);
+    for (auto it = cache.begin(); it != cache.end(); ++it)
+      if (it->key == key) {
+        cache.splice(cache.begin(), cache, it);
+        return it->basis;
+      }
   }
   auto basis = std::make_shared<const LyndonBasis>(dim, level);  // built outside the lock
-  std::lock_guard<std::mutex> lock(mutex);
-  return cache.emplace(std::make_pair(dim, level), std::move(basis)).first->second;
+  const std::size_t bytes = basis->bytes();
+  std::lock_guard<std::mutex> lock(cache_mutex);
+  for (const CacheEntry& e : cache)
+    if (e.key == key) return e.basis;  // another thread built it meanwhile
+  if (bytes > cache_budget) return basis;
+  std::size_t total = bytes;
+  for (const CacheEntry& e : cache) total += e.bytes;
+  trim_cache(total);
+  cache.push_front({key, basis, bytes});
+  return basis;
 }
 
 Word LyndonBasis::word(std::size_t i) const {

@@ -29,8 +29,14 @@ class LyndonBasis {
   /// Throws like TensorShape for bad or too large (dim, level).
   LyndonBasis(int dim, int level, std::size_t max_coefficients = kDefaultMaxTensorCoefficients);
 
-  /// A process-wide cached instance per (dim, level) (thread-safe), built on first use.
+  /// A process-wide cached instance per (dim, level) (thread-safe), built on first use; the most
+  /// recently used bases stay cached, 256 MiB of them at most (bytes()).
   static std::shared_ptr<const LyndonBasis> cached(int dim, int level);
+  /// The cache's budget in bytes (default 256 MiB); lowering it drops the least recently used
+  /// bases at once. Handles already returned stay valid.
+  static void set_cache_budget(std::size_t bytes);
+  /// Memory the basis holds, about.
+  std::size_t bytes() const;
 
   const TensorShape& shape() const { return shape_; }
   int dim() const { return shape_.dim(); }

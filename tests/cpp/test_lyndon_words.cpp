@@ -159,6 +159,33 @@ TEST(LyndonBasis, ExpansionTermsAreLimited) {
   }
 }
 
+// The cache keeps the most recently used bases within its budget: a module that met many shapes
+// kept every basis (1.6 GiB after d = 2..58 at level 4) and then ran out of memory.
+TEST(LyndonBasis, TheCacheKeepsTheMostRecentlyUsedWithinItsBudget) {
+  const std::size_t sa = LyndonBasis(3, 4).bytes(), sb = LyndonBasis(2, 5).bytes(), sd = LyndonBasis(4, 3).bytes();
+  const std::size_t budget = sa + sb + sd / 2;  // a and b fit, a, b and d do not, a and d do
+  ASSERT_LE(sa + sd, budget);
+  LyndonBasis::set_cache_budget(budget);
+  const auto a = LyndonBasis::cached(3, 4);
+  EXPECT_EQ(LyndonBasis::cached(3, 4), a);  // a hit
+  const auto b = LyndonBasis::cached(2, 5);
+  EXPECT_EQ(LyndonBasis::cached(3, 4), a);  // both kept; a is now the most recent
+  EXPECT_EQ(LyndonBasis::cached(2, 5), b);
+  EXPECT_EQ(LyndonBasis::cached(3, 4), a);
+  const auto c = LyndonBasis::cached(4, 5);  // larger than the budget: returned, not kept
+  ASSERT_GT(c->bytes(), budget);
+  EXPECT_NE(LyndonBasis::cached(4, 5), c);
+  EXPECT_EQ(LyndonBasis::cached(3, 4), a);
+  const auto d = LyndonBasis::cached(4, 3);  // pushes out the least recently used, b
+  EXPECT_EQ(LyndonBasis::cached(4, 3), d);
+  EXPECT_EQ(LyndonBasis::cached(3, 4), a);
+  EXPECT_NE(LyndonBasis::cached(2, 5), b);
+  EXPECT_EQ(b->size(), LyndonBasis(2, 5).size());  // a handle stays valid after its eviction
+  LyndonBasis::set_cache_budget(0);
+  EXPECT_NE(LyndonBasis::cached(3, 4), a);
+  LyndonBasis::set_cache_budget(std::size_t(256) << 20);
+}
+
 TEST(LyndonBasis, ExpansionsAreUnitriangularAndMatchProductBrackets) {
   const LyndonBasis basis(3, 5);
   const TensorShape& s = basis.shape();
