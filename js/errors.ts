@@ -36,11 +36,11 @@ export class LieshapeError extends Error {
   /** Which kind of problem (the C++ exception class). */
   readonly kind: LieshapeErrorKind;
   /** For `ParseError`: the file name given to the parser. */
-  readonly file?: string;
+  declare readonly file?: string;
   /** For `ParseError`: the 1-based line (0 when not tied to a line). */
-  readonly line?: number;
+  declare readonly line?: number;
   /** For `ParseError`: the field or column, e.g. "column 3". */
-  readonly field?: string;
+  declare readonly field?: string;
 
   constructor(kind: LieshapeErrorKind, message: string, details: { file?: string; line?: number; field?: string } = {}) {
     super(message);

@@ -99,6 +99,8 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
         `the ${rq === undefined ? 'query' : 'recording'} curve has no rootFactor but the ` +
           `${rq === undefined ? 'recording' : 'query'} has one, so heading '${String(heading)}' cannot be removed from both: build both as ${how}`,
       );
+    } else if (!Number.isInteger(rq) || !Number.isInteger(rr) || rq < 0 || rr < 0) {
+      invalid(`rootFactor must be a factor index (an integer >= 0), got ${String(rq)} on the query and ${String(rr)} on the recording`);
     } else if (rq !== rr && query.group === recording.group && query.factors === recording.factors) {
       invalid(`the query's root is factor ${rq} and the recording's factor ${rr}: build both curves with the same joints`);
     } else {

@@ -17,7 +17,7 @@ import { init, Lieshape } from './lieshape.js';
 import { isNode } from './loader.js';
 import { jointMapText, type ManifestEntry, type StudyMethod } from './mocap.js';
 import { checkOptions, type PresetName } from './options.js';
-import { createDistancePool, type DistancePool, type Progress } from './pool/pool.js';
+import { createDistancePool, DistancePool, type Progress } from './pool/pool.js';
 import { type PresetInfo, presetRaw } from './preset.js';
 import type { AnalysisOptions, AnalysisReport } from './analysis.js';
 import type { RawModule } from './raw.js';
@@ -241,6 +241,8 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   if (twice !== undefined) invalid(`methods lists '${twice}' twice (${JSON.stringify(methods)}): give each method once`);
   if (o.lieshape !== undefined && !(o.lieshape instanceof Lieshape))
     invalid(`lieshape must be an instance from createLieshape() or init(), got ${o.lieshape === null ? 'null' : typeof o.lieshape}`);
+  if (o.pool !== undefined && !(o.pool instanceof DistancePool))
+    invalid(`pool must be a pool from createDistancePool(), got ${o.pool === null ? 'null' : typeof o.pool}`);
   if (o.files !== undefined && (o.files === null || (typeof o.files !== 'string' && typeof o.files !== 'object')))
     invalid(`files must be a folder (a path or file: URL), File/Blob objects, or a map of paths to Blobs or texts; got ${typeof o.files}`);
   if (o.onProgress !== undefined && typeof o.onProgress !== 'function') invalid(`onProgress must be a function, got ${typeof o.onProgress}`);

@@ -114,7 +114,7 @@ val clip_joint_positions(MocapClip& c, val options) {
 /// an array of ASF bone names.
 std::vector<std::string> joints_option(const val& options, std::vector<std::string> fallback) {
   if (options.isUndefined() || options.isNull()) return fallback;
-  const val j = options["joints"];
+  const val j = own_option(options, "joints");
   if (j.isUndefined() || j.isNull()) return fallback;
   if (j.isString()) {
     if (j.as<std::string>() == "thesis") return mocap::thesis_joint_names();
@@ -164,8 +164,8 @@ val clip_curve_at_samples(MocapClip& c, val options) {
   const mocap::JointMapOverrides overrides = overrides_of(map_text);
   check_bvh_axes(clip, overrides);
   if (!preset.empty()) {
-    if (!kind.empty() || !options["joints"].isUndefined() || !options["unitLength"].isUndefined() ||
-        !options["lengthScale"].isUndefined())
+    if (!kind.empty() || !own_option(options, "joints").isUndefined() || !own_option(options, "unitLength").isUndefined() ||
+        !own_option(options, "lengthScale").isUndefined())
       throw InvalidArgument("options.preset fixes the curve: kind, joints, unitLength and lengthScale cannot be given with it");
     study::StudyOptions o = study::preset(preset, study::parse_method(string_option(options, "method", "dp")));
     o.joint_map = overrides;
@@ -176,7 +176,7 @@ val clip_curve_at_samples(MocapClip& c, val options) {
                                                                         : o.joints);
     });
   }
-  if (!options["method"].isUndefined()) throw InvalidArgument("options.method needs options.preset");
+  if (!own_option(options, "method").isUndefined()) throw InvalidArgument("options.method needs options.preset");
   const std::vector<std::string> joints = joints_option(options, {});
   if (mirrored && joints.empty() && kind != "thesis")
     throw InvalidArgument("options.mirrored needs the joints by name (left/right pairs): give options.joints, "
@@ -194,7 +194,7 @@ val clip_curve_at_samples(MocapClip& c, val options) {
                                                 : factors.empty() ? mocap::default_curve_joints(clip.skeleton)
                                                                   : factors);
   };
-  if (kind != "poses" && !options["lengthScale"].isUndefined())
+  if (kind != "poses" && !own_option(options, "lengthScale").isUndefined())
     throw InvalidArgument("options.lengthScale scales positions: it applies to kind 'poses' only, not to '" +
                           (kind.empty() ? std::string("rotations") : kind) + "'");
   std::optional<mocap::MappedJoints> mapped;

@@ -20,7 +20,7 @@ namespace {
 
 shape::ElasticMeanOptions mean_options_from_js(const val& o, std::atomic<bool>& cancel) {
   shape::ElasticMeanOptions out;
-  const val alignment = o["alignment"];
+  const val alignment = own_option(o, "alignment");
   if (!alignment.isUndefined() && !alignment.isNull()) out.alignment = alignment_options_from_js(alignment);
   const std::string stat = string_option(o, "statistic", "mean");
   if (stat == "mean") out.statistic = shape::Statistic::Mean;
@@ -93,7 +93,7 @@ val elastic_mean(val curves_js, val options, val pca_options, val progress) {
     po.emplace();
     po->components = int_option(pca_options, "components", po->components);
     po->mode_components = int_option(pca_options, "modeComponents", po->components);
-    const val steps = pca_options["steps"];
+    const val steps = own_option(pca_options, "steps");
     if (!steps.isUndefined()) po->steps = to_vector(steps, "pca.steps");
   }
   const shape::ElasticMean m = shape::elastic_mean(curves, o);

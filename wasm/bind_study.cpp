@@ -100,7 +100,7 @@ val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file,
       study::preset(string_option(options, "preset", "default"), study::parse_method(string_option(options, "method", "dp")));
   o.joint_map = overrides_of(string_option(options, "jointMap", ""));
   const int start = int_option(options, "start", 0);
-  const val end_js = options.isUndefined() || options.isNull() ? val::undefined() : options["end"];
+  const val end_js = own_option(options, "end");
   const int end = end_js.isUndefined() || end_js.isNull() ? mocap::count_amc_frames(amc_text) : int_option(options, "end", 0);
   return with_context(escape(amc_file, 200), [&] {
     const mocap::Motion motion = mocap::parse_amc_frames(amc_text, amc_file, s.skeleton, {start, end});

@@ -51,7 +51,7 @@ synthetic::SineDiffeomorphismOptions warp_options_from_js(const val& o) {
 val synthetic_curve(std::string group, int factors, int first, val options) {
   const lie::ProductGroup g = group_of(group, factors);
   const synthetic::SyntheticCurveOptions o = curve_options_from_js(options);
-  const val seed = options.isUndefined() || options.isNull() ? val::undefined() : options["warpSeed"];
+  const val seed = own_option(options, "warpSeed");
   if (seed.isUndefined() || seed.isNull()) return curve_to_js(synthetic::synthetic_curve(g, first, o));
   if (!seed.isNumber()) throw InvalidArgument("option 'warpSeed' must be a number");
   const auto phi = synthetic::SineDiffeomorphism::random(seed_value(seed.as<double>(), "option 'warpSeed'"), warp_options_from_js(options));
@@ -74,7 +74,7 @@ val synthetic_curve_set(std::string group, int factors, val options) {
   synthetic::CurveSetOptions o;
   o.curve = curve_options_from_js(options);
   o.warp = warp_options_from_js(options);
-  const val seeds = options.isUndefined() || options.isNull() ? val::undefined() : options["warpSeeds"];
+  const val seeds = own_option(options, "warpSeeds");
   if (!seeds.isUndefined() && !seeds.isNull()) {
     if (seeds["length"].as<unsigned>() != 3) throw InvalidArgument("option 'warpSeeds' must hold 3 seeds");
     for (unsigned i = 0; i < 3; ++i) o.warp_seeds[i] = seed_value(seeds[i].as<double>(), "option 'warpSeeds'");

@@ -28,7 +28,7 @@ srvt::SrvtOptions srvt_options_from_js(const val& o, srvt::SrvtOptions s) {
   else throw InvalidArgument("unknown normalization '" + normalization + "' (product or per-factor)");
   s.metric.rotation_weight = number_option(o, "rotationWeight", s.metric.rotation_weight);
   s.metric.validate();
-  const val nw = o.isUndefined() || o.isNull() ? val::undefined() : o["normalizationRotationWeight"];
+  const val nw = own_option(o, "normalizationRotationWeight");
   if (!nw.isUndefined() && !nw.isNull()) {
     lie::AlgebraMetric m{number_option(o, "normalizationRotationWeight", 1.0)};
     m.validate();

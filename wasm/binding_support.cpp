@@ -74,8 +74,19 @@ val take_error() {
 }
 
 void require_typed_array(const val& v, const std::string& what, const char* type) {
-  if (!v.instanceof(val::global(type)))
-    throw InvalidArgument(what + " must be a " + type + ", got " + v.typeOf().as<std::string>());
+  if (v.instanceof(val::global(type))) return;
+  // Name what was given: "a plain Array", "a Float32Array", "null", "a string".
+  std::string got = v.isNull() ? "null" : v.typeOf().as<std::string>();
+  if (got == "object") {
+    const val ctor = v["constructor"];
+    const std::string name = ctor.isUndefined() || ctor.isNull() || ctor["name"].typeOf().as<std::string>() != "string"
+                                 ? "" : ctor["name"].as<std::string>();
+    got = name == "Array" ? "a plain Array" : name.empty() || name == "Object" ? "an object" : "a " + name;
+  } else if (got != "undefined" && got != "null") {
+    got = "a " + got;
+  }
+  throw InvalidArgument(what + " must be a " + type + ", got " + got +
+                        (std::string(type) == "Float64Array" ? " (new Float64Array(values) makes one)" : ""));
 }
 
 std::vector<double> to_vector(const val& array, const std::string& what) {
@@ -122,14 +133,16 @@ val to_js_matrix(const RowMatrix& m) {
   return out;
 }
 
-namespace {
-val option(const val& options, const char* name) {
+val own_option(const val& options, const char* name) {
   if (options.isUndefined() || options.isNull()) return val::undefined();
+  // Object.prototype.hasOwnProperty.call(options, name): a property inherited from the prototype
+  // (Object.prototype.depth = 3 set by other code) is not an option given.
+  static const val has_own = val::global("Object")["prototype"]["hasOwnProperty"];
+  if (!has_own.call<bool>("call", options, std::string(name))) return val::undefined();
   return options[name];
 }
-}  // namespace
 
-bool has_option(const val& options, const char* name) { return !option(options, name).isUndefined(); }
+bool has_option(const val& options, const char* name) { return !own_option(options, name).isUndefined(); }
 
 std::uint64_t seed_value(double seed, const std::string& what) {
   if (!(seed >= 0) || seed != std::floor(seed) || seed > 9007199254740991.0)
@@ -138,7 +151,7 @@ std::uint64_t seed_value(double seed, const std::string& what) {
 }
 
 double number_option(const val& options, const char* name, double fallback) {
-  const val v = option(options, name);
+  const val v = own_option(options, name);
   if (v.isUndefined()) return fallback;
   if (!v.isNumber()) throw InvalidArgument(std::string("option '") + name + "' must be a number");
   return v.as<double>();
@@ -154,14 +167,14 @@ int int_option(const val& options, const char* name, int fallback) {
 }
 
 bool bool_option(const val& options, const char* name, bool fallback) {
-  const val v = option(options, name);
+  const val v = own_option(options, name);
   if (v.isUndefined()) return fallback;
   if (!v.isTrue() && !v.isFalse()) throw InvalidArgument(std::string("option '") + name + "' must be a boolean");
   return v.as<bool>();
 }
 
 std::string string_option(const val& options, const char* name, const std::string& fallback) {
-  const val v = option(options, name);
+  const val v = own_option(options, name);
   if (v.isUndefined()) return fallback;
   if (!v.isString()) throw InvalidArgument(std::string("option '") + name + "' must be a string");
   return v.as<std::string>();
@@ -181,8 +194,14 @@ curve::DiscreteCurve curve_from_js(const val& c, const std::string& what) {
   const val group_name = c["group"];
   if (!group_name.isString()) throw InvalidArgument(what + ".group must be \"SO3\" or \"SE3\"");
   const lie::GroupKind kind = lie::parse_group_kind(group_name.as<std::string>());
-  const int factors = int_option(c, "factors", 0);
-  if (factors < 1) throw InvalidArgument(what + ".factors must be an integer >= 1");
+  const val factors_js = own_option(c, "factors");
+  if (!factors_js.isNumber() || !(factors_js.as<double>() >= 1) || factors_js.as<double>() != std::floor(factors_js.as<double>()) ||
+      factors_js.as<double>() > 2147483647.0)
+    throw InvalidArgument(what + ".factors must be an integer >= 1, got " +
+                          (factors_js.isNumber()   ? format_number(factors_js.as<double>())
+                           : factors_js.isString() ? "the string " + quote(factors_js.as<std::string>())
+                                                   : factors_js.typeOf().as<std::string>()));
+  const int factors = factors_js.as<int>();
   const VectorXd grid = to_eigen(c["grid"], what + ".grid");
   const val samples_field = c["samples"];
   if (!samples_field.isUndefined() && grid.size() > 0 &&

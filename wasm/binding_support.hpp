@@ -94,6 +94,9 @@ val to_js_matrix(const RowMatrix& m);
 std::uint64_t seed_value(double seed, const std::string& what);
 
 /// True when `options` (an object, undefined or null) has `name` set (not undefined).
+/// options[name] when `options` is an object with that property of its own, else undefined (never
+/// a property inherited from a prototype). Every option is read through it.
+val own_option(const val& options, const char* name);
 bool has_option(const val& options, const char* name);
 double number_option(const val& options, const char* name, double fallback);
 int int_option(const val& options, const char* name, int fallback);

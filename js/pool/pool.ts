@@ -522,7 +522,10 @@ function checkRunOptions(run: RunOptions | undefined, known: readonly string[]):
 
 function checkPoolSize(size: unknown): number {
   if (typeof size !== 'number' || !Number.isInteger(size) || size < 1 || size > MAX_POOL_SIZE)
-    invalid(`pool size must be an integer from 1 to ${MAX_POOL_SIZE} (each worker holds its own wasm instance), got ${String(size)}`);
+    invalid(
+      `pool size must be an integer from 1 to ${MAX_POOL_SIZE} (each worker holds its own wasm instance), got ` +
+        (typeof size === 'string' ? `the string '${size}'` : String(size)),
+    );
   return size;
 }
 

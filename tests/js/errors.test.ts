@@ -123,7 +123,9 @@ describe('errors from the C++ core', () => {
     // Plain arrays hold numbers: strings, booleans and arrays are refused, not coerced.
     expectError(() => ls.so3Exp([' 1 ', 0, 0] as never), 'InvalidArgument', /so3Exp: omega\[0\] must be a number, got string ' 1 '/);
     expectError(() => ls.so3Curve([true, 0, 0, 0, 1, 0, 0, 0, 1] as never, { factors: 1 }), 'InvalidArgument', /rotations\[0\] must be a number, got boolean/);
-    expectError(() => ls.align({ ...a, grid: [0, 1] as never }, b), 'InvalidArgument', /curve a\.grid must be a Float64Array/);
+    expectError(() => ls.align({ ...a, grid: [0, 1] as never }, b), 'InvalidArgument', /curve a\.grid must be a Float64Array, got a plain Array/);
+    expectError(() => ls.align(a, { ...b, rotations: new Float32Array(b.rotations) as never }), 'InvalidArgument', /curve b\.rotations must be a Float64Array, got a Float32Array \(new Float64Array\(values\) makes one\)/);
+    expectError(() => ls.align(a, { ...b, factors: '3' as never }), 'InvalidArgument', /curve b\.factors must be an integer >= 1, got the string '3'/);
     expectError(() => ls.align(null as never, b), 'InvalidArgument', /curve a must be a curve object/);
   });
 
@@ -136,6 +138,27 @@ describe('errors from the C++ core', () => {
     expectError(() => ls.so3Curve(a.rotations, { factors: 3, gird: a.grid } as never), 'InvalidArgument', /unknown curve layout field 'gird'.*known: factors, grid/);
     expectError(() => ls.align(a, b, { maxSamples: 1e12 }), 'InvalidArgument', /option 'maxSamples' is 1000000000000, beyond any sensible value/);
     await expect(createLieshape(null as never)).resolves.toBeDefined();
+  });
+
+  it('options inherited from Object.prototype are not options given', () => {
+    const proto = Object.prototype as Record<string, unknown>;
+    const shallow = ls.align(a, b, { depth: 3 }).distance;
+    expect(shallow).not.toBe(reference);
+    try {
+      proto['depth'] = 3;  // other code on the page polluting the prototype
+      proto['gird'] = 1;
+      expect(ls.align(a, b).distance).toBe(reference);
+      expect(ls.align(a, b, {}).distance).toBe(reference);
+    } finally {
+      delete proto['depth'];
+      delete proto['gird'];
+    }
+  });
+
+  it('a LieshapeError not tied to a file has no file, line or field', () => {
+    const e = expectError(() => ls.align(a, b, { depth: 0 }), 'InvalidArgument', /depth/);
+    expect(Object.keys(e)).not.toContain('file');
+    expect('line' in e).toBe(false);
   });
 
   it('Lie group helpers refuse non-finite entries, huge angles and non-rotations', () => {

@@ -140,6 +140,10 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
       expect(() => ls.searchSubsequence(query, recording, { heading: 'sideways' as never })).toThrow(/unknown heading option 'sideways'/);
       // One curve with a root and one without: an error, not a silent 'keep' (the copy would be 0.2 off).
       expect(() => ls.searchSubsequence(bare, recording, { preset: 'default' })).toThrow(/query curve has no rootFactor but the recording has one/);
+      // NaN root factors were compared as different factors ("the query's root is factor NaN").
+      expect(() => ls.searchSubsequence({ ...query, rootFactor: NaN }, { ...recording, rootFactor: NaN }, { preset: 'default' })).toThrow(
+        /rootFactor must be a factor index \(an integer >= 0\), got NaN on the query and NaN on the recording/,
+      );
       // Curves of different groups: the core names the groups, not the root factors.
       const poses = copy.curve({ kind: 'poses', joints: ['lfemur', 'root'] });
       expect(poses.rootFactor).toBe(1);

@@ -120,6 +120,7 @@ describe('DistancePool', () => {
 
   it('checks its options by name and type, and its size against a cap', async () => {
     await expect(createDistancePool({ size: 1e6 })).rejects.toThrow(/pool size must be an integer from 1 to 256 .*got 1000000/);
+    await expect(createDistancePool({ size: '2' as never })).rejects.toThrow(/pool size must be an integer .*got the string '2'/);
     await expect(createDistancePool({ sise: 1 } as never)).rejects.toThrow(/unknown pool option 'sise'/);
     await expect(pool.distanceMatrix(curves, OPTIONS, { onPairErrors: () => {} } as never)).rejects.toThrow(
       /unknown pool run option 'onPairErrors' \(did you mean 'onPairError'\?\)/,

@@ -104,6 +104,9 @@ describe.skipIf(!haveData)('loadStudy', () => {
     await expect(loadStudy({ manifest, methods: ['dp', 'dp'], lieshape: ls, pool })).rejects.toThrow(/methods lists 'dp' twice/);
     await expect(loadStudy({ manifest, methods: ['logsig', 'dp', 'logsig'], lieshape: ls, pool })).rejects.toThrow(/methods lists 'logsig' twice/);
     await expect(loadStudy({ manifest, lieshape: {} as never, pool })).rejects.toThrow(/lieshape must be an instance from createLieshape\(\) or init\(\), got object/);
+    // A pool that is not one was a TypeError (pool.distanceMatrix is not a function), not a LieshapeError.
+    await expect(loadStudy({ manifest, lieshape: ls, pool: {} as never })).rejects.toThrow(LieshapeError);
+    await expect(loadStudy({ manifest, lieshape: ls, pool: {} as never })).rejects.toThrow(/pool must be a pool from createDistancePool\(\), got object/);
     await expect(loadStudy({ manifest, files: 42 as never, lieshape: ls, pool })).rejects.toThrow(/files must be a folder .* got number/);
     await expect(loadStudy({ manifest, files: null as never, lieshape: ls, pool })).rejects.toThrow(/files must be a folder/);
   });
