@@ -186,7 +186,7 @@ val clip_curve_at_samples(MocapClip& c, val options) {
     if (mirrored)
       curve = mocap::mirror_curve(curve, mocap::mirror_partners(factors),
                                   kind == "thesis" ? 0
-                                                   : mocap::mirror_axis(clip.skeleton, mocap::match_joints(clip.skeleton, overrides, clip.motion_file),
+                                                   : mocap::mirror_axis(clip.skeleton, clip.motion, mocap::match_joints(clip.skeleton, overrides, clip.motion_file),
                                                                         clip.motion_file));
     if (bool_option(options, "unitLength", false))
       curve = srvt::unit_length_curve(curve, {srvt::SrvtNormalization::PerFactor, lie::AlgebraMetric::euclidean(), 0.0, std::nullopt});

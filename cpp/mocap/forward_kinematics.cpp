@@ -87,4 +87,19 @@ std::vector<BonePose> rest_pose(const Skeleton& skeleton, const FkOptions& optio
   return forward_kinematics(skeleton, zeros, options);
 }
 
+std::vector<BonePose> rest_pose(const Skeleton& skeleton, const Motion& motion, const FkOptions& options) {
+  const std::vector<int> offsets = dof_offsets(skeleton);
+  if (motion.frames() == 0) return rest_pose(skeleton, options);
+  if (motion.values_per_frame() != offsets.back())
+    throw DimensionMismatch("rest_pose: the motion has " + std::to_string(motion.values_per_frame()) +
+                            " values per frame, the skeleton " + std::to_string(offsets.back()) + " dofs");
+  Eigen::VectorXd values = motion.frame(0);
+  for (size_t k = 0; k < skeleton.bones.size(); ++k) {
+    const std::vector<Dof>& dofs = skeleton.bones[k].dofs;
+    for (size_t i = 0; i < dofs.size(); ++i)
+      if (is_rotation(dofs[i])) values[offsets[k] + static_cast<Eigen::Index>(i)] = 0.0;
+  }
+  return forward_kinematics(skeleton, values, options);
+}
+
 }  // namespace lieshape::mocap

@@ -60,5 +60,10 @@ std::vector<BonePose> forward_kinematics(const Skeleton& skeleton, const Motion&
                                          const FkOptions& options = {});
 /// The rest pose (all dof values zero).
 std::vector<BonePose> rest_pose(const Skeleton& skeleton, const FkOptions& options = {});
+/// The rest pose of a clip: every rotation 0, the translation and length dofs as in its first
+/// frame (all 0 without frames). A BVH joint's offset from its parent's attach point lives in its
+/// translation dofs (bvh_acclaim.hpp), so rest_pose(skeleton) puts such joints at their parent's
+/// end: LAFAN1's hips (6 channels on every joint) both sat at the pelvis, its sides not apart.
+std::vector<BonePose> rest_pose(const Skeleton& skeleton, const Motion& motion, const FkOptions& options = {});
 
 }  // namespace lieshape::mocap

@@ -33,10 +33,10 @@ std::vector<int> mirror_partners(const std::vector<std::string>& joints) {
   return partners;
 }
 
-int mirror_axis(const Skeleton& skeleton, const JointMapping& mapping, const std::string& file) {
+int mirror_axis(const Skeleton& skeleton, const Motion& motion, const JointMapping& mapping, const std::string& file) {
   // Hips first: the widest and most reliably symmetric pair.
   static const char* const pairs[] = {"hipjoint", "femur", "tibia", "clavicle", "humerus", "foot", "radius"};
-  const std::vector<BonePose> rest = rest_pose(skeleton);
+  const std::vector<BonePose> rest = rest_pose(skeleton, motion);
   for (const char* part : pairs) {
     const int l = mapping.bone(std::string("l") + part), r = mapping.bone(std::string("r") + part);
     if (l < 0 || r < 0) continue;

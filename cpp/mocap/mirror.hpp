@@ -27,6 +27,7 @@
 
 #include "curve/discrete_curve.hpp"
 #include "mocap/joint_mapping.hpp"
+#include "mocap/motion.hpp"
 #include "mocap/skeleton.hpp"
 
 namespace lieshape::mocap {
@@ -39,11 +40,12 @@ std::string mirror_joint_name(const std::string& name);
 /// slot) is its own partner.
 std::vector<int> mirror_partners(const std::vector<std::string>& joints);
 
-/// The axis (0 = X, 2 = Z) along which the skeleton's left and right sides lie apart in its rest
-/// pose: the dominant axis of E_l - E_r over the mapped lateral pairs (femur, hipjoint, humerus,
-/// ...; E = where the bone ends). Throws InvalidArgument naming `file` when no pair is mapped, or
-/// the dominant axis is Y or under 80 % of the offset's length.
-int mirror_axis(const Skeleton& skeleton, const JointMapping& mapping, const std::string& file);
+/// The axis (0 = X, 2 = Z) along which the skeleton's left and right sides lie apart in the clip's
+/// rest pose (forward_kinematics.hpp: rotations 0, translations as in `motion`'s first frame, where
+/// a BVH joint's offset lives): the dominant axis of E_l - E_r over the mapped lateral pairs
+/// (femur, hipjoint, humerus, ...; E = where the bone ends). Throws InvalidArgument naming `file`
+/// when no pair is mapped, or the dominant axis is Y or under 80 % of the offset's length.
+int mirror_axis(const Skeleton& skeleton, const Motion& motion, const JointMapping& mapping, const std::string& file);
 
 /// The mirrored curve (file comment). `partners` has one entry per factor (mirror_partners);
 /// `axis` is mirror_axis's (0: CMU's X).

@@ -188,7 +188,7 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
       throw InvalidArgument("mirror: the curve has every joint of " + escape(file, 200) +
                             " under its own names, which are not CMU's, so left and right cannot be paired; "
                             "select the joints by CMU name (e.g. --joints thesis)");
-    axis = mocap::mirror_axis(skeleton, mapping, file);
+    axis = mocap::mirror_axis(skeleton, motion, mapping, file);
   }
   return finish_curve(std::move(c), factors, options, mirrored, axis);
 }

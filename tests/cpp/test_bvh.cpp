@@ -18,6 +18,8 @@
 #include "mocap/bvh_positions.hpp"
 #include "mocap/bvh_writer.hpp"
 #include "mocap/forward_kinematics.hpp"
+#include "mocap/mirror.hpp"
+#include "mocap/joint_mapping.hpp"
 #include "test_asf_amc_data.hpp"
 
 namespace {
@@ -401,6 +403,171 @@ TEST(Bvh, ARestPoseThatDoesNotStandIsReadFromTheFramesPoses) {
     }
     EXPECT_LT(worst, 1e-9) << world;
   }
+}
+
+// LAFAN1's rig, small: six channels on every joint holding the whole translation, every bone
+// along its joint's +X (the rest pose lies folded, legs and spine along +X), the root's Zrotation 90
+// standing it up in a Y-up world, its sides apart along Z.
+constexpr const char* kLafanLike = R"(HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+  JOINT LeftUpLeg
+  {
+    OFFSET 0.1 1.9 10.5
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+    JOINT LeftLeg
+    {
+      OFFSET 43.5 0 0
+      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+      JOINT LeftFoot
+      {
+        OFFSET 42.4 0 0
+        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+        JOINT LeftToe
+        {
+          OFFSET 17.3 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+          End Site
+          {
+            OFFSET 5 0 0
+          }
+        }
+      }
+    }
+  }
+  JOINT RightUpLeg
+  {
+    OFFSET 0.1 1.9 -10.5
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+    JOINT RightLeg
+    {
+      OFFSET 43.5 0 0
+      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+      JOINT RightFoot
+      {
+        OFFSET 42.4 0 0
+        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+        JOINT RightToe
+        {
+          OFFSET 17.3 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+          End Site
+          {
+            OFFSET 5 0 0
+          }
+        }
+      }
+    }
+  }
+  JOINT Spine
+  {
+    OFFSET 6.9 -2.6 0
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+    JOINT Spine1
+    {
+      OFFSET 12 0 0
+      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+    JOINT Spine2
+    {
+      OFFSET 13 0 0
+      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+      JOINT Neck
+      {
+        OFFSET 24 0 0
+        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+        JOINT Head
+        {
+          OFFSET 9 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+          End Site
+          {
+            OFFSET 10 0 0
+          }
+        }
+      }
+      JOINT LeftShoulder
+      {
+        OFFSET 19 1 3
+        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+        JOINT LeftArm
+        {
+          OFFSET 12 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+          JOINT LeftForeArm
+          {
+            OFFSET 28 0 0
+            CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+            JOINT LeftHand
+            {
+              OFFSET 24 0 0
+              CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+              End Site
+              {
+                OFFSET 8 0 0
+              }
+            }
+          }
+        }
+      }
+      JOINT RightShoulder
+      {
+        OFFSET 19 1 -3
+        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+        JOINT RightArm
+        {
+          OFFSET 12 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+          JOINT RightForeArm
+          {
+            OFFSET 28 0 0
+            CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+            JOINT RightHand
+            {
+              OFFSET 24 0 0
+              CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+              End Site
+              {
+                OFFSET 8 0 0
+              }
+            }
+          }
+        }
+      }
+    }
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.033333
+0 90 0 90 0 0 0.1 1.9 10.5 180 0 0 43.5 0 0 0 0 0 42.4 0 0 90 0 0 17.3 0 0 0 0 0 0.1 1.9 -10.5 180 0 0 43.5 0 0 0 0 0 42.4 0 0 90 0 0 17.3 0 0 0 0 0 6.9 -2.6 0 0 0 0 12 0 0 0 0 0 13 0 0 0 0 0 24 0 0 0 0 0 9 0 0 0 0 0 19 1 3 0 0 0 12 0 0 0 0 0 28 0 0 0 0 0 24 0 0 0 0 0 19 1 -3 0 0 0 12 0 0 0 0 0 28 0 0 0 0 0 24 0 0 0 0 0
+1 90 0.5 92 3 1 0.1 1.9 10.5 170 5 0 43.5 0 0 3 1 0 42.4 0 0 80 0 0 17.3 0 0 3 1 0 0.1 1.9 -10.5 185 0 2 43.5 0 0 3 1 0 42.4 0 0 80 0 0 17.3 0 0 3 1 0 6.9 -2.6 0 3 1 0 12 0 0 3 1 0 13 0 0 3 1 0 24 0 0 3 1 0 9 0 0 3 1 0 19 1 3 3 1 0 12 0 0 3 1 0 28 0 0 3 1 0 24 0 0 3 1 0 19 1 -3 3 1 0 12 0 0 3 1 0 28 0 0 3 1 0 24 0 0 3 1 0
+)";
+
+// Its world axes come from its frames (Y up: left as they are), and its mirror plane from its
+// rest pose with the joints at their offsets: in rest_pose(skeleton) (every dof 0) a joint's
+// offset, held in its translation dofs, was lost, both femurs ended at the same point, and the
+// default log-signature refused every LAFAN1 file ("lie apart along (-1e-5, -4.2e-5, 1.1e-5)").
+TEST(Bvh, LafanRigsKeepTheirAxesAndMirrorAcrossTheirSides) {
+  const BvhClip clip = parse_bvh(kLafanLike, "lafan.bvh");
+  const AxesDetection axes = detect_cmu_axes(clip);
+  EXPECT_TRUE(axes.found && axes.from_pose) << axes.why;
+  EXPECT_TRUE(axes.W.isIdentity()) << axes.W;
+  const SkeletonMotion sm = acclaim_from_bvh(clip);
+  const JointMapping m = match_joints(sm.skeleton);
+  const int l = m.bone("lfemur"), r = m.bone("rfemur");
+  ASSERT_TRUE(l >= 0 && r >= 0);
+  const auto rest = rest_pose(sm.skeleton, sm.motion), zero = rest_pose(sm.skeleton);
+  EXPECT_NEAR((rest[static_cast<size_t>(l)].end - rest[static_cast<size_t>(r)].end - Vector3(0, 0, 21)).norm(), 0, 1e-12);
+  EXPECT_LT((zero[static_cast<size_t>(l)].end - zero[static_cast<size_t>(r)].end).norm(), 1e-12);  // the old reading
+  EXPECT_EQ(mirror_axis(sm.skeleton, sm.motion, m, "lafan.bvh"), 2);
+  // Frame 0's pose stands: the head above the hips, the feet below.
+  const auto pose = forward_kinematics(sm.skeleton, sm.motion, 0);
+  const Vector3 hips = pose[0].start, head = pose[static_cast<size_t>(m.bone("head"))].start;
+  EXPECT_GT((head - hips).normalized().y(), 0.99);
+  EXPECT_LT((pose[static_cast<size_t>(m.bone("ltibia"))].end - hips).normalized().y(), -0.99);
 }
 
 TEST(Bvh, WriterStatesFrameRateAndDecimation) {

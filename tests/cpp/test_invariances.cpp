@@ -180,10 +180,10 @@ TEST(Invariances, MirrorAcrossTheSkeletonsOwnSidePlane) {
   study::StudyOptions o = study::preset("default", study::Method::Dp);
   o.heading = mocap::Heading::Keep;
   o.unit_length = false;
-  EXPECT_EQ(mocap::mirror_axis(c.skeleton, mocap::match_joints(c.skeleton), "16.asf"), 0);
+  EXPECT_EQ(mocap::mirror_axis(c.skeleton, motion, mocap::match_joints(c.skeleton), "16.asf"), 0);
   const Eigen::Matrix3d Ry = mocap::yaw_rotation(M_PI / 2);
   const mocap::Skeleton side_z = turned_skeleton(c.skeleton, Ry);
-  EXPECT_EQ(mocap::mirror_axis(side_z, mocap::match_joints(side_z), "turned.asf"), 2);
+  EXPECT_EQ(mocap::mirror_axis(side_z, motion, mocap::match_joints(side_z), "turned.asf"), 2);
   const curve::DiscreteCurve m = study::study_curve(c.skeleton, motion, range, o, "16_05.amc", true);
   const curve::DiscreteCurve mz = study::study_curve(side_z, motion, range, o, "turned.amc", true);
   const curve::DiscreteCurve plain = study::study_curve(side_z, motion, range, o, "turned.amc", false);
