@@ -36,7 +36,7 @@ void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOp
   if (set("--rotation-weight")) o.logsig.metric = a.flags.options().srvt.metric;
   if (set("--level")) o.logsig.level = a.level;
   if (set("--curves")) o.curves = study::parse_curve_kind(a.curves);
-  o.pose_length_scale = a.pose_scale;
+  o.pose_length_scale = a.pose_scale == "metres" || a.pose_scale == "meters" ? 0.0 : std::stod(a.pose_scale);
   if (set("--unit-length")) o.unit_length = a.unit_length;
   if (set("--heading")) o.heading = mocap::parse_heading(a.heading);
   if (set("--mirror")) o.mirror = a.mirror;
@@ -67,7 +67,7 @@ void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOp
 // when given (apply_overrides).
 const std::set<std::string> kAlwaysApplied = {"--method", "--preset", "--pose-scale"};
 
-// "--depth=4 --method=dp --pose-scale=1 --preset=default": the identifying options that decide
+// "--depth=4 --method=dp --pose-scale=metres --preset=default": the identifying options that decide
 // the distances (method, preset, pose scale, and every option given), sorted by name, so shards
 // started with the same arguments agree.
 std::string identity_options(const CLI::App& cmd) {
@@ -110,7 +110,19 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   add_joint_map_option(cmd, a.joint_map);
   cmd.add_option("--level", a.level, "log-signature truncation level")->check(at_least(1))->capture_default_str();
   cmd.add_option("--threads", a.threads, "worker threads (0 = all cores)")->check(at_least(0))->capture_default_str();
-  cmd.add_option("--pose-scale", a.pose_scale, "scale of positions in SE(3) pose curves")->capture_default_str();
+  cmd.add_option("--pose-scale", a.pose_scale,
+                 "positions of SE(3) pose curves: 'metres' (each file's lengths in metres, from its units; an ASF's "
+                 "`:units length`, a BVH file's guessed from its height) or a number to multiply the file's lengths by")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text == "metres" || text == "meters") return {};
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v) || !(v > 0) || !std::isfinite(v))
+              return "must be 'metres' or a number > 0, got " + text;
+            return {};
+          },
+          "metres|FLOAT>0"))
+      ->capture_default_str();
   cmd.add_option("--out", a.out, "output CSV ('-' = stdout); with --shard, the part file")->capture_default_str();
   cmd.add_flag("--quiet", a.quiet, "no progress lines on stderr");
   cmd.add_flag("--unit-length", a.unit_length, "rescale each curve to unit SRVT length first");

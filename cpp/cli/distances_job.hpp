@@ -19,7 +19,7 @@ namespace lieshape::cli {
 struct DistancesArgs {
   std::string manifest, method = "dp", preset = "default", curves, joints, joint_map, out = "-";
   int level = 3, threads = 0;
-  double pose_scale = 1.0;
+  std::string pose_scale = "metres";  // or a number > 0
   bool quiet = false, unit_length = false;
   std::string heading;  ///< --heading (mocap::parse_heading)
   bool mirror = false;  ///< --mirror / --no-mirror

@@ -54,7 +54,7 @@ std::vector<Candidate> evaluate_candidates() {
   const auto keep = [](StudyOptions&) {};
   const auto heading = [](StudyOptions& o) { o.heading = mocap::Heading::RemoveInitial; };
   // Metres: CMU ASF units are 1/0.45 in (forward_kinematics.hpp: 0.0254 / 0.45).
-  const double metres = 0.0254 / 0.45;
+  const double metres = 0.0;  // each clip in metres, by its units (StudyOptions::pose_length_scale)
 
   c.push_back({"dp:thesis", "dp", "the thesis's code (23 slots, Frobenius SRVT, quirks)",
                study::preset("thesis", Method::Dp), "", "", 0.5});

@@ -55,7 +55,7 @@ SkeletonMotion acclaim_from_bvh(const BvhClip& clip, const BvhImportOptions& opt
 /// Metres per unit for a skeleton whose rest pose is `height` units tall (largest extent of its
 /// joints and end sites along any axis): the first of metre, centimetre, millimetre, inch, and
 /// the CMU ASF unit (0.0254 / 0.45 m) that makes it 1.0..2.5 m tall; otherwise 1.75 / height.
-/// Only the viewer's scale depends on it (curves use file units).
+/// The viewer's scale and pose curves' positions depend on it (study::StudyOptions::pose_length_scale).
 double guess_meters_per_unit(double height);
 
 /// Each joint's rest-pose position (all channels 0: the sum of the OFFSETs from the root's).

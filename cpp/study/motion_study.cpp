@@ -10,6 +10,8 @@
 #include "core/error.hpp"
 #include "core/error_context.hpp"
 #include "core/parallel_for.hpp"
+#include "core/user_text.hpp"
+#include "mocap/forward_kinematics.hpp"
 #include "curve/factor_weights.hpp"
 #include "mocap/mirror.hpp"
 #include "mocap/amc_parser.hpp"
@@ -126,6 +128,14 @@ std::string clip_context(const MotionSource& m) {
 
 namespace {
 
+// StudyOptions::pose_length_scale for this clip's skeleton.
+double pose_scale(const mocap::Skeleton& skeleton, const StudyOptions& options) {
+  if (!(options.pose_length_scale >= 0.0) || !std::isfinite(options.pose_length_scale))
+    throw InvalidArgument("the pose length scale must be finite and > 0 (0: each clip in metres), got " +
+                          format_number(options.pose_length_scale));
+  return options.pose_length_scale > 0.0 ? options.pose_length_scale : mocap::cmu_meters_per_unit(skeleton.units);
+}
+
 // Heading, per-joint weights, mirror and unit length on a built curve whose factors are `joints`.
 // `mirror_axis`: mocap::mirror_axis of the clip's skeleton when `mirrored`.
 curve::DiscreteCurve finish_curve(curve::DiscreteCurve c, const std::vector<std::string>& joints,
@@ -169,7 +179,7 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
       factors = own;
       if (options.curves == CurveKind::JointRotations) return mocap::joint_rotation_curve(skeleton, motion, range, {own});
       mocap::PoseCurveOptions po;
-      po.length_scale = options.pose_length_scale;
+      po.length_scale = pose_scale(skeleton, options);
       po.joints = own;
       return mocap::joint_pose_curve(skeleton, motion, range, po);
     }
@@ -177,7 +187,7 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
     const mocap::JointMapping mapping = mocap::match_joints(skeleton, joint_map_for(skeleton, options), file);
     const mocap::MappedJoints mapped = mocap::resolve_mapped_joints(skeleton, mapping, options.joints, file);
     if (options.curves == CurveKind::JointRotations) return mocap::mapped_rotation_curve(skeleton, motion, range, mapped);
-    return mocap::mapped_pose_curve(skeleton, motion, range, mapped, options.pose_length_scale);
+    return mocap::mapped_pose_curve(skeleton, motion, range, mapped, pose_scale(skeleton, options));
   }();
   // The thesis's slots hold raw AMC angles of CMU skeletons: their mirror is along X.
   int axis = 0;

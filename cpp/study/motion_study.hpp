@@ -76,8 +76,11 @@ struct StudyOptions {
   bool joints_available = false;
   /// User mapping entries (mocap::parse_joint_map), applied to every skeleton.
   mocap::JointMapOverrides joint_map;
-  /// Position scale for JointPoses (ASF length units -> the unit of the SE(3) translations).
-  double pose_length_scale = 1.0;
+  /// Position scale for JointPoses (file length units -> the unit of the SE(3) translations).
+  /// 0 (the default): each clip in metres, by its skeleton's units (mocap::cmu_meters_per_unit: an
+  /// ASF's `:units length`, a BVH file's guessed unit), as the npm MocapClip.curve does; in file
+  /// units one clip written in centimetres and in metres was 0.68 apart (a different motion 0.90).
+  double pose_length_scale = 0.0;
   /// The DP is not symmetric: for i < j it aligns curve j to curve i, unless this is set, when
   /// the clip whose name sorts first (std::string <) is the first curve -- what the thesis's code
   /// did (`if key_1 <= key_2` over AMC file names in multiprocess_reparameterization.py).

@@ -93,13 +93,37 @@ TEST(BvhStudy, MixedAmcAndBvhRowsGiveTheAmcMatrix) {
   mixed[1] = as_bvh(c, 1, bvh_variants::variants()[2].options);
   mixed[3] = as_bvh(c, 3, bvh_variants::variants()[3].options);
   EXPECT_LT(relative_difference(ref, study::distance_matrix(study::build_curves(mixed, o), o)), 1e-9);
-  // Pose curves (SE(3), world positions in file units) agree too.
+  // Pose curves (SE(3), world positions in metres) agree too.
   study::StudyOptions poses = o;
   poses.curves = study::CurveKind::JointPoses;
   poses.unit_length = false;
   poses.dp.dp.depth = 3;
   const RowMatrix pref = study::distance_matrix(study::build_curves(c.amc, poses), poses);
   EXPECT_LT(relative_difference(pref, study::distance_matrix(study::build_curves(mixed, poses), poses)), 1e-9);
+}
+
+// Pose curves are in metres by default, each file by its own unit: the same clips written in CMU's
+// unit, in metres and in centimetres give one matrix (in file units the cm and m copies of a clip
+// were 0.68 apart, farther than a different motion).
+TEST(BvhStudy, PoseCurvesOfClipsInCentimetresAndMetresAgree) {
+  LOAD_CLIPS(c);
+  study::StudyOptions poses = study::preset("default", study::Method::Dp);
+  poses.curves = study::CurveKind::JointPoses;
+  poses.unit_length = false;
+  poses.dp.dp.depth = 3;
+  const RowMatrix ref = study::distance_matrix(study::build_curves(c.amc, poses), poses);
+  for (const double metres_per_unit : {1.0, 0.01}) {
+    mocap::BvhWriteOptions o;
+    o.length_scale = 0.0254 / 0.45 / metres_per_unit;  // CMU's unit -> metres or centimetres
+    std::vector<study::MotionSource> bvh;
+    for (size_t i = 0; i < c.amc.size(); ++i) bvh.push_back(as_bvh(c, i, o));
+    EXPECT_LT(relative_difference(ref, study::distance_matrix(study::build_curves(bvh, poses), poses)), 1e-9)
+        << metres_per_unit;
+    if (metres_per_unit == 1.0) continue;
+    study::StudyOptions file_units = poses;
+    file_units.pose_length_scale = 1.0;  // the old default: the centimetre files' positions 100 times larger
+    EXPECT_GT(relative_difference(ref, study::distance_matrix(study::build_curves(bvh, file_units), file_units)), 1e-3);
+  }
 }
 
 // A mapping file written for the BVH export applies to the skeletons that have its joints: the
