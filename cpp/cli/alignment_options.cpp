@@ -70,8 +70,9 @@ void AlignmentFlags::add_to(CLI::App& cmd, bool preset_defaults) {
   cmd.add_option("--max-samples", max_samples, "resolution policy: cap of the common sample count of a pair")
       ->capture_default_str();
   cmd.add_option("--max-table-mib", max_table_mib,
-                 "memory limit of one pair's DP tables in MiB; a pair that needs more is an error, checked before "
-                 "allocating")
+                 "memory limit of one pair's DP tables in MiB, checked before allocating: the exact DP refuses a pair "
+                 "that needs more; the multi-resolution DP coarsens further and narrows its band to stay within it, "
+                 "which can change the distance")
       ->capture_default_str();
 }
 

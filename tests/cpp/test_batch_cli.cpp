@@ -186,14 +186,26 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   shard("2/3", "a2.part");
   shard("3/3", "a3.part");
   shard("2/3", "d2.part", " --depth 4");
-  shard("2/3", "m2.part", " --max-table-mib 300");  // a resource limit: the same job
+  // --max-table-mib changes what the multi-resolution DP computes (it coarsens further and
+  // narrows its band to stay within the limit): another job.
+  shard("2/3", "m2.part", " --max-table-mib 300");
   // A part's job identity names the multi-resolution DP's parameters, so results of another
   // approximation (another build's defaults) are not merged with these.
   EXPECT_NE(slurp(dir + "/a1.part").find(" multires=" + lieshape::align::identity(lieshape::align::MultiresOptions{}) + "\n"),
             std::string::npos);
   const std::string out = dir + "/M.csv";
   auto r = run_cli("merge " + dir + "/a1.part " + dir + "/m2.part " + dir + "/a3.part --out " + dir + "/M2.csv");
-  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("m2.part: belongs to another job"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--max-table-mib=300"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/M2.csv"));
+  // ... and a checkpoint folder of another limit is not resumed.
+  ASSERT_EQ(run_cli("distances --manifest " + m + " --quiet --max-table-mib 300 --checkpoint " + dir + "/ck300 --out " +
+                    dir + "/C300.csv").status, 0);
+  r = run_cli("distances --manifest " + m + " --quiet --checkpoint " + dir + "/ck300 --out " + dir + "/C.csv");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("holds the results of another job"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--max-table-mib=300"), std::string::npos) << r.out;
   r = run_cli("merge " + dir + "/a1.part " + dir + "/a3.part --out " + out);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("shard 2/3 is missing"), std::string::npos) << r.out;
