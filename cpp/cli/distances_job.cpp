@@ -26,13 +26,14 @@ namespace {
 // Options that never change a distance and so are not part of the job's identity (an option
 // belongs here only if that holds for every method and DP): where the output goes (--out,
 // --shard, --checkpoint), how it is scheduled (--threads: each pair on one thread, the same bits
-// on any count), what is printed (--quiet, --help).
+// on any count; lieshape-mpi's --blocks-per-rank: the values do not depend on which rank or block
+// computed them), what is printed (--quiet, --help).
 // --manifest and --joint-map are paths: their contents are part of the inputs' hash instead.
 // --max-table-mib is NOT here: the multi-resolution DP adapts to it (a lower limit coarsens its
 // pyramid further, drops the corridor's band and stops the band's doublings earlier), so it
 // changes distances (up to 0.4% at 2 MiB on 120-per-second whole recordings).
-const std::set<std::string> kNotIdentity = {"--help", "--manifest", "--joint-map", "--out", "--threads", "--quiet",
-                                            "--shard", "--checkpoint"};
+const std::set<std::string> kNotIdentity = {"--help",  "--manifest", "--joint-map",  "--out",           "--threads",
+                                            "--quiet", "--shard",    "--checkpoint", "--blocks-per-rank"};
 
 // Applies the flags the user actually gave on top of the preset.
 void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOptions& o) {

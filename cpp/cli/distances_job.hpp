@@ -48,7 +48,8 @@ struct DistancesJob {
 /// Reads the manifest and the clips, builds the curves once and prepares the pair distance (the
 /// clip texts and the curves themselves are dropped afterwards: only what the pairs need stays).
 /// `cmd` is the parsed command (for the options that identify the job: every option except
-/// --manifest (its content is hashed instead), --out, --threads, --quiet, --shard and --checkpoint).
+/// --manifest and --joint-map (their contents are hashed instead), --out, --threads, --quiet, --shard,
+/// --checkpoint and lieshape-mpi's --blocks-per-rank).
 /// Errors name the manifest line and field, or the file. With a `progress_prefix`, each stage
 /// (reading the files, building the curves, preparing them) is announced on stderr before it
 /// starts and timed when it ends: long recordings take seconds to load before any pair runs.

@@ -382,6 +382,18 @@ TEST(MpiCli, TwoRanksWriteTheSingleProcessBytes) {
   EXPECT_EQ(slurp(dir + "/P.csv"), slurp(dir + "/D.csv"));
   EXPECT_NE(log.find("lieshape-mpi: " + std::to_string(kAll * (kAll - 1) / 2) + "/"), std::string::npos) << log;
   EXPECT_NE(log.find("peak memory per rank (0: "), std::string::npos) << log;
+  // --blocks-per-rank only schedules: a checkpoint it wrote is resumed by a single process.
+  const std::string ck = dir + "/ck";
+  p = popen((mpirun_prefix(2) + "distances --manifest " + m + " --quiet --blocks-per-rank 4 --checkpoint " + ck +
+             " --out " + dir + "/B.csv 2>&1").c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  log.clear();
+  while (fgets(buf, sizeof buf, p)) log += buf;
+  ASSERT_EQ(pclose(p), 0) << log;
+  const auto resumed = run_cli("distances --manifest " + m + " --checkpoint " + ck + " --out " + dir + "/R.csv");
+  ASSERT_EQ(resumed.status, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("pairs done in"), std::string::npos) << resumed.out;
+  EXPECT_EQ(slurp(dir + "/R.csv"), slurp(dir + "/D.csv"));
 }
 
 TEST(MpiCli, AFailingPairNamesTheRankAndThePairAndWritesNothing) {
