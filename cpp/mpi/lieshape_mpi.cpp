@@ -4,11 +4,13 @@
 // start one rank per core); --shard and --checkpoint work as there.
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "batch/rank_job_check.hpp"
 #include "cli/distances_job.hpp"
 #include "core/error.hpp"
 #include "mpi/mpi_pair_job.hpp"
@@ -17,8 +19,9 @@ namespace {
 
 using namespace lieshape;
 
-// Every rank loads the job; a rank that cannot stops all, reported by rank 0.
-bool all_loaded(MPI_Comm comm, int rank, int ranks, const std::string& error) {
+// Every rank loads the job; a rank that cannot stops all, reported by rank 0 (each distinct
+// message once, followed by the ranks it came from when `name_ranks` and not from all).
+bool all_loaded(MPI_Comm comm, int rank, int ranks, const std::string& error, bool name_ranks = true) {
   int ok = error.empty() ? 1 : 0, all = 0;
   MPI_Allreduce(&ok, &all, 1, MPI_INT, MPI_MIN, comm);
   if (all) return true;
@@ -47,9 +50,41 @@ bool all_loaded(MPI_Comm comm, int rank, int ranks, const std::string& error) {
     }
     for (const auto& [msg, list] : by_message)
       std::fprintf(stderr, "lieshape-mpi: error: %s%s\n", msg.c_str(),
-                   count[msg] == ranks ? "" : (" (rank " + list + ")").c_str());
+                   count[msg] == ranks || !name_ranks ? "" : (" (rank " + list + ")").c_str());
   }
   return false;
+}
+
+// `text` of rank 0 on every rank.
+std::string broadcast(MPI_Comm comm, std::string text) {
+  int length = static_cast<int>(text.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+  text.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(text.data(), length, MPI_CHAR, 0, comm);
+  return text;
+}
+
+std::string host_name() {
+  char name[MPI_MAX_PROCESSOR_NAME] = {};
+  int length = 0;
+  MPI_Get_processor_name(name, &length);
+  return std::string(name, static_cast<std::size_t>(std::max(0, length)));
+}
+
+// "" when this rank loaded rank 0's job, else why not (batch/rank_job_check.hpp): rank 0's job
+// header, as the text of its checkpoint's job.part, is sent to every rank.
+std::string differs_from_rank_0(MPI_Comm comm, int rank, const batch::JobHeader& header) {
+  const std::string host = host_name();
+  batch::Part job;
+  job.header = header;
+  const std::string root_host = broadcast(comm, rank == 0 ? host : std::string());
+  const std::string root_job = broadcast(comm, rank == 0 ? batch::write_part(job) : std::string());
+  if (rank == 0) return "";
+  try {
+    return batch::rank_job_mismatch(batch::parse_part(root_job, "rank 0's job").header, root_host, header, rank, host);
+  } catch (const std::exception& e) {
+    return "rank " + std::to_string(rank) + " (host " + host + "): cannot read rank 0's job: " + e.what();
+  }
 }
 
 }  // namespace
@@ -91,6 +126,14 @@ int main(int argc, char** argv) {
     if (error.empty()) error = "unknown error";
   }
   if (!all_loaded(MPI_COMM_WORLD, rank, ranks, error)) {
+    MPI_Finalize();
+    return 1;
+  }
+  // Each rank read its own copies of the inputs (node-local on a cluster): before any pair,
+  // every rank checks that it loaded rank 0's job, or its values would land in rank 0's matrix
+  // and checkpoint as pairs of other clips. The messages name the rank already.
+  if (!all_loaded(MPI_COMM_WORLD, rank, ranks, differs_from_rank_0(MPI_COMM_WORLD, rank, job.header),
+                  /*name_ranks=*/false)) {
     MPI_Finalize();
     return 1;
   }

@@ -1,7 +1,7 @@
 #pragma once
 /// \file mpi_pair_job.hpp
 /// A distances job over MPI ranks (lieshape-mpi). Every rank loads the job (curves built once per
-/// rank); rank 0 splits the pairs to compute into blocks of about equal estimated cost
+/// rank; lieshape_mpi.cpp has checked that every rank loaded rank 0's job); rank 0 splits the pairs to compute into blocks of about equal estimated cost
 /// (batch/pair_partition.hpp) and hands them out on request (a rank asks for the next block when
 /// it has sent its last result), computes blocks itself on a second thread, gathers every value,
 /// saves blocks to the checkpoint folder, prints progress and writes the output. The values do

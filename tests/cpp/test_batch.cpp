@@ -1,6 +1,6 @@
 // batch/: SHA-256 against FIPS 180-4 vectors, the pair numbering, pair_distances against
 // distance_matrix, cost-balanced splitting, part files (round trip to the bit, damaged files),
-// the pair store (gaps, overlaps, foreign parts).
+// the pair store (gaps, overlaps, foreign parts), an MPI rank's job against rank 0's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "batch/pair_partition.hpp"
 #include "batch/pair_store.hpp"
 #include "batch/part_file.hpp"
+#include "batch/rank_job_check.hpp"
 #include "batch/sha256.hpp"
 #include "core/error.hpp"
 
@@ -295,6 +296,35 @@ TEST(PairStore, MergesPartsAndFindsGapsOverlapsAndForeignParts) {
     EXPECT_NE(std::string(e.what()).find("it has --depth=4 where a.part has nothing else"), std::string::npos)
         << e.what();
   }
+}
+
+// lieshape-mpi: a rank that loaded other inputs, another manifest or other options than rank 0
+// is named with its host and told what differs; the same job is no error. Rank 0's header
+// travels as a job.part's text, so it is compared after that round trip.
+TEST(RankJobCheck, ARankWithAnotherJobIsNamedWithItsHostAndTheDifference) {
+  const batch::JobHeader root = header(8);
+  batch::Part sent;
+  sent.header = root;
+  const batch::JobHeader received = batch::parse_part(batch::write_part(sent), "rank 0's job").header;
+  EXPECT_EQ(batch::rank_job_mismatch(received, "node01", header(8), 3, "node07"), "");
+
+  batch::JobHeader other_clip = root;
+  other_clip.inputs_sha256 = batch::sha256_hex("other inputs");
+  batch::finish_job_header(other_clip);
+  std::string why = batch::rank_job_mismatch(received, "node01", other_clip, 3, "node07");
+  EXPECT_NE(why.find("rank 3 (host node07): belongs to another job than rank 0 (host node01)"), std::string::npos) << why;
+  EXPECT_NE(why.find("its inputs (manifest, clip files or joint map) differ"), std::string::npos) << why;
+  EXPECT_NE(why.find("the copies that host node07 reads"), std::string::npos) << why;
+  EXPECT_NE(why.find("Nothing was computed"), std::string::npos) << why;
+
+  why = batch::rank_job_mismatch(received, "node01", header(9), 1, "node02");  // a clip more: other pair numbers
+  EXPECT_NE(why.find("rank 1 (host node02): belongs to another job"), std::string::npos) << why;
+  EXPECT_NE(why.find("its clips differ (9 vs 8 names"), std::string::npos) << why;
+
+  why = batch::rank_job_mismatch(received, "node01", header(8, "--depth=4 --method=dp --preset=default"), 1, "node01");
+  EXPECT_NE(why.find("its options differ: it has --depth=4 where rank 0 (host node01) has nothing else"),
+            std::string::npos)
+      << why;
 }
 
 TEST(PairCost, ModelFollowsTheDpGridAndIsFlatForLogSignatures) {

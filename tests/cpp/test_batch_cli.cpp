@@ -82,6 +82,19 @@ std::string mpirun_prefix(int ranks) {
   return cmd + LIESHAPE_MPI_PATH + " ";
 }
 
+// Two ranks started in folders of their own (as on two nodes, each reading its local copy of
+// the data): the same command line `args` with its relative paths, run in `dir_a` and `dir_b`.
+// Bounded by `timeout`, so a rank left waiting fails the test instead of hanging it.
+std::string mpirun_two_folders(const std::string& dir_a, const std::string& dir_b, const std::string& args) {
+  std::string cmd = "timeout 300 mpirun --oversubscribe ";
+  if (::geteuid() == 0) cmd += "--allow-run-as-root ";
+#ifdef LIESHAPE_UNDER_SANITIZER
+  cmd = "ASAN_OPTIONS=detect_leaks=0 " + cmd + "-x ASAN_OPTIONS ";
+#endif
+  return cmd + "-np 1 -wdir " + dir_a + " " + LIESHAPE_MPI_PATH + " " + args + " : -np 1 -wdir " + dir_b + " " +
+         LIESHAPE_MPI_PATH + " " + args;
+}
+
 bool mpi_available() {
   if (fs::exists(LIESHAPE_MPI_PATH) && std::system("command -v mpirun >/dev/null 2>&1") == 0) return true;
   return false;
@@ -427,4 +440,50 @@ TEST(MpiCli, AFailingPairNamesTheRankAndThePairAndWritesNothing) {
   EXPECT_NE(pclose(p), 0) << log;
   EXPECT_NE(log.find("bad.tsv:1"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A rank that loaded other inputs than rank 0 (its node's copy of a clip differs, or its
+// manifest has a row more) stops every rank before any pair, with a message naming the rank,
+// its host and what differs; nothing is written. (Before, rank 0 took its values as pairs of
+// its own job: rc 0 and wrong distances.)
+TEST(MpiCli, RanksThatLoadedDifferentInputsStopBeforeAnyPair) {
+  REQUIRE_CLI();
+  REQUIRE_MPI();
+  LIESHAPE_SHARED_FILE(thesis, "data/cmu/thesis_motions.tsv");
+  const std::string a = temp_dir("mpi_inputs_a"), b = temp_dir("mpi_inputs_b"), out = temp_dir("mpi_inputs") + "/P.csv";
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const auto run = [&](const std::string& extra) {
+    const std::string cmd = mpirun_two_folders(a, b, "distances --manifest clips.tsv --quiet " + extra + "--out " + out) + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string log;
+    char buf[4096];
+    while (p && fgets(buf, sizeof buf, p)) log += buf;
+    const int status = p ? pclose(p) : -1;
+    return std::make_pair(status, log);
+  };
+  manifest_of(thesis, 4, a);
+  manifest_of(thesis, 4, b, 100);  // node B's last clip: another window of the file
+  auto [status, log] = run("");
+  EXPECT_NE(status, 0) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "124: timed out (a rank hung)\n" << log;
+  EXPECT_NE(log.find("lieshape-mpi: error: rank 1 (host " + std::string(host) + "): belongs to another job than rank 0"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("its inputs (manifest, clip files or joint map) differ"), std::string::npos) << log;
+  EXPECT_EQ(log.find("failed on pair"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+  // A manifest with a row more: pair numbers would mean other pairs on rank 1.
+  manifest_of(thesis, 5, b);
+  std::tie(status, log) = run("--checkpoint ck ");
+  EXPECT_NE(status, 0) << log;
+  EXPECT_NE(log.find("rank 1 (host " + std::string(host) + "): belongs to another job than rank 0"), std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(a + "/ck")) << "no checkpoint folder before the ranks agree";
+  // The same inputs in both folders: the run goes ahead.
+  manifest_of(thesis, 4, b);
+  std::tie(status, log) = run("");
+  EXPECT_EQ(status, 0) << log;
+  EXPECT_TRUE(fs::exists(out));
 }
