@@ -6,10 +6,48 @@
 
 #include "cli/file_io.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 
 namespace lieshape::cli {
 
 namespace fs = std::filesystem;
+
+namespace {
+// `path` absolute, links followed where it exists, without "." or ".." or a trailing "/".
+fs::path resolved(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) p = fs::absolute(path, ec).lexically_normal();
+  if (p.filename().empty() && p.has_parent_path()) p = p.parent_path();
+  return p;
+}
+
+// True when `inner` is `outer` or lies inside it.
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i)
+    if (i == inner.end() || *i != *o) return false;
+  return true;
+}
+}  // namespace
+
+void check_output_outside(const std::string& out, const std::string& dir) {
+  if (out == "-" || out.empty() || dir.empty()) return;
+  const fs::path o = resolved(out), d = resolved(dir);
+  const std::string given = "--out " + quote(out, 200) + " ";
+  const std::string folder = "--checkpoint folder " + quote(dir, 200);
+  if (o == d)
+    throw InvalidArgument(given + "is the " + folder +
+                          " (the run would compute every pair and then fail to write it): give the output a file "
+                          "name outside the folder");
+  if (within(o, d))
+    throw InvalidArgument(given + "is inside the " + folder +
+                          ", which holds the run's job.part and finished blocks (the output could replace one of "
+                          "them): write the output outside the folder");
+  if (within(d, o))
+    throw InvalidArgument("the " + folder + " is inside --out " + quote(out, 200) +
+                          " (a file name): give the checkpoint folder another place");
+}
 
 CheckpointFolder::CheckpointFolder(std::string dir, const batch::JobHeader& header)
     : dir_(std::move(dir)), header_(header) {

@@ -20,6 +20,13 @@
 
 namespace lieshape::cli {
 
+/// Checks, before any work, that the output `out` (--out) and the checkpoint folder `dir`
+/// (--checkpoint) do not overlap: `out` is not the folder, not a file inside it (its job.part or a
+/// block: the output would replace it; the folder's files are the run's own state, not inputs an
+/// output may not overwrite), and the folder is not inside `out`. Paths are compared after
+/// following symbolic links, so a link into the folder counts. Throws InvalidArgument naming both.
+void check_output_outside(const std::string& out, const std::string& dir);
+
 class CheckpointFolder {
  public:
   /// Creates DIR if needed and records the job, or checks that DIR holds this job. Throws

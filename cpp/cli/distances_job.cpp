@@ -11,6 +11,7 @@
 #include "align/resolution_policy.hpp"
 #include "batch/pair_cost.hpp"
 #include "batch/sha256.hpp"
+#include "cli/checkpoint_folder.hpp"
 #include "cli/file_io.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
@@ -159,6 +160,7 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, 
   check_output_path(args.out);
   if (cmd.get_option("--checkpoint")->count() > 0 && args.checkpoint.empty())
     throw InvalidArgument("--checkpoint is empty: give a folder (an unset shell variable?)");
+  check_output_outside(args.out, args.checkpoint);
   DistancesJob job;
   job.options = study::preset(args.preset, study::parse_method(args.method));
   apply_overrides(cmd, args, job.options);

@@ -272,6 +272,20 @@ TEST(ShardMergeCli, OutputPathsAreCheckedFirstAndLinksAndDevicesAreWrittenThroug
   refused("--out " + dir, "is a folder");
   refused("--out ''", "--out is empty");
   refused("--out " + dir + "/D.csv --checkpoint ''", "--checkpoint is empty");
+  // --out and --checkpoint must not overlap: refused before any clip is read (before, --out equal
+  // to a new checkpoint folder failed only after every pair, and a file inside the folder, e.g.
+  // its job.part, was accepted and replaced by the matrix).
+  refused("--out " + dir + "/ck --checkpoint " + dir + "/ck", "is the --checkpoint folder");
+  EXPECT_FALSE(fs::exists(dir + "/ck"));
+  ASSERT_EQ(run_cli("distances --manifest " + m + " --quiet --checkpoint " + dir + "/ck --out " + dir + "/C.csv").status, 0);
+  const std::string job = slurp(dir + "/ck/job.part");
+  refused("--checkpoint " + dir + "/ck --out " + dir + "/ck/job.part", "is inside the --checkpoint folder");
+  refused("--checkpoint " + dir + "/ck/ --out " + dir + "/ck/../ck/pairs-0-3.part", "is inside the --checkpoint folder");
+  fs::create_symlink(dir + "/ck/job.part", dir + "/job-link.csv");
+  refused("--checkpoint " + dir + "/ck --out " + dir + "/job-link.csv", "is inside the --checkpoint folder");
+  EXPECT_EQ(slurp(dir + "/ck/job.part"), job);
+  refused("--out " + dir + "/new --checkpoint " + dir + "/new/ck", "is inside --out");
+  EXPECT_FALSE(fs::exists(dir + "/new"));
   fs::create_directories(dir + "/sub");
   auto r = run_cli("merge " + dir + "/none.part --out " + dir + "/sub");
   EXPECT_NE(r.out.find("is a folder"), std::string::npos) << r.out;
