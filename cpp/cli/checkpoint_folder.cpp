@@ -61,8 +61,10 @@ CheckpointFolder::CheckpointFolder(std::string dir, const batch::JobHeader& head
     try {
       stored = batch::parse_part(read_file(job_file, FileRole::OwnState), job_file);
     } catch (const Error& e) {
-      throw Error("--checkpoint '" + dir_ + "': its job.part is damaged (" + e.what() +
-                  "); delete the folder to start afresh");
+      // The blocks carry the job in their own headers (checked against this run's when loaded),
+      // so only job.part needs to go: deleting the folder would throw away every finished block.
+      throw Error("--checkpoint '" + dir_ + "': its job.part is damaged (" + e.what() + "); delete " + job_file +
+                  " (the finished blocks are kept: each is checked against this run's job when loaded)");
     }
     try {
       batch::check_same_job(header, stored.header, job_file, "this run");

@@ -284,10 +284,19 @@ TEST(ShardMergeCli, OutputPathsAreCheckedFirstAndLinksAndDevicesAreWrittenThroug
   fs::create_symlink(dir + "/ck/job.part", dir + "/job-link.csv");
   refused("--checkpoint " + dir + "/ck --out " + dir + "/job-link.csv", "is inside the --checkpoint folder");
   EXPECT_EQ(slurp(dir + "/ck/job.part"), job);
+  // A damaged job.part: the advice is to delete it alone, which keeps the finished blocks.
+  std::ofstream(dir + "/ck/job.part") << "not a part file\n";
+  refused("--checkpoint " + dir + "/ck --out " + dir + "/C2.csv", "its job.part is damaged");
+  refused("--checkpoint " + dir + "/ck --out " + dir + "/C2.csv", "delete " + dir + "/ck/job.part (the finished blocks are kept");
+  fs::remove(dir + "/ck/job.part");
+  auto r = run_cli("distances --manifest " + m + " --checkpoint " + dir + "/ck --out " + dir + "/C2.csv");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("3 of 3 pairs done"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(dir + "/C2.csv"), slurp(dir + "/C.csv"));
   refused("--out " + dir + "/new --checkpoint " + dir + "/new/ck", "is inside --out");
   EXPECT_FALSE(fs::exists(dir + "/new"));
   fs::create_directories(dir + "/sub");
-  auto r = run_cli("merge " + dir + "/none.part --out " + dir + "/sub");
+  r = run_cli("merge " + dir + "/none.part --out " + dir + "/sub");
   EXPECT_NE(r.out.find("is a folder"), std::string::npos) << r.out;
 
   const std::string plain = dir + "/D.csv";
