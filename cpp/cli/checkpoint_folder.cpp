@@ -56,27 +56,26 @@ CheckpointFolder::CheckpointFolder(std::string dir, const batch::JobHeader& head
   if (ec || !fs::is_directory(dir_))
     throw Error("--checkpoint '" + dir_ + "': cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
   const std::string job_file = (fs::path(dir_) / "job.part").string();
-  if (fs::exists(job_file)) {
-    batch::Part stored;
-    try {
-      stored = batch::parse_part(read_file(job_file, FileRole::OwnState), job_file);
-    } catch (const Error& e) {
-      // The blocks carry the job in their own headers (checked against this run's when loaded),
-      // so only job.part needs to go: deleting the folder would throw away every finished block.
-      throw Error("--checkpoint '" + dir_ + "': its job.part is damaged (" + e.what() + "); delete " + job_file +
-                  " (the finished blocks are kept: each is checked against this run's job when loaded)");
-    }
-    try {
-      batch::check_same_job(header, stored.header, job_file, "this run");
-    } catch (const Error& e) {
-      throw Error("--checkpoint '" + dir_ + "' holds the results of another job: " + e.what() +
-                  ". Use another folder, or delete this one to start afresh.");
-    }
-    return;
-  }
   batch::Part job;
   job.header = header;
-  write_file_atomic(job_file, batch::write_part(job));
+  // Created exclusively: of two runs starting on one new folder at once, one records its job and
+  // the other finds it below (and is refused if it is another job) instead of both accepting it.
+  if (!fs::exists(job_file) && create_file_exclusive(job_file, batch::write_part(job))) return;
+  batch::Part stored;
+  try {
+    stored = batch::parse_part(read_file(job_file, FileRole::OwnState), job_file);
+  } catch (const Error& e) {
+    // The blocks carry the job in their own headers (checked against this run's when loaded),
+    // so only job.part needs to go: deleting the folder would throw away every finished block.
+    throw Error("--checkpoint '" + dir_ + "': its job.part is damaged (" + e.what() + "); delete " + job_file +
+                " (the finished blocks are kept: each is checked against this run's job when loaded)");
+  }
+  try {
+    batch::check_same_job(header, stored.header, job_file, "this run");
+  } catch (const Error& e) {
+    throw Error("--checkpoint '" + dir_ + "' holds the results of another job: " + e.what() +
+                ". Use another folder, or delete this one to start afresh.");
+  }
 }
 
 std::size_t CheckpointFolder::load_into(batch::PairStore& store,

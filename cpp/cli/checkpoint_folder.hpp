@@ -4,7 +4,9 @@
 /// (batch/part_file.hpp), so an interrupted run continues without recomputing them.
 ///
 /// DIR/job.part   the job's header (a part with no pairs); a folder holding another job's
-///                header is refused, so results of different inputs or options never mix
+///                header is refused, so results of different inputs or options never mix. It
+///                is created exclusively (cli::create_file_exclusive): of two runs starting on
+///                one new folder at once, one records its job, the other compares with it
 /// DIR/pairs-<first>-<end>.part   one finished block each, written atomically (temporary file +
 ///                rename), so a killed process leaves whole blocks only
 ///

@@ -3,13 +3,22 @@
 // refused with a message naming it.
 #include "cli/file_io.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <mutex>
+#include <random>
 #include <system_error>
-#include <unistd.h>
+#include <thread>
 #include <vector>
 
 #include "core/error.hpp"
@@ -27,6 +36,19 @@ std::vector<std::string> inputs_read;
 void note_input(const std::string& path) {
   const std::lock_guard<std::mutex> lock(inputs_mutex);
   inputs_read.push_back(path);
+}
+
+// `contents` into the new file `temp` (beside `path`, named in errors); removed again on failure.
+void write_temporary(const std::string& temp, const std::string& path, const std::string& contents) {
+  std::ofstream out(temp, std::ios::binary);
+  if (!out) throw Error("cannot open '" + temp + "' for writing (next to '" + path + "')");
+  out << contents;
+  out.flush();
+  if (!out) {
+    out.close();
+    std::remove(temp.c_str());
+    throw Error("error while writing '" + temp + "' (disk full?)");
+  }
 }
 
 // Throws when `path` is (the same file as) an input read so far.
@@ -135,23 +157,62 @@ void write_file_atomic(const std::string& path_given, const std::string& content
     write_file(path, contents);
     return;
   }
-  const std::string temp = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary);
-    if (!out) throw Error("cannot open '" + temp + "' for writing (next to '" + path + "')");
-    out << contents;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(temp.c_str());
-      throw Error("error while writing '" + temp + "' (disk full?)");
-    }
-  }
+  const std::string temp = temporary_path(path);
+  write_temporary(temp, path, contents);
   std::filesystem::rename(temp, path, ec);
   if (ec) {
     std::remove(temp.c_str());
     throw Error("cannot rename '" + temp + "' to '" + path + "': " + ec.message());
   }
+}
+
+std::string temporary_path(const std::string& path) {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0 || host[0] == '\0') std::strcpy(host, "host");
+  std::string name(host);
+  for (char& c : name)
+    if (c == '/' || static_cast<unsigned char>(c) < 0x20) c = '_';
+  // A random suffix per write: one process's threads (and, in case the hostname is not unique,
+  // two machines' processes of equal id) never share a temporary file.
+  thread_local std::mt19937_64 random(std::random_device{}() ^
+                                      (static_cast<std::uint64_t>(::getpid()) << 32) ^
+                                      static_cast<std::uint64_t>(std::hash<std::thread::id>{}(std::this_thread::get_id())) ^
+                                      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
+  char suffix[17];
+  std::snprintf(suffix, sizeof suffix, "%016llx", static_cast<unsigned long long>(random()));
+  return path + ".tmp." + name.substr(0, 64) + "." + std::to_string(static_cast<long>(::getpid())) + "." + suffix;
+}
+
+bool create_file_exclusive(const std::string& path, const std::string& contents) {
+  refuse_input_as_output(path);
+  const std::string temp = temporary_path(path);
+  write_temporary(temp, path, contents);
+  const int linked = ::link(temp.c_str(), path.c_str());
+  const int error = linked == 0 ? 0 : errno;
+  std::remove(temp.c_str());
+  if (linked == 0) return true;
+  if (error == EEXIST) return false;
+  if (error != EPERM && error != ENOTSUP && error != EOPNOTSUPP && error != ENOSYS && error != EXDEV)
+    throw Error("cannot create '" + path + "': " + std::strerror(error));
+  // No hard links here (some FUSE and SMB mounts): O_EXCL still lets one creator only.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0666);
+  if (fd < 0) {
+    if (errno == EEXIST) return false;
+    throw Error("cannot create '" + path + "': " + std::strerror(errno));
+  }
+  std::size_t written = 0;
+  while (written < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      std::remove(path.c_str());
+      throw Error("error while writing '" + path + "' (disk full?)");
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) throw Error("error while writing '" + path + "' (disk full?)");
+  return true;
 }
 
 bool has_extension(const std::string& path, const std::string& ext) {

@@ -24,6 +24,18 @@ void check_output_path(const std::string& path, const std::string& option = "--o
 /// written, the link stays); a device, FIFO or socket (/dev/null, a pipe) is written directly. An
 /// input of this process is refused as write_file refuses it.
 void write_file_atomic(const std::string& path, const std::string& contents);
+/// Creates `path` holding all of `contents` unless a file of that name exists: the text goes to a
+/// temporary file beside it, which is then hard-linked to `path` (link() does not replace an
+/// existing name, and is atomic on local and NFS file systems). Of several processes creating
+/// `path` at once exactly one succeeds, and the others find the whole file. Returns false when
+/// `path` existed. Where the file system has no hard links, `path` is created with O_EXCL and
+/// written (one creator still wins, but another may see it before it is complete). Throws
+/// lieshape::Error naming the path on failure, InvalidArgument for an input (as write_file).
+bool create_file_exclusive(const std::string& path, const std::string& contents);
+/// The name of a temporary file beside `path` for one write: `path`.tmp.<host>.<pid>.<random>.
+/// Not the process id alone: processes on several machines (containers, where it is often 1)
+/// can write one shared folder, and one process's threads share it.
+std::string temporary_path(const std::string& path);
 /// True when `path` ends with `ext` (case-insensitive, e.g. ".bvh").
 bool has_extension(const std::string& path, const std::string& ext);
 

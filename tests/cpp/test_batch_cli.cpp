@@ -351,7 +351,7 @@ TEST(CheckpointCli, KilledRunResumesWithoutRecomputingAndGivesTheSameBytes) {
     if (fs::exists(ck))
       for (const auto& e : fs::directory_iterator(ck))
         // A finished block only: the temporary file a block is written to before its rename
-        // (pairs-<first>-<end>.part.tmp.<pid>) also starts with "pairs-".
+        // (pairs-<first>-<end>.part.tmp.<host>.<pid>.<random>) also starts with "pairs-".
         if (e.path().filename().string().rfind("pairs-", 0) == 0 && e.path().extension() == ".part") ++n;
     return n;
   };
