@@ -7,6 +7,7 @@ namespace lieshape::io {
 
 std::string_view checked_text(std::string_view text, const std::string& file) {
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (!text.empty() && text.back() == '\x1A') text.remove_suffix(1);
   int line = 1;
   std::size_t line_start = 0;
   for (std::size_t i = 0; i < text.size();) {

@@ -2,7 +2,8 @@
 /// \file text_lines.hpp
 /// The one reader of input text, used by every parser (ASF, AMC, BVH, manifests, curve and
 /// numeric CSV), so that every format treats these the same way:
-///  - a UTF-8 byte order mark at the very start is skipped (spreadsheets write one);
+///  - a UTF-8 byte order mark at the very start is skipped (spreadsheets write one), and so is a
+///    DOS end-of-file mark (Ctrl-Z, 0x1A) at the very end (old Windows tools write one);
 ///  - lines end at "\n", "\r\n" or a lone "\r"; line numbers are 1-based;
 ///  - trailing whitespace (space, tab, \v, \f) is removed from every line, so a trailing tab is
 ///    never an extra empty field;

@@ -12,6 +12,9 @@ using lie::ProductElement;
 using lie::ProductGroup;
 
 void check_frame_range(const FrameRange& range, int frames, const std::string& what) {
+  if (frames < 2)
+    throw InvalidArgument(what + ": the clip has " + std::to_string(frames) + (frames == 1 ? " frame" : " frames") +
+                          "; a motion curve needs at least 2");
   if (range.start < 0 || range.end > frames || range.end - range.start < 2)
     throw InvalidArgument(what + ": frame range [" + std::to_string(range.start) + ", " +
                           std::to_string(range.end) + ") is not a range of >= 2 frames within [0, " +

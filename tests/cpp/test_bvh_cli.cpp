@@ -219,6 +219,12 @@ TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) 
   auto r = run_cli("convert " + asf + " " + amc + " --end 20 --out " + (tmp / "c.bvh").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string bvh = (tmp / "c.bvh").string(), bvh_text = slurp(bvh);
+  // The one-frame file is read, and refused where a curve is built, saying so (it said "frame range
+  // [0, 1) is not a range of >= 2 frames within [0, 1)").
+  std::ofstream(tmp / "one.tsv") << "label\tamc\tasf\nx\t" << (tmp / "one.bvh").string() << "\t-\ny\t" << bvh << "\t-\n";
+  const auto single = run_cli("distances --manifest " + (tmp / "one.tsv").string() + " --method dp --quiet --out -");
+  EXPECT_NE(single.status, 0) << single.out;
+  EXPECT_NE(single.out.find("the clip has 1 frame; a motion curve needs at least 2"), std::string::npos) << single.out;
   refused(bvh + " --out " + bvh, "must be a .amc file");
   refused(bvh + " --out " + (tmp / "c.amc").string() + " --asf " + bvh, "must be a .asf file");
   refused(bvh + " --out " + (tmp / "d.amc").string() + " --asf " + (tmp / "d.amc").string(), "must be a .asf file");

@@ -91,6 +91,11 @@ TEST(TextLines, SameLinesForLfCrlfCrBomAndTrailingWhitespace) {
   EXPECT_EQ(lines_of("a b\r\rc\r"), want);
   EXPECT_EQ(lines_of("\xEF\xBB\xBF" "a b\n\nc\n"), want);
   EXPECT_EQ(lines_of("a b \t\n\t \nc\t\t"), want);
+  // A DOS end-of-file mark (Ctrl-Z) at the very end is not text: "frame 173: more frame lines
+  // than 'Frames: 173'" blamed the frame count. Elsewhere it stays a character of its line.
+  EXPECT_EQ(lines_of("a b\r\n\r\nc\r\n\x1a"), want);
+  EXPECT_EQ(lines_of("a b\n\nc\x1a"), want);
+  EXPECT_EQ(lines_of("a\x1a\n"), std::vector<std::string>{"a\x1a"});
   EXPECT_TRUE(lines_of("").empty());
   EXPECT_TRUE(lines_of("\xEF\xBB\xBF").empty());
 }
