@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -407,151 +408,55 @@ TEST(Bvh, ARestPoseThatDoesNotStandIsReadFromTheFramesPoses) {
 
 // LAFAN1's rig, small: six channels on every joint holding the whole translation, every bone
 // along its joint's +X (the rest pose lies folded, legs and spine along +X), the root's Zrotation 90
-// standing it up in a Y-up world, its sides apart along Z.
-constexpr const char* kLafanLike = R"(HIERARCHY
-ROOT Hips
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-  JOINT LeftUpLeg
-  {
-    OFFSET 0.1 1.9 10.5
-    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-    JOINT LeftLeg
-    {
-      OFFSET 43.5 0 0
-      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-      JOINT LeftFoot
-      {
-        OFFSET 42.4 0 0
-        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-        JOINT LeftToe
-        {
-          OFFSET 17.3 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-          End Site
-          {
-            OFFSET 5 0 0
-          }
-        }
-      }
+// standing it up in a Y-up world, its sides apart along Z. Two frames.
+std::string lafan_like_bvh() {
+  struct Joint {
+    std::string name, offset;
+    std::vector<Joint> children;
+  };
+  const auto chain = [](const std::vector<std::pair<std::string, std::string>>& links) {
+    Joint first{links[0].first, links[0].second, {}};
+    Joint* at = &first;
+    for (size_t i = 1; i < links.size(); ++i) {
+      at->children.push_back({links[i].first, links[i].second, {}});
+      at = &at->children.back();
     }
+    return first;
+  };
+  Joint spine2{"Spine2", "13 0 0", {chain({{"Neck", "24 0 0"}, {"Head", "9 0 0"}})}};
+  Joint hips{"Hips", "0 0 0", {}};
+  for (const auto& [side, z] : {std::pair{"Left", "10.5"}, {"Right", "-10.5"}}) {
+    const std::string s = side, lateral = z[0] == '-' ? "-3" : "3";
+    hips.children.push_back(chain({{s + "UpLeg", "0.1 1.9 " + std::string(z)}, {s + "Leg", "43.5 0 0"}, {s + "Foot", "42.4 0 0"}, {s + "Toe", "17.3 0 0"}}));
+    spine2.children.push_back(chain({{s + "Shoulder", "19 1 " + lateral}, {s + "Arm", "12 0 0"}, {s + "ForeArm", "28 0 0"}, {s + "Hand", "24 0 0"}}));
   }
-  JOINT RightUpLeg
-  {
-    OFFSET 0.1 1.9 -10.5
-    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-    JOINT RightLeg
-    {
-      OFFSET 43.5 0 0
-      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-      JOINT RightFoot
-      {
-        OFFSET 42.4 0 0
-        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-        JOINT RightToe
-        {
-          OFFSET 17.3 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-          End Site
-          {
-            OFFSET 5 0 0
-          }
-        }
-      }
+  hips.children.push_back({"Spine", "6.9 -2.6 0", {{"Spine1", "12 0 0", {spine2}}}});
+  const std::string six = "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n";
+  std::string text = "HIERARCHY\n", frames[2];
+  const std::function<void(const Joint&, bool)> write = [&](const Joint& j, bool root) {
+    text += (root ? "ROOT " : "JOINT ") + j.name + "\n{\nOFFSET " + j.offset + "\n" + six;
+    for (int f = 0; f < 2; ++f) {  // the channels hold the offset (LAFAN1's), then Z Y X angles
+      const bool up_leg = j.name.find("UpLeg") != std::string::npos, foot = j.name.find("Foot") != std::string::npos;
+      const std::string rotation = root     ? (f == 0 ? "90 0 0" : "92 3 1")
+                                   : up_leg ? (f == 0 ? "180 0 0" : j.name[0] == 'L' ? "170 5 0" : "185 0 2")
+                                   : foot   ? (f == 0 ? "90 0 0" : "80 0 0")
+                                            : (f == 0 ? "0 0 0" : "3 1 0");
+      frames[f] += (root ? (f == 0 ? "0 90 0" : "1 90 0.5") : j.offset) + " " + rotation + " ";
     }
-  }
-  JOINT Spine
-  {
-    OFFSET 6.9 -2.6 0
-    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-    JOINT Spine1
-    {
-      OFFSET 12 0 0
-      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-    JOINT Spine2
-    {
-      OFFSET 13 0 0
-      CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-      JOINT Neck
-      {
-        OFFSET 24 0 0
-        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-        JOINT Head
-        {
-          OFFSET 9 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-          End Site
-          {
-            OFFSET 10 0 0
-          }
-        }
-      }
-      JOINT LeftShoulder
-      {
-        OFFSET 19 1 3
-        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-        JOINT LeftArm
-        {
-          OFFSET 12 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-          JOINT LeftForeArm
-          {
-            OFFSET 28 0 0
-            CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-            JOINT LeftHand
-            {
-              OFFSET 24 0 0
-              CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-              End Site
-              {
-                OFFSET 8 0 0
-              }
-            }
-          }
-        }
-      }
-      JOINT RightShoulder
-      {
-        OFFSET 19 1 -3
-        CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-        JOINT RightArm
-        {
-          OFFSET 12 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-          JOINT RightForeArm
-          {
-            OFFSET 28 0 0
-            CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-            JOINT RightHand
-            {
-              OFFSET 24 0 0
-              CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-              End Site
-              {
-                OFFSET 8 0 0
-              }
-            }
-          }
-        }
-      }
-    }
-    }
-  }
+    for (const Joint& c : j.children) write(c, false);
+    if (j.children.empty()) text += "End Site\n{\nOFFSET 5 0 0\n}\n";
+    text += "}\n";
+  };
+  write(hips, true);
+  return text + "MOTION\nFrames: 2\nFrame Time: 0.033333\n" + frames[0] + "\n" + frames[1] + "\n";
 }
-MOTION
-Frames: 2
-Frame Time: 0.033333
-0 90 0 90 0 0 0.1 1.9 10.5 180 0 0 43.5 0 0 0 0 0 42.4 0 0 90 0 0 17.3 0 0 0 0 0 0.1 1.9 -10.5 180 0 0 43.5 0 0 0 0 0 42.4 0 0 90 0 0 17.3 0 0 0 0 0 6.9 -2.6 0 0 0 0 12 0 0 0 0 0 13 0 0 0 0 0 24 0 0 0 0 0 9 0 0 0 0 0 19 1 3 0 0 0 12 0 0 0 0 0 28 0 0 0 0 0 24 0 0 0 0 0 19 1 -3 0 0 0 12 0 0 0 0 0 28 0 0 0 0 0 24 0 0 0 0 0
-1 90 0.5 92 3 1 0.1 1.9 10.5 170 5 0 43.5 0 0 3 1 0 42.4 0 0 80 0 0 17.3 0 0 3 1 0 0.1 1.9 -10.5 185 0 2 43.5 0 0 3 1 0 42.4 0 0 80 0 0 17.3 0 0 3 1 0 6.9 -2.6 0 3 1 0 12 0 0 3 1 0 13 0 0 3 1 0 24 0 0 3 1 0 9 0 0 3 1 0 19 1 3 3 1 0 12 0 0 3 1 0 28 0 0 3 1 0 24 0 0 3 1 0 19 1 -3 3 1 0 12 0 0 3 1 0 28 0 0 3 1 0 24 0 0 3 1 0
-)";
 
 // Its world axes come from its frames (Y up: left as they are), and its mirror plane from its
 // rest pose with the joints at their offsets: in rest_pose(skeleton) (every dof 0) a joint's
 // offset, held in its translation dofs, was lost, both femurs ended at the same point, and the
 // default log-signature refused every LAFAN1 file ("lie apart along (-1e-5, -4.2e-5, 1.1e-5)").
 TEST(Bvh, LafanRigsKeepTheirAxesAndMirrorAcrossTheirSides) {
-  const BvhClip clip = parse_bvh(kLafanLike, "lafan.bvh");
+  const BvhClip clip = parse_bvh(lafan_like_bvh(), "lafan.bvh");
   const AxesDetection axes = detect_cmu_axes(clip);
   EXPECT_TRUE(axes.found && axes.from_pose) << axes.why;
   EXPECT_TRUE(axes.W.isIdentity()) << axes.W;
