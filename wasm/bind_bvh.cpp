@@ -72,9 +72,11 @@ mocap::JointMapOverrides overrides_of(const std::string& map_text) {
 
 void check_bvh_axes(const MocapClip& clip, const mocap::JointMapOverrides& joint_map) {
   if (clip.bvh_rest.empty() || joint_map.empty()) return;
-  if (!mocap::cmu_axes_change(clip.skeleton, clip.bvh_rest, joint_map).isIdentity())
+  // The rule as the load ran it: the rest pose, or the frames' poses when the rest pose does not stand.
+  if (!mocap::detect_cmu_axes(clip.skeleton, clip.motion, clip.bvh_rest, joint_map).W.isIdentity())
     throw InvalidArgument(clip.motion_file + ": with this joint map the file's world axes read differently than when "
-                          "it was loaded (the axes are found from the mapped joints' rest pose): give the map when "
+                          "it was loaded (the axes are found from the mapped joints' rest pose, or their poses in the frames "
+                          "when the rest pose does not stand): give the map when "
                           "loading the clip, loadBvhClip({ bvh, bvhFile, jointMap })");
 }
 

@@ -60,15 +60,24 @@ AxesDetection detect_cmu_axes(const BvhClip& clip, const JointMapOverrides& join
   BvhImportOptions plain;
   plain.cmu_axes = false;
   const SkeletonMotion sm = acclaim_from_bvh(sampled, plain);
-  AxesDetection rest = detect_cmu_axes(sm.skeleton, bvh_rest_positions(clip), joint_map);
+  return detect_cmu_axes(sm.skeleton, sm.motion, bvh_rest_positions(clip), joint_map);
+}
+
+AxesDetection detect_cmu_axes(const Skeleton& skeleton, const Motion& motion, const std::vector<Vector3>& rest_positions,
+                              const JointMapOverrides& joint_map) {
+  AxesDetection rest = detect_cmu_axes(skeleton, rest_positions, joint_map);
+  const int frames = motion.frames();
   if (rest.upright || frames == 0) return rest;
+  constexpr int kPoseFrames = 64;
+  const int used = std::min(frames, kPoseFrames);
   std::vector<std::vector<Vector3>> poses;
-  for (int f = 0; f < frames; ++f) {
+  for (int i = 0; i < used; ++i) {
+    const int f = static_cast<int>(static_cast<long>(i) * frames / used);
     std::vector<Vector3> p;
-    for (const BonePose& bone : forward_kinematics(sm.skeleton, sm.motion, f)) p.push_back(bone.start);
+    for (const BonePose& bone : forward_kinematics(skeleton, motion, f)) p.push_back(bone.start);
     poses.push_back(std::move(p));
   }
-  return detect_cmu_up(sm.skeleton, poses, joint_map);
+  return detect_cmu_up(skeleton, poses, joint_map);
 }
 
 Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map) {

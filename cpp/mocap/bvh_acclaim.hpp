@@ -64,6 +64,10 @@ std::vector<Vector3> bvh_rest_positions(const BvhClip& clip);
 /// The world axes of a BVH file (bvh_axes.hpp's rule): from its rest pose, or, when that does
 /// not stand, from the poses of up to 64 of its frames, evenly spaced (detect_cmu_up).
 AxesDetection detect_cmu_axes(const BvhClip& clip, const JointMapOverrides& joint_map = {});
+/// The same rule on a clip already in the Acclaim model and each bone's rest-pose position (the
+/// wasm clip's check that a later joint map reads the axes as its load did).
+AxesDetection detect_cmu_axes(const Skeleton& skeleton, const Motion& motion, const std::vector<Vector3>& rest_positions,
+                              const JointMapOverrides& joint_map = {});
 /// W of detect_cmu_axes (the identity when the axes stay).
 Matrix3 cmu_axes_change(const BvhClip& clip, const JointMapOverrides& joint_map = {});
 
