@@ -111,7 +111,11 @@ export type StudyMethod = 'dp' | 'logsig';
  * `unitLength`, `lengthScale`). Default: `{ kind: 'rotations' }` over every rotating bone.
  */
 export interface MotionCurveOptions extends FrameRangeOptions {
-  /** A study preset; fixes the curve, so `kind`, `joints`, `unitLength` and `lengthScale` cannot be given with it. */
+  /**
+   * A study preset; fixes the curve, so `kind`, `unitLength` and `lengthScale` cannot be given
+   * with it. `joints` may: some of the preset's joints (`preset(name).dp.joints`), kept in its order,
+   * for skeletons that lack the others (what `lieshape distances --joints available` does).
+   */
   preset?: PresetName;
   /** With `preset`: the DP's curve (default) or the log-signature's. */
   method?: StudyMethod;

@@ -164,11 +164,27 @@ val clip_curve_at_samples(MocapClip& c, val options) {
   const mocap::JointMapOverrides overrides = overrides_of(map_text);
   check_bvh_axes(clip, overrides);
   if (!preset.empty()) {
-    if (!kind.empty() || !own_option(options, "joints").isUndefined() || !own_option(options, "unitLength").isUndefined() ||
-        !own_option(options, "lengthScale").isUndefined())
-      throw InvalidArgument("options.preset fixes the curve: kind, joints, unitLength and lengthScale cannot be given with it");
+    if (!kind.empty() || !own_option(options, "unitLength").isUndefined() || !own_option(options, "lengthScale").isUndefined())
+      throw InvalidArgument("options.preset fixes the curve: kind, unitLength and lengthScale cannot be given with it");
     study::StudyOptions o = study::preset(preset, study::parse_method(string_option(options, "method", "dp")));
     o.joint_map = overrides;
+    // options.joints with a preset: some of the preset's joints, in its order (what `lieshape
+    // distances --joints available` keeps for skeletons that lack others).
+    if (!own_option(options, "joints").isUndefined()) {
+      const std::vector<std::string> some = joints_option(options, {});
+      if (o.joints.empty() || o.curves == study::CurveKind::ThesisSlots)
+        throw InvalidArgument("options.joints with preset '" + preset + "': its curve has no joints to choose from");
+      std::vector<std::string> kept;
+      for (const std::string& j : o.joints)
+        if (std::find(some.begin(), some.end(), j) != some.end()) kept.push_back(j);
+      for (const std::string& j : some)
+        if (std::find(o.joints.begin(), o.joints.end(), j) == o.joints.end())
+          throw InvalidArgument("options.joints with preset '" + preset + "': '" + j + "' is not one of its joints (" +
+                                std::to_string(o.joints.size()) + ": ls.preset('" + preset + "')." +
+                                string_option(options, "method", "dp") + ".joints)");
+      if (kept.empty()) throw InvalidArgument("options.joints with preset '" + preset + "' names none of its joints");
+      o.joints = kept;
+    }
     return with_context(escape(clip.motion_file, 200), [&] {
       return with_root_factor(curve_to_js(study::study_curve(clip.skeleton, clip.motion, r, o, clip.motion_file, mirrored)),
                               o.curves == study::CurveKind::ThesisSlots ? std::vector<std::string>{}

@@ -159,3 +159,78 @@ test('a BVH skeleton whose sides are not apart along X or Z: default settings st
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// `text` without the BVH joint `name`: its child takes its offset, its channels leave every frame
+// (a rig of another tool, without CMU's upperneck; the motion itself changes, which is fine here).
+function withoutJoint(text, name) {
+  const lines = text.split('\n');
+  const at = lines.findIndex((l) => l.trim() === `JOINT ${name}`);
+  assert.ok(at > 0, `no joint ${name}`);
+  const offset = lines[at + 2].trim().split(/\s+/).slice(1).map(Number);
+  const channels = Number(lines[at + 3].trim().split(/\s+/)[1]);
+  let before = 0;  // channels of the joints listed before it
+  for (let i = 0; i < at; ++i) if (/^\s*CHANNELS/.test(lines[i])) before += Number(lines[i].trim().split(/\s+/)[1]);
+  let depth = 0;
+  let close = -1;
+  for (let i = at + 1; i < lines.length && close < 0; ++i) {
+    if (lines[i].trim() === '{') depth++;
+    if (lines[i].trim() === '}' && --depth === 0) close = i;
+  }
+  const child = lines.findIndex((l, i) => i > at + 3 && /^\s*OFFSET/.test(l));
+  const moved = lines[child].trim().split(/\s+/).slice(1).map((v, k) => Number(v) + offset[k]);
+  lines[child] = lines[child].replace(/OFFSET.*/, `OFFSET ${moved.join(' ')}`);
+  const motion = lines.findIndex((l) => l.trim() === 'MOTION');
+  const drop = new Set([at, at + 1, at + 2, at + 3, close]);
+  return lines
+    .map((l, i) => {
+      if (i <= motion + 2 || l.trim() === '') return l;
+      const v = l.trim().split(/\s+/);
+      v.splice(before, channels);
+      return v.join(' ');
+    })
+    .filter((_, i) => !drop.has(i))
+    .join('\n');
+}
+
+// A rig without some of the preset's joints (LAFAN1, Mixamo and Bandai rigs have no upperneck):
+// with the page's defaults every such file failed the run ("the skeleton has no joint for
+// upperneck"), CMU clips included. The page now compares the joints every file has and says which
+// it left out.
+test('BVH rigs that lack some of the preset\'s joints are compared over the joints every file has', async (t) => {
+  const cmu = join(sharedDir, 'data/cmu/subjects');
+  const cli = join(repo, 'build/bin/lieshape');
+  const clips = ['16/16_05', '16/16_06', '16/16_35'];
+  if (!clips.every((c) => existsSync(join(cmu, `${c}.amc`))) || !existsSync(cli)) {
+    assert.ok(!requireData, 'LIESHAPE_REQUIRE_DATA=1 but CMU clips or the CLI are missing');
+    t.skip('CMU data or the CLI not found');
+    return;
+  }
+  const files = clips.map((c, k) => {
+    const [subject] = c.split('/');
+    const out = join(dir, `rig_${c.replace('/', '_')}.bvh`);
+    execFileSync(cli, ['convert', join(cmu, `${subject}/${subject}.asf`), join(cmu, `${c}.amc`), '--names', 'mixamo', '--out', out]);
+    if (k === 0) writeFileSync(out, withoutJoint(readFileSync(out, 'utf8'), 'mixamorig:upperneck'));
+    return out;
+  });
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', files);
+  await waitForMotions(page, files.length, 120_000);
+  const run = await computeAndWait(page, 600_000);
+  assert.match(run.text, /^Done: 3 motions \(settings changed, see below\)/, run.text);
+  const notes = await page.textContent('#pair-problems');
+  assert.match(notes, /DP curves over the 20 of the preset's 21 joints that every motion has; left out: upperneck \(missing from rig_16_16_05\.bvh\)/, notes);
+  assert.deepEqual(await heatmapCells(page), { n: 3, failed: 0 });
+  // The same as the CLI's --joints available.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const csv = readFileSync(await download.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
+  writeFileSync(join(dir, 'rig.tsv'), ['label\tamc\tasf', ...files.map((f) => `clip\t${f}\t-`)].join('\n') + '\n');
+  const native = execFileSync(cli, ['distances', '--manifest', join(dir, 'rig.tsv'), '--joints', 'available', '--quiet'], { encoding: 'utf8' })
+    .trim().split('\n').map((l) => l.split(','));
+  let worst = 0;
+  for (let i = 1; i < csv.length; ++i)
+    for (let j = 1; j < csv.length; ++j) worst = Math.max(worst, Math.abs(Number(csv[i][j]) - Number(native[i][j])));
+  assert.ok(worst <= 1e-6, `demo and CLI --joints available differ by ${worst}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -72,6 +72,19 @@ describe.skipIf(!haveData)('motion capture (CMU data)', () => {
       expect(() => c1.curve({ kind: 'rotations', joints: [3] as never })).toThrow(/options\.joints\[0\] must be a bone name/);
       expect(c1.curve({ kind: 'rotations', joints: ['lfemur'] }).factors).toBe(1);
       expect(() => c1.curve({ kind: 'rotations', lengthScale: 2 })).toThrow(/lengthScale scales positions: it applies to kind 'poses' only, not to 'rotations'/);
+      // A preset's curve over some of its joints (what --joints available keeps for rigs that lack
+      // others): its factors are the preset curve's, in the preset's order (the log-signature's
+      // curve: the DP's is rescaled to unit length as a whole); other joints are refused.
+      const sigJoints = ls.preset('default').logsig.joints;
+      const full = c1.curve({ preset: 'default', method: 'logsig', start: 0, end: 40 });
+      const some = c1.curve({ preset: 'default', method: 'logsig', joints: [sigJoints[3]!, sigJoints[1]!], start: 0, end: 40 });
+      expect(some.factors).toBe(2);
+      const factor = (c: typeof full, k: number) => Array.from({ length: c.samples }, (_, s) => Array.from(c.rotations.subarray((s * c.factors + k) * 9, (s * c.factors + k + 1) * 9))).flat();
+      expect(factor(some, 0)).toEqual(factor(full, 1));
+      expect(factor(some, 1)).toEqual(factor(full, 3));
+      expect(() => c1.curve({ preset: 'default', joints: ['lfemur', 'nose'] })).toThrow(/'nose' is not one of its joints/);
+      expect(() => c1.curve({ preset: 'thesis', joints: ['lfemur'] })).toThrow(/its curve has no joints to choose from/);
+      expect(() => c1.curve({ preset: 'default', kind: 'rotations' })).toThrow(/options\.preset fixes the curve: kind, unitLength and lengthScale/);
       const thesis = { depth: 4, energy: 'sum-of-norms', normalization: 'per-factor', rotationWeight: 2, lambda: 1e-9, thesisQuirks: true } as const;
       const wasm = ls.align(a, b, thesis);
       const native = runCliAlign(ls, tmp.dir, a, b, ['--depth', '4', '--energy', 'sum-of-norms', '--normalization', 'per-factor', '--rotation-weight', '2', '--lambda', '1e-9', '--thesis-quirks']);

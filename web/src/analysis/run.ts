@@ -3,9 +3,9 @@
 // chapter-5 analysis of each matrix. Reports progress with an ETA and stops on abort.
 import type { Curve, DistancePool, PairError, PresetInfo } from 'lieshape';
 import type { AnalysisReport } from 'lieshape/analysis.js';
-import { clipCurves, type ComputeClient } from '../compute/client';
+import { clipCurves, commonJoints, describeMissingJoints, type ComputeClient } from '../compute/client';
 import type { Motion } from '../load/motions';
-import { alignOptions, curveOptions, type Method, pairOrder, signatureOptions } from './method';
+import { alignOptions, curveOptions, type CurveOptions, type Method, pairOrder, signatureOptions } from './method';
 
 export interface RunProgress {
   fraction: number;
@@ -57,6 +57,28 @@ export function encodeLabels(names: readonly string[]): Int32Array {
   });
 }
 
+/**
+ * A preset's curve over the joints every motion has (commonJoints), with a note naming the
+ * others; the preset's own curve when all have all of them.
+ */
+async function withAvailableJoints(
+  client: ComputeClient,
+  motions: readonly Motion[],
+  options: CurveOptions,
+  purpose: 'dp' | 'logsig',
+  notes: string[],
+): Promise<CurveOptions> {
+  if (options.preset === undefined) return options;
+  const wanted = (await client.call<PresetInfo>('presetInfo', [options.preset]))[purpose].joints;
+  if (wanted.length === 0) return options;
+  const { kept, missing } = await commonJoints(client, motions, wanted);
+  if (missing.size === 0 || kept.length === 0) return options;  // none in common: the core names them
+  notes.push(
+    `${purpose === 'dp' ? 'DP' : 'Log-signature'} curves over the ${kept.length} of the preset's ${wanted.length} joints that every motion has; left out: ${describeMissingJoints(missing)}`,
+  );
+  return { ...options, joints: kept };
+}
+
 export async function runAnalysis(
   client: ComputeClient,
   pool: DistancePool,
@@ -75,18 +97,19 @@ export async function runAnalysis(
   const k = Math.min(method.k, n);
 
   onProgress({ fraction: 0, etaMs: null, elapsedMs: 0, text: 'Building curves…' });
-  const curves = await clipCurves<Curve>(client, motions, curveOptions(method, 'dp'));
+  const notes: string[] = [];
+  const dpCurveOptions = await withAvailableJoints(client, motions, curveOptions(method, 'dp'), 'dp', notes);
+  const curves = await clipCurves<Curve>(client, motions, dpCurveOptions);
   // Mirror invariance: the curves of the mirrored clips too (each pair then costs two DPs).
-  const mirroredCurves = method.mirror ? await clipCurves<Curve>(client, motions, { ...curveOptions(method, 'dp'), mirrored: true }) : null;
+  const mirroredCurves = method.mirror ? await clipCurves<Curve>(client, motions, { ...dpCurveOptions, mirrored: true }) : null;
   const sigOptions = signatureOptions(method);
   // The log-signature's mirror setting: the preset's as the core defines it, unless set.
   const sigMirror =
     method.sigMirror === 'preset' ? (await client.call<PresetInfo>('presetInfo', [sigOptions.preset])).logsig.mirror : method.sigMirror === 'on';
   let resolved: Method = { ...method, sigMirror: sigMirror ? 'on' : 'off' };
-  const notes: string[] = [];
-  const sigCurveOptions = curveOptions(method, 'logsig');
+  const sigCurveOptions = await withAvailableJoints(client, motions, curveOptions(method, 'logsig'), 'logsig', notes);
   // Log-signature curves of their own are built after the DP (less memory in the page meanwhile).
-  const sharedSigCurves = JSON.stringify(sigCurveOptions) === JSON.stringify(curveOptions(method, 'dp'));
+  const sharedSigCurves = JSON.stringify(sigCurveOptions) === JSON.stringify(dpCurveOptions);
   if (signal.aborted) throw signal.reason;
   timings['curves'] = performance.now() - t0;
 

@@ -97,6 +97,8 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     return ls.searchSubsequence(query, recording, search).map((m) => ({ start: m.start, end: m.end, distance: m.distance }));
   },
   presetInfo: (ls, name: PresetName) => ls.preset(name),
+  /** The canonical joints each motion's skeleton has (its joint mapping). */
+  mappedJoints: (_ls, ids: number[]) => ids.map((id) => clip(id).jointMapping().joints.map((j) => j.canonical)),
   logSignature: (ls, curve: Curve, options: LogSignatureOptions) => ls.logSignature(curve, options),
   featureMatrix: (ls, features: Float64Array[], mirrored: Float64Array[] | null) =>
     ls.featureDistanceMatrix(features, mirrored ? { mirrored } : undefined),

@@ -180,6 +180,41 @@ export async function clipCurves<C>(
   return out;
 }
 
+/**
+ * Which of `wanted` (canonical joint names) every motion's skeleton has, as `lieshape distances
+ * --joints available` picks them: BVH rigs of other tools lack some (LAFAN1, Mixamo and Bandai
+ * rigs have no upperneck), and a curve over all of them refused every such file, failing the run.
+ * `missing` maps each joint left out to the names of the motions without it.
+ */
+export async function commonJoints(
+  client: ComputeClient,
+  items: readonly { id: number; name: string; worker: number }[],
+  wanted: readonly string[],
+): Promise<{ kept: string[]; missing: Map<string, string[]> }> {
+  const has = new Array<Set<string>>(items.length);
+  const byWorker = new Map<number, number[]>();
+  items.forEach((it, k) => byWorker.set(it.worker, [...(byWorker.get(it.worker) ?? []), k]));
+  await Promise.all(
+    [...byWorker].map(async ([w, ks]) => {
+      const lists = await client.call<string[][]>('mappedJoints', [ks.map((k) => items[k]!.id)], { worker: w });
+      ks.forEach((k, i) => (has[k] = new Set(lists[i]!)));
+    }),
+  );
+  const missing = new Map<string, string[]>();
+  for (const j of wanted) {
+    const without = items.filter((_, k) => !has[k]!.has(j)).map((it) => it.name);
+    if (without.length > 0) missing.set(j, without);
+  }
+  return { kept: wanted.filter((j) => !missing.has(j)), missing };
+}
+
+/** "upperneck (missing from a.bvh, b.bvh and 3 more); lowerneck (...)" for a note. */
+export function describeMissingJoints(missing: ReadonlyMap<string, readonly string[]>): string {
+  return [...missing]
+    .map(([j, names]) => `${j} (missing from ${names.slice(0, 3).join(', ')}${names.length > 3 ? ` and ${names.length - 3} more` : ''})`)
+    .join('; ');
+}
+
 /** "file, line N: message" for display (the core's message already names file and line). */
 export function describeError(e: unknown): string {
   if (e instanceof ComputeError) return e.message;

@@ -356,6 +356,8 @@ export class MotionStore extends EventTarget {
           m.bvh ? [m.id, m.file, amc] : [m.id, m.asf, this.asfTexts.get(m.asf)!, m.file, amc],
           { worker },
         );
+        // Refused here, on its own row: found only when the curves were built, it failed every motion's run.
+        if (info.frames < 2) throw new Error(`${m.name}: the file has ${info.frames} frame${info.frames === 1 ? '' : 's'}; a motion needs at least 2`);
         m.frames = info.frames;
         m.frameRate = info.frameRate > 0 ? info.frameRate : kAmcFrameRate;
         m.bones = info.skeleton.bones;

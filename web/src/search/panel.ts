@@ -4,7 +4,7 @@
 // timeline next to the clip's own range, and play query and match side by side in the viewer.
 import type { Curve, PresetInfo, SearchOptions } from 'lieshape';
 import { byId, clear, el, formatMs } from '../common/dom';
-import { clipCurves, type ComputeClient, describeError } from '../compute/client';
+import { clipCurves, commonJoints, type ComputeClient, describeError, describeMissingJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
 import { alignOptions, type CurveOptions, curveOptions, type Method } from '../analysis/method';
 
@@ -91,13 +91,24 @@ export function mountSearchPanel(
     let done = 0;
     let failed = 0;
     const rows = new Map(others.map((o) => [o.id, row(q, o)]));
+    const settled = new Set<number>();
     for (const r of rows.values()) list.append(r.li);
     status.textContent = `Searching ${q.name} [${q.start}, ${q.end}) in ${others.length} whole files…`;
     try {
-      const { curve: raw, unitLength, heading } = await client.call<{ curve: CurveOptions; unitLength: boolean; heading: SearchOptions['heading'] }>(
+      const { curve: presetCurve, unitLength, heading } = await client.call<{ curve: CurveOptions; unitLength: boolean; heading: SearchOptions['heading'] }>(
         'searchCurves',
         [curveOptions(m, 'dp')],
       );
+      // Over the preset's joints that the query and every file have (rigs of other tools lack some).
+      let raw = presetCurve;
+      let jointsNote = '';
+      if (Array.isArray(presetCurve.joints)) {
+        const { kept, missing } = await commonJoints(client, [q, ...others], presetCurve.joints);
+        if (missing.size > 0 && kept.length > 0) {
+          raw = { ...presetCurve, joints: kept };
+          jointsNote = ` Compared over the ${kept.length} of the preset's ${presetCurve.joints.length} joints that every motion has; left out: ${describeMissingJoints(missing)}.`;
+        }
+      }
       const options: SearchOptions = { ...alignOptions(m), unitLength, heading, top: 1 };
       const [query] = await clipCurves<Curve>(client, [q], raw);
       // A query compared at a handful of samples (the resolution policy, rule 1 of
@@ -122,6 +133,7 @@ export function mountSearchPanel(
               rows.get(o.id)!.show(describeError(e));
               failed++;
             }
+            settled.add(o.id);
             done++;
             status.textContent = `Searching ${q.name}: ${done}/${others.length} files · elapsed ${formatMs(performance.now() - t0)}`;
           }
@@ -129,10 +141,12 @@ export function mountSearchPanel(
       );
       status.textContent = signal.aborted && done < others.length
         ? `Cancelled after ${done}/${others.length} files.`
-        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range. Each window is aligned to the query; the matrix aligns the later clip of a pair to the earlier one, and the DP is not symmetric, so a pair's two numbers can differ by a few percent.${coarse}`;
+        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range. Each window is aligned to the query; the matrix aligns the later clip of a pair to the earlier one, and the DP is not symmetric, so a pair's two numbers can differ by a few percent.${coarse}${jointsNote}`;
       list.dataset['done'] = 'true';
     } catch (e) {
       status.textContent = `Search failed: ${describeError(e)}`;
+      // Rows the search never reached said "searching…" for good.
+      for (const o of others) if (!settled.has(o.id)) rows.get(o.id)?.show('not searched: the search failed (see above)');
     } finally {
       controller = null;
       cancel.disabled = true;
