@@ -30,6 +30,21 @@ after(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
+// The page opened empty, `files` dropped into it (each one motion) and computed at its defaults.
+async function dropAndCompute(files) {
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', files);
+  await waitForMotions(page, files.length, 120_000);
+  return { page, context, errors, run: await computeAndWait(page, 600_000) };
+}
+
+// The DP matrix as the page exports it (Export CSV), split into rows of cells.
+async function exportedMatrix(page) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  return readFileSync(await download.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
+}
+
 test('whole CMU clips as BVH files of three skeleton conventions: dropped and compared as the CLI compares them', async (t) => {
   const cmu = join(sharedDir, 'data/cmu/subjects');
   const cli = join(repo, 'build/bin/lieshape');
@@ -59,8 +74,7 @@ test('whole CMU clips as BVH files of three skeleton conventions: dropped and co
   console.log(`# ${files.length} BVH files: ${run.text}`);
   assert.match(run.text, new RegExp(`^Done: ${total} motions`), run.text);
   assert.deepEqual(await heatmapCells(page), { n: total, failed: 0 });
-  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
-  const csv = readFileSync(await download.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
+  const csv = await exportedMatrix(page);
   // The same files through the native CLI (a manifest of BVH rows, whole files).
   const rows = files.map((f) => {
     const frames = Number(/^Frames:\s*(\d+)/m.exec(readFileSync(f, 'utf8'))[1]);
@@ -140,11 +154,7 @@ test('a BVH skeleton whose sides are not apart along X or Z: default settings st
   const turned = readFileSync(files[0], 'utf8').replace(/^(\s*OFFSET)\s+(\S+)\s+(\S+)\s+(\S+)/gm, (_, head, x, y, z) =>
     `${head} ${(c * Number(x) + c * Number(z)).toFixed(6)} ${y} ${(-c * Number(x) + c * Number(z)).toFixed(6)}`);
   writeFileSync(files[0], turned);
-  const { page, context, errors } = await openPage(app, 'index.html?empty');
-  await page.waitForFunction(() => document.body.dataset.ready === 'true');
-  await page.setInputFiles('#file-input', files);
-  await waitForMotions(page, files.length, 120_000);
-  const run = await computeAndWait(page, 600_000);
+  const { page, context, errors, run } = await dropAndCompute(files);
   assert.match(run.text, /^Done: 3 motions \(settings changed, see below\)/, run.text);
   const notes = await page.textContent('#pair-problems');
   assert.match(notes, /Log-signatures computed without mirror invariance \(the preset's setting\): .*mirror: in .*turned_16_16_05\.bvh.* along X or Z/, notes);
@@ -212,18 +222,13 @@ test('BVH rigs that lack some of the preset\'s joints are compared over the join
     if (k === 0) writeFileSync(out, withoutJoint(readFileSync(out, 'utf8'), 'mixamorig:upperneck'));
     return out;
   });
-  const { page, context, errors } = await openPage(app, 'index.html?empty');
-  await page.waitForFunction(() => document.body.dataset.ready === 'true');
-  await page.setInputFiles('#file-input', files);
-  await waitForMotions(page, files.length, 120_000);
-  const run = await computeAndWait(page, 600_000);
+  const { page, context, errors, run } = await dropAndCompute(files);
   assert.match(run.text, /^Done: 3 motions \(settings changed, see below\)/, run.text);
   const notes = await page.textContent('#pair-problems');
   assert.match(notes, /DP curves over the 20 of the preset's 21 joints that every motion has; left out: upperneck \(missing from rig_16_16_05\.bvh\)/, notes);
   assert.deepEqual(await heatmapCells(page), { n: 3, failed: 0 });
   // The same as the CLI's --joints available.
-  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
-  const csv = readFileSync(await download.path(), 'utf8').trim().split('\n').map((l) => l.split(','));
+  const csv = await exportedMatrix(page);
   writeFileSync(join(dir, 'rig.tsv'), ['label\tamc\tasf', ...files.map((f) => `clip\t${f}\t-`)].join('\n') + '\n');
   const native = execFileSync(cli, ['distances', '--manifest', join(dir, 'rig.tsv'), '--joints', 'available', '--quiet'], { encoding: 'utf8' })
     .trim().split('\n').map((l) => l.split(','));

@@ -162,22 +162,35 @@ export class ComputeClient extends EventTarget {
   }
 }
 
-/** Curves of clips that may live in different workers, in the order given. */
-export async function clipCurves<C>(
+/**
+ * One call of `method` per worker for the items it holds (args built from their indices into
+ * `items`); the results, one per item, in the order given.
+ */
+async function callPerWorker<R>(
   client: ComputeClient,
-  items: readonly { id: number; start: number; end: number; worker: number }[],
-  curveOptions: object,
-): Promise<C[]> {
-  const out = new Array<C>(items.length);
+  items: readonly { worker: number }[],
+  method: string,
+  args: (indices: number[]) => unknown[],
+): Promise<R[]> {
+  const out = new Array<R>(items.length);
   const byWorker = new Map<number, number[]>();
   items.forEach((it, k) => byWorker.set(it.worker, [...(byWorker.get(it.worker) ?? []), k]));
   await Promise.all(
     [...byWorker].map(async ([w, ks]) => {
-      const cs = await client.call<C[]>('curves', [ks.map((k) => ({ id: items[k]!.id, start: items[k]!.start, end: items[k]!.end })), curveOptions], { worker: w });
-      ks.forEach((k, i) => (out[k] = cs[i]!));
+      const results = await client.call<R[]>(method, args(ks), { worker: w });
+      ks.forEach((k, i) => (out[k] = results[i]!));
     }),
   );
   return out;
+}
+
+/** Curves of clips that may live in different workers, in the order given. */
+export function clipCurves<C>(
+  client: ComputeClient,
+  items: readonly { id: number; start: number; end: number; worker: number }[],
+  curveOptions: object,
+): Promise<C[]> {
+  return callPerWorker<C>(client, items, 'curves', (ks) => [ks.map((k) => ({ id: items[k]!.id, start: items[k]!.start, end: items[k]!.end })), curveOptions]);
 }
 
 /**
@@ -191,15 +204,8 @@ export async function commonJoints(
   items: readonly { id: number; name: string; worker: number }[],
   wanted: readonly string[],
 ): Promise<{ kept: string[]; missing: Map<string, string[]> }> {
-  const has = new Array<Set<string>>(items.length);
-  const byWorker = new Map<number, number[]>();
-  items.forEach((it, k) => byWorker.set(it.worker, [...(byWorker.get(it.worker) ?? []), k]));
-  await Promise.all(
-    [...byWorker].map(async ([w, ks]) => {
-      const lists = await client.call<string[][]>('mappedJoints', [ks.map((k) => items[k]!.id)], { worker: w });
-      ks.forEach((k, i) => (has[k] = new Set(lists[i]!)));
-    }),
-  );
+  const lists = await callPerWorker<string[]>(client, items, 'mappedJoints', (ks) => [ks.map((k) => items[k]!.id)]);
+  const has = lists.map((l) => new Set(l));
   const missing = new Map<string, string[]>();
   for (const j of wanted) {
     const without = items.filter((_, k) => !has[k]!.has(j)).map((it) => it.name);
