@@ -386,6 +386,16 @@ export class Lieshape {
   }
 
   /**
+   * The mirror partner of a canonical (CMU ASF) joint name: `lfemur` -> `rfemur`, `rhumerus` ->
+   * `lhumerus`; a joint on the body's midline (`root`, `thorax`, `head`, ...) and a name that is
+   * not a canonical joint are their own (cpp/mocap/mirror.hpp). A mirrored curve
+   * (`clip.curve({ mirrored: true })`) needs each of its joints' partners among its joints.
+   */
+  mirrorJointName(name: string): string {
+    return mocap.mirrorJointName(this.raw, name);
+  }
+
+  /**
    * Parses a motion manifest TSV (header `label amc asf start end`, or `label amc asf` for whole
    * files; paths relative to the manifest's folder; zero-based end-exclusive frame ranges, `-` in
    * start and end for a whole file, whose `end` is then null). See also {@link loadStudy}.

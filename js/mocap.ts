@@ -190,6 +190,7 @@ type MocapRaw = RawModule & {
   mocapClipJointMapping(clip: RawMocapClip, mapText: string): JointMapping | undefined;
   parseAsf(text: string, file: string): SkeletonInfo | undefined;
   parseManifest(text: string, file: string): ManifestEntry[] | undefined;
+  mirrorJointName(name: string): string | undefined;
 };
 
 function mocapRaw(raw: RawModule): MocapRaw {
@@ -352,6 +353,12 @@ export function loadBvhClip(raw: RawModule, texts: BvhText): MocapClip {
 export function parseAsf(raw: RawModule, asfText: string, file: string): SkeletonInfo {
   const m = mocapRaw(raw);
   return checked(m, m.parseAsf(text(asfText, 'the ASF text'), text(file, 'file')));
+}
+
+/** The mirror partner of a canonical joint name. @internal */
+export function mirrorJointName(raw: RawModule, name: string): string {
+  const m = mocapRaw(raw);
+  return checked(m, m.mirrorJointName(text(name, 'name')));
 }
 
 /** Parses a motion manifest TSV. @internal */

@@ -33,6 +33,9 @@ namespace {
 /// Parses an ASF alone (to report its errors at once); -> skeleton_to_js.
 val parse_asf(std::string text, std::string file) { return skeleton_to_js(mocap::parse_asf(text, file)); }
 
+/// The mirror partner of a canonical joint name (mocap::mirror_joint_name).
+val mirror_joint_name(std::string name) { return val(mocap::mirror_joint_name(name)); }
+
 /// Parses a manifest TSV -> [{label, amc, asf, start, end, line, name}] (end null: to the end of the file).
 val parse_manifest(std::string text, std::string file) {
   const auto entries = mocap::parse_manifest(text, file);
@@ -275,6 +278,7 @@ val skeleton_to_js(const mocap::Skeleton& s) {
 EMSCRIPTEN_BINDINGS(lieshape_mocap) {
   emscripten::function("parseAsf", guarded<&parse_asf>);
   emscripten::function("parseManifest", guarded<&parse_manifest>);
+  emscripten::function("mirrorJointName", guarded<&mirror_joint_name>);
   emscripten::class_<MocapClip>("MocapClip")
       .constructor<>()
       .function("load", guarded<&clip_load>)

@@ -213,8 +213,9 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, 
       static_cast<std::size_t>(curves.front().group().factors) < job.options.joints.size())
     std::fprintf(stderr,
                  "lieshape distances: note: --joints available compares %d of the %zu joints asked for (the others "
-                 "are missing from some clip's skeleton; `lieshape joints FILE` shows which a file has)\n",
-                 curves.front().group().factors, job.options.joints.size());
+                 "are missing from some clip's skeleton%s; `lieshape joints FILE` shows which a file has)\n",
+                 curves.front().group().factors, job.options.joints.size(),
+                 job.options.mirror ? ", or their mirror partner is" : "");
   // What each curve is compared at (resolution_policy.hpp rule 1), for the cost model.
   for (size_t k = 0; k < curves.size(); ++k)
     job.samples.push_back(align::effective_samples({curves[k].size(), seconds[k], job.names[k]}, job.options.dp.resolution));

@@ -111,6 +111,15 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
       everywhere = everywhere && mocap::match_joints(*s, joint_map_for(*s, options)).bone(j) >= 0;
     if (everywhere) keep.push_back(j);
   }
+  // Mirror invariance swaps left and right (mocap/mirror.hpp): a joint whose partner was left out
+  // goes too, or a rig without one side's joint would make every clip's mirror undefined.
+  if (options.mirror) {
+    auto kept = [&](const std::string& j) { return std::find(keep.begin(), keep.end(), j) != keep.end(); };
+    std::vector<std::string> paired;
+    for (const std::string& j : keep)
+      if (kept(mocap::mirror_joint_name(j))) paired.push_back(j);
+    keep = std::move(paired);
+  }
   if (keep.empty())
     throw InvalidArgument("--joints available: no joint of the list is found in every clip's skeleton (" +
                           std::to_string(files.size()) + " clips)");

@@ -143,7 +143,8 @@ std::vector<curve::DiscreteCurve> build_curves(const std::vector<MotionSource>& 
                                                int threads = 1);
 
 /// The joints build_curves uses with `options` for these skeletons (one per clip, `files` name
-/// them): `options.joints`, narrowed to those every skeleton maps with joints_available.
+/// them): `options.joints`, narrowed to those every skeleton maps with joints_available (under
+/// `mirror`, to those whose mirror partners are kept too).
 std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>& skeletons,
                                       const std::vector<std::string>& files, const StudyOptions& options);
 

@@ -223,8 +223,22 @@ TEST(BvhStudy, MissingJointsNameTheFileAndAvailableModeNarrowsTheSet) {
     EXPECT_NE(w.find("ltibia, upperneck"), std::string::npos) << w;
   }
   d.joints_available = true;
+  // The preset's log-signature is mirror invariant: rtibia goes with ltibia, or no clip's mirror
+  // would be defined ("joint 'rtibia' is selected but its mirror partner 'ltibia' is not").
+  ASSERT_TRUE(d.mirror);
   const auto curves = study::build_curves(mixed, d);
-  EXPECT_EQ(curves[0].group().factors, 19);
+  EXPECT_EQ(curves[0].group().factors, 18);
+  const auto mirrored = study::build_mirrored_curves(mixed, d);
+  EXPECT_EQ(mirrored[2].group().factors, 18);
+  // The mirror-invariant matrix: each entry the smaller of the plain and the mirrored one.
+  const RowMatrix inv = study::motion_distance_matrix(mixed, d);
+  study::StudyOptions plain = d;
+  plain.mirror = false;
+  const RowMatrix without = study::distance_matrix(curves, plain);
+  EXPECT_TRUE(inv.allFinite());
+  EXPECT_TRUE((inv.array() <= without.array() + 1e-12).all());
+  d.mirror = false;
+  EXPECT_EQ(study::build_curves(mixed, d)[0].group().factors, 19);
 }
 
 TEST(BvhStudy, AClipDecimatedTo30HzGivesNearlyTheSameDistances) {

@@ -205,7 +205,7 @@ function withoutJoint(text, name) {
 // A rig without some of the preset's joints (LAFAN1, Mixamo and Bandai rigs have no upperneck):
 // with the page's defaults every such file failed the run ("the skeleton has no joint for
 // upperneck"), CMU clips included. The page now compares the joints every file has and says which
-// it left out.
+// it left out (under mirror invariance both sides of a joint one file lacks).
 test('BVH rigs that lack some of the preset\'s joints are compared over the joints every file has', async (t) => {
   const cmu = join(sharedDir, 'data/cmu/subjects');
   const cli = join(repo, 'build/bin/lieshape');
@@ -220,22 +220,29 @@ test('BVH rigs that lack some of the preset\'s joints are compared over the join
     const out = join(dir, `rig_${c.replace('/', '_')}.bvh`);
     execFileSync(cli, ['convert', join(cmu, `${subject}/${subject}.asf`), join(cmu, `${c}.amc`), '--names', 'mixamo', '--out', out]);
     if (k === 0) writeFileSync(out, withoutJoint(readFileSync(out, 'utf8'), 'mixamorig:upperneck'));
+    // One side's joint alone: the mirror-invariant log-signature drops its partner too.
+    if (k === 1) writeFileSync(out, withoutJoint(readFileSync(out, 'utf8'), 'mixamorig:LeftShoulder'));
     return out;
   });
   const { page, context, errors, run } = await dropAndCompute(files);
   assert.match(run.text, /^Done: 3 motions \(settings changed, see below\)/, run.text);
   const notes = await page.textContent('#pair-problems');
-  assert.match(notes, /DP curves over the 20 of the preset's 21 joints that every motion has; left out: upperneck \(missing from rig_16_16_05\.bvh\)/, notes);
+  assert.match(notes, /DP curves over the 19 of the preset's 21 joints that every motion has; left out: (?=.*upperneck \(missing from rig_16_16_05\.bvh\))(?=.*lclavicle \(missing from rig_16_16_06\.bvh\))/, notes);
+  assert.match(notes, /Log-signature curves over the 18 of the preset's 21 joints that every motion has on both sides; left out: .*rclavicle \(its mirror partner lclavicle is left out\)/, notes);
+  assert.doesNotMatch(notes, /without mirror invariance/, notes);
   assert.deepEqual(await heatmapCells(page), { n: 3, failed: 0 });
-  // The same as the CLI's --joints available.
-  const csv = await exportedMatrix(page);
+  // The same as the CLI's --joints available, DP and (mirror-invariant) log-signature.
   writeFileSync(join(dir, 'rig.tsv'), ['label\tamc\tasf', ...files.map((f) => `clip\t${f}\t-`)].join('\n') + '\n');
-  const native = execFileSync(cli, ['distances', '--manifest', join(dir, 'rig.tsv'), '--joints', 'available', '--quiet'], { encoding: 'utf8' })
-    .trim().split('\n').map((l) => l.split(','));
-  let worst = 0;
-  for (let i = 1; i < csv.length; ++i)
-    for (let j = 1; j < csv.length; ++j) worst = Math.max(worst, Math.abs(Number(csv[i][j]) - Number(native[i][j])));
-  assert.ok(worst <= 1e-6, `demo and CLI --joints available differ by ${worst}`);
+  for (const method of ['dp', 'logsig']) {
+    if (method === 'logsig') await page.click('.tabs [data-matrix=sig]');
+    const csv = await exportedMatrix(page);
+    const native = execFileSync(cli, ['distances', '--manifest', join(dir, 'rig.tsv'), '--method', method, '--joints', 'available', '--quiet'], { encoding: 'utf8' })
+      .trim().split('\n').map((l) => l.split(','));
+    let worst = 0;
+    for (let i = 1; i < csv.length; ++i)
+      for (let j = 1; j < csv.length; ++j) worst = Math.max(worst, Math.abs(Number(csv[i][j]) - Number(native[i][j])));
+    assert.ok(worst <= 1e-6, `demo and CLI --method ${method} --joints available differ by ${worst}`);
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });

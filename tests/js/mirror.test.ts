@@ -110,3 +110,24 @@ describe.skipIf(!haveData)('mirror invariance', () => {
     expect(ls.distanceMatrix(cs.slice(0, 2), {})[1]).toBeGreaterThan(0);
   });
 });
+
+describe('mirrorJointName', () => {
+  it("pairs each lateral joint with the other side's and keeps the midline; a mirrored curve needs both sides", () => {
+    expect(['lfemur', 'rhumerus', 'lhipjoint', 'rthumb', 'root', 'thorax', 'head', 'lhead', 'LeftArm', ''].map((j) => ls.mirrorJointName(j))).toEqual([
+      'rfemur', 'lhumerus', 'rhipjoint', 'lthumb', 'root', 'thorax', 'head', 'lhead', 'LeftArm', '',
+    ]);
+    // Every preset's joints are closed under it, and it is an involution.
+    for (const p of ls.presets())
+      for (const joints of [ls.preset(p).dp.joints, ls.preset(p).logsig.joints])
+        for (const j of joints) {
+          expect(joints).toContain(ls.mirrorJointName(j));
+          expect(ls.mirrorJointName(ls.mirrorJointName(j))).toBe(j);
+        }
+    expect(() => ls.mirrorJointName(7 as unknown as string)).toThrow(/name must be a string/);
+  });
+
+  it.skipIf(!haveData)('a mirrored curve over a joint without its partner is refused, naming both', () => {
+    expect(() => clips[0]!.curve({ preset: 'default', ...window, joints: ['root', 'lfemur'], mirrored: true })).toThrow(/'lfemur'.*'rfemur'/);
+    expect(clips[0]!.curve({ preset: 'default', ...window, joints: ['root', 'lfemur', 'rfemur'], mirrored: true }).factors).toBe(3);
+  });
+});

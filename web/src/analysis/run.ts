@@ -66,15 +66,16 @@ async function withAvailableJoints(
   motions: readonly Motion[],
   options: CurveOptions,
   purpose: 'dp' | 'logsig',
+  mirror: boolean,
   notes: string[],
 ): Promise<CurveOptions> {
   if (options.preset === undefined) return options;
   const wanted = (await client.call<PresetInfo>('presetInfo', [options.preset]))[purpose].joints;
   if (wanted.length === 0) return options;
-  const { kept, missing } = await commonJoints(client, motions, wanted);
+  const { kept, missing, unpaired } = await commonJoints(client, motions, wanted, mirror);
   if (missing.size === 0 || kept.length === 0) return options;  // none in common: the core names them
   notes.push(
-    `${purpose === 'dp' ? 'DP' : 'Log-signature'} curves over the ${kept.length} of the preset's ${wanted.length} joints that every motion has; left out: ${describeMissingJoints(missing)}`,
+    `${purpose === 'dp' ? 'DP' : 'Log-signature'} curves over the ${kept.length} of the preset's ${wanted.length} joints that every motion has${unpaired.size > 0 ? ' on both sides' : ''}; left out: ${describeMissingJoints(missing, unpaired)}`,
   );
   return { ...options, joints: kept };
 }
@@ -98,7 +99,7 @@ export async function runAnalysis(
 
   onProgress({ fraction: 0, etaMs: null, elapsedMs: 0, text: 'Building curves…' });
   const notes: string[] = [];
-  const dpCurveOptions = await withAvailableJoints(client, motions, curveOptions(method, 'dp'), 'dp', notes);
+  const dpCurveOptions = await withAvailableJoints(client, motions, curveOptions(method, 'dp'), 'dp', method.mirror, notes);
   const curves = await clipCurves<Curve>(client, motions, dpCurveOptions);
   // Mirror invariance: the curves of the mirrored clips too (each pair then costs two DPs).
   const mirroredCurves = method.mirror ? await clipCurves<Curve>(client, motions, { ...dpCurveOptions, mirrored: true }) : null;
@@ -107,7 +108,7 @@ export async function runAnalysis(
   const sigMirror =
     method.sigMirror === 'preset' ? (await client.call<PresetInfo>('presetInfo', [sigOptions.preset])).logsig.mirror : method.sigMirror === 'on';
   let resolved: Method = { ...method, sigMirror: sigMirror ? 'on' : 'off' };
-  const sigCurveOptions = await withAvailableJoints(client, motions, curveOptions(method, 'logsig'), 'logsig', notes);
+  const sigCurveOptions = await withAvailableJoints(client, motions, curveOptions(method, 'logsig'), 'logsig', sigMirror, notes);
   // Log-signature curves of their own are built after the DP (less memory in the page meanwhile).
   const sharedSigCurves = JSON.stringify(sigCurveOptions) === JSON.stringify(dpCurveOptions);
   if (signal.aborted) throw signal.reason;
@@ -200,7 +201,7 @@ export async function runAnalysis(
         // log-signatures go on without it, and say so; asked for explicitly, it is an error.
         if (method.sigMirror !== 'preset' || !(e instanceof Error) || !/mirror: /.test(e.message)) throw e;
         // (The core's message names the CLI/npm switch; here the choice is the page's.)
-        const why = e.message.replace(/^motion \d+: /, '').replace(/ \(--no-mirror; npm mirror: false\)/, '');
+        const why = e.message.replace(/ \(--no-mirror; npm mirror: false\)/, '');
         notes.push(`Log-signatures computed without mirror invariance (the preset's setting): ${why}`);
         resolved = { ...resolved, sigMirror: 'off' };
         sigTotal = n;

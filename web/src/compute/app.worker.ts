@@ -25,6 +25,9 @@ const scope = self as unknown as {
 
 const ready: Promise<Lieshape> = createLieshape();
 const clips = new Map<number, MocapClip>();
+/** Each loaded motion's file name, for messages (the page's ids mean nothing to a user). */
+const names = new Map<number, string>();
+const nameOf = (id: number): string => names.get(id) ?? `motion ${id}`;
 
 /** Return values carrying typed arrays are transferred, not copied. */
 function transferables(v: unknown, out: Transferable[] = [], depth = 0): Transferable[] {
@@ -39,7 +42,7 @@ function transferables(v: unknown, out: Transferable[] = [], depth = 0): Transfe
 
 function clip(id: number): MocapClip {
   const c = clips.get(id);
-  if (!c) throw new LieshapeError('InvalidArgument', `motion ${id} is not loaded`);
+  if (!c) throw new LieshapeError('InvalidArgument', `${nameOf(id)} is not loaded`);
   return c;
 }
 
@@ -47,20 +50,25 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   load(ls, id: number, asfName: string, asfText: string, amcName: string, amcText: string) {
     clips.get(id)?.dispose();
     clips.delete(id);
+    names.delete(id);
     const c = ls.loadMocapClip({ asf: asfText, asfFile: asfName, amc: amcText, amcFile: amcName });
     clips.set(id, c);
+    names.set(id, amcName);
     return c.info;
   },
   loadBvh(ls, id: number, name: string, text: string) {
     clips.get(id)?.dispose();
     clips.delete(id);
+    names.delete(id);
     const c = ls.loadBvhClip({ bvh: text, bvhFile: name });
     clips.set(id, c);
+    names.set(id, name);
     return c.info;
   },
   unload(_ls, id: number) {
     clips.get(id)?.dispose();
     clips.delete(id);
+    names.delete(id);
     return true;
   },
   parseAsf: (ls, name: string, text: string) => ls.parseAsf(text, { file: name }),
@@ -72,7 +80,9 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
         // The curve carries its duration for the resolution policy (MocapClip.curve).
         return clip(it.id).curve({ ...options, start: it.start, end: it.end });
       } catch (e) {
-        if (e instanceof LieshapeError) throw new LieshapeError(e.kind, `motion ${it.id}: ${e.message}`, e);
+        // The message names the file unless the core's already does.
+        const name = nameOf(it.id);
+        if (e instanceof LieshapeError) throw new LieshapeError(e.kind, e.message.includes(name) ? e.message : `${name}: ${e.message}`, e);
         throw e;
       }
     });
@@ -99,6 +109,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   presetInfo: (ls, name: PresetName) => ls.preset(name),
   /** The canonical joints each motion's skeleton has (its joint mapping). */
   mappedJoints: (_ls, ids: number[]) => ids.map((id) => clip(id).jointMapping().joints.map((j) => j.canonical)),
+  mirrorJointNames: (ls, joints: string[]) => joints.map((j) => ls.mirrorJointName(j)),
   logSignature: (ls, curve: Curve, options: LogSignatureOptions) => ls.logSignature(curve, options),
   featureMatrix: (ls, features: Float64Array[], mirrored: Float64Array[] | null) =>
     ls.featureDistanceMatrix(features, mirrored ? { mirrored } : undefined),

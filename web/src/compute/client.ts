@@ -197,13 +197,16 @@ export function clipCurves<C>(
  * Which of `wanted` (canonical joint names) every motion's skeleton has, as `lieshape distances
  * --joints available` picks them: BVH rigs of other tools lack some (LAFAN1, Mixamo and Bandai
  * rigs have no upperneck), and a curve over all of them refused every such file, failing the run.
- * `missing` maps each joint left out to the names of the motions without it.
+ * `missing` maps each joint left out to the names of the motions without it. With `mirror`
+ * (mirror-invariant curves swap left and right) a joint whose partner is left out goes too, and
+ * `unpaired` maps it to that partner.
  */
 export async function commonJoints(
   client: ComputeClient,
   items: readonly { id: number; name: string; worker: number }[],
   wanted: readonly string[],
-): Promise<{ kept: string[]; missing: Map<string, string[]> }> {
+  mirror = false,
+): Promise<{ kept: string[]; missing: Map<string, string[]>; unpaired: Map<string, string> }> {
   const lists = await callPerWorker<string[]>(client, items, 'mappedJoints', (ks) => [ks.map((k) => items[k]!.id)]);
   const has = lists.map((l) => new Set(l));
   const missing = new Map<string, string[]>();
@@ -211,14 +214,24 @@ export async function commonJoints(
     const without = items.filter((_, k) => !has[k]!.has(j)).map((it) => it.name);
     if (without.length > 0) missing.set(j, without);
   }
-  return { kept: wanted.filter((j) => !missing.has(j)), missing };
+  let kept = wanted.filter((j) => !missing.has(j));
+  const unpaired = new Map<string, string>();
+  if (mirror && missing.size > 0) {
+    const partners = await client.call<string[]>('mirrorJointNames', [kept]);
+    kept.forEach((j, k) => {
+      if (missing.has(partners[k]!)) unpaired.set(j, partners[k]!);
+    });
+    kept = kept.filter((j) => !unpaired.has(j));
+  }
+  return { kept, missing, unpaired };
 }
 
-/** "upperneck (missing from a.bvh, b.bvh and 3 more); lowerneck (...)" for a note. */
-export function describeMissingJoints(missing: ReadonlyMap<string, readonly string[]>): string {
-  return [...missing]
-    .map(([j, names]) => `${j} (missing from ${names.slice(0, 3).join(', ')}${names.length > 3 ? ` and ${names.length - 3} more` : ''})`)
-    .join('; ');
+/** The joints commonJoints left out, for a note: why each is missing. */
+export function describeMissingJoints(missing: ReadonlyMap<string, readonly string[]>, unpaired: ReadonlyMap<string, string> = new Map()): string {
+  return [
+    ...[...missing].map(([j, names]) => `${j} (missing from ${names.slice(0, 3).join(', ')}${names.length > 3 ? ` and ${names.length - 3} more` : ''})`),
+    ...[...unpaired].map(([j, partner]) => `${j} (its mirror partner ${partner} is left out)`),
+  ].join('; ');
 }
 
 /** "file, line N: message" for display (the core's message already names file and line). */
