@@ -396,6 +396,21 @@ export class Lieshape {
   }
 
   /**
+   * The joints of `wanted` (canonical names, e.g. `ls.preset('default').dp.joints`) that every
+   * clip has, in `wanted`'s order, as `lieshape distances --joints available` keeps them:
+   * `jointLists` holds one list per clip, its canonical joints
+   * (`clip.jointMapping().joints.map((j) => j.canonical)`). BVH rigs of other tools lack some
+   * (LAFAN1, Mixamo and Bandai rigs have no upperneck). With `mirror` (for mirror-invariant
+   * curves) a joint whose mirror partner ({@link mirrorJointName}) is left out goes too. Pass the
+   * result as `clip.curve({ preset, joints })`.
+   */
+  commonJoints(jointLists: readonly (readonly string[])[], wanted: readonly string[], options: { mirror?: boolean } = {}): string[] {
+    const o = checkOptions(options, ['mirror'], 'commonJoints option');
+    if (o['mirror'] !== undefined && typeof o['mirror'] !== 'boolean') invalid(`mirror must be true or false, got ${JSON.stringify(o['mirror'])}`);
+    return mocap.commonJoints(this.raw, jointLists, wanted, o['mirror'] === true);
+  }
+
+  /**
    * Parses a motion manifest TSV (header `label amc asf start end`, or `label amc asf` for whole
    * files; paths relative to the manifest's folder; zero-based end-exclusive frame ranges, `-` in
    * start and end for a whole file, whose `end` is then null). See also {@link loadStudy}.

@@ -191,6 +191,7 @@ type MocapRaw = RawModule & {
   parseAsf(text: string, file: string): SkeletonInfo | undefined;
   parseManifest(text: string, file: string): ManifestEntry[] | undefined;
   mirrorJointName(name: string): string | undefined;
+  commonJoints(jointLists: readonly (readonly string[])[], wanted: readonly string[], mirror: boolean): string[] | undefined;
 };
 
 function mocapRaw(raw: RawModule): MocapRaw {
@@ -359,6 +360,12 @@ export function parseAsf(raw: RawModule, asfText: string, file: string): Skeleto
 export function mirrorJointName(raw: RawModule, name: string): string {
   const m = mocapRaw(raw);
   return checked(m, m.mirrorJointName(text(name, 'name')));
+}
+
+/** The joints of `wanted` every list holds (mocap/common_joints.hpp). @internal */
+export function commonJoints(raw: RawModule, jointLists: readonly (readonly string[])[], wanted: readonly string[], mirror: boolean): string[] {
+  const m = mocapRaw(raw);
+  return checked(m, m.commonJoints(jointLists, wanted, mirror));
 }
 
 /** Parses a motion manifest TSV. @internal */

@@ -65,6 +65,15 @@ export interface LoadStudyOptions {
    * an error.
    */
   jointMap?: string;
+  /**
+   * `'available'`: each method's curves over the preset's joints that every clip's skeleton has,
+   * as `lieshape distances --joints available` (BVH rigs of other tools lack some: LAFAN1, Mixamo
+   * and Bandai rigs have no upperneck, and a study of such a file fails without it); under mirror
+   * invariance a joint whose partner is left out goes too ({@link Lieshape.commonJoints}).
+   * {@link Study.joints} lists what each method used. BVH files are then read twice. Default:
+   * the preset's joints, every clip must have them.
+   */
+  joints?: 'available';
   /** Options of the analysis; k defaults to the number of distinct labels. */
   analysis?: AnalysisOptions;
   /** The instance used to parse files and compute log-signatures (default: {@link init}'s). */
@@ -79,7 +88,8 @@ export interface LoadStudyOptions {
 
 /** Progress of {@link loadStudy}. */
 export interface StudyProgress {
-  phase: 'load' | 'dp' | 'logsig';
+  /** 'joints': reading each clip's skeleton first, with `joints: 'available'`. */
+  phase: 'joints' | 'load' | 'dp' | 'logsig';
   done: number;
   total: number;
   /** The pool's progress during 'dp'. */
@@ -118,15 +128,18 @@ export interface StudyClip {
 export interface Study {
   preset: PresetInfo;
   clips: StudyClip[];
+  /** The canonical joints each method's curves are over (the preset's, or fewer with `joints: 'available'`). */
+  joints: Partial<Record<StudyMethod, string[]>>;
   dp?: StudyMethodResult;
   logsig?: StudyMethodResult;
 }
 
-const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'mirror', 'samplesPerSecond', 'jointMap', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
+const OPTIONS = ['manifest', 'files', 'preset', 'methods', 'mirror', 'samplesPerSecond', 'jointMap', 'joints', 'analysis', 'lieshape', 'pool', 'signal', 'onProgress'] as const;
 
 interface RawSkeleton {
   load(text: string, file: string): { name: string; bones: number } | undefined;
   curve(amc: string, amcFile: string, options: object): { curve: Curve; frames: number; jointMapApplies?: boolean } | undefined;
+  mappedJoints(mapText: string): string[] | undefined;
   delete(): void;
 }
 
@@ -294,7 +307,32 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     const field = /frame range/.test(err.message) ? 'start/end' : 'amc';
     return new LieshapeError(err.kind, `${manifest.name}:${e.line}: ${field}: ${err.message}`, { file: manifest.name, line: e.line, field });
   };
+  if (o.joints !== undefined && o.joints !== 'available')
+    invalid(`joints must be 'available' (the preset's joints that every clip has) or left out, got ${JSON.stringify(o.joints)}`);
+  // With joints: 'available', the joints of each method's curves (absent: the preset's).
+  const jointsFor: Partial<Record<StudyMethod, string[]>> = {};
+  const jointsOption = (m: StudyMethod) => (jointsFor[m] ? { joints: jointsFor[m] } : {});
   try {
+    if (o.joints === 'available') {
+      const lists: string[][] = [];
+      for (const [i, e] of entries.entries()) {
+        check();
+        try {
+          lists.push(await mappedJoints(e));
+        } catch (err) {
+          throw located(err, e);
+        }
+        report({ phase: 'joints', done: i + 1, total: entries.length });
+        await tick();
+      }
+      for (const m of methods) {
+        const wanted = preset[m].joints;
+        if (wanted.length === 0) continue;  // the thesis's slots: no joints to choose from
+        const kept = ls.commonJoints(lists, wanted, { mirror: mirror[m] });
+        if (kept.length === 0) invalid(`joints 'available': none of the preset's ${m} joints is found in every clip's skeleton (${entries.length} clips)`);
+        jointsFor[m] = kept;
+      }
+    }
     for (const [i, e] of entries.entries()) {
       check();
       try {
@@ -305,6 +343,28 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     }
   } finally {
     for (const sk of skeletons.values()) sk.delete();
+  }
+
+  async function skeletonOf(e: ManifestEntry): Promise<RawSkeleton> {
+    let sk = skeletons.get(e.asf);
+    if (sk === undefined) {
+      const text = await read(e.asf, e, 'asf');
+      sk = new raw.StudySkeleton();
+      skeletons.set(e.asf, sk);
+      checked(raw, sk.load(text, e.asf));
+    }
+    return sk;
+  }
+
+  /** The canonical joints a row's skeleton maps (with the jointMap where it applies). */
+  async function mappedJoints(e: ManifestEntry): Promise<string[]> {
+    if (!/\.bvh$/i.test(e.amc)) return checked(raw, (await skeletonOf(e)).mappedJoints(mapText ?? ''));
+    const clip = ls.loadBvhClip({ bvh: await read(e.amc, e, 'amc'), bvhFile: e.amc, ...mapOption });
+    try {
+      return clip.jointMapping(clip.info.jointMapApplies === true ? mapOption : {}).joints.map((j) => j.canonical);
+    } finally {
+      clip.dispose();
+    }
   }
   // As the CLI's study: a map that renames no joint of any clip is a mistake (a map for another rig).
   if ('jointMap' in mapOption && entries.length > 1 && !mapApplied)
@@ -325,7 +385,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
         try {
           for (const m of methods)
             for (const v of variants(m))
-              (v ? mirrored : curves)[m].push(clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v, ...mapOption }));
+              (v ? mirrored : curves)[m].push(clip.curve({ preset: presetName, method: m, start: e.start, end, mirrored: v, ...mapOption, ...jointsOption(m) }));
         } catch (err) {
           // A map for another rig: say that it was not applied here, as the CLI's study would.
           if (err instanceof LieshapeError && clip.info.jointMapApplies === false)
@@ -339,18 +399,12 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
       await tick();
       return;
     }
-    let sk = skeletons.get(e.asf);
-    if (sk === undefined) {
-      const text = await read(e.asf, e, 'asf');
-      sk = new raw.StudySkeleton();
-      skeletons.set(e.asf, sk);
-      checked(raw, sk.load(text, e.asf));
-    }
+    const sk = await skeletonOf(e);
     const amc = await read(e.amc, e, 'amc');
     let frames = 0;
     for (const m of methods)
       for (const v of variants(m)) {
-        const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v, ...mapOption }));
+        const r = checked(raw, sk.curve(amc, e.amc, { preset: presetName, method: m, start: e.start, end: e.end ?? undefined, mirrored: v, ...mapOption, ...jointsOption(m) }));
         if (r.jointMapApplies === true) mapApplied = true;
         (v ? mirrored : curves)[m].push(r.curve);
         frames = r.frames;
@@ -366,6 +420,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const labelled = (data: Float64Array): LabelledMatrix => ({ names, labels, n, data });
   const study: Study = {
     preset,
+    joints: Object.fromEntries(methods.map((m) => [m, jointsFor[m] ?? preset[m].joints])),
     clips: entries.map((e, i) => ({ name: e.name, label: e.label, line: e.line, ...used[i]! })),
   };
   const analyse = (D: Float64Array) => ls.analyze(D, labels, o.analysis);

@@ -8,11 +8,13 @@
 
 #include <cmath>
 
+#include "binding_options.hpp"
 #include "binding_support.hpp"
 #include "core/error_context.hpp"
 #include "core/user_text.hpp"
 #include "mocap_clip.hpp"
 #include "mocap/clip_source.hpp"
+#include "mocap/common_joints.hpp"
 #include "mocap/mapped_curve.hpp"
 #include "mocap/amc_parser.hpp"
 #include "mocap/asf_parser.hpp"
@@ -35,6 +37,27 @@ val parse_asf(std::string text, std::string file) { return skeleton_to_js(mocap:
 
 /// The mirror partner of a canonical joint name (mocap::mirror_joint_name).
 val mirror_joint_name(std::string name) { return val(mocap::mirror_joint_name(name)); }
+
+/// A JS array of joint names -> vector; `what` names the argument in errors.
+std::vector<std::string> name_list(const val& list, const std::string& what) {
+  if (!list.isArray()) throw InvalidArgument(what + " must be an array of joint names");
+  std::vector<std::string> names;
+  const unsigned n = list["length"].as<unsigned>();
+  for (unsigned i = 0; i < n; ++i) {
+    if (!list[i].isString()) throw InvalidArgument(what + "[" + std::to_string(i) + "] must be a joint name (a string)");
+    names.push_back(list[i].as<std::string>());
+  }
+  return names;
+}
+
+/// mocap::common_joints: mapped (one array of canonical joint names per clip), wanted -> [name].
+val common_joints(val mapped, val wanted, bool mirror) {
+  if (!mapped.isArray()) throw InvalidArgument("jointLists must be an array with one array of joint names per clip");
+  std::vector<std::vector<std::string>> lists;
+  const unsigned n = mapped["length"].as<unsigned>();
+  for (unsigned k = 0; k < n; ++k) lists.push_back(name_list(mapped[k], "jointLists[" + std::to_string(k) + "]"));
+  return to_string_array(mocap::common_joints(lists, name_list(wanted, "wanted"), mirror));
+}
 
 /// Parses a manifest TSV -> [{label, amc, asf, start, end, line, name}] (end null: to the end of the file).
 val parse_manifest(std::string text, std::string file) {
@@ -113,30 +136,6 @@ val clip_joint_positions(MocapClip& c, val options) {
   return val::global("Float32Array").new_(emscripten::typed_memory_view(out.size(), out.data()));
 }
 
-/// Joint list of options.joints: absent -> `fallback`; "thesis" -> the thesis's 21 joints;
-/// an array of ASF bone names.
-std::vector<std::string> joints_option(const val& options, std::vector<std::string> fallback) {
-  if (options.isUndefined() || options.isNull()) return fallback;
-  const val j = own_option(options, "joints");
-  if (j.isUndefined() || j.isNull()) return fallback;
-  if (j.isString()) {
-    if (j.as<std::string>() == "thesis") return mocap::thesis_joint_names();
-    throw InvalidArgument("options.joints must be 'thesis' or an array of bone names");
-  }
-  if (!j.isArray()) throw InvalidArgument("options.joints must be 'thesis' or an array of bone names");
-  std::vector<std::string> names;
-  const unsigned n = j["length"].as<unsigned>();
-  for (unsigned k = 0; k < n; ++k) {
-    if (!j[k].isString())
-      throw InvalidArgument("options.joints[" + std::to_string(k) + "] must be a bone name (a string)");
-    names.push_back(j[k].as<std::string>());
-  }
-  // An empty list is not "every joint" (leaving the option out is).
-  if (names.empty())
-    throw InvalidArgument("options.joints is empty: give bone names or 'thesis', or leave it out for every rotating joint");
-  return names;
-}
-
 /// `curve` with `rootFactor`: the index of the factor of `factors` (each factor's joint) that is
 /// the root, which the search's heading removal turns (study::search_heading); none when no
 /// factor is.
@@ -171,23 +170,7 @@ val clip_curve_at_samples(MocapClip& c, val options) {
       throw InvalidArgument("options.preset fixes the curve: kind, unitLength and lengthScale cannot be given with it");
     study::StudyOptions o = study::preset(preset, study::parse_method(string_option(options, "method", "dp")));
     o.joint_map = overrides;
-    // options.joints with a preset: some of the preset's joints, in its order (what `lieshape
-    // distances --joints available` keeps for skeletons that lack others).
-    if (!own_option(options, "joints").isUndefined()) {
-      const std::vector<std::string> some = joints_option(options, {});
-      if (o.joints.empty() || o.curves == study::CurveKind::ThesisSlots)
-        throw InvalidArgument("options.joints with preset '" + preset + "': its curve has no joints to choose from");
-      std::vector<std::string> kept;
-      for (const std::string& j : o.joints)
-        if (std::find(some.begin(), some.end(), j) != some.end()) kept.push_back(j);
-      for (const std::string& j : some)
-        if (std::find(o.joints.begin(), o.joints.end(), j) == o.joints.end())
-          throw InvalidArgument("options.joints with preset '" + preset + "': '" + j + "' is not one of its joints (" +
-                                std::to_string(o.joints.size()) + ": ls.preset('" + preset + "')." +
-                                string_option(options, "method", "dp") + ".joints)");
-      if (kept.empty()) throw InvalidArgument("options.joints with preset '" + preset + "' names none of its joints");
-      o.joints = kept;
-    }
+    preset_joints_from_js(o, options, preset);
     return with_context(escape(clip.motion_file, 200), [&] {
       return with_root_factor(curve_to_js(study::study_curve(clip.skeleton, clip.motion, r, o, clip.motion_file, mirrored)),
                               o.curves == study::CurveKind::ThesisSlots ? std::vector<std::string>{}
@@ -279,6 +262,7 @@ EMSCRIPTEN_BINDINGS(lieshape_mocap) {
   emscripten::function("parseAsf", guarded<&parse_asf>);
   emscripten::function("parseManifest", guarded<&parse_manifest>);
   emscripten::function("mirrorJointName", guarded<&mirror_joint_name>);
+  emscripten::function("commonJoints", guarded<&common_joints>);
   emscripten::class_<MocapClip>("MocapClip")
       .constructor<>()
       .function("load", guarded<&clip_load>)

@@ -5,12 +5,14 @@
 // reach the core through the `preset` option (binding_options.hpp), never as copied values.
 #include <emscripten/bind.h>
 
+#include "binding_options.hpp"
 #include "binding_support.hpp"
 #include "mocap_clip.hpp"
 #include "core/error_context.hpp"
 #include "core/user_text.hpp"
 #include "mocap/amc_window.hpp"
 #include "mocap/asf_parser.hpp"
+#include "mocap/joint_mapping.hpp"
 #include "study/motion_study.hpp"
 
 namespace lieshape::wasm {
@@ -90,15 +92,17 @@ val skeleton_load(StudySkeleton& s, std::string text, std::string file) {
 }
 
 /// The preset's curve of frames [start, end) of an AMC text (end default: the file's frame
-/// count). options: {preset: name, method: "dp"|"logsig", start, end, jointMap: text} -> {curve,
+/// count). options: {preset: name, method: "dp"|"logsig", start, end, jointMap: text, joints:
+/// some of the preset's joints (preset_joints_from_js)} -> {curve,
 /// frames, jointMapApplies (with a jointMap: mocap::mapping_applies)} where frames is the number
 /// of frames used; the curve carries its duration `seconds`. options.mirrored:
 /// the curve of the mirrored clip (study::build_mirrored_curves; `distances --mirror`).
 val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file, val options) {
   if (!s.loaded) throw InvalidArgument("StudySkeleton: load() has not succeeded");
-  study::StudyOptions o =
-      study::preset(string_option(options, "preset", "default"), study::parse_method(string_option(options, "method", "dp")));
+  const std::string preset = string_option(options, "preset", "default");
+  study::StudyOptions o = study::preset(preset, study::parse_method(string_option(options, "method", "dp")));
   o.joint_map = overrides_of(string_option(options, "jointMap", ""));
+  preset_joints_from_js(o, options, preset);
   const int start = int_option(options, "start", 0);
   const val end_js = own_option(options, "end");
   const int end = end_js.isUndefined() || end_js.isNull() ? mocap::count_amc_frames(amc_text) : int_option(options, "end", 0);
@@ -116,6 +120,19 @@ val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file,
   });
 }
 
+/// The canonical joints the skeleton maps (mocap::match_joints; with the mapping file `map_text`
+/// when it applies to this skeleton, as a study applies maps) -> [name].
+val skeleton_mapped_joints(StudySkeleton& s, std::string map_text) {
+  if (!s.loaded) throw InvalidArgument("StudySkeleton: load() has not succeeded");
+  const mocap::JointMapOverrides overrides = overrides_of(map_text);
+  const mocap::JointMapping m =
+      mocap::match_joints(s.skeleton, mocap::mapping_applies(s.skeleton, overrides) ? overrides : mocap::JointMapOverrides{});
+  std::vector<std::string> names;
+  for (const auto& [canonical, bone] : m.bones)
+    if (bone >= 0) names.push_back(canonical);
+  return to_string_array(names);
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(lieshape_study) {
@@ -124,7 +141,8 @@ EMSCRIPTEN_BINDINGS(lieshape_study) {
   emscripten::class_<StudySkeleton>("StudySkeleton")
       .constructor<>()
       .function("load", guarded<&skeleton_load>)
-      .function("curve", guarded<&skeleton_curve>);
+      .function("curve", guarded<&skeleton_curve>)
+      .function("mappedJoints", guarded<&skeleton_mapped_joints>);
 }
 
 }  // namespace lieshape::wasm

@@ -1,7 +1,9 @@
 #include "binding_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "mocap/motion_curve.hpp"
 #include "study/motion_study.hpp"
 
 namespace lieshape::wasm {
@@ -78,6 +80,45 @@ signature::CurveSignatureOptions signature_options_from_js(const val& o) {
   s.time_augmented = bool_option(o, "timeAugmented", s.time_augmented);
   s.lead_lag = bool_option(o, "leadLag", s.lead_lag);
   return s;
+}
+
+std::vector<std::string> joints_option(const val& options, std::vector<std::string> fallback) {
+  if (options.isUndefined() || options.isNull()) return fallback;
+  const val j = own_option(options, "joints");
+  if (j.isUndefined() || j.isNull()) return fallback;
+  if (j.isString()) {
+    if (j.as<std::string>() == "thesis") return mocap::thesis_joint_names();
+    throw InvalidArgument("options.joints must be 'thesis' or an array of bone names");
+  }
+  if (!j.isArray()) throw InvalidArgument("options.joints must be 'thesis' or an array of bone names");
+  std::vector<std::string> names;
+  const unsigned n = j["length"].as<unsigned>();
+  for (unsigned k = 0; k < n; ++k) {
+    if (!j[k].isString())
+      throw InvalidArgument("options.joints[" + std::to_string(k) + "] must be a bone name (a string)");
+    names.push_back(j[k].as<std::string>());
+  }
+  // An empty list is not "every joint" (leaving the option out is).
+  if (names.empty())
+    throw InvalidArgument("options.joints is empty: give bone names or 'thesis', or leave it out for every rotating joint");
+  return names;
+}
+
+void preset_joints_from_js(study::StudyOptions& o, const val& options, const std::string& preset) {
+  if (own_option(options, "joints").isUndefined()) return;
+  const std::vector<std::string> some = joints_option(options, {});
+  if (o.joints.empty() || o.curves == study::CurveKind::ThesisSlots)
+    throw InvalidArgument("options.joints with preset '" + preset + "': its curve has no joints to choose from");
+  std::vector<std::string> kept;
+  for (const std::string& j : o.joints)
+    if (std::find(some.begin(), some.end(), j) != some.end()) kept.push_back(j);
+  for (const std::string& j : some)
+    if (std::find(o.joints.begin(), o.joints.end(), j) == o.joints.end())
+      throw InvalidArgument("options.joints with preset '" + preset + "': '" + j + "' is not one of its joints (" +
+                            std::to_string(o.joints.size()) + ": ls.preset('" + preset + "')." +
+                            string_option(options, "method", "dp") + ".joints)");
+  if (kept.empty()) throw InvalidArgument("options.joints with preset '" + preset + "' names none of its joints");
+  o.joints = kept;
 }
 
 }  // namespace lieshape::wasm

@@ -16,6 +16,7 @@
 #include "binding_support.hpp"
 #include "signature/curve_signature.hpp"
 #include "srvt/srvt.hpp"
+#include "study/motion_study.hpp"
 
 namespace lieshape::wasm {
 
@@ -24,5 +25,14 @@ srvt::SrvtOptions srvt_options_from_js(const val& options);
 srvt::SrvtOptions srvt_options_from_js(const val& options, srvt::SrvtOptions base);
 align::AlignmentOptions alignment_options_from_js(const val& options);
 signature::CurveSignatureOptions signature_options_from_js(const val& options);
+
+/// Joint list of options.joints: absent -> `fallback`; "thesis" -> the thesis's 21 joints;
+/// an array of bone names.
+std::vector<std::string> joints_option(const val& options, std::vector<std::string> fallback);
+
+/// options.joints with preset `preset` (whose options are `o`): some of the preset's joints, in
+/// its order (what `lieshape distances --joints available` keeps for skeletons that lack others);
+/// absent: the preset's. A name that is not one of them is refused.
+void preset_joints_from_js(study::StudyOptions& o, const val& options, const std::string& preset);
 
 }  // namespace lieshape::wasm

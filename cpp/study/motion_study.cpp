@@ -18,6 +18,7 @@
 #include "mocap/amc_window.hpp"
 #include "mocap/asf_parser.hpp"
 #include "mocap/clip_source.hpp"
+#include "mocap/common_joints.hpp"
 #include "mocap/mapped_curve.hpp"
 #include "srvt/unit_length.hpp"
 
@@ -104,22 +105,13 @@ const mocap::JointMapOverrides& joint_map_for(const mocap::Skeleton& skeleton, c
 std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>& skeletons,
                                       const std::vector<std::string>& files, const StudyOptions& options) {
   if (!options.joints_available || options.joints.empty()) return options.joints;
-  std::vector<std::string> keep;
-  for (const std::string& j : options.joints) {
-    bool everywhere = true;
-    for (const mocap::Skeleton* s : skeletons)
-      everywhere = everywhere && mocap::match_joints(*s, joint_map_for(*s, options)).bone(j) >= 0;
-    if (everywhere) keep.push_back(j);
+  std::vector<std::vector<std::string>> mapped;
+  for (const mocap::Skeleton* s : skeletons) {
+    std::vector<std::string>& names = mapped.emplace_back();
+    for (const auto& [canonical, bone] : mocap::match_joints(*s, joint_map_for(*s, options)).bones)
+      if (bone >= 0) names.push_back(canonical);
   }
-  // Mirror invariance swaps left and right (mocap/mirror.hpp): a joint whose partner was left out
-  // goes too, or a rig without one side's joint would make every clip's mirror undefined.
-  if (options.mirror) {
-    auto kept = [&](const std::string& j) { return std::find(keep.begin(), keep.end(), j) != keep.end(); };
-    std::vector<std::string> paired;
-    for (const std::string& j : keep)
-      if (kept(mocap::mirror_joint_name(j))) paired.push_back(j);
-    keep = std::move(paired);
-  }
+  const std::vector<std::string> keep = mocap::common_joints(mapped, options.joints, options.mirror);
   if (keep.empty())
     throw InvalidArgument("--joints available: no joint of the list is found in every clip's skeleton (" +
                           std::to_string(files.size()) + " clips)");

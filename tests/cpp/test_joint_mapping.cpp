@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "mocap/bvh_acclaim.hpp"
 #include "mocap/bvh_parser.hpp"
+#include "mocap/common_joints.hpp"
 #include "mocap/joint_mapping.hpp"
 #include "mocap/mapped_curve.hpp"
 
@@ -426,6 +427,22 @@ TEST(JointMapping, SkippedJointsAreFoldedIntoTheFactor) {
   const Matrix3 expect = local_rotation(sm.skeleton.bones[0], values.data()) *
                          local_rotation(sm.skeleton.bones[1], values.data() + sm.motion.offsets[1]);
   EXPECT_NEAR((c.point(1).rotation(0) - expect).norm(), 0, 1e-15);
+}
+
+// The joints every clip has, in the order asked for; under mirror invariance a joint goes with its
+// partner (a rig without lclavicle loses rclavicle too), midline joints stay.
+TEST(CommonJoints, EveryClipsJointsInOrderAndBothSidesUnderMirror) {
+  const std::vector<std::string> wanted{"root", "upperneck", "lclavicle", "rclavicle", "lfemur", "rfemur", "head"};
+  const std::vector<std::vector<std::string>> mapped{
+      {"head", "rfemur", "lfemur", "rclavicle", "lclavicle", "upperneck", "root"},
+      {"root", "rclavicle", "lfemur", "rfemur", "head", "upperneck"},  // no lclavicle
+      {"root", "lclavicle", "rclavicle", "lfemur", "rfemur", "head"},  // no upperneck
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(common_joints(mapped, wanted, false), (V{"root", "rclavicle", "lfemur", "rfemur", "head"}));
+  EXPECT_EQ(common_joints(mapped, wanted, true), (V{"root", "lfemur", "rfemur", "head"}));
+  EXPECT_EQ(common_joints({}, wanted, true), wanted);  // no clip: nothing is missing
+  EXPECT_EQ(common_joints(mapped, {"lclavicle"}, false), V{});
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'no
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
+import { withoutJoint } from './bvh-edit.mjs';
 import { computeAndWait, heatmapCells, openPage, repo, requireData, screenshot, sharedDir, startApp, waitForMotions } from './support.mjs';
 
 const CLIPS = ['16/16_05', '16/16_06', '16/16_35', '16/16_36', '35/35_22', '35/35_26'];
@@ -169,38 +170,6 @@ test('a BVH skeleton whose sides are not apart along X or Z: default settings st
   assert.deepEqual(errors, []);
   await context.close();
 });
-
-// `text` without the BVH joint `name`: its child takes its offset, its channels leave every frame
-// (a rig of another tool, without CMU's upperneck; the motion itself changes, which is fine here).
-function withoutJoint(text, name) {
-  const lines = text.split('\n');
-  const at = lines.findIndex((l) => l.trim() === `JOINT ${name}`);
-  assert.ok(at > 0, `no joint ${name}`);
-  const offset = lines[at + 2].trim().split(/\s+/).slice(1).map(Number);
-  const channels = Number(lines[at + 3].trim().split(/\s+/)[1]);
-  let before = 0;  // channels of the joints listed before it
-  for (let i = 0; i < at; ++i) if (/^\s*CHANNELS/.test(lines[i])) before += Number(lines[i].trim().split(/\s+/)[1]);
-  let depth = 0;
-  let close = -1;
-  for (let i = at + 1; i < lines.length && close < 0; ++i) {
-    if (lines[i].trim() === '{') depth++;
-    if (lines[i].trim() === '}' && --depth === 0) close = i;
-  }
-  const child = lines.findIndex((l, i) => i > at + 3 && /^\s*OFFSET/.test(l));
-  const moved = lines[child].trim().split(/\s+/).slice(1).map((v, k) => Number(v) + offset[k]);
-  lines[child] = lines[child].replace(/OFFSET.*/, `OFFSET ${moved.join(' ')}`);
-  const motion = lines.findIndex((l) => l.trim() === 'MOTION');
-  const drop = new Set([at, at + 1, at + 2, at + 3, close]);
-  return lines
-    .map((l, i) => {
-      if (i <= motion + 2 || l.trim() === '') return l;
-      const v = l.trim().split(/\s+/);
-      v.splice(before, channels);
-      return v.join(' ');
-    })
-    .filter((_, i) => !drop.has(i))
-    .join('\n');
-}
 
 // A rig without some of the preset's joints (LAFAN1, Mixamo and Bandai rigs have no upperneck):
 // with the page's defaults every such file failed the run ("the skeleton has no joint for

@@ -9,6 +9,7 @@ import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import { createDistancePool, createLieshape, type DistancePool, type Lieshape, LieshapeError, loadStudy } from '../../dist/index.js';
+import { withoutJoint } from '../e2e/bvh-edit.mjs';
 import { cliPath, repoRoot, requireCli, tempDir } from './helpers.js';
 
 const cmu = resolve(repoRoot, '../shared/data/cmu');
@@ -157,6 +158,42 @@ describe.skipIf(!haveData)('loadStudy', () => {
     expect(study.dp!.distances.names).toEqual(lines[0]!.split(',').slice(1));
     expect(maxRel(study.dp!.distances.data, native)).toBeLessThan(1e-10);
     expect(Math.max(...study.dp!.distances.data)).toBeGreaterThan(0.1);
+  });
+
+  it("joints: 'available' compares rigs that lack some of the preset's joints as `distances --joints available` does", async () => {
+    // Mixamo-named BVH windows, one without upperneck, one without LeftShoulder (lclavicle), and an AMC row.
+    const rigRows: string[][] = [];
+    for (const [k, r] of rows.slice(0, 3).entries()) {
+      const out = join(tmp.dir, `rig${k}.bvh`);
+      execFileSync(cliPath, ['convert', r[2]!, r[1]!, '--start', r[3]!, '--end', r[4]!, '--names', 'mixamo', '--out', out]);
+      const drop = ['mixamorig:upperneck', 'mixamorig:LeftShoulder', null][k];
+      if (drop) writeFileSync(out, withoutJoint(readFileSync(out, 'utf8'), drop));
+      rigRows.push([r[0]!, out, '-', '-', '-']);
+    }
+    rigRows.push(rows[3]!);
+    const rigManifest = join(tmp.dir, 'rigs.tsv');
+    writeFileSync(rigManifest, ['label\tamc\tasf\tstart\tend', ...rigRows.map((r) => r.join('\t'))].join('\n') + '\n');
+    await expect(loadStudy({ manifest: rigManifest, lieshape: ls, pool })).rejects.toThrow(/upperneck/);
+    const progress = new Set<string>();
+    const study = await loadStudy({ manifest: rigManifest, lieshape: ls, pool, joints: 'available', onProgress: (p) => progress.add(p.phase) });
+    expect(progress.has('joints')).toBe(true);
+    // The log-signature is mirror invariant (the preset's): rclavicle goes with lclavicle.
+    const all = ls.preset('default');
+    expect(study.joints.dp).toEqual(all.dp.joints.filter((j) => j !== 'upperneck' && j !== 'lclavicle'));
+    expect(study.joints.logsig).toEqual(all.logsig.joints.filter((j) => !['upperneck', 'lclavicle', 'rclavicle'].includes(j)));
+    for (const method of ['dp', 'logsig'] as const) {
+      const out = join(tmp.dir, `rigs-${method}.csv`);
+      execFileSync(cliPath, ['distances', '--manifest', rigManifest, '--method', method, '--joints', 'available', '--quiet', '--threads', '2', '--out', out]);
+      const lines = readFileSync(out, 'utf8').trim().split('\n');
+      const native = Float64Array.from(lines.slice(1).flatMap((l) => l.split(',').slice(1).map(Number)));
+      expect(maxRel(study[method]!.distances.data, native)).toBeLessThan(1e-9);
+    }
+    await expect(loadStudy({ manifest: rigManifest, lieshape: ls, pool, joints: 'all' as 'available' })).rejects.toThrow(/joints must be 'available'/);
+    // The rule itself: every list's joints, in the order wanted; both sides under mirror.
+    expect(ls.commonJoints([['root', 'lfemur', 'rfemur', 'head'], ['head', 'rfemur', 'root']], ['head', 'lfemur', 'rfemur', 'root'])).toEqual(['head', 'rfemur', 'root']);
+    expect(ls.commonJoints([['root', 'lfemur', 'rfemur', 'head'], ['head', 'rfemur', 'root']], ['head', 'lfemur', 'rfemur', 'root'], { mirror: true })).toEqual(['head', 'root']);
+    expect(() => ls.commonJoints([['root', 7 as unknown as string]], ['root'])).toThrow(/jointLists\[0\]\[1\] must be a joint name/);
+    expect(() => ls.commonJoints([], ['root'], { mirror: 1 as unknown as boolean })).toThrow(/mirror must be true or false/);
   });
 
   it('jointMap: BVH rows whose joint names only a map knows give the CLI --joint-map matrix; the AMC row is left alone', async () => {

@@ -109,7 +109,11 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   presetInfo: (ls, name: PresetName) => ls.preset(name),
   /** The canonical joints each motion's skeleton has (its joint mapping). */
   mappedJoints: (_ls, ids: number[]) => ids.map((id) => clip(id).jointMapping().joints.map((j) => j.canonical)),
-  mirrorJointNames: (ls, joints: string[]) => joints.map((j) => ls.mirrorJointName(j)),
+  /** Lieshape.commonJoints, with the mirror partner of each joint wanted (for the page's note). */
+  commonJoints: (ls, lists: string[][], wanted: string[], mirror: boolean) => ({
+    kept: ls.commonJoints(lists, wanted, { mirror }),
+    partners: wanted.map((j) => ls.mirrorJointName(j)),
+  }),
   logSignature: (ls, curve: Curve, options: LogSignatureOptions) => ls.logSignature(curve, options),
   featureMatrix: (ls, features: Float64Array[], mirrored: Float64Array[] | null) =>
     ls.featureDistanceMatrix(features, mirrored ? { mirrored } : undefined),

@@ -195,7 +195,7 @@ export function clipCurves<C>(
 
 /**
  * Which of `wanted` (canonical joint names) every motion's skeleton has, as `lieshape distances
- * --joints available` picks them: BVH rigs of other tools lack some (LAFAN1, Mixamo and Bandai
+ * --joints available` picks them (Lieshape.commonJoints): BVH rigs of other tools lack some (LAFAN1, Mixamo and Bandai
  * rigs have no upperneck), and a curve over all of them refused every such file, failing the run.
  * `missing` maps each joint left out to the names of the motions without it. With `mirror`
  * (mirror-invariant curves swap left and right) a joint whose partner is left out goes too, and
@@ -208,21 +208,17 @@ export async function commonJoints(
   mirror = false,
 ): Promise<{ kept: string[]; missing: Map<string, string[]>; unpaired: Map<string, string> }> {
   const lists = await callPerWorker<string[]>(client, items, 'mappedJoints', (ks) => [ks.map((k) => items[k]!.id)]);
+  const { kept, partners } = await client.call<{ kept: string[]; partners: string[] }>('commonJoints', [lists, wanted, mirror]);
   const has = lists.map((l) => new Set(l));
   const missing = new Map<string, string[]>();
   for (const j of wanted) {
     const without = items.filter((_, k) => !has[k]!.has(j)).map((it) => it.name);
     if (without.length > 0) missing.set(j, without);
   }
-  let kept = wanted.filter((j) => !missing.has(j));
   const unpaired = new Map<string, string>();
-  if (mirror && missing.size > 0) {
-    const partners = await client.call<string[]>('mirrorJointNames', [kept]);
-    kept.forEach((j, k) => {
-      if (missing.has(partners[k]!)) unpaired.set(j, partners[k]!);
-    });
-    kept = kept.filter((j) => !unpaired.has(j));
-  }
+  wanted.forEach((j, k) => {
+    if (!missing.has(j) && !kept.includes(j)) unpaired.set(j, partners[k]!);
+  });
   return { kept, missing, unpaired };
 }
 
