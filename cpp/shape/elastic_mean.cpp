@@ -67,26 +67,57 @@ curve::DiscreteCurve right_translate(const curve::DiscreteCurve& c, const lie::P
   return curve::DiscreteCurve::from_trusted(c.group(), c.grid(), std::move(points));
 }
 
-// The centring mu <- mu o phibar^{-1}, done exactly: the piecewise-geodesic curve through mu's
-// samples placed at the grid values t_k = phibar(s_k) is mu o phibar^{-1} for the piecewise-linear
-// phibar. The alignment moves with it: c_i o phi_i o phibar^{-1} are the same samples on the
-// grid t, phi_i o phibar^{-1} has the values phi_i(s_k) at t_k, and every L2 distance is
-// unchanged (both SRVTs scale by sqrt(ds_k / dt_k) on segment k). Skipped (the parameterisation
-// is kept) if phibar is not strictly increasing.
-void centre(align::PreparedCurve& mu, MultipleAlignment& a, const VectorXd& phibar, const srvt::SrvtOptions& o) {
-  VectorXd grid = phibar;
-  grid[0] = 0.0;
-  grid[grid.size() - 1] = 1.0;
-  for (Eigen::Index k = 1; k < grid.size(); ++k)
-    if (!(grid[k] > grid[k - 1] + 1e-12)) return;
-  mu.translated = curve::DiscreteCurve::from_trusted(mu.translated.group(), grid, mu.translated.points());
+// x -> the piecewise-linear function through (xs_k, ys_k) (xs strictly increasing), x in [xs_0, xs_N].
+double interpolate(const VectorXd& xs, const VectorXd& ys, double x) {
+  const Eigen::Index last = xs.size() - 2;
+  Eigen::Index k = std::upper_bound(xs.data(), xs.data() + xs.size(), x) - xs.data() - 1;
+  k = std::clamp<Eigen::Index>(k, 0, last);
+  const double u = (x - xs[k]) / (xs[k + 1] - xs[k]);
+  return ys[k] + u * (ys[k + 1] - ys[k]);
+}
+
+// The centring mu <- mu o phibar^{-1}, expressed on the uniform grid t_k = k/N of the common count:
+// with psi = phibar^{-1} (piecewise linear, through (phibar(s_k), s_k)), the centred mean is mu
+// sampled at psi(t_k) by (3.1), and each input aligned to it is c_i o phi_i o psi, i.e. c_i itself
+// (the prepared input, at the common count) sampled at phi_i(psi(t_k)) -- from the input's own
+// samples, not from its copy on mu's grid, so no detail of c_i is lost to a second interpolation.
+// Its warp phi_i o psi averages to the identity (up to the linear interpolation of phibar^{-1}).
+// Without centring (or if phibar is not strictly increasing) psi is the identity; then, mu being
+// on the uniform grid, every aligned curve is the DP's c_i o phi_i again, sample for sample.
+// Keeping the mean on the uniform grid keeps every alignment on the banded / multi-resolution DP
+// (which need uniform grids) instead of the full O(N^2) DP of a moved grid.
+void centre(align::PreparedCurve& mu, MultipleAlignment& a, const std::vector<align::PreparedCurve>& inputs,
+            const VectorXd& phibar, bool centring, int samples, const srvt::SrvtOptions& o) {
+  const VectorXd target = curve::uniform_grid(samples);
+  VectorXd forward = phibar;
+  forward[0] = 0.0;
+  forward[forward.size() - 1] = 1.0;
+  for (Eigen::Index k = 1; k < forward.size() && centring; ++k)
+    if (!(forward[k] > forward[k - 1] + 1e-12)) centring = false;
+  VectorXd psi(samples);
+  for (int k = 0; k < samples; ++k)
+    psi[k] = centring ? interpolate(forward, a.grid, target[k]) : interpolate(a.grid, a.grid, target[k]);
+  psi[0] = 0.0;
+  psi[samples - 1] = 1.0;
+  auto sampled_at = [&](const curve::DiscreteCurve& c, const VectorXd& at) {
+    std::vector<lie::ProductElement> points;
+    points.reserve(static_cast<std::size_t>(at.size()));
+    curve::CurveEvaluator evaluate(c);
+    for (Eigen::Index k = 0; k < at.size(); ++k) points.push_back(evaluate(std::clamp(at[k], 0.0, 1.0)));
+    return curve::DiscreteCurve::from_trusted(c.group(), target, std::move(points));
+  };
+  mu.translated = sampled_at(mu.translated, psi);
   mu.q = srvt::srvt(mu.translated, o);
-  a.grid = grid;
-  for (AlignedCurve& c : a.curves) {
-    c.aligned = curve::DiscreteCurve::from_trusted(c.aligned.group(), grid, c.aligned.points());
+  for (std::size_t i = 0; i < a.curves.size(); ++i) {
+    AlignedCurve& c = a.curves[i];
+    VectorXd warp(samples);
+    for (int k = 0; k < samples; ++k) warp[k] = interpolate(a.grid, c.phi, psi[k]);
+    c.phi = warp;
+    c.aligned = sampled_at(inputs[i].translated, warp);
     c.q = srvt::srvt(c.aligned, o);
     c.distance = srvt::l2_distance(mu.q, c.q);
   }
+  a.grid = target;
 }
 
 void validate(const std::vector<curve::DiscreteCurve>& curves, const ElasticMeanOptions& o) {
@@ -162,7 +193,7 @@ ElasticMean elastic_mean(const std::vector<curve::DiscreteCurve>& curves, const 
 
   bool converged = F == 0.0;
   for (int it = 1; it <= options.max_iterations && !converged; ++it) {
-    // Centre a copy of the current mean and its alignment (exact, F unchanged), then average.
+    // Centre a copy of the current mean and its alignment on the uniform grid, then average.
     std::vector<VectorXd> warps;
     warps.reserve(n);
     for (const auto& c : alignment.curves) warps.push_back(c.phi);
@@ -170,7 +201,7 @@ ElasticMean elastic_mean(const std::vector<curve::DiscreteCurve>& curves, const 
     const double deviation = warp_deviation(alignment.grid, phibar);
     align::PreparedCurve centred = current;
     MultipleAlignment centred_alignment = alignment;
-    if (options.centre) centre(centred, centred_alignment, phibar, options.alignment.srvt);
+    centre(centred, centred_alignment, prepared, phibar, options.centre, samples, options.alignment.srvt);
     const srvt::Srvt average{current.q.group, centred_alignment.grid,
                              average_srvt(centred_alignment, centred.q.q, stat), options.alignment.srvt};
     align::PreparedCurve candidate = align::prepare_curve(srvt::inverse_srvt(average), options.alignment.srvt);

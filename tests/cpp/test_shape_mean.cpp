@@ -9,6 +9,7 @@
 #include <random>
 
 #include "align/dp_alignment.hpp"
+#include "align/elastic_dp.hpp"
 #include "core/error.hpp"
 #include "shape/elastic_mean.hpp"
 #include "shape/warp.hpp"
@@ -157,7 +158,8 @@ TEST(ElasticMean, FrechetFunctionAtTheMeanIsAtMostAtEveryInput) {
       // The reported F is F at the returned curve, recomputed here by align_dp.
       const double at_mean = frechet(m.curve, set, o.alignment, stat);
       EXPECT_NEAR(at_mean, m.frechet, 1e-12 * at_mean);
-      EXPECT_LE(at_mean, best_input);
+      // (up to rounding: the median ends at the medoid, recomputed here from its right translate)
+      EXPECT_LE(at_mean, best_input * (1.0 + 1e-12));
       if (stat == shape::Statistic::Mean) {
         // The iteration does real work: measured F(mean) / F(medoid) = 0.68 (SO(3)), 0.72 (SE(3)),
         // in 4 iterations. The median of this set lies at an input (in one dimension it would be
@@ -300,6 +302,33 @@ TEST(ElasticMean, DurationsSetTheCommonCountByTheResolutionPolicy) {
   EXPECT_EQ(shape::elastic_mean(set, plain).curve.size(), 70);
   o.seconds.pop_back();
   EXPECT_THROW(shape::elastic_mean(set, o), InvalidArgument);
+}
+
+TEST(ElasticMean, EveryUpdateIsOnTheUniformGridSoLongCurvesAlignBanded) {
+  // Centring by moving the grid to phibar(s_k) (as before the centring was taken on s_k = k/N)
+  // sent every alignment after the medoid search to the full O(N^2) DP (the banded and
+  // multi-resolution DPs need uniform grids): long recordings were refused at the table limit
+  // (and aligned ~80x slower). Here the limit admits the multi-resolution DP of these 801-sample
+  // curves but not the full DP of a non-uniform pair.
+  const ProductGroup g{GroupKind::SO3, 2};
+  const Eigen::VectorXd grid = curve::uniform_grid(801);
+  const std::vector<DiscreteCurve> set{sampled(g, grid, -0.3, warp_plus), sampled(g, grid, 0.3),
+                                       sampled(g, grid, 0.1, warp_minus)};
+  shape::ElasticMeanOptions o;
+  o.alignment.dp.max_table_bytes = 4.0 * 1024 * 1024;
+  Eigen::VectorXd bent = grid;
+  for (Eigen::Index k = 0; k < bent.size(); ++k) bent[k] = warp_cubic(grid[k]);
+  const DiscreteCurve non_uniform = curve::resample(set[1], bent);
+  EXPECT_THROW(align::align_dp(non_uniform, set[0], o.alignment), ResourceLimit);
+  const shape::ElasticMean mean = shape::elastic_mean(set, o);
+  ASSERT_GE(mean.history.size(), 2u);
+  ASSERT_TRUE(mean.history[1].accepted);
+  EXPECT_GT(mean.history[1].warp_deviation, 1e-3);  // the centring did move the grid
+  EXPECT_TRUE(align::is_uniform_grid(mean.curve.grid()));
+  EXPECT_EQ(mean.curve.size(), 801);
+  // F is measured on the curve returned: independent alignments give it again.
+  EXPECT_NEAR(mean.frechet, frechet(mean.curve, set, o.alignment, shape::Statistic::Mean), 1e-12 * mean.frechet);
+  EXPECT_LT(mean.frechet, mean.history.front().frechet);
 }
 
 TEST(ElasticMean, SingleCurveAndErrors) {
