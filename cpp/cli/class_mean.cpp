@@ -82,7 +82,8 @@ shape::ElasticMean class_mean(const ClassCurves& set, const ClassMeanFlags& flag
   return shape::elastic_mean(set.curves, o);
 }
 
-std::vector<std::string> member_stems(const std::vector<study::MotionSource>& sources) {
+std::vector<std::string> member_stems(const std::vector<study::MotionSource>& sources,
+                                      const std::set<std::string>& reserved) {
   // The motion's name without the file's extension: "16_05", or "16_05_90-220" for a window the
   // manifest names "16_05.amc:90-220" (mocap/manifest.hpp); a clash left is numbered.
   std::vector<std::string> out;
@@ -95,8 +96,19 @@ std::vector<std::string> member_stems(const std::vector<study::MotionSource>& so
     out.push_back(stem);
     ++count[stem];
   }
-  for (std::size_t i = 0; i < out.size(); ++i)
-    if (count[out[i]] > 1) out[i] += "_" + std::to_string(i);
+  std::set<std::string> taken = reserved;
+  std::vector<bool> renamed(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    renamed[i] = count[out[i]] > 1 || reserved.count(out[i]) > 0;
+    if (!renamed[i]) taken.insert(out[i]);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!renamed[i]) continue;
+    std::string name = out[i] + "_" + std::to_string(i);
+    while (taken.count(name)) name += "_" + std::to_string(i);
+    taken.insert(name);
+    out[i] = name;
+  }
   return out;
 }
 

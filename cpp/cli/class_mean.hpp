@@ -3,6 +3,7 @@
 /// What `lieshape mean` and `lieshape modes` share: the clips of a manifest (optionally one
 /// label), their curves under a motion-study preset, and the elastic mean with progress on stderr.
 #include <CLI/CLI.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,12 @@ ClassCurves load_class(const ClassMeanFlags& flags);
 /// The elastic mean (or median with --median) of the curves, printing progress on stderr.
 shape::ElasticMean class_mean(const ClassCurves& set, const ClassMeanFlags& flags);
 
-/// "<amc stem>" of a source ("subjects/16/16_05.amc" -> "16_05"), made unique within the set by
-/// appending "_<row>" to repeated stems.
-std::vector<std::string> member_stems(const std::vector<study::MotionSource>& sources);
+/// "<amc stem>" of a source ("subjects/16/16_05.amc" -> "16_05"), made unique within the set and
+/// different from every `reserved` name: a repeated or reserved stem gets "_<row>" appended (again
+/// while that name is taken), so "a.bvh", "a.amc" and "a_1.bvh" are a_0, a_1_1 and a_1, never two
+/// alike. Every stem that is unique and not reserved is kept as it is.
+std::vector<std::string> member_stems(const std::vector<study::MotionSource>& sources,
+                                      const std::set<std::string>& reserved = {});
 
 /// The iteration history as TSV: iteration, frechet, step, warp_deviation, accepted.
 std::string history_tsv(const shape::ElasticMean& mean);

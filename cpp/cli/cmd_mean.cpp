@@ -12,6 +12,8 @@
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
 #include "cli/warp_plot.hpp"
+#include "core/error.hpp"
+#include "core/user_text.hpp"
 #include "io/curve_csv.hpp"
 
 namespace {
@@ -42,8 +44,28 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->callback([args] {
     cli::check_output_path(args->out);
     const cli::ClassCurves set = cli::load_class(args->flags);
+    // The folder's own files are reserved: a clip named warps.* gets a numbered stem.
+    const std::vector<std::string> stems = cli::member_stems(set.sources, {"warps"});
+    // Every output is checked before the work (not one of the inputs just read; --out not one of
+    // the folder's files, which would replace the mean by a clip's curve or a table).
+    std::vector<std::string> outputs{args->out};
+    if (!args->aligned.empty()) {
+      namespace fs = std::filesystem;
+      const fs::path dir(args->aligned);
+      std::vector<std::string> names{"warps.csv", "warps.svg", "distances.tsv", "history.tsv"};
+      for (const auto& s : stems) names.push_back(s + ".csv");
+      std::error_code ec;
+      const fs::path out = fs::weakly_canonical(fs::absolute(args->out), ec);
+      for (const auto& name : names) {
+        const fs::path file = dir / name;
+        if (!ec && fs::weakly_canonical(fs::absolute(file)) == out)
+          throw InvalidArgument("--out " + escape(args->out, 200) + " is the file " + escape(file.string(), 200) +
+                                " that --aligned writes; give another file name or folder");
+        outputs.push_back(file.string());
+      }
+    }
+    for (const auto& o : outputs) cli::refuse_input_as_output(o);
     const shape::ElasticMean m = cli::class_mean(set, args->flags);
-    const std::vector<std::string> stems = cli::member_stems(set.sources);
     const std::string summary = describe(args->flags, m, set.curves.size());
     cli::write_file(args->out, "# lieshape " + summary + "\n" + io::write_curve_csv(m.curve));
 

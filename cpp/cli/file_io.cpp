@@ -51,6 +51,8 @@ void write_temporary(const std::string& temp, const std::string& path, const std
   }
 }
 
+}  // namespace
+
 // Throws when `path` is (the same file as) an input read so far.
 void refuse_input_as_output(const std::string& path) {
   namespace fs = std::filesystem;
@@ -62,7 +64,6 @@ void refuse_input_as_output(const std::string& path) {
       throw InvalidArgument(escape(path, 200) + " is one of the inputs (" + escape(input, 200) +
                             "): writing the output there would overwrite it; give another file name");
 }
-}  // namespace
 
 std::string read_file(const std::string& path, FileRole role) {
   namespace fs = std::filesystem;

@@ -14,6 +14,9 @@ std::string read_file(const std::string& path, FileRole role = FileRole::Input);
 /// Writes a whole file (or stdout for "-"); throws lieshape::Error naming the path on failure, and
 /// InvalidArgument when the path is a file this process has read (an input: never overwritten).
 void write_file(const std::string& path, const std::string& contents);
+/// What write_file checks first, for checking every output before the work: throws InvalidArgument
+/// when `path` is (the same file as) an input this process has read so far.
+void refuse_input_as_output(const std::string& path);
 /// Checks, before any work, that `path` (the value of `option`) can be written: not empty, not a
 /// folder, in an existing folder where files can be created (or an existing device, FIFO or socket
 /// that can be written, or "-"). Throws InvalidArgument naming the option, the path and why.

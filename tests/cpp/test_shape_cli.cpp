@@ -103,6 +103,59 @@ TEST(ShapeCli, WindowsOfOneFileGetCurveFilesOfTheirOwn) {
   }
 }
 
+// Clip names that clash after numbering (two a.amc and an a_1.amc were a_0, a_1, a_1: one curve
+// overwritten, two rows a_1), a clip named like the folder's own warps.csv (overwritten by the
+// warp table), and --out inside --aligned DIR (the mean replaced by a clip's curve) or an input
+// among the folder's files (refused only after the whole computation).
+TEST(ShapeCli, MeanGivesEveryClipAFileOfItsOwnAndRefusesCollisionsFirst) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
+  namespace fs = std::filesystem;
+  const fs::path d = fs::path(manifest).parent_path() / "subjects" / "16";
+  const auto dir = temp_dir("mean_names");
+  fs::create_directories(dir / "x");
+  fs::create_directories(dir / "y");
+  fs::copy_file(d / "16_45.amc", dir / "x" / "a.amc");
+  fs::copy_file(d / "16_46.amc", dir / "y" / "a.amc");
+  fs::copy_file(d / "16_35.amc", dir / "a_1.amc");
+  fs::copy_file(d / "16_36.amc", dir / "warps.amc");
+  const std::string asf = (d / "16.asf").string();
+  std::ofstream(dir / "m.tsv") << "label\tamc\tasf\nrun\tx/a.amc\t" << asf << "\nrun\ty/a.amc\t" << asf << "\nrun\ta_1.amc\t"
+                               << asf << "\nrun\twarps.amc\t" << asf << "\n";
+  const std::string m = " --manifest " + (dir / "m.tsv").string() + " --quiet";
+  const auto r = run_cli("mean" + m + " --out " + (dir / "mean.csv").string() + " --aligned " + (dir / "al").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rows = tsv(slurp(dir / "al" / "distances.tsv"));
+  ASSERT_EQ(rows.size(), 5u);
+  const std::vector<std::string> expected{"a_0", "a_1_1", "a_1", "warps_3"};
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][0], expected[i - 1]);
+    const auto a = run_cli("align --preset default " + (dir / "mean.csv").string() + " " + (dir / "al" / (rows[i][0] + ".csv")).string());
+    ASSERT_EQ(a.status, 0) << a.out;
+    double dist = -1;
+    ASSERT_EQ(std::sscanf(a.out.c_str(), "distance %lf", &dist), 1) << a.out;
+    EXPECT_NEAR(dist, std::stod(rows[i][2]), 1e-12 * std::max(1.0, dist)) << rows[i][0];
+  }
+  const std::string warps = slurp(dir / "al" / "warps.csv");
+  EXPECT_EQ(warps.substr(0, warps.find('\n')), "s,a_0,a_1_1,a_1,warps_3");
+
+  // --out one of the folder's files: refused before anything is written.
+  const auto clash = temp_dir("mean_names_out");
+  const auto o = run_cli("mean" + m + " --out " + (clash / "a_1.csv").string() + " --aligned " + clash.string());
+  EXPECT_NE(o.status, 0);
+  EXPECT_NE(o.out.find("that --aligned writes"), std::string::npos) << o.out;
+  EXPECT_TRUE(fs::is_empty(clash));
+  // An input among the folder's files (the manifest as distances.tsv): refused before the mean.
+  std::ofstream(clash / "distances.tsv") << "label\tamc\tasf\nrun\t" << (d / "16_45.amc").string() << "\t" << asf << "\nrun\t"
+                                         << (d / "16_46.amc").string() << "\t" << asf << "\n";
+  const auto in = run_cli("mean --manifest " + (clash / "distances.tsv").string() + " --quiet --out " +
+                          (clash / "mean.csv").string() + " --aligned " + clash.string());
+  EXPECT_NE(in.status, 0);
+  EXPECT_NE(in.out.find("is one of the inputs"), std::string::npos) << in.out;
+  EXPECT_FALSE(fs::exists(clash / "mean.csv"));
+  EXPECT_FALSE(fs::exists(clash / "warps.csv"));
+}
+
 TEST(ShapeCli, ModesWriteTheTableScoresAndModeCurves) {
   if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
   LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
