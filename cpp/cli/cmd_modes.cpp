@@ -71,7 +71,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     const shape::ElasticPca pca = shape::elastic_pca(m, po);
     if (pca.variance.size() < args->components)
       std::fprintf(stderr, "lieshape modes: note: %zu motions have %d principal components of nonzero variance "
-                   "(at most n - 1); writing %d, not the %d asked for\n", set.curves.size(),
+                   "(at most n); writing %d, not the %d asked for\n", set.curves.size(),
                    static_cast<int>(pca.variance.size()), static_cast<int>(pca.variance.size()), args->components);
     const std::vector<std::string> stems = cli::member_stems(set.sources);
 

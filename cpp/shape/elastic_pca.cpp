@@ -1,6 +1,7 @@
 #include "shape/elastic_pca.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -28,10 +29,11 @@ ElasticPca elastic_pca(const ElasticMean& mean, const ElasticPcaOptions& options
   const Eigen::Index dim = members.front().q.q.cols();
   const VectorXd sqrt_ds = (grid.tail(segments) - grid.head(segments)).cwiseSqrt();
 
-  // Rows: sqrt(ds_k)-weighted, flattened v_i, so that Euclidean products are L2 products.
-  RowMatrix qbar = RowMatrix::Zero(segments, dim);
-  for (const auto& m : members) qbar += m.q.q;
-  qbar /= static_cast<double>(n);
+  // Rows: sqrt(ds_k)-weighted, flattened v_i = q_i - q_mu (the tangent vectors at the mean
+  // returned, the SRVT space being flat), so that Euclidean products are L2 products.
+  const RowMatrix& qbar = mean.q.q;
+  if (mean.q.grid.size() != grid.size() || mean.q.grid != grid)
+    throw InvalidArgument("elastic PCA: the mean's SRVT is not on its alignment's grid");
   Eigen::MatrixXd V(n, segments * dim);
   for (int i = 0; i < n; ++i) {
     const RowMatrix w = sqrt_ds.asDiagonal() * (members[static_cast<std::size_t>(i)].q.q - qbar);
@@ -43,9 +45,14 @@ ElasticPca elastic_pca(const ElasticMean& mean, const ElasticPcaOptions& options
   const VectorXd values = eig.eigenvalues().reverse().cwiseMax(0.0);
   const Eigen::MatrixXd vectors = eig.eigenvectors().rowwise().reverse();
   const double total = values.sum();
-  const double floor = 1e-14 * std::max(total, 1e-300);
+  // A variance at the rounding noise of the SRVTs is no component: below 1e-14 of the total, or
+  // below (1e-10 ||q_mu||)^2 -- identical inputs give variances of ~1e-33 that would otherwise
+  // "explain" 100% of a total that is itself noise.
+  double q_norm2 = 0.0;
+  for (Eigen::Index k = 0; k < segments; ++k) q_norm2 += (grid[k + 1] - grid[k]) * qbar.row(k).squaredNorm();
+  const double floor = std::max({1e-14 * total, 1e-20 * q_norm2, 1e-300});
   int available = 0;
-  while (available < n - 1 && values[available] > floor) ++available;
+  while (available < n && values[available] > floor) ++available;
   const int K = options.components == 0 ? available : std::min(options.components, available);
 
   ElasticPca out;

@@ -163,19 +163,28 @@ TEST(ShapeCli, ModesWriteTheTableScoresAndModeCurves) {
   const auto r = run_cli("modes --manifest " + manifest + " --label 'Climb Stairs' --out " + dir.string() +
                          " --components 5 --steps -2,0,2 --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
-  // 3 curves have 2 components: the other 3 asked for are not silently dropped from the report.
-  EXPECT_NE(r.out.find("3 motions have 2 principal components of nonzero variance (at most n - 1); writing 2, not "
+  // 3 curves have 3 components at the mean (tangent vectors at the mean returned, not centred):
+  // the other 2 asked for are not silently dropped from the report.
+  EXPECT_NE(r.out.find("3 motions have 3 principal components of nonzero variance (at most n); writing 3, not "
                        "the 5 asked for"), std::string::npos) << r.out;
   const auto pca = tsv(slurp(dir / "pca.tsv"));
-  ASSERT_EQ(pca.size(), 3u);  // header + 2 components (3 curves)
-  const double e1 = std::stod(pca[1][3]), e2 = std::stod(pca[2][3]);
+  ASSERT_EQ(pca.size(), 4u);  // header + 3 components (3 curves)
+  const double e1 = std::stod(pca[1][3]), e2 = std::stod(pca[2][3]), e3 = std::stod(pca[3][3]);
   EXPECT_GE(e1, e2);
-  EXPECT_NEAR(e1 + e2, 1.0, 1e-12);  // 3 curves span 2 dimensions
+  EXPECT_GE(e2, e3);
+  EXPECT_NEAR(e1 + e2 + e3, 1.0, 1e-12);
   const auto scores = tsv(slurp(dir / "scores.tsv"));
   ASSERT_EQ(scores.size(), 4u);
-  double sum = 0;
-  for (std::size_t i = 1; i < 4; ++i) sum += std::stod(scores[i][2]);
-  EXPECT_NEAR(sum, 0.0, 1e-9);  // scores are centred
+  // The mode at 0 sigma is the mean written beside it (it was the next candidate of the
+  // iteration, 0.026 from the mean on the 5 whole Run clips).
+  const auto mean = lieshape::io::read_curve_csv(slurp(dir / "mean.csv"), "mean.csv", lieshape::lie::GroupKind::SO3);
+  const auto zero = lieshape::io::read_curve_csv(slurp(dir / "pc1_0sigma.csv"), "pc1_0sigma.csv", lieshape::lie::GroupKind::SO3);
+  ASSERT_EQ(mean.size(), zero.size());
+  double worst = 0.0;
+  for (int k = 0; k < mean.size(); ++k)
+    for (int i = 0; i < mean.group().factors; ++i)
+      worst = std::max(worst, (mean.point(k).rotation(i) - zero.point(k).rotation(i)).cwiseAbs().maxCoeff());
+  EXPECT_LT(worst, 1e-12);
   for (const char* f : {"pc1_-2sigma.csv", "pc1_0sigma.csv", "pc2_2sigma.csv", "mean.csv"}) {
     ASSERT_TRUE(std::filesystem::exists(dir / f)) << f;
     const auto c = lieshape::io::read_curve_csv(slurp(dir / f), f, lieshape::lie::GroupKind::SO3);

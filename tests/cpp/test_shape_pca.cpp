@@ -33,6 +33,14 @@ double l2_norm_of_v(const Eigen::VectorXd& grid) {
   return srvt::l2_distance(a, b);
 }
 
+double max_point_difference(const DiscreteCurve& a, const DiscreteCurve& b) {
+  double m = 0.0;
+  for (int k = 0; k < a.size(); ++k)
+    for (int i = 0; i < a.group().factors; ++i)
+      m = std::max(m, (a.point(k).rotation(i) - b.point(k).rotation(i)).cwiseAbs().maxCoeff());
+  return m;
+}
+
 double warp(double t, double c) { return t + c * std::sin(2 * M_PI * t) / (2 * M_PI); }
 
 }  // namespace
@@ -69,8 +77,15 @@ TEST(ElasticPca, FindsTheOneKnownModeBehindReparameterisations) {
   const double corr = (a.dot(s1 - Eigen::VectorXd::Constant(s1.size(), s1.mean()))) /
                       (a.norm() * (s1.array() - s1.mean()).matrix().norm());
   EXPECT_GT(std::abs(corr), 0.995);
-  // Scores are centred; the components are L2-orthonormal.
-  EXPECT_NEAR(s1.mean(), 0.0, 1e-10);
+  // Tangent vectors at the mean returned: the total variance is n/(n-1) F(mean) (d_i = ||q_mu - q_i||),
+  // and the scores average to <qbar - q_mu, u_1>, qbar the average aligned SRVT.
+  const double n = static_cast<double>(set.size());
+  EXPECT_NEAR(pca.total_variance, n / (n - 1) * mean.frechet, 1e-12 * mean.frechet);
+  RowMatrix qbar = RowMatrix::Zero(mean.q.q.rows(), mean.q.q.cols());
+  for (const auto& m : mean.alignment.curves) qbar += m.q.q / n;
+  const Eigen::VectorXd dsq = pca.grid.tail(pca.grid.size() - 1) - pca.grid.head(pca.grid.size() - 1);
+  EXPECT_NEAR(s1.mean(), dsq.dot((qbar - mean.q.q).cwiseProduct(pca.components[0].q).rowwise().sum()), 1e-12);
+  // The components are L2-orthonormal.
   const Eigen::VectorXd ds = pca.grid.tail(pca.grid.size() - 1) - pca.grid.head(pca.grid.size() - 1);
   for (int j = 0; j < 3; ++j)
     for (int k = 0; k < 3; ++k) {
@@ -96,6 +111,20 @@ TEST(ElasticPca, FindsTheOneKnownModeBehindReparameterisations) {
   EXPECT_LT(d_right, 0.15 * d_wrong);
   EXPECT_LT(align::align_dp(srvt::inverse_srvt(known_mode_srvt(g, fine, 0.0)), *zero, mo.alignment).distance, 0.1);
   EXPECT_EQ(pca.modes.size(), 15u);  // 3 components x 5 steps
+  // The mode at 0 sigma is the mean returned (it was qbar, the iteration's next candidate).
+  EXPECT_LT(max_point_difference(*zero, mean.curve), 1e-12);
+}
+
+TEST(ElasticPca, IdenticalCurvesHaveNoComponent) {
+  // Three copies of one curve: their tangent vectors at the mean are rounding noise (variances of
+  // ~1e-33), which used to be reported as one component explaining 100%.
+  const ProductGroup g{GroupKind::SO3, 2};
+  const DiscreteCurve c = srvt::inverse_srvt(known_mode_srvt(g, curve::uniform_grid(60), 0.3));
+  const shape::ElasticMean mean = shape::elastic_mean({c, c, c});
+  const shape::ElasticPca pca = shape::elastic_pca(mean);
+  EXPECT_EQ(pca.variance.size(), 0);
+  EXPECT_TRUE(pca.modes.empty());
+  EXPECT_LT(pca.total_variance, 1e-25);
 }
 
 TEST(ElasticPca, RejectsTooFewCurvesAndBadOptions) {
@@ -110,7 +139,7 @@ TEST(ElasticPca, RejectsTooFewCurvesAndBadOptions) {
   EXPECT_THROW(shape::elastic_pca(two, o), InvalidArgument);
   o.components = 5;
   const shape::ElasticPca p = shape::elastic_pca(two, o);
-  EXPECT_EQ(p.variance.size(), 1);  // at most n - 1 components
+  EXPECT_GE(p.variance.size(), 1);  // the second is qbar - q_mu, tiny or below the floor
   EXPECT_NEAR(p.explained[0], 1.0, 1e-12);
   o.steps = {NAN};
   EXPECT_THROW(shape::elastic_pca(two, o), InvalidArgument);
