@@ -11,6 +11,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
+#include "cli/joint_selection.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -25,6 +26,17 @@ void ClassMeanFlags::add_to(CLI::App& cmd, bool with_median) {
   cmd.add_option("--preset", preset, "motion-study preset: default or thesis (curves and DP options)")
       ->capture_default_str();
   add_joint_map_option(cmd, joint_map);
+  add_joints_option(cmd, joints);
+  cmd.add_option("--samples-per-second", samples_per_second,
+                 "resolution policy: samples per second of curves with a known duration (motion clips); default: the "
+                 "preset's (default 30, thesis 120)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v) || !(v > 0) || !std::isfinite(v)) return "must be a number > 0, got " + text;
+            return {};
+          },
+          "FLOAT>0"));
   cmd.add_option("--threads", threads, "worker threads (0 = all cores)")->check(at_least(0))->capture_default_str();
   cmd.add_option("--max-iterations", max_iterations, "at most this many mean updates")->capture_default_str();
   cmd.add_option("--tolerance", tolerance, "stop when the Frechet function decreases by less than this fraction")
@@ -40,6 +52,8 @@ ClassCurves load_class(const ClassMeanFlags& flags) {
   ClassCurves out;
   out.options = study::preset(flags.preset, study::Method::Dp);
   out.options.joint_map = read_joint_map(flags.joint_map);
+  if (!flags.joints.empty()) apply_joints_option(flags.joints, flags.preset, study::Method::Dp, out.options);
+  if (flags.samples_per_second > 0.0) out.options.dp.resolution.samples_per_second = flags.samples_per_second;
   const std::vector<mocap::ManifestEntry> all = mocap::parse_manifest(read_file(flags.manifest), flags.manifest);
   std::vector<mocap::ManifestEntry> chosen;
   std::set<std::string> labels;

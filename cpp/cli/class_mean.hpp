@@ -13,12 +13,14 @@
 namespace lieshape::cli {
 
 struct ClassMeanFlags {
-  std::string manifest, label, preset = "default", joint_map;
+  std::string manifest, label, preset = "default", joint_map, joints;
   int threads = 0, max_iterations = 20;
   double tolerance = 1e-3;
+  double samples_per_second = 0.0;  ///< 0: the preset's
   bool median = false, quiet = false;
 
-  /// Adds --manifest, --label, --preset, --joint-map, --threads, --max-iterations, --tolerance, --quiet
+  /// Adds --manifest, --label, --preset, --joint-map, --joints, --samples-per-second (as `distances`
+  /// has them), --threads, --max-iterations, --tolerance, --quiet
   /// (and --median when `with_median`).
   void add_to(CLI::App& cmd, bool with_median);
 };

@@ -15,6 +15,7 @@
 #include "cli/file_io.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
+#include "cli/joint_selection.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -49,25 +50,7 @@ void apply_overrides(const CLI::App& cmd, const DistancesArgs& a, study::StudyOp
   if (set("--mirror")) o.mirror = a.mirror;
   if (set("--time")) o.logsig.time_augmented = a.time;
   o.joint_map = read_joint_map(a.joint_map);
-  if (set("--joints")) {
-    o.joints.clear();
-    if (a.joints == "thesis") {
-      o.joints = mocap::thesis_joint_names();
-    } else if (a.joints == "all") {
-      // every rotating joint of the clips' one shared skeleton
-    } else if (a.joints == "available") {
-      o.joints = study::preset(a.preset, study::parse_method(a.method)).joints;
-      o.joints_available = true;
-    } else {
-      std::stringstream ss(a.joints);
-      for (std::string j; std::getline(ss, j, ',');)
-        if (!j.empty()) o.joints.push_back(j);
-      // An empty list would mean "every joint" below (o.joints empty), not what was typed.
-      if (o.joints.empty())
-        throw InvalidArgument("--joints '" + a.joints +
-                              "' names no joint: give comma-separated joint names, 'thesis', 'available' or 'all'");
-    }
-  }
+  if (set("--joints")) apply_joints_option(a.joints, a.preset, study::parse_method(a.method), o);
 }
 
 // Options always applied with their value, given or not; the others override the preset only
@@ -111,9 +94,7 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   cmd.add_option("--method", a.method, "dp or logsig")->capture_default_str();
   cmd.add_option("--preset", a.preset, "thesis (reproduces the thesis's code) or default")->capture_default_str();
   cmd.add_option("--curves", a.curves, "override the preset's curves: rotations, thesis or poses");
-  cmd.add_option("--joints", a.joints,
-                 "joints of rotation/pose curves: comma-separated canonical (CMU ASF) names, 'thesis' (its 21), "
-                 "'available' (the preset's joints that every clip has) or 'all' (every joint of one shared skeleton)");
+  add_joints_option(cmd, a.joints);
   add_joint_map_option(cmd, a.joint_map);
   cmd.add_option("--level", a.level, "log-signature truncation level")->check(at_least(1))->capture_default_str();
   cmd.add_option("--threads", a.threads, "worker threads (0 = all cores)")->check(at_least(0))->capture_default_str();

@@ -156,6 +156,35 @@ TEST(ShapeCli, MeanGivesEveryClipAFileOfItsOwnAndRefusesCollisionsFirst) {
   EXPECT_FALSE(fs::exists(clash / "warps.csv"));
 }
 
+// mean and modes take distances' --joints and --samples-per-second (a rig without upperneck could
+// not be averaged; one clip's rate set the class's resolution with no flag to change it).
+TEST(ShapeCli, MeanTakesTheJointsAndRateOfDistances) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
+  namespace fs = std::filesystem;
+  const fs::path d = fs::path(manifest).parent_path() / "subjects" / "16";
+  const auto dir = temp_dir("mean_joints");
+  std::ofstream(dir / "m.tsv") << "label\tamc\tasf\nrun\t" << (d / "16_45.amc").string() << "\t" << (d / "16.asf").string()
+                               << "\nrun\t" << (d / "16_46.amc").string() << "\t" << (d / "16.asf").string() << "\n";
+  const std::string m = "mean --manifest " + (dir / "m.tsv").string() + " --quiet --out " + (dir / "mean.csv").string();
+  auto curve = [&] { return lieshape::io::read_curve_csv(slurp(dir / "mean.csv"), "mean.csv", lieshape::lie::GroupKind::SO3); };
+  ASSERT_EQ(run_cli(m).status, 0);
+  const auto at30 = curve();
+  EXPECT_EQ(at30.group().factors, 21);
+  ASSERT_EQ(run_cli(m + " --joints lhumerus,rhumerus,lfemur").status, 0);
+  EXPECT_EQ(curve().group().factors, 3);
+  ASSERT_EQ(run_cli(m + " --joints available").status, 0);
+  EXPECT_EQ(curve().group().factors, 21);
+  ASSERT_EQ(run_cli(m + " --samples-per-second 60").status, 0);
+  EXPECT_EQ(curve().size() - 1, 2 * (at30.size() - 1));  // the longer clip's duration at 60 instead of 30
+  EXPECT_EQ(run_cli(m + " --samples-per-second 0").status, 2 << 8);  // an option error, as --threads -1
+  EXPECT_EQ(run_cli(m + " --samples-per-second nan").status, 2 << 8);
+  EXPECT_NE(run_cli(m + " --joints ,").status, 0);
+  EXPECT_EQ(run_cli("modes --manifest " + (dir / "m.tsv").string() + " --quiet --out " + (dir / "modes").string() +
+                    " --joints lfemur --samples-per-second 60").status, 0);
+  EXPECT_EQ(lieshape::io::read_curve_csv(slurp(dir / "modes" / "mean.csv"), "mean.csv", lieshape::lie::GroupKind::SO3).group().factors, 1);
+}
+
 TEST(ShapeCli, ModesWriteTheTableScoresAndModeCurves) {
   if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
   LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
