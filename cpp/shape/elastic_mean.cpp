@@ -76,6 +76,28 @@ double interpolate(const VectorXd& xs, const VectorXd& ys, double x) {
   return ys[k] + u * (ys[k + 1] - ys[k]);
 }
 
+// The centring mu <- mu o phibar^{-1}, done exactly: the piecewise-geodesic curve through mu's
+// samples placed at the grid values t_k = phibar(s_k) is mu o phibar^{-1} for the piecewise-linear
+// phibar. The alignment moves with it: c_i o phi_i o phibar^{-1} are the same samples on the
+// grid t, phi_i o phibar^{-1} has the values phi_i(s_k) at t_k, and every L2 distance is
+// unchanged (both SRVTs scale by sqrt(ds_k / dt_k) on segment k). Skipped (the parameterisation
+// is kept) if phibar is not strictly increasing.
+void centre_on_moved_grid(align::PreparedCurve& mu, MultipleAlignment& a, const VectorXd& phibar, const srvt::SrvtOptions& o) {
+  VectorXd grid = phibar;
+  grid[0] = 0.0;
+  grid[grid.size() - 1] = 1.0;
+  for (Eigen::Index k = 1; k < grid.size(); ++k)
+    if (!(grid[k] > grid[k - 1] + 1e-12)) return;
+  mu.translated = curve::DiscreteCurve::from_trusted(mu.translated.group(), grid, mu.translated.points());
+  mu.q = srvt::srvt(mu.translated, o);
+  a.grid = grid;
+  for (AlignedCurve& c : a.curves) {
+    c.aligned = curve::DiscreteCurve::from_trusted(c.aligned.group(), grid, c.aligned.points());
+    c.q = srvt::srvt(c.aligned, o);
+    c.distance = srvt::l2_distance(mu.q, c.q);
+  }
+}
+
 // The centring mu <- mu o phibar^{-1}, expressed on the uniform grid t_k = k/N of the common count:
 // with psi = phibar^{-1} (piecewise linear, through (phibar(s_k), s_k)), the centred mean is mu
 // sampled at psi(t_k) by (3.1), and each input aligned to it is c_i o phi_i o psi, i.e. c_i itself
@@ -86,7 +108,7 @@ double interpolate(const VectorXd& xs, const VectorXd& ys, double x) {
 // on the uniform grid, every aligned curve is the DP's c_i o phi_i again, sample for sample.
 // Keeping the mean on the uniform grid keeps every alignment on the banded / multi-resolution DP
 // (which need uniform grids) instead of the full O(N^2) DP of a moved grid.
-void centre(align::PreparedCurve& mu, MultipleAlignment& a, const std::vector<align::PreparedCurve>& inputs,
+void centre_on_uniform_grid(align::PreparedCurve& mu, MultipleAlignment& a, const std::vector<align::PreparedCurve>& inputs,
             const VectorXd& phibar, bool centring, int samples, const srvt::SrvtOptions& o) {
   const VectorXd target = curve::uniform_grid(samples);
   VectorXd forward = phibar;
@@ -193,7 +215,7 @@ ElasticMean elastic_mean(const std::vector<curve::DiscreteCurve>& curves, const 
 
   bool converged = F == 0.0;
   for (int it = 1; it <= options.max_iterations && !converged; ++it) {
-    // Centre a copy of the current mean and its alignment on the uniform grid, then average.
+    // Centre a copy of the current mean and its alignment, then average.
     std::vector<VectorXd> warps;
     warps.reserve(n);
     for (const auto& c : alignment.curves) warps.push_back(c.phi);
@@ -201,7 +223,13 @@ ElasticMean elastic_mean(const std::vector<curve::DiscreteCurve>& curves, const 
     const double deviation = warp_deviation(alignment.grid, phibar);
     align::PreparedCurve centred = current;
     MultipleAlignment centred_alignment = alignment;
-    centre(centred, centred_alignment, prepared, phibar, options.centre, samples, options.alignment.srvt);
+    // Where the centred mean lives (elastic_mean.hpp, "Centring"): on the moved grid while the full
+    // DP that grid needs stays within the multi-resolution DP's full-band size, else on the uniform grid.
+    if (samples <= options.alignment.multires.full_below + 1) {
+      if (options.centre) centre_on_moved_grid(centred, centred_alignment, phibar, options.alignment.srvt);
+    } else {
+      centre_on_uniform_grid(centred, centred_alignment, prepared, phibar, options.centre, samples, options.alignment.srvt);
+    }
     const srvt::Srvt average{current.q.group, centred_alignment.grid,
                              average_srvt(centred_alignment, centred.q.q, stat), options.alignment.srvt};
     align::PreparedCurve candidate = align::prepare_curve(srvt::inverse_srvt(average), options.alignment.srvt);

@@ -17,17 +17,21 @@
 ///    unless `initial` names one. The mean lives on that curve's grid.
 ///  - One iteration from mu_k, whose alignment (phi_i, q_i = R(c_i o phi_i) on mu_k's grid, by
 ///    the DP) is known: centre, mu_k o phibar^{-1} with phibar = (1/n) sum phi_i, so that the
-///    warps phi_i o phibar^{-1} average to the identity, taken on the uniform grid t_k = k/N of the
-///    common count: mu_k sampled at phibar^{-1}(t_k) by (3.1) and each input c_i sampled (from its
-///    own samples) at phi_i(phibar^{-1}(t_k)) -- the shape distance is reparameterisation invariant
-///    (2.18), so this changes the curves only by the corner-cutting of (3.1); average the centred
-///    q_i: q = (1/n) sum q_i (Mean) or the Weiszfeld step sum w_i q_i / sum w_i, w_i = 1 / d_i, in
+///    warps phi_i o phibar^{-1} average to the identity (see Centring); average the centred q_i:
+///    q = (1/n) sum q_i (Mean) or the Weiszfeld step sum w_i q_i / sum w_i, w_i = 1 / d_i, in
 ///    Vardi & Zhang's form where inputs coincide with mu_k (Median); inverse SRVT (3.10-3.14): the
-///    candidate mu_{k+1}, to which every c_i is aligned afresh by the DP. Every candidate lives on
-///    the uniform grid, so the banded / multi-resolution DP aligns long recordings to it as in
-///    `distances` (an earlier version moved the grid to phibar(s_k) instead, which sent every
-///    alignment after the medoid search to the full O(N^2) DP). Its own warps average to the
+///    candidate mu_{k+1}, to which every c_i is aligned afresh by the DP. Its own warps average to the
 ///    identity up to one iteration's change (reported as warp_deviation).
+///  - Centring (the resolution policy of the mean): up to a common count of
+///    alignment.multires.full_below + 1 samples (2,049: whole clips up to 68 s at 30 samples per
+///    second), exactly, by moving the grid (s_k -> phibar(s_k)), which carries the alignment along
+///    with every distance unchanged; the mean then lives on a non-uniform grid, aligned by the full
+///    DP. Above that, where the full DP's O(N^2) tables and time are out of reach, on the uniform
+///    grid t_k = k/N: mu_k sampled at phibar^{-1}(t_k) by (3.1) and each input c_i sampled (from its
+///    own samples) at phi_i(phibar^{-1}(t_k)) -- the shape distance is reparameterisation invariant
+///    (2.18), so this changes the curves only by the corner-cutting of (3.1) -- and the
+///    multi-resolution DP aligns to it as in `distances`. The uniform grid gives up the moved grid's
+///    placement of samples: on the shared whole Run, Walk and Jump clips it ended 1 to 6 % higher in F.
 ///  - Stopping: the candidate mu_{k+1} is evaluated (all inputs aligned to it). If F(mu_{k+1}) >=
 ///    F(mu_k) the candidate is discarded and the iteration stops (F stopped decreasing); if it
 ///    decreased by less than relative_tolerance * F(mu_k) it is kept and the iteration stops;
@@ -79,8 +83,8 @@ struct MeanIteration {
 
 struct ElasticMean {
   Statistic statistic;
-  /// The mean (or median) curve, starting at `start` (on the uniform grid of the common count once
-  /// an update was kept; the start curve's grid otherwise).
+  /// The mean (or median) curve, starting at `start` (on the grid the centring gives once an update
+  /// was kept, see Centring; the start curve's grid otherwise).
   curve::DiscreteCurve curve;
   /// Its SRVT (options.alignment.srvt).
   srvt::Srvt q;

@@ -304,17 +304,19 @@ TEST(ElasticMean, DurationsSetTheCommonCountByTheResolutionPolicy) {
   EXPECT_THROW(shape::elastic_mean(set, o), InvalidArgument);
 }
 
-TEST(ElasticMean, EveryUpdateIsOnTheUniformGridSoLongCurvesAlignBanded) {
-  // Centring by moving the grid to phibar(s_k) (as before the centring was taken on s_k = k/N)
-  // sent every alignment after the medoid search to the full O(N^2) DP (the banded and
-  // multi-resolution DPs need uniform grids): long recordings were refused at the table limit
-  // (and aligned ~80x slower). Here the limit admits the multi-resolution DP of these 801-sample
-  // curves but not the full DP of a non-uniform pair.
+TEST(ElasticMean, AboveTheFullBandSizeEveryUpdateIsOnTheUniformGridSoLongCurvesAlignBanded) {
+  // Centring by moving the grid to phibar(s_k) sends every alignment after the medoid search to
+  // the full O(N^2) DP (the banded and multi-resolution DPs need uniform grids): long recordings
+  // were refused at the table limit (and aligned ~80x slower). Above the multi-resolution DP's
+  // full-band size the centring is taken on the uniform grid instead; here that size is lowered
+  // below these 801-sample curves, and the limit admits their multi-resolution DP but not the
+  // full DP of a non-uniform pair.
   const ProductGroup g{GroupKind::SO3, 2};
   const Eigen::VectorXd grid = curve::uniform_grid(801);
   const std::vector<DiscreteCurve> set{sampled(g, grid, -0.3, warp_plus), sampled(g, grid, 0.3),
                                        sampled(g, grid, 0.1, warp_minus)};
   shape::ElasticMeanOptions o;
+  o.alignment.multires.full_below = 512;
   o.alignment.dp.max_table_bytes = 4.0 * 1024 * 1024;
   Eigen::VectorXd bent = grid;
   for (Eigen::Index k = 0; k < bent.size(); ++k) bent[k] = warp_cubic(grid[k]);
@@ -328,6 +330,22 @@ TEST(ElasticMean, EveryUpdateIsOnTheUniformGridSoLongCurvesAlignBanded) {
   EXPECT_EQ(mean.curve.size(), 801);
   // F is measured on the curve returned: independent alignments give it again.
   EXPECT_NEAR(mean.frechet, frechet(mean.curve, set, o.alignment, shape::Statistic::Mean), 1e-12 * mean.frechet);
+  EXPECT_LT(mean.frechet, mean.history.front().frechet);
+}
+
+TEST(ElasticMean, UpToTheFullBandSizeTheCentringMovesTheGridExactly) {
+  // Below the full-band size the centring is exact: the mean's grid moves to phibar(s_k), and the
+  // distances of the centred alignment equal the uncentred ones (every SRVT scales alike).
+  const ProductGroup g{GroupKind::SO3, 2};
+  const Eigen::VectorXd grid = curve::uniform_grid(101);
+  const std::vector<DiscreteCurve> set{sampled(g, grid, -0.3, warp_plus), sampled(g, grid, 0.3),
+                                       sampled(g, grid, 0.1, warp_minus)};
+  const shape::ElasticMean mean = shape::elastic_mean(set);
+  ASSERT_GE(mean.history.size(), 2u);
+  ASSERT_TRUE(mean.history[1].accepted);
+  EXPECT_FALSE(align::is_uniform_grid(mean.curve.grid()));
+  EXPECT_EQ(mean.curve.size(), 101);
+  EXPECT_NEAR(mean.frechet, frechet(mean.curve, set, shape::ElasticMeanOptions{}.alignment, shape::Statistic::Mean), 1e-12 * mean.frechet);
   EXPECT_LT(mean.frechet, mean.history.front().frechet);
 }
 
