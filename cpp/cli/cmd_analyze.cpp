@@ -1,8 +1,9 @@
 // `lieshape analyze D.csv --manifest FILE.tsv [--pca 4] [--k 5] [--seed S] --out report.json`:
 // chapter 5.3's post-processing of a named distance matrix (analysis/analysis_pipeline.hpp) with
-// the manifest's labels as ground truth. Rows of D.csv are matched to manifest rows by AMC file
-// name (mocap::ManifestEntry::name(), e.g. "16_05.amc"); D.csv may hold more motions than the
-// manifest (they are ignored), but every manifest motion must be in it.
+// the manifest's labels as ground truth. Rows of D.csv are matched to manifest rows by the file
+// each names (mocap/manifest_matrix_rows.hpp: "16_05.amc", or a path where files share a name);
+// D.csv may hold more motions than the manifest (they are ignored), but every manifest motion must
+// be in it, as exactly one of its motions.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
+#include "mocap/manifest_matrix_rows.hpp"
 
 namespace {
 
@@ -108,19 +110,14 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     o.exhaustive_pam_limit = args->exhaustive_limit;
 
     const auto entries = mocap::parse_manifest(cli::read_file(args->manifest), args->manifest);
-    std::vector<std::string> names, label_names;
-    for (const auto& e : entries) {
-      names.push_back(e.name());
-      label_names.push_back(e.label);
-    }
     const analysis::NamedDistanceMatrix all =
         analysis::parse_distance_csv(cli::read_file(args->distances), args->distances);
-    analysis::NamedDistanceMatrix D;
-    try {
-      D = analysis::restrict_distance_matrix(all, names);
-    } catch (const InvalidArgument& e) {
-      throw InvalidArgument(args->distances + ": " + e.what() + " (a motion of " + args->manifest + ")");
-    }
+    // Each row's motion as D.csv names it (the subset's own names can denote another file).
+    std::vector<std::string> names, label_names;
+    for (const size_t i : mocap::match_matrix_rows(entries, all.names, args->manifest, args->distances))
+      names.push_back(all.names[i]);
+    for (const auto& e : entries) label_names.push_back(e.label);
+    const analysis::NamedDistanceMatrix D = analysis::restrict_distance_matrix(all, names);
     if (all.names.size() > names.size()) {  // a subset is analysed: say which motions are left out
       const std::set<std::string> kept(names.begin(), names.end());
       std::string left;

@@ -13,16 +13,16 @@
 
 namespace lieshape::mocap {
 
-namespace {
-
-std::string file_name(const std::string& path) {
+std::string manifest_file_name(const std::string& path) {
   const size_t slash = path.find_last_of("/\\");
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-}  // namespace
+std::string manifest_path_name(const std::string& path) {
+  return std::filesystem::path(path).lexically_normal().generic_string();
+}
 
-std::string ManifestEntry::name() const { return window_name.empty() ? file_name(amc) : window_name; }
+std::string ManifestEntry::name() const { return window_name.empty() ? manifest_file_name(amc) : window_name; }
 
 namespace {
 
@@ -126,12 +126,11 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
   if (rows.empty()) throw ParseError(file, line_no, "row", "the manifest lists no motions");
   // Names (ManifestEntry::name): the file's name; files that share one (take.bvh in two folders)
   // are named by their paths as written; a file with several rows adds each row's window.
-  const auto normal = [](const std::string& p) { return std::filesystem::path(p).lexically_normal().generic_string(); };
   std::map<std::string, std::vector<size_t>> by_name;
-  for (size_t i = 0; i < rows.size(); ++i) by_name[file_name(rows[i].amc)].push_back(i);
+  for (size_t i = 0; i < rows.size(); ++i) by_name[manifest_file_name(rows[i].amc)].push_back(i);
   for (const auto& [base, group] : by_name) {
     std::map<std::string, std::vector<size_t>> by_file;  // rows of each file, in row order
-    for (size_t i : group) by_file[normal(rows[i].amc)].push_back(i);
+    for (size_t i : group) by_file[manifest_path_name(rows[i].amc)].push_back(i);
     for (const auto& [path, same] : by_file) {
       const std::string stem = by_file.size() > 1 ? path : base;
       const auto window = [&](const ManifestEntry& r) {

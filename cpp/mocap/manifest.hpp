@@ -32,6 +32,12 @@ struct ManifestEntry {
   std::string window_name;
 };
 
+/// The parts of a row's path that name it (ManifestEntry::name): its file name without folders
+/// ("x/take.bvh" -> "take.bvh"), and its path as written, made lexically normal ("./x//take.bvh"
+/// -> "x/take.bvh"), which names it when another file shares the file name.
+std::string manifest_file_name(const std::string& path);
+std::string manifest_path_name(const std::string& path);
+
 /// Parses manifest `text` (`file` names it in messages). Throws ParseError(file, line, field)
 /// for: a missing or wrong header, a row without exactly the header's 5 (or 3) fields, an empty
 /// field, one of start/end `-` and not the other, a start/end that is not an integer or `-`,

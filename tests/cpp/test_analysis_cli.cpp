@@ -182,3 +182,36 @@ TEST(AnalyzeCli, ASubsetNamesTheMotionsLeftOutAndSmallStudiesTakeOnePcaComponent
   ASSERT_EQ(all.status, 0) << all.out;
   EXPECT_EQ(all.out.find("left out"), std::string::npos) << all.out;
 }
+
+TEST(AnalyzeCli, ASubsetRowOfAFileNamedByItsPathUsesThatFilesRow) {
+  REQUIRE_CLI();
+  // D.csv of a run x/take.bvh and a jump take.bvh (named by their paths, as `distances` names
+  // them), a run r.amc and two walks; the jump sits among the walks. Runs and walks are 1 apart
+  // within, 5 across: with the run's own row every silhouette is (5 - 1) / 5.
+  const std::string csv = temp_file("take.csv",
+                                    "motion,x/take.bvh,take.bvh,r.amc,w1.amc,w2.amc\n"
+                                    "x/take.bvh,0,5,1,5,5\n"
+                                    "take.bvh,5,0,5,1,1\n"
+                                    "r.amc,1,5,0,5,5\n"
+                                    "w1.amc,5,1,5,0,1\n"
+                                    "w2.amc,5,1,5,1,0\n");
+  // Without the jump, the subset's own name of x/take.bvh is take.bvh: the jump's row.
+  const std::string runs = temp_file("take.tsv", "label\tamc\tasf\nRun\tx/take.bvh\t-\nRun\tr.amc\tr.asf\n"
+                                                 "Walk\tw1.amc\tw.asf\nWalk\tw2.amc\tw.asf\n");
+  const std::string out = temp_path("take.json");
+  const CliRun r = run("analyze " + csv + " --manifest " + runs + " --k 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("left out: take.bvh\n"), std::string::npos) << r.out;
+  const nlohmann::json j = read_json(out);
+  EXPECT_EQ(j["motions"].get<std::vector<std::string>>(),
+            (std::vector<std::string>{"x/take.bvh", "r.amc", "w1.amc", "w2.amc"}));
+  EXPECT_NEAR(j["raw"]["silhouette_true_labels"].get<double>(), 0.8, 1e-12);
+  // Another take.bvh is neither of D.csv's: refused, naming the line and both.
+  const std::string other = temp_file("take_z.tsv", "label\tamc\tasf\nRun\tr.amc\tr.asf\nRun\tz/take.bvh\t-\n");
+  const CliRun z = run("analyze " + csv + " --manifest " + other + " --k 2 --out -");
+  EXPECT_EQ(z.status, 256) << z.out;  // exit status 1: not a command-line mistake
+  EXPECT_NE(z.out.find("take_z.tsv:3: amc: " + csv + " has no motion named 'take.bvh' for 'z/take.bvh'; its motions "
+                       "of that file name are 'x/take.bvh', 'take.bvh'"),
+            std::string::npos)
+      << z.out;
+}
