@@ -22,6 +22,7 @@
 #include "mocap/manifest.hpp"
 #include "mocap/mirror.hpp"
 #include "mocap/motion_curve.hpp"
+#include "mocap/thesis_axes.hpp"
 #include "srvt/unit_length.hpp"
 #include "study/motion_study.hpp"
 
@@ -210,7 +211,10 @@ val clip_curve_at_samples(MocapClip& c, val options) {
   if (kind == "thesis" && mocap::is_bvh_path(clip.motion_file))
     throw InvalidArgument(clip.motion_file + ": the thesis curve reproduces the thesis's code on CMU ASF/AMC files only "
                                             "(its curves hold the raw AMC angles); use kind 'rotations' for BVH files");
-  if (kind == "thesis") return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r), mocap::thesis_slot_joints());
+  if (kind == "thesis") {
+    with_context(clip.motion_file, [&] { mocap::check_thesis_axes(clip.skeleton); });
+    return finish(mocap::thesis_rotation_curve(clip.skeleton, clip.motion, r), mocap::thesis_slot_joints());
+  }
   if (kind == "poses") {
     mocap::PoseCurveOptions po;
     po.length_scale = number_option(options, "lengthScale", mocap::cmu_meters_per_unit(clip.skeleton.units));

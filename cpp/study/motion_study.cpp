@@ -20,6 +20,7 @@
 #include "mocap/clip_source.hpp"
 #include "mocap/common_joints.hpp"
 #include "mocap/mapped_curve.hpp"
+#include "mocap/thesis_axes.hpp"
 #include "srvt/unit_length.hpp"
 
 namespace lieshape::study {
@@ -172,6 +173,7 @@ curve::DiscreteCurve make_curve(const mocap::Skeleton& skeleton, const mocap::Mo
       if (mocap::is_bvh_path(file))
         throw InvalidArgument(std::string("the thesis preset reproduces the thesis's code on CMU ASF/AMC files only "
                                           "(its curves hold the raw AMC angles); use --preset default for BVH files"));
+      mocap::check_thesis_axes(skeleton);  // its slots hold the AMC angles alone (thesis_axes.hpp)
       factors = mocap::thesis_slot_joints();
       return mocap::thesis_rotation_curve(skeleton, motion, range);
     }
