@@ -9,6 +9,7 @@
 #include "analysis/distance_matrix.hpp"
 #include "core/error.hpp"
 #include "io/decimal.hpp"
+#include "io/text_lines.hpp"
 
 namespace lieshape::analysis {
 
@@ -44,12 +45,13 @@ NamedDistanceMatrix parse_distance_csv(std::string_view text, const std::string&
   bool have_header = false;
   size_t n = 0, row = 0;
   int line_no = 0;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    const size_t end = text.find('\n', pos);
-    std::string_view line = text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-    pos = end == std::string_view::npos ? text.size() : end + 1;
-    ++line_no;
+  // io::TextLines: a BOM (as spreadsheets save a CSV), CR/CRLF line ends, NUL and non-UTF-8 bytes
+  // are read as in every other format.
+  io::TextLines lines(text, file);
+  io::TextLine tl;
+  while (lines.next(tl)) {
+    const std::string_view line = tl.text;
+    line_no = tl.number;
     if (trim(line).empty()) continue;
     const auto fields = split_fields(line);
     if (!have_header) {

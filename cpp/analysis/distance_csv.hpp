@@ -2,8 +2,8 @@
 /// \file distance_csv.hpp
 /// The named distance-matrix CSV format of ../shared/reference/thesis/*.csv and of
 /// `lieshape distances`: a header `motion,<name_1>,...,<name_n>`, then n rows `<name_i>,v_i1,...,v_in`
-/// with the rows in header order. Comma separated; CRLF and blank lines are accepted; fields are
-/// trimmed of spaces and tabs.
+/// with the rows in header order. Comma separated; blank lines are accepted; fields are trimmed of
+/// spaces and tabs; the text is read by io::TextLines (a UTF-8 BOM, CRLF or CR line ends).
 #include <string>
 #include <string_view>
 #include <vector>

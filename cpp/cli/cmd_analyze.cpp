@@ -1,4 +1,4 @@
-// `lieshape analyze D.csv --manifest FILE.tsv [--pca 4] [--k 5] [--seed S] --out report.json`:
+// `lieshape analyze D.csv --manifest FILE.tsv [--pca 4] [--k K] [--seed S] --out report.json`:
 // chapter 5.3's post-processing of a named distance matrix (analysis/analysis_pipeline.hpp) with
 // the manifest's labels as ground truth. Rows of D.csv are matched to manifest rows by the file
 // each names (mocap/manifest_matrix_rows.hpp: "16_05.amc", or a path where files share a name);
@@ -27,7 +27,7 @@ using nlohmann::json;
 
 struct AnalyzeArgs {
   std::string distances, manifest, out = "-", init = "build";
-  int pca = 4, k = 5, mds_dimensions = 2;
+  int pca = 4, k = 0, mds_dimensions = 2;  // k 0: the number of distinct labels
   std::uint64_t seed = 0;
   std::uint64_t exhaustive_limit = 2'000'000;
 };
@@ -83,20 +83,25 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--manifest", args->manifest, "motion manifest TSV (label amc asf [start end])")->required();
   CLI::Option* pca = cmd->add_option("--pca", args->pca, "PCA components before the cosine distances (5.3.1; "
                                                           "default 4, or n for fewer than 4 motions)")
+                         ->check(cli::at_least(1))
                          ->capture_default_str();
-  cmd->add_option("--k", args->k, "number of k-medoids clusters")->capture_default_str();
+  CLI::Option* k = cmd->add_option("--k", args->k, "number of k-medoids clusters (default: the number of distinct "
+                                                   "labels, as the npm package's analyze)")
+                       ->check(cli::at_least(1));
   CLI::Option* init = cmd->add_option("--init", args->init, "k-medoids initialisation: build or random")
                           ->capture_default_str();
   CLI::Option* seed = cmd->add_option("--seed", args->seed, "seed of the random k-medoids initialisation "
                                                               "(implies --init random unless --init is given)")
                             ->check(cli::unsigned_64());
-  cmd->add_option("--mds-dims", args->mds_dimensions, "cMDS output dimensions")->capture_default_str();
+  cmd->add_option("--mds-dims", args->mds_dimensions, "cMDS output dimensions")
+      ->check(cli::at_least(1))
+      ->capture_default_str();
   cmd->add_option("--exhaustive-limit", args->exhaustive_limit,
                   "also run exhaustive PAM when C(n, k) is at most this (0: never)")
       ->check(cli::unsigned_64())
       ->capture_default_str();
   cmd->add_option("--out", args->out, "report JSON ('-' = stdout)")->capture_default_str();
-  cmd->callback([args, init, seed, pca] {
+  cmd->callback([args, init, seed, pca, k] {
     cli::check_output_path(args->out);
     const std::string init_name = (seed->count() > 0 && init->count() == 0) ? "random" : args->init;
     analysis::AnalysisOptions o;
@@ -131,6 +136,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (n < 2)  // before the options' ranges, which a single motion leaves empty of sense
       throw InvalidArgument(args->manifest + " lists " + std::to_string(n) + " motion; an analysis needs at least 2");
     if (pca->count() == 0) o.pca_components = std::min(o.pca_components, n);
+    // k: one cluster per class unless given (the thesis's 5 labels give its k = 5).
+    if (k->count() == 0) o.k = static_cast<int>(std::set<std::string>(label_names.begin(), label_names.end()).size());
     if (o.k < 1 || o.k > n)
       throw InvalidArgument("--k " + std::to_string(o.k) + " must be in [1, " + std::to_string(n) + "] for " +
                             std::to_string(n) + " motions");

@@ -115,7 +115,12 @@ TEST(AnalyzeCli, BadInputGetsClearErrors) {
     EXPECT_NE(r.status, 0) << args;
     EXPECT_NE(r.out.find(needle), std::string::npos) << args << "\n" << r.out;
   };
-  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --k 0 --out -", "--k 0 must be in [1, 14]");
+  // Out of every range: an option error (exit status 2), as --threads -1.
+  for (const char* flag : {"--k", "--pca", "--mds-dims"}) {
+    const CliRun zero = run("analyze " + s.csv + " --manifest " + s.manifest + " " + flag + " 0 --out -");
+    EXPECT_EQ(zero.status, 2 * 256) << flag << "\n" << zero.out;
+    EXPECT_NE(zero.out.find(std::string(flag) + ": must be >= 1, got 0"), std::string::npos) << zero.out;
+  }
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --k 15 --out -", "--k 15 must be in [1, 14]");
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --pca 20 --out -", "--pca 20 must be in [1, 14]");
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --init kmeans++ --out -", "unknown --init");
@@ -214,4 +219,38 @@ TEST(AnalyzeCli, ASubsetRowOfAFileNamedByItsPathUsesThatFilesRow) {
                        "of that file name are 'x/take.bvh', 'take.bvh'"),
             std::string::npos)
       << z.out;
+}
+
+TEST(AnalyzeCli, KDefaultsToTheNumberOfLabelsAndABomIsRead) {
+  REQUIRE_CLI();
+  const SmallStudy s = small_study();
+  // 3 motions of 2 labels: k 2 (the default 5 refused every matrix of fewer than 5 motions).
+  const std::string three = temp_file("k3.tsv", "label\tamc\tasf\nA\tm1.amc\ts.asf\nB\tm5.amc\ts.asf\n"
+                                                "A\tm2.amc\ts.asf\n");
+  const std::string out = temp_path("k3.json");
+  const CliRun r = run("analyze " + s.csv + " --manifest " + three + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(read_json(out)["options"]["k"], 2);
+  EXPECT_EQ(read_json(out)["raw"]["kmedoids"]["medoids"].size(), 2u);
+  // The 14 oracle points have 4 labels (kTrue).
+  const CliRun all = run("analyze " + s.csv + " --manifest " + s.manifest + " --out " + out);
+  ASSERT_EQ(all.status, 0) << all.out;
+  EXPECT_EQ(read_json(out)["options"]["k"], 4);
+  // Given explicitly, k above n is still an error of the run.
+  const CliRun four = run("analyze " + s.csv + " --manifest " + three + " --k 4 --out -");
+  EXPECT_EQ(four.status, 256) << four.out;
+  EXPECT_NE(four.out.find("--k 4 must be in [1, 3] for 3 motions"), std::string::npos) << four.out;
+  // A D.csv saved with a UTF-8 BOM (as Excel saves it) gives the same report.
+  std::ifstream in(s.csv, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string bom = temp_file("bom.csv", "\xEF\xBB\xBF" + text.str());
+  const CliRun with_bom = run("analyze " + bom + " --manifest " + three + " --out " + out + ".bom");
+  ASSERT_EQ(with_bom.status, 0) << with_bom.out;
+  nlohmann::json a = read_json(out + ".bom"), b;
+  ASSERT_EQ(run("analyze " + s.csv + " --manifest " + three + " --out " + out).status, 0);
+  b = read_json(out);
+  a.erase("distances");
+  b.erase("distances");
+  EXPECT_EQ(a, b);
 }
