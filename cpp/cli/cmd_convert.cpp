@@ -3,10 +3,12 @@
 // (mocap/bvh_acclaim.hpp + mocap/acclaim_writer.hpp).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -73,11 +75,15 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_flag("--six-channels", a->six, "position + rotation channels on every joint");
   CLI::Option* extra_root = cmd->add_option("--extra-root", a->extra_root, "add a joint of this name above the root");
   cmd->add_option("--names", a->names, "joint names: asf, cmu-bvh, mixamo or lafan1")->capture_default_str();
-  cmd->add_option("--frame-step", a->step, "write every N-th frame (30 Hz from 120 Hz: 4)")->capture_default_str();
-  cmd->add_option("--start", a->start, "first frame (zero-based)")->capture_default_str();
-  cmd->add_option("--end", a->end, "end frame (exclusive; -1 = the last)")->capture_default_str();
-  cmd->add_option("--frame-rate", a->rate, "frames per second of the AMC (0 = 120, CMU)")->capture_default_str();
-  cmd->add_option("--scale", a->scale, "multiply lengths")->capture_default_str();
+  cmd->add_option("--frame-step", a->step, "write every N-th frame (30 Hz from 120 Hz: 4)")
+      ->check(cli::at_least(1))
+      ->capture_default_str();
+  cmd->add_option("--start", a->start, "first frame (zero-based)")->check(cli::at_least(0))->capture_default_str();
+  cmd->add_option("--end", a->end, "end frame (exclusive; -1 = the last)")->check(cli::at_least(-1))->capture_default_str();
+  cmd->add_option("--frame-rate", a->rate, "frames per second of the AMC (0 = 120, CMU)")
+      ->check(cli::finite_above(0.0, true))
+      ->capture_default_str();
+  cmd->add_option("--scale", a->scale, "multiply lengths")->check(cli::finite_above(0.0, false))->capture_default_str();
   cmd->add_flag("--crlf", a->crlf, "CRLF line endings");
   cli::add_joint_map_option(*cmd, a->joint_map,
                             "BVH -> AMC: mapping file (lines 'canonical<TAB>joint name') for joint names only it knows: "
@@ -124,12 +130,19 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       const std::string stem = std::filesystem::path(a->inputs[0]).stem().string();
       cli::write_file(asf, mocap::write_asf(clip.skeleton, stem));
       cli::write_file(a->out, mocap::write_amc(clip.skeleton, clip.motion));
-      // An AMC states no frame rate: it is read as CMU's 120 Hz.
-      if (clip.motion.frame_rate > 0 && std::abs(clip.motion.frame_rate - 120.0) > 1e-6 * 120.0)
+      // An AMC states no frame rate: it is read as CMU's 120 Hz. A Frame Time written to 6 decimals
+      // (CMU's BVH conversions: .008333, 120.0048 Hz) is off 120 by up to 6e-5 relative from its
+      // rounding alone, so only a larger deviation is a rate of its own; it is printed to 6 digits.
+      const double rate = clip.motion.frame_rate;
+      if (rate > 0 && std::abs(rate - 120.0) > 1e-4 * 120.0) {
+        char digits[32];
+        std::snprintf(digits, sizeof digits, "%.6g", rate);
+        const std::string shown = format_number(std::strtod(digits, nullptr));
         std::fprintf(stderr,
                      "convert: note: AMC files state no frame rate and are read as 120 Hz, but this clip has %s frames "
                      "per second (convert it back with --frame-rate %s)\n",
-                     format_number(clip.motion.frame_rate).c_str(), format_number(clip.motion.frame_rate).c_str());
+                     shown.c_str(), shown.c_str());
+      }
       return;
     }
     const std::string& asf = a->inputs[0];

@@ -3,8 +3,11 @@
 /// CLI11 validators whose messages read like the CLI's others ("--threads: must be >= 0, got -1");
 /// CLI11's own ranges print the double limits in full.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <exception>
 #include <string>
+
+#include "core/user_text.hpp"
 
 namespace lieshape::cli {
 
@@ -17,6 +20,20 @@ inline CLI::Validator at_least(long long min) {
         return v < min ? "must be >= " + std::to_string(min) + ", got " + text : std::string();
       },
       "INT>=" + std::to_string(min));
+}
+
+/// A number flag that is finite and above `min` (or at least `min` when `inclusive`): "nan", "inf"
+/// and 1e999 are refused as well.
+inline CLI::Validator finite_above(double min, bool inclusive) {
+  const std::string bound = std::string(inclusive ? ">= " : "> ") + format_number(min);
+  return CLI::Validator(
+      [min, inclusive, bound](std::string& text) -> std::string {
+        double v = 0.0;
+        const std::string message = "must be a finite number " + bound + ", got " + text;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v)) return message;
+        return (inclusive ? v >= min : v > min) ? std::string() : message;
+      },
+      "NUMBER" + bound);
 }
 
 /// An unsigned 64-bit flag (a seed, a count): CLI11 would wrap -1 to 2^64 - 1 and clamp a larger

@@ -38,12 +38,12 @@ class Writer {
     if (!AxisOrder::parse(o_.rotation_order, listed_))
       throw InvalidArgument("BVH export: rotation order '" + o_.rotation_order + "' is not a permutation of XYZ");
     apply_ = {listed_.third, listed_.second, listed_.first};
-    if (o_.frame_step < 1) throw InvalidArgument("BVH export: frame_step must be >= 1");
+    if (o_.frame_step < 1) throw InvalidArgument("BVH export: the frame step must be >= 1, got " + std::to_string(o_.frame_step));
     if (!(o_.frame_rate >= 0.0) || !std::isfinite(o_.frame_rate))
       throw InvalidArgument("BVH export: the frame rate must be a finite number of frames per second > 0 "
                             "(or 0: the clip's own, else 120), got " + format_number(o_.frame_rate));
     if (!(o_.length_scale > 0) || !std::isfinite(o_.length_scale))
-      throw InvalidArgument("BVH export: length_scale must be finite and > 0");
+      throw InvalidArgument("BVH export: the length scale must be finite and > 0, got " + format_number(o_.length_scale));
     if (o_.newline != "\n" && o_.newline != "\r\n") throw InvalidArgument("BVH export: newline must be \\n or \\r\\n");
     check_motion_matches(sk_, m_, "BVH export");
     if (sk_.bones.empty()) throw InvalidArgument("BVH export: the skeleton has no bones");
@@ -114,11 +114,23 @@ class Writer {
     return s;
   }
   void line(int depth, const std::string& text) { out_ += std::string(static_cast<size_t>(depth), '\t') + text + o_.newline; }
-  void vector_line(int depth, const char* key, const Vector3& v) {
-    std::string s = key;
+  // A length as written (times the scale): one that is no longer finite is refused, or the file
+  // could not be read back (`convert --scale 1e308` wrote OFFSET inf).
+  // `what` of `joint` names it in the message.
+  double scaled(double v, const char* what, const Bone& joint) const {
+    const double s = o_.length_scale * v;
+    if (!std::isfinite(s))
+      throw InvalidArgument("BVH export: the length scale " + format_number(o_.length_scale) + " makes " + what +
+                            " of joint '" + name(joint) + "' " + format_number(s) +
+                            ", which a BVH file cannot hold; choose a smaller scale");
+    return s;
+  }
+  // An OFFSET line; `what` and `joint` name it in scaled's message.
+  void offset_line(int depth, const Vector3& v, const char* what, const Bone& joint) {
+    std::string s = "OFFSET";
     for (int i = 0; i < 3; ++i) {
       s += ' ';
-      append_number(s, o_.length_scale * v[i]);
+      append_number(s, scaled(v[i], what, joint));
     }
     line(depth, s);
   }
@@ -132,14 +144,14 @@ class Writer {
       const Bone& p = sk_.bones[static_cast<size_t>(b.parent)];
       offset = p.length * p.direction;
     }
-    vector_line(depth + 1, "OFFSET", offset);
+    offset_line(depth + 1, offset, "the OFFSET", b);
     line(depth + 1, position_[static_cast<size_t>(k)] ? "CHANNELS 6 Xposition Yposition Zposition " + rotation_channels()
                                                        : "CHANNELS 3 " + rotation_channels());
     for (int c : b.children) joint(c, depth + 1, false);
     if (b.children.empty()) {
       line(depth + 1, "End Site");
       line(depth + 1, "{");
-      vector_line(depth + 2, "OFFSET", b.parent < 0 ? Vector3::Zero() : Vector3(b.length * b.direction));
+      offset_line(depth + 2, b.parent < 0 ? Vector3::Zero() : Vector3(b.length * b.direction), "the End Site OFFSET", b);
       line(depth + 1, "}");
     }
     line(depth, "}");
@@ -173,7 +185,7 @@ class Writer {
         bone_translation(parent, frame_values + m_.offsets[static_cast<size_t>(b.parent)], pt, pl);
         if (parent.parent >= 0) p += pl * parent.direction;
       }
-      for (int i = 0; i < 3; ++i) put(o_.length_scale * p[i]);
+      for (int i = 0; i < 3; ++i) put(scaled(p[i], "a position", b));
     }
     const Vector3 angles = decompose_axis_rotations(apply_, local_rotation(b, v));
     for (char c : o_.rotation_order) {

@@ -206,7 +206,7 @@ TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) 
   refused(asf + " " + amc + " --end 20 --out " + amc, "must be a .bvh file");
   refused(asf + " " + amc + " --end 20 --out " + (tmp / "x").string(), "must be a .bvh file");
   refused(amc + " " + asf + " --out " + (tmp / "x.bvh").string(), "give the skeleton first");
-  refused(asf + " " + amc + " --end 20 --frame-rate -5 --out " + (tmp / "x.bvh").string(), "frame rate");
+  refused(asf + " " + amc + " --end 20 --frame-rate -5 --out " + (tmp / "x.bvh").string(), "--frame-rate");
   // Files its own reader would refuse are not written: a frame time outside 1e-5 to 60 s; an empty
   // --extra-root is refused rather than ignored.
   refused(asf + " " + amc + " --end 20 --frame-rate 1e12 --out " + (tmp / "x.bvh").string(), "outside 1e-5 to 60 s");
@@ -232,6 +232,58 @@ TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) 
   EXPECT_EQ(slurp(amc), amc_text);
   EXPECT_EQ(slurp(asf), asf_text);
   EXPECT_EQ(slurp(bvh), bvh_text);
+  fs::remove_all(tmp);
+}
+
+// Flag values out of range are option errors (exit status 2, naming the flag: it said "frame_step
+// must be >= 1" with status 1); a --scale whose lengths are no longer finite is refused, and nothing
+// is written (it wrote OFFSET inf); the frame-rate note on BVH -> AMC is for a rate of its own only.
+TEST(BvhCli, ConvertFlagsOutOfRangeAndLengthsBeyondNumbers) {
+  if (!fs::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  MOCAP_SHARED_TEXT("data/cmu/subjects/16/16.asf", asf_text);
+  const std::string d = mocap_test::shared_path("data/cmu/subjects/16");
+  const std::string in = d + "/16.asf " + d + "/16_16.amc --end 20";
+  const fs::path tmp = fs::temp_directory_path() / ("lieshape_convert_flags_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::string out = " --out " + (tmp / "x.bvh").string();
+  for (const auto& [flag, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--frame-step 0", "--frame-step: must be >= 1, got 0"},
+           {"--start -1", "--start: must be >= 0, got -1"},
+           {"--end -2", "--end: must be >= -1, got -2"},
+           {"--frame-rate -1", "--frame-rate: must be a finite number >= 0, got -1"},
+           {"--frame-rate nan", "--frame-rate: must be a finite number >= 0, got nan"},
+           {"--scale -1", "--scale: must be a finite number > 0, got -1"},
+           {"--scale 0", "--scale: must be a finite number > 0, got 0"},
+           {"--scale inf", "--scale: must be a finite number > 0, got inf"}}) {
+    const auto r = run_cli("convert " + in + " " + flag + out);
+    EXPECT_EQ(r.status, 2 * 256) << flag << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << flag << "\n" << r.out;
+  }
+  const auto big = run_cli("convert " + in + " --scale 1e308" + out);
+  EXPECT_EQ(big.status, 256) << big.out;
+  EXPECT_NE(big.out.find("the length scale 1e308 makes the OFFSET of joint 'ltibia' infinity, which a BVH file "
+                         "cannot hold; choose a smaller scale"),
+            std::string::npos)
+      << big.out;
+  EXPECT_FALSE(fs::exists(tmp / "x.bvh"));
+  // A large scale whose lengths stay finite is written and read back.
+  ASSERT_EQ(run_cli("convert " + in + " --scale 1e100" + out).status, 0);
+  EXPECT_EQ(run_cli("joints " + (tmp / "x.bvh").string()).status, 0);
+  // BVH -> AMC: CMU's BVH conversions write Frame Time .008333 (120.0048 Hz): no note. 29.97 Hz: a
+  // note with the rate as people write it.
+  ASSERT_EQ(run_cli("convert " + in + " --out " + (tmp / "c.bvh").string()).status, 0);
+  std::string bvh = slurp(tmp / "c.bvh");
+  const size_t at = bvh.find("Frame Time:");
+  ASSERT_NE(at, std::string::npos);
+  const size_t eol = bvh.find('\n', at);
+  for (const auto& [frame_time, note] : std::vector<std::pair<std::string, std::string>>{
+           {".008333", ""}, {"0.0333667", "this clip has 29.97 frames per second (convert it back with --frame-rate 29.97)"}}) {
+    std::ofstream(tmp / "t.bvh") << bvh.substr(0, at) + "Frame Time: " + frame_time + bvh.substr(eol);
+    const auto r = run_cli("convert " + (tmp / "t.bvh").string() + " --out " + (tmp / "t.amc").string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    if (note.empty()) EXPECT_EQ(r.out.find("note"), std::string::npos) << frame_time << "\n" << r.out;
+    else EXPECT_NE(r.out.find(note), std::string::npos) << frame_time << "\n" << r.out;
+  }
   fs::remove_all(tmp);
 }
 
