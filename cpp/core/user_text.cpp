@@ -82,6 +82,38 @@ std::string quote(std::string_view text, std::size_t max_chars) {
   return "'" + escape(text, max_chars) + "'";
 }
 
+namespace {
+
+// Characters (code points) of valid UTF-8 text, as escape counts them.
+std::size_t utf8_chars(std::string_view s) {
+  std::size_t n = 0;
+  for (char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+std::string quote_path(std::string_view path, std::size_t max_chars) {
+  const std::string whole = escape(path, path.size());
+  if (utf8_chars(whole) <= max_chars) return "'" + whole + "'";
+  const std::size_t slash = path.find_last_of("/\\");
+  if (slash == std::string_view::npos) return quote(path, max_chars);
+  const std::string folder = escape(path.substr(0, slash + 1), path.size());
+  const std::string name = escape(path.substr(slash + 1), path.size());
+  // The last folders that fit in what is left (at least the separator before the file name),
+  // whole ones only, counted in characters (a UTF-8 sequence is one).
+  const std::size_t name_chars = utf8_chars(name);
+  const std::size_t room = max_chars > name_chars + 4 ? max_chars - name_chars - 3 : 1;
+  const auto separator = [&](std::size_t i) { return folder[i] == '/'; };  // (an escaped backslash is two characters)
+  std::size_t start = folder.size(), kept = 0;
+  while (start > 0 && kept < room) {
+    --start;
+    if ((static_cast<unsigned char>(folder[start]) & 0xC0) != 0x80) ++kept;
+  }
+  while (start > 0 && !separator(start) && !separator(start - 1)) ++start;
+  return "'..." + folder.substr(start) + name + "'";
+}
+
 std::string format_number(double value) {
   if (std::isnan(value)) return "NaN";
   if (std::isinf(value)) return value > 0 ? "infinity" : "-infinity";

@@ -18,6 +18,9 @@ namespace lieshape {
 
 std::string escape(std::string_view text, std::size_t max_chars = 60);
 std::string quote(std::string_view text, std::size_t max_chars = 40);
+/// `quote` for a path: a path longer than `max_chars` keeps its file name whole and loses the
+/// start of its folders instead ('.../subjects/16/16_45.amc'), so the file is still named.
+std::string quote_path(std::string_view path, std::size_t max_chars = 60);
 std::string format_number(double value);
 std::string format_bytes(double bytes);
 

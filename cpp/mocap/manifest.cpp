@@ -92,14 +92,14 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
     e.line = line_no;
     if (is_bvh_path(e.amc) && e.asf != "-")
       throw ParseError(file, line_no, "asf",
-                       "must be '-' for a BVH file (" + text::quote(e.amc) + " holds its own skeleton), got " +
+                       "must be '-' for a BVH file (" + quote_path(e.amc) + " holds its own skeleton), got " +
                            text::quote(e.asf));
     if (e.asf.size() >= 4 && text::lower(e.asf.substr(e.asf.size() - 4)) == ".amc")
       throw ParseError(file, line_no, "asf",
                        text::quote(e.asf) + " is a motion (AMC); this column takes the skeleton, the .asf file");
     if (!is_bvh_path(e.amc) && e.asf == "-")
       throw ParseError(file, line_no, "asf",
-                       "'-' is only for BVH files; the AMC file " + text::quote(e.amc) + " needs its ASF skeleton");
+                       "'-' is only for BVH files; the AMC file " + quote_path(e.amc) + " needs its ASF skeleton");
     const bool whole = columns == 3 || (f[3] == "-" && f[4] == "-");
     if (columns == 5 && !whole && (f[3] == "-" || f[4] == "-")) {
       const bool start_dash = f[3] == "-";
@@ -143,8 +143,9 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
         r.window_name = same.size() > 1 ? window(r) : by_file.size() > 1 ? stem : std::string();
         const auto [seen, first] = windows.emplace(r.window_name, r.line);
         if (!first)
-          throw ParseError(file, r.line, "start", "the same window of " + text::quote(r.amc) + " is already on line " +
-                                                      std::to_string(seen->second));
+          throw ParseError(file, r.line, r.range.whole_file() ? "amc" : "start",
+                           (r.range.whole_file() ? "the whole file " : "the same window of ") + quote_path(r.amc) +
+                               " is already on line " + std::to_string(seen->second));
       }
     }
   }

@@ -105,6 +105,31 @@ TEST(Manifest, WindowsOfOneFileAreNamedByTheirWindows) {
   }
 }
 
+TEST(Manifest, AFileListedTwiceIsNamedWithItsFileNameAndTheAmcField) {
+  // A 3-column manifest has no start column, and the path was cut before its file name
+  // ('/work/shared/data/cmu/subjects/16/16_45....').
+  const std::string amc = "/work/shared/data/cmu/subjects/16/16_45.amc";
+  try {
+    parse_manifest("label\tamc\tasf\nA\t" + amc + "\t16.asf\nB\t" + amc + "\t16.asf\n", "m.tsv");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.field(), "amc");
+    EXPECT_NE(std::string(e.what()).find("the whole file '" + amc + "' is already on line 2"), std::string::npos)
+        << e.what();
+  }
+  const std::string deep = "/a/very/long/folder/path/that/goes/on/and/on/subjects/16/16_45.amc";
+  try {
+    parse_manifest("label\tamc\tasf\tstart\tend\nA\t" + deep + "\t16.asf\t0\t9\nB\t" + deep + "\t16.asf\t0\t9\n", "m.tsv");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.field(), "start");
+    EXPECT_NE(std::string(e.what()).find("the same window of '.../folder/path/that/goes/on/and/on/subjects/16/16_45.amc' is already on line 2"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Manifest, MalformedManifestsNameLineAndField) {
   struct Case {
     const char* what;

@@ -77,6 +77,18 @@ TEST(Escape, ShowsControlBytesAndNonUtf8WithoutCuttingAtNul) {
   EXPECT_EQ(quote("a'b"), "'a'b'");
 }
 
+TEST(Escape, APathTooLongToQuoteKeepsItsFileName) {
+  // quote cut '/work/shared/data/cmu/subjects/16/16_45....', without the file's name.
+  const std::string path = "/work/shared/data/cmu/subjects/16/16_45.amc";
+  EXPECT_EQ(quote_path(path), "'" + path + "'");  // short enough: whole
+  EXPECT_EQ(quote_path(path, 30), "'.../cmu/subjects/16/16_45.amc'");  // whole folders that fit
+  EXPECT_EQ(quote_path(path, 5), "'.../16_45.amc'");  // never shorter than the file name
+  // Characters, not bytes: '/v\xc3\xa9rifi\xc3\xa9/' is 9 characters in 11 bytes.
+  EXPECT_EQ(quote_path("d\xc3\xa9j\xc3\xa0/v\xc3\xa9rifi\xc3\xa9/take.bvh", 20), "'.../v\xc3\xa9rifi\xc3\xa9/take.bvh'");
+  EXPECT_EQ(quote_path("a\tb/c.amc", 4), "'.../c.amc'");
+  EXPECT_EQ(quote_path(std::string(80, 'x'), 10), quote(std::string(80, 'x'), 10));  // no folder: cut as quote does
+}
+
 TEST(ParseErrorFormat, IsFileLineFieldProblemExpected) {
   const ParseError e("dir/m.tsv", 3, "start", "'x' is not an integer", "expected a frame index");
   EXPECT_STREQ(e.what(), "dir/m.tsv:3: start: 'x' is not an integer (expected a frame index)");
