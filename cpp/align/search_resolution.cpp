@@ -38,7 +38,7 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
   std::optional<PreparedCurve> pq;  // the query at its own samples, for rules 3 and 4
   const int own = recording.size();
   const double r = (own - 1.0) / (nr - 1.0);
-  const int reach = static_cast<int>(std::ceil(r - 1e-9));
+  const int reach = std::max(1, static_cast<int>(std::ceil(r - 1e-9)));
 
   std::vector<SubsequenceMatch> result;          // in the recording's own samples
   std::vector<std::pair<int, int>> stretches{{0, nr}};  // searched samples [a, b) still to search
@@ -76,10 +76,12 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
         found.push_back(std::move(m));
       }
     }
-    if (!as_they_are) {
-      if (!pq) pq = prepare_curve(compared_curve(query, options), so, query_seconds);
-      // Rules 2 and 3.
+    if (!pq) pq = prepare_curve(compared_curve(query, options), so, query_seconds);
+    {
+      // Rules 2 and 3 (search_subsequence's own windows and distances when the policy leaves
+      // both curves as they are).
       for (SubsequenceMatch& m : found) {
+        if (as_they_are) break;
         m.start = static_cast<int>(std::lround(m.start * r));
         m.end = std::min(own, static_cast<int>(std::lround((m.end - 1) * r)) + 1);
         const Alignment al = align_window(*pq, recording, recording_seconds, m.start, m.end, options);
@@ -88,8 +90,9 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
         m.phi = al.phi;
       }
       // Rule 4, best window first, each within the room its neighbours (of this pass and the
-      // earlier ones) leave.
-      if (r > 1.0) {
+      // earlier ones) leave. Also at r = 1: the window of least open-DP score need not be the one
+      // of least distance (a 30 Hz recording of an exact copy: 2 frames off at 0.18 without it).
+      {
         std::stable_sort(found.begin(), found.end(), by_distance);
         const auto room = [&](size_t k) {
           int lo = 0, hi = own;

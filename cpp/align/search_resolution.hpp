@@ -20,9 +20,12 @@
 ///     (the window's: its share of the recording's), so the resolution policy decides their
 ///     common count. That is the number `distances` gives for the two clips. `score` stays the
 ///     search's, at the searched resolution (of the searched_as curves).
-///  4. When the search ran below the recording's own rate (r > 1), each window's ends are then
-///     refined in the recording's own samples, best window first, to the least distance of rule 3
-///     within ceil(r) samples of each end (window_refinement.hpp), within the room its neighbours
+///  4. Each window's ends are then refined in the recording's own samples, best window first, to
+///     the least distance of rule 3 nearby (window_refinement.hpp; reach max(1, ceil(r)) samples),
+///     also when the search ran at the recording's own samples (r = 1: a 30 Hz recording, or the
+///     policy's rate at or above the curves' own), where the window of least open-DP score still
+///     need not be the one of least distance (an exact copy in a 30 Hz BVH was found 2 frames short
+///     at 0.18, one with held ends 1 to 36 frames short). Within the room its neighbours
 ///     leave; a window whose room grew when a neighbour was refined after it is refined once
 ///     more. The result is sorted by distance again.
 ///  5. Further passes, when fewer than `top` windows were found, or when a window's refinement

@@ -236,11 +236,13 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
     return win;
   };
 
-  const int wanted = options.top + options.extra_candidates;
+  // In 64 bits: top near INT_MAX plus the extra candidates overflowed int (a negative `wanted`
+  // returned no window at all).
+  const long long wanted = static_cast<long long>(options.top) + options.extra_candidates;
   std::vector<Window> tried;  // candidate windows as first found (segment nodes)
   std::vector<SubsequenceMatch> accepted;
   for (Window win : order) {
-    if (static_cast<int>(accepted.size()) >= wanted) break;
+    if (static_cast<long long>(accepted.size()) >= wanted) break;
     const auto hits = [&](const Window& w) {
       for (const Window& t : tried)
         if (overlaps(w.start, w.end + 1, t.start, t.end + 1)) return true;

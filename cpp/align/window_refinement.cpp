@@ -65,8 +65,47 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
       best = distance(s, e);
     }
   }
-  // One end within reach of where it was found: the least distance, ties to the smaller move from
-  // where it is (then the earlier sample).
+  // Step 2: held frames. Where the recording holds a pose (samples equal to kStillStep), the
+  // open DP scores every window that trims or extends the hold alike (the SRVT is 0 there), but
+  // the distance does not: an exact copy of a query whose ends are held was found 3 to 36 frames
+  // short at 0.13-0.19. Each end also tries both ends of the holds it touches, jointly.
+  const auto is_still = [&](int k) {  // samples k and k + 1 are the same pose
+    if (k < 0 || k + 1 >= recording.size()) return false;
+    return (recording.point(k + 1) * recording.point(k).inverse()).log().lpNorm<Eigen::Infinity>() <= kStillStep;
+  };
+  // The samples where the hold around sample x (if any) and the holds just before / after it
+  // begin and end: first and last sample of each.
+  const auto hold_bounds = [&](int x) {
+    std::vector<int> out;
+    const auto run = [&](int y) {
+      if (y < lo || y >= hi || !(is_still(y - 1) || is_still(y))) return;
+      int u = y, v = y;
+      while (u > lo && is_still(u - 1)) --u;
+      while (v + 1 < hi && is_still(v)) ++v;
+      out.push_back(u);
+      out.push_back(v);
+    };
+    run(x - 1);
+    run(x);
+    run(x + 1);
+    return out;
+  };
+  {
+    std::vector<int> starts{s}, ends{e};
+    for (int u : hold_bounds(s)) starts.push_back(u);
+    for (int u : hold_bounds(e - 1)) ends.push_back(u + 1);
+    int bs = s, be = e;
+    for (int cs : starts)
+      for (int ce : ends) {
+        if (cs < lo || ce > hi || ce - cs < 2) continue;
+        const double dist = distance(cs, ce);
+        if (dist < best) best = dist, bs = cs, be = ce;
+      }
+    s = bs;
+    e = be;
+  }
+  // Step 3. One end within reach of where step 2 left it: the least distance, ties to the smaller
+  // move from where it is (then the earlier sample).
   const int found_start = s, found_end = e;
   const auto move = [&](bool start_end) {
     const int here = start_end ? s : e, origin = start_end ? found_start : found_end;
@@ -95,10 +134,27 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
     (start_end ? s : e) = chosen;
     return true;
   };
+  // Both ends at once, each within kJointRadius of where they are: from a noisy copy's [201, 329)
+  // every single end move was worse while [200, 330) was 21% closer.
+  const auto joint = [&] {
+    int bs = s, be = e;
+    for (int ds = -kJointRadius; ds <= kJointRadius; ++ds)
+      for (int de = -kJointRadius; de <= kJointRadius; ++de) {
+        const int cs = s + ds, ce = e + de;
+        if ((ds == 0 && de == 0) || cs < lo || ce > hi || ce - cs < 2) continue;
+        const double dist = distance(cs, ce);
+        if (dist < best) best = dist, bs = cs, be = ce;
+      }
+    if (bs == s && be == e) return false;
+    s = bs;
+    e = be;
+    return true;
+  };
   for (int round = 0; round < rounds; ++round) {
     const bool moved_start = move(true);
     const bool moved_end = move(false);
-    if (!moved_start && !moved_end) break;
+    const bool moved_both = joint();
+    if (!moved_start && !moved_end && !moved_both) break;
   }
   SubsequenceMatch m = found;
   if (s == found.start && e == found.end) return m;

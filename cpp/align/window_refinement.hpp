@@ -15,13 +15,20 @@
 ///    out at 0.22). At the own rate an exact copy has energy 0 and is found. Its window is taken
 ///    when its distance is smaller. Skipped when query samples x region samples exceeds
 ///    kLocalSearchNodes.
-/// 2. Coordinate descent: the start moves to the sample of least distance within `reach` of where
-///    step 1 left it, then the end likewise (ties: the smaller move), until a round moves neither
-///    end or after `rounds` rounds.
+/// 2. Held frames: where the recording holds a pose (consecutive samples equal to kStillStep) at
+///    or next to an end, that end also tries the first and the last sample of the hold, every
+///    start with every end (the open DP cannot tell these windows apart, the SRVT being 0 in a
+///    hold, but their distances differ: an exact copy of a query whose first and last frames are
+///    held was found 3 to 36 frames short at 0.13-0.19). Taken when its distance is smaller.
+/// 3. A local search, in rounds: the start moves to the sample of least distance within `reach`
+///    of where step 2 left it, then the end likewise (ties: the smaller move), then both ends at
+///    once to the best of the (2 kJointRadius + 1)^2 windows around (a noisy copy's [201, 329):
+///    every move of one end was worse, [200, 330) 21% closer), until a round moves nothing or
+///    after `rounds` rounds. Windows already compared are not compared again.
 /// So the window keeps >= 2 samples and stays inside [lo, hi) (the room between its neighbouring
-/// windows, so windows that did not overlap still do not), each end within m + reach of the found
-/// one. The distance never increases; when the descent stops before `rounds`, no single end move
-/// within reach lowers it.
+/// windows, so windows that did not overlap still do not). The distance never increases; when the
+/// search stops before `rounds`, no single end move within reach and no joint move within
+/// kJointRadius lowers it.
 #include "align/dp_alignment.hpp"
 #include "align/subsequence_search.hpp"
 
@@ -39,6 +46,14 @@ inline constexpr int kExhaustiveReach = 8;
 /// region, 3.4e6, is beyond it (with it, --top 10 in a 20,000-frame recording took 28 s instead
 /// of 5.4 s), so long queries keep the coordinate descent alone.
 inline constexpr double kLocalSearchNodes = 1e6;
+
+/// Step 2's test of a hold: consecutive samples whose quotient's logarithm is at most this (in
+/// radians, every coordinate). Repeated frames of a file give 0; a person standing still moves
+/// far more.
+inline constexpr double kStillStep = 1e-10;
+
+/// Step 3's joint moves: both ends within this many samples of where they are.
+inline constexpr int kJointRadius = 2;
 
 /// Rule 3: the pairwise comparison of the prepared query and the samples [start, end) of
 /// `recording` cut out as a clip of their own, with the window's share of the recording's duration

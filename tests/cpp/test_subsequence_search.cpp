@@ -190,16 +190,13 @@ TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwis
     align::SubsequenceOptions o = squared_options(6, unit);
     o.top = 3;
     o.extra_candidates = 2;
-    // At the curves' own rate the policy changes nothing: the plain search, bit for bit.
+    // At the curves' own rate the policy resamples nothing: the plain search's windows, each then
+    // refined (rule 4 at r = 1), so the k-th best is at least as close as the plain k-th best.
     o.alignment.resolution.samples_per_second = fps;
     const auto own = align::search_at_resolution(query, qs, rec, rs, o);
     const auto plain = align::search_subsequence(query, rec, o);
     ASSERT_EQ(own.size(), plain.size());
-    for (size_t k = 0; k < own.size(); ++k) {
-      EXPECT_EQ(own[k].start, plain[k].start);
-      EXPECT_EQ(own[k].end, plain[k].end);
-      EXPECT_EQ(own[k].distance, plain[k].distance);
-    }
+    for (size_t k = 0; k < own.size(); ++k) EXPECT_LE(own[k].distance, plain[k].distance) << "unit " << unit << " " << k;
     for (double rate : {30.0, 40.0, 10.0, 480.0}) {  // 10: a reach of 12, refined coarse to fine
       o.alignment.resolution.samples_per_second = rate;
       const auto found = align::search_at_resolution(query, qs, rec, rs, o);
@@ -227,18 +224,12 @@ TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwis
         }
         return align::align_dp(q, w, o.alignment, qs, (end - start - 1) / fps);
       };
-      // Rule 4: below the recording's own rate each end moved by at most ceil(r) samples, to a
-      // distance no larger than the mapped window's; above it (480) the mapped windows as they are.
-      const int reach = static_cast<int>(std::ceil(r - 1e-9));
-      if (r == 1.0) EXPECT_EQ(got, mapped) << "rate " << rate;
+      // Rule 4, at every rate (480: the mapped windows are at the recording's own samples): the
+      // ends move to a distance no larger than the mapped window's.
       for (size_t k = 0; k < got.size(); ++k) {
-        EXPECT_LE(std::abs(got[k].first - mapped[k].first), reach) << "rate " << rate;
-        EXPECT_LE(std::abs(got[k].second - mapped[k].second), reach) << "rate " << rate;
-        if (r > 1.0) {
-          const double before = distance(mapped[k].first, mapped[k].second).distance;
-          const double after = distance(got[k].first, got[k].second).distance;
-          EXPECT_LE(after, before) << "rate " << rate << " window " << k;
-        }
+        const double before = distance(mapped[k].first, mapped[k].second).distance;
+        const double after = distance(got[k].first, got[k].second).distance;
+        EXPECT_LE(after, before) << "rate " << rate << " window " << k;
       }
       for (size_t k = 0; k < found.size(); ++k) {
         const auto& m = found[k];
@@ -249,28 +240,24 @@ TEST(SubsequenceSearch, AtResolutionSearchesAtThePolicysRateAndReportsThePairwis
         if (k > 0) EXPECT_LE(found[k - 1].distance, m.distance);
         for (size_t l = 0; l < k; ++l) EXPECT_TRUE(m.end <= found[l].start || found[l].end <= m.start) << "overlap";
       }
-      // The best window is a local minimum: moving either end by one sample (where the window
-      // keeps 2 samples, its room and each end within reach of the mapped one) does not lower its
-      // distance.
-      if (r > 1.0) {
+      // The best window is a local minimum: moving one end or both by one sample (where the
+      // window keeps 2 samples and its room) does not lower its distance.
+      {
         const auto& m = found[0];
-        const auto origin = *std::min_element(mapped.begin(), mapped.end(), [&](const auto& a, const auto& b) {
-          return std::abs(a.first - m.start) < std::abs(b.first - m.start);
-        });
         int lo = 0, hi = 361;
         for (size_t l = 1; l < found.size(); ++l) {
           if (found[l].end <= m.start) lo = std::max(lo, found[l].end);
           if (found[l].start >= m.end) hi = std::min(hi, found[l].start);
         }
         int checked = 0;
-        for (const auto& [s, e] : {std::pair{m.start - 1, m.end}, std::pair{m.start + 1, m.end},
-                                   std::pair{m.start, m.end - 1}, std::pair{m.start, m.end + 1}}) {
-          if (s < lo || e > hi || e - s < 2 || std::abs(s - origin.first) > reach || std::abs(e - origin.second) > reach)
-            continue;
-          EXPECT_GE(distance(s, e).distance, m.distance) << s << " " << e;
-          ++checked;
-        }
-        EXPECT_GE(checked, 2);
+        for (int ds = -1; ds <= 1; ++ds)
+          for (int de = -1; de <= 1; ++de) {
+            const int s = m.start + ds, e = m.end + de;
+            if ((ds == 0 && de == 0) || s < lo || e > hi || e - s < 2) continue;
+            EXPECT_GE(distance(s, e).distance, m.distance) << "rate " << rate << ": " << s << " " << e;
+            ++checked;
+          }
+        EXPECT_GE(checked, 3);
       }
       EXPECT_LE(std::abs(found[0].start - 150), 2 * r) << "unit " << unit << " rate " << rate;
       EXPECT_LE(std::abs(found[0].end - 231), 2 * r) << "unit " << unit << " rate " << rate;
@@ -318,7 +305,7 @@ TEST(SubsequenceSearch, AtResolutionFindsAnExactCopyToTheSample) {
 // search cannot tell where a still part begins (compressing it costs almost nothing) and found
 // such a copy 7 frames late and 9 short, at the resampling noise floor (0.22 on a CMU jump). The
 // refinement's search at the recording's own samples around the window finds the copy. (Parts
-// that are exactly still would make every trimmed window the same shape: no test of that.)
+// that are exactly still: ExactCopyWithHeldEndsIsFound.)
 TEST(SubsequenceSearch, AtResolutionFindsAnExactCopyThatStartsAndEndsStill) {
   std::mt19937_64 rng(29);
   const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
@@ -492,3 +479,158 @@ TEST(SubsequenceSearch, DefaultPresetFindsACopyFacingElsewhere) {
     if (yaw != 0.0) EXPECT_GT(kept.windows[0].distance, 1e-2) << "yaw " << yaw << ": the heading should matter without it";
   }
 }
+
+// --top near INT_MAX: `top + extra_candidates` overflowed int, and the search returned no window
+// at all (nor did the CLI's `--top 2147483646`). Every window that fits is returned instead, the
+// same as for a large but modest top.
+TEST(SubsequenceSearch, TopNearIntMaxReturnsTheWindowsThatFit) {
+  std::mt19937_64 rng(41);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 2};
+  const auto query = testutil::random_curve(rng, g, 9);
+  const auto rec = planted(rng, query, 60, 20, 12);
+  for (bool unit : {false, true}) {
+    auto o = squared_options(3, unit);
+    o.extra_candidates = 2;
+    o.top = 1000;
+    const auto modest = align::search_subsequence(query, rec, o);
+    ASSERT_GE(modest.size(), 2u);
+    for (int top : {std::numeric_limits<int>::max() - 1, std::numeric_limits<int>::max()}) {
+      o.top = top;
+      const auto all = align::search_subsequence(query, rec, o);
+      ASSERT_EQ(all.size(), modest.size()) << "top " << top << " unit " << unit;
+      for (size_t k = 0; k < all.size(); ++k) {
+        EXPECT_EQ(all[k].start, modest[k].start);
+        EXPECT_EQ(all[k].end, modest[k].end);
+      }
+      o.alignment.resolution.samples_per_second = 30.0;
+      EXPECT_FALSE(align::search_at_resolution(query, 8 / 120.0, rec, 59 / 120.0, o).empty()) << "top " << top;
+      o.alignment.resolution = {};
+    }
+  }
+}
+
+namespace {
+
+// 16_05[90:220] (a jump, held still `hold` frames at either end when hold > 0: its first and
+// last frames repeated, as exported or cleaned clips hold them), optionally with Gaussian noise of
+// `noise_deg` on every rotation channel, planted at frame `at` of 16_16 (the frames before and
+// after it 16_16's own). The query and the recording as MotionSources.
+struct PlantedJump {
+  study::MotionSource query, recording;
+  int start = 0, end = 0;  // the copy in the recording
+};
+
+PlantedJump planted_jump(const std::string& dir, int hold, int at, double noise_deg = 0.0, unsigned seed = 7) {
+  const std::string asf = slurp(dir + "/16.asf"), jump = slurp(dir + "/16_05.amc");
+  testutil::AmcText q = testutil::read_amc_text(jump);
+  q.frames = {q.frames.begin() + 90, q.frames.begin() + 220};
+  if (hold > 0) {
+    const auto first = q.frames.front(), last = q.frames.back();
+    q.frames.insert(q.frames.begin(), static_cast<size_t>(hold), first);
+    q.frames.insert(q.frames.end(), static_cast<size_t>(hold), last);
+  }
+  testutil::AmcText copy = q;
+  if (noise_deg > 0.0) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> n(0.0, noise_deg);
+    for (auto& frame : copy.frames)
+      for (auto& [bone, v] : frame)
+        for (size_t k = bone == "root" ? 3 : 0; k < v.size(); ++k) v[k] += n(rng);
+  }
+  testutil::AmcText rec = testutil::read_amc_text(slurp(dir + "/16_16.amc"));
+  const auto rest = std::vector<std::vector<testutil::AmcText::Line>>(rec.frames.begin() + at, rec.frames.end());
+  rec.frames.resize(static_cast<size_t>(at));
+  rec.frames.insert(rec.frames.end(), copy.frames.begin(), copy.frames.end());
+  rec.frames.insert(rec.frames.end(), rest.begin(), rest.end());
+  PlantedJump p;
+  p.query = {"query.amc", "Forward Jump", "16.asf", asf, "query.amc", testutil::write_amc_text(q), {}};
+  p.recording = {"planted.amc", "", "16.asf", asf, "planted.amc", testutil::write_amc_text(rec), {}};
+  p.start = at;
+  p.end = at + static_cast<int>(copy.frames.size());
+  return p;
+}
+
+// The distance `distances` gives for the query and frames [start, end) of the recording.
+double pairwise(const PlantedJump& p, int start, int end, const study::StudyOptions& options) {
+  study::MotionSource cut = p.recording;
+  cut.range = {start, end};
+  std::vector<double> seconds;
+  const auto curves = study::build_curves({p.query, cut}, options, &seconds);
+  return align::align_prepared(align::prepare_curve(curves[0], options.dp.srvt, seconds[0]),
+                               align::prepare_curve(curves[1], options.dp.srvt, seconds[1]), options.dp)
+      .distance;
+}
+
+}  // namespace
+
+// A recording at or below the search's rate is searched at its own frames (the query resampled,
+// the recording not: r = 1), and its windows used to be taken as the open DP found them: the
+// exact copy in a 30 Hz recording came out 2 frames short at 0.18. Refined in the file's own
+// frames, it is found to the frame.
+TEST(SubsequenceSearch, ExactCopyInARecordingAtTheSearchRateIsFoundToTheFrame) {
+  LIESHAPE_SHARED_FILE(asf_path, "data/cmu/subjects/16/16.asf");
+  PlantedJump p = planted_jump(std::filesystem::path(asf_path).parent_path().string(), 0, 200);
+  for (double fps : {30.0, 24.0}) {
+    p.recording.frames_per_second = fps;  // the query stays at 120 (resampled to 33 samples)
+    const study::StudyOptions options = study::preset("default", study::Method::Dp);
+    const auto found = study::search_recording(study::search_query(p.query, options), p.recording, options, 1);
+    ASSERT_TRUE(found.error.empty()) << found.error;
+    ASSERT_EQ(found.windows.size(), 1u);
+    const auto& m = found.windows[0];
+    EXPECT_EQ(m.start, p.start) << fps << " fps";
+    EXPECT_EQ(m.end, p.end) << fps << " fps";
+    EXPECT_LT(m.distance, 1e-9) << fps << " fps: [" << m.start << ", " << m.end << ")";
+  }
+}
+
+// An exact copy of a query whose first and last frames are held: inside a hold the SRVT is 0,
+// so the open DP scores trimmed windows as the copy, but their distances are not 0 (found: 3 to
+// 36 frames short at 0.13-0.19, at 30 and at 120 samples per second). The refinement tries the
+// holds' ends and finds the copy.
+TEST(SubsequenceSearch, ExactCopyWithHeldEndsIsFound) {
+  LIESHAPE_SHARED_FILE(asf_path, "data/cmu/subjects/16/16.asf");
+  const std::string dir = std::filesystem::path(asf_path).parent_path().string();
+#ifdef LIESHAPE_UNDER_SANITIZER
+  const std::vector<int> holds{10};
+#else
+  const std::vector<int> holds{2, 10, 40};
+#endif
+  for (int hold : holds) {
+    const PlantedJump p = planted_jump(dir, hold, 150);
+    for (double rate : {30.0, 120.0}) {
+      study::StudyOptions options = study::preset("default", study::Method::Dp);
+      options.dp.resolution.samples_per_second = rate;
+      EXPECT_LT(pairwise(p, p.start, p.end, options), 1e-9) << "the copy itself";
+      const auto found = study::search_recording(study::search_query(p.query, options), p.recording, options, 1);
+      ASSERT_TRUE(found.error.empty()) << found.error;
+      ASSERT_EQ(found.windows.size(), 1u);
+      const auto& m = found.windows[0];
+      EXPECT_LT(m.distance, 1e-9) << "hold " << hold << " rate " << rate << ": [" << m.start << ", " << m.end << ")";
+      EXPECT_EQ(m.start, p.start) << "hold " << hold << " rate " << rate;
+      EXPECT_EQ(m.end, p.end) << "hold " << hold << " rate " << rate;
+    }
+  }
+}
+
+// A noisy copy (0.5 degrees on every channel): the refinement moved one end at a time and
+// stopped at [201, 329) at 0.4169, where each single move was worse but the planted [200, 330) was
+// 4.5% closer (0.3980). It now also moves both ends together, so no window with both ends within
+// 2 frames of the one found is closer.
+TEST(SubsequenceSearch, NoisyCopyIsAJointLocalMinimum) {
+  LIESHAPE_SHARED_FILE(asf_path, "data/cmu/subjects/16/16.asf");
+  const PlantedJump p = planted_jump(std::filesystem::path(asf_path).parent_path().string(), 0, 200, 0.5, 1);
+  const study::StudyOptions options = study::preset("default", study::Method::Dp);
+  const auto found = study::search_recording(study::search_query(p.query, options), p.recording, options, 1);
+  ASSERT_TRUE(found.error.empty()) << found.error;
+  ASSERT_EQ(found.windows.size(), 1u);
+  const auto& m = found.windows[0];
+  EXPECT_NEAR(m.distance, pairwise(p, m.start, m.end, options), 1e-12);
+  std::printf("noisy copy at [%d, %d): found [%d, %d) at %.6g, the planted window at %.6g\n", p.start, p.end, m.start,
+              m.end, m.distance, pairwise(p, p.start, p.end, options));
+  EXPECT_LE(m.distance, pairwise(p, p.start, p.end, options) + 1e-12);
+  for (int ds = -2; ds <= 2; ++ds)
+    for (int de = -2; de <= 2; ++de)
+      if (ds != 0 || de != 0)
+        EXPECT_GE(pairwise(p, m.start + ds, m.end + de, options), m.distance) << ds << " " << de;
+}
+
