@@ -1,6 +1,8 @@
 #include "study/motion_search.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <optional>
 
 #include "core/error.hpp"
 #include "mocap/heading.hpp"
@@ -53,7 +55,22 @@ void search_heading(align::SubsequenceOptions& o, int root, mocap::Heading headi
 SearchQuery search_query(const MotionSource& query, const StudyOptions& options) {
   std::vector<double> seconds;
   curve::DiscreteCurve c = build_curves({query}, search_curve_options(options), &seconds).front();
-  return {std::move(c), seconds.front()};
+  return {std::move(c), seconds.front(), query.amc_file, query.range};
+}
+
+std::pair<std::string, std::string> search_pair_names(const SearchQuery& query, const std::string& recording_file,
+                                                      int start, int end) {
+  namespace fs = std::filesystem;
+  std::string q = fs::path(query.amc_file).filename().string(), w = fs::path(recording_file).filename().string();
+  if (query.amc_file == recording_file) {
+    const mocap::FrameRange& r = query.range;
+    q += r.whole_file() ? std::string(":all") : ":" + std::to_string(r.start) + "-" + std::to_string(r.end);
+    w += ":" + std::to_string(start) + "-" + std::to_string(end);
+  } else if (q == w) {
+    q = query.amc_file;
+    w = recording_file;
+  }
+  return {q, w};
 }
 
 RecordingMatches search_recording(const SearchQuery& query, const MotionSource& recording, const StudyOptions& options,
@@ -74,6 +91,24 @@ RecordingMatches search_recording(const SearchQuery& query, const MotionSource& 
                             " frames (search reads the whole file of every row but the query, yet the row's "
                             "range must be one of the file's; give - - for the whole file)");
     out.windows = align::search_at_resolution(query.curve, query.seconds, c, seconds.front(), so);
+    if (options.first_curve_by_name) {
+      // `distances` takes the clip whose name sorts first as the first curve (the thesis's code).
+      const srvt::SrvtOptions& srvt = so.alignment.srvt;
+      std::optional<align::PreparedCurve> pq;
+      for (align::SubsequenceMatch& m : out.windows) {
+        const auto [qname, wname] = search_pair_names(query, recording.amc_file, m.start, m.end);
+        if (!(wname < qname)) continue;
+        if (!pq) pq = align::prepare_curve(align::compared_curve(query.curve, so), srvt, query.seconds);
+        const double window_seconds = seconds.front() * (m.end - m.start - 1) / (c.size() - 1.0);
+        const align::PreparedCurve pw = align::prepare_curve(
+            align::compared_curve(align::cut_window(c, m.start, m.end), so), srvt, window_seconds);
+        m.distance = align::align_prepared(pw, *pq, so.alignment).distance;
+      }
+      std::stable_sort(out.windows.begin(), out.windows.end(),
+                       [](const align::SubsequenceMatch& a, const align::SubsequenceMatch& b) {
+                         return a.distance < b.distance;
+                       });
+    }
   } catch (const Error& e) {
     const std::string what = e.what();  // the clip's errors name its file already
     out.error = what.find(recording.amc_file) != std::string::npos ? what : recording.amc_file + ": " + what;

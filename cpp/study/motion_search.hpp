@@ -7,6 +7,7 @@
 /// window cut out as its own clip (what `lieshape distances` reports for a manifest row with that
 /// range).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "align/search_resolution.hpp"
@@ -39,13 +40,26 @@ struct RecordingMatches {
 struct SearchQuery {
   curve::DiscreteCurve curve;
   double seconds = 0.0;
+  /// Its clip's file (MotionSource::amc_file) and frames, for StudyOptions::first_curve_by_name.
+  std::string amc_file;
+  mocap::FrameRange range;
 };
+
+/// The names `distances` gives a query and a window [start, end) of `recording_file` in a
+/// manifest of those two rows (mocap::ManifestEntry::name): the files' names without folders;
+/// windows of one file add their frames ("16_05.amc:0-20", "16_05.amc:90-220"; a whole file
+/// ":all"). Files of one name in different folders keep their paths. {query's, window's}.
+std::pair<std::string, std::string> search_pair_names(const SearchQuery& query, const std::string& recording_file,
+                                                      int start, int end);
 
 /// Builds the query of a clip. Throws for a clip that cannot be built.
 SearchQuery search_query(const MotionSource& query, const StudyOptions& options);
 
 /// Searches the query (from search_query) in the whole file of `recording` (its range is
-/// ignored). Never throws for the recording's own problems: they go to `error`, naming its AMC
+/// ignored). Under first_curve_by_name (the thesis preset) a window whose name (search_pair_names)
+/// sorts before the query's has its distance computed with the window as the first curve, as
+/// `distances` would (the DP is not symmetric); the windows are found, and refined, by
+/// d(query, window), then sorted by the distances reported. Never throws for the recording's own problems: they go to `error`, naming its AMC
 /// file.
 RecordingMatches search_recording(const SearchQuery& query, const MotionSource& recording, const StudyOptions& options,
                                   int top);

@@ -634,3 +634,45 @@ TEST(SubsequenceSearch, NoisyCopyIsAJointLocalMinimum) {
         EXPECT_GE(pairwise(p, m.start + ds, m.end + de, options), m.distance) << ds << " " << de;
 }
 
+// The thesis preset compares a pair with the clip whose name sorts first as the first curve
+// (StudyOptions::first_curve_by_name; the DP is not symmetric). Search reported d(query, window)
+// for every window: 4.684 for 13_11's best window where `distances` gives 4.574. It reports the
+// number `distances` gives (its matrix of the two clips, named as in a manifest of them).
+TEST(SubsequenceSearch, ThesisPresetReportsTheDistanceOfDistances) {
+  LIESHAPE_SHARED_FILE(manifest_path, "data/cmu/thesis_motions.tsv");
+  const std::string folder = std::filesystem::path(manifest_path).parent_path().string();
+  const auto source = [&](const std::string& subject, const std::string& clip, mocap::FrameRange range) {
+    const std::string dir = folder + "/subjects/" + subject + "/";
+    return study::MotionSource{clip + ".amc", "", dir + subject + ".asf", slurp(dir + subject + ".asf"),
+                               dir + clip + ".amc", slurp(dir + clip + ".amc"), range};
+  };
+  const study::StudyOptions options = study::preset("thesis", study::Method::Dp);
+  ASSERT_TRUE(options.first_curve_by_name);
+  const study::MotionSource query = source("16", "16_05", {90, 220});
+  const study::SearchQuery sq = study::search_query(query, options);
+  // 13_11 sorts before 16_05 (the window is the first curve); 16_06 after it; and a window of the
+  // query's own file before the query's frames ("16_05.amc:0-20" < "16_05.amc:90-220").
+  for (const auto& rec : {source("13", "13_11", {}), source("16", "16_06", {}), source("16", "16_05", {})}) {
+    const auto found = study::search_recording(sq, rec, options, 2);
+    ASSERT_TRUE(found.error.empty()) << found.error;
+    ASSERT_FALSE(found.windows.empty());
+    for (size_t k = 0; k < found.windows.size(); ++k) {
+      const auto& m = found.windows[k];
+      if (k > 0) EXPECT_LE(found.windows[k - 1].distance, m.distance);
+      study::MotionSource cut = rec;
+      cut.range = {m.start, m.end};
+      const auto [qname, wname] = study::search_pair_names(sq, rec.amc_file, m.start, m.end);
+      std::vector<double> seconds;
+      const auto curves = study::build_curves({query, cut}, options, &seconds);
+      const RowMatrix d = study::distance_matrix(curves, options, {}, {qname, wname}, seconds);
+      // (to rounding: a window cut from the whole file's curve, not built from its frames alone)
+      EXPECT_NEAR(m.distance, d(0, 1), 1e-12 * std::max(1.0, d(0, 1))) << wname << " against " << qname;
+      const double query_first = align::align_prepared(align::prepare_curve(curves[0], options.dp.srvt, seconds[0]),
+                                                       align::prepare_curve(curves[1], options.dp.srvt, seconds[1]),
+                                                       options.dp)
+                                     .distance;
+      if (wname < qname) EXPECT_GT(std::abs(m.distance - query_first), 1e-6) << wname << ": the order matters here";
+      else EXPECT_NEAR(m.distance, query_first, 1e-12 * std::max(1.0, query_first)) << wname;
+    }
+  }
+}
