@@ -72,7 +72,7 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
     throw new LieshapeError('InvalidArgument', 'this lieshape build has no subsequence search');
   const o = checkOptions(options, SEARCH_OPTION_NAMES, 'search option');
   const top = o['top'] ?? 1;
-  if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${String(top)}`);
+  if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${typeof top === 'string' ? `the string '${top}'` : String(top)}`);
   // A preset's unitLength is the search's: it rescales the query and each window itself.
   if (o['unitLength'] === undefined && o['preset'] !== undefined) o['unitLength'] = presetInfo(r, o['preset'] as PresetName).dp.unitLength;
   for (const [c, what] of [[query, 'query'], [recording, 'recording']] as const)

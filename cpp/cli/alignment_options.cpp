@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "align/dp_neighbourhood.hpp"
+#include "align/resolution_policy.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 #include "study/motion_study.hpp"
@@ -26,6 +27,24 @@ InvalidArgument in_flag_names(const InvalidArgument& e) {
   for (const auto& [core, flag] : kNames)
     if (const size_t p = m.find(core); p != std::string::npos) m.replace(p, std::strlen(core), flag);
   return InvalidArgument(m);
+}
+
+CLI::Validator samples_per_second_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        if (text.empty() || !CLI::detail::lexical_cast(text, v)) return "'" + text + "' is not a number";
+        align::ResolutionPolicy policy;
+        policy.samples_per_second = v;
+        try {
+          policy.validate();
+        } catch (const InvalidArgument& e) {
+          const std::string m = in_flag_names(e).what(), flag = "--samples-per-second ";
+          return m.rfind(flag, 0) == 0 ? m.substr(flag.size()) : m;
+        }
+        return {};
+      },
+      "FLOAT");
 }
 
 namespace {

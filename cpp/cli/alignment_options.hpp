@@ -14,6 +14,10 @@ namespace lieshape::cli {
 /// rewritten as the flags (--depth, --samples-per-second).
 InvalidArgument in_flag_names(const InvalidArgument& e);
 
+/// A --samples-per-second value the resolution policy takes (align::ResolutionPolicy::validate),
+/// checked by the option parser (exit status 2, as --threads -1).
+CLI::Validator samples_per_second_check();
+
 struct AlignmentFlags {
   int depth = 10;
   std::string energy = "squared";

@@ -1,5 +1,5 @@
 // `lieshape search --manifest M.tsv --query ROW --out R.tsv [--top K] [--preset default|thesis]
-// [--samples-per-second R] [--joint-map MAP.tsv]`: searches the clip of manifest row ROW (zero-based data row, its frame
+// [--samples-per-second R] [--joints thesis|available|all|NAME,...] [--joint-map MAP.tsv]`: searches the clip of manifest row ROW (zero-based data row, its frame
 // range) in the WHOLE file of every other row (study/motion_search.hpp), at the preset's
 // resolution or R (align/search_resolution.hpp). R.tsv: header `amc start end distance`, one row
 // per other clip in manifest order (K rows with --top K, best first), frames zero-based and
@@ -21,6 +21,7 @@
 #include "cli/file_io.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
+#include "cli/joint_selection.hpp"
 #include "cli/manifest_sources.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
@@ -31,7 +32,7 @@ namespace {
 using namespace lieshape;
 
 struct SearchArgs {
-  std::string manifest, preset = "default", out = "-", joint_map;
+  std::string manifest, preset = "default", out = "-", joint_map, joints;
   int query = 0, top = 1, threads = 0;
   double samples_per_second = 0.0;  // 0: the preset's
   bool quiet = false;
@@ -52,32 +53,30 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--manifest", args->manifest, "TSV with header 'label amc asf start end' (paths relative to it; start/end '-' or absent: whole files)")
       ->required();
   cmd->add_option("--query", args->query, "zero-based data row of the manifest whose frame range is the query")
-      ->required();
+      ->required()
+      ->check(cli::at_least(0));
   cmd->add_option("--top", args->top,
                   "the K closest non-overlapping windows per clip that the search finds (K + 2 candidates are "
                   "compared; where a clip holds no copy, a larger K can find a closer one)")
+      ->check(cli::at_least(1))
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "motion-study preset: default or thesis")->capture_default_str();
   cmd->add_option("--samples-per-second", args->samples_per_second,
                   "resolution policy: samples per second of motion the clips are searched and compared at (default: the "
-                  "preset's)");
+                  "preset's)")
+      ->check(cli::samples_per_second_check());
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->check(cli::at_least(0))->capture_default_str();
   cmd->add_option("--out", args->out, "output TSV ('-' = stdout)")->capture_default_str();
   cli::add_joint_map_option(*cmd, args->joint_map);
+  cli::add_joints_option(*cmd, args->joints);
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->callback([args, cmd] {
     cli::check_output_path(args->out);
-    if (args->top < 1) throw InvalidArgument("--top must be >= 1, got " + std::to_string(args->top));
     study::StudyOptions options = study::preset(args->preset, study::Method::Dp);
-    if (cmd->get_option("--samples-per-second")->count() > 0) {
+    if (cmd->get_option("--samples-per-second")->count() > 0)  // (checked by the parser)
       options.dp.resolution.samples_per_second = args->samples_per_second;
-      try {
-        options.dp.resolution.validate();
-      } catch (const InvalidArgument& e) {
-        throw cli::in_flag_names(e);
-      }
-    }
     options.joint_map = cli::read_joint_map(args->joint_map);
+    if (cmd->get_option("--joints")->count() > 0) cli::apply_joints_option(args->joints, args->preset, study::Method::Dp, options);
     const std::vector<mocap::ManifestEntry> entries =
         mocap::parse_manifest(cli::read_file(args->manifest), args->manifest);
     const int rows = static_cast<int>(entries.size());
@@ -86,7 +85,14 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                             std::to_string(rows) + " data rows (0 to " + std::to_string(rows - 1) + ")");
     if (rows < 2) throw InvalidArgument(args->manifest + ": search needs at least one row besides the query");
     const std::vector<study::MotionSource> sources = cli::manifest_sources(args->manifest, entries);
-    const study::SearchQuery query = study::search_query(sources[static_cast<size_t>(args->query)], options);
+    const mocap::ManifestEntry& query_row = entries[static_cast<size_t>(args->query)];
+    const study::SearchQuery query = [&] {
+      try {
+        return study::search_query(sources[static_cast<size_t>(args->query)], options);
+      } catch (const Error& e) {  // the query row's clip: name its line, as the other rows' errors do
+        throw InvalidArgument(args->manifest + ":" + std::to_string(query_row.line) + ": query: " + e.what());
+      }
+    }();
     // A query compared at a handful of samples cannot tell windows apart well (touching copies
     // of a 6-frame query at 30 per second: 1 of 2 found): say so, and how to compare it finer.
     const align::ResolutionPolicy& policy = options.dp.resolution;
@@ -148,8 +154,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     cli::write_file(args->out, os.str());
     if (failed > 0)  // the others' rows are written; the exit status says that some are missing
       throw Error(std::to_string(failed) + " of " + std::to_string(others.size()) +
-                  " clips could not be searched (the reasons are above; their rows in " + args->out +
-                  " read -1 -1 nan)");
+                  " clips could not be searched (the reasons are above; their rows in " +
+                  (args->out == "-" ? std::string("the output") : args->out) + " read -1 -1 nan)");
   });
 });
 

@@ -11,12 +11,16 @@
 
 namespace lieshape::cli {
 
-/// An integer flag of at least `min`.
+/// An integer flag of at least `min`, written in decimal digits (with a '-'): CLI11 itself took
+/// '' as 0 (`--top ''`: "must be >= 1, got 0"), and '0x1' or ' 1' as 1.
 inline CLI::Validator at_least(long long min) {
   return CLI::Validator(
       [min](std::string& text) -> std::string {
         long long v = 0;
-        if (!CLI::detail::lexical_cast(text, v)) return "'" + text + "' is not a whole number";
+        const std::size_t digits = text.empty() || text[0] != '-' ? 0 : 1;
+        if (text.size() == digits || text.find_first_not_of("0123456789", digits) != std::string::npos ||
+            !CLI::detail::lexical_cast(text, v))
+          return "'" + text + "' is not a whole number";
         return v < min ? "must be >= " + std::to_string(min) + ", got " + text : std::string();
       },
       "INT>=" + std::to_string(min));

@@ -1,6 +1,6 @@
 #pragma once
 /// \file joint_selection.hpp
-/// The --joints option of the commands that build motion curves (`distances`, `mean`, `modes`):
+/// The --joints option of the commands that build motion curves (`distances`, `mean`, `modes`, `search`):
 /// which joints the curves hold, on top of the preset's (study::StudyOptions::joints).
 #include <CLI/CLI.hpp>
 #include <string>

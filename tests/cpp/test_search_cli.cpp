@@ -83,8 +83,8 @@ TEST(SearchCli, FindsTheJumpsInWholeFiles) {
     EXPECT_TRUE(std::stoi(f[1 + clip][1]) < jump[clip][1] && jump[clip][0] < std::stoi(f[1 + clip][2]));
   EXPECT_NE(f[1][3], t[1][3]) << "the rate changes the comparison";
   const auto rate = lieshape::testutil::run_cli("search --manifest " + manifest + " --query 0 --samples-per-second 0 --out " + out);
-  EXPECT_NE(rate.status, 0);
-  EXPECT_NE(rate.out.find("lieshape: error: --samples-per-second must be from 1/60 (one sample a minute) to 100000, got 0"), std::string::npos) << rate.out;
+  EXPECT_EQ(rate.status, 2 << 8) << "a value out of the flag's range is the option parser's";
+  EXPECT_NE(rate.out.find("lieshape: error: --samples-per-second: must be from 1/60 (one sample a minute) to 100000, got 0"), std::string::npos) << rate.out;
   // A query of a few frames is compared at a few samples: a warning says so and which rate helps.
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
   const std::string short_query = (dir / "short.tsv").string();
@@ -165,4 +165,72 @@ TEST(SearchCli, OutputsNeverOverwriteInputsAndEveryRowsRangeIsChecked) {
   EXPECT_NE(r.out.find("are not a range of >= 2 of its"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("-1\t-1\tnan"), std::string::npos) << r.out;
   fs::remove_all(tmp);
+}
+
+// Option values the parser refuses (exit status 2, as --threads -1): --top 0, a rate out of the
+// policy's range, and empty numbers ('' was taken as 0: row 0 searched, or "--top must be >= 1,
+// got 0"). --top near INT_MAX gives the windows that fit (it gave the header only). A query row
+// whose clip cannot be built is named by its manifest line; --joints is the one of `distances`
+// (cli/joints_flag.hpp) and gives its distance for the window found.
+TEST(SearchCli, OptionsAreCheckedByTheParserAndJointsAreThoseOfDistances) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(asf16, "data/cmu/subjects/16/16.asf");
+  const std::string d = std::filesystem::path(asf16).parent_path().string();
+  const auto dir = std::filesystem::temp_directory_path() / ("lieshape_search_opts_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string manifest = (dir / "m.tsv").string();
+  std::ofstream(manifest) << "label\tamc\tasf\tstart\tend\n"
+                          << "jump\t" << d << "/16_05.amc\t" << d << "/16.asf\t90\t220\n"
+                          << "jump\t" << d << "/16_06.amc\t" << d << "/16.asf\t-\t-\n";
+  const std::string base = "search --quiet --manifest " + manifest + " --out - ";
+  for (const std::string& bad : {std::string("--query 0 --top 0"), std::string("--query 0 --top ''"),
+                                 std::string("--query ''"), std::string("--query 0 --samples-per-second -1"),
+                                 std::string("--query 0 --samples-per-second nan"), std::string("--query 0x1")}) {
+    const auto r = lieshape::testutil::run_cli(base + bad);
+    EXPECT_EQ(r.status, 2 << 8) << bad << ": " << r.out;
+    EXPECT_EQ(r.out.find("amc\tstart"), std::string::npos) << bad << ": nothing is searched";
+  }
+  EXPECT_NE(lieshape::testutil::run_cli(base + "--query ''").out.find("--query: '' is not a whole number"),
+            std::string::npos);
+  const auto many = lieshape::testutil::run_cli(base + "--query 0 --top 2147483647");
+  ASSERT_EQ(many.status, 0) << many.out;
+  const auto t = rows(many.out);
+  ASSERT_GE(t.size(), 3u) << many.out;
+  EXPECT_EQ(t[1][1], "199") << many.out;  // 16_06's jump first, as with --top 1
+  // --joints: the found window's distance is `distances --joints` of the query and that window.
+  const auto two = lieshape::testutil::run_cli(base + "--query 0 --joints lhumerus,rhumerus");
+  ASSERT_EQ(two.status, 0) << two.out;
+  const auto w = rows(two.out);
+  ASSERT_EQ(w.size(), 2u) << two.out;
+  const std::string cut = (dir / "cut.tsv").string();
+  std::ofstream(cut) << "label\tamc\tasf\tstart\tend\n"
+                     << "jump\t" << d << "/16_05.amc\t" << d << "/16.asf\t90\t220\n"
+                     << "jump\t" << d << "/16_06.amc\t" << d << "/16.asf\t" << w[1][1] << "\t" << w[1][2] << "\n";
+  const auto dist = lieshape::testutil::run_cli("distances --quiet --method dp --joints lhumerus,rhumerus --manifest " +
+                                                cut + " --out -");
+  ASSERT_EQ(dist.status, 0) << dist.out;
+  const std::string csv_row = rows(dist.out).at(1).at(0);  // "16_05.amc,0,D" (D.csv has no tabs)
+  const double expected = std::stod(csv_row.substr(csv_row.rfind(',') + 1));
+  EXPECT_NEAR(std::stod(w[1][3]), expected, 1e-8 * expected) << dist.out;
+  const auto all = lieshape::testutil::run_cli(base + "--query 0");
+  EXPECT_NE(rows(all.out).at(1).at(3), w[1][3]) << "the joints change the distance";
+  const auto none = lieshape::testutil::run_cli(base + "--query 0 --joints ,");
+  EXPECT_NE(none.out.find("--joints ',' names no joint"), std::string::npos) << none.out;
+  // A query range beyond its file: the manifest line is named.
+  const std::string far = (dir / "far.tsv").string();
+  std::ofstream(far) << "label\tamc\tasf\tstart\tend\n"
+                     << "jump\t" << d << "/16_05.amc\t" << d << "/16.asf\t90\t40000\n"
+                     << "jump\t" << d << "/16_06.amc\t" << d << "/16.asf\t-\t-\n";
+  const auto beyond = lieshape::testutil::run_cli("search --quiet --query 0 --manifest " + far + " --out -");
+  EXPECT_EQ(beyond.status, 1 << 8);
+  EXPECT_NE(beyond.out.find("lieshape: error: " + far + ":2: query: "), std::string::npos) << beyond.out;
+  // A row that cannot be searched, written to stdout: "the output", not a file named '-'.
+  const std::string partial = (dir / "partial.tsv").string(), damaged = (dir / "damaged.amc").string();
+  std::ofstream(damaged) << ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 zero\n";
+  std::ofstream(partial) << "label\tamc\tasf\tstart\tend\n"
+                         << "jump\t" << d << "/16_05.amc\t" << d << "/16.asf\t90\t220\n"
+                         << "jump\t" << damaged << "\t" << d << "/16.asf\t-\t-\n";
+  const auto some = lieshape::testutil::run_cli("search --quiet --query 0 --manifest " + partial + " --out -");
+  EXPECT_NE(some.out.find("their rows in the output read -1 -1 nan"), std::string::npos) << some.out;
+  std::filesystem::remove_all(dir);
 }
