@@ -122,7 +122,12 @@ curve::DiscreteCurve viewed(const CurveView& view, const curve::DiscreteCurve& c
 
 curve::DiscreteCurve compared_curve(const curve::DiscreteCurve& c, const SubsequenceOptions& options) {
   curve::DiscreteCurve v = viewed(options.compared_as, c);
-  return options.unit_length ? srvt::unit_length_curve(v, options.alignment.srvt) : v;
+  if (!options.unit_length) return v;
+  const srvt::Srvt q = srvt::srvt(v, options.alignment.srvt);
+  double length = 0.0;
+  for (Eigen::Index k = 0; k < q.q.rows(); ++k) length += (q.grid[k + 1] - q.grid[k]) * q.q.row(k).squaredNorm();
+  if (!(length > kNoMotionSrvtLength)) throw InvalidArgument("unit-length rescaling: the curve does not move");
+  return srvt::unit_length_curve(v, options.alignment.srvt);
 }
 
 std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& query,
@@ -171,7 +176,7 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
   const auto score = [&](int a, int b, double energy, double alpha) {
     if (!options.unit_length) return energy;
     const double L = length(a, b);
-    if (!(L > 0.0)) return kInf;
+    if (!(L > kNoMotionSrvtLength)) return kInf;
     const double C = (q1_norm2 + alpha * alpha * L - energy) / (2.0 * alpha);
     return -C / std::sqrt(L);
   };
@@ -185,9 +190,9 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
     double lo = kInf, hi = 0.0;
     for (int b = 0; b + w <= N2; ++b) {
       const double L = length(b, b + w);
-      if (L > 0.0) lo = std::min(lo, L), hi = std::max(hi, L);
+      if (L > kNoMotionSrvtLength) lo = std::min(lo, L), hi = std::max(hi, L);
     }
-    if (!(hi > 0.0)) throw InvalidArgument("search: the recording does not move (unit-length rescaling impossible)");
+    if (!(hi > kNoMotionSrvtLength)) throw InvalidArgument("search: the recording does not move (unit-length rescaling impossible)");
     lo = std::max(lo, hi * 1e-4);
     const double a_min = 1.0 / std::sqrt(hi * dp.depth), a_max = 1.0 / std::sqrt(lo / dp.depth);
     const int rungs = std::min(12, 1 + static_cast<int>(std::ceil(std::log2(a_max / a_min))));
@@ -258,7 +263,7 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
       for (const SubsequenceMatch& m : accepted) clash = clash || overlaps(win.start, win.end + 1, m.start, m.end);
       if (clash) continue;
     }
-    if (options.unit_length && !(length(win.start, win.end) > 0.0)) continue;  // a window that does not move
+    if (options.unit_length && !(length(win.start, win.end) > kNoMotionSrvtLength)) continue;  // a window that does not move
     const Alignment al =
         align_prepared(pq, prepare_curve(compared_curve(cut_window(recording, win.start, win.end + 1), options), so),
                        options.alignment);

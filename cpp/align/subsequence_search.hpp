@@ -75,11 +75,19 @@ struct SubsequenceOptions {
   CurveView searched_as;
 };
 
+/// Under unit_length, a query, recording or window whose squared SRVT length (for a rotation
+/// curve about its total rotation in radians) is at most this does not move: bit-identical frames
+/// still give increments of about 1e-16 per step from rounding (R R^T is not exactly I), which
+/// the native build rescaled to unit length and compared as a shape (an all-still recording at
+/// 1.226) while wasm, whose libm rounds them to 0, refused it.
+inline constexpr double kNoMotionSrvtLength = 1e-9;
+
 /// `view(c)`, or c when the view is empty.
 curve::DiscreteCurve viewed(const CurveView& view, const curve::DiscreteCurve& c);
 
 /// A query or cut window as its pairwise comparison takes it: through options.compared_as, then
-/// rescaled to unit SRVT length under options.unit_length.
+/// rescaled to unit SRVT length under options.unit_length (InvalidArgument for a curve that does
+/// not move: kNoMotionSrvtLength).
 curve::DiscreteCurve compared_curve(const curve::DiscreteCurve& c, const SubsequenceOptions& options);
 
 struct SubsequenceMatch {

@@ -676,3 +676,31 @@ TEST(SubsequenceSearch, ThesisPresetReportsTheDistanceOfDistances) {
     }
   }
 }
+
+// A recording (or query) of bit-identical samples does not move, yet rounding (R R^T is not
+// exactly I) gives it increments of about 1e-16, which the native search rescaled to unit length
+// and compared as a shape (an all-still CMU file at 1.226; wasm refused it). Under unit length it
+// is refused, as a curve that does not move.
+TEST(SubsequenceSearch, BitIdenticalSamplesDoNotMove) {
+  std::mt19937_64 rng(43);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
+  const auto query = testutil::random_curve(rng, g, 9);
+  const auto mover = testutil::random_curve(rng, g, 2);
+  const std::vector<lie::ProductElement> same(60, mover.point(1));
+  const curve::DiscreteCurve still = curve::DiscreteCurve::from_trusted(g, curve::uniform_grid(60), same);
+  double rounding = 0.0;  // the increments are rounding, not exactly 0
+  const RowMatrix eta = curve::right_log_derivative(still);
+  for (Eigen::Index k = 0; k < eta.rows(); ++k) rounding = std::max(rounding, eta.row(k).norm());
+  std::printf("largest increment of bit-identical samples: %.3g\n", rounding);
+  for (bool unit : {true, false}) {
+    auto o = squared_options(3, unit);
+    if (unit) {
+      EXPECT_THROW(align::search_subsequence(query, still, o), InvalidArgument);
+      EXPECT_THROW(align::search_subsequence(align::cut_window(still, 0, 9), query, o), InvalidArgument);
+      o.alignment.resolution.samples_per_second = 30.0;
+      EXPECT_THROW(align::search_at_resolution(query, 8 / 120.0, still, 59 / 120.0, o), InvalidArgument);
+    } else {
+      EXPECT_FALSE(align::search_subsequence(query, still, o).empty()) << "raw curves need no length";
+    }
+  }
+}
