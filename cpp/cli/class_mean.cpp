@@ -8,6 +8,7 @@
 #include <mutex>
 #include <set>
 
+#include "cli/alignment_options.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/joint_map_file.hpp"
@@ -30,13 +31,7 @@ void ClassMeanFlags::add_to(CLI::App& cmd, bool with_median) {
   cmd.add_option("--samples-per-second", samples_per_second,
                  "resolution policy: samples per second of curves with a known duration (motion clips); default: the "
                  "preset's (default 30, thesis 120)")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            double v = 0;
-            if (!CLI::detail::lexical_cast(text, v) || !(v > 0) || !std::isfinite(v)) return "must be a number > 0, got " + text;
-            return {};
-          },
-          "FLOAT>0"));
+      ->check(samples_per_second_check());
   cmd.add_option("--threads", threads, "worker threads (0 = all cores)")->check(at_least(0))->capture_default_str();
   cmd.add_option("--max-iterations", max_iterations, "at most this many mean updates")->capture_default_str();
   cmd.add_option("--tolerance", tolerance, "stop when the Frechet function decreases by less than this fraction")
