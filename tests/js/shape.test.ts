@@ -50,19 +50,25 @@ describe('elasticMean', () => {
 });
 
 describe('elasticModes', () => {
-  it('gives variance explained, centred scores and mode curves', () => {
+  it('gives variance explained, scores and mode curves about the mean returned', () => {
     const curves = [0.4, -0.3, 0.2, 0, -0.1, 0.3].map((c, i) => smoothSo3Curve(ls, 40, 2, 20 + i, warp(c)));
-    const { mean, pca } = ls.elasticModes(curves, {}, { components: 2, steps: [-2, 2] });
+    const { mean, pca } = ls.elasticModes(curves, {}, { components: 2, steps: [-2, 0, 2] });
     expect(pca.variance).toHaveLength(2);
     expect(pca.variance[0]).toBeGreaterThanOrEqual(pca.variance[1]!);
     expect(pca.explained[0]! + pca.explained[1]!).toBeLessThanOrEqual(1 + 1e-12);
     expect(pca.scores.rows).toBe(6);
     expect(pca.scores.cols).toBe(2);
-    let sum = 0;
-    for (let i = 0; i < 6; ++i) sum += pca.scores.data[2 * i]!;
-    expect(Math.abs(sum)).toBeLessThan(1e-9);
-    expect(pca.modes.map((m) => [m.component, m.step])).toEqual([[0, -2], [0, 2], [1, -2], [1, 2]]);
+    // The variance of component 1 is that of its scores (tangent PCA at the mean: v_i = q_i - q_mu).
+    let ss = 0;
+    for (let i = 0; i < 6; ++i) ss += pca.scores.data[2 * i]! ** 2;
+    expect(Math.abs(ss / 5 - pca.variance[0]!)).toBeLessThan(1e-9 * pca.variance[0]!);
+    expect(pca.modes.map((m) => [m.component, m.step])).toEqual([[0, -2], [0, 0], [0, 2], [1, -2], [1, 0], [1, 2]]);
     expect(pca.modes[0]!.curve.samples).toBe(mean.curve.samples);
+    // The mode at 0 sigma is the mean itself (it was the average of the aligned curves, which is not).
+    const centre = pca.modes[1]!.curve.rotations;
+    let worst = 0;
+    for (let k = 0; k < centre.length; ++k) worst = Math.max(worst, Math.abs(centre[k]! - mean.curve.rotations[k]!));
+    expect(worst).toBeLessThan(1e-9);
     expect(() => ls.elasticModes(curves.slice(0, 1))).toThrow(/at least 2 curves/);
   });
 });
