@@ -192,13 +192,9 @@ async function folderReader(folder: string, manifest: string): Promise<Reader> {
 }
 
 function blobReader(files: Exclude<LoadStudyOptions['files'], string | URL | undefined>, manifest: string): Reader {
-  const byPath = new Map<string, Blob | string>();
-  const byName = new Map<string, (Blob | string)[]>();
-  const add = (p: string, f: Blob | string) => {
-    byPath.set(p.replace(/\\/g, '/'), f);
-    const base = p.split(/[\\/]/).pop()!;
-    byName.set(base, [...(byName.get(base) ?? []), f]);
-  };
+  // Each file by its path as given (webkitRelativePath, name or record key, '/'-separated).
+  const given: [string, Blob | string][] = [];
+  const add = (p: string, f: Blob | string) => given.push([p.replace(/\\/g, '/'), f]);
   const list: unknown[] | null =
     typeof (files as Iterable<Blob>)[Symbol.iterator] === 'function' ? Array.from(files as Iterable<Blob>) : typeof (files as ArrayLike<Blob>).length === 'number' ? Array.from(files as ArrayLike<Blob>) : null;
   if (list) {
@@ -213,17 +209,27 @@ function blobReader(files: Exclude<LoadStudyOptions['files'], string | URL | und
       add(p, f);
     }
   }
+  const listed = (ps: string[]) => ps.slice(0, 3).join(', ') + (ps.length > 3 ? ` and ${ps.length - 3} more` : '');
   return async (rel, entry, field) => {
     const norm = rel.replace(/\\/g, '/');
-    let f: Blob | string | undefined;
-    for (const [p, v] of byPath) if (p === norm || p.endsWith(`/${norm}`)) f = v;
-    if (f === undefined) {
-      const base = norm.split('/').pop()!;
-      const same = byName.get(base) ?? [];
-      if (same.length > 1) throw fileError(manifest, entry, field, `${same.length} files are named ${base}; give their folders (webkitRelativePath or record keys)`);
-      f = same[0];
+    const base = norm.split('/').pop()!;
+    // A file given with folders is the manifest's file when its path ends in the manifest's path;
+    // one given by name alone (an <input type=file multiple>), when the names agree. A file of the
+    // same name in another folder is another file, never taken in its place.
+    const byPath = given.filter(([p]) => p === norm || p.endsWith(`/${norm}`));
+    const exact = byPath.filter(([p]) => p === norm);
+    const byName = given.filter(([p]) => !p.includes('/') && p === base);
+    const found = exact.length === 1 ? exact : byPath.length > 0 ? byPath : byName;
+    if (found.length > 1)
+      throw fileError(manifest, entry, field, `${found.length} of the files given can be ${rel} (${listed(found.map(([p]) => p))}); give their folders (webkitRelativePath or record keys) so that one path matches`);
+    if (found.length === 0) {
+      const elsewhere = given.filter(([p]) => p.split('/').pop() === base).map(([p]) => p);
+      throw fileError(
+        manifest, entry, field,
+        `file not found among the files given: ${rel}${elsewhere.length > 0 ? ` (${listed(elsewhere)} ${elsewhere.length === 1 ? 'has' : 'have'} its name in another folder)` : ''}`,
+      );
     }
-    if (f === undefined) throw fileError(manifest, entry, field, `file not found among the files given: ${rel}`);
+    const f = found[0]![1];
     return typeof f === 'string' ? f : f.text();
   };
 }

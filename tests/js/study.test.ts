@@ -318,6 +318,29 @@ describe.skipIf(!haveData)('loadStudy', () => {
     expect(progress).toContain('dp');
   });
 
+  it('File/Blob inputs: a file of the same name in another folder is never taken for the one named; ambiguous paths are refused', async () => {
+    const clips = rows.slice(0, 2).map((r, k) => {
+      const out = join(tmp.dir, `take${k}.bvh`);
+      execFileSync(cliPath, ['convert', r[2]!, r[1]!, '--start', r[3]!, '--end', r[4]!, '--out', out]);
+      return readFileSync(out, 'utf8');
+    });
+    const text = (rel: string[]) => new Blob([['label\tamc\tasf', ...rel.map((p, k) => `c${k}\t${p}\t-`)].join('\n') + '\n']);
+    const run = (m: Blob, files: Record<string, string>) => loadStudy({ manifest: m, files, lieshape: ls, pool, methods: ['logsig'] });
+    // y/take.bvh is missing: x/take.bvh (another file of that name) was read in its place, distance 0.
+    await expect(run(text(['x/take.bvh', 'y/take.bvh']), { 'x/take.bvh': clips[0]! })).rejects.toThrow(
+      /manifest\.tsv:3: amc: file not found among the files given: y\/take\.bvh \(x\/take\.bvh has its name in another folder\)/,
+    );
+    // Two given files end in the manifest's path: refused (the last one was taken).
+    await expect(run(text(['x/take.bvh', 'other.bvh']), { 'a/x/take.bvh': clips[0]!, 'b/x/take.bvh': clips[1]!, 'other.bvh': clips[1]! })).rejects.toThrow(
+      /2 of the files given can be x\/take\.bvh \(a\/x\/take\.bvh, b\/x\/take\.bvh\)/,
+    );
+    // Given by name alone (an <input type=file multiple>), a file still matches a path with folders.
+    const byName = await run(text(['x/take.bvh', 'y/other.bvh']), { 'take.bvh': clips[0]!, 'other.bvh': clips[1]! });
+    const byPath = await run(text(['x/take.bvh', 'y/other.bvh']), { 'data/x/take.bvh': clips[0]!, 'data/y/other.bvh': clips[1]! });
+    expect(byName.logsig!.distances.data[1]).toBeGreaterThan(0.1);
+    expect(Array.from(byName.logsig!.distances.data)).toEqual(Array.from(byPath.logsig!.distances.data));
+  });
+
   it('names the manifest line of a missing file, rejects unknown options and bad methods', async () => {
     const bad = join(tmp.dir, 'bad.tsv');
     writeFileSync(bad, `label\tamc\tasf\tstart\tend\nA\t${rows[0]![1]}\t${rows[0]![2]}\t0\t50\nB\tnowhere/x.amc\t${rows[0]![2]}\t0\t50\n`);
