@@ -50,6 +50,9 @@ target_link_options(lieshape_wasm PRIVATE
   -sALLOW_MEMORY_GROWTH=1
   -sINITIAL_MEMORY=16MB
   -sFILESYSTEM=0
+  # No eval / new Function in the glue (embind then uses its plain invokers; W1-W3 unchanged within
+  # noise): pages under a CSP without 'unsafe-eval' can load the package (tests/e2e/robustness).
+  -sDYNAMIC_EXECUTION=0
   -sINCOMING_MODULE_JS_API=[instantiateWasm,wasmBinary,print,printErr,onAbort])
 
 add_custom_command(TARGET lieshape_wasm POST_BUILD

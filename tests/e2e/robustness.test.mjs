@@ -86,3 +86,33 @@ test('a pool worker that dies during the DP fails the run with its name; it is r
   assert.deepEqual(unexpected(errors), []);
   await context.close();
 });
+
+// A site serving the demo (or an app on the package) under a strict Content-Security-Policy: no
+// 'unsafe-eval' (the wasm glue is built without new Function, -sDYNAMIC_EXECUTION=0), only
+// 'wasm-unsafe-eval' for compiling the module. The built-in samples load and compute.
+test("under a strict Content-Security-Policy (script-src 'self' 'wasm-unsafe-eval') the demo computes", async () => {
+  const context = await app.browser.newContext({ viewport: { width: 1300, height: 1000 } });
+  const csp = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; worker-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:";
+  await context.route('**/*', async (route) => {
+    const response = await route.fetch();
+    const headers = response.headers();
+    if ((headers['content-type'] ?? '').startsWith('text/html') || /\.m?js(\?|$)/.test(route.request().url()))
+      headers['content-security-policy'] = csp;
+    await route.fulfill({ response, headers });
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`console.error: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  await page.goto(new URL('index.html', app.url).href);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  const n = await page.locator('#motion-table tbody tr').count();
+  await waitForMotions(page, n);
+  const run = await computeAndWait(page, 300_000);
+  assert.match(run.text, new RegExp(`^Done: ${n} motions`), run.text);
+  assert.deepEqual(await heatmapCells(page), { n, failed: 0 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -29,6 +29,8 @@ export interface AnalysisPanel {
 }
 
 export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, poolReady: Promise<DistancePool>): AnalysisPanel {
+  // Enter in a field does not submit the settings (no inline handler: a strict CSP refuses those).
+  byId<HTMLFormElement>('method-form').addEventListener('submit', (e) => e.preventDefault());
   const preset = byId<HTMLSelectElement>('preset');
   const depth = byId<HTMLInputElement>('depth');
   const resolution = byId<HTMLSelectElement>('resolution');
