@@ -146,7 +146,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
 
   // null: a silhouette that is not defined (fewer motions than k + 1, or one cluster).
   const fmt = (v: number | null) => (v === null ? 'n/a' : v.toFixed(3));
-  // The thesis's Table 5.2: k-medoids silhouettes on its 35 CMU clips (raw and reduced matrices).
+  // The thesis's Table 5.2: k-medoids silhouettes on its 44 CMU motions (not the 35 available here) (raw and reduced matrices).
   const THESIS_TABLE_5_2: Record<MatrixKey, number> = { dp: 0.115, dpPca: 0.791, sig: 0.072, sigPca: 0.751 };
   const renderScores = () => {
     clear(scores);

@@ -51,7 +51,7 @@ root.append(
       {},
       'Motion-capture clips (AMC with their ASF, or BVH) dropped into the ',
       el('a', { href: './index.html', text: 'demo' }),
-      ' are compared by both methods of this page, whole files by default. Its Analysis table gives, for the DP and the log-signature matrices, raw and reduced by StandardScaler → PCA(4) → cosine (5.1), the silhouette of the true labels and of a k-medoids clustering (5.7) and the adjusted Rand index, with the thesis’s Table 5.2 (its 35 CMU clips: 0.115 / 0.791 for the DP, 0.072 / 0.751 for the log-signature) in the column beside. Without files it runs on 12 synthetic motions built into the page.',
+      ' are compared by both methods of this page, whole files by default. Its Analysis table gives, for the DP and the log-signature matrices, raw and reduced by StandardScaler → PCA(4) → cosine (5.1), the silhouette of the true labels and of a k-medoids clustering (5.7) and the adjusted Rand index, with the thesis’s Table 5.2 in the column beside. Table 5.2 (k-medoids silhouettes, raw / reduced: 0.115 / 0.791 for the DP, 0.072 / 0.751 for the log-signature) was computed on the thesis’s 44 CMU motions (thesis 5.1, Table B.1), not on 35. Only 35 of those motions are available; on them the thesis’s own distance matrices give silhouettes of the true labels of 0.147 / 0.796 (DP, depth 10) and 0.091 / 0.510 (log-signature, level 3), recomputed by this project — the baseline to compare a 35-clip result with. Without files it runs on 12 synthetic motions built into the page.',
     ),
   ),
 );

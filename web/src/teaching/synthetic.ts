@@ -35,7 +35,8 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
   const shape = el('select', { id: 'syn-shape' }, ...Array.from({ length: 9 }, (_, k) => el('option', { value: k + 1, text: `i = ${k + 1}` })));
   const seed = el('input', { type: 'number', min: 0, step: 1, value: 2, id: 'syn-seed' });
   const again = el('button', { type: 'button', id: 'syn-random', text: 'Random φ' });
-  const samples = el('input', { type: 'number', min: 8, max: 200, step: 1, value: 100, id: 'syn-samples' });
+  // The thesis evaluates its curves at 100 time points (Fig. 3.3-3.4): N = 99 segments.
+  const samples = el('input', { type: 'number', min: 8, max: 200, step: 1, value: 99, id: 'syn-samples' });
   const depth = el('input', { type: 'number', min: 1, max: 12, step: 1, value: 4, id: 'syn-depth' });
   const curveCanvas = el('canvas', { id: 'syn-curve', role: 'img', 'aria-label': 'the synthetic curve and its reparameterisation' });
   const gridCanvas = el('canvas', { id: 'dp-grid', tabindex: 0, role: 'img', 'aria-label': 'DP grid: arrow keys move the selected node' });
@@ -62,7 +63,7 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
         text:
           'The thesis builds test curves by solving g′(t) = g(t) û(t), g(0) = e (3.31) with the body velocities ω_i of (3.32) (SO(3)) or ξ_i = (ω_i, v_i) of (3.32)–(3.33) (SE(3)). A random warp φ(x) = x + F(x), F(x) = Σ w_n sin(nπx)/(nπ) (3.34)–(3.36), with weights scaled by (1 − ε)/‖w‖₁ so that φ′ > 0 (3.38)–(3.40), gives the same shape traversed at a different speed: c_i^φ = c_i^eq ∘ φ (3.42). Below, the rotated vector R(t)·e₃ (SO(3), as in Fig. 3.3) or the position (SE(3), Fig. 3.4) is drawn for both; the dots are the samples — same path, different spacing. (R·e₃ shows two of the three degrees of freedom of a rotation: a spin about e₃ is invisible in this view.)',
       }),
-      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'velocity ω_i / v_i', shape), el('label', {}, 'seed of φ', seed), again, el('label', {}, 'segments N (8–200; the thesis uses 100)', samples), el('label', {}, 'compare c^eq ∘ φ with', other)),
+      el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'velocity ω_i / v_i', shape), el('label', {}, 'seed of φ', seed), again, el('label', {}, 'segments N (8–200; the thesis uses 100 time points, N = 99)', samples), el('label', {}, 'compare c^eq ∘ φ with', other)),
       status,
       claims,
       el('figure', {}, el('figcaption', { text: 'c^eq (blue) and c^eq ∘ φ (orange), orthographic view' }), curveCanvas),

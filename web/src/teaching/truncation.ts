@@ -40,7 +40,7 @@ export async function mountTruncation(root: HTMLElement, client: ComputeClient):
       el('h2', { text: '7b. Chapter 4: how many levels of the log-signature? (4.31)' }),
       el('p', {
         text:
-          'The log-signature truncated at level L keeps the Lyndon coordinates of levels 1 … L; a lower level is a prefix of a higher one, so the raw distance |LS_L(x) − LS_L(y)| between two curves can only grow with L (4.31). What matters for shape is whether the normalised distance d_sig* (4.28) separates the shapes: for the thesis’s 12 synthetic curves (4 shapes, each as c^eq and three reparameterisations), the ratio of the largest same-shape distance to the smallest different-shape distance is below 1 when every shape’s block is separated from the others. The cost grows as W(d, L) (4.29).',
+          'The log-signature truncated at level L keeps the Lyndon coordinates of levels 1 … L; a lower level is a prefix of a higher one, so the raw distance |LS_L(x) − LS_L(y)| between two curves can only grow with L (4.31). What matters for shape is whether the normalised distance d_sig* (4.28) separates the shapes: for the thesis’s 12 synthetic curves of a group (3 shapes, each as c^eq and as three reparameterisations c^eq ∘ φ_j, j = 1, 2, 3: 3 × 4 = 12; thesis 3.3.4), the ratio of the largest same-shape distance to the smallest different-shape distance is below 1 when every shape’s block is separated from the others. The cost grows as W(d, L) (4.29).',
       }),
       el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'log-signature of', input), el('label', {}, 'levels', levels), run),
       status,
