@@ -10,7 +10,7 @@ import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
 import { readInt } from './inputs';
 import { TEACHING_DP } from './synthetic';
-import { readState, writeState } from './url-state';
+import { readState, urlInt, writeState } from './url-state';
 
 const fmt = (v: number) => (Number.isFinite(v) ? v.toPrecision(4) : '∞ (unreachable)');
 
@@ -25,8 +25,8 @@ interface Walk {
 
 export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Promise<void> {
   const initial = readState();
-  const segments = el('input', { type: 'number', min: 2, max: 12, step: 1, value: initial['steps-n'] ?? 6, id: 'steps-n' });
-  const depth = el('input', { type: 'number', min: 1, max: 6, step: 1, value: initial['steps-m'] ?? 2, id: 'steps-m' });
+  const segments = el('input', { type: 'number', min: 2, max: 12, step: 1, value: urlInt(initial, 'steps-n', 2, 12, 6), id: 'steps-n' });
+  const depth = el('input', { type: 'number', min: 1, max: 6, step: 1, value: urlInt(initial, 'steps-m', 1, 6, 2), id: 'steps-m' });
   const reset = el('button', { type: 'button', id: 'steps-reset', text: 'Reset' });
   const prev = el('button', { type: 'button', id: 'steps-prev', text: '◀ Back' });
   const next = el('button', { type: 'button', id: 'steps-next', text: 'Next candidate ▶' });

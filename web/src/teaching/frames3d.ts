@@ -11,7 +11,7 @@ import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
 import { TEACHING_DP } from './synthetic';
-import { readState, writeState } from './url-state';
+import { readState, urlChoice, writeState } from './url-state';
 
 const SAMPLES = 101;
 const SPACING = 2.6;  // between factors along x
@@ -39,7 +39,7 @@ function position(L: Loaded, k: number, f: number): THREE.Vector3 {
 export async function mountFrames3d(root: HTMLElement, client: ComputeClient): Promise<void> {
   const initial = readState();
   const group = el('select', { id: 'f3-group' }, ...[['SO3', 'SO(3)'], ['SE3', 'SE(3)'], ['SO3x3', 'SO(3)³'], ['SE3x3', 'SE(3)³']].map(([v, t]) => el('option', { value: v!, text: t! })));
-  group.value = ['SO3', 'SE3', 'SO3x3', 'SE3x3'].includes(initial['f3-group'] ?? '') ? initial['f3-group']! : 'SO3';
+  group.value = urlChoice(initial, 'f3-group', ['SO3', 'SE3', 'SO3x3', 'SE3x3'], 'SO3');
   const time = el('input', { type: 'range', min: 0, max: SAMPLES - 1, step: 1, value: 0, id: 'f3-time', 'aria-label': 'time sample k (t = k / 100)' });
   const play = el('button', { type: 'button', id: 'f3-play', text: '▶ Play' });
   const showQ = el('input', { type: 'checkbox', id: 'f3-srvt', checked: true });

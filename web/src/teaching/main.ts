@@ -30,6 +30,8 @@ const intro = el(
   }),
 );
 root.append(intro);
+// Values in the address that could not be used: named here, each replaced by its default (url-state.ts).
+root.append(el('aside', { class: 'problems', id: 'url-notes', role: 'status', hidden: true }, el('p', { text: 'Some settings in the address could not be used:' }), el('ul')));
 
 const fail = (where: HTMLElement) => (e: unknown) => where.append(el('p', { class: 'problems', role: 'alert', text: describeError(e) }));
 const syn = el('div');

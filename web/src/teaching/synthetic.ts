@@ -7,7 +7,7 @@ import { viridisTable } from '../common/colors';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT, warpPlot } from './canvas';
 import { readInt } from './inputs';
-import { readState, restoreSelect, writeState } from './url-state';
+import { readState, restoreSelect, urlChoice, urlInt, writeState } from './url-state';
 
 /**
  * The page's DP options: stated in the text, tested against the library (tests/e2e/teaching.test.mjs).
@@ -45,14 +45,15 @@ export async function mountSynthetic(root: HTMLElement, client: ComputeClient): 
   const gridNote = el('p', { class: 'summary', 'aria-live': 'polite', id: 'dp-note' });
   const claims = el('p', { class: 'summary', 'aria-live': 'polite', id: 'syn-claims' });
   const initial = readState();
-  if (initial['group'] === 'SO3' || initial['group'] === 'SE3') group.value = initial['group'];
-  restoreSelect(shape, initial['shape']);
+  group.value = urlChoice(initial, 'group', ['SO3', 'SE3'], 'SO3');
+  restoreSelect(shape, initial, 'shape');
   // c2: the same shape (c1 is its reparameterisation) or another shape, to see what alignment cannot remove.
   const other = el('select', { id: 'syn-other' }, el('option', { value: 'same', text: 'c_i^eq (the same shape)' }), ...Array.from({ length: 9 }, (_, k) => el('option', { value: k + 1, text: `c_${k + 1}^eq (another shape)` })));
-  if (initial['other'] && /^[1-9]$|^same$/.test(initial['other'])) other.value = initial['other'];
-  if (initial['seed']) seed.value = initial['seed'];
-  if (initial['samples']) samples.value = initial['samples'];
-  if (initial['depth']) depth.value = initial['depth'];
+  restoreSelect(other, initial, 'other');
+  // The inputs' limits, as update() checks them; a bad value in the URL is the default, noted.
+  seed.value = String(urlInt(initial, 'seed', 0, 1e9, Number(seed.value)));
+  samples.value = String(urlInt(initial, 'samples', 8, 200, Number(samples.value)));
+  depth.value = String(urlInt(initial, 'depth', 1, 12, Number(depth.value)));
 
   root.append(
     el(

@@ -4,7 +4,7 @@
 import type { TruncationRow } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
-import { readState, restoreSelect, writeState } from './url-state';
+import { readState, restoreSelect, urlChoice, writeState } from './url-state';
 
 const GROUPS: Record<string, { group: 'SO3' | 'SE3'; factors: number; d: number; maxLevel: number; label: string }> = {
   SO3: { group: 'SO3', factors: 1, d: 3, maxLevel: 5, label: 'SO(3)' },
@@ -18,21 +18,21 @@ const num = (v: number) => (Number.isFinite(v) ? v.toPrecision(3) : 'undefined')
 export async function mountTruncation(root: HTMLElement, client: ComputeClient): Promise<void> {
   const initial = readState();
   const group = el('select', { id: 'trunc-group' }, ...Object.entries(GROUPS).map(([k, g]) => el('option', { value: k, text: g.label })));
-  group.value = initial['trunc-group'] && initial['trunc-group'] in GROUPS ? initial['trunc-group'] : 'SO3';
+  group.value = urlChoice(initial, 'trunc-group', Object.keys(GROUPS), 'SO3');
   const input = el('select', { id: 'trunc-input' }, el('option', { value: 'increments', text: 'increments (4.13)' }), el('option', { value: 'thesis', text: 'velocity points (thesis code)' }));
-  input.value = initial['trunc-input'] === 'thesis' ? 'thesis' : 'increments';
+  input.value = urlChoice(initial, 'trunc-input', ['increments', 'thesis'], 'increments');
   const levels = el('select', { id: 'trunc-levels' });
   const run = el('button', { type: 'button', id: 'trunc-run', text: 'Run the truncation study' });
   const status = el('p', { class: 'summary', 'aria-live': 'polite', id: 'trunc-status' });
   const table = el('table', { class: 'teach-table', id: 'trunc-table' });
   const fillLevels = () => {
-    const max = GROUPS[group.value]!.maxLevel;
+    const max = (Object.hasOwn(GROUPS, group.value) ? GROUPS[group.value]! : GROUPS['SO3']!).maxLevel;
     const keep = Number(levels.value) || Math.min(4, max);
     levels.replaceChildren(...Array.from({ length: max }, (_, k) => el('option', { value: k + 1, text: `1 … ${k + 1}` })));
     levels.value = String(Math.min(keep, max));
   };
   fillLevels();
-  restoreSelect(levels, initial['trunc-levels']);
+  restoreSelect(levels, initial, 'trunc-levels');
   root.append(
     el(
       'article',
