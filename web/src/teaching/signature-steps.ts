@@ -6,7 +6,7 @@ import type { LyndonWords, SignatureSteps } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
-import { readState, writeState } from './url-state';
+import { noteBadValue, own, readState, urlChoice, writeState } from './url-state';
 
 const DEFAULT_POINTS = '0 0\n1 0\n1 1\n0.5 1.5';
 const STAGES = [
@@ -52,15 +52,40 @@ export function parsePlanarPoints(text: string): number[] {
   return out;
 }
 
-const num = (v: number) => (Math.abs(v) < 5e-16 ? '0' : v.toPrecision(4));
-const cell = (v: number) => el('td', { text: num(v), 'data-value': String(v) });
+/**
+ * A coefficient as shown. `scale` is the size of the terms it is a sum of (ℓ^k at level k, ℓ the
+ * 1-norm length of the path so far): a sum with cancellation carries a rounding error of about
+ * 1e-16 · scale, so |v| ≤ 1e-12 · scale is shown as 0 (a Lie element's 111 at coordinates 1e6 came
+ * out as −32 against terms of 1e19). The cell's data-value keeps the computed number.
+ */
+const ZERO_RELATIVE = 1e-12;
+const num = (v: number, scale = 0) => (v === 0 || Math.abs(v) <= ZERO_RELATIVE * scale ? '0' : v.toPrecision(4));
+const cell = (v: number, scale = 0) => el('td', { text: num(v, scale), 'data-value': String(v) });
+/** The level (word length) of each index of a tensor over d letters truncated at level L (index 0: ∅). */
+function levelsOf(d: number, L: number): number[] {
+  const out = [0];
+  for (let k = 1; k <= L; ++k) out.push(...Array.from({ length: d ** k }, () => k));
+  return out;
+}
+/** 1-norm length of the first `count` increments of a planar path. */
+function length1(increments: Float64Array, count: number): number {
+  let l = 0;
+  for (let k = 0; k < 2 * count; ++k) l += Math.abs(increments[k]!);
+  return l;
+}
 
 export async function mountSignatureSteps(root: HTMLElement, client: ComputeClient): Promise<void> {
   const initial = readState();
   const points = el('textarea', { id: 'sig-points', rows: 6, cols: 18, spellcheck: 'false', 'aria-label': 'path points, one “x y” per line' });
-  points.value = initial['sig-points']?.replace(/;/g, '\n') ?? DEFAULT_POINTS;
+  points.value = own(initial, 'sig-points')?.replace(/;/g, '\n') ?? DEFAULT_POINTS;
+  try {
+    parsePlanarPoints(points.value);
+  } catch {
+    noteBadValue('sig-points', own(initial, 'sig-points') ?? '', DEFAULT_POINTS.split('\n').join(';'));
+    points.value = DEFAULT_POINTS;
+  }
   const level = el('select', { id: 'sig-level' }, el('option', { value: 2, text: 'level 2' }), el('option', { value: 3, text: 'level 3' }));
-  level.value = initial['sig-level'] === '2' ? '2' : '3';
+  level.value = urlChoice(initial, 'sig-level', ['2', '3'], '3');
   const apply = el('button', { type: 'button', id: 'sig-apply', text: 'Compute' });
   const prev = el('button', { type: 'button', id: 'sig-prev', text: '◀ Previous step' });
   const next = el('button', { type: 'button', id: 'sig-next', text: 'Next step ▶' });
@@ -87,7 +112,7 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
   let shown = 0;
   let data: { s: SignatureSteps; pts: number[]; lyndon: LyndonWords } | null = null;
 
-  const drawPath = (pts: number[], area: number) => {
+  const drawPath = (pts: number[], area: number, areaScale: number) => {
     const W = 420, H = 420, pad = 40;
     const ctx = hiDpiContext(canvas, W, H);
     ctx.fillStyle = '#fff';
@@ -118,17 +143,19 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
       ctx.beginPath(); ctx.arc(X(xs[k]!), Y(ys[k]!), 4, 0, 2 * Math.PI); ctx.fill();
       ctx.fillText(`x${k}`, X(xs[k]!) + 6, Y(ys[k]!) - 6);
     }
-    ctx.fillText(`Lévy area [1,2] = ${num(area)}`, pad, H - 10);
-    canvas.setAttribute('aria-label', `The path through ${n} points, its chord, and its Lévy area ${num(area)}.`);
+    ctx.fillText(`Lévy area [1,2] = ${num(area, areaScale)}`, pad, H - 10);
+    canvas.setAttribute('aria-label', `The path through ${n} points, its chord, and its Lévy area ${num(area, areaScale)}.`);
   };
 
-  const tensorTable = (rows: { label: string; t: Float64Array }[], d: number, L: number, id: string) => {
+  // `length`: the 1-norm length of the path the row's tensor sums over (0: no cancellation, show as computed).
+  const tensorTable = (rows: { label: string; t: Float64Array; length: number }[], d: number, L: number, id: string) => {
     const ws = words(d, L);
+    const lv = levelsOf(d, L);
     return el(
       'table',
       { class: 'teach-table', id },
       el('thead', {}, el('tr', {}, el('th', { text: '' }), el('th', { text: '∅' }), ...ws.map((w) => el('th', { scope: 'col', text: w })))),
-      el('tbody', {}, ...rows.map((r) => el('tr', {}, el('th', { scope: 'row', text: r.label }), ...Array.from(r.t, (v) => cell(v))))),
+      el('tbody', {}, ...rows.map((r) => el('tr', {}, el('th', { scope: 'row', text: r.label }), ...Array.from(r.t, (v, k) => cell(v, r.length ** lv[k]!))))),
     );
   };
 
@@ -143,17 +170,19 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
     body(0, el('table', { class: 'teach-table', id: 'sig-increments' },
       el('thead', {}, el('tr', {}, ...['k', 'Δ_k (letter 1)', 'Δ_k (letter 2)'].map((t) => el('th', { text: t })))),
       el('tbody', {}, ...Array.from({ length: n - 1 }, (_, k) => el('tr', {}, el('th', { scope: 'row', text: String(k + 1) }), cell(s.increments[2 * k]!), cell(s.increments[2 * k + 1]!))))));
-    body(1, tensorTable(s.segments.map((t, k) => ({ label: `exp(Δ_${k + 1})`, t })), d, L, 'sig-segments'));
-    body(2, tensorTable(s.partial.map((t, k) => ({ label: `S_${k + 1}`, t })), d, L, 'sig-partial'),
+    // exp(Δ_k) is a product of coordinates (no cancellation); S_k and log S are sums of such terms.
+    const ell = length1(s.increments, n - 1);
+    body(1, tensorTable(s.segments.map((t, k) => ({ label: `exp(Δ_${k + 1})`, t, length: 0 })), d, L, 'sig-segments'));
+    body(2, tensorTable(s.partial.map((t, k) => ({ label: `S_${k + 1}`, t, length: length1(s.increments, k + 1) })), d, L, 'sig-partial'),
       el('p', { text: `S_${n - 1} is the signature of the whole path.` }));
     const sym = Math.abs(s.log[3]!) + Math.abs(s.log[6]!);
-    body(3, tensorTable([{ label: 'log S', t: s.log }], d, L, 'sig-log'),
-      el('p', { text: `Level 2 is antisymmetric, as for any Lie element: 11 and 22 vanish (|11| + |22| = ${num(sym)}) and 12 = −21 = ${num(s.log[4]!)}.` }));
+    body(3, tensorTable([{ label: 'log S', t: s.log, length: ell }], d, L, 'sig-log'),
+      el('p', { text: `Level 2 is antisymmetric, as for any Lie element: 11 and 22 vanish (|11| + |22| = ${num(sym, ell ** 2)}) and 12 = −21 = ${num(s.log[4]!, ell ** 2)}.${L >= 3 ? ' At level 3, 111 and 222 vanish too.' : ''} A coefficient of level k smaller than 10⁻¹² ℓ^k (ℓ = ${num(ell)}, the path’s length in the 1-norm) is shown as 0: it is a sum of terms of size up to about ℓ^k, and below that its rounding error is as large as the value (the CSV keeps the computed number).` }));
     body(4, el('table', { class: 'teach-table', id: 'sig-lyndon' },
       el('thead', {}, el('tr', {}, ...['Lyndon word', 'bracketing', 'coordinate'].map((t) => el('th', { text: t })))),
-      el('tbody', {}, ...Array.from(s.lyndon, (v, k) => el('tr', {}, el('td', { text: Array.from(lyndon.words[k]!).join('') }), el('td', { text: lyndon.labels[k]! }), cell(v))))),
-      el('p', { text: `These ${s.lyndon.length} numbers are the log-signature (W(2, ${L}) = ${s.lyndon.length}, 4.29). The coordinate of 12 = [1,2] is the Lévy area ${num(s.lyndon[2]!)}, equal to the 12-coefficient of log S because 12 is the only level-2 Lyndon word; the coordinates of 1 and 2 are the total increment.` }));
-    drawPath(pts, s.lyndon[2]!);
+      el('tbody', {}, ...Array.from(s.lyndon, (v, k) => el('tr', {}, el('td', { text: Array.from(lyndon.words[k]!).join('') }), el('td', { text: lyndon.labels[k]! }), cell(v, ell ** lyndon.words[k]!.length))))),
+      el('p', { text: `These ${s.lyndon.length} numbers are the log-signature (W(2, ${L}) = ${s.lyndon.length}, 4.29). The coordinate of 12 = [1,2] is the Lévy area ${num(s.lyndon[2]!, ell ** 2)}, equal to the 12-coefficient of log S because 12 is the only level-2 Lyndon word; the coordinates of 1 and 2 are the total increment.` }));
+    drawPath(pts, s.lyndon[2]!, ell ** 2);
     status.textContent = shown === 0 ? 'Press “Next step” to go through the five steps.' : `Step ${shown} of 5: ${STAGES[shown - 1]}.`;
     root.dataset['sigShown'] = String(shown);
     root.dataset['sigArea'] = String(s.lyndon[2]);
