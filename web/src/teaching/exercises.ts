@@ -5,7 +5,7 @@ import type { Curve, DpTrace, LyndonWords, SignatureSteps, WittDimension } from 
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { TEACHING_DP } from './synthetic';
-import { readState, writeState } from './url-state';
+import { noteBadValue, own, readState, writeState } from './url-state';
 
 /** mulberry32: a small seeded generator, so that a seed gives the same exercises everywhere. */
 export function seededRandom(seed: number): () => number {
@@ -105,23 +105,42 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
   ];
 }
 
+/** The answer formats understood, as the page states them. */
+export const ANSWER_FORMATS = 'Numbers: a decimal (3.5, 3,5, 3.50, 3.5e0) or a fraction of whole numbers (7/2, −7/2). Counts: a whole number (19, also 19.0). Brackets: as in Table 4.1, e.g. [[1,2],2].';
+
 /**
- * A number answer: a decimal (',' or '.') within 1e-3 relative (or 1e-9 absolute); a count: the
+ * The number a typed answer states, or null when it is not in an understood format: a decimal
+ * (',' or '.', optional exponent) or a fraction of whole numbers a/b (b > 0); a count: a whole
+ * number, trailing zeros after the point allowed. No hex, no "1e", no spaces inside a number.
+ */
+export function parseAnswer(given: string, kind: 'number' | 'count'): number | null {
+  const t = given.trim().replace(/^−/, '-');
+  if (kind === 'count') return /^[+-]?\d+([.,]0*)?$/.test(t) ? Number(t.replace(',', '.')) : null;
+  const frac = /^([+-]?\d+)\s*\/\s*(\d+)$/.exec(t);
+  if (frac) return Number(frac[2]) > 0 ? Number(frac[1]) / Number(frac[2]) : null;
+  if (!/^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$/.test(t)) return null;
+  const g = Number(t.replace(',', '.'));
+  return Number.isFinite(g) ? g : null;
+}
+
+/**
+ * A number answer: within 1e-3 relative (or 1e-9 absolute) of the core's value; a count: the
  * whole number itself; a text answer: equal without spaces.
  */
 export function isCorrect(given: string, expected: number | string, kind: 'number' | 'count' | 'text' = 'number'): boolean {
   if (typeof expected === 'string') return given.replace(/\s+/g, '') === expected.replace(/\s+/g, '');
-  const t = given.trim();
-  if (kind === 'count') return /^[+-]?\d+$/.test(t) && Number(t) === expected;
-  if (!/^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$/.test(t)) return false;  // no hex, no "1e", no spaces inside
-  const g = Number(t.replace(',', '.'));
-  return Number.isFinite(g) && Math.abs(g - expected) <= Math.max(1e-9, 1e-3 * Math.abs(expected));
+  const g = parseAnswer(given, kind === 'count' ? 'count' : 'number');
+  if (g === null) return false;
+  if (kind === 'count') return g === expected;
+  return Math.abs(g - expected) <= Math.max(1e-9, 1e-3 * Math.abs(expected));
 }
 
 export async function mountExercises(root: HTMLElement, client: ComputeClient): Promise<void> {
   const state = readState();
   const validSeed = (text: string | undefined) => text !== undefined && /^\d+$/.test(text.trim()) && Number(text) <= 1e9;
-  const seedInput = el('input', { type: 'number', min: 0, step: 1, id: 'ex-seed', value: validSeed(state['ex-seed']) ? state['ex-seed']! : '1' });
+  const urlSeed = own(state, 'ex-seed');
+  if (urlSeed !== undefined && !validSeed(urlSeed)) noteBadValue('ex-seed', urlSeed, 1);
+  const seedInput = el('input', { type: 'number', min: 0, step: 1, id: 'ex-seed', value: urlSeed !== undefined && validSeed(urlSeed) ? urlSeed : '1' });
   const fresh = el('button', { type: 'button', id: 'ex-new', text: 'New numbers' });
   const list = el('ol', { class: 'exercises', id: 'ex-list' });
   const score = el('p', { class: 'summary', 'aria-live': 'polite', id: 'ex-score' });
@@ -131,6 +150,7 @@ export async function mountExercises(root: HTMLElement, client: ComputeClient): 
       { class: 'teach', id: 'exercises-section' },
       el('h2', { text: '8. Exercises' }),
       el('p', { text: 'Six questions on the sections above. The answers are computed by the same core when you press “Check”, never stored in the page. The seed picks the numbers and is part of the address (#ex-seed=…), so a shared link gives everyone the same set.' }),
+      el('p', { id: 'ex-formats', text: `Accepted answers. ${ANSWER_FORMATS}` }),
       el('div', { class: 'controls' }, el('label', {}, 'seed of the numbers', seedInput), fresh),
       list,
       score,
@@ -167,7 +187,14 @@ export async function mountExercises(root: HTMLElement, client: ComputeClient): 
           const { value, explain } = await ex.solve();
           if (mine !== generation) return;
           const ok = isCorrect(input.value, value, ex.kind);
-          feedback.textContent = `${ok ? 'Correct.' : input.value.trim() === '' ? 'Type an answer first.' : 'Not quite — try again.'}${ok ? ` ${explain}` : ''}`;
+          const unread = !ok && ex.kind !== 'text' && input.value.trim() !== '' && parseAnswer(input.value, ex.kind === 'count' ? 'count' : 'number') === null;
+          feedback.textContent = ok
+            ? `Correct. ${explain}`
+            : input.value.trim() === ''
+              ? 'Type an answer first.'
+              : unread
+                ? `“${input.value.trim()}” is not read as ${ex.kind === 'count' ? 'a whole number' : 'a number'}, so it was not judged. ${ANSWER_FORMATS}`
+                : 'Not quite — try again.';
           feedback.dataset['correct'] = String(ok);
           if (ok) solved.add(ex.id);
           else solved.delete(ex.id);
