@@ -621,3 +621,76 @@ test('teaching page: bad values in the URL fall back to defaults, a hand-edited 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: corrected statements, URL keys read as own values, each bad URL value named and replaced by its default, Lie-element zeros shown as 0, fractions accepted', async () => {
+  const { page, context, errors } = await openPage(app, 'about:blank');
+  // Inherited member names, out-of-range and unreadable values, and a path at the page's coordinate limit.
+  const hash = new URLSearchParams({
+    'trunc-group': 'toString', 'f3-group': '__proto__', 'sig-level': 'constructor', depth: '0', samples: 'abc', 'steps-n': '20',
+    'sig-points': '0 0;1e6 0;1e6 1e6',
+  }).toString();
+  await page.goto(new URL(`teaching.html#${hash}`, app.url).href);
+  await page.waitForFunction(() => document.querySelector('#synthetic-section')?.parentElement?.dataset.ready === 'true', null, { timeout: 120_000 });
+  await page.waitForFunction(() => document.querySelector('#steps-status')?.closest('[data-steps-ready]') && document.querySelector('#signature-section')?.parentElement?.dataset.sigReady === 'true', null, { timeout: 120_000 });
+  // Every section is built, on its defaults.
+  assert.equal(await page.inputValue('#trunc-group'), 'SO3');
+  assert.equal(await page.$$eval('#trunc-levels option', (o) => o.length), 5);
+  assert.equal(await page.inputValue('#f3-group'), 'SO3');
+  assert.equal(await page.inputValue('#sig-level'), '3');
+  assert.equal(await page.inputValue('#syn-depth'), '4');
+  assert.equal(await page.inputValue('#syn-samples'), '99');
+  assert.equal(await page.inputValue('#steps-n'), '6');
+  assert.doesNotMatch(await page.textContent('#syn-status'), /Nothing was recomputed/);
+  assert.match(await page.textContent('#syn-status'), /100 samples/);
+  assert.doesNotMatch(await page.textContent('#steps-status'), /Nothing was recomputed/);
+  // ... and each bad value is named in a visible note.
+  assert.ok(await page.isVisible('#url-notes'));
+  const noted = await page.$$eval('#url-notes li', (li) => li.map((l) => l.dataset.key));
+  assert.deepEqual(noted.sort(), ['depth', 'f3-group', 'samples', 'sig-level', 'steps-n', 'trunc-group']);
+  assert.match(await page.textContent('#url-notes'), /depth = “0” is not a valid value; the default depth = 4 is used/);
+
+  // Corrected statements: 3 shapes x 4 parameterisations; Table 5.2 is of 44 motions, the 35-clip
+  // baseline is the thesis matrices' 0.147 / 0.796 and 0.091 / 0.510; 100 time points = 99 segments.
+  const trunc = await page.textContent('#truncation-section');
+  assert.match(trunc, /3 shapes, each as c\^eq and as three reparameterisations/);
+  assert.doesNotMatch(trunc, /4 shapes/);
+  const ch5 = await page.textContent('#chapter5-section');
+  assert.match(ch5, /44 CMU motions/);
+  assert.match(ch5, /0\.147 \/ 0\.796 \(DP, depth 10\) and 0\.091 \/ 0\.510 \(log-signature, level 3\)/);
+  assert.doesNotMatch(ch5, /its 35 CMU clips/);
+  assert.match(await page.textContent('#synthetic-section'), /the thesis uses 100 time points, N = 99/);
+
+  // log S of (0,0) → (1e6,0) → (1e6,1e6): 111 and 222 are 0 for any Lie element (they came out as −32).
+  await page.click('#sig-all');
+  const logRow = await page.$$eval('#sig-log tbody td', (td) => td.map((c) => c.textContent));
+  const words = await page.$$eval('#sig-log thead th', (th) => th.slice(1).map((c) => c.textContent));
+  const at = (w) => logRow[words.indexOf(w)];
+  for (const w of ['11', '22', '111', '222']) assert.equal(at(w), '0', `${w}: ${at(w)}`);
+  assert.notEqual(at('112'), '0');
+  const logValues = await page.$$eval('#sig-log tbody td', (td) => td.map((c) => Number(c.dataset.value)));
+  close(logValues[words.indexOf('12')], ls.signatureSteps(Float64Array.from([0, 0, 1e6, 0, 1e6, 1e6]), { dim: 2, level: 3 }).log[4], 'log S, 12');
+
+  // Exercises: a right value as a fraction or with trailing zeros is right; a wrong one is not; an
+  // unreadable one is said to be unreadable, with the accepted formats.
+  await page.waitForFunction(() => document.querySelector('#exercises-section')?.parentElement?.dataset.exReady === 'true');
+  assert.match(await page.textContent('#ex-formats'), /fraction of whole numbers \(7\/2/);
+  const levy = /\(0, 0\) → \((-?\d+), (-?\d+)\) → \((-?\d+), (-?\d+)\)/.exec(await page.getAttribute('#ex-levy', 'data-prompt'));
+  const [ax, ay, cx, cy] = levy.slice(1).map(Number);
+  const twice = ax * (cy - ay) - ay * (cx - ax);  // 2 × the Lévy area ½ (a × b)
+  const witt = /SO\(3\)\^(\d+)/.exec(await page.getAttribute('#ex-witt', 'data-prompt'));
+  const L = Number(/level-(\d+)/.exec(await page.getAttribute('#ex-witt', 'data-prompt'))[1]);
+  const total = ls.wittDimension(3 * Number(witt[1]), L).total;
+  const answer = async (id, text, want) => {
+    await page.fill(`#${id}-answer`, text);
+    await page.click(`#${id}-check`);
+    await page.waitForFunction(([i, w]) => document.querySelector(`#${i}-feedback`).dataset.correct === w, [id, want]);
+    return page.textContent(`#${id}-feedback`);
+  };
+  await answer('ex-levy', `${twice + 1}/2`, 'false');
+  await answer('ex-levy', `${twice}/2`, 'true');
+  await answer('ex-witt', `${total + 1}.0`, 'false');
+  await answer('ex-witt', `${total}.0`, 'true');
+  assert.match(await answer('ex-witt', 'nineteen', 'false'), /not read as a whole number.*Counts: a whole number/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
