@@ -59,7 +59,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
       el('h2', { text: '7. Chapter 3’s experiments, live (Fig. 3.14–3.22)' }),
       el('p', {
         text:
-          'Depth (thesis Fig. 3.14, 3.15, 3.16): d_S* between c_i^eq and its reparameterisations c_i^j = c_i^eq ∘ φ_j (warp seeds j = 1, 2, 3), for i = 1, 2, 3 (products: the factors i, i+1, i+2 for i = 1, 4, 7), against the search depth m, and the mean wall time of one alignment in this browser. Perturbation (Fig. 3.17, 3.18): c^ε is the curve solved at the perturbed times s_k + ε z_k (z_k ~ N(0, 1), seed 1, 3.3.4; ε from the largest of 3·10⁻³, 10⁻³, … up to a tenth of the grid spacing (3·10⁻³ at 25 points, 10⁻³ at 100) down by a factor of 100, so the times stay increasing); the table gives d_P* (unaligned) and d_S* at depth 10 and the observed order log(d(ε₁)/d(ε₂))/log(ε₁/ε₂) between neighbouring ε (the thesis finds order about 1 for d_P*). Same DP options as above: squared energy, λ = 0, Euclidean product SRVT.',
+          'Depth (thesis Fig. 3.14, 3.15, 3.16): d_S* between c_i^eq and its reparameterisations c_i^j = c_i^eq ∘ φ_j (warp seeds j = 1, 2, 3), for i = 1, 2, 3 (products: the factors i, i+1, i+2 for i = 1, 4, 7), against the search depth m, and the mean wall time per alignment call in this browser (worker round trip included). That row is not Fig. 3.16’s growth: each call carries a fixed cost of several milliseconds in the wasm build and the worker, which hides the O(N² m²) term at these sizes (the native CLI measured 0.07 ms at m = 1 and 1.1 ms at m = 10 on 100 points, in one run). Perturbation (Fig. 3.17, 3.18): c^ε is the curve solved at the perturbed times s_k + ε z_k (z_k ~ N(0, 1), seed 1, 3.3.4; ε from the largest of 3·10⁻³, 10⁻³, … up to a tenth of the grid spacing (3·10⁻³ at 25 points, 10⁻³ at 100) down by a factor of 100, so the times stay increasing); the table gives d_P* (unaligned) and d_S* at depth 10 and the observed order log(d(ε₁)/d(ε₂))/log(ε₁/ε₂) between neighbouring ε (the thesis finds order about 1 for d_P*). Same DP options as above: squared energy, λ = 0, Euclidean product SRVT.',
       }),
       el('p', {
         text:
@@ -67,7 +67,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
       }),
       el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'samples', samples), runDepth, runPerturb, runGeodesic, cancel),
       progress,
-      el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'd_S*(c_i^eq, c_i^j) against depth m; last row: mean ms per alignment' }), depthTable), el('figure', {}, el('figcaption', { text: 'perturbation: d_P*, d_S* (depth 10) and observed orders' }), perturbTable)),
+      el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'd_S*(c_i^eq, c_i^j) against depth m; last row: mean ms per align call, dominated by a fixed per-call cost (see text)' }), depthTable), el('figure', {}, el('figcaption', { text: 'perturbation: d_P*, d_S* (depth 10) and observed orders' }), perturbTable)),
       el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'φ̂ of the DP (depth 10) and of geodesic interpolation against φ_j' }), geodesicTable), el('figure', {}, el('figcaption', { text: 'φ_j (solid), DP (dashed), geodesic interpolation (dotted); colour: warp j; identity: grey dashed' }), geodesicPlot)),
     ),
   );
@@ -112,7 +112,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
         'tbody',
         {},
         ...rows.map((r) => el('tr', {}, el('th', { scope: 'row', text: r.label }), ...r.values.map((v) => el('td', { text: v.toExponential(3), 'data-value': v })))),
-        el('tr', {}, el('th', { scope: 'row', text: 'ms / alignment' }), ...times.map((t) => el('td', { text: (t / rows.length).toFixed(1) }))),
+        el('tr', {}, el('th', { scope: 'row', text: 'ms per align call (incl. fixed per-call cost)' }), ...times.map((t) => el('td', { text: (t / rows.length).toFixed(1) }))),
       ),
     );
     depthTable.dataset['group'] = group.value;
