@@ -38,7 +38,10 @@ export interface PoolOptions extends WasmSource {
 
 /** Per-run options of {@link DistancePool.distanceMatrix}. */
 export interface RunOptions {
-  /** Aborting rejects the promise with `signal.reason`; the pool stays usable. */
+  /**
+   * Aborting rejects the promise with `signal.reason` at once; the workers still computing its
+   * blocks are terminated and replaced, so the pool's next run starts without waiting for them.
+   */
   signal?: AbortSignal;
   /** Called after each finished block. */
   onProgress?: (progress: Progress) => void;
@@ -160,7 +163,8 @@ export class DistancePool {
    * Workers replaced so far: a worker that dies (a trap, a crash) is replaced and the running
    * computation rejected with a `WorkerError` naming it; a worker that ran out of wasm memory is
    * replaced after its block (a wasm heap never shrinks, so this gives the memory back) and the
-   * computation goes on. Either way the pool stays usable.
+   * computation goes on. Either way the pool stays usable. (Workers terminated because they were
+   * still computing blocks of an aborted or failed run are replaced too, but not counted here.)
    */
   get restarts(): number {
     return this.#restarts;
@@ -211,12 +215,16 @@ export class DistancePool {
     return slot;
   }
 
-  /** Retires `slot` and starts a replacement, which joins the running computation if any. */
-  #replace(slot: Slot): void {
+  /**
+   * Retires `slot` and starts a replacement, which joins the running computation if any.
+   * `restart`: counted in {@link restarts} (a worker that died or ran out of memory); false when a
+   * healthy worker is retired because its block belongs to a run that was aborted or failed.
+   */
+  #replace(slot: Slot, restart = true): void {
     slot.alive = false;
     void slot.port.terminate().catch(() => undefined);
     if (this.#disposed) return;
-    this.#restarts++;
+    if (restart) this.#restarts++;
     const started: Promise<void> = this.#spawn(slot.index).then(
       (fresh) => {
         this.#starting.delete(started);
@@ -312,6 +320,14 @@ export class DistancePool {
 
   #finish(job: Job, error: unknown): void {
     job.finished = true;
+    if (error !== null && !this.#disposed) {
+      // The run is rejected (aborted, a failing pair, a dead worker): the blocks still computing
+      // are of no use, and a worker busy in wasm reads no message until its block is done (a
+      // block of long curves takes seconds to minutes), so the next run would wait for them.
+      // Those workers are terminated and replaced; the next run waits only for the replacements
+      // to start (#starting).
+      for (const slot of this.#slots) if (slot.alive && slot.inflight > 0) this.#replace(slot, false);
+    }
     for (const slot of this.#slots) {
       if (!slot.alive) continue;
       slot.port.keepAlive(false);

@@ -103,6 +103,38 @@ describe('DistancePool', () => {
     expectIdentical(await pool.distanceMatrix(curves, OPTIONS), reference);
   });
 
+  it('an aborted run frees its workers at once: the next run does not wait for its blocks', async () => {
+    // Whole-clip curves under the exact DP: one pair (one block) takes seconds. Its duration is
+    // measured here, on a pool like the one aborted, so the check is a ratio, not a time.
+    const long = Array.from({ length: 4 }, (_, i) => smoothSo3Curve(ls, 6000 + 10 * i, 3, 1 + i, i % 2 ? warp : undefined));
+    const opts = { ...OPTIONS, exact: true, maxTableMiB: 4096 };
+    const tiny = curves.slice(0, 3);
+    const tinyReference = ls.distanceMatrix(tiny, OPTIONS);
+    const p = await createDistancePool({ size: 2 });
+    try {
+      let t = performance.now();
+      await p.distanceMatrix(long.slice(0, 2), opts);
+      const blockMs = performance.now() - t;
+      // 6 pairs of one block each on 2 workers: both workers are inside a long block when aborted.
+      const controller = new AbortController();
+      const run = p.distanceMatrix(long, opts, { blockSize: 1, signal: controller.signal });
+      await new Promise((r) => setTimeout(r, blockMs / 10));
+      controller.abort();
+      await expect(run).rejects.toMatchObject({ name: 'AbortError' });
+      t = performance.now();
+      const m = await p.distanceMatrix(tiny, OPTIONS);
+      const tinyMs = performance.now() - t;
+      expectIdentical(m, tinyReference);
+      // Before, the tiny run waited for the two aborted blocks: about 0.9 blockMs.
+      expect(tinyMs).toBeLessThan(blockMs / 3);
+      expect(p.restarts).toBe(0); // retiring busy workers is not a restart
+      expect(p.size).toBe(2);
+      expectIdentical(await p.distanceMatrix(curves, OPTIONS, { blockSize: 1 }), reference);
+    } finally {
+      await p.dispose();
+    }
+  }, 120_000);
+
   it('rejects with the C++ message for bad input, and stays usable', async () => {
     const bad = { ...curves[4]!, rotations: curves[4]!.rotations.slice() };
     bad.rotations[9 * 3 * 5] = 2; // sample 5, factor 0 is no rotation
