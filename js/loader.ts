@@ -37,7 +37,7 @@ const nodeFs = 'node:fs/promises';
 
 async function readBytes(url: URL): Promise<ArrayBuffer | Uint8Array> {
   if (isNode && url.protocol === 'file:') {
-    const fs = (await import(/* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
+    const fs = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
     return fs.readFile(url);
   }
   const response = await fetch(url);

@@ -159,9 +159,9 @@ function fileError(manifest: string, entry: ManifestEntry, field: 'amc' | 'asf',
 async function readManifest(m: LoadStudyOptions['manifest']): Promise<{ text: string; name: string; folder: string | null }> {
   if (typeof m === 'string' || m instanceof URL) {
     if (!isNode) invalid('manifest: a path works only under Node; pass a File/Blob or { text, name } in browsers');
-    const fs = (await import(/* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
-    const path = (await import(/* @vite-ignore */ nodePath)) as typeof import('node:path');
-    const url = (await import(/* @vite-ignore */ nodeUrl)) as typeof import('node:url');
+    const fs = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
+    const path = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodePath)) as typeof import('node:path');
+    const url = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeUrl)) as typeof import('node:url');
     const file = m instanceof URL ? url.fileURLToPath(m) : m;
     let text: string;
     try {
@@ -178,8 +178,8 @@ async function readManifest(m: LoadStudyOptions['manifest']): Promise<{ text: st
 }
 
 async function folderReader(folder: string, manifest: string): Promise<Reader> {
-  const fs = (await import(/* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
-  const path = (await import(/* @vite-ignore */ nodePath)) as typeof import('node:path');
+  const fs = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
+  const path = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodePath)) as typeof import('node:path');
   return async (rel, entry, field) => {
     const file = path.resolve(folder, rel); // as the CLI's folder / rel
     try {
@@ -287,7 +287,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     read = await folderReader(manifest.folder, manifest.name);
   } else if (typeof o.files === 'string' || o.files instanceof URL) {
     if (!isNode) invalid('files: a folder path works only under Node; pass File objects in browsers');
-    const url = (await import(/* @vite-ignore */ nodeUrl)) as typeof import('node:url');
+    const url = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeUrl)) as typeof import('node:url');
     read = await folderReader(o.files instanceof URL ? url.fileURLToPath(o.files) : o.files, manifest.name);
   } else {
     read = blobReader(o.files, manifest.name);

@@ -17,15 +17,20 @@ export interface WorkerPort {
   keepAlive(on: boolean): void;
 }
 
-// Hidden from bundlers: these imports only ever run under Node.
+// Hidden from bundlers (/* webpackIgnore */, /* @vite-ignore */ and names from variables): these
+// imports and the worker file of the Node branch only ever run under Node.
 const nodeWorkerThreads = 'node:worker_threads';
 const nodeOs = 'node:os';
+const workerFile = './worker.js';
 
 /** Starts one pool worker (dist/pool/worker.js). */
 export async function spawnWorker(): Promise<WorkerPort> {
   if (isNode) {
-    const { Worker } = (await import(/* @vite-ignore */ nodeWorkerThreads)) as typeof import('node:worker_threads');
-    const w = new Worker(new URL('./worker.js', import.meta.url));
+    const { Worker } = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeWorkerThreads)) as typeof import('node:worker_threads');
+    // The file name from a variable, not a literal: bundlers (webpack 5) would otherwise take this
+    // Node-only `new URL` for an asset and emit the raw worker.js (an ES module with top-level
+    // await, which webpack's minimizer then fails to parse as a script).
+    const w = new Worker(new URL(/* webpackIgnore: true */ workerFile, import.meta.url));
     return {
       post: (m, transfer) => w.postMessage(m, transfer as import('node:worker_threads').TransferListItem[] | undefined),
       listen(onMessage, fail) {
@@ -61,7 +66,7 @@ export async function spawnWorker(): Promise<WorkerPort> {
 /** The number of logical CPUs: os.availableParallelism() in Node, navigator.hardwareConcurrency in browsers. */
 export async function defaultPoolSize(): Promise<number> {
   if (isNode) {
-    const os = (await import(/* @vite-ignore */ nodeOs)) as typeof import('node:os');
+    const os = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeOs)) as typeof import('node:os');
     return Math.max(1, typeof os.availableParallelism === 'function' ? os.availableParallelism() : os.cpus().length);
   }
   const n = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency : undefined;

@@ -114,7 +114,7 @@ function serve(post: Post): (m: ToWorker) => void {
 }
 
 if (isNode) {
-  const { parentPort } = (await import(/* @vite-ignore */ nodeWorkerThreads)) as typeof import('node:worker_threads');
+  const { parentPort } = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeWorkerThreads)) as typeof import('node:worker_threads');
   const onMessage = serve((m, transfer) => parentPort!.postMessage(m, transfer as import('node:worker_threads').TransferListItem[] | undefined));
   parentPort!.on('message', onMessage);
 } else {
