@@ -104,13 +104,14 @@ std::string quote_path(std::string_view path, std::size_t max_chars) {
   // whole ones only, counted in characters (a UTF-8 sequence is one).
   const std::size_t name_chars = utf8_chars(name);
   const std::size_t room = max_chars > name_chars + 4 ? max_chars - name_chars - 3 : 1;
-  const auto separator = [&](std::size_t i) { return folder[i] == '/'; };  // (an escaped backslash is two characters)
+  // A separator is '/' or '\\' (escaped as two backslashes: either counts).
+  const auto separator = [&](std::size_t i) { return folder[i] == '/' || folder[i] == '\\'; };
   std::size_t start = folder.size(), kept = 0;
   while (start > 0 && kept < room) {
     --start;
     if ((static_cast<unsigned char>(folder[start]) & 0xC0) != 0x80) ++kept;
   }
-  while (start > 0 && !separator(start) && !separator(start - 1)) ++start;
+  while (start > 0 && start < folder.size() && !separator(start) && !separator(start - 1)) ++start;
   return "'..." + folder.substr(start) + name + "'";
 }
 

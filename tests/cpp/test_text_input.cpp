@@ -87,6 +87,12 @@ TEST(Escape, APathTooLongToQuoteKeepsItsFileName) {
   EXPECT_EQ(quote_path("d\xc3\xa9j\xc3\xa0/v\xc3\xa9rifi\xc3\xa9/take.bvh", 20), "'.../v\xc3\xa9rifi\xc3\xa9/take.bvh'");
   EXPECT_EQ(quote_path("a\tb/c.amc", 4), "'.../c.amc'");
   EXPECT_EQ(quote_path(std::string(80, 'x'), 10), quote(std::string(80, 'x'), 10));  // no folder: cut as quote does
+  // A folder part without '/' after escaping (a backslash separator; control characters escape to
+  // \v): the search for a whole folder read past the end (fuzz_manifest, ASan).
+  const std::string controls = "Walk" + std::string(60, '\v') + "\\take.amc";
+  const std::string q = quote_path(controls, 20);
+  EXPECT_NE(q.find("take.amc'"), std::string::npos) << q;
+  EXPECT_EQ(quote_path("a\\b\\" + std::string(40, 'c') + "\\d.amc", 12), "'...\\\\d.amc'");
 }
 
 TEST(ParseErrorFormat, IsFileLineFieldProblemExpected) {
