@@ -125,12 +125,9 @@ val skeleton_curve(StudySkeleton& s, std::string amc_text, std::string amc_file,
 val skeleton_mapped_joints(StudySkeleton& s, std::string map_text) {
   if (!s.loaded) throw InvalidArgument("StudySkeleton: load() has not succeeded");
   const mocap::JointMapOverrides overrides = overrides_of(map_text);
-  const mocap::JointMapping m =
-      mocap::match_joints(s.skeleton, mocap::mapping_applies(s.skeleton, overrides) ? overrides : mocap::JointMapOverrides{});
-  std::vector<std::string> names;
-  for (const auto& [canonical, bone] : m.bones)
-    if (bone >= 0) names.push_back(canonical);
-  return to_string_array(names);
+  return to_string_array(
+      mocap::match_joints(s.skeleton, mocap::mapping_applies(s.skeleton, overrides) ? overrides : mocap::JointMapOverrides{})
+          .mapped_joints());
 }
 
 }  // namespace

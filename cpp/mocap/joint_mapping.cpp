@@ -87,6 +87,13 @@ int JointMapping::bone(const std::string& canonical) const {
   return it == bones.end() ? -1 : it->second;
 }
 
+std::vector<std::string> JointMapping::mapped_joints() const {
+  std::vector<std::string> names;
+  for (const auto& [canonical, b] : bones)
+    if (b >= 0) names.push_back(canonical);
+  return names;
+}
+
 bool JointMapping::identity(const Skeleton& skeleton) const {
   for (const auto& [canon, b] : bones)
     if (skeleton.bones[static_cast<size_t>(b)].name != canon) return false;

@@ -73,6 +73,8 @@ struct JointMapping {
   std::string file_root_where;  ///< "'j3' (map.tsv line 2)": the root a mapping file names, and where
   /// Bone index of a canonical joint, or -1.
   int bone(const std::string& canonical) const;
+  /// The canonical joints mapped to a bone (in name order).
+  std::vector<std::string> mapped_joints() const;
   /// True when every mapped canonical joint is a bone of the same name (a CMU ASF skeleton).
   bool identity(const Skeleton& skeleton) const;
 };

@@ -107,11 +107,7 @@ std::vector<std::string> study_joints(const std::vector<const mocap::Skeleton*>&
                                       const std::vector<std::string>& files, const StudyOptions& options) {
   if (!options.joints_available || options.joints.empty()) return options.joints;
   std::vector<std::vector<std::string>> mapped;
-  for (const mocap::Skeleton* s : skeletons) {
-    std::vector<std::string>& names = mapped.emplace_back();
-    for (const auto& [canonical, bone] : mocap::match_joints(*s, joint_map_for(*s, options)).bones)
-      if (bone >= 0) names.push_back(canonical);
-  }
+  for (const mocap::Skeleton* s : skeletons) mapped.push_back(mocap::match_joints(*s, joint_map_for(*s, options)).mapped_joints());
   const std::vector<std::string> keep = mocap::common_joints(mapped, options.joints, options.mirror);
   if (keep.empty())
     throw InvalidArgument("--joints available: no joint of the list is found in every clip's skeleton (" +
