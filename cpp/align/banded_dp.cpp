@@ -13,6 +13,7 @@
 #include <string>
 #include <type_traits>
 
+#include "align/crossing_walk.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 
@@ -394,6 +395,9 @@ struct BandedRecursion {
   const RowMatrix& q2;
   const DpOptions& opt;
   const std::vector<DpStep>& steps;
+  // q1's grid when it is not uniform (null: i / n1). Its steps cross other cells in every row: the
+  // cell tables below are then refilled per row and step (run), with lengths in parameter units.
+  const VectorXd* grid1;
   DpBand band;
   bool all_rows;                // A of every band node (resumable), else a ring of depth + 1 rows
   int n1, n2, depth, ring;
@@ -417,9 +421,11 @@ struct BandedRecursion {
   static constexpr Parent kNone = std::numeric_limits<Parent>::max();
 
   BandedRecursion(const RowMatrix& a, const RowMatrix& b, const DpOptions& o, const std::vector<DpStep>& st,
-                  bool keep_all_rows)
-      : q1(a), q2(b), opt(o), steps(st), all_rows(keep_all_rows), n1(static_cast<int>(a.rows())),
+                  bool keep_all_rows, const VectorXd* a_grid = nullptr)
+      : q1(a), q2(b), opt(o), steps(st), grid1(a_grid), all_rows(keep_all_rows), n1(static_cast<int>(a.rows())),
         n2(static_cast<int>(b.rows())), depth(o.depth), ring(o.depth + 1) {
+    if (grid1 && (opt.thesis_quirks || opt.lambda > 0.0 || grid1->size() != n1 + 1))
+      throw std::logic_error("banded DP: a non-uniform first grid needs no thesis quirks, lambda = 0 and n1 + 1 values");
     offset.assign(static_cast<size_t>(n1) + 2, 0);
     size_t max_cells = 0;
     for (const DpStep& step : steps) max_cells = std::max(max_cells, step.cells.size());
@@ -442,7 +448,7 @@ struct BandedRecursion {
     prefix1 = VectorXd::Zero(n1 + 1);
     prefix2 = VectorXd::Zero(n2 + 1);
     const double h1 = 1.0 / n1, h2 = 1.0 / n2;
-    for (int r = 0; r < n1; ++r) prefix1[r + 1] = prefix1[r] + norm1[r] * h1;
+    for (int r = 0; r < n1; ++r) prefix1[r + 1] = prefix1[r] + norm1[r] * (grid1 ? (*grid1)[r + 1] - (*grid1)[r] : h1);
     for (int r = 0; r < n2; ++r) prefix2[r + 1] = prefix2[r] + norm2[r] * h2;
     step_args.resize(steps.size());
     for (size_t si = 0; si < steps.size(); ++si) {
@@ -526,6 +532,32 @@ struct BandedRecursion {
     return ds * e2;
   }
 
+  // On a non-uniform grid1: the cells step `st` into row i crosses and its cross coefficient, as
+  // the general recursion of elastic_dp.cpp computes them per node (with q2's uniform grid, they
+  // are the same for every node of the row). A coprime step crosses at most di + dj - 1 cells, the
+  // room the uniform pattern took in the tables.
+  void moved_grid_cells(int i, size_t si, StepEnergyArgs<Real>& args) {
+    const VectorXd& s = *grid1;
+    const DpStep& st = steps[si];
+    const int k = i - st.di;
+    const double slope = (st.dj * (1.0 / n2)) / (s[i] - s[k]);
+    int* row = cell_gram_row.data() + cell_begin[si];
+    int* col = cell_column.data() + cell_begin[si];
+    Real* length = cell_length.data() + cell_begin[si];
+    int n = 0;
+    walk_crossings(
+        st.di, st.dj, s[k], [&](int a) { return s[k + a + 1]; },
+        [&](int b) { return b + 1 == st.dj ? s[i] : s[k] + ((b + 1) * (1.0 / n2)) / slope; },
+        [&](int a, int b, double len) {
+          row[n] = st.di - a;
+          col[n] = b - st.dj;
+          length[n] = static_cast<Real>(len);
+          ++n;
+        });
+    args.cells = n;
+    args.cross_coef = static_cast<Real>(2.0 * std::sqrt(slope));
+  }
+
   // Rows from..n1 of the recursion (rows below `from` must hold this band's values).
   void run(int from) {
     const double h1 = 1.0 / n1;
@@ -562,6 +594,7 @@ struct BandedRecursion {
         if (args.cells == 0) {  // quirk (a)
           for (int j = jlo; j <= jhi; ++j) e[j] = static_cast<Real>(quirk_diagonal_energy2(k, j - st.dj, step_c[si]));
         }
+        if (grid1) moved_grid_cells(i, si, args);
         // The cross term of (3.26) reads Gram row i - d at column jlo + db - dj.
         args.jlo = jlo;
         args.gram = nullptr;
@@ -693,14 +726,14 @@ void check_table_bytes(const DpBand& band, int n2, const DpOptions& options, lon
 
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
                             const std::vector<DpStep>& steps, const DpBand& band, const std::string& what,
-                            const DpObserver* observer, DpPrecision precision) {
+                            const DpObserver* observer, DpPrecision precision, const VectorXd* grid1) {
   const int n1 = static_cast<int>(q1.rows()), n2 = static_cast<int>(q2.rows());
   band.validate(n1, n2);
   if (observer && precision != DpPrecision::Double)
     throw InvalidArgument("a DP observer sees double-precision energies only");
   check_table_bytes(band, n2, options, q1.cols(), false, precision, what);
   const auto solve = [&](auto parent_type, auto real_type) {
-    BandedRecursion<decltype(parent_type), decltype(real_type)> rec(q1, q2, options, steps, false);
+    BandedRecursion<decltype(parent_type), decltype(real_type)> rec(q1, q2, options, steps, false, grid1);
     rec.observer = observer;
     rec.layout(band, 0);
     rec.run(0);

@@ -1,12 +1,16 @@
 #pragma once
 /// \file banded_dp.hpp
-/// The DP recursion (3.29) of elastic_dp.hpp on uniform grids, restricted to a band of nodes.
+/// The DP recursion (3.29) of elastic_dp.hpp, restricted to a band of nodes.
 /// The full band is the exact DP (elastic_dp.cpp uses it so); narrow bands are the levels of the
 /// multi-resolution DP (multires_dp.hpp).
 ///
 /// Conventions: the energies, regulariser, quirks and step order are those of elastic_dp.hpp
 /// (one copy of each formula, here). q1 has n1 segments on the uniform grid i / n1, q2 n2 on
-/// j / n2. A band gives for every row i = 0..n1 the columns lo[i] <= j <= hi[i] that may be on
+/// j / n2; or, without the thesis's quirks and with lambda = 0, q1 on any grid s_0 = 0 < ... <
+/// s_n1 = 1 (`grid1`: the elastic mean's moved grid, shape/elastic_mean.hpp), whose steps' cell
+/// crossings are then found per row, as the general recursion of elastic_dp.cpp finds them per
+/// node (equal to the brute-force DP within rounding: tests/cpp/test_elastic_dp.cpp). A band
+/// gives for every row i = 0..n1 the columns lo[i] <= j <= hi[i] that may be on
 /// the path; nodes outside it are unreachable (energy +inf).
 ///
 /// Memory: one parent entry (uint16, or int32 at depths with more than 65,535 steps) per band
@@ -71,10 +75,12 @@ using DpObserver = std::function<void(int i, int step, int jlo, int len, const d
 /// (n2 x d) on uniform grids, for the steps of dp_steps(options.depth). Throws ResourceLimit
 /// (before allocating) when dp_table_bytes exceeds options.max_table_bytes. When no path inside
 /// the band reaches (n1, n2) the solution has energy +inf and an empty path. `what` names the
-/// inputs in messages; `observer`, if given, sees every relaxation (double precision only).
+/// inputs in messages; `observer`, if given, sees every relaxation (double precision only);
+/// `grid1`, if given, is q1's grid (n1 + 1 values; see Conventions).
 BandedSolution solve_banded(const RowMatrix& q1, const RowMatrix& q2, const DpOptions& options,
                             const std::vector<DpStep>& steps, const DpBand& band, const std::string& what,
-                            const DpObserver* observer = nullptr, DpPrecision precision = DpPrecision::Double);
+                            const DpObserver* observer = nullptr, DpPrecision precision = DpPrecision::Double,
+                            const VectorXd* grid1 = nullptr);
 
 /// solve_banded for a sequence of bands on the same inputs (the multi-resolution DP's widening
 /// re-solves). It keeps A at every band node (8 more bytes per node, 4 in single precision), so a solve recomputes only

@@ -4,6 +4,7 @@
 #include <numeric>
 #include <string>
 
+#include "align/crossing_walk.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 
@@ -15,17 +16,9 @@ namespace {
 // gcd(di, dj) = 1 means it never passes through an interior lattice point.
 std::vector<CellCrossing> crossings(int di, int dj) {
   std::vector<CellCrossing> cells;
-  int a = 0, b = 0;
-  double pos = 0.0;
-  while (a < di && b < dj) {
-    const double next_a = a + 1.0;
-    const double next_b = static_cast<double>(b + 1) * di / dj;
-    const double next = std::min(next_a, next_b);
-    cells.push_back({a, b, next - pos});
-    pos = next;
-    if (next_a <= next) ++a;
-    if (next_b <= next) ++b;
-  }
+  walk_crossings(
+      di, dj, 0.0, [](int a) { return a + 1.0; }, [&](int b) { return static_cast<double>(b + 1) * di / dj; },
+      [&](int a, int b, double length) { cells.push_back({a, b, length}); });
   return cells;
 }
 

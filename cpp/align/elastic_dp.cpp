@@ -6,6 +6,7 @@
 #include <string>
 
 #include "align/banded_dp.hpp"
+#include "align/crossing_walk.hpp"
 #include "align/dp_neighbourhood.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -99,17 +100,11 @@ struct Recursion {
           if (opt.thesis_quirks && st.di == 1 && st.dj == 1) {
             e2 = quirk_diagonal_energy2(T, k, l, c);
           } else {
-            double cross = 0.0, pos = T.s[k];
-            int a = k, b = l;
-            while (a < i && b < j) {
-              const double next_a = T.s[a + 1];
-              const double next_b = b + 1 == j ? T.s[i] : T.s[k] + (T.t[b + 1] - T.t[l]) / slope;
-              const double next = std::min(next_a, next_b);
-              cross += T.gram(a, b) * (next - pos);
-              pos = next;
-              if (next_a <= next) ++a;
-              if (next_b <= next) ++b;
-            }
+            double cross = 0.0;
+            walk_crossings(
+                st.di, st.dj, T.s[k], [&](int a) { return T.s[k + a + 1]; },
+                [&](int b) { return b + 1 == st.dj ? T.s[i] : T.s[k] + (T.t[l + b + 1] - T.t[l]) / slope; },
+                [&](int a, int b, double length) { cross += T.gram(k + a, l + b) * length; });
             e2 = (T.prefix1[i] - T.prefix1[k]) + (T.prefix2[j] - T.prefix2[l]) - 2.0 * c * cross;
           }
           double e = local(e2);
@@ -166,8 +161,12 @@ DpSolution solve_dp(const srvt::Srvt& q1, const srvt::Srvt& q2, const DpOptions&
   const long n1 = q1.q.rows(), n2 = q2.q.rows();
   const std::string what = "between curves of " + std::to_string(n1 + 1) + " and " + std::to_string(n2 + 1) + " samples";
   const bool merge = options.thesis_quirks && (q1.grid.size() != q2.grid.size() || q1.grid != q2.grid);
-  if (!merge && is_uniform_grid(q1.grid) && is_uniform_grid(q2.grid)) {
-    BandedSolution b = solve_banded(q1.q, q2.q, options, steps, DpBand::full(static_cast<int>(n1), static_cast<int>(n2)), what);
+  // The banded recursion takes q1 on any grid where no quirk or Psi needs its index (3.28).
+  const bool uniform1 = is_uniform_grid(q1.grid);
+  const bool banded = uniform1 || (!options.thesis_quirks && options.lambda == 0.0);
+  if (!merge && banded && is_uniform_grid(q2.grid)) {
+    BandedSolution b = solve_banded(q1.q, q2.q, options, steps, DpBand::full(static_cast<int>(n1), static_cast<int>(n2)),
+                                    what, nullptr, DpPrecision::Double, uniform1 ? nullptr : &q1.grid);
     if (b.path.empty()) throw InvalidArgument("DP " + what + " found no admissible path (non-finite energy)");
     DpSolution sol;
     sol.path = std::move(b.path);

@@ -37,9 +37,10 @@ struct DpSolution {
   double energy = 0.0;
 };
 
-/// Algorithm 2 plus backtracking: the exact DP over all nodes. Uniform grids run the banded
-/// recursion of banded_dp.hpp with the full band (O(N1 N2) parents, rolling rows of A and Gram);
-/// other grids an O(N1 N2) general recursion. Throws InvalidArgument / DimensionMismatch for bad
+/// Algorithm 2 plus backtracking: the exact DP over all nodes. Uniform grids -- and, without the
+/// thesis's quirks and with lambda = 0, any grid of q1 with q2's uniform (the elastic mean's moved
+/// grid) -- run the banded recursion of banded_dp.hpp with the full band (O(N1 N2) parents,
+/// rolling rows of A and Gram); other grids an O(N1 N2) general recursion. Throws InvalidArgument / DimensionMismatch for bad
 /// options, mismatched SRVTs, or sample counts too different for the depth (needs N2 <= depth*N1
 /// and N1 <= depth*N2; align_dp's resolution policy never asks for such a pair), ResourceLimit
 /// (before allocating) when the tables would exceed options.max_table_bytes.

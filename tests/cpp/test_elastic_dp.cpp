@@ -382,3 +382,37 @@ TEST(DpAlignment, ObjectiveDistanceIsTheRootOfTheDpObjective) {
   EXPECT_LT(align_dp(c, c, objective).distance, 1e-6);
   EXPECT_LT(align_dp(c, c, warped).distance, 1e-12);
 }
+
+// The elastic mean's moved grid (s_k = phibar(k / N), shape/elastic_mean.hpp) and a rough one
+// against a uniform grid: the banded recursion with q1's cell crossings found per row
+// (banded_dp.hpp) gives the brute-force DP's energy and path at the thesis's depth, in rows
+// narrow enough to address their cells directly and in wider ones, which use a table of them.
+TEST(ElasticDp, NonUniformFirstGridRunsTheBandedRecursionAsTheBruteForceDp) {
+  std::mt19937_64 rng(57);
+  const ProductGroup g{GroupKind::SO3, 3};
+  for (const auto& [n1, n2] : {std::pair{40, 31}, std::pair{96, 131}}) {
+    Eigen::VectorXd moved(n1 + 1);
+    for (int k = 0; k <= n1; ++k) {
+      const double t = static_cast<double>(k) / n1;
+      moved[k] = t + 0.12 * std::sin(2.0 * M_PI * t) / (2.0 * M_PI) + 0.05 * t * (1.0 - t);
+    }
+    moved[n1] = 1.0;
+    for (const Eigen::VectorXd& grid : {moved, testutil::random_grid(rng, n1 + 1)}) {
+      ASSERT_FALSE(is_uniform_grid(grid));
+      const DiscreteCurve c1 = testutil::random_curve(rng, g, n1 + 1, &grid);
+      const DiscreteCurve c2 = testutil::random_curve(rng, g, n2 + 1);
+      for (auto norm : {SrvtNormalization::Product, SrvtNormalization::PerFactor})
+        for (auto energy : {DpEnergy::SquaredL2, DpEnergy::SumOfNorms}) {
+          const srvt::SrvtOptions so{norm, lie::AlgebraMetric{1.0}, 0.0};
+          const srvt::Srvt q1 = srvt::srvt(c1, so), q2 = srvt::srvt(c2, so);
+          const DpOptions opt{10, energy, 0.0, false};
+          const DpSolution fast = solve_dp(q1, q2, opt);
+          EXPECT_EQ(fast.grid1, grid);
+          expect_same(fast, testutil::brute_force_dp(q1, q2, opt),
+                      std::to_string(n1) + " x " + std::to_string(n2) +
+                          (energy == DpEnergy::SumOfNorms ? " sum-of-norms" : " squared") +
+                          (norm == SrvtNormalization::PerFactor ? " per-factor" : " product"));
+        }
+    }
+  }
+}

@@ -306,18 +306,18 @@ TEST(ElasticMean, DurationsSetTheCommonCountByTheResolutionPolicy) {
 
 TEST(ElasticMean, AboveTheFullBandSizeEveryUpdateIsOnTheUniformGridSoLongCurvesAlignBanded) {
   // Centring by moving the grid to phibar(s_k) sends every alignment after the medoid search to
-  // the full O(N^2) DP (the banded and multi-resolution DPs need uniform grids): long recordings
-  // were refused at the table limit (and aligned ~80x slower). Above the multi-resolution DP's
-  // full-band size the centring is taken on the uniform grid instead; here that size is lowered
-  // below these 801-sample curves, and the limit admits their multi-resolution DP but not the
-  // full DP of a non-uniform pair.
+  // the full O(N^2) DP (the multi-resolution DP needs uniform grids): long recordings were refused
+  // at the table limit (and aligned ~80x slower). Above the multi-resolution DP's full-band size
+  // the centring is taken on the uniform grid instead; here that size is lowered below these
+  // 801-sample curves, and the limit admits their multi-resolution DP but not the full DP of a
+  // non-uniform pair (its 801^2 parents alone take 1.2 MiB).
   const ProductGroup g{GroupKind::SO3, 2};
   const Eigen::VectorXd grid = curve::uniform_grid(801);
   const std::vector<DiscreteCurve> set{sampled(g, grid, -0.3, warp_plus), sampled(g, grid, 0.3),
                                        sampled(g, grid, 0.1, warp_minus)};
   shape::ElasticMeanOptions o;
   o.alignment.multires.full_below = 512;
-  o.alignment.dp.max_table_bytes = 4.0 * 1024 * 1024;
+  o.alignment.dp.max_table_bytes = 1.0 * 1024 * 1024;
   Eigen::VectorXd bent = grid;
   for (Eigen::Index k = 0; k < bent.size(); ++k) bent[k] = warp_cubic(grid[k]);
   const DiscreteCurve non_uniform = curve::resample(set[1], bent);
