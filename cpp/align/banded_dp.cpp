@@ -13,6 +13,10 @@
 #include <string>
 #include <type_traits>
 
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
+
 #include "align/crossing_walk.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -105,6 +109,26 @@ static_assert(kBlock<float> <= kPad);
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
+// max(v, 0) in every lane as v < 0 ? 0 : v: a NaN stays NaN, -0 stays -0, on every target.
+template <class P>
+LIESHAPE_INLINE void clamp_at_zero(P& v) {
+#if defined(__wasm_simd128__)
+  // Clang 14 emits this select as f64x2.max / f32x4.max, whose NaN and -0 rules cost V8 several
+  // x86 instructions each; pmax(v, 0) is the select itself (one maxpd / maxps).
+  constexpr int parts = static_cast<int>(sizeof(typename P::R) / sizeof(v128_t));
+  for (int k = 0; k < P::K; ++k) {
+    v128_t part[parts];
+    std::memcpy(part, &v.r[k], sizeof part);
+    for (int p = 0; p < parts; ++p)
+      part[p] = std::is_same_v<typename P::Real, double> ? wasm_f64x2_pmax(part[p], wasm_f64x2_splat(0.0))
+                                                         : wasm_f32x4_pmax(part[p], wasm_f32x4_splat(0.0f));
+    std::memcpy(&v.r[k], part, sizeof part);
+  }
+#else
+  for (int k = 0; k < P::K; ++k) v.r[k] = v.r[k] < typename P::Real(0) ? typename P::R{} : v.r[k];
+#endif
+}
+
 // The local energies (3.26) + lambda Psi (3.28) of the N blocks of nodes from t into v. The cross
 // term sums the cells in order, so every lane rounds as a scalar loop would; the N blocks are
 // independent sums (the adds of one block form a chain, so one block alone waits on latency).
@@ -144,8 +168,7 @@ LIESHAPE_INLINE void block_energies(P* v, int t, const StepEnergyArgs<Real>& a, 
   } else {
     for (int n = 0; n < N; ++n) v[n] = P::load(e_in + t + n * L);
   }
-  for (int n = 0; n < N; ++n)
-    for (int k = 0; k < K; ++k) v[n].r[k] = v[n].r[k] < Real(0) ? typename P::R{} : v[n].r[k];  // std::max(v, 0)
+  for (int n = 0; n < N; ++n) clamp_at_zero(v[n]);
   if (a.sum_of_norms)
     for (int n = 0; n < N; ++n)
       for (int l = 0; l < L; ++l) v[n].set(l, std::sqrt(v[n].get(l)));
