@@ -26,6 +26,7 @@ import * as synthetic from './synthetic.js';
 import * as search from './search.js';
 import * as shape from './shape.js';
 import { presetInfo, presetNames, type PresetInfo } from './preset.js';
+import { checkConstruct, checkOwnerLive, CONSTRUCT, retire } from './handles.js';
 
 declare global {
   // Symbol.dispose / Symbol.asyncDispose (TC39 explicit resource management; Node >= 20 and
@@ -56,8 +57,9 @@ export class CurveSet {
   /** Number of curves. */
   readonly size: number;
 
-  /** @internal */
-  constructor(raw: RawModule, curves: readonly Curve[], options?: CurveSetOptions) {
+  /** Made by {@link Lieshape.curveSet}; plain JS `new CurveSet()` throws. */
+  private constructor(token: typeof CONSTRUCT, raw: RawModule, curves: readonly Curve[], options?: CurveSetOptions) {
+    checkConstruct(token, 'CurveSet', 'ls.curveSet(curves)');
     if (!Array.isArray(curves)) invalid('curves must be an array of curves');
     const mirrored = checkMirrored(checkOptions(options, ['mirrored'], 'curve set option').mirrored, curves.length);
     this.#raw = raw;
@@ -73,8 +75,14 @@ export class CurveSet {
     this.size = curves.length;
   }
 
+  /** @internal */
+  static create(raw: RawModule, curves: readonly Curve[], options?: CurveSetOptions): CurveSet {
+    return new CurveSet(CONSTRUCT, raw, curves, options);
+  }
+
   #live(): RawCurveSet {
     if (this.#set === null) throw new LieshapeError('InvalidArgument', 'this CurveSet has been disposed');
+    checkOwnerLive(this.#raw, 'CurveSet');
     return this.#set;
   }
 
@@ -125,9 +133,15 @@ export class CurveSet {
 export class Lieshape {
   #raw: RawModule | null;
 
-  /** @internal */
-  constructor(raw: RawModule) {
+  /** Made by {@link createLieshape} / {@link init}; plain JS `new Lieshape()` throws. */
+  private constructor(token: typeof CONSTRUCT, raw: RawModule) {
+    checkConstruct(token, 'Lieshape', 'await createLieshape() (or await init() for the shared instance)');
     this.#raw = raw;
+  }
+
+  /** @internal */
+  static create(raw: RawModule): Lieshape {
+    return new Lieshape(CONSTRUCT, raw);
   }
 
   /** The raw embind module. @internal */
@@ -137,10 +151,12 @@ export class Lieshape {
   }
 
   /**
-   * Drops this instance's wasm module so that its memory can be reclaimed; later calls throw.
-   * Handles created from it must be disposed first. Idempotent.
+   * Drops this instance's wasm module so that its memory can be reclaimed; later calls throw, and
+   * so do the handles created from it ({@link CurveSet}, {@link MocapClip}): dispose them first.
+   * Idempotent.
    */
   dispose(): void {
+    if (this.#raw !== null) retire(this.#raw);
     this.#raw = null;
   }
 
@@ -342,7 +358,7 @@ export class Lieshape {
 
   /** Curves held in wasm for many alignments; call dispose() when done. */
   curveSet(curves: readonly Curve[], options?: CurveSetOptions): CurveSet {
-    return new CurveSet(this.raw, curves, options);
+    return CurveSet.create(this.raw, curves, options);
   }
 
   /**
@@ -573,7 +589,7 @@ export type CreateOptions = WasmSource;
  */
 export async function createLieshape(options: CreateOptions = {}): Promise<Lieshape> {
   const o = checkOptions(options, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof CreateOptions)[], 'create option') as CreateOptions;
-  return new Lieshape(await instantiateRaw(o));
+  return Lieshape.create(await instantiateRaw(o));
 }
 
 let shared: Promise<Lieshape> | undefined;

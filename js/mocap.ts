@@ -18,6 +18,7 @@ import type { Curve } from './curve.js';
 import { checkOptions, type PresetName } from './options.js';
 import { presetInfo } from './preset.js';
 import type { RawModule } from './raw.js';
+import { checkConstruct, checkOwnerLive, CONSTRUCT } from './handles.js';
 
 /** A parsed skeleton (ASF), as plain data. */
 export interface SkeletonInfo {
@@ -221,15 +222,22 @@ export class MocapClip {
   #clip: RawMocapClip | null;
   #info: ClipInfo;
 
-  /** @internal */
-  constructor(raw: RawModule, clip: RawMocapClip, info: ClipInfo) {
+  /** Made by {@link Lieshape.loadMocapClip} / {@link Lieshape.loadBvhClip}; plain JS `new MocapClip()` throws. */
+  private constructor(token: typeof CONSTRUCT, raw: RawModule, clip: RawMocapClip, info: ClipInfo) {
+    checkConstruct(token, 'MocapClip', 'ls.loadMocapClip({ asf, amc }) or ls.loadBvhClip({ bvh })');
     this.#raw = raw;
     this.#clip = clip;
     this.#info = info;
   }
 
+  /** @internal */
+  static create(raw: RawModule, clip: RawMocapClip, info: ClipInfo): MocapClip {
+    return new MocapClip(CONSTRUCT, raw, clip, info);
+  }
+
   #live(): RawMocapClip {
     if (this.#clip === null) throw new LieshapeError('InvalidArgument', 'this MocapClip has been disposed');
+    checkOwnerLive(this.#raw, 'MocapClip');
     return this.#clip;
   }
 
@@ -312,7 +320,7 @@ export function loadMocapClip(raw: RawModule, texts: MocapTexts): MocapClip {
     const asfFile = t.asfFile === undefined ? 'skeleton.asf' : text(t.asfFile, 'asfFile');
     const amcFile = t.amcFile === undefined ? 'motion.amc' : text(t.amcFile, 'amcFile');
     const info = checked(m, clip.load(text(t.asf, 'asf (the ASF text)'), asfFile, text(t.amc, 'amc (the AMC text)'), amcFile));
-    return new MocapClip(m, clip, info);
+    return MocapClip.create(m, clip, info);
   } catch (e) {
     clip.delete();
     throw e;
@@ -343,7 +351,7 @@ export function loadBvhClip(raw: RawModule, texts: BvhText): MocapClip {
     const bvhFile = t.bvhFile === undefined ? 'motion.bvh' : text(t.bvhFile, 'bvhFile');
     const jointMap = jointMapText(t.jointMap) ?? '';
     const info = checked(m, m.mocapClipLoadBvh(clip, text(t.bvh, 'bvh (the BVH text)'), bvhFile, jointMap));
-    return new MocapClip(m, clip, info);
+    return MocapClip.create(m, clip, info);
   } catch (e) {
     clip.delete();
     throw e;

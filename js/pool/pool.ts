@@ -12,6 +12,7 @@ import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
 import { defaultPoolSize, spawnWorker, type Transfer, type WorkerPort } from './platform.js';
 import type { FromWorker } from './protocol.js';
 import type { RawModule } from '../raw.js';
+import { checkConstruct, CONSTRUCT } from '../handles.js';
 
 /** Progress of a distance-matrix computation. */
 export interface Progress {
@@ -138,9 +139,15 @@ export class DistancePool {
   /** A wasm instance on this thread for the cost model (#pairCosts). */
   #costModule: Promise<RawModule> | null = null;
 
-  /** @internal */
-  constructor(wasmModule: CompiledWasm) {
+  /** Made by {@link createDistancePool}; plain JS `new DistancePool()` throws. */
+  private constructor(token: typeof CONSTRUCT, wasmModule: CompiledWasm) {
+    checkConstruct(token, 'DistancePool', 'await createDistancePool()');
     this.#wasmModule = wasmModule;
+  }
+
+  /** @internal */
+  static create(wasmModule: CompiledWasm): DistancePool {
+    return new DistancePool(CONSTRUCT, wasmModule);
   }
 
   /** Starts `size` workers. @internal */
@@ -564,7 +571,7 @@ function copyCurve(c: Curve): Curve {
 export async function createDistancePool(options: PoolOptions = {}): Promise<DistancePool> {
   const o = checkOptions(options, POOL_OPTION_NAMES, 'pool option') as PoolOptions;
   const size = checkPoolSize(o.size ?? Math.min(await defaultPoolSize(), MAX_POOL_SIZE));
-  const pool = new DistancePool(await compileWasm({ wasmModule: o.wasmModule, wasmBinary: o.wasmBinary, wasmUrl: o.wasmUrl }));
+  const pool = DistancePool.create(await compileWasm({ wasmModule: o.wasmModule, wasmBinary: o.wasmBinary, wasmUrl: o.wasmUrl }));
   await pool.start(size);
   return pool;
 }
