@@ -24,7 +24,9 @@ export type LieshapeErrorKind =
   | 'OutOfMemory'
   | 'std::exception'
   | 'unknown'
-  | 'WorkerError';
+  | 'WorkerError'
+  /** The .wasm could not be fetched, read, compiled or instantiated (the message names where from). */
+  | 'LoadError';
 
 /**
  * An error reported by the C++ core (its message is the C++ `what()`, naming the offending index,

@@ -6,6 +6,7 @@
 import createLieshapeModule from './wasm/lieshape.mjs';
 import type { RawModule } from './raw.js';
 import { checkOptions } from './options.js';
+import { invalid, LieshapeError } from './errors.js';
 
 /**
  * A compiled `WebAssembly.Module`. Spelled structurally so that these types check in a Node
@@ -19,7 +20,11 @@ export interface WasmSource {
   wasmModule?: CompiledWasm;
   /** The .wasm bytes. */
   wasmBinary?: ArrayBuffer | Uint8Array;
-  /** URL of lieshape.wasm; default: next to this file (dist/wasm/lieshape.wasm). */
+  /**
+   * Where lieshape.wasm is; default: next to this file (dist/wasm/lieshape.wasm). A URL, or under
+   * Node also a file path. A relative one is resolved as `fetch` does, against the page (browsers)
+   * or, under Node, against the current directory.
+   */
   wasmUrl?: string | URL;
 }
 
@@ -32,43 +37,139 @@ export function defaultWasmUrl(): URL {
   return new URL('./wasm/lieshape.wasm', import.meta.url);
 }
 
-// Hidden from bundlers: this import only ever runs under Node.
+// Hidden from bundlers: these imports only ever run under Node.
 const nodeFs = 'node:fs/promises';
+const nodeUrl = 'node:url';
 
-async function readBytes(url: URL): Promise<ArrayBuffer | Uint8Array> {
-  if (isNode && url.protocol === 'file:') {
-    const fs = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
-    return fs.readFile(url);
+const nodeUrlModule = () => import(/* webpackIgnore: true */ /* @vite-ignore */ nodeUrl) as Promise<typeof import('node:url')>;
+
+/** A URL scheme of two or more letters (so that a Windows path `C:\...` is not taken for one). */
+const HAS_SCHEME = /^[a-z][a-z\d+.-]+:/i;
+
+/** The `wasmUrl` option as a URL: a path under Node is a file (relative to the current directory). */
+async function resolveWasmUrl(wasmUrl: unknown): Promise<URL> {
+  if (wasmUrl instanceof URL) return wasmUrl;
+  if (typeof wasmUrl !== 'string' || wasmUrl.trim() === '')
+    invalid(`wasmUrl must be the URL or file path of lieshape.wasm (a string or a URL), got ${wasmUrl === '' ? 'an empty string' : wasmUrl === null ? 'null' : typeof wasmUrl}`);
+  if (isNode && !HAS_SCHEME.test(wasmUrl)) return (await nodeUrlModule()).pathToFileURL(wasmUrl);
+  const g = globalThis as { document?: { baseURI?: string }; location?: { href?: string } };
+  const base = g.document?.baseURI ?? g.location?.href;
+  try {
+    return base !== undefined ? new URL(wasmUrl, base) : new URL(wasmUrl);
+  } catch {
+    return invalid(`wasmUrl '${wasmUrl}' is not a valid URL`);
   }
-  const response = await fetch(url);
-  if (!response.ok) throw new Error(`lieshape: cannot load ${url.href}: HTTP ${response.status}`);
-  return response.arrayBuffer();
+}
+
+/** How an error names `url`: a file path for file: URLs under Node, else the URL. */
+async function describe(url: URL): Promise<string> {
+  if (isNode && url.protocol === 'file:') {
+    try {
+      return (await nodeUrlModule()).fileURLToPath(url);
+    } catch {
+      // not a local path: fall through
+    }
+  }
+  return url.href;
+}
+
+/** What the user can do when the .wasm at `url` cannot be used; `given`: the URL came from wasmUrl. */
+function loadHint(given: boolean): string {
+  return given
+    ? 'Check the wasmUrl option: it must point to a copy of node_modules/lieshape/dist/wasm/lieshape.wasm (or pass wasmBinary / wasmModule)'
+    : 'The package\'s dist/wasm/lieshape.wasm is missing there (a bundler that did not copy it?): copy node_modules/lieshape/dist/wasm/lieshape.wasm where your app serves files and pass its URL as wasmUrl (README, "Bundler notes")';
+}
+
+function loadError(where: string, problem: string, hint: string): LieshapeError {
+  return new LieshapeError('LoadError', `lieshape: cannot load the WebAssembly module from ${where}: ${problem}. ${hint}`);
+}
+
+/** Why `bytes` did not compile, in words: an HTML page instead of the file, or other bytes. */
+function compileProblem(bytes: ArrayBuffer | Uint8Array, e: unknown): string {
+  const view = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
+  const head = String.fromCharCode(...view.subarray(0, 64)).trimStart();
+  const detail = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
+  if (view.length === 0) return 'the file is empty';
+  if (head.startsWith('<')) return `it is text (HTML?), not WebAssembly: it starts with '${head.slice(0, 20).replace(/\s+/g, ' ')}' (a page a server sends for a missing file?) (${detail})`;
+  return `it is not a WebAssembly module (${detail})`;
+}
+
+function errorText(e: unknown): string {
+  if (!(e instanceof Error)) return String(e);
+  const code = (e as { code?: unknown }).code;
+  const cause = e.cause instanceof Error ? `: ${e.cause.message}` : '';
+  if (code === 'ENOENT') return 'no such file';
+  return `${e.message}${cause}`;
+}
+
+async function compileBytes(bytes: ArrayBuffer | Uint8Array, where: string, hint: string): Promise<WebAssembly.Module> {
+  try {
+    return await WebAssembly.compile(bytes as BufferSource);
+  } catch (e) {
+    throw loadError(where, compileProblem(bytes, e), hint);
+  }
 }
 
 let defaultModule: Promise<WebAssembly.Module> | undefined;
 
-/** Compiles the wasm (cached for the default URL). */
+/** Compiles the wasm (cached for the default URL). Load failures are a LieshapeError of kind 'LoadError' naming the URL. */
 export async function compileWasm(source: WasmSource = {}): Promise<CompiledWasm> {
   checkOptions(source, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof WasmSource)[], 'compileWasm option');
-  if (source.wasmModule) return source.wasmModule;
-  if (source.wasmBinary) return WebAssembly.compile(source.wasmBinary as BufferSource);
-  if (source.wasmUrl !== undefined) return compileFromUrl(new URL(String(source.wasmUrl), defaultWasmUrl()));
-  defaultModule ??= compileFromUrl(defaultWasmUrl()).catch((e: unknown) => {
+  if (source.wasmModule !== undefined) {
+    if (!(source.wasmModule instanceof WebAssembly.Module))
+      invalid(`wasmModule must be a WebAssembly.Module (from compileWasm()), got ${source.wasmModule === null ? 'null' : typeof source.wasmModule}`);
+    return source.wasmModule;
+  }
+  if (source.wasmBinary !== undefined) {
+    const b: unknown = source.wasmBinary;
+    if (!(b instanceof ArrayBuffer || b instanceof Uint8Array))
+      invalid(`wasmBinary must be the bytes of lieshape.wasm (an ArrayBuffer or a Uint8Array), got ${b === null ? 'null' : typeof b === 'object' ? b.constructor?.name ?? 'an object' : typeof b}`);
+    return compileBytes(b, 'wasmBinary', 'Pass the bytes of node_modules/lieshape/dist/wasm/lieshape.wasm');
+  }
+  if (source.wasmUrl !== undefined) return compileFromUrl(await resolveWasmUrl(source.wasmUrl), true);
+  defaultModule ??= compileFromUrl(defaultWasmUrl(), false).catch((e: unknown) => {
     defaultModule = undefined;
     throw e;
   });
   return defaultModule;
 }
 
-async function compileFromUrl(url: URL): Promise<WebAssembly.Module> {
-  if (!(isNode && url.protocol === 'file:') && typeof WebAssembly.compileStreaming === 'function') {
+async function compileFromUrl(url: URL, given: boolean): Promise<WebAssembly.Module> {
+  const where = await describe(url);
+  const hint = loadHint(given);
+  if (isNode && url.protocol === 'file:') {
+    const fs = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');
+    let bytes: Uint8Array;
     try {
-      return await WebAssembly.compileStreaming(fetch(url));
+      bytes = await fs.readFile(url);
+    } catch (e) {
+      throw loadError(where, errorText(e), hint);
+    }
+    return compileBytes(bytes, where, hint);
+  }
+  let response: Response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    throw loadError(where, `the request failed (${errorText(e)})`, hint);
+  }
+  if (!response.ok) throw loadError(where, `HTTP ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`, hint);
+  const type = response.headers.get('content-type') ?? '';
+  if (typeof WebAssembly.compileStreaming === 'function' && type.split(';')[0]!.trim() === 'application/wasm') {
+    try {
+      return await WebAssembly.compileStreaming(response.clone());
     } catch {
-      // e.g. a server that does not send application/wasm: fall back to bytes
+      // compiled again from the bytes below, whose error says what is wrong
     }
   }
-  return WebAssembly.compile((await readBytes(url)) as BufferSource);
+  // Any other Content-Type (a server that does not know .wasm) works too, from the bytes.
+  let bytes: ArrayBuffer;
+  try {
+    bytes = await response.arrayBuffer();
+  } catch (e) {
+    throw loadError(where, `reading the response failed (${errorText(e)})`, hint);
+  }
+  return compileBytes(bytes, where, hint);
 }
 
 /** Instantiates the raw embind module. @internal */
@@ -78,12 +179,21 @@ export async function instantiateRaw(source: WasmSource = {}): Promise<RawModule
   const failed = new Promise<never>((_, reject) => (fail = reject));
   const raw = createLieshapeModule({
     instantiateWasm(imports, receiveInstance) {
-      WebAssembly.instantiate(wasmModule, imports).then((instance) => receiveInstance(instance, wasmModule), fail);
+      WebAssembly.instantiate(wasmModule, imports).then(
+        (instance) => receiveInstance(instance, wasmModule),
+        (e: unknown) =>
+          fail(
+            new LieshapeError(
+              'LoadError',
+              `lieshape: the WebAssembly module does not fit this version of the package's JavaScript (${e instanceof Error ? `${e.name}: ${e.message}` : String(e)}). Use the lieshape.wasm of the same lieshape version (node_modules/lieshape/dist/wasm/lieshape.wasm), or a module from its compileWasm()`,
+            ),
+          ),
+      );
       return {};
     },
     print: () => {},
     printErr: (text) => console.warn(`lieshape: ${text}`),
-    onAbort: (what) => fail(new Error(`lieshape: wasm aborted: ${String(what)}`)),
+    onAbort: (what) => fail(new LieshapeError('LoadError', `lieshape: wasm aborted while starting: ${String(what)}`)),
   });
   return (await Promise.race([raw, failed])) as RawModule;
 }
