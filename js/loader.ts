@@ -46,23 +46,27 @@ const nodeUrlModule = () => import(/* webpackIgnore: true */ /* @vite-ignore */ 
 /** A URL scheme of two or more letters (so that a Windows path `C:\...` is not taken for one). */
 const HAS_SCHEME = /^[a-z][a-z\d+.-]+:/i;
 
-/** The `wasmUrl` option as a URL: a path under Node is a file (relative to the current directory). */
-async function resolveWasmUrl(wasmUrl: unknown): Promise<URL> {
-  if (wasmUrl instanceof URL) return wasmUrl;
-  if (typeof wasmUrl !== 'string' || wasmUrl.trim() === '')
-    invalid(`wasmUrl must be the URL or file path of lieshape.wasm (a string or a URL), got ${wasmUrl === '' ? 'an empty string' : wasmUrl === null ? 'null' : typeof wasmUrl}`);
-  if (isNode && !HAS_SCHEME.test(wasmUrl)) return (await nodeUrlModule()).pathToFileURL(wasmUrl);
+/**
+ * A URL option (`wasmUrl`, the pool's `workerUrl`) as a URL: a URL, or under Node a file path
+ * (relative to the current directory); a relative URL is resolved against the page, as fetch
+ * does. `what` describes the file, for the error. @internal
+ */
+export async function resolveUrlOption(value: unknown, name: string, what: string): Promise<URL> {
+  if (value instanceof URL) return value;
+  if (typeof value !== 'string' || value.trim() === '')
+    invalid(`${name} must be the URL or file path of ${what} (a string or a URL), got ${value === '' ? 'an empty string' : value === null ? 'null' : typeof value}`);
+  if (isNode && !HAS_SCHEME.test(value)) return (await nodeUrlModule()).pathToFileURL(value);
   const g = globalThis as { document?: { baseURI?: string }; location?: { href?: string } };
   const base = g.document?.baseURI ?? g.location?.href;
   try {
-    return base !== undefined ? new URL(wasmUrl, base) : new URL(wasmUrl);
+    return base !== undefined ? new URL(value, base) : new URL(value);
   } catch {
-    return invalid(`wasmUrl '${wasmUrl}' is not a valid URL`);
+    return invalid(`${name} '${value}' is not a valid URL`);
   }
 }
 
-/** How an error names `url`: a file path for file: URLs under Node, else the URL. */
-async function describe(url: URL): Promise<string> {
+/** How an error names `url`: a file path for file: URLs under Node, else the URL. @internal */
+export async function describeUrl(url: URL): Promise<string> {
   if (isNode && url.protocol === 'file:') {
     try {
       return (await nodeUrlModule()).fileURLToPath(url);
@@ -77,7 +81,7 @@ async function describe(url: URL): Promise<string> {
 function loadHint(given: boolean): string {
   return given
     ? 'Check the wasmUrl option: it must point to a copy of node_modules/lieshape/dist/wasm/lieshape.wasm (or pass wasmBinary / wasmModule)'
-    : 'The package\'s dist/wasm/lieshape.wasm is missing there (a bundler that did not copy it?): copy node_modules/lieshape/dist/wasm/lieshape.wasm where your app serves files and pass its URL as wasmUrl (README, "Bundler notes")';
+    : 'The package\'s dist/wasm/lieshape.wasm is missing there (a bundler that did not copy it?): copy node_modules/lieshape/dist/wasm/lieshape.wasm to that place, or to another and pass its URL (or, in Node, path) as wasmUrl (README, "Bundler notes")';
 }
 
 function loadError(where: string, problem: string, hint: string): LieshapeError {
@@ -126,7 +130,7 @@ export async function compileWasm(source: WasmSource = {}): Promise<CompiledWasm
       invalid(`wasmBinary must be the bytes of lieshape.wasm (an ArrayBuffer or a Uint8Array), got ${b === null ? 'null' : typeof b === 'object' ? b.constructor?.name ?? 'an object' : typeof b}`);
     return compileBytes(b, 'wasmBinary', 'Pass the bytes of node_modules/lieshape/dist/wasm/lieshape.wasm');
   }
-  if (source.wasmUrl !== undefined) return compileFromUrl(await resolveWasmUrl(source.wasmUrl), true);
+  if (source.wasmUrl !== undefined) return compileFromUrl(await resolveUrlOption(source.wasmUrl, 'wasmUrl', 'lieshape.wasm'), true);
   defaultModule ??= compileFromUrl(defaultWasmUrl(), false).catch((e: unknown) => {
     defaultModule = undefined;
     throw e;
@@ -135,7 +139,7 @@ export async function compileWasm(source: WasmSource = {}): Promise<CompiledWasm
 }
 
 async function compileFromUrl(url: URL, given: boolean): Promise<WebAssembly.Module> {
-  const where = await describe(url);
+  const where = await describeUrl(url);
   const hint = loadHint(given);
   if (isNode && url.protocol === 'file:') {
     const fs = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeFs)) as typeof import('node:fs/promises');

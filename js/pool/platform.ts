@@ -23,14 +23,25 @@ const nodeWorkerThreads = 'node:worker_threads';
 const nodeOs = 'node:os';
 const workerFile = './worker.js';
 
-/** Starts one pool worker (dist/pool/worker.js). */
-export async function spawnWorker(): Promise<WorkerPort> {
+/**
+ * Where dist/pool/worker.js is (for Node's worker_threads and for error messages): the name from
+ * a variable, not a literal, so that bundlers (webpack 5) do not take it for an asset and emit
+ * the raw worker.js (an ES module with top-level await, which webpack's minimizer then fails to
+ * parse as a script). The browser branch of spawnWorker keeps its literal for them. @internal
+ */
+export function defaultWorkerLocation(): URL {
+  return new URL(/* webpackIgnore: true */ workerFile, import.meta.url);
+}
+
+/**
+ * Starts one pool worker: dist/pool/worker.js next to this file, or the script at `workerUrl`
+ * (the pool's `workerUrl` option, for bundlers that do not follow `new URL(..., import.meta.url)`).
+ * A worker that cannot be started at all fails through `listen`'s `fail`, or throws here.
+ */
+export async function spawnWorker(workerUrl?: URL): Promise<WorkerPort> {
   if (isNode) {
     const { Worker } = (await import(/* webpackIgnore: true */ /* @vite-ignore */ nodeWorkerThreads)) as typeof import('node:worker_threads');
-    // The file name from a variable, not a literal: bundlers (webpack 5) would otherwise take this
-    // Node-only `new URL` for an asset and emit the raw worker.js (an ES module with top-level
-    // await, which webpack's minimizer then fails to parse as a script).
-    const w = new Worker(new URL(/* webpackIgnore: true */ workerFile, import.meta.url));
+    const w = new Worker(workerUrl ?? defaultWorkerLocation());
     return {
       post: (m, transfer) => w.postMessage(m, transfer as import('node:worker_threads').TransferListItem[] | undefined),
       listen(onMessage, fail) {
@@ -47,14 +58,14 @@ export async function spawnWorker(): Promise<WorkerPort> {
   }
   // The literal `new Worker(new URL(..., import.meta.url), { type: 'module' })` lets bundlers
   // (Vite, webpack 5) find and ship the worker.
-  const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  const w = workerUrl ? new Worker(workerUrl, { type: 'module' }) : new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   return {
     post: (m, transfer) => w.postMessage(m, (transfer ?? []) as Transferable[]),
     listen(onMessage, fail) {
       w.onmessage = (ev: MessageEvent<FromWorker>) => onMessage(ev.data);
       w.onerror = (ev: ErrorEvent) => {
         ev.preventDefault();
-        fail(new Error(`lieshape pool worker failed: ${ev.message || 'could not load dist/pool/worker.js'}`));
+        fail(new Error(ev.message || 'the script could not be loaded (not found, not a JavaScript module, or refused by the Content-Security-Policy)'));
       };
       w.onmessageerror = () => fail(new Error('lieshape pool worker: a message could not be deserialised'));
     },

@@ -6,10 +6,10 @@
 import { checkAttached, checkMirrored, type Curve } from '../curve.js';
 import type { PairError } from '../results.js';
 import { checked, invalid, LieshapeError } from '../errors.js';
-import { type CompiledWasm, compileWasm, instantiateRaw, type WasmSource } from '../loader.js';
+import { type CompiledWasm, compileWasm, describeUrl, instantiateRaw, resolveUrlOption, type WasmSource } from '../loader.js';
 import { ALIGN_OPTION_NAMES, type AlignOptions, checkOptions } from '../options.js';
 import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
-import { defaultPoolSize, spawnWorker, type Transfer, type WorkerPort } from './platform.js';
+import { defaultPoolSize, defaultWorkerLocation, spawnWorker, type Transfer, type WorkerPort } from './platform.js';
 import type { FromWorker } from './protocol.js';
 import type { RawModule } from '../raw.js';
 import { checkConstruct, CONSTRUCT } from '../handles.js';
@@ -35,6 +35,14 @@ export interface Progress {
 export interface PoolOptions extends WasmSource {
   /** Number of workers; default os.availableParallelism() (Node) / navigator.hardwareConcurrency. */
   size?: number;
+  /**
+   * Where the pool's worker script is; default dist/pool/worker.js next to the package, found with
+   * `new URL('./worker.js', import.meta.url)`, which Vite and webpack 5 follow. For bundlers that
+   * do not (esbuild, Rollup without a plugin): bundle `node_modules/lieshape/dist/pool/worker.js`
+   * as its own ES module entry and give its URL (or, in Node, path) here; a relative one is
+   * resolved against the page (browsers) or the current directory (Node).
+   */
+  workerUrl?: string | URL;
 }
 
 /** Per-run options of {@link DistancePool.distanceMatrix}. */
@@ -127,6 +135,8 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  */
 export class DistancePool {
   readonly #wasmModule: CompiledWasm;
+  /** The `workerUrl` option, or undefined for dist/pool/worker.js. */
+  readonly #workerUrl: URL | undefined;
   readonly #slots: Slot[] = [];
   #job: Job | null = null;
   #nextJobId = 1;
@@ -140,14 +150,15 @@ export class DistancePool {
   #costModule: Promise<RawModule> | null = null;
 
   /** Made by {@link createDistancePool}; plain JS `new DistancePool()` throws. */
-  private constructor(token: typeof CONSTRUCT, wasmModule: CompiledWasm) {
+  private constructor(token: typeof CONSTRUCT, wasmModule: CompiledWasm, workerUrl: URL | undefined) {
     checkConstruct(token, 'DistancePool', 'await createDistancePool()');
     this.#wasmModule = wasmModule;
+    this.#workerUrl = workerUrl;
   }
 
   /** @internal */
-  static create(wasmModule: CompiledWasm): DistancePool {
-    return new DistancePool(CONSTRUCT, wasmModule);
+  static create(wasmModule: CompiledWasm, workerUrl?: URL): DistancePool {
+    return new DistancePool(CONSTRUCT, wasmModule, workerUrl);
   }
 
   /** Starts `size` workers. @internal */
@@ -200,7 +211,12 @@ export class DistancePool {
 
   /** Starts a worker in slot `index` (first start or replacement). */
   async #spawn(index: number): Promise<Slot> {
-    const port = await spawnWorker();
+    let port: WorkerPort;
+    try {
+      port = await spawnWorker(this.#workerUrl);
+    } catch (e) {
+      throw await this.#startError(e);
+    }
     const slot: Slot = { index, port, alive: false, inflight: 0, job: 0 };
     this.#slots[index] = slot;
     await new Promise<void>((resolve, reject) => {
@@ -213,13 +229,22 @@ export class DistancePool {
           else if (slot.alive) this.#onWorkerMessage(slot, m);
         },
         (e) => {
-          if (!slot.alive) reject(e);
+          if (!slot.alive) this.#startError(e).then(reject, reject);
           else this.#onWorkerDeath(slot, e);
         },
       );
       port.post({ type: 'init', wasmModule: this.#wasmModule });
     });
     return slot;
+  }
+
+  /** A worker script that could not be started at all: where it was looked for, and what to do. */
+  async #startError(e: unknown): Promise<LieshapeError> {
+    const url = this.#workerUrl ?? defaultWorkerLocation();
+    const hint = this.#workerUrl
+      ? 'Check the workerUrl option: it must point to node_modules/lieshape/dist/pool/worker.js, or to that file bundled as an ES module'
+      : 'A bundler that does not follow new URL(..., import.meta.url) (esbuild, Rollup) left it out: bundle node_modules/lieshape/dist/pool/worker.js as its own ES module entry and pass its URL (or, in Node, path) as the workerUrl option (README, "Bundler notes")';
+    return new LieshapeError('LoadError', `lieshape: cannot start the pool worker ${await describeUrl(url)}: ${e instanceof Error ? e.message : String(e)}. ${hint}`);
   }
 
   /**
@@ -524,7 +549,7 @@ function checkedCurve(c: Curve, what: string): Curve {
 export const MAX_POOL_SIZE = 256;
 
 const RUN_OPTION_NAMES = ['signal', 'onProgress', 'blockSize', 'transferCurves', 'onPairError', 'mirrored'] as const satisfies readonly (keyof RunOptions)[];
-const POOL_OPTION_NAMES = ['size', 'wasmModule', 'wasmBinary', 'wasmUrl'] as const satisfies readonly (keyof PoolOptions)[];
+const POOL_OPTION_NAMES = ['size', 'wasmModule', 'wasmBinary', 'wasmUrl', 'workerUrl'] as const satisfies readonly (keyof PoolOptions)[];
 
 /** The run options, checked by name and type (a typo must not silently change what a run does). */
 function checkRunOptions(run: RunOptions | undefined, known: readonly string[]): RunOptions {
@@ -571,7 +596,8 @@ function copyCurve(c: Curve): Curve {
 export async function createDistancePool(options: PoolOptions = {}): Promise<DistancePool> {
   const o = checkOptions(options, POOL_OPTION_NAMES, 'pool option') as PoolOptions;
   const size = checkPoolSize(o.size ?? Math.min(await defaultPoolSize(), MAX_POOL_SIZE));
-  const pool = DistancePool.create(await compileWasm({ wasmModule: o.wasmModule, wasmBinary: o.wasmBinary, wasmUrl: o.wasmUrl }));
+  const workerUrl = o.workerUrl === undefined ? undefined : await resolveUrlOption(o.workerUrl, 'workerUrl', 'the pool worker script');
+  const pool = DistancePool.create(await compileWasm({ wasmModule: o.wasmModule, wasmBinary: o.wasmBinary, wasmUrl: o.wasmUrl }), workerUrl);
   await pool.start(size);
   return pool;
 }
@@ -582,8 +608,8 @@ export async function distanceMatrixParallel(
   options?: AlignOptions,
   run: RunOptions & PoolOptions = {},
 ): Promise<Float64Array> {
-  const { size, wasmModule, wasmBinary, wasmUrl, ...rest } = checkRunOptions(run, [...RUN_OPTION_NAMES, ...POOL_OPTION_NAMES]) as RunOptions & PoolOptions;
-  const poolOptions = Object.fromEntries(Object.entries({ size, wasmModule, wasmBinary, wasmUrl }).filter(([, v]) => v !== undefined));
+  const { size, wasmModule, wasmBinary, wasmUrl, workerUrl, ...rest } = checkRunOptions(run, [...RUN_OPTION_NAMES, ...POOL_OPTION_NAMES]) as RunOptions & PoolOptions;
+  const poolOptions = Object.fromEntries(Object.entries({ size, wasmModule, wasmBinary, wasmUrl, workerUrl }).filter(([, v]) => v !== undefined));
   const pool = await createDistancePool(poolOptions as PoolOptions);
   try {
     return await pool.distanceMatrix(curves, options, rest);
