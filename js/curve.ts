@@ -3,7 +3,7 @@
  * 0 = s_0 < ... < s_N = 1, continued between samples by geodesic interpolation.
  * @module
  */
-import { invalid } from './errors.js';
+import { describeValue, invalid } from './errors.js';
 import { checkOptions } from './options.js';
 
 /** The factor group: rotations SO(3) or rigid motions SE(3). */
@@ -73,7 +73,7 @@ export function checkMirrored(mirrored: unknown, n: number): readonly Curve[] | 
 
 /** The uniform grid 0, 1/N, ..., 1 with `samples` = N + 1 points. */
 export function uniformGrid(samples: number): Float64Array {
-  if (!Number.isInteger(samples) || samples < 2) invalid(`uniformGrid: samples must be an integer >= 2, got ${samples}`);
+  if (!Number.isInteger(samples) || samples < 2) invalid(`uniformGrid: samples must be an integer >= 2, got ${describeValue(samples)}`);
   const g = new Float64Array(samples);
   const n = samples - 1;
   for (let k = 0; k <= n; ++k) g[k] = k / n;
@@ -139,7 +139,7 @@ export function makeCurve(
     invalid(`the curve's layout must be an object such as { factors: 23 } (factors per sample; optional grid), got ${String(layout)}`);
   checkOptions(layout, ['factors', 'grid'] satisfies (keyof CurveLayout)[], 'curve layout field');
   const { factors } = layout;
-  if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${typeof factors === 'string' ? `the string '${factors}'` : String(factors)}`);
+  if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${describeValue(factors)}`);
   const R = toFloat64(rotations, 'rotations');
   const perSample = factors * 9;
   if (R.length === 0 || R.length % perSample !== 0)

@@ -58,6 +58,20 @@ export class LieshapeError extends Error {
   }
 }
 
+/**
+ * A wrong value as an error message shows it: a string quoted as one (`the string '3'`, which
+ * `String()` would print as the number 3), `null`, `an array`, an object's class. @internal
+ */
+export function describeValue(v: unknown): string {
+  if (typeof v === 'string') return v === '' ? 'an empty string' : `the string '${v.length > 40 ? `${v.slice(0, 40)}...` : v}'`;
+  if (v === null || v === undefined) return String(v);
+  if (Array.isArray(v)) return 'an array';
+  if (typeof v === 'function') return 'a function';
+  if (typeof v === 'bigint') return `the bigint ${v}n`;
+  if (typeof v === 'object') return `an object (${(v as { constructor?: { name?: string } }).constructor?.name ?? 'no class'})`;
+  return String(v);
+}
+
 /** Throws an InvalidArgument LieshapeError. @internal */
 export function invalid(message: string): never {
   throw new LieshapeError('InvalidArgument', message);

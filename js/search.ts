@@ -12,7 +12,7 @@
  * {@link Lieshape.searchSubsequence}.
  * @module
  */
-import { checked, invalid, LieshapeError } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
 import { type AlignOptions, ALIGN_OPTION_NAMES, checkOptions, type PresetName } from './options.js';
 import { presetInfo } from './preset.js';
@@ -72,7 +72,7 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
     throw new LieshapeError('InvalidArgument', 'this lieshape build has no subsequence search');
   const o = checkOptions(options, SEARCH_OPTION_NAMES, 'search option');
   const top = o['top'] ?? 1;
-  if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${typeof top === 'string' ? `the string '${top}'` : String(top)}`);
+  if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${describeValue(top)}`);
   // A preset's unitLength is the search's: it rescales the query and each window itself.
   if (o['unitLength'] === undefined && o['preset'] !== undefined) o['unitLength'] = presetInfo(r, o['preset'] as PresetName).dp.unitLength;
   for (const [c, what] of [[query, 'query'], [recording, 'recording']] as const)
@@ -100,7 +100,7 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
           `${rq === undefined ? 'recording' : 'query'} has one, so heading '${String(heading)}' cannot be removed from both: build both as ${how}`,
       );
     } else if (!Number.isInteger(rq) || !Number.isInteger(rr) || rq < 0 || rr < 0) {
-      invalid(`rootFactor must be a factor index (an integer >= 0), got ${String(rq)} on the query and ${String(rr)} on the recording`);
+      invalid(`rootFactor must be a factor index (an integer >= 0), got ${describeValue(rq)} on the query and ${describeValue(rr)} on the recording`);
     } else if (rq !== rr && query.group === recording.group && query.factors === recording.factors) {
       invalid(`the query's root is factor ${rq} and the recording's factor ${rr}: build both curves with the same joints`);
     } else {

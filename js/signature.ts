@@ -4,7 +4,7 @@
  * dimensions (Tables 4.1-4.2, 4.29). Reached through the methods of {@link Lieshape}.
  * @module
  */
-import { checked, invalid, LieshapeError } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
 import { checkOptions, type PresetName } from './options.js';
 import type { RawModule } from './raw.js';
@@ -92,7 +92,7 @@ function sigRaw(raw: RawModule): SignatureRaw {
 }
 
 function integer(v: unknown, what: string): number {
-  if (typeof v !== 'number' || !Number.isInteger(v)) invalid(`${what} must be an integer, got ${String(v)}`);
+  if (typeof v !== 'number' || !Number.isInteger(v)) invalid(`${what} must be an integer, got ${describeValue(v)}`);
   return v;
 }
 

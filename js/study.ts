@@ -12,7 +12,7 @@
  * @module
  */
 import type { Curve } from './curve.js';
-import { checked, invalid, LieshapeError } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError } from './errors.js';
 import { init, Lieshape } from './lieshape.js';
 import { isNode } from './loader.js';
 import { jointMapText, type ManifestEntry, type StudyMethod } from './mocap.js';
@@ -267,7 +267,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   if (o.onProgress !== undefined && typeof o.onProgress !== 'function') invalid(`onProgress must be a function, got ${typeof o.onProgress}`);
   const presetName: PresetName = o.preset ?? 'default';
   if (o.samplesPerSecond !== undefined && !(typeof o.samplesPerSecond === 'number' && Number.isFinite(o.samplesPerSecond)))
-    invalid(`samplesPerSecond must be a finite number, got ${String(o.samplesPerSecond)}`);
+    invalid(`samplesPerSecond must be a finite number, got ${describeValue(o.samplesPerSecond)}`);
   // Its range is checked by the core with the other alignment options.
   const dpOptions = { preset: presetName, ...(o.samplesPerSecond !== undefined ? { samplesPerSecond: o.samplesPerSecond } : {}) };
   const signal = o.signal;

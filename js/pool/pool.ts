@@ -5,7 +5,7 @@
  */
 import { checkAttached, checkMirrored, type Curve } from '../curve.js';
 import type { PairError } from '../results.js';
-import { checked, invalid, LieshapeError } from '../errors.js';
+import { checked, describeValue, invalid, LieshapeError } from '../errors.js';
 import { type CompiledWasm, compileWasm, describeUrl, instantiateRaw, resolveUrlOption, type WasmSource } from '../loader.js';
 import { ALIGN_OPTION_NAMES, type AlignOptions, checkOptions } from '../options.js';
 import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
@@ -564,15 +564,14 @@ function checkRunOptions(run: RunOptions | undefined, known: readonly string[]):
   if (o.transferCurves !== undefined && typeof o.transferCurves !== 'boolean')
     invalid(`transferCurves must be true or false, got ${typeof o.transferCurves} ${String(o.transferCurves)}`);
   if (o.blockSize !== undefined && (!Number.isInteger(o.blockSize) || o.blockSize < 1))
-    invalid(`blockSize must be an integer >= 1, got ${String(o.blockSize)}`);
+    invalid(`blockSize must be an integer >= 1, got ${describeValue(o.blockSize)}`);
   return o;
 }
 
 function checkPoolSize(size: unknown): number {
   if (typeof size !== 'number' || !Number.isInteger(size) || size < 1 || size > MAX_POOL_SIZE)
     invalid(
-      `pool size must be an integer from 1 to ${MAX_POOL_SIZE} (each worker holds its own wasm instance), got ` +
-        (typeof size === 'string' ? `the string '${size}'` : String(size)),
+      `pool size must be an integer from 1 to ${MAX_POOL_SIZE} (each worker holds its own wasm instance), got ${describeValue(size)}`,
     );
   return size;
 }

@@ -2,7 +2,7 @@
 // working afterwards, without leaking memory.
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { createLieshape, type Curve, type Lieshape, LieshapeError } from '../../dist/index.js';
+import { createDistancePool, createLieshape, type Curve, type Lieshape, LieshapeError, uniformGrid } from '../../dist/index.js';
 import { smoothSe3Curve, smoothSo3Curve } from './helpers.js';
 
 /** The raw embind module (internal; not in the public types). */
@@ -127,6 +127,21 @@ describe('errors from the C++ core', () => {
     expectError(() => ls.align(a, { ...b, rotations: new Float32Array(b.rotations) as never }), 'InvalidArgument', /curve b\.rotations must be a Float64Array, got a Float32Array \(new Float64Array\(values\) makes one\)/);
     expectError(() => ls.align(a, { ...b, factors: '3' as never }), 'InvalidArgument', /curve b\.factors must be an integer >= 1, got the string '3'/);
     expectError(() => ls.align(null as never, b), 'InvalidArgument', /curve a must be a curve object/);
+  });
+
+  it('a number given as a string is named as a string, not printed as the number it looks like', async () => {
+    // These said "must be an integer, got 3" for '3', which reads as if 3 were refused.
+    expectError(() => ls.lyndonWords('3' as never, 2), 'InvalidArgument', /dim must be an integer, got the string '3'/);
+    expectError(() => ls.wittDimension(2, '4' as never), 'InvalidArgument', /level must be an integer, got the string '4'/);
+    expect(() => uniformGrid('5' as never)).toThrow(/uniformGrid: samples must be an integer >= 2, got the string '5'/);
+    expectError(() => ls.lyndonWords([3] as never, 2), 'InvalidArgument', /dim must be an integer, got an array/);
+    expectError(() => ls.lyndonWords(null as never, 2), 'InvalidArgument', /dim must be an integer, got null/);
+    const pool = await createDistancePool({ size: 1 });
+    try {
+      await expect(pool.distanceMatrix([a, b], {}, { blockSize: '4' as never })).rejects.toThrow(/blockSize must be an integer >= 1, got the string '4'/);
+    } finally {
+      await pool.dispose();
+    }
   });
 
   it('curve fields and creation options are checked, not coerced or ignored', async () => {
