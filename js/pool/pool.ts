@@ -539,8 +539,16 @@ function makeBlocks(cost: Float64Array, blockSize: number | undefined, workers: 
 }
 
 function checkedCurve(c: Curve, what: string): Curve {
-  if (c === null || typeof c !== 'object' || !(c.grid instanceof Float64Array) || !(c.rotations instanceof Float64Array))
-    invalid(`${what} must be a curve object with Float64Array grid and rotations`);
+  if (c === null || typeof c !== 'object' || !(c.grid instanceof Float64Array) || !(c.rotations instanceof Float64Array)) {
+    const inner = c !== null && typeof c === 'object' ? (c as { curve?: unknown }).curve : undefined;
+    const got =
+      inner !== null && typeof inner === 'object'
+        ? `, got an object holding one in .curve (a labelled curve of syntheticCurveSet? pass its .curve)`
+        : c !== null && typeof c === 'object' && !Array.isArray(c)
+          ? `, got an object with fields ${Object.keys(c).join(', ') || '(none)'}`
+          : `, got ${describeValue(c)}`;
+    invalid(`${what} must be a curve object with Float64Array grid and rotations${got}`);
+  }
   checkAttached(c, what);
   return c;
 }

@@ -147,6 +147,11 @@ describe('DistancePool', () => {
     expect((mixed as LieshapeError).message).toMatch(/curves 0 and 1/);
     await expect(pool.distanceMatrix(curves, { depth: 0 })).rejects.toThrow(/depth/);
     await expect(pool.distanceMatrix(curves, { bogus: 1 } as never)).rejects.toThrow(/unknown alignment option 'bogus'/);
+    // Not a curve: say what was given (the labelled curves of syntheticCurveSet hold theirs in .curve)
+    const labelled = ls.syntheticCurveSet('SO3', 1).curves.slice(0, 2);
+    await expect(pool.distanceMatrix(labelled as never)).rejects.toThrow(/^curve 0 must be a curve object with Float64Array grid and rotations, got an object holding one in \.curve \(a labelled curve of syntheticCurveSet\? pass its \.curve\)$/);
+    await expect(pool.distanceMatrix([curves[0]!, { grid: [0, 1] }] as never)).rejects.toThrow(/^curve 1 must be .*, got an object with fields grid$/);
+    await expect(pool.distanceMatrix([curves[0]!, 'c.csv'] as never)).rejects.toThrow(/^curve 1 must be .*, got the string 'c\.csv'$/);
     expectIdentical(await pool.distanceMatrix(curves, OPTIONS), reference);
   });
 
