@@ -594,14 +594,33 @@ export async function createLieshape(options: CreateOptions = {}): Promise<Liesh
 
 let shared: Promise<Lieshape> | undefined;
 let sharedInstance: Lieshape | undefined;
+/** The options the shared instance was made with. */
+let sharedOptions: CreateOptions = {};
 
-/** The shared default instance (created on first call, and again after it was disposed). */
-export function init(options: CreateOptions = {}): Promise<Lieshape> {
+/** Whether `o` asks for the same source as `made` (no options ask for none in particular). */
+function sameSource(o: CreateOptions, made: CreateOptions): boolean {
+  const url = (u: CreateOptions['wasmUrl']) => (u === undefined ? undefined : String(u));
+  return Object.keys(o).length === 0 || (o.wasmModule === made.wasmModule && o.wasmBinary === made.wasmBinary && url(o.wasmUrl) === url(made.wasmUrl));
+}
+
+/**
+ * The shared default instance (created on first call, and again after it was disposed). Options
+ * apply to the call that creates it; a later call with other options throws (they would be
+ * ignored): use {@link createLieshape} for an instance of your own.
+ */
+export async function init(options: CreateOptions = {}): Promise<Lieshape> {
   if (sharedInstance?.disposed) {
     shared = undefined;
     sharedInstance = undefined;
   }
-  shared ??= createLieshape(options).then(
+  const o = checkOptions(options, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof CreateOptions)[], 'create option') as CreateOptions;
+  if (shared !== undefined && !sameSource(o, sharedOptions))
+    throw new LieshapeError(
+      'InvalidArgument',
+      `init(): the shared instance was already made with ${Object.keys(sharedOptions).length === 0 ? 'the default .wasm' : `options ${Object.keys(sharedOptions).join(', ')}`}, and these options would be ignored: pass them to the first init() call, or call createLieshape(options) for an instance of your own`,
+    );
+  if (shared === undefined) sharedOptions = o;
+  shared ??= createLieshape(o).then(
     (ls) => (sharedInstance = ls),
     (e: unknown) => {
       shared = undefined;

@@ -1,10 +1,12 @@
 // The JS API's behaviour: curves, Lie helpers, SRVT, alignment results, handles and memory.
+import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import {
   createLieshape,
   type Curve,
   DEFAULT_ALIGN_OPTIONS,
+  defaultWasmUrl,
   init,
   type Lieshape,
   LieshapeError,
@@ -46,6 +48,22 @@ describe('loading', () => {
     expect(s2.disposed).toBe(false);
     expect(s2.version).toMatch(/^\d+\.\d+\.\d+$/);
     expect(await init()).toBe(s2);
+  });
+
+  it('init() with other options than the shared instance was made with rejects instead of ignoring them', async () => {
+    const s1 = await init();
+    await expect(init({ wasmUrl: '/nope/lieshape.wasm' })).rejects.toThrow(
+      /init\(\): the shared instance was already made with the default \.wasm, and these options would be ignored: .*createLieshape\(options\)/,
+    );
+    await expect(init({ wasmUrl: 1 } as never)).rejects.toThrow(LieshapeError);
+    expect(await init({})).toBe(s1);
+    s1.dispose();
+    const bytes = new Uint8Array(readFileSync(defaultWasmUrl()));
+    const s2 = await init({ wasmBinary: bytes });
+    expect(await init()).toBe(s2);
+    expect(await init({ wasmBinary: bytes })).toBe(s2);
+    await expect(init({ wasmBinary: bytes.slice() })).rejects.toThrow(/already made with options wasmBinary/);
+    expect(s2.version).toMatch(/^\d+\.\d+\.\d+$/);
   });
 });
 
