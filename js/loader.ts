@@ -89,8 +89,8 @@ function loadError(where: string, problem: string, hint: string): LieshapeError 
 }
 
 /** Why `bytes` did not compile, in words: an HTML page instead of the file, or other bytes. */
-function compileProblem(bytes: ArrayBuffer | Uint8Array, e: unknown): string {
-  const view = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
+function compileProblem(bytes: ArrayBuffer | ArrayBufferView, e: unknown): string {
+  const view = ArrayBuffer.isView(bytes) ? new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength) : new Uint8Array(bytes);
   const head = String.fromCharCode(...view.subarray(0, 64)).trimStart();
   const detail = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
   if (view.length === 0) return 'the file is empty';
@@ -106,7 +106,7 @@ function errorText(e: unknown): string {
   return `${e.message}${cause}`;
 }
 
-async function compileBytes(bytes: ArrayBuffer | Uint8Array, where: string, hint: string): Promise<WebAssembly.Module> {
+async function compileBytes(bytes: ArrayBuffer | ArrayBufferView, where: string, hint: string): Promise<WebAssembly.Module> {
   try {
     return await WebAssembly.compile(bytes as BufferSource);
   } catch (e) {
@@ -120,15 +120,16 @@ let defaultModule: Promise<WebAssembly.Module> | undefined;
 export async function compileWasm(source: WasmSource = {}): Promise<CompiledWasm> {
   checkOptions(source, ['wasmModule', 'wasmBinary', 'wasmUrl'] satisfies (keyof WasmSource)[], 'compileWasm option');
   if (source.wasmModule !== undefined) {
-    if (!(source.wasmModule instanceof WebAssembly.Module))
+    // By its tag, not instanceof: a module from another realm (an iframe, a vm context) is one too.
+    if (Object.prototype.toString.call(source.wasmModule) !== '[object WebAssembly.Module]')
       invalid(`wasmModule must be a WebAssembly.Module (from compileWasm()), got ${source.wasmModule === null ? 'null' : typeof source.wasmModule}`);
     return source.wasmModule;
   }
   if (source.wasmBinary !== undefined) {
     const b: unknown = source.wasmBinary;
-    if (!(b instanceof ArrayBuffer || b instanceof Uint8Array))
+    if (!(ArrayBuffer.isView(b) || Object.prototype.toString.call(b) === '[object ArrayBuffer]'))
       invalid(`wasmBinary must be the bytes of lieshape.wasm (an ArrayBuffer or a Uint8Array), got ${b === null ? 'null' : typeof b === 'object' ? b.constructor?.name ?? 'an object' : typeof b}`);
-    return compileBytes(b, 'wasmBinary', 'Pass the bytes of node_modules/lieshape/dist/wasm/lieshape.wasm');
+    return compileBytes(b as ArrayBuffer | ArrayBufferView, 'wasmBinary', 'Pass the bytes of node_modules/lieshape/dist/wasm/lieshape.wasm');
   }
   if (source.wasmUrl !== undefined) return compileFromUrl(await resolveUrlOption(source.wasmUrl, 'wasmUrl', 'lieshape.wasm'), true);
   defaultModule ??= compileFromUrl(defaultWasmUrl(), false).catch((e: unknown) => {

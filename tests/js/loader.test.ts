@@ -6,6 +6,7 @@ import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { runInNewContext } from 'node:vm';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import { compileWasm, createDistancePool, createLieshape, defaultWasmUrl, LieshapeError } from '../../dist/index.js';
@@ -82,6 +83,19 @@ describe('wasm sources that cannot be loaded', () => {
 });
 
 describe('wasm sources that load', () => {
+  it('bytes and a compiled module from another realm (a vm context, an iframe) are accepted', async () => {
+    const bytes = runInNewContext('Uint8Array.from(b)', { b: wasmBytes }) as Uint8Array;
+    expect(bytes instanceof Uint8Array).toBe(false);
+    const fromBytes = await createLieshape({ wasmBinary: bytes });
+    expect(fromBytes.so3Exp([0, 0, 0])[0]).toBe(1);
+    fromBytes.dispose();
+    const module = runInNewContext('new WebAssembly.Module(b)', { b: wasmBytes }) as WebAssembly.Module;
+    expect(module instanceof WebAssembly.Module).toBe(false);
+    const fromModule = await createLieshape({ wasmModule: module });
+    expect(fromModule.so3Exp([0, 0, 0])[0]).toBe(1);
+    fromModule.dispose();
+  });
+
   it('over HTTP with application/wasm and with another Content-Type; the module works after the failures above', async () => {
     for (const path of ['/lieshape.wasm', '/octet/lieshape.wasm']) {
       const ls = await createLieshape({ wasmUrl: `${base}${path}` });
