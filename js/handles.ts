@@ -34,3 +34,18 @@ export function checkOwnerLive(raw: object, what: string): void {
       `this ${what} belongs to a Lieshape instance that has been disposed: dispose its handles before the instance, or create them again from a live instance (createLieshape())`,
     );
 }
+
+/**
+ * Makes every method of `handle` (those of its class's prototype) work when called detached, as
+ * plain JS does with `curves.map(ls.validateCurve)` or `const { align } = ls`: each becomes a
+ * non-enumerable own property bound to `handle`. Getters are left alone. @internal
+ */
+export function bindMethods(handle: object): void {
+  const proto = Object.getPrototypeOf(handle) as object;
+  for (const name of Object.getOwnPropertyNames(proto)) {
+    if (name === 'constructor') continue;
+    const d = Object.getOwnPropertyDescriptor(proto, name);
+    if (d === undefined || typeof d.value !== 'function') continue;
+    Object.defineProperty(handle, name, { value: (d.value as (...args: unknown[]) => unknown).bind(handle), writable: true, configurable: true, enumerable: false });
+  }
+}

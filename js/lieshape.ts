@@ -26,7 +26,7 @@ import * as synthetic from './synthetic.js';
 import * as search from './search.js';
 import * as shape from './shape.js';
 import { presetInfo, presetNames, type PresetInfo } from './preset.js';
-import { checkConstruct, checkOwnerLive, CONSTRUCT, retire } from './handles.js';
+import { bindMethods, checkConstruct, checkOwnerLive, CONSTRUCT, retire } from './handles.js';
 
 declare global {
   // Symbol.dispose / Symbol.asyncDispose (TC39 explicit resource management; Node >= 20 and
@@ -73,6 +73,7 @@ export class CurveSet {
     }
     this.#set = set;
     this.size = curves.length;
+    bindMethods(this);
   }
 
   /** @internal */
@@ -137,6 +138,7 @@ export class Lieshape {
   private constructor(token: typeof CONSTRUCT, raw: RawModule) {
     checkConstruct(token, 'Lieshape', 'await createLieshape() (or await init() for the shared instance)');
     this.#raw = raw;
+    bindMethods(this);
   }
 
   /** @internal */

@@ -18,7 +18,7 @@ import type { Curve } from './curve.js';
 import { checkOptions, type PresetName } from './options.js';
 import { presetInfo } from './preset.js';
 import type { RawModule } from './raw.js';
-import { checkConstruct, checkOwnerLive, CONSTRUCT } from './handles.js';
+import { bindMethods, checkConstruct, checkOwnerLive, CONSTRUCT } from './handles.js';
 
 /** A parsed skeleton (ASF), as plain data. */
 export interface SkeletonInfo {
@@ -228,6 +228,7 @@ export class MocapClip {
     this.#raw = raw;
     this.#clip = clip;
     this.#info = info;
+    bindMethods(this);
   }
 
   /** @internal */

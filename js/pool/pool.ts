@@ -12,7 +12,7 @@ import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
 import { defaultPoolSize, defaultWorkerLocation, spawnWorker, type Transfer, type WorkerPort } from './platform.js';
 import type { FromWorker } from './protocol.js';
 import type { RawModule } from '../raw.js';
-import { checkConstruct, CONSTRUCT } from '../handles.js';
+import { bindMethods, checkConstruct, CONSTRUCT } from '../handles.js';
 
 /** Progress of a distance-matrix computation. */
 export interface Progress {
@@ -154,6 +154,7 @@ export class DistancePool {
     checkConstruct(token, 'DistancePool', 'await createDistancePool()');
     this.#wasmModule = wasmModule;
     this.#workerUrl = workerUrl;
+    bindMethods(this);
   }
 
   /** @internal */

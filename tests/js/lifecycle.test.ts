@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 
-import { createLieshape, CurveSet, DistancePool, Lieshape, LieshapeError, MocapClip } from '../../dist/index.js';
+import { createDistancePool, createLieshape, CurveSet, DistancePool, Lieshape, LieshapeError, MocapClip } from '../../dist/index.js';
 import { smoothSo3Curve } from './helpers.js';
 
 const clean = join(import.meta.dirname, '..', 'malformed', 'synthetic_clean');
@@ -79,5 +79,31 @@ describe('handles that outlive their Lieshape instance', () => {
     expect(otherSet.distanceMatrix()).toEqual(expected);
     otherSet.dispose();
     other.dispose();
+  });
+});
+
+describe('methods called detached from their handle', () => {
+  it('curves.map(ls.validateCurve), const { align } = ls, set.distanceMatrix and pool.distanceMatrix as callbacks work', async () => {
+    const ls = await createLieshape();
+    const curves = [1, 2, 3].map((seed) => smoothSo3Curve(ls, 20, 1, seed));
+    // These failed with "Cannot read properties of undefined (reading 'raw')" / "(reading 'size')".
+    expect(curves.map(ls.validateCurve)).toEqual(curves);
+    const { align, distanceMatrix } = ls;
+    expect(align(curves[0]!, curves[1]!).distance).toBe(ls.align(curves[0]!, curves[1]!).distance);
+    const set = ls.curveSet(curves);
+    const matrix = set.distanceMatrix;
+    expect(matrix()).toEqual(distanceMatrix(curves));
+    // extra arguments of map reach the options parameter and are refused by name, not misread
+    expectInvalid(() => curves.map(ls.logSignature as never), /options must be an object, got number/);
+    const pool = await createDistancePool({ size: 1 });
+    const run = pool.distanceMatrix;
+    expect(await run(curves)).toEqual(set.distanceMatrix());
+    const { dispose } = pool;
+    await dispose();
+    expect(pool.size).toBe(1);
+    // still a plain object to look at: the bound methods are not enumerable own fields
+    expect(Object.keys(ls)).toEqual([]);
+    set.dispose();
+    ls.dispose();
   });
 });
