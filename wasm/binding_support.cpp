@@ -192,7 +192,13 @@ curve::DiscreteCurve curve_from_js(const val& c, const std::string& what) {
   if (c.isUndefined() || c.isNull() || c.typeOf().as<std::string>() != "object")
     throw InvalidArgument(what + " must be a curve object {group, factors, grid, rotations[, translations]}");
   const val group_name = c["group"];
-  if (!group_name.isString()) throw InvalidArgument(what + ".group must be \"SO3\" or \"SE3\"");
+  if (!group_name.isString()) {
+    const val inner = c["curve"];
+    if (!inner.isUndefined() && !inner.isNull() && inner.typeOf().as<std::string>() == "object")
+      throw InvalidArgument(what + " must be a curve object {group, factors, grid, rotations[, translations]}, got an "
+                                   "object holding one in .curve (a labelled curve of syntheticCurveSet? pass its .curve)");
+    throw InvalidArgument(what + ".group must be \"SO3\" or \"SE3\"");
+  }
   const lie::GroupKind kind = lie::parse_group_kind(group_name.as<std::string>());
   const val factors_js = own_option(c, "factors");
   if (!factors_js.isNumber() || !(factors_js.as<double>() >= 1) || factors_js.as<double>() != std::floor(factors_js.as<double>()) ||
@@ -219,6 +225,9 @@ curve::DiscreteCurve curve_from_js(const val& c, const std::string& what) {
                             std::to_string(samples * nf * 9) + " (" + std::to_string(samples) + " samples x " +
                             std::to_string(factors) + " factors x 9)");
   std::vector<double> t;
+  if (kind == lie::GroupKind::SO3 && !c["translations"].isUndefined() && !c["translations"].isNull())
+    throw InvalidArgument(what + " is a curve in SO(3) but has translations, which it would ignore: give group \"SE3\" "
+                                 "to use them, or translations: null");
   if (kind == lie::GroupKind::SE3) {
     t = to_vector(c["translations"], what + ".translations");
     if (t.size() != samples * nf * 3)

@@ -153,6 +153,10 @@ describe('errors from the C++ core', () => {
     expectError(() => ls.so3Curve(a.rotations, { factors: 3, gird: a.grid } as never), 'InvalidArgument', /unknown curve layout field 'gird'.*known: factors, grid/);
     expectError(() => ls.align(a, b, { maxSamples: 1e12 }), 'InvalidArgument', /option 'maxSamples' is 1000000000000, beyond any sensible value/);
     await expect(createLieshape(null as never)).resolves.toBeDefined();
+    // Translations of a curve in SO(3) were dropped in silence; a labelled curve said only '.group must be'.
+    expectError(() => ls.validateCurve({ ...a, translations: new Float64Array(40 * 3 * 3) }), 'InvalidArgument', /curve is a curve in SO\(3\) but has translations, which it would ignore: give group "SE3"/);
+    expect(ls.validateCurve({ ...a, translations: null }).samples).toBe(40);
+    expectError(() => ls.align({ label: 'x', curve: a } as never, b), 'InvalidArgument', /got an object holding one in \.curve \(a labelled curve of syntheticCurveSet\? pass its \.curve\)/);
   });
 
   it('options inherited from Object.prototype are not options given', () => {
