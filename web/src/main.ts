@@ -19,7 +19,7 @@ const store = new MotionStore(client);
 const load = mountLoadPanel(store);
 const analysis = mountAnalysisPanel(store, client, pool);
 const viewer = mountViewer(store, client, analysis.method);
-analysis.onPick = (a, b) => void viewer.showPair(a, b, 'aligned');
+analysis.onPick = (a, b, curve) => void viewer.showPair(a, b, 'aligned', curve);
 mountSearchPanel(store, client, analysis.method, (q, m) => void viewer.showMatch(q, m.id, m.start, m.end));
 mountMeanPanel(byId('mean-panel'), store, client);
 

@@ -7,7 +7,7 @@ import { type ComputeClient, describeError } from '../compute/client';
 import type { MotionStore } from '../load/motions';
 import { downloadCanvas, downloadText, matrixCsv, plain } from './export';
 import { Heatmap } from './heatmap';
-import { alignOptions, describeMethod, type Method, pairOrder, type Preset } from './method';
+import { alignOptions, type CurveOptions, describeMethod, type Method, pairOrder, type Preset } from './method';
 import { type RunResult, runAnalysis } from './run';
 import { Scatter } from './scatter';
 
@@ -23,8 +23,8 @@ const titles: Record<MatrixKey, string> = {
 export interface AnalysisPanel {
   readonly result: RunResult | null;
   readonly method: () => Method;
-  /** Called with motion ids when a heatmap cell is picked. */
-  onPick: (a: number, b: number) => void;
+  /** Called with motion ids when a heatmap cell is picked, and the DP curves the run compared them with. */
+  onPick: (a: number, b: number, curve: CurveOptions) => void;
   compute: () => Promise<void>;
 }
 
@@ -269,7 +269,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
     const order = pairOrder(result.method, result.motions.map((m) => m.name));
     const rank = (k: number) => (order ? order.indexOf(k) : k);
     if (rank(b) < rank(a)) [a, b] = [b, a];
-    panel.onPick(result.motions[a]!.id, result.motions[b]!.id);
+    panel.onPick(result.motions[a]!.id, result.motions[b]!.id, result.dpCurve);
   };
 
   const base = () => `lieshape-${current}-${result?.motions.length ?? 0}`;

@@ -3,7 +3,7 @@
 // chapter-5 analysis of each matrix. Reports progress with an ETA and stops on abort.
 import type { Curve, DistancePool, PairError, PresetInfo } from 'lieshape';
 import type { AnalysisReport } from 'lieshape/analysis.js';
-import { clipCurves, commonJoints, describeMissingJoints, type ComputeClient } from '../compute/client';
+import { clipCurves, type ComputeClient, overPresetJoints } from '../compute/client';
 import type { Motion } from '../load/motions';
 import { alignOptions, curveOptions, type CurveOptions, type Method, pairOrder, signatureOptions } from './method';
 
@@ -40,6 +40,8 @@ export interface RunResult {
   notes: string[];
   /** Milliseconds per stage. */
   timings: Record<string, number>;
+  /** The DP curves' options (over the joints every motion has): the viewer aligns a picked pair over the same. */
+  dpCurve: CurveOptions;
 }
 
 function curveBuffers(c: Curve): ArrayBuffer[] {
@@ -57,10 +59,7 @@ export function encodeLabels(names: readonly string[]): Int32Array {
   });
 }
 
-/**
- * A preset's curve over the joints every motion has (commonJoints), with a note naming the
- * others; the preset's own curve when all have all of them.
- */
+/** overPresetJoints, its note added to `notes`. */
 async function withAvailableJoints(
   client: ComputeClient,
   motions: readonly Motion[],
@@ -69,15 +68,12 @@ async function withAvailableJoints(
   mirror: boolean,
   notes: string[],
 ): Promise<CurveOptions> {
-  if (options.preset === undefined) return options;
-  const wanted = (await client.call<PresetInfo>('presetInfo', [options.preset]))[purpose].joints;
-  if (wanted.length === 0) return options;
-  const { kept, missing, unpaired } = await commonJoints(client, motions, wanted, mirror);
-  if (missing.size === 0 || kept.length === 0) return options;  // none in common: the core names them
-  notes.push(
-    `${purpose === 'dp' ? 'DP' : 'Log-signature'} curves over the ${kept.length} of the preset's ${wanted.length} joints that every motion has${unpaired.size > 0 ? ' on both sides' : ''}; left out: ${describeMissingJoints(missing, unpaired)}`,
-  );
-  return { ...options, joints: kept };
+  const { curve, note } = await overPresetJoints(client, motions, options, purpose, mirror);
+  if (note)
+    notes.push(
+      `${purpose === 'dp' ? 'DP' : 'Log-signature'} curves over the ${note.kept} of the preset's ${note.wanted} joints that every motion has${note.bothSides ? ' on both sides' : ''}; left out: ${note.leftOut}`,
+    );
+  return curve;
 }
 
 export async function runAnalysis(
@@ -247,7 +243,7 @@ export async function runAnalysis(
   if (signal.aborted) throw signal.reason;
   timings['analysis'] = performance.now() - tA;
   timings['total'] = performance.now() - t0;
-  return { method: resolved, motions: refs, labels, dp, pairErrors, dpAnalysed, dpAnalysis, sig, sigAnalysis, notes, timings };
+  return { method: resolved, motions: refs, labels, dp, pairErrors, dpAnalysed, dpAnalysis, sig, sigAnalysis, notes, timings, dpCurve: dpCurveOptions };
 }
 
 /** The motions left after repeatedly dropping the one with the most failed pairs, in order. */

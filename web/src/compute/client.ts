@@ -1,5 +1,6 @@
 // The page's side of the compute workers: promise-based calls by method name, several workers
 // (worker 0 holds the parsed clips; stateless work such as log-signatures is spread over all).
+import type { PresetInfo, PresetName } from 'lieshape';
 import type { Request, Response, WireError } from './protocol';
 
 /** An error from a worker, with the file / line / field of a parse error. */
@@ -220,6 +221,43 @@ export async function commonJoints(
     if (!missing.has(j) && !kept.includes(j)) unpaired.set(j, partners[k]!);
   });
   return { kept, missing, unpaired };
+}
+
+/**
+ * `curve` over the joints of `wanted` that every item has (commonJoints), and a note's "the K of
+ * the N joints ...; left out: ..." parts; `curve` itself (note null) when all have all of them or
+ * none share any (the core then names what is missing).
+ */
+export async function overCommonJoints<C extends object>(
+  client: ComputeClient,
+  items: readonly { id: number; name: string; worker: number }[],
+  curve: C,
+  wanted: readonly string[],
+  mirror = false,
+): Promise<{ curve: C | (C & { joints: string[] }); note: { kept: number; wanted: number; bothSides: boolean; leftOut: string } | null }> {
+  if (wanted.length === 0) return { curve, note: null };
+  const { kept, missing, unpaired } = await commonJoints(client, items, wanted, mirror);
+  if (missing.size === 0 || kept.length === 0) return { curve, note: null };
+  return {
+    curve: { ...curve, joints: kept },
+    note: { kept: kept.length, wanted: wanted.length, bothSides: unpaired.size > 0, leftOut: describeMissingJoints(missing, unpaired) },
+  };
+}
+
+/**
+ * A preset's curve (`options.preset` set; others are returned as they are) over the joints of the
+ * preset's `purpose` curve that every item has (overCommonJoints).
+ */
+export async function overPresetJoints<C extends { preset?: PresetName }>(
+  client: ComputeClient,
+  items: readonly { id: number; name: string; worker: number }[],
+  options: C,
+  purpose: 'dp' | 'logsig',
+  mirror = false,
+): ReturnType<typeof overCommonJoints<C>> {
+  if (options.preset === undefined) return { curve: options, note: null };
+  const wanted = (await client.call<PresetInfo>('presetInfo', [options.preset]))[purpose].joints;
+  return overCommonJoints(client, items, options, wanted, mirror);
 }
 
 /** The joints commonJoints left out, for a note: why each is missing. */

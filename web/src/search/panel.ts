@@ -4,7 +4,7 @@
 // timeline next to the clip's own range, and play query and match side by side in the viewer.
 import type { Curve, PresetInfo, SearchOptions } from 'lieshape';
 import { byId, clear, el, formatMs } from '../common/dom';
-import { clipCurves, commonJoints, type ComputeClient, describeError, describeMissingJoints } from '../compute/client';
+import { clipCurves, type ComputeClient, describeError, overCommonJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
 import { alignOptions, type CurveOptions, curveOptions, type Method } from '../analysis/method';
 
@@ -100,15 +100,10 @@ export function mountSearchPanel(
         [curveOptions(m, 'dp')],
       );
       // Over the preset's joints that the query and every file have (rigs of other tools lack some).
-      let raw = presetCurve;
-      let jointsNote = '';
-      if (Array.isArray(presetCurve.joints)) {
-        const { kept, missing } = await commonJoints(client, [q, ...others], presetCurve.joints);
-        if (missing.size > 0 && kept.length > 0) {
-          raw = { ...presetCurve, joints: kept };
-          jointsNote = ` Compared over the ${kept.length} of the preset's ${presetCurve.joints.length} joints that every motion has; left out: ${describeMissingJoints(missing)}.`;
-        }
-      }
+      const { curve: raw, note } = Array.isArray(presetCurve.joints)
+        ? await overCommonJoints(client, [q, ...others], presetCurve, presetCurve.joints)
+        : { curve: presetCurve, note: null };
+      const jointsNote = note ? ` Compared over the ${note.kept} of the preset's ${note.wanted} joints that every motion has; left out: ${note.leftOut}.` : '';
       const options: SearchOptions = { ...alignOptions(m), unitLength, heading, top: 1 };
       const [query] = await clipCurves<Curve>(client, [q], raw);
       // A query compared at a handful of samples (the resolution policy, rule 1 of

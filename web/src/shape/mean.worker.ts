@@ -5,7 +5,7 @@ import { createLieshape, type Curve, type ElasticMeanOptions } from 'lieshape';
 
 export type MeanRequest =
   | { type: 'run'; curves: Curve[]; options: Omit<ElasticMeanOptions, 'progress'> }
-  | { type: 'pose'; key: string; asfText: string; asfName: string; curve: Curve; frames: number };
+  | { type: 'pose'; key: string; asfText: string; asfName: string; curve: Curve; joints: 'thesis' | string[]; frames: number };
 
 const scope = self as unknown as { postMessage(m: unknown): void; onmessage: ((ev: MessageEvent<MeanRequest>) => void) | null };
 const ready = createLieshape();
@@ -25,7 +25,7 @@ scope.onmessage = async (ev) => {
       }
     } else {
       const times = Float64Array.from({ length: req.frames }, (_, k) => k / Math.max(1, req.frames - 1));
-      const positions = ls.skeletonFromRotationCurve({ asf: req.asfText, asfFile: req.asfName }, req.curve, { joints: 'thesis', times });
+      const positions = ls.skeletonFromRotationCurve({ asf: req.asfText, asfFile: req.asfName }, req.curve, { joints: req.joints, times });
       scope.postMessage({ type: 'pose', key: req.key, positions });
     }
   } catch (e) {

@@ -4,10 +4,10 @@
 // warped by its phi_i), beside one member, or beside the mean + t sigma mode curves; scatter PC
 // scores by label.
 // Skeletons of curves use the bone lengths of a representative member's ASF (stated on the page).
-import type { Curve, ElasticMean, ElasticPca } from 'lieshape';
+import type { Curve, ElasticMean, ElasticPca, PresetInfo } from 'lieshape';
 import { labelColor } from '../common/colors';
 import { clear, el } from '../common/dom';
-import { clipCurves, type ComputeClient, describeError } from '../compute/client';
+import { clipCurves, type ComputeClient, describeError, overCommonJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
 import { type Clip, SkeletonView } from '../viewer/skeleton';
 import type { MeanRequest } from './mean.worker';
@@ -41,6 +41,8 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
   let others: Clip[] = [];
   let otherPhis: (Float64Array | null)[] = [];
   let t = 0;
+  /** The joints of the shown result's curves (members of other rigs lack some thesis joints). */
+  let curveJoints: 'thesis' | string[] = 'thesis';
 
   const SELECTION = '\u0000selection';
   const refreshLabels = () => {
@@ -104,7 +106,7 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
         if (ev.data.type === 'pose') resolve({ positions: ev.data.positions, bones: asf.bones.length, frames });
         else reject(new Error(ev.data.type === 'error' ? ev.data.message : 'unexpected reply'));
       };
-      const req: MeanRequest = { type: 'pose', key, asfText: store.asfTexts.get(asf.asf) ?? '', asfName: asf.asf, curve, frames };
+      const req: MeanRequest = { type: 'pose', key, asfText: store.asfTexts.get(asf.asf) ?? '', asfName: asf.asf, curve, joints: curveJoints, frames };
       w.postMessage(req);
     });
 
@@ -166,7 +168,12 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
     cancel.disabled = false;
     status.textContent = `building ${members.length} curves...`;
     try {
-      const curves = await clipCurves<Curve>(client, members, { kind: 'rotations', joints: 'thesis' });
+      // The thesis joints (the default preset's DP joints) that every member has: rigs of other
+      // tools lack some, and a curve over all of them is refused.
+      const thesisJoints = (await client.call<PresetInfo>('presetInfo', ['default'])).dp.joints;
+      const { curve, note } = await overCommonJoints(client, members, { kind: 'rotations' as const, joints: 'thesis' as 'thesis' | string[] }, thesisJoints);
+      const jointsNote = note ? ` Over the ${note.kept} of the thesis's ${note.wanted} joints that every member has; left out: ${note.leftOut}.` : '';
+      const curves = await clipCurves<Curve>(client, members, curve);
       worker = new Worker(new URL('./mean.worker.ts', import.meta.url), { type: 'module' });
       worker.onmessage = (ev: MessageEvent<Reply>) => {
         const r = ev.data;
@@ -175,10 +182,12 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
         else if (r.type === 'result') {
           stop();
           result = { mean: r.mean, pca: r.pca };
+          curveJoints = curve.joints;
           status.textContent =
             `mean of ${members.length}: F = ${r.mean.frechet.toPrecision(4)} (medoid ${r.mean.history[0]!.frechet.toPrecision(4)}), ${r.mean.history.length - 1} updates, ${r.mean.converged ? 'converged' : 'not converged'}. ` +
             // The curves are the recorded rotations, so that the mean can be played as a skeleton.
-            "Its curves are the thesis joints' rotations as recorded, without the preset's heading removal and unit-length rescaling: F and each member's d are on their scale, not the distance matrix's.";
+            "Its curves are the thesis joints' rotations as recorded, without the preset's heading removal and unit-length rescaling: F and each member's d are on their scale, not the distance matrix's." +
+            jointsNote;
           history.textContent = r.mean.history.map((h, k) => `${k}\tF=${h.frechet.toPrecision(5)}\tstep=${h.step.toPrecision(3)}\t${h.accepted ? '' : 'rejected'}`).join('\n');
           clear(member);
           member.append(el('option', { value: 'all', text: `all ${members.length} members in sync (each warped by its phi_i)` }));

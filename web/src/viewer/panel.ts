@@ -4,14 +4,15 @@
 // is at normalised time t, over A's duration); scrubber, speed, orbit camera, phi plot.
 import type { Curve } from 'lieshape';
 import { byId, clear, el } from '../common/dom';
-import { clipCurves, type ComputeClient, describeError } from '../compute/client';
+import { clipCurves, type ComputeClient, describeError, overPresetJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
-import { alignOptions, curveOptions, type Method } from '../analysis/method';
+import { alignOptions, type CurveOptions, curveOptions, type Method } from '../analysis/method';
 import { drawPhi, evalPhi } from './phiPlot';
 import { type Clip, SkeletonView } from './skeleton';
 
 export interface ViewerPanel {
-  showPair(a: number, b: number, mode?: 'raw' | 'aligned'): Promise<void>;
+  /** `curve`: the DP curves the pair was compared with (the matrix's), aligned over the same joints. */
+  showPair(a: number, b: number, mode?: 'raw' | 'aligned', curve?: CurveOptions): Promise<void>;
   /** Motion a (its range) and frames [start, end) of motion b's whole file, time-aligned. */
   showMatch(a: number, b: number, start: number, end: number): Promise<void>;
 }
@@ -43,6 +44,8 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
   let token = 0;
   /** A search match shown as B instead of B's own range (cleared when the user picks B). */
   let windowB: { id: number; start: number; end: number } | null = null;
+  /** The curves the matrix compared the shown pair with (cleared when the user picks A or B). */
+  let given: CurveOptions | null = null;
 
   const mode = (): 'raw' | 'aligned' => (modeInputs.find((i) => i.checked)?.value === 'aligned' ? 'aligned' : 'raw');
 
@@ -103,10 +106,16 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
   const ensurePhi = async (my: number) => {
     if (mode() !== 'aligned' || !motionA || !motionB) return;
     const m = method();
-    const key = `${motionA.id}:${motionA.start}:${motionA.end}|${motionB.id}:${motionB.start}:${motionB.end}|${JSON.stringify(alignOptions(m))}|${m.preset}`;
+    // The given curves while the method still asks for that kind of curve; else the preset's over
+    // the joints both clips have (rigs of other tools lack some: a curve over all is refused).
+    const wanted = curveOptions(m);
+    const base = (c: CurveOptions) => JSON.stringify({ ...c, joints: undefined });
+    const curve = given && base(given) === base(wanted) ? given : (await overPresetJoints(client, [motionA, motionB], wanted, 'dp')).curve;
+    if (my !== token) return;
+    const key = `${motionA.id}:${motionA.start}:${motionA.end}|${motionB.id}:${motionB.start}:${motionB.end}|${JSON.stringify(alignOptions(m))}|${JSON.stringify(curve)}`;
     if (phi?.key === key) return;
     status.textContent = 'Aligning B to A (DP)…';
-    const curves = await clipCurves<Curve>(client, [motionA, motionB], curveOptions(m));
+    const curves = await clipCurves<Curve>(client, [motionA, motionB], curve);
     const r = await client.call<{ grid: Float64Array; phi: Float64Array; distance: number }>('align', [curves[0], curves[1], alignOptions(m)]);
     if (my !== token) return;
     phi = { grid: r.grid, phi: r.phi, key, distance: r.distance };
@@ -161,10 +170,12 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
   });
   selA.addEventListener('change', () => {
     windowB = null;
+    given = null;
     void load();
   });
   selB.addEventListener('change', () => {
     windowB = null;
+    given = null;
     void load();
   });
   for (const i of modeInputs) i.addEventListener('change', () => void load());
@@ -190,6 +201,7 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
   return {
     async showMatch(a, b, start, end) {
       windowB = { id: b, start, end };
+      given = null;
       selA.value = String(a);
       selB.value = String(b);
       for (const i of modeInputs) i.checked = i.value === 'aligned';
@@ -197,8 +209,9 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
       await load();
       byId('viewer-section').scrollIntoView({ behavior: 'smooth', block: 'start' });
     },
-    async showPair(a, b, m = 'aligned') {
+    async showPair(a, b, m = 'aligned', curve) {
       windowB = null;
+      given = curve ?? null;
       selA.value = String(a);
       selB.value = String(b);
       for (const i of modeInputs) i.checked = i.value === m;

@@ -1,0 +1,136 @@
+// BVH rigs of other tools that lack some of the preset's joints (no upperneck/lowerback, no
+// wrists), made here as small synthetic files (no CMU data needed), at the page's defaults:
+//  - a heatmap cell opens its pair time-aligned in the viewer, with the cell's d_S* (the viewer
+//    used to ask for every preset joint: "the skeleton has no joint for upperneck ...");
+//  - "Play side by side" of a search match plays (same failure before);
+//  - the elastic mean of such a label computes and says which joints it left out (it asked for
+//    every thesis joint and failed).
+import assert from 'node:assert/strict';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { computeAndWait, heatmapCells, openPage, screenshot, startApp, waitForMotions } from './support.mjs';
+
+let app;
+let dir;
+before(async () => {
+  app = await startApp();
+  dir = mkdtempSync(join(tmpdir(), 'lieshape-rigs-e2e-'));
+});
+after(async () => {
+  await app?.close();
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
+
+// Rigs as [name, offset, children]. MIXAMO_LIKE has no upperneck or lowerback for the mapping;
+// UNREAL_LIKE has no hands (no wrists) and one spine joint less, with another channel order.
+const leaf = (name, offset) => [name, offset, []];
+const arm = (s, x) => [`${s}Shoulder`, [x * 5, 8, 0], [[`${s}Arm`, [x * 10, 0, 0], [[`${s}ForeArm`, [x * 25, 0, 0], [[`${s}Hand`, [x * 25, 0, 0], [leaf(`${s}HandIndex1`, [x * 5, 0, 0])]]]]]]]];
+const leg = (s, x) => [`${s}UpLeg`, [x * 9, 0, 0], [[`${s}Leg`, [0, -40, 0], [[`${s}Foot`, [0, -40, 0], [leaf(`${s}ToeBase`, [0, 0, 10])]]]]]];
+const MIXAMO_LIKE = ['Hips', [0, 0, 0], [['Spine', [0, 10, 0], [['Spine1', [0, 10, 0], [['Neck', [0, 10, 0], [leaf('Head', [0, 8, 0])]], arm('Left', 1), arm('Right', -1)]]]], leg('Left', 1), leg('Right', -1)]];
+const ueArm = (s, x) => [`clavicle_${s}`, [x * 5, 8, 0], [[`upperarm_${s}`, [x * 10, 0, 0], [leaf(`lowerarm_${s}`, [x * 25, 0, 0])]]]];
+const ueLeg = (s, x) => [`thigh_${s}`, [x * 9, 0, 0], [[`calf_${s}`, [0, -40, 0], [leaf(`foot_${s}`, [0, -40, 0])]]]];
+const UNREAL_LIKE = ['pelvis', [0, 0, 0], [['spine_01', [0, 10, 0], [['spine_02', [0, 10, 0], [['neck_01', [0, 10, 0], [leaf('head', [0, 8, 0])]], ueArm('l', 1), ueArm('r', -1)]]]], ueLeg('l', 1), ueLeg('r', -1)]];
+
+// A BVH file of `rig` walking forward, every joint swinging at its own phase.
+function bvh(rig, { frames, frameTime = 1 / 60, phase = 0, amplitude = 30, order = 'Zrotation Xrotation Yrotation' }) {
+  const lines = ['HIERARCHY'];
+  let joints = 0;
+  const emit = ([name, offset, children], depth) => {
+    const pad = '  '.repeat(depth);
+    const channels = depth === 0 ? `6 Xposition Yposition Zposition ${order}` : `3 ${order}`;
+    lines.push(`${pad}${depth === 0 ? 'ROOT' : 'JOINT'} ${name}`, `${pad}{`, `${pad}  OFFSET ${offset.join(' ')}`, `${pad}  CHANNELS ${channels}`);
+    joints++;
+    for (const c of children) emit(c, depth + 1);
+    if (children.length === 0) lines.push(`${pad}  End Site`, `${pad}  {`, `${pad}    OFFSET 0 1 0`, `${pad}  }`);
+    lines.push(`${pad}}`);
+  };
+  emit(rig, 0);
+  lines.push('MOTION', `Frames: ${frames}`, `Frame Time: ${frameTime}`);
+  for (let f = 0; f < frames; f++) {
+    const t = f * frameTime;
+    const v = [(50 * t).toFixed(3), '90', '0'];
+    for (let j = 0; j < joints; j++) for (let c = 0; c < 3; c++) v.push((amplitude * Math.sin(2 * Math.PI * (1.2 * t + phase) + 0.7 * j + c)).toFixed(4));
+    lines.push(v.join(' '));
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+function write(name, text) {
+  const path = join(dir, name);
+  writeFileSync(path, text);
+  return path;
+}
+
+async function dropped(files) {
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', files);
+  await waitForMotions(page, files.length);
+  assert.equal(await page.textContent('#problems'), '');
+  return { page, context, errors };
+}
+
+const viewerDistance = async (page) => {
+  await page
+    .waitForFunction(() => /d_S\* =|^Viewer:/.test(document.querySelector('#viewer-status').textContent), null, { timeout: 60_000 })
+    .catch(async (e) => {
+      throw new Error(`${e.message}; the viewer reads: ${await page.textContent('#viewer-status')}`);
+    });
+  const text = await page.textContent('#viewer-status');
+  const m = /d_S\* = (\S+)/.exec(text);
+  assert.ok(m, `the viewer did not align the pair: ${text}`);
+  return Number(m[1]);
+};
+
+test('rigs without some preset joints: a heatmap cell and a search match play aligned, the mean computes', async () => {
+  const files = [
+    write('walk_01.bvh', bvh(MIXAMO_LIKE, { frames: 200 })),
+    write('walk_02.bvh', bvh(MIXAMO_LIKE, { frames: 190, phase: 0.2, amplitude: 25 })),
+    write('ue_01.bvh', bvh(UNREAL_LIKE, { frames: 180, order: 'Xrotation Yrotation Zrotation' })),
+  ];
+  const { page, context, errors } = await dropped(files);
+  const run = await computeAndWait(page, 300_000);
+  assert.match(run.text, /^Done: 3 motions/, run.text);
+  assert.deepEqual(await heatmapCells(page), { n: 3, failed: 0 });
+  // The matrix compares the joints all three have; the pair (walk_01, walk_02) alone has more in
+  // common, so the viewer must align it over the matrix's joints to show the cell's number.
+  assert.match(await page.textContent('#pair-problems'), /DP curves over the 16 of the preset's 21 joints/);
+  await page.locator('#heatmap-figure canvas').focus();
+  let tip = '';
+  for (const key of ['ArrowRight', 'ArrowRight', 'ArrowDown', 'ArrowLeft', 'ArrowLeft']) {
+    await page.keyboard.press(key);
+    tip = await page.textContent('#tooltip');
+    if (/walk_01/.test(tip) && /walk_02/.test(tip)) break;
+  }
+  assert.match(tip, /walk_0[12].*\n.*walk_0[12]/, tip);
+  const cell = Number(/distance (\S+)/.exec(tip)[1]);
+  await page.evaluate(() => (document.querySelector('#viewer-status').textContent = ''));
+  await page.keyboard.press('Enter');
+  const shown = await viewerDistance(page);
+  assert.ok(Math.abs(shown - cell) <= 5e-4 * cell, `viewer d_S* ${shown} against the cell's ${cell}`);
+
+  // Search walk_01 in the others; play the first match beside the query.
+  await page.selectOption('#search-query', { index: 0 });
+  await page.click('#search-run');
+  await page.waitForFunction(() => document.querySelector('#search-results').dataset.done === 'true', null, { timeout: 120_000 });
+  const status = await page.textContent('#search-status');
+  assert.match(status, /^Done: walk_01\.bvh \[0, 200\) searched in 2 of 2 whole files/, status);
+  assert.equal(await page.locator('#search-results li .match:not([hidden])').count(), 2);
+  await page.evaluate(() => (document.querySelector('#viewer-status').textContent = ''));
+  await page.click('#search-results li:first-child button');
+  await viewerDistance(page);
+  assert.match(await page.textContent('#viewer-status'), /^A walk_01\.bvh frame \d+ · B walk_02\.bvh frame \d+/);
+
+  // The elastic mean of the label "walk" (both lack upperneck and lowerback).
+  await page.selectOption('#mean-label', 'walk');
+  await page.click('#mean-run');
+  await page.waitForFunction(() => !document.querySelector('#mean-run').disabled, null, { timeout: 120_000 });
+  const mean = await page.textContent('#mean-status');
+  assert.match(mean, /^mean of 2: F = /, mean);
+  assert.match(mean, /Over the 19 of the thesis's 21 joints that every member has; left out: (?=.*upperneck \(missing from walk_01\.bvh, walk_02\.bvh\))(?=.*lowerback)/, mean);
+  await screenshot(page, 'other-rigs');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
