@@ -4,7 +4,9 @@
 //    used to ask for every preset joint: "the skeleton has no joint for upperneck ...");
 //  - "Play side by side" of a search match plays (same failure before);
 //  - the elastic mean of such a label computes and says which joints it left out (it asked for
-//    every thesis joint and failed).
+//    every thesis joint and failed);
+//  - Cancel of a search leaves no row "searching…" for good, and a new search runs to the end;
+//  - a search that fails as a whole says so once per row (it read "not searched: not searched: ...").
 import assert from 'node:assert/strict';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -132,5 +134,53 @@ test('rigs without some preset joints: a heatmap cell and a search match play al
   assert.match(mean, /Over the 19 of the thesis's 21 joints that every member has; left out: (?=.*upperneck \(missing from walk_01\.bvh, walk_02\.bvh\))(?=.*lowerback)/, mean);
   await screenshot(page, 'other-rigs');
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a cancelled search marks the files it did not search, and the next search runs to the end', async () => {
+  const files = [write('query_01.bvh', bvh(MIXAMO_LIKE, { frames: 200 }))];
+  for (let k = 0; k < 7; k++) files.push(write(`long_${k}.bvh`, bvh(k % 2 ? UNREAL_LIKE : MIXAMO_LIKE, { frames: 3000, phase: 0.1 * k })));
+  const { page, context, errors } = await dropped(files);
+  await page.waitForFunction(() => document.querySelector('#search-query').options.length === 8 && !document.querySelector('#search-run').disabled);
+  await page.selectOption('#search-query', { index: 0 });
+  await page.click('#search-run');
+  await page.click('#search-cancel');
+  await page.waitForFunction(() => /^Cancelled|^Done/.test(document.querySelector('#search-status').textContent), null, { timeout: 120_000 });
+  const status = await page.textContent('#search-status');
+  const m = /^Cancelled after (\d+)\/7 files\./.exec(status);
+  assert.ok(m, `Cancel right after Search did not cancel: ${status}`);
+  const rows = await page.$$eval('#search-results li', (lis) => lis.map((li) => li.querySelector('.search-text').textContent));
+  assert.equal(rows.length, 7);
+  assert.equal(rows.filter((r) => r === 'not searched: cancelled').length, 7 - Number(m[1]), rows.join('\n'));
+  assert.ok(rows.every((r) => r !== 'searching…'), rows.join('\n'));
+  assert.equal(await page.isDisabled('#search-cancel'), true);
+  // The page stays usable: the same search again, to the end.
+  await page.click('#search-run');
+  await page.waitForFunction(() => document.querySelector('#search-results').dataset.done === 'true', null, { timeout: 300_000 });
+  assert.match(await page.textContent('#search-status'), /^Done: query_01\.bvh \[0, 200\) searched in 7 of 7 whole files/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a search whose compute workers die names the failure once, and each row says it was not searched', async () => {
+  const files = [write('q_01.bvh', bvh(MIXAMO_LIKE, { frames: 200 }))];
+  for (let k = 0; k < 3; k++) files.push(write(`far_${k}.bvh`, bvh(MIXAMO_LIKE, { frames: 3000, phase: 0.1 * k })));
+  const { page, context, errors } = await openPage(app, 'index.html?empty&test-hooks');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', files);
+  await waitForMotions(page, files.length);
+  await page.waitForFunction(() => document.querySelector('#search-query').options.length === 4 && !document.querySelector('#search-run').disabled);
+  await page.selectOption('#search-query', { index: 0 });
+  await page.click('#search-run');
+  await page.evaluate(() => Promise.all([0, 1].map((k) => window.lieshapeTest.crashComputeWorker(k).catch(() => {}))));
+  await page.waitForFunction(() => /^Search failed|^Done/.test(document.querySelector('#search-status').textContent), null, { timeout: 120_000 });
+  assert.match(await page.textContent('#search-status'), /^Search failed: compute worker \d stopped .* run it again/);
+  const rows = await page.$$eval('#search-results li .search-text', (t) => t.map((x) => x.textContent));
+  assert.deepEqual(rows, Array(3).fill('not searched: the search failed (see above)'));
+  // The workers were replaced: the same search again runs to the end.
+  await waitForMotions(page, files.length);
+  await page.click('#search-run');
+  await page.waitForFunction(() => document.querySelector('#search-results').dataset.done === 'true', null, { timeout: 300_000 });
+  assert.deepEqual(errors.filter((e) => !/test hook/.test(e)), []);
   await context.close();
 });

@@ -130,10 +130,11 @@ export function mountSearchPanel(
             }
             settled.add(o.id);
             done++;
-            status.textContent = `Searching ${q.name}: ${done}/${others.length} files · elapsed ${formatMs(performance.now() - t0)}`;
+            if (!signal.aborted) status.textContent = `Searching ${q.name}: ${done}/${others.length} files · elapsed ${formatMs(performance.now() - t0)}`;
           }
         }),
       );
+      if (signal.aborted) for (const o of others) if (!settled.has(o.id)) rows.get(o.id)!.show('cancelled');
       status.textContent = signal.aborted && done < others.length
         ? `Cancelled after ${done}/${others.length} files.`
         : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range. Each window is aligned to the query; the matrix aligns the later clip of a pair to the earlier one, and the DP is not symmetric, so a pair's two numbers can differ by a few percent.${coarse}${jointsNote}`;
@@ -141,7 +142,7 @@ export function mountSearchPanel(
     } catch (e) {
       status.textContent = `Search failed: ${describeError(e)}`;
       // Rows the search never reached said "searching…" for good.
-      for (const o of others) if (!settled.has(o.id)) rows.get(o.id)?.show('not searched: the search failed (see above)');
+      for (const o of others) if (!settled.has(o.id)) rows.get(o.id)?.show('the search failed (see above)');
     } finally {
       controller = null;
       cancel.disabled = true;
@@ -149,5 +150,11 @@ export function mountSearchPanel(
     }
   };
   run.addEventListener('click', () => void search());
-  cancel.addEventListener('click', () => controller?.abort());
+  cancel.addEventListener('click', () => {
+    if (!controller) return;
+    controller.abort();
+    cancel.disabled = true;
+    // A file being searched finishes first (a worker's call cannot be interrupted).
+    status.textContent = 'Cancelling: the files being searched now finish first…';
+  });
 }
