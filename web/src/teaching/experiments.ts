@@ -8,6 +8,7 @@ import type { Curve } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { warpPlot } from './canvas';
+import { readState, urlChoice, writeState } from './url-state';
 import { TEACHING_DP } from './synthetic';
 
 export const DEPTHS = [1, 2, 4, 6, 8, 10];
@@ -24,14 +25,16 @@ export function epsilons(samples: number): number[] {
 interface Setting {
   group: 'SO3' | 'SE3';
   factors: number;
+  label: string;
 }
 
 const SETTINGS: Record<string, Setting> = {
-  SO3: { group: 'SO3', factors: 1 },
-  SE3: { group: 'SE3', factors: 1 },
-  SO3x3: { group: 'SO3', factors: 3 },
-  SE3x3: { group: 'SE3', factors: 3 },
+  SO3: { group: 'SO3', factors: 1, label: 'SO(3)' },
+  SE3: { group: 'SE3', factors: 1, label: 'SE(3)' },
+  SO3x3: { group: 'SO3', factors: 3, label: 'SO(3)³' },
+  SE3x3: { group: 'SE3', factors: 3, label: 'SE(3)³' },
 };
+const SAMPLES = ['25', '50', '100'];
 
 export async function mountExperiments(root: HTMLElement, client: ComputeClient): Promise<void> {
   const group = el(
@@ -42,7 +45,11 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
     el('option', { value: 'SO3x3', text: 'SO(3)³ (Fig. 3.15a)' }),
     el('option', { value: 'SE3x3', text: 'SE(3)³ (Fig. 3.15b)' }),
   );
-  const samples = el('select', { id: 'exp-samples' }, ...[25, 50, 100].map((n) => el('option', { value: n, text: `${n} time points`, selected: n === 100 })));
+  const samples = el('select', { id: 'exp-samples' }, ...SAMPLES.map((n) => el('option', { value: n, text: `${n} time points` })));
+  const initial = readState();
+  group.value = urlChoice(initial, 'exp-group', Object.keys(SETTINGS), 'SO3');
+  samples.value = urlChoice(initial, 'exp-samples', SAMPLES, '100');
+  for (const s of [group, samples]) s.addEventListener('change', () => writeState({ 'exp-group': group.value, 'exp-samples': samples.value }));
   const runDepth = el('button', { type: 'button', id: 'exp-run-depth', text: 'Run d_S* against depth' });
   const runPerturb = el('button', { type: 'button', id: 'exp-run-perturb', text: 'Run perturbation' });
   const runGeodesic = el('button', { type: 'button', id: 'exp-run-geodesic', text: 'Run DP vs geodesic interpolation (3.4)' });
@@ -80,6 +87,14 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
   };
   cancel.addEventListener('click', () => (cancelled = true));
   const setting = () => SETTINGS[group.value]!;
+  // A table states the group and time points it was computed for (the controls may have moved on
+  // since); its CSV's file name too (export.ts).
+  const label = (table: HTMLTableElement, N: number) => {
+    table.prepend(el('caption', { text: `${setting().label}, ${N} time points` }));
+    table.dataset['group'] = group.value;
+    table.dataset['samples'] = String(N);
+    table.dataset['exportSuffix'] = `${group.value}-${N}`;
+  };
   const firsts = () => (setting().factors === 3 ? [1, 4, 7] : [1, 2, 3]);
 
   const depthRun = async () => {
@@ -115,9 +130,8 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
         el('tr', {}, el('th', { scope: 'row', text: 'ms per align call (incl. fixed per-call cost)' }), ...times.map((t) => el('td', { text: (t / rows.length).toFixed(1) }))),
       ),
     );
-    depthTable.dataset['group'] = group.value;
-    depthTable.dataset['samples'] = String(N);
-    progress.textContent = `d_S* against depth: done (${total} alignments, ${g === 'SO3' ? 'SO' : 'SE'}(3)${factors === 3 ? '³' : ''}, ${N} time points).`;
+    label(depthTable, N);
+    progress.textContent = `d_S* against depth: done (${total} alignments, ${setting().label}, ${N} time points).`;
     return true;
   };
 
@@ -162,8 +176,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
         ),
       ),
     );
-    perturbTable.dataset['group'] = group.value;
-    perturbTable.dataset['samples'] = String(N);
+    label(perturbTable, N);
     progress.textContent = `perturbation: done (${is.length * EPSILONS.length} alignments).`;
     return true;
   };
@@ -227,8 +240,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
     ctx.fillText(`shape i = ${is[0]}`, X(0) + 8, Y(1) + 20);
     const worst = (k: 'dp' | 'geo') => Math.max(...rows.map((r) => r[k]));
     geodesicPlot.setAttribute('aria-label', `φ_j and its estimates for shape ${is[0]}: worst max |φ̂ − φ_j| over the ${rows.length} pairs ${worst('dp').toExponential(2)} (DP) and ${worst('geo').toExponential(2)} (geodesic interpolation).`);
-    geodesicTable.dataset['group'] = group.value;
-    geodesicTable.dataset['samples'] = String(N);
+    label(geodesicTable, N);
     progress.textContent = `DP vs geodesic interpolation: done (${rows.length} pairs; worst max |φ̂ − φ_j|: DP ${worst('dp').toExponential(2)}, geodesic interpolation ${worst('geo').toExponential(2)}).`;
     return true;
   };

@@ -31,7 +31,12 @@ export function addFigureExports(root: HTMLElement): void {
       const b = (e.target as HTMLElement).closest('button');
       if (!b) return;
       if (b.id.endsWith('-png')) downloadCanvas(`lieshape-${id}.png`, figure.querySelector('canvas')!);
-      else downloadText(`lieshape-${id}.csv`, tableCsv(figure.querySelector('table')!), 'text/csv');
+      else {
+        // A table computed for one setting names it (data-export-suffix, e.g. "SO3-25").
+        const t = figure.querySelector('table')!;
+        const suffix = t.dataset['exportSuffix'];
+        downloadText(`lieshape-${id}${suffix ? `-${suffix}` : ''}.csv`, tableCsv(t), 'text/csv');
+      }
     });
     figure.append(bar);
   }

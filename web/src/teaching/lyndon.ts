@@ -2,6 +2,7 @@
 // 4.29-4.30), from the core's signature module.
 import { clear, el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
+import { readState, urlInt, writeState } from './url-state';
 
 interface Words {
   words: Int32Array[];
@@ -10,8 +11,9 @@ interface Words {
 }
 
 export async function mountLyndon(root: HTMLElement, client: ComputeClient): Promise<void> {
-  const dim = el('input', { type: 'number', min: 1, max: 6, value: 3, id: 'lyndon-d' });
-  const level = el('input', { type: 'number', min: 1, max: 6, value: 3, id: 'lyndon-level' });
+  const initial = readState();
+  const dim = el('input', { type: 'number', min: 1, max: 6, value: urlInt(initial, 'lyndon-d', 1, 6, 3), id: 'lyndon-d' });
+  const level = el('input', { type: 'number', min: 1, max: 6, value: urlInt(initial, 'lyndon-level', 1, 6, 3), id: 'lyndon-level' });
   const table = el('table', { class: 'teach-table', id: 'lyndon-table' });
   const witt = el('table', { class: 'teach-table', id: 'witt-table' });
   const note = el('p', { class: 'summary', 'aria-live': 'polite' });
@@ -44,6 +46,7 @@ export async function mountLyndon(root: HTMLElement, client: ComputeClient): Pro
       return;
     }
     note.removeAttribute('role');
+    writeState({ 'lyndon-d': d, 'lyndon-level': n });
     const w = await client.call<{ total: number; perLevel: number[] }>('wittDimension', [d, n]);
     const words = w.total > 400 ? undefined : await client.call<Words>('lyndonWords', [d, n]);
     const ds = [...new Set([2, 3, d, 69])].sort((a, b) => a - b);
