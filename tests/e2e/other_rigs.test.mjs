@@ -184,3 +184,25 @@ test('a search whose compute workers die names the failure once, and each row sa
   assert.deepEqual(errors.filter((e) => !/test hook/.test(e)), []);
   await context.close();
 });
+
+test('the SE(3) preset on rigs without some thesis joints compares the joints every file has', async () => {
+  const files = [
+    write('se3_walk_01.bvh', bvh(MIXAMO_LIKE, { frames: 150 })),
+    write('se3_walk_02.bvh', bvh(MIXAMO_LIKE, { frames: 140, phase: 0.3 })),
+    write('se3_ue_01.bvh', bvh(UNREAL_LIKE, { frames: 130, order: 'Xrotation Yrotation Zrotation' })),
+  ];
+  const { page, context, errors } = await dropped(files);
+  await page.selectOption('#preset', 'se3');
+  const run = await computeAndWait(page, 300_000);
+  assert.match(run.text, /^Done: 3 motions/, run.text);
+  assert.deepEqual(await heatmapCells(page), { n: 3, failed: 0 });
+  assert.match(await page.textContent('#pair-problems'), /DP curves over the 16 of the preset's 21 joints that every motion has; left out: .*upperneck/);
+  await page.locator('#heatmap-figure canvas').focus();
+  await page.keyboard.press('ArrowRight');
+  const cell = Number(/distance (\S+)/.exec(await page.textContent('#tooltip'))[1]);
+  await page.keyboard.press('Enter');
+  const shown = await viewerDistance(page);
+  assert.ok(Math.abs(shown - cell) <= 5e-4 * cell, `viewer d_S* ${shown} against the cell's ${cell}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

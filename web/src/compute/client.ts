@@ -245,18 +245,21 @@ export async function overCommonJoints<C extends object>(
 }
 
 /**
- * A preset's curve (`options.preset` set; others are returned as they are) over the joints of the
- * preset's `purpose` curve that every item has (overCommonJoints).
+ * A preset's curve (`options.preset`), or a curve of the thesis's 21 joints (`joints: 'thesis'`:
+ * the SE(3) poses, the mean's rotations), over those of its joints that every item has
+ * (overCommonJoints); any other curve as it is.
  */
-export async function overPresetJoints<C extends { preset?: PresetName }>(
+export async function overPresetJoints<C extends { preset?: PresetName; joints?: 'thesis' | string[] }>(
   client: ComputeClient,
   items: readonly { id: number; name: string; worker: number }[],
   options: C,
   purpose: 'dp' | 'logsig',
   mirror = false,
 ): ReturnType<typeof overCommonJoints<C>> {
-  if (options.preset === undefined) return { curve: options, note: null };
-  const wanted = (await client.call<PresetInfo>('presetInfo', [options.preset]))[purpose].joints;
+  // The default preset's DP joints are the thesis's 21 (cpp/mocap/motion_curve.cpp), in order.
+  const preset = options.preset ?? (options.joints === 'thesis' ? 'default' : undefined);
+  if (preset === undefined) return { curve: options, note: null };
+  const wanted = (await client.call<PresetInfo>('presetInfo', [preset]))[options.preset ? purpose : 'dp'].joints;
   return overCommonJoints(client, items, options, wanted, mirror);
 }
 

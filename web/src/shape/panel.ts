@@ -4,10 +4,10 @@
 // warped by its phi_i), beside one member, or beside the mean + t sigma mode curves; scatter PC
 // scores by label.
 // Skeletons of curves use the bone lengths of a representative member's ASF (stated on the page).
-import type { Curve, ElasticMean, ElasticPca, PresetInfo } from 'lieshape';
+import type { Curve, ElasticMean, ElasticPca } from 'lieshape';
 import { labelColor } from '../common/colors';
 import { clear, el } from '../common/dom';
-import { clipCurves, type ComputeClient, describeError, overCommonJoints } from '../compute/client';
+import { clipCurves, type ComputeClient, describeError, overPresetJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
 import { type Clip, SkeletonView } from '../viewer/skeleton';
 import type { MeanRequest } from './mean.worker';
@@ -168,10 +168,9 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
     cancel.disabled = false;
     status.textContent = `building ${members.length} curves...`;
     try {
-      // The thesis joints (the default preset's DP joints) that every member has: rigs of other
-      // tools lack some, and a curve over all of them is refused.
-      const thesisJoints = (await client.call<PresetInfo>('presetInfo', ['default'])).dp.joints;
-      const { curve, note } = await overCommonJoints(client, members, { kind: 'rotations' as const, joints: 'thesis' as 'thesis' | string[] }, thesisJoints);
+      // The thesis joints that every member has: rigs of other tools lack some, and a curve over
+      // all of them is refused.
+      const { curve, note } = await overPresetJoints(client, members, { kind: 'rotations' as const, joints: 'thesis' as 'thesis' | string[] }, 'dp');
       const jointsNote = note ? ` Over the ${note.kept} of the thesis's ${note.wanted} joints that every member has; left out: ${note.leftOut}.` : '';
       const curves = await clipCurves<Curve>(client, members, curve);
       worker = new Worker(new URL('./mean.worker.ts', import.meta.url), { type: 'module' });
