@@ -206,3 +206,16 @@ test('the SE(3) preset on rigs without some thesis joints compares the joints ev
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a manifest row naming a BVH file that was not dropped says so, naming the manifest line', async () => {
+  const walk = write('mf_walk_01.bvh', bvh(MIXAMO_LIKE, { frames: 120 }));
+  const manifest = write('rigs.tsv', 'label\tamc\tasf\tstart\tend\nwalk\tmf_walk_01.bvh\t-\t10\t100\nrun\tmf_run_01.bvh\t-\t0\t50\n');
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', [manifest, walk]);
+  await waitForMotions(page, 1);
+  await page.waitForFunction(() => /rigs\.tsv:3/.test(document.querySelector('#problems').textContent));
+  assert.match(await page.textContent('#problems'), /rigs\.tsv:3: mf_run_01\.bvh is not among the loaded BVH files/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -291,7 +291,7 @@ export class MotionStore extends EventTarget {
         this.motions.push(m);
       }
       if (!m) {
-        report(`${file}:${r.line}: ${fileName} is not among the loaded AMC files`);
+        report(`${file}:${r.line}: ${fileName} is not among the loaded ${/\.bvh$/i.test(fileName) ? 'BVH' : 'AMC'} files`);
         continue;
       }
       m.name = r.name;
