@@ -12,7 +12,7 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { computeAndWait, heatmapCells, openPage, screenshot, startApp, waitForMotions } from './support.mjs';
+import { computeAndWait, heatmapCells, longTaskLimitMs, longTasksBetween, openPage, screenshot, startApp, waitForMotions } from './support.mjs';
 
 let app;
 let dir;
@@ -216,6 +216,29 @@ test('a manifest row naming a BVH file that was not dropped says so, naming the 
   await waitForMotions(page, 1);
   await page.waitForFunction(() => /rigs\.tsv:3/.test(document.querySelector('#problems').textContent));
   assert.match(await page.textContent('#problems'), /rigs\.tsv:3: mf_run_01\.bvh is not among the loaded BVH files/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// A long query (30,000 frames at 120 Hz: a 4-minute recording, its curve 35 MB) was copied from
+// the page to a worker with every file searched: each copy held the main thread for over 100 ms,
+// even when the file then turned out too short to hold a match (as here, which keeps the test quick).
+test('searching with a 30,000-frame query keeps the main thread free', async () => {
+  const files = [write('long_query.bvh', bvh(MIXAMO_LIKE, { frames: 30_000, frameTime: 1 / 120 }))];
+  for (let k = 0; k < 4; k++) files.push(write(`rec_${k}.bvh`, bvh(MIXAMO_LIKE, { frames: 200, phase: 0.1 * k })));
+  const { page, context, errors } = await dropped(files);
+  await page.waitForFunction(() => document.querySelector('#search-query').options.length === 5 && !document.querySelector('#search-run').disabled);
+  await page.selectOption('#search-query', { label: 'long_query.bvh — long [0, 30000)' });
+  await page.waitForTimeout(1000);  // the load's own tasks (reading a 17 MB file) are not the search's
+  const t0 = await page.evaluate(() => performance.now());
+  await page.click('#search-run');
+  await page.waitForFunction(() => document.querySelector('#search-results').dataset.done === 'true', null, { timeout: 300_000 });
+  const t1 = await page.evaluate(() => performance.now());
+  assert.match(await page.textContent('#search-status'), /^Done: long_query\.bvh \[0, 30000\) searched in 0 of 4 whole files .*\(4 could not be searched: see their rows\)/);
+  const rows = await page.$$eval('#search-results li .search-text', (t) => t.map((x) => x.textContent));
+  assert.ok(rows.every((r) => /^not searched: search: a recording of \d+ samples is too short for a query of \d+ samples/.test(r)), rows.join('\n'));
+  const long = (await longTasksBetween(page, t0, t1)).filter((t) => t.duration > longTaskLimitMs);
+  assert.deepEqual(long, [], `main-thread tasks over ${longTaskLimitMs} ms during the search`);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -46,6 +46,25 @@ function clip(id: number): MocapClip {
   return c;
 }
 
+/** Frames [start, end) of motion `id` as a curve; its duration for the resolution policy (MocapClip.curve). */
+function clipCurve(it: { id: number; start: number; end: number }, options: MotionCurveOptions): Curve {
+  try {
+    return clip(it.id).curve({ ...options, start: it.start, end: it.end });
+  } catch (e) {
+    // The message names the file unless the core's already does.
+    const name = nameOf(it.id);
+    if (e instanceof LieshapeError) throw new LieshapeError(e.kind, e.message.includes(name) ? e.message : `${name}: ${e.message}`, e);
+    throw e;
+  }
+}
+
+/**
+ * The running search's query (searchQuery, setSearchQuery): posted once per worker rather than
+ * with every file searched, whose copies of a long query (20,000 frames: 23 MB) each held the
+ * page's main thread for over 100 ms.
+ */
+let searchQuery: Curve[] | null = null;
+
 const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   load(ls, id: number, asfName: string, asfText: string, amcName: string, amcText: string) {
     clips.get(id)?.dispose();
@@ -74,19 +93,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
   parseAsf: (ls, name: string, text: string) => ls.parseAsf(text, { file: name }),
   parseManifest: (ls, name: string, text: string) => ls.parseManifest(text, { file: name }),
   positions: (_ls, id: number, start: number, end: number) => clip(id).jointPositions({ start, end }),
-  curves(_ls, items: { id: number; start: number; end: number }[], options: MotionCurveOptions) {
-    return items.map((it) => {
-      try {
-        // The curve carries its duration for the resolution policy (MocapClip.curve).
-        return clip(it.id).curve({ ...options, start: it.start, end: it.end });
-      } catch (e) {
-        // The message names the file unless the core's already does.
-        const name = nameOf(it.id);
-        if (e instanceof LieshapeError) throw new LieshapeError(e.kind, e.message.includes(name) ? e.message : `${name}: ${e.message}`, e);
-        throw e;
-      }
-    });
-  },
+  curves: (_ls, items: { id: number; start: number; end: number }[], options: MotionCurveOptions) => items.map((it) => clipCurve(it, options)),
   /**
    * The search compares curves before any unit-length rescaling and rescales the query and each
    * window itself (its `unitLength`), and removes each one's heading (its `heading`): a preset's
@@ -100,8 +107,23 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     const p = ls.preset(options.preset)[options.method ?? 'dp'];
     return { curve: { kind: p.curves, ...(p.joints.length > 0 ? { joints: p.joints } : {}) }, unitLength: p.unitLength, heading: p.heading };
   },
-  /** The query curve searched in the whole file of motion `id` (subsequence search). */
-  search(ls, query: Curve, id: number, options: MotionCurveOptions, search: SearchOptions) {
+  /**
+   * The search's query, frames [start, end) of motion `id`, kept here for the calls of `search`
+   * that follow, and a copy of it returned (for the page to hand on to the other workers).
+   */
+  searchQuery(_ls, id: number, start: number, end: number, options: MotionCurveOptions) {
+    searchQuery = [clipCurve({ id, start, end }, options)];
+    return structuredClone(searchQuery[0]);
+  },
+  /** Keeps `query` (another worker's searchQuery) for the calls of `search` that follow. */
+  setSearchQuery(_ls, query: Curve) {
+    searchQuery = [query];
+    return true;
+  },
+  /** The kept query curve searched in the whole file of motion `id` (subsequence search). */
+  search(ls, id: number, options: MotionCurveOptions, search: SearchOptions) {
+    const query = searchQuery?.[0];
+    if (!query) throw new LieshapeError('InvalidArgument', 'the search query is not in this compute worker (it was restarted): search again');
     const c = clip(id);
     const recording = c.curve({ ...options, start: 0, end: c.info.frames });
     return ls.searchSubsequence(query, recording, search).map((m) => ({ start: m.start, end: m.end, distance: m.distance }));

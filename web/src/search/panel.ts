@@ -4,7 +4,7 @@
 // timeline next to the clip's own range, and play query and match side by side in the viewer.
 import type { Curve, PresetInfo, SearchOptions } from 'lieshape';
 import { byId, clear, el, formatMs } from '../common/dom';
-import { clipCurves, type ComputeClient, describeError, overCommonJoints } from '../compute/client';
+import { type ComputeClient, describeError, overCommonJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
 import { alignOptions, type CurveOptions, curveOptions, type Method } from '../analysis/method';
 
@@ -105,23 +105,30 @@ export function mountSearchPanel(
         : { curve: presetCurve, note: null };
       const jointsNote = note ? ` Compared over the ${note.kept} of the preset's ${note.wanted} joints that every motion has; left out: ${note.leftOut}.` : '';
       const options: SearchOptions = { ...alignOptions(m), unitLength, heading, top: 1 };
-      const [query] = await clipCurves<Curve>(client, [q], raw);
+      // The query is kept in each worker for its files (app.worker.ts searchQuery), handed from
+      // the query's worker to the others by transfer: the page never copies it.
+      const query = await client.call<Curve>('searchQuery', [q.id, q.start, q.end, raw], { worker: q.worker });
       // A query compared at a handful of samples (the resolution policy, rule 1 of
       // cpp/align/resolution_policy.hpp) cannot tell windows next to each other apart: say so.
       const rate = options.samplesPerSecond ?? (await client.call<PresetInfo>('presetInfo', [options.preset])).dp.align.samplesPerSecond;
-      const compared = query!.seconds ? Math.floor(query!.seconds * rate + 0.5 + 1e-9) + 1 : query!.samples;
+      const compared = query.seconds ? Math.floor(query.seconds * rate + 0.5 + 1e-9) + 1 : query.samples;
       const coarse =
-        compared < 16 && compared < query!.samples
+        compared < 16 && compared < query.samples
           ? ` The query is compared at only ${compared} sample${compared === 1 ? '' : 's'} (${rate} per second): too few to tell windows next to each other apart; choose a finer Resolution to compare it at more.`
           : '';
       const byWorker = new Map<number, Motion[]>();
       for (const o of others) byWorker.set(o.worker, [...(byWorker.get(o.worker) ?? []), o]);
+      const receivers = [...byWorker.keys()].filter((w) => w !== q.worker);
+      const buffers = [...new Set([query.grid.buffer, query.rotations.buffer, ...(query.translations ? [query.translations.buffer] : [])])] as ArrayBuffer[];
+      // The last receiver takes the buffers (client.size workers: 2 at most, so no copy is made).
+      for (const [k, w] of receivers.entries())
+        await client.call('setSearchQuery', [query], { worker: w, transfer: k === receivers.length - 1 ? buffers : [] });
       await Promise.all(
         [...byWorker].map(async ([w, ms]) => {
           for (const o of ms) {
             if (signal.aborted) return;
             try {
-              const [found] = await client.call<{ start: number; end: number; distance: number }[]>('search', [query, o.id, raw, options], { worker: w });
+              const [found] = await client.call<{ start: number; end: number; distance: number }[]>('search', [o.id, raw, options], { worker: w });
               if (found) rows.get(o.id)!.show({ id: o.id, ...found });
               else rows.get(o.id)!.show('no window fits');
             } catch (e) {
