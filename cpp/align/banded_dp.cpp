@@ -129,6 +129,24 @@ LIESHAPE_INLINE void clamp_at_zero(P& v) {
 #endif
 }
 
+// sqrt in every lane (correctly rounded, so the same bits as std::sqrt of each).
+template <class P>
+LIESHAPE_INLINE void sqrt_lanes(P& v) {
+#if defined(__wasm_simd128__)
+  // Clang 14 leaves the lane loop scalar (f64.sqrt per lane; GCC's x86 clones use vsqrtpd).
+  constexpr int parts = static_cast<int>(sizeof(typename P::R) / sizeof(v128_t));
+  for (int k = 0; k < P::K; ++k) {
+    v128_t part[parts];
+    std::memcpy(part, &v.r[k], sizeof part);
+    for (int p = 0; p < parts; ++p)
+      part[p] = std::is_same_v<typename P::Real, double> ? wasm_f64x2_sqrt(part[p]) : wasm_f32x4_sqrt(part[p]);
+    std::memcpy(&v.r[k], part, sizeof part);
+  }
+#else
+  for (int l = 0; l < kBlock<typename P::Real>; ++l) v.set(l, std::sqrt(v.get(l)));
+#endif
+}
+
 // The local energies (3.26) + lambda Psi (3.28) of the N blocks of nodes from t into v. The cross
 // term sums the cells in order, so every lane rounds as a scalar loop would; the N blocks are
 // independent sums (the adds of one block form a chain, so one block alone waits on latency).
@@ -170,18 +188,23 @@ LIESHAPE_INLINE void block_energies(P* v, int t, const StepEnergyArgs<Real>& a, 
   }
   for (int n = 0; n < N; ++n) clamp_at_zero(v[n]);
   if (a.sum_of_norms)
-    for (int n = 0; n < N; ++n)
-      for (int l = 0; l < L; ++l) v[n].set(l, std::sqrt(v[n].get(l)));
+    for (int n = 0; n < N; ++n) sqrt_lanes(v[n]);
   if (a.lambda > 0.0) {
     // In double for either Real: alpha grows with k and l under the thesis's quirks.
     const int di = a.di;
     const double r1 = 0.5 * di * (di + 1.0), r2 = di * (di + 1.0) * (2.0 * di + 1.0) / 6.0;
-    for (int n = 0; n < N; ++n)
+    // Through an array, a loop the vectorisers take (lane by lane through the vector type, clang
+    // for wasm did not: W1 under the thesis preset took 2x longer).
+    for (int n = 0; n < N; ++n) {
+      alignas(64) Real e[L];
+      v[n].store(e);
+      const int first = a.l0 + t + n * L;
       for (int l = 0; l < L; ++l) {
-        const double alpha = a.alpha0 + a.alpha1 * (a.l0 + t + n * L + l);
-        v[n].set(l, static_cast<Real>(v[n].get(l) + a.lambda * (di * alpha * alpha + 2.0 * alpha * a.beta * r1 +
-                                                                  a.beta * a.beta * r2)));
+        const double alpha = a.alpha0 + a.alpha1 * (first + l);
+        e[l] = static_cast<Real>(e[l] + a.lambda * (di * alpha * alpha + 2.0 * alpha * a.beta * r1 + a.beta * a.beta * r2));
       }
+      v[n] = P::load(e);
+    }
   }
 }
 
