@@ -5,6 +5,9 @@
 #include <utility>
 
 #include "align/dp_neighbourhood.hpp"
+#include "align/dp_options.hpp"
+#include "cli/flag_checks.hpp"
+#include "lie/algebra_metric.hpp"
 #include "align/resolution_policy.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -12,7 +15,11 @@
 
 namespace lieshape::cli {
 
-InvalidArgument in_flag_names(const InvalidArgument& e) {
+namespace {
+constexpr double kMinTableMib = 1.0 / 1024.0;  ///< 1 KiB
+}  // namespace
+
+std::string in_flag_names(std::string m) {
   static const std::pair<const char*, const char*> kNames[] = {
       {"resolution samples_per_second", "--samples-per-second"},
       {"resolution max_samples", "--max-samples"},
@@ -23,28 +30,29 @@ InvalidArgument in_flag_names(const InvalidArgument& e) {
        "(lambda 0)",
        "--distance objective (the square root of the DP objective) needs --energy squared and --lambda 0"},
   };
-  std::string m = e.what();
   for (const auto& [core, flag] : kNames)
     if (const size_t p = m.find(core); p != std::string::npos) m.replace(p, std::strlen(core), flag);
-  return InvalidArgument(m);
+  return m;
 }
 
+InvalidArgument in_flag_names(const InvalidArgument& e) { return InvalidArgument(in_flag_names(std::string(e.what()))); }
+
+namespace {
+
+/// checked_by_core with the alignment flags' names.
+template <class T>
+CLI::Validator alignment_check(const std::string& flag, std::function<void(T)> check) {
+  return checked_by_core<T>(std::move(check), [](const std::string& m) { return in_flag_names(m); }, flag);
+}
+
+}  // namespace
+
 CLI::Validator samples_per_second_check() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0.0;
-        if (text.empty() || !CLI::detail::lexical_cast(text, v)) return "'" + text + "' is not a number";
-        align::ResolutionPolicy policy;
-        policy.samples_per_second = v;
-        try {
-          policy.validate();
-        } catch (const InvalidArgument& e) {
-          const std::string m = in_flag_names(e).what(), flag = "--samples-per-second ";
-          return m.rfind(flag, 0) == 0 ? m.substr(flag.size()) : m;
-        }
-        return {};
-      },
-      "FLOAT");
+  return alignment_check<double>("--samples-per-second", [](double v) {
+    align::ResolutionPolicy policy;
+    policy.samples_per_second = v;
+    policy.validate();
+  });
 }
 
 namespace {
@@ -66,15 +74,23 @@ void AlignmentFlags::add_to(CLI::App& cmd, bool preset_defaults) {
     CLI::Option* o = cmd.add_option(
         name, value, preset_defaults ? help + " (default: the preset's, " + of_default + " for default, " + of_thesis + " for thesis)" : help);
     if (!preset_defaults) o->capture_default_str();
+    return o;
   };
-  option("--depth", depth, "DP search depth m (3.30)", std::to_string(d.dp.depth), std::to_string(t.dp.depth));
+  option("--depth", depth, "DP search depth m (3.30)", std::to_string(d.dp.depth), std::to_string(t.dp.depth))
+      ->check(alignment_check<int>("--depth", [](int v) { (void)align::dp_step_count(v); }));
   option("--energy", energy, "DP energy: squared (L2^2, 2.18) or sum-of-norms (thesis code)", energy_name(d.dp.energy),
          energy_name(t.dp.energy));
   option("--normalization", normalization, "SRVT normalisation: product (2.12) or per-factor",
          normalization_name(d.srvt.normalization), normalization_name(t.srvt.normalization));
   option("--rotation-weight", rotation_weight, "weight of |omega|^2 in the algebra norm (1 Euclidean, 2 Frobenius)",
-         format_number(d.srvt.metric.rotation_weight), format_number(t.srvt.metric.rotation_weight));
-  option("--lambda", lambda, "regulariser weight (3.28)", format_number(d.dp.lambda), format_number(t.dp.lambda));
+         format_number(d.srvt.metric.rotation_weight), format_number(t.srvt.metric.rotation_weight))
+      ->check(alignment_check<double>("--rotation-weight", [](double v) { lie::AlgebraMetric{v}.validate(); }));
+  option("--lambda", lambda, "regulariser weight (3.28)", format_number(d.dp.lambda), format_number(t.dp.lambda))
+      ->check(alignment_check<double>("--lambda", [](double v) {
+        align::DpOptions o;
+        o.lambda = v;
+        align::check_dp_options(o);
+      }));
   cmd.add_flag("--thesis-quirks", thesis_quirks,
                preset_defaults ? "emulate the two DP quirks of the thesis's code (the thesis preset does)"
                                : "emulate the two DP quirks of the thesis's code");
@@ -85,17 +101,31 @@ void AlignmentFlags::add_to(CLI::App& cmd, bool preset_defaults) {
       ->capture_default_str();
   cmd.add_option("--samples-per-second", samples_per_second,
                  "resolution policy: samples per second of curves with a known duration (motion clips); default: the "
-                 "preset's (default 30, thesis 120)");
+                 "preset's (default 30, thesis 120)")
+      ->check(samples_per_second_check());
   cmd.add_option("--max-samples", max_samples, "resolution policy: cap of the common sample count of a pair")
+      ->check(alignment_check<int>("--max-samples", [](int v) {
+        align::ResolutionPolicy policy;
+        policy.max_samples = v;
+        policy.validate();
+      }))
       ->capture_default_str();
   cmd.add_option("--max-table-mib", max_table_mib,
                  "memory limit of one pair's DP tables in MiB, checked before allocating: the exact DP refuses a pair "
                  "that needs more; the multi-resolution DP coarsens further and narrows its band to stay within it, "
                  "which can change the distance")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            double v = 0.0;
+            if (!CLI::detail::lexical_cast(text, v) || !(std::isfinite(v) && v >= kMinTableMib))
+              return "must be a number of MiB from 1/1024 (1 KiB) up, got " + text;
+            return {};
+          },
+          "MIB"))
       ->capture_default_str();
 }
 
-align::AlignmentOptions AlignmentFlags::options() const {
+align::AlignmentOptions AlignmentFlags::options_in_core_names() const {
   align::AlignmentOptions o;
   o.dp.depth = depth;
   o.dp.lambda = lambda;
@@ -103,9 +133,6 @@ align::AlignmentOptions AlignmentFlags::options() const {
   o.exact = exact;
   o.resolution.samples_per_second = samples_per_second;
   o.resolution.max_samples = max_samples;
-  if (!(std::isfinite(max_table_mib) && max_table_mib >= 1.0 / 1024.0))
-    throw InvalidArgument("--max-table-mib must be a number of MiB from 1/1024 (1 KiB) up, got " +
-                          format_number(max_table_mib));
   o.dp.max_table_bytes = max_table_mib * 1024.0 * 1024.0;
   o.resolution.validate();
   if (energy == "squared") o.dp.energy = align::DpEnergy::SquaredL2;
@@ -119,16 +146,26 @@ align::AlignmentOptions AlignmentFlags::options() const {
   return o;
 }
 
+align::AlignmentOptions AlignmentFlags::options() const {
+  try {
+    const align::AlignmentOptions o = options_in_core_names();
+    o.validate();
+    return o;
+  } catch (const Error& e) {
+    usage_error(in_flag_names(std::string(e.what())));
+  }
+}
+
 void AlignmentFlags::override_given(const CLI::App& cmd, align::AlignmentOptions& o) const {
   try {
     override_given_in_core_names(cmd, o);
-  } catch (const InvalidArgument& e) {
-    throw in_flag_names(e);
+  } catch (const Error& e) {
+    usage_error(in_flag_names(std::string(e.what())));
   }
 }
 
 void AlignmentFlags::override_given_in_core_names(const CLI::App& cmd, align::AlignmentOptions& o) const {
-  const align::AlignmentOptions given = options();
+  const align::AlignmentOptions given = options_in_core_names();
   const auto set = [&](const char* name) { return cmd.get_option(name)->count() > 0; };
   if (set("--depth")) o.dp.depth = given.dp.depth;
   if (set("--energy")) o.dp.energy = given.dp.energy;

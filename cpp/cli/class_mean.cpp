@@ -14,6 +14,7 @@
 #include "cli/joint_map_file.hpp"
 #include "cli/joint_selection.hpp"
 #include "cli/manifest_sources.hpp"
+#include "cli/study_flag_checks.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 #include "mocap/manifest.hpp"
@@ -25,6 +26,7 @@ void ClassMeanFlags::add_to(CLI::App& cmd, bool with_median) {
       ->required();
   cmd.add_option("--label", label, "use only the rows with this label (default: all rows)");
   cmd.add_option("--preset", preset, "motion-study preset: default or thesis (curves and DP options)")
+      ->check(preset_check())
       ->capture_default_str();
   add_joint_map_option(cmd, joint_map);
   add_joints_option(cmd, joints);
@@ -33,17 +35,17 @@ void ClassMeanFlags::add_to(CLI::App& cmd, bool with_median) {
                  "preset's (default 30, thesis 120)")
       ->check(samples_per_second_check());
   cmd.add_option("--threads", threads, "worker threads (0 = all cores)")->check(at_least(0))->capture_default_str();
-  cmd.add_option("--max-iterations", max_iterations, "at most this many mean updates")->capture_default_str();
+  cmd.add_option("--max-iterations", max_iterations, "at most this many mean updates")
+      ->check(at_least(0))
+      ->capture_default_str();
   cmd.add_option("--tolerance", tolerance, "stop when the Frechet function decreases by less than this fraction")
+      ->check(finite_above(0.0, true))
       ->capture_default_str();
   if (with_median) cmd.add_flag("--median", median, "the elastic median (Weiszfeld) instead of the mean");
   cmd.add_flag("--quiet", quiet, "no progress lines on stderr");
 }
 
 ClassCurves load_class(const ClassMeanFlags& flags) {
-  if (flags.threads < 0) throw InvalidArgument("--threads must be >= 0, got " + std::to_string(flags.threads));
-  if (flags.max_iterations < 0)
-    throw InvalidArgument("--max-iterations must be >= 0, got " + std::to_string(flags.max_iterations));
   ClassCurves out;
   out.options = study::preset(flags.preset, study::Method::Dp);
   out.options.joint_map = read_joint_map(flags.joint_map);
@@ -72,8 +74,6 @@ shape::ElasticMean class_mean(const ClassCurves& set, const ClassMeanFlags& flag
   o.seconds = set.seconds;
   o.statistic = flags.median ? shape::Statistic::Median : shape::Statistic::Mean;
   o.max_iterations = flags.max_iterations;
-  if (!(std::isfinite(flags.tolerance) && flags.tolerance >= 0.0))
-    throw InvalidArgument("--tolerance must be a finite fraction >= 0, got " + format_number(flags.tolerance));
   o.relative_tolerance = flags.tolerance;
   o.parallel.threads = flags.threads;
   const auto start = std::chrono::steady_clock::now();

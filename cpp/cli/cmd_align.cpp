@@ -8,9 +8,11 @@
 #include "cli/alignment_report.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
+#include "cli/study_flag_checks.hpp"
 #include "core/error_context.hpp"
 #include "io/curve_csv.hpp"
 #include "study/motion_study.hpp"
+#include "cli/flag_checks.hpp"
 
 namespace {
 
@@ -24,11 +26,13 @@ const lieshape::cli::RegisterCommand reg([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("align", "align curve B to curve A (SRVT + DP) and print d_S* and phi");
   cmd->add_option("A", args->a, "first curve (CSV: s, then per factor R row-major [, t])")->required();
   cmd->add_option("B", args->b, "second curve")->required();
-  cmd->add_option("--group", args->group, "so3 or se3 (default: what the files' first line says, else so3)");
-  cmd->add_option("--format", args->format, "text or json")->capture_default_str();
+  cmd->add_option("--group", args->group, "so3 or se3 (default: what the files' first line says, else so3)")
+      ->check(lieshape::cli::name_check("--group", [](const std::string& v) { (void)lieshape::lie::parse_group_kind(v); }));
+  cmd->add_option("--format", args->format, "text or json")->check(lieshape::cli::one_of({"text", "json"}))->capture_default_str();
   cmd->add_option("--out", args->out, "output file ('-' = stdout)")->capture_default_str();
   cmd->add_option("--preset", args->preset,
                   "DP options of a motion-study preset, as in `distances`: default or thesis; the flags below override it")
+      ->check(lieshape::cli::preset_check())
       ->capture_default_str();
   args->flags.add_to(*cmd, true);
   cmd->callback([args, cmd] {

@@ -89,6 +89,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                                                    "labels, as the npm package's analyze)")
                        ->check(cli::at_least(1));
   CLI::Option* init = cmd->add_option("--init", args->init, "k-medoids initialisation: build or random")
+                          ->check(cli::one_of({"build", "random"}))
                           ->capture_default_str();
   CLI::Option* seed = cmd->add_option("--seed", args->seed, "seed of the random k-medoids initialisation "
                                                               "(implies --init random unless --init is given)")

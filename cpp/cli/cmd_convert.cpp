@@ -20,6 +20,7 @@
 #include "mocap/joint_mapping.hpp"
 #include "mocap/reroot.hpp"
 #include "mocap/text_tokens.hpp"
+#include "mocap/axis_rotation.hpp"
 
 namespace {
 
@@ -47,7 +48,7 @@ std::map<std::string, std::string> convention_names(const std::string& which) {
     for (const auto& [canon, joint] : c.joints) out[canon] = prefix + joint;
     return out;
   }
-  throw InvalidArgument("unknown --names '" + which + "' (asf, cmu-bvh, mixamo or lafan1)");
+  throw InvalidArgument("unknown joint names '" + which + "' (asf, cmu-bvh, mixamo or lafan1)");
 }
 
 // Refuses an output that is missing its extension or would overwrite an input (or the other output).
@@ -71,10 +72,19 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("inputs", a->inputs, "IN.asf IN.amc (-> BVH), or IN.bvh (-> AMC)")->required()->expected(1, 2);
   cmd->add_option("--out", a->out, "output file: .bvh, or .amc for a BVH input")->required();
   cmd->add_option("--asf", a->asf_out, "BVH -> AMC: the ASF to write (default: --out with .asf)");
-  cmd->add_option("--order", a->order, "BVH rotation channel order as written (ZYX = Rz Ry Rx)")->capture_default_str();
+  cmd->add_option("--order", a->order, "BVH rotation channel order as written (ZYX = Rz Ry Rx)")
+      ->check(cli::name_check("--order",
+                              [](const std::string& v) {
+                                mocap::AxisOrder order;
+                                if (!mocap::AxisOrder::parse(v, order))
+                                  throw InvalidArgument("'" + escape(v, 80) + "' is not a permutation of XYZ");
+                              }))
+      ->capture_default_str();
   cmd->add_flag("--six-channels", a->six, "position + rotation channels on every joint");
   CLI::Option* extra_root = cmd->add_option("--extra-root", a->extra_root, "add a joint of this name above the root");
-  cmd->add_option("--names", a->names, "joint names: asf, cmu-bvh, mixamo or lafan1")->capture_default_str();
+  cmd->add_option("--names", a->names, "joint names: asf, cmu-bvh, mixamo or lafan1")
+      ->check(cli::name_check("--names", [](const std::string& v) { (void)convention_names(v); }))
+      ->capture_default_str();
   cmd->add_option("--frame-step", a->step, "write every N-th frame (30 Hz from 120 Hz: 4)")
       ->check(cli::at_least(1))
       ->capture_default_str();

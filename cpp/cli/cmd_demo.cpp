@@ -8,6 +8,7 @@
 
 #include "cli/alignment_options.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "synthetic/synthetic_curves.hpp"
 
@@ -24,12 +25,12 @@ struct DemoArgs {
 const cli::RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
   CLI::App* cmd = app.add_subcommand("demo", "align built-in synthetic curves (no input needed)");
-  cmd->add_option("--samples", args->samples, "samples per curve")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed of the random diffeomorphism phi (>= 0)")->capture_default_str();
+  cmd->add_option("--samples", args->samples, "samples per curve")->check(cli::at_least(2))->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the random diffeomorphism phi (>= 0)")
+      ->check(cli::at_least(0, INT64_MAX))
+      ->capture_default_str();
   args->flags.add_to(*cmd, false);
   cmd->callback([args] {
-    if (args->samples < 2) throw InvalidArgument("--samples must be >= 2, got " + std::to_string(args->samples));
-    if (args->seed < 0) throw InvalidArgument("--seed must be >= 0, got " + std::to_string(args->seed));
     const lie::ProductGroup g{lie::GroupKind::SO3, 3};
     synthetic::SyntheticCurveOptions curve;
     curve.samples = args->samples;

@@ -59,7 +59,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--candidates", args->candidates, "all, dp, logsig, combined or candidate names, comma-separated")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->check(cli::at_least(0))->capture_default_str();
-  cmd->add_option("--pca", args->pca, "PCA components of the PCA-cosine scores")->capture_default_str();
+  cmd->add_option("--pca", args->pca, "PCA components of the PCA-cosine scores")->check(cli::at_least(1))->capture_default_str();
   cmd->add_option("--out", args->out, "Markdown report ('-' = stdout)")->capture_default_str();
   cli::add_joint_map_option(*cmd, args->joint_map);
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");

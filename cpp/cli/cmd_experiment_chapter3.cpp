@@ -14,6 +14,7 @@
 
 #include "cli/alignment_options.hpp"
 #include "cli/cmd_experiment.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/experiment_tables.hpp"
 #include "core/error.hpp"
 #include "synthetic/chapter3_experiments.hpp"
@@ -215,15 +216,24 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
   auto args = std::make_shared<Chapter3Args>();
   CLI::App* cmd = experiment.add_subcommand("chapter3", "thesis chapter 3 synthetic study: phi recovery, distance matrices, depth sweep, perturbation");
   cmd->add_option("--out", args->out, "output directory for the CSV/JSON tables")->required();
-  cmd->add_option("--samples", args->samples, "samples per curve")->capture_default_str();
+  cmd->add_option("--samples", args->samples, "samples per curve")->check(cli::at_least(2))->capture_default_str();
   cmd->add_option("--groups", args->groups, "groups among so3, se3, so3x3, se3x3")->delimiter(',')->capture_default_str();
-  cmd->add_option("--warp-seeds", args->warp_seeds, "seeds of phi_1, phi_2, phi_3")->delimiter(',')->expected(3)->capture_default_str();
-  cmd->add_option("--max-depth", args->max_depth, "depth sweep 1..max-depth")->capture_default_str();
+  cmd->add_option("--warp-seeds", args->warp_seeds, "seeds of phi_1, phi_2, phi_3")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(cli::at_least(0, INT64_MAX))
+      ->capture_default_str();
+  cmd->add_option("--max-depth", args->max_depth, "depth sweep 1..max-depth")->check(cli::at_least(1))->capture_default_str();
   cmd->add_option("--lm-pieces", args->lm_pieces, "linear pieces of the LM warp")->capture_default_str();
   cmd->add_option("--lm-restarts", args->lm_restarts, "LM starts (identity + random)")->capture_default_str();
-  cmd->add_option("--lm-seed", args->lm_seed, "seed of the LM random starts")->capture_default_str();
-  cmd->add_option("--perturbation-seed", args->perturbation_seed, "seed of the time-grid noise")->capture_default_str();
+  cmd->add_option("--lm-seed", args->lm_seed, "seed of the LM random starts")
+      ->check(cli::at_least(0, INT64_MAX))
+      ->capture_default_str();
+  cmd->add_option("--perturbation-seed", args->perturbation_seed, "seed of the time-grid noise")
+      ->check(cli::at_least(0, INT64_MAX))
+      ->capture_default_str();
   cmd->add_option("--lm-matrices", args->lm_matrices, "LM distance matrices for: none, single (SO(3), SE(3), as the thesis) or all")
+      ->check(cli::one_of({"none", "single", "all"}))
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress messages on stderr");
   args->flags.add_to(*cmd, false);
@@ -247,7 +257,6 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
     else if (args->lm_matrices == "all") o.lm_matrices = LmMatrices::All;
     else throw InvalidArgument("unknown --lm-matrices '" + args->lm_matrices + "' (none, single or all)");
     if (!args->quiet) o.progress = [](const std::string& m) { std::cerr << "  .. " << m << std::endl; };
-    if (o.max_depth < 1) throw InvalidArgument("--max-depth must be >= 1, got " + std::to_string(o.max_depth));
     if (o.curves.curve.samples < 2) throw InvalidArgument("--samples must be >= 2, got " + std::to_string(o.curves.curve.samples));
     if (o.lm.pieces < 1) throw InvalidArgument("--lm-pieces must be >= 1, got " + std::to_string(o.lm.pieces));
     if (o.lm.restarts < 1) throw InvalidArgument("--lm-restarts must be >= 1, got " + std::to_string(o.lm.restarts));

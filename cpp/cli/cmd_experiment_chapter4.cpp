@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli/cmd_experiment.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/experiment_tables.hpp"
 #include "core/error.hpp"
 #include "signature/chapter4_experiments.hpp"
@@ -116,33 +117,37 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
   auto args = std::make_shared<Chapter4Args>();
   CLI::App* cmd = experiment.add_subcommand("chapter4", "log-signature distances d_sig* on the synthetic curves (thesis ch. 4)");
   cmd->add_option("--out", args->out, "output directory")->required();
-  cmd->add_option("--samples", args->samples, "samples per curve")->capture_default_str();
-  cmd->add_option("--levels", args->levels, "truncation levels of the 12x12 matrices")->capture_default_str();
-  cmd->add_option("--max-sweep-level", args->max_sweep_level, "truncation sweep 1..this level (4.31)")->capture_default_str();
+  cmd->add_option("--samples", args->samples, "samples per curve")->check(cli::at_least(3))->capture_default_str();
+  cmd->add_option("--levels", args->levels, "truncation levels of the 12x12 matrices")
+      ->check(cli::at_least(1))
+      ->capture_default_str();
+  cmd->add_option("--max-sweep-level", args->max_sweep_level, "truncation sweep 1..this level (4.31)")
+      ->check(cli::at_least(1))
+      ->capture_default_str();
   cmd->add_option("--groups", args->groups, "so3 se3 so3x3 se3x3")->capture_default_str();
   cmd->add_option("--inputs", args->inputs, "increments (the text, 4.13) and/or thesis (velocities as points)")->capture_default_str();
-  cmd->add_option("--se3-weights", args->se3_weights, "extra rotational weights for SE(3) (2 = Frobenius, 2.45)")->capture_default_str();
-  cmd->add_option("--perturbation-level", args->perturbation_level, "truncation level of the perturbation study")->capture_default_str();
-  cmd->add_option("--perturbation-seed", args->perturbation_seed, "seed of the time perturbations")->capture_default_str();
+  cmd->add_option("--se3-weights", args->se3_weights, "extra rotational weights for SE(3) (2 = Frobenius, 2.45)")
+      ->check(cli::finite_above(0.0, false))
+      ->capture_default_str();
+  cmd->add_option("--perturbation-level", args->perturbation_level, "truncation level of the perturbation study")
+      ->check(cli::at_least(1))
+      ->capture_default_str();
+  cmd->add_option("--perturbation-seed", args->perturbation_seed, "seed of the time perturbations")
+      ->check(cli::at_least(0, INT64_MAX))
+      ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress messages on stderr");
   cmd->callback([args] {
     signature::Chapter4Options o;
-    if (args->samples < 3) throw InvalidArgument("--samples must be >= 3, got " + std::to_string(args->samples));
     o.curves.curve.samples = args->samples;
     o.matrix_levels = args->levels;
-    if (args->max_sweep_level < 1)
-      throw InvalidArgument("--max-sweep-level must be >= 1, got " + std::to_string(args->max_sweep_level));
     o.level_sweep.clear();
     for (int L = 1; L <= args->max_sweep_level; ++L) o.level_sweep.push_back(L);
     o.groups.clear();
     for (const auto& g : args->groups) o.groups.push_back(parse_group(g));
     o.inputs.clear();
     for (const auto& s : args->inputs) o.inputs.push_back(parse_input(s));
-    for (double w : args->se3_weights)
-      if (!(std::isfinite(w) && w > 0)) throw InvalidArgument("--se3-weights: weight must be finite and > 0, got " + table_number(w));
     o.extra_se3_rotation_weights = args->se3_weights;
     o.perturbation_level = args->perturbation_level;
-    if (args->perturbation_seed < 0) throw InvalidArgument("--perturbation-seed must be >= 0");
     o.perturbation_seed = static_cast<std::uint64_t>(args->perturbation_seed);
     if (!args->quiet) o.progress = [](const std::string& m) { std::cerr << m << "\n"; };
     const auto start = std::chrono::steady_clock::now();

@@ -4,6 +4,7 @@
 //   scores.tsv  amc, label, then the score on each component
 //   mean.csv    the mean curve (curve CSV); history.tsv its iterations
 //   pc<k>_<t>sigma.csv  the curve at mean + t sigma_k along component k (k from 1), e.g. pc1_-2sigma.csv
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -11,7 +12,9 @@
 
 #include "cli/class_mean.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
+#include "core/user_text.hpp"
 #include "io/curve_csv.hpp"
 #include "shape/elastic_pca.hpp"
 
@@ -25,6 +28,7 @@ struct ModesArgs {
   int components = 3;
 };
 
+/// The --steps list. Errors are usage errors.
 std::vector<double> parse_steps(const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -37,10 +41,10 @@ std::vector<double> parse_steps(const std::string& text) {
       used = 0;
     }
     if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw InvalidArgument("--steps: '" + item + "' is not a number (expected e.g. -2,-1,0,1,2)");
+      cli::usage_error("--steps: '" + escape(item, 80) + "' is not a number (expected e.g. -2,-1,0,1,2)");
     out.push_back(v);
   }
-  if (out.empty()) throw InvalidArgument("--steps: no values (expected e.g. -2,-1,0,1,2)");
+  if (out.empty()) cli::usage_error("--steps: no values (expected e.g. -2,-1,0,1,2)");
   return out;
 }
 
@@ -55,10 +59,11 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("modes", "elastic PCA at the elastic mean of the motions of a manifest");
   args->flags.add_to(*cmd, false);
   cmd->add_option("--out", args->out, "output folder (pca.tsv, scores.tsv, mean.csv, pc<k>_<t>sigma.csv)")->required();
-  cmd->add_option("--components", args->components, "number of principal components")->capture_default_str();
+  cmd->add_option("--components", args->components, "number of principal components")
+      ->check(cli::at_least(1))
+      ->capture_default_str();
   cmd->add_option("--steps", args->steps, "multiples of sigma for the mode curves")->capture_default_str();
   cmd->callback([args] {
-    if (args->components < 1) throw InvalidArgument("--components must be >= 1, got " + std::to_string(args->components));
     shape::ElasticPcaOptions po;
     po.components = args->components;
     po.mode_components = args->components;

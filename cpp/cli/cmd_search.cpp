@@ -23,6 +23,7 @@
 #include "cli/joint_map_file.hpp"
 #include "cli/joint_selection.hpp"
 #include "cli/manifest_sources.hpp"
+#include "cli/study_flag_checks.hpp"
 #include "core/error.hpp"
 #include "mocap/manifest.hpp"
 #include "study/motion_search.hpp"
@@ -60,7 +61,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                   "compared; where a clip holds no copy, a larger K can find a closer one)")
       ->check(cli::at_least(1))
       ->capture_default_str();
-  cmd->add_option("--preset", args->preset, "motion-study preset: default or thesis")->capture_default_str();
+  cmd->add_option("--preset", args->preset, "motion-study preset: default or thesis")
+      ->check(cli::preset_check())
+      ->capture_default_str();
   cmd->add_option("--samples-per-second", args->samples_per_second,
                   "resolution policy: samples per second of motion the clips are searched and compared at (default: the "
                   "preset's)")

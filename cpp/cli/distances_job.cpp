@@ -17,6 +17,7 @@
 #include "cli/joint_map_file.hpp"
 #include "cli/joint_selection.hpp"
 #include "cli/manifest_sources.hpp"
+#include "cli/study_flag_checks.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
 #include "mocap/manifest.hpp"
@@ -91,9 +92,11 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   a.threads = default_threads;
   cmd.add_option("--manifest", a.manifest, "TSV with header 'label amc asf start end' (paths relative to it; start/end '-' or absent: whole files)")
       ->required();
-  cmd.add_option("--method", a.method, "dp or logsig")->capture_default_str();
-  cmd.add_option("--preset", a.preset, "thesis (reproduces the thesis's code) or default")->capture_default_str();
-  cmd.add_option("--curves", a.curves, "override the preset's curves: rotations, thesis or poses");
+  cmd.add_option("--method", a.method, "dp or logsig")->check(method_check())->capture_default_str();
+  cmd.add_option("--preset", a.preset, "thesis (reproduces the thesis's code) or default")
+      ->check(preset_check())
+      ->capture_default_str();
+  cmd.add_option("--curves", a.curves, "override the preset's curves: rotations, thesis or poses")->check(curves_check());
   add_joints_option(cmd, a.joints);
   add_joint_map_option(cmd, a.joint_map);
   cmd.add_option("--level", a.level, "log-signature truncation level")->check(at_least(1))->capture_default_str();
@@ -115,7 +118,8 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
   cmd.add_flag("--quiet", a.quiet, "no progress lines on stderr");
   cmd.add_flag("--unit-length", a.unit_length, "rescale each curve to unit SRVT length first");
   cmd.add_option("--heading", a.heading, "global heading of the root: keep, initial (remove the first frame's) or per-frame "
-                 "(default: the preset's; the default preset removes the first frame's, the thesis preset keeps it)");
+                 "(default: the preset's; the default preset removes the first frame's, the thesis preset keeps it)")
+      ->check(heading_check());
   cmd.add_flag("--mirror,!--no-mirror", a.mirror,
                "mirror invariance: a pair's distance is the smaller of d(a, b) and d(a, mirrored b) (left <-> right; "
                "default: the preset's: the default preset's log-signature has it, its DP does not, at two DPs a pair)");
@@ -123,10 +127,16 @@ void add_distances_options(CLI::App& cmd, DistancesArgs& a, int default_threads)
                "log-signature: time as one more path coordinate (signature/curve_signature.hpp; default: the "
                "preset's: the default preset has it)");
   cmd.add_option("--shard", a.shard,
-                 "compute only shard I of N (I/N, cost-balanced) and write a part file for `lieshape merge`");
+                 "compute only shard I of N (I/N, cost-balanced) and write a part file for `lieshape merge`")
+      ->check(shard_check());
   cmd.add_option("--checkpoint", a.checkpoint,
                  "folder for finished blocks of pairs: an interrupted run started again with the same "
-                 "arguments continues where it stopped");
+                 "arguments continues where it stopped")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return text.empty() ? std::string("is empty: give a folder (an unset shell variable?)") : std::string();
+          },
+          "DIR"));
   a.flags.add_to(cmd, true);
 }
 
@@ -139,8 +149,6 @@ batch::PairCostFn DistancesJob::cost() const {
 DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, const std::string& progress_prefix) {
   // Before any clip is read: a run must not end in an output it cannot write.
   check_output_path(args.out);
-  if (cmd.get_option("--checkpoint")->count() > 0 && args.checkpoint.empty())
-    throw InvalidArgument("--checkpoint is empty: give a folder (an unset shell variable?)");
   check_output_outside(args.out, args.checkpoint);
   DistancesJob job;
   job.options = study::preset(args.preset, study::parse_method(args.method));

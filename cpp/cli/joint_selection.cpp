@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "mocap/motion_curve.hpp"
 
@@ -10,7 +11,11 @@ namespace lieshape::cli {
 void add_joints_option(CLI::App& cmd, std::string& joints) {
   cmd.add_option("--joints", joints,
                  "joints of rotation/pose curves: comma-separated canonical (CMU ASF) names, 'thesis' (its 21), "
-                 "'available' (the preset's joints that every clip has) or 'all' (every joint of one shared skeleton)");
+                 "'available' (the preset's joints that every clip has) or 'all' (every joint of one shared skeleton)")
+      ->check(name_check("--joints", [](const std::string& v) {
+        study::StudyOptions o;
+        apply_joints_option(v, "default", study::Method::Dp, o);
+      }));
 }
 
 void apply_joints_option(const std::string& joints, const std::string& preset, study::Method method,

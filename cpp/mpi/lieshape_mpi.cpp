@@ -12,6 +12,7 @@
 
 #include "batch/rank_job_check.hpp"
 #include "cli/distances_job.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "mpi/mpi_pair_job.hpp"
 
@@ -104,16 +105,29 @@ int main(int argc, char** argv) {
   cli::add_distances_options(*cmd, args, /*default_threads=*/1);
   cmd->add_option("--blocks-per-rank", blocks_per_rank, "blocks of pairs per rank for the dynamic distribution")
       ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
+      ->check(cli::at_least(1, 100000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int status = rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 1);
+    // --help ends here too (rank 0 prints it). A mistake in the options: in the words and exit
+    // status of `lieshape` (2; CLI11's own codes are 100+), said once.
+    int status = 0;
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
+      if (rank == 0) app.exit(e);
+    } else {
+      if (rank == 0) {
+        const std::vector<CLI::App*> given = app.get_subcommands();
+        std::fprintf(stderr, "lieshape-mpi: error: %s (lieshape-mpi%s --help lists the options)\n", e.what(),
+                     given.empty() ? "" : (" " + given.front()->get_name()).c_str());
+      }
+      status = 2;
+    }
     MPI_Finalize();
     return status;
   }
 
   std::string error;
+  bool usage = false;  // the error is in the options (as found after parsing: flag_checks.hpp usage_error)
   cli::DistancesJob job;
   batch::PairRange range;
   mpi::MpiRunOptions options;
@@ -121,13 +135,16 @@ int main(int argc, char** argv) {
     options.shard = args.shard.empty() ? batch::ShardSpec{0, 0} : batch::parse_shard(args.shard);
     job = cli::load_distances_job(*cmd, args, rank == 0 && !args.quiet ? "lieshape-mpi" : "");
     range = cli::job_range(job, args);
+  } catch (const CLI::Error& e) {
+    error = e.what();
+    usage = true;
   } catch (const std::exception& e) {
     error = e.what();
     if (error.empty()) error = "unknown error";
   }
   if (!all_loaded(MPI_COMM_WORLD, rank, ranks, error)) {
     MPI_Finalize();
-    return 1;
+    return usage ? 2 : 1;
   }
   // Each rank read its own copies of the inputs (node-local on a cluster): before any pair,
   // every rank checks that it loaded rank 0's job, or its values would land in rank 0's matrix

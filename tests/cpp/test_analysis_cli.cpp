@@ -123,7 +123,8 @@ TEST(AnalyzeCli, BadInputGetsClearErrors) {
   }
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --k 15 --out -", "--k 15 must be in [1, 14]");
   expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --pca 20 --out -", "--pca 20 must be in [1, 14]");
-  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --init kmeans++ --out -", "unknown --init");
+  expect_error("analyze " + s.csv + " --manifest " + s.manifest + " --init kmeans++ --out -",
+               "--init: must be one of build, random; got 'kmeans++'");
   // Unsigned options would wrap -1 to 2^64 - 1, and clamp a larger number to it, in silence.
   for (const char* flag : {"--seed", "--exhaustive-limit"})
     for (const char* value : {"-1", "99999999999999999999999", "1e3"})

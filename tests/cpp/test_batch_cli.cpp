@@ -243,7 +243,8 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   // An empty --joints list is refused, not taken as "every joint".
   r = run_cli("distances --manifest " + m + " --quiet --joints , --out " + dir + "/J.csv");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("--joints ',' names no joint"), std::string::npos) << r.out;
+  EXPECT_EQ(r.status, 2 << 8);
+  EXPECT_NE(r.out.find("--joints: ',' names no joint"), std::string::npos) << r.out;
   // A truncated part, a D.csv given as a part, a bad --shard.
   const std::string text = slurp(dir + "/a2.part");
   std::ofstream(dir + "/t2.part") << text.substr(0, text.size() - 20);
@@ -252,7 +253,8 @@ TEST(ShardMergeCli, MissingForeignAndOverlappingPartsAreClearErrors) {
   EXPECT_NE(r.out.find("t2.part:"), std::string::npos) << r.out;
   r = run_cli("distances --manifest " + m + " --quiet --shard 4/3 --out " + dir + "/x.part");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("--shard '4/3'"), std::string::npos) << r.out;
+  EXPECT_EQ(r.status, 2 << 8);
+  EXPECT_NE(r.out.find("--shard: '4/3': I must be between 1 and N"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -271,7 +273,7 @@ TEST(ShardMergeCli, OutputPathsAreCheckedFirstAndLinksAndDevicesAreWrittenThroug
   refused("--out " + dir + "/no/such/D.csv", "the folder " + dir + "/no/such does not exist");
   refused("--out " + dir, "is a folder");
   refused("--out ''", "--out is empty");
-  refused("--out " + dir + "/D.csv --checkpoint ''", "--checkpoint is empty");
+  refused("--out " + dir + "/D.csv --checkpoint ''", "--checkpoint: is empty");
   // --out and --checkpoint must not overlap: refused before any clip is read (before, --out equal
   // to a new checkpoint folder failed only after every pair, and a file inside the folder, e.g.
   // its job.part, was accepted and replaced by the matrix).
@@ -463,6 +465,37 @@ TEST(MpiCli, AFailingPairNamesTheRankAndThePairAndWritesNothing) {
   EXPECT_NE(pclose(p), 0) << log;
   EXPECT_NE(log.find("bad.tsv:1"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Option mistakes exit with status 2 as `lieshape distances` does, said once in its words (before,
+// the parser's exit code, 105 or 109 from rank 0 or 1 from rank 1, and CLI11's own text).
+TEST(MpiCli, OptionErrorsExitTwo) {
+  REQUIRE_CLI();
+  REQUIRE_MPI();
+  LIESHAPE_SHARED_FILE(thesis, "data/cmu/thesis_motions.tsv");
+  const std::string dir = temp_dir("mpi_usage");
+  const std::string m = manifest_of(thesis, 3, dir);
+  const auto run = [&](const std::string& extra) {
+    FILE* p = popen((mpirun_prefix(2) + "distances --manifest " + m + " --quiet --out " + dir + "/P.csv " + extra +
+                     " 2>&1").c_str(), "r");
+    std::string log;
+    char buf[4096];
+    while (p && fgets(buf, sizeof buf, p)) log += buf;
+    const int status = p ? pclose(p) : -1;
+    return std::make_pair(status, log);
+  };
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--blocks-per-rank 0", "lieshape-mpi: error: --blocks-per-rank: must be >= 1, got 0 (lieshape-mpi "
+                                   "distances --help lists the options)"},
+           {"--bogus", "lieshape-mpi: error: The following argument was not expected: --bogus"},
+           {"--depth 0", "lieshape-mpi: error: --depth: must be >= 1, got 0"},
+           {"--depth 1000", "lieshape-mpi: error: --depth 1000 needs 40.8 GiB"}}) {
+    const auto [status, log] = run(args);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << args << ": " << status << "\n" << log;
+    EXPECT_NE(log.find(message), std::string::npos) << args << "\n" << log;
+    EXPECT_EQ(log.find(message), log.rfind(message)) << args << "\n" << log;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/P.csv"));
 }
 
 // A rank that loaded other inputs than rank 0 (its node's copy of a clip differs, or its

@@ -63,31 +63,39 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("/nonexistent/x.csv: cannot open the file (it does not exist)"), std::string::npos) << r.out;
   r = run("align " + good + " " + good + " --depth 0");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("lieshape: error: --depth must be >= 1, got 0"), std::string::npos) << r.out;
+  EXPECT_EQ(r.status, 2 << 8);
+  EXPECT_NE(r.out.find("lieshape: error: --depth: must be >= 1, got 0"), std::string::npos) << r.out;
   // A depth whose step tables alone exceed the memory limit is refused with the options, by name.
   r = run("align " + good + " " + good + " --depth 400");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("lieshape: error: DP depth 400 needs "), std::string::npos) << r.out;
+  EXPECT_EQ(r.status, 2 << 8);
+  EXPECT_NE(r.out.find("lieshape: error: --depth 400 needs "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("above the limit of 512.0 MiB"), std::string::npos) << r.out;
-  // Option values the core refuses are named by their flags, not the core's field names.
+  // Option values the core refuses are named by their flags, not the core's field names, and are
+  // option errors (exit status 2, as --threads -1), found before any file is read.
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
-           {"--rotation-weight -1", "lieshape: error: --rotation-weight must be from 1e-6 to 1e6, got -1"},
-           {"--rotation-weight 1e308", "lieshape: error: --rotation-weight must be from 1e-6 to 1e6, got 1e308"},
-           {"--samples-per-second 0", "lieshape: error: --samples-per-second must be from 1/60"},
-           {"--max-samples 1", "lieshape: error: --max-samples must be in [2, 100000], got 1"},
-           {"--lambda nan", "lieshape: error: --lambda must be finite and >= 0, got NaN"},
-           {"--max-table-mib 0", "lieshape: error: --max-table-mib must be a number of MiB from 1/1024 (1 KiB) up, got 0\n"},
-           {"--max-table-mib 1e-9", "lieshape: error: --max-table-mib must be a number of MiB from 1/1024 (1 KiB) up, got 1e-9\n"},
+           {"--rotation-weight -1", "lieshape: error: --rotation-weight: must be from 1e-6 to 1e6, got -1"},
+           {"--rotation-weight 1e308", "lieshape: error: --rotation-weight: must be from 1e-6 to 1e6, got 1e308"},
+           {"--samples-per-second 0", "lieshape: error: --samples-per-second: must be from 1/60"},
+           {"--max-samples 1", "lieshape: error: --max-samples: must be in [2, 100000], got 1"},
+           {"--max-samples 99999999999", "lieshape: error: --max-samples: must be <= 2147483647, got 99999999999"},
+           {"--lambda nan", "lieshape: error: --lambda: must be finite and >= 0, got NaN"},
+           {"--lambda -1", "lieshape: error: --lambda: must be finite and >= 0, got -1"},
+           {"--depth ''", "lieshape: error: --depth: '' is not a whole number"},
+           {"--max-table-mib 0", "lieshape: error: --max-table-mib: must be a number of MiB from 1/1024 (1 KiB) up, got 0 "},
+           {"--max-table-mib 1e-9", "lieshape: error: --max-table-mib: must be a number of MiB from 1/1024 (1 KiB) up, got 1e-9 "},
+           {"--max-table-mib 1e999", "lieshape: error: --max-table-mib: must be a number of MiB from 1/1024 (1 KiB) up, got 1e999 "},
            {"--distance objective --lambda 1",
             "lieshape: error: --distance objective (the square root of the DP objective) needs --energy squared and "
-            "--lambda 0"}}) {
-    r = run("align " + good + " " + good + " " + args);
-    EXPECT_EQ(r.status, 1 << 8) << args << "\n" << r.out;
+            "--lambda 0"},
+           {"--energy fast", "lieshape: error: unknown --energy 'fast' (squared or sum-of-norms)"},
+           {"--format yaml", "lieshape: error: --format: must be one of text, json; got 'yaml'"},
+           {"--group so4", "lieshape: error: --group: unknown group 'so4'"},
+           {"--preset fancy", "lieshape: error: --preset: unknown preset 'fancy'"}}) {
+    r = run("align /nonexistent/a.csv /nonexistent/b.csv " + args);
+    EXPECT_EQ(r.status, 2 << 8) << args << "\n" << r.out;
     EXPECT_EQ(r.out.rfind(message, 0), 0u) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("(lieshape align --help lists the options)"), std::string::npos) << r.out;
   }
-  r = run("align " + good + " " + good + " --energy fast");
-  EXPECT_NE(r.out.find("unknown --energy 'fast'"), std::string::npos) << r.out;
   // A mistyped command is named, with the list of commands.
   r = run("distance --manifest m.tsv");
   EXPECT_EQ(r.status, 2 << 8);
@@ -106,7 +114,19 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
            {"logsig --level 0 --in " + good, "lieshape: error: --level: must be >= 1, got 0 (lieshape logsig --help"},
            {"logsig --level 2.5 --in " + good, "lieshape: error: --level: '2.5' is not a whole number"},
            {"distances --manifest m.tsv --out d.csv --threads -1", "lieshape: error: --threads: must be >= 0, got -1"},
-           {"search --manifest m.tsv --query 0 --out r.tsv --threads -3", "lieshape: error: --threads: must be >= 0, got -3"}}) {
+           {"search --manifest m.tsv --query 0 --out r.tsv --threads -3", "lieshape: error: --threads: must be >= 0, got -3"},
+           // Names and values the core decides are refused by the parser too, before any file is read.
+           {"distances --manifest m.tsv --out d.csv --method dtw", "lieshape: error: --method: unknown method 'dtw'"},
+           {"distances --manifest m.tsv --out d.csv --curves quats", "lieshape: error: --curves: unknown curve kind 'quats'"},
+           {"distances --manifest m.tsv --out d.csv --heading none", "lieshape: error: --heading: unknown heading option"},
+           {"distances --manifest m.tsv --out d.csv --lambda -1", "lieshape: error: --lambda: must be finite and >= 0"},
+           {"distances --manifest m.tsv --out d.csv --depth 1000", "lieshape: error: --depth 1000 needs 40.8 GiB"},
+           {"distances --manifest m.tsv --out d.csv --shard 0/2", "lieshape: error: --shard: '0/2': I must be between"},
+           {"demo --samples 1", "lieshape: error: --samples: must be >= 2, got 1"},
+           {"demo --seed -1", "lieshape: error: --seed: must be >= 0, got -1"},
+           {"evaluate --manifest m.tsv --pca 0", "lieshape: error: --pca: must be >= 1, got 0"},
+           {"convert in.bvh --out o.amc --order XXY", "lieshape: error: --order: 'XXY' is not a permutation of XYZ"},
+           {"convert in.bvh --out o.amc --names cmu", "lieshape: error: --names: unknown joint names 'cmu'"}}) {
     r = run(args);
     EXPECT_EQ(r.status, 2 << 8) << args << "\n" << r.out;
     EXPECT_EQ(r.out.rfind(message, 0), 0u) << args << "\n" << r.out;

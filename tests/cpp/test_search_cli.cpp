@@ -215,7 +215,8 @@ TEST(SearchCli, OptionsAreCheckedByTheParserAndJointsAreThoseOfDistances) {
   const auto all = lieshape::testutil::run_cli(base + "--query 0");
   EXPECT_NE(rows(all.out).at(1).at(3), w[1][3]) << "the joints change the distance";
   const auto none = lieshape::testutil::run_cli(base + "--query 0 --joints ,");
-  EXPECT_NE(none.out.find("--joints ',' names no joint"), std::string::npos) << none.out;
+  EXPECT_EQ(none.status, 2 << 8);
+  EXPECT_NE(none.out.find("--joints: ',' names no joint"), std::string::npos) << none.out;
   // A query range beyond its file: the manifest line is named.
   const std::string far = (dir / "far.tsv").string();
   std::ofstream(far) << "label\tamc\tasf\tstart\tend\n"

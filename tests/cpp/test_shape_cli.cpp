@@ -228,13 +228,23 @@ TEST(ShapeCli, ErrorsNameTheProblem) {
   auto r = run_cli("mean --manifest " + manifest + " --label Swim --out " + (dir / "m.csv").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("no row has the label 'Swim' (labels: 'Boxing', 'Climb Stairs'"), std::string::npos) << r.out;
-  r = run_cli("modes --manifest " + manifest + " --label Walk --out " + dir.string() + " --steps 1,x");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("--steps: 'x' is not a number"), std::string::npos) << r.out;
   r = run_cli("align --preset fancy " + manifest + " " + manifest);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("unknown preset 'fancy'"), std::string::npos) << r.out;
-  r = run_cli("mean --manifest " + manifest + " --label Walk --tolerance -1 --out " + (dir / "m.csv").string());
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("--tolerance must be a finite fraction >= 0, got -1"), std::string::npos) << r.out;
+  // Option values out of range are option errors (exit status 2) that name the flag and the range.
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"mean --tolerance -1", "--tolerance: must be a finite number >= 0, got -1"},
+           {"mean --tolerance nan", "--tolerance: must be a finite number >= 0, got nan"},
+           {"mean --max-iterations -1", "--max-iterations: must be >= 0, got -1"},
+           {"mean --max-iterations abc", "--max-iterations: 'abc' is not a whole number"},
+           {"mean --preset fancy", "--preset: unknown preset 'fancy'"},
+           {"modes --components 0", "--components: must be >= 1, got 0"},
+           {"modes --components 1e999", "--components: '1e999' is not a whole number"},
+           {"modes --steps 1,x", "--steps: 'x' is not a number"},
+           {"modes --steps ''", "--steps: no values"}}) {
+    r = run_cli(args + " --manifest " + manifest + " --label Walk --out " + (dir / "m").string());
+    EXPECT_EQ(r.status, 2 << 8) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("lieshape: error: " + message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "m")) << args;
+  }
 }
