@@ -4,6 +4,7 @@
 //   scores.tsv  amc, label, then the score on each component
 //   mean.csv    the mean curve (curve CSV); history.tsv its iterations
 //   pc<k>_<t>sigma.csv  the curve at mean + t sigma_k along component k (k from 1), e.g. pc1_-2sigma.csv
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,7 +29,8 @@ struct ModesArgs {
   int components = 3;
 };
 
-/// The --steps list. Errors are usage errors.
+/// The --steps list; a value given twice is refused (its mode curve would be written twice to the
+/// same file). Errors are usage errors.
 std::vector<double> parse_steps(const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -42,17 +44,17 @@ std::vector<double> parse_steps(const std::string& text) {
     }
     if (used == 0 || used != item.size() || !std::isfinite(v))
       cli::usage_error("--steps: '" + escape(item, 80) + "' is not a number (expected e.g. -2,-1,0,1,2)");
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      cli::usage_error("--steps: " + format_number(v) + " is given twice");
     out.push_back(v);
   }
   if (out.empty()) cli::usage_error("--steps: no values (expected e.g. -2,-1,0,1,2)");
   return out;
 }
 
-std::string step_name(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", t);
-  return buf;
-}
+/// The step in a file name: the shortest text that reads back as it, so that two steps are two
+/// files (%g wrote 1 and 1.0000001 both as "1").
+std::string step_name(double t) { return format_number(t); }
 
 const cli::RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<ModesArgs>();

@@ -190,7 +190,7 @@ TEST(ShapeCli, ModesWriteTheTableScoresAndModeCurves) {
   LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
   const auto dir = temp_dir("modes");
   const auto r = run_cli("modes --manifest " + manifest + " --label 'Climb Stairs' --out " + dir.string() +
-                         " --components 5 --steps -2,0,2 --quiet");
+                         " --components 5 --steps -2,0,2,1,1.0000001 --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   // 3 curves have 3 components at the mean (tangent vectors at the mean returned, not centred):
   // the other 2 asked for are not silently dropped from the report.
@@ -214,7 +214,9 @@ TEST(ShapeCli, ModesWriteTheTableScoresAndModeCurves) {
     for (int i = 0; i < mean.group().factors; ++i)
       worst = std::max(worst, (mean.point(k).rotation(i) - zero.point(k).rotation(i)).cwiseAbs().maxCoeff());
   EXPECT_LT(worst, 1e-12);
-  for (const char* f : {"pc1_-2sigma.csv", "pc1_0sigma.csv", "pc2_2sigma.csv", "mean.csv"}) {
+  // Steps that %g printed alike (1 and 1.0000001: "1") have files of their own, not one twice.
+  for (const char* f : {"pc1_-2sigma.csv", "pc1_0sigma.csv", "pc2_2sigma.csv", "mean.csv", "pc1_1sigma.csv",
+                        "pc1_1.0000001sigma.csv"}) {
     ASSERT_TRUE(std::filesystem::exists(dir / f)) << f;
     const auto c = lieshape::io::read_curve_csv(slurp(dir / f), f, lieshape::lie::GroupKind::SO3);
     EXPECT_EQ(c.group().factors, 21) << f;
@@ -241,6 +243,7 @@ TEST(ShapeCli, ErrorsNameTheProblem) {
            {"modes --components 0", "--components: must be >= 1, got 0"},
            {"modes --components 1e999", "--components: '1e999' is not a whole number"},
            {"modes --steps 1,x", "--steps: 'x' is not a number"},
+           {"modes --steps 1,2,1", "--steps: 1 is given twice"},
            {"modes --steps ''", "--steps: no values"}}) {
     r = run_cli(args + " --manifest " + manifest + " --label Walk --out " + (dir / "m").string());
     EXPECT_EQ(r.status, 2 << 8) << args << "\n" << r.out;
