@@ -146,7 +146,8 @@ batch::PairCostFn DistancesJob::cost() const {
   };
 }
 
-DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, const std::string& progress_prefix) {
+DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, const std::string& progress_prefix,
+                                bool notes) {
   // Before any clip is read: a run must not end in an output it cannot write.
   check_output_path(args.out);
   check_output_outside(args.out, args.checkpoint);
@@ -198,7 +199,7 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, 
   for (const curve::DiscreteCurve& c : curves) samples += static_cast<std::size_t>(c.size());
   done("built " + std::to_string(curves.size()) + " curves (" + std::to_string(samples) + " samples)");
   // --joints available keeps the preset's joints that every clip has: say when that drops some.
-  if (job.options.joints_available && !curves.empty() &&
+  if (notes && job.options.joints_available && !curves.empty() &&
       static_cast<std::size_t>(curves.front().group().factors) < job.options.joints.size())
     std::fprintf(stderr,
                  "lieshape distances: note: --joints available compares %d of the %zu joints asked for (the others "
@@ -212,7 +213,7 @@ DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, 
   const align::ResolutionPolicy& policy = job.options.dp.resolution;
   const auto capped = std::count_if(job.samples.begin(), job.samples.end(), [&](int n) { return n > policy.max_samples; });
   const size_t longest = static_cast<size_t>(std::max_element(job.samples.begin(), job.samples.end()) - job.samples.begin());
-  if (capped > 0)
+  if (notes && capped > 0)
     std::fprintf(stderr,
                  "lieshape distances: note: %zu clip(s) would be compared at more than --max-samples %d samples at %s "
                  "per second (the longest, %s, at %d); their pairs are compared at %d samples\n",

@@ -53,7 +53,9 @@ struct DistancesJob {
 /// Errors name the manifest line and field, or the file. With a `progress_prefix`, each stage
 /// (reading the files, building the curves, preparing them) is announced on stderr before it
 /// starts and timed when it ends: long recordings take seconds to load before any pair runs.
-DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, const std::string& progress_prefix = "");
+/// `notes`: print the notes on what the run compares (one MPI rank does, not every one).
+DistancesJob load_distances_job(const CLI::App& cmd, const DistancesArgs& args, const std::string& progress_prefix = "",
+                                bool notes = true);
 
 /// The range of pairs this run computes: all pairs, or the shard's (--shard I/N).
 batch::PairRange job_range(const DistancesJob& job, const DistancesArgs& args);

@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
   mpi::MpiRunOptions options;
   try {
     options.shard = args.shard.empty() ? batch::ShardSpec{0, 0} : batch::parse_shard(args.shard);
-    job = cli::load_distances_job(*cmd, args, rank == 0 && !args.quiet ? "lieshape-mpi" : "");
+    job = cli::load_distances_job(*cmd, args, rank == 0 && !args.quiet ? "lieshape-mpi" : "", /*notes=*/rank == 0);
     range = cli::job_range(job, args);
   } catch (const CLI::Error& e) {
     error = e.what();

@@ -468,8 +468,9 @@ TEST(MpiCli, AFailingPairNamesTheRankAndThePairAndWritesNothing) {
 }
 
 // Option mistakes exit with status 2 as `lieshape distances` does, said once in its words (before,
-// the parser's exit code, 105 or 109 from rank 0 or 1 from rank 1, and CLI11's own text).
-TEST(MpiCli, OptionErrorsExitTwo) {
+// the parser's exit code, 105 or 109 from rank 0 or 1 from rank 1, and CLI11's own text); the
+// notes on what the run compares come once, not once per rank.
+TEST(MpiCli, OptionErrorsExitTwoAndNotesComeOnce) {
   REQUIRE_CLI();
   REQUIRE_MPI();
   LIESHAPE_SHARED_FILE(thesis, "data/cmu/thesis_motions.tsv");
@@ -496,6 +497,13 @@ TEST(MpiCli, OptionErrorsExitTwo) {
     EXPECT_EQ(log.find(message), log.rfind(message)) << args << "\n" << log;
   }
   EXPECT_FALSE(fs::exists(dir + "/P.csv"));
+  // --joints available on clips that all have the thesis's joints keeps them all (no note); a
+  // --max-samples below the clips' counts notes the cap, once.
+  const auto [status, log] = run("--max-samples 20");
+  ASSERT_EQ(status, 0) << log;
+  const std::string note = "lieshape distances: note: ";
+  ASSERT_NE(log.find(note), std::string::npos) << log;
+  EXPECT_EQ(log.find(note), log.rfind(note)) << log;
 }
 
 // A rank that loaded other inputs than rank 0 (its node's copy of a clip differs, or its
