@@ -102,15 +102,20 @@ std::string read_file(const std::string& path, FileRole role) {
 }
 
 void write_file(const std::string& path, const std::string& contents) {
+  // Flushed before the check: a short text sits in the stream's buffer, and a full disk or
+  // /dev/full refuses it only when it is written out (before, at the stream's end, unseen: exit 0).
   if (path == "-") {
     std::cout << contents;
+    std::cout.flush();
+    if (!std::cout) throw Error("error while writing to the standard output (disk full, or a closed pipe?)");
     return;
   }
   refuse_input_as_output(path);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw Error("cannot open '" + path + "' for writing");
   out << contents;
-  if (!out) throw Error("error while writing '" + path + "'");
+  out.flush();
+  if (!out) throw Error("error while writing '" + path + "' (disk full?)");
 }
 
 void check_output_path(const std::string& path, const std::string& option) {

@@ -1,4 +1,5 @@
 // lieshape: command-line front end. Subcommands live in cmd_*.cpp and register themselves.
+#include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -39,6 +40,13 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "lieshape: error: " << e.what() << "\n";
+    return 1;
+  }
+  // A report printed to a full disk or a closed pipe is lost: say so (stdio flushes it at exit,
+  // unchecked).
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    std::cerr << "lieshape: error: error while writing to the standard output (disk full, or a closed pipe?)\n";
     return 1;
   }
   return 0;

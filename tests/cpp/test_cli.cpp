@@ -154,3 +154,19 @@ TEST(Cli, DemoRunsWithoutInput) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("d_S*"), std::string::npos) << r.out;
 }
+
+// A short output that the disk refuses (here /dev/full) is an error, not lost in the stream's
+// buffer at exit with status 0; so is a report on a full standard output.
+TEST(Cli, AnOutputTheDiskRefusesIsAnError) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  LIESHAPE_SHARED_FILE(asf, "data/cmu/subjects/16/16.asf");
+  CliRun r = run("joints " + asf + " --out /dev/full");
+  EXPECT_EQ(r.status, 1 << 8) << r.out;
+  EXPECT_NE(r.out.find("lieshape: error: error while writing '/dev/full' (disk full?)"), std::string::npos) << r.out;
+  r = run("joints " + asf + " --out - >/dev/full");
+  EXPECT_EQ(r.status, 1 << 8) << r.out;
+  r = run("demo --samples 20 >/dev/full");
+  EXPECT_EQ(r.status, 1 << 8) << r.out;
+  ASSERT_EQ(run("joints " + asf + " --out /dev/null").status, 0);  // a device that takes it
+}
