@@ -16,6 +16,7 @@
 #include "cli/cmd_experiment.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/experiment_tables.hpp"
+#include "cli/file_io.hpp"
 #include "core/error.hpp"
 #include "synthetic/chapter3_experiments.hpp"
 
@@ -238,6 +239,7 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
   cmd->add_flag("--quiet", args->quiet, "no progress messages on stderr");
   args->flags.add_to(*cmd, false);
   cmd->callback([args] {
+    cli::check_output_folder(args->out, "--out");  // before the work
     const auto t0 = std::chrono::steady_clock::now();
     synthetic::Chapter3Options o;
     o.curves.curve.samples = args->samples;

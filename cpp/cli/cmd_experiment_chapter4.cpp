@@ -13,6 +13,7 @@
 #include "cli/cmd_experiment.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/experiment_tables.hpp"
+#include "cli/file_io.hpp"
 #include "core/error.hpp"
 #include "signature/chapter4_experiments.hpp"
 
@@ -137,6 +138,7 @@ const cli::RegisterExperiment reg([](CLI::App& experiment) {
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress messages on stderr");
   cmd->callback([args] {
+    cli::check_output_folder(args->out, "--out");  // before the work
     signature::Chapter4Options o;
     o.curves.curve.samples = args->samples;
     o.matrix_levels = args->levels;

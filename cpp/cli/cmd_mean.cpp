@@ -41,8 +41,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--out", args->out, "the mean curve (curve CSV, as `lieshape align` reads)")->required();
   cmd->add_option("--aligned", args->aligned,
                   "folder for each input's curve as used (<amc stem>.csv), warps.csv/.svg, distances.tsv, history.tsv");
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
     cli::check_output_path(args->out);
+    if (cmd->get_option("--aligned")->count() > 0) cli::check_output_folder(args->aligned, "--aligned");
     const cli::ClassCurves set = cli::load_class(args->flags);
     // The folder's own files are reserved: a clip named warps.* gets a numbered stem.
     const std::vector<std::string> stems = cli::member_stems(set.sources, {"warps"});

@@ -13,6 +13,7 @@
 
 #include "cli/class_mean.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/file_io.hpp"
 #include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -70,6 +71,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     po.components = args->components;
     po.mode_components = args->components;
     po.steps = parse_steps(args->steps);
+    cli::check_output_folder(args->out, "--out");  // before the work
     const cli::ClassCurves set = cli::load_class(args->flags);
     if (set.curves.size() < 2)
       throw InvalidArgument(args->flags.manifest + ": modes need at least 2 rows" +

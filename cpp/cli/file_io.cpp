@@ -141,6 +141,26 @@ void check_output_path(const std::string& path, const std::string& option) {
                           " (permissions)");
 }
 
+void check_output_folder(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw InvalidArgument(option + " is empty: give a folder (an unset shell variable?)");
+  const std::string name = escape(path, 200);
+  std::error_code ec;
+  if (fs::exists(fs::status(path, ec))) {
+    if (!fs::is_directory(fs::status(path, ec))) throw InvalidArgument(option + " " + name + " is a file (expected a folder)");
+    if (::access(path.c_str(), W_OK) != 0) throw InvalidArgument(option + " " + name + ": cannot create files in it (permissions)");
+    return;
+  }
+  // A new folder: the nearest folder above it that exists is where it is created.
+  fs::path above = fs::path(path).parent_path();
+  while (!above.empty() && !fs::exists(fs::status(above, ec))) above = above.parent_path();
+  if (above.empty()) above = ".";
+  if (!fs::is_directory(fs::status(above, ec)))
+    throw InvalidArgument(option + " " + name + ": " + escape(above.string(), 200) + " is a file, not a folder");
+  if (::access(above.c_str(), W_OK) != 0)
+    throw InvalidArgument(option + " " + name + ": cannot create a folder in " + escape(above.string(), 200) + " (permissions)");
+}
+
 void write_file_atomic(const std::string& path_given, const std::string& contents) {
   namespace fs = std::filesystem;
   if (path_given == "-") {

@@ -21,6 +21,9 @@ void refuse_input_as_output(const std::string& path);
 /// folder, in an existing folder where files can be created (or an existing device, FIFO or socket
 /// that can be written, or "-"). Throws InvalidArgument naming the option, the path and why.
 void check_output_path(const std::string& path, const std::string& option = "--out");
+/// check_output_path for an output folder (created by the command if new): not empty, not an
+/// existing file, and the nearest existing folder at or above it can be written to.
+void check_output_folder(const std::string& path, const std::string& option);
 /// Writes `path` so that it either has all of `contents` or is left as it was: the text goes to
 /// a temporary file beside it, which is then renamed over `path` ("-" = stdout). A process killed
 /// midway never leaves a partial file under `path`. A symbolic link is followed (its target is

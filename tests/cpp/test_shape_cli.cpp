@@ -251,3 +251,28 @@ TEST(ShapeCli, ErrorsNameTheProblem) {
     EXPECT_FALSE(std::filesystem::exists(dir / "m")) << args;
   }
 }
+
+// An output folder that cannot be one (an existing file, an empty name) is refused before the
+// work: before, `mean --aligned FILE` computed the mean, wrote --out and only then failed (the
+// mean without its folder), `mean --aligned ''` wrote no folder in silence, and `modes --out FILE`
+// failed after the whole PCA.
+TEST(ShapeCli, OutputFoldersAreCheckedBeforeTheWork) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
+  const auto dir = temp_dir("folders");
+  const std::string file = (dir / "a_file.txt").string(), mean = (dir / "m.csv").string();
+  std::ofstream(file) << "not a folder\n";
+  const std::string base = " --manifest " + manifest + " --label 'Climb Stairs' --quiet ";
+  auto r = run_cli("mean" + base + "--out " + mean + " --aligned " + file);
+  EXPECT_EQ(r.status, 1 << 8) << r.out;
+  EXPECT_NE(r.out.find("lieshape: error: --aligned " + file + " is a file (expected a folder)"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(mean));
+  r = run_cli("mean" + base + "--out " + mean + " --aligned ''");
+  EXPECT_EQ(r.status, 1 << 8) << r.out;
+  EXPECT_NE(r.out.find("--aligned is empty"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(mean));
+  r = run_cli("modes --manifest " + manifest + " --label 'Climb Stairs' --out " + file + "/sub");  // with progress
+  EXPECT_EQ(r.status, 1 << 8) << r.out;
+  EXPECT_NE(r.out.find("--out " + file + "/sub: " + file + " is a file, not a folder"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("iteration"), std::string::npos) << "refused before the mean: " << r.out;
+}
