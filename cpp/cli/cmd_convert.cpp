@@ -98,12 +98,19 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cli::add_joint_map_option(*cmd, a->joint_map,
                             "BVH -> AMC: mapping file (lines 'canonical<TAB>joint name') for joint names only it knows: "
                             "it finds the hips and the joints the world axes are read from");
-  cmd->callback([a, extra_root] {
+  cmd->callback([a, extra_root, cmd] {
     if (extra_root->count() > 0 && a->extra_root.empty())
-      throw InvalidArgument("convert: --extra-root is empty: give the joint's name (e.g. Armature), or leave the option out");
+      cli::usage_error("convert: --extra-root is empty: give the joint's name (e.g. Armature), or leave the option out");
     if (a->inputs.size() == 1) {
       if (!mocap::is_bvh_path(a->inputs[0]))
-        throw InvalidArgument("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
+        cli::usage_error("convert: one input must be a .bvh file (for ASF/AMC give IN.asf IN.amc)");
+      // The options of the BVH that ASF + AMC -> BVH writes: a BVH input is converted whole, as it
+      // is (before, they were ignored in silence: --end 10 wrote every frame).
+      for (const char* bvh_only : {"--order", "--six-channels", "--extra-root", "--names", "--frame-step", "--start",
+                                   "--end", "--frame-rate", "--scale", "--crlf"})
+        if (cmd->get_option(bvh_only)->count() > 0)
+          cli::usage_error(std::string("convert: ") + bvh_only +
+                           " is an option of ASF + AMC -> BVH; a BVH input is converted to ASF + AMC whole, as it is");
       const mocap::JointMapOverrides map = cli::read_joint_map(a->joint_map);
       const mocap::BvhClip bvh = mocap::parse_bvh(cli::read_file(a->inputs[0]), a->inputs[0]);
       mocap::BvhImportOptions import;
@@ -138,8 +145,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       check_output(a->out, ".amc", "--out", {a->inputs[0]});
       check_output(asf, ".asf", a->asf_out.empty() ? "the ASF (--out with .asf)" : "--asf", {a->inputs[0], a->out});
       const std::string stem = std::filesystem::path(a->inputs[0]).stem().string();
-      cli::write_file(asf, mocap::write_asf(clip.skeleton, stem));
-      cli::write_file(a->out, mocap::write_amc(clip.skeleton, clip.motion));
+      cli::write_file_atomic(asf, mocap::write_asf(clip.skeleton, stem));
+      cli::write_file_atomic(a->out, mocap::write_amc(clip.skeleton, clip.motion));
       // An AMC states no frame rate: it is read as CMU's 120 Hz. A Frame Time written to 6 decimals
       // (CMU's BVH conversions: .008333, 120.0048 Hz) is off 120 by up to 6e-5 relative from its
       // rounding alone, so only a larger deviation is a rate of its own; it is printed to 6 digits.
@@ -160,10 +167,10 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     if (cli::has_extension(asf, ".amc") && cli::has_extension(amc, ".asf"))
       throw InvalidArgument("convert: give the skeleton first: IN.asf IN.amc (got '" + asf + "' '" + amc + "')");
     check_output(a->out, ".bvh", "--out", {asf, amc});
-    if (!a->asf_out.empty())
-      throw InvalidArgument("convert: --asf names the ASF to write for a BVH input; for IN.asf IN.amc -> BVH leave it out");
-    if (!a->joint_map.empty())
-      throw InvalidArgument("convert: --joint-map reads a BVH input's joints; an ASF names CMU's joints already");
+    if (cmd->get_option("--asf")->count() > 0)
+      cli::usage_error("convert: --asf names the ASF to write for a BVH input; for IN.asf IN.amc -> BVH leave it out");
+    if (cmd->get_option("--joint-map")->count() > 0)
+      cli::usage_error("convert: --joint-map reads a BVH input's joints; an ASF names CMU's joints already");
     const auto clip = mocap::parse_clip(cli::read_file(asf), asf, cli::read_file(amc), amc);
     mocap::BvhWriteOptions o;
     o.rotation_order = a->order;
@@ -175,7 +182,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     o.frame_rate = a->rate;
     o.length_scale = a->scale;
     o.newline = a->crlf ? "\r\n" : "\n";
-    cli::write_file(a->out, mocap::write_bvh(clip.skeleton, clip.motion, o));
+    cli::write_file_atomic(a->out, mocap::write_bvh(clip.skeleton, clip.motion, o));
     const int end = a->end < 0 ? clip.motion.frames() : a->end;
     if ((end - a->start + a->step - 1) / a->step == 1)
       std::fprintf(stderr, "convert: warning: %s holds 1 frame (--start, --end and --frame-step leave one): it can be "

@@ -228,6 +228,18 @@ TEST(BvhCli, ConvertRefusesToOverwriteItsInputsAndChecksExtensionsAndFrameRate) 
   refused(bvh + " --out " + bvh, "must be a .amc file");
   refused(bvh + " --out " + (tmp / "c.amc").string() + " --asf " + bvh, "must be a .asf file");
   refused(bvh + " --out " + (tmp / "d.amc").string() + " --asf " + (tmp / "d.amc").string(), "must be a .asf file");
+  // The options of the BVH written from ASF + AMC are refused for a BVH input (exit 2), not
+  // ignored: --end 10 wrote all 20 frames.
+  for (const std::string& only : {"--end 10", "--start 3", "--frame-step 2", "--frame-rate 30", "--scale 2",
+                                  "--order XYZ", "--names mixamo", "--six-channels", "--crlf", "--extra-root Armature"}) {
+    const auto ignored = run_cli("convert " + bvh + " " + only + " --out " + (tmp / "e.amc").string());
+    EXPECT_EQ(ignored.status, 2 << 8) << only << "\n" << ignored.out;
+    EXPECT_NE(ignored.out.find("lieshape: error: convert: " + only.substr(0, only.find(' ')) +
+                               " is an option of ASF + AMC -> BVH; a BVH input is converted to ASF + AMC whole"),
+              std::string::npos) << only << "\n" << ignored.out;
+    EXPECT_FALSE(fs::exists(tmp / "e.amc")) << only;
+    EXPECT_FALSE(fs::exists(tmp / "e.asf")) << only;
+  }
   // Nothing was overwritten.
   EXPECT_EQ(slurp(amc), amc_text);
   EXPECT_EQ(slurp(asf), asf_text);
