@@ -8,6 +8,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/file_io.hpp"
 #include "cli/flag_checks.hpp"
+#include "core/error.hpp"
 #include "io/csv_reader.hpp"
 #include "signature/log_signature.hpp"
 #include "signature/lyndon_basis.hpp"
@@ -51,6 +52,9 @@ void add_signature_command(CLI::App& app, bool log) {
   cmd->callback([args, log] {
     cli::check_output_path(args->out);
     const RowMatrix path = io::read_numeric_csv(cli::read_file(args->in), args->in).values;
+    if (path.rows() == 0 || path.cols() == 0)
+      throw ParseError(args->in, 0, "rows", "the file has no points (expected one point per row, its d coordinates "
+                                            "comma-separated)");
     if (log) {
       const VectorXd ls = signature::log_signature(path, args->level);
       std::vector<std::string> labels;

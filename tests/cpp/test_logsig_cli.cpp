@@ -119,9 +119,13 @@ TEST(LogsigCli, MalformedInputAndAbsurdLevelsAreClearErrors) {
   EXPECT_EQ(log.status, 1 << 8) << log.out;
   EXPECT_NE(log.out.find("the log-signature at level 3 overflows a double"), std::string::npos) << log.out;
 
-  const CliRun empty = run("logsig --level 2 --in " + temp_file("empty.csv", "# nothing\n"));
-  EXPECT_NE(empty.status, 0);
-  EXPECT_NE(empty.out.find("error"), std::string::npos) << empty.out;
+  // A file without points is named (it said "path has no points (0 rows, 0 columns)").
+  for (const char* cmd : {"logsig", "sig"}) {
+    const std::string file = temp_file("empty.csv", "# nothing\n");
+    const CliRun empty = run(std::string(cmd) + " --level 2 --in " + file);
+    EXPECT_EQ(empty.status, 1 << 8) << empty.out;
+    EXPECT_EQ(empty.out.rfind("lieshape: error: " + file + ": rows: the file has no points", 0), 0u) << empty.out;
+  }
 
   const CliRun missing = run("sig --level 2 --in /nonexistent/path.csv");
   EXPECT_NE(missing.status, 0);
