@@ -57,6 +57,7 @@ const cli::RegisterCommand reg([](CLI::App& app) {
   cmd->add_option("--manifest", args->manifest, "TSV with header 'label amc asf start end' ('-' '-' or no start/end columns: whole files; CMU names NN_MM.amc)")
       ->required();
   cmd->add_option("--candidates", args->candidates, "all, dp, logsig, combined or candidate names, comma-separated")
+      ->check(cli::name_check("--candidates", [](const std::string& v) { (void)cli::select_candidates(v); }))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->check(cli::at_least(0))->capture_default_str();
   cmd->add_option("--pca", args->pca, "PCA components of the PCA-cosine scores")->check(cli::at_least(1))->capture_default_str();

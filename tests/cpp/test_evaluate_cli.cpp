@@ -56,9 +56,13 @@ TEST(EvaluateCli, BadInputGetsClearErrors) {
   LIESHAPE_SHARED_FILE(asf, "data/cmu/subjects/16/16.asf");
   const fs::path m = write_manifest("one.tsv", "Walk\tCMU/subjects/16/16_16.amc\tCMU/subjects/16/16.asf\t0\t40\n"
                                                "Run\tCMU/subjects/16/16_45.amc\tCMU/subjects/16/16.asf\t0\t40\n");
-  auto r = run_cli("evaluate --manifest " + m.string() + " --candidates dp:nonsense");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("unknown candidate or group 'dp:nonsense'"), std::string::npos) << r.out;
+  // An unknown or empty candidate list is an option error (exit 2), found before the manifest is read.
+  auto r = run_cli("evaluate --manifest /nonexistent/m.tsv --candidates dp:nonsense");
+  EXPECT_EQ(r.status, 2 << 8) << r.out;
+  EXPECT_NE(r.out.find("lieshape: error: --candidates: unknown candidate or group 'dp:nonsense'"), std::string::npos) << r.out;
+  r = run_cli("evaluate --manifest /nonexistent/m.tsv --candidates ''");
+  EXPECT_EQ(r.status, 2 << 8) << r.out;
+  EXPECT_NE(r.out.find("lieshape: error: --candidates: empty list"), std::string::npos) << r.out;
   r = run_cli("evaluate --manifest " + m.string() + " --candidates logsig:default --quiet");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("at least two subjects"), std::string::npos) << r.out;
