@@ -8,8 +8,8 @@
 #include <exception>
 #include <functional>
 #include <type_traits>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "core/user_text.hpp"
 
@@ -66,20 +66,23 @@ CLI::Validator checked_by_core(std::function<void(T)> check, std::function<std::
         }
         return {};
       },
-      std::is_same_v<T, std::string> ? "TEXT" : std::is_integral_v<T> ? "INT" : "FLOAT");
+      "");  // the help names the type alone ("INT", not "INT:INT")
 }
 
 /// A name flag that takes one of `names`: "must be one of text, json; got 'x'".
 inline CLI::Validator one_of(std::vector<std::string> names) {
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  std::string list, choices;
+  for (const std::string& n : names) {
+    list += (list.empty() ? "" : ", ") + n;
+    choices += (choices.empty() ? "" : "|") + n;
+  }
   return CLI::Validator(
       [names, list](std::string& text) -> std::string {
         for (const std::string& n : names)
           if (text == n) return {};
         return "must be one of " + list + "; got '" + escape(text, 80) + "'";
       },
-      "NAME");
+      choices);
 }
 
 /// checked_by_core of a name (--preset, --method ...) whose parser's message needs no renaming.
