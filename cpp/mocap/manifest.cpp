@@ -79,10 +79,13 @@ std::vector<ManifestEntry> parse_manifest(std::string_view text, const std::stri
                        f.size() >= 3 ? "write '-' in start and end for the whole file" : expected);
     if (f.size() > columns)
       throw ParseError(file, line_no, "row", "has " + std::to_string(f.size()) + " tab-separated fields", expected);
+    // What each field holds, for the message (it said "is empty ()" for the first three).
+    static const char* const kExpected[] = {
+        "the motion's class, e.g. Walk", "the motion file, .amc or .bvh, relative to the manifest",
+        "the .asf skeleton of an AMC file, or '-' for a BVH file", "write '-' in start and end for the whole file",
+        "write '-' in start and end for the whole file"};
     for (size_t c = 0; c < columns; ++c)
-      if (f[c].empty())
-        throw ParseError(file, line_no, kColumns[c], "is empty",
-                         c < 3 ? std::string() : std::string("write '-' in start and end for the whole file"));
+      if (f[c].empty()) throw ParseError(file, line_no, kColumns[c], "is empty", kExpected[c]);
     if (rows.size() >= max_rows)
       throw ParseError(file, line_no, "row", "more than " + std::to_string(max_rows) + " rows");
     ManifestEntry e;

@@ -171,6 +171,18 @@ TEST(Manifest, MalformedManifestsNameLineAndField) {
     }
   }
   EXPECT_THROW(parse_manifest(with_line("Run\tb.amc\tb.asf\t0\t10"), "m.tsv", 1), ParseError);
+  // An empty field says what belongs there (it said "is empty ()" for label, amc and asf).
+  for (const auto& [row, message] : std::vector<std::pair<std::string, std::string>>{
+           {"\tb.amc\tb.asf\t0\t10", "bad.tsv:3: label: is empty (the motion's class, e.g. Walk)"},
+           {"Walk\t\tb.asf\t0\t10", "bad.tsv:3: amc: is empty (the motion file, .amc or .bvh, relative to the manifest)"},
+           {"Walk\tb.amc\t\t0\t10", "bad.tsv:3: asf: is empty (the .asf skeleton of an AMC file, or '-' for a BVH file)"}}) {
+    try {
+      parse_manifest(with_line(row), "bad.tsv");
+      ADD_FAILURE() << row << ": no error";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
+  }
 }
 
 TEST(Manifest, ReadsTheThesisManifest) {
