@@ -68,6 +68,8 @@ void refuse_input_as_output(const std::string& path) {
 std::string read_file(const std::string& path, FileRole role) {
   namespace fs = std::filesystem;
   constexpr std::uintmax_t kMaxBytes = std::uintmax_t(1) << 30;  // 1 GiB: no input is that large
+  // An empty name (an unset shell variable) said ": cannot open the file (it does not exist)".
+  if (path.empty()) throw InvalidArgument("an input file name is empty (an unset shell variable?)");
   const std::string name = escape(path, 200);
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);

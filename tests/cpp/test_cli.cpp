@@ -59,6 +59,12 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
   CliRun r = run("align " + good + " " + bad);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("bad.csv:2: column 7: 'zz' is not a number"), std::string::npos) << r.out;
+  // An empty file name is named as such, not as a file ": cannot open the file".
+  for (const std::string& args : {"align " + good + " ''", std::string("joints ''"), std::string("logsig --in ''")}) {
+    r = run(args);
+    EXPECT_EQ(r.status, 1 << 8) << args;
+    EXPECT_EQ(r.out, "lieshape: error: an input file name is empty (an unset shell variable?)\n") << args;
+  }
   r = run("align " + good + " /nonexistent/x.csv");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("/nonexistent/x.csv: cannot open the file (it does not exist)"), std::string::npos) << r.out;
