@@ -6,11 +6,11 @@
 
 #include "align/dp_neighbourhood.hpp"
 #include "align/dp_options.hpp"
-#include "cli/flag_checks.hpp"
-#include "lie/algebra_metric.hpp"
 #include "align/resolution_policy.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
+#include "lie/algebra_metric.hpp"
 #include "study/motion_study.hpp"
 
 namespace lieshape::cli {
