@@ -120,8 +120,9 @@ std::string clip_context(const MotionSource& m) {
                                  ? std::string("all frames")
                                  : "frames " + std::to_string(m.range.start) + " to " + std::to_string(m.range.end);
   const std::string name = m.name.empty() ? m.amc_file : m.name;
-  if (name == m.amc_file) return "clip " + escape(m.amc_file, 200) + " (" + frames + ")";  // named by its file
-  return "clip " + escape(name) + " (" + escape(m.amc_file, 200) + ", " + frames + ")";
+  const std::string where = m.origin.empty() ? "" : escape(m.origin, 200) + ": ";
+  if (name == m.amc_file) return where + "clip " + escape(m.amc_file, 200) + " (" + frames + ")";  // named by its file
+  return where + "clip " + escape(name) + " (" + escape(m.amc_file, 200) + ", " + frames + ")";
 }
 
 namespace {

@@ -122,6 +122,8 @@ struct MotionSource {
   /// Frames per second of the recording; 0 (the default) = the file's own (BVH `Frame Time`),
   /// or kAcclaimFramesPerSecond for AMC files, which do not state it.
   double frames_per_second = 0.0;
+  /// Where the clip was listed, for messages ("M.tsv:5", a manifest's file and line); empty: nowhere.
+  std::string origin;
 };
 
 /// The frame rate assumed for AMC files (CMU's capture rate).

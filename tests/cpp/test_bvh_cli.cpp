@@ -93,6 +93,17 @@ TEST(BvhCli, ConvertJointsAndMixedManifest) {
   r = run_cli("distances --manifest " + (tmp / "bad.tsv").string() + " --quiet --out " + (tmp / "b.csv").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("bad.tsv:2: asf: must be '-' for a BVH file"), std::string::npos) << r.out;
+  // A window past the clip's end, found when the clip is read: the message names the manifest line
+  // too (it named the clip alone), in distances and in mean alike.
+  {
+    std::ofstream far(tmp / "far.tsv");
+    far << "label\tamc\tasf\tstart\tend\nWalk\twalk.bvh\t-\t0\t140\nJump\tjump.bvh\t-\t100\t900\n";
+  }
+  for (const std::string& cmd : {std::string("distances"), std::string("mean")}) {
+    r = run_cli(cmd + " --manifest " + (tmp / "far.tsv").string() + " --quiet --out " + (tmp / "f.csv").string());
+    EXPECT_EQ(r.status, 1 << 8) << cmd << r.out;
+    EXPECT_NE(r.out.find((tmp / "far.tsv").string() + ":3: clip jump.bvh"), std::string::npos) << cmd << r.out;
+  }
   fs::remove_all(tmp);
 }
 
