@@ -89,20 +89,15 @@ export async function waitForMotions(page, n, timeout = 120_000) {
 }
 
 /**
- * Clicks Compute and waits until it finished; returns page-time bounds, the status text and, from
- * a Chromium trace, the main-thread tasks over 50 ms with their wall and thread-CPU times (to
- * tell a busy page from a CPU-starved one in failure messages).
+ * Runs `action` under a Chromium trace; returns what it returned and the main-thread tasks over
+ * 50 ms with their wall and thread-CPU times (to tell a busy page from a CPU-starved one).
  */
-export async function computeAndWait(page, timeout = 300_000) {
+export async function traceMainThread(page, action) {
   const cdp = await page.context().newCDPSession(page);
   const events = [];
   cdp.on('Tracing.dataCollected', (d) => events.push(...d.value));
   await cdp.send('Tracing.start', { traceConfig: { includedCategories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] }, transferMode: 'ReportEvents' });
-  const t0 = await page.evaluate(() => performance.now());
-  await page.click('#compute');
-  await page.waitForFunction(() => document.body.dataset.computing !== 'true' && /Done|Failed|Cancelled/.test(document.querySelector('#progress-text').textContent), null, { timeout });
-  const t1 = await page.evaluate(() => performance.now());
-  const text = await page.textContent('#progress-text');
+  const value = await action();
   const complete = new Promise((res) => cdp.once('Tracing.tracingComplete', res));
   await cdp.send('Tracing.end');
   await complete;
@@ -111,7 +106,22 @@ export async function computeAndWait(page, timeout = 300_000) {
   const tasks = events
     .filter((e) => main && e.ph === 'X' && e.name === 'RunTask' && e.pid === main.pid && e.tid === main.tid && e.dur > 50_000)
     .map((e) => ({ wallMs: Math.round(e.dur / 1000), cpuMs: Math.round((e.tdur ?? e.dur) / 1000) }));
-  return { t0, t1, text, tasks };
+  return { value, tasks };
+}
+
+/**
+ * Clicks Compute and waits until it finished; returns page-time bounds, the status text and the
+ * main-thread tasks over 50 ms (traceMainThread).
+ */
+export async function computeAndWait(page, timeout = 300_000) {
+  const { value, tasks } = await traceMainThread(page, async () => {
+    const t0 = await page.evaluate(() => performance.now());
+    await page.click('#compute');
+    await page.waitForFunction(() => document.body.dataset.computing !== 'true' && /Done|Failed|Cancelled/.test(document.querySelector('#progress-text').textContent), null, { timeout });
+    const t1 = await page.evaluate(() => performance.now());
+    return { t0, t1, text: await page.textContent('#progress-text') };
+  });
+  return { ...value, tasks };
 }
 
 /** "wall 112 ms / CPU 1 ms, ..." for messages. */
