@@ -16,6 +16,7 @@ import {
   type SearchOptions,
   type TruncationStudyOptions,
 } from 'lieshape';
+import { kUnreadableKind, readMotionText, readText, UnreadableFile } from './file_text';
 import type { Request, Response, WireError } from './protocol';
 
 const scope = self as unknown as {
@@ -66,23 +67,33 @@ function clipCurve(it: { id: number; start: number; end: number }, options: Moti
 let searchQuery: Curve[] | null = null;
 
 const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
-  load(ls, id: number, asfName: string, asfText: string, amcName: string, amcText: string) {
+  // Files arrive as the page's Blobs and are read here; `copies` (in the order of the files given)
+  // are the in-memory copies of those that were Files, for the page to keep (file_text.ts).
+  load(ls, id: number, asfName: string, asf: Blob, amcName: string, amc: Blob) {
     clips.get(id)?.dispose();
     clips.delete(id);
     names.delete(id);
-    const c = ls.loadMocapClip({ asf: asfText, asfFile: asfName, amc: amcText, amcFile: amcName });
+    const motion = readMotionText(amc);
+    let skeleton: ReturnType<typeof readText>;
+    try {
+      skeleton = readText(asf);
+    } catch (e) {
+      throw e instanceof UnreadableFile ? new UnreadableFile(`its skeleton ${asfName}: ${e.message}`) : e;
+    }
+    const c = ls.loadMocapClip({ asf: skeleton.text, asfFile: asfName, amc: motion.text, amcFile: amcName });
     clips.set(id, c);
     names.set(id, amcName);
-    return c.info;
+    return { info: c.info, copies: [skeleton.copy, motion.copy] };
   },
-  loadBvh(ls, id: number, name: string, text: string) {
+  loadBvh(ls, id: number, name: string, bvh: Blob) {
     clips.get(id)?.dispose();
     clips.delete(id);
     names.delete(id);
-    const c = ls.loadBvhClip({ bvh: text, bvhFile: name });
+    const motion = readMotionText(bvh);
+    const c = ls.loadBvhClip({ bvh: motion.text, bvhFile: name });
     clips.set(id, c);
     names.set(id, name);
-    return c.info;
+    return { info: c.info, copies: [motion.copy] };
   },
   unload(_ls, id: number) {
     clips.get(id)?.dispose();
@@ -90,8 +101,17 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
     names.delete(id);
     return true;
   },
-  parseAsf: (ls, name: string, text: string) => ls.parseAsf(text, { file: name }),
-  parseManifest: (ls, name: string, text: string) => ls.parseManifest(text, { file: name }),
+  /** Refuses an empty or binary motion file (as load does), for a motion not loaded for want of its skeleton. */
+  checkMotionFile(_ls, file: Blob) {
+    return { copies: [readMotionText(file).copy] };
+  },
+  /** Checks an ASF file (the clips parse it again with their motion). */
+  parseAsf(ls, name: string, file: Blob) {
+    const { text, copy } = readText(file);
+    ls.parseAsf(text, { file: name });
+    return { copies: [copy] };
+  },
+  parseManifest: (ls, name: string, file: Blob) => ls.parseManifest(readText(file).text, { file: name }),
   positions: (_ls, id: number, start: number, end: number) => clip(id).jointPositions({ start, end }),
   curves: (_ls, items: { id: number; start: number; end: number }[], options: MotionCurveOptions) => items.map((it) => clipCurve(it, options)),
   /**
@@ -181,6 +201,7 @@ const methods: Record<string, (ls: Lieshape, ...args: never[]) => unknown> = {
 };
 
 function wire(e: unknown): WireError {
+  if (e instanceof UnreadableFile) return { kind: kUnreadableKind, message: e.message };
   if (e instanceof LieshapeError) {
     const w: WireError = { kind: e.kind, message: e.message };
     if (e.file !== undefined) w.file = e.file;

@@ -1,12 +1,16 @@
-// The set of loaded motions: uploaded texts (ASF skeletons, AMC motions, BVH files, manifests),
+// The set of loaded motions: uploaded files (ASF skeletons, AMC motions, BVH files, manifests),
 // pairing of each AMC with its ASF (by subject prefix, "16_05.amc" -> "16.asf", overridable; a BVH
 // holds its own skeleton and its joints are mapped onto the CMU ones by the package), per-motion
 // label and frame range, and parsing in the compute worker. Emits 'change' on every update.
-import { type ComputeClient, describeError, type RestartEvent } from '../compute/client';
+// Files are kept as Blobs and read by the workers (web/src/compute/file_text.ts): never decoded or
+// copied on the page, whose main thread a large motion file would hold.
+import { type ComputeClient, ComputeError, describeError, type RestartEvent } from '../compute/client';
+import { kUnreadableKind } from '../compute/file_text';
 
 export interface SourceFile {
   name: string;
-  text: string;
+  /** The file's bytes (a dropped File, a fetched sample); posted to workers by reference. */
+  data: Blob;
 }
 
 export interface Motion {
@@ -68,6 +72,9 @@ export const kAmcFrameRate = 120;
 const ignoredMessage = (name: string) => `${name}: not an .asf, .amc, .bvh or manifest (.tsv) file; ignored`;
 const baseName = (p: string) => p.replace(/\\/g, '/').split('/').pop() ?? p;
 const lower = (s: string) => s.toLowerCase();
+const unreadable = (e: unknown): e is ComputeError => e instanceof ComputeError && e.kind === kUnreadableKind;
+/** A worker's error about file `name`: a reason why it could not be read is put after its name. */
+const fileError = (name: string, e: unknown) => (unreadable(e) ? `${name}: ${e.message}` : describeError(e));
 
 /** "16_05.amc" -> "16"; "synthetic_walk_01.amc" -> "synthetic". */
 export function subjectPrefix(amcName: string): string {
@@ -95,10 +102,14 @@ export function pairAsf(amcName: string, asfNames: readonly string[]): string {
 
 export class MotionStore extends EventTarget {
   readonly motions: Motion[] = [];
-  readonly asfTexts = new Map<string, string>();
+  /** The loaded ASF files by name (the mean panel poses its curves on them too). */
+  readonly asfFiles = new Map<string, Blob>();
   readonly asfErrors = new Map<string, string>();
   readonly problems: Problem[] = [];
-  readonly #amcTexts = new Map<number, string>();
+  /** Each motion's AMC or BVH file. */
+  readonly #motionFiles = new Map<number, Blob>();
+  /** The latest #parseOne of each motion (an earlier one still in flight drops its result). */
+  readonly #parseGeneration = new Map<number, number>();
   #nextId = 1;
   #manifest: { file: string; rows: ManifestRow[] } | null = null;
   /** Problems the manifest's last application reported (replaced when it is applied again). */
@@ -130,7 +141,7 @@ export class MotionStore extends EventTarget {
   }
 
   get asfNames(): string[] {
-    return [...this.asfTexts.keys()].sort();
+    return [...this.asfFiles.keys()].sort();
   }
 
   /** Motions that are parsed and included, in table order. */
@@ -158,9 +169,10 @@ export class MotionStore extends EventTarget {
   async clear(): Promise<void> {
     for (const m of this.motions) void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
     this.motions.length = 0;
-    this.asfTexts.clear();
+    this.asfFiles.clear();
     this.asfErrors.clear();
-    this.#amcTexts.clear();
+    this.#motionFiles.clear();
+    this.#parseGeneration.clear();
     this.problems.length = 0;
     this.#manifest = null;
     this.#changed();
@@ -179,12 +191,12 @@ export class MotionStore extends EventTarget {
     if (!options.synthetic && amcs.length > 0 && this.motions.length > 0 && this.motions.every((m) => m.synthetic)) {
       for (const m of this.motions) {
         void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
-        this.#amcTexts.delete(m.id);
+        this.#motionFiles.delete(m.id);
       }
       this.motions.length = 0;
       this.#manifest = null;  // the samples' own manifest
       for (const a of this.#sampleAsfs) {
-        this.asfTexts.delete(a);
+        this.asfFiles.delete(a);
         this.asfErrors.delete(a);
       }
       this.problems.push({
@@ -198,20 +210,20 @@ export class MotionStore extends EventTarget {
         this.problems.push({ file: f.name, message: ignoredMessage(f.name) });
 
     for (const f of asfs) {
-      this.asfTexts.set(f.name, f.text);
+      this.asfFiles.set(f.name, f.data);
       this.asfErrors.delete(f.name);
       try {
-        await this.#client.call('parseAsf', [f.name, f.text]);
+        this.#keep([f.data], (await this.#client.call<{ copies: (Blob | null)[] }>('parseAsf', [f.name, f.data])).copies);
       } catch (e) {
-        this.asfErrors.set(f.name, describeError(e));
-        this.problems.push({ file: f.name, message: describeError(e) });
+        this.asfErrors.set(f.name, fileError(f.name, e));
+        this.problems.push({ file: f.name, message: fileError(f.name, e) });
       }
     }
     const touched = new Set<Motion>();
     for (const f of amcs) {
-      // A re-uploaded file replaces the text of every motion cut from it.
+      // A re-uploaded file replaces the file of every motion cut from it.
       for (const w of this.motions.filter((x) => x.file === f.name)) {
-        this.#amcTexts.set(w.id, f.text);
+        this.#motionFiles.set(w.id, f.data);
         touched.add(w);
       }
       let m = this.motions.find((x) => x.file === f.name);
@@ -239,7 +251,7 @@ export class MotionStore extends EventTarget {
         };
         this.motions.push(m);
       }
-      this.#amcTexts.set(m.id, f.text);
+      this.#motionFiles.set(m.id, f.data);
       touched.add(m);
     }
     // Pair by subject prefix (unless the user chose the ASF); reparse when the ASF changed or was re-uploaded.
@@ -256,15 +268,28 @@ export class MotionStore extends EventTarget {
     }
     for (const f of manifests) {
       try {
-        const rows = await this.#client.call<ManifestRow[]>('parseManifest', [f.name, f.text]);
+        const rows = await this.#client.call<ManifestRow[]>('parseManifest', [f.name, f.data]);
         this.#manifest = { file: f.name, rows };
       } catch (e) {
-        this.problems.push({ file: f.name, message: `${describeError(e)} (none of its rows is applied; fix it and drop it again)` });
+        this.problems.push({ file: f.name, message: `${fileError(f.name, e)} (none of its rows is applied; fix it and drop it again)` });
       }
     }
     if (this.#manifest) this.#applyManifest(touched);
     this.#changed();
     await this.#parse([...touched]);
+  }
+
+  /**
+   * Keeps the workers' in-memory copies of files read from disk (file_text.ts readText) in place of
+   * those files, wherever they are kept: read again later, a file changed on disk since would fail.
+   */
+  #keep(files: readonly Blob[], copies: readonly (Blob | null)[]): void {
+    files.forEach((file, k) => {
+      const copy = copies[k];
+      if (!copy) return;
+      for (const [id, f] of this.#motionFiles) if (f === file) this.#motionFiles.set(id, copy);
+      for (const [name, f] of this.asfFiles) if (f === file) this.asfFiles.set(name, copy);
+    });
   }
 
   /** Labels, ASFs, ranges and order from the manifest (rows naming unknown files are reported). */
@@ -287,7 +312,7 @@ export class MotionStore extends EventTarget {
       if (!m && ofFile.length > 0) {
         const src = ofFile[0]!;
         m = { ...src, id: this.#nextId++, status: 'pending', error: '', frames: 0, worker: 0, bones: [], parents: null };
-        this.#amcTexts.set(m.id, this.#amcTexts.get(src.id) ?? '');
+        this.#motionFiles.set(m.id, this.#motionFiles.get(src.id) ?? new Blob());
         this.motions.push(m);
       }
       if (!m) {
@@ -321,70 +346,77 @@ export class MotionStore extends EventTarget {
   }
 
   async #parseOne(m: Motion, worker: number): Promise<void> {
-    {
-      const amc = this.#amcTexts.get(m.id);
-      if (amc === undefined) return;
-      // What is wrong with the file itself comes before the missing skeleton.
-      const unreadable = amc.trim() === '' ? 'the file is empty' : amc.includes('\0') ? 'it holds NUL bytes: a binary file, not motion text' : '';
-      if (unreadable) {
-        m.status = 'error';
-        m.error = `${m.name}: ${unreadable}`;
-        this.problems.push({ file: m.name, message: m.error });
-        this.#changed();
-        return;
+    const file = this.#motionFiles.get(m.id);
+    if (file === undefined) return;
+    const generation = (this.#parseGeneration.get(m.id) ?? 0) + 1;
+    this.#parseGeneration.set(m.id, generation);
+    const superseded = () => this.#parseGeneration.get(m.id) !== generation;
+    const noSkeleton = () => !m.bvh && (!m.asf || this.asfErrors.has(m.asf));
+    const fail = (message: string) => {
+      m.status = 'error';
+      m.error = message;
+      m.frames = 0;
+      this.problems.push({ file: m.name, message });
+      this.#changed();
+    };
+    if (noSkeleton()) {
+      // What is wrong with the file itself comes before the missing skeleton (load checks it too).
+      try {
+        this.#keep([file], (await this.#client.call<{ copies: (Blob | null)[] }>('checkMotionFile', [file], { worker })).copies);
+      } catch (e) {
+        if (superseded()) return;
+        if (unreadable(e)) return fail(fileError(m.name, e));
       }
-      if (!m.bvh && !m.asf) {
-        m.status = 'error';
+      // A skeleton that arrived meanwhile parses the motion again.
+      if (superseded() || !noSkeleton()) return;
+      m.status = 'error';
+      if (!m.asf) {
         const others = this.asfNames.length === 1 ? ` (${this.asfNames[0]} is another subject's: its bone axes give other joint rotations)` : '';
         m.error = `${m.name}: no skeleton; load ${subjectPrefix(m.file)}.asf or choose one${others}`;
-        this.#changed();
-        return;
-      }
-      if (!m.bvh && this.asfErrors.has(m.asf)) {
-        m.status = 'error';
+      } else {
         m.error = `skeleton ${m.asf} could not be read: ${this.asfErrors.get(m.asf)}`;
-        this.#changed();
-        return;
-      }
-      m.status = 'pending';
-      this.#changed();
-      try {
-        if (m.worker !== worker) void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
-        m.worker = worker;
-        const info = await this.#client.call<{ frames: number; frameRate: number; skeleton: { bones: string[]; parents: Int32Array } }>(
-          m.bvh ? 'loadBvh' : 'load',
-          m.bvh ? [m.id, m.file, amc] : [m.id, m.asf, this.asfTexts.get(m.asf)!, m.file, amc],
-          { worker },
-        );
-        // Refused here, on its own row: found only when the curves were built, it failed every motion's run.
-        if (info.frames < 2) throw new Error(`${m.name}: the file has ${info.frames} frame${info.frames === 1 ? '' : 's'}; a motion needs at least 2`);
-        m.frames = info.frames;
-        m.frameRate = info.frameRate > 0 ? info.frameRate : kAmcFrameRate;
-        m.bones = info.skeleton.bones;
-        m.parents = info.skeleton.parents;
-        m.status = 'ok';
-        m.error = '';
-        const want = m.wantRange;
-        const wantEnd = want ? (want.end ?? m.frames) : 0;
-        if (want && (want.start < 0 || wantEnd > m.frames || wantEnd - want.start < 2)) {
-          this.problems.push({ file: want.source, message: `${want.source}: frames [${want.start}, ${wantEnd}) lie outside ${m.name} (${m.frames} frames); using all frames` });
-          m.start = 0;
-          m.end = m.frames;
-        } else if (want) {
-          m.start = want.start;
-          m.end = wantEnd;
-        } else if (!(m.end > m.start && m.end <= m.frames)) {
-          m.start = 0;
-          m.end = m.frames;
-        }
-        m.wantRange = null;
-      } catch (e) {
-        m.status = 'error';
-        m.error = describeError(e);
-        m.frames = 0;
-        this.problems.push({ file: m.name, message: m.error });
       }
       this.#changed();
+      return;
+    }
+    m.status = 'pending';
+    this.#changed();
+    try {
+      if (m.worker !== worker) void this.#client.call('unload', [m.id], { worker: m.worker }).catch(() => undefined);
+      m.worker = worker;
+      const files = m.bvh ? [file] : [this.asfFiles.get(m.asf)!, file];
+      const { info, copies } = await this.#client.call<{ info: { frames: number; frameRate: number; skeleton: { bones: string[]; parents: Int32Array } }; copies: (Blob | null)[] }>(
+        m.bvh ? 'loadBvh' : 'load',
+        m.bvh ? [m.id, m.file, file] : [m.id, m.asf, files[0], m.file, file],
+        { worker },
+      );
+      this.#keep(files, copies);
+      if (superseded()) return;
+      // Refused here, on its own row: found only when the curves were built, it failed every motion's run.
+      if (info.frames < 2) throw new Error(`${m.name}: the file has ${info.frames} frame${info.frames === 1 ? '' : 's'}; a motion needs at least 2`);
+      m.frames = info.frames;
+      m.frameRate = info.frameRate > 0 ? info.frameRate : kAmcFrameRate;
+      m.bones = info.skeleton.bones;
+      m.parents = info.skeleton.parents;
+      m.status = 'ok';
+      m.error = '';
+      const want = m.wantRange;
+      const wantEnd = want ? (want.end ?? m.frames) : 0;
+      if (want && (want.start < 0 || wantEnd > m.frames || wantEnd - want.start < 2)) {
+        this.problems.push({ file: want.source, message: `${want.source}: frames [${want.start}, ${wantEnd}) lie outside ${m.name} (${m.frames} frames); using all frames` });
+        m.start = 0;
+        m.end = m.frames;
+      } else if (want) {
+        m.start = want.start;
+        m.end = wantEnd;
+      } else if (!(m.end > m.start && m.end <= m.frames)) {
+        m.start = 0;
+        m.end = m.frames;
+      }
+      m.wantRange = null;
+      this.#changed();
+    } catch (e) {
+      if (!superseded()) fail(fileError(m.name, e));
     }
   }
 
@@ -427,13 +459,13 @@ export class MotionStore extends EventTarget {
     const i = this.motions.findIndex((m) => m.id === id);
     if (i < 0) return;
     const [m] = this.motions.splice(i, 1);
-    this.#amcTexts.delete(id);
+    this.#motionFiles.delete(id);
+    this.#parseGeneration.delete(id);
     void this.#client.call('unload', [id], { worker: m!.worker }).catch(() => undefined);
     this.#changed();
   }
 }
 
-/** Reads browser File objects as text. */
 /**
  * Largest file the page reads, by kind. A CMU AMC takes about 1 KB per frame, so 128 MiB holds
  * more than 100,000 frames (the core takes recordings of up to 1,000,000: kMaxRecordingSamples);
@@ -451,10 +483,11 @@ export const DROP_LIMIT_BYTES = 512 * 2 ** 20;
 const mib = (bytes: number) => `${(bytes / 2 ** 20).toFixed(bytes < 10 * 2 ** 20 ? 1 : 0)} MiB`;
 
 /**
- * Reads dropped or picked files as text. Files of other kinds and files above their size limit
- * (FILE_LIMITS, DROP_LIMIT_BYTES) are not read at all; each is reported as a problem.
+ * The dropped or picked files to load (not read here: the compute workers read them). Files of
+ * other kinds and files above their size limit (FILE_LIMITS, DROP_LIMIT_BYTES) are left out; each
+ * is reported as a problem.
  */
-export async function readFiles(files: Iterable<File>): Promise<{ sources: SourceFile[]; problems: Problem[] }> {
+export function acceptFiles(files: Iterable<File>): { sources: SourceFile[]; problems: Problem[] } {
   const problems: Problem[] = [];
   const accepted: File[] = [];
   let total = 0;
@@ -474,8 +507,7 @@ export async function readFiles(files: Iterable<File>): Promise<{ sources: Sourc
       accepted.push(f);
     }
   }
-  const sources = await Promise.all(accepted.map(async (f) => ({ name: f.name, text: await f.text() })));
-  return { sources, problems };
+  return { sources: accepted.map((f) => ({ name: f.name, data: f })), problems };
 }
 
 /** The built-in synthetic samples (web/public/synthetic/, generated by scripts/generate-samples.mjs). */
@@ -494,7 +526,7 @@ export async function fetchSyntheticSamples(): Promise<SourceFile[]> {
     [...names].map(async (name) => {
       const r = await fetch(new URL(name, base));
       if (!r.ok) throw new Error(`built-in sample ${name}: HTTP ${r.status}`);
-      return { name, text: name === 'synthetic_motions.tsv' ? manifest : await r.text() };
+      return { name, data: name === 'synthetic_motions.tsv' ? new Blob([manifest]) : await r.blob() };
     }),
   );
 }

@@ -1,7 +1,7 @@
 // The "Motions" section: drop zone + file picker (many files at once), built-in synthetic
 // samples, the motion table (include, label, ASF override, frame range) and problem messages.
 import { byId, clear, el } from '../common/dom';
-import { fetchSyntheticSamples, type MotionStore, readFiles } from './motions';
+import { acceptFiles, fetchSyntheticSamples, type MotionStore } from './motions';
 
 export function mountLoadPanel(store: MotionStore): { loadSamples: () => Promise<void> } {
   const drop = byId('drop-zone');
@@ -14,7 +14,7 @@ export function mountLoadPanel(store: MotionStore): { loadSamples: () => Promise
     const list = [...files];
     if (list.length === 0) return;
     summary.textContent = `Reading ${list.length} file(s)…`;
-    const { sources, problems } = await readFiles(list);
+    const { sources, problems } = acceptFiles(list);
     store.report(problems);
     if (sources.length > 0) await store.addFiles(sources);
   };

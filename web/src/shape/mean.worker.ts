@@ -2,10 +2,11 @@
 // alignment and elastic PCA (Lieshape.elasticMean / elasticModes), posting progress after every alignment, and the
 // skeleton poses of the mean and mode curves. The page cancels a run by terminating the worker.
 import { createLieshape, type Curve, type ElasticMeanOptions } from 'lieshape';
+import { readText, UnreadableFile } from '../compute/file_text';
 
 export type MeanRequest =
   | { type: 'run'; curves: Curve[]; options: Omit<ElasticMeanOptions, 'progress'> }
-  | { type: 'pose'; key: string; asfText: string; asfName: string; curve: Curve; joints: 'thesis' | string[]; frames: number };
+  | { type: 'pose'; key: string; asf: Blob; asfName: string; curve: Curve; joints: 'thesis' | string[]; frames: number };
 
 const scope = self as unknown as { postMessage(m: unknown): void; onmessage: ((ev: MessageEvent<MeanRequest>) => void) | null };
 const ready = createLieshape();
@@ -25,10 +26,11 @@ scope.onmessage = async (ev) => {
       }
     } else {
       const times = Float64Array.from({ length: req.frames }, (_, k) => k / Math.max(1, req.frames - 1));
-      const positions = ls.skeletonFromRotationCurve({ asf: req.asfText, asfFile: req.asfName }, req.curve, { joints: req.joints, times });
+      const positions = ls.skeletonFromRotationCurve({ asf: readText(req.asf).text, asfFile: req.asfName }, req.curve, { joints: req.joints, times });
       scope.postMessage({ type: 'pose', key: req.key, positions });
     }
   } catch (e) {
-    scope.postMessage({ type: 'error', message: e instanceof Error ? e.message : String(e) });
+    const message = e instanceof Error ? e.message : String(e);
+    scope.postMessage({ type: 'error', message: e instanceof UnreadableFile && req.type === 'pose' ? `${req.asfName}: ${message}` : message });
   }
 };

@@ -106,14 +106,14 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
         if (ev.data.type === 'pose') resolve({ positions: ev.data.positions, bones: asf.bones.length, frames });
         else reject(new Error(ev.data.type === 'error' ? ev.data.message : 'unexpected reply'));
       };
-      const req: MeanRequest = { type: 'pose', key, asfText: store.asfTexts.get(asf.asf) ?? '', asfName: asf.asf, curve, joints: curveJoints, frames };
+      const req: MeanRequest = { type: 'pose', key, asf: store.asfFiles.get(asf.asf) ?? new Blob(), asfName: asf.asf, curve, joints: curveJoints, frames };
       w.postMessage(req);
     });
 
   const show = async () => {
     if (!result) return;
     const rep = members[result.mean.initial]!;
-    if (!store.asfTexts.get(rep.asf)) {
+    if (!store.asfFiles.get(rep.asf)?.size) {
       note.textContent = `The mean is played on the skeleton of its medoid ${rep.name}, which has no ASF skeleton (a BVH file): not shown.`;
       return;
     }

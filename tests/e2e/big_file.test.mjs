@@ -1,0 +1,94 @@
+// A large motion file dropped into the demo is read and parsed off the main thread: the page once
+// decoded it, scanned its text and copied it to a compute worker in one main-thread task (a 22 MB
+// BVH of 40,000 frames: 164 ms wall, 113 ms main-thread CPU). The file is made here, at test time,
+// from a small hierarchy and a few frame lines repeated; it is never committed.
+import assert from 'node:assert/strict';
+import { mkdtempSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { describeTasks, longTaskLimitMs, longTasksBetween, openPage, startApp, traceMainThread, waitForMotions } from './support.mjs';
+
+let app;
+let dir;
+before(async () => {
+  app = await startApp();
+  dir = mkdtempSync(join(tmpdir(), 'lieshape-big-file-e2e-'));
+});
+after(async () => {
+  await app?.close();
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
+
+// A chain of `joints` joints under the root (Hips), each with three rotation channels.
+function hierarchy(joints) {
+  const lines = ['HIERARCHY', 'ROOT Hips', '{', '  OFFSET 0 0 0', '  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation'];
+  for (let j = 1; j < joints; j++) lines.push(`${'  '.repeat(j)}JOINT Bone${j}`, `${'  '.repeat(j)}{`, `${'  '.repeat(j + 1)}OFFSET 0 5 0`, `${'  '.repeat(j + 1)}CHANNELS 3 Zrotation Xrotation Yrotation`);
+  lines.push(`${'  '.repeat(joints)}End Site`, `${'  '.repeat(joints)}{`, `${'  '.repeat(joints + 1)}OFFSET 0 3 0`, `${'  '.repeat(joints)}}`);
+  for (let j = joints - 1; j >= 0; j--) lines.push(`${'  '.repeat(j)}}`);
+  return lines.join('\n');
+}
+
+// `frames` frames, cycling through 120 distinct frame lines.
+function bigBvh(path, { joints, frames }) {
+  const cycle = Array.from({ length: 120 }, (_, f) => {
+    const v = [(0.4 * f).toFixed(4), '90.0000', '0.0000'];
+    for (let j = 0; j < joints; j++) for (let c = 0; c < 3; c++) v.push((25 * Math.sin((2 * Math.PI * f) / 120 + 0.7 * j + c)).toFixed(6));
+    return v.join(' ');
+  });
+  const body = Array.from({ length: frames }, (_, f) => cycle[f % cycle.length]).join('\n');
+  writeFileSync(path, `${hierarchy(joints)}\nMOTION\nFrames: ${frames}\nFrame Time: 0.008333\n${body}\n`);
+  return statSync(path).size;
+}
+
+test('dropping a 40,000-frame BVH of over 20 MB keeps the main thread free and loads all its frames', async () => {
+  const frames = 40_000;
+  const file = join(dir, 'long_take.bvh');
+  const bytes = bigBvh(file, { joints: 25, frames });
+  assert.ok(bytes >= 20e6, `the test file should be at least 20 MB, is ${bytes} bytes`);
+
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  const { value: bounds, tasks } = await traceMainThread(page, async () => {
+    const t0 = await page.evaluate(() => performance.now());
+    await page.setInputFiles('#file-input', [file]);
+    await waitForMotions(page, 1, 300_000);
+    return { t0, t1: await page.evaluate(() => performance.now()) };
+  });
+  const worstWall = Math.max(0, ...(await longTasksBetween(page, bounds.t0, bounds.t1)).map((t) => t.duration));
+  const worstCpu = Math.max(0, ...tasks.map((t) => t.cpuMs));
+  console.log(`# ${(bytes / 1e6).toFixed(1)} MB BVH: longest main-thread task: wall ${worstWall.toFixed(0)} ms, main-thread CPU ${worstCpu} ms (limit ${longTaskLimitMs} ms); tasks > 50 ms: ${describeTasks(tasks)}`);
+  assert.ok(worstCpu <= longTaskLimitMs, `main thread busy for ${worstCpu} ms in one task while loading (limit ${longTaskLimitMs} ms); tasks > 50 ms: ${describeTasks(tasks)}`);
+
+  const row = page.locator('#motion-table tbody tr[data-motion="long_take.bvh"]');
+  assert.equal(await row.locator('td').nth(6).textContent(), String(frames));
+  assert.equal(await row.locator('td').nth(7).textContent(), 'ok');
+  assert.equal(await page.inputValue('#motion-table tbody tr[data-motion="long_take.bvh"] input[aria-label="end frame (exclusive) of long_take.bvh"]'), String(frames));
+  assert.equal(await page.textContent('#problems'), '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// The page keeps dropped files as Blobs (not their text): a File can be read only while it is
+// unchanged on disk, so the compute worker hands back a copy in memory when it first reads one.
+test('a file changed on disk after it was dropped: a manifest dropped later still cuts its windows from the dropped file', async () => {
+  const file = join(dir, 'walk_01.bvh');
+  bigBvh(file, { joints: 3, frames: 300 });
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', [file]);
+  await waitForMotions(page, 1);
+  bigBvh(file, { joints: 3, frames: 400 });  // saved again, e.g. from an editor
+  const manifest = join(dir, 'windows.tsv');
+  writeFileSync(manifest, 'label\tamc\tasf\tstart\tend\nA\twalk_01.bvh\t-\t0\t100\nB\twalk_01.bvh\t-\t100\t300\n');
+  await page.setInputFiles('#file-input', [manifest]);
+  await page.waitForFunction(() => document.querySelectorAll('#motion-table tbody tr').length === 2 && !document.querySelector('#motion-table tbody td.status-pending'));
+  const rows = await page.$$eval('#motion-table tbody tr', (trs) => trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => td.querySelector('input')?.value ?? td.textContent)));
+  assert.deepEqual(rows.map((r) => [r[1], r[4], r[5], r[6], r[7]]), [
+    ['walk_01.bvh:0-100', '0', '100', '300', 'ok'],
+    ['walk_01.bvh:100-300', '100', '300', '300', 'ok'],
+  ]);
+  assert.equal(await page.textContent('#problems'), '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
