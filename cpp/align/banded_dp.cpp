@@ -109,21 +109,31 @@ static_assert(kBlock<float> <= kPad);
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
-// max(v, 0) in every lane as v < 0 ? 0 : v: a NaN stays NaN, -0 stays -0, on every target.
-template <class P>
-LIESHAPE_INLINE void clamp_at_zero(P& v) {
 #if defined(__wasm_simd128__)
-  // Clang 14 emits this select as f64x2.max / f32x4.max, whose NaN and -0 rules cost V8 several
-  // x86 instructions each; pmax(v, 0) is the select itself (one maxpd / maxps).
+// f on every SIMD128 register of a block (clang splits a Pack's wide vector into them), for the
+// operations whose lane loops clang 14 does not turn into their wasm instructions.
+template <class P, class F>
+LIESHAPE_INLINE void each_v128(P& v, const F& f) {
   constexpr int parts = static_cast<int>(sizeof(typename P::R) / sizeof(v128_t));
   for (int k = 0; k < P::K; ++k) {
     v128_t part[parts];
     std::memcpy(part, &v.r[k], sizeof part);
-    for (int p = 0; p < parts; ++p)
-      part[p] = std::is_same_v<typename P::Real, double> ? wasm_f64x2_pmax(part[p], wasm_f64x2_splat(0.0))
-                                                         : wasm_f32x4_pmax(part[p], wasm_f32x4_splat(0.0f));
+    for (int p = 0; p < parts; ++p) part[p] = f(part[p]);
     std::memcpy(&v.r[k], part, sizeof part);
   }
+}
+#endif
+
+// max(v, 0) in every lane as v < 0 ? 0 : v: a NaN stays NaN, -0 stays -0, on every target.
+template <class P>
+LIESHAPE_INLINE void clamp_at_zero(P& v) {
+#if defined(__wasm_simd128__)
+  // Clang 14 emits the select as f64x2.max / f32x4.max, whose NaN and -0 rules cost V8 several x86
+  // instructions each; pmax(v, 0) is the select itself (one maxpd / maxps).
+  if constexpr (std::is_same_v<typename P::Real, double>)
+    each_v128(v, [](v128_t x) { return wasm_f64x2_pmax(x, wasm_f64x2_splat(0.0)); });
+  else
+    each_v128(v, [](v128_t x) { return wasm_f32x4_pmax(x, wasm_f32x4_splat(0.0f)); });
 #else
   for (int k = 0; k < P::K; ++k) v.r[k] = v.r[k] < typename P::Real(0) ? typename P::R{} : v.r[k];
 #endif
@@ -134,14 +144,10 @@ template <class P>
 LIESHAPE_INLINE void sqrt_lanes(P& v) {
 #if defined(__wasm_simd128__)
   // Clang 14 leaves the lane loop scalar (f64.sqrt per lane; GCC's x86 clones use vsqrtpd).
-  constexpr int parts = static_cast<int>(sizeof(typename P::R) / sizeof(v128_t));
-  for (int k = 0; k < P::K; ++k) {
-    v128_t part[parts];
-    std::memcpy(part, &v.r[k], sizeof part);
-    for (int p = 0; p < parts; ++p)
-      part[p] = std::is_same_v<typename P::Real, double> ? wasm_f64x2_sqrt(part[p]) : wasm_f32x4_sqrt(part[p]);
-    std::memcpy(&v.r[k], part, sizeof part);
-  }
+  if constexpr (std::is_same_v<typename P::Real, double>)
+    each_v128(v, [](v128_t x) { return wasm_f64x2_sqrt(x); });
+  else
+    each_v128(v, [](v128_t x) { return wasm_f32x4_sqrt(x); });
 #else
   for (int l = 0; l < kBlock<typename P::Real>; ++l) v.set(l, std::sqrt(v.get(l)));
 #endif

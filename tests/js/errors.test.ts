@@ -3,7 +3,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import { createDistancePool, createLieshape, type Curve, type Lieshape, LieshapeError, uniformGrid } from '../../dist/index.js';
-import { smoothSe3Curve, smoothSo3Curve } from './helpers.js';
+import { expectLieshapeError, smoothSe3Curve, smoothSo3Curve } from './helpers.js';
 
 /** The raw embind module (internal; not in the public types). */
 const rawOf = (ls: Lieshape) => (ls as unknown as { raw: { throwForTest(kind: string): undefined; takeError(): { kind: string; message: string } | null } }).raw;
@@ -22,18 +22,7 @@ beforeAll(async () => {
 
 /** Runs f, expects a LieshapeError of `kind` whose message matches, then checks the module still works. */
 function expectError(f: () => unknown, kind: string, message: RegExp): LieshapeError {
-  let caught: unknown;
-  try {
-    f();
-  } catch (e) {
-    caught = e;
-  }
-  expect(caught).toBeInstanceOf(Error);
-  expect(caught).toBeInstanceOf(LieshapeError);
-  const e = caught as LieshapeError;
-  expect(e.name).toBe('LieshapeError');
-  expect(e.kind).toBe(kind);
-  expect(e.message).toMatch(message);
+  const e = expectLieshapeError(f, kind, message);
   expect(ls.align(a, b).distance).toBe(reference);
   return e;
 }

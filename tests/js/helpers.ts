@@ -5,6 +5,9 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
+import { expect } from 'vitest';
+
+import { LieshapeError } from '../../dist/index.js';
 import type { Curve, Lieshape } from '../../dist/index.js';
 
 export const repoRoot = resolve(fileURLToPath(new URL('../..', import.meta.url)));
@@ -130,4 +133,20 @@ export function maxRelDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
   let m = 0;
   for (let i = 0; i < a.length; ++i) m = Math.max(m, Math.abs(a[i]! - b[i]!) / Math.max(1, Math.abs(b[i]!)));
   return m;
+}
+
+/** Runs f and returns the LieshapeError it throws, after checking its kind and message. */
+export function expectLieshapeError(f: () => unknown, kind: string, message: RegExp): LieshapeError {
+  let caught: unknown;
+  try {
+    f();
+  } catch (e) {
+    caught = e;
+  }
+  expect(caught).toBeInstanceOf(LieshapeError);
+  const e = caught as LieshapeError;
+  expect(e.name).toBe('LieshapeError');
+  expect(e.kind).toBe(kind);
+  expect(e.message).toMatch(message);
+  return e;
 }

@@ -5,21 +5,11 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 
 import { createDistancePool, createLieshape, CurveSet, DistancePool, Lieshape, LieshapeError, MocapClip } from '../../dist/index.js';
-import { smoothSo3Curve } from './helpers.js';
+import { expectLieshapeError, smoothSo3Curve } from './helpers.js';
 
 const clean = join(import.meta.dirname, '..', 'malformed', 'synthetic_clean');
 
-function expectInvalid(f: () => unknown, message: RegExp): void {
-  let caught: unknown;
-  try {
-    f();
-  } catch (e) {
-    caught = e;
-  }
-  expect(caught).toBeInstanceOf(LieshapeError);
-  expect((caught as LieshapeError).kind).toBe('InvalidArgument');
-  expect((caught as LieshapeError).message).toMatch(message);
-}
+const expectInvalid = (f: () => unknown, message: RegExp) => expectLieshapeError(f, 'InvalidArgument', message);
 
 describe('constructing the handle classes directly', () => {
   // The constructors are private in the types (the @ts-expect-error lines fail the typecheck if

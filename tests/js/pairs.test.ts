@@ -4,18 +4,9 @@
 import { describe, expect, it } from 'vitest';
 
 import { createDistancePool, createLieshape, LieshapeError, symmetricMatrix, upperTrianglePairs } from '../../dist/index.js';
+import { expectLieshapeError } from './helpers.js';
 
-function expectError(f: () => unknown, kind: string, message: RegExp): void {
-  let caught: unknown;
-  try {
-    f();
-  } catch (e) {
-    caught = e;
-  }
-  expect(caught).toBeInstanceOf(LieshapeError);
-  expect((caught as LieshapeError).kind).toBe(kind);
-  expect((caught as LieshapeError).message).toMatch(message);
-}
+const expectError = expectLieshapeError;
 
 describe('pairs of a distance matrix', () => {
   it('n must be an integer >= 0', () => {
