@@ -87,7 +87,8 @@ const cli::RegisterCommand reg([](CLI::App& app) {
       throw InvalidArgument("--query " + std::to_string(args->query) + ": " + args->manifest + " has " +
                             std::to_string(rows) + " data rows (0 to " + std::to_string(rows - 1) + ")");
     if (rows < 2) throw InvalidArgument(args->manifest + ": search needs at least one row besides the query");
-    const std::vector<study::MotionSource> sources = cli::manifest_sources(args->manifest, entries);
+    std::vector<study::MotionSource> sources = cli::manifest_sources(args->manifest, entries);
+    for (study::MotionSource& s : sources) s.origin.clear();  // search names each row's line itself (below)
     const mocap::ManifestEntry& query_row = entries[static_cast<size_t>(args->query)];
     const study::SearchQuery query = [&] {
       try {

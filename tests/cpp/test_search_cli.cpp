@@ -224,7 +224,7 @@ TEST(SearchCli, OptionsAreCheckedByTheParserAndJointsAreThoseOfDistances) {
                      << "jump\t" << d << "/16_06.amc\t" << d << "/16.asf\t-\t-\n";
   const auto beyond = lieshape::testutil::run_cli("search --quiet --query 0 --manifest " + far + " --out -");
   EXPECT_EQ(beyond.status, 1 << 8);
-  EXPECT_NE(beyond.out.find("lieshape: error: " + far + ":2: query: "), std::string::npos) << beyond.out;
+  EXPECT_NE(beyond.out.find("lieshape: error: " + far + ":2: query: clip 16_05.amc"), std::string::npos) << beyond.out;
   // A row that cannot be searched, written to stdout: "the output", not a file named '-'.
   const std::string partial = (dir / "partial.tsv").string(), damaged = (dir / "damaged.amc").string();
   std::ofstream(damaged) << ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 zero\n";
