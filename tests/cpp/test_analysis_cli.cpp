@@ -59,6 +59,9 @@ SmallStudy small_study() {
 #define REQUIRE_CLI() \
   if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH
 
+// A manifest of three of small_study's motions, of two labels.
+constexpr const char* kThreeOfTwoLabels = "label\tamc\tasf\nA\tm1.amc\ts.asf\nB\tm5.amc\ts.asf\nA\tm2.amc\ts.asf\n";
+
 }  // namespace
 
 TEST(AnalyzeCli, ThesisDpDepth10ReportMatchesSklearnOracle) {
@@ -167,8 +170,7 @@ TEST(AnalyzeCli, ASubsetNamesTheMotionsLeftOutAndSmallStudiesTakeOnePcaComponent
   REQUIRE_CLI();
   const SmallStudy s = small_study();
   // Three of the 14 motions: the other 11 are named on stderr, and --pca defaults to min(4, n) = 3.
-  const std::string three = temp_file("three.tsv", "label\tamc\tasf\nA\tm1.amc\ts.asf\nB\tm5.amc\ts.asf\n"
-                                                   "A\tm2.amc\ts.asf\n");
+  const std::string three = temp_file("three.tsv", kThreeOfTwoLabels);
   const std::string out = temp_path("three.json");
   const CliRun r = run("analyze " + s.csv + " --manifest " + three + " --k 2 --out " + out);
   ASSERT_EQ(r.status, 0) << r.out;
@@ -226,8 +228,7 @@ TEST(AnalyzeCli, KDefaultsToTheNumberOfLabelsAndABomIsRead) {
   REQUIRE_CLI();
   const SmallStudy s = small_study();
   // 3 motions of 2 labels: k 2 (the default 5 refused every matrix of fewer than 5 motions).
-  const std::string three = temp_file("k3.tsv", "label\tamc\tasf\nA\tm1.amc\ts.asf\nB\tm5.amc\ts.asf\n"
-                                                "A\tm2.amc\ts.asf\n");
+  const std::string three = temp_file("k3.tsv", kThreeOfTwoLabels);
   const std::string out = temp_path("k3.json");
   const CliRun r = run("analyze " + s.csv + " --manifest " + three + " --out " + out);
   ASSERT_EQ(r.status, 0) << r.out;
