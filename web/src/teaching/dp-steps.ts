@@ -10,7 +10,7 @@ import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
 import { readInt } from './inputs';
 import { TEACHING_DP } from './synthetic';
-import { readState, urlInt, writeState } from './url-state';
+import { readState, urlInt, writeState, type UrlState } from './url-state';
 
 const fmt = (v: number) => (Number.isFinite(v) ? v.toPrecision(4) : '∞ (unreachable)');
 
@@ -226,6 +226,8 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
     root.dataset['stepsFilled'] = String(walk.node);
     root.dataset['stepsBack'] = String(walk.back);
     root.dataset['stepsEnergy'] = String(t.energy);
+    // Where the walk stands is part of the address: a shared link opens at this step.
+    writeState({ 'steps-filled': walk.node, 'steps-shown': walk.shown, 'steps-back': walk.back });
     canvas.setAttribute('aria-label', `DP table ${t.n1} by ${t.n2}: ${status.textContent}`);
     prev.disabled = walk.node === 0 && walk.shown === 0;
     next.disabled = nextNode.disabled = fill.disabled = cur === null;
@@ -280,7 +282,22 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
     render();
   });
 
+  /**
+   * The walk a shared address names (steps-filled, steps-shown, steps-back), each checked against
+   * this trace: filled nodes in [0, N²], candidates shown in [0, |N(i, j)|] of the current node (0
+   * once the table is full), path nodes read back in [0, path length] (0 before the table is
+   * full). A value out of its range is noted and that part of the walk starts from 0.
+   */
+  const restoreWalk = (w: Walk, state: UrlState) => {
+    w.node = urlInt(state, 'steps-filled', 0, w.order.length, 0);
+    const full = w.node === w.order.length;
+    const candidates = full ? 0 : w.trace.offsets[w.order[w.node]! + 1]! - w.trace.offsets[w.order[w.node]!]!;
+    w.shown = urlInt(state, 'steps-shown', 0, candidates, 0);
+    w.back = urlInt(state, 'steps-back', 0, full ? w.trace.path.length / 2 : 0, 0);
+  };
+
   let token = 0;
+  let restore = true;  // the first load opens at the address's step; a new N or m starts from 0
   const load = async () => {
     const my = ++token;
     let N: number, m: number;
@@ -308,6 +325,8 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
     const order: number[] = [];
     for (let i = 1; i <= trace.n1; ++i) for (let j = 1; j <= trace.n2; ++j) order.push(i * (trace.n2 + 1) + j);
     walk = { trace, order, node: 0, shown: 0, back: 0 };
+    if (restore) restoreWalk(walk, initial);
+    restore = false;
     render();
     root.dataset['stepsReady'] = 'true';
   };

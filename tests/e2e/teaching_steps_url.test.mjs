@@ -1,0 +1,58 @@
+// Teaching page, section 4: the step of the DP walk-through is part of the address. A lecturer
+// who stepped to a candidate of a node (or into the backtrack) and shared the link sent the
+// students to node (1, 1) with nothing shown: only N and m were in the URL.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import { openPage, startApp } from './support.mjs';
+
+let app;
+before(async () => {
+  app = await startApp();
+});
+after(async () => {
+  await app?.close();
+});
+
+const ready = (page) => page.waitForFunction(() => document.querySelector('#steps-section')?.parentElement?.dataset.stepsReady === 'true', null, { timeout: 120_000 });
+const walk = (page) => page.evaluate(async () => {
+  const d = document.querySelector('#steps-section').parentElement.dataset;
+  return { node: d.stepsNode, shown: d.stepsShown, back: d.stepsBack, status: document.querySelector('#steps-status').textContent, rows: document.querySelectorAll('#steps-table tbody tr').length };
+});
+
+test('teaching page: a shared link opens the DP walk-through at the step it was taken at', async () => {
+  const { page, context, errors } = await openPage(app, 'teaching.html#steps-n=4&steps-m=2');
+  await ready(page);
+  for (let k = 0; k < 4; ++k) await page.click('#steps-next');  // (1, 1) done, (1, 2) candidates, ...
+  const mid = await walk(page);
+  assert.notEqual(mid.node, '1,1');
+  const link = page.url();
+  const { page: other, context: c2, errors: e2 } = await openPage(app, link.slice(link.indexOf('teaching.html')));
+  await ready(other);
+  assert.deepEqual(await walk(other), mid);
+  // The backtrack too.
+  await page.click('#steps-fill');
+  await page.click('#steps-back');
+  await page.click('#steps-back');
+  const back = await walk(page);
+  assert.equal(back.back, '3');
+  const link2 = page.url();
+  await other.goto(link2);
+  await ready(other);
+  assert.deepEqual(await walk(other), back);
+  assert.deepEqual([...errors, ...e2], []);
+  await c2.close();
+  await context.close();
+});
+
+test('teaching page: a DP step in the address that this table does not have is named and starts from 0', async () => {
+  const { page, context, errors } = await openPage(app, 'teaching.html#steps-n=4&steps-m=2&steps-filled=3&steps-shown=99&steps-back=2');
+  await ready(page);
+  const w = await walk(page);
+  assert.equal(w.shown, '0');
+  assert.equal(w.back, '0');  // no backtrack before the table is full
+  assert.equal(w.node, '1,4');  // nodes (1, 1) .. (1, 3) filled
+  const noted = await page.$$eval('#url-notes li', (li) => li.map((l) => l.dataset.key));
+  assert.deepEqual(noted.sort(), ['steps-back', 'steps-shown']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
