@@ -56,3 +56,25 @@ test('teaching page: a DP step in the address that this table does not have is n
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('teaching page: a shared link opens the signature walk-through (section 6) at its step', async () => {
+  const { page, context, errors } = await openPage(app, 'teaching.html#sig-level=2');
+  const sigReady = (p) => p.waitForFunction(() => document.querySelector('#signature-section')?.parentElement?.dataset.sigReady === 'true', null, { timeout: 120_000 });
+  await sigReady(page);
+  for (let k = 0; k < 3; ++k) await page.click('#sig-next');
+  const shown = () => page.evaluate(() => [...document.querySelectorAll('.sig-stage')].map((s) => !s.hidden));
+  const before = await shown();
+  assert.deepEqual(before, [true, true, true, false, false]);
+  const link = page.url();
+  await page.goto('about:blank');
+  await page.goto(link);
+  await sigReady(page);
+  assert.deepEqual(await shown(), before);
+  assert.match(await page.textContent('#sig-status'), /^Step 3 of 5/);
+  // A new path starts again at step 0.
+  await page.click('#sig-apply');
+  await page.waitForFunction(() => document.querySelector('#signature-section').parentElement.dataset.sigShown === '0');
+  assert.match(page.url(), /sig-step=0/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -6,7 +6,7 @@ import type { LyndonWords, SignatureSteps } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
-import { noteBadValue, own, readState, urlChoice, writeState } from './url-state';
+import { noteBadValue, own, readState, urlChoice, urlInt, writeState } from './url-state';
 
 const DEFAULT_POINTS = '0 0\n1 0\n1 1\n0.5 1.5';
 const STAGES = [
@@ -109,7 +109,8 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
     ),
   );
 
-  let shown = 0;
+  // The step shown; the first computation opens at the address's step, a new path at step 0.
+  let shown = urlInt(initial, 'sig-step', 0, STAGES.length, 0);
   let data: { s: SignatureSteps; pts: number[]; lyndon: LyndonWords } | null = null;
 
   const drawPath = (pts: number[], area: number, areaScale: number) => {
@@ -185,6 +186,7 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
     drawPath(pts, s.lyndon[2]!, ell ** 2);
     status.textContent = shown === 0 ? 'Press “Next step” to go through the five steps.' : `Step ${shown} of 5: ${STAGES[shown - 1]}.`;
     root.dataset['sigShown'] = String(shown);
+    writeState({ 'sig-step': shown });  // a shared link opens at this step
     root.dataset['sigArea'] = String(s.lyndon[2]);
     prev.disabled = shown === 0;
     next.disabled = all.disabled = shown === STAGES.length;
@@ -211,8 +213,8 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
     ]);
     if (my !== token) return;
     writeState({ 'sig-points': points.value.trim().split('\n').join(';'), 'sig-level': L });
+    if (data) shown = 0;
     data = { s, pts, lyndon };
-    shown = 0;
     render();
     root.dataset['sigReady'] = 'true';
   };
