@@ -6,6 +6,7 @@ import type { LyndonWords, SignatureSteps } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
+import { deviationNote } from './deviation';
 import { noteBadValue, own, readState, urlChoice, urlInt, writeState } from './url-state';
 
 const DEFAULT_POINTS = '0 0\n1 0\n1 1\n0.5 1.5';
@@ -103,6 +104,7 @@ export async function mountSignatureSteps(root: HTMLElement, client: ComputeClie
         text:
           'A piecewise-linear path x₀, …, x_N in ℝ² (two letters, 1 = the x direction, 2 = the y direction). Its signature is the product of its segments’ signatures (Chen’s identity); each segment’s signature is the tensor exponential of its increment; the log-signature is the tensor logarithm, which lies in the free Lie algebra, so it is fixed by its coordinates in the Lyndon basis: at level 2 the words 1, 2 and 12, where the coordinate of [1,2] is the Lévy area — the signed area between the path and its chord, ½ ∮ (x dy − y dx) around the path closed by the chord (positive counter-clockwise). Level 3 adds 112 = [1,[1,2]] and 122 = [[1,2],2]. Edit the points and step through. Tensors are listed by word: 11 is the coefficient of e₁⊗e₁, 12 of e₁⊗e₂, and so on.',
       }),
+      deviationNote('(4.19) as printed has the factor (−1)ⁿ/n, which would give log(1 + y) = −y + y²/2 − …, the negative of the logarithm (for (4.20) it would give −λe₁, not the λe₁ the thesis states). This page and the core use (−1)ⁿ⁺¹/n, as iisignature does.'),
       el('div', { class: 'controls' }, el('label', {}, 'points x y (one per line)', points), el('label', {}, 'truncation', level), apply, prev, next, all),
       status,
       el('div', { class: 'figures' }, el('figure', {}, el('figcaption', { text: 'the path (blue), its chord (dashed) and the Lévy area (orange: counter-clockwise, positive; purple: negative)' }), canvas), el('div', { class: 'sig-stages' }, ...stages)),

@@ -6,6 +6,7 @@ import { el } from '../common/dom';
 import { viridisTable } from '../common/colors';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT, warpPlot } from './canvas';
+import { deviationNote as note } from './deviation';
 import { readInt } from './inputs';
 import { readState, restoreSelect, urlChoice, urlInt, writeState } from './url-state';
 
@@ -16,7 +17,6 @@ import { readState, restoreSelect, urlChoice, urlInt, writeState } from './url-s
  */
 export const TEACHING_DP = { energy: 'squared', lambda: 0, rotationWeight: 1, normalization: 'product', exact: true } as const;
 
-const note = (text: string) => el('p', { class: 'deviation', role: 'note' }, el('strong', { text: 'Deviation from the thesis: ' }), text);
 
 interface Alignment {
   distance: number;
