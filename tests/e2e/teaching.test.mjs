@@ -337,6 +337,17 @@ test('teaching page: exercises are checked against answers the library computes,
   await page.click('#ex-witt-check');
   await page.waitForFunction(() => document.querySelector('#ex-witt-feedback').dataset.correct === 'false');
   assert.match(await page.textContent('#ex-witt-feedback'), /Not quite/);
+  // Every wrong answer gets a hint of its own exercise (it said only "Not quite — try again.").
+  const hints = new Set();
+  for (const [id, a] of Object.entries(answers)) {
+    await page.fill(`#${id}-answer`, id === 'ex-bracket' ? '[2,1]' : String(Number(a) + 1));
+    await page.click(`#${id}-check`);
+    await page.waitForFunction((i) => document.querySelector(`#${i}-feedback`).dataset.correct === 'false', id);
+    const hint = /^Not quite — try again\. (Hint: .+)$/.exec(await page.textContent(`#${id}-feedback`));
+    assert.ok(hint, `${id}: ${await page.textContent(`#${id}-feedback`)}`);
+    hints.add(hint[1]);
+  }
+  assert.equal(hints.size, 6);
   for (const [id, a] of Object.entries(answers)) {
     await page.fill(`#${id}-answer`, a);
     await page.press(`#${id}-answer`, 'Enter');

@@ -24,6 +24,8 @@ interface Exercise {
   prompt: string;
   /** count: a whole number, typed as one (91, not 91.05 or 0x5b). */
   kind: 'number' | 'count' | 'text';
+  /** Shown after a wrong answer: where to look, without the answer. */
+  hint: string;
   /** The answer, computed by the core; `explain` is shown after a check. */
   solve: () => Promise<{ value: number | string; explain: string }>;
 }
@@ -45,6 +47,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
   return [
     {
       id: 'ex-neighbours',
+      hint: 'Hint: (3.30) keeps the steps (i − k, j − l) with both parts in 1 … m and no common divisor; count the coprime pairs (section 2 draws them for a node).',
       kind: 'count',
       prompt: `A node (i, j) with i, j > ${m}: how many predecessors (k, l) does the DP try at depth m = ${m} (3.30)?`,
       solve: async () => {
@@ -57,6 +60,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
     },
     {
       id: 'ex-witt',
+      hint: 'Hint: Witt’s formula (4.29) with d = 3n letters, summed over the levels 1 … L; section 5 computes W(d, n) for any d and n.',
       kind: 'count',
       prompt: `How many coordinates does the level-${lvl} log-signature of a curve in SO(3)^${n} have (the curve's Lie algebra has d = ${d} coordinates)?`,
       solve: async () => {
@@ -66,6 +70,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
     },
     {
       id: 'ex-levy',
+      hint: 'Hint: the Lévy area is the signed area between the path and its chord — here a triangle with sides Δ₁ and Δ₂, area ½ (Δ₁ × Δ₂), positive counter-clockwise; section 6 steps through such a path.',
       kind: 'number',
       prompt: `The planar path (0, 0) → (${ax}, ${ay}) → (${ax + bx}, ${ay + by}): what is its Lévy area, the coordinate of [1,2] in its log-signature?`,
       solve: async () => {
@@ -75,6 +80,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
     },
     {
       id: 'ex-segment',
+      hint: 'Hint: a straight segment’s signature is the tensor exponential of its increment (4.6–4.7); at level 2 a word i₁i₂ has the coefficient Δ_{i₁}Δ_{i₂}/2!.',
       kind: 'number',
       prompt: `One straight segment with increment Δ = (${u}, ${v}): what is the coefficient of the word 12 in its signature exp(Δ) (4.6)?`,
       solve: async () => {
@@ -84,6 +90,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
     },
     {
       id: 'ex-bracket',
+      hint: 'Hint: split w = uv with v the longest proper suffix of w that is itself a Lyndon word, then bracket u and v the same way (σ(12) = [1,2]; Table 4.1, section 5).',
       kind: 'text',
       prompt: `Write the standard bracketing σ(w) of the Lyndon word w = ${word} (as in Table 4.1, e.g. [[1,2],2]).`,
       solve: async () => {
@@ -94,6 +101,7 @@ function exercises(seed: number, client: ComputeClient): Exercise[] {
     },
     {
       id: 'ex-self',
+      hint: 'Hint: which path does the DP find when a curve is aligned to itself, and what does each of its steps cost in (3.26)? No energy is negative.',
       kind: 'number',
       prompt: `Align a curve with ${N} segments to itself at depth ${m}. What is the DP energy A(N, N)?`,
       solve: async () => {
@@ -194,7 +202,7 @@ export async function mountExercises(root: HTMLElement, client: ComputeClient): 
               ? 'Type an answer first.'
               : unread
                 ? `“${input.value.trim()}” is not read as ${ex.kind === 'count' ? 'a whole number' : 'a number'}, so it was not judged. ${ANSWER_FORMATS}`
-                : 'Not quite — try again.';
+                : `Not quite — try again. ${ex.hint}`;
           feedback.dataset['correct'] = String(ok);
           if (ok) solved.add(ex.id);
           else solved.delete(ex.id);
