@@ -249,6 +249,12 @@ test('teaching page: the DP stepped through node by node shows the core’s own 
   await page.dispatchEvent('#steps-m', 'change');
   await page.waitForFunction((e) => document.querySelector('#steps-section').parentElement.dataset.stepsEnergy === e, String(ls.traceDp(warped, eq, { depth: 3, ...DP }).energy), { timeout: 60_000 });
   assert.match(page.url(), /steps-m=3/);
+  // The status names the depth the table was recorded at, not a value typed but not yet applied
+  // (it said "at depth m = 5" of the m = 3 table).
+  await page.fill('#steps-m', '5');
+  await page.evaluate(() => document.querySelector('#steps-reset').click());  // no blur: no change event
+  assert.match(await page.textContent('#steps-status'), /^Node \(1, 1\), 1 of 16: \|N\(i, j\)\| = 1 candidate at depth m = 3\./);
+  await page.fill('#steps-m', '3');
   await page.fill('#steps-n', '13');
   await page.dispatchEvent('#steps-n', 'change');
   await page.waitForFunction(() => /segments N must be a whole number from 2 to 12/.test(document.querySelector('#steps-status').textContent));

@@ -21,6 +21,7 @@ interface Walk {
   node: number;
   shown: number;
   back: number;     // path nodes revealed by the backtrack (from (N, N))
+  m: number;        // the depth the trace was recorded at (the input may already hold another)
 }
 
 export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Promise<void> {
@@ -207,7 +208,7 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
       const count = t.offsets[cur.n + 1]! - off;
       status.textContent =
         walk.shown === 0
-          ? `Node (${cur.i}, ${cur.j}), ${walk.node + 1} of ${walk.order.length}: |N(i, j)| = ${count} ${count === 1 ? 'candidate' : 'candidates'} at depth m = ${depth.value}. Press “Next candidate”.`
+          ? `Node (${cur.i}, ${cur.j}), ${walk.node + 1} of ${walk.order.length}: |N(i, j)| = ${count} ${count === 1 ? 'candidate' : 'candidates'} at depth m = ${walk.m}. Press “Next candidate”.`
           : walk.shown < count
             ? `Node (${cur.i}, ${cur.j}): candidate ${walk.shown} of ${count}; running minimum ${fmt(best)}.`
             : `Node (${cur.i}, ${cur.j}): ${count === 1 ? 'its one candidate' : `all ${count} candidates`} tried; A(${cur.i}, ${cur.j}) = ${fmt(t.value[cur.n]!)}.`;
@@ -312,9 +313,11 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
       for (const b of [prev, next, nextNode, fill, backtrack, reset]) b.disabled = true;
       return;
     }
-    reset.disabled = false;
     status.removeAttribute('role');
     status.textContent = 'Recording the DP…';
+    // Until the new trace is in, the old table is not steppable (it is of other N, m).
+    walk = null;
+    for (const b of [prev, next, nextNode, fill, backtrack, reset]) b.disabled = true;
     writeState({ 'steps-n': N, 'steps-m': m });
     const [eq, warped] = await Promise.all([
       client.call<Curve>('syntheticCurve', ['SO3', 1, 1, N + 1, null]),
@@ -324,7 +327,8 @@ export async function mountDpSteps(root: HTMLElement, client: ComputeClient): Pr
     if (my !== token) return;
     const order: number[] = [];
     for (let i = 1; i <= trace.n1; ++i) for (let j = 1; j <= trace.n2; ++j) order.push(i * (trace.n2 + 1) + j);
-    walk = { trace, order, node: 0, shown: 0, back: 0 };
+    walk = { trace, order, node: 0, shown: 0, back: 0, m };
+    reset.disabled = false;
     if (restore) restoreWalk(walk, initial);
     restore = false;
     render();
