@@ -1,6 +1,7 @@
-// Teaching page, section 4: the step of the DP walk-through is part of the address. A lecturer
-// who stepped to a candidate of a node (or into the backtrack) and shared the link sent the
-// students to node (1, 1) with nothing shown: only N and m were in the URL.
+// Teaching page: the step of a walk-through is part of the address. A lecturer who stepped to a
+// candidate of a DP node (section 4), into the backtrack, to a step of the signature (section 6) or a
+// time of the 3-D view (section 1b) and shared the link sent the students to the start: only the
+// settings were in the URL.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { openPage, startApp } from './support.mjs';
@@ -75,6 +76,21 @@ test('teaching page: a shared link opens the signature walk-through (section 6) 
   await page.click('#sig-apply');
   await page.waitForFunction(() => document.querySelector('#signature-section').parentElement.dataset.sigShown === '0');
   assert.match(page.url(), /sig-step=0/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('teaching page: a shared link opens the 3-D view (section 1b) at its time sample', async () => {
+  const { page, context, errors } = await openPage(app, 'teaching.html#f3-time=37');
+  const sample = () => page.evaluate(() => document.querySelector('#frames-section').parentElement.dataset.f3Sample);
+  await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Ready === 'true', null, { timeout: 120_000 });
+  assert.equal(await sample(), '37');
+  assert.match(await page.textContent('#f3-status'), /^t = 0\.37 \(sample 37/);
+  // Moved from the keyboard, the new sample is written back.
+  await page.focus('#f3-time');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => /f3-time=38/.test(location.hash));
+  assert.equal(await sample(), '38');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -11,7 +11,7 @@ import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
 import { TEACHING_DP } from './synthetic';
-import { readState, urlChoice, writeState } from './url-state';
+import { readState, urlChoice, urlInt, writeState } from './url-state';
 
 const SAMPLES = 101;
 const SPACING = 2.6;  // between factors along x
@@ -40,7 +40,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
   const initial = readState();
   const group = el('select', { id: 'f3-group' }, ...[['SO3', 'SO(3)'], ['SE3', 'SE(3)'], ['SO3x3', 'SO(3)³'], ['SE3x3', 'SE(3)³']].map(([v, t]) => el('option', { value: v!, text: t! })));
   group.value = urlChoice(initial, 'f3-group', ['SO3', 'SE3', 'SO3x3', 'SE3x3'], 'SO3');
-  const time = el('input', { type: 'range', min: 0, max: SAMPLES - 1, step: 1, value: 0, id: 'f3-time', 'aria-label': 'time sample k (t = k / 100)' });
+  const time = el('input', { type: 'range', min: 0, max: SAMPLES - 1, step: 1, value: urlInt(initial, 'f3-time', 0, SAMPLES - 1, 0), id: 'f3-time', 'aria-label': 'time sample k (t = k / 100)' });
   const play = el('button', { type: 'button', id: 'f3-play', text: '▶ Play' });
   const showQ = el('input', { type: 'checkbox', id: 'f3-srvt', checked: true });
   const holder = el('div', { class: 'frames3d', id: 'f3-view' });
@@ -253,7 +253,11 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     if (timer) clearInterval(timer);
     timer = 0;
     play.textContent = '▶ Play';
+    keepTime();
   };
+  // The slider's sample is part of the address (not on every frame of Play: one history
+  // update per 60 ms tick would run into the browser's limit on them).
+  const keepTime = () => writeState({ 'f3-time': time.value });
   play.addEventListener('click', () => {
     if (timer) return stop();
     play.textContent = '⏸ Pause';
@@ -263,6 +267,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     }, 60);
   });
   time.addEventListener('input', show);
+  time.addEventListener('change', keepTime);
   showQ.addEventListener('change', show);
   group.addEventListener('change', () => void load().catch((e: unknown) => (status.textContent = `Error: ${e instanceof Error ? e.message : String(e)}`)));
   await load();
