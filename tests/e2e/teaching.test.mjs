@@ -676,6 +676,8 @@ test('teaching page: corrected statements, URL keys read as own values, each bad
   assert.match(ch5, /0\.147 \/ 0\.796 \(DP, depth 10\) and 0\.091 \/ 0\.510 \(log-signature, level 3\)/);
   assert.doesNotMatch(ch5, /its 35 CMU clips/);
   assert.match(await page.textContent('#synthetic-section'), /the thesis uses 100 time points, N = 99/);
+  // Section 3.4 of the thesis, not its equation (3.4) (η_k), is where geodesic interpolation is.
+  assert.match(await page.textContent('#experiments-section'), /DP against geodesic interpolation \(thesis section 3\.4, Fig\. 3\.19–3\.22\)/);
   // (4.19) is printed with (−1)ⁿ/n, the negative of the logarithm; the page's (−1)ⁿ⁺¹/n is marked as a correction.
   const sigNotes = await page.$$eval('#signature-section .deviation[role=note]', (p) => p.map((x) => x.textContent));
   assert.ok(sigNotes.some((t) => /\(4\.19\) as printed has the factor \(−1\)ⁿ\/n/.test(t) && /\(−1\)ⁿ⁺¹\/n/.test(t)), sigNotes.join(' | '));

@@ -70,7 +70,7 @@ export async function mountExperiments(root: HTMLElement, client: ComputeClient)
       }),
       el('p', {
         text:
-          'DP against geodesic interpolation (3.4, Fig. 3.19–3.22): the second method needs no SRVT; it minimises C(φ) = Σ_k ‖log(g(φ(s_k))⁻¹ h(s_k))‖²_F (3.44–3.45) over increasing piecewise-linear φ with 20 pieces. The thesis uses SLSQP from several random starts; this page uses Levenberg–Marquardt on an increasing parameterisation of φ with 4 seeded starts (a deviation in the optimiser, not in the objective). For g = c_i^eq and h = c_i^j both methods estimate φ_j; the table gives max |φ̂ − φ_j| on the grid and the wall time of each, and the plot shows φ_j (solid), the DP’s φ̂ (dashed) and geodesic interpolation’s (dotted) for the three warps of the first shape.',
+          'DP against geodesic interpolation (thesis section 3.4, Fig. 3.19–3.22): the second method needs no SRVT; it minimises C(φ) = Σ_k ‖log(g(φ(s_k))⁻¹ h(s_k))‖²_F (3.44–3.45) over increasing piecewise-linear φ with 20 pieces. The thesis uses SLSQP from several random starts; this page uses Levenberg–Marquardt on an increasing parameterisation of φ with 4 seeded starts (a deviation in the optimiser, not in the objective). For g = c_i^eq and h = c_i^j both methods estimate φ_j; the table gives max |φ̂ − φ_j| on the grid and the wall time of each, and the plot shows φ_j (solid), the DP’s φ̂ (dashed) and geodesic interpolation’s (dotted) for the three warps of the first shape.',
       }),
       el('div', { class: 'controls' }, el('label', {}, 'group', group), el('label', {}, 'samples', samples), runDepth, runPerturb, runGeodesic, cancel),
       progress,
