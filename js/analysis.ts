@@ -8,7 +8,7 @@
  * analysis of the distance matrix itself, useful to see what PCA-cosine adds.
  * @module
  */
-import { checked, invalid, LieshapeError } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError } from './errors.js';
 import { checkOptions } from './options.js';
 import { toFloat64 } from './curve.js';
 import type { RawModule } from './raw.js';
@@ -128,7 +128,7 @@ export function encodeLabels(names: readonly string[]): Int32Array {
 
 /** A square matrix as a Float64Array and its order n. */
 function square(D: ArrayLike<number>): { data: Float64Array; n: number } {
-  if (D === null || typeof D !== 'object' || typeof D.length !== 'number') invalid('the distance matrix must be a Float64Array or an array of n*n numbers');
+  if (D === null || typeof D !== 'object' || typeof D.length !== 'number') invalid(`the distance matrix must be a Float64Array or an array of n*n numbers, got ${describeValue(D)}`);
   const data = toFloat64(D, 'the distance matrix');
   const n = Math.round(Math.sqrt(data.length));
   if (n < 1 || n * n !== data.length) invalid(`the distance matrix has ${data.length} numbers, which is not n*n for any n >= 1`);
@@ -137,17 +137,17 @@ function square(D: ArrayLike<number>): { data: Float64Array; n: number } {
 
 /** Labels as integer codes, and the class names (for string labels) in code order. */
 function codes(labels: readonly string[] | ArrayLike<number>): { codes: Int32Array; classes: string[] } {
-  if (labels === null || typeof labels !== 'object' || typeof labels.length !== 'number') invalid('labels must be an array of strings or integers');
+  if (labels === null || typeof labels !== 'object' || typeof labels.length !== 'number') invalid(`labels must be an array of strings or integers, got ${describeValue(labels)}`);
   if (labels.length > 0 && typeof labels[0] === 'string') {
     const names = Array.from(labels as ArrayLike<unknown>, (s, i) => {
-      if (typeof s !== 'string') invalid(`labels[${i}] is not a string (labels must be all strings or all integers)`);
+      if (typeof s !== 'string') invalid(`labels[${i}] must be a string, got ${describeValue(s)} (labels must be all strings or all integers)`);
       return s;
     });
     return { codes: encodeLabels(names), classes: [...new Set(names)] };
   }
   const c = labels instanceof Int32Array ? labels : Int32Array.from(labels as ArrayLike<number>);
   Array.from(labels as ArrayLike<unknown>).forEach((v, i) => {
-    if (typeof v !== 'number' || !Number.isInteger(v)) invalid(`labels[${i}] = ${String(v)} is not an integer`);
+    if (typeof v !== 'number' || !Number.isInteger(v)) invalid(`labels[${i}] must be an integer, got ${describeValue(v)}`);
   });
   return { codes: c, classes: [...new Set(Array.from(c, String))] };
 }
@@ -212,9 +212,9 @@ export interface FeatureDistanceOptions {
 /** @internal */
 export function featureDistanceMatrix(raw: RawModule, features: readonly ArrayLike<number>[], options?: FeatureDistanceOptions): Float64Array {
   const r = anaRaw(raw);
-  if (!Array.isArray(features)) invalid('features must be an array of feature vectors');
+  if (!Array.isArray(features)) invalid(`features must be an array of feature vectors, got ${describeValue(features)}`);
   const { mirrored } = checkOptions(options, ['mirrored'], 'feature distance option') as FeatureDistanceOptions;
-  if (mirrored !== undefined && !Array.isArray(mirrored)) invalid('mirrored must be an array of feature vectors (one per vector)');
+  if (mirrored !== undefined && !Array.isArray(mirrored)) invalid(`mirrored must be an array of feature vectors (one per vector), got ${describeValue(mirrored)}`);
   const f64 = (v: readonly ArrayLike<number>[], what: string) => v.map((f, k) => toFloat64(f, `${what}[${k}]`));
   return checked(r, r.featureDistanceMatrix(f64(features, 'features'), mirrored === undefined ? null : f64(mirrored, 'mirrored')));
 }

@@ -66,7 +66,7 @@ export interface CurveLayout {
  */
 export function checkMirrored(mirrored: unknown, n: number): readonly Curve[] | undefined {
   if (mirrored === undefined) return undefined;
-  if (!Array.isArray(mirrored)) invalid('mirrored must be an array of curves (one per curve)');
+  if (!Array.isArray(mirrored)) invalid(`mirrored must be an array of curves (one per curve), got ${describeValue(mirrored)}`);
   if (mirrored.length !== n) invalid(`mirrored has ${mirrored.length} curves for ${n} curves (one per curve)`);
   return mirrored as readonly Curve[];
 }
@@ -104,7 +104,7 @@ export function normalizeGrid(values: ArrayLike<number>): Float64Array {
  */
 export function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
   if (a instanceof Float64Array) return a;
-  if (a === null || typeof a !== 'object' || typeof a.length !== 'number') invalid(`${what} must be a Float64Array or an array of numbers`);
+  if (a === null || typeof a !== 'object' || typeof a.length !== 'number') invalid(`${what} must be a Float64Array or an array of numbers, got ${describeValue(a)}`);
   if (ArrayBuffer.isView(a)) {
     if (a instanceof BigInt64Array || a instanceof BigUint64Array) invalid(`${what} must hold numbers, not BigInts`);
     return Float64Array.from(a);
@@ -112,7 +112,7 @@ export function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
   const n = a.length;
   for (let k = 0; k < n; ++k) {
     const v: unknown = a[k];
-    if (typeof v !== 'number') invalid(`${what}[${k}] must be a number, got ${v === null ? 'null' : typeof v}${typeof v === 'string' ? ` '${v.slice(0, 20)}'` : ''}`);
+    if (typeof v !== 'number') invalid(`${what}[${k}] must be a number, got ${describeValue(v)}`);
   }
   return Float64Array.from(a);
 }
@@ -136,7 +136,7 @@ export function makeCurve(
   layout: CurveLayout,
 ): Curve {
   if (layout === null || typeof layout !== 'object')
-    invalid(`the curve's layout must be an object such as { factors: 23 } (factors per sample; optional grid), got ${String(layout)}`);
+    invalid(`the curve's layout must be an object such as { factors: 23 } (factors per sample; optional grid), got ${describeValue(layout)}`);
   checkOptions(layout, ['factors', 'grid'] satisfies (keyof CurveLayout)[], 'curve layout field');
   const { factors } = layout;
   if (!Number.isInteger(factors) || factors < 1) invalid(`factors must be an integer >= 1, got ${describeValue(factors)}`);

@@ -60,7 +60,9 @@ export class LieshapeError extends Error {
 
 /**
  * A wrong value as an error message shows it: a string quoted as one (`the string '3'`, which
- * `String()` would print as the number 3), `null`, `an array`, an object's class. @internal
+ * `String()` would print as the number 3), `null`, `NaN`, `an array`, a typed array by its class
+ * (`a Float32Array`), another object by its class. Every "got ..." of the argument checks uses it.
+ * @internal
  */
 export function describeValue(v: unknown): string {
   if (typeof v === 'string') return v === '' ? 'an empty string' : `the string '${v.length > 40 ? `${v.slice(0, 40)}...` : v}'`;
@@ -68,7 +70,12 @@ export function describeValue(v: unknown): string {
   if (Array.isArray(v)) return 'an array';
   if (typeof v === 'function') return 'a function';
   if (typeof v === 'bigint') return `the bigint ${v}n`;
-  if (typeof v === 'object') return `an object (${(v as { constructor?: { name?: string } }).constructor?.name ?? 'no class'})`;
+  if (typeof v === 'symbol') return `the symbol ${v.description ?? ''}`.trimEnd();
+  if (typeof v === 'object') {
+    const name = (v as { constructor?: { name?: unknown } }).constructor?.name;
+    if (typeof name !== 'string' || name === '' || name === 'Object') return 'an object';
+    return ArrayBuffer.isView(v) || v instanceof ArrayBuffer ? `${/^[AEIO]/.test(name) ? 'an' : 'a'} ${name}` : `an object (${name})`;
+  }
   return String(v);
 }
 

@@ -2,7 +2,7 @@
  * The main API object: one instance of the wasm module with its own heap.
  * @module
  */
-import { checked, invalid, LieshapeError, type LieshapeErrorKind } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError, type LieshapeErrorKind } from './errors.js';
 import { checkMirrored, type Curve, type CurveLayout, type GroupKind, makeCurve, toFloat64 } from './curve.js';
 import {
   ALIGN_OPTION_NAMES,
@@ -60,7 +60,7 @@ export class CurveSet {
   /** Made by {@link Lieshape.curveSet}; plain JS `new CurveSet()` throws. */
   private constructor(token: typeof CONSTRUCT, raw: RawModule, curves: readonly Curve[], options?: CurveSetOptions) {
     checkConstruct(token, 'CurveSet', 'ls.curveSet(curves)');
-    if (!Array.isArray(curves)) invalid('curves must be an array of curves');
+    if (!Array.isArray(curves)) invalid(`curves must be an array of curves, got ${describeValue(curves)}`);
     const mirrored = checkMirrored(checkOptions(options, ['mirrored'], 'curve set option').mirrored, curves.length);
     this.#raw = raw;
     const set = new raw.CurveSet();
@@ -89,7 +89,7 @@ export class CurveSet {
 
   /** Distances d_S*(c_i, c_j) for pairs (i0, j0, i1, j1, ...): align c_j to c_i. */
   alignPairs(pairs: Int32Array, options?: AlignOptions): Float64Array {
-    if (!(pairs instanceof Int32Array)) invalid('pairs must be an Int32Array');
+    if (!(pairs instanceof Int32Array)) invalid(`pairs must be an Int32Array, got ${describeValue(pairs)}`);
     const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
     return checked(this.#raw, this.#live().alignPairs(pairs, o));
   }
@@ -100,7 +100,7 @@ export class CurveSet {
    * still throw.
    */
   alignPairsReport(pairs: Int32Array, options?: AlignOptions): { distances: Float64Array; errors: PairError[] } {
-    if (!(pairs instanceof Int32Array)) invalid('pairs must be an Int32Array');
+    if (!(pairs instanceof Int32Array)) invalid(`pairs must be an Int32Array, got ${describeValue(pairs)}`);
     const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
     const r = checked(this.#raw, this.#live().alignPairsReport(pairs, o));
     return {
@@ -253,7 +253,7 @@ export class Lieshape {
    * `group`: default what the text's first line says (as {@link curveToCsv} writes it), else 'SO3'.
    */
   parseCurveCsv(text: string, options: { group?: GroupKind; file?: string } = {}): Curve {
-    if (typeof text !== 'string') invalid('parseCurveCsv: text must be a string');
+    if (typeof text !== 'string') invalid(`parseCurveCsv: text must be a string, got ${describeValue(text)}`);
     checkOptions(options, ['group', 'file'], 'CSV option');
     return checked(this.raw, this.raw.parseCurveCsv(text, options.file ?? '<input>', options.group ?? ''));
   }
@@ -280,7 +280,7 @@ export class Lieshape {
 
   /** The piecewise-geodesic curve (3.1) at t in [0, 1]. */
   evaluate(curve: Curve, t: number): GroupElement {
-    if (typeof t !== 'number') invalid('evaluate: t must be a number');
+    if (typeof t !== 'number') invalid(`evaluate: t must be a number, got ${describeValue(t)}`);
     return checked(this.raw, this.raw.evaluateCurve(curve, t));
   }
 
@@ -424,7 +424,7 @@ export class Lieshape {
    */
   commonJoints(jointLists: readonly (readonly string[])[], wanted: readonly string[], options: { mirror?: boolean } = {}): string[] {
     const o = checkOptions(options, ['mirror'], 'commonJoints option');
-    if (o['mirror'] !== undefined && typeof o['mirror'] !== 'boolean') invalid(`mirror must be true or false, got ${JSON.stringify(o['mirror'])}`);
+    if (o['mirror'] !== undefined && typeof o['mirror'] !== 'boolean') invalid(`mirror must be true or false, got ${describeValue(o['mirror'])}`);
     return mocap.commonJoints(this.raw, jointLists, wanted, o['mirror'] === true);
   }
 

@@ -6,7 +6,7 @@
 import createLieshapeModule from './wasm/lieshape.mjs';
 import type { RawModule } from './raw.js';
 import { checkOptions } from './options.js';
-import { invalid, LieshapeError } from './errors.js';
+import { describeValue, invalid, LieshapeError } from './errors.js';
 
 /**
  * A compiled `WebAssembly.Module`. Spelled structurally so that these types check in a Node
@@ -54,7 +54,7 @@ const HAS_SCHEME = /^[a-z][a-z\d+.-]+:/i;
 export async function resolveUrlOption(value: unknown, name: string, what: string): Promise<URL> {
   if (value instanceof URL) return value;
   if (typeof value !== 'string' || value.trim() === '')
-    invalid(`${name} must be the URL or file path of ${what} (a string or a URL), got ${value === '' ? 'an empty string' : value === null ? 'null' : typeof value}`);
+    invalid(`${name} must be the URL or file path of ${what} (a string or a URL), got ${describeValue(value)}`);
   if (isNode && !HAS_SCHEME.test(value)) return (await nodeUrlModule()).pathToFileURL(value);
   const g = globalThis as { document?: { baseURI?: string }; location?: { href?: string } };
   const base = g.document?.baseURI ?? g.location?.href;
@@ -122,13 +122,13 @@ export async function compileWasm(source: WasmSource = {}): Promise<CompiledWasm
   if (source.wasmModule !== undefined) {
     // By its tag, not instanceof: a module from another realm (an iframe, a vm context) is one too.
     if (Object.prototype.toString.call(source.wasmModule) !== '[object WebAssembly.Module]')
-      invalid(`wasmModule must be a WebAssembly.Module (from compileWasm()), got ${source.wasmModule === null ? 'null' : typeof source.wasmModule}`);
+      invalid(`wasmModule must be a WebAssembly.Module (from compileWasm()), got ${describeValue(source.wasmModule)}`);
     return source.wasmModule;
   }
   if (source.wasmBinary !== undefined) {
     const b: unknown = source.wasmBinary;
     if (!(ArrayBuffer.isView(b) || Object.prototype.toString.call(b) === '[object ArrayBuffer]'))
-      invalid(`wasmBinary must be the bytes of lieshape.wasm (an ArrayBuffer or a Uint8Array), got ${b === null ? 'null' : typeof b === 'object' ? b.constructor?.name ?? 'an object' : typeof b}`);
+      invalid(`wasmBinary must be the bytes of lieshape.wasm (an ArrayBuffer or a Uint8Array), got ${describeValue(b)}`);
     return compileBytes(b as ArrayBuffer | ArrayBufferView, 'wasmBinary', 'Pass the bytes of node_modules/lieshape/dist/wasm/lieshape.wasm');
   }
   if (source.wasmUrl !== undefined) return compileFromUrl(await resolveUrlOption(source.wasmUrl, 'wasmUrl', 'lieshape.wasm'), true);

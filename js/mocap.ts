@@ -13,7 +13,7 @@
  * ```
  * @module
  */
-import { checked, invalid, LieshapeError } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
 import { checkOptions, type PresetName } from './options.js';
 import { presetInfo } from './preset.js';
@@ -206,13 +206,13 @@ function mocapRaw(raw: RawModule): MocapRaw {
  */
 export function jointMapText(v: unknown): string | undefined {
   if (v === undefined) return undefined;
-  if (typeof v !== 'string') invalid(`jointMap must be the text of a mapping file (a string), got ${v === null ? 'null' : typeof v}`);
+  if (typeof v !== 'string') invalid(`jointMap must be the text of a mapping file (a string), got ${describeValue(v)}`);
   if (v.trim() === '') invalid('jointMap is empty: give the text of a mapping file (lines canonical<TAB>joint name), or leave the option out');
   return v;
 }
 
 function text(v: unknown, what: string): string {
-  if (typeof v !== 'string') invalid(`${what} must be a string, got ${v === null ? 'null' : typeof v}`);
+  if (typeof v !== 'string') invalid(`${what} must be a string, got ${describeValue(v)}`);
   return v;
 }
 

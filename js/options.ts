@@ -2,7 +2,7 @@
  * Options objects and their defaults.
  * @module
  */
-import { invalid } from './errors.js';
+import { describeValue, invalid } from './errors.js';
 
 /** How the SRVT is normalised (thesis 2.12, 3.8). */
 export type Normalization = 'product' | 'per-factor';
@@ -113,8 +113,8 @@ export const DEFAULT_SRVT_OPTIONS: Readonly<Required<Omit<SrvtOptions, 'preset'>
  */
 export function checkOptions(options: object | undefined | null, known: readonly string[], what: string): Record<string, unknown> {
   if (options === undefined || options === null) return {};
-  if (typeof options !== 'object' || Array.isArray(options))
-    invalid(`${what}s must be an object, got ${Array.isArray(options) ? 'an array' : typeof options}`);
+  if (typeof options !== 'object' || Array.isArray(options) || ArrayBuffer.isView(options))
+    invalid(`${what}s must be an object, got ${describeValue(options)}`);
   const out: Record<string, unknown> = {};
   for (const [k, v] of Object.entries(options)) {
     if (!known.includes(k)) {
@@ -137,7 +137,7 @@ export const SRVT_OPTION_NAMES: readonly string[] = Object.freeze([...Object.key
  */
 export function withDefaults<T extends object>(options: Partial<T> | undefined, defaults: Readonly<T>, what: string): T {
   if (options === undefined || options === null) return { ...defaults };
-  if (typeof options !== 'object') invalid(`${what} must be an object`);
+  if (typeof options !== 'object' || Array.isArray(options) || ArrayBuffer.isView(options)) invalid(`${what}s must be an object, got ${describeValue(options)}`);
   for (const key of Object.keys(options)) {
     if (!(key in defaults)) invalid(`unknown ${what} '${key}' (known: ${Object.keys(defaults).join(', ')})`);
   }

@@ -5,7 +5,7 @@
  * {@link Lieshape.logSignature} or {@link MocapClip.curve}; {@link loadStudy} does all of it.
  * @module
  */
-import { checked, invalid, LieshapeError } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError } from './errors.js';
 import type { AlignOptions, PresetName } from './options.js';
 import type { LogSignatureOptions } from './signature.js';
 import type { RawModule } from './raw.js';
@@ -65,7 +65,7 @@ export function presetNames(raw: RawModule): PresetName[] {
 
 /** @internal */
 export function presetInfo(raw: RawModule, name: PresetName): PresetInfo {
-  if (typeof name !== 'string') invalid(`the preset name must be a string, got ${typeof name}`);
+  if (typeof name !== 'string') invalid(`the preset name must be a string, got ${describeValue(name)}`);
   const r = presetRaw(raw);
   return checked(r, r.studyPreset(name));
 }

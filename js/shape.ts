@@ -9,7 +9,7 @@
  * candidate is discarded); `history` reports every iteration.
  * @module
  */
-import { checked, invalid, LieshapeError } from './errors.js';
+import { checked, describeValue, invalid, LieshapeError } from './errors.js';
 import type { Curve } from './curve.js';
 import { ALIGN_OPTION_NAMES, checkOptions, type AlignOptions } from './options.js';
 import type { RawModule } from './raw.js';
@@ -149,11 +149,11 @@ export function skeletonFromRotationCurve(r: RawModule, skeleton: PoseSkeleton, 
   };
   const s = checkOptions(skeleton, ['asf', 'asfFile'], 'skeleton field');
   const o = checkOptions(options, ['joints', 'times', 'lengthScale'], 'pose option');
-  if (typeof s['asf'] !== 'string') invalid('skeleton.asf (the ASF text) must be a string');
+  if (typeof s['asf'] !== 'string') invalid(`skeleton.asf (the ASF text) must be a string, got ${describeValue(s['asf'])}`);
   const asfFile = s['asfFile'] === undefined ? 'skeleton.asf' : s['asfFile'];
-  if (typeof asfFile !== 'string') invalid('skeleton.asfFile must be a string');
+  if (typeof asfFile !== 'string') invalid(`skeleton.asfFile must be a string, got ${describeValue(asfFile)}`);
   const times = o['times'] as ArrayLike<number> | undefined;
-  if (times === undefined || times === null || typeof times.length !== 'number') invalid('options.times must be an array of curve parameters');
+  if (times === undefined || times === null || typeof times.length !== 'number') invalid(`options.times must be an array of curve parameters, got ${describeValue(times)}`);
   const extra = o['lengthScale'] === undefined ? {} : { lengthScale: o['lengthScale'] };
   return checked(raw, raw.skeletonFromRotationCurve(s['asf'], asfFile, curve, o['joints'], Float64Array.from(times), extra));
 }

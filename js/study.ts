@@ -174,7 +174,7 @@ async function readManifest(m: LoadStudyOptions['manifest']): Promise<{ text: st
   if (typeof Blob !== 'undefined' && m instanceof Blob) return { text: await m.text(), name: (m as Blob & { name?: string }).name ?? 'manifest.tsv', folder: null };
   if (m !== null && typeof m === 'object' && typeof (m as NamedText).text === 'string')
     return { text: (m as NamedText).text, name: (m as NamedText).name ?? 'manifest.tsv', folder: null };
-  return invalid('manifest must be a path (Node), a File/Blob or { text, name }');
+  return invalid(`manifest must be a path (Node), a File/Blob or { text, name }, got ${describeValue(m)}`);
 }
 
 async function folderReader(folder: string, manifest: string): Promise<Reader> {
@@ -255,16 +255,16 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   if (o.manifest === undefined) invalid('loadStudy needs options.manifest');
   const methods = o.methods ?? ['dp', 'logsig'];
   if (!Array.isArray(methods) || methods.length === 0 || methods.some((m) => m !== 'dp' && m !== 'logsig'))
-    invalid(`methods must be a non-empty array of 'dp' and 'logsig', got ${JSON.stringify(methods)}`);
+    invalid(`methods must be a non-empty array of 'dp' and 'logsig', got ${Array.isArray(methods) ? JSON.stringify(methods) : describeValue(methods)}`);
   const twice = methods.find((m, i) => methods.indexOf(m) !== i);
   if (twice !== undefined) invalid(`methods lists '${twice}' twice (${JSON.stringify(methods)}): give each method once`);
   if (o.lieshape !== undefined && !(o.lieshape instanceof Lieshape))
-    invalid(`lieshape must be an instance from createLieshape() or init(), got ${o.lieshape === null ? 'null' : typeof o.lieshape}`);
+    invalid(`lieshape must be an instance from createLieshape() or init(), got ${describeValue(o.lieshape)}`);
   if (o.pool !== undefined && !(o.pool instanceof DistancePool))
-    invalid(`pool must be a pool from createDistancePool(), got ${o.pool === null ? 'null' : typeof o.pool}`);
+    invalid(`pool must be a pool from createDistancePool(), got ${describeValue(o.pool)}`);
   if (o.files !== undefined && (o.files === null || (typeof o.files !== 'string' && typeof o.files !== 'object')))
-    invalid(`files must be a folder (a path or file: URL), File/Blob objects, or a map of paths to Blobs or texts; got ${typeof o.files}`);
-  if (o.onProgress !== undefined && typeof o.onProgress !== 'function') invalid(`onProgress must be a function, got ${typeof o.onProgress}`);
+    invalid(`files must be a folder (a path or file: URL), File/Blob objects, or a map of paths to Blobs or texts; got ${describeValue(o.files)}`);
+  if (o.onProgress !== undefined && typeof o.onProgress !== 'function') invalid(`onProgress must be a function, got ${describeValue(o.onProgress)}`);
   const presetName: PresetName = o.preset ?? 'default';
   if (o.samplesPerSecond !== undefined && !(typeof o.samplesPerSecond === 'number' && Number.isFinite(o.samplesPerSecond)))
     invalid(`samplesPerSecond must be a finite number, got ${describeValue(o.samplesPerSecond)}`);
@@ -300,7 +300,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
   const skeletons = new Map<string, RawSkeleton>();
   const curves: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
   // With mirror: the curves of the mirrored clips, in the same order.
-  if (o.mirror !== undefined && typeof o.mirror !== 'boolean') invalid(`mirror must be true or false, got ${JSON.stringify(o.mirror)}`);
+  if (o.mirror !== undefined && typeof o.mirror !== 'boolean') invalid(`mirror must be true or false, got ${describeValue(o.mirror)}`);
   const mirror: Record<StudyMethod, boolean> = { dp: o.mirror ?? preset.dp.mirror, logsig: o.mirror ?? preset.logsig.mirror };
   const mirrored: Record<StudyMethod, Curve[]> = { dp: [], logsig: [] };
   const variants = (m: StudyMethod) => (mirror[m] ? [false, true] : [false]);
@@ -314,7 +314,7 @@ export async function loadStudy(options: LoadStudyOptions): Promise<Study> {
     return new LieshapeError(err.kind, `${manifest.name}:${e.line}: ${field}: ${err.message}`, { file: manifest.name, line: e.line, field });
   };
   if (o.joints !== undefined && o.joints !== 'available')
-    invalid(`joints must be 'available' (the preset's joints that every clip has) or left out, got ${JSON.stringify(o.joints)}`);
+    invalid(`joints must be 'available' (the preset's joints that every clip has) or left out, got ${describeValue(o.joints)}`);
   // With joints: 'available', the joints of each method's curves (absent: the preset's).
   const jointsFor: Partial<Record<StudyMethod, string[]>> = {};
   const jointsOption = (m: StudyMethod) => (jointsFor[m] ? { joints: jointsFor[m] } : {});

@@ -394,7 +394,7 @@ export class DistancePool {
     while (this.#starting.size > 0) await Promise.all(this.#starting);
     const { signal } = run;
     this.#checkLive(signal);
-    if (!Array.isArray(curves)) invalid('curves must be an array of curves');
+    if (!Array.isArray(curves)) invalid(`curves must be an array of curves, got ${describeValue(curves)}`);
     const opts: AlignOptions = { ...checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option'), aligned: false };
     const n = curves.length;
     const pairs = upperTrianglePairs(n);
@@ -564,14 +564,14 @@ const POOL_OPTION_NAMES = ['size', 'wasmModule', 'wasmBinary', 'wasmUrl', 'worke
 function checkRunOptions(run: RunOptions | undefined, known: readonly string[]): RunOptions {
   const o = checkOptions(run, known, 'pool run option') as RunOptions;
   const fn = (name: 'onProgress' | 'onPairError') => {
-    if (o[name] !== undefined && typeof o[name] !== 'function') invalid(`${name} must be a function, got ${typeof o[name]}`);
+    if (o[name] !== undefined && typeof o[name] !== 'function') invalid(`${name} must be a function, got ${describeValue(o[name])}`);
   };
   fn('onProgress');
   fn('onPairError');
   if (o.signal !== undefined && !(typeof AbortSignal !== 'undefined' && o.signal instanceof AbortSignal))
-    invalid(`signal must be an AbortSignal (from an AbortController), got ${o.signal === null ? 'null' : typeof o.signal}`);
+    invalid(`signal must be an AbortSignal (from an AbortController), got ${describeValue(o.signal)}`);
   if (o.transferCurves !== undefined && typeof o.transferCurves !== 'boolean')
-    invalid(`transferCurves must be true or false, got ${typeof o.transferCurves} ${String(o.transferCurves)}`);
+    invalid(`transferCurves must be true or false, got ${describeValue(o.transferCurves)}`);
   if (o.blockSize !== undefined && (!Number.isInteger(o.blockSize) || o.blockSize < 1))
     invalid(`blockSize must be an integer >= 1, got ${describeValue(o.blockSize)}`);
   return o;

@@ -153,7 +153,7 @@ describe('BVH: lieshape vs three.js BVHLoader', () => {
       /z\.bvh: with this joint map the file's world axes read differently .* loadBvhClip\(\{ bvh, bvhFile, jointMap \}\)/,
     );
     expect(zAsIs.curve({ kind: 'rotations' }).factors).toBe(4); // the clip stays usable
-    expect(() => ls.loadBvhClip({ bvh: bvh('z'), jointMap: 3 } as never)).toThrow(/jointMap must be the text of a mapping file \(a string\), got number/);
+    expect(() => ls.loadBvhClip({ bvh: bvh('z'), jointMap: 3 } as never)).toThrow(/jointMap must be the text of a mapping file \(a string\), got 3$/);
     // An empty map is refused rather than read as no map (a file that failed to load).
     expect(() => ls.loadBvhClip({ bvh: bvh('z'), jointMap: '' })).toThrow(/jointMap is empty/);
   });
@@ -202,6 +202,6 @@ describe.skipIf(!haveData)('BVH: CMU clips exported by lieshape convert (../shar
     const without = bvh.jointMapping({ jointMap: 'ltibia\t-\n' }).joints.find((j) => j.canonical === 'ltibia');
     expect(without?.joint ?? '').not.toBe(auto);
     expect(() => bvh.jointMapping({ jointmap: '' } as never)).toThrow(/unknown joint mapping option 'jointmap' \(did you mean 'jointMap'\?\)/);
-    expect(() => bvh.jointMapping('ltibia\tx' as never)).toThrow(/joint mapping options must be an object, got string/);
+    expect(() => bvh.jointMapping('ltibia\tx' as never)).toThrow(/joint mapping options must be an object, got the string 'ltibia\tx'$/);
   });
 });

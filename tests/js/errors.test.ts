@@ -2,7 +2,7 @@
 // working afterwards, without leaking memory.
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { createDistancePool, createLieshape, type Curve, type Lieshape, LieshapeError, uniformGrid } from '../../dist/index.js';
+import { createDistancePool, createLieshape, type Curve, type Lieshape, LieshapeError, loadStudy, uniformGrid } from '../../dist/index.js';
 import { expectLieshapeError, smoothSe3Curve, smoothSo3Curve } from './helpers.js';
 
 /** The raw embind module (internal; not in the public types). */
@@ -110,8 +110,8 @@ describe('errors from the C++ core', () => {
   it('typed-array arguments are checked', () => {
     expectError(() => ls.so3Exp([1, 2]), 'DimensionMismatch', /omega must have 3 numbers, got 2/);
     // Plain arrays hold numbers: strings, booleans and arrays are refused, not coerced.
-    expectError(() => ls.so3Exp([' 1 ', 0, 0] as never), 'InvalidArgument', /so3Exp: omega\[0\] must be a number, got string ' 1 '/);
-    expectError(() => ls.so3Curve([true, 0, 0, 0, 1, 0, 0, 0, 1] as never, { factors: 1 }), 'InvalidArgument', /rotations\[0\] must be a number, got boolean/);
+    expectError(() => ls.so3Exp([' 1 ', 0, 0] as never), 'InvalidArgument', /so3Exp: omega\[0\] must be a number, got the string ' 1 '$/);
+    expectError(() => ls.so3Curve([true, 0, 0, 0, 1, 0, 0, 0, 1] as never, { factors: 1 }), 'InvalidArgument', /rotations\[0\] must be a number, got true$/);
     expectError(() => ls.align({ ...a, grid: [0, 1] as never }, b), 'InvalidArgument', /curve a\.grid must be a Float64Array, got a plain Array/);
     expectError(() => ls.align(a, { ...b, rotations: new Float32Array(b.rotations) as never }), 'InvalidArgument', /curve b\.rotations must be a Float64Array, got a Float32Array \(new Float64Array\(values\) makes one\)/);
     expectError(() => ls.align(a, { ...b, factors: '3' as never }), 'InvalidArgument', /curve b\.factors must be an integer >= 1, got the string '3'/);
@@ -128,6 +128,39 @@ describe('errors from the C++ core', () => {
     const pool = await createDistancePool({ size: 1 });
     try {
       await expect(pool.distanceMatrix([a, b], {}, { blockSize: '4' as never })).rejects.toThrow(/blockSize must be an integer >= 1, got the string '4'/);
+    } finally {
+      await pool.dispose();
+    }
+  });
+
+  it('every argument check names what was passed: an array, NaN, a string, a typed array', async () => {
+    // These said "got object" (an array, a Float32Array, null alike), "got number" (NaN, 42),
+    // "got string" (which string?) or, for mirror, "got null" for NaN (JSON.stringify).
+    expectError(() => ls.so3Exp([[1], 0, 0] as never), 'InvalidArgument', /so3Exp: omega\[0\] must be a number, got an array$/);
+    expectError(() => ls.so3Curve(a.rotations, 'x' as never), 'InvalidArgument', /layout must be an object .*, got the string 'x'$/);
+    expectError(() => ls.so3Curve(a.rotations, [3] as never), 'InvalidArgument', /curve layout fields must be an object, got an array$/);
+    expectError(() => ls.align(a, b, new Float32Array(2) as never), 'InvalidArgument', /alignment options must be an object, got a Float32Array$/);
+    expectError(() => ls.alignGeodesic(a, b, [] as never), 'InvalidArgument', /geodesic alignment options must be an object, got an array$/);
+    expectError(() => ls.preset(NaN as never), 'InvalidArgument', /preset name must be a string, got NaN$/);
+    expectError(() => ls.commonJoints([], ['root'], { mirror: NaN as never }), 'InvalidArgument', /mirror must be true or false, got NaN$/);
+    expectError(() => ls.loadBvhClip({ bvh: ['HIERARCHY'] as never }), 'InvalidArgument', /bvh \(the BVH text\) must be a string, got an array$/);
+    expectError(() => ls.loadBvhClip({ bvh: 'x', jointMap: new Float32Array(1) as never }), 'InvalidArgument', /jointMap must be the text .*, got a Float32Array$/);
+    expectError(() => ls.evaluate(a, '0.5' as never), 'InvalidArgument', /evaluate: t must be a number, got the string '0\.5'$/);
+    expectError(() => ls.curveSet(new Float32Array(3) as never), 'InvalidArgument', /curves must be an array of curves, got a Float32Array$/);
+    expectError(() => ls.analyze(new Float64Array(4), [0, '1'] as never), 'InvalidArgument', /labels\[1\] must be an integer, got the string '1'$/);
+    await expect(createLieshape({ wasmBinary: [0, 97, 115, 109] as never })).rejects.toThrow(/\(an ArrayBuffer or a Uint8Array\), got an array$/);
+    await expect(createLieshape({ wasmModule: new Uint8Array(8) as never })).rejects.toThrow(/WebAssembly\.Module \(from compileWasm\(\)\), got a Uint8Array$/);
+    await expect(createLieshape({ wasmUrl: NaN as never })).rejects.toThrow(/\(a string or a URL\), got NaN$/);
+    await expect(loadStudy({ manifest: ['M.tsv'] as never })).rejects.toThrow(/manifest must be a path .*, got an array$/);
+    await expect(loadStudy({ manifest: { text: '', name: 'M.tsv' }, lieshape: [] as never })).rejects.toThrow(/or init\(\), got an array$/);
+    await expect(loadStudy({ manifest: { text: '', name: 'M.tsv' }, files: NaN as never })).rejects.toThrow(/texts; got NaN$/);
+    await expect(loadStudy({ manifest: { text: '', name: 'M.tsv' }, methods: 'dp' as never })).rejects.toThrow(/'logsig', got the string 'dp'$/);
+    const pool = await createDistancePool({ size: 1 });
+    try {
+      await expect(pool.distanceMatrix([a, b], {}, { signal: new Float32Array(1) as never })).rejects.toThrow(/signal must be an AbortSignal .*, got a Float32Array$/);
+      await expect(pool.distanceMatrix([a, b], {}, { onProgress: NaN as never })).rejects.toThrow(/onProgress must be a function, got NaN$/);
+      await expect(pool.distanceMatrix([a, b], {}, { transferCurves: 'yes' as never })).rejects.toThrow(/transferCurves must be true or false, got the string 'yes'$/);
+      await expect(pool.distanceMatrix(new Float32Array(2) as never)).rejects.toThrow(/curves must be an array of curves, got a Float32Array$/);
     } finally {
       await pool.dispose();
     }

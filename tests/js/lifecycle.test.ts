@@ -84,7 +84,7 @@ describe('methods called detached from their handle', () => {
     const matrix = set.distanceMatrix;
     expect(matrix()).toEqual(distanceMatrix(curves));
     // extra arguments of map reach the options parameter and are refused by name, not misread
-    expectInvalid(() => curves.map(ls.logSignature as never), /options must be an object, got number/);
+    expectInvalid(() => curves.map(ls.logSignature as never), /options must be an object, got 0$/);
     const pool = await createDistancePool({ size: 1 });
     const run = pool.distanceMatrix;
     expect(await run(curves)).toEqual(set.distanceMatrix());

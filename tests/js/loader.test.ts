@@ -68,9 +68,9 @@ describe('wasm sources that cannot be loaded', () => {
   it('bad wasmBinary / wasmModule / wasmUrl values say what is expected', async () => {
     await loadError(() => createLieshape({ wasmBinary: new Uint8Array([1, 2, 3, 4]) }), 'LoadError', /from wasmBinary: it is not a WebAssembly module/);
     await loadError(() => createLieshape({ wasmBinary: new Uint8Array(0) }), 'LoadError', /the file is empty/);
-    await loadError(() => createLieshape({ wasmBinary: 'lieshape.wasm' as never }), 'InvalidArgument', /wasmBinary must be the bytes of lieshape\.wasm \(an ArrayBuffer or a Uint8Array\), got string/);
+    await loadError(() => createLieshape({ wasmBinary: 'lieshape.wasm' as never }), 'InvalidArgument', /wasmBinary must be the bytes of lieshape\.wasm \(an ArrayBuffer or a Uint8Array\), got the string 'lieshape\.wasm'$/);
     await loadError(() => createLieshape({ wasmModule: {} as never }), 'InvalidArgument', /wasmModule must be a WebAssembly\.Module/);
-    await loadError(() => createLieshape({ wasmUrl: 42 as never }), 'InvalidArgument', /wasmUrl must be the URL or file path of lieshape\.wasm \(a string or a URL\), got number/);
+    await loadError(() => createLieshape({ wasmUrl: 42 as never }), 'InvalidArgument', /wasmUrl must be the URL or file path of lieshape\.wasm \(a string or a URL\), got 42$/);
     await loadError(() => createLieshape({ wasmUrl: '' }), 'InvalidArgument', /got an empty string/);
     await loadError(() => compileWasm({ wasmUrl: 42 as never }), 'InvalidArgument', /wasmUrl must be/);
   });

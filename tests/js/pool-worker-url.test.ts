@@ -63,7 +63,7 @@ describe('createDistancePool({ workerUrl })', () => {
     expect(e.message).toMatch(/Check the workerUrl option/);
     const bad = await rejection(createDistancePool({ size: 1, workerUrl: 42 as never }));
     expect(bad.kind).toBe('InvalidArgument');
-    expect(bad.message).toMatch(/workerUrl must be the URL or file path of the pool worker script \(a string or a URL\), got number/);
+    expect(bad.message).toMatch(/workerUrl must be the URL or file path of the pool worker script \(a string or a URL\), got 42$/);
     // the default worker still starts afterwards
     const pool = await createDistancePool({ size: 1 });
     expect(await pool.distanceMatrix(curves)).toEqual(expected);

@@ -162,8 +162,8 @@ describe('DistancePool', () => {
     await expect(pool.distanceMatrix(curves, OPTIONS, { onPairErrors: () => {} } as never)).rejects.toThrow(
       /unknown pool run option 'onPairErrors' \(did you mean 'onPairError'\?\)/,
     );
-    await expect(pool.distanceMatrix(curves, OPTIONS, 'fast' as never)).rejects.toThrow(/pool run options must be an object, got string/);
-    await expect(pool.distanceMatrix(curves, OPTIONS, { onProgress: 5 } as never)).rejects.toThrow(/onProgress must be a function, got number/);
+    await expect(pool.distanceMatrix(curves, OPTIONS, 'fast' as never)).rejects.toThrow(/pool run options must be an object, got the string 'fast'$/);
+    await expect(pool.distanceMatrix(curves, OPTIONS, { onProgress: 5 } as never)).rejects.toThrow(/onProgress must be a function, got 5$/);
     await expect(pool.distanceMatrix(curves, OPTIONS, { onPairError: 'x' } as never)).rejects.toThrow(/onPairError must be a function/);
     await expect(pool.distanceMatrix(curves, OPTIONS, { signal: 'x' } as never)).rejects.toThrow(/signal must be an AbortSignal/);
     await expect(pool.distanceMatrix(curves, OPTIONS, { transferCurves: 'yes' } as never)).rejects.toThrow(/transferCurves must be true or false/);

@@ -104,11 +104,11 @@ describe.skipIf(!haveData)('loadStudy', () => {
     // ['dp', 'dp'] gave a matrix with wrong cells; ['logsig', 'logsig'] a label-count error.
     await expect(loadStudy({ manifest, methods: ['dp', 'dp'], lieshape: ls, pool })).rejects.toThrow(/methods lists 'dp' twice/);
     await expect(loadStudy({ manifest, methods: ['logsig', 'dp', 'logsig'], lieshape: ls, pool })).rejects.toThrow(/methods lists 'logsig' twice/);
-    await expect(loadStudy({ manifest, lieshape: {} as never, pool })).rejects.toThrow(/lieshape must be an instance from createLieshape\(\) or init\(\), got object/);
+    await expect(loadStudy({ manifest, lieshape: {} as never, pool })).rejects.toThrow(/lieshape must be an instance from createLieshape\(\) or init\(\), got an object$/);
     // A pool that is not one was a TypeError (pool.distanceMatrix is not a function), not a LieshapeError.
     await expect(loadStudy({ manifest, lieshape: ls, pool: {} as never })).rejects.toThrow(LieshapeError);
-    await expect(loadStudy({ manifest, lieshape: ls, pool: {} as never })).rejects.toThrow(/pool must be a pool from createDistancePool\(\), got object/);
-    await expect(loadStudy({ manifest, files: 42 as never, lieshape: ls, pool })).rejects.toThrow(/files must be a folder .* got number/);
+    await expect(loadStudy({ manifest, lieshape: ls, pool: {} as never })).rejects.toThrow(/pool must be a pool from createDistancePool\(\), got an object$/);
+    await expect(loadStudy({ manifest, files: 42 as never, lieshape: ls, pool })).rejects.toThrow(/files must be a folder .* got 42$/);
     await expect(loadStudy({ manifest, files: null as never, lieshape: ls, pool })).rejects.toThrow(/files must be a folder/);
   });
 
@@ -359,7 +359,7 @@ describe.skipIf(!haveData)('loadStudy', () => {
     expect((range as Error).message).toMatch(/bad\.tsv:3: start\/end: .*\.amc: frames: frame range \[0, 999999\) is not a range of >= 2 frames within \[0, \d+\)/);
     // ... and carries the manifest's file, line and field.
     expect(range).toMatchObject({ kind: 'InvalidArgument', file: bad, line: 3, field: 'start/end' });
-    await expect(loadStudy({ manifest, lieshape: ls, pool, onProgress: 3 } as never)).rejects.toThrow(/onProgress must be a function, got number/);
+    await expect(loadStudy({ manifest, lieshape: ls, pool, onProgress: 3 } as never)).rejects.toThrow(/onProgress must be a function, got 3$/);
   });
 });
 
