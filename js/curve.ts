@@ -118,14 +118,27 @@ export function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
 }
 
 /**
- * Refuses a curve whose arrays were transferred to a worker (`transferCurves: true`): a detached
- * array reads as empty, which would otherwise surface as a confusing size error or a TypeError.
- * @internal
+ * `c` itself, after refusing it when its arrays were transferred to another thread (postMessage
+ * with a transfer list, or a pool run with `transferCurves: true`): a detached array reads as
+ * empty, which the core would report as an empty grid or a size mismatch. Every entry point that
+ * takes a curve passes it through here; `what` names it as the core does ('curve b', 'query').
+ * Anything that is not a curve object is left for the core to describe. @internal
  */
-export function checkAttached(c: Curve, what: string): void {
-  const arrays = [c.grid, c.rotations, c.translations];
-  if (c.samples > 0 && arrays.some((a) => a instanceof Float64Array && a.length === 0 && a.buffer.byteLength === 0))
-    invalid(`${what}'s arrays are detached: they were transferred to a worker (transferCurves: true); make the curve again or pass a copy`);
+export function attached<T>(c: T, what: string): T {
+  if (c === null || typeof c !== 'object') return c;
+  const curve = c as Partial<Curve>;
+  const fields = (['grid', 'rotations', 'translations'] as const).filter((f) => {
+    const a: unknown = curve[f];
+    if (!(a instanceof Float64Array)) return false;
+    const detached = (a.buffer as { detached?: boolean }).detached;  // ES2024; else an emptied buffer
+    return detached ?? (a.length === 0 && a.buffer.byteLength === 0 && typeof curve.samples === 'number' && curve.samples > 0);
+  });
+  if (fields.length > 0)
+    invalid(
+      `${what}'s arrays are detached (${fields.join(', ')}): they were transferred to a worker (postMessage with a transfer list, ` +
+        'or a DistancePool run with transferCurves: true) and are empty here; make the curve again, or transfer a copy (structuredClone(curve))',
+    );
+  return c;
 }
 
 /** Builds the plain curve object and checks array lengths (the core checks the rest). @internal */

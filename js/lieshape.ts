@@ -3,7 +3,7 @@
  * @module
  */
 import { checked, describeValue, invalid, LieshapeError, type LieshapeErrorKind } from './errors.js';
-import { checkMirrored, type Curve, type CurveLayout, type GroupKind, makeCurve, toFloat64 } from './curve.js';
+import { attached, checkMirrored, type Curve, type CurveLayout, type GroupKind, makeCurve, toFloat64 } from './curve.js';
 import {
   ALIGN_OPTION_NAMES,
   type AlignOptions,
@@ -65,8 +65,8 @@ export class CurveSet {
     this.#raw = raw;
     const set = new raw.CurveSet();
     try {
-      for (const c of curves) checked(raw, set.add(c));
-      for (const c of mirrored ?? []) checked(raw, set.addMirrored(c));
+      curves.forEach((c, i) => checked(raw, set.add(attached(c, `curve ${i}`))));
+      mirrored?.forEach((c, i) => checked(raw, set.addMirrored(attached(c, `mirrored curve ${i}`))));
     } catch (e) {
       set.delete();
       throw e;
@@ -244,7 +244,7 @@ export class Lieshape {
 
   /** Checks a curve object in the core; returns it unchanged or throws a LieshapeError. */
   validateCurve(curve: Curve): Curve {
-    checked(this.raw, this.raw.validateCurve(curve));
+    checked(this.raw, this.raw.validateCurve(attached(curve, 'curve')));
     return curve;
   }
 
@@ -260,45 +260,45 @@ export class Lieshape {
 
   /** The curve in the CLI's CSV format (17 significant digits; round-trips exactly). */
   curveToCsv(curve: Curve): string {
-    return checked(this.raw, this.raw.writeCurveCsv(curve));
+    return checked(this.raw, this.raw.writeCurveCsv(attached(curve, 'curve')));
   }
 
   /** The piecewise-geodesic curve (3.1) sampled at a new grid. */
   resample(curve: Curve, grid: ArrayLike<number>): Curve {
-    return checked(this.raw, this.raw.resampleCurve(curve, toFloat64(grid, 'resample: grid')));
+    return checked(this.raw, this.raw.resampleCurve(attached(curve, 'curve'), toFloat64(grid, 'resample: grid')));
   }
 
   /** c o phi on c's grid (3.6-3.7); phi has one value per sample, non-decreasing from 0 to 1. */
   reparameterize(curve: Curve, phi: ArrayLike<number>): Curve {
-    return checked(this.raw, this.raw.reparameterizeCurve(curve, toFloat64(phi, 'reparameterize: phi')));
+    return checked(this.raw, this.raw.reparameterizeCurve(attached(curve, 'curve'), toFloat64(phi, 'reparameterize: phi')));
   }
 
   /** c(t) c(0)^-1, the curve moved to start at the identity (2.15). */
   rightTranslateToIdentity(curve: Curve): Curve {
-    return checked(this.raw, this.raw.rightTranslateToIdentity(curve));
+    return checked(this.raw, this.raw.rightTranslateToIdentity(attached(curve, 'curve')));
   }
 
   /** The piecewise-geodesic curve (3.1) at t in [0, 1]. */
   evaluate(curve: Curve, t: number): GroupElement {
     if (typeof t !== 'number') invalid(`evaluate: t must be a number, got ${describeValue(t)}`);
-    return checked(this.raw, this.raw.evaluateCurve(curve, t));
+    return checked(this.raw, this.raw.evaluateCurve(attached(curve, 'curve'), t));
   }
 
   /** Right logarithmic derivatives eta_k (3.4), one row per segment. */
   rightLogDerivative(curve: Curve): Matrix {
-    return checked(this.raw, this.raw.rightLogDerivative(curve));
+    return checked(this.raw, this.raw.rightLogDerivative(attached(curve, 'curve')));
   }
 
   /** The SRVT (3.8). */
   srvt(curve: Curve, options?: SrvtOptions): Srvt {
     const o = checkOptions(options, SRVT_OPTION_NAMES, 'SRVT option');
-    return checked(this.raw, this.raw.srvt(curve, o));
+    return checked(this.raw, this.raw.srvt(attached(curve, 'curve'), o));
   }
 
   /** d_P(a, b) = ||R(a) - R(b)||_L2 (2.13), no alignment. */
   dP(a: Curve, b: Curve, options?: SrvtOptions): number {
     const o = checkOptions(options, SRVT_OPTION_NAMES, 'SRVT option');
-    return checked(this.raw, this.raw.dP(a, b, o));
+    return checked(this.raw, this.raw.dP(attached(a, 'curve a'), attached(b, 'curve b'), o));
   }
 
   // ---- alignment --------------------------------------------------------------------------
@@ -309,7 +309,7 @@ export class Lieshape {
    */
   align(a: Curve, b: Curve, options?: AlignOptions): Alignment {
     const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
-    return checked(this.raw, this.raw.alignDp(a, b, o));
+    return checked(this.raw, this.raw.alignDp(attached(a, 'curve a'), attached(b, 'curve b'), o));
   }
 
   /**
@@ -320,7 +320,7 @@ export class Lieshape {
    */
   traceDp(a: Curve, b: Curve, options?: AlignOptions): DpTrace {
     const o = checkOptions(options, ALIGN_OPTION_NAMES, 'alignment option');
-    return checked(this.raw, this.raw.traceDp(a, b, o));
+    return checked(this.raw, this.raw.traceDp(attached(a, 'curve a'), attached(b, 'curve b'), o));
   }
 
   /**
@@ -332,12 +332,12 @@ export class Lieshape {
     const o = withDefaults<GeodesicAlignOptions>(options, DEFAULT_GEODESIC_OPTIONS, 'geodesic alignment option');
     if (typeof this.raw['alignGeodesic'] !== 'function')
       throw new LieshapeError('InvalidArgument', 'this lieshape build has no geodesic alignment binding');
-    return checked(this.raw, this.raw.alignGeodesic(g, h, o));
+    return checked(this.raw, this.raw.alignGeodesic(attached(g, 'curve g'), attached(h, 'curve h'), o));
   }
 
   /** C(phi) of (3.44) for phi given on h's grid. */
   geodesicCost(g: Curve, h: Curve, phi: ArrayLike<number>, rotationWeight = DEFAULT_GEODESIC_OPTIONS.rotationWeight): number {
-    return checked(this.raw, this.raw.geodesicCost(g, h, toFloat64(phi, 'geodesicCost: phi'), rotationWeight));
+    return checked(this.raw, this.raw.geodesicCost(attached(g, 'curve g'), attached(h, 'curve h'), toFloat64(phi, 'geodesicCost: phi'), rotationWeight));
   }
 
   /**
@@ -450,7 +450,7 @@ export class Lieshape {
    * (`points`: points x dim numbers, row-major), as iisignature's `logsig`.
    */
   pathLogSignature(points: ArrayLike<number>, options: signature.PathLogSignatureOptions): Float64Array {
-    return signature.pathLogSignature(this.raw, toFloat64(points, 'logSignature: points'), options);
+    return signature.pathLogSignature(this.raw, toFloat64(points, 'pathLogSignature: points'), options);
   }
 
   /**

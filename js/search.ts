@@ -13,7 +13,7 @@
  * @module
  */
 import { checked, describeValue, invalid, LieshapeError } from './errors.js';
-import type { Curve } from './curve.js';
+import { attached, type Curve } from './curve.js';
 import { type AlignOptions, ALIGN_OPTION_NAMES, checkOptions, type PresetName } from './options.js';
 import { presetInfo } from './preset.js';
 import type { RawModule } from './raw.js';
@@ -70,6 +70,8 @@ type SearchRaw = RawModule & { searchSubsequence(q: Curve, r: Curve, o: object):
 export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, options?: SearchOptions): SubsequenceMatch[] {
   if (typeof r['searchSubsequence'] !== 'function')
     throw new LieshapeError('InvalidArgument', 'this lieshape build has no subsequence search');
+  attached(query, 'query');
+  attached(recording, 'recording');
   const o = checkOptions(options, SEARCH_OPTION_NAMES, 'search option');
   const top = o['top'] ?? 1;
   if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${describeValue(top)}`);

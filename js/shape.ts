@@ -10,7 +10,7 @@
  * @module
  */
 import { checked, describeValue, invalid, LieshapeError } from './errors.js';
-import type { Curve } from './curve.js';
+import { attached, type Curve } from './curve.js';
 import { ALIGN_OPTION_NAMES, checkOptions, type AlignOptions } from './options.js';
 import type { RawModule } from './raw.js';
 import type { Matrix } from './results.js';
@@ -91,6 +91,12 @@ type ShapeRaw = RawModule & {
   ): (ElasticMean & { pca?: ElasticPca }) | undefined;
 };
 
+/** The curves of a mean, each refused when detached (the core checks the rest). */
+function attachedCurves(curves: readonly Curve[]): readonly Curve[] {
+  if (Array.isArray(curves)) curves.forEach((c, i) => attached(c, `curve ${i}`));
+  return curves;
+}
+
 function shapeRaw(raw: RawModule): ShapeRaw {
   if (typeof raw['elasticMean'] !== 'function') throw new LieshapeError('InvalidArgument', 'this lieshape build has no shape statistics');
   return raw as ShapeRaw;
@@ -105,7 +111,7 @@ function rawOptions(options: ElasticMeanOptions | undefined): object {
 /** {@link Lieshape.elasticMean}. @internal */
 export function elasticMean(r: RawModule, curves: readonly Curve[], options: ElasticMeanOptions = {}): ElasticMean {
   const raw = shapeRaw(r);
-  const out = checked(raw, raw.elasticMean(curves, rawOptions(options), null, options.progress));
+  const out = checked(raw, raw.elasticMean(attachedCurves(curves), rawOptions(options), null, options.progress));
   delete out.pca;
   return out;
 }
@@ -120,7 +126,7 @@ export function elasticModes(
   const pca = checkOptions(pcaOptions, ['components', 'steps', 'modeComponents'], 'elastic PCA option') as ElasticPcaOptions;
   const raw = shapeRaw(r);
   const rawPca = { ...pca, ...(pca.steps ? { steps: Float64Array.from(pca.steps) } : {}) };
-  const out = checked(raw, raw.elasticMean(curves, rawOptions(options), rawPca, options.progress));
+  const out = checked(raw, raw.elasticMean(attachedCurves(curves), rawOptions(options), rawPca, options.progress));
   const { pca: modes, ...mean } = out;
   if (!modes) throw new LieshapeError('unknown', 'internal error: elastic PCA returned no result');
   return { mean, pca: modes };
@@ -155,5 +161,5 @@ export function skeletonFromRotationCurve(r: RawModule, skeleton: PoseSkeleton, 
   const times = o['times'] as ArrayLike<number> | undefined;
   if (times === undefined || times === null || typeof times.length !== 'number') invalid(`options.times must be an array of curve parameters, got ${describeValue(times)}`);
   const extra = o['lengthScale'] === undefined ? {} : { lengthScale: o['lengthScale'] };
-  return checked(raw, raw.skeletonFromRotationCurve(s['asf'], asfFile, curve, o['joints'], Float64Array.from(times), extra));
+  return checked(raw, raw.skeletonFromRotationCurve(s['asf'], asfFile, attached(curve, 'curve'), o['joints'], Float64Array.from(times), extra));
 }

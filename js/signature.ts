@@ -5,7 +5,7 @@
  * @module
  */
 import { checked, describeValue, invalid, LieshapeError } from './errors.js';
-import type { Curve } from './curve.js';
+import { attached, type Curve } from './curve.js';
 import { checkOptions, type PresetName } from './options.js';
 import type { RawModule } from './raw.js';
 
@@ -99,7 +99,7 @@ function integer(v: unknown, what: string): number {
 /** @internal */
 export function logSignature(raw: RawModule, curve: Curve, options?: LogSignatureOptions): Float64Array {
   const r = sigRaw(raw);
-  return checked(r, r.logSignature(curve, checkOptions(options, ['preset', 'level', 'input', 'rotationWeight', 'timeAugmented', 'leadLag'], 'log-signature option')));
+  return checked(r, r.logSignature(attached(curve, 'curve'), checkOptions(options, ['preset', 'level', 'input', 'rotationWeight', 'timeAugmented', 'leadLag'], 'log-signature option')));
 }
 
 /** @internal */

@@ -3,7 +3,7 @@
  * Node), one wasm instance each, computing blocks of curve pairs.
  * @module
  */
-import { checkAttached, checkMirrored, type Curve } from '../curve.js';
+import { attached, checkMirrored, type Curve } from '../curve.js';
 import type { PairError } from '../results.js';
 import { checked, describeValue, invalid, LieshapeError } from '../errors.js';
 import { type CompiledWasm, compileWasm, describeUrl, instantiateRaw, resolveUrlOption, type WasmSource } from '../loader.js';
@@ -550,8 +550,7 @@ function checkedCurve(c: Curve, what: string): Curve {
           : `, got ${describeValue(c)}`;
     invalid(`${what} must be a curve object with Float64Array grid and rotations${got}`);
   }
-  checkAttached(c, what);
-  return c;
+  return attached(c, what);
 }
 
 /** Most workers a pool starts: each holds its own wasm instance (tens of MiB and more). */

@@ -166,6 +166,56 @@ describe('errors from the C++ core', () => {
     }
   });
 
+  it('a curve whose arrays were transferred to a worker is named as detached by every entry point that takes a curve', async () => {
+    // These said "curve b.rotations has 0 numbers, expected 360" (DimensionMismatch) or "grid is
+    // empty: a curve needs at least 2 samples" of a curve of 40 samples; only the pool said why.
+    const detach = (c: Curve, fields: ('grid' | 'rotations' | 'translations')[] = ['grid', 'rotations']): Curve => {
+      const copy = { ...c, grid: c.grid.slice(), rotations: c.rotations.slice(), translations: c.translations?.slice() ?? null };
+      structuredClone(fields.map((f) => copy[f]), { transfer: fields.map((f) => copy[f]!.buffer) });
+      return copy;
+    };
+    const d = detach(a);
+    const message = (what: string, fields = 'grid, rotations') =>
+      new RegExp(`^${what}'s arrays are detached \\(${fields}\\): they were transferred to a worker .*make the curve again, or transfer a copy`);
+    const calls: [string, () => unknown][] = [
+      ['curve', () => ls.validateCurve(d)],
+      ['curve', () => ls.curveToCsv(d)],
+      ['curve', () => ls.resample(d, [0, 0.5, 1])],
+      ['curve', () => ls.reparameterize(d, a.grid)],
+      ['curve', () => ls.rightTranslateToIdentity(d)],
+      ['curve', () => ls.evaluate(d, 0.5)],
+      ['curve', () => ls.rightLogDerivative(d)],
+      ['curve', () => ls.srvt(d)],
+      ['curve', () => ls.logSignature(d)],
+      ['curve', () => ls.skeletonFromRotationCurve({ asf: 'x', asfFile: 'x.asf' }, d, { joints: 'thesis', times: [0] })],
+      ['curve a', () => ls.dP(d, b)],
+      ['curve b', () => ls.align(a, d)],
+      ['curve b', () => ls.distance(a, d)],
+      ['curve a', () => ls.traceDp(d, b)],
+      ['curve g', () => ls.alignGeodesic(d, b)],
+      ['curve h', () => ls.geodesicCost(a, d, a.grid)],
+      ['query', () => ls.searchSubsequence(d, b)],
+      ['recording', () => ls.searchSubsequence(a, d)],
+      ['curve 1', () => ls.curveSet([a, d])],
+      ['mirrored curve 0', () => ls.curveSet([a, b], { mirrored: [d, b] })],
+      ['curve 1', () => ls.distanceMatrix([a, d])],
+      ['curve 1', () => ls.elasticMean([a, d])],
+      ['curve 1', () => ls.elasticModes([a, d])],
+    ];
+    for (const [what, call] of calls) expectError(call, 'InvalidArgument', message(what));
+    // One array is enough, and the message says which.
+    expectError(() => ls.align(a, detach(b, ['rotations'])), 'InvalidArgument', message('curve b', 'rotations'));
+    const se3 = smoothSe3Curve(ls, 40, 2, 1);
+    expectError(() => ls.align(se3, detach(se3, ['translations'])), 'InvalidArgument', message('curve b', 'translations'));
+    const pool = await createDistancePool({ size: 1 });
+    try {
+      await expect(pool.distanceMatrix([a, d])).rejects.toThrow(message('curve 1'));
+      await expect(pool.distanceMatrix([a, b], {}, { mirrored: [a, d] })).rejects.toThrow(message('mirrored curve 1'));
+    } finally {
+      await pool.dispose();
+    }
+  });
+
   it('curve fields and creation options are checked, not coerced or ignored', async () => {
     expectError(() => ls.validateCurve({ ...a, samples: 7 }), 'DimensionMismatch', /curve\.samples says 7 but its grid has 40 values/);
     expectError(() => ls.so3Curve(a.rotations, { factors: '3' as never }), 'InvalidArgument', /factors must be an integer >= 1, got the string '3'/);

@@ -108,9 +108,9 @@ describe('per-pair errors', () => {
       expect(Array.from(got)).toEqual(Array.from(want));
       expect(curves[0]!.rotations.byteLength).toBe(0); // detached: transferred, not copied
       // Using them again is a clear error everywhere, not a TypeError or a "worker replaced" loop.
-      await expect(pool.distanceMatrix(curves, options)).rejects.toThrow(/curve 0's arrays are detached: they were transferred to a worker/);
-      expect(() => ls.align(curves[0]!, curves[1]!, options)).toThrow(/curve a\.grid is empty.*transferCurves: true/);
-      expect(() => ls.curveSet(curves)).toThrow(/grid is empty.*transferCurves: true/);
+      await expect(pool.distanceMatrix(curves, options)).rejects.toThrow(/curve 0's arrays are detached \(grid, rotations(, translations)?\): they were transferred to a worker/);
+      expect(() => ls.align(curves[0]!, curves[1]!, options)).toThrow(/curve a's arrays are detached .*transferCurves: true/);
+      expect(() => ls.curveSet(curves)).toThrow(/curve 0's arrays are detached .*transferCurves: true/);
       expect(Array.from(await pool.distanceMatrix([make()[0]!, make()[1]!, make()[3]!], options))).toEqual(Array.from(want));
     } finally {
       await single.dispose();
