@@ -1,6 +1,7 @@
 // The package as published works: pack it (scripts/pack-npm.mjs), install the tarball into a fresh
 // directory, import it from Node by its name and run an alignment and a pooled distance matrix;
-// then follow only the shipped README: its study example runs as written on real CMU clips, and
+// then follow only the shipped README: its first example (synthetic curves) prints what the README
+// shows, its study example runs as written on real CMU clips, and
 // its types check in a strict Node project and a strict DOM project (no skipLibCheck).
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
@@ -37,11 +38,13 @@ function appDir(): string {
 }
 
 /** The first ```js block after `heading` in the shipped README. */
-function readmeBlock(readme: string, heading: string): string {
+function readmeBlock(readme: string, heading: string, lang = 'js'): string {
   const at = readme.indexOf(heading);
   expect(at).toBeGreaterThanOrEqual(0);
-  const start = readme.indexOf('```js\n', at) + 6;
-  return readme.slice(start, readme.indexOf('```', start));
+  const fence = '```' + lang + '\n';
+  const start = readme.indexOf(fence, at);
+  expect(start).toBeGreaterThanOrEqual(0);
+  return readme.slice(start + fence.length, readme.indexOf('```', start + fence.length));
 }
 
 const cmu = resolve(repoRoot, '../shared/data/cmu');
@@ -106,6 +109,17 @@ console.log(JSON.stringify({ distance: r.distance, phi: r.phi.length, m01: m[1],
     expect(out).toMatch(/^load 6\/6$/m);
     expect(out).toMatch(/^dp 15\/15$/m);
     for (const method of ['dp', 'logsig']) expect(out).toMatch(new RegExp(`^${method} 6 clips, 3 classes: silhouette -?[01]\\.\\d{3}, k-medoids ARI -?[01]\\.\\d{3}$`, 'm'));
+  });
+
+  it('ships a first example that needs no data, runs as written and prints what the README says', () => {
+    // A developer without motion files had only fragments with undefined inputs (rotationsA, ...).
+    const app = appDir();
+    const readme = readFileSync(join(app, 'node_modules/lieshape/README.md'), 'utf8');
+    const example = readmeBlock(readme, '## First steps (no data needed)');
+    const printed = readmeBlock(readme, '## First steps (no data needed)', 'text');
+    writeFileSync(join(app, 'first.mjs'), example);
+    const out = execFileSync('node', ['first.mjs'], { cwd: app, encoding: 'utf8', timeout: 300_000 });
+    expect(out).toBe(printed);
   });
 
   it('its types check under strict with plain ES2022 + @types/node, and with DOM', () => {
