@@ -82,6 +82,7 @@ export function uniformGrid(samples: number): Float64Array {
 
 /** Maps strictly increasing values affinely onto [0, 1] (as the CLI's CSV reader does). */
 export function normalizeGrid(values: ArrayLike<number>): Float64Array {
+  refuseDetached(values, 'grid');
   const n = values.length;
   if (n < 2) invalid(`grid must have at least 2 values, got ${n}`);
   const s0 = values[0]!;
@@ -103,6 +104,7 @@ export function normalizeGrid(values: ArrayLike<number>): Float64Array {
  * booleans and nested arrays are refused rather than coerced (`' 1 '` would become 1). @internal
  */
 export function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
+  refuseDetached(a, what);
   if (a instanceof Float64Array) return a;
   if (a === null || typeof a !== 'object' || typeof a.length !== 'number') invalid(`${what} must be a Float64Array or an array of numbers, got ${describeValue(a)}`);
   if (ArrayBuffer.isView(a)) {
@@ -118,6 +120,28 @@ export function toFloat64(a: ArrayLike<number>, what: string): Float64Array {
 }
 
 /**
+ * Whether `view`'s ArrayBuffer was transferred away (which empties it). ArrayBuffer.prototype.detached
+ * (ES2024) says so; older runtimes (Node 20) refuse to build a view on a detached buffer.
+ */
+function isDetached(view: ArrayBufferView): boolean {
+  if (view.byteLength !== 0) return false;
+  const detached = (view.buffer as { detached?: boolean }).detached;
+  if (detached !== undefined) return detached;
+  try {
+    new Uint8Array(view.buffer, 0, 0);
+    return false;
+  } catch {
+    return true;
+  }
+}
+
+/** Refuses a typed-array argument whose buffer was transferred away (it reads as empty). */
+function refuseDetached(values: unknown, what: string): void {
+  if (ArrayBuffer.isView(values) && isDetached(values))
+    invalid(`${what} is detached: its ArrayBuffer was transferred to a worker (postMessage with a transfer list), which leaves it empty here; pass the values again, or transfer a copy`);
+}
+
+/**
  * `c` itself, after refusing it when its arrays were transferred to another thread (postMessage
  * with a transfer list, or a pool run with `transferCurves: true`): a detached array reads as
  * empty, which the core would report as an empty grid or a size mismatch. Every entry point that
@@ -129,9 +153,7 @@ export function attached<T>(c: T, what: string): T {
   const curve = c as Partial<Curve>;
   const fields = (['grid', 'rotations', 'translations'] as const).filter((f) => {
     const a: unknown = curve[f];
-    if (!(a instanceof Float64Array)) return false;
-    const detached = (a.buffer as { detached?: boolean }).detached;  // ES2024; else an emptied buffer
-    return detached ?? (a.length === 0 && a.buffer.byteLength === 0 && typeof curve.samples === 'number' && curve.samples > 0);
+    return a instanceof Float64Array && isDetached(a);
   });
   if (fields.length > 0)
     invalid(

@@ -203,6 +203,15 @@ describe('errors from the C++ core', () => {
       ['curve 1', () => ls.elasticModes([a, d])],
     ];
     for (const [what, call] of calls) expectError(call, 'InvalidArgument', message(what));
+    // An empty array that was never transferred is not called detached.
+    expectError(() => ls.validateCurve({ ...a, grid: new Float64Array(0) }), 'InvalidArgument', /^curve\.grid is empty/);
+    // Array arguments too: they said "rotations has 0 numbers" or "omega must have 3 numbers, got 0".
+    const gone = (v: Float64Array | Float32Array) => (structuredClone(v, { transfer: [v.buffer] }), v);
+    const arrayMessage = (what: string) => new RegExp(`^${what} is detached: its ArrayBuffer was transferred to a worker .*pass the values again`);
+    expectError(() => ls.so3Curve(gone(a.rotations.slice()), { factors: 3 }), 'InvalidArgument', arrayMessage('rotations'));
+    expectError(() => ls.so3Curve(a.rotations, { factors: 3, grid: gone(new Float32Array(a.grid)) }), 'InvalidArgument', arrayMessage('grid'));
+    expectError(() => ls.so3Exp(gone(new Float64Array(3))), 'InvalidArgument', arrayMessage('so3Exp: omega'));
+    expectError(() => ls.resample(a, gone(new Float64Array([0, 1]))), 'InvalidArgument', arrayMessage('resample: grid'));
     // One array is enough, and the message says which.
     expectError(() => ls.align(a, detach(b, ['rotations'])), 'InvalidArgument', message('curve b', 'rotations'));
     const se3 = smoothSe3Curve(ls, 40, 2, 1);
