@@ -22,8 +22,8 @@ export interface Progress {
   total: number;
   /** Milliseconds since the computation started. */
   elapsedMs: number;
-  /** Estimated milliseconds to go (from the work done so far); null before the first block. */
-  etaMs: number | null;
+  /** Estimated milliseconds to go, from the time taken so far and `fraction`; 0 in the last report. */
+  etaMs: number;
   /**
    * Share of the work done, 0..1: pairs weighted by their estimated cost (a pair of long curves
    * counts for more than a pair of short ones), so it moves evenly when lengths differ.

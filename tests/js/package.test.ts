@@ -137,6 +137,8 @@ const e = new LieshapeError('ParseError', 'x', { file: 'a', line: 1 });
 // @ts-expect-error unknown options are type errors too
 ls.align(c, c, { dept: 4 });
 console.log(d, p.version, s.dp?.analysis.pcaCosine.silhouetteTrueLabels, e.line);
+// a progress report always has an estimate (it comes after a block); it was typed number | null
+await pool.distanceMatrix([c, c], {}, { onProgress: ({ etaMs }) => { const eta: number = etaMs; console.log(eta); } });
 await pool.dispose();
 ls.dispose();
 `,
