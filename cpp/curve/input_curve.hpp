@@ -20,14 +20,13 @@ inline constexpr double kInputRotationTolerance = 1e-4;
 /// reading it back gives the same curve); others are projected.
 inline constexpr double kExactRotationTolerance = 1e-12;
 
-/// The problem with sample `p` as user input ("" if none; see the file comment).
-std::string input_sample_problem(const lie::ProductElement& p);
+/// Checks sample `p` as user input (see the file comment) and, if it passes, replaces every
+/// rotation farther than kExactRotationTolerance by the nearest element of SO(3). Returns the
+/// problem ("factor f: ...") or "" if none (then `p` may be partly projected: discard it).
+std::string take_input_sample(lie::ProductElement& p);
 
-/// Replaces every rotation of `p` farther than kExactRotationTolerance by the nearest element of SO(3).
-void project_rotations(lie::ProductElement& p);
-
-/// A curve from user data: each sample checked (InvalidArgument "sample k, factor f: ...")
-/// and projected, then the grid checked as by DiscreteCurve.
+/// A curve from user data: each sample taken by take_input_sample (InvalidArgument
+/// "sample k, factor f: ..."), then the grid checked as by DiscreteCurve.
 DiscreteCurve curve_from_input(lie::ProductGroup group, VectorXd grid, std::vector<lie::ProductElement> points);
 
 }  // namespace lieshape::curve

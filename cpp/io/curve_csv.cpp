@@ -53,7 +53,7 @@ curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& fi
         for (int c = 0; c < 3; ++c) p.rotation(f)(r, c) = v(k, c0 + 3 * r + c);
       if (kind == lie::GroupKind::SE3) p.translation(f) = v.row(k).segment<3>(c0 + 9).transpose();
     }
-    const std::string problem = curve::input_sample_problem(p);
+    const std::string problem = curve::take_input_sample(p);
     if (!problem.empty()) {
       // 1 + 36 m columns are m SE(3) factors as well as 4m/3 SO(3) ones: the group may be the mistake.
       const int other = per_factor == 9 ? 12 : 9;
@@ -66,10 +66,10 @@ curve::DiscreteCurve read_curve_csv(std::string_view text, const std::string& fi
       throw ParseError(file, line_of(k), "sample " + std::to_string(k), problem,
                        "expected rotation matrices to within 1e-4, i.e. at least 5 significant digits" + hint);
     }
-    curve::project_rotations(p);
     points.push_back(std::move(p));
   }
-  return curve::DiscreteCurve(group, std::move(grid), std::move(points));
+  // Every sample is now finite and on SO(3)^n to rounding (curve/input_curve.hpp).
+  return curve::DiscreteCurve::from_trusted(group, std::move(grid), std::move(points));
 }
 
 std::optional<lie::GroupKind> curve_csv_group(std::string_view text) {

@@ -78,15 +78,22 @@ Eigen::VectorXd ProductElement::log() const {
   return xi;
 }
 
+std::string ProductElement::factor_problem(int i, double tolerance, double* orthogonality_error_out) const {
+  const auto where = [i] { return "factor " + std::to_string(i); };
+  if (!R_[i].allFinite()) return where() + ": rotation has a non-finite entry";
+  if (!t_[i].allFinite()) return where() + ": translation has a non-finite entry";
+  const double err = orthogonality_error(R_[i]);
+  if (orthogonality_error_out) *orthogonality_error_out = err;
+  if (!(err <= tolerance))
+    return where() + ": rotation is not orthogonal (||R^T R - I|| = " + format_number(err) + ")";
+  if (R_[i].determinant() <= 0.0) return where() + ": rotation has determinant <= 0 (a reflection)";
+  return {};
+}
+
 std::string ProductElement::problem(double tolerance) const {
   for (int i = 0; i < group_.factors; ++i) {
-    const auto where = [i] { return "factor " + std::to_string(i); };
-    if (!R_[i].allFinite()) return where() + ": rotation has a non-finite entry";
-    if (!t_[i].allFinite()) return where() + ": translation has a non-finite entry";
-    const double err = orthogonality_error(R_[i]);
-    if (!(err <= tolerance))
-      return where() + ": rotation is not orthogonal (||R^T R - I|| = " + format_number(err) + ")";
-    if (R_[i].determinant() <= 0.0) return where() + ": rotation has determinant <= 0 (a reflection)";
+    std::string p = factor_problem(i, tolerance);
+    if (!p.empty()) return p;
   }
   return {};
 }

@@ -64,6 +64,9 @@ class ProductElement {
   void validate(const std::string& what, double tolerance = 1e-6) const;
   /// The first problem validate() would report ("factor i: ..."), or "" if there is none.
   std::string problem(double tolerance = 1e-6) const;
+  /// The problem of factor i alone, as problem() reports it. When its entries are finite,
+  /// `*orthogonality_error` (if given) receives ||R_i^T R_i - I||_F.
+  std::string factor_problem(int i, double tolerance, double* orthogonality_error = nullptr) const;
 
  private:
   ProductGroup group_;
