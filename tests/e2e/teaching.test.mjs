@@ -409,6 +409,8 @@ test('offline: the demo and the teaching page need nothing beyond their own orig
 test('teaching page: curves in 3-D (moving frames, rigid bodies, SRVT arrows) follow the time slider with the library’s numbers', async () => {
   const { page, context, errors } = await openPage(app, 'teaching.html#f3-group=SE3x3');
   const ds = () => page.evaluate(() => ({ ...document.querySelector('#frames-section').parentElement.dataset }));
+  // The 3-D view is created when its section comes into view (teaching_startup.test.mjs).
+  await page.locator('#frames-section').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Group === 'SE3x3', null, { timeout: 120_000 });
   const check = async (group, factors, k) => {
     await page.$eval('#f3-time', (r, v) => { r.value = String(v); r.dispatchEvent(new Event('input')); }, k);
@@ -550,9 +552,9 @@ test('teaching page: the remaining controls (shape, random warp, samples, grid c
   await page.waitForFunction((b) => document.querySelector('#ex-seed').value !== b, before);
   assert.match(page.url(), new RegExp(`ex-seed=${await page.inputValue('#ex-seed')}`));
   // Dragging the 3-D view turns the camera: the drawing changes.
+  await page.locator('#f3-canvas').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Ready === 'true');
   const picture = () => page.$eval('#f3-canvas', (c) => c.toDataURL());
-  await page.locator('#f3-canvas').scrollIntoViewIfNeeded();
   const still = await picture();
   const v = await page.locator('#f3-canvas').boundingBox();
   await page.mouse.move(v.x + v.width / 2, v.y + v.height / 2);
@@ -574,7 +576,9 @@ test('teaching page: figures export as PNG (at the device pixel ratio) and table
   const bytes = readFileSync(await png.path());
   assert.deepEqual([...bytes.subarray(1, 4)].map((c) => String.fromCharCode(c)).join(''), 'PNG');
   assert.equal(bytes.readUInt32BE(16), 1040);  // 520 CSS px at DPR 2
-  // The 3-D view exports too.
+  // The 3-D view exports too, once drawn (it is created when its section comes into view).
+  await page.locator('#frames-section').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Ready === 'true', null, { timeout: 120_000 });
   const [png3] = await Promise.all([page.waitForEvent('download'), page.click('#f3-canvas-png')]);
   assert.ok(readFileSync(await png3.path()).length > 5000);
   // A table: the signature's increments, full values.

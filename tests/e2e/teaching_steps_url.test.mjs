@@ -83,6 +83,8 @@ test('teaching page: a shared link opens the signature walk-through (section 6) 
 test('teaching page: a shared link opens the 3-D view (section 1b) at its time sample', async () => {
   const { page, context, errors } = await openPage(app, 'teaching.html#f3-time=37');
   const sample = () => page.evaluate(() => document.querySelector('#frames-section').parentElement.dataset.f3Sample);
+  // The view is drawn when its section comes into view; the fragment's sample waits for it.
+  await page.locator('#frames-section').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.querySelector('#frames-section')?.parentElement?.dataset.f3Ready === 'true', null, { timeout: 120_000 });
   assert.equal(await sample(), '37');
   assert.match(await page.textContent('#f3-status'), /^t = 0\.37 \(sample 37/);

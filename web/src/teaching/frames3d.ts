@@ -1,40 +1,21 @@
-// Section 1b of the teaching page: a curve in SO(3)ⁿ or SE(3)ⁿ in 3-D (Three.js). In SO(3) each
-// factor is a moving frame (R(t)e₁, R(t)e₂, R(t)e₃ as red, green, blue arrows) with the trace of
-// R(t)e₃; in SE(3) each factor is a moving rigid body (a box carried by (R(t), p(t))) with the
-// trace of p(t). The SRVT q(t) = η/√‖η‖ (3.8) of the segment holding t is drawn as arrows from
-// the frame's origin: its rotational part ω (purple) and, in SE(3), its translational part v
-// (black). The numbers are the core's: the curve's samples and Lieshape.srvt.
-import * as THREE from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+// Section 1b of the teaching page: a curve in SO(3)ⁿ or SE(3)ⁿ in 3-D — moving frames, rigid
+// bodies and the SRVT arrows (frames3d-view.ts) — and η (3.4) of factor 1 against t. The numbers
+// are the core's: the curve's samples, Lieshape.rightLogDerivative and Lieshape.srvt. The controls
+// and the fragment's values are set up with the page; the drawing (Three.js, its WebGL renderer
+// and the curves it shows) only when the section is about to be seen or is first used, so that
+// opening the page does not block it (until then a placeholder says so).
 import type { Curve } from 'lieshape';
 import { el } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
+import type { Frames3dView, Loaded } from './frames3d-view';
 import { TEACHING_DP } from './synthetic';
+import { nextTask } from './tasks';
 import { readState, urlChoice, urlInt, writeState } from './url-state';
 
 const SAMPLES = 101;
-const SPACING = 2.6;  // between factors along x
-
-interface Loaded {
-  curve: Curve;
-  eta: { rows: number; cols: number; data: Float64Array };
-  q: { rows: number; cols: number; data: Float64Array };
-  factors: number;
-  se3: boolean;
-  /** SE(3): positions are drawn times this (so that each path spans about the unit sphere's size). */
-  scale: number;
-}
-
-function arrow(color: number): THREE.ArrowHelper {
-  return new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, color, 0.18, 0.1);
-}
-
-/** p(t_k) of factor f, times the drawing scale. */
-function position(L: Loaded, k: number, f: number): THREE.Vector3 {
-  const t = L.curve.translations!, o = (k * L.factors + f) * 3;
-  return new THREE.Vector3(t[o]!, t[o + 1]!, t[o + 2]!).multiplyScalar(L.scale);
-}
+/** How far below (or above) the window the section starts being drawn: by the time it is seen it is ready. */
+const AHEAD = '600px 0px';
 
 export async function mountFrames3d(root: HTMLElement, client: ComputeClient): Promise<void> {
   const initial = readState();
@@ -63,74 +44,23 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
   );
 
   const W = 900, H = 380;
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
-  renderer.setSize(W, H);
-  renderer.setClearColor(0xffffff);
-  renderer.domElement.id = 'f3-canvas';
-  renderer.domElement.setAttribute('role', 'img');
-  holder.append(renderer.domElement);
-  const scene = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(40, W / H, 0.05, 100);
-  camera.position.set(2.2, 2.6, 7.5);
-  const controls = new OrbitControls(camera, renderer.domElement);
-  scene.add(new THREE.AmbientLight(0xffffff, 0.8));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.2);
-  sun.position.set(3, 5, 4);
-  scene.add(sun);
-  const content = new THREE.Group();
-  scene.add(content);
-  const render = () => renderer.render(scene, camera);
-  controls.addEventListener('change', render);
+  // Until the section is near the window: a 2-D canvas in place of the WebGL one (same id, so the
+  // figure's PNG export is in place), saying what will be drawn and when.
+  const placeholder = el('canvas', { id: 'f3-canvas', role: 'img', 'aria-label': '3-D view of the curve: drawn when this section is scrolled into view' });
+  holder.append(placeholder);
+  {
+    const ctx = hiDpiContext(placeholder, W, H);
+    ctx.fillStyle = '#f2f3f7';
+    ctx.fillRect(0, 0, W, H);
+    ctx.fillStyle = '#5a5a66';
+    ctx.textAlign = 'center';
+    ctx.fillText('The 3-D view is drawn when this section is scrolled into view.', W / 2, H / 2);
+  }
+  root.dataset['f3View'] = 'waiting';
+  status.textContent = 'The 3-D view and η are computed and drawn when this section is scrolled into view.';
 
+  let view: Frames3dView | null = null;
   let loaded: Loaded | null = null;
-  let parts: { frame: THREE.Group; omega: THREE.ArrowHelper; v: THREE.ArrowHelper | null }[] = [];
-
-  const build = (L: Loaded) => {
-    content.clear();
-    parts = [];
-    const { curve, factors, se3 } = L;
-    for (let f = 0; f < factors; ++f) {
-      const origin = new THREE.Vector3((f - (factors - 1) / 2) * SPACING, 0, 0);
-      // Trace: R e3 on the sphere (SO(3)) or p (SE(3)).
-      const pts: THREE.Vector3[] = [];
-      for (let k = 0; k < curve.samples; ++k) {
-        const r = curve.rotations.subarray((k * factors + f) * 9, (k * factors + f) * 9 + 9);
-        pts.push(se3 ? position(L, k, f).add(origin) : new THREE.Vector3(r[2]!, r[5]!, r[8]!).add(origin));
-      }
-      content.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), new THREE.LineBasicMaterial({ color: 0x2a5bd7 })));
-      if (!se3) {
-        const sphere = new THREE.Mesh(new THREE.SphereGeometry(1, 32, 16), new THREE.MeshBasicMaterial({ color: 0xd8d8e0, wireframe: true, transparent: true, opacity: 0.35 }));
-        sphere.position.copy(origin);
-        content.add(sphere);
-      }
-      const frame = new THREE.Group();
-      // e1, e2, e3 in the frame's own coordinates; the frame's rotation is R(t).
-      const axes = [arrow(0xd62728), arrow(0x2ca02c), arrow(0x1f77b4)];
-      axes.forEach((a, c) => a.setDirection(new THREE.Vector3(c === 0 ? 1 : 0, c === 1 ? 1 : 0, c === 2 ? 1 : 0)));
-      if (se3) {
-        const box = new THREE.Mesh(new THREE.BoxGeometry(0.3, 0.18, 0.09), new THREE.MeshStandardMaterial({ color: 0xe07b00 }));
-        frame.add(box);
-        axes.forEach((a) => a.setLength(0.45, 0.1, 0.06));
-      }
-      axes.forEach((a) => frame.add(a));
-      content.add(frame);
-      const omega = arrow(0x7b3fbf);
-      content.add(omega);
-      const v = se3 ? arrow(0x1d1d1f) : null;
-      if (v) content.add(v);
-      parts.push({ frame, omega, v });
-      frame.userData['origin'] = origin;
-    }
-    // Fit the view to the drawing's bounding box, seen from the front and a little above.
-    const bounds = new THREE.Box3().setFromObject(content);
-    const size = bounds.getSize(new THREE.Vector3()), center = bounds.getCenter(new THREE.Vector3());
-    const tanV = Math.tan((camera.fov * Math.PI) / 360), tanH = tanV * camera.aspect;
-    const distance = 1.45 * Math.max(size.x / 2 / tanH, size.y / 2 / tanV) + size.z;
-    controls.target.copy(center);
-    camera.position.copy(center).add(new THREE.Vector3(0.15, 0.3, 1).normalize().multiplyScalar(distance));
-    controls.update();
-  };
 
   // eta_k of factor 1 against the segment midpoints, with axes, ticks and a marker at segment `seg`.
   const drawEta = (seg: number) => {
@@ -184,7 +114,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
   };
 
   const show = () => {
-    if (!loaded) return;
+    if (!loaded || !view) return;
     const { curve, q, factors, se3 } = loaded;
     const k = Number(time.value);
     const seg = Math.min(q.rows - 1, k);
@@ -192,39 +122,21 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     const lines: string[] = [];
     const frames: number[][] = [];
     const srvt: number[][] = [];
-    parts.forEach((p, f) => {
+    for (let f = 0; f < factors; ++f) {
       const r = curve.rotations.subarray((k * factors + f) * 9, (k * factors + f) * 9 + 9);
-      const origin = p.frame.userData['origin'] as THREE.Vector3;
-      const pos = se3 ? position(loaded!, k, f).add(origin) : origin.clone();
-      // Row-major R: column c is R e_c.
-      const m = new THREE.Matrix4().set(r[0]!, r[1]!, r[2]!, 0, r[3]!, r[4]!, r[5]!, 0, r[6]!, r[7]!, r[8]!, 0, 0, 0, 0, 1);
-      p.frame.position.copy(pos);
-      p.frame.quaternion.setFromRotationMatrix(m);
       const row = q.data.subarray(seg * q.cols + f * per, seg * q.cols + f * per + per);
-      const w = new THREE.Vector3(row[0]!, row[1]!, row[2]!);
-      p.omega.position.copy(pos);
-      p.omega.setDirection(w.lengthSq() > 0 ? w.clone().normalize() : new THREE.Vector3(1, 0, 0));
-      p.omega.setLength(Math.max(1e-3, 0.3 * w.length()), 0.12, 0.07);
-      p.omega.visible = showQ.checked;
-      if (p.v) {
-        const vv = new THREE.Vector3(row[3]!, row[4]!, row[5]!);
-        p.v.position.copy(pos);
-        p.v.setDirection(vv.lengthSq() > 0 ? vv.clone().normalize() : new THREE.Vector3(1, 0, 0));
-        p.v.setLength(Math.max(1e-3, 0.3 * vv.length()), 0.12, 0.07);
-        p.v.visible = showQ.checked;
-      }
       frames.push(Array.from(r));
       srvt.push(Array.from(row));
-      lines.push(`factor ${f + 1}: R e₃ = (${[r[2]!, r[5]!, r[8]!].map((x) => x.toFixed(2)).join(', ')})${se3 ? `, p = (${Array.from(curve.translations!.subarray((k * factors + f) * 3, (k * factors + f) * 3 + 3), (x) => x.toFixed(2)).join(', ')})` : ''}, |ω| of q = ${w.length().toFixed(3)}`);
-    });
+      lines.push(`factor ${f + 1}: R e₃ = (${[r[2]!, r[5]!, r[8]!].map((x) => x.toFixed(2)).join(', ')})${se3 ? `, p = (${Array.from(curve.translations!.subarray((k * factors + f) * 3, (k * factors + f) * 3 + 3), (x) => x.toFixed(2)).join(', ')})` : ''}, |ω| of q = ${Math.hypot(row[0]!, row[1]!, row[2]!).toFixed(3)}`);
+    }
     status.textContent = `t = ${(k / (SAMPLES - 1)).toFixed(2)} (sample ${k}, SRVT segment ${seg}): ${lines.join('; ')}.${se3 ? ` Positions are drawn ×${loaded.scale.toPrecision(3)}.` : ''}`;
-    renderer.domElement.setAttribute('aria-label', `3-D view of the curve at ${status.textContent}`);
+    view.canvas.setAttribute('aria-label', `3-D view of the curve at ${status.textContent}`);
     drawEta(seg);
     root.dataset['f3Eta'] = JSON.stringify(Array.from(loaded.eta.data.subarray(seg * loaded.eta.cols, seg * loaded.eta.cols + per)));
     root.dataset['f3Sample'] = String(k);
     root.dataset['f3Frames'] = JSON.stringify(frames);
     root.dataset['f3Srvt'] = JSON.stringify(srvt);
-    render();
+    view.show(loaded, k, seg, showQ.checked);
   };
 
   let token = 0;
@@ -234,6 +146,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     const se3 = g.startsWith('SE3');
     const factors = g.endsWith('x3') ? 3 : 1;
     writeState({ 'f3-group': g });
+    status.removeAttribute('role');
     status.textContent = 'Solving (3.31)…';
     const curve = await client.call<Curve>('syntheticCurve', [se3 ? 'SE3' : 'SO3', factors, 1, SAMPLES, null]);
     const q = await client.call<{ rows: number; cols: number; data: Float64Array }>('srvt', [curve, TEACHING_DP]);
@@ -242,7 +155,10 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
     let extent = 0;
     if (se3) for (const x of curve.translations!) extent = Math.max(extent, Math.abs(x));
     loaded = { curve, eta, q, factors, se3, scale: se3 && extent > 0 ? 1.2 / extent : 1 };
-    build(loaded);
+    view!.build(loaded);
+    // The first drawing (Three.js compiles its shaders) in a task of its own.
+    await nextTask();
+    if (my !== token) return;
     show();
     root.dataset['f3Ready'] = 'true';
     root.dataset['f3Group'] = g;
@@ -269,6 +185,38 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
   time.addEventListener('input', show);
   time.addEventListener('change', keepTime);
   showQ.addEventListener('change', show);
-  group.addEventListener('change', () => void load().catch((e: unknown) => (status.textContent = `Error: ${e instanceof Error ? e.message : String(e)}`)));
-  await load();
+  const failed = (e: unknown) => {
+    status.textContent = `Error: ${e instanceof Error ? e.message : String(e)}`;
+    status.setAttribute('role', 'alert');
+  };
+  group.addEventListener('change', () => {
+    if (view) void load().catch(failed);
+    else writeState({ 'f3-group': group.value });
+  });
+  // The fragment's group as used (a bad value is replaced now, as the other sections do).
+  writeState({ 'f3-group': group.value });
+
+  // The drawing, once: when the section comes within AHEAD of the window, or is first used (a
+  // control focused from the keyboard, a click), whichever is first.
+  const section = root.querySelector<HTMLElement>('#frames-section')!;
+  let started = false;
+  const start = () => {
+    if (started) return;
+    started = true;
+    seen.disconnect();
+    section.removeEventListener('focusin', start);
+    section.removeEventListener('pointerdown', start);
+    root.dataset['f3View'] = 'loading';
+    status.textContent = 'Loading the 3-D view…';
+    void (async () => {
+      const { createFrames3dView } = await import('./frames3d-view');
+      view = await createFrames3dView(placeholder, W, H);
+      root.dataset['f3View'] = 'ready';
+      await load();
+    })().catch(failed);
+  };
+  const seen = new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && start(), { rootMargin: AHEAD });
+  seen.observe(section);
+  section.addEventListener('focusin', start);
+  section.addEventListener('pointerdown', start);
 }
