@@ -15,6 +15,7 @@ import { mountFrames3d } from './frames3d';
 import { mountLyndon } from './lyndon';
 import { mountSignatureSteps } from './signature-steps';
 import { mountSynthetic } from './synthetic';
+import { nextTask } from './tasks';
 import { mountTruncation } from './truncation';
 
 const client = new ComputeClient(1);
@@ -60,15 +61,19 @@ root.append(
 // The state lives in the fragment (url-state.ts): a fragment edited by hand, or Back/Forward to
 // another one, is read afresh (the page's own updates use replaceState and fire no hashchange).
 window.addEventListener('hashchange', () => location.reload());
-const mounted = [
-  mountSynthetic(syn, client).catch(fail(syn)),
-  mountFrames3d(frames, client).catch(fail(frames)),
-  mountDpSteps(steps, client).catch(fail(steps)),
-  mountLyndon(lyn, client).catch(fail(lyn)),
-  mountSignatureSteps(sig, client).catch(fail(sig)),
-  mountExperiments(exp, client).catch(fail(exp)),
-  mountTruncation(trunc, client).catch(fail(trunc)),
-  mountExercises(exercises, client).catch(fail(exercises)),
+// Each section builds its DOM (and sends its first jobs to the worker) in a task of its own, so
+// that the page paints and responds between sections instead of in one long task.
+const sections: [(root: HTMLElement, client: ComputeClient) => Promise<void>, HTMLElement][] = [
+  [mountSynthetic, syn], [mountFrames3d, frames], [mountDpSteps, steps], [mountLyndon, lyn],
+  [mountSignatureSteps, sig], [mountExperiments, exp], [mountTruncation, trunc], [mountExercises, exercises],
 ];
-// Every figure can be exported once its section is built.
-void Promise.allSettled(mounted).then(() => addFigureExports(root));
+void (async () => {
+  const mounted: Promise<void>[] = [];
+  for (const [mount, where] of sections) {
+    mounted.push(mount(where, client).catch(fail(where)));
+    await nextTask();
+  }
+  // Every figure can be exported once its section is built.
+  await Promise.allSettled(mounted);
+  addFigureExports(root);
+})();
