@@ -14,6 +14,7 @@
 #include "cli/joint_map_file.hpp"
 #include "cli/joint_selection.hpp"
 #include "cli/manifest_sources.hpp"
+#include "cli/progress_printer.hpp"
 #include "cli/study_flag_checks.hpp"
 #include "core/error.hpp"
 #include "core/user_text.hpp"
@@ -63,8 +64,13 @@ ClassCurves load_class(const ClassMeanFlags& flags) {
     for (const auto& l : labels) known += (known.empty() ? "'" : ", '") + l + "'";
     throw InvalidArgument(flags.manifest + ": no row has the label '" + flags.label + "' (labels: " + known + ")");
   }
+  const auto start = std::chrono::steady_clock::now();
+  if (!flags.quiet) std::fprintf(stderr, "lieshape: reading and parsing %zu clips...\n", chosen.size());
   out.sources = manifest_sources(flags.manifest, chosen);
-  out.curves = study::build_curves(out.sources, out.options, &out.seconds);
+  out.curves = study::build_curves(out.sources, out.options, &out.seconds, flags.threads);
+  if (!flags.quiet)
+    std::fprintf(stderr, "lieshape: built %zu curves in %.1f s\n", out.curves.size(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return out;
 }
 
@@ -78,15 +84,17 @@ shape::ElasticMean class_mean(const ClassCurves& set, const ClassMeanFlags& flag
   o.parallel.threads = flags.threads;
   const auto start = std::chrono::steady_clock::now();
   std::mutex mutex;
+  // The medoid search (n^2 alignments) is most of a mean's time on long recordings: its progress
+  // every 5%, as `distances` reports pairs.
+  const std::size_t n = set.curves.size();
+  ProgressPrinter medoid_search("lieshape: medoid search", flags.quiet, n * n, 0, "alignments");
   if (!flags.quiet)
     o.progress = [&](int iteration, std::size_t done, std::size_t total) {
-      if (done != total) return;
       std::lock_guard<std::mutex> lock(mutex);
+      if (iteration < 0) return medoid_search(done);
+      if (done != total) return;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (iteration < 0)
-        std::fprintf(stderr, "lieshape: medoid search done (%zu alignments), %.1f s\n", total, s);
-      else
-        std::fprintf(stderr, "lieshape: iteration %d aligned %zu curves, %.1f s\n", iteration, total, s);
+      std::fprintf(stderr, "lieshape: iteration %d aligned %zu curves, %.1f s\n", iteration, total, s);
     };
   return shape::elastic_mean(set.curves, o);
 }

@@ -276,3 +276,27 @@ TEST(ShapeCli, OutputFoldersAreCheckedBeforeTheWork) {
   EXPECT_NE(r.out.find("--out " + file + "/sub: " + file + " is a file, not a folder"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("iteration"), std::string::npos) << "refused before the mean: " << r.out;
 }
+
+// Progress of `mean` (and `modes`, which share it) on stderr: before, nothing was printed while the
+// clips were parsed nor during the medoid search (n^2 alignments), only "medoid search done" at its
+// end: on three 20,000-frame recordings a minute of silence. Now the parsing is announced and the
+// medoid search reports its alignments as `distances` reports pairs.
+TEST(ShapeCli, MeanReportsParsingAndTheMedoidSearchAsTheyRun) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
+  const auto dir = temp_dir("progress");
+  const auto r = run_cli("mean --manifest " + manifest + " --label 'Climb Stairs' --max-iterations 0 --threads 2 --out " +
+                         (dir / "mean.csv").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::size_t parsing = r.out.find("lieshape: reading and parsing 3 clips...");
+  const std::size_t built = r.out.find("lieshape: built 3 curves in ");
+  const std::size_t first = r.out.find("lieshape: medoid search: 1/9 alignments (11%), ");
+  const std::size_t last = r.out.find("lieshape: medoid search: 9/9 alignments (100%), ");
+  EXPECT_NE(parsing, std::string::npos) << r.out;
+  EXPECT_NE(built, std::string::npos) << r.out;
+  EXPECT_NE(first, std::string::npos) << r.out;
+  EXPECT_NE(last, std::string::npos) << r.out;
+  EXPECT_LT(parsing, built) << r.out;
+  EXPECT_LT(built, first) << r.out;
+  EXPECT_LT(first, last) << r.out;
+}
