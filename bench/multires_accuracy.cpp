@@ -239,10 +239,11 @@ int main(int argc, char** argv) {
       if (verbose && skip_exact) {
         std::lock_guard<std::mutex> lock(print);
         const auto& st = align::last_multires_stats();
-        std::printf("%s %s %d %d levels %d widen %d band nodes/row %.1f t %.3f s\n", names[static_cast<size_t>(i)].c_str(),
+        std::printf("%s %s %d %d levels %d widen %d doublings %d band nodes/row %.1f peak %.0f MiB t %.3f s\n", names[static_cast<size_t>(i)].c_str(),
                     names[static_cast<size_t>(j)].c_str(), prepared[static_cast<size_t>(i)].translated.size(),
-                    prepared[static_cast<size_t>(j)].translated.size(), st.levels, st.widenings,
-                    st.finest_nodes / std::max(prepared[static_cast<size_t>(i)].translated.size(), prepared[static_cast<size_t>(j)].translated.size()), t_multi[k]);
+                    prepared[static_cast<size_t>(j)].translated.size(), st.levels, st.widenings, st.doublings,
+                    st.finest_nodes / std::max(prepared[static_cast<size_t>(i)].translated.size(), prepared[static_cast<size_t>(j)].translated.size()),
+                    st.peak_table_bytes / 1048576.0, t_multi[k]);
       }
       if (!skip_exact) {
         t0 = thread_seconds();
