@@ -55,6 +55,7 @@ struct Job {
         (*out)[k] = d;
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
+        if (options->pair_done) options->pair_done(first + k, d);
         if (options->progress) options->progress(done, total);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);

@@ -42,6 +42,11 @@ struct DistanceMatrixOptions {
   int threads = 1;
   /// Optional progress report.
   ProgressCallback progress;
+  /// Optional: called after each pair with its pair number (PairIndex order, over the whole matrix)
+  /// and its distance, before `progress` and under the same lock (calls never overlap), so that a
+  /// caller can keep pairs as they finish (a checkpoint saving its blocks). An exception thrown
+  /// from it stops the run as a failing pair does.
+  std::function<void(std::size_t pair, double distance)> pair_done;
   /// Optional cancellation flag, checked before each pair; when it becomes true, no further pair
   /// is started and distance_matrix() throws Cancelled.
   const std::atomic<bool>* cancel = nullptr;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
-#include <mutex>
-#include <thread>
 
 #include "cli/checkpoint_folder.hpp"
 #include "cli/progress_printer.hpp"
@@ -29,13 +27,12 @@ analysis::PairDistance named_pair_distance(const DistancesJob& job) {
 }
 
 std::vector<batch::PairRange> checkpoint_blocks(const DistancesJob& job, const std::vector<batch::PairRange>& todo,
-                                                batch::PairRange range, int threads) {
+                                                batch::PairRange range) {
   const analysis::PairIndex index(job.size());
   const auto cost = job.cost();
   const std::uint64_t total = batch::range_cost(index, range, cost);
   const std::uint64_t target = std::max<std::uint64_t>(1, total / 256);
-  const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return batch::split_into_blocks(index, todo, target, 8 * static_cast<std::size_t>(workers), cost);
+  return batch::split_into_blocks(index, todo, target, 1, cost);
 }
 
 batch::PairStore run_pair_range(const DistancesJob& job, batch::PairRange range, const PairRunOptions& options) {
@@ -54,21 +51,36 @@ batch::PairStore run_pair_range(const DistancesJob& job, batch::PairRange range,
                   std::to_string(range.size()) + " pairs done in " + std::to_string(resumed_files) + " block files");
 
   const std::vector<batch::PairRange> todo = store.missing();
-  const std::vector<batch::PairRange> blocks = folder ? checkpoint_blocks(job, todo, range, options.threads) : todo;
+  const std::vector<batch::PairRange> blocks = folder ? checkpoint_blocks(job, todo, range) : todo;
   const analysis::PairDistance pair = named_pair_distance(job);
-  std::size_t done_before_block = 0;
-  std::mutex mutex;
-  for (const batch::PairRange& block : blocks) {
+  // One run over each range still to do, so that no worker waits at a block's end; the blocks of
+  // that range (in pair order) are saved as their last pair finishes. pair_done and progress are
+  // called under one lock.
+  std::size_t done_before_range = 0, next_block = 0;
+  std::vector<std::vector<double>> values(blocks.size());
+  std::vector<std::size_t> finished(blocks.size(), 0);
+  for (const batch::PairRange& r : todo) {
     analysis::DistanceMatrixOptions matrix;
     matrix.threads = options.threads;
-    matrix.progress = [&](std::size_t done, std::size_t) {
-      std::lock_guard<std::mutex> lock(mutex);
-      progress(done_before_block + done);
+    matrix.progress = [&](std::size_t done, std::size_t) { progress(done_before_range + done); };
+    const std::size_t first_block = next_block;
+    while (next_block < blocks.size() && blocks[next_block].first < r.end) ++next_block;
+    matrix.pair_done = [&](std::size_t p, double d) {
+      const auto b = static_cast<std::size_t>(
+          std::upper_bound(blocks.begin() + static_cast<std::ptrdiff_t>(first_block),
+                           blocks.begin() + static_cast<std::ptrdiff_t>(next_block), p,
+                           [](std::size_t x, const batch::PairRange& block) { return x < block.first; }) -
+          blocks.begin() - 1);
+      std::vector<double>& v = values[b];
+      if (v.empty()) v.assign(blocks[b].size(), 0.0);
+      v[p - blocks[b].first] = d;
+      if (++finished[b] < blocks[b].size()) return;
+      store.put(blocks[b], v, "this run");
+      if (folder) folder->save(blocks[b], v);
+      std::vector<double>().swap(v);
     };
-    const std::vector<double> values = analysis::pair_distances(job.size(), pair, block.first, block.end, matrix);
-    store.put(block, values, "this run");
-    if (folder) folder->save(block, values);
-    done_before_block += block.size();
+    analysis::pair_distances(job.size(), pair, r.first, r.end, matrix);
+    done_before_range += r.size();
   }
   return store;
 }

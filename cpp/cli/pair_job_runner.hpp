@@ -1,8 +1,9 @@
 #pragma once
 /// \file pair_job_runner.hpp
-/// Running a range of a distances job in one process: on `threads` workers, in blocks of about
-/// equal estimated cost when a checkpoint folder is given (each finished block is saved before
-/// the next starts; blocks already in the folder are not computed again).
+/// Running a range of a distances job in one process: on `threads` workers, which take the pairs
+/// in order; with a checkpoint folder the pairs are grouped in blocks of about equal estimated
+/// cost, and each block is saved as soon as its last pair finishes, while the workers go on with
+/// the next blocks' pairs (blocks already in the folder are not computed again).
 #include <string>
 
 #include "batch/pair_store.hpp"
@@ -21,10 +22,11 @@ struct PairRunOptions {
 /// by its clips; blocks finished before stay in the checkpoint folder.
 batch::PairStore run_pair_range(const DistancesJob& job, batch::PairRange range, const PairRunOptions& options);
 
-/// Checkpoint blocks for a range: about 1/256 of its cost each, but at least 8 pairs per worker
-/// so that the workers stay busy within a block.
+/// Checkpoint blocks for a range: about 1/256 of its cost each (one pair at least). The workers
+/// do not wait at a block's end, so a block may hold a single pair: a study of a few long
+/// recordings, whose pairs take minutes, keeps each finished pair.
 std::vector<batch::PairRange> checkpoint_blocks(const DistancesJob& job, const std::vector<batch::PairRange>& todo,
-                                                batch::PairRange range, int threads);
+                                                batch::PairRange range);
 
 /// lieshape's error for a pair that failed: "pair 17 (16_05.amc, 16_09.amc): <what>".
 std::string pair_failure(const DistancesJob& job, int i, int j, const std::string& what);

@@ -402,6 +402,31 @@ TEST(CheckpointCli, KilledRunResumesWithoutRecomputingAndGivesTheSameBytes) {
   EXPECT_NE(other.out.find("holds the results of another job"), std::string::npos) << other.out;
 }
 
+// A study of a few long recordings has few pairs, each of minutes: its checkpoint blocks held at
+// least 8 pairs per worker (so that the workers did not wait at a block's end), so 21 pairs on 2
+// threads were one block, saved only after the last pair: a run stopped after 10 of them kept
+// nothing. Now the workers go on across blocks and each block (here one pair) is saved when it
+// finishes. Shown with a run that fails at pair 3: the 33-sample windows' exact DP fits the table
+// limit, the 51-sample window's does not.
+TEST(CheckpointCli, AStudyOfFewPairsKeepsEveryFinishedPair) {
+  REQUIRE_CLI();
+  LIESHAPE_SHARED_FILE(thesis, "data/cmu/thesis_motions.tsv");
+  const std::string dir = temp_dir("few_pairs");
+  const std::string m = manifest_of(thesis, 5, dir, 200);
+  const std::string run = "distances --manifest " + m + " --exact --max-table-mib 0.015 --threads 2 --checkpoint " +
+                          dir + "/ck --out " + dir + "/D.csv";
+  const auto failed = run_cli(run + " --quiet");
+  EXPECT_EQ(failed.status, 1 << 8) << failed.out;
+  // Pair 3 (16_05, 16_10) is the first to fail; a worker delayed there can let a later one report first.
+  EXPECT_TRUE(std::regex_search(failed.out, std::regex("pair \\d+ \\([0-9_]+\\.amc, 16_10\\.amc\\): DP between curves of 51 and 51 samples")))
+      << failed.out;
+  EXPECT_FALSE(fs::exists(dir + "/D.csv"));
+  const auto again = run_cli(run);
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(again.out, match, std::regex("resuming from .*: (\\d+) of 10 pairs done"))) << again.out;
+  EXPECT_GE(std::stoi(match[1]), 1) << again.out;  // of pairs 0 to 2, started before pair 3 failed
+}
+
 TEST(MpiCli, TwoRanksWriteTheSingleProcessBytes) {
   REQUIRE_CLI();
   REQUIRE_MPI();
