@@ -105,13 +105,18 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         scores += "\t" + cli::exact_number(pca.scores(static_cast<Eigen::Index>(i), k));
       scores += "\n";
     }
-    cli::write_file((dir / "pca.tsv").string(), table);
-    cli::write_file((dir / "scores.tsv").string(), scores);
-    cli::write_file((dir / "mean.csv").string(), io::write_curve_csv(m.curve));
-    cli::write_file((dir / "history.tsv").string(), cli::history_tsv(m));
+    // A mode curve has the mean's samples: on long recordings 15 of them take a minute to write.
+    // Each file is written whole or not at all (a stopped run leaves no cut-off curve).
+    if (!args->flags.quiet)
+      std::fprintf(stderr, "lieshape modes: writing pca.tsv, scores.tsv, mean.csv, history.tsv and %zu mode curves of %d samples to %s...\n",
+                   pca.modes.size(), m.curve.size(), args->out.c_str());
+    cli::write_file_atomic((dir / "pca.tsv").string(), table);
+    cli::write_file_atomic((dir / "scores.tsv").string(), scores);
+    cli::write_file_atomic((dir / "mean.csv").string(), io::write_curve_csv(m.curve));
+    cli::write_file_atomic((dir / "history.tsv").string(), cli::history_tsv(m));
     for (const auto& mode : pca.modes)
-      cli::write_file((dir / ("pc" + std::to_string(mode.component + 1) + "_" + step_name(mode.step) + "sigma.csv")).string(),
-                      io::write_curve_csv(mode.curve));
+      cli::write_file_atomic((dir / ("pc" + std::to_string(mode.component + 1) + "_" + step_name(mode.step) + "sigma.csv")).string(),
+                             io::write_curve_csv(mode.curve));
     std::printf("elastic PCA of %zu curves (total variance %s):\n%s", set.curves.size(),
                 cli::exact_number(pca.total_variance).c_str(), table.c_str());
   });

@@ -300,3 +300,19 @@ TEST(ShapeCli, MeanReportsParsingAndTheMedoidSearchAsTheyRun) {
   EXPECT_LT(built, first) << r.out;
   EXPECT_LT(first, last) << r.out;
 }
+
+// modes on long recordings wrote its 15 mode curves (44 MB each for 20,000-frame recordings) for a
+// minute after the last progress line, in silence; now it says what it writes, and where.
+TEST(ShapeCli, ModesSayWhatTheyWrite) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(manifest, "data/cmu/thesis_motions.tsv");
+  const auto dir = temp_dir("modes_progress");
+  const auto r = run_cli("modes --manifest " + manifest + " --label 'Climb Stairs' --max-iterations 1 --components 2 --out " +
+                         (dir / "m").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto mean = lieshape::io::read_curve_csv(slurp(dir / "m" / "mean.csv"), "mean.csv", lieshape::lie::GroupKind::SO3);
+  EXPECT_NE(r.out.find("lieshape modes: writing pca.tsv, scores.tsv, mean.csv, history.tsv and 10 mode curves of " +
+                       std::to_string(mean.size()) + " samples to " + (dir / "m").string() + "..."),
+            std::string::npos)
+      << r.out;
+}
