@@ -92,3 +92,31 @@ test('a file changed on disk after it was dropped: a manifest dropped later stil
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// Parsing many large files took minutes with no way out: it can be cancelled like the other long
+// jobs, with its progress shown. The motions not parsed yet leave the table, one problem names them.
+test('parsing dropped files shows its progress and can be cancelled; the files can be added again', async () => {
+  const files = Array.from({ length: 6 }, (_, k) => join(dir, `take_${k + 1}.bvh`));
+  for (const f of files) bigBvh(f, { joints: 25, frames: 20_000 });
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', files);
+  await page.waitForSelector('#parse-row:not([hidden])');
+  assert.match(await page.textContent('#parse-text'), /^Reading motions: \d of 6 parsed$/);
+  assert.equal(await page.isEnabled('#parse-cancel'), true);
+  await page.click('#parse-cancel');
+  await page.waitForSelector('#parse-row', { state: 'hidden' });
+  // What was parsed before the cancel stays; the rest left the table, and the page says so.
+  await page.waitForFunction(() => !document.querySelector('#motion-table tbody td.status-pending'));
+  const kept = await page.locator('#motion-table tbody tr').count();
+  assert.ok(kept < 6, `${kept} of 6 motions kept after the cancel`);
+  const problems = await page.textContent('#problems');
+  assert.match(problems, new RegExp(`Loading cancelled: ${6 - kept} motion\\(s\\) not read \\(take_\\d\\.bvh`), problems);
+  assert.equal(await page.locator('#motion-table tbody td.status-ok').count(), kept);
+  // Added again, they load.
+  await page.setInputFiles('#file-input', files.slice(0, 2));
+  await waitForMotions(page, Math.max(kept, 2), 300_000);
+  await page.waitForSelector('#parse-row', { state: 'hidden' });
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -111,6 +111,8 @@ export class MotionStore extends EventTarget {
   /** The latest #parseOne of each motion (an earlier one still in flight drops its result). */
   readonly #parseGeneration = new Map<number, number>();
   #nextId = 1;
+  /** The parsing under way: files parsed, files to parse in all, the queues of its #parse calls. */
+  #parsing: { done: number; total: number; queues: Set<Motion[]> } | null = null;
   #manifest: { file: string; rows: ManifestRow[] } | null = null;
   /** Problems the manifest's last application reported (replaced when it is applied again). */
   readonly #manifestProblems = new Set<Problem>();
@@ -335,14 +337,57 @@ export class MotionStore extends EventTarget {
     this.motions.splice(0, this.motions.length, ...order, ...rest);
   }
 
+  /** Files parsed so far of those being parsed (null: none), for the page's progress bar. */
+  get parsing(): { done: number; total: number } | null {
+    return this.#parsing && { done: this.#parsing.done, total: this.#parsing.total };
+  }
+
   /** Parses motions, spread over the compute workers (each clip stays in its worker). */
   async #parse(list: Motion[]): Promise<void> {
+    // Parses started while others run (more files dropped) share one progress count.
+    const run = (this.#parsing ??= { done: 0, total: 0, queues: new Set() });
     const queue = [...list];
-    await Promise.all(
-      Array.from({ length: this.#client.size }, async (_, w) => {
-        for (let m = queue.shift(); m; m = queue.shift()) await this.#parseOne(m, w);
-      }),
-    );
+    run.total += queue.length;
+    run.queues.add(queue);
+    this.#changed();
+    try {
+      await Promise.all(
+        Array.from({ length: this.#client.size }, async (_, w) => {
+          for (let m = queue.shift(); m; m = queue.shift()) {
+            await this.#parseOne(m, w);
+            run.done++;
+            this.#changed();
+          }
+        }),
+      );
+    } finally {
+      run.queues.delete(queue);
+      if (run.queues.size === 0 && this.#parsing === run) {
+        this.#parsing = null;
+        this.#changed();
+      }
+    }
+  }
+
+  /**
+   * Stops the parsing under way: the motions not parsed yet leave the table (a file being parsed
+   * in a worker finishes there and is dropped), and one problem names them.
+   */
+  cancelParsing(): void {
+    const run = this.#parsing;
+    if (!run) return;
+    this.#parsing = null;
+    for (const q of run.queues) q.length = 0;
+    const dropped = this.motions.filter((m) => m.status === 'pending');
+    for (const m of dropped) this.remove(m.id);
+    if (dropped.length > 0) {
+      const names = dropped.map((m) => m.name);
+      this.problems.push({
+        file: 'loading',
+        message: `Loading cancelled: ${names.length} motion(s) not read (${names.slice(0, 3).join(', ')}${names.length > 3 ? ` and ${names.length - 3} more` : ''}); add their files again to read them.`,
+      });
+    }
+    this.#changed();
   }
 
   async #parseOne(m: Motion, worker: number): Promise<void> {

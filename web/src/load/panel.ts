@@ -9,6 +9,11 @@ export function mountLoadPanel(store: MotionStore): { loadSamples: () => Promise
   const tbody = byId('motion-table').querySelector('tbody')!;
   const problems = byId('problems');
   const summary = byId('motion-summary');
+  const parseRow = byId('parse-row');
+  const parseProgress = byId<HTMLProgressElement>('parse-progress');
+  const parseText = byId('parse-text');
+  const parseCancel = byId<HTMLButtonElement>('parse-cancel');
+  parseCancel.addEventListener('click', () => store.cancelParsing());
 
   const addFiles = async (files: FileList | File[]) => {
     const list = [...files];
@@ -112,6 +117,13 @@ export function mountLoadPanel(store: MotionStore): { loadSamples: () => Promise
     const ready = store.ready.length;
     const pending = store.motions.filter((m) => m.status === 'pending').length;
     const bad = store.motions.filter((m) => m.status === 'error').length;
+    const parsing = store.parsing;
+    parseRow.hidden = parsing === null;
+    parseCancel.disabled = parsing === null;
+    if (parsing) {
+      parseProgress.value = parsing.total > 0 ? parsing.done / parsing.total : 0;
+      parseText.textContent = `Reading motions: ${parsing.done} of ${parsing.total} parsed`;
+    }
     summary.textContent = `${store.motions.length} motion(s): ${ready} ready for analysis${pending ? `, ${pending} parsing` : ''}${bad ? `, ${bad} with errors` : ''}.`;
   };
   // At most one re-render per animation frame, however many changes arrive.
