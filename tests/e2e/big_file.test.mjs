@@ -120,3 +120,26 @@ test('parsing dropped files shows its progress and can be cancelled; the files c
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// A manifest window past the end of its file: the page used all frames but kept the window's name
+// ("walk_01.bvh:0-999"), which then labelled the heatmap, the search and the viewer.
+test('a manifest window past the end of its file is renamed for the frames used; so is a window whose range is edited', async () => {
+  const file = join(dir, 'walk_01.bvh');
+  bigBvh(file, { joints: 3, frames: 300 });
+  const manifest = join(dir, 'past_end.tsv');
+  writeFileSync(manifest, 'label\tamc\tasf\tstart\tend\nA\twalk_01.bvh\t-\t0\t999\nB\twalk_01.bvh\t-\t100\t300\n');
+  const { page, context, errors } = await openPage(app, 'index.html?empty');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.setInputFiles('#file-input', [manifest, file]);
+  await waitForMotions(page, 2);
+  const names = () => page.$$eval('#motion-table tbody tr', (trs) => trs.map((tr) => tr.dataset.motion));
+  assert.deepEqual(await names(), ['walk_01.bvh:0-300', 'walk_01.bvh:100-300']);
+  assert.match(await page.textContent('#problems'), /past_end\.tsv:2: frames \[0, 999\) lie outside walk_01\.bvh:0-999 \(300 frames\); using all 300 frames, as walk_01\.bvh:0-300/);
+  assert.match(await page.textContent('#search-query'), /walk_01\.bvh:0-300 — A \[0, 300\)/);
+  await page.fill('input[aria-label="first frame of walk_01.bvh:100-300"]', '150');
+  await page.press('input[aria-label="first frame of walk_01.bvh:100-300"]', 'Enter');
+  await page.waitForFunction(() => document.querySelector('#motion-table tbody tr[data-motion="walk_01.bvh:150-300"]'));
+  assert.deepEqual(await names(), ['walk_01.bvh:0-300', 'walk_01.bvh:150-300']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -76,6 +76,15 @@ const unreadable = (e: unknown): e is ComputeError => e instanceof ComputeError 
 /** A worker's error about file `name`: a reason why it could not be read is put after its name. */
 const fileError = (name: string, e: unknown) => (unreadable(e) ? `${name}: ${e.message}` : describeError(e));
 
+/**
+ * A manifest window's name (the core's "16_05.amc:90-220", "16_05.amc:all") renamed for frames
+ * [start, end) actually used; a name without a window (a file with one row) as it is.
+ */
+export function windowName(name: string, start: number, end: number): string {
+  const w = /^(.+):(?:\d+-\d+|all)$/.exec(name);
+  return w ? `${w[1]}:${start}-${end}` : name;
+}
+
 /** "16_05.amc" -> "16"; "synthetic_walk_01.amc" -> "synthetic". */
 export function subjectPrefix(amcName: string): string {
   const stem = baseName(amcName).replace(/\.(amc|bvh)$/i, '');
@@ -448,9 +457,15 @@ export class MotionStore extends EventTarget {
       const want = m.wantRange;
       const wantEnd = want ? (want.end ?? m.frames) : 0;
       if (want && (want.start < 0 || wantEnd > m.frames || wantEnd - want.start < 2)) {
-        this.problems.push({ file: want.source, message: `${want.source}: frames [${want.start}, ${wantEnd}) lie outside ${m.name} (${m.frames} frames); using all frames` });
+        const asked = m.name;
         m.start = 0;
         m.end = m.frames;
+        // The window's name said frames that were not used ("16_05.amc:0-999" of 500 frames).
+        m.name = windowName(m.name, m.start, m.end);
+        this.problems.push({
+          file: want.source,
+          message: `${want.source}: frames [${want.start}, ${wantEnd}) lie outside ${asked} (${m.frames} frames); using all ${m.frames} frames${m.name !== asked ? `, as ${m.name}` : ''}`,
+        });
       } else if (want) {
         m.start = want.start;
         m.end = wantEnd;
@@ -496,6 +511,7 @@ export class MotionStore extends EventTarget {
       return `${m.name}: frame range must satisfy 0 <= start, start + 2 <= end <= ${m.frames}`;
     m.start = start;
     m.end = end;
+    m.name = windowName(m.name, start, end);
     this.#changed();
     return null;
   }
