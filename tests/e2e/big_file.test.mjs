@@ -3,10 +3,11 @@
 // BVH of 40,000 frames: 164 ms wall, 113 ms main-thread CPU). The file is made here, at test time,
 // from a small hierarchy and a few frame lines repeated; it is never committed.
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
+import { bigBvh } from './bvh-make.mjs';
 import { describeTasks, longTaskLimitMs, longTasksBetween, openPage, startApp, traceMainThread, waitForMotions } from './support.mjs';
 
 let app;
@@ -19,27 +20,6 @@ after(async () => {
   await app?.close();
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
-
-// A chain of `joints` joints under the root (Hips), each with three rotation channels.
-function hierarchy(joints) {
-  const lines = ['HIERARCHY', 'ROOT Hips', '{', '  OFFSET 0 0 0', '  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation'];
-  for (let j = 1; j < joints; j++) lines.push(`${'  '.repeat(j)}JOINT Bone${j}`, `${'  '.repeat(j)}{`, `${'  '.repeat(j + 1)}OFFSET 0 5 0`, `${'  '.repeat(j + 1)}CHANNELS 3 Zrotation Xrotation Yrotation`);
-  lines.push(`${'  '.repeat(joints)}End Site`, `${'  '.repeat(joints)}{`, `${'  '.repeat(joints + 1)}OFFSET 0 3 0`, `${'  '.repeat(joints)}}`);
-  for (let j = joints - 1; j >= 0; j--) lines.push(`${'  '.repeat(j)}}`);
-  return lines.join('\n');
-}
-
-// `frames` frames, cycling through 120 distinct frame lines.
-function bigBvh(path, { joints, frames }) {
-  const cycle = Array.from({ length: 120 }, (_, f) => {
-    const v = [(0.4 * f).toFixed(4), '90.0000', '0.0000'];
-    for (let j = 0; j < joints; j++) for (let c = 0; c < 3; c++) v.push((25 * Math.sin((2 * Math.PI * f) / 120 + 0.7 * j + c)).toFixed(6));
-    return v.join(' ');
-  });
-  const body = Array.from({ length: frames }, (_, f) => cycle[f % cycle.length]).join('\n');
-  writeFileSync(path, `${hierarchy(joints)}\nMOTION\nFrames: ${frames}\nFrame Time: 0.008333\n${body}\n`);
-  return statSync(path).size;
-}
 
 test('dropping a 40,000-frame BVH of over 20 MB keeps the main thread free and loads all its frames', async () => {
   const frames = 40_000;
