@@ -4,6 +4,7 @@
 import type { Curve, DistancePool, PairError, PresetInfo } from 'lieshape';
 import type { AnalysisReport } from 'lieshape/analysis.js';
 import { clipCurves, type ComputeClient, overPresetJoints } from '../compute/client';
+import { pageAdvice } from '../common/page_advice';
 import type { Motion } from '../load/motions';
 import { alignOptions, curveOptions, type CurveOptions, type Method, pairOrder, signatureOptions } from './method';
 
@@ -172,7 +173,7 @@ export async function runAnalysis(
     onPairError: (e) => {
       const a = order ? order[e.i]! : e.i;
       const b = order ? order[e.j]! : e.j;
-      pairErrors.push({ ...e, i: Math.min(a, b), j: Math.max(a, b), message: e.message.replace(/^curves \d+ and \d+: /, '') });
+      pairErrors.push({ ...e, i: Math.min(a, b), j: Math.max(a, b), message: pageAdvice(e.message.replace(/^curves \d+ and \d+: /, '')) });
     },
   });
   let dp = ordered;
@@ -197,7 +198,7 @@ export async function runAnalysis(
         // log-signatures go on without it, and say so; asked for explicitly, it is an error.
         if (method.sigMirror !== 'preset' || !(e instanceof Error) || !/mirror: /.test(e.message)) throw e;
         // (The core's message names the CLI/npm switch; here the choice is the page's.)
-        const why = e.message.replace(/ \(--no-mirror; npm mirror: false\)/, '');
+        const why = pageAdvice(e.message.replace(/ \(--no-mirror; npm mirror: false\)/, ''));
         notes.push(`Log-signatures computed without mirror invariance (the preset's setting): ${why}`);
         resolved = { ...resolved, sigMirror: 'off' };
         sigTotal = n;

@@ -1,6 +1,7 @@
 // The page's side of the compute workers: promise-based calls by method name, several workers
 // (worker 0 holds the parsed clips; stateless work such as log-signatures is spread over all).
 import type { PresetInfo, PresetName } from 'lieshape';
+import { pageAdvice } from '../common/page_advice';
 import type { Request, Response, WireError } from './protocol';
 
 /** An error from a worker, with the file / line / field of a parse error. */
@@ -271,9 +272,10 @@ export function describeMissingJoints(missing: ReadonlyMap<string, readonly stri
   ].join('; ');
 }
 
-/** "file, line N: message" for display (the core's message already names file and line). */
+/**
+ * "file, line N: message" for display (the core's message already names file and line), with its
+ * CLI / npm advice put as what to do in this page (pageAdvice).
+ */
 export function describeError(e: unknown): string {
-  if (e instanceof ComputeError) return e.message;
-  if (e instanceof Error) return e.message;
-  return String(e);
+  return pageAdvice(e instanceof Error ? e.message : String(e));
 }

@@ -7,6 +7,7 @@
 import type { Curve, ElasticMean, ElasticPca } from 'lieshape';
 import { labelColor } from '../common/colors';
 import { clear, el } from '../common/dom';
+import { pageAdvice } from '../common/page_advice';
 import { clipCurves, type ComputeClient, describeError, overPresetJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
 import { type Clip, SkeletonView } from '../viewer/skeleton';
@@ -177,7 +178,7 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
       worker.onmessage = (ev: MessageEvent<Reply>) => {
         const r = ev.data;
         if (r.type === 'progress') status.textContent = r.iteration < 0 ? `medoid search: ${r.done}/${r.total} alignments` : `iteration ${r.iteration}: ${r.done}/${r.total} aligned`;
-        else if (r.type === 'error') { status.textContent = r.message; stop(); }
+        else if (r.type === 'error') { status.textContent = pageAdvice(r.message); stop(); }
         else if (r.type === 'result') {
           stop();
           result = { mean: r.mean, pca: r.pca };
