@@ -2,7 +2,7 @@
 // recordings -> skeleton viewer.
 // Heavy work runs off the main thread: parsing/FK/curves/log-signatures/analysis in the app's
 // compute workers, distance matrices in the package's DistancePool.
-import { createDistancePool } from 'lieshape';
+import { createDistancePool, type DistancePool } from 'lieshape';
 import { mountAnalysisPanel } from './analysis/panel';
 import { ComputeClient } from './compute/client';
 import { mountLoadPanel } from './load/panel';
@@ -14,7 +14,10 @@ import { mountViewer } from './viewer/panel';
 
 const cores = Math.max(1, navigator.hardwareConcurrency || 2);
 const client = new ComputeClient(Math.min(2, cores));
-const pool = createDistancePool({ size: Math.min(cores, 8) });
+// The distance pool (its workers, and the wasm compile on this thread) is made at the first
+// Compute or once the page is idle after start-up, not during start-up.
+let poolMade: Promise<DistancePool> | null = null;
+const pool = () => (poolMade ??= createDistancePool({ size: Math.min(cores, 8) }));
 const store = new MotionStore(client);
 const load = mountLoadPanel(store);
 const analysis = mountAnalysisPanel(store, client, pool);
@@ -30,10 +33,11 @@ const ready = params.has('empty') ? Promise.resolve() : load.loadSamples();
 if (params.has('test-hooks'))
   (window as unknown as { lieshapeTest: object }).lieshapeTest = {
     crashComputeWorker: (k: number) => client.call('crashForTesting', [], { worker: k }),
-    crashPoolWorker: async (k: number) => (await pool).crashWorkerForTesting(k),
-    restarts: async () => ({ compute: client.restarts, pool: (await pool).restarts }),
+    crashPoolWorker: async (k: number) => (await pool()).crashWorkerForTesting(k),
+    restarts: async () => ({ compute: client.restarts, pool: (await pool()).restarts }),
   };
 void ready.then(() => {
   document.body.dataset['ready'] = 'true';
+  requestIdleCallback(() => void pool(), { timeout: 5000 });
   if (params.has('autorun')) void analysis.compute();
 });

@@ -28,7 +28,7 @@ export interface AnalysisPanel {
   compute: () => Promise<void>;
 }
 
-export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, poolReady: Promise<DistancePool>): AnalysisPanel {
+export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, poolReady: () => Promise<DistancePool>): AnalysisPanel {
   // Enter in a field does not submit the settings (no inline handler: a strict CSP refuses those).
   byId<HTMLFormElement>('method-form').addEventListener('submit', (e) => e.preventDefault());
   const preset = byId<HTMLSelectElement>('preset');
@@ -218,7 +218,7 @@ export function mountAnalysisPanel(store: MotionStore, client: ComputeClient, po
     delete document.body.dataset['renderedMs'];
     let live = true;
     try {
-      const pool = await poolReady;
+      const pool = await poolReady();
       const r = await runAnalysis(client, pool, motions, m, signal, (p) => {
         if (!live) return;
         progress.value = p.fraction;

@@ -10,7 +10,8 @@ import { clear, el } from '../common/dom';
 import { pageAdvice } from '../common/page_advice';
 import { clipCurves, type ComputeClient, describeError, overPresetJoints } from '../compute/client';
 import type { Motion, MotionStore } from '../load/motions';
-import { type Clip, SkeletonView } from '../viewer/skeleton';
+import { LazySkeletonView } from '../viewer/lazy_view';
+import type { Clip } from '../viewer/skeleton';
 import type { MeanRequest } from './mean.worker';
 
 type Reply =
@@ -32,7 +33,7 @@ export function mountMeanPanel(root: HTMLElement, store: MotionStore, client: Co
   const note = el('p', { id: 'mean-note', class: 'summary' });
   const canvas = el('div', { class: 'viewer' });
   root.append(el('div', {}, label, run, cancel), status, canvas, el('div', {}, member, mode), note, history, warps, scores);
-  const view = new SkeletonView(canvas);
+  const view = new LazySkeletonView(canvas, (e) => canvas.append(el('p', { text: `3D view unavailable (WebGL): ${describeError(e)}` })));
 
   let worker: Worker | null = null;
   let members: Motion[] = [];

@@ -8,7 +8,8 @@ import { clipCurves, type ComputeClient, describeError, overPresetJoints } from 
 import type { Motion, MotionStore } from '../load/motions';
 import { alignOptions, type CurveOptions, curveOptions, type Method } from '../analysis/method';
 import { drawPhi, evalPhi } from './phiPlot';
-import { type Clip, SkeletonView } from './skeleton';
+import { LazySkeletonView } from './lazy_view';
+import type { Clip } from './skeleton';
 
 export interface ViewerPanel {
   /** `curve`: the DP curves the pair was compared with (the matrix's), aligned over the same joints. */
@@ -26,13 +27,8 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
   const status = byId('viewer-status');
   const phiCanvas = byId<HTMLCanvasElement>('phi-plot');
   const modeInputs = [...document.querySelectorAll<HTMLInputElement>('input[name=viewer-mode]')];
-  let view: SkeletonView | null = null;
   const container = byId('viewer-canvas');
-  try {
-    view = new SkeletonView(container);
-  } catch (e) {
-    container.append(el('p', { text: `3D view unavailable (WebGL): ${describeError(e)}` }));
-  }
+  const view = new LazySkeletonView(container, (e) => container.append(el('p', { text: `3D view unavailable (WebGL): ${describeError(e)}` })));
 
   const cache = new Map<string, Promise<Clip>>();
   let clipA: Clip | null = null, clipB: Clip | null = null;
@@ -92,7 +88,7 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
 
   const update = () => {
     const { fa, fb, ta, tb, seconds } = frames();
-    view?.pose(fa, fb);
+    view.pose(fa, fb);
     timeline.value = String(Math.round(t * 1000));
     drawPhi(phiCanvas, phi?.grid ?? null, phi?.phi ?? null, ta, mode() === 'aligned' ? null : tb);
     if (motionA) {
@@ -135,7 +131,7 @@ export function mountViewer(store: MotionStore, client: ComputeClient, method: (
       if (my !== token) return;
       clipA = a;
       clipB = b;
-      view?.setClips(a, b);
+      view.setClips(a, b);
       if (!motionA) status.textContent = 'Load motions to view them.';
       await ensurePhi(my);
       if (my !== token) return;

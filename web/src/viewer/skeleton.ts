@@ -12,6 +12,8 @@ export interface Clip {
 
 const COLORS = [0x2a5bd7, 0xe07b00];
 
+const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
 class SkeletonMesh {
   readonly group = new THREE.Group();
   readonly #lines: THREE.LineSegments;
@@ -84,7 +86,20 @@ export class SkeletonView {
   #visible = false;
   #dirty = true;
 
-  constructor(container: HTMLElement) {
+  /**
+   * A view in `container`, made over several tasks (the renderer, its shaders, the first frame),
+   * so that none holds the page's main thread long.
+   */
+  static async create(container: HTMLElement): Promise<SkeletonView> {
+    const view = new SkeletonView(container);
+    await nextTask();
+    view.#warm();
+    await nextTask();
+    view.#observe(container);
+    return view;
+  }
+
+  private constructor(container: HTMLElement) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio));
     const w = container.clientWidth || 800, h = container.clientHeight || 420;
@@ -101,12 +116,18 @@ export class SkeletonView {
     const grid = new THREE.GridHelper(10, 20, 0x9a9aa8, 0xd0d0d8);
     this.#scene.add(grid);
     for (const s of this.#skeletons) this.#scene.add(s.group);
-    // Compile every shader now (page start), not in the middle of a computation later.
+  }
+
+  /** Compiles every shader now (when the view is made), not in the middle of a computation later. */
+  #warm(): void {
     const dummy: Clip = { positions: new Float32Array(6), bones: 1, frames: 1 };
     for (const s of this.#skeletons) s.setClip(dummy, 0);
     this.renderer.compile(this.#scene, this.#camera);
     this.renderer.render(this.#scene, this.#camera);
     for (const s of this.#skeletons) s.setClip(null, 0);
+  }
+
+  #observe(container: HTMLElement): void {
     // Render only while on screen.
     new IntersectionObserver((entries) => {
       this.#visible = entries.some((e) => e.isIntersecting);
