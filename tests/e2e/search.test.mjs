@@ -106,3 +106,19 @@ test('a jump searched in the other jumps\' whole files lands on their jumps; que
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// The files were listed in the table's order, so the best match among many had to be looked for.
+test('the search lists the files best match first', async () => {
+  const { page, context, errors } = await openPage(app);
+  await waitForMotions(page, 12);
+  await page.selectOption('#search-query', { index: 0 });
+  await page.click('#search-run');
+  await page.waitForFunction(() => document.querySelector('#search-results').dataset.done === 'true', null, { timeout: 300_000 });
+  const distances = await page.$$eval('#search-results li', (lis) => lis.map((li) => Number(li.dataset.distance)));
+  assert.equal(distances.length, 11);
+  assert.ok(distances.every(Number.isFinite), distances.join(', '));
+  assert.deepEqual(distances, [...distances].sort((a, b) => a - b), `not best first: ${distances.join(', ')}`);
+  assert.match(await page.textContent('#search-status'), /\. Best match first\./);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

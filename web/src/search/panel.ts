@@ -142,9 +142,13 @@ export function mountSearchPanel(
         }),
       );
       if (signal.aborted) for (const o of others) if (!settled.has(o.id)) rows.get(o.id)!.show('cancelled');
+      // Best match first (the rows came in the table's order, as each file was searched); files
+      // without a match after them, in the table's order.
+      const distance = (li: HTMLElement) => (li.dataset['distance'] === undefined ? Infinity : Number(li.dataset['distance']));
+      list.append(...[...rows.values()].map((r) => r.li).sort((a, b) => distance(a) - distance(b)));
       status.textContent = signal.aborted && done < others.length
         ? `Cancelled after ${done}/${others.length} files.`
-        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Highlighted: the best window; outlined: each clip's own range. Each window is aligned to the query; the matrix aligns the later clip of a pair to the earlier one, and the DP is not symmetric, so a pair's two numbers can differ by a few percent.${coarse}${jointsNote}`;
+        : `Done: ${q.name} [${q.start}, ${q.end}) searched in ${others.length - failed} of ${others.length} whole files in ${formatMs(performance.now() - t0)}${failed > 0 ? ` (${failed} could not be searched: see their rows)` : ''}. Best match first. Highlighted: the best window; outlined: each clip's own range. Each window is aligned to the query; the matrix aligns the later clip of a pair to the earlier one, and the DP is not symmetric, so a pair's two numbers can differ by a few percent.${coarse}${jointsNote}`;
       list.dataset['done'] = 'true';
     } catch (e) {
       status.textContent = `Search failed: ${describeError(e)}`;
