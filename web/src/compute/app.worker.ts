@@ -18,6 +18,7 @@ import {
 } from 'lieshape';
 import { kUnreadableKind, readMotionText, readText, UnreadableFile } from './file_text';
 import type { Request, Response, WireError } from './protocol';
+import { transferables } from './transfer';
 
 const scope = self as unknown as {
   postMessage(m: Response, transfer?: Transferable[]): void;
@@ -29,17 +30,6 @@ const clips = new Map<number, MocapClip>();
 /** Each loaded motion's file name, for messages (the page's ids mean nothing to a user). */
 const names = new Map<number, string>();
 const nameOf = (id: number): string => names.get(id) ?? `motion ${id}`;
-
-/** Return values carrying typed arrays are transferred, not copied. */
-function transferables(v: unknown, out: Transferable[] = [], depth = 0): Transferable[] {
-  if (depth > 4 || v === null || typeof v !== 'object') return out;
-  if (ArrayBuffer.isView(v)) {
-    if (!out.includes(v.buffer as ArrayBuffer)) out.push(v.buffer as ArrayBuffer);
-    return out;
-  }
-  for (const x of Array.isArray(v) ? v : Object.values(v)) transferables(x, out, depth + 1);
-  return out;
-}
 
 function clip(id: number): MocapClip {
   const c = clips.get(id);
@@ -219,7 +209,8 @@ scope.onmessage = async (ev) => {
     const f = methods[method];
     if (!f) throw new Error(`unknown worker method '${method}'`);
     const value = (f as (ls: Lieshape, ...a: unknown[]) => unknown)(ls, ...args);
-    scope.postMessage({ id, ok: true, value }, transferables(value));
+    // Return values carrying typed arrays are transferred, not copied.
+    scope.postMessage({ id, ok: true, value }, transferables(value, 4));
   } catch (e) {
     // Anything but a LieshapeError (e.g. WebAssembly.RuntimeError, RangeError) or an out-of-memory
     // error leaves the instance unusable or at its peak heap: the page replaces this worker.
