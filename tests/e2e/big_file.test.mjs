@@ -115,7 +115,8 @@ test('a manifest window past the end of its file is renamed for the frames used;
   const names = () => page.$$eval('#motion-table tbody tr', (trs) => trs.map((tr) => tr.dataset.motion));
   assert.deepEqual(await names(), ['walk_01.bvh:0-300', 'walk_01.bvh:100-300']);
   assert.match(await page.textContent('#problems'), /past_end\.tsv:2: frames \[0, 999\) lie outside walk_01\.bvh:0-999 \(300 frames\); using all 300 frames, as walk_01\.bvh:0-300/);
-  assert.match(await page.textContent('#search-query'), /walk_01\.bvh:0-300 — A \[0, 300\)/);
+  // The search's query list (filled a moment after the table) names the window by its frames too.
+  await page.waitForFunction(() => [...document.querySelector('#search-query').options].some((o) => o.text === 'walk_01.bvh:0-300 — A [0, 300)'));
   await page.fill('input[aria-label="first frame of walk_01.bvh:100-300"]', '150');
   await page.press('input[aria-label="first frame of walk_01.bvh:100-300"]', 'Enter');
   await page.waitForFunction(() => document.querySelector('#motion-table tbody tr[data-motion="walk_01.bvh:150-300"]'));
