@@ -770,7 +770,7 @@ void check_table_bytes(const DpBand& band, int n2, const DpOptions& options, lon
     throw ResourceLimit("DP " + what + " needs " + format_bytes(bytes) + " of tables (" +
                         std::to_string(static_cast<long long>(band.nodes())) + " nodes), above the limit of " +
                         format_bytes(options.max_table_bytes) +
-                        "; use fewer samples (--samples-per-second) or a higher limit (--max-table-mib, npm "
+                        "; use fewer samples (--samples-per-second, npm samplesPerSecond) or a higher limit (--max-table-mib, npm "
                         "maxTableMiB); the exact DP (--exact, npm exact: true) needs far more than the default "
                         "multi-resolution DP");
 }

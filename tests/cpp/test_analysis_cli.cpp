@@ -24,8 +24,7 @@ using testutil::CliRun;
 CliRun run(const std::string& args) { return testutil::run_cli(args); }
 
 std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "lieshape_test_analysis_cli";
-  std::filesystem::create_directories(dir);
+  const auto dir = testutil::test_temp_dir("test_analysis_cli");
   return (dir / name).string();
 }
 

@@ -48,7 +48,7 @@ TEST(Chapter3Cli, WritesAllTables) {
 
 TEST(Chapter3Cli, RejectsBadOptions) {
   REQUIRE_CLI();
-  const std::string out = (std::filesystem::temp_directory_path() / "lieshape_ch3_bad").string();
+  const std::string out = (lieshape::testutil::test_temp_dir("ch3") / "bad").string();
   for (const std::string& bad :
        {std::string("--groups so3x2"), std::string("--groups so4"), std::string("--samples 1"), std::string("--samples 0"),
         std::string("--max-depth 0"), std::string("--lm-pieces 0"), std::string("--lm-restarts 0"),

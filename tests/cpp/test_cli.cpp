@@ -21,8 +21,7 @@ using testutil::CliRun;
 CliRun run(const std::string& args) { return testutil::run_cli(args); }
 
 std::string temp_file(const std::string& name, const std::string& contents) {
-  const auto dir = std::filesystem::temp_directory_path() / "lieshape_test_cli";
-  std::filesystem::create_directories(dir);
+  const auto dir = testutil::test_temp_dir("test_cli");
   const auto path = (dir / name).string();
   std::ofstream(path) << contents;
   return path;

@@ -31,7 +31,7 @@ std::vector<std::vector<std::string>> tsv(const std::string& text) {
 }
 
 std::filesystem::path temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("lieshape_shape_cli_" + name);
+  const auto d = lieshape::testutil::test_temp_dir("shape_cli") / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -48,7 +48,7 @@ TEST(Chapter4Cli, WritesMatricesTruncationAndPerturbationTables) {
 
 TEST(Chapter4Cli, RejectsBadOptions) {
   REQUIRE_CLI();
-  const std::string out = (std::filesystem::temp_directory_path() / "lieshape_ch4_bad").string();
+  const std::string out = (lieshape::testutil::test_temp_dir("ch4") / "bad").string();
   for (const std::string& bad : {std::string("--groups so3x2"), std::string("--levels 0"), std::string("--inputs velocity"),
                                  std::string("--se3-weights -1"), std::string("--samples 1")}) {
     const CliRun r = run("experiment chapter4 --quiet --out " + out + " " + bad);

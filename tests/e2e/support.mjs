@@ -136,3 +136,18 @@ export async function heatmapCells(page) {
     return { n: Number(wrap.dataset.n), failed: Number(wrap.querySelector('canvas').dataset.failed) };
   });
 }
+
+// The number of non-white pixels a canvas shows (a WebGL one read back through a 2-D copy): a
+// drawing that rendered nothing has almost none.
+export async function canvasInk(page, selector) {
+  return page.$eval(selector, (c) => {
+    const t = document.createElement('canvas');
+    t.width = c.width; t.height = c.height;
+    const g = t.getContext('2d');
+    g.drawImage(c, 0, 0);
+    const px = g.getImageData(0, 0, t.width, t.height).data;
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] < 200 || px[i + 1] < 200 || px[i + 2] < 200) ++n;
+    return n;
+  });
+}

@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { after, before, test } from 'node:test';
 
 import { createLieshape } from '../../dist/index.js';
-import { longTaskLimitMs, longTasksBetween, openPage, screenshot, startApp } from './support.mjs';
+import { canvasInk, longTaskLimitMs, longTasksBetween, openPage, screenshot, startApp } from './support.mjs';
 
 let app;
 let ls;
@@ -439,16 +439,7 @@ test('teaching page: curves in 3-D (moving frames, rigid bodies, SRVT arrows) fo
   await check('SE3', 3, 37);
   await check('SE3', 3, 100);
   // The canvas shows something: count non-white pixels of the WebGL drawing.
-  const ink = await page.$eval('#f3-canvas', (c) => {
-    const t = document.createElement('canvas');
-    t.width = c.width; t.height = c.height;
-    const g = t.getContext('2d');
-    g.drawImage(c, 0, 0);
-    const px = g.getImageData(0, 0, t.width, t.height).data;
-    let n = 0;
-    for (let i = 0; i < px.length; i += 4) if (px[i] < 200 || px[i + 1] < 200 || px[i + 2] < 200) ++n;
-    return n;
-  });
+  const ink = await canvasInk(page, '#f3-canvas');
   assert.ok(ink > 2000, `only ${ink} drawn pixels`);
   // Another group from the keyboard: SO(3) single frame.
   await page.focus('#f3-group');

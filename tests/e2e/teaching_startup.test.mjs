@@ -8,7 +8,7 @@
 // near, then exactly one, which draws the linked moment.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { describeTasks, openPage, startApp, traceMainThread } from './support.mjs';
+import { canvasInk, describeTasks, openPage, startApp, traceMainThread } from './support.mjs';
 
 let app;
 before(async () => {
@@ -65,16 +65,7 @@ test('teaching page: no WebGL context or Three.js at start-up; section 1b is dra
   assert.equal(d.f3Sample, '37');
   assert.match(await page.textContent('#f3-status'), /^t = 0\.37 \(sample 37/);
   assert.equal(await page.evaluate(() => window.__webgl), 1);
-  const ink = await page.$eval('#f3-canvas', (c) => {
-    const t = document.createElement('canvas');
-    t.width = c.width; t.height = c.height;
-    const g = t.getContext('2d');
-    g.drawImage(c, 0, 0);
-    const px = g.getImageData(0, 0, t.width, t.height).data;
-    let n = 0;
-    for (let i = 0; i < px.length; i += 4) if (px[i] < 200 || px[i + 1] < 200 || px[i + 2] < 200) ++n;
-    return n;
-  });
+  const ink = await canvasInk(page, '#f3-canvas');
   assert.ok(ink > 2000, `only ${ink} drawn pixels`);
   assert.equal(await page.$eval('#f3-canvas', (c) => c.getContext('webgl2') !== null || c.getContext('webgl') !== null), true);
   assert.deepEqual(errors, []);

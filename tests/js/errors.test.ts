@@ -83,6 +83,8 @@ describe('errors from the C++ core', () => {
     expectError(() => ls.align(a, long, { maxSamples: 1 }), 'InvalidArgument', /max_samples must be in \[2, 100000\], got 1/);
     expectError(() => ls.align(a, long, { samplesPerSecond: 0 }), 'InvalidArgument', /samples_per_second/);
     expectError(() => ls.align(a, long, { exact: true, maxTableMiB: 0.01 }), 'ResourceLimit', /needs .* of tables .* above the limit of 10\.2 KiB/);
+    // Its advice names the package's options beside the CLI's.
+    expectError(() => ls.align(a, long, { exact: true, maxTableMiB: 0.01 }), 'ResourceLimit', /npm samplesPerSecond.*npm maxTableMiB.*npm exact: true/);
     expectError(() => ls.align(a, long, { maxTableMiB: -1 }), 'InvalidArgument', /maxTableMiB/);
     // The multi-resolution DP coarsens to fit a low limit, and stops with the same error when no level fits.
     expectError(() => ls.align(a, long, { maxTableMiB: 1e-6 }), 'ResourceLimit', /above the limit of 1 B/);
