@@ -1,5 +1,6 @@
 // Search benchmark (issue 10): one 130-frame query (the thesis's 16_05 jump window) searched in a
-// 5,000-frame clip (the first 5,000 frames of 14_02.amc, 5,423 frames), default preset, 1 thread.
+// 5,000-frame clip (the first 5,000 frames of 14_02.amc, 5,423 frames), default preset, on 1 and on
+// 2 threads (SubsequenceOptions::threads: the same window either way).
 // Peer in the same run: one pairwise alignment of two 130-frame windows (W1-like), so the figure
 // can be quoted as a ratio on this shared machine.
 #include <benchmark/benchmark.h>
@@ -36,13 +37,22 @@ void BM_Search130In5000(benchmark::State& state) {
   align::SubsequenceOptions so = study::search_options(o, 1);
   // range(0): the resolution policy's samples per second (the preset's first, then 120: every frame).
   if (state.range(0) > 0) so.alignment.resolution.samples_per_second = static_cast<double>(state.range(0));
+  so.threads = static_cast<int>(state.range(1));  // range(1): threads
   align::SubsequenceMatch m;
   for (auto _ : state) m = align::search_at_resolution(query.curve, query.seconds, rec, seconds.front(), so).front();
   state.SetLabel("default preset at " + std::to_string(static_cast<int>(so.alignment.resolution.samples_per_second)) +
-                 " samples/s: 130-frame query, 5000-frame recording; best [" + std::to_string(m.start) + ", " +
+                 " samples/s, " + std::to_string(so.threads) + " thread(s): 130-frame query, 5000-frame recording; best [" + std::to_string(m.start) + ", " +
                  std::to_string(m.end) + ") d = " + std::to_string(m.distance));
 }
-BENCHMARK(BM_Search130In5000)->Arg(0)->Arg(120)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Search130In5000)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({120, 1})
+    ->Args({120, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_PeerPair130(benchmark::State& state) {
   if (!have_data()) return state.SkipWithError("../shared/data/cmu not found");

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "align/resolution_policy.hpp"
@@ -49,7 +50,15 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
     SubsequenceOptions stretch_options = options;
     if (pass > 0) stretch_options.top = std::max(1, options.top - static_cast<int>(result.size()));
     std::vector<SubsequenceMatch> found;
-    for (const auto& [a, b] : stretches) {
+    const auto tell = [&](const std::string& what) {
+      if (options.progress) options.progress(pass == 0 ? what : "pass " + std::to_string(pass + 1) + ": " + what);
+    };
+    for (size_t k = 0; k < stretches.size(); ++k) {
+      const auto [a, b] = stretches[k];
+      if (pass > 0 && options.progress)
+        stretch_options.progress = [&, k](const std::string& what) {
+          tell("stretch " + std::to_string(k + 1) + " of " + std::to_string(stretches.size()) + ", " + what);
+        };
       searched_stretches.insert({a, b});
       if (pass == 0) {
         try {
@@ -108,6 +117,7 @@ std::vector<SubsequenceMatch> search_at_resolution(const curve::DiscreteCurve& q
         const std::vector<SubsequenceMatch> mapped = found;
         std::vector<std::pair<int, int>> used(found.size());
         for (size_t k = 0; k < found.size(); ++k) {
+          tell("refining window " + std::to_string(k + 1) + " of " + std::to_string(found.size()));
           used[k] = room(k);
           found[k] = refine_window(*pq, recording, recording_seconds, found[k], reach, used[k].first, used[k].second, options);
         }

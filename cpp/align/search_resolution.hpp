@@ -38,6 +38,10 @@
 ///     window better than the `top`-th found so far (by more than kSearchImprovement), when no
 ///     window was refined (r = 1) and `top` windows are found, and after kMaxSearchPasses. With
 ///     top = 1 the first pass decides.
+/// options.threads runs each search's DPs and each refinement's comparisons in parallel (the
+/// windows do not depend on it); options.progress is told of each open DP of the passes' searches
+/// ("open DP 3 of 7", "pass 2: stretch 1 of 4, open DP 3 of 7") and of each window's refinement
+/// ("refining window 2 of 3").
 #include <vector>
 
 #include "align/subsequence_search.hpp"

@@ -2,12 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "align/dp_neighbourhood.hpp"
 #include "core/error.hpp"
+#include "core/parallel_for.hpp"
 #include "srvt/unit_length.hpp"
 
 namespace lieshape::align {
@@ -138,6 +143,7 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
   if (options.top < 1) throw InvalidArgument("search: top must be >= 1, got " + std::to_string(options.top));
   if (options.extra_candidates < 0 || options.refinements < 0)
     throw InvalidArgument("search: extra_candidates and refinements must be >= 0");
+  if (options.threads < 0) throw InvalidArgument("search: threads must be >= 0 (0 = every core), got " + std::to_string(options.threads));
   if (query.group() != recording.group())
     throw DimensionMismatch("search: a query in " + query.group().name() + " and a recording in " +
                             recording.group().name());
@@ -199,9 +205,20 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
     alphas.clear();
     for (int r = 0; r < rungs; ++r) alphas.push_back(a_min * std::pow(a_max / a_min, rungs == 1 ? 0.0 : r / (rungs - 1.0)));
   }
+  // The rungs' DPs in parallel; their rows are combined in rung order, as one after the other.
+  std::vector<OpenRow> rows(alphas.size());
+  std::mutex progress_mutex;
+  int rungs_done = 0;
+  parallel_for(alphas.size(), options.threads, [&](size_t r) {
+    rows[r] = open_dp(q1, q2, alphas[r], h2, dp, steps);
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    options.progress("open DP " + std::to_string(++rungs_done) + " of " + std::to_string(alphas.size()));
+  });
   std::vector<Window> best(static_cast<size_t>(N2) + 1, Window{0, 0, kInf});  // per end node, energy = score
-  for (double alpha : alphas) {
-    const OpenRow row = open_dp(q1, q2, alpha, h2, dp, steps);
+  for (size_t r = 0; r < alphas.size(); ++r) {
+    const double alpha = alphas[r];
+    const OpenRow row = std::move(rows[r]);
     for (int j = 1; j <= N2; ++j) {
       const double e = row.energy[static_cast<size_t>(j)];
       if (!std::isfinite(e)) continue;
@@ -246,28 +263,69 @@ std::vector<SubsequenceMatch> search_subsequence(const curve::DiscreteCurve& que
   const long long wanted = static_cast<long long>(options.top) + options.extra_candidates;
   std::vector<Window> tried;  // candidate windows as first found (segment nodes)
   std::vector<SubsequenceMatch> accepted;
-  for (Window win : order) {
+  const auto hits = [&](const Window& w, const std::vector<Window>& first_found) {
+    for (const Window& t : first_found)
+      if (overlaps(w.start, w.end + 1, t.start, t.end + 1)) return true;
+    for (const SubsequenceMatch& m : accepted)
+      if (overlaps(w.start, w.end + 1, m.start, m.end)) return true;
+    return false;
+  };
+  // A candidate's refinement and its window's pairwise alignment depend on the candidate alone,
+  // so the next ones no window so far excludes are evaluated together (options.threads) and
+  // taken or dropped below in order, as one after the other; errors are thrown where the serial
+  // loop meets them.
+  struct Evaluated {
+    Window win{0, 0, kInf};  // refined under unit length
+    std::exception_ptr refine_error, align_error;
+    std::optional<Alignment> al;
+  };
+  const auto evaluate = [&](Window win) {
+    Evaluated out;
+    try {
+      out.win = options.unit_length ? refine(win) : win;
+    } catch (...) {
+      out.refine_error = std::current_exception();
+      return out;
+    }
+    if (options.unit_length && !(length(out.win.start, out.win.end) > kNoMotionSrvtLength)) return out;
+    try {
+      out.al = align_prepared(
+          pq, prepare_curve(compared_curve(cut_window(recording, out.win.start, out.win.end + 1), options), so),
+          options.alignment);
+    } catch (...) {
+      out.align_error = std::current_exception();
+    }
+    return out;
+  };
+  std::map<size_t, Evaluated> evaluated;  // by index in `order`
+  const long long batch = options.threads == 0 ? wanted : options.threads;
+  for (size_t i = 0; i < order.size(); ++i) {
     if (static_cast<long long>(accepted.size()) >= wanted) break;
-    const auto hits = [&](const Window& w) {
-      for (const Window& t : tried)
-        if (overlaps(w.start, w.end + 1, t.start, t.end + 1)) return true;
-      for (const SubsequenceMatch& m : accepted)
-        if (overlaps(w.start, w.end + 1, m.start, m.end)) return true;
-      return false;
-    };
-    if (hits(win)) continue;
-    tried.push_back(win);
+    if (hits(order[i], tried)) continue;
+    if (!evaluated.count(i)) {
+      std::vector<size_t> picks{i};
+      std::vector<Window> first_found = tried;
+      first_found.push_back(order[i]);
+      for (size_t k = i + 1; k < order.size() && static_cast<long long>(picks.size()) < batch &&
+                             static_cast<long long>(accepted.size() + picks.size()) < wanted;
+           ++k)
+        if (!hits(order[k], first_found)) picks.push_back(k), first_found.push_back(order[k]);
+      std::vector<Evaluated> done(picks.size());
+      parallel_for(picks.size(), options.threads, [&](size_t p) { done[p] = evaluate(order[picks[p]]); });
+      for (size_t p = 0; p < picks.size(); ++p) evaluated.emplace(picks[p], std::move(done[p]));
+    }
+    tried.push_back(order[i]);
+    const Evaluated& ev = evaluated.at(i);
+    if (ev.refine_error) std::rethrow_exception(ev.refine_error);
+    const Window& win = ev.win;
     if (options.unit_length) {
-      win = refine(win);
       bool clash = false;
       for (const SubsequenceMatch& m : accepted) clash = clash || overlaps(win.start, win.end + 1, m.start, m.end);
       if (clash) continue;
     }
     if (options.unit_length && !(length(win.start, win.end) > kNoMotionSrvtLength)) continue;  // a window that does not move
-    const Alignment al =
-        align_prepared(pq, prepare_curve(compared_curve(cut_window(recording, win.start, win.end + 1), options), so),
-                       options.alignment);
-    accepted.push_back({win.start, win.end + 1, al.distance, win.energy, al.grid, al.phi});
+    if (ev.align_error) std::rethrow_exception(ev.align_error);
+    accepted.push_back({win.start, win.end + 1, ev.al->distance, win.energy, ev.al->grid, ev.al->phi});
   }
   std::stable_sort(accepted.begin(), accepted.end(),
                    [](const SubsequenceMatch& a, const SubsequenceMatch& b) { return a.distance < b.distance; });

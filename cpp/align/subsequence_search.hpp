@@ -32,6 +32,11 @@
 ///  - Candidates are taken in order of score, never overlapping an accepted window; the
 ///    best `top + extra_candidates` are refined and evaluated and the `top` of smallest distance
 ///    are returned, best first.
+///  - Threads (`threads`, core/parallel_for.hpp): the ladder's rungs run in parallel, and so do the
+///    refinements of the next candidates that no window taken so far excludes (speculatively: one
+///    that a refined window then overlaps is dropped as the serial loop drops it). Each DP is
+///    computed as the serial search computes it and the results are combined in the serial order,
+///    so the windows, scores and distances do not depend on the thread count (tested).
 ///  - Memory is O(depth * recording samples) plus the query: the DP keeps depth + 1 rows of its
 ///    table and depth rows of the query-recording Gram matrix, and carries each node's window
 ///    start instead of back pointers. Time is O(query segments * recording segments * sum over
@@ -45,6 +50,7 @@
 ///    searched_as curves (whose windows need not compare as the compared_as ones do).
 /// Both curves must be on uniform grids (every motion curve is) and in the same group.
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "align/dp_alignment.hpp"
@@ -54,6 +60,10 @@ namespace lieshape::align {
 
 /// A view of a curve, e.g. the curve with its heading removed (mocap/heading.hpp).
 using CurveView = std::function<curve::DiscreteCurve(const curve::DiscreteCurve&)>;
+
+/// Told what a search has done so far, e.g. "open DP 5 of 12" (may be called from any of the
+/// search's threads, one call at a time).
+using SearchProgress = std::function<void(const std::string&)>;
 
 struct SubsequenceOptions {
   /// The pairwise comparison (SRVT, DP depth and energy) of query and window.
@@ -73,6 +83,11 @@ struct SubsequenceOptions {
   /// commute with cutting windows up to a constant right factor (which the SRVT ignores), since
   /// the DP does not know where a window begins. Empty: the curves as they are.
   CurveView searched_as;
+  /// Worker threads of one search (core/parallel_for.hpp; 0 = every core). The results do not
+  /// depend on it. 1: the calling thread alone (and always so without threads, e.g. wasm).
+  int threads = 1;
+  /// Empty: no progress reports.
+  SearchProgress progress;
 };
 
 /// Under unit_length, a query, recording or window whose squared SRVT length (for a rotation

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/parallel_for.hpp"
 
 namespace lieshape::align {
 
@@ -39,6 +40,31 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
     }
     return it->second;
   };
+  // The windows of a step's candidates not compared yet, compared together (options.threads)
+  // before the step looks at them in order. A window whose comparison throws anything but the two
+  // errors above is left to `at`, which throws it where the serial step meets it.
+  const auto prefetch = [&](const std::vector<std::pair<int, int>>& windows) {
+    if (options.threads == 1) return;
+    std::vector<std::pair<int, int>> missing;
+    for (const auto& w : windows)
+      if (!seen.count(w) && std::find(missing.begin(), missing.end(), w) == missing.end()) missing.push_back(w);
+    if (missing.size() < 2) return;
+    std::vector<std::optional<Alignment>> al(missing.size());
+    std::vector<char> known(missing.size(), 0);
+    parallel_for(missing.size(), options.threads, [&](size_t k) {
+      try {
+        al[k] = align_window(query, recording, recording_seconds, missing[k].first, missing[k].second, options);
+        known[k] = 1;
+      } catch (const InvalidArgument&) {
+        known[k] = 1;
+      } catch (const ResourceLimit&) {
+        known[k] = 1;
+      } catch (...) {
+      }
+    });
+    for (size_t k = 0; k < missing.size(); ++k)
+      if (known[k]) seen.emplace(missing[k], std::move(al[k]));
+  };
   const auto distance = [&](int s, int e) {
     const std::optional<Alignment>& al = at(s, e);
     return al ? al->distance : std::numeric_limits<double>::infinity();
@@ -53,6 +79,7 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
     local.top = 1;
     local.extra_candidates = 0;
     local.compared_as = nullptr;  // `query` is viewed already, and only the window is taken
+    local.progress = nullptr;
     std::vector<SubsequenceMatch> hit;
     try {
       hit = search_subsequence(query.translated, cut_window(recording, a, b), local);
@@ -94,6 +121,11 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
     std::vector<int> starts{s}, ends{e};
     for (int u : hold_bounds(s)) starts.push_back(u);
     for (int u : hold_bounds(e - 1)) ends.push_back(u + 1);
+    std::vector<std::pair<int, int>> windows;
+    for (int cs : starts)
+      for (int ce : ends)
+        if (!(cs < lo || ce > hi || ce - cs < 2)) windows.push_back({cs, ce});
+    prefetch(windows);
     int bs = s, be = e;
     for (int cs : starts)
       for (int ce : ends) {
@@ -110,23 +142,40 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
   const auto move = [&](bool start_end) {
     const int here = start_end ? s : e, origin = start_end ? found_start : found_end;
     int chosen = here;
-    const auto consider = [&](int c) {
+    const auto window = [&](int c) -> std::optional<std::pair<int, int>> {
       const int ns = start_end ? c : s, ne = start_end ? e : c;
-      if (std::abs(c - origin) > reach || ns < lo || ne > hi || ne - ns < 2) return;
-      const double dist = distance(ns, ne);
-      if (dist < best) best = dist, chosen = c;
+      if (std::abs(c - origin) > reach || ns < lo || ne > hi || ne - ns < 2) return std::nullopt;
+      return std::pair{ns, ne};
+    };
+    // Each end position of `cs` in order (the windows compared first, together).
+    const auto consider = [&](const std::vector<int>& cs) {
+      std::vector<std::pair<int, int>> windows;
+      for (int c : cs)
+        if (const auto w = window(c)) windows.push_back(*w);
+      prefetch(windows);
+      for (int c : cs)
+        if (const auto w = window(c)) {
+          const double dist = distance(w->first, w->second);
+          if (dist < best) best = dist, chosen = c;
+        }
     };
     if (reach <= kExhaustiveReach) {
+      std::vector<int> cs;
       for (int d = 0; d <= 2 * reach; ++d)
-        for (int c : {here - d, here + d}) consider(c);
+        for (int c : {here - d, here + d}) cs.push_back(c);
+      consider(cs);
     } else {
       // Coarse to fine: every stride-th sample of the reach, then a quarter of the stride around
       // the best so far, down to one sample.
       int stride = (reach + kExhaustiveReach - 1) / kExhaustiveReach;
-      for (int c = origin - reach; c <= origin + reach; c += stride) consider(c);
+      std::vector<int> cs;
+      for (int c = origin - reach; c <= origin + reach; c += stride) cs.push_back(c);
+      consider(cs);
       while (stride > 1) {
         const int finer = std::max(1, stride / 4), center = chosen;
-        for (int c = center - stride; c <= center + stride; c += finer) consider(c);
+        cs.clear();
+        for (int c = center - stride; c <= center + stride; c += finer) cs.push_back(c);
+        consider(cs);
         stride = finer;
       }
     }
@@ -137,6 +186,13 @@ SubsequenceMatch refine_window(const PreparedCurve& query, const curve::Discrete
   // Both ends at once, each within kJointRadius of where they are: from a noisy copy's [201, 329)
   // every single end move was worse while [200, 330) was 21% closer.
   const auto joint = [&] {
+    std::vector<std::pair<int, int>> windows;
+    for (int ds = -kJointRadius; ds <= kJointRadius; ++ds)
+      for (int de = -kJointRadius; de <= kJointRadius; ++de) {
+        const int cs = s + ds, ce = e + de;
+        if (!((ds == 0 && de == 0) || cs < lo || ce > hi || ce - cs < 2)) windows.push_back({cs, ce});
+      }
+    prefetch(windows);
     int bs = s, be = e;
     for (int ds = -kJointRadius; ds <= kJointRadius; ++ds)
       for (int de = -kJointRadius; de <= kJointRadius; ++de) {

@@ -63,6 +63,8 @@ Alignment align_window(const PreparedCurve& query, const curve::DiscreteCurve& r
 
 /// The window `found` (its distance, grid and phi those of align_window) refined as above (start,
 /// end, distance, grid and phi; score unchanged). Windows that cannot be compared are skipped.
+/// With options.threads != 1 the windows a step will look at are compared in parallel first, and
+/// the step then takes them in its order: the same window as on one thread.
 SubsequenceMatch refine_window(const PreparedCurve& query, const curve::DiscreteCurve& recording,
                                double recording_seconds, const SubsequenceMatch& found, int reach, int lo, int hi,
                                const SubsequenceOptions& options, int rounds = 4);

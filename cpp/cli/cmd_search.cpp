@@ -6,9 +6,11 @@
 // end-exclusive in the whole file; distance = the preset's pairwise DP distance between the
 // query and the window cut out as its own clip. A clip that cannot be searched is reported on
 // stderr (naming its file) and written with start = end = -1 and distance nan; the others' rows
-// are written too, and the exit status is then 1.
+// are written too, and the exit status is then 1. --threads: one clip per thread, and the threads
+// left over when fewer clips remain search within a clip (the windows do not depend on them).
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -68,7 +70,9 @@ const cli::RegisterCommand reg([](CLI::App& app) {
                   "resolution policy: samples per second of motion the clips are searched and compared at (default: the "
                   "preset's)")
       ->check(cli::samples_per_second_check());
-  cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->check(cli::at_least(0))->capture_default_str();
+  cmd->add_option("--threads", args->threads,
+                  "worker threads (0 = all cores): one clip each, and the ones left over when fewer clips remain "
+                  "search within a clip (the rows do not depend on it)")->check(cli::at_least(0))->capture_default_str();
   cmd->add_option("--out", args->out, "output TSV ('-' = stdout)")->capture_default_str();
   cli::add_joint_map_option(*cmd, args->joint_map);
   cli::add_joints_option(*cmd, args->joints);
@@ -125,18 +129,40 @@ const cli::RegisterCommand reg([](CLI::App& app) {
     for (size_t r = 0; r < sources.size(); ++r)
       if (static_cast<int>(r) != args->query) others.push_back(r);
     std::vector<study::RecordingMatches> results(others.size());
+    const int threads =
+        std::max(1, args->threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : args->threads);
+    // One worker per clip; a clip taken when fewer clips are left than threads searches with the
+    // threads no other clip needs (those beyond the clips still waiting and the ones being
+    // searched), so one long recording uses them all (the windows do not depend on it).
     std::atomic<size_t> next{0}, done{0};
+    std::atomic<int> busy{0};
     const auto work = [&] {
-      for (size_t k; (k = next++) < others.size();) {
-        results[k] = study::search_recording(query, sources[others[k]], options, args->top);
+      for (;;) {
+        ++busy;
+        const size_t k = next++;
+        if (k >= others.size()) {
+          --busy;
+          return;
+        }
+        const int waiting = static_cast<int>(others.size() - k - 1);
+        const int inner = std::max(1, threads - waiting - (busy.load() - 1));
+        // Progress within a clip that takes longer than a second, e.g. "open DP 5 of 12".
+        const auto began = std::chrono::steady_clock::now();
+        const std::string clip = entries[others[k]].amc + " (clip " + std::to_string(k + 1) + " of " +
+                                 std::to_string(others.size()) + ")";
+        const align::SearchProgress progress = [&, began, clip](const std::string& what) {
+          if (std::chrono::steady_clock::now() - began >= std::chrono::seconds(1))
+            std::fprintf(stderr, "lieshape search: %s: %s\n", clip.c_str(), what.c_str());
+        };
+        results[k] = study::search_recording(query, sources[others[k]], options, args->top, inner,
+                                             args->quiet ? align::SearchProgress{} : progress);
+        --busy;
         const size_t d = ++done;
         if (!args->quiet) std::fprintf(stderr, "lieshape search: %zu/%zu clips\n", d, others.size());
       }
     };
-    int threads = args->threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : args->threads;
-    threads = std::clamp(threads, 1, static_cast<int>(others.size()));
     std::vector<std::thread> helpers;
-    for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
+    for (int t = 1; t < std::min(threads, static_cast<int>(others.size())); ++t) helpers.emplace_back(work);
     work();
     for (auto& t : helpers) t.join();
 

@@ -74,8 +74,10 @@ std::pair<std::string, std::string> search_pair_names(const SearchQuery& query, 
 }
 
 RecordingMatches search_recording(const SearchQuery& query, const MotionSource& recording, const StudyOptions& options,
-                                  int top) {
-  const align::SubsequenceOptions so = search_options(options, top);
+                                  int top, int threads, const align::SearchProgress& progress) {
+  align::SubsequenceOptions so = search_options(options, top);
+  so.threads = threads;
+  so.progress = progress;
   RecordingMatches out;
   try {
     MotionSource whole = recording;

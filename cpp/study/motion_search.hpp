@@ -60,8 +60,8 @@ SearchQuery search_query(const MotionSource& query, const StudyOptions& options)
 /// sorts before the query's has its distance computed with the window as the first curve, as
 /// `distances` would (the DP is not symmetric); the windows are found, and refined, by
 /// d(query, window), then sorted by the distances reported. Never throws for the recording's own problems: they go to `error`, naming its AMC
-/// file.
+/// file. `threads` and `progress`: align::SubsequenceOptions's (the windows do not depend on them).
 RecordingMatches search_recording(const SearchQuery& query, const MotionSource& recording, const StudyOptions& options,
-                                  int top);
+                                  int top, int threads = 1, const align::SearchProgress& progress = {});
 
 }  // namespace lieshape::study

@@ -235,3 +235,28 @@ TEST(SearchCli, OptionsAreCheckedByTheParserAndJointsAreThoseOfDistances) {
   EXPECT_NE(some.out.find("their rows in the output read -1 -1 nan"), std::string::npos) << some.out;
   std::filesystem::remove_all(dir);
 }
+
+// --threads: a clip taken when fewer clips are left than threads is searched on the threads left
+// over (one recording and --threads 2; two and --threads 3), and the rows are those of one thread.
+TEST(SearchCli, ThreadsWithinAClipGiveTheRowsOfOneThread) {
+  if (!std::filesystem::exists(LIESHAPE_CLI_PATH)) GTEST_SKIP() << "CLI not built: " << LIESHAPE_CLI_PATH;
+  LIESHAPE_SHARED_FILE(cmu_manifest, "data/cmu/thesis_motions.tsv");
+  const std::string cmu = std::filesystem::path(cmu_manifest).parent_path().string();
+  const auto dir = lieshape::testutil::test_temp_dir("search_cli_threads");
+  const std::string one = (dir / "one.tsv").string(), two = (dir / "two.tsv").string();
+  const std::string query = "jump\t" + cmu + "/subjects/16/16_05.amc\t" + cmu + "/subjects/16/16.asf\t90\t220\n";
+  std::ofstream(one) << "label\tamc\tasf\tstart\tend\n"
+                     << query << "walk\t" << cmu << "/subjects/16/16_06.amc\t" << cmu << "/subjects/16/16.asf\t-\t-\n";
+  std::ofstream(two) << "label\tamc\tasf\tstart\tend\n"
+                     << query << "walk\t" << cmu << "/subjects/16/16_06.amc\t" << cmu << "/subjects/16/16.asf\t-\t-\n"
+                     << "jump\t" << cmu << "/subjects/13/13_11.amc\t" << cmu << "/subjects/13/13.asf\t-\t-\n";
+  for (const auto& [manifest, threads] : {std::pair{one, 2}, std::pair{two, 3}}) {
+    const std::string base = "search --quiet --query 0 --top 3 --manifest " + manifest + " --out - --threads ";
+    const auto serial = lieshape::testutil::run_cli(base + "1");
+    ASSERT_EQ(serial.status, 0) << serial.out;
+    EXPECT_EQ(rows(serial.out).size(), manifest == one ? 4u : 7u) << serial.out;
+    const auto parallel = lieshape::testutil::run_cli(base + std::to_string(threads));
+    ASSERT_EQ(parallel.status, 0) << parallel.out;
+    EXPECT_EQ(parallel.out, serial.out) << manifest << " --threads " << threads;
+  }
+}

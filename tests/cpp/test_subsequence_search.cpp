@@ -704,3 +704,77 @@ TEST(SubsequenceSearch, BitIdenticalSamplesDoNotMove) {
     }
   }
 }
+
+// --threads: the ladder's rungs, the candidates' refinements and the window refinement's
+// comparisons run in parallel, and the windows found are those of the serial search to the bit
+// (windows, scores, distances and warps), raw and under unit length, at the recording's own rate
+// and at coarser ones (window refinement by single samples and coarse to fine), with --top 3 over
+// copies next to each other and a warped one among noise.
+TEST(SubsequenceSearch, ThreadsFindTheWindowsOfTheSerialSearchToTheBit) {
+  std::mt19937_64 rng(37);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
+  const auto query = testutil::random_curve(rng, g, 121);
+  const auto rec = planted(rng, query, 1501, std::vector<int>{200, 324, 900}, 121, 1.15);
+  const double fps = 120.0;
+  const auto same = [](const std::vector<align::SubsequenceMatch>& a, const std::vector<align::SubsequenceMatch>& b,
+                       const std::string& what) {
+    ASSERT_EQ(a.size(), b.size()) << what;
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].start, b[k].start) << what << " window " << k;
+      EXPECT_EQ(a[k].end, b[k].end) << what << " window " << k;
+      EXPECT_EQ(a[k].distance, b[k].distance) << what << " window " << k;  // bit for bit
+      EXPECT_EQ(a[k].score, b[k].score) << what << " window " << k;
+      EXPECT_TRUE(a[k].phi == b[k].phi && a[k].grid == b[k].grid) << what << " window " << k;
+    }
+  };
+  for (bool unit : {false, true}) {
+    align::SubsequenceOptions o = squared_options(6, unit);
+    o.top = 3;
+    o.extra_candidates = 2;
+    const auto serial = align::search_subsequence(query, rec, o);
+    ASSERT_EQ(serial.size(), 3u);
+    for (int threads : {2, 3, 0}) {
+      align::SubsequenceOptions t = o;
+      t.threads = threads;
+      same(serial, align::search_subsequence(query, rec, t), "own rate, unit " + std::to_string(unit) + ", threads " +
+                                                                 std::to_string(threads));
+    }
+    for (double rate : {30.0, 10.0}) {
+      o.alignment.resolution.samples_per_second = rate;
+      const auto coarse = align::search_at_resolution(query, 120 / fps, rec, 1500 / fps, o);
+      ASSERT_EQ(coarse.size(), 3u);
+      align::SubsequenceOptions t = o;
+      t.threads = 2;
+      same(coarse, align::search_at_resolution(query, 120 / fps, rec, 1500 / fps, t),
+           "rate " + std::to_string(rate) + ", unit " + std::to_string(unit));
+    }
+  }
+  align::SubsequenceOptions bad = squared_options(6, true);
+  bad.threads = -1;
+  EXPECT_THROW(align::search_subsequence(query, rec, bad), InvalidArgument);
+}
+
+// Progress: each of the ladder's open DPs once, counted in order (from whichever thread), then
+// each window's refinement.
+TEST(SubsequenceSearch, ProgressCountsTheOpenDpsAndTheRefinements) {
+  std::mt19937_64 rng(41);
+  const lie::ProductGroup g = lie::ProductGroup{lie::GroupKind::SO3, 3};
+  const auto query = testutil::random_curve(rng, g, 61);
+  const auto rec = planted(rng, query, 601, 237, 61, 1.0);
+  for (int threads : {1, 2}) {
+    align::SubsequenceOptions o = squared_options(6, true);
+    o.alignment.resolution.samples_per_second = 30.0;
+    o.threads = threads;
+    std::vector<std::string> told;
+    o.progress = [&](const std::string& what) { told.push_back(what); };
+    ASSERT_EQ(align::search_at_resolution(query, 60 / 120.0, rec, 600 / 120.0, o).size(), 1u);
+    ASSERT_GE(told.size(), 3u) << "threads " << threads;
+    const std::string last_dp = told[told.size() - 2];  // "open DP R of R", then the refinement
+    const std::string rungs = last_dp.substr(last_dp.rfind(' ') + 1);
+    ASSERT_GE(std::stoi(rungs), 2) << last_dp;
+    ASSERT_EQ(told.size(), static_cast<size_t>(std::stoi(rungs)) + 1) << "threads " << threads;
+    for (int k = 0; k < std::stoi(rungs); ++k)
+      EXPECT_EQ(told[static_cast<size_t>(k)], "open DP " + std::to_string(k + 1) + " of " + rungs);
+    EXPECT_EQ(told.back(), "refining window 1 of 1");
+  }
+}
