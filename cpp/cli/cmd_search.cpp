@@ -146,13 +146,18 @@ const cli::RegisterCommand reg([](CLI::App& app) {
         }
         const int waiting = static_cast<int>(others.size() - k - 1);
         const int inner = std::max(1, threads - waiting - (busy.load() - 1));
-        // Progress within a clip that takes longer than a second, e.g. "open DP 5 of 12".
-        const auto began = std::chrono::steady_clock::now();
+        // Progress within a clip that takes longer than a second, e.g. "open DP 5 of 12", at most
+        // two lines a second (the search tells one step at a time).
+        using Clock = std::chrono::steady_clock;
+        const Clock::time_point began = Clock::now();
+        auto printed = std::make_shared<Clock::time_point>(began);
         const std::string clip = entries[others[k]].amc + " (clip " + std::to_string(k + 1) + " of " +
                                  std::to_string(others.size()) + ")";
-        const align::SearchProgress progress = [&, began, clip](const std::string& what) {
-          if (std::chrono::steady_clock::now() - began >= std::chrono::seconds(1))
-            std::fprintf(stderr, "lieshape search: %s: %s\n", clip.c_str(), what.c_str());
+        const align::SearchProgress progress = [began, printed, clip](const std::string& what) {
+          const Clock::time_point now = Clock::now();
+          if (now - began < std::chrono::seconds(1) || now - *printed < std::chrono::milliseconds(500)) return;
+          *printed = now;
+          std::fprintf(stderr, "lieshape search: %s: %s\n", clip.c_str(), what.c_str());
         };
         results[k] = study::search_recording(query, sources[others[k]], options, args->top, inner,
                                              args->quiet ? align::SearchProgress{} : progress);
