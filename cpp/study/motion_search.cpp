@@ -80,10 +80,11 @@ RecordingMatches search_recording(const SearchQuery& query, const MotionSource& 
   so.progress = progress;
   RecordingMatches out;
   try {
-    MotionSource whole = recording;
-    whole.range = {};  // the whole file
+    // One copy of the source (`{whole}` copied its texts twice: 0.2 s of a 62,000-frame file's 4 s).
+    std::vector<MotionSource> whole(1, recording);
+    whole[0].range = {};  // the whole file
     std::vector<double> seconds;
-    const curve::DiscreteCurve c = build_curves({whole}, search_curve_options(options), &seconds).front();
+    const curve::DiscreteCurve c = build_curves(whole, search_curve_options(options), &seconds).front();
     // The whole file is searched, but a range the manifest gives must still be one of its frames
     // (as `distances` requires): a wrong range is a wrong manifest row.
     const mocap::FrameRange& r = recording.range;
