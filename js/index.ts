@@ -55,5 +55,5 @@ export { compileWasm, defaultWasmUrl } from './loader.js';
 export type { WasmSource, CompiledWasm } from './loader.js';
 export { upperTrianglePairs, symmetricMatrix } from './pairs.js';
 export { createDistancePool, distanceMatrixParallel, DistancePool } from './pool/pool.js';
-export type { PoolOptions, RunOptions, Progress } from './pool/pool.js';
+export type { PoolOptions, RunOptions, SearchRunOptions, RecordingError, Progress } from './pool/pool.js';
 export type { SearchOptions, SubsequenceMatch } from './search.js';

@@ -64,6 +64,24 @@ export const SEARCH_OPTION_NAMES: readonly string[] = Object.freeze([
   'heading',
 ]);
 
+const HEADINGS: readonly string[] = ['keep', 'initial', 'per-frame'] satisfies readonly NonNullable<SearchOptions['heading']>[];
+
+/**
+ * A copy of the search options, checked by name and by the type of the search's own options (the
+ * alignment options' values are the core's to check). @internal
+ */
+export function checkSearchOptions(options: SearchOptions | undefined): Record<string, unknown> {
+  const o = checkOptions(options, SEARCH_OPTION_NAMES, 'search option');
+  const top = o['top'] ?? 1;
+  if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${describeValue(top)}`);
+  if (o['unitLength'] !== undefined && typeof o['unitLength'] !== 'boolean')
+    invalid(`search option 'unitLength' must be true or false, got ${describeValue(o['unitLength'])}`);
+  const heading = o['heading'];
+  if (heading !== undefined && (typeof heading !== 'string' || !HEADINGS.includes(heading)))
+    invalid(`unknown heading option ${typeof heading === 'string' ? `'${heading}'` : describeValue(heading)}: search option 'heading' is 'keep', 'initial' or 'per-frame'`);
+  return o;
+}
+
 type SearchRaw = RawModule & { searchSubsequence(q: Curve, r: Curve, o: object): SubsequenceMatch[] | undefined };
 
 /** {@link Lieshape.searchSubsequence}. @internal */
@@ -72,9 +90,7 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
     throw new LieshapeError('InvalidArgument', 'this lieshape build has no subsequence search');
   attached(query, 'query');
   attached(recording, 'recording');
-  const o = checkOptions(options, SEARCH_OPTION_NAMES, 'search option');
-  const top = o['top'] ?? 1;
-  if (typeof top !== 'number' || !Number.isInteger(top) || top < 1) invalid(`search option 'top' must be an integer >= 1, got ${describeValue(top)}`);
+  const o = checkSearchOptions(options);
   // A preset's unitLength is the search's: it rescales the query and each window itself.
   if (o['unitLength'] === undefined && o['preset'] !== undefined) o['unitLength'] = presetInfo(r, o['preset'] as PresetName).dp.unitLength;
   for (const [c, what] of [[query, 'query'], [recording, 'recording']] as const)

@@ -1,11 +1,12 @@
 /**
- * Parallel distance matrices: a pool of workers (Web Workers in browsers, worker_threads in
- * Node), one wasm instance each, computing blocks of curve pairs.
+ * Parallel distance matrices and subsequence searches: a pool of workers (Web Workers in
+ * browsers, worker_threads in Node), one wasm instance each, computing blocks of curve pairs or
+ * searching one recording each.
  * @module
  */
 import { attached, checkMirrored, type Curve } from '../curve.js';
 import type { PairError } from '../results.js';
-import { checked, describeValue, invalid, LieshapeError } from '../errors.js';
+import { checked, describeValue, invalid, LieshapeError, type LieshapeErrorKind } from '../errors.js';
 import { type CompiledWasm, compileWasm, describeUrl, instantiateRaw, resolveUrlOption, type WasmSource } from '../loader.js';
 import { ALIGN_OPTION_NAMES, type AlignOptions, checkOptions } from '../options.js';
 import { symmetricMatrix, upperTrianglePairs } from '../pairs.js';
@@ -13,12 +14,13 @@ import { defaultPoolSize, defaultWorkerLocation, spawnWorker, type Transfer, typ
 import type { FromWorker } from './protocol.js';
 import type { RawModule } from '../raw.js';
 import { bindMethods, checkConstruct, CONSTRUCT } from '../handles.js';
+import { checkSearchOptions, type SearchOptions, type SubsequenceMatch } from '../search.js';
 
-/** Progress of a distance-matrix computation. */
+/** Progress of a distance-matrix computation or a subsequence search. */
 export interface Progress {
-  /** Pairs whose distance is known. */
+  /** Pairs whose distance is known ({@link DistancePool.search}: recordings searched). */
   done: number;
-  /** Pairs in the matrix, n(n-1)/2. */
+  /** Pairs in the matrix, n(n-1)/2 ({@link DistancePool.search}: the number of recordings). */
   total: number;
   /** Milliseconds since the computation started. */
   elapsedMs: number;
@@ -80,6 +82,38 @@ export interface RunOptions {
   mirrored?: readonly Curve[];
 }
 
+/** Per-run options of {@link DistancePool.search}: those of {@link RunOptions} that apply, and one of its own. */
+export interface SearchRunOptions {
+  /**
+   * Aborting rejects the promise with `signal.reason` at once; the workers still searching a
+   * recording are terminated and replaced, so the pool's next run starts without waiting for them.
+   */
+  signal?: AbortSignal;
+  /** Called after each searched recording (`done` / `total` count recordings). */
+  onProgress?: (progress: Progress) => void;
+  /**
+   * The caller does not need the recordings afterwards: each is transferred to the worker that
+   * searches it (its arrays become detached here) instead of copied. The query is always copied.
+   * Default false.
+   */
+  transferCurves?: boolean;
+  /**
+   * When given, a recording that cannot be searched does not fail the run: its entry is `null`
+   * and this is called with its index and the reason (once per failing recording, before the
+   * promise resolves). Without it the first failing recording rejects the promise.
+   */
+  onRecordingError?: (error: RecordingError) => void;
+}
+
+/** A recording that could not be searched ({@link SearchRunOptions.onRecordingError}). */
+export interface RecordingError {
+  /** Position of the recording in the `recordings` argument. */
+  index: number;
+  kind: LieshapeErrorKind;
+  /** The reason, naming the recording by its index. */
+  message: string;
+}
+
 interface Slot {
   /** Position in the pool (0-based); a replacement takes the same index. */
   index: number;
@@ -112,10 +146,23 @@ interface Job {
   /** Number of mirrored curves at the end of `curves` (0 or n). */
   mirrored: number;
   options: AlignOptions;
-  resolve: (m: Float64Array) => void;
+  /** Set for a subsequence search: block b searches recording b. */
+  search: SearchWork | null;
+  /** Settles the promise with the job's result. */
+  resolve: () => void;
   reject: (e: unknown) => void;
   n: number;
   finished: boolean;
+}
+
+interface SearchWork {
+  query: Curve;
+  recordings: readonly Curve[];
+  options: SearchOptions;
+  /** Whether recording k's arrays may be transferred (transferCurves, and not shared with one sent before). */
+  own: boolean[];
+  matches: (SubsequenceMatch[] | null)[];
+  onError: ((e: RecordingError) => void) | undefined;
 }
 
 /** Curves sent to a worker per task (see #sendJob). */
@@ -124,10 +171,11 @@ const CHUNK_BYTES = 4 * 2 ** 20;
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /**
- * A pool of workers for distance matrices. The result is bit-identical to
- * {@link Lieshape.distanceMatrix} (every pair is computed by the same wasm code, independently),
- * whatever the pool size, block size or scheduling. One matrix is computed at a time; further
- * calls wait their turn.
+ * A pool of workers for distance matrices ({@link DistancePool.distanceMatrix}) and subsequence
+ * searches in many recordings ({@link DistancePool.search}). The result is bit-identical to
+ * {@link Lieshape.distanceMatrix} / {@link Lieshape.searchSubsequence} (every pair is computed by
+ * the same wasm code, independently), whatever the pool size, block size or scheduling. One run
+ * is computed at a time; further calls wait their turn.
  *
  * In Node the workers keep the process alive only while a matrix is being computed: a script
  * that forgets `dispose()` still exits when its work is done. Dispose the pool (or use
@@ -291,21 +339,40 @@ export class DistancePool {
   }
 
   #onWorkerMessage(slot: Slot, m: FromWorker): void {
-    if (m.type !== 'result' && m.type !== 'error') return;
+    if (m.type !== 'result' && m.type !== 'error' && m.type !== 'matches') return;
     slot.inflight--;
-    if (m.recycle) this.#replace(slot);
+    if (m.type !== 'matches' && m.recycle) this.#replace(slot);
     const job = this.#job;
     if (job && !job.finished && m.job === job.id) {
-      if (m.type === 'error') {
+      if (job.search) {
+        // One recording per block (#dispatch): pair k of job.pairs is (query, recording k).
+        if (m.type === 'error') {
+          const error = recordingError(m.block, m.error.kind as LieshapeErrorKind, m.error.message);
+          if (!job.search.onError) {
+            this.#finish(job, LieshapeError.fromRaw({ ...m.error, message: error.message }));
+            return;
+          }
+          try {
+            job.search.onError(error);
+          } catch (e) {
+            this.#finish(job, e);
+            return;
+          }
+        } else if (m.type === 'matches') job.search.matches[m.block] = m.matches;
+        job.doneBlocks++;
+        job.donePairs++;
+        job.doneCost += job.cost[m.block + 1]! - job.cost[m.block]!;
+      } else if (m.type === 'error') {
         this.#finish(job, LieshapeError.fromRaw(m.error));
         return;
+      } else if (m.type === 'result') {
+        const start = job.blockStart[m.block]!;
+        job.distances.set(m.distances, start);
+        job.doneBlocks++;
+        job.donePairs += m.distances.length;
+        job.doneCost += job.cost[start + m.distances.length]! - job.cost[start]!;
       }
-      const start = job.blockStart[m.block]!;
-      job.distances.set(m.distances, start);
-      job.doneBlocks++;
-      job.donePairs += m.distances.length;
-      job.doneCost += job.cost[start + m.distances.length]! - job.cost[start]!;
-      if (m.errors && job.run.onPairError) {
+      if (m.type === 'result' && m.errors && job.run.onPairError) {
         try {
           for (const e of m.errors) job.run.onPairError(e);
         } catch (e) {
@@ -345,8 +412,21 @@ export class DistancePool {
       if (job.nextBlock >= job.blocks) return;
       if (!slot.alive || slot.inflight > 0 || slot.job !== job.id) continue;
       const block = job.nextBlock++;
-      const pairs = job.pairs.slice(2 * job.blockStart[block]!, 2 * job.blockStart[block + 1]!);
       slot.inflight++;
+      if (job.search) {
+        const c = job.search.recordings[block]!;
+        let recording: Curve;
+        try {
+          // Checked again: the caller may have transferred its arrays elsewhere meanwhile.
+          recording = job.search.own[block] ? checkedCurve(c, `recording ${block}`) : copyCurve(checkedCurve(c, `recording ${block}`));
+        } catch (e) {
+          this.#finish(job, e);
+          return;
+        }
+        slot.port.post({ type: 'recording', job: job.id, block, recording }, curveBuffers(recording));
+        continue;
+      }
+      const pairs = job.pairs.slice(2 * job.blockStart[block]!, 2 * job.blockStart[block + 1]!);
       slot.port.post({ type: 'block', job: job.id, block, pairs }, [pairs.buffer as ArrayBuffer]);
     }
   }
@@ -367,7 +447,7 @@ export class DistancePool {
       slot.port.post({ type: 'end', job: job.id });
     }
     if (this.#job === job) this.#job = null;
-    if (error === null) job.resolve(symmetricMatrix(job.n, job.pairs, job.distances));
+    if (error === null) job.resolve();
     else job.reject(error);
   }
 
@@ -428,11 +508,12 @@ export class DistancePool {
         curves: mirrored ? [...curves, ...mirrored] : curves,
         mirrored: mirrored ? n : 0,
         options: opts,
+        search: null,
         n,
         finished: false,
-        resolve: (m) => {
+        resolve: () => {
           signal?.removeEventListener('abort', onAbort);
-          resolve(m);
+          resolve(symmetricMatrix(job.n, job.pairs, job.distances));
         },
         reject: (e) => {
           signal?.removeEventListener('abort', onAbort);
@@ -440,20 +521,113 @@ export class DistancePool {
         },
       };
       signal?.addEventListener('abort', onAbort, { once: true });
-      this.#job = job;
-      // One worker after the other, each sent its curves in chunks of one task each (copying the
-      // curves of 35 whole clips, 44 MB, in one task took 130-290 ms of the page's thread); each
-      // starts on blocks as soon as it has them all.
-      const slots = this.#slots.filter((s) => s.alive);
-      for (const slot of slots) slot.port.keepAlive(true);
-      const post = (k: number) => {
-        if (job.finished || k >= slots.length) return;
-        const slot = slots[k]!;
-        const next = () => setTimeout(() => post(k + 1), 0);
-        if (slot.alive && this.#slots[slot.index] === slot) this.#sendJob(slot, job, run.transferCurves === true && k === slots.length - 1, next);
-        else next();
+      this.#start(job, run.transferCurves === true);
+    });
+  }
+
+  /**
+   * Makes `job` the running one and sends it to the workers: one after the other, each sent its
+   * curves in chunks of one task each (copying the curves of 35 whole clips, 44 MB, in one task
+   * took 130-290 ms of the page's thread); each starts on blocks as soon as it has them all.
+   * `transferLast`: the last worker gets the caller's arrays (RunOptions.transferCurves).
+   */
+  #start(job: Job, transferLast: boolean): void {
+    this.#job = job;
+    const slots = this.#slots.filter((s) => s.alive);
+    for (const slot of slots) slot.port.keepAlive(true);
+    const post = (k: number) => {
+      if (job.finished || k >= slots.length) return;
+      const slot = slots[k]!;
+      const next = () => setTimeout(() => post(k + 1), 0);
+      if (slot.alive && this.#slots[slot.index] === slot) this.#sendJob(slot, job, transferLast && k === slots.length - 1, next);
+      else next();
+    };
+    post(0);
+  }
+
+  /**
+   * Searches `query` in each recording, in parallel (one recording per worker task): entry k is
+   * what {@link Lieshape.searchSubsequence}(query, recordings[k], options) returns, bit for bit
+   * (the same wasm code searches each pair), whatever the pool size or scheduling. Runs wait
+   * their turn with the distance matrices. Curves are copied to the workers as transferable
+   * typed arrays (the caller's arrays stay intact) unless `transferCurves` is set.
+   *
+   * A recording that cannot be searched rejects the promise with the reason, naming the recording
+   * by its index (`recording 2: ...`); with `onRecordingError` its entry is `null` instead and the
+   * others are searched.
+   */
+  search(query: Curve, recordings: readonly Curve[], options?: SearchOptions, run?: SearchRunOptions & { onRecordingError?: undefined }): Promise<SubsequenceMatch[][]>;
+  search(query: Curve, recordings: readonly Curve[], options: SearchOptions | undefined, run: SearchRunOptions): Promise<(SubsequenceMatch[] | null)[]>;
+  search(query: Curve, recordings: readonly Curve[], options?: SearchOptions, run: SearchRunOptions = {}): Promise<(SubsequenceMatch[] | null)[]> {
+    const result = this.#queue.then(() => this.#runSearch(query, recordings, options, run));
+    this.#queue = result.catch(() => undefined);
+    return result;
+  }
+
+  async #runSearch(query: Curve, recordings: readonly Curve[], options: SearchOptions | undefined, runOptions: SearchRunOptions): Promise<(SubsequenceMatch[] | null)[]> {
+    const run = checkRunOptions(runOptions, SEARCH_RUN_OPTION_NAMES) as SearchRunOptions;
+    while (this.#starting.size > 0) await Promise.all(this.#starting);
+    const { signal } = run;
+    this.#checkLive(signal);
+    checkedCurve(query, 'query');
+    if (!Array.isArray(recordings))
+      invalid(`recordings must be an array of curves (the curves to search the query in), got ${describeValue(recordings)}`);
+    if (recordings.length === 0) invalid('recordings must hold at least one curve to search the query in, got an empty array');
+    recordings.forEach((c, k) => checkedCurve(c, `recording ${k}`));
+    const o = checkSearchOptions(options) as SearchOptions;
+    // The cost model's estimate of each (query, recording k) DP weighs progress; it also checks
+    // the alignment options' values here, before any worker is sent anything.
+    const alignOptions = Object.fromEntries(Object.entries(o).filter(([k]) => ALIGN_OPTION_NAMES.includes(k))) as AlignOptions;
+    const n = recordings.length;
+    const pairs = new Int32Array(2 * n);
+    for (let k = 0; k < n; ++k) pairs[2 * k + 1] = k + 1;
+    const cost = await this.#pairCosts([query, ...recordings], pairs, { ...alignOptions, aligned: false });
+    this.#checkLive(signal);
+    // With transferCurves each recording goes to one worker, in order; one whose arrays are sent
+    // again later (the same curve given twice; the query, sent to every worker that joins) is
+    // copied instead, as only the last use of an array can transfer it.
+    const later = new Set<ArrayBufferLike>(curveBuffers(query));
+    const own = new Array<boolean>(n);
+    for (let k = n - 1; k >= 0; --k) {
+      const buffers = curveBuffers(recordings[k]!);
+      own[k] = run.transferCurves === true && buffers.every((b) => !later.has(b));
+      buffers.forEach((b) => later.add(b));
+    }
+
+    return new Promise<(SubsequenceMatch[] | null)[]>((resolve, reject) => {
+      const onAbort = () => {
+        if (this.#job === job && !job.finished) this.#finish(job, signal!.reason);
       };
-      post(0);
+      const job: Job = {
+        id: this.#nextJobId++,
+        pairs,
+        blockStart: Int32Array.from({ length: n + 1 }, (_, k) => k),
+        cost,
+        doneCost: 0,
+        blocks: n,
+        nextBlock: 0,
+        doneBlocks: 0,
+        donePairs: 0,
+        distances: new Float64Array(0),
+        started: now(),
+        run,
+        curves: [query],
+        mirrored: 0,
+        options: alignOptions,
+        search: { query, recordings, options: o, own, matches: new Array<SubsequenceMatch[] | null>(n).fill(null), onError: run.onRecordingError },
+        n,
+        finished: false,
+        resolve: () => {
+          signal?.removeEventListener('abort', onAbort);
+          resolve(job.search!.matches);
+        },
+        reject: (e) => {
+          signal?.removeEventListener('abort', onAbort);
+          reject(e);
+        },
+      };
+      signal?.addEventListener('abort', onAbort, { once: true });
+      this.#start(job, false);
     });
   }
 
@@ -462,6 +636,15 @@ export class DistancePool {
    * about CHUNK_BYTES, one per task, then lets it take blocks and calls `done`.
    */
   #sendJob(slot: Slot, job: Job, own = false, done?: () => void): void {
+    if (job.search) {
+      // The query (a copy each); the recordings go one per block (#dispatch).
+      const query = copyCurve(job.search.query);
+      slot.port.post({ type: 'searchJob', job: job.id, query, options: job.search.options }, curveBuffers(query));
+      slot.job = job.id;
+      this.#dispatch();
+      done?.();
+      return;
+    }
     if (job.curves.some((c) => c.grid.byteLength === 0 && c.samples > 0)) {
       // The caller's arrays were transferred (transferCurves) and cannot be sent again.
       this.#finish(job, new LieshapeError('WorkerError', `pool worker ${slot.index + 1} was replaced during a computation with transferCurves: true; run it again`));
@@ -482,11 +665,7 @@ export class DistancePool {
     const step = () => {
       if (job.finished || !slot.alive || this.#slots[slot.index] !== slot) return;
       const copies = own ? chunks[k]!.map((c) => checkedCurve(c, 'a curve')) : chunks[k]!.map(copyCurve);
-      const transfer: Transfer[] = [];
-      for (const c of copies) {
-        transfer.push(c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer);
-        if (c.translations) transfer.push(c.translations.buffer as ArrayBuffer);
-      }
+      const transfer = copies.flatMap(curveBuffers);
       const more = ++k < chunks.length;
       if (k === 1)
         slot.port.post({ type: 'job', job: job.id, curves: copies, mirrored: job.mirrored, options: job.options, collect: job.run.onPairError !== undefined, more }, transfer);
@@ -557,16 +736,18 @@ function checkedCurve(c: Curve, what: string): Curve {
 export const MAX_POOL_SIZE = 256;
 
 const RUN_OPTION_NAMES = ['signal', 'onProgress', 'blockSize', 'transferCurves', 'onPairError', 'mirrored'] as const satisfies readonly (keyof RunOptions)[];
+const SEARCH_RUN_OPTION_NAMES = ['signal', 'onProgress', 'transferCurves', 'onRecordingError'] as const satisfies readonly (keyof SearchRunOptions)[];
 const POOL_OPTION_NAMES = ['size', 'wasmModule', 'wasmBinary', 'wasmUrl', 'workerUrl'] as const satisfies readonly (keyof PoolOptions)[];
 
 /** The run options, checked by name and type (a typo must not silently change what a run does). */
-function checkRunOptions(run: RunOptions | undefined, known: readonly string[]): RunOptions {
-  const o = checkOptions(run, known, 'pool run option') as RunOptions;
-  const fn = (name: 'onProgress' | 'onPairError') => {
+function checkRunOptions(run: RunOptions | SearchRunOptions | undefined, known: readonly string[]): RunOptions & SearchRunOptions {
+  const o = checkOptions(run, known, 'pool run option') as RunOptions & SearchRunOptions;
+  const fn = (name: 'onProgress' | 'onPairError' | 'onRecordingError') => {
     if (o[name] !== undefined && typeof o[name] !== 'function') invalid(`${name} must be a function, got ${describeValue(o[name])}`);
   };
   fn('onProgress');
   fn('onPairError');
+  fn('onRecordingError');
   if (o.signal !== undefined && !(typeof AbortSignal !== 'undefined' && o.signal instanceof AbortSignal))
     invalid(`signal must be an AbortSignal (from an AbortController), got ${describeValue(o.signal)}`);
   if (o.transferCurves !== undefined && typeof o.transferCurves !== 'boolean')
@@ -584,12 +765,30 @@ function checkPoolSize(size: unknown): number {
   return size;
 }
 
-/** A copy with its own arrays (and the duration `seconds` the resolution policy uses, if any). */
+/** The arrays of a curve, to transfer. */
+function curveBuffers(c: Curve): Transfer[] {
+  const out = [c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer];
+  if (c.translations) out.push(c.translations.buffer as ArrayBuffer);
+  return out;
+}
+
+/** A recording's failure, named by its index (the core names it 'recording'). */
+function recordingError(index: number, kind: LieshapeErrorKind, message: string): RecordingError {
+  const reason = message.startsWith('recording: ') ? message.slice('recording: '.length) : message;
+  return { index, kind, message: `recording ${index}: ${reason}` };
+}
+
+/**
+ * A copy with its own arrays and the optional fields the core reads (the duration `seconds` the
+ * resolution policy uses; a search's `unitLength` and `rootFactor`), as given: the worker checks them.
+ */
 function copyCurve(c: Curve): Curve {
   checkedCurve(c, 'a curve');
-  const seconds = c.seconds; // passed on as given: the worker's core checks it
+  const { seconds, unitLength, rootFactor } = c;
   return {
     ...(seconds !== undefined ? { seconds } : {}),
+    ...(unitLength !== undefined ? { unitLength } : {}),
+    ...(rootFactor !== undefined ? { rootFactor } : {}),
     group: c.group,
     factors: c.factors,
     samples: c.samples,

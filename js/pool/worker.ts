@@ -9,6 +9,7 @@ import { isNode } from '../loader.js';
 import type { Curve } from '../curve.js';
 import type { AlignOptions } from '../options.js';
 import type { RawError } from '../raw.js';
+import type { SearchOptions } from '../search.js';
 import type { FromWorker, ToWorker } from './protocol.js';
 
 // Hidden from bundlers: this import only ever runs under Node.
@@ -39,6 +40,7 @@ function mustRecycle(e: unknown): boolean {
 function serve(post: Post): (m: ToWorker) => void {
   let lieshape: Promise<Lieshape> | undefined;
   const jobs = new Map<number, { set: CurveSet | null; error: RawError | null; options: AlignOptions; collect: boolean }>();
+  const searches = new Map<number, { query: Curve; options: SearchOptions }>();
   const incoming = new Map<number, { curves: Curve[]; mirrored: number; options: AlignOptions; collect: boolean }>();
   // Messages are handled strictly in order (an init's instantiation is awaited by later messages).
   let queue: Promise<void> = Promise.resolve();
@@ -93,6 +95,22 @@ function serve(post: Post): (m: ToWorker) => void {
         }
         return;
       }
+      case 'searchJob':
+        searches.set(m.job, { query: m.query, options: m.options });
+        return;
+      case 'recording': {
+        const job = searches.get(m.job);
+        if (!job) return; // ended (cancelled) meanwhile
+        const ls = await lieshape!;
+        try {
+          const matches = ls.searchSubsequence(job.query, m.recording, job.options);
+          const transfer = matches.flatMap((x) => [x.grid.buffer, x.phi.buffer]);
+          post({ type: 'matches', job: m.job, block: m.block, matches }, transfer);
+        } catch (e) {
+          post({ type: 'error', job: m.job, block: m.block, error: toRawError(e), ...(mustRecycle(e) ? { recycle: true as const } : {}) });
+        }
+        return;
+      }
       case 'crash':
         // Uncaught, so the worker dies. A microtask, not a timer: it runs in order with the
         // messages queued before and after it, where a timer waited for the whole queue (the
@@ -102,6 +120,7 @@ function serve(post: Post): (m: ToWorker) => void {
         });
         return;
       case 'end':
+        searches.delete(m.job);
         incoming.delete(m.job);
         jobs.get(m.job)?.set?.dispose();
         jobs.delete(m.job);
