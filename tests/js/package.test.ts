@@ -122,11 +122,19 @@ console.log(JSON.stringify({ distance: r.distance, phi: r.phi.length, m01: m[1],
     expect(out).toBe(printed);
   });
 
+  it('ships a pool search example that needs no data, runs as written and prints what the README says', () => {
+    const app = appDir();
+    const readme = readFileSync(join(app, 'node_modules/lieshape/README.md'), 'utf8');
+    writeFileSync(join(app, 'search.mjs'), readmeBlock(readme, '### Searching many recordings'));
+    const out = execFileSync('node', ['search.mjs'], { cwd: app, encoding: 'utf8', timeout: 300_000 });
+    expect(out).toBe(readmeBlock(readme, '### Searching many recordings', 'text'));
+  });
+
   it('its types check under strict with plain ES2022 + @types/node, and with DOM', () => {
     const app = appDir();
     writeFileSync(
       join(app, 'main.ts'),
-      `import { createLieshape, createDistancePool, loadStudy, LieshapeError, type Curve, type Study, type PresetInfo } from 'lieshape';
+      `import { createLieshape, createDistancePool, loadStudy, LieshapeError, type Curve, type Study, type PresetInfo, type SubsequenceMatch, type RecordingError } from 'lieshape';
 const ls = await createLieshape();
 const c: Curve = ls.so3Curve(new Float64Array(18), { factors: 1 });
 const d: number = ls.align(c, c, { preset: 'default', depth: 4 }).distance;
@@ -139,6 +147,12 @@ ls.align(c, c, { dept: 4 });
 console.log(d, p.version, s.dp?.analysis.pcaCosine.silhouetteTrueLabels, e.line);
 // a progress report always has an estimate (it comes after a block); it was typed number | null
 await pool.distanceMatrix([c, c], {}, { onProgress: ({ etaMs }) => { const eta: number = etaMs; console.log(eta); } });
+// a search resolves with one match list per recording; with onRecordingError an entry may be null
+const found: SubsequenceMatch[][] = await pool.search(c, [c], { top: 1 }, { onProgress: ({ done }) => console.log(done) });
+const kept: (SubsequenceMatch[] | null)[] = await pool.search(c, [c], {}, { onRecordingError: (r: RecordingError) => console.log(r.index) });
+// @ts-expect-error entries may be null with onRecordingError
+const notNull: SubsequenceMatch[][] = await pool.search(c, [c], {}, { onRecordingError: () => {} });
+console.log(found[0]?.[0]?.start, kept.length, notNull.length);
 await pool.dispose();
 ls.dispose();
 `,
