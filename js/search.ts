@@ -82,6 +82,15 @@ export function checkSearchOptions(options: SearchOptions | undefined): Record<s
   return o;
 }
 
+/** Refuses a curve rescaled to unit length as a whole (the search rescales each window). @internal */
+export function checkSearchCurve(c: Curve, what: 'query' | 'recording'): void {
+  if (c !== null && typeof c === 'object' && c.unitLength === true)
+    invalid(
+      `the ${what} curve was rescaled to unit length as a whole (a preset's curve from MocapClip.curve), but the search ` +
+        'rescales the query and each window on its own: build both with MocapClip.searchCurve({ preset })',
+    );
+}
+
 type SearchRaw = RawModule & { searchSubsequence(q: Curve, r: Curve, o: object): SubsequenceMatch[] | undefined };
 
 /** {@link Lieshape.searchSubsequence}. @internal */
@@ -93,12 +102,8 @@ export function searchSubsequence(r: RawModule, query: Curve, recording: Curve, 
   const o = checkSearchOptions(options);
   // A preset's unitLength is the search's: it rescales the query and each window itself.
   if (o['unitLength'] === undefined && o['preset'] !== undefined) o['unitLength'] = presetInfo(r, o['preset'] as PresetName).dp.unitLength;
-  for (const [c, what] of [[query, 'query'], [recording, 'recording']] as const)
-    if (c !== null && typeof c === 'object' && c.unitLength === true)
-      invalid(
-        `the ${what} curve was rescaled to unit length as a whole (a preset's curve from MocapClip.curve), but the search ` +
-          'rescales the query and each window on its own: build both with MocapClip.searchCurve({ preset })',
-      );
+  checkSearchCurve(query, 'query');
+  checkSearchCurve(recording, 'recording');
   // The heading goes through the curves' root factor (MocapClip.curve sets it); a preset's applies
   // to curves that have one.
   const given = o['heading'];

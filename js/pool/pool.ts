@@ -14,7 +14,7 @@ import { defaultPoolSize, defaultWorkerLocation, spawnWorker, type Transfer, typ
 import type { FromWorker } from './protocol.js';
 import type { RawModule } from '../raw.js';
 import { bindMethods, checkConstruct, CONSTRUCT } from '../handles.js';
-import { checkSearchOptions, type SearchOptions, type SubsequenceMatch } from '../search.js';
+import { checkSearchCurve, checkSearchOptions, type SearchOptions, type SubsequenceMatch } from '../search.js';
 
 /** Progress of a distance-matrix computation or a subsequence search. */
 export interface Progress {
@@ -248,14 +248,19 @@ export class DistancePool {
    * of this thread made on first use.
    */
   async #pairCosts(curves: readonly Curve[], pairs: Int32Array, options: AlignOptions): Promise<Float64Array> {
+    const raw = await this.#raw();
+    const samples = Int32Array.from(curves, (c) => c.samples);
+    const seconds = Float64Array.from(curves, (c) => c.seconds ?? 0);
+    return checked(raw, raw.estimatedPairCosts(samples, seconds, pairs, options));
+  }
+
+  /** The wasm instance of this thread (cost model, checks), made on first use. */
+  #raw(): Promise<RawModule> {
     this.#costModule ??= instantiateRaw({ wasmModule: this.#wasmModule }).catch((e: unknown) => {
       this.#costModule = null; // the next computation tries again
       throw e;
     });
-    const raw = await this.#costModule;
-    const samples = Int32Array.from(curves, (c) => c.samples);
-    const seconds = Float64Array.from(curves, (c) => c.seconds ?? 0);
-    return checked(raw, raw.estimatedPairCosts(samples, seconds, pairs, options));
+    return this.#costModule;
   }
 
   /** Starts a worker in slot `index` (first start or replacement). */
@@ -415,15 +420,15 @@ export class DistancePool {
       slot.inflight++;
       if (job.search) {
         const c = job.search.recordings[block]!;
-        let recording: Curve;
         try {
           // Checked again: the caller may have transferred its arrays elsewhere meanwhile.
-          recording = job.search.own[block] ? checkedCurve(c, `recording ${block}`) : copyCurve(checkedCurve(c, `recording ${block}`));
+          const recording = job.search.own[block] ? checkedCurve(c, `recording ${block}`) : copyCurve(checkedCurve(c, `recording ${block}`));
+          // A set: the caller's arrays may be views of one buffer.
+          slot.port.post({ type: 'recording', job: job.id, block, recording }, [...new Set(curveBuffers(recording))]);
         } catch (e) {
           this.#finish(job, e);
           return;
         }
-        slot.port.post({ type: 'recording', job: job.id, block, recording }, curveBuffers(recording));
         continue;
       }
       const pairs = job.pairs.slice(2 * job.blockStart[block]!, 2 * job.blockStart[block + 1]!);
@@ -581,6 +586,14 @@ export class DistancePool {
     const n = recordings.length;
     const pairs = new Int32Array(2 * n);
     for (let k = 0; k < n; ++k) pairs[2 * k + 1] = k + 1;
+    // A bad query would fail every recording: it is checked here, once (the core's checks too).
+    checkSearchCurve(query, 'query');
+    const raw = await this.#raw();
+    try {
+      checked(raw, raw.validateCurve(query));
+    } catch (e) {
+      throw e instanceof LieshapeError ? new LieshapeError(e.kind, `query: ${e.message.replace(/^curve: /, '')}`) : e;
+    }
     const cost = await this.#pairCosts([query, ...recordings], pairs, { ...alignOptions, aligned: false });
     this.#checkLive(signal);
     // With transferCurves each recording goes to one worker, in order; one whose arrays are sent

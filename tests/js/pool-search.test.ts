@@ -93,6 +93,14 @@ describe('DistancePool.search', () => {
     for (const c of copies) expect(c.rotations.byteLength).toBe(0);
     expect(query.rotations.byteLength).toBeGreaterThan(0); // the query is copied
     await expect(pool.search(query, copies, OPTIONS)).rejects.toThrow(/^recording 0's arrays are detached \(grid, rotations\): they were transferred/);
+    // A recording whose grid and rotations are views of one buffer.
+    const r = recordings[2]!;
+    const buffer = new Float64Array(r.grid.length + r.rotations.length);
+    buffer.set(r.grid);
+    buffer.set(r.rotations, r.grid.length);
+    const views = { ...r, grid: buffer.subarray(0, r.grid.length), rotations: buffer.subarray(r.grid.length) };
+    expectSameResults(await pool.search(query, [views], OPTIONS, { transferCurves: true }), [reference[2]!]);
+    expect(buffer.byteLength).toBe(0);
   });
 
   it('reports progress: monotone counts of recordings up to the total, elapsed time and an ETA', async () => {
@@ -175,6 +183,14 @@ describe('DistancePool.search', () => {
     // A recording rescaled to unit length as a whole (its flag goes to the worker with it).
     await expect(pool.search(query, [recordings[0]!, { ...recordings[1]!, unitLength: true }], OPTIONS)).rejects.toThrow(
       /^recording 1: the recording curve was rescaled to unit length as a whole/,
+    );
+    // A bad query is the whole run's error, even with onRecordingError (it would fail every recording).
+    const badQuery = { ...query, rotations: query.rotations.slice() };
+    badQuery.rotations[9 * 3 * 5] = 2;
+    const noCall = (e: RecordingError) => expect.fail(`onRecordingError called for ${e.message}`);
+    await expect(pool.search(badQuery, recordings, OPTIONS, { onRecordingError: noCall })).rejects.toThrow(/^query: sample 5, factor 0: rotation is not orthogonal/);
+    await expect(pool.search({ ...query, unitLength: true }, recordings, OPTIONS, { onRecordingError: noCall })).rejects.toThrow(
+      /^the query curve was rescaled to unit length as a whole/,
     );
     expectSameResults(await pool.search(query, recordings, OPTIONS), reference);
   });
