@@ -159,7 +159,7 @@ interface SearchWork {
   query: Curve;
   recordings: readonly Curve[];
   options: SearchOptions;
-  /** Whether recording k's arrays may be transferred (transferCurves, and not shared with one sent before). */
+  /** Whether recording k's arrays may be transferred (transferCurves, and none of them sent again later). */
   own: boolean[];
   matches: (SubsequenceMatch[] | null)[];
   onError: ((e: RecordingError) => void) | undefined;
@@ -426,6 +426,7 @@ export class DistancePool {
           // A set: the caller's arrays may be views of one buffer.
           slot.port.post({ type: 'recording', job: job.id, block, recording }, [...new Set(curveBuffers(recording))]);
         } catch (e) {
+          slot.inflight--; // nothing was sent: the worker need not be retired
           this.#finish(job, e);
           return;
         }
