@@ -675,15 +675,33 @@ export class DistancePool {
       chunks[chunks.length - 1]!.push(c);
       bytes += b;
     }
+    // Transferring the caller's arrays: an array can go only once, with its last use (a curve given
+    // twice, or views of one buffer, in a later chunk), so a curve whose arrays a later chunk
+    // sends too is copied; within a chunk each buffer is listed once.
+    const later = new Set<ArrayBufferLike>();
+    const sendOwn = chunks.map(() => [] as boolean[]);
+    for (let c = chunks.length - 1; c >= 0; --c) {
+      const inChunk = chunks[c]!.map(curveBuffers);
+      sendOwn[c] = inChunk.map((buffers) => own && buffers.every((b) => !later.has(b)));
+      inChunk.forEach((buffers) => buffers.forEach((b) => later.add(b)));
+    }
     let k = 0;
     const step = () => {
       if (job.finished || !slot.alive || this.#slots[slot.index] !== slot) return;
-      const copies = own ? chunks[k]!.map((c) => checkedCurve(c, 'a curve')) : chunks[k]!.map(copyCurve);
-      const transfer = copies.flatMap(curveBuffers);
-      const more = ++k < chunks.length;
-      if (k === 1)
-        slot.port.post({ type: 'job', job: job.id, curves: copies, mirrored: job.mirrored, options: job.options, collect: job.run.onPairError !== undefined, more }, transfer);
-      else slot.port.post({ type: 'curves', job: job.id, curves: copies, more }, transfer);
+      try {
+        const copies = chunks[k]!.map((c, i) => (sendOwn[k]![i] ? checkedCurve(c, 'a curve') : copyCurve(c)));
+        const transfer = [...new Set(copies.flatMap(curveBuffers))];
+        const more = k + 1 < chunks.length;
+        if (k === 0)
+          slot.port.post({ type: 'job', job: job.id, curves: copies, mirrored: job.mirrored, options: job.options, collect: job.run.onPairError !== undefined, more }, transfer);
+        else slot.port.post({ type: 'curves', job: job.id, curves: copies, more }, transfer);
+        ++k;
+      } catch (e) {
+        // A curve the caller detached meanwhile (it was checked when the run started).
+        this.#finish(job, e);
+        return;
+      }
+      const more = k < chunks.length;
       if (more) {
         setTimeout(step, 0);
         return;

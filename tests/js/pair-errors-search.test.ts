@@ -117,6 +117,26 @@ describe('per-pair errors', () => {
     }
   });
 
+  it('transferCurves with a curve given twice, or curves that are views of one buffer: the same matrix, no crash', async () => {
+    // The transfer list named the shared buffer twice: postMessage threw a DataCloneError in a
+    // timer (Node: the process died; browsers: the promise never settled).
+    const [a, b, c] = [make()[0]!, make()[1]!, make()[3]!];
+    const want = await pool.distanceMatrix([a, b, a, c], options);
+    const buffer = new Float64Array(b.grid.length + b.rotations.length);
+    buffer.set(b.grid);
+    buffer.set(b.rotations, b.grid.length);
+    const views = { ...b, grid: buffer.subarray(0, b.grid.length), rotations: buffer.subarray(b.grid.length) };
+    const single = await createDistancePool({ size: 1 });
+    try {
+      const got = await single.distanceMatrix([a, views, a, c], options, { transferCurves: true });
+      expect(Array.from(got)).toEqual(Array.from(want));
+      expect(a.rotations.byteLength).toBe(0);
+      expect(buffer.byteLength).toBe(0);
+    } finally {
+      await single.dispose();
+    }
+  });
+
   it('CurveSet.alignPairsReport gives the same NaN cells and reasons', () => {
     const set = ls.curveSet(make());
     try {
