@@ -81,6 +81,20 @@ describe('DistancePool.search', () => {
     } finally {
       await one.dispose();
     }
+    // Curves with a duration, searched at the resolution policy's rate (the worker gets `seconds`).
+    const timed = recordings.map((r, k) => ({ ...r, seconds: 2 + k }));
+    const timedQuery = { ...query, seconds: 0.5 };
+    const rate = { ...OPTIONS, samplesPerSecond: 40 };
+    const timedReference = timed.map((r) => ls.searchSubsequence(timedQuery, r, rate));
+    expect(timedReference[0]).not.toEqual(reference[0]); // the policy resampled them
+    expectSameResults(await pool.search(timedQuery, timed, rate), timedReference);
+    // Curves with a root factor, searched with its heading removed (the worker gets `rootFactor`).
+    const rooted = recordings.map((r) => ({ ...r, rootFactor: 0 }));
+    const rootedQuery = { ...query, rootFactor: 0 };
+    const heading = { ...OPTIONS, heading: 'initial' } as const;
+    const rootedReference = rooted.map((r) => ls.searchSubsequence(rootedQuery, r, heading));
+    expect(rootedReference[0]![0]!.distance).not.toBe(reference[0]![0]!.distance);
+    expectSameResults(await pool.search(rootedQuery, rooted, heading), rootedReference);
     const se3 = [1, 2, 3].map((s) => smoothSe3Curve(ls, 60 + 10 * s, 2, s));
     const se3Query = smoothSe3Curve(ls, 20, 2, 7);
     expectSameResults(await pool.search(se3Query, se3, { depth: 4 }), se3.map((r) => ls.searchSubsequence(se3Query, r, { depth: 4 })));
