@@ -7,7 +7,7 @@ const section2 = '“2. Distances and analysis”';
 /** [the core's advice (cpp/align/banded_dp.cpp, cpp/mocap/*.cpp, cpp/study/motion_study.cpp), the page's]. */
 const kAdvice: readonly (readonly [RegExp, string])[] = [
   [
-    /; use fewer samples \(--samples-per-second\) or a higher limit \(--max-table-mib, npm maxTableMiB\); the exact DP \(--exact, npm exact: true\) needs far more than the default multi-resolution DP/,
+    /; use fewer samples \(--samples-per-second, npm samplesPerSecond\) or a higher limit \(--max-table-mib, npm maxTableMiB\); the exact DP \(--exact, npm exact: true\) needs far more than the default multi-resolution DP/,
     `; choose a lower Resolution in ${section2}, or a shorter frame range (Start / End in the motion table); the lieshape CLI takes a higher limit (--max-table-mib)`,
   ],
   [
