@@ -600,13 +600,7 @@ export class DistancePool {
     // With transferCurves each recording goes to one worker, in order; one whose arrays are sent
     // again later (the same curve given twice; the query, sent to every worker that joins) is
     // copied instead, as only the last use of an array can transfer it.
-    const later = new Set<ArrayBufferLike>(curveBuffers(query));
-    const own = new Array<boolean>(n);
-    for (let k = n - 1; k >= 0; --k) {
-      const buffers = curveBuffers(recordings[k]!);
-      own[k] = run.transferCurves === true && buffers.every((b) => !later.has(b));
-      buffers.forEach((b) => later.add(b));
-    }
+    const own = run.transferCurves === true ? lastUses(recordings, curveBuffers(query)) : recordings.map(() => false);
 
     return new Promise<(SubsequenceMatch[] | null)[]>((resolve, reject) => {
       const onAbort = () => {
@@ -675,16 +669,11 @@ export class DistancePool {
       chunks[chunks.length - 1]!.push(c);
       bytes += b;
     }
-    // Transferring the caller's arrays: an array can go only once, with its last use (a curve given
-    // twice, or views of one buffer, in a later chunk), so a curve whose arrays a later chunk
-    // sends too is copied; within a chunk each buffer is listed once.
-    const later = new Set<ArrayBufferLike>();
-    const sendOwn = chunks.map(() => [] as boolean[]);
-    for (let c = chunks.length - 1; c >= 0; --c) {
-      const inChunk = chunks[c]!.map(curveBuffers);
-      sendOwn[c] = inChunk.map((buffers) => own && buffers.every((b) => !later.has(b)));
-      inChunk.forEach((buffers) => buffers.forEach((b) => later.add(b)));
-    }
+    // Transferring the caller's arrays: a curve whose arrays are sent again later (lastUses) is
+    // copied; within a chunk each buffer is listed once.
+    const last = own ? lastUses(chunks.flat()) : [];
+    let use = 0;
+    const sendOwn = chunks.map((chunk) => chunk.map(() => own && last[use++]!));
     let k = 0;
     const step = () => {
       if (job.finished || !slot.alive || this.#slots[slot.index] !== slot) return;
@@ -801,6 +790,22 @@ function checkPoolSize(size: unknown): number {
 function curveBuffers(c: Curve): Transfer[] {
   const out = [c.grid.buffer as ArrayBuffer, c.rotations.buffer as ArrayBuffer];
   if (c.translations) out.push(c.translations.buffer as ArrayBuffer);
+  return out;
+}
+
+/**
+ * Whether each of `curves`, sent in this order and then `after`, may transfer its arrays: an array
+ * can be transferred only once, with its last use (a curve given twice, curves that are views of
+ * one buffer), so the earlier uses are copied.
+ */
+function lastUses(curves: readonly Curve[], after: readonly Transfer[] = []): boolean[] {
+  const later = new Set<Transfer>(after);
+  const out = curves.map(() => false);
+  for (let k = curves.length - 1; k >= 0; --k) {
+    const buffers = curveBuffers(curves[k]!);
+    out[k] = buffers.every((b) => !later.has(b));
+    buffers.forEach((b) => later.add(b));
+  }
   return out;
 }
 
