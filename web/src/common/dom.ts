@@ -51,3 +51,21 @@ export function download(filename: string, data: Blob): void {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
+
+/**
+ * Calls `f` once, when `element` comes within `margin` (an IntersectionObserver rootMargin) of the
+ * viewport, e.g. to make a WebGL view only when it is about to be seen. Returns a function that
+ * stops watching (when `f` was called another way first).
+ */
+export function whenNearViewport(element: Element, margin: string, f: () => void): () => void {
+  const near = new IntersectionObserver(
+    (entries) => {
+      if (!entries.some((e) => e.isIntersecting)) return;
+      near.disconnect();
+      f();
+    },
+    { rootMargin: margin },
+  );
+  near.observe(element);
+  return () => near.disconnect();
+}

@@ -7,7 +7,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Curve } from 'lieshape';
-import { nextTask } from './tasks';
+import { nextTask } from '../common/tasks';
 
 const SPACING = 2.6;  // between factors along x
 

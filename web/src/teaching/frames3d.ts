@@ -5,12 +5,12 @@
 // and the curves it shows) only when the section is about to be seen or is first used, so that
 // opening the page does not block it (until then a placeholder says so).
 import type { Curve } from 'lieshape';
-import { el } from '../common/dom';
+import { el, whenNearViewport } from '../common/dom';
 import type { ComputeClient } from '../compute/client';
 import { hiDpiContext, LABEL_FONT } from './canvas';
 import type { Frames3dView, Loaded } from './frames3d-view';
 import { TEACHING_DP } from './synthetic';
-import { nextTask } from './tasks';
+import { nextTask } from '../common/tasks';
 import { readState, urlChoice, urlInt, writeState } from './url-state';
 
 const SAMPLES = 101;
@@ -203,7 +203,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
   const start = () => {
     if (started) return;
     started = true;
-    seen.disconnect();
+    stopWatching();
     section.removeEventListener('focusin', start);
     section.removeEventListener('pointerdown', start);
     root.dataset['f3View'] = 'loading';
@@ -215,8 +215,7 @@ export async function mountFrames3d(root: HTMLElement, client: ComputeClient): P
       await load();
     })().catch(failed);
   };
-  const seen = new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && start(), { rootMargin: AHEAD });
-  seen.observe(section);
+  const stopWatching = whenNearViewport(section, AHEAD, start);
   section.addEventListener('focusin', start);
   section.addEventListener('pointerdown', start);
 }

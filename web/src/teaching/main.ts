@@ -15,7 +15,7 @@ import { mountFrames3d } from './frames3d';
 import { mountLyndon } from './lyndon';
 import { mountSignatureSteps } from './signature-steps';
 import { mountSynthetic } from './synthetic';
-import { nextTask } from './tasks';
+import { nextTask } from '../common/tasks';
 import { mountTruncation } from './truncation';
 
 const client = new ComputeClient(1);

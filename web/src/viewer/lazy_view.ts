@@ -3,6 +3,7 @@
 // (module evaluation of three.js, the renderer's setSize, shader compilation: tasks of 0.4-1.1 s
 // wall on a loaded 2-core machine); three.js is loaded by a dynamic import and the view is built
 // over several tasks (SkeletonView.create). Calls made before are kept and replayed.
+import { whenNearViewport } from '../common/dom';
 import type { Clip, SkeletonView } from './skeleton';
 
 export class LazySkeletonView {
@@ -17,15 +18,7 @@ export class LazySkeletonView {
   constructor(container: HTMLElement, onError: (e: unknown) => void) {
     this.#container = container;
     this.#onError = onError;
-    const near = new IntersectionObserver(
-      (entries) => {
-        if (!entries.some((e) => e.isIntersecting)) return;
-        near.disconnect();
-        void this.#make();
-      },
-      { rootMargin: '100px 0px' },
-    );
-    near.observe(container);
+    whenNearViewport(container, '100px 0px', () => void this.#make());
   }
 
   #make(): Promise<void> {

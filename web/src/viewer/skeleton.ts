@@ -3,6 +3,7 @@
 // bone start xyz, end xyz; metres, Y up). Renders on demand (pose or camera change).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { nextTask } from '../common/tasks';
 
 export interface Clip {
   positions: Float32Array;
@@ -11,8 +12,6 @@ export interface Clip {
 }
 
 const COLORS = [0x2a5bd7, 0xe07b00];
-
-const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
 class SkeletonMesh {
   readonly group = new THREE.Group();
